@@ -1,0 +1,98 @@
+#include "app/depthcap/args.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace depthcap::app {
+
+ArgParser::ArgParser(std::string command, std::vector<std::string> args)
+    : command_(std::move(command)), args_(std::move(args)), used_(args_.size(), false) {}
+
+bool ArgParser::Has(const std::string& name) const {
+  for (const std::string& a : args_) {
+    if (a == name || a.rfind(name + "=", 0) == 0) return true;
+  }
+  return false;
+}
+
+bool ArgParser::HelpRequested() const { return Has("--help") || Has("-h"); }
+
+bool ArgParser::Flag(const std::string& name) {
+  bool found = false;
+  for (size_t i = 0; i < args_.size(); ++i) {
+    if (!used_[i] && args_[i] == name) {
+      used_[i] = true;
+      found = true;
+    }
+  }
+  return found;
+}
+
+std::string ArgParser::Option(const std::string& name, const std::string& fallback) {
+  std::string value = fallback;
+  for (size_t i = 0; i < args_.size(); ++i) {
+    if (used_[i]) continue;
+    if (args_[i] == name) {
+      used_[i] = true;
+      if (i + 1 >= args_.size()) {
+        Error(name + " needs a value");
+      } else {
+        used_[i + 1] = true;
+        value = args_[i + 1];
+      }
+    } else if (args_[i].rfind(name + "=", 0) == 0) {
+      used_[i] = true;
+      value = args_[i].substr(name.size() + 1);
+    }
+  }
+  return value;
+}
+
+long ArgParser::IntOption(const std::string& name, long fallback) {
+  const std::string text = Option(name, "");
+  if (text.empty()) return fallback;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0') {
+    Error(name + " takes a whole number, not '" + text + "'");
+    return fallback;
+  }
+  return v;
+}
+
+double ArgParser::DoubleOption(const std::string& name, double fallback) {
+  const std::string text = Option(name, "");
+  if (text.empty()) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') {
+    Error(name + " takes a number, not '" + text + "'");
+    return fallback;
+  }
+  return v;
+}
+
+std::vector<std::string> ArgParser::Positionals() const {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < args_.size(); ++i) {
+    if (!used_[i] && (args_[i].empty() || args_[i][0] != '-' || args_[i] == "-")) out.push_back(args_[i]);
+  }
+  return out;
+}
+
+void ArgParser::Error(const std::string& message) { errors_.push_back(message); }
+
+bool ArgParser::Finish(size_t min_pos, size_t max_pos) {
+  for (size_t i = 0; i < args_.size(); ++i) {
+    if (!used_[i] && !args_[i].empty() && args_[i][0] == '-' && args_[i] != "-") {
+      Error("unknown option '" + args_[i] + "'");
+    }
+  }
+  const size_t n = Positionals().size();
+  if (n < min_pos) Error("missing argument (see 'depthcap " + command_ + " --help')");
+  if (n > max_pos) Error("too many arguments (see 'depthcap " + command_ + " --help')");
+  for (const std::string& e : errors_) std::fprintf(stderr, "depthcap %s: %s\n", command_.c_str(), e.c_str());
+  return errors_.empty();
+}
+
+}  // namespace depthcap::app

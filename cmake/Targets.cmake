@@ -1,0 +1,36 @@
+# Helpers that give every depthcap target the same flags and the repository root as
+# include root, so includes read as "lib/segment/...", "platform/...": the arrows of
+# the data path are visible in every #include.
+set(DEPTHCAP_WARNINGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+if(DEPTHCAP_WERROR)
+  list(APPEND DEPTHCAP_WARNINGS -Werror)
+endif()
+# Float results (skeletons in mm, evaluation) must not depend on whether the compiler
+# fuses a*b+c: arm64 GCC does so by default, x86-64 without FMA cannot.
+set(DEPTHCAP_FLOAT_FLAGS -ffp-contract=off)
+
+function(depthcap_target_defaults target)
+  target_compile_options(${target} PRIVATE ${DEPTHCAP_WARNINGS} ${DEPTHCAP_FLOAT_FLAGS})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# depthcap_library(NAME SOURCES a.cc b.cc DEPS dep1 dep2)
+function(depthcap_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  depthcap_target_defaults(${name})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+# depthcap_test(NAME SOURCES a_test.cc DEPS lib1 lib2)
+# One Catch2 binary per unit; every TEST_CASE becomes a ctest test. Exit code 77 means
+# "skipped" (tests that need ../shared/data use it when the data is absent).
+function(depthcap_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  depthcap_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE depthcap_test_main ${ARG_DEPS})
+  catch_discover_tests(${name}
+    PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    DISCOVERY_TIMEOUT 120)
+endfunction()

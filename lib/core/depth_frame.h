@@ -1,0 +1,69 @@
+// DepthFrame: one depth image as every pipeline stage sees it, and the camera
+// intrinsics that turn its pixels into 3D points.
+//
+// Coordinates (the project's camera frame, used everywhere):
+//   image: u to the right, v downward, pixel centres at integer (u, v);
+//   3D, millimetres: X to the image's right, Y up, Z away from the camera (depth).
+//   X = (u - cx) * Z / fx,  Y = (cy - v) * Z / fy.
+// Kinect-class images are mirrored: a person facing the camera has their right hand
+// on the image's right (+X).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace depthcap {
+
+// Pinhole intrinsics in pixels for the frame's own resolution.
+struct Intrinsics {
+  double fx = 0;  // focal length, pixels
+  double fy = 0;
+  double cx = 0;  // principal point, pixels
+  double cy = 0;
+
+  // Kinect v1 depth camera at the given resolution: f = 285 px and principal point
+  // (160, 121) at 320x240 as fitted on MSR Action3D, scaled for other sizes.
+  static Intrinsics KinectV1(int width, int height);
+};
+
+struct Point3 {
+  float x = 0;  // mm
+  float y = 0;  // mm
+  float z = 0;  // mm
+};
+
+struct Point2 {
+  float u = 0;  // pixels
+  float v = 0;  // pixels
+};
+
+// Projects a 3D point (mm, Z > 0) to the image; REQUIRES: p.z > 0.
+Point2 Project(const Intrinsics& k, const Point3& p);
+// Lifts pixel (u, v) at depth z_mm to a 3D point in mm.
+Point3 Unproject(const Intrinsics& k, float u, float v, float z_mm);
+
+struct DepthFrame {
+  int width = 0;
+  int height = 0;
+  // Row-major, width*height samples. Unit: millimetre. 0 = no reading (too near, too
+  // far, shadow or absorbed); any other value is a measured distance along Z.
+  std::vector<uint16_t> depth_mm;
+  // Capture time, microseconds on a monotonic clock (for recordings: from the first
+  // frame, at the recording's frame rate).
+  int64_t capture_time_us = 0;
+  // Frame number from the source, counting from 0 (recordings) or as the device says.
+  uint64_t frame_number = 0;
+  Intrinsics intrinsics;
+
+  DepthFrame() = default;
+  DepthFrame(int w, int h, const Intrinsics& k)
+      : width(w), height(h), depth_mm(static_cast<size_t>(w) * static_cast<size_t>(h), 0), intrinsics(k) {}
+
+  bool empty() const { return width <= 0 || height <= 0; }
+  size_t index(int u, int v) const { return static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u); }
+  uint16_t at(int u, int v) const { return depth_mm[index(u, v)]; }
+  uint16_t& at(int u, int v) { return depth_mm[index(u, v)]; }
+};
+
+}  // namespace depthcap

@@ -1,0 +1,27 @@
+// Mask: a binary image the size of a DepthFrame (1 = the person, 0 = not).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace depthcap {
+
+struct Mask {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> data;  // row-major, each 0 or 1
+
+  Mask() = default;
+  Mask(int w, int h) : width(w), height(h), data(static_cast<size_t>(w) * static_cast<size_t>(h), 0) {}
+
+  size_t index(int u, int v) const { return static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u); }
+  uint8_t at(int u, int v) const { return data[index(u, v)]; }
+  uint8_t& at(int u, int v) { return data[index(u, v)]; }
+  size_t count() const;  // pixels set
+};
+
+// Intersection over union of two masks of the same size; 1 when both are empty.
+double MaskIoU(const Mask& a, const Mask& b);
+
+}  // namespace depthcap

@@ -1,0 +1,7 @@
+# Everything OS or device: terminal, files written atomically, and (later) OpenNI2,
+# the virtual-camera driver, UDP, signals and systemd. May include lib/, never app/.
+foreach(module term)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
