@@ -1,0 +1,27 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "lib/io/raw_u16.h"
+#include "lib/io/recording.h"
+#include "tests/io/mat_writer.h"
+
+using namespace depthcap;
+
+TEST_CASE("Raw u16 frames: little-endian mm, exact size", "[io]") {
+  const std::string dir = depthcap::testing::MakeTempDir();
+  std::string bytes(4 * 3 * 2, '\0');
+  bytes[2 * 5] = '\x34';      // pixel 5 (u=1, v=1) = 0x1234 = 4660 mm
+  bytes[2 * 5 + 1] = '\x12';
+  std::ofstream(dir + "/f.u16", std::ios::binary) << bytes;
+  Result<DepthFrame> f = ReadRawU16(dir + "/f.u16", 4, 3);
+  REQUIRE(f.ok());
+  CHECK(f->at(1, 1) == 4660);
+  CHECK(f->at(0, 0) == 0);
+
+  Result<DepthFrame> wrong = ReadRawU16(dir + "/f.u16", 640, 480);
+  REQUIRE_FALSE(wrong.ok());
+  CHECK(wrong.status().message().find("expected 614400 bytes") != std::string::npos);
+  CHECK(wrong.status().message().find("found 24") != std::string::npos);
+  CHECK(ReadRawU16(dir + "/f.u16", 0, 3).status().code() == StatusCode::kInvalidArgument);
+}
