@@ -4,7 +4,7 @@ add_executable(depthcap main.cc args.cc ${DEPTHCAP_COMMANDS})
 depthcap_target_defaults(depthcap)
 set(DEPTHCAP_APP_DEPS depthcap_core)
 foreach(t depthcap_io depthcap_segment depthcap_contour depthcap_descriptor
-          depthcap_skeleton depthcap_image depthcap_eval depthcap_term)
+          depthcap_skeleton depthcap_image depthcap_eval depthcap_term depthcap_fs)
   if(TARGET ${t})
     list(APPEND DEPTHCAP_APP_DEPS ${t})
   endif()

@@ -1,0 +1,1 @@
+depthcap_library(depthcap_fs SOURCES atomic_file.cc DEPS depthcap_core)

@@ -1,0 +1,1 @@
+depthcap_library(depthcap_term SOURCES progress.cc)
