@@ -20,6 +20,7 @@ function(depthcap_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   depthcap_target_defaults(${name})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  set_property(GLOBAL APPEND PROPERTY DEPTHCAP_LIBRARIES ${name})
 endfunction()
 
 # depthcap_test(NAME SOURCES a_test.cc DEPS lib1 lib2)
@@ -34,3 +35,16 @@ function(depthcap_test name)
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
     DISCOVERY_TIMEOUT 120)
 endfunction()
+
+# Adds every sub-folder of the current folder that has a CMakeLists.txt (the modules
+# of lib/, platform/, tests/). Targets link by name, so the order does not matter.
+macro(depthcap_add_module_folders)
+  file(GLOB depthcap_children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+       ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT depthcap_children)
+  foreach(child IN LISTS depthcap_children)
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    endif()
+  endforeach()
+endmacro()
