@@ -1,0 +1,2 @@
+# Google Benchmark programs (DEPTHCAP_BENCHMARKS).
+include(descriptor.cmake)
