@@ -1,6 +1,6 @@
 # Catch2 tests mirroring lib/ and platform/, plus end-to-end tests.
 add_library(depthcap_test_main STATIC support/test_main.cc support/shared_data.cc)
-target_link_libraries(depthcap_test_main PUBLIC Catch2::Catch2)
+target_link_libraries(depthcap_test_main PUBLIC Catch2::Catch2 dep::opencv)
 target_include_directories(depthcap_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(depthcap_test_main PRIVATE DEPTHCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
