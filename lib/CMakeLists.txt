@@ -4,7 +4,7 @@
 depthcap_library(depthcap_core
   SOURCES core/status.cc core/depth_frame.cc core/mask.cc core/skeleton.cc)
 
-foreach(module io synth segment contour descriptor skeleton image eval)
+foreach(module io synth performer segment contour descriptor skeleton image eval)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
