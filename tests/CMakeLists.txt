@@ -6,7 +6,7 @@ target_compile_definitions(depthcap_test_main PRIVATE DEPTHCAP_SOURCE_DIR="${PRO
 
 depthcap_test(core_test SOURCES lib/core_test.cc DEPS depthcap_core)
 
-foreach(module io segment contour descriptor skeleton image eval platform app)
+foreach(module io performer segment contour descriptor skeleton image eval platform app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

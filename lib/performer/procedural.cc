@@ -110,24 +110,24 @@ Motion Jump() {
     a.spine_bend_deg = 25;
     a.left_leg = {55, 5, -25, 5};
     a.right_leg = {55, 5, -25, 5};
-    a.left_arm = {-40, 10, -30, 10};
-    a.right_arm = {-40, 10, -30, 10};
+    a.left_arm = {-30, 10, -20, 10};  // swung back
+    a.right_arm = {-30, 10, -20, 10};
   });
   const PoseAngles air = Rest([](PoseAngles& a) {
     a.root_offset.y = 280;
     a.left_leg = {10, 5, -10, 5};
     a.right_leg = {10, 5, -10, 5};
-    a.left_arm = {150, 20, 160, 20};
-    a.right_arm = {150, 20, 160, 20};
+    a.left_arm = {95, 15, 105, 15};  // swung up and forward
+    a.right_arm = {95, 15, 105, 15};
   });
-  return Make("jump", 2.4, {{0.0, Rest()}, {0.6, crouch}, {0.95, air}, {1.3, crouch}, {1.9, Rest()}});
+  return Make("jump", 3.0, {{0.0, Rest()}, {0.7, crouch}, {1.25, air}, {1.8, crouch}, {2.5, Rest()}});
 }
 
 Motion Idle() {
   const PoseAngles sway = Rest([](PoseAngles& a) {
-    a.root_offset.x = 25;
+    a.root_offset.x = 40;
     a.spine_bend_deg = 3;
-    a.left_arm.upper_flex = 8, a.right_arm.upper_flex = -6;
+    a.left_arm.upper_flex = 15, a.right_arm.upper_flex = -12;
   });
   return Make("idle", 4.0, {{0.0, Rest()}, {2.0, sway}});
 }
