@@ -34,24 +34,54 @@ struct PixelRect {
   int u0 = 0, u1 = -1, v0 = 0, v1 = -1;  // inclusive
 };
 
-// Pixels the sphere can cover (conservative); empty when it lies behind the camera.
-PixelRect ProjectedRect(const Intrinsics& k, int width, int height, Vec3 c, double r) {
+// Pixels an axis-aligned camera-frame box can cover (conservative); empty when it
+// lies behind the camera, the whole image when it reaches past the near plane.
+PixelRect ProjectedRect(const Intrinsics& k, int width, int height, Vec3 lo, Vec3 hi) {
   PixelRect out;
-  const double zmin = c.z - r, zmax = c.z + r;
-  if (zmax <= kNear) return out;
+  if (hi.z <= kNear) return out;
   double umin = 0, umax = width - 1, vmin = 0, vmax = height - 1;
-  if (zmin > kNear) {
-    const double xl = c.x - r, xh = c.x + r, yl = c.y - r, yh = c.y + r;
-    umin = k.cx + k.fx * xl / (xl < 0 ? zmin : zmax);
-    umax = k.cx + k.fx * xh / (xh > 0 ? zmin : zmax);
-    vmin = k.cy - k.fy * yh / (yh > 0 ? zmin : zmax);
-    vmax = k.cy - k.fy * yl / (yl < 0 ? zmin : zmax);
+  if (lo.z > kNear) {
+    umin = k.cx + k.fx * lo.x / (lo.x < 0 ? lo.z : hi.z);
+    umax = k.cx + k.fx * hi.x / (hi.x > 0 ? lo.z : hi.z);
+    vmin = k.cy - k.fy * hi.y / (hi.y > 0 ? lo.z : hi.z);
+    vmax = k.cy - k.fy * lo.y / (lo.y < 0 ? lo.z : hi.z);
   }
   out.u0 = static_cast<int>(std::max(0.0, std::floor(umin)));
   out.u1 = static_cast<int>(std::min(width - 1.0, std::ceil(umax)));
   out.v0 = static_cast<int>(std::max(0.0, std::floor(vmin)));
   out.v1 = static_cast<int>(std::min(height - 1.0, std::ceil(vmax)));
   return out;
+}
+
+PixelRect SphereRect(const Intrinsics& k, int width, int height, Vec3 c, double r) {
+  return ProjectedRect(k, width, height, c - Vec3{r, r, r}, c + Vec3{r, r, r});
+}
+
+PixelRect Union(const PixelRect& a, const PixelRect& b) {
+  if (a.u1 < a.u0 || a.v1 < a.v0) return b;
+  if (b.u1 < b.u0 || b.v1 < b.v0) return a;
+  return {std::min(a.u0, b.u0), std::max(a.u1, b.u1), std::min(a.v0, b.v0), std::max(a.v1, b.v1)};
+}
+
+// A capsule is the convex hull of its end spheres, and so is its image (perspective
+// keeps straight lines straight in front of the camera).
+PixelRect SolidRect(const Intrinsics& k, int width, int height, const Capsule& c) {
+  if (std::min(c.a.z, c.b.z) - c.radius <= kNear) return SphereRect(k, width, height, (c.a + c.b) * 0.5, 1e9);
+  return Union(SphereRect(k, width, height, c.a, c.radius), SphereRect(k, width, height, c.b, c.radius));
+}
+
+PixelRect SolidRect(const Intrinsics& k, int width, int height, const Ellipsoid& e) {
+  Vec3 half;
+  double* h[3] = {&half.x, &half.y, &half.z};
+  for (int c = 0; c < 3; ++c) {  // the box around an ellipsoid: sqrt(sum (semi_i * axis_i[c])^2)
+    double s = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double a[3] = {e.axis[i].x, e.axis[i].y, e.axis[i].z};
+      s += (e.semi[i] * a[c]) * (e.semi[i] * a[c]);
+    }
+    *h[c] = std::sqrt(s);
+  }
+  return ProjectedRect(k, width, height, e.center - half, e.center + half);
 }
 
 }  // namespace
@@ -83,10 +113,7 @@ namespace {
 template <typename Solid>
 void CastSolid(const Solid& s, const Intrinsics& k, int width, int height, const std::vector<double>& rx,
                const std::vector<double>& ry, std::vector<double>& nearest) {
-  Vec3 c;
-  double r = 0;
-  BoundingSphere(s, &c, &r);
-  const PixelRect rect = ProjectedRect(k, width, height, c, r);
+  const PixelRect rect = SolidRect(k, width, height, s);
   const Vec3 origin{0, 0, 0};
   for (int v = rect.v0; v <= rect.v1; ++v) {
     for (int u = rect.u0; u <= rect.u1; ++u) {
