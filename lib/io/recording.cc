@@ -14,6 +14,14 @@ constexpr double kRawFolderFps = 30.0;
 
 bool HasExtension(const fs::path& p, const char* ext) { return p.extension() == ext; }
 
+// A raw frame's size follows from its byte count: the Kinect v1 depth sizes.
+Result<DepthFrame> ReadRawFrame(const fs::path& path) {
+  std::error_code ec;
+  const uintmax_t bytes = fs::file_size(path, ec);
+  if (!ec && bytes == 320u * 240u * 2u) return ReadRawU16(path.string(), 320, 240);
+  return ReadRawU16(path.string(), 640, 480);  // also reports any other size as wrong
+}
+
 Result<DepthSequence> ReadRawFolder(const std::string& path) {
   std::vector<fs::path> files;
   std::error_code ec;
@@ -27,7 +35,7 @@ Result<DepthSequence> ReadRawFolder(const std::string& path) {
   seq.source = path;
   seq.fps = kRawFolderFps;
   for (size_t i = 0; i < files.size(); ++i) {
-    Result<DepthFrame> frame = ReadRawU16(files[i].string());
+    Result<DepthFrame> frame = ReadRawFrame(files[i]);
     if (!frame.ok()) return frame.status();
     frame->frame_number = i;
     frame->capture_time_us = static_cast<int64_t>(static_cast<double>(i) * 1e6 / kRawFolderFps);
@@ -45,7 +53,7 @@ Result<DepthSequence> ReadRecording(const std::string& path) {
   if (!fs::exists(p, ec)) return Status::NotFound(path + ": no such file");
   if (HasExtension(p, ".mat")) return ReadMsrDepth(path);
   if (HasExtension(p, ".u16")) {
-    Result<DepthFrame> frame = ReadRawU16(path);
+    Result<DepthFrame> frame = ReadRawFrame(p);
     if (!frame.ok()) return frame.status();
     DepthSequence seq;
     seq.source = path;
