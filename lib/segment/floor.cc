@@ -10,6 +10,7 @@ namespace depthcap {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kNeighbourhoodCells = 10;  // triplets span up to 10 grid cells
 
 // xorshift32: a tiny deterministic generator, the same sequence on every platform.
 class XorShift32 {
@@ -27,18 +28,40 @@ class XorShift32 {
   uint32_t state_;
 };
 
-std::vector<Point3> SampleLowerImage(const DepthFrame& frame, const FloorSearchOptions& o) {
+// The sampled points of the lower image, with their grid cells (floor triplets are
+// drawn from one neighbourhood, so a floor covering a fifth of the samples is still
+// hit by most hypotheses).
+struct Samples {
+  std::vector<Point3> points;
+  std::vector<int> cell_u, cell_v;
+};
+
+Samples SampleLowerImage(const DepthFrame& frame, const FloorSearchOptions& o) {
   const int step = o.grid_step_px > 0 ? o.grid_step_px : std::max(1, frame.width / 80);
   const int first_row = static_cast<int>(frame.height * (1.0 - o.lower_fraction));
-  std::vector<Point3> points;
+  Samples s;
   for (int v = std::max(0, first_row); v < frame.height; v += step) {
     for (int u = 0; u < frame.width; u += step) {
       const uint16_t z = frame.at(u, v);
       if (z == 0) continue;
-      points.push_back(Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z));
+      s.points.push_back(Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z));
+      s.cell_u.push_back(u / step), s.cell_v.push_back(v / step);
     }
   }
-  return points;
+  return s;
+}
+
+// A random sample within `radius` grid cells of sample `first` (tries a few times).
+size_t NearbySample(const Samples& s, size_t first, int radius, XorShift32& rng) {
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const size_t j = rng.Below(s.points.size());
+    if (std::abs(s.cell_u[j] - s.cell_u[first]) <= radius && std::abs(s.cell_v[j] - s.cell_v[first]) <= radius &&
+        j != first)
+      return j;
+  }
+  // Fall back on the neighbours in storage order (row-major: the same or next rows).
+  const size_t offset = 1 + rng.Below(static_cast<size_t>(radius) * 4);
+  return first + offset < s.points.size() ? first + offset : (first >= offset ? first - offset : 0);
 }
 
 // The plane through three points with its normal pointing up; invalid when the points
@@ -58,10 +81,17 @@ FloorPlane PlaneThrough(const Point3& a, const Point3& b, const Point3& c) {
   return p;
 }
 
-size_t CountInliers(const std::vector<Point3>& pts, const FloorPlane& plane, double tol) {
-  size_t n = 0;
-  for (const Point3& p : pts) n += std::fabs(plane.HeightMm(p)) <= tol;
-  return n;
+// Inliers minus twice the points clearly below the plane: the floor is the plane with
+// nothing under it (box tops and tilted planes through floor and furniture have
+// floor below them).
+long PlaneScore(const std::vector<Point3>& pts, const FloorPlane& plane, double tol) {
+  long score = 0;
+  for (const Point3& p : pts) {
+    const float h = plane.HeightMm(p);
+    if (std::fabs(h) <= tol) ++score;
+    else if (h < -2 * tol) score -= 2;
+  }
+  return score;
 }
 
 // Least-squares plane (smallest principal axis) of the inliers of `plane`.
@@ -110,22 +140,25 @@ bool SpansFloor(const std::vector<Point3>& pts, const FloorPlane& plane, const F
 }  // namespace
 
 FloorPlane FindFloorPlane(const DepthFrame& frame, const FloorSearchOptions& o) {
-  const std::vector<Point3> pts = SampleLowerImage(frame, o);
+  const Samples samples = SampleLowerImage(frame, o);
+  const std::vector<Point3>& pts = samples.points;
   FloorPlane best;
   if (pts.size() < 3) return best;
   const double min_up = std::cos(o.max_tilt_deg * kPi / 180.0);
   XorShift32 rng(o.seed);
-  size_t best_count = 0;
+  long best_score = 0;
   for (int it = 0; it < o.iterations; ++it) {
-    const FloorPlane h = PlaneThrough(pts[rng.Below(pts.size())], pts[rng.Below(pts.size())],
-                                      pts[rng.Below(pts.size())]);
-    if (!h.valid || h.normal.y < min_up) continue;
-    const size_t count = CountInliers(pts, h, o.inlier_mm);
-    if (count > best_count) best_count = count, best = h;
+    const size_t a = rng.Below(pts.size());
+    const size_t b = NearbySample(samples, a, kNeighbourhoodCells, rng);
+    const size_t c = NearbySample(samples, a, kNeighbourhoodCells, rng);
+    const FloorPlane h = PlaneThrough(pts[a], pts[b], pts[c]);
+    if (!h.valid || h.normal.y < min_up || h.offset_mm < o.min_camera_height_mm) continue;
+    const long score = PlaneScore(pts, h, o.inlier_mm);
+    if (score > best_score) best_score = score, best = h;
   }
   if (!best.valid) return best;
   FloorPlane refined = Refine(pts, best, o.inlier_mm);
-  if (refined.normal.y < min_up) refined = best;
+  if (refined.normal.y < min_up || refined.offset_mm < o.min_camera_height_mm) refined = best;
   if (!SpansFloor(pts, refined, o)) return FloorPlane{};
   return refined;
 }

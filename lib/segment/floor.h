@@ -25,10 +25,11 @@ struct FloorSearchOptions {
   int grid_step_px = 0;            // sample every n-th pixel; 0 = width / 80 (at least 1)
   int iterations = 64;             // RANSAC hypotheses
   double inlier_mm = 40;           // |height| within this counts as on the plane
-  double max_tilt_deg = 35;        // normal within this angle of the camera's up (+Y)
-  double min_inlier_share = 0.15;  // of the sampled points
+  double max_tilt_deg = 30;        // normal within this angle of the camera's up (+Y)
+  double min_camera_height_mm = 300;  // the camera is at least this high above it
+  double min_inlier_share = 0.05;  // of the sampled points
   double min_width_mm = 1000;      // the inliers must span this much in X ...
-  double min_depth_span_mm = 600;  // ... and this much in Z (legs and feet do not)
+  double min_depth_span_mm = 250;  // ... and this much in Z
   uint32_t seed = 0x9E3779B9u;     // the generator's fixed seed
 };
 

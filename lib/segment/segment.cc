@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "lib/segment/planarity.h"
+
 namespace depthcap {
 namespace {
 
@@ -40,15 +42,32 @@ double RegionHeightMm(const Region& r, const Intrinsics& k) {
   return static_cast<double>(r.max_v - r.min_v + 1) * r.MeanDepthMm() / k.fy;
 }
 
-// Index of the largest person-sized region, or -1.
-int PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
-  int best = -1;
+// Share of its bounding box a region covers (a person's limbs and head leave much
+// of it empty; the front of a box or cabinet does not).
+double BoxFill(const Region& r) {
+  const double area = static_cast<double>(r.max_u - r.min_u + 1) * static_cast<double>(r.max_v - r.min_v + 1);
+  return static_cast<double>(r.pixel_count) / area;
+}
+
+struct Pick {
+  int region = -1;        // index into the labels' regions; -1 = none
+  double plane_share = 0; // its DominantPlaneShare
+};
+
+// The largest person-sized region that is not a flat face.
+Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
+  Pick best;
   size_t best_count = 0;
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& reg = labels.regions[r];
     if (reg.pixel_count < o.min_person_pixels || reg.pixel_count <= best_count) continue;
     if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) continue;
-    best = static_cast<int>(r);
+    if (BoxFill(reg) > o.max_box_fill) continue;  // a rectangle: furniture, a door, a wall
+    if (reg.min_u == 0 && reg.max_u == frame.width - 1) continue;  // wall to wall: background
+    const double share = DominantPlaneShare(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
+                                            reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
+    if (share > o.max_plane_share) continue;
+    best = {static_cast<int>(r), share};
     best_count = reg.pixel_count;
   }
   return best;
@@ -127,9 +146,21 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
   seg.threshold_mm = IterativeThreshold(hist, o.threshold_tolerance_mm);
   seg.split = AnalyzeSplit(hist, seg.threshold_mm, o.valley_half_width_mm);
   seg.background_split = SplitSeparatesBackground(seg.split, o);
-  if (seg.background_split) KeepNear(candidates, frame, seg.threshold_mm);
-  const RegionLabels labels = LabelDepthRegions(frame, candidates, o.continuity);
-  const int person = PickPerson(labels, frame, o);
+  RegionLabels labels;
+  Pick pick;
+  if (seg.background_split) {  // the near class first; furniture may be nearer still
+    Mask near = candidates;
+    KeepNear(near, frame, seg.threshold_mm);
+    labels = LabelDepthRegions(frame, near, o.continuity);
+    pick = PickPerson(labels, frame, o);
+    seg.background_split = pick.region >= 0;
+  }
+  if (pick.region < 0) {
+    labels = LabelDepthRegions(frame, candidates, o.continuity);
+    pick = PickPerson(labels, frame, o);
+  }
+  const int person = pick.region;
+  seg.plane_share = pick.plane_share;
   if (person < 0)
     return Status::NotFound("depth frame " + std::to_string(frame.frame_number) +
                             ": no person-sized region (at least " + std::to_string(o.min_person_pixels) +

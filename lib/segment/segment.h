@@ -8,10 +8,14 @@
 //      means lie at least min_class_separation_mm apart (more than a person's depth
 //      extent) and the histogram has a valley at T (valley_ratio <= max_valley_ratio).
 //      Otherwise (e.g. frames whose background is already gone: the split would cut
-//      the body itself) every remaining pixel is a candidate.
+//      the body itself), or when the near class holds no person (furniture nearer
+//      than the person), every remaining pixel is a candidate.
 //   3. Candidates are grouped into 8-connected, depth-continuous regions
 //      (components.h); the person is the largest region that is person-sized
-//      (>= min_person_pixels, metric height >= min_person_height_mm).
+//      (>= min_person_pixels, metric height >= min_person_height_mm) and not a
+//      rectangle (covering at most max_box_fill of its bounding box), not mostly
+//      one flat face (DominantPlaneShare <= max_plane_share) and not
+//      spanning the image from its left to its right border (a wall).
 //   4. Holes inside it of at most max_hole_fraction of the image are filled.
 //
 // Cost: a few passes over the frame, no allocation beyond frame-sized buffers; meant
@@ -28,6 +32,7 @@
 #include "lib/core/status.h"
 #include "lib/segment/components.h"
 #include "lib/segment/floor.h"
+#include "lib/segment/planarity.h"
 #include "lib/segment/threshold.h"
 
 namespace depthcap {
@@ -44,6 +49,11 @@ struct SegmenterOptions {
   // Person plausibility.
   size_t min_person_pixels = 150;      // fewer: NotFound
   double min_person_height_mm = 600;   // bounding-box height at the mean depth
+  double max_plane_share = 0.8;        // regions one plane explains more of are flat
+                                       // faces (furniture, doors), not people
+  PlanarityOptions planarity;
+  double max_box_fill = 0.78;          // regions filling more of their bounding box are
+                                       // rectangles (furniture), not people
   // Eq. (1) and its validity check.
   double threshold_tolerance_mm = 0.5;
   double min_class_separation_mm = 700;  // u2 - u1 must exceed a person's depth extent
@@ -57,18 +67,22 @@ struct SegmenterOptions {
   bool remove_floor = true;
   FloorPlane known_floor;                 // used when valid; else searched for
   FloorSearchOptions floor_search;
-  double floor_tolerance_mm = 25;         // removed: height < this + per_m2 * (Z/1 m)^2
-  double floor_tolerance_per_m2_mm = 4;
+  // Removed: height < this + per_m2 * (Z/1 m)^2 (102 mm at 3 m: Kinect v1 noise and
+  // disparity steps leave floor pixels that far up, and they would join the feet to
+  // the floor's remains).
+  double floor_tolerance_mm = 30;
+  double floor_tolerance_per_m2_mm = 8;
 };
 
 struct Segmentation {
   Mask mask;                 // the frame's size; 1 = the person
   PersonStats stats;
   uint16_t threshold_mm = 0; // eq. (1)'s T on the floor-free histogram (0: no pixels)
-  bool background_split = false;  // whether eq. (1)'s split was used (else all pixels)
+  bool background_split = false;  // whether the person came from eq. (1)'s near class
   bool floor_removed = false;
   FloorPlane floor;          // the plane used (valid == floor_removed)
   DepthSplit split;          // the classes at T, for diagnostics
+  double plane_share = 0;    // the person region's DominantPlaneShare, for diagnostics
 };
 
 // The person in `frame`. NotFound when no person-sized region is present (including

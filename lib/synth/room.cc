@@ -189,7 +189,7 @@ RoomSpec RandomRoom(uint32_t seed, double person_x_mm, double person_z_mm) {
   RoomSpec room;
   room.camera_height_mm = d.In(700, 1300);
   room.camera_pitch_deg = d.In(0, 8);
-  room.back_wall_mm = std::max(d.In(3000, 4500), person_z_mm + 700);
+  room.back_wall_mm = std::max(d.In(3000, 4500), person_z_mm + 1000);
   for (int i = d.Count(1, 2); i > 0; --i) {  // nearer than the person, low, to a side
     const double w = d.In(300, 700);
     const double x = person_x_mm + d.Side() * (w / 2 + d.In(200, 900));
@@ -197,12 +197,12 @@ RoomSpec RandomRoom(uint32_t seed, double person_x_mm, double person_z_mm) {
   }
   for (int i = d.Count(1, 2); i > 0; --i) {  // about the person's depth, beside them
     const double w = d.In(300, 800);
-    const double x = person_x_mm + d.Side() * (w / 2 + d.In(500, 1300));
-    room.boxes.push_back(MakeBox(d, x, person_z_mm + d.In(-300, 300), w, d.In(500, 1800)));
+    const double x = person_x_mm + d.Side() * (w / 2 + d.In(700, 1400));
+    room.boxes.push_back(MakeBox(d, x, person_z_mm + d.In(-300, 300), w, d.In(400, 1200)));
   }
   for (int i = d.Count(1, 3); i > 0; --i) {  // behind the person
-    const double z = d.In(person_z_mm + 500, std::max(person_z_mm + 600, room.back_wall_mm - 300));
-    room.boxes.push_back(MakeBox(d, d.In(-2000, 2000), z, d.In(300, 1200), d.In(400, 2000)));
+    const double z = d.In(person_z_mm + 700, std::max(person_z_mm + 800, room.back_wall_mm - 300));
+    room.boxes.push_back(MakeBox(d, d.In(-2000, 2000), z, d.In(300, 1200), d.In(400, 1800)));
   }
   return room;
 }

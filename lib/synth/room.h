@@ -58,9 +58,12 @@ void ApplySensorModel(DepthFrame& frame, const SensorModel& sensor, uint32_t see
 DepthFrame RenderRoom(const RoomSpec& room, const Intrinsics& k, int width, int height, uint32_t seed);
 
 // A room with furniture around a person standing at (person_x_mm, person_z_mm) on the
-// floor (world): 1-2 low boxes 0.6-1.3 m nearer than the person and off to a side,
-// 1-2 boxes at about the person's depth beside them (a gap of 0.5-1.3 m), 1-3 boxes
-// behind; back wall 3-4.5 m but at least 0.7 m behind the person; pitch 0-8 degrees.
+// floor (world): 1-2 low boxes (0.3-0.65 m) 0.6-1.3 m nearer than the person and off
+// to a side (they may hide part of a leg), 1-2 boxes (0.4-1.2 m tall) within 0.3 m of
+// the person's depth beside them (0.7-1.4 m from the person's centre to the box's
+// edge), 1-3 boxes (0.4-1.8 m) at least 0.7 m behind; back wall 3-4.5 m but at
+// least 1 m behind the person; camera 0.7-1.3 m high (CompositePerson overrides
+// it), pitched down 0-8 degrees.
 RoomSpec RandomRoom(uint32_t seed, double person_x_mm, double person_z_mm);
 
 // A camera-frame point (mm) in the world frame of `room`.

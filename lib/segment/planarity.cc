@@ -1,0 +1,88 @@
+#include "lib/segment/planarity.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace depthcap {
+namespace {
+
+struct Sample {
+  Point3 p;
+  float tolerance_mm;
+};
+
+std::vector<Sample> SubsampleRegion(const DepthFrame& f, const std::vector<int32_t>& label, int32_t region,
+                                    int min_u, int min_v, int max_u, int max_v, size_t count,
+                                    const PlanarityOptions& o) {
+  const double ratio = static_cast<double>(count) / std::max(1, o.max_points);
+  const int step = std::max(1, static_cast<int>(std::sqrt(ratio)));
+  std::vector<Sample> s;
+  for (int v = min_v; v <= max_v; v += step) {
+    for (int u = min_u; u <= max_u; u += step) {
+      const size_t i = f.index(u, v);
+      if (label[i] != region || f.depth_mm[i] == 0) continue;
+      const float z = f.depth_mm[i];
+      const float zm = z * 0.001f;
+      s.push_back({Unproject(f.intrinsics, static_cast<float>(u), static_cast<float>(v), z),
+                   static_cast<float>(o.base_mm + o.per_m2_mm * zm * zm)});
+    }
+  }
+  return s;
+}
+
+bool PlaneThrough(const Point3& a, const Point3& b, const Point3& c, double n[4]) {
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+  n[0] = uy * vz - uz * vy, n[1] = uz * vx - ux * vz, n[2] = ux * vy - uy * vx;
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (len < 1e-6) return false;
+  for (int k = 0; k < 3; ++k) n[k] /= len;
+  n[3] = -(n[0] * a.x + n[1] * a.y + n[2] * a.z);
+  return true;
+}
+
+bool OnPlane(const Sample& q, const double n[4]) {
+  return std::fabs(n[0] * q.p.x + n[1] * q.p.y + n[2] * q.p.z + n[3]) <= q.tolerance_mm;
+}
+
+}  // namespace
+
+double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
+                          int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
+                          const PlanarityOptions& o) {
+  const std::vector<Sample> s = SubsampleRegion(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o);
+  if (s.size() < 3) return 0;
+  uint32_t state = o.seed;
+  auto next = [&state](size_t n) {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    return static_cast<size_t>(state % static_cast<uint32_t>(n));
+  };
+  std::vector<uint8_t> taken(s.size(), 0);
+  size_t explained = 0;
+  for (int plane = 0; plane < o.planes; ++plane) {
+    std::vector<size_t> free;  // samples no earlier plane explains
+    for (size_t i = 0; i < s.size(); ++i)
+      if (!taken[i]) free.push_back(i);
+    if (free.size() < 3) break;
+    const size_t reach = std::max<size_t>(3, free.size() / 20);  // "nearby" in scan order
+    size_t best = 0;
+    double best_plane[4] = {0, 0, 0, 0};
+    for (int h = 0; h < o.hypotheses; ++h) {
+      const size_t a = next(free.size());
+      const size_t b = std::min(free.size() - 1, a + 1 + next(reach));
+      const size_t c = a >= reach ? a - 1 - next(reach) : std::min(free.size() - 1, b + 1 + next(reach));
+      double n[4];
+      if (b == a || c == a || c == b || !PlaneThrough(s[free[a]].p, s[free[b]].p, s[free[c]].p, n)) continue;
+      size_t inliers = 0;
+      for (size_t i : free) inliers += OnPlane(s[i], n);
+      if (inliers > best) best = inliers, std::copy(n, n + 4, best_plane);
+    }
+    if (best == 0) break;
+    for (size_t i : free) taken[i] = OnPlane(s[i], best_plane);
+    explained += best;
+  }
+  const size_t best = explained;
+  return static_cast<double>(best) / static_cast<double>(s.size());
+}
+
+}  // namespace depthcap

@@ -1,0 +1,30 @@
+// How much of a region one plane explains: furniture, doors and walls are mostly one
+// flat face; a person is not.
+//
+// Thread-safety: pure function (fixed-seed generator of its own).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lib/core/depth_frame.h"
+
+namespace depthcap {
+
+struct PlanarityOptions {
+  int max_points = 600;       // the region is subsampled to about this many points
+  int planes = 1;             // how many planes may explain the region
+  int hypotheses = 24;        // RANSAC planes per plane, each through 3 nearby points
+  double base_mm = 12;        // a point is on the plane within base + per_m2 * (Z/1 m)^2
+  double per_m2_mm = 4;       // (about 3 sigma of Kinect v1 noise with quantisation)
+  uint32_t seed = 0x2545F491u;
+};
+
+// Share (0..1) of the region's pixels (label[i] == region) within tolerance of the
+// region's `planes` dominant planes (found one after the other, each on the pixels
+// the earlier ones leave; two planes cover a box's front and side, or two boxes). 0 for regions of fewer than 3 pixels with depth.
+double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
+                          int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
+                          const PlanarityOptions& options = {});
+
+}  // namespace depthcap
