@@ -10,7 +10,10 @@ namespace depthcap {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kNeighbourhoodCells = 10;  // triplets span up to 10 grid cells
+// Pairs come from a flat neighbourhood (the floor is a wide, shallow band in the
+// image): up to 16 grid cells apart across, 1 to 6 rows apart.
+constexpr int kNeighbourhoodU = 16;
+constexpr int kNeighbourhoodV = 6;
 
 // xorshift32: a tiny deterministic generator, the same sequence on every platform.
 class XorShift32 {
@@ -34,10 +37,11 @@ class XorShift32 {
 struct Samples {
   std::vector<Point3> points;
   std::vector<int> cell_u, cell_v;
+  std::vector<float> row;  // image row v, pixels
 };
 
 Samples SampleLowerImage(const DepthFrame& frame, const FloorSearchOptions& o) {
-  const int step = o.grid_step_px > 0 ? o.grid_step_px : std::max(1, frame.width / 80);
+  const int step = o.grid_step_px > 0 ? o.grid_step_px : std::max(1, frame.width / 160);
   const int first_row = static_cast<int>(frame.height * (1.0 - o.lower_fraction));
   Samples s;
   for (int v = std::max(0, first_row); v < frame.height; v += step) {
@@ -46,37 +50,36 @@ Samples SampleLowerImage(const DepthFrame& frame, const FloorSearchOptions& o) {
       if (z == 0) continue;
       s.points.push_back(Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z));
       s.cell_u.push_back(u / step), s.cell_v.push_back(v / step);
+      s.row.push_back(static_cast<float>(v));
     }
   }
   return s;
 }
 
-// A random sample within `radius` grid cells of sample `first` (tries a few times).
-size_t NearbySample(const Samples& s, size_t first, int radius, XorShift32& rng) {
+// A random sample in the neighbourhood of sample `first` (tries a few times).
+size_t NearbySample(const Samples& s, size_t first, XorShift32& rng) {
   for (int attempt = 0; attempt < 16; ++attempt) {
     const size_t j = rng.Below(s.points.size());
-    if (std::abs(s.cell_u[j] - s.cell_u[first]) <= radius && std::abs(s.cell_v[j] - s.cell_v[first]) <= radius &&
-        j != first)
-      return j;
+    const int dv = std::abs(s.cell_v[j] - s.cell_v[first]);
+    if (std::abs(s.cell_u[j] - s.cell_u[first]) <= kNeighbourhoodU && dv >= 1 && dv <= kNeighbourhoodV) return j;
   }
-  // Fall back on the neighbours in storage order (row-major: the same or next rows).
-  const size_t offset = 1 + rng.Below(static_cast<size_t>(radius) * 4);
-  return first + offset < s.points.size() ? first + offset : (first >= offset ? first - offset : 0);
+  return first;  // none found: the caller skips the hypothesis
 }
 
-// The plane through three points with its normal pointing up; invalid when the points
-// are (nearly) collinear.
-FloorPlane PlaneThrough(const Point3& a, const Point3& b, const Point3& c) {
-  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-  double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-  const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+// The roll-free plane through two points of different rows. A floor at height h
+// under a camera pitched by theta has 1/Z = a v + b with a = cos(theta) / (fy h) and
+// b = (sin(theta) - cy cos(theta) / fy) / h: two samples fix a and b, hence theta
+// and h, and the plane's normal (0, cos(theta), -sin(theta)).
+FloorPlane LevelPlaneThrough(const Intrinsics& k, float v1, const Point3& p1, float v2, const Point3& p2) {
   FloorPlane p;
-  if (len < 1e-6) return p;
-  const double sign = ny < 0 ? -1.0 : 1.0;
-  nx *= sign / len, ny *= sign / len, nz *= sign / len;
-  p.normal = {static_cast<float>(nx), static_cast<float>(ny), static_cast<float>(nz)};
-  p.offset_mm = static_cast<float>(-(nx * a.x + ny * a.y + nz * a.z));
+  if (v1 == v2 || p1.z <= 0 || p2.z <= 0) return p;
+  const double a = (1.0 / p1.z - 1.0 / p2.z) / (v1 - v2);
+  const double b = 1.0 / p1.z - a * v1;
+  if (a <= 0) return p;  // depth must shrink toward the image bottom
+  const double c = a * k.fy, s = b + a * k.cy;  // both divided by h
+  const double len = std::sqrt(c * c + s * s);
+  p.normal = {0, static_cast<float>(c / len), static_cast<float>(-s / len)};
+  p.offset_mm = static_cast<float>(1.0 / len);
   p.valid = true;
   return p;
 }
@@ -149,9 +152,9 @@ FloorPlane FindFloorPlane(const DepthFrame& frame, const FloorSearchOptions& o) 
   long best_score = 0;
   for (int it = 0; it < o.iterations; ++it) {
     const size_t a = rng.Below(pts.size());
-    const size_t b = NearbySample(samples, a, kNeighbourhoodCells, rng);
-    const size_t c = NearbySample(samples, a, kNeighbourhoodCells, rng);
-    const FloorPlane h = PlaneThrough(pts[a], pts[b], pts[c]);
+    const size_t b = NearbySample(samples, a, rng);
+    if (b == a) continue;
+    const FloorPlane h = LevelPlaneThrough(frame.intrinsics, samples.row[a], pts[a], samples.row[b], pts[b]);
     if (!h.valid || h.normal.y < min_up || h.offset_mm < o.min_camera_height_mm) continue;
     const long score = PlaneScore(pts, h, o.inlier_mm);
     if (score > best_score) best_score = score, best = h;

@@ -22,9 +22,9 @@ inline DepthFrame BoxPerson(const RoomSpec& room, int width, int height, float x
   add(100, 60, 140, 200, 850, 0);      // right leg
   add(0, 0, 420, 240, 600, 850);       // torso
   add(0, -50, 180, 200, 290, 1440);    // head (overlapping the torso: a neck)
-  add(-270, 20, 110, 140, 600, 850);   // left arm, hanging
-  if (arm_forward) add(270, -250, 110, 500, 110, 1300);  // right arm, forward
-  else add(270, 20, 110, 140, 600, 850);
+  add(-255, 20, 110, 140, 600, 850);   // left arm, hanging (touching the torso)
+  if (arm_forward) add(255, -250, 110, 500, 110, 1300);  // right arm, forward
+  else add(255, 20, 110, 140, 600, 850);
   RoomSpec empty = room;
   empty.boxes.clear();
   const Intrinsics k = Intrinsics::KinectV1(width, height);
