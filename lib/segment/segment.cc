@@ -73,6 +73,27 @@ Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const Segme
   return best;
 }
 
+// The person's region and the small regions cut off from it (a hand in front of the
+// chest behind its own shadow, a forearm split by dropouts): inside the person's
+// bounding box grown by satellite_margin_px, at most satellite_max_share of its
+// size, and at a depth from satellite_nearer_mm in front of to satellite_farther_mm
+// behind the person's mean depth.
+std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const SegmenterOptions& o) {
+  std::vector<bool> keep(labels.regions.size(), false);
+  keep[static_cast<size_t>(person)] = true;
+  const Region& p = labels.regions[static_cast<size_t>(person)];
+  const double z = p.MeanDepthMm();
+  const int m = o.satellite_margin_px;
+  for (size_t r = 0; r < labels.regions.size(); ++r) {
+    const Region& s = labels.regions[r];
+    if (static_cast<int>(r) == person || static_cast<double>(s.pixel_count) > o.satellite_max_share * static_cast<double>(p.pixel_count)) continue;
+    if (s.min_u < p.min_u - m || s.max_u > p.max_u + m || s.min_v < p.min_v - m || s.max_v > p.max_v + m) continue;
+    const double sz = s.MeanDepthMm();
+    keep[r] = sz >= z - o.satellite_nearer_mm && sz <= z + o.satellite_farther_mm;
+  }
+  return keep;
+}
+
 uint16_t MedianDepth(const DepthFrame& frame, const Mask& mask) {
   std::vector<uint32_t> h = DepthHistogram(frame, &mask);
   uint64_t total = 0;
@@ -165,9 +186,17 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
     return Status::NotFound("depth frame " + std::to_string(frame.frame_number) +
                             ": no person-sized region (at least " + std::to_string(o.min_person_pixels) +
                             " pixels and " + std::to_string(static_cast<int>(o.min_person_height_mm)) + " mm tall)");
+  const std::vector<bool> keep = WithSatellites(labels, person, o);
   seg.mask = Mask(frame.width, frame.height);
-  for (size_t i = 0; i < labels.label.size(); ++i) seg.mask.data[i] = labels.label[i] == person;
-  const Region& r = labels.regions[static_cast<size_t>(person)];
+  Region r = labels.regions[static_cast<size_t>(person)];
+  for (size_t i = 0; i < labels.label.size(); ++i) {
+    const int32_t l = labels.label[i];
+    if (l < 0 || !keep[static_cast<size_t>(l)]) continue;
+    seg.mask.data[i] = 1;
+    const int u = static_cast<int>(i % static_cast<size_t>(frame.width)), v = static_cast<int>(i / static_cast<size_t>(frame.width));
+    r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
+    r.min_v = std::min(r.min_v, v), r.max_v = std::max(r.max_v, v);
+  }
   const size_t max_hole = static_cast<size_t>(o.max_hole_fraction * static_cast<double>(seg.mask.data.size()));
   FillSmallHoles(seg.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);
   seg.stats = ComputeStats(frame, seg.mask, r);

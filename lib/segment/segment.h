@@ -16,7 +16,8 @@
 //      rectangle (covering at most max_box_fill of its bounding box), not mostly
 //      one flat face (DominantPlaneShare <= max_plane_share) and not
 //      spanning the image from its left to its right border (a wall).
-//   4. Holes inside it of at most max_hole_fraction of the image are filled.
+//   4. Small regions split off from it (a hand behind its own shadow) rejoin it;
+//      holes inside it of at most max_hole_fraction of the image are filled.
 //
 // Cost: a few passes over the frame, no allocation beyond frame-sized buffers; meant
 // for every frame at 30 fps on a Raspberry Pi-class core (see bench/segment_bench.cc).
@@ -63,15 +64,22 @@ struct SegmenterOptions {
   double max_hole_fraction = 0.0008;     // of the image area (61 px at 320x240)
   uint16_t far_plane_mm = 0;             // 0 = none; deeper pixels are background
   DepthContinuity continuity;
+  // Small regions cut off from the person (a hand behind its own shadow) rejoin it
+  // when inside its bounding box grown by this margin, at most this share of its
+  // size, and from `nearer` in front of to `farther` behind its mean depth.
+  int satellite_margin_px = 4;
+  double satellite_max_share = 0.3;
+  double satellite_nearer_mm = 500;
+  double satellite_farther_mm = 250;
   // Floor.
   bool remove_floor = true;
   FloorPlane known_floor;                 // used when valid; else searched for
   FloorSearchOptions floor_search;
-  // Removed: height < this + per_m2 * (Z/1 m)^2 (102 mm at 3 m: Kinect v1 noise and
+  // Removed: height < this + per_m2 * (Z/1 m)^2 (60 mm at 3 m: Kinect v1 noise and
   // disparity steps leave floor pixels that far up, and they would join the feet to
   // the floor's remains).
-  double floor_tolerance_mm = 30;
-  double floor_tolerance_per_m2_mm = 8;
+  double floor_tolerance_mm = 15;
+  double floor_tolerance_per_m2_mm = 5;
 };
 
 struct Segmentation {
