@@ -54,23 +54,32 @@ struct Pick {
   double plane_share = 0; // its DominantPlaneShare
 };
 
-// The largest person-sized region that is not a flat face.
+bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const DepthFrame& frame,
+                const SegmenterOptions& o, double* plane_share) {
+  if (reg.pixel_count < o.min_person_pixels) return false;
+  if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
+  if (BoxFill(reg) > o.max_box_fill) return false;                      // a rectangle: furniture
+  if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
+  *plane_share = DominantPlaneShare(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
+                                    reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
+  return *plane_share <= o.max_plane_share;                             // a flat face
+}
+
+// The largest person-like region; regions cut by the image's left or right border
+// (furniture often is, people rarely are) only when no other region qualifies.
 Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
-  Pick best;
-  size_t best_count = 0;
+  Pick best[2];  // [0] inside the image, [1] cut by a side border
+  size_t best_count[2] = {0, 0};
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& reg = labels.regions[r];
-    if (reg.pixel_count < o.min_person_pixels || reg.pixel_count <= best_count) continue;
-    if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) continue;
-    if (BoxFill(reg) > o.max_box_fill) continue;  // a rectangle: furniture, a door, a wall
-    if (reg.min_u == 0 && reg.max_u == frame.width - 1) continue;  // wall to wall: background
-    const double share = DominantPlaneShare(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
-                                            reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
-    if (share > o.max_plane_share) continue;
-    best = {static_cast<int>(r), share};
-    best_count = reg.pixel_count;
+    const int tier = reg.min_u == 0 || reg.max_u == frame.width - 1 ? 1 : 0;
+    if (reg.pixel_count <= best_count[tier]) continue;
+    double share = 0;
+    if (!PersonLike(reg, labels, r, frame, o, &share)) continue;
+    best[tier] = {static_cast<int>(r), share};
+    best_count[tier] = reg.pixel_count;
   }
-  return best;
+  return best[0].region >= 0 ? best[0] : best[1];
 }
 
 // The person's region and the small regions cut off from it (a hand in front of the

@@ -11,7 +11,8 @@
 //      the body itself), or when the near class holds no person (furniture nearer
 //      than the person), every remaining pixel is a candidate.
 //   3. Candidates are grouped into 8-connected, depth-continuous regions
-//      (components.h); the person is the largest region that is person-sized
+//      (components.h); the person is the largest region (preferring those not cut
+//      by the image's left or right border) that is person-sized
 //      (>= min_person_pixels, metric height >= min_person_height_mm) and not a
 //      rectangle (covering at most max_box_fill of its bounding box), not mostly
 //      one flat face (DominantPlaneShare <= max_plane_share) and not
