@@ -7,11 +7,12 @@
 namespace depthcap {
 namespace {
 
-// Union-find over pixel indices, with path halving.
+// Union-find over provisional labels, with path halving.
 class DisjointSets {
  public:
-  explicit DisjointSets(size_t n) : parent_(n) {
-    for (size_t i = 0; i < n; ++i) parent_[i] = static_cast<int32_t>(i);
+  int32_t Add() {
+    parent_.push_back(static_cast<int32_t>(parent_.size()));
+    return parent_.back();
   }
   int32_t Find(int32_t x) {
     while (parent_[static_cast<size_t>(x)] != x) {
@@ -21,22 +22,28 @@ class DisjointSets {
     }
     return x;
   }
-  void Union(int32_t a, int32_t b) {
+  // Joins the sets of a and b; returns the smaller root.
+  int32_t Union(int32_t a, int32_t b) {
     a = Find(a), b = Find(b);
-    if (a == b) return;
+    if (a == b) return a;
     if (a < b) std::swap(a, b);
     parent_[static_cast<size_t>(a)] = b;
+    return b;
   }
+  size_t size() const { return parent_.size(); }
 
  private:
   std::vector<int32_t> parent_;
 };
 
-bool Continuous(uint16_t a, uint16_t b, const DepthContinuity& c) {
-  const float z = static_cast<float>(std::max(a, b)) * 0.001f;
-  const float tol = static_cast<float>(c.base_mm) + static_cast<float>(c.per_m2_mm) * z * z;
-  const int diff = a > b ? a - b : b - a;
-  return static_cast<float>(diff) <= tol;
+// The largest depth step (mm) still continuous, by depth in 16 mm bins.
+std::vector<uint16_t> StepTable(const DepthContinuity& c) {
+  std::vector<uint16_t> t(4096);
+  for (size_t i = 0; i < t.size(); ++i) {
+    const double z = static_cast<double>(i * 16 + 15) * 0.001;
+    t[i] = static_cast<uint16_t>(std::min(65535.0, c.base_mm + c.per_m2_mm * z * z));
+  }
+  return t;
 }
 
 }  // namespace
@@ -45,39 +52,50 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate,
                                const DepthContinuity& continuity) {
   const int w = frame.width, h = frame.height;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-  DisjointSets sets(n);
-  const auto& d = frame.depth_mm;
-  const auto& m = candidate.data;
-  auto join = [&](size_t i, size_t j) {
-    if (m[j] && Continuous(d[i], d[j], continuity))
-      sets.Union(static_cast<int32_t>(i), static_cast<int32_t>(j));
-  };
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const size_t i = frame.index(u, v);
-      if (!m[i]) continue;
-      if (u > 0) join(i, i - 1);
-      if (v == 0) continue;
-      const size_t up = i - static_cast<size_t>(w);
-      join(i, up);
-      if (u > 0) join(i, up - 1);
-      if (u + 1 < w) join(i, up + 1);
-    }
-  }
+  const std::vector<uint16_t> steps = StepTable(continuity);
+  const uint16_t* d = frame.depth_mm.data();
+  const uint8_t* m = candidate.data.data();
   RegionLabels out;
   out.label.assign(n, -1);
-  std::vector<int32_t> root_to_region(n, -1);
+  int32_t* label = out.label.data();
+  DisjointSets sets;
+  // First pass: provisional labels from the already visited neighbours W, NW, N, NE.
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      const size_t i = frame.index(u, v);
+      const size_t i = static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u);
       if (!m[i]) continue;
-      const size_t root = static_cast<size_t>(sets.Find(static_cast<int32_t>(i)));
-      if (root_to_region[root] < 0) {
-        root_to_region[root] = static_cast<int32_t>(out.regions.size());
+      const uint16_t z = d[i];
+      int32_t l = -1;
+      auto join = [&](size_t j) {
+        if (label[j] < 0) return;
+        const uint16_t zj = d[j];
+        const uint16_t tol = steps[std::max(z, zj) >> 4];
+        if ((z > zj ? z - zj : zj - z) > tol) return;
+        l = l < 0 ? sets.Find(label[j]) : sets.Union(l, label[j]);
+      };
+      if (u > 0) join(i - 1);
+      if (v > 0) {
+        const size_t up = i - static_cast<size_t>(w);
+        if (u > 0) join(up - 1);
+        join(up);
+        if (u + 1 < w) join(up + 1);
+      }
+      label[i] = l < 0 ? sets.Add() : l;
+    }
+  }
+  // Second pass: final labels numbered in scan order, and the regions' statistics.
+  std::vector<int32_t> region_of(sets.size(), -1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u);
+      if (label[i] < 0) continue;
+      const size_t root = static_cast<size_t>(sets.Find(label[i]));
+      if (region_of[root] < 0) {
+        region_of[root] = static_cast<int32_t>(out.regions.size());
         out.regions.push_back(Region{0, u, v, u, v, 0});
       }
-      const int32_t r = root_to_region[root];
-      out.label[i] = r;
+      const int32_t r = region_of[root];
+      label[i] = r;
       Region& reg = out.regions[static_cast<size_t>(r)];
       ++reg.pixel_count;
       reg.min_u = std::min(reg.min_u, u), reg.max_u = std::max(reg.max_u, u);
