@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "lib/segment/planarity.h"
+
 namespace depthcap {
 namespace {
 
@@ -40,18 +42,65 @@ double RegionHeightMm(const Region& r, const Intrinsics& k) {
   return static_cast<double>(r.max_v - r.min_v + 1) * r.MeanDepthMm() / k.fy;
 }
 
-// Index of the largest person-sized region, or -1.
-int PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
-  int best = -1;
-  size_t best_count = 0;
+// Share of its bounding box a region covers (a person's limbs and head leave much
+// of it empty; the front of a box or cabinet does not).
+double BoxFill(const Region& r) {
+  const double area = static_cast<double>(r.max_u - r.min_u + 1) * static_cast<double>(r.max_v - r.min_v + 1);
+  return static_cast<double>(r.pixel_count) / area;
+}
+
+struct Pick {
+  int region = -1;        // index into the labels' regions; -1 = none
+  double plane_share = 0; // its DominantPlaneShare
+};
+
+bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const DepthFrame& frame,
+                const SegmenterOptions& o, double* plane_share) {
+  if (reg.pixel_count < o.min_person_pixels) return false;
+  if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
+  if (BoxFill(reg) > o.max_box_fill) return false;                      // a rectangle: furniture
+  if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
+  *plane_share = DominantPlaneShare(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
+                                    reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
+  return *plane_share <= o.max_plane_share;                             // a flat face
+}
+
+// The largest person-like region; regions cut by the image's left or right border
+// (furniture often is, people rarely are) only when no other region qualifies.
+Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
+  Pick best[2];  // [0] inside the image, [1] cut by a side border
+  size_t best_count[2] = {0, 0};
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& reg = labels.regions[r];
-    if (reg.pixel_count < o.min_person_pixels || reg.pixel_count <= best_count) continue;
-    if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) continue;
-    best = static_cast<int>(r);
-    best_count = reg.pixel_count;
+    const int tier = reg.min_u == 0 || reg.max_u == frame.width - 1 ? 1 : 0;
+    if (reg.pixel_count <= best_count[tier]) continue;
+    double share = 0;
+    if (!PersonLike(reg, labels, r, frame, o, &share)) continue;
+    best[tier] = {static_cast<int>(r), share};
+    best_count[tier] = reg.pixel_count;
   }
-  return best;
+  return best[0].region >= 0 ? best[0] : best[1];
+}
+
+// The person's region and the small regions cut off from it (a hand in front of the
+// chest behind its own shadow, a forearm split by dropouts): inside the person's
+// bounding box grown by satellite_margin_px, at most satellite_max_share of its
+// size, and at a depth from satellite_nearer_mm in front of to satellite_farther_mm
+// behind the person's mean depth.
+std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const SegmenterOptions& o) {
+  std::vector<bool> keep(labels.regions.size(), false);
+  keep[static_cast<size_t>(person)] = true;
+  const Region& p = labels.regions[static_cast<size_t>(person)];
+  const double z = p.MeanDepthMm();
+  const int m = o.satellite_margin_px;
+  for (size_t r = 0; r < labels.regions.size(); ++r) {
+    const Region& s = labels.regions[r];
+    if (static_cast<int>(r) == person || static_cast<double>(s.pixel_count) > o.satellite_max_share * static_cast<double>(p.pixel_count)) continue;
+    if (s.min_u < p.min_u - m || s.max_u > p.max_u + m || s.min_v < p.min_v - m || s.max_v > p.max_v + m) continue;
+    const double sz = s.MeanDepthMm();
+    keep[r] = sz >= z - o.satellite_nearer_mm && sz <= z + o.satellite_farther_mm;
+  }
+  return keep;
 }
 
 uint16_t MedianDepth(const DepthFrame& frame, const Mask& mask) {
@@ -127,16 +176,36 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
   seg.threshold_mm = IterativeThreshold(hist, o.threshold_tolerance_mm);
   seg.split = AnalyzeSplit(hist, seg.threshold_mm, o.valley_half_width_mm);
   seg.background_split = SplitSeparatesBackground(seg.split, o);
-  if (seg.background_split) KeepNear(candidates, frame, seg.threshold_mm);
-  const RegionLabels labels = LabelDepthRegions(frame, candidates, o.continuity);
-  const int person = PickPerson(labels, frame, o);
+  RegionLabels labels;
+  Pick pick;
+  if (seg.background_split) {  // the near class first; furniture may be nearer still
+    Mask near = candidates;
+    KeepNear(near, frame, seg.threshold_mm);
+    labels = LabelDepthRegions(frame, near, o.continuity);
+    pick = PickPerson(labels, frame, o);
+    seg.background_split = pick.region >= 0;
+  }
+  if (pick.region < 0) {
+    labels = LabelDepthRegions(frame, candidates, o.continuity);
+    pick = PickPerson(labels, frame, o);
+  }
+  const int person = pick.region;
+  seg.plane_share = pick.plane_share;
   if (person < 0)
     return Status::NotFound("depth frame " + std::to_string(frame.frame_number) +
                             ": no person-sized region (at least " + std::to_string(o.min_person_pixels) +
                             " pixels and " + std::to_string(static_cast<int>(o.min_person_height_mm)) + " mm tall)");
+  const std::vector<bool> keep = WithSatellites(labels, person, o);
   seg.mask = Mask(frame.width, frame.height);
-  for (size_t i = 0; i < labels.label.size(); ++i) seg.mask.data[i] = labels.label[i] == person;
-  const Region& r = labels.regions[static_cast<size_t>(person)];
+  Region r = labels.regions[static_cast<size_t>(person)];
+  for (size_t i = 0; i < labels.label.size(); ++i) {
+    const int32_t l = labels.label[i];
+    if (l < 0 || !keep[static_cast<size_t>(l)]) continue;
+    seg.mask.data[i] = 1;
+    const int u = static_cast<int>(i % static_cast<size_t>(frame.width)), v = static_cast<int>(i / static_cast<size_t>(frame.width));
+    r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
+    r.min_v = std::min(r.min_v, v), r.max_v = std::max(r.max_v, v);
+  }
   const size_t max_hole = static_cast<size_t>(o.max_hole_fraction * static_cast<double>(seg.mask.data.size()));
   FillSmallHoles(seg.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);
   seg.stats = ComputeStats(frame, seg.mask, r);
