@@ -7,6 +7,12 @@
 namespace depthcap::skeleton_internal {
 namespace {
 
+float Median(std::vector<uint16_t>* depths) {
+  auto middle = depths->begin() + static_cast<long>(depths->size() / 2);
+  std::nth_element(depths->begin(), middle, depths->end());
+  return static_cast<float>(*middle);
+}
+
 void CollectDepths(const DepthFrame& frame, const cv::Mat& body, int cu, int cv_, int radius,
                    std::vector<uint16_t>* out) {
   out->clear();
@@ -29,12 +35,20 @@ float RobustDepthAt(const DepthFrame& frame, const cv::Mat& body, Point2 p, int 
   std::vector<uint16_t> depths;
   for (int r = std::max(1, radius); r <= 8 * std::max(1, radius); r *= 2) {
     CollectDepths(frame, body, cu, cv_, r, &depths);
-    if (depths.empty()) continue;
-    auto middle = depths.begin() + static_cast<long>(depths.size() / 2);
-    std::nth_element(depths.begin(), middle, depths.end());
-    return static_cast<float>(*middle);
+    if (!depths.empty()) return Median(&depths);
   }
   return 0.0f;
+}
+
+float MedianDepthOf(const DepthFrame& frame, const cv::Mat& region) {
+  std::vector<uint16_t> depths;
+  for (int v = 0; v < frame.height; ++v) {
+    const auto* row = region.ptr<uint8_t>(v);
+    for (int u = 0; u < frame.width; ++u) {
+      if (row[u] != 0 && frame.at(u, v) != 0) depths.push_back(frame.at(u, v));
+    }
+  }
+  return depths.empty() ? 0.0f : Median(&depths);
 }
 
 }  // namespace depthcap::skeleton_internal

@@ -14,4 +14,8 @@ namespace depthcap::skeleton_internal {
 // is none.
 float RobustDepthAt(const DepthFrame& frame, const cv::Mat& body, Point2 p, int radius);
 
+// The median depth (mm) of the pixels of `region` (8-bit, non-zero = inside) with a
+// reading; 0 when there is none.
+float MedianDepthOf(const DepthFrame& frame, const cv::Mat& region);
+
 }  // namespace depthcap::skeleton_internal

@@ -66,18 +66,22 @@ Skeleton JointPixels(const Torso& t, const HeadEstimate& head, const Limbs& limb
   return s;
 }
 
-// Lifts every joint to 3D; a joint with no depth near it takes the torso's.
-Status LiftTo3D(const DepthFrame& frame, const cv::Mat& body, const SkeletonOptions& options, Skeleton* s) {
+// Lifts every joint to 3D. The torso joint takes the median depth of the whole torso
+// (hands held in front of it would pull a local window toward the camera); a joint
+// with no depth near it takes the torso's too.
+Status LiftTo3D(const DepthFrame& frame, const cv::Mat& body, const Torso& torso, const SkeletonOptions& options,
+                Skeleton* s) {
   const int radius = std::max(1, static_cast<int>(std::lround(options.depth_window_radius * frame.width / 320.0)));
-  const float torso_z = skeleton_internal::RobustDepthAt(frame, body, (*s)[Joint::kTorso].pixel, radius * 4);
+  const float torso_z = skeleton_internal::MedianDepthOf(frame, torso.region);
   if (torso_z <= 0) return Status::NotFound("skeleton: no depth reading on the torso");
   for (JointState& j : s->joints) {
-    float z = skeleton_internal::RobustDepthAt(frame, body, j.pixel, radius);
+    float z = &j == &(*s)[Joint::kTorso] ? torso_z : skeleton_internal::RobustDepthAt(frame, body, j.pixel, radius);
     if (z <= 0) {
       z = torso_z;
       j.confidence = std::min(j.confidence, 0.2f);
     }
-    j.position = Unproject(frame.intrinsics, j.pixel.u, j.pixel.v, z + options.joint_depth_offset_mm);
+    const float offset = options.joint_depth_offset_mm + (&j == &(*s)[Joint::kTorso] ? options.torso_depth_offset_mm : 0.0f);
+    j.position = Unproject(frame.intrinsics, j.pixel.u, j.pixel.v, z + offset);
   }
   return Status::Ok();
 }
@@ -97,7 +101,7 @@ Result<Skeleton> MorphologicalSkeleton(const DepthFrame& frame, const Mask& mask
   const HeadEstimate head = FindHead(body, *torso);
   const Limbs limbs = FindLimbs(body, *torso, options);
   Skeleton skeleton = JointPixels(*torso, head, limbs);
-  DEPTHCAP_RETURN_IF_ERROR(LiftTo3D(frame, body, options, &skeleton));
+  DEPTHCAP_RETURN_IF_ERROR(LiftTo3D(frame, body, *torso, options, &skeleton));
   return skeleton;
 }
 

@@ -35,6 +35,9 @@ struct SkeletonOptions {
   // A row is "about W wide" when it is at least this share of the torso's mean width.
   double shoulder_width_share = 0.8;
   double hip_width_share = 0.8;
+  // The opening keeps the thighs when the legs are together, so the hip row is also
+  // capped at this many torso widths W below the shoulder row (measured on MSR).
+  double hip_drop_widths = 1.2;
   // Shoulder and hip joints lie inside the silhouette: moved inward from the torso's
   // edge by this share of the row's width.
   double shoulder_inset_share = 0.15;
@@ -51,6 +54,9 @@ struct SkeletonOptions {
   int depth_window_radius = 2;
   // Joint centres lie this far behind the body surface seen by the camera, mm.
   float joint_depth_offset_mm = 0.0f;
+  // The torso joint (the spine) lies deeper still: the torso's median surface depth
+  // is this much nearer than MSR's spine joint (measured: -132 mm on s03 and s06).
+  float torso_depth_offset_mm = 120.0f;
 };
 
 // The 15 joints of the person in `mask`, in mm in the camera frame of `frame`, with

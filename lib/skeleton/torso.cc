@@ -89,6 +89,8 @@ Result<Torso> FindTorso(const cv::Mat& body, const SkeletonOptions& options) {
   t.shoulder_row = FirstWideRow(t.region, t.top, t.bottom, options.shoulder_width_share * t.mean_width);
   t.hip_row = FirstWideRow(t.region, t.bottom, t.top, options.hip_width_share * t.mean_width);
   if (t.hip_row <= t.shoulder_row) t.hip_row = t.bottom;
+  const int max_drop = static_cast<int>(std::lround(options.hip_drop_widths * t.mean_width));
+  t.hip_row = std::min(t.hip_row, t.shoulder_row + std::max(1, max_drop));
   t.shoulder_span = SpanOfRow(t.region, t.shoulder_row);
   t.hip_span = SpanOfRow(t.region, t.hip_row);
   PlaceJoints(options, &t);

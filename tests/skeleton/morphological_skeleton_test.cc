@@ -79,6 +79,7 @@ TEST_CASE("joints are lifted to 3D at the body's depth", "[skeleton]") {
   const Drawn d = Draw(ArmsOutFigure());
   SkeletonOptions options;
   options.joint_depth_offset_mm = 40;
+  options.torso_depth_offset_mm = 0;
   const Result<Skeleton> s = MorphologicalSkeleton(d.frame, d.mask, options);
   REQUIRE(s.ok());
   for (const JointState& j : s->joints) {
