@@ -22,9 +22,13 @@ cv::Mat OpenToTorso(const cv::Mat& body, const SkeletonOptions& options) {
   thickest -= cv::Point(1, 1);
   const int n = static_cast<int>(std::lround(options.torso_opening_share * max_radius));
   if (n < 1) return cv::Mat::zeros(body.size(), CV_8U);
-  const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * n + 1, 2 * n + 1));
-  cv::Mat opened;
-  cv::morphologyEx(body, opened, cv::MORPH_OPEN, disk);
+  // Eroding by a disc of radius n keeps the pixels farther than n from the outside;
+  // dilating back adds those within n of what is kept. Two distance transforms do
+  // it in time independent of n (a large kernel would not).
+  const cv::Mat eroded = dist(cv::Rect(1, 1, body.cols, body.rows)) > n;
+  cv::Mat to_eroded;
+  cv::distanceTransform(~eroded, to_eroded, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat opened = (to_eroded <= n) & body;
   return ComponentAt(opened, Pixel{thickest.x, thickest.y});
 }
 
