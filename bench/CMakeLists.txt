@@ -1,3 +1,6 @@
-# Google Benchmark programs (DEPTHCAP_BENCHMARKS).
-include(descriptor.cmake)
+# Google Benchmark programs (DEPTHCAP_BENCHMARKS), one per stage; run them with
+# tools/bench. They time stages in isolation; `depthcap bench` times the whole
+# per-frame path on real frames.
 include(segment.cmake)
+include(descriptor.cmake)
+include(skeleton.cmake)
