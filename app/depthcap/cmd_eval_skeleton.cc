@@ -8,36 +8,17 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
 namespace {
-
-// TODO(segment): replace with SegmentPerson(frame) from lib/segment/segment.h (its
-// .mask) once it is merged. MSR frames have their background removed already, so the
-// person is the largest 8-connected piece of the pixels with a reading.
-Mask PersonMask(const DepthFrame& frame) {
-  cv::Mat valid(frame.height, frame.width, CV_8U);
-  for (int v = 0; v < frame.height; ++v)
-    for (int u = 0; u < frame.width; ++u) valid.at<uint8_t>(v, u) = frame.at(u, v) ? 255 : 0;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(valid, labels, stats, centroids, 8, CV_32S);
-  int best = 0;
-  for (int i = 1; i < n; ++i)
-    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
-  Mask mask(frame.width, frame.height);
-  for (int v = 0; best != 0 && v < frame.height; ++v)
-    for (int u = 0; u < frame.width; ++u) mask.at(u, v) = labels.at<int>(v, u) == best ? 1 : 0;
-  return mask;
-}
 
 struct JointTally {
   double sum_mm = 0;    // 3D distance to the truth
@@ -88,7 +69,9 @@ bool EvaluateSequence(const MsrSequence& seq, const SkeletonOptions& options, Ta
     const Skeleton gt = MsrToSkeleton((*truth)[i], frame.intrinsics);
     if (!HasTruth(gt)) continue;
     ++t->frames;
-    const Result<Skeleton> ours = MorphologicalSkeleton(frame, PersonMask(frame), options);
+    const Result<Segmentation> person = SegmentPerson(frame);
+    const Result<Skeleton> ours =
+        person.ok() ? MorphologicalSkeleton(frame, person->mask, options) : Result<Skeleton>(person.status());
     if (!ours.ok()) {
       ++t->failed;
       continue;
