@@ -1,0 +1,75 @@
+#include "lib/store/codec.h"
+
+#include <cstring>
+
+namespace depthcap {
+namespace {
+
+uint32_t ReadU32(const uint8_t* p) {
+  return uint32_t{p[0]} | (uint32_t{p[1]} << 8) | (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24);
+}
+
+float ReadFloat(const uint8_t* p) {
+  const uint32_t bits = ReadU32(p);
+  float v = 0;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+void AppendU16(std::vector<uint8_t>* out, uint16_t v) {
+  out->push_back(static_cast<uint8_t>(v & 0xff));
+  out->push_back(static_cast<uint8_t>(v >> 8));
+}
+
+void AppendU32(std::vector<uint8_t>* out, uint32_t v) {
+  for (int shift = 0; shift < 32; shift += 8) out->push_back(static_cast<uint8_t>((v >> shift) & 0xff));
+}
+
+void AppendFloat(std::vector<uint8_t>* out, float v) {
+  uint32_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  AppendU32(out, bits);
+}
+
+std::vector<uint8_t> EncodeDescriptor(const Descriptor& d) {
+  std::vector<uint8_t> out;
+  out.reserve(d.values.size() * 2);
+  for (uint16_t v : d.values) AppendU16(&out, v);
+  return out;
+}
+
+bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out) {
+  if (bytes.size() % 2 != 0) return false;
+  out->values.resize(bytes.size() / 2);
+  for (size_t i = 0; i < out->values.size(); ++i) {
+    out->values[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
+  }
+  return true;
+}
+
+std::vector<uint8_t> EncodeSkeleton(const Skeleton& s) {
+  std::vector<uint8_t> out;
+  out.reserve(kSkeletonBlobBytes);
+  for (const JointState& j : s.joints) {
+    for (float v : {j.position.x, j.position.y, j.position.z, j.pixel.u, j.pixel.v, j.confidence}) {
+      AppendFloat(&out, v);
+    }
+  }
+  return out;
+}
+
+bool DecodeSkeleton(const std::vector<uint8_t>& bytes, Skeleton* out) {
+  if (bytes.size() != kSkeletonBlobBytes) return false;
+  const uint8_t* p = bytes.data();
+  for (JointState& j : out->joints) {
+    j.position = {ReadFloat(p), ReadFloat(p + 4), ReadFloat(p + 8)};
+    j.pixel = {ReadFloat(p + 12), ReadFloat(p + 16)};
+    j.confidence = ReadFloat(p + 20);
+    p += 24;
+  }
+  return true;
+}
+
+}  // namespace depthcap

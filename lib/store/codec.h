@@ -1,0 +1,29 @@
+// Byte layouts of the BLOB columns and of the content hash input (docs/database.md).
+// All little-endian, independent of the host.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lib/core/skeleton.h"
+#include "lib/core/status.h"
+#include "lib/descriptor/descriptor.h"
+
+namespace depthcap {
+
+inline constexpr size_t kSkeletonBlobBytes = kJointCount * 6 * 4;
+
+std::vector<uint8_t> EncodeDescriptor(const Descriptor& d);
+// Corruption-free decode; false when the byte count is odd.
+bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out);
+
+// 15 joints x (x, y, z mm, u, v px, confidence) float32 LE.
+std::vector<uint8_t> EncodeSkeleton(const Skeleton& s);
+// false unless bytes.size() == kSkeletonBlobBytes.
+bool DecodeSkeleton(const std::vector<uint8_t>& bytes, Skeleton* out);
+
+void AppendU16(std::vector<uint8_t>* out, uint16_t v);
+void AppendU32(std::vector<uint8_t>* out, uint32_t v);
+void AppendFloat(std::vector<uint8_t>* out, float v);
+
+}  // namespace depthcap

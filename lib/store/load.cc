@@ -1,0 +1,188 @@
+#include "lib/store/load.h"
+
+#include <cstdlib>
+#include <map>
+
+#include "lib/store/codec.h"
+#include "lib/store/schema.h"
+
+namespace depthcap {
+namespace {
+
+Status QuickCheck(SqliteConnection& db) {
+  Result<SqliteStatement> check = db.Prepare("PRAGMA quick_check");
+  if (!check.ok()) return check.status();
+  Result<bool> row = check->Step();
+  if (!row.ok()) return row.status();
+  const std::string verdict = *row ? check->ColumnText(0) : "no answer";
+  if (verdict != "ok") return Status::Corruption(db.path() + ": damaged database: " + verdict);
+  return Status::Ok();
+}
+
+// An older schema: a migrated copy in memory (the file itself stays untouched).
+Result<std::unique_ptr<SqliteConnection>> MigratedInMemory(SqliteConnection& file) {
+  Result<std::unique_ptr<SqliteConnection>> mem = SqliteConnection::Open(":memory:", OpenMode::kCreate);
+  if (!mem.ok()) return mem.status();
+  DEPTHCAP_RETURN_IF_ERROR(BackupDatabase(file, **mem));
+  DEPTHCAP_RETURN_IF_ERROR(MigrateToCurrent(**mem).WithContext(file.path()));
+  return mem;
+}
+
+Status DecodeFrame(const SqliteStatement& row, const std::string& where, MotionFrame* f) {
+  f->frame_index = static_cast<uint32_t>(row.ColumnInt(1));
+  if (!DecodeDescriptor(row.ColumnBlob(2), &f->descriptor)) return Status::Corruption(where + ": bad descriptor BLOB");
+  if (!DecodeSkeleton(row.ColumnBlob(3), &f->skeleton)) return Status::Corruption(where + ": bad skeleton BLOB");
+  StoredPersonStats& s = f->stats;
+  s.pixel_count = static_cast<uint32_t>(row.ColumnInt(4));
+  s.min_u = static_cast<int32_t>(row.ColumnInt(5));
+  s.min_v = static_cast<int32_t>(row.ColumnInt(6));
+  s.max_u = static_cast<int32_t>(row.ColumnInt(7));
+  s.max_v = static_cast<int32_t>(row.ColumnInt(8));
+  s.centroid_px = {static_cast<float>(row.ColumnDouble(9)), static_cast<float>(row.ColumnDouble(10))};
+  s.median_depth_mm = static_cast<uint16_t>(row.ColumnInt(11));
+  s.centroid_mm = {static_cast<float>(row.ColumnDouble(12)), static_cast<float>(row.ColumnDouble(13)),
+                   static_cast<float>(row.ColumnDouble(14))};
+  return Status::Ok();
+}
+
+Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_of_id, MotionDatabase* out) {
+  Result<SqliteStatement> q = db.Prepare(
+      "SELECT motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u, max_v, "
+      "centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm "
+      "FROM frames ORDER BY motion_id, frame_index");
+  if (!q.ok()) return q.status();
+  const size_t k = static_cast<size_t>(out->params.coefficients);
+  for (;;) {
+    Result<bool> row = q->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return Status::Ok();
+    const auto it = index_of_id.find(q->ColumnInt(0));
+    if (it == index_of_id.end()) return Status::Corruption(db.path() + ": a frame of no motion");
+    Motion& m = out->motions[it->second];
+    MotionFrame f;
+    const std::string where = db.path() + ": motion " + m.uuid + " frame " + std::to_string(q->ColumnInt(1));
+    DEPTHCAP_RETURN_IF_ERROR(DecodeFrame(*q, where, &f));
+    if (f.descriptor.values.size() != k) return Status::Corruption(where + ": descriptor of the wrong length");
+    m.frames.push_back(std::move(f));
+  }
+}
+
+Status CheckMotions(const MotionDatabase& db, const std::vector<size_t>& declared, bool verify_hashes) {
+  for (size_t i = 0; i < db.motions.size(); ++i) {
+    const Motion& m = db.motions[i];
+    if (m.frames.size() != declared[i]) {
+      return Status::Corruption(db.path + ": motion " + m.name + " declares " + std::to_string(declared[i]) +
+                                " frames and has " + std::to_string(m.frames.size()));
+    }
+    if (verify_hashes && ContentHash(m.frames) != m.content_hash) {
+      return Status::Corruption(db.path + ": motion " + m.name + " (" + m.uuid + "): content hash mismatch");
+    }
+  }
+  return Status::Ok();
+}
+
+Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, int file_version,
+                                const LoadOptions& options) {
+  MotionDatabase out;
+  out.path = path;
+  out.schema_version = file_version;
+  Result<DescriptorParams> params = ReadDescriptorParams(db);
+  if (!params.ok()) return params.status();
+  if (options.expected != nullptr && !(*params == *options.expected)) {
+    return Status::InvalidArgument(path + ": built with descriptor " + DescriptorParamsId(*params) +
+                                   ", this program uses " + DescriptorParamsId(*options.expected) +
+                                   ": re-enroll the motions with the current parameters");
+  }
+  out.params = *params;
+  Result<std::string> identity = ReadMeta(db, "identity");
+  if (!identity.ok()) return identity.status();
+  out.identity = *identity;
+  Result<std::vector<Motion>> motions = ReadMotionHeaders(db);
+  if (!motions.ok()) return motions.status();
+  out.motions = std::move(*motions);
+  std::map<int64_t, size_t> index_of_id;
+  std::vector<size_t> declared;
+  Result<SqliteStatement> ids = db.Prepare("SELECT id, frame_count FROM motions ORDER BY id");
+  if (!ids.ok()) return ids.status();
+  for (size_t i = 0;; ++i) {
+    Result<bool> row = ids->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    index_of_id[ids->ColumnInt(0)] = i;
+    declared.push_back(static_cast<size_t>(ids->ColumnInt(1)));
+  }
+  DEPTHCAP_RETURN_IF_ERROR(ReadFrames(db, index_of_id, &out));
+  DEPTHCAP_RETURN_IF_ERROR(CheckMotions(out, declared, options.verify_hashes));
+  return out;
+}
+
+}  // namespace
+
+Result<std::string> ReadMeta(SqliteConnection& db, const std::string& key) {
+  Result<SqliteStatement> q = db.Prepare("SELECT value FROM meta WHERE key = ?");
+  if (!q.ok()) return q.status();
+  q->BindText(1, key);
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  return *row ? q->ColumnText(0) : std::string();
+}
+
+Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db) {
+  std::string values[4];
+  const char* keys[4] = {"descriptor_params", "descriptor_m", "descriptor_k", "descriptor_both_signs"};
+  for (int i = 0; i < 4; ++i) {
+    Result<std::string> v = ReadMeta(db, keys[i]);
+    if (!v.ok()) return v.status();
+    if (v->empty()) return Status::Corruption(db.path() + ": meta has no " + keys[i]);
+    values[i] = *v;
+  }
+  DescriptorParams p;
+  p.sample_count = std::atoi(values[1].c_str());
+  p.coefficients = std::atoi(values[2].c_str());
+  p.both_signs = values[3] == "1";
+  if (DescriptorParamsId(p) != values[0]) {
+    return Status::NotSupported(db.path() + ": descriptors of format " + values[0] + " (this depthcap writes " +
+                                DescriptorParamsId(p) + "): re-enroll the motions");
+  }
+  if (Status valid = ValidateDescriptorParams(p); !valid.ok()) return valid.WithContext(db.path());
+  return p;
+}
+
+Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db) {
+  Result<SqliteStatement> q = db.Prepare(
+      "SELECT uuid, name, action, source, fps, revision, created_at, content_hash FROM motions ORDER BY id");
+  if (!q.ok()) return q.status();
+  std::vector<Motion> out;
+  for (;;) {
+    Result<bool> row = q->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return out;
+    Motion m;
+    m.uuid = q->ColumnText(0);
+    m.name = q->ColumnText(1);
+    m.action = q->ColumnText(2);
+    m.source = q->ColumnText(3);
+    m.fps = q->ColumnDouble(4);
+    m.revision = q->ColumnInt(5);
+    m.created_at = q->ColumnText(6);
+    m.content_hash = q->ColumnText(7);
+    out.push_back(std::move(m));
+  }
+}
+
+Result<MotionDatabase> LoadMotionDatabase(const std::string& path, const LoadOptions& options) {
+  Result<std::unique_ptr<SqliteConnection>> file = SqliteConnection::Open(path, OpenMode::kReadOnly);
+  if (!file.ok()) return file.status();
+  SqliteConnection& db = **file;
+  DEPTHCAP_RETURN_IF_ERROR(db.Exec("BEGIN", "cannot start reading"));
+  Result<int> version = ReadSchemaVersion(db);
+  if (!version.ok()) return version.status();
+  DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(path, *version));
+  if (options.quick_check) DEPTHCAP_RETURN_IF_ERROR(QuickCheck(db));
+  if (*version == kSchemaVersion) return LoadOpen(db, path, *version, options);
+  Result<std::unique_ptr<SqliteConnection>> mem = MigratedInMemory(db);
+  if (!mem.ok()) return mem.status();
+  return LoadOpen(**mem, path, *version, options);
+}
+
+}  // namespace depthcap

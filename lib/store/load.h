@@ -1,0 +1,42 @@
+// Loading a motion database whole into memory: what the daemon does at start and on
+// reload (it keeps the old MotionDatabase when this fails).
+//
+// The file is opened read-only and never written. An older schema is migrated in an
+// in-memory copy; a newer one is refused. Errors, each naming the file:
+//   NotFound     the file does not exist
+//   Busy         another program holds an exclusive lock (waits ~250 ms first)
+//   Corruption   not an SQLite file, truncated, quick_check fails, a bad BLOB, a frame
+//                count or (with verify_hashes) a content hash that does not match
+//   NotSupported a schema version newer than kSchemaVersion
+//   InvalidArgument  descriptor parameters other than `expected`
+// Thread-safety: reentrant; each call uses its own connection.
+#pragma once
+
+#include <string>
+
+#include "lib/core/status.h"
+#include "lib/descriptor/descriptor.h"
+#include "lib/store/motion.h"
+#include "lib/store/sqlite.h"
+
+namespace depthcap {
+
+struct LoadOptions {
+  const DescriptorParams* expected = nullptr;  // when set, other params are refused
+  bool verify_hashes = false;                  // recompute every motion's content hash
+  bool quick_check = true;                     // PRAGMA quick_check before reading
+};
+
+Result<MotionDatabase> LoadMotionDatabase(const std::string& path, const LoadOptions& options = {});
+
+// The descriptor parameters in the meta table; Corruption when missing or
+// inconsistent with their id (another descriptor format version).
+Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db);
+
+// The motions (without frames) of an open, current-schema database.
+Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db);
+
+// One value of the meta table, "" when absent.
+Result<std::string> ReadMeta(SqliteConnection& db, const std::string& key);
+
+}  // namespace depthcap

@@ -1,0 +1,73 @@
+// The motion database in memory: what the daemon matches against. Loaded whole from
+// SQLite by LoadMotionDatabase() (load.h); written by the functions of write.h.
+//
+// Units: skeletons in mm (lib/core/skeleton.h), descriptors UQ1.15 (descriptor.h),
+// person statistics as lib/segment's PersonStats (pixels, mm).
+// Thread-safety: plain values; a loaded MotionDatabase is immutable by convention and
+// may be read from any number of threads.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lib/core/skeleton.h"
+#include "lib/descriptor/descriptor.h"
+
+namespace depthcap {
+
+// The person statistics stored with each frame (the fields of lib/segment's
+// PersonStats, kept here so lib/store does not depend on segmentation).
+struct StoredPersonStats {
+  uint32_t pixel_count = 0;
+  int32_t min_u = 0, min_v = 0, max_u = 0, max_v = 0;  // bounding box, inclusive, px
+  Point2 centroid_px;                                  // px
+  uint16_t median_depth_mm = 0;                        // mm
+  Point3 centroid_mm;                                  // mm
+};
+
+struct MotionFrame {
+  uint32_t frame_index = 0;  // frame number in the source recording (gaps: no person)
+  Descriptor descriptor;     // params.coefficients values
+  Skeleton skeleton;         // mm, with confidences
+  StoredPersonStats stats;
+};
+
+struct Motion {
+  std::string uuid;        // "xxxxxxxx-xxxx-4xxx-yxxx-xxxxxxxxxxxx", lower case
+  std::string name;        // "a01_s01_e01"
+  std::string action;      // action label, "high arm wave"
+  std::string source;      // where it came from ("msr-action3d/a01_s01_e01")
+  double fps = 0;
+  int64_t revision = 1;    // the larger revision wins a merge
+  std::string created_at;  // ISO 8601 UTC, "2026-01-31T12:00:00Z"
+  std::string content_hash;  // ContentHash(frames), 64 hex digits
+  std::vector<MotionFrame> frames;
+};
+
+struct MotionDatabase {
+  std::string path;           // the file it was loaded from
+  int schema_version = 0;     // PRAGMA user_version of the file
+  DescriptorParams params;
+  std::string identity;       // DatabaseIdentity() as stored in meta
+  std::vector<Motion> motions;
+
+  size_t frame_count() const;
+};
+
+// SHA-256 (hex) over the frames' canonical little-endian encoding (docs/database.md):
+// per frame: index u32, descriptor length u32, descriptor u16s, 15 x 6 float32
+// skeleton, then the statistics. Equal for equal content on every machine.
+std::string ContentHash(const std::vector<MotionFrame>& frames);
+
+// 16 hex digits: SHA-256 over the params id and the sorted (uuid, revision,
+// content_hash) of every motion. Two files with the same motions have the same
+// identity, so a technician can compare appliances by it.
+std::string DatabaseIdentity(const DescriptorParams& params, const std::vector<Motion>& motions);
+
+// A new random (version 4) UUID.
+std::string NewUuid();
+// The current UTC time as "YYYY-MM-DDTHH:MM:SSZ".
+std::string UtcNowIso8601();
+
+}  // namespace depthcap

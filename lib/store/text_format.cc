@@ -1,0 +1,210 @@
+#include "lib/store/text_format.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace depthcap {
+namespace {
+
+void AppendFloat(std::string* out, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " %.9g", v);
+  *out += buf;
+}
+
+void AppendFrame(std::string* out, const MotionFrame& f) {
+  *out += "frame " + std::to_string(f.frame_index);
+  for (uint16_t v : f.descriptor.values) *out += " " + std::to_string(v);
+  for (const JointState& j : f.skeleton.joints) {
+    for (float v : {j.position.x, j.position.y, j.position.z, j.pixel.u, j.pixel.v, j.confidence}) AppendFloat(out, v);
+  }
+  const StoredPersonStats& s = f.stats;
+  *out += " " + std::to_string(s.pixel_count);
+  for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) *out += " " + std::to_string(v);
+  AppendFloat(out, s.centroid_px.u);
+  AppendFloat(out, s.centroid_px.v);
+  *out += " " + std::to_string(s.median_depth_mm);
+  for (float v : {s.centroid_mm.x, s.centroid_mm.y, s.centroid_mm.z}) AppendFloat(out, v);
+  *out += "\n";
+}
+
+// Reads whitespace-separated fields of one line; any failure marks the reader bad.
+class Fields {
+ public:
+  explicit Fields(const std::string& line) : in_(line) {}
+  std::string Word() {
+    std::string w;
+    if (!(in_ >> w)) ok_ = false;
+    return w;
+  }
+  long long Int(long long lo, long long hi) {
+    const std::string w = Word();
+    char* end = nullptr;
+    const long long v = std::strtoll(w.c_str(), &end, 10);
+    if (w.empty() || *end != '\0' || v < lo || v > hi) ok_ = false;
+    return v;
+  }
+  float Float() {
+    const std::string w = Word();
+    char* end = nullptr;
+    const float v = std::strtof(w.c_str(), &end);
+    if (w.empty() || *end != '\0') ok_ = false;
+    return v;
+  }
+  double Double() {
+    const std::string w = Word();
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (w.empty() || *end != '\0') ok_ = false;
+    return v;
+  }
+  bool Done() {
+    std::string extra;
+    return ok_ && !(in_ >> extra);
+  }
+
+ private:
+  std::istringstream in_;
+  bool ok_ = true;
+};
+
+bool ParseFrame(Fields& f, size_t k, MotionFrame* out) {
+  out->frame_index = static_cast<uint32_t>(f.Int(0, UINT32_MAX));
+  out->descriptor.values.resize(k);
+  for (uint16_t& v : out->descriptor.values) v = static_cast<uint16_t>(f.Int(0, 65535));
+  for (JointState& j : out->skeleton.joints) {
+    j.position = {f.Float(), f.Float(), f.Float()};
+    j.pixel = {f.Float(), f.Float()};
+    j.confidence = f.Float();
+  }
+  StoredPersonStats& s = out->stats;
+  s.pixel_count = static_cast<uint32_t>(f.Int(0, UINT32_MAX));
+  for (int32_t* v : {&s.min_u, &s.min_v, &s.max_u, &s.max_v}) *v = static_cast<int32_t>(f.Int(INT32_MIN, INT32_MAX));
+  s.centroid_px = {f.Float(), f.Float()};
+  s.median_depth_mm = static_cast<uint16_t>(f.Int(0, 65535));
+  s.centroid_mm = {f.Float(), f.Float(), f.Float()};
+  return f.Done();
+}
+
+bool ParseMotion(Fields& f, Motion* m, long long* frames) {
+  m->uuid = f.Word();
+  m->revision = f.Int(1, INT64_MAX);
+  m->fps = f.Double();
+  *frames = f.Int(0, INT32_MAX);
+  m->created_at = f.Word();
+  m->content_hash = f.Word();
+  m->name = PercentDecode(f.Word());
+  m->action = PercentDecode(f.Word());
+  m->source = PercentDecode(f.Word());
+  return f.Done();
+}
+
+struct Parser {
+  const std::string& source;
+  ImportedMotions out;
+  long long expected_frames = -1;
+  bool ended = false;
+
+  Status Error(size_t line, const std::string& what) const {
+    return Status::Corruption(source + ":" + std::to_string(line) + ": " + what);
+  }
+  Status CloseMotion(size_t line) const {
+    if (out.motions.empty()) return Status::Ok();
+    const Motion& m = out.motions.back();
+    if (static_cast<long long>(m.frames.size()) != expected_frames) return Error(line, m.name + ": frame count does not match");
+    if (ContentHash(m.frames) != m.content_hash) return Error(line, m.name + ": content hash mismatch");
+    return Status::Ok();
+  }
+  Status Line(size_t n, const std::string& line) {
+    if (ended) return Error(n, "text after the end line");
+    Fields f(line);
+    const std::string kind = f.Word();
+    if (n == 1) return kind == "depthcap-motions" && f.Int(1, 1) == 1 && f.Done() ? Status::Ok() : Error(n, "not a depthcap export (version 1)");
+    if (kind == "params") {
+      const std::string id = f.Word();
+      out.params.sample_count = static_cast<int>(f.Int(1, 4096));
+      out.params.coefficients = static_cast<int>(f.Int(1, 4096));
+      out.params.both_signs = f.Int(0, 1) == 1;
+      if (!f.Done() || id != DescriptorParamsId(out.params)) return Error(n, "bad params line");
+      return Status::Ok();
+    }
+    if (kind == "motion") {
+      DEPTHCAP_RETURN_IF_ERROR(CloseMotion(n));
+      out.motions.emplace_back();
+      return ParseMotion(f, &out.motions.back(), &expected_frames) ? Status::Ok() : Error(n, "bad motion line");
+    }
+    if (kind == "frame") {
+      if (out.motions.empty()) return Error(n, "a frame before any motion");
+      MotionFrame frame;
+      if (!ParseFrame(f, static_cast<size_t>(out.params.coefficients), &frame)) return Error(n, "bad frame line");
+      out.motions.back().frames.push_back(std::move(frame));
+      return Status::Ok();
+    }
+    if (kind == "end") {
+      DEPTHCAP_RETURN_IF_ERROR(CloseMotion(n));
+      ended = true;
+      return f.Int(0, INT32_MAX) == static_cast<long long>(out.motions.size()) && f.Done() ? Status::Ok() : Error(n, "motion count does not match");
+    }
+    return Error(n, "unknown record '" + kind + "'");
+  }
+};
+
+}  // namespace
+
+std::string PercentEncode(const std::string& text) {
+  if (text.empty()) return "%";  // a lone % stands for the empty string
+  std::string out;
+  for (unsigned char c : text) {
+    if (c > 0x20 && c < 0x7f && c != '%') {
+      out.push_back(static_cast<char>(c));
+    } else {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", c);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+std::string PercentDecode(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '%' && i + 2 < text.size()) {
+      out.push_back(static_cast<char>(std::strtol(text.substr(i + 1, 2).c_str(), nullptr, 16)));
+      i += 2;
+    } else if (text[i] != '%') {
+      out.push_back(text[i]);
+    }
+  }
+  return out;
+}
+
+std::string ExportText(const DescriptorParams& params, const std::vector<Motion>& motions) {
+  std::string out = "depthcap-motions 1\n";
+  out += "params " + DescriptorParamsId(params) + " " + std::to_string(params.sample_count) + " " +
+         std::to_string(params.coefficients) + " " + (params.both_signs ? "1" : "0") + "\n";
+  for (const Motion& m : motions) {
+    out += "motion " + m.uuid + " " + std::to_string(m.revision);
+    AppendFloat(&out, m.fps);
+    out += " " + std::to_string(m.frames.size()) + " " + m.created_at + " " + m.content_hash + " " +
+           PercentEncode(m.name) + " " + PercentEncode(m.action) + " " + PercentEncode(m.source) + "\n";
+    for (const MotionFrame& f : m.frames) AppendFrame(&out, f);
+  }
+  out += "end " + std::to_string(motions.size()) + "\n";
+  return out;
+}
+
+Result<ImportedMotions> ParseExportText(const std::string& text, const std::string& source) {
+  Parser parser{source, {}, -1, false};
+  std::istringstream in(text);
+  std::string line;
+  size_t n = 0;
+  while (std::getline(in, line)) {
+    DEPTHCAP_RETURN_IF_ERROR(parser.Line(++n, line));
+  }
+  if (!parser.ended) return Status::Corruption(source + ": ends before its end line (truncated?)");
+  return std::move(parser.out);
+}
+
+}  // namespace depthcap

@@ -1,0 +1,62 @@
+// Changing a motion database without ever leaving a half-written file.
+//
+// A DatabaseEditor works on a private copy, "<path>.tmp-<pid>": Begin() copies the
+// existing file with SQLite's backup API (a consistent copy even while the daemon
+// reads it) and migrates it to the current schema; BeginNew() creates an empty one.
+// All changes happen in one transaction on the copy. Commit() updates the identity,
+// closes and fsyncs the copy and renames it over `path`; readers that have the old
+// file open keep reading the old one. Without Commit(), the destructor deletes the copy
+// and `path` is exactly as before.
+//
+// Thread-safety: one thread per editor. Two editors of the same path at once: the
+// last Commit() wins (no lost half-writes, but lost updates are possible).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lib/core/status.h"
+#include "lib/store/motion.h"
+#include "lib/store/sqlite.h"
+
+namespace depthcap {
+
+class DatabaseEditor {
+ public:
+  // NotFound when `path` is missing; Corruption/NotSupported as LoadMotionDatabase.
+  static Result<std::unique_ptr<DatabaseEditor>> Begin(const std::string& path);
+  // InvalidArgument when `path` already exists or the params are invalid.
+  static Result<std::unique_ptr<DatabaseEditor>> BeginNew(const std::string& path, const DescriptorParams& params);
+  ~DatabaseEditor();
+
+  const DescriptorParams& params() const { return params_; }
+  const std::string& path() const { return path_; }
+
+  // The motions without their frames, in insertion order.
+  Result<std::vector<Motion>> Motions();
+  // Inserts `m`, replacing a motion with the same UUID. REQUIRES: m.content_hash ==
+  // ContentHash(m.frames) (InvalidArgument otherwise) and descriptors of params().
+  Status PutMotion(const Motion& m);
+  // NotFound when there is no such UUID.
+  Status RemoveMotion(const std::string& uuid);
+
+  // Makes the changes visible at `path` atomically (see above). The editor is done.
+  Status Commit();
+
+ private:
+  DatabaseEditor(std::string path, std::string temp, std::unique_ptr<SqliteConnection> db, DescriptorParams p);
+  Status CheckMotion(const Motion& m) const;
+  Status InsertFrames(int64_t motion_id, const Motion& m);
+
+  std::string path_;
+  std::string temp_path_;
+  std::unique_ptr<SqliteConnection> db_;
+  DescriptorParams params_;
+  bool committed_ = false;
+};
+
+// BeginNew + Commit: an empty database with these parameters.
+Status CreateMotionDatabase(const std::string& path, const DescriptorParams& params);
+
+}  // namespace depthcap
