@@ -1,0 +1,227 @@
+// depthcap db: create, enroll, inspect, verify, edit, merge, export/import and snapshot
+// motion databases (lib/store; the file format is in docs/database.md).
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/depthcap/args.h"
+#include "app/depthcap/command.h"
+#include "app/depthcap/db_commands.h"
+#include "lib/io/file_bytes.h"
+#include "lib/store/load.h"
+#include "lib/store/maintain.h"
+#include "lib/store/schema.h"
+#include "lib/store/text_format.h"
+#include "lib/store/write.h"
+#include "platform/fs/atomic_file.h"
+
+namespace depthcap::app {
+namespace {
+
+constexpr const char* kUsage =
+    "SUBCOMMAND ...\n"
+    "  create DB [--m 128] [--k 16] [--both-signs]   a new, empty database\n"
+    "  enroll DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph]\n"
+    "  enroll DB --mat FILE --skeleton-file FILE [--name N] [--action A]\n"
+    "  info DB | list DB | verify DB\n"
+    "  remove DB UUID|NAME      merge DST SRC      migrate DB\n"
+    "  export DB FILE           import DB FILE     snapshot DB OUT\n"
+    "  schema-version           the newest schema this depthcap reads";
+
+int Usage() {
+  std::fprintf(stderr, "usage: depthcap db %s\n", kUsage);
+  return 2;
+}
+
+// Parses the subcommand's arguments: exactly `n` positionals, no options.
+bool Positionals(const std::string& sub, const std::vector<std::string>& args, size_t n,
+                 std::vector<std::string>* out) {
+  ArgParser p("db " + sub, args);
+  *out = p.Positionals();
+  return p.Finish(n, n);
+}
+
+long long FileSize(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? static_cast<long long>(st.st_size) : -1;
+}
+
+int Create(const std::vector<std::string>& args) {
+  ArgParser p("db create", args);
+  DescriptorParams params;
+  params.sample_count = static_cast<int>(p.IntOption("--m", params.sample_count));
+  params.coefficients = static_cast<int>(p.IntOption("--k", params.coefficients));
+  params.both_signs = p.Flag("--both-signs");
+  const std::vector<std::string> pos = p.Positionals();
+  if (!p.Finish(1, 1)) return 2;
+  const Status s = CreateMotionDatabase(pos[0], params);
+  if (!s.ok()) return ReportDbFailure("create", s);
+  std::printf("%s: created (schema %d, descriptor %s)\n", pos[0].c_str(), kSchemaVersion,
+              DescriptorParamsId(params).c_str());
+  return 0;
+}
+
+int Info(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("info", args, 1, &pos)) return 2;
+  Result<MotionDatabase> db = LoadMotionDatabase(pos[0]);
+  if (!db.ok()) return ReportDbFailure("info", db.status());
+  std::printf("file: %s\nschema_version: %d\nsupported_schema_version: %d\ndescriptor: %s\nidentity: %s\n"
+              "motions: %zu\nframes: %zu\nsize_bytes: %lld\n",
+              pos[0].c_str(), db->schema_version, kSchemaVersion, DescriptorParamsId(db->params).c_str(),
+              db->identity.c_str(), db->motions.size(), db->frame_count(), FileSize(pos[0]));
+  return 0;
+}
+
+int List(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("list", args, 1, &pos)) return 2;
+  Result<MotionDatabase> db = LoadMotionDatabase(pos[0]);
+  if (!db.ok()) return ReportDbFailure("list", db.status());
+  std::printf("%-36s %4s %6s  %-14s %s\n", "uuid", "rev", "frames", "name", "action");
+  for (const Motion& m : db->motions) {
+    std::printf("%-36s %4lld %6zu  %-14s %s\n", m.uuid.c_str(), static_cast<long long>(m.revision), m.frames.size(),
+                m.name.c_str(), m.action.c_str());
+  }
+  return 0;
+}
+
+int Verify(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("verify", args, 1, &pos)) return 2;
+  Result<VerifyReport> r = VerifyDatabase(pos[0]);
+  if (!r.ok()) return ReportDbFailure("verify", r.status());
+  for (const std::string& problem : r->problems) std::fprintf(stderr, "%s: %s\n", pos[0].c_str(), problem.c_str());
+  if (!r->problems.empty()) {
+    std::fprintf(stderr, "depthcap db verify: %s: damaged (%zu problems)\n", pos[0].c_str(), r->problems.size());
+    return 1;
+  }
+  std::printf("%s: ok (schema %d, %zu motions, %zu frames, identity %s)\n", pos[0].c_str(), r->schema_version,
+              r->motions, r->frames, r->identity.c_str());
+  return 0;
+}
+
+int Remove(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("remove", args, 2, &pos)) return 2;
+  Result<std::unique_ptr<DatabaseEditor>> editor = DatabaseEditor::Begin(pos[0]);
+  if (!editor.ok()) return ReportDbFailure("remove", editor.status());
+  Result<std::vector<Motion>> motions = (*editor)->Motions();
+  if (!motions.ok()) return ReportDbFailure("remove", motions.status());
+  std::vector<std::string> uuids;
+  for (const Motion& m : *motions) {
+    if (m.uuid == pos[1] || m.name == pos[1]) uuids.push_back(m.uuid);
+  }
+  if (uuids.empty()) return ReportDbFailure("remove", Status::NotFound(pos[0] + ": no motion '" + pos[1] + "'"));
+  for (const std::string& uuid : uuids) {
+    if (Status s = (*editor)->RemoveMotion(uuid); !s.ok()) return ReportDbFailure("remove", s);
+  }
+  if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("remove", s);
+  std::printf("%s: removed %zu motion(s)\n", pos[0].c_str(), uuids.size());
+  return 0;
+}
+
+void PrintMerge(const std::string& dst, const MergeReport& r) {
+  for (const std::string& c : r.conflicts) {
+    std::fprintf(stderr, "%s: %s: same revision, other content: kept the destination's\n", dst.c_str(), c.c_str());
+  }
+  std::printf("%s: %zu added, %zu replaced by a newer revision, %zu unchanged\n", dst.c_str(), r.added,
+              r.replaced, r.unchanged);
+}
+
+int Merge(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("merge", args, 2, &pos)) return 2;
+  Result<MergeReport> r = MergeDatabases(pos[0], pos[1]);
+  if (!r.ok()) return ReportDbFailure("merge", r.status());
+  PrintMerge(pos[0], *r);
+  return 0;
+}
+
+int Migrate(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("migrate", args, 1, &pos)) return 2;
+  Result<std::unique_ptr<DatabaseEditor>> editor = DatabaseEditor::Begin(pos[0]);
+  if (!editor.ok()) return ReportDbFailure("migrate", editor.status());
+  if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("migrate", s);
+  std::printf("%s: schema %d\n", pos[0].c_str(), kSchemaVersion);
+  return 0;
+}
+
+int Export(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("export", args, 2, &pos)) return 2;
+  LoadOptions options;
+  options.verify_hashes = true;
+  Result<MotionDatabase> db = LoadMotionDatabase(pos[0], options);
+  if (!db.ok()) return ReportDbFailure("export", db.status());
+  const std::string text = ExportText(db->params, db->motions);
+  if (Status s = WriteFileAtomically(pos[1], std::vector<uint8_t>(text.begin(), text.end())); !s.ok()) {
+    return ReportDbFailure("export", s);
+  }
+  std::printf("%s: %zu motions, %zu frames\n", pos[1].c_str(), db->motions.size(), db->frame_count());
+  return 0;
+}
+
+int Import(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("import", args, 2, &pos)) return 2;
+  Result<std::vector<uint8_t>> bytes = ReadFileBytes(pos[1]);
+  if (!bytes.ok()) return ReportDbFailure("import", bytes.status());
+  Result<ImportedMotions> parsed = ParseExportText(std::string(bytes->begin(), bytes->end()), pos[1]);
+  if (!parsed.ok()) return ReportDbFailure("import", parsed.status());
+  Result<MergeReport> r = MergeMotions(pos[0], parsed->params, parsed->motions);
+  if (!r.ok()) return ReportDbFailure("import", r.status());
+  PrintMerge(pos[0], *r);
+  return 0;
+}
+
+int Snapshot(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("snapshot", args, 2, &pos)) return 2;
+  if (Status s = SnapshotDatabase(pos[0], pos[1]); !s.ok()) return ReportDbFailure("snapshot", s);
+  std::printf("%s: snapshot of %s\n", pos[1].c_str(), pos[0].c_str());
+  return 0;
+}
+
+int SchemaVersion(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  if (!Positionals("schema-version", args, 0, &pos)) return 2;
+  std::printf("%d\n", kSchemaVersion);
+  return 0;
+}
+
+int RunDb(const std::vector<std::string>& args) {
+  using Sub = int (*)(const std::vector<std::string>&);
+  static const std::map<std::string, Sub> kSubcommands = {
+      {"create", Create}, {"enroll", RunDbEnroll}, {"info", Info},       {"list", List},
+      {"verify", Verify}, {"remove", Remove},      {"merge", Merge},     {"migrate", Migrate},
+      {"export", Export}, {"import", Import},      {"snapshot", Snapshot}, {"schema-version", SchemaVersion},
+  };
+  if (args.empty()) return Usage();
+  if (args[0] == "--help" || args[0] == "-h") {
+    std::printf("usage: depthcap db %s\n", kUsage);
+    return 0;
+  }
+  const auto it = kSubcommands.find(args[0]);
+  if (it == kSubcommands.end()) {
+    std::fprintf(stderr, "depthcap db: unknown subcommand '%s'\n", args[0].c_str());
+    return Usage();
+  }
+  return it->second(std::vector<std::string>(args.begin() + 1, args.end()));
+}
+
+const CommandRegistration kDb{"db", "create|enroll|info|list|verify|remove|merge|export|import|snapshot ...",
+                              "build, check and maintain motion databases", RunDb};
+
+}  // namespace
+
+int ReportDbFailure(const std::string& sub, const Status& status) {
+  std::fprintf(stderr, "depthcap db %s: %s\n", sub.c_str(), status.message().c_str());
+  return 1;
+}
+
+}  // namespace depthcap::app

@@ -1,0 +1,139 @@
+// depthcap db enroll: recordings -> motions of a database. Sources: an MSR Action3D
+// folder (--msr) or one .mat depth file with its skeleton file. Everything goes into
+// one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
+// Re-enrolling a name already in DB keeps its UUID and raises its revision.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "app/depthcap/args.h"
+#include "app/depthcap/db_commands.h"
+#include "lib/enroll/msr_source.h"
+#include "lib/store/write.h"
+#include "platform/term/progress.h"
+
+namespace depthcap::app {
+namespace {
+
+struct EnrollItem {
+  std::string depth_path;
+  std::string skeleton_path;
+  MotionLabel label;
+};
+
+bool ParseSubjects(const std::string& text, std::set<int>* out) {
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    char* end = nullptr;
+    const long v = std::strtol(part.c_str(), &end, 10);
+    if (part.empty() || *end != '\0' || v < 1 || v > 99) return false;
+    out->insert(static_cast<int>(v));
+  }
+  return !out->empty();
+}
+
+Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<int>& subjects) {
+  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir);
+  if (!seqs.ok()) return seqs.status();
+  std::vector<EnrollItem> items;
+  for (const MsrSequence& s : *seqs) {
+    if (subjects.empty() || subjects.count(s.subject) > 0) items.push_back({s.depth_path, s.skeleton_path, MsrLabel(s)});
+  }
+  if (items.empty()) return Status::NotFound(dir + ": no sequence of the chosen subjects");
+  return items;
+}
+
+// Same name in the database: keep its UUID, next revision.
+void ApplyExisting(const std::vector<Motion>& existing, MotionLabel* label) {
+  for (const Motion& m : existing) {
+    if (m.name == label->name) {
+      label->uuid = m.uuid;
+      label->revision = m.revision + 1;
+    }
+  }
+}
+
+Result<std::unique_ptr<DatabaseEditor>> OpenOrCreate(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) return DatabaseEditor::Begin(path);
+  return DatabaseEditor::BeginNew(path, DescriptorParams{});
+}
+
+int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, SkeletonSource skeleton) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<std::unique_ptr<DatabaseEditor>> editor = OpenOrCreate(db_path);
+  if (!editor.ok()) return ReportDbFailure("enroll", editor.status());
+  Result<std::vector<Motion>> existing = (*editor)->Motions();
+  if (!existing.ok()) return ReportDbFailure("enroll", existing.status());
+  EnrollOptions options;
+  options.params = (*editor)->params();
+  options.skeleton = skeleton;
+  Progress progress("enroll", items.size());
+  EnrollStats total;
+  size_t frames = 0;
+  for (size_t i = 0; i < items.size(); ++i) {
+    progress.Update(i, items[i].label.name);
+    Result<std::unique_ptr<EnrollmentSource>> source = OpenMsrSource(items[i].depth_path, items[i].skeleton_path);
+    if (!source.ok()) return ReportDbFailure("enroll", source.status());
+    MotionLabel label = items[i].label;
+    ApplyExisting(*existing, &label);
+    EnrollStats stats;
+    Result<Motion> motion = EnrollMotion(**source, label, options, &stats);
+    if (!motion.ok()) return ReportDbFailure("enroll", motion.status().WithContext(items[i].depth_path));
+    if (Status s = (*editor)->PutMotion(*motion); !s.ok()) return ReportDbFailure("enroll", s);
+    frames += motion->frames.size();
+    total.frames_read += stats.frames_read;
+    total.no_person += stats.no_person;
+    total.no_outline += stats.no_outline;
+  }
+  progress.Update(items.size());
+  progress.Finish();
+  if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("enroll", s);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: enrolled %zu motions, %zu frames (of %zu read; skipped %zu without a person, %zu without an "
+              "outline) in %.1f s\n",
+              db_path.c_str(), items.size(), frames, total.frames_read, total.no_person, total.no_outline, seconds);
+  return 0;
+}
+
+}  // namespace
+
+int RunDbEnroll(const std::vector<std::string>& args) {
+  ArgParser p("db enroll", args);
+  const std::string msr = p.Option("--msr", "");
+  const std::string subjects_text = p.Option("--subjects", "");
+  const std::string skeleton_text = p.Option("--skeleton", "truth");
+  const std::string mat = p.Option("--mat", "");
+  const std::string skeleton_file = p.Option("--skeleton-file", "");
+  const std::string name = p.Option("--name", "");
+  const std::string action = p.Option("--action", "");
+  const std::vector<std::string> pos = p.Positionals();
+  std::set<int> subjects;
+  if (!subjects_text.empty() && !ParseSubjects(subjects_text, &subjects)) p.Error("--subjects takes a list like 1,3,5,7");
+  if (skeleton_text != "truth" && skeleton_text != "morph") p.Error("--skeleton is truth or morph");
+  if (msr.empty() == mat.empty()) p.Error("give either --msr DIR or --mat FILE --skeleton-file FILE");
+  if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
+  if (!p.Finish(1, 1)) return 2;
+  const SkeletonSource skeleton = skeleton_text == "morph" ? SkeletonSource::kMorphological : SkeletonSource::kGroundTruth;
+  std::vector<EnrollItem> items;
+  if (!msr.empty()) {
+    Result<std::vector<EnrollItem>> listed = MsrItems(msr, subjects);
+    if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
+    items = std::move(*listed);
+  } else {
+    EnrollItem item{mat, skeleton_file, {}};
+    std::string stem = std::filesystem::path(mat).stem().string();
+    if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
+    item.label.name = name.empty() ? stem : name;
+    item.label.action = action;
+    item.label.source = std::filesystem::path(mat).filename().string();
+    items.push_back(item);
+  }
+  return EnrollAll(pos[0], items, skeleton);
+}
+
+}  // namespace depthcap::app

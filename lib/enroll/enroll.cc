@@ -1,0 +1,77 @@
+#include "lib/enroll/enroll.h"
+
+#include "lib/segment/segment.h"
+
+namespace depthcap {
+namespace {
+
+Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const std::optional<Skeleton>& truth,
+                               SkeletonSource source) {
+  if (source == SkeletonSource::kMorphological) {
+    return Status::NotSupported("--skeleton morph: the morphological skeleton (lib/skeleton) is not part of "
+                                "this build yet; use --skeleton truth");
+  }
+  if (!truth.has_value()) {
+    return Status::InvalidArgument("frame " + std::to_string(frame.frame_number) +
+                                   " has no ground-truth skeleton (this source needs --skeleton morph)");
+  }
+  return *truth;
+}
+
+}  // namespace
+
+StoredPersonStats ToStoredStats(const PersonStats& s) {
+  StoredPersonStats out;
+  out.pixel_count = static_cast<uint32_t>(s.pixel_count);
+  out.min_u = s.min_u;
+  out.min_v = s.min_v;
+  out.max_u = s.max_u;
+  out.max_v = s.max_v;
+  out.centroid_px = s.centroid_px;
+  out.median_depth_mm = s.median_depth_mm;
+  out.centroid_mm = s.centroid_mm;
+  return out;
+}
+
+Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
+                            EnrollStats* stats) {
+  DEPTHCAP_RETURN_IF_ERROR(ValidateDescriptorParams(options.params));
+  EnrollStats local;
+  EnrollStats& st = stats != nullptr ? *stats : local;
+  Motion m;
+  m.uuid = label.uuid.empty() ? NewUuid() : label.uuid;
+  m.revision = label.revision;
+  m.name = label.name;
+  m.action = label.action;
+  m.source = label.source;
+  m.fps = source.fps();
+  m.created_at = UtcNowIso8601();
+  DepthFrame frame;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < (size_t{1} << 31); ++guard) {
+    Result<bool> more = source.Next(&frame, &truth);
+    if (!more.ok()) return more.status().WithContext(label.name);
+    if (!*more) break;
+    ++st.frames_read;
+    if (options.on_frame) options.on_frame(st.frames_read, source.frame_count());
+    Result<Skeleton> skeleton = FrameSkeleton(frame, truth, options.skeleton);
+    if (!skeleton.ok()) return skeleton.status().WithContext(label.name);
+    Result<Segmentation> seg = SegmentPerson(frame);
+    if (!seg.ok()) {
+      ++st.no_person;
+      continue;
+    }
+    Result<Descriptor> d = DescribeMask(seg->mask, options.params);
+    if (!d.ok()) {
+      ++st.no_outline;
+      continue;
+    }
+    m.frames.push_back(MotionFrame{static_cast<uint32_t>(frame.frame_number), std::move(*d), *skeleton,
+                                   ToStoredStats(seg->stats)});
+  }
+  if (m.frames.empty()) return Status::NotFound(label.name + ": no frame with a person to enroll");
+  m.content_hash = ContentHash(m.frames);
+  return m;
+}
+
+}  // namespace depthcap

@@ -1,0 +1,70 @@
+// Enrollment: turning one recording into a Motion for the database.
+//
+// A recording reaches enrollment as an EnrollmentSource: depth frames in order, each
+// with the ground-truth skeleton when the source has one (MSR Action3D does; an
+// OpenNI2 .oni file or a live camera will not). Per frame: SegmentPerson (lib/segment)
+// gives the mask and the person statistics, DescribeMask the descriptor; the skeleton
+// is the ground truth (SkeletonSource::kGroundTruth) or the morphological skeleton
+// (kMorphological: not available yet, NotSupported). Frames with no person or no usable
+// outline are skipped (EnrollStats counts them); their frame numbers leave gaps.
+//
+// Thread-safety: one source per thread; EnrollMotion is reentrant.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "lib/core/depth_frame.h"
+#include "lib/core/skeleton.h"
+#include "lib/core/status.h"
+#include "lib/descriptor/descriptor.h"
+#include "lib/store/motion.h"
+
+namespace depthcap {
+
+class EnrollmentSource {
+ public:
+  virtual ~EnrollmentSource() = default;
+  virtual double fps() const = 0;
+  virtual size_t frame_count() const = 0;  // frames Next() will deliver; 0 when unknown
+  // The next frame into *frame (and *truth, or std::nullopt). false at the end.
+  virtual Result<bool> Next(DepthFrame* frame, std::optional<Skeleton>* truth) = 0;
+};
+
+enum class SkeletonSource { kGroundTruth, kMorphological };
+
+struct EnrollOptions {
+  DescriptorParams params;
+  SkeletonSource skeleton = SkeletonSource::kGroundTruth;
+  // Called after each frame with (frames done, frames total or 0).
+  std::function<void(size_t, size_t)> on_frame;
+};
+
+struct EnrollStats {
+  size_t frames_read = 0;
+  size_t no_person = 0;   // SegmentPerson found nobody
+  size_t no_outline = 0;  // DescribeMask failed
+};
+
+// What the database records about a motion besides its frames.
+struct MotionLabel {
+  std::string uuid;    // empty: a new random UUID
+  int64_t revision = 1;
+  std::string name;
+  std::string action;
+  std::string source;
+};
+
+// Reads the whole source into a Motion (content hash set, created_at now).
+// InvalidArgument when kGroundTruth is asked of a frame without one; NotSupported for
+// kMorphological; NotFound when no frame had a person; errors of the source as is.
+Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
+                            EnrollStats* stats = nullptr);
+
+// The statistics of lib/segment in the stored form.
+struct PersonStats;
+StoredPersonStats ToStoredStats(const PersonStats& s);
+
+}  // namespace depthcap
