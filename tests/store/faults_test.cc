@@ -1,0 +1,103 @@
+// Bad files never crash the loader and always get a message naming the file.
+#include <catch2/catch.hpp>
+
+#include <sqlite3.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lib/store/load.h"
+#include "lib/store/maintain.h"
+#include "lib/store/schema.h"
+#include "lib/store/write.h"
+#include "tests/io/mat_writer.h"
+#include "tests/store/motions.h"
+
+namespace depthcap {
+namespace {
+
+std::string DatabaseWithFrames(int motions) {
+  const std::string path = testing::MakeTempDir() + "/motions.db";
+  auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
+  REQUIRE(editor.ok());
+  for (int i = 0; i < motions; ++i) REQUIRE((*editor)->PutMotion(testing::MakeMotion("m" + std::to_string(i), 40, i)).ok());
+  REQUIRE((*editor)->Commit().ok());
+  return path;
+}
+
+void ExpectFailure(const std::string& path, StatusCode code) {
+  Result<MotionDatabase> db = LoadMotionDatabase(path);
+  REQUIRE_FALSE(db.ok());
+  INFO(db.status().ToString());
+  CHECK(db.status().code() == code);
+  CHECK_THAT(db.status().message(), Catch::Contains(path));
+}
+
+TEST_CASE("a missing file is NotFound", "[store][faults]") {
+  ExpectFailure(testing::MakeTempDir() + "/absent.db", StatusCode::kNotFound);
+}
+
+TEST_CASE("garbage bytes are Corruption", "[store][faults]") {
+  const std::string path = testing::MakeTempDir() + "/garbage.db";
+  std::ofstream(path) << std::string(5000, 'x');
+  ExpectFailure(path, StatusCode::kCorruption);
+  const std::string empty_header = testing::MakeTempDir() + "/header.db";
+  std::ofstream(empty_header) << "SQLite format 3" << std::string(1, '\0') << std::string(200, '\xff');
+  ExpectFailure(empty_header, StatusCode::kCorruption);
+}
+
+TEST_CASE("a truncated file is Corruption", "[store][faults]") {
+  const std::string path = DatabaseWithFrames(30);
+  const auto size = std::filesystem::file_size(path);
+  REQUIRE(size > 16384);
+  for (const auto keep : {size / 2, size - 4096, size_t{4096} + 100}) {
+    const std::string cut = path + ".cut";
+    std::filesystem::copy_file(path, cut, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(cut, keep);
+    INFO("kept " << keep << " of " << size << " bytes");
+    ExpectFailure(cut, StatusCode::kCorruption);
+    Result<VerifyReport> report = VerifyDatabase(cut);
+    CHECK((!report.ok() || !report->problems.empty()));
+  }
+}
+
+TEST_CASE("a file locked exclusively by another connection is Busy", "[store][faults]") {
+  const std::string path = DatabaseWithFrames(1);
+  sqlite3* holder = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &holder) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(holder, "PRAGMA locking_mode = EXCLUSIVE; BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr) == SQLITE_OK);
+  ExpectFailure(path, StatusCode::kBusy);
+  sqlite3_exec(holder, "COMMIT", nullptr, nullptr, nullptr);
+  sqlite3_close(holder);
+  CHECK(LoadMotionDatabase(path).ok());
+}
+
+TEST_CASE("a schema from the future is NotSupported", "[store][faults]") {
+  const std::string path = DatabaseWithFrames(1);
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  const std::string sql = "PRAGMA user_version = " + std::to_string(kSchemaVersion + 1);
+  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  ExpectFailure(path, StatusCode::kNotSupported);
+  Result<MotionDatabase> r = LoadMotionDatabase(path);
+  CHECK_THAT(r.status().message(), Catch::Contains("newer"));
+  CHECK_FALSE(DatabaseEditor::Begin(path).ok());
+}
+
+TEST_CASE("a changed frame is caught by the content hash", "[store][faults]") {
+  const std::string path = DatabaseWithFrames(2);
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db, "UPDATE frames SET pixel_count = pixel_count + 1 WHERE frame_index = 3", nullptr, nullptr,
+                       nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  Result<VerifyReport> report = VerifyDatabase(path);
+  REQUIRE(report.ok());
+  REQUIRE_FALSE(report->problems.empty());
+  CHECK_THAT(report->problems[0], Catch::Contains("content hash mismatch"));
+  CHECK_FALSE(LoadMotionDatabase(path, {nullptr, true, true}).ok());
+}
+
+}  // namespace
+}  // namespace depthcap

@@ -1,0 +1,132 @@
+#include <catch2/catch.hpp>
+
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "lib/store/load.h"
+#include "lib/store/schema.h"
+#include "lib/store/write.h"
+#include "tests/io/mat_writer.h"
+#include "tests/store/motions.h"
+
+namespace depthcap {
+namespace {
+
+using testing::MakeMotion;
+
+std::string NewDatabase(const std::vector<Motion>& motions, const DescriptorParams& params = {}) {
+  const std::string path = testing::MakeTempDir() + "/motions.db";
+  auto editor = DatabaseEditor::BeginNew(path, params);
+  REQUIRE(editor.ok());
+  for (const Motion& m : motions) REQUIRE((*editor)->PutMotion(m).ok());
+  REQUIRE((*editor)->Commit().ok());
+  return path;
+}
+
+TEST_CASE("a database round-trips motions, frames, skeletons and statistics", "[store]") {
+  const Motion a = MakeMotion("a01_s01_e01", 5, 1);
+  const Motion b = MakeMotion("a02_s01_e01", 3, 2);
+  const std::string path = NewDatabase({a, b});
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(db.ok());
+  CHECK(db->schema_version == kSchemaVersion);
+  CHECK(db->params == DescriptorParams{});
+  REQUIRE(db->motions.size() == 2);
+  CHECK(db->frame_count() == 8);
+  const Motion& got = db->motions[0];
+  CHECK(got.uuid == a.uuid);
+  CHECK(got.name == a.name);
+  CHECK(got.source == a.source);
+  CHECK(got.content_hash == a.content_hash);
+  REQUIRE(got.frames.size() == 5);
+  CHECK(got.frames[4].descriptor == a.frames[4].descriptor);
+  CHECK(got.frames[4].skeleton[Joint::kHead].position.z == a.frames[4].skeleton[Joint::kHead].position.z);
+  CHECK(got.frames[4].stats.centroid_mm.y == a.frames[4].stats.centroid_mm.y);
+  CHECK(ContentHash(got.frames) == a.content_hash);
+  CHECK(db->identity == DatabaseIdentity(db->params, {a, b}));
+}
+
+TEST_CASE("a database built with other descriptor parameters is refused", "[store]") {
+  DescriptorParams other;
+  other.coefficients = 8;
+  const std::string path = NewDatabase({MakeMotion("m", 2, 1, 8)}, other);
+  const DescriptorParams mine;
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {&mine, false, true});
+  REQUIRE_FALSE(db.ok());
+  CHECK(db.status().code() == StatusCode::kInvalidArgument);
+  CHECK_THAT(db.status().message(), Catch::Contains("fd1-m128-k8-pos") && Catch::Contains("fd1-m128-k16-pos"));
+  CHECK(LoadMotionDatabase(path, {&other, false, true}).ok());
+}
+
+TEST_CASE("an editor without Commit leaves the file as it was and no temp file", "[store]") {
+  const Motion a = MakeMotion("a", 2, 1);
+  const std::string path = NewDatabase({a});
+  {
+    auto editor = DatabaseEditor::Begin(path);
+    REQUIRE(editor.ok());
+    REQUIRE((*editor)->PutMotion(MakeMotion("b", 2, 2)).ok());
+  }
+  Result<MotionDatabase> db = LoadMotionDatabase(path);
+  REQUIRE(db.ok());
+  CHECK(db->motions.size() == 1);
+  CHECK_FALSE(std::filesystem::exists(path + ".tmp-" + std::to_string(getpid())));
+}
+
+TEST_CASE("PutMotion refuses a wrong hash and a wrong descriptor length", "[store]") {
+  auto editor = DatabaseEditor::BeginNew(testing::MakeTempDir() + "/x.db", DescriptorParams{});
+  REQUIRE(editor.ok());
+  Motion bad = MakeMotion("a", 2, 1);
+  bad.content_hash[0] = bad.content_hash[0] == '0' ? '1' : '0';
+  CHECK((*editor)->PutMotion(bad).code() == StatusCode::kInvalidArgument);
+  CHECK((*editor)->PutMotion(MakeMotion("b", 2, 1, 8)).code() == StatusCode::kInvalidArgument);
+}
+
+// Version 1 as it was shipped: no source, no revision.
+void WriteVersion1(const std::string& path, const Motion& m) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  const std::string sql =
+      "CREATE TABLE meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL) WITHOUT ROWID;"
+      "CREATE TABLE motions (id INTEGER PRIMARY KEY, uuid TEXT NOT NULL UNIQUE, name TEXT NOT NULL,"
+      " action TEXT NOT NULL, fps REAL NOT NULL, frame_count INTEGER NOT NULL, created_at TEXT NOT NULL,"
+      " content_hash TEXT NOT NULL);"
+      "CREATE TABLE frames (motion_id INTEGER NOT NULL REFERENCES motions(id) ON DELETE CASCADE,"
+      " frame_index INTEGER NOT NULL, descriptor BLOB NOT NULL, skeleton BLOB NOT NULL,"
+      " pixel_count INTEGER NOT NULL, min_u INTEGER NOT NULL, min_v INTEGER NOT NULL, max_u INTEGER NOT NULL,"
+      " max_v INTEGER NOT NULL, centroid_u REAL NOT NULL, centroid_v REAL NOT NULL,"
+      " median_depth_mm INTEGER NOT NULL, centroid_x_mm REAL NOT NULL, centroid_y_mm REAL NOT NULL,"
+      " centroid_z_mm REAL NOT NULL, PRIMARY KEY (motion_id, frame_index)) WITHOUT ROWID;"
+      "INSERT INTO meta VALUES('descriptor_params','fd1-m128-k16-pos'),('descriptor_m','128'),"
+      "('descriptor_k','16'),('descriptor_both_signs','0'),('identity','old');"
+      "INSERT INTO motions VALUES(1,'" + m.uuid + "','" + m.name + "','wave',15,0,'2025-01-01T00:00:00Z','" +
+      ContentHash({}) + "');"
+      "PRAGMA user_version = 1;";
+  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+}
+
+TEST_CASE("a version-1 file is loaded through the migration, and migrated on edit", "[store][migration]") {
+  const std::string path = testing::MakeTempDir() + "/v1.db";
+  Motion m = MakeMotion("old_motion", 0, 1);
+  WriteVersion1(path, m);
+  Result<MotionDatabase> db = LoadMotionDatabase(path);
+  REQUIRE(db.ok());
+  CHECK(db->schema_version == 1);
+  REQUIRE(db->motions.size() == 1);
+  CHECK(db->motions[0].revision == 1);
+  CHECK(db->motions[0].source.empty());
+  auto editor = DatabaseEditor::Begin(path);
+  REQUIRE(editor.ok());
+  REQUIRE((*editor)->PutMotion(MakeMotion("new_motion", 2, 2)).ok());
+  REQUIRE((*editor)->Commit().ok());
+  Result<MotionDatabase> after = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(after.ok());
+  CHECK(after->schema_version == kSchemaVersion);
+  CHECK(after->motions.size() == 2);
+  CHECK(after->identity == DatabaseIdentity(after->params, after->motions));
+}
+
+}  // namespace
+}  // namespace depthcap
