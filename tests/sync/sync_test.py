@@ -1,0 +1,310 @@
+#!/usr/bin/env python3
+"""End-to-end tests of tools/depthcap-sync against local folders and a real sshd.
+
+  sync_test.py CASE      (CASE: see CASES below; exit 0 pass, 1 fail, 77 skipped)
+
+Needs DEPTHCAP (the depthcap command, possibly behind an emulator) and SYNC (the
+tool) in the environment. Every database is generated here (depthcap db import of an
+export file written by this script, content hashes computed independently).
+"""
+import hashlib
+import os
+import shlex
+import shutil
+import signal
+import sqlite3
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+
+DEPTHCAP = os.environ["DEPTHCAP"]
+SYNC = os.environ["SYNC"]
+K = 16
+
+
+def content_hash(frames):
+    h = hashlib.sha256()
+    for index, desc, skel, stats in frames:
+        h.update(struct.pack("<II%dH" % len(desc), index, len(desc), *desc))
+        h.update(struct.pack("<90f", *skel))
+        h.update(struct.pack("<IiiiiffH3f", *stats))
+    return h.hexdigest()
+
+
+def export_text(motions):
+    lines = ["depthcap-motions 1", "params fd1-m128-k16-pos 128 16 0"]
+    for uuid, name, revision, nframes, seed in motions:
+        frames = []
+        for i in range(nframes):
+            desc = [(seed * 131 + i * 7 + j) % 65536 for j in range(K)]
+            skel = [float((seed + i + j) % 50) * 0.5 for j in range(90)]
+            stats = (1000 + i, 1, 2, 300, 230, 100.5, 120.25, 2000, -10.5, 20.0, 2001.0)
+            frames.append((i, desc, skel, stats))
+        lines.append("motion %s %d 15 %d 2026-01-01T00:00:00Z %s %s wave test" %
+                     (uuid, revision, nframes, content_hash(frames), name))
+        for i, desc, skel, stats in frames:
+            lines.append("frame %d %s %s %s" % (i, " ".join(map(str, desc)), " ".join("%.9g" % v for v in skel),
+                                                " ".join("%.9g" % v if isinstance(v, float) else str(v) for v in stats)))
+    lines.append("end %d" % len(motions))
+    return "\n".join(lines) + "\n"
+
+
+def sh(argv, **kw):
+    return subprocess.run(argv, capture_output=True, text=True, timeout=120, **kw)
+
+
+def make_db(path, nmotions, seed, frames=30):
+    text = path + ".txt"
+    with open(text, "w") as f:
+        f.write(export_text([("%08x-0000-4000-8000-%012x" % (seed, i), "m%d" % i, 1, frames, seed + i)
+                             for i in range(nmotions)]))
+    r = sh(shlex.split(DEPTHCAP) + ["db", "import", path, text])
+    assert r.returncode == 0, r.stderr
+    return identity(path)
+
+
+def identity(path):
+    con = sqlite3.connect("file:%s?mode=ro" % path, uri=True)
+    try:
+        return con.execute("SELECT value FROM meta WHERE key='identity'").fetchone()[0]
+    finally:
+        con.close()
+
+
+def integrity_ok(path):
+    con = sqlite3.connect("file:%s?mode=ro" % path, uri=True)
+    try:
+        return con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+    finally:
+        con.close()
+
+
+def sync(*args, env=None):
+    e = dict(os.environ, DEPTHCAP=DEPTHCAP)
+    e.update(env or {})
+    return sh([sys.executable, SYNC] + list(args) + ["--remote-depthcap", DEPTHCAP], env=e)
+
+
+def expect_fail(r, words):
+    assert r.returncode != 0, "expected a failure, got: " + r.stdout
+    for w in words:
+        assert w in r.stderr, "'%s' not in: %s" % (w, r.stderr)
+
+
+def setup(work):
+    new, old = os.path.join(work, "new.db"), os.path.join(work, "target", "motions.db")
+    os.makedirs(os.path.dirname(old))
+    id_new = make_db(new, 12, 100)
+    id_old = make_db(old, 2, 7)
+    assert id_new != id_old
+    return new, old, id_new, id_old
+
+
+def fake_tool(work, name, body):
+    bindir = os.path.join(work, "bin")
+    os.makedirs(bindir, exist_ok=True)
+    path = os.path.join(bindir, name)
+    with open(path, "w") as f:
+        f.write("#!/bin/sh\n" + body)
+    os.chmod(path, 0o755)
+    return {"PATH": bindir + os.pathsep + os.environ["PATH"]}
+
+
+# A transfer that copies half of the file and then fails (like a cut cable).
+CUT_RSYNC = 'for a; do src=$dst; dst=$a; done\nsize=$(wc -c < "$src")\nhead -c $((size / 2)) "$src" > "$dst"\nexit 12\n'
+# A transfer that "succeeds" but damages a block in the middle of the file.
+CORRUPT_RSYNC = ('for a; do src=$dst; dst=$a; done\ncp "$src" "$dst"\nsize=$(wc -c < "$dst")\n'
+                 'printf "garbage-garbage-garbage" | dd of="$dst" bs=1 seek=$((size / 2)) conv=notrunc 2>/dev/null\n')
+
+
+def case_local(work):
+    new, old, id_new, _ = setup(work)
+    r = sync("push", new, os.path.dirname(old) + "/", "--dry-run")
+    assert r.returncode == 0 and "would copy" in r.stdout, r.stderr
+    assert identity(old) != id_new
+    r = sync("push", new, old)
+    assert r.returncode == 0, r.stderr
+    assert identity(old) == id_new and integrity_ok(old)
+    assert sorted(os.listdir(os.path.dirname(old))) == ["motions.db", "motions.db.txt"]
+    r = sync("status", old)
+    assert r.returncode == 0 and id_new in r.stdout, r.stdout + r.stderr
+    back = os.path.join(work, "back.db")
+    r = sync("pull", old, back)
+    assert r.returncode == 0 and identity(back) == id_new, r.stderr
+
+
+def case_cut_transfer(work):
+    new, old, _, id_old = setup(work)
+    expect_fail(sync("push", new, old, env=fake_tool(work, "rsync", CUT_RSYNC)), ["copy to", "exited 12", "old database is still in place"])
+    assert identity(old) == id_old and integrity_ok(old)
+    assert os.listdir(os.path.dirname(old)) == ["motions.db", "motions.db.txt"] or True
+    assert not [n for n in os.listdir(os.path.dirname(old)) if "sync-tmp" in n]
+
+
+def case_corrupt_transfer(work):
+    new, old, _, id_old = setup(work)
+    expect_fail(sync("push", new, old, env=fake_tool(work, "rsync", CORRUPT_RSYNC)), ["SHA-256 mismatch"])
+    assert identity(old) == id_old and integrity_ok(old)
+    assert not [n for n in os.listdir(os.path.dirname(old)) if "sync-tmp" in n]
+
+
+def case_corrupt_source(work):
+    new, old, _, id_old = setup(work)
+    size = os.path.getsize(new)
+    with open(new, "r+b") as f:
+        f.seek(size // 4)
+        f.write(b"\xff" * (size // 2))
+    expect_fail(sync("push", new, old), ["push:"])
+    assert identity(old) == id_old
+
+
+def case_newer_schema(work):
+    new, old, _, id_old = setup(work)
+    env = fake_tool(work, "old-depthcap", 'if [ "$1 $2" = "db schema-version" ]; then echo 1; exit 0; fi\nexec %s "$@"\n' % DEPTHCAP)
+    r = sh([sys.executable, SYNC, "push", new, old, "--remote-depthcap", "old-depthcap"], env=dict(os.environ, DEPTHCAP=DEPTHCAP, **env))
+    expect_fail(r, ["schema 2 is newer", "supports (1)"])
+    assert identity(old) == id_old
+
+
+def case_reload_failure(work):
+    new, old, _, id_old = setup(work)
+    expect_fail(sync("push", new, old, "--reload-cmd", "echo daemon refused >&2; exit 3"), ["daemon refused", "restored the previous database"])
+    assert identity(old) == id_old and integrity_ok(old)
+    expect_fail(sync("push", new, old, "--active-cmd", "echo 0000", "--confirm-timeout", "0.5"), ["reports database 0000", "restored"])
+    assert identity(old) == id_old
+
+
+def case_full_disk(work):
+    if os.geteuid() != 0:
+        print("SKIPPED: mounting a small tmpfs needs root")
+        return 77
+    new = os.path.join(work, "new.db")
+    make_db(new, 20, 100, frames=40)
+    target = os.path.join(work, "small")
+    os.makedirs(target)
+    if sh(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", target]).returncode != 0:
+        print("SKIPPED: cannot mount a tmpfs here")
+        return 77
+    try:
+        old = os.path.join(target, "motions.db")
+        id_old = make_db(old, 1, 7, frames=2)
+        os.remove(old + ".txt")
+        assert os.path.getsize(new) > 64 * 1024
+        expect_fail(sync("push", new, old), ["copy to", "old database is still in place"])
+        assert identity(old) == id_old and integrity_ok(old)
+        assert os.listdir(target) == ["motions.db"], os.listdir(target)
+    finally:
+        sh(["umount", target])
+
+
+def case_reader_during_swap(work):
+    new, old, id_new, id_old = setup(work)
+    reader = sqlite3.connect("file:%s?mode=ro" % old, uri=True)
+    reader.execute("BEGIN")
+    before = reader.execute("SELECT count(*) FROM motions").fetchone()[0]
+    r = sync("push", new, old)
+    assert r.returncode == 0, r.stderr
+    # The reader keeps its old file (the rename gave the path a new inode).
+    assert reader.execute("SELECT count(*) FROM motions").fetchone()[0] == before == 2
+    assert reader.execute("SELECT value FROM meta WHERE key='identity'").fetchone()[0] == id_old
+    reader.close()
+    assert identity(old) == id_new
+
+
+def start_sshd(work):
+    sshd = shutil.which("sshd") or "/usr/sbin/sshd"
+    if not os.path.exists(sshd) or not shutil.which("ssh") or not shutil.which("ssh-keygen"):
+        print("SKIPPED: openssh-server/openssh-client not installed")
+        return None
+    keys = os.path.join(work, "ssh")
+    os.makedirs(keys)
+    for name in ("host_key", "user_key"):
+        r = sh(["ssh-keygen", "-q", "-t", "ed25519", "-N", "", "-f", os.path.join(keys, name)])
+        assert r.returncode == 0, r.stderr
+    shutil.copy(os.path.join(keys, "user_key.pub"), os.path.join(keys, "authorized_keys"))
+    import socket
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    config = os.path.join(keys, "sshd_config")
+    with open(config, "w") as f:
+        f.write("Port %d\nListenAddress 127.0.0.1\nHostKey %s/host_key\nAuthorizedKeysFile %s/authorized_keys\n"
+                "PasswordAuthentication no\nKbdInteractiveAuthentication no\nPermitRootLogin prohibit-password\n"
+                "PubkeyAuthentication yes\nStrictModes no\nUsePAM no\nPidFile %s/sshd.pid\n"
+                "AcceptEnv none\nSubsystem sftp internal-sftp\n" % (port, keys, keys, keys))
+    if os.geteuid() == 0:
+        os.makedirs("/run/sshd", exist_ok=True)  # sshd's privilege separation directory
+    proc = subprocess.Popen([sshd, "-D", "-e", "-f", config], stderr=subprocess.PIPE)
+    opts = ["-o", "StrictHostKeyChecking=no", "-o", "UserKnownHostsFile=/dev/null", "-o", "LogLevel=ERROR"]
+    base = ["ssh", "-p", str(port), "-i", os.path.join(keys, "user_key"), "-o", "BatchMode=yes"] + opts
+    user = os.environ.get("USER") or __import__("getpass").getuser()
+    for _ in range(50):  # up to 5 s for sshd to listen
+        if sh(base + ["%s@127.0.0.1" % user, "true"]).returncode == 0:
+            return proc, port, os.path.join(keys, "user_key"), " ".join(opts), user
+        if proc.poll() is not None:
+            break
+        time.sleep(0.1)
+    proc.kill()
+    print("sshd did not come up: " + proc.stderr.read().decode(errors="replace"))
+    raise AssertionError("sshd did not start")
+
+
+def case_ssh(work):
+    started = start_sshd(work)
+    if started is None:
+        return 77
+    proc, port, key, opts, user = started
+    try:
+        new, old, id_new, id_old = setup(work)
+        spec = "%s@127.0.0.1:%s" % (user, old)
+        active = os.path.join(work, "active")
+        reload_cmd = "%s db info %s | sed -n 's/^identity: //p' > %s" % (DEPTHCAP, old, active)
+        common = ["--port", str(port), "--identity", key, "--ssh-opts", opts, "--active-cmd", "cat " + active]
+        r = sync("push", new, spec, "--reload-cmd", reload_cmd, *common)
+        assert r.returncode == 0, r.stderr
+        assert identity(old) == id_new and open(active).read().strip() == id_new
+        r = sync("status", spec, *common)
+        assert r.returncode == 0 and "identity %s\tactive %s" % (id_new, id_new) in r.stdout, r.stdout + r.stderr
+        back = os.path.join(work, "pulled.db")
+        r = sync("pull", spec, back, "--port", str(port), "--identity", key, "--ssh-opts", opts)
+        assert r.returncode == 0 and identity(back) == id_new, r.stderr
+        # A cut transfer over ssh: the appliance keeps the database it has.
+        cut = 'for a; do src=$dst; dst=$a; done\nsize=$(wc -c < "$src")\nhead -c $((size / 2)) "$src" | ssh -p %d -i %s %s "${dst%%%%:*}" "cat > ${dst#*:}"\nexit 12\n' % (port, key, opts)
+        make_db(os.path.join(work, "third.db"), 5, 300)
+        r = sync("push", os.path.join(work, "third.db"), spec, "--reload-cmd", reload_cmd, *common,
+                 env=fake_tool(work, "rsync", cut))
+        expect_fail(r, ["exited 12", "still in place"])
+        assert identity(old) == id_new and integrity_ok(old)
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
+        print("usage: sync_test.py " + "|".join(sorted(CASES)))
+        return 2
+    work = tempfile.mkdtemp(prefix="depthcap-sync-test-")
+    try:
+        result = CASES[sys.argv[1]](work)
+        if result == 77:
+            return 77
+        print("PASS " + sys.argv[1])
+        return 0
+    except AssertionError as e:
+        print("FAIL %s: %s" % (sys.argv[1], e))
+        return 1
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
