@@ -1,2 +1,3 @@
 # Google Benchmark programs (DEPTHCAP_BENCHMARKS).
 include(descriptor.cmake)
+include(store.cmake)
