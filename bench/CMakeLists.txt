@@ -4,3 +4,4 @@
 include(segment.cmake)
 include(descriptor.cmake)
 include(skeleton.cmake)
+include(store.cmake)
