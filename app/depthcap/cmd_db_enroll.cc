@@ -1,8 +1,11 @@
 // depthcap db enroll: recordings -> motions of a database. Sources: an MSR Action3D
-// folder (--msr) or one .mat depth file with its skeleton file. Everything goes into
+// folder (--msr), one .mat depth file with its skeleton file, or the synthetic
+// performer's built-in motions (--synthetic). Everything goes into
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -12,17 +15,58 @@
 #include "app/depthcap/args.h"
 #include "app/depthcap/db_commands.h"
 #include "lib/enroll/msr_source.h"
+#include "lib/enroll/performer_source.h"
+#include "lib/performer/motion.h"
 #include "lib/store/write.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
 namespace {
 
+// One recording to enroll: how to open it, what to call it, and its file for messages.
 struct EnrollItem {
-  std::string depth_path;
-  std::string skeleton_path;
+  std::function<Result<std::unique_ptr<EnrollmentSource>>()> open;
   MotionLabel label;
+  std::string where;
 };
+
+EnrollItem MsrItem(const std::string& depth_path, const std::string& skeleton_path, MotionLabel label) {
+  return {[=] { return OpenMsrSource(depth_path, skeleton_path); }, std::move(label), depth_path};
+}
+
+// Every (motion, height) pair of the synthetic performer; "all" takes every motion.
+Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, const std::string& heights_text,
+                                               uint32_t seed) {
+  std::vector<std::string> motions;
+  std::stringstream in(motions_text);
+  for (std::string m; std::getline(in, m, ',');) {
+    if (m == "all") {
+      motions.insert(motions.end(), MotionNames().begin(), MotionNames().end());
+    } else {
+      motions.push_back(m);
+    }
+  }
+  std::vector<double> heights;
+  std::stringstream hin(heights_text);
+  for (std::string h; std::getline(hin, h, ',');) {
+    char* end = nullptr;
+    const double v = std::strtod(h.c_str(), &end);
+    if (h.empty() || *end != '\0') return Status::InvalidArgument("--heights: '" + h + "' is not a height in mm");
+    heights.push_back(v);
+  }
+  std::vector<EnrollItem> items;
+  for (const std::string& m : motions) {
+    for (double h : heights) {
+      SyntheticRecording r;
+      r.motion = m;
+      r.body.height_mm = h;
+      r.placement.z_mm = 3000;
+      r.seed = seed;
+      items.push_back({[r] { return OpenSyntheticSource(r); }, SyntheticLabel(r), "synthetic " + m});
+    }
+  }
+  return items;
+}
 
 bool ParseSubjects(const std::string& text, std::set<int>* out) {
   std::stringstream in(text);
@@ -41,7 +85,7 @@ Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<
   if (!seqs.ok()) return seqs.status();
   std::vector<EnrollItem> items;
   for (const MsrSequence& s : *seqs) {
-    if (subjects.empty() || subjects.count(s.subject) > 0) items.push_back({s.depth_path, s.skeleton_path, MsrLabel(s)});
+    if (subjects.empty() || subjects.count(s.subject) > 0) items.push_back(MsrItem(s.depth_path, s.skeleton_path, MsrLabel(s)));
   }
   if (items.empty()) return Status::NotFound(dir + ": no sequence of the chosen subjects");
   return items;
@@ -77,13 +121,13 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   size_t frames = 0;
   for (size_t i = 0; i < items.size(); ++i) {
     progress.Update(i, items[i].label.name);
-    Result<std::unique_ptr<EnrollmentSource>> source = OpenMsrSource(items[i].depth_path, items[i].skeleton_path);
+    Result<std::unique_ptr<EnrollmentSource>> source = items[i].open();
     if (!source.ok()) return ReportDbFailure("enroll", source.status());
     MotionLabel label = items[i].label;
     ApplyExisting(*existing, &label);
     EnrollStats stats;
     Result<Motion> motion = EnrollMotion(**source, label, options, &stats);
-    if (!motion.ok()) return ReportDbFailure("enroll", motion.status().WithContext(items[i].depth_path));
+    if (!motion.ok()) return ReportDbFailure("enroll", motion.status().WithContext(items[i].where));
     if (Status s = (*editor)->PutMotion(*motion); !s.ok()) return ReportDbFailure("enroll", s);
     frames += motion->frames.size();
     total.frames_read += stats.frames_read;
@@ -110,22 +154,31 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   const std::string mat = p.Option("--mat", "");
   const std::string skeleton_file = p.Option("--skeleton-file", "");
   const std::string name = p.Option("--name", "");
+  const std::string synthetic = p.Option("--synthetic", "");
+  const std::string heights = p.Option("--heights", "1750");
+  const long seed = p.IntOption("--seed", 1);
   const std::string action = p.Option("--action", "");
   const std::vector<std::string> pos = p.Positionals();
   std::set<int> subjects;
   if (!subjects_text.empty() && !ParseSubjects(subjects_text, &subjects)) p.Error("--subjects takes a list like 1,3,5,7");
   if (skeleton_text != "truth" && skeleton_text != "morph") p.Error("--skeleton is truth or morph");
-  if (msr.empty() == mat.empty()) p.Error("give either --msr DIR or --mat FILE --skeleton-file FILE");
+  if (int(!msr.empty()) + int(!mat.empty()) + int(!synthetic.empty()) != 1) {
+    p.Error("give one of --msr DIR, --mat FILE --skeleton-file FILE, or --synthetic MOTIONS");
+  }
   if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
   if (!p.Finish(1, 1)) return 2;
   const SkeletonSource skeleton = skeleton_text == "morph" ? SkeletonSource::kMorphological : SkeletonSource::kGroundTruth;
   std::vector<EnrollItem> items;
-  if (!msr.empty()) {
+  if (!synthetic.empty()) {
+    Result<std::vector<EnrollItem>> listed = SyntheticItems(synthetic, heights, static_cast<uint32_t>(seed));
+    if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
+    items = std::move(*listed);
+  } else if (!msr.empty()) {
     Result<std::vector<EnrollItem>> listed = MsrItems(msr, subjects);
     if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
     items = std::move(*listed);
   } else {
-    EnrollItem item{mat, skeleton_file, {}};
+    EnrollItem item = MsrItem(mat, skeleton_file, {});
     std::string stem = std::filesystem::path(mat).stem().string();
     if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
     item.label.name = name.empty() ? stem : name;

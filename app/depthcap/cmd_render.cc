@@ -55,9 +55,9 @@ bool ParseRenderArgs(const std::vector<std::string>& args, RenderArgs* a) {
   return p.Finish(0, 0);
 }
 
-Result<Motion> LoadMotion(const RenderArgs& a) {
+Result<MotionClip> LoadMotion(const RenderArgs& a) {
   if (!a.motion.empty()) {
-    Result<Motion> m = ProceduralMotion(a.motion);
+    Result<MotionClip> m = ProceduralMotion(a.motion);
     if (m.ok() && a.height_mm > 0) m->body.height_mm = a.height_mm;
     return m;
   }
@@ -97,7 +97,7 @@ std::string FrameName(size_t i) {
 int RunRender(const std::vector<std::string>& args) {
   RenderArgs a;
   if (!ParseRenderArgs(args, &a)) return 2;
-  const Result<Motion> motion = LoadMotion(a);
+  const Result<MotionClip> motion = LoadMotion(a);
   if (!motion.ok()) {
     std::fprintf(stderr, "depthcap render: %s\n", motion.status().ToString().c_str());
     return 1;

@@ -1,16 +1,16 @@
 #include "lib/enroll/enroll.h"
 
 #include "lib/segment/segment.h"
+#include "lib/skeleton/morphological_skeleton.h"
 
 namespace depthcap {
 namespace {
 
-Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const std::optional<Skeleton>& truth,
+// The frame's skeleton: the source's ground truth, or the morphological skeleton of
+// the segmented person.
+Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const Mask& person, const std::optional<Skeleton>& truth,
                                SkeletonSource source) {
-  if (source == SkeletonSource::kMorphological) {
-    return Status::NotSupported("--skeleton morph: the morphological skeleton (lib/skeleton) is not part of "
-                                "this build yet; use --skeleton truth");
-  }
+  if (source == SkeletonSource::kMorphological) return MorphologicalSkeleton(frame, person);
   if (!truth.has_value()) {
     return Status::InvalidArgument("frame " + std::to_string(frame.frame_number) +
                                    " has no ground-truth skeleton (this source needs --skeleton morph)");
@@ -54,13 +54,17 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
     if (!*more) break;
     ++st.frames_read;
     if (options.on_frame) options.on_frame(st.frames_read, source.frame_count());
-    Result<Skeleton> skeleton = FrameSkeleton(frame, truth, options.skeleton);
-    if (!skeleton.ok()) return skeleton.status().WithContext(label.name);
     Result<Segmentation> seg = SegmentPerson(frame);
     if (!seg.ok()) {
       ++st.no_person;
       continue;
     }
+    Result<Skeleton> skeleton = FrameSkeleton(frame, seg->mask, truth, options.skeleton);
+    if (!skeleton.ok() && options.skeleton == SkeletonSource::kMorphological) {
+      ++st.no_person;  // no skeleton in this person's outline: the frame is not enrolled
+      continue;
+    }
+    if (!skeleton.ok()) return skeleton.status().WithContext(label.name);
     Result<Descriptor> d = DescribeMask(seg->mask, options.params);
     if (!d.ok()) {
       ++st.no_outline;

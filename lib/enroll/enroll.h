@@ -5,8 +5,9 @@
 // OpenNI2 .oni file or a live camera will not). Per frame: SegmentPerson (lib/segment)
 // gives the mask and the person statistics, DescribeMask the descriptor; the skeleton
 // is the ground truth (SkeletonSource::kGroundTruth) or the morphological skeleton
-// (kMorphological: not available yet, NotSupported). Frames with no person or no usable
-// outline are skipped (EnrollStats counts them); their frame numbers leave gaps.
+// (kMorphological, from the segmented mask). Frames with no person, no usable
+// outline or (kMorphological) no skeleton are skipped (EnrollStats counts them);
+// their frame numbers leave gaps.
 //
 // Thread-safety: one source per thread; EnrollMotion is reentrant.
 #pragma once
@@ -58,8 +59,8 @@ struct MotionLabel {
 };
 
 // Reads the whole source into a Motion (content hash set, created_at now).
-// InvalidArgument when kGroundTruth is asked of a frame without one; NotSupported for
-// kMorphological; NotFound when no frame had a person; errors of the source as is.
+// InvalidArgument when kGroundTruth is asked of a frame without one; NotFound when no
+// frame had a person; errors of the source as is.
 Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
                             EnrollStats* stats = nullptr);
 

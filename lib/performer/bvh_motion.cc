@@ -118,7 +118,7 @@ double DetectBvhUnitMm(const BvhClip& clip) {
   return best;
 }
 
-Result<Motion> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& options) {
+Result<MotionClip> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& options) {
   if (clip.joints.empty() || clip.frame_count == 0) return Status::InvalidArgument(clip.source + ": no joints or frames");
   std::array<int, kJointCount> map{};
   DEPTHCAP_RETURN_IF_ERROR(MapJoints(clip, &map));
@@ -145,7 +145,7 @@ Result<Motion> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& option
     const Vec3 hips = (frame[static_cast<size_t>(Joint::kLeftHip)] + frame[static_cast<size_t>(Joint::kRightHip)]) * 0.5;
     lo_x = std::min(lo_x, hips.x), hi_x = std::max(hi_x, hips.x), lo_z = std::min(lo_z, hips.z), hi_z = std::max(hi_z, hips.z);
   }
-  Motion m;
+  MotionClip m;
   m.name = clip.source.substr(clip.source.find_last_of('/') + 1);
   m.frame_time_s = clip.frame_time_s;
   m.duration_s = clip.frame_time_s * static_cast<double>(clip.frame_count);

@@ -1,4 +1,4 @@
-// A BVH clip as a Motion of the synthetic performer: its joints mapped onto our 15,
+// A BVH clip as a MotionClip of the synthetic performer: its joints mapped onto our 15,
 // in millimetres, in the body frame (lib/performer/body.h), facing the camera.
 // Thread-safety: pure functions.
 #pragma once
@@ -35,6 +35,6 @@ double BvhRestHeight(const BvhClip& clip);
 // The person is turned so that, on average over the clip, the hips face the camera;
 // the lowest point of the clip is the floor. NotSupported naming the file and the
 // joint when one of the 15 has no match.
-Result<Motion> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& options);
+Result<MotionClip> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& options);
 
 }  // namespace depthcap

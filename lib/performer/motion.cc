@@ -15,7 +15,7 @@ double WrapTime(double t, double duration) {
   return w < 0 ? w + duration : w;
 }
 
-Pose SampleKeyframes(const Motion& m, double t) {
+Pose SampleKeyframes(const MotionClip& m, double t) {
   const std::vector<Keyframe>& k = m.keyframes;
   size_t i = 0;
   while (i + 1 < k.size() && k[i + 1].time_s <= t) ++i;
@@ -29,7 +29,7 @@ Pose SampleKeyframes(const Motion& m, double t) {
   return PoseFromAngles(m.body, BlendAngles(a.angles, b.angles, static_cast<float>(eased)));
 }
 
-Pose SampleFrames(const Motion& m, double t) {
+Pose SampleFrames(const MotionClip& m, double t) {
   const size_t n = m.frames.size();
   const double f = m.frame_time_s > 0 ? t / m.frame_time_s : 0;
   const size_t i = std::min(static_cast<size_t>(f), n - 1);
@@ -46,7 +46,7 @@ Pose SampleFrames(const Motion& m, double t) {
 
 }  // namespace
 
-Pose SampleMotion(const Motion& m, double t_seconds) {
+Pose SampleMotion(const MotionClip& m, double t_seconds) {
   assert(!m.keyframes.empty() || !m.frames.empty());
   const double t = WrapTime(t_seconds, m.duration_s);
   if (!m.keyframes.empty()) return SampleKeyframes(m, t);

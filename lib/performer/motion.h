@@ -16,7 +16,7 @@ struct Keyframe {
   PoseAngles angles;
 };
 
-struct Motion {
+struct MotionClip {
   std::string name;
   double duration_s = 0;  // one loop; sampling wraps t into [0, duration)
   BodyShape body;         // the performer; for sampled motions its height rescales the poses
@@ -38,10 +38,10 @@ const std::vector<std::string>& MotionNames();
 
 // The procedural motion `name` for the default BodyShape; NotFound (listing the
 // names) when there is none.
-Result<Motion> ProceduralMotion(const std::string& name);
+Result<MotionClip> ProceduralMotion(const std::string& name);
 
 // The pose at t_seconds (any real t: the motion loops). REQUIRES: the motion has
 // keyframes or frames.
-Pose SampleMotion(const Motion& motion, double t_seconds);
+Pose SampleMotion(const MotionClip& motion, double t_seconds);
 
 }  // namespace depthcap

@@ -19,15 +19,15 @@ PoseAngles Rest(const Edit& edit = nullptr) {
 // Fists in front of the chest.
 void Guard(LimbAngles& arm) { arm = {35, 15, 125, -25}; }
 
-Motion Make(const std::string& name, double duration, std::vector<Keyframe> keys) {
-  Motion m;
+MotionClip Make(const std::string& name, double duration, std::vector<Keyframe> keys) {
+  MotionClip m;
   m.name = name;
   m.duration_s = duration;
   m.keyframes = std::move(keys);
   return m;
 }
 
-Motion HighWave() {
+MotionClip HighWave() {
   auto raised = [](float forearm) {
     return Rest([forearm](PoseAngles& a) { a.right_arm = {10, 150, 10, forearm}; });
   };
@@ -36,7 +36,7 @@ Motion HighWave() {
                {1.6, raised(135)}, {1.9, raised(200)}, {2.3, raised(165)}});
 }
 
-Motion BothArmsUp() {
+MotionClip BothArmsUp() {
   const PoseAngles up = Rest([](PoseAngles& a) {
     a.left_arm = {5, 170, 5, 178};
     a.right_arm = {5, 170, 5, 178};
@@ -44,7 +44,7 @@ Motion BothArmsUp() {
   return Make("both_arms_up", 3.0, {{0.0, Rest()}, {1.0, up}, {1.8, up}});
 }
 
-Motion Squat() {
+MotionClip Squat() {
   const PoseAngles down = Rest([](PoseAngles& a) {
     a.spine_bend_deg = 30;
     a.left_leg = {85, 10, -20, 5};
@@ -55,7 +55,7 @@ Motion Squat() {
   return Make("squat", 3.0, {{0.0, Rest()}, {1.1, down}, {1.7, down}});
 }
 
-Motion FrontKick() {
+MotionClip FrontKick() {
   const PoseAngles chamber = Rest([](PoseAngles& a) {
     Guard(a.left_arm), Guard(a.right_arm);
     a.right_leg = {80, 0, -5, 0};
@@ -69,7 +69,7 @@ Motion FrontKick() {
   return Make("front_kick", 2.4, {{0.0, guard}, {0.6, chamber}, {0.9, extend}, {1.2, chamber}, {1.8, guard}});
 }
 
-Motion Punch() {
+MotionClip Punch() {
   const PoseAngles guard = Rest([](PoseAngles& a) { Guard(a.left_arm), Guard(a.right_arm); });
   const PoseAngles right = Rest([](PoseAngles& a) {
     Guard(a.left_arm);
@@ -82,7 +82,7 @@ Motion Punch() {
   return Make("punch", 2.0, {{0.0, guard}, {0.3, right}, {0.7, guard}, {1.3, left}, {1.7, guard}});
 }
 
-Motion SideStep() {
+MotionClip SideStep() {
   auto step = [](float dx, float left_abduct, float right_abduct) {
     return Rest([=](PoseAngles& a) {
       a.root_offset.x = dx;
@@ -96,7 +96,7 @@ Motion SideStep() {
                {1.6, step(350, 4, 4)}, {2.2, step(290, 22, 0)}, {2.8, step(0, 0, 0)}});
 }
 
-Motion Bow() {
+MotionClip Bow() {
   const PoseAngles bowed = Rest([](PoseAngles& a) {
     a.spine_bend_deg = 55;
     a.left_arm = {55, 5, 55, 5};  // hanging straight down from the bent trunk
@@ -105,7 +105,7 @@ Motion Bow() {
   return Make("bow", 3.0, {{0.0, Rest()}, {1.1, bowed}, {1.8, bowed}});
 }
 
-Motion Jump() {
+MotionClip Jump() {
   const PoseAngles crouch = Rest([](PoseAngles& a) {
     a.spine_bend_deg = 25;
     a.left_leg = {55, 5, -25, 5};
@@ -123,7 +123,7 @@ Motion Jump() {
   return Make("jump", 3.0, {{0.0, Rest()}, {0.7, crouch}, {1.25, air}, {1.8, crouch}, {2.5, Rest()}});
 }
 
-Motion Idle() {
+MotionClip Idle() {
   const PoseAngles sway = Rest([](PoseAngles& a) {
     a.root_offset.x = 40;
     a.spine_bend_deg = 3;
@@ -132,8 +132,8 @@ Motion Idle() {
   return Make("idle", 4.0, {{0.0, Rest()}, {2.0, sway}});
 }
 
-const std::map<std::string, std::function<Motion()>>& Table() {
-  static const std::map<std::string, std::function<Motion()>> table{
+const std::map<std::string, std::function<MotionClip()>>& Table() {
+  static const std::map<std::string, std::function<MotionClip()>> table{
       {"high_wave", HighWave}, {"both_arms_up", BothArmsUp}, {"squat", Squat}, {"front_kick", FrontKick},
       {"punch", Punch},        {"side_step", SideStep},      {"bow", Bow},     {"jump", Jump},
       {"idle", Idle}};
@@ -148,7 +148,7 @@ const std::vector<std::string>& MotionNames() {
   return names;
 }
 
-Result<Motion> ProceduralMotion(const std::string& name) {
+Result<MotionClip> ProceduralMotion(const std::string& name) {
   const auto it = Table().find(name);
   if (it != Table().end()) return it->second();
   std::string known;

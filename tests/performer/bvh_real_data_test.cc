@@ -24,7 +24,7 @@ TEST_CASE("CMU 131_01 and its metre-scaled copy read as the same person facing t
     CHECK(clip->frame_count == (std::string(name) == "131_01.bvh" ? 994u : 995u));
     CHECK(clip->values.size() == clip->frame_count * clip->channel_count);
     CHECK(clip->frame_time_s == Approx(1.0 / 120).epsilon(0.01));
-    const Result<Motion> m = MotionFromBvh(*clip, {});
+    const Result<MotionClip> m = MotionFromBvh(*clip, {});
     REQUIRE(m.ok());
     CHECK(m->frames.size() == clip->frame_count);
     CHECK(m->native_height_mm > 1200);

@@ -82,7 +82,7 @@ TEST_CASE("a BVH without the joints we need is refused by name", "[performer][bv
   const Result<BvhClip> clip =
       ParseBvh(Chain("Zrotation Xrotation Yrotation", "0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"), "chain.bvh");
   REQUIRE(clip.ok());
-  const Result<Motion> m = MotionFromBvh(*clip, {});
+  const Result<MotionClip> m = MotionFromBvh(*clip, {});
   REQUIRE_FALSE(m.ok());
   CHECK(m.status().message().find("chain.bvh") != std::string::npos);
   CHECK(m.status().message().find("head") != std::string::npos);

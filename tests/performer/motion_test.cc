@@ -20,7 +20,7 @@ constexpr std::pair<Joint, Joint> kBones[] = {
 double Bone(const Pose& p, std::pair<Joint, Joint> b) { return Length(ToVec3(p[b.first]) - ToVec3(p[b.second])); }
 
 // Mean joint distance (mm) between two motions sampled at the same loop phase.
-double MeanDistance(const Motion& a, const Motion& b) {
+double MeanDistance(const MotionClip& a, const MotionClip& b) {
   double sum = 0;
   const int steps = 40;
   for (int i = 0; i < steps; ++i) {
@@ -33,7 +33,7 @@ double MeanDistance(const Motion& a, const Motion& b) {
 TEST_CASE("there are at least 8 procedural motions and unknown names fail", "[performer][motion]") {
   CHECK(MotionNames().size() >= 8);
   for (const std::string& n : MotionNames()) CHECK(ProceduralMotion(n).ok());
-  const Result<Motion> bad = ProceduralMotion("moonwalk");
+  const Result<MotionClip> bad = ProceduralMotion("moonwalk");
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.status().code() == StatusCode::kNotFound);
   CHECK(bad.status().message().find("moonwalk") != std::string::npos);
@@ -41,7 +41,7 @@ TEST_CASE("there are at least 8 procedural motions and unknown names fail", "[pe
 
 TEST_CASE("bone lengths stay constant over every motion", "[performer][motion]") {
   for (const std::string& n : MotionNames()) {
-    const Motion m = *ProceduralMotion(n);
+    const MotionClip m = *ProceduralMotion(n);
     const Pose first = SampleMotion(m, 0);
     for (double t = 0; t < m.duration_s; t += 1.0 / 30) {
       const Pose p = SampleMotion(m, t);
@@ -51,7 +51,7 @@ TEST_CASE("bone lengths stay constant over every motion", "[performer][motion]")
 }
 
 TEST_CASE("each of the motions differs from the others", "[performer][motion]") {
-  std::vector<Motion> all;
+  std::vector<MotionClip> all;
   for (const std::string& n : MotionNames()) all.push_back(*ProceduralMotion(n));
   for (size_t i = 0; i < all.size(); ++i) {
     for (size_t j = i + 1; j < all.size(); ++j) {
@@ -63,7 +63,7 @@ TEST_CASE("each of the motions differs from the others", "[performer][motion]") 
 
 TEST_CASE("motions loop smoothly and move", "[performer][motion]") {
   for (const std::string& n : MotionNames()) {
-    const Motion m = *ProceduralMotion(n);
+    const MotionClip m = *ProceduralMotion(n);
     INFO(n);
     const Pose start = SampleMotion(m, 0), end = SampleMotion(m, m.duration_s - 1e-6);
     const Pose wrapped = SampleMotion(m, m.duration_s + 0.25), inside = SampleMotion(m, 0.25);
@@ -88,7 +88,7 @@ TEST_CASE("motions loop smoothly and move", "[performer][motion]") {
 
 TEST_CASE("feet stay on or above the floor", "[performer][motion]") {
   for (const std::string& n : MotionNames()) {
-    const Motion m = *ProceduralMotion(n);
+    const MotionClip m = *ProceduralMotion(n);
     for (double t = 0; t < m.duration_s; t += 0.1) {
       const Pose p = SampleMotion(m, t);
       CHECK(std::min(p[Joint::kLeftFoot].y, p[Joint::kRightFoot].y) >= 60.0);

@@ -94,7 +94,7 @@ TEST_CASE("turning the person moves the right hand off the image's right", "[per
 
 TEST_CASE("rendering is deterministic for a seed and the sensor model adds noise", "[performer][render]") {
   const PerformerRenderer renderer(PlainRoom(), 320, 240);
-  const Motion m = *ProceduralMotion("punch");
+  const MotionClip m = *ProceduralMotion("punch");
   const Pose pose = SampleMotion(m, 0.3);
   const PerformerFrame a = renderer.Render(m.body, pose, Placement{}, 42);
   const PerformerFrame b = renderer.Render(m.body, pose, Placement{}, 42);
