@@ -1,0 +1,1 @@
+depthcap_test(enroll_test SOURCES enroll_test.cc DEPS depthcap_enroll)

@@ -1,0 +1,103 @@
+// Enrollment from the synthetic performer: a real render -> segment -> descriptor ->
+// skeleton pass into Motion records, checked against the renderer's exact truth.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lib/enroll/enroll.h"
+#include "lib/enroll/performer_source.h"
+
+using namespace depthcap;
+
+namespace {
+
+SyntheticRecording Punch(size_t frames) {
+  SyntheticRecording r;
+  r.motion = "punch";
+  r.frames = frames;
+  r.placement.z_mm = 3000;
+  return r;
+}
+
+// The truth of every frame, by reading a second, identical source.
+std::vector<Skeleton> Truths(const SyntheticRecording& r) {
+  std::vector<Skeleton> out;
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  DepthFrame frame;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 1000 && *(*source)->Next(&frame, &truth); ++guard) out.push_back(*truth);
+  return out;
+}
+
+float Distance(const Point3& a, const Point3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+}  // namespace
+
+TEST_CASE("Synthetic sources refuse bad recordings", "[enroll]") {
+  SyntheticRecording r = Punch(3);
+  r.motion = "moonwalk";
+  CHECK(OpenSyntheticSource(r).status().code() == StatusCode::kNotFound);
+  r = Punch(3);
+  r.fps = 0;
+  CHECK(OpenSyntheticSource(r).status().code() == StatusCode::kInvalidArgument);
+  r = Punch(3);
+  r.body.height_mm = 300;
+  CHECK(OpenSyntheticSource(r).status().code() == StatusCode::kInvalidArgument);
+  CHECK(SyntheticLabel(Punch(3)).name == "punch-h1750-s1");
+}
+
+TEST_CASE("Enrolling a synthetic motion with its ground truth", "[enroll]") {
+  const SyntheticRecording r = Punch(12);
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  CHECK((*source)->frame_count() == 12);
+  EnrollStats stats;
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{}, &stats);
+  REQUIRE(m.ok());
+  CHECK(stats.frames_read == 12);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline == 12);
+  REQUIRE(m->frames.size() >= 8);
+  const std::vector<Skeleton> truths = Truths(r);
+  for (const MotionFrame& f : m->frames) {
+    CHECK(f.descriptor.values.size() == 16);
+    REQUIRE(f.frame_index < truths.size());
+    const Skeleton& t = truths[f.frame_index];
+    for (size_t j = 0; j < kJointCount; ++j) CHECK(f.skeleton.joints[j].position.x == t.joints[j].position.x);
+    CHECK(f.stats.pixel_count > 1000);
+    CHECK(std::abs(f.stats.median_depth_mm - 3000.0) < 400.0);
+  }
+  // The same recording enrolls to the same content, bit for bit.
+  auto again = OpenSyntheticSource(r);
+  Result<Motion> m2 = EnrollMotion(**again, SyntheticLabel(r), EnrollOptions{});
+  REQUIRE(m2.ok());
+  CHECK(m2->content_hash == m->content_hash);
+}
+
+TEST_CASE("Enrolling with the morphological skeleton", "[enroll]") {
+  const SyntheticRecording r = Punch(8);
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  EnrollOptions options;
+  options.skeleton = SkeletonSource::kMorphological;
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
+  REQUIRE(m.ok());
+  REQUIRE_FALSE(m->frames.empty());
+  const std::vector<Skeleton> truths = Truths(r);
+  std::vector<float> head_errors;
+  bool differs = false;
+  for (const MotionFrame& f : m->frames) {
+    const Skeleton& t = truths[f.frame_index];
+    head_errors.push_back(Distance(f.skeleton[Joint::kHead].position, t[Joint::kHead].position));
+    differs = differs || f.skeleton[Joint::kRightHand].position.x != t[Joint::kRightHand].position.x;
+  }
+  std::sort(head_errors.begin(), head_errors.end());
+  const float median = head_errors[head_errors.size() / 2];
+  INFO("median head error " << median << " mm, worst " << head_errors.back() << " mm");
+  CHECK(differs);          // it is measured, not copied from the truth
+  CHECK(median < 150.0f);  // and on the typical frame it found the head (the worst frames
+                           // are segmentation failures, measured in tests/segment)
+}
