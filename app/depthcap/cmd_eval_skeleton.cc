@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
 #include "lib/core/mask.h"
@@ -23,19 +21,12 @@ namespace {
 
 // TODO(segment): replace with SegmentPerson(frame) from lib/segment/segment.h (its
 // .mask) once it is merged. MSR frames have their background removed already, so the
-// person is the largest 8-connected piece of the pixels with a reading.
+// person is the largest 8-connected piece of the pixels with a reading; this mask is
+// all of them, and MorphologicalSkeleton keeps its largest 8-connected piece itself
+// (OpenCV's connectedComponents hangs under qemu-aarch64, so it is not used here).
 Mask PersonMask(const DepthFrame& frame) {
-  cv::Mat valid(frame.height, frame.width, CV_8U);
-  for (int v = 0; v < frame.height; ++v)
-    for (int u = 0; u < frame.width; ++u) valid.at<uint8_t>(v, u) = frame.at(u, v) ? 255 : 0;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(valid, labels, stats, centroids, 8, CV_32S);
-  int best = 0;
-  for (int i = 1; i < n; ++i)
-    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
   Mask mask(frame.width, frame.height);
-  for (int v = 0; best != 0 && v < frame.height; ++v)
-    for (int u = 0; u < frame.width; ++u) mask.at(u, v) = labels.at<int>(v, u) == best ? 1 : 0;
+  for (size_t i = 0; i < frame.depth_mm.size(); ++i) mask.data[i] = frame.depth_mm[i] != 0 ? 1 : 0;
   return mask;
 }
 

@@ -1,5 +1,7 @@
 #include "lib/skeleton/body_image.h"
 
+#include <algorithm>
+
 #include <opencv2/imgproc.hpp>
 
 namespace depthcap::skeleton_internal {
@@ -13,28 +15,71 @@ cv::Mat ToImage(const Mask& mask) {
   return image;
 }
 
-cv::Mat LargestComponent(const cv::Mat& binary) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
-  int best = 0;
-  int best_area = 0;
-  for (int i = 1; i < n; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (area > best_area) {
-      best_area = area;
-      best = i;
+namespace {
+
+// Labels the component holding `seed` with `label` by a flood fill; returns its
+// bounding box and area.
+void Flood(const cv::Mat& binary, Pixel seed, int label, cv::Mat* labels, std::vector<Pixel>* stack,
+           cv::Rect* box, int* area) {
+  int u0 = seed.u, u1 = seed.u, v0 = seed.v, v1 = seed.v;
+  *area = 0;
+  stack->clear();
+  stack->push_back(seed);
+  labels->at<int>(seed.v, seed.u) = label;
+  while (!stack->empty()) {
+    const Pixel p = stack->back();
+    stack->pop_back();
+    ++*area;
+    u0 = std::min(u0, p.u), u1 = std::max(u1, p.u), v0 = std::min(v0, p.v), v1 = std::max(v1, p.v);
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        const int u = p.u + du, v = p.v + dv;
+        if (u < 0 || v < 0 || u >= binary.cols || v >= binary.rows) continue;
+        if (binary.at<uint8_t>(v, u) == 0 || labels->at<int>(v, u) != 0) continue;
+        labels->at<int>(v, u) = label;
+        stack->push_back(Pixel{u, v});
+      }
     }
   }
+  *box = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+}
+
+}  // namespace
+
+Components LabelComponents(const cv::Mat& binary) {
+  Components c;
+  c.labels = cv::Mat::zeros(binary.size(), CV_32S);
+  c.area.push_back(0);
+  c.box.push_back(cv::Rect());
+  std::vector<Pixel> stack;
+  for (int v = 0; v < binary.rows; ++v) {
+    for (int u = 0; u < binary.cols; ++u) {
+      if (binary.at<uint8_t>(v, u) == 0 || c.labels.at<int>(v, u) != 0) continue;
+      cv::Rect box;
+      int area = 0;
+      Flood(binary, Pixel{u, v}, c.count() + 1, &c.labels, &stack, &box, &area);
+      c.area.push_back(area);
+      c.box.push_back(box);
+    }
+  }
+  return c;
+}
+
+cv::Mat LargestComponent(const cv::Mat& binary) {
+  const Components c = LabelComponents(binary);
+  int best = 0;
+  for (int i = 1; i <= c.count(); ++i) {
+    if (best == 0 || c.area[static_cast<size_t>(i)] > c.area[static_cast<size_t>(best)]) best = i;
+  }
   if (best == 0) return cv::Mat::zeros(binary.size(), CV_8U);
-  cv::Mat out = labels == best;
+  cv::Mat out = c.labels == best;
   return out;
 }
 
 cv::Mat ComponentAt(const cv::Mat& binary, Pixel seed) {
   if (binary.at<uint8_t>(seed.v, seed.u) == 0) return cv::Mat::zeros(binary.size(), CV_8U);
-  cv::Mat labels;
-  cv::connectedComponents(binary, labels, 8, CV_32S);
-  cv::Mat out = labels == labels.at<int>(seed.v, seed.u);
+  const Components c = LabelComponents(binary);
+  cv::Mat out = c.labels == c.labels.at<int>(seed.v, seed.u);
   return out;
 }
 

@@ -1,6 +1,8 @@
 // Internal to lib/skeleton: the body mask as an OpenCV image and small pixel helpers.
 #pragma once
 
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "lib/core/mask.h"
@@ -14,6 +16,17 @@ struct Pixel {
 
 // The mask as an 8-bit image, 255 where set.
 cv::Mat ToImage(const Mask& mask);
+
+// 8-connected components of `binary` (8-bit, non-zero = set). Our own labelling:
+// OpenCV 4.6's connectedComponents never returns under qemu-aarch64 (the arm64 test
+// runs), and this one is simple enough to trust.
+struct Components {
+  cv::Mat labels;             // CV_32S, 0 = background, 1..count
+  std::vector<int> area;      // pixels, indexed by label (area[0] unused)
+  std::vector<cv::Rect> box;  // bounding boxes, indexed by label
+  int count() const { return static_cast<int>(area.size()) - 1; }
+};
+Components LabelComponents(const cv::Mat& binary);
 
 // The largest 8-connected component of `binary` (8-bit, non-zero = set), 255 where
 // set; all zero when `binary` is empty.

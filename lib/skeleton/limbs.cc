@@ -52,18 +52,17 @@ std::vector<Piece> CutPieces(const cv::Mat& body, const Torso& torso, int min_ar
   cv::Mat rest = body & ~torso.grown;
   cv::distanceTransform(~torso.region, dist, cv::DIST_L2, 3);
   const cv::Mat near_torso = dist <= 2.5f;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(rest, labels, stats, centroids, 8, CV_32S);
+  const Components parts = LabelComponents(rest);
   std::vector<Piece> pieces;
-  for (int i = 1; i < n; ++i) {
+  for (int i = 1; i <= parts.count(); ++i) {
     Piece piece;
-    piece.area = stats.at<int>(i, cv::CC_STAT_AREA);
+    piece.area = parts.area[static_cast<size_t>(i)];
     if (piece.area < min_area) continue;
-    piece.pixels = labels == i;
+    piece.pixels = parts.labels == i;
     double reach = 0;
     cv::minMaxLoc(dist, nullptr, &reach, nullptr, nullptr, piece.pixels);
     if (reach < min_reach) continue;
-    piece.bottom = stats.at<int>(i, cv::CC_STAT_TOP) + stats.at<int>(i, cv::CC_STAT_HEIGHT) - 1;
+    piece.bottom = parts.box[static_cast<size_t>(i)].br().y - 1;
     if (!MeasureJoin(near_torso, &piece)) continue;
     piece.kind = Classify(piece, torso);
     pieces.push_back(std::move(piece));
