@@ -24,10 +24,12 @@ cv::Mat OpenToTorso(const cv::Mat& body, const SkeletonOptions& options) {
   if (n < 1) return cv::Mat::zeros(body.size(), CV_8U);
   // Eroding by a disc of radius n keeps the pixels farther than n from the outside;
   // dilating back adds those within n of what is kept. Two distance transforms do
-  // it in time independent of n (a large kernel would not).
+  // it in time independent of n (a large kernel would not). The 5x5 chamfer mask,
+  // not DIST_MASK_PRECISE: OpenCV 4.6's precise transform never returns under
+  // qemu-aarch64 (the arm64 test runs).
   const cv::Mat eroded = dist(cv::Rect(1, 1, body.cols, body.rows)) > n;
   cv::Mat to_eroded;
-  cv::distanceTransform(~eroded, to_eroded, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(~eroded, to_eroded, cv::DIST_L2, cv::DIST_MASK_5);
   const cv::Mat opened = (to_eroded <= n) & body;
   return ComponentAt(opened, Pixel{thickest.x, thickest.y});
 }
