@@ -23,7 +23,7 @@ struct FloorPlane {
 struct FloorSearchOptions {
   double lower_fraction = 0.5;     // search the lowest this share of image rows
   int grid_step_px = 0;            // sample every n-th pixel; 0 = width / 160 (at least 1)
-  int iterations = 64;             // RANSAC hypotheses
+  int iterations = 256;            // RANSAC hypotheses
   double inlier_mm = 40;           // |height| within this counts as on the plane
   double max_tilt_deg = 30;        // normal within this angle of the camera's up (+Y)
   double min_camera_height_mm = 300;  // the camera is at least this high above it

@@ -47,11 +47,12 @@ bool OnPlane(const Sample& q, const double n[4]) {
 
 }  // namespace
 
-double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
-                          int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
-                          const PlanarityOptions& o) {
+std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
+                                int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
+                                const PlanarityOptions& o) {
+  std::vector<double> shares(static_cast<size_t>(std::max(1, o.planes)), 0.0);
   const std::vector<Sample> s = SubsampleRegion(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o);
-  if (s.size() < 3) return 0;
+  if (s.size() < 3) return shares;
   uint32_t state = o.seed;
   auto next = [&state](size_t n) {
     state ^= state << 13, state ^= state >> 17, state ^= state << 5;
@@ -59,7 +60,8 @@ double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& l
   };
   std::vector<uint8_t> taken(s.size(), 0);
   size_t explained = 0;
-  for (int plane = 0; plane < o.planes; ++plane) {
+  for (size_t plane = 0; plane < shares.size(); ++plane) {
+    if (plane > 0) shares[plane] = shares[plane - 1];
     std::vector<size_t> free;  // samples no earlier plane explains
     for (size_t i = 0; i < s.size(); ++i)
       if (!taken[i]) free.push_back(i);
@@ -80,9 +82,16 @@ double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& l
     if (best == 0) break;
     for (size_t i : free) taken[i] = OnPlane(s[i], best_plane);
     explained += best;
+    shares[plane] = static_cast<double>(explained) / static_cast<double>(s.size());
   }
-  const size_t best = explained;
-  return static_cast<double>(best) / static_cast<double>(s.size());
+  for (size_t k = 1; k < shares.size(); ++k) shares[k] = std::max(shares[k], shares[k - 1]);
+  return shares;
+}
+
+double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
+                          int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
+                          const PlanarityOptions& o) {
+  return PlaneShares(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o).back();
 }
 
 }  // namespace depthcap

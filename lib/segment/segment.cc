@@ -51,33 +51,51 @@ double BoxFill(const Region& r) {
 
 struct Pick {
   int region = -1;        // index into the labels' regions; -1 = none
-  double plane_share = 0; // its DominantPlaneShare
+  double plane_share = 0; // its DominantPlaneShare (one plane)
 };
 
+// How much a region looks like furniture (about 0..1; lower = more like a person):
+// the largest of its box fill, its one-plane share and its two-plane share less
+// second_plane_allowance_. People leave much of their bounding box empty and no one
+// or two planes explain them; boxes, cabinets and doors (a front and a side or top
+// face, or two boxes side by side) fail at least one of these.
+double FurnitureLikeness(const Region& reg, const std::vector<double>& shares, const SegmenterOptions& o) {
+  double f = std::max(BoxFill(reg), shares[0]);
+  if (shares.size() > 1) f = std::max(f, shares[1] - o.second_plane_allowance);
+  return f;
+}
+
+// Whether region r passes the hard checks for a person; fills *score with its
+// FurnitureLikeness.
 bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const DepthFrame& frame,
-                const SegmenterOptions& o, double* plane_share) {
+                const SegmenterOptions& o, Pick* pick, double* score) {
   if (reg.pixel_count < o.min_person_pixels) return false;
   if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
   if (BoxFill(reg) > o.max_box_fill) return false;                      // a rectangle: furniture
   if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
-  *plane_share = DominantPlaneShare(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
-                                    reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
-  return *plane_share <= o.max_plane_share;                             // a flat face
+  const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u,
+                                                 reg.min_v, reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
+  if (shares[0] > o.max_plane_share) return false;                      // a flat face
+  *pick = {static_cast<int>(r), shares[0]};
+  *score = FurnitureLikeness(reg, shares, o);
+  return true;
 }
 
-// The largest person-like region; regions cut by the image's left or right border
-// (furniture often is, people rarely are) only when no other region qualifies.
+// The least furniture-like person-like region; regions cut by the image's left or
+// right border (furniture often is, people rarely are) only when no other region
+// qualifies.
 Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
   Pick best[2];  // [0] inside the image, [1] cut by a side border
-  size_t best_count[2] = {0, 0};
+  double best_score[2] = {0, 0};
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& reg = labels.regions[r];
     const int tier = reg.min_u == 0 || reg.max_u == frame.width - 1 ? 1 : 0;
-    if (reg.pixel_count <= best_count[tier]) continue;
-    double share = 0;
-    if (!PersonLike(reg, labels, r, frame, o, &share)) continue;
-    best[tier] = {static_cast<int>(r), share};
-    best_count[tier] = reg.pixel_count;
+    Pick pick;
+    double score = 0;
+    if (!PersonLike(reg, labels, r, frame, o, &pick, &score)) continue;
+    if (best[tier].region >= 0 && score >= best_score[tier]) continue;
+    best[tier] = pick;
+    best_score[tier] = score;
   }
   return best[0].region >= 0 ? best[0] : best[1];
 }

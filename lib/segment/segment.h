@@ -53,7 +53,10 @@ struct SegmenterOptions {
   double min_person_height_mm = 600;   // bounding-box height at the mean depth
   double max_plane_share = 0.8;        // regions one plane explains more of are flat
                                        // faces (furniture, doors), not people
-  PlanarityOptions planarity;
+  PlanarityOptions planarity{.planes = 2};  // the first plane for max_plane_share,
+                                            // both for the furniture likeness
+  double second_plane_allowance = 0.15;  // two planes explain this much more of a
+                                         // person than one (arms, legs, torso)
   double max_box_fill = 0.78;          // regions filling more of their bounding box are
                                        // rectangles (furniture), not people
   // Eq. (1) and its validity check.
