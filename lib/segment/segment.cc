@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
+
 #include "lib/segment/planarity.h"
 
 namespace depthcap {
@@ -121,6 +123,61 @@ std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const S
   return keep;
 }
 
+// Where each region meets the kept regions: pixels with a kept pixel within the
+// gap radius, and the mean depth step (kept depth - own depth, mm; > 0 = in front).
+struct Contact {
+  size_t pixels = 0;
+  double step_sum_mm = 0;
+};
+
+// Adds the regions that touch the kept ones from in front (hands and forearms held
+// toward the camera, split off by their depth step or by a shadow or hole band up to
+// the gap radius wide): at most satellite_max_share of the person's size, at most
+// satellite_max_extent_mm across, and on average from 0 to satellite_nearer_mm
+// nearer than the nearest kept pixel within the gap radius. Furniture in front of a
+// person is larger or farther in front; walls and furniture behind are not in front.
+// Returns whether any region was added.
+bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, int person, const SegmenterOptions& o,
+                     std::vector<bool>* keep) {
+  const int gap = static_cast<int>(o.satellite_gap_fraction * frame.width + 0.5);
+  if (gap <= 0) return false;
+  const Region& p = labels.regions[static_cast<size_t>(person)];
+  const int u0 = std::max(0, p.min_u - gap), v0 = std::max(0, p.min_v - gap);
+  const int u1 = std::min(frame.width - 1, p.max_u + gap), v1 = std::min(frame.height - 1, p.max_v + gap);
+  // Nearest kept depth within the gap radius (a min filter; 65535 = none).
+  cv::Mat nearest(v1 - v0 + 1, u1 - u0 + 1, CV_16U);
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const int32_t l = labels.label[frame.index(u, v)];
+      const bool kept = l >= 0 && (*keep)[static_cast<size_t>(l)];
+      nearest.at<uint16_t>(v - v0, u - u0) = kept && frame.at(u, v) ? frame.at(u, v) : uint16_t{65535};
+    }
+  cv::erode(nearest, nearest, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * gap + 1, 2 * gap + 1)));
+  std::vector<Contact> contact(labels.regions.size());
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const int32_t l = labels.label[frame.index(u, v)];
+      const uint16_t near = nearest.at<uint16_t>(v - v0, u - u0);
+      if (l < 0 || (*keep)[static_cast<size_t>(l)] || near == 65535) continue;
+      Contact& c = contact[static_cast<size_t>(l)];
+      ++c.pixels;
+      c.step_sum_mm += static_cast<double>(near) - static_cast<double>(frame.at(u, v));
+    }
+  const double max_pixels = o.satellite_max_share * static_cast<double>(p.pixel_count);
+  bool added = false;
+  for (size_t r = 0; r < labels.regions.size(); ++r) {
+    const Region& s = labels.regions[r];
+    const Contact& c = contact[r];
+    if ((*keep)[r] || c.pixels == 0 || static_cast<double>(s.pixel_count) > max_pixels) continue;
+    const double extent_px = std::max(s.max_u - s.min_u + 1, s.max_v - s.min_v + 1);
+    if (extent_px * s.MeanDepthMm() / frame.intrinsics.fx > o.satellite_max_extent_mm) continue;
+    const double step = c.step_sum_mm / static_cast<double>(c.pixels);
+    (*keep)[r] = step > 0 && step <= o.satellite_nearer_mm;
+    added = added || (*keep)[r];
+  }
+  return added;
+}
+
 uint16_t MedianDepth(const DepthFrame& frame, const Mask& mask) {
   std::vector<uint32_t> h = DepthHistogram(frame, &mask);
   uint64_t total = 0;
@@ -213,7 +270,10 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
     return Status::NotFound("depth frame " + std::to_string(frame.frame_number) +
                             ": no person-sized region (at least " + std::to_string(o.min_person_pixels) +
                             " pixels and " + std::to_string(static_cast<int>(o.min_person_height_mm)) + " mm tall)");
-  const std::vector<bool> keep = WithSatellites(labels, person, o);
+  std::vector<bool> keep = WithSatellites(labels, person, o);
+  // A hand may touch only a forearm piece that itself rejoins: a few rounds.
+  for (int round = 0; round < o.satellite_rounds && AddNearContacts(frame, labels, person, o, &keep); ++round) {
+  }
   seg.mask = Mask(frame.width, frame.height);
   Region r = labels.regions[static_cast<size_t>(person)];
   for (size_t i = 0; i < labels.label.size(); ++i) {

@@ -17,7 +17,8 @@
 //      rectangle (covering at most max_box_fill of its bounding box), not mostly
 //      one flat face (DominantPlaneShare <= max_plane_share) and not
 //      spanning the image from its left to its right border (a wall).
-//   4. Small regions split off from it (a hand behind its own shadow) rejoin it;
+//   4. Small regions split off from it (a hand behind its own shadow, a hand held
+//      toward the camera touching it from in front) rejoin it;
 //      holes inside it of at most max_hole_fraction of the image are filled.
 //
 // Cost: a few passes over the frame, no allocation beyond frame-sized buffers; meant
@@ -75,6 +76,14 @@ struct SegmenterOptions {
   double satellite_max_share = 0.3;
   double satellite_nearer_mm = 500;
   double satellite_farther_mm = 250;
+  // Regions touching the person (or its satellites) from in front rejoin it too (a
+  // hand held toward the camera, cut off by its depth step or a shadow band): within
+  // satellite_gap_fraction of the image width of a kept pixel, at most
+  // satellite_max_share of its size and satellite_max_extent_mm across, and on
+  // average 0 to satellite_nearer_mm nearer than the nearest kept pixel there.
+  double satellite_gap_fraction = 0.025;  // 16 px at 640, 8 px at 320
+  double satellite_max_extent_mm = 600;
+  int satellite_rounds = 3;               // a hand may touch only a rejoined forearm
   // Floor.
   bool remove_floor = true;
   FloorPlane known_floor;                 // used when valid; else searched for
