@@ -23,11 +23,45 @@ double Uniform(uint32_t seed, uint64_t stream, uint64_t index) {
   const uint64_t r = Mix(Mix((static_cast<uint64_t>(seed) << 32) ^ stream) ^ index);
   return static_cast<double>(r >> 11) * (1.0 / 9007199254740992.0);
 }
-double Gaussian(uint32_t seed, uint64_t stream, uint64_t index) {
-  const double u1 = std::max(Uniform(seed, stream, 2 * index), 1e-12);
-  const double u2 = Uniform(seed, stream, 2 * index + 1);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+
+// The sensor model's random numbers: integer-only, so a seed gives the same frame on
+// every platform. A pixel's numbers come from a 32-bit hash of (seed, stream, pixel
+// index) (Chris Wellons' lowbias32 finaliser), so they do not depend on order.
+uint32_t Hash32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7FEB352Du;
+  x ^= x >> 15;
+  x *= 0x846CA68Bu;
+  x ^= x >> 16;
+  return x;
 }
+uint32_t PixelHash(uint32_t stream_key, size_t index) {
+  return Hash32(stream_key ^ (static_cast<uint32_t>(index) * 0x9E3779B1u));
+}
+uint32_t StreamKey(uint32_t seed, uint32_t stream) { return Hash32(Hash32(seed) + stream * 0x85EBCA77u); }
+
+// Standard normal samples in Q12 (4096 = 1), each the sum of 12 uniform 12-bit
+// integers minus their mean (Irwin-Hall: mean 0, variance 1, tails to +-6), drawn by
+// xorshift32 from a fixed seed; a pixel picks one by 12 bits of its hash.
+constexpr int kGaussianBits = 12;
+constexpr size_t kGaussianCount = size_t{1} << kGaussianBits;
+struct GaussianTable {
+  int16_t q12[kGaussianCount];
+};
+constexpr GaussianTable MakeGaussianTable() {
+  GaussianTable t{};
+  uint32_t state = 0x6A09E667u;
+  for (size_t i = 0; i < kGaussianCount; ++i) {
+    int32_t sum = 0;
+    for (int k = 0; k < 12; ++k) {
+      state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+      sum += static_cast<int32_t>(state >> 20);  // 0..4095
+    }
+    t.q12[i] = static_cast<int16_t>(sum - 12 * 2048 + 6);  // sum of (u + 0.5) - 6, in Q12
+  }
+  return t;
+}
+constexpr GaussianTable kGaussian = MakeGaussianTable();
 
 struct Ray {
   double ox, oy, oz;  // world, mm
@@ -72,48 +106,61 @@ uint16_t ToDepth(double t) {
   return static_cast<uint16_t>(std::lround(t));
 }
 
-// Structured-light shadows: the projector sits baseline_mm to the camera's right, so
-// a pixel is unlit when a nearer pixel to its right projects to its left in the
-// projector's image.
-void CastShadows(DepthFrame& f, double baseline_mm) {
-  const double fb = f.intrinsics.fx * baseline_mm;
-  for (int v = 0; v < f.height; ++v) {
-    double lowest = kNoHit;
-    for (int u = f.width - 1; u >= 0; --u) {
-      uint16_t& z = f.at(u, v);
-      if (z == 0) continue;
-      const double up = u - fb / z;
-      if (up > lowest + 0.5) z = 0;
-      else lowest = std::min(lowest, up);
-    }
+// Structured-light shadows on one row: the projector sits baseline_mm to the camera's
+// right, so a pixel is unlit when a nearer pixel to its right projects to its left in
+// the projector's image. `fb` = fx * baseline_mm.
+void CastRowShadows(uint16_t* row, int width, double fb) {
+  double lowest = kNoHit;
+  for (int u = width - 1; u >= 0; --u) {
+    uint16_t& z = row[u];
+    if (z == 0) continue;
+    const double up = u - fb / z;
+    if (up > lowest + 0.5) z = 0;
+    else lowest = std::min(lowest, up);
   }
 }
 
-// Drops, at random, the far pixel of 4-neighbour pairs whose depths differ by > 5%.
-void DropEdges(DepthFrame& f, double rate, uint32_t seed) {
-  if (rate <= 0) return;
-  const DepthFrame src = f;
-  for (int v = 0; v < f.height; ++v) {
-    for (int u = 0; u < f.width; ++u) {
-      const uint16_t z = src.at(u, v);
-      if (z == 0) continue;
-      bool far_side = false;
-      const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-      for (int n = 0; n < 4 && !far_side; ++n) {
-        const int nu = u + du[n], nv = v + dv[n];
-        if (nu < 0 || nv < 0 || nu >= f.width || nv >= f.height) continue;
-        const uint16_t zn = src.at(nu, nv);
-        far_side = zn != 0 && z > zn + zn / 20;
-      }
-      if (far_side && Uniform(seed, 2, f.index(u, v)) < rate) f.at(u, v) = 0;
-    }
-  }
+// Whether z is the far side (> 5% deeper) of a depth edge with neighbour zn.
+bool FarSide(uint16_t z, uint16_t zn) { return zn != 0 && z > zn + zn / 20; }
+
+// The sensor model's per-frame constants, in integers.
+struct NoiseModel {
+  uint32_t dropout_q20 = 0;       // dropout_rate * 2^20
+  uint32_t edge_dropout_q20 = 0;  // edge_dropout_rate * 2^20
+  int64_t sigma_q40 = 0;          // noise_per_m2_mm / 1e6 * 2^40: sigma = this * Z^2 / 2^40 mm
+  int64_t disparity = 0;          // C (mm * disparity units); 0 = no quantisation
+  uint32_t drop_key = 0, edge_key = 0, noise_key = 0;
+};
+
+uint32_t RateQ20(double rate) {
+  return static_cast<uint32_t>(std::clamp(rate, 0.0, 1.0) * 1048576.0 + 0.5);
 }
 
-uint16_t Quantise(double z, double c) {
-  if (c <= 0 || z <= 0) return ToDepth(z);
-  const double steps = std::max(1.0, std::round(c / z));
-  return ToDepth(c / steps);
+NoiseModel MakeNoiseModel(const SensorModel& s, uint32_t seed) {
+  NoiseModel m;
+  m.dropout_q20 = RateQ20(s.dropout_rate);
+  m.edge_dropout_q20 = RateQ20(s.edge_dropout_rate);
+  m.sigma_q40 = static_cast<int64_t>(std::max(0.0, s.noise_per_m2_mm) * (1099511627776.0 / 1e6) + 0.5);
+  m.disparity = s.disparity_constant > 0 ? static_cast<int64_t>(s.disparity_constant + 0.5) : 0;
+  m.drop_key = StreamKey(seed, 1), m.edge_key = StreamKey(seed, 2), m.noise_key = StreamKey(seed, 3);
+  return m;
+}
+
+// z plus Gaussian noise of sigma = sigma_q40 * z^2 / 2^40 mm (table sample g), then
+// quantised to Z = C / round(C / Z); integers only. 0 when the result is not positive.
+uint16_t NoisyDepth(uint16_t z, int32_t g_q12, const NoiseModel& m) {
+  const int64_t z64 = z;
+  const int64_t sigma_q12 = (m.sigma_q40 * z64 * z64 + (int64_t{1} << 27)) >> 28;
+  const int64_t noisy_q12 = (z64 << 12) + ((sigma_q12 * g_q12) >> 12);
+  if (noisy_q12 <= 0) return 0;
+  int64_t out;
+  if (m.disparity > 0) {
+    const int64_t steps = std::max<int64_t>(1, ((m.disparity << 12) + noisy_q12 / 2) / noisy_q12);
+    out = (m.disparity + steps / 2) / steps;
+  } else {
+    out = (noisy_q12 + 2048) >> 12;
+  }
+  return static_cast<uint16_t>(std::min<int64_t>(out, 65535));
 }
 
 }  // namespace
@@ -126,21 +173,44 @@ DepthFrame RenderRoomIdeal(const RoomSpec& room, const Intrinsics& k, int width,
 }
 
 void ApplySensorModel(DepthFrame& f, const SensorModel& s, uint32_t seed, const Mask* measured) {
-  if (s.projector_shadows) CastShadows(f, s.baseline_mm);
-  DropEdges(f, s.edge_dropout_rate, seed);
-  for (size_t i = 0; i < f.depth_mm.size(); ++i) {
-    uint16_t& z = f.depth_mm[i];
-    if (z == 0) continue;
-    if (Uniform(seed, 1, i) < s.dropout_rate) {
-      z = 0;
-      continue;
+  const int w = f.width, h = f.height;
+  if (w <= 0 || h <= 0) return;
+  const NoiseModel m = MakeNoiseModel(s, seed);
+  const double fb = f.intrinsics.fx * s.baseline_mm;
+  const size_t width = static_cast<size_t>(w);
+  // Edge dropout looks at the shadowed but not yet dropped depths of a pixel's four
+  // neighbours: the rows above and here are kept as they were, the row below is
+  // shadowed one step ahead and not yet touched.
+  std::vector<uint16_t> above(width, 0), here(width, 0);
+  if (s.projector_shadows) CastRowShadows(f.depth_mm.data(), w, fb);
+  for (int v = 0; v < h; ++v) {
+    uint16_t* row = f.depth_mm.data() + static_cast<size_t>(v) * width;
+    const uint16_t* below = v + 1 < h ? row + width : nullptr;
+    if (below && s.projector_shadows) CastRowShadows(row + width, w, fb);
+    std::copy(row, row + width, here.begin());
+    for (int u = 0; u < w; ++u) {
+      const uint16_t z = here[static_cast<size_t>(u)];
+      if (z == 0) continue;
+      const size_t i = static_cast<size_t>(v) * width + static_cast<size_t>(u);
+      const uint32_t r = PixelHash(m.drop_key, i);
+      if ((r & 0xFFFFFu) < m.dropout_q20) {
+        row[u] = 0;
+        continue;
+      }
+      if (m.edge_dropout_q20 > 0) {
+        const size_t c = static_cast<size_t>(u);
+        const bool far_side = (u + 1 < w && FarSide(z, here[c + 1])) || (u > 0 && FarSide(z, here[c - 1])) ||
+                              (below && FarSide(z, below[c])) || (v > 0 && FarSide(z, above[c]));
+        if (far_side && (PixelHash(m.edge_key, i) & 0xFFFFFu) < m.edge_dropout_q20) {
+          row[u] = 0;
+          continue;
+        }
+      }
+      uint16_t out = z;
+      if (!measured || !measured->data[i]) out = NoisyDepth(z, kGaussian.q12[r >> (32 - kGaussianBits)], m);
+      row[u] = out < s.min_range_mm || out > s.max_range_mm ? uint16_t{0} : out;
     }
-    if (!measured || !measured->data[i]) {
-      const double zm = z * 0.001;
-      const double noisy = z + s.noise_per_m2_mm * zm * zm * Gaussian(seed, 3, i);
-      z = Quantise(noisy, s.disparity_constant);
-    }
-    if (z < s.min_range_mm || z > s.max_range_mm) z = 0;
+    std::swap(above, here);
   }
 }
 

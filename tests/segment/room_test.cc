@@ -18,19 +18,35 @@ RoomSpec WallOnly(double wall_mm) {
   return room;
 }
 
-// Standard deviation of the depth around `wall_mm` over the central pixels.
-double WallNoise(double wall_mm, uint32_t seed) {
+struct WallStats {
+  double mean_error_mm = 0;  // mean depth - wall
+  double std_mm = 0;         // around the wall
+};
+
+// Depth statistics around a wall `wall_mm` away over the central 160x120 pixels (a
+// wall facing the camera: the pixels' depths are all exactly wall_mm before noise).
+WallStats WallNoise(double wall_mm, uint32_t seed) {
   RoomSpec room = WallOnly(wall_mm);
   room.sensor.disparity_constant = 0;
   room.sensor.dropout_rate = 0;
   const DepthFrame f = RenderRoom(room, Intrinsics::KinectV1(320, 240), 320, 240, seed);
-  double s2 = 0, n = 0;
+  double s1 = 0, s2 = 0, n = 0;
   for (int v = 60; v < 180; ++v)
     for (int u = 80; u < 240; ++u) {
       const double d = f.at(u, v) - wall_mm;
-      s2 += d * d, n += 1;
+      s1 += d, s2 += d * d, n += 1;
     }
-  return std::sqrt(s2 / n);
+  return {s1 / n, std::sqrt(s2 / n)};
+}
+
+// FNV-1a over a frame's depths.
+uint64_t Checksum(const DepthFrame& f) {
+  uint64_t h = 1469598103934665603ull;
+  for (uint16_t z : f.depth_mm) {
+    h = (h ^ (z & 0xFFu)) * 1099511628211ull;
+    h = (h ^ (z >> 8)) * 1099511628211ull;
+  }
+  return h;
 }
 
 TEST_CASE("RenderRoomIdeal puts the wall and the floor where the geometry says", "[synth]") {
@@ -57,9 +73,60 @@ TEST_CASE("RenderRoom is deterministic in its seed", "[synth]") {
 }
 
 TEST_CASE("Depth noise grows with the square of the distance", "[synth]") {
-  const double near = WallNoise(2000, 1), far = WallNoise(4000, 1);
-  CHECK(near == Approx(1.5 * 4).epsilon(0.15));   // sigma = 1.5 mm * (2 m)^2
-  CHECK(far / near == Approx(4.0).epsilon(0.15));
+  // sigma = 1.5 mm * (Z / 1 m)^2, zero mean. 19200 samples: the std's own sampling
+  // error is 0.5%, the rounding to whole mm adds 1/12 mm^2 of variance.
+  const WallStats near = WallNoise(2000, 1), mid = WallNoise(3000, 1), far = WallNoise(4000, 1);
+  CHECK(near.std_mm == Approx(1.5 * 4).epsilon(0.04));
+  CHECK(mid.std_mm == Approx(1.5 * 9).epsilon(0.04));
+  CHECK(far.std_mm == Approx(1.5 * 16).epsilon(0.04));
+  CHECK(far.std_mm / near.std_mm == Approx(4.0).epsilon(0.06));
+  CHECK(std::fabs(near.mean_error_mm) < 0.3);
+  CHECK(std::fabs(far.mean_error_mm) < 1.0);
+  // Another seed draws other samples with the same statistics.
+  const WallStats other = WallNoise(4000, 2);
+  CHECK(other.std_mm == Approx(far.std_mm).epsilon(0.04));
+}
+
+TEST_CASE("Depth noise is Gaussian-shaped: 68% within one sigma, 95% within two", "[synth]") {
+  RoomSpec room = WallOnly(4000);
+  room.sensor.disparity_constant = 0;
+  room.sensor.dropout_rate = 0;
+  const DepthFrame f = RenderRoom(room, Intrinsics::KinectV1(320, 240), 320, 240, 4);
+  const double sigma = 1.5 * 16;
+  double in1 = 0, in2 = 0, in3 = 0, n = 0;
+  for (int v = 20; v < 220; ++v)
+    for (int u = 20; u < 300; ++u) {
+      const double d = std::fabs(f.at(u, v) - 4000.0);
+      in1 += d <= sigma, in2 += d <= 2 * sigma, in3 += d <= 3 * sigma, n += 1;
+    }
+  CHECK(in1 / n == Approx(0.683).margin(0.02));
+  CHECK(in2 / n == Approx(0.954).margin(0.01));
+  CHECK(in3 / n == Approx(0.997).margin(0.003));
+}
+
+TEST_CASE("Random dropouts hit about dropout_rate of the pixels", "[synth]") {
+  RoomSpec room = WallOnly(2500);
+  room.sensor.dropout_rate = 0.02;
+  const DepthFrame f = RenderRoom(room, Intrinsics::KinectV1(320, 240), 320, 240, 6);
+  size_t zeros = 0;
+  for (uint16_t z : f.depth_mm) zeros += z == 0;
+  CHECK(static_cast<double>(zeros) / static_cast<double>(f.depth_mm.size()) == Approx(0.02).margin(0.003));
+}
+
+TEST_CASE("A rendered room is bit-identical on every platform (golden checksum)", "[synth]") {
+  // Integer-only sensor model; pitch 0 keeps the ideal render free of sin/cos.
+  RoomSpec room;
+  room.camera_height_mm = 1100;
+  room.camera_pitch_deg = 0;
+  room.back_wall_mm = 4200;
+  room.boxes.push_back(RoomBox{-600, 2000, 500, 400, 700, 0});
+  room.boxes.push_back(RoomBox{700, 3000, 800, 500, 1500, 0});
+  room.boxes.push_back(RoomBox{0, 2500, 300, 300, 300, 900});
+  const DepthFrame f = RenderRoom(room, Intrinsics::KinectV1(320, 240), 320, 240, 11);
+  size_t zeros = 0;
+  for (uint16_t z : f.depth_mm) zeros += z == 0;
+  CHECK(zeros > 0);  // shadows, edges and dropouts are in the checksum too
+  CHECK(Checksum(f) == 0x8a5b991bc38c5039ull);
 }
 
 TEST_CASE("Quantisation leaves disparity steps that widen with distance", "[synth]") {
