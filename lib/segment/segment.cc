@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
+
 #include "lib/segment/planarity.h"
 
 namespace depthcap {
@@ -51,33 +53,51 @@ double BoxFill(const Region& r) {
 
 struct Pick {
   int region = -1;        // index into the labels' regions; -1 = none
-  double plane_share = 0; // its DominantPlaneShare
+  double plane_share = 0; // its DominantPlaneShare (one plane)
 };
 
+// How much a region looks like furniture (about 0..1; lower = more like a person):
+// the largest of its box fill, its one-plane share and its two-plane share less
+// second_plane_allowance_. People leave much of their bounding box empty and no one
+// or two planes explain them; boxes, cabinets and doors (a front and a side or top
+// face, or two boxes side by side) fail at least one of these.
+double FurnitureLikeness(const Region& reg, const std::vector<double>& shares, const SegmenterOptions& o) {
+  double f = std::max(BoxFill(reg), shares[0]);
+  if (shares.size() > 1) f = std::max(f, shares[1] - o.second_plane_allowance);
+  return f;
+}
+
+// Whether region r passes the hard checks for a person; fills *score with its
+// FurnitureLikeness.
 bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const DepthFrame& frame,
-                const SegmenterOptions& o, double* plane_share) {
+                const SegmenterOptions& o, Pick* pick, double* score) {
   if (reg.pixel_count < o.min_person_pixels) return false;
   if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
   if (BoxFill(reg) > o.max_box_fill) return false;                      // a rectangle: furniture
   if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
-  *plane_share = DominantPlaneShare(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
-                                    reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
-  return *plane_share <= o.max_plane_share;                             // a flat face
+  const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u,
+                                                 reg.min_v, reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
+  if (shares[0] > o.max_plane_share) return false;                      // a flat face
+  *pick = {static_cast<int>(r), shares[0]};
+  *score = FurnitureLikeness(reg, shares, o);
+  return true;
 }
 
-// The largest person-like region; regions cut by the image's left or right border
-// (furniture often is, people rarely are) only when no other region qualifies.
+// The least furniture-like person-like region; regions cut by the image's left or
+// right border (furniture often is, people rarely are) only when no other region
+// qualifies.
 Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
   Pick best[2];  // [0] inside the image, [1] cut by a side border
-  size_t best_count[2] = {0, 0};
+  double best_score[2] = {0, 0};
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& reg = labels.regions[r];
     const int tier = reg.min_u == 0 || reg.max_u == frame.width - 1 ? 1 : 0;
-    if (reg.pixel_count <= best_count[tier]) continue;
-    double share = 0;
-    if (!PersonLike(reg, labels, r, frame, o, &share)) continue;
-    best[tier] = {static_cast<int>(r), share};
-    best_count[tier] = reg.pixel_count;
+    Pick pick;
+    double score = 0;
+    if (!PersonLike(reg, labels, r, frame, o, &pick, &score)) continue;
+    if (best[tier].region >= 0 && score >= best_score[tier]) continue;
+    best[tier] = pick;
+    best_score[tier] = score;
   }
   return best[0].region >= 0 ? best[0] : best[1];
 }
@@ -101,6 +121,61 @@ std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const S
     keep[r] = sz >= z - o.satellite_nearer_mm && sz <= z + o.satellite_farther_mm;
   }
   return keep;
+}
+
+// Where each region meets the kept regions: pixels with a kept pixel within the
+// gap radius, and the mean depth step (kept depth - own depth, mm; > 0 = in front).
+struct Contact {
+  size_t pixels = 0;
+  double step_sum_mm = 0;
+};
+
+// Adds the regions that touch the kept ones from in front (hands and forearms held
+// toward the camera, split off by their depth step or by a shadow or hole band up to
+// the gap radius wide): at most satellite_max_share of the person's size, at most
+// satellite_max_extent_mm across, and on average from 0 to satellite_nearer_mm
+// nearer than the nearest kept pixel within the gap radius. Furniture in front of a
+// person is larger or farther in front; walls and furniture behind are not in front.
+// Returns whether any region was added.
+bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, int person, const SegmenterOptions& o,
+                     std::vector<bool>* keep) {
+  const int gap = static_cast<int>(o.satellite_gap_fraction * frame.width + 0.5);
+  if (gap <= 0) return false;
+  const Region& p = labels.regions[static_cast<size_t>(person)];
+  const int u0 = std::max(0, p.min_u - gap), v0 = std::max(0, p.min_v - gap);
+  const int u1 = std::min(frame.width - 1, p.max_u + gap), v1 = std::min(frame.height - 1, p.max_v + gap);
+  // Nearest kept depth within the gap radius (a min filter; 65535 = none).
+  cv::Mat nearest(v1 - v0 + 1, u1 - u0 + 1, CV_16U);
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const int32_t l = labels.label[frame.index(u, v)];
+      const bool kept = l >= 0 && (*keep)[static_cast<size_t>(l)];
+      nearest.at<uint16_t>(v - v0, u - u0) = kept && frame.at(u, v) ? frame.at(u, v) : uint16_t{65535};
+    }
+  cv::erode(nearest, nearest, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * gap + 1, 2 * gap + 1)));
+  std::vector<Contact> contact(labels.regions.size());
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const int32_t l = labels.label[frame.index(u, v)];
+      const uint16_t near = nearest.at<uint16_t>(v - v0, u - u0);
+      if (l < 0 || (*keep)[static_cast<size_t>(l)] || near == 65535) continue;
+      Contact& c = contact[static_cast<size_t>(l)];
+      ++c.pixels;
+      c.step_sum_mm += static_cast<double>(near) - static_cast<double>(frame.at(u, v));
+    }
+  const double max_pixels = o.satellite_max_share * static_cast<double>(p.pixel_count);
+  bool added = false;
+  for (size_t r = 0; r < labels.regions.size(); ++r) {
+    const Region& s = labels.regions[r];
+    const Contact& c = contact[r];
+    if ((*keep)[r] || c.pixels == 0 || static_cast<double>(s.pixel_count) > max_pixels) continue;
+    const double extent_px = std::max(s.max_u - s.min_u + 1, s.max_v - s.min_v + 1);
+    if (extent_px * s.MeanDepthMm() / frame.intrinsics.fx > o.satellite_max_extent_mm) continue;
+    const double step = c.step_sum_mm / static_cast<double>(c.pixels);
+    (*keep)[r] = step > 0 && step <= o.satellite_nearer_mm;
+    added = added || (*keep)[r];
+  }
+  return added;
 }
 
 uint16_t MedianDepth(const DepthFrame& frame, const Mask& mask) {
@@ -195,7 +270,10 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
     return Status::NotFound("depth frame " + std::to_string(frame.frame_number) +
                             ": no person-sized region (at least " + std::to_string(o.min_person_pixels) +
                             " pixels and " + std::to_string(static_cast<int>(o.min_person_height_mm)) + " mm tall)");
-  const std::vector<bool> keep = WithSatellites(labels, person, o);
+  std::vector<bool> keep = WithSatellites(labels, person, o);
+  // A hand may touch only a forearm piece that itself rejoins: a few rounds.
+  for (int round = 0; round < o.satellite_rounds && AddNearContacts(frame, labels, person, o, &keep); ++round) {
+  }
   seg.mask = Mask(frame.width, frame.height);
   Region r = labels.regions[static_cast<size_t>(person)];
   for (size_t i = 0; i < labels.label.size(); ++i) {
