@@ -23,17 +23,32 @@ function(depthcap_library name)
   set_property(GLOBAL APPEND PROPERTY DEPTHCAP_LIBRARIES ${name})
 endfunction()
 
-# depthcap_test(NAME SOURCES a_test.cc DEPS lib1 lib2)
+# depthcap_test(NAME SOURCES a_test.cc DEPS lib1 lib2 [OPENNI2] [ENVIRONMENT VAR=value])
 # One Catch2 binary per unit; every TEST_CASE becomes a ctest test. Exit code 77 means
 # "skipped" (tests that need ../shared/data use it when the data is absent).
+# OPENNI2: the test runs against the build tree's private OpenNI2 folder (the virtual
+# camera driver and the .oni player, platform/virtualcam/CMakeLists.txt), by run path
+# and by LD_LIBRARY_PATH (also under qemu, where the folder holds the arm64 library).
 function(depthcap_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "OPENNI2" "" "SOURCES;DEPS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   depthcap_target_defaults(${name})
   target_link_libraries(${name} PRIVATE depthcap_test_main ${ARG_DEPS})
-  catch_discover_tests(${name}
-    PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
-    DISCOVERY_TIMEOUT 120)
+  set(environment ${ARG_ENVIRONMENT})
+  if(ARG_OPENNI2)
+    set_target_properties(${name} PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
+    add_dependencies(${name} depthcap_openni2_dir)
+    list(APPEND environment "LD_LIBRARY_PATH=${DEPTHCAP_OPENNI2_DIR}")
+  endif()
+  if(environment)
+    catch_discover_tests(${name}
+      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${environment}"
+      DISCOVERY_TIMEOUT 120)
+  else()
+    catch_discover_tests(${name}
+      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+      DISCOVERY_TIMEOUT 120)
+  endif()
 endfunction()
 
 # Adds every sub-folder of the current folder that has a CMakeLists.txt (the modules

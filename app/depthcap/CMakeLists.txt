@@ -5,3 +5,10 @@ depthcap_target_defaults(depthcap)
 # Every library target of lib/ and platform/ (depthcap_library records them).
 get_property(DEPTHCAP_LIBS GLOBAL PROPERTY DEPTHCAP_LIBRARIES)
 target_link_libraries(depthcap PRIVATE ${DEPTHCAP_LIBS})
+# In the build tree the CLI finds the private OpenNI2 folder (our driver + the .oni
+# player) through its run path, so no LD_LIBRARY_PATH is needed; installed, it uses
+# the system's OpenNI2 and drivers folder (docs/virtual-camera.md).
+if(DEPTHCAP_OPENNI2_DIR)
+  set_target_properties(depthcap PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
+  add_dependencies(depthcap depthcap_openni2_dir)
+endif()

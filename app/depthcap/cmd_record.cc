@@ -1,0 +1,57 @@
+// depthcap record URI OUT.oni (--frames N | --seconds S): a real .oni through
+// openni::Recorder, checked by playing it back.
+#include <cstdio>
+#include <memory>
+
+#include "app/depthcap/args.h"
+#include "app/depthcap/command.h"
+#include "platform/openni/recorder.h"
+#include "platform/term/progress.h"
+
+namespace depthcap::app {
+namespace {
+
+void PrintUsage() {
+  std::printf(
+      "usage: depthcap record URI OUT.oni (--frames N | --seconds S) [--timeout-ms MS]\n\n"
+      "URI: \"\" for the first device, a device URI from 'depthcap devices', an .oni file,\n"
+      "or a virtual camera (depthcap-virtual://...). The file is played back afterwards\n"
+      "and the command fails if it lacks any frame the camera delivered.\n");
+}
+
+int RunRecord(const std::vector<std::string>& args) {
+  ArgParser p("record", args);
+  if (p.HelpRequested()) {
+    PrintUsage();
+    return 0;
+  }
+  RecordRequest request;
+  request.frames = static_cast<int>(p.IntOption("--frames", 0));
+  request.seconds = p.DoubleOption("--seconds", 0);
+  request.timeout_ms = static_cast<int>(p.IntOption("--timeout-ms", 3000));
+  if ((request.frames > 0) == (request.seconds > 0)) p.Error("give exactly one of --frames N or --seconds S (> 0)");
+  const std::vector<std::string> pos = p.Positionals();
+  if (!p.Finish(2, 2)) return 2;
+  request.uri = pos[0];
+  request.output_path = pos[1];
+  std::unique_ptr<Progress> bar;  // made at the first frame, when the total is known
+  Result<RecordReport> report = RecordOni(request, [&](int done, int total) {
+    if (!bar) bar = std::make_unique<Progress>("record", static_cast<size_t>(total));
+    bar->Update(static_cast<size_t>(done), "frames");
+  });
+  if (bar) bar->Finish();
+  if (!report.ok()) {
+    std::fprintf(stderr, "depthcap record: %s\n", report.status().ToString().c_str());
+    return 1;
+  }
+  std::printf("%s: %d frames %dx%d at %.0f fps (requested %d), all %d delivered frames in the file\n",
+              request.output_path.c_str(), report->frames_in_file, report->width, report->height, report->fps,
+              report->frames_requested, report->frames_delivered);
+  return 0;
+}
+
+const CommandRegistration kRecord{"record", "URI OUT.oni (--frames N | --seconds S)",
+                                  "record any OpenNI2 source into an .oni file, no frame lost", RunRecord};
+
+}  // namespace
+}  // namespace depthcap::app

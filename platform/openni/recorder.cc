@@ -1,0 +1,128 @@
+#include "platform/openni/recorder.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include <OpenNI.h>
+
+#include "platform/openni/frame_source.h"
+#include "platform/openni/oni_status.h"
+
+namespace depthcap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kRecorderStartLimit = std::chrono::seconds(5);
+constexpr auto kPoll = std::chrono::milliseconds(5);
+
+class FrameCounter : public openni::VideoStream::NewFrameListener {
+ public:
+  void onNewFrame(openni::VideoStream&) override { count_.fetch_add(1); }
+  int count() const { return count_.load(); }
+
+ private:
+  std::atomic<int> count_{0};
+};
+
+uintmax_t FileSize(const std::string& path) {
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  return ec ? 0 : size;
+}
+
+// The Recorder's thread writes the file header, then the attached stream's header
+// and properties; once the size stops being just the header the thread runs.
+Status WaitForRecorderThread(const std::string& path, uintmax_t initial) {
+  const auto deadline = Clock::now() + kRecorderStartLimit;
+  while (Clock::now() < deadline) {
+    const uintmax_t now = FileSize(path);
+    if (now > initial && now > 0) {
+      std::this_thread::sleep_for(kPoll * 4);  // let it finish the property records
+      return Status::Ok();
+    }
+    std::this_thread::sleep_for(kPoll);
+  }
+  return Status::IOError(path + ": the OpenNI2 recorder did not start within 5 s");
+}
+
+Result<int> CountFramesInFile(const std::string& path, int timeout_ms) {
+  FrameSourceOptions options;
+  options.timeout_ms = timeout_ms;
+  Result<std::unique_ptr<OpenNiFrameSource>> player = OpenNiFrameSource::Open(path, options);
+  if (!player.ok()) return player.status();
+  int expected_index = 0, count = 0;
+  while (!(*player)->finished()) {
+    Result<DepthFrame> frame = (*player)->Next();
+    if (!frame.ok()) return (*player)->finished() ? Result<int>(count) : Result<int>(frame.status());
+    if (count > 0 && static_cast<int>(frame->frame_number) != expected_index) {
+      return Status::Corruption(path + ": frame " + std::to_string(expected_index) + " missing in playback");
+    }
+    expected_index = static_cast<int>(frame->frame_number) + 1;
+    ++count;
+  }
+  return count;
+}
+
+int TargetFrames(const RecordRequest& r, double fps) {
+  if (r.frames > 0) return r.frames;
+  return std::max(1, static_cast<int>(std::lround(r.seconds * fps)));
+}
+
+Status RunRecorder(const RecordRequest& r, OpenNiFrameSource& source, RecordReport& report,
+                   const std::function<void(int, int)>& progress) {
+  openni::Recorder recorder;
+  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.create(r.output_path.c_str()), r.output_path + ": create recorder"));
+  const uintmax_t header_size = FileSize(r.output_path);
+  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.attach(source.stream(), false), r.output_path + ": attach stream"));
+  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.start(), r.output_path + ": start recorder"));
+  Status status = WaitForRecorderThread(r.output_path, header_size);
+  FrameCounter counter;
+  source.stream().addNewFrameListener(&counter);
+  if (status.ok()) status = source.Start();
+  const auto deadline = [&] { return Clock::now() + std::chrono::milliseconds(r.timeout_ms); };
+  auto give_up = deadline();
+  int seen = 0;
+  while (status.ok() && counter.count() < report.frames_requested) {
+    if (counter.count() > seen) seen = counter.count(), give_up = deadline();
+    if (Clock::now() > give_up) status = Status::IOError(r.uri + ": no frame within " + std::to_string(r.timeout_ms) + " ms");
+    if (progress) progress(seen, report.frames_requested);
+    std::this_thread::sleep_for(kPoll);
+  }
+  source.Stop();  // no frame after this one: all delivered frames are in the Recorder's queue
+  source.stream().removeNewFrameListener(&counter);
+  report.frames_delivered = counter.count();
+  recorder.stop();
+  recorder.destroy();  // writes what is queued, then closes the file
+  return status;
+}
+
+}  // namespace
+
+Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(int, int)>& progress) {
+  if (r.frames <= 0 && !(r.seconds > 0)) return Status::InvalidArgument("record: give a frame count or seconds > 0");
+  RecordReport report;
+  {
+    Result<std::unique_ptr<OpenNiFrameSource>> source = OpenNiFrameSource::Open(r.uri);
+    if (!source.ok()) return source.status();
+    report.fps = (*source)->info().fps;
+    report.width = (*source)->info().width;
+    report.height = (*source)->info().height;
+    report.frames_requested = TargetFrames(r, report.fps);
+    std::error_code ec;
+    std::filesystem::remove(r.output_path, ec);
+    DEPTHCAP_RETURN_IF_ERROR(RunRecorder(r, **source, report, progress));
+  }
+  Result<int> in_file = CountFramesInFile(r.output_path, r.timeout_ms);
+  if (!in_file.ok()) return in_file.status().WithContext("verifying " + r.output_path);
+  report.frames_in_file = *in_file;
+  if (report.frames_in_file != report.frames_delivered) {
+    return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) + " frames, the camera delivered " +
+                              std::to_string(report.frames_delivered));
+  }
+  return report;
+}
+
+}  // namespace depthcap

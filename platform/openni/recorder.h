@@ -1,0 +1,43 @@
+// Recording any OpenNI2 source into an .oni file with openni::Recorder, losing no
+// frame, and proving it by playing the file back.
+//
+// Order (the Recorder starts asynchronously and drops frames that arrive before its
+// thread runs): open the source, attach the stream, start the Recorder, wait until
+// its thread has written the stream's header into the file, only then start the
+// stream. Every frame the stream delivers is counted by a listener; the recording
+// stops once `frames` (or `seconds` worth of) frames have been delivered; then the
+// file is played back stepped and must hold every delivered frame, in order.
+// Thread-safety: one call at a time per output file.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "lib/core/status.h"
+
+namespace depthcap {
+
+struct RecordRequest {
+  std::string uri;          // anything OpenNiFrameSource opens ("" = the first device)
+  std::string output_path;  // the .oni to write (replaced if it exists)
+  int frames = 0;           // stop after this many frames, or
+  double seconds = 0;       // after this many seconds at the stream's rate
+  int timeout_ms = 3000;    // longest wait for one frame
+};
+
+struct RecordReport {
+  int frames_requested = 0;
+  int frames_delivered = 0;  // by the stream while the Recorder ran
+  int frames_in_file = 0;    // found by playing the file back
+  double fps = 0;
+  int width = 0, height = 0;
+};
+
+// `progress(done, total)` is called from the calling thread as frames arrive (may be
+// empty). Errors: the source's (see frame_source.h); IOError if the file cannot be
+// written; Corruption naming the counts when the file lacks frames.
+Result<RecordReport> RecordOni(const RecordRequest& request,
+                               const std::function<void(int done, int total)>& progress = {});
+
+}  // namespace depthcap

@@ -1,0 +1,80 @@
+// The synthetic performer (procedural or BVH motions) as a FrameProvider.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "lib/performer/bvh_motion.h"
+#include "lib/performer/render.h"
+#include "platform/virtualcam/providers.h"
+
+namespace depthcap::virtualcam {
+namespace {
+
+constexpr double kPerformerFps = 30.0;
+
+class PerformerProvider : public FrameProvider {
+ public:
+  PerformerProvider(Motion motion, const VirtualCameraSpec& spec, std::string description)
+      : motion_(std::move(motion)),
+        renderer_(RandomRoom(spec.seed, 0, spec.distance_mm), spec.width, spec.height),
+        width_(spec.width),
+        height_(spec.height),
+        placement_{0, spec.distance_mm, 0},
+        seed_(spec.seed),
+        fps_(spec.fps > 0 ? spec.fps : kPerformerFps),
+        count_(static_cast<size_t>(std::max(1.0, std::round(motion_.duration_s * fps_)))),
+        description_(std::move(description)) {}
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  double fps() const override { return fps_; }
+  size_t frame_count() const override { return count_; }
+  const Intrinsics& intrinsics() const override { return renderer_.intrinsics(); }
+  std::string description() const override { return description_; }
+  DepthFrame Frame(size_t i) const override {
+    const Pose pose = SampleMotion(motion_, static_cast<double>(i) / fps_);
+    return renderer_.Render(motion_.body, pose, placement_, FrameSeed(seed_, i)).frame;
+  }
+
+ private:
+  Motion motion_;
+  PerformerRenderer renderer_;
+  int width_, height_;
+  Placement placement_;
+  uint32_t seed_;
+  double fps_;
+  size_t count_;
+  std::string description_;
+};
+
+Result<Motion> MotionFor(const VirtualCameraSpec& spec) {
+  if (spec.kind == SourceKind::kSynthetic) {
+    Result<Motion> motion = ProceduralMotion(spec.motion);
+    if (motion.ok()) motion->body.height_mm = spec.performer_height_mm;
+    return motion;
+  }
+  Result<BvhClip> clip = ReadBvhFile(spec.path);
+  if (!clip.ok()) return clip.status();
+  BvhImportOptions options;
+  options.height_mm = spec.performer_height_mm;
+  options.keep_travel = true;
+  return MotionFromBvh(*clip, options);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<FrameProvider>> OpenPerformerProvider(const VirtualCameraSpec& spec) {
+  Result<Motion> motion = MotionFor(spec);
+  if (!motion.ok()) return motion.status();
+  if (motion->duration_s <= 0) return Status::InvalidArgument("motion '" + motion->name + "' has no duration");
+  const std::string name = spec.kind == SourceKind::kSynthetic
+                               ? "synthetic " + spec.motion
+                               : "bvh " + std::filesystem::path(spec.path).filename().string();
+  return std::unique_ptr<FrameProvider>(new PerformerProvider(std::move(*motion), spec, name));
+}
+
+Result<std::unique_ptr<FrameProvider>> OpenFrameProvider(const VirtualCameraSpec& spec) {
+  if (spec.kind == SourceKind::kSynthetic || spec.kind == SourceKind::kBvh) return OpenPerformerProvider(spec);
+  return OpenRecordingProvider(spec);
+}
+
+}  // namespace depthcap::virtualcam
