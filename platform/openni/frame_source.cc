@@ -49,7 +49,13 @@ Status SetUpPlayback(OpenNiFrameSource::Impl& s) {
   s.info.is_file = true;
   const float speed = s.options.playback == OniPlayback::kStepped ? -1.0f : 1.0f;
   DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(playback->setSpeed(speed), s.info.uri + ": set playback speed"));
-  return FromOpenNi(playback->setRepeatEnabled(s.options.repeat), s.info.uri + ": set playback repeat");
+  DEPTHCAP_RETURN_IF_ERROR(
+      FromOpenNi(playback->setRepeatEnabled(s.options.repeat), s.info.uri + ": set playback repeat"));
+  // The player starts at open, at speed 1: a short file can reach its end before the
+  // speed above takes effect. Rewind so every frame is played from here.
+  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(playback->seek(s.stream, 1), s.info.uri + ": rewind"));
+  s.info.frame_count = s.options.repeat ? 0 : std::max(playback->getNumberOfFrames(s.stream), 0);
+  return Status::Ok();
 }
 
 Status DescribeStream(OpenNiFrameSource::Impl& s) {
@@ -65,9 +71,9 @@ Status DescribeStream(OpenNiFrameSource::Impl& s) {
   s.intrinsics = FromFieldOfView(s.info.width, s.info.height, s.stream.getHorizontalFieldOfView(),
                                  s.stream.getVerticalFieldOfView());
   int frames = 0;
-  if (s.stream.isPropertySupported(openni::STREAM_PROPERTY_NUMBER_OF_FRAMES) &&
+  if (!s.info.is_file && s.stream.isPropertySupported(openni::STREAM_PROPERTY_NUMBER_OF_FRAMES) &&
       s.stream.getProperty(openni::STREAM_PROPERTY_NUMBER_OF_FRAMES, &frames) == openni::STATUS_OK) {
-    s.info.frame_count = (s.info.is_file && s.options.repeat) ? 0 : std::max(frames, 0);
+    s.info.frame_count = std::max(frames, 0);  // the virtual camera with loop=0
   }
   return Status::Ok();
 }
@@ -85,9 +91,9 @@ Status OpenDevice(OpenNiFrameSource::Impl& s, const std::string& uri) {
   s.info.uri = d.getUri();
   s.info.name = d.getName();
   s.info.vendor = d.getVendor();
-  DEPTHCAP_RETURN_IF_ERROR(SetUpPlayback(s));
   if (!s.device.hasSensor(openni::SENSOR_DEPTH)) return Status::NotSupported(label + ": has no depth sensor");
   DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(s.stream.create(s.device, openni::SENSOR_DEPTH), label + ": depth stream"));
+  DEPTHCAP_RETURN_IF_ERROR(SetUpPlayback(s));  // the player applies speed and repeat to existing streams
   return DescribeStream(s);
 }
 

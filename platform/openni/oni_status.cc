@@ -9,7 +9,7 @@ Status FromOpenNi(int oni_status, const std::string& what) {
   if (status == openni::STATUS_OK) return Status::Ok();
   std::string detail = openni::OpenNI::getExtendedError();
   while (!detail.empty() && (detail.back() == '\n' || detail.back() == ' ')) detail.pop_back();
-  for (char& c : detail) c = c == '\n' ? ' ' : c;
+  for (char& c : detail) c = (c == '\n' || c == '\t') ? ' ' : c;
   const std::string message = what + (detail.empty() ? "" : ": " + detail);
   switch (status) {
     case openni::STATUS_NO_DEVICE: return Status::NotFound(message);

@@ -10,6 +10,7 @@
 
 #include "platform/openni/frame_source.h"
 #include "platform/openni/oni_status.h"
+#include "platform/openni/runtime.h"
 
 namespace depthcap {
 namespace {
@@ -103,9 +104,14 @@ Status RunRecorder(const RecordRequest& r, OpenNiFrameSource& source, RecordRepo
 
 Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(int, int)>& progress) {
   if (r.frames <= 0 && !(r.seconds > 0)) return Status::InvalidArgument("record: give a frame count or seconds > 0");
+  OpenNiRuntime runtime;  // one OpenNI2 session for recording and verifying
+  DEPTHCAP_RETURN_IF_ERROR(runtime.status());
   RecordReport report;
   {
-    Result<std::unique_ptr<OpenNiFrameSource>> source = OpenNiFrameSource::Open(r.uri);
+    FrameSourceOptions live;  // an .oni source plays in real time: nobody steps it
+    live.playback = OniPlayback::kRealTime;
+    live.timeout_ms = r.timeout_ms;
+    Result<std::unique_ptr<OpenNiFrameSource>> source = OpenNiFrameSource::Open(r.uri, live);
     if (!source.ok()) return source.status();
     report.fps = (*source)->info().fps;
     report.width = (*source)->info().width;

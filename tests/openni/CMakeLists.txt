@@ -1,0 +1,10 @@
+# OpenNI2 tests: the virtual camera driver, the frame source, the recorder. They run
+# against the build tree's private OpenNI2 folder (natively and under qemu).
+depthcap_test(virtualcam_uri_test
+  SOURCES uri_test.cc
+  DEPS depthcap_virtualcam)
+
+depthcap_test(openni_test
+  SOURCES test_recordings.cc frame_source_test.cc recorder_test.cc errors_test.cc real_data_test.cc
+  DEPS depthcap_openni depthcap_virtualcam depthcap_io depthcap_test_io dep::openni2
+  OPENNI2)
