@@ -22,6 +22,11 @@ struct OpenNiFrameSource::Impl {
   int frames_read = 0;
 
   ~Impl() {
+    // Pause a player first: closing it while its real-time thread runs crashed
+    // libOniFile now and then (about 1 run in 8 of the real-time playback test).
+    if (openni::PlaybackControl* playback = info.is_file ? device.getPlaybackControl() : nullptr) {
+      playback->setSpeed(-1.0f);
+    }
     stream.stop();
     stream.destroy();
     device.close();
@@ -51,9 +56,6 @@ Status SetUpPlayback(OpenNiFrameSource::Impl& s) {
   DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(playback->setSpeed(speed), s.info.uri + ": set playback speed"));
   DEPTHCAP_RETURN_IF_ERROR(
       FromOpenNi(playback->setRepeatEnabled(s.options.repeat), s.info.uri + ": set playback repeat"));
-  // The player starts at open, at speed 1: a short file can reach its end before the
-  // speed above takes effect. Rewind so every frame is played from here.
-  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(playback->seek(s.stream, 1), s.info.uri + ": rewind"));
   s.info.frame_count = s.options.repeat ? 0 : std::max(playback->getNumberOfFrames(s.stream), 0);
   return Status::Ok();
 }
@@ -91,6 +93,12 @@ Status OpenDevice(OpenNiFrameSource::Impl& s, const std::string& uri) {
   s.info.uri = d.getUri();
   s.info.name = d.getName();
   s.info.vendor = d.getVendor();
+  // The player starts at open, at speed 1: set the speed at once so a short file
+  // cannot reach its end before anyone reads (SetUpPlayback sets it again for the
+  // stream). PlaybackControl::seek is not used: it blocks in the player.
+  if (openni::PlaybackControl* playback = s.device.getPlaybackControl()) {
+    playback->setSpeed(s.options.playback == OniPlayback::kStepped ? -1.0f : 1.0f);
+  }
   if (!s.device.hasSensor(openni::SENSOR_DEPTH)) return Status::NotSupported(label + ": has no depth sensor");
   DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(s.stream.create(s.device, openni::SENSOR_DEPTH), label + ": depth stream"));
   DEPTHCAP_RETURN_IF_ERROR(SetUpPlayback(s));  // the player applies speed and repeat to existing streams
