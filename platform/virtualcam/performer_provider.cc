@@ -14,7 +14,7 @@ constexpr double kPerformerFps = 30.0;
 
 class PerformerProvider : public FrameProvider {
  public:
-  PerformerProvider(Motion motion, const VirtualCameraSpec& spec, std::string description)
+  PerformerProvider(MotionClip motion, const VirtualCameraSpec& spec, std::string description)
       : motion_(std::move(motion)),
         renderer_(RandomRoom(spec.seed, 0, spec.distance_mm), spec.width, spec.height),
         width_(spec.width),
@@ -36,7 +36,7 @@ class PerformerProvider : public FrameProvider {
   }
 
  private:
-  Motion motion_;
+  MotionClip motion_;
   PerformerRenderer renderer_;
   int width_, height_;
   Placement placement_;
@@ -46,9 +46,9 @@ class PerformerProvider : public FrameProvider {
   std::string description_;
 };
 
-Result<Motion> MotionFor(const VirtualCameraSpec& spec) {
+Result<MotionClip> MotionFor(const VirtualCameraSpec& spec) {
   if (spec.kind == SourceKind::kSynthetic) {
-    Result<Motion> motion = ProceduralMotion(spec.motion);
+    Result<MotionClip> motion = ProceduralMotion(spec.motion);
     if (motion.ok()) motion->body.height_mm = spec.performer_height_mm;
     return motion;
   }
@@ -63,7 +63,7 @@ Result<Motion> MotionFor(const VirtualCameraSpec& spec) {
 }  // namespace
 
 Result<std::unique_ptr<FrameProvider>> OpenPerformerProvider(const VirtualCameraSpec& spec) {
-  Result<Motion> motion = MotionFor(spec);
+  Result<MotionClip> motion = MotionFor(spec);
   if (!motion.ok()) return motion.status();
   if (motion->duration_s <= 0) return Status::InvalidArgument("motion '" + motion->name + "' has no duration");
   const std::string name = spec.kind == SourceKind::kSynthetic
