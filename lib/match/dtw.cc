@@ -1,0 +1,252 @@
+#include "lib/match/dtw.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace depthcap {
+namespace {
+
+// Squared distance of value v to the interval [lo, hi].
+inline uint64_t BoxTerm(uint16_t v, uint16_t lo, uint16_t hi) {
+  const uint64_t d = v < lo ? static_cast<uint64_t>(lo - v) : v > hi ? static_cast<uint64_t>(v - hi) : 0;
+  return d * d;
+}
+
+// The cell's cost when it is inside the matrix and the band, else kDtwInfinity.
+uint64_t AdmissibleCost(const SequenceView& a, const SequenceView& b, int band, long i, long j) {
+  if (i < 0 || j < 0 || static_cast<size_t>(i) >= a.length || static_cast<size_t>(j) >= b.length) return kDtwInfinity;
+  const ColumnRange r = BandRange(static_cast<size_t>(i), a.length, b.length, band);
+  if (static_cast<size_t>(j) < r.lo || static_cast<size_t>(j) > r.hi) return kDtwInfinity;
+  return FrameCost(a.frame(static_cast<size_t>(i)), b.frame(static_cast<size_t>(j)), a.dim);
+}
+
+void RowRanges(size_t n, size_t m, int band, std::vector<ColumnRange>* out) {
+  out->resize(n);
+  for (size_t i = 0; i < n; ++i) (*out)[i] = BandRange(i, n, m, band);
+}
+
+// The rows whose band holds each column j (a contiguous interval, as row ranges are
+// non-decreasing and cover every column).
+void ColumnRanges(const std::vector<ColumnRange>& rows, size_t m, std::vector<ColumnRange>* out) {
+  out->assign(m, ColumnRange{0, 0});
+  std::vector<bool> seen(m, false);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    for (size_t j = rows[i].lo; j <= rows[i].hi; ++j) {
+      if (!seen[j]) (*out)[j].lo = i;
+      seen[j] = true;
+      (*out)[j].hi = i;
+    }
+  }
+}
+
+// Per-dimension min and max of seq over windows[k] (non-decreasing ends), by
+// monotonic deques: O((windows + seq.length) * dim).
+void Envelope(const SequenceView& seq, const std::vector<ColumnRange>& windows, DtwWorkspace* ws) {
+  const size_t count = windows.size();
+  const size_t dim = seq.dim;
+  ws->lower.resize(count * dim);
+  ws->upper.resize(count * dim);
+  ws->deque_max.resize(seq.length);
+  ws->deque_min.resize(seq.length);
+  for (size_t d = 0; d < dim; ++d) {
+    size_t max_head = 0, max_tail = 0, min_head = 0, min_tail = 0, next = 0;
+    for (size_t k = 0; k < count; ++k) {
+      for (; next <= windows[k].hi; ++next) {
+        const uint16_t v = seq.frame(next)[d];
+        while (max_tail > max_head && seq.frame(ws->deque_max[max_tail - 1])[d] <= v) --max_tail;
+        ws->deque_max[max_tail++] = next;
+        while (min_tail > min_head && seq.frame(ws->deque_min[min_tail - 1])[d] >= v) --min_tail;
+        ws->deque_min[min_tail++] = next;
+      }
+      while (ws->deque_max[max_head] < windows[k].lo) ++max_head;
+      while (ws->deque_min[min_head] < windows[k].lo) ++min_head;
+      ws->upper[k * dim + d] = seq.frame(ws->deque_max[max_head])[d];
+      ws->lower[k * dim + d] = seq.frame(ws->deque_min[min_head])[d];
+    }
+  }
+}
+
+// sum over k of the distance of frames[k] to the envelope box k.
+uint64_t EnvelopeBound(const SequenceView& frames, const DtwWorkspace& ws, std::vector<uint64_t>* per_frame) {
+  uint64_t total = 0;
+  if (per_frame) per_frame->resize(frames.length);
+  for (size_t k = 0; k < frames.length; ++k) {
+    uint64_t term = 0;
+    const uint16_t* f = frames.frame(k);
+    for (size_t d = 0; d < frames.dim; ++d) term += BoxTerm(f[d], ws.lower[k * frames.dim + d], ws.upper[k * frames.dim + d]);
+    if (per_frame) (*per_frame)[k] = term;
+    total = SaturatingAdd(total, term);
+  }
+  return total;
+}
+
+// The DP of PrunedDtw given ws->ranges (row ranges) and ws->rest_lb.
+uint64_t PrunedCore(const SequenceView& a, const SequenceView& b, uint64_t best_so_far, DtwWorkspace* ws,
+                    DtwStats* stats) {
+  const size_t n = a.length, m = b.length;
+  ws->rows.resize(2 * m);
+  uint64_t* prev = ws->rows.data();
+  uint64_t* cur = ws->rows.data() + m;
+  long prev_first = 0, prev_last = -1;       // alive cells of the previous row
+  long prev_lo = 0, prev_hi = -1;            // written cells of the previous row
+  uint64_t cells = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const ColumnRange r = ws->ranges[i];
+    const long start = i == 0 ? static_cast<long>(r.lo) : std::max(static_cast<long>(r.lo), prev_first);
+    long first = -1, last = -1, j = start;
+    uint64_t left = kDtwInfinity;
+    for (; j <= static_cast<long>(r.hi); ++j) {
+      if (j > prev_last + 1 && left == kDtwInfinity && !(i == 0 && j == 0)) break;
+      uint64_t pred = left;
+      if (i == 0 && j == 0) pred = 0;
+      if (j >= prev_lo && j <= prev_hi) pred = std::min(pred, prev[j]);
+      if (j - 1 >= prev_lo && j - 1 <= prev_hi) pred = std::min(pred, prev[j - 1]);
+      uint64_t v = kDtwInfinity;
+      if (pred != kDtwInfinity) {
+        ++cells;
+        v = SaturatingAdd(pred, FrameCost(a.frame(i), b.frame(static_cast<size_t>(j)), a.dim));
+        if (SaturatingAdd(v, ws->rest_lb[i]) >= best_so_far) v = kDtwInfinity;
+      }
+      cur[j] = v;
+      left = v;
+      if (v != kDtwInfinity) {
+        if (first < 0) first = j;
+        last = j;
+      }
+    }
+    if (first < 0) {
+      if (stats) stats->cells += cells;
+      return kDtwInfinity;
+    }
+    std::swap(prev, cur);
+    prev_first = first;
+    prev_last = last;
+    prev_lo = start;
+    prev_hi = j - 1;
+  }
+  if (stats) stats->cells += cells;
+  const long end = static_cast<long>(m) - 1;
+  return end >= prev_lo && end <= prev_hi ? prev[end] : kDtwInfinity;
+}
+
+// ws->ranges and ws->rest_lb for a against b; returns LB_Keogh.
+uint64_t PrepareRows(const SequenceView& a, const SequenceView& b, int band, DtwWorkspace* ws) {
+  std::vector<uint64_t> row_bounds;
+  const uint64_t lb = LbKeogh(a, b, band, ws, &row_bounds);
+  ws->rest_lb.assign(a.length, 0);
+  for (size_t i = a.length - 1; i > 0; --i) ws->rest_lb[i - 1] = SaturatingAdd(ws->rest_lb[i], row_bounds[i]);
+  return lb;
+}
+
+}  // namespace
+
+uint64_t FrameCost(const uint16_t* a, const uint16_t* b, size_t dim) {
+  uint64_t sum = 0;
+  for (size_t d = 0; d < dim; ++d) {
+    const int64_t diff = static_cast<int64_t>(a[d]) - static_cast<int64_t>(b[d]);
+    sum += static_cast<uint64_t>(diff * diff);
+  }
+  return sum;
+}
+
+ColumnRange BandRange(size_t i, size_t n, size_t m, int band) {
+  assert(n >= 1 && m >= 1 && i < n);
+  if (band < 0 || n == 1) return {0, m - 1};
+  const uint64_t n1 = n - 1, m1 = m - 1;
+  const uint64_t radius = std::max<uint64_t>(static_cast<uint64_t>(band), (m1 + 2 * n1 - 1) / (2 * n1));
+  const uint64_t centre = i * m1, reach = radius * n1;
+  const uint64_t lo = centre <= reach ? 0 : (centre - reach + n1 - 1) / n1;
+  const uint64_t hi = std::min<uint64_t>(m1, (centre + reach) / n1);
+  return {static_cast<size_t>(lo), static_cast<size_t>(hi)};
+}
+
+uint64_t FullDtw(const SequenceView& a, const SequenceView& b, int band) {
+  assert(a.dim == b.dim);
+  const size_t n = a.length, m = b.length;
+  if (n == 0 || m == 0) return kDtwInfinity;
+  std::vector<uint64_t> d(n * m, kDtwInfinity);
+  for (size_t i = 0; i < n; ++i) {
+    const ColumnRange r = BandRange(i, n, m, band);
+    for (size_t j = r.lo; j <= r.hi; ++j) {
+      uint64_t pred = i == 0 && j == 0 ? 0 : kDtwInfinity;
+      if (i > 0) pred = std::min(pred, d[(i - 1) * m + j]);
+      if (j > 0) pred = std::min(pred, d[i * m + j - 1]);
+      if (i > 0 && j > 0) pred = std::min(pred, d[(i - 1) * m + j - 1]);
+      d[i * m + j] = SaturatingAdd(pred, FrameCost(a.frame(i), b.frame(j), a.dim));
+    }
+  }
+  return d[n * m - 1];
+}
+
+uint64_t LbKim(const SequenceView& a, const SequenceView& b, int band) {
+  const long n = static_cast<long>(a.length), m = static_cast<long>(b.length);
+  if (n == 0 || m == 0) return kDtwInfinity;
+  uint64_t lb = FrameCost(a.frame(0), b.frame(0), a.dim);
+  if (n == 1 && m == 1) return lb;
+  lb = SaturatingAdd(lb, FrameCost(a.frame(a.length - 1), b.frame(b.length - 1), a.dim));
+  if (n + m <= 6) return lb;
+  // The path's second and second-to-last cells: distinct from each other and the ends.
+  const uint64_t second = std::min({AdmissibleCost(a, b, band, 1, 0), AdmissibleCost(a, b, band, 0, 1),
+                                    AdmissibleCost(a, b, band, 1, 1)});
+  const uint64_t before_last =
+      std::min({AdmissibleCost(a, b, band, n - 2, m - 1), AdmissibleCost(a, b, band, n - 1, m - 2),
+                AdmissibleCost(a, b, band, n - 2, m - 2)});
+  return SaturatingAdd(SaturatingAdd(lb, second), before_last);
+}
+
+uint64_t LbKeogh(const SequenceView& a, const SequenceView& b, int band, DtwWorkspace* ws,
+                 std::vector<uint64_t>* row_bounds) {
+  if (a.length == 0 || b.length == 0) return kDtwInfinity;
+  RowRanges(a.length, b.length, band, &ws->ranges);
+  Envelope(b, ws->ranges, ws);
+  return EnvelopeBound(a, *ws, row_bounds);
+}
+
+uint64_t LbKeoghReverse(const SequenceView& a, const SequenceView& b, int band, DtwWorkspace* ws) {
+  if (a.length == 0 || b.length == 0) return kDtwInfinity;
+  std::vector<ColumnRange> rows, columns;
+  RowRanges(a.length, b.length, band, &rows);
+  ColumnRanges(rows, b.length, &columns);
+  Envelope(a, columns, ws);
+  return EnvelopeBound(b, *ws, nullptr);
+}
+
+uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint64_t best_so_far,
+                   DtwWorkspace* ws, DtwStats* stats) {
+  assert(a.dim == b.dim);
+  if (a.length == 0 || b.length == 0) return kDtwInfinity;
+  PrepareRows(a, b, band, ws);
+  return PrunedCore(a, b, best_so_far, ws, stats);
+}
+
+size_t NearestByDtw(const SequenceView& query, const std::vector<SequenceView>& candidates, int band,
+                    uint64_t* distance, DtwWorkspace* ws, DtwStats* stats) {
+  DtwStats local;
+  DtwStats& s = stats ? *stats : local;
+  uint64_t best = kDtwInfinity;
+  size_t best_index = candidates.size();
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const SequenceView& c = candidates[k];
+    ++s.pairs;
+    if (query.length == 0 || c.length == 0) continue;
+    if (LbKim(query, c, band) >= best) {
+      ++s.pruned_by_kim;
+      continue;
+    }
+    if (LbKeoghReverse(query, c, band, ws) >= best || PrepareRows(query, c, band, ws) >= best) {
+      ++s.pruned_by_keogh;
+      continue;
+    }
+    const uint64_t d = PrunedCore(query, c, best, ws, &s);
+    if (d == kDtwInfinity) {
+      ++s.abandoned;
+      continue;
+    }
+    best = d;
+    best_index = k;
+  }
+  *distance = best;
+  return best_index;
+}
+
+}  // namespace depthcap

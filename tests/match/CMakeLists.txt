@@ -1,0 +1,3 @@
+depthcap_test(match_test
+  SOURCES dtw_test.cc
+  DEPS depthcap_match)

@@ -1,0 +1,224 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "lib/match/dtw.h"
+
+using namespace depthcap;
+
+namespace {
+
+struct Seq {
+  std::vector<uint16_t> values;
+  size_t length = 0;
+  size_t dim = 0;
+  SequenceView view() const { return {values.data(), length, dim}; }
+};
+
+// Random values, either over the full range or a narrow one (many ties).
+Seq RandomSeq(std::mt19937& rng, size_t length, size_t dim, uint16_t max_value) {
+  std::uniform_int_distribution<int> value(0, max_value);
+  Seq s{std::vector<uint16_t>(length * dim), length, dim};
+  for (uint16_t& v : s.values) v = static_cast<uint16_t>(value(rng));
+  return s;
+}
+
+// A smooth random walk: closer to real descriptor sequences than white noise.
+Seq RandomWalk(std::mt19937& rng, size_t length, size_t dim) {
+  std::uniform_int_distribution<int> start(0, 65535), step(-3000, 3000);
+  Seq s{std::vector<uint16_t>(length * dim), length, dim};
+  for (size_t d = 0; d < dim; ++d) {
+    int v = start(rng);
+    for (size_t i = 0; i < length; ++i) {
+      v = std::clamp(v + step(rng), 0, 65535);
+      s.values[i * dim + d] = static_cast<uint16_t>(v);
+    }
+  }
+  return s;
+}
+
+// Minimum over every warping path by plain recursion (tiny sizes only).
+uint64_t PathMinimum(const SequenceView& a, const SequenceView& b, size_t i, size_t j) {
+  const uint64_t c = FrameCost(a.frame(i), b.frame(j), a.dim);
+  if (i == 0 && j == 0) return c;
+  uint64_t best = kDtwInfinity;
+  if (i > 0) best = std::min(best, PathMinimum(a, b, i - 1, j));
+  if (j > 0) best = std::min(best, PathMinimum(a, b, i, j - 1));
+  if (i > 0 && j > 0) best = std::min(best, PathMinimum(a, b, i - 1, j - 1));
+  return c + best;
+}
+
+struct RandomPair {
+  Seq a, b;
+  int band;
+};
+
+RandomPair MakePair(std::mt19937& rng) {
+  std::uniform_int_distribution<int> len(1, 60), dim(1, 6), band(-1, 12), kind(0, 2);
+  const size_t d = static_cast<size_t>(dim(rng));
+  const size_t n = static_cast<size_t>(len(rng)), m = static_cast<size_t>(len(rng));
+  const int k = kind(rng);
+  RandomPair p;
+  if (k == 0) {
+    p.a = RandomSeq(rng, n, d, 65535);
+    p.b = RandomSeq(rng, m, d, 65535);
+  } else if (k == 1) {
+    p.a = RandomSeq(rng, n, d, 3);
+    p.b = RandomSeq(rng, m, d, 3);
+  } else {
+    p.a = RandomWalk(rng, n, d);
+    p.b = RandomWalk(rng, m, d);
+  }
+  p.band = band(rng);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("the oracle is the minimum over every warping path", "[match][dtw]") {
+  std::mt19937 rng(7);
+  for (int t = 0; t < 300; ++t) {
+    const size_t n = 1 + rng() % 5, m = 1 + rng() % 5, d = 1 + rng() % 3;
+    const Seq a = RandomSeq(rng, n, d, 1000), b = RandomSeq(rng, m, d, 1000);
+    REQUIRE(FullDtw(a.view(), b.view()) == PathMinimum(a.view(), b.view(), n - 1, m - 1));
+  }
+}
+
+TEST_CASE("band ranges are non-empty, monotone, connected and hold both corners", "[match][dtw]") {
+  for (size_t n = 1; n <= 40; ++n) {
+    for (size_t m = 1; m <= 40; ++m) {
+      for (int band = -1; band <= 5; ++band) {
+        ColumnRange prev{0, 0};
+        for (size_t i = 0; i < n; ++i) {
+          const ColumnRange r = BandRange(i, n, m, band);
+          REQUIRE(r.lo <= r.hi);
+          REQUIRE(r.hi < m);
+          if (i == 0) REQUIRE(r.lo == 0);
+          if (i == n - 1) REQUIRE(r.hi == m - 1);
+          if (i > 0) {
+            REQUIRE(r.lo >= prev.lo);
+            REQUIRE(r.hi >= prev.hi);
+            REQUIRE(r.lo <= prev.hi + 1);
+          }
+          prev = r;
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("pruned DTW equals the oracle bit for bit on 10^4 random pairs", "[match][dtw]") {
+  std::mt19937 rng(2024);
+  DtwWorkspace ws;
+  DtwStats stats;
+  int abandoned = 0, exact = 0;
+  for (int t = 0; t < 10000; ++t) {
+    const RandomPair p = MakePair(rng);
+    const uint64_t oracle = FullDtw(p.a.view(), p.b.view(), p.band);
+    REQUIRE(PrunedDtw(p.a.view(), p.b.view(), p.band, kDtwInfinity, &ws) == oracle);
+    // Lower bounds never exceed the distance.
+    REQUIRE(LbKim(p.a.view(), p.b.view(), p.band) <= oracle);
+    REQUIRE(LbKeogh(p.a.view(), p.b.view(), p.band, &ws) <= oracle);
+    REQUIRE(LbKeoghReverse(p.a.view(), p.b.view(), p.band, &ws) <= oracle);
+    // Against a best-so-far: exact below it, "no better" at or above it.
+    const uint64_t bsf = oracle == 0 ? 1 : (t % 3 == 0 ? oracle : oracle / 2 + rng() % oracle + 1);
+    const uint64_t pruned = PrunedDtw(p.a.view(), p.b.view(), p.band, bsf, &ws, &stats);
+    if (oracle < bsf) {
+      REQUIRE(pruned == oracle);
+      ++exact;
+    } else {
+      REQUIRE(pruned == kDtwInfinity);
+      ++abandoned;
+    }
+  }
+  CHECK(exact > 1000);
+  CHECK(abandoned > 1000);
+}
+
+TEST_CASE("pruned DTW over a band computes fewer cells than the band holds", "[match][dtw]") {
+  std::mt19937 rng(5);
+  DtwWorkspace ws;
+  const Seq a = RandomWalk(rng, 60, 8), b = RandomWalk(rng, 60, 8);
+  const uint64_t d = FullDtw(a.view(), b.view(), 6);
+  DtwStats all, pruned;
+  PrunedDtw(a.view(), b.view(), 6, kDtwInfinity, &ws, &all);
+  PrunedDtw(a.view(), b.view(), 6, d / 2, &ws, &pruned);
+  CHECK(all.cells == 60 * 13 - 2 * (1 + 2 + 3 + 4 + 5 + 6));  // the whole band
+  CHECK(pruned.cells < all.cells);
+}
+
+TEST_CASE("1-NN by pruned DTW finds the brute-force nearest, lowest index on ties", "[match][dtw]") {
+  std::mt19937 rng(11);
+  DtwWorkspace ws;
+  DtwStats stats;
+  for (int t = 0; t < 300; ++t) {
+    const size_t dim = 1 + rng() % 5;
+    const int band = static_cast<int>(rng() % 8) - 1;
+    std::vector<Seq> db;
+    const size_t count = rng() % 20;
+    for (size_t k = 0; k < count; ++k) db.push_back(RandomWalk(rng, 1 + rng() % 40, dim));
+    if (count > 3) db.push_back(db[1]);  // a duplicate: the earlier one must win
+    std::vector<SequenceView> views;
+    for (const Seq& s : db) views.push_back(s.view());
+    const Seq q = t % 4 == 0 && count > 0 ? db[0] : RandomWalk(rng, 1 + rng() % 40, dim);
+    uint64_t best = kDtwInfinity;
+    size_t best_index = views.size();
+    for (size_t k = 0; k < views.size(); ++k) {
+      const uint64_t d = FullDtw(q.view(), views[k], band);
+      if (d < best) {
+        best = d;
+        best_index = k;
+      }
+    }
+    uint64_t got = 0;
+    REQUIRE(NearestByDtw(q.view(), views, band, &got, &ws, &stats) == best_index);
+    REQUIRE(got == best);
+  }
+  CHECK(stats.pruned_by_kim + stats.pruned_by_keogh + stats.abandoned > 0);
+}
+
+TEST_CASE("an empty database has no nearest sequence", "[match][dtw]") {
+  const std::vector<uint16_t> q{1, 2, 3};
+  DtwWorkspace ws;
+  uint64_t d = 0;
+  CHECK(NearestByDtw({q.data(), 3, 1}, {}, kNoBand, &d, &ws) == 0);
+  CHECK(d == kDtwInfinity);
+}
+
+TEST_CASE("degenerate sequences: empty, length 1, equal", "[match][dtw]") {
+  const std::vector<uint16_t> a{10, 20, 30, 40};
+  const std::vector<uint16_t> one{13};
+  DtwWorkspace ws;
+  CHECK(FullDtw({a.data(), 0, 1}, {a.data(), 4, 1}) == kDtwInfinity);
+  CHECK(PrunedDtw({a.data(), 0, 1}, {a.data(), 4, 1}, kNoBand, kDtwInfinity, &ws) == kDtwInfinity);
+  // One frame against four: every cell of the only row is on the path.
+  CHECK(FullDtw({one.data(), 1, 1}, {a.data(), 4, 1}) == 9 + 49 + 289 + 729);
+  CHECK(PrunedDtw({one.data(), 1, 1}, {a.data(), 4, 1}, 0, kDtwInfinity, &ws) == 9 + 49 + 289 + 729);
+  CHECK(FullDtw({one.data(), 1, 1}, {one.data(), 1, 1}) == 0);
+  CHECK(FullDtw({a.data(), 4, 1}, {a.data(), 4, 1}, 0) == 0);
+  CHECK(PrunedDtw({a.data(), 4, 1}, {a.data(), 4, 1}, 0, 1, &ws) == 0);
+  // Two dims, equal: zero, and zero is never "no better" than a best-so-far of 1.
+  CHECK(PrunedDtw({a.data(), 2, 2}, {a.data(), 2, 2}, kNoBand, 1, &ws) == 0);
+}
+
+TEST_CASE("maximum values stay exact; sums saturate instead of wrapping", "[match][dtw]") {
+  const size_t dim = 64;
+  const std::vector<uint16_t> zeros(60 * dim, 0), ones(60 * dim, 65535);
+  const uint64_t cell = dim * 65535ull * 65535ull;
+  DtwWorkspace ws;
+  for (size_t n : {1u, 7u, 60u}) {
+    for (size_t m : {1u, 31u, 60u}) {
+      const SequenceView a{zeros.data(), n, dim}, b{ones.data(), m, dim};
+      const uint64_t expected = std::max(n, m) * cell;  // the shortest path's cell count
+      REQUIRE(FullDtw(a, b) == expected);
+      REQUIRE(FullDtw(a, b, 0) == expected);
+      REQUIRE(PrunedDtw(a, b, 3, kDtwInfinity, &ws) == expected);
+    }
+  }
+  CHECK(SaturatingAdd(kDtwInfinity - 1, 2) == kDtwInfinity);
+  CHECK(SaturatingAdd(kDtwInfinity, 0) == kDtwInfinity);
+  CHECK(SaturatingAdd(1, 2) == 3);
+}
