@@ -250,3 +250,33 @@ size_t NearestByDtw(const SequenceView& query, const std::vector<SequenceView>& 
 }
 
 }  // namespace depthcap
+
+namespace depthcap {
+
+uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size_t* end, DtwWorkspace* ws) {
+  *end = 0;
+  const size_t n = query.length, m = ref.length;
+  if (n == 0 || m == 0) return kDtwInfinity;
+  ws->rows.resize(2 * m);
+  uint64_t* prev = ws->rows.data();
+  uint64_t* cur = ws->rows.data() + m;
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      uint64_t pred = i == 0 ? 0 : prev[j];  // a free start anywhere in the first row
+      if (j > 0) pred = std::min(pred, cur[j - 1]);
+      if (i > 0 && j > 0) pred = std::min(pred, prev[j - 1]);
+      cur[j] = SaturatingAdd(pred, FrameCost(query.frame(i), ref.frame(j), query.dim));
+    }
+    std::swap(prev, cur);
+  }
+  uint64_t best = kDtwInfinity;
+  for (size_t j = 0; j < m; ++j) {
+    if (prev[j] < best || (j == 0 && prev[0] == kDtwInfinity)) {
+      best = prev[j];
+      *end = j;
+    }
+  }
+  return best;
+}
+
+}  // namespace depthcap

@@ -101,3 +101,13 @@ size_t NearestByDtw(const SequenceView& query, const std::vector<SequenceView>& 
                     uint64_t* distance, DtwWorkspace* ws, DtwStats* stats = nullptr);
 
 }  // namespace depthcap
+
+namespace depthcap {
+
+// Subsequence DTW (open begin and end in the reference): the minimum over every
+// reference span [s, e] of FullDtw(query, ref[s..e]) without a band, and in *end the
+// span's last frame (the lowest e on ties). kDtwInfinity (and *end = 0) when either
+// is empty. O(n m dim) time, O(m) memory in `ws`.
+uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size_t* end, DtwWorkspace* ws);
+
+}  // namespace depthcap

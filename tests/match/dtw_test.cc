@@ -222,3 +222,29 @@ TEST_CASE("maximum values stay exact; sums saturate instead of wrapping", "[matc
   CHECK(SaturatingAdd(kDtwInfinity, 0) == kDtwInfinity);
   CHECK(SaturatingAdd(1, 2) == 3);
 }
+
+TEST_CASE("subsequence DTW is the best span of the reference", "[match][dtw]") {
+  std::mt19937 rng(17);
+  DtwWorkspace ws;
+  for (int t = 0; t < 400; ++t) {
+    const size_t dim = 1 + rng() % 3;
+    const Seq q = RandomWalk(rng, 1 + rng() % 8, dim), r = RandomWalk(rng, 1 + rng() % 25, dim);
+    uint64_t best = kDtwInfinity;
+    size_t best_end = 0;
+    for (size_t e = 0; e < r.length; ++e) {
+      for (size_t s = 0; s <= e; ++s) {
+        const uint64_t d = FullDtw(q.view(), {r.values.data() + s * dim, e - s + 1, dim});
+        if (d < best) {
+          best = d;
+          best_end = e;
+        }
+      }
+    }
+    size_t end = 99;
+    REQUIRE(SubsequenceDtw(q.view(), r.view(), &end, &ws) == best);
+    REQUIRE(end == best_end);
+  }
+  size_t end = 5;
+  CHECK(SubsequenceDtw({nullptr, 0, 1}, {nullptr, 0, 1}, &end, &ws) == kDtwInfinity);
+  CHECK(end == 0);
+}

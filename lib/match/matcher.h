@@ -1,0 +1,66 @@
+// StreamingMatcher: for every new live frame, the database motion and frame that best
+// explain the recent live frames (the daemon's per-frame matching step).
+//
+// Per pushed frame: the live window is the last `window` frames; the FLANN shortlist
+// of the window (shortlist.h) names candidate motions; subsequence DTW (open begin
+// and end in the motion, dtw.h) of the window against each candidate gives its cost
+// and the motion frame aligned with the newest live frame. Cost per live frame is
+// bounded: window x (sum of shortlisted motion lengths) DTW cells plus window x
+// neighbours index queries (each live frame's neighbours are cached, so only the new
+// frame queries the index).
+//
+// No match: when the best cost per window frame exceeds max_cost_per_frame (0 = no
+// limit), or the database is empty. Confidence in [0, 1]: 1 - best / second-best
+// cost among the other candidate motions.
+//
+// The database and index must outlive the matcher. Thread-safety: one thread.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "lib/match/dtw.h"
+#include "lib/match/feature_database.h"
+#include "lib/match/frame_index.h"
+#include "lib/match/shortlist.h"
+
+namespace depthcap {
+
+struct MatcherParams {
+  size_t window = 8;                // live frames matched together
+  ShortlistParams shortlist;        // max_motions = 0: every motion (no index)
+  uint64_t max_cost_per_frame = 0;  // no-match threshold, squared feature units
+};
+
+struct MatchResult {
+  bool matched = false;
+  uint32_t motion = 0;       // index into the FeatureDatabase's motions
+  uint32_t frame = 0;        // frame within that motion, aligned with the newest live frame
+  uint64_t cost = kDtwInfinity;  // subsequence DTW cost of the window
+  float confidence = 0;      // 0 = a tie with the runner-up, 1 = no runner-up
+};
+
+class StreamingMatcher {
+ public:
+  StreamingMatcher(const FeatureDatabase* db, const FrameIndex* index, const MatcherParams& params);
+  // Adds the newest live frame (db->dim values) and matches the window.
+  MatchResult Push(const uint16_t* features);
+  // Forgets the window (the person left).
+  void Reset();
+  uint64_t cells() const { return cells_; }  // DTW cells computed so far
+
+ private:
+  void Candidates(std::vector<uint32_t>* out);
+
+  const FeatureDatabase* db_;
+  const FrameIndex* index_;
+  MatcherParams params_;
+  std::deque<std::vector<uint16_t>> window_;
+  std::deque<std::vector<uint32_t>> hits_;  // per window frame: its neighbours' motions
+  std::vector<uint16_t> flat_;
+  DtwWorkspace ws_;
+  uint64_t cells_ = 0;
+};
+
+}  // namespace depthcap

@@ -1,0 +1,111 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "lib/match/matcher.h"
+
+using namespace depthcap;
+
+namespace {
+
+FeatureDatabase RandomDatabase(std::mt19937& rng, size_t motions, size_t dim) {
+  FeatureDatabase db;
+  db.dim = dim;
+  std::uniform_int_distribution<int> start(0, 65535), step(-4000, 4000);
+  for (size_t k = 0; k < motions; ++k) {
+    const size_t length = 20 + rng() % 30;
+    std::vector<uint16_t> frames(length * dim);
+    for (size_t d = 0; d < dim; ++d) {
+      int v = start(rng);
+      for (size_t i = 0; i < length; ++i) {
+        v = std::clamp(v + step(rng), 0, 65535);
+        frames[i * dim + d] = static_cast<uint16_t>(v);
+      }
+    }
+    db.AddMotion(frames, length);
+  }
+  return db;
+}
+
+}  // namespace
+
+TEST_CASE("a replayed database motion is found, frame by frame", "[match][matcher]") {
+  std::mt19937 rng(21);
+  const FeatureDatabase db = RandomDatabase(rng, 30, 8);
+  FrameIndex index;
+  index.Build(db.values.data(), db.frame_count(), db.dim);
+  for (size_t max_motions : {0u, 8u}) {
+    MatcherParams params;
+    params.window = 6;
+    params.shortlist.max_motions = max_motions;
+    StreamingMatcher matcher(&db, &index, params);
+    const uint32_t k = 17;
+    const SequenceView motion = db.motion(k);
+    for (size_t i = 0; i < motion.length; ++i) {
+      const MatchResult r = matcher.Push(motion.frame(i));
+      REQUIRE(r.matched);
+      REQUIRE(r.motion == k);
+      REQUIRE(r.frame == i);
+      REQUIRE(r.cost == 0);
+      REQUIRE(r.confidence == Approx(1.0f));
+    }
+    CHECK(matcher.cells() > 0);
+  }
+}
+
+TEST_CASE("the shortlist matcher agrees with the exhaustive one on noisy replays", "[match][matcher]") {
+  std::mt19937 rng(22);
+  const FeatureDatabase db = RandomDatabase(rng, 40, 8);
+  FrameIndex index;
+  index.Build(db.values.data(), db.frame_count(), db.dim);
+  MatcherParams fast, full;
+  fast.shortlist.max_motions = 8;
+  full.shortlist.max_motions = 0;
+  StreamingMatcher a(&db, &index, fast), b(&db, nullptr, full);
+  std::uniform_int_distribution<int> noise(-300, 300);
+  size_t agree = 0, total = 0;
+  for (uint32_t k = 0; k < 40; k += 3) {
+    a.Reset();
+    b.Reset();
+    const SequenceView motion = db.motion(k);
+    for (size_t i = 0; i < motion.length; ++i) {
+      std::vector<uint16_t> live(motion.frame(i), motion.frame(i) + db.dim);
+      for (uint16_t& v : live) v = static_cast<uint16_t>(std::clamp(v + noise(rng), 0, 65535));
+      const MatchResult ra = a.Push(live.data()), rb = b.Push(live.data());
+      REQUIRE(rb.matched);
+      if (ra.motion == rb.motion && ra.frame == rb.frame) {
+        REQUIRE(ra.cost == rb.cost);
+        ++agree;
+      }
+      REQUIRE(ra.cost >= rb.cost);  // the exhaustive search is never worse
+      ++total;
+    }
+  }
+  CHECK(static_cast<double>(agree) / static_cast<double>(total) > 0.95);
+}
+
+TEST_CASE("no match: an empty database, and frames far from every motion", "[match][matcher]") {
+  FeatureDatabase empty;
+  empty.dim = 2;
+  FrameIndex index;
+  StreamingMatcher m(&empty, &index, {});
+  const uint16_t f[2] = {1, 2};
+  CHECK_FALSE(m.Push(f).matched);
+  std::mt19937 rng(23);
+  const FeatureDatabase db = RandomDatabase(rng, 5, 2);
+  index.Build(db.values.data(), db.frame_count(), db.dim);
+  MatcherParams params;
+  params.max_cost_per_frame = 1000;
+  StreamingMatcher strict(&db, &index, params);
+  CHECK(strict.Push(db.frame(3)).matched);  // exact frame: cost 0
+  strict.Reset();
+  const uint16_t far[2] = {static_cast<uint16_t>(db.frame(0)[0] ^ 0x8000), static_cast<uint16_t>(db.frame(0)[1] ^ 0x8000)};
+  uint64_t nearest = kDtwInfinity;
+  for (size_t i = 0; i < db.frame_count(); ++i) nearest = std::min(nearest, FrameCost(far, db.frame(i), 2));
+  REQUIRE(nearest > 1000);  // the flipped top bits put it far from every frame
+  const MatchResult r = strict.Push(far);
+  CHECK_FALSE(r.matched);
+  CHECK(r.cost == nearest);
+}
