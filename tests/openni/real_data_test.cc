@@ -6,12 +6,14 @@
 #include "platform/openni/frame_source.h"
 #include "platform/openni/recorder.h"
 #include "tests/io/mat_writer.h"
+#include "tests/openni/test_recordings.h"
 #include "tests/support/shared_data.h"
 
 namespace depthcap {
 namespace {
 
 TEST_CASE("a real MSR sequence through the virtual camera and an .oni is pixel-identical to lib/io") {
+  testing::SkipStreamingUnderQemu();
   const std::string mat = testing::SharedDataOrSkip("msr-action3d/depth/a01_s01_e01_sdepth.mat");
   Result<DepthSequence> truth = ReadMsrDepth(mat);
   REQUIRE(truth.ok());
