@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "  enroll DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph]\n"
     "  enroll DB --mat FILE --skeleton-file FILE [--name N] [--action A]\n"
     "  enroll DB --synthetic all|MOTION,... [--heights 1600,1750,...] [--seed S] [--skeleton truth|morph]\n"
+    "  enroll DB (--oni FILE | --uri URI) --skeleton morph [--frames N] [--name N] [--action A]\n"
     "  info DB | list DB | verify DB\n"
     "  remove DB UUID|NAME      merge DST SRC      migrate DB\n"
     "  export DB FILE           import DB FILE     snapshot DB OUT\n"

@@ -1,6 +1,7 @@
 // depthcap db enroll: recordings -> motions of a database. Sources: an MSR Action3D
-// folder (--msr), one .mat depth file with its skeleton file, or the synthetic
-// performer's built-in motions (--synthetic). Everything goes into
+// folder (--msr), one .mat depth file with its skeleton file, the synthetic
+// performer's built-in motions (--synthetic), or any OpenNI2 source: an .oni file,
+// the virtual camera or a camera (--oni / --uri, skeletons by --skeleton morph). Everything goes into
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
 #include <chrono>
@@ -17,6 +18,7 @@
 #include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/performer/motion.h"
+#include "platform/openni/enroll_source.h"
 #include "lib/store/write.h"
 #include "platform/term/progress.h"
 
@@ -155,6 +157,9 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   const std::string skeleton_file = p.Option("--skeleton-file", "");
   const std::string name = p.Option("--name", "");
   const std::string synthetic = p.Option("--synthetic", "");
+  const std::string uri_option = p.Option("--uri", "");
+  const std::string oni = p.Option("--oni", "");
+  const long max_frames = p.IntOption("--frames", 0);
   const std::string heights = p.Option("--heights", "1750");
   const long seed = p.IntOption("--seed", 1);
   const std::string action = p.Option("--action", "");
@@ -162,14 +167,28 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   std::set<int> subjects;
   if (!subjects_text.empty() && !ParseSubjects(subjects_text, &subjects)) p.Error("--subjects takes a list like 1,3,5,7");
   if (skeleton_text != "truth" && skeleton_text != "morph") p.Error("--skeleton is truth or morph");
-  if (int(!msr.empty()) + int(!mat.empty()) + int(!synthetic.empty()) != 1) {
-    p.Error("give one of --msr DIR, --mat FILE --skeleton-file FILE, or --synthetic MOTIONS");
+  const std::string uri = oni.empty() ? uri_option : oni;
+  const bool openni_source = !uri.empty();
+  if (int(!msr.empty()) + int(!mat.empty()) + int(!synthetic.empty()) + int(!oni.empty()) +
+          int(!uri_option.empty()) != 1) {
+    p.Error("give one of --msr DIR, --mat FILE --skeleton-file FILE, --synthetic MOTIONS, --oni FILE or --uri URI");
+  }
+  if (openni_source && skeleton_text != "morph") {
+    p.Error("an OpenNI2 source has no ground-truth skeleton: add --skeleton morph");
   }
   if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
   if (!p.Finish(1, 1)) return 2;
   const SkeletonSource skeleton = skeleton_text == "morph" ? SkeletonSource::kMorphological : SkeletonSource::kGroundTruth;
   std::vector<EnrollItem> items;
-  if (!synthetic.empty()) {
+  if (openni_source) {
+    const int limit = static_cast<int>(max_frames);
+    EnrollItem item{[uri, limit] { return OpenOpenNiEnrollmentSource(uri, limit); }, {}, uri};
+    std::string stem = std::filesystem::path(uri).stem().string();
+    item.label.name = name.empty() ? (stem.empty() ? uri : stem) : name;
+    item.label.action = action;
+    item.label.source = uri;
+    items.push_back(item);
+  } else if (!synthetic.empty()) {
     Result<std::vector<EnrollItem>> listed = SyntheticItems(synthetic, heights, static_cast<uint32_t>(seed));
     if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
     items = std::move(*listed);

@@ -3,3 +3,8 @@
 depthcap_library(depthcap_openni
   SOURCES oni_status.cc runtime.cc frame_source.cc recorder.cc
   DEPS depthcap_core dep::openni2 ${CMAKE_DL_LIBS})
+
+# Enrollment from OpenNI2 sources (depthcap db enroll --oni / --uri).
+depthcap_library(depthcap_openni_enroll
+  SOURCES enroll_source.cc
+  DEPS depthcap_openni depthcap_enroll)

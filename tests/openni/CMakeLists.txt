@@ -6,5 +6,6 @@ depthcap_test(virtualcam_uri_test
 
 depthcap_test(openni_test
   SOURCES test_recordings.cc frame_source_test.cc recorder_test.cc errors_test.cc real_data_test.cc
-  DEPS depthcap_openni depthcap_virtualcam depthcap_io depthcap_test_io dep::openni2
+          enroll_source_test.cc
+  DEPS depthcap_openni depthcap_openni_enroll depthcap_virtualcam depthcap_io depthcap_test_io dep::openni2
   OPENNI2)
