@@ -1,4 +1,5 @@
 // depthcap inspect RECORDING --frame N --png OUT.png
+// (RECORDING: an MSR .mat, .u16 frames, an .oni file or a virtual-camera URI)
 //
 // Runs every per-frame stage on one frame of a recording and draws what each did:
 // the depth image, the person's mask (tinted) and outline, the M resampled contour
@@ -17,6 +18,7 @@
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 #include "platform/fs/atomic_file.h"
+#include "platform/openni/oni_recording.h"
 
 namespace depthcap::app {
 namespace {
@@ -85,7 +87,8 @@ int RunInspect(const std::vector<std::string>& args) {
   ArgParser p("inspect", args);
   if (p.HelpRequested()) {
     std::printf("usage: depthcap inspect RECORDING [--frame N] [--png OUT.png]\n"
-                "  RECORDING  an MSR .mat sequence, a .u16 frame or a folder of .u16 frames\n"
+                "  RECORDING  an MSR .mat sequence, a .u16 frame, a folder of .u16 frames, an\n"
+                "             OpenNI2 .oni file or a depthcap-virtual:// camera URI\n"
                 "  --frame N  which frame, from 0 (default 0)\n"
                 "  --png F    write the picture to F (default: inspect.png)\n");
     return 0;
@@ -95,7 +98,9 @@ int RunInspect(const std::vector<std::string>& args) {
   if (!p.Finish(1, 1)) return 2;
   const std::string recording = p.Positionals()[0];
 
-  Result<DepthSequence> seq = ReadRecording(recording);
+  Result<DepthSequence> seq = IsOpenNiRecording(recording)
+                                  ? ReadOpenNiRecording(recording, static_cast<int>(frame_index) + 1)
+                                  : ReadRecording(recording);
   if (!seq.ok()) {
     std::fprintf(stderr, "depthcap inspect: %s\n", seq.status().ToString().c_str());
     return 1;
