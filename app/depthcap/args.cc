@@ -1,6 +1,7 @@
 #include "app/depthcap/args.h"
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 
 namespace depthcap::app {
@@ -93,6 +94,22 @@ bool ArgParser::Finish(size_t min_pos, size_t max_pos) {
   if (n > max_pos) Error("too many arguments (see 'depthcap " + command_ + " --help')");
   for (const std::string& e : errors_) std::fprintf(stderr, "depthcap %s: %s\n", command_.c_str(), e.c_str());
   return errors_.empty();
+}
+
+bool ParseNumberList(const std::string& text, int min, int max, std::set<int>* out) {
+  std::set<int> parsed;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < min || v > max) return false;
+    parsed.insert(static_cast<int>(v));
+    start = comma + 1;
+  }
+  out->insert(parsed.begin(), parsed.end());
+  return true;
 }
 
 }  // namespace depthcap::app

@@ -11,6 +11,7 @@
 // by Finish() as "depthcap <command>: ..." on stderr.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,10 @@ class ArgParser {
   std::vector<bool> used_;
   std::vector<std::string> errors_;
 };
+
+// Parses a comma-separated list of whole numbers in [min, max] ("1,3,5,7") into *out;
+// false (and *out unchanged in meaning) on an empty item, a non-number or a value
+// out of range.
+bool ParseNumberList(const std::string& text, int min, int max, std::set<int>* out);
 
 }  // namespace depthcap::app

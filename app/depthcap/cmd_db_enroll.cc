@@ -70,18 +70,6 @@ Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, 
   return items;
 }
 
-bool ParseSubjects(const std::string& text, std::set<int>* out) {
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    char* end = nullptr;
-    const long v = std::strtol(part.c_str(), &end, 10);
-    if (part.empty() || *end != '\0' || v < 1 || v > 99) return false;
-    out->insert(static_cast<int>(v));
-  }
-  return !out->empty();
-}
-
 Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<int>& subjects) {
   Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir);
   if (!seqs.ok()) return seqs.status();
@@ -165,7 +153,7 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   const std::string action = p.Option("--action", "");
   const std::vector<std::string> pos = p.Positionals();
   std::set<int> subjects;
-  if (!subjects_text.empty() && !ParseSubjects(subjects_text, &subjects)) p.Error("--subjects takes a list like 1,3,5,7");
+  if (!subjects_text.empty() && !ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects takes a list like 1,3,5,7");
   if (skeleton_text != "truth" && skeleton_text != "morph") p.Error("--skeleton is truth or morph");
   const std::string uri = oni.empty() ? uri_option : oni;
   const bool openni_source = !uri.empty();

@@ -238,19 +238,6 @@ VariantResult EvaluateVariant(FeatureSet set, const std::vector<const EvalSequen
   return res;
 }
 
-bool ParseSubjects(const std::string& text, std::set<int>* out) {
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      out->insert(std::stoi(item));
-    } catch (...) {
-      return false;
-    }
-  }
-  return !out->empty();
-}
-
 // Plots ---------------------------------------------------------------------------
 
 Rgb Heat(double x) {
@@ -339,7 +326,7 @@ int RunEval(const std::vector<std::string>& args) {
   cfg.fuse.live_weight = static_cast<float>(p.DoubleOption("--fuse", 0.0));
   const long limit = p.IntOption("--limit", 0);
   std::set<int> train_s, test_s;
-  if (!ParseSubjects(train_text, &train_s) || !ParseSubjects(test_text, &test_s)) p.Error("subjects: expected numbers like 1,3,5");
+  if (!ParseNumberList(train_text, 1, 99, &train_s) || !ParseNumberList(test_text, 1, 99, &test_s)) p.Error("subjects: expected numbers like 1,3,5");
   if (data.empty() || report.empty()) p.Error("--data DIR and --report OUTDIR are required");
   FeatureSet chosen = FeatureSet::kPaper;
   if (descriptor == "paper") chosen = FeatureSet::kPaper;

@@ -102,19 +102,6 @@ void PrintTable(const Tally& t) {
               t.frames - t.failed);
 }
 
-bool ParseSubjects(const std::string& text, std::set<int>* out) {
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      out->insert(std::stoi(item));
-    } catch (...) {
-      return false;
-    }
-  }
-  return true;
-}
-
 int RunEvalSkeleton(const std::vector<std::string>& args) {
   ArgParser p("eval-skeleton", args);
   const std::string data = p.Option("--data", "");
@@ -124,7 +111,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   options.joint_depth_offset_mm =
       static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
   std::set<int> subjects;
-  if (!ParseSubjects(subjects_text, &subjects)) p.Error("--subjects: expected numbers like 1,2,3");
+  if (!ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects: expected numbers like 1,2,3");
   if (data.empty()) p.Error("--data DIR is required");
   if (!p.Finish(0, 0)) return 2;
   Result<std::vector<MsrSequence>> listed = ListMsrSequences(data);
