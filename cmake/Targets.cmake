@@ -35,7 +35,11 @@ function(depthcap_test name)
   depthcap_target_defaults(${name})
   target_link_libraries(${name} PRIVATE depthcap_test_main ${ARG_DEPS})
   set(environment ${ARG_ENVIRONMENT})
+  set(serial FALSE)
   if(ARG_OPENNI2)
+    # One OpenNI2 process at a time: Debian's libOniFile player crashed now and then
+    # when two test processes played and recorded at once (never seen serially).
+    set(serial TRUE)
     set_target_properties(${name} PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
     add_dependencies(${name} depthcap_openni2_dir)
     list(APPEND environment "LD_LIBRARY_PATH=${DEPTHCAP_OPENNI2_DIR}")
@@ -46,7 +50,7 @@ function(depthcap_test name)
   endif()
   if(environment)
     catch_discover_tests(${name}
-      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${environment}"
+      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ${serial} ENVIRONMENT "${environment}"
       DISCOVERY_TIMEOUT 120)
   else()
     catch_discover_tests(${name}
