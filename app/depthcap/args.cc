@@ -97,6 +97,7 @@ bool ArgParser::Finish(size_t min_pos, size_t max_pos) {
 }
 
 bool ParseNumberList(const std::string& text, int min, int max, std::set<int>* out) {
+  if (text.empty()) return true;  // no list: nothing chosen
   std::set<int> parsed;
   size_t start = 0;
   while (start <= text.size()) {

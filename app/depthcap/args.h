@@ -44,9 +44,9 @@ class ArgParser {
   std::vector<std::string> errors_;
 };
 
-// Parses a comma-separated list of whole numbers in [min, max] ("1,3,5,7") into *out;
-// false (and *out unchanged in meaning) on an empty item, a non-number or a value
-// out of range.
+// Adds a comma-separated list of whole numbers in [min, max] ("1,3,5,7") to *out.
+// An empty text is an empty list (true). False, with *out unchanged, on an empty
+// item, a non-number or a value out of range.
 bool ParseNumberList(const std::string& text, int min, int max, std::set<int>* out);
 
 }  // namespace depthcap::app
