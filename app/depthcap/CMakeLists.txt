@@ -4,7 +4,7 @@ add_executable(depthcap main.cc args.cc eval_features.cc ${DEPTHCAP_COMMANDS})
 depthcap_target_defaults(depthcap)
 # Every library target of lib/ and platform/ (depthcap_library records them).
 get_property(DEPTHCAP_LIBS GLOBAL PROPERTY DEPTHCAP_LIBRARIES)
-target_link_libraries(depthcap PRIVATE ${DEPTHCAP_LIBS})
+target_link_libraries(depthcap PRIVATE ${DEPTHCAP_LIBS} dep::opencv)
 # In the build tree the CLI finds the private OpenNI2 folder (our driver + the .oni
 # player) through its run path, so no LD_LIBRARY_PATH is needed; installed, it uses
 # the system's OpenNI2 and drivers folder (docs/virtual-camera.md).

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/utility.hpp>
+
 #include "app/depthcap/command.h"
 
 namespace depthcap::app {
@@ -40,6 +42,9 @@ std::vector<Command> RegisteredCommands() {
 
 int main(int argc, char** argv) {
   using depthcap::app::Registry;
+  // The per-frame stages run on the calling thread: OpenCV's own worker pool adds
+  // nothing at these image sizes and stalls under qemu's user-mode emulation.
+  cv::setNumThreads(0);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
       std::string(argv[1]) == "help") {
     depthcap::app::PrintHelp(argc < 2 ? stderr : stdout);
