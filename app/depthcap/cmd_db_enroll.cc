@@ -71,13 +71,10 @@ Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, 
 }
 
 Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<int>& subjects) {
-  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir);
+  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir, subjects);
   if (!seqs.ok()) return seqs.status();
   std::vector<EnrollItem> items;
-  for (const MsrSequence& s : *seqs) {
-    if (subjects.empty() || subjects.count(s.subject) > 0) items.push_back(MsrItem(s.depth_path, s.skeleton_path, MsrLabel(s)));
-  }
-  if (items.empty()) return Status::NotFound(dir + ": no sequence of the chosen subjects");
+  for (const MsrSequence& s : *seqs) items.push_back(MsrItem(s.depth_path, s.skeleton_path, MsrLabel(s)));
   return items;
 }
 

@@ -328,6 +328,7 @@ int RunEval(const std::vector<std::string>& args) {
   std::set<int> train_s, test_s;
   if (!ParseNumberList(train_text, 1, 99, &train_s) || !ParseNumberList(test_text, 1, 99, &test_s)) p.Error("subjects: expected numbers like 1,3,5");
   if (data.empty() || report.empty()) p.Error("--data DIR and --report OUTDIR are required");
+  if (train_s.empty() || test_s.empty()) p.Error("--train-subjects and --test-subjects need a subject each at least");
   FeatureSet chosen = FeatureSet::kPaper;
   if (descriptor == "paper") chosen = FeatureSet::kPaper;
   else if (descriptor == "both") chosen = FeatureSet::kBothSigns;
@@ -335,15 +336,14 @@ int RunEval(const std::vector<std::string>& args) {
   else if (descriptor == "depth") chosen = FeatureSet::kSkeleton;
   else p.Error("--descriptor: paper, both, shape or depth");
   if (!p.Finish(0, 0)) return 2;
-  Result<std::vector<MsrSequence>> listed = ListMsrSequences(data);
+  std::set<int> both_sides = train_s;
+  both_sides.insert(test_s.begin(), test_s.end());
+  Result<std::vector<MsrSequence>> listed = ListMsrSequences(data, both_sides);
   if (!listed.ok()) {
     std::fprintf(stderr, "depthcap eval: %s\n", listed.status().ToString().c_str());
     return 1;
   }
-  std::vector<MsrSequence> chosen_seqs;
-  for (const MsrSequence& s : *listed) {
-    if (train_s.count(s.subject) || test_s.count(s.subject)) chosen_seqs.push_back(s);
-  }
+  std::vector<MsrSequence> chosen_seqs = std::move(*listed);
   if (limit > 0 && chosen_seqs.size() > static_cast<size_t>(limit)) {
     std::vector<MsrSequence> thin;  // every n-th, so both sides keep sequences
     for (size_t i = 0; i < chosen_seqs.size(); i += chosen_seqs.size() / static_cast<size_t>(limit) + 1) thin.push_back(chosen_seqs[i]);

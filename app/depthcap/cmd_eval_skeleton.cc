@@ -114,15 +114,12 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   if (!ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects: expected numbers like 1,2,3");
   if (data.empty()) p.Error("--data DIR is required");
   if (!p.Finish(0, 0)) return 2;
-  Result<std::vector<MsrSequence>> listed = ListMsrSequences(data);
+  Result<std::vector<MsrSequence>> listed = ListMsrSequences(data, subjects);
   if (!listed.ok()) {
     std::fprintf(stderr, "depthcap eval-skeleton: %s\n", listed.status().ToString().c_str());
     return 1;
   }
-  std::vector<MsrSequence> chosen;
-  for (const MsrSequence& s : *listed) {
-    if (subjects.empty() || subjects.count(s.subject)) chosen.push_back(s);
-  }
+  std::vector<MsrSequence> chosen = std::move(*listed);
   if (limit > 0 && chosen.size() > static_cast<size_t>(limit)) chosen.resize(static_cast<size_t>(limit));
   Tally tally;
   Progress progress("eval-skeleton", chosen.size());

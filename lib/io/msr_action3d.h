@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct MsrSequence {
 // *_skeleton3D.txt, sorted by action, subject, repetition. An error when DIR lacks
 // either folder or holds no sequence.
 Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir);
+
+// The same, keeping only the sequences of `subjects` (empty: every subject).
+// NotFound when none of the chosen subjects has a sequence.
+Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const std::set<int>& subjects);
 
 // The MSR action names, 1-based ("high arm wave" ... "pick up and throw").
 const char* MsrActionName(int action);

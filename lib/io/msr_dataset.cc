@@ -59,6 +59,17 @@ Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir) {
   return out;
 }
 
+Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const std::set<int>& subjects) {
+  Result<std::vector<MsrSequence>> all = ListMsrSequences(dir);
+  if (!all.ok() || subjects.empty()) return all;
+  std::vector<MsrSequence> chosen;
+  for (const MsrSequence& s : *all) {
+    if (subjects.count(s.subject) > 0) chosen.push_back(s);
+  }
+  if (chosen.empty()) return Status::NotFound(dir + ": no sequence of the chosen subjects");
+  return chosen;
+}
+
 const char* MsrActionName(int action) {
   static const char* const kNames[] = {
       "high arm wave", "horizontal arm wave", "hammer",      "hand catch",   "forward punch",

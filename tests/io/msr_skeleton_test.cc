@@ -100,3 +100,20 @@ TEST_CASE("MSR dataset listing pairs depth and skeleton files", "[io]") {
   CHECK(ListMsrSequences(dir + "/depth").status().code() == StatusCode::kNotFound);
   CHECK(std::string(MsrActionName(5)) == "forward punch");
 }
+
+TEST_CASE("MSR dataset listing by subject", "[io]") {
+  const std::string dir = MakeTempDir();
+  std::filesystem::create_directories(dir + "/depth");
+  std::filesystem::create_directories(dir + "/skeleton");
+  for (const char* n : {"a01_s01_e01", "a01_s02_e01", "a02_s03_e01"}) {
+    WriteText(dir + "/depth", std::string(n) + "_sdepth.mat", "x");
+    WriteText(dir + "/skeleton", std::string(n) + "_skeleton3D.txt", "x");
+  }
+  CHECK(ListMsrSequences(dir, {})->size() == 3);
+  Result<std::vector<MsrSequence>> some = ListMsrSequences(dir, {1, 3});
+  REQUIRE(some.ok());
+  REQUIRE(some->size() == 2);
+  CHECK((*some)[0].subject == 1);
+  CHECK((*some)[1].subject == 3);
+  CHECK(ListMsrSequences(dir, {7}).status().code() == StatusCode::kNotFound);
+}
