@@ -7,6 +7,7 @@
 
 #include "lib/core/skeleton.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/match/features.h"
 #include "lib/store/motion.h"
 
 namespace depthcap::app {
@@ -26,14 +27,8 @@ struct EvalSequence {
   size_t frames_read = 0;
 };
 
-// Feature variants, each adding to the one before: paper, both-signs, +shape
-// (bounding-box aspect and centroid height), +skeleton (live hand and elbow offsets
-// from the torso in mm over the person's height).
-enum class FeatureSet { kPaper = 0, kBothSigns, kShape, kSkeleton };
-inline constexpr int kFeatureSetCount = 4;
-const char* FeatureSetName(FeatureSet f);
-
-// The frame's feature vector (uint16 values); `weight` scales the non-descriptor terms.
+// The frame's feature vector for `set` (lib/match/features.h): the paper's descriptor
+// for kPaper, the both-signs one otherwise, and the live skeleton where there is one.
 std::vector<uint16_t> FrameFeatures(const EvalFrame& f, FeatureSet set, double weight, double fy);
 
 }  // namespace depthcap::app

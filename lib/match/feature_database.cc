@@ -11,15 +11,4 @@ void FeatureDatabase::AddMotion(const std::vector<uint16_t>& frames, size_t leng
   motion_of.insert(motion_of.end(), length, static_cast<uint32_t>(motions.size() - 1));
 }
 
-FeatureDatabase FeaturesOf(const MotionDatabase& db) {
-  FeatureDatabase out;
-  out.dim = static_cast<size_t>(db.params.coefficients);
-  for (const Motion& m : db.motions) {
-    std::vector<uint16_t> frames;
-    for (const MotionFrame& f : m.frames) frames.insert(frames.end(), f.descriptor.values.begin(), f.descriptor.values.end());
-    out.AddMotion(frames, m.frames.size());
-  }
-  return out;
-}
-
 }  // namespace depthcap

@@ -1,7 +1,7 @@
 // FeatureDatabase: every database frame's feature vector (uint16, one length for
 // all) in one array, and which motion each frame belongs to. What the index and the
-// matcher read; built from a loaded MotionDatabase (the stored descriptors) or by the
-// caller from features of its own (depthcap eval).
+// matcher read; built by FeaturesOf() (features.h) from a loaded MotionDatabase, or
+// by the caller from features of its own (depthcap eval).
 //
 // Thread-safety: a plain value; immutable once built.
 #pragma once
@@ -31,8 +31,5 @@ struct FeatureDatabase {
   // REQUIRES: frames.size() == length * dim.
   void AddMotion(const std::vector<uint16_t>& frames, size_t length);
 };
-
-// The stored descriptors of `db`, motion by motion (a motion's frames in order).
-FeatureDatabase FeaturesOf(const MotionDatabase& db);
 
 }  // namespace depthcap

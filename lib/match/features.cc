@@ -1,0 +1,76 @@
+#include "lib/match/features.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace depthcap {
+namespace {
+
+// x (about -1..1) as UQ1.15 around the middle of the range: 32768 + x * 16384 * weight.
+uint16_t Centred(double x, double weight) {
+  const double v = 32768.0 + x * 16384.0 * weight;
+  return static_cast<uint16_t>(std::lround(std::clamp(v, 0.0, 65535.0)));
+}
+
+constexpr Joint kSkeletonTerms[] = {Joint::kLeftHand, Joint::kRightHand, Joint::kLeftElbow, Joint::kRightElbow};
+
+void AppendShape(const StoredPersonStats& s, double weight, std::vector<uint16_t>* out) {
+  const double w_px = s.max_u - s.min_u + 1, h_px = s.max_v - s.min_v + 1;
+  out->push_back(Centred(w_px / h_px - 0.5, weight));
+  out->push_back(Centred(2.0 * (static_cast<double>(s.centroid_px.v) - s.min_v) / h_px - 1.0, weight));
+}
+
+void AppendSkeleton(const FrameObservation& f, const FeatureSpec& spec, std::vector<uint16_t>* out) {
+  const double h_px = f.stats.max_v - f.stats.min_v + 1;
+  const double height_mm = std::max(1.0, h_px * f.stats.median_depth_mm / spec.fy);
+  const Point3 torso = f.live ? (*f.live)[Joint::kTorso].position : Point3{};
+  for (Joint j : kSkeletonTerms) {
+    const bool ok = f.live && (*f.live)[j].confidence > 0;
+    const Point3 p = ok ? (*f.live)[j].position : torso;
+    out->push_back(Centred(2.0 * (p.x - torso.x) / height_mm, spec.weight));
+    out->push_back(Centred(2.0 * (p.y - torso.y) / height_mm, spec.weight));
+    out->push_back(Centred(2.0 * (p.z - torso.z) / height_mm, spec.weight));
+  }
+}
+
+}  // namespace
+
+const char* FeatureSetName(FeatureSet f) {
+  switch (f) {
+    case FeatureSet::kPaper: return "paper (FD k>0, M=128, K=16)";
+    case FeatureSet::kBothSigns: return "+ both frequency signs";
+    case FeatureSet::kShape: return "+ bbox aspect, centroid height";
+    case FeatureSet::kSkeleton: return "+ live hands/elbows rel. torso (depth)";
+  }
+  return "?";
+}
+
+size_t FeatureDim(FeatureSet set, size_t coefficients) {
+  size_t dim = coefficients;
+  if (set >= FeatureSet::kShape) dim += 2;
+  if (set >= FeatureSet::kSkeleton) dim += 3 * std::size(kSkeletonTerms);
+  return dim;
+}
+
+std::vector<uint16_t> FrameFeatures(const FrameObservation& f, const FeatureSpec& spec) {
+  std::vector<uint16_t> out = *f.descriptor;
+  if (spec.set >= FeatureSet::kShape) AppendShape(f.stats, spec.weight, &out);
+  if (spec.set >= FeatureSet::kSkeleton) AppendSkeleton(f, spec, &out);
+  return out;
+}
+
+FeatureDatabase FeaturesOf(const MotionDatabase& db, const FeatureSpec& spec) {
+  FeatureDatabase out;
+  out.dim = FeatureDim(spec.set, static_cast<size_t>(db.params.coefficients));
+  for (const Motion& m : db.motions) {
+    std::vector<uint16_t> frames;
+    for (const MotionFrame& f : m.frames) {
+      const std::vector<uint16_t> v = FrameFeatures({&f.descriptor.values, f.stats, nullptr}, spec);
+      frames.insert(frames.end(), v.begin(), v.end());
+    }
+    out.AddMotion(frames, m.frames.size());
+  }
+  return out;
+}
+
+}  // namespace depthcap

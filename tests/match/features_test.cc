@@ -1,0 +1,83 @@
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "lib/match/features.h"
+
+using namespace depthcap;
+
+namespace {
+
+StoredPersonStats Box(int min_u, int min_v, int max_u, int max_v, float centroid_v) {
+  StoredPersonStats s;
+  s.min_u = min_u, s.min_v = min_v, s.max_u = max_u, s.max_v = max_v;
+  s.centroid_px = {static_cast<float>(min_u + max_u) / 2, centroid_v};
+  s.median_depth_mm = 2850;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("feature vectors grow by set and start with the descriptor", "[match][features]") {
+  const std::vector<uint16_t> fd(16, 1000);
+  const FrameObservation obs{&fd, Box(100, 20, 139, 219, 120), nullptr};
+  for (int s = 0; s < kFeatureSetCount; ++s) {
+    const FeatureSpec spec{static_cast<FeatureSet>(s), 1.0, 285.0};
+    const std::vector<uint16_t> v = FrameFeatures(obs, spec);
+    REQUIRE(v.size() == FeatureDim(spec.set, fd.size()));
+    REQUIRE(std::vector<uint16_t>(v.begin(), v.begin() + 16) == fd);
+  }
+  CHECK(FeatureDim(FeatureSet::kShape, 16) == 18);
+  CHECK(FeatureDim(FeatureSet::kSkeleton, 16) == 30);
+}
+
+TEST_CASE("shape terms follow the box; skeleton terms follow the live joints", "[match][features]") {
+  const std::vector<uint16_t> fd(4, 0);
+  const FeatureSpec spec{FeatureSet::kSkeleton, 1.0, 285.0};
+  // 40 x 200 px box: aspect 0.2 -> 32768 + (0.2 - 0.5) * 16384; centroid 100 px below the top of 200 -> 32768.
+  const StoredPersonStats box = Box(100, 20, 139, 219, 120.0f);
+  std::vector<uint16_t> v = FrameFeatures({&fd, box, nullptr}, spec);
+  CHECK(v[4] == 32768 - 4915);
+  CHECK(v[5] == 32768);
+  for (size_t i = 6; i < v.size(); ++i) CHECK(v[i] == 32768);  // no live skeleton: neutral
+  // Height 200 px at 2850 mm through fy 285 = 2000 mm; the left hand 500 mm right of the torso.
+  Skeleton live;
+  for (JointState& j : live.joints) j.confidence = 1;
+  live[Joint::kTorso].position = {0, 0, 2850};
+  live[Joint::kLeftHand].position = {500, 0, 2850};
+  v = FrameFeatures({&fd, box, &live}, spec);
+  CHECK(v[6] == 32768 + 8192);  // 2 * 500 / 2000 * 16384
+  CHECK(v[7] == 32768);
+  // Twice the weight doubles the offset from the centre.
+  v = FrameFeatures({&fd, box, &live}, {FeatureSet::kSkeleton, 2.0, 285.0});
+  CHECK(v[6] == 32768 + 16384);
+}
+
+TEST_CASE("a database's features are its frames' features, motion by motion", "[match][features]") {
+  MotionDatabase db;
+  db.params = {128, 4, true};
+  for (int m = 0; m < 3; ++m) {
+    Motion motion;
+    for (int i = 0; i < 5 + m; ++i) {
+      MotionFrame f;
+      f.descriptor.values = {static_cast<uint16_t>(m), static_cast<uint16_t>(i), 7, 9};
+      f.stats = Box(10 * i, 5, 10 * i + 30 + m, 100, 50.0f + static_cast<float>(i));
+      motion.frames.push_back(f);
+    }
+    db.motions.push_back(motion);
+  }
+  const FeatureSpec spec{FeatureSet::kShape, 1.5, 285.0};
+  const FeatureDatabase features = FeaturesOf(db, spec);
+  REQUIRE(features.dim == 6);
+  REQUIRE(features.motions.size() == 3);
+  REQUIRE(features.frame_count() == 5 + 6 + 7);
+  for (size_t m = 0; m < 3; ++m) {
+    for (size_t i = 0; i < db.motions[m].frames.size(); ++i) {
+      const MotionFrame& f = db.motions[m].frames[i];
+      const std::vector<uint16_t> want = FrameFeatures({&f.descriptor.values, f.stats, nullptr}, spec);
+      const uint16_t* got = features.frame(features.motions[m].first + i);
+      CHECK(std::vector<uint16_t>(got, got + features.dim) == want);
+      CHECK(features.motion_of[features.motions[m].first + i] == m);
+    }
+  }
+}
