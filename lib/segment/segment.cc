@@ -77,7 +77,7 @@ bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const D
   if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
   const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u,
                                                  reg.min_v, reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
-  if (shares[0] > o.max_plane_share) return false;                      // a flat face
+  if (shares[0] > o.max_plane_share && BoxFill(reg) >= o.flat_face_min_fill) return false;  // a flat face
   *pick = {static_cast<int>(r), shares[0]};
   *score = FurnitureLikeness(reg, shares, o);
   return true;

@@ -53,7 +53,10 @@ struct SegmenterOptions {
   size_t min_person_pixels = 150;      // fewer: NotFound
   double min_person_height_mm = 600;   // bounding-box height at the mean depth
   double max_plane_share = 0.8;        // regions one plane explains more of are flat
-                                       // faces (furniture, doors), not people
+                                       // faces (furniture, doors), not people...
+  double flat_face_min_fill = 0.55;    // ...when they also fill at least this share of
+                                       // their bounding box: a person facing the camera
+                                       // with arms spread is nearly one plane, but thin
   PlanarityOptions planarity{.planes = 2};  // the first plane for max_plane_share,
                                             // both for the furniture likeness
   double second_plane_allowance = 0.15;  // two planes explain this much more of a
