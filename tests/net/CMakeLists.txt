@@ -1,0 +1,3 @@
+# UdpSender over real UDP on 127.0.0.1 (and loopback multicast), with sockets of the
+# tests' own.
+depthcap_test(net_test SOURCES udp_sender_test.cc DEPS depthcap_net depthcap_osc depthcap_test_osc)
