@@ -74,6 +74,10 @@ Status SetUp(int fd, const UdpOptions& opts, bool multicast, const std::string& 
 Result<UdpSender> UdpSender::Open(const std::string& host, uint16_t port, const UdpOptions& opts) {
   const std::string target = host + ":" + std::to_string(port);
   if (port == 0) return Status::InvalidArgument("osc target " + target + ": port 0 is not a destination");
+  if (host.find(':') != std::string::npos) {
+    return Status::NotSupported("osc target " + target + ": '" + host +
+                                "' looks like an IPv6 address; only IPv4 is supported");
+  }
   if (!IsHostName(host)) {
     return Status::InvalidArgument("osc target " + target + ": '" + host + "' is not a host name or IPv4 address");
   }

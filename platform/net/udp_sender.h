@@ -37,8 +37,9 @@ class UdpSender {
  public:
   // A sender to host:port. InvalidArgument for a bad port (0), host or option (a TTL
   // outside 0..255, an interface that is not an IPv4 address, an interface for a
-  // host that is not a multicast group); NotFound when the name does not resolve to
-  // an IPv4 address; IOError when the socket cannot be made or set up.
+  // host that is not a multicast group); NotSupported for an IPv6 address; NotFound
+  // when the name does not resolve to an IPv4 address; IOError when the socket cannot
+  // be made or set up.
   static Result<UdpSender> Open(const std::string& host, uint16_t port, const UdpOptions& opts = {});
 
   UdpSender(UdpSender&& other) noexcept;

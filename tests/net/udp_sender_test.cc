@@ -148,10 +148,11 @@ TEST_CASE("bad targets are named with host:port and the reason", "[net]") {
   r = UdpSender::Open("", 9000);
   REQUIRE(!r.ok());
 
-  // An IPv6 literal has no IPv4 address: getaddrinfo answers without asking DNS.
   r = UdpSender::Open("::1", 9000);
   REQUIRE(!r.ok());
-  CHECK(r.status().message().find("osc target ::1:9000") != std::string::npos);
+  CHECK(r.status().code() == StatusCode::kNotSupported);
+  CHECK(r.status().message() == "osc target ::1:9000: '::1' looks like an IPv6 address; only IPv4 is supported");
+  // (A name that does not resolve is NotFound; not tested: it would ask a DNS server.)
 }
 
 TEST_CASE("multicast options: TTL range, interface address, interface only for groups", "[net]") {
