@@ -1,7 +1,10 @@
 // What the daemon hands to the OSC layer, and the Encoder that turns it into UDP
 // datagrams for one target (docs/osc.md has every address, type tag and unit).
 //
-// Pure: bytes only (oscpack's OutboundPacketStream), no sockets (platform/net sends).
+// Pure: bytes only, no sockets (platform/net sends). The bytes are written by our own
+// OSC 1.0 writer (packet.h), not oscpack's OutboundPacketStream: Debian's liboscpack
+// 1.1.0 typedefs osc::int32 as long on every 64-bit target but x86-64, so on arm64 its
+// OutboundPacketStream constructor aborts (assert sizeof(osc::int32) == 4).
 // Every datagram is one OSC bundle with timetag 1 ("immediately"; receivers such as
 // python-osc and liblo hold future-dated bundles back) and is shorter than
 // TargetFormat::max_datagram_bytes (default 1400, safe under any Ethernet MTU): a

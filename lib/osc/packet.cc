@@ -1,36 +1,43 @@
 #include "lib/osc/packet.h"
 
-#include <osc/OscOutboundPacketStream.h>
-
+#include <bit>
 #include <cassert>
-#include <cstring>
 
 namespace depthcap::osc {
 namespace {
 
 constexpr size_t kBundleHeaderBytes = 16;  // "#bundle\0" + 8-byte timetag
 constexpr size_t kElementSizeBytes = 4;
-// oscpack checks capacity ahead of each argument; the exact size plus this margin
-// always passes those checks, so the stream never throws.
-constexpr size_t kWriterMargin = 64;
 
 size_t ArgSize(const OscArg& a) {
   if (const auto* s = std::get_if<std::string>(&a)) return PaddedStringSize(s->size());
   return 4;
 }
 
-void WriteMessage(::osc::OutboundPacketStream* p, const OscMessage& m) {
-  *p << ::osc::BeginMessage(m.address.c_str());
+// Big-endian OSC 1.0 values appended to a datagram.
+void PutU32(Datagram* out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out->push_back(static_cast<uint8_t>(v >> shift));
+}
+
+void PutString(Datagram* out, const std::string& s) {
+  out->insert(out->end(), s.begin(), s.end());
+  out->resize(out->size() + PaddedStringSize(s.size()) - s.size(), 0);  // NUL, then zeros to 4
+}
+
+void PutMessage(Datagram* out, const OscMessage& m) {
+  PutString(out, m.address);
+  std::string tags = ",";
+  for (const OscArg& a : m.args) tags += std::holds_alternative<int32_t>(a) ? 'i' : std::holds_alternative<float>(a) ? 'f' : 's';
+  PutString(out, tags);
   for (const OscArg& a : m.args) {
     if (const auto* i = std::get_if<int32_t>(&a)) {
-      *p << static_cast<::osc::int32>(*i);
+      PutU32(out, static_cast<uint32_t>(*i));
     } else if (const auto* f = std::get_if<float>(&a)) {
-      *p << *f;
+      PutU32(out, std::bit_cast<uint32_t>(*f));
     } else {
-      *p << std::get<std::string>(a).c_str();
+      PutString(out, std::get<std::string>(a));
     }
   }
-  *p << ::osc::EndMessage;
 }
 
 }  // namespace
@@ -50,15 +57,16 @@ size_t BundleSize(const std::vector<OscMessage>& messages) {
 }
 
 Datagram EncodeBundle(const std::vector<OscMessage>& messages) {
-  const size_t size = BundleSize(messages);
-  std::vector<char> buffer(size + kWriterMargin);
-  ::osc::OutboundPacketStream p(buffer.data(), buffer.size());
-  p << ::osc::BeginBundle(1);
-  for (const OscMessage& m : messages) WriteMessage(&p, m);
-  p << ::osc::EndBundle;
-  assert(p.Size() == size);
-  Datagram out(p.Size());
-  std::memcpy(out.data(), p.Data(), p.Size());
+  Datagram out;
+  out.reserve(BundleSize(messages));
+  PutString(&out, "#bundle");
+  PutU32(&out, 0);  // timetag 1: "immediately"
+  PutU32(&out, 1);
+  for (const OscMessage& m : messages) {
+    PutU32(&out, static_cast<uint32_t>(EncodedSize(m)));
+    PutMessage(&out, m);
+  }
+  assert(out.size() == BundleSize(messages));
   return out;
 }
 

@@ -1,6 +1,6 @@
 // OSC messages as values, their exact encoded sizes, and bundles packed under a size
-// limit. Internal to lib/osc (the profiles build OscMessages; this writes the bytes
-// with oscpack).
+// limit. Internal to lib/osc (the profiles build OscMessages; this writes the bytes,
+// big-endian; messages.h says why not with oscpack).
 //
 // Sizes follow OSC 1.0: strings NUL-terminated and padded to 4 bytes, int32 and
 // float32 4 bytes each, a bundle is "#bundle\0" + an 8-byte timetag + elements each

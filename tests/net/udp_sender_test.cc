@@ -65,7 +65,7 @@ class Receiver {
 
 }  // namespace
 
-TEST_CASE("datagrams arrive whole and counted on 127.0.0.1", "[net]") {
+TEST_CASE("osc udp: datagrams arrive whole and counted on 127.0.0.1", "[net]") {
   Receiver rx;
   Result<UdpSender> tx = UdpSender::Open("127.0.0.1", rx.port());
   REQUIRE(tx.ok());
@@ -84,7 +84,7 @@ TEST_CASE("datagrams arrive whole and counted on 127.0.0.1", "[net]") {
   CHECK(tx->counters().failed == 0);
 }
 
-TEST_CASE("encoded frames go through the socket and decode on the other side", "[net][osc]") {
+TEST_CASE("osc udp: encoded frames go through the socket and decode on the other side", "[net][osc]") {
   Receiver rx;
   Result<UdpSender> tx = UdpSender::Open("localhost", rx.port());  // /etc/hosts, no DNS
   REQUIRE(tx.ok());
@@ -107,7 +107,7 @@ TEST_CASE("encoded frames go through the socket and decode on the other side", "
   CHECK(frames == std::vector<int32_t>{1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009});
 }
 
-TEST_CASE("sending into a receiver that never reads never blocks; what is not sent is counted", "[net]") {
+TEST_CASE("osc udp: sending into a receiver that never reads never blocks, what is not sent is counted", "[net]") {
   Receiver rx;  // never read until the end
   UdpOptions opts;
   opts.send_buffer_bytes = 4096;
@@ -133,7 +133,7 @@ TEST_CASE("sending into a receiver that never reads never blocks; what is not se
   CHECK(rx.Receive().has_value());  // what fit arrived
 }
 
-TEST_CASE("bad targets are named with host:port and the reason", "[net]") {
+TEST_CASE("osc udp: bad targets are named with host:port and the reason", "[net]") {
   Result<UdpSender> r = UdpSender::Open("127.0.0.1", 0);
   REQUIRE(!r.ok());
   CHECK(r.status().code() == StatusCode::kInvalidArgument);
@@ -155,7 +155,7 @@ TEST_CASE("bad targets are named with host:port and the reason", "[net]") {
   // (A name that does not resolve is NotFound; not tested: it would ask a DNS server.)
 }
 
-TEST_CASE("multicast options: TTL range, interface address, interface only for groups", "[net]") {
+TEST_CASE("osc udp: multicast options: TTL range, interface address, interface only for groups", "[net]") {
   UdpOptions opts;
   opts.multicast_ttl = 256;
   Result<UdpSender> r = UdpSender::Open("239.255.0.1", 9000, opts);
@@ -177,7 +177,7 @@ TEST_CASE("multicast options: TTL range, interface address, interface only for g
   CHECK(r.status().message().find("is not a multicast group") != std::string::npos);
 }
 
-TEST_CASE("a multicast group on the loopback interface with TTL 0 reaches a member on this host", "[net]") {
+TEST_CASE("osc udp: a multicast group on the loopback interface with TTL 0 reaches a member on this host", "[net]") {
   // The member: bound to the group's port, joined on 127.0.0.1.
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   REQUIRE(fd >= 0);
@@ -218,7 +218,7 @@ TEST_CASE("a multicast group on the loopback interface with TTL 0 reaches a memb
   close(fd);
 }
 
-TEST_CASE("a sender moves and closes its socket once", "[net]") {
+TEST_CASE("osc udp: a sender moves and closes its socket once", "[net]") {
   Receiver rx;
   Result<UdpSender> r = UdpSender::Open("127.0.0.1", rx.port());
   REQUIRE(r.ok());

@@ -1,8 +1,13 @@
 # OSC encoding, decoded again with oscpack's parser; end to end through receivers we
 # did not write (liblo's oscdump, python-osc) and through tools/depthcap-watch.
+# decode.cc: a strict reader of our own everywhere, and oscpack's parser as a second
+# opinion on x86-64 (Debian's oscpack asserts on arm64; lib/osc/messages.h).
 add_library(depthcap_test_osc STATIC decode.cc fixture.cc)
 depthcap_target_defaults(depthcap_test_osc)
-target_link_libraries(depthcap_test_osc PUBLIC depthcap_osc Catch2::Catch2 dep::oscpack)
+target_link_libraries(depthcap_test_osc PUBLIC depthcap_osc Catch2::Catch2)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_link_libraries(depthcap_test_osc PUBLIC dep::oscpack)
+endif()
 
 depthcap_test(osc_test SOURCES encoder_test.cc DEPS depthcap_osc depthcap_test_osc)
 

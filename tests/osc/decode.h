@@ -1,5 +1,10 @@
-// Test helper: datagrams decoded with oscpack's own parser (ReceivedPacket), into
-// plain values the tests compare.
+// Test helper: datagrams decoded into plain values the tests compare.
+//
+// Decode is a strict OSC 1.0 reader written for the tests from the specification (not
+// from lib/osc): it fails the test on any padding byte that is not zero, an element
+// size that is not the element's, a missing ',' or an argument past the end.
+// DecodeWithOscpack reads the same with oscpack's parser (ReceivedPacket), where that
+// works: x86-64 only (Debian's oscpack asserts on arm64, see lib/osc/messages.h).
 #pragma once
 
 #include <cstdint>
@@ -19,15 +24,21 @@ struct DecodedMessage {
   int32_t Int(size_t i) const { return std::get<int32_t>(args.at(i)); }
   float Float(size_t i) const { return std::get<float>(args.at(i)); }
   const std::string& String(size_t i) const { return std::get<std::string>(args.at(i)); }
+  bool operator==(const DecodedMessage&) const = default;
 };
 
 struct DecodedBundle {
   uint64_t timetag = 0;
   std::vector<DecodedMessage> messages;
+  bool operator==(const DecodedBundle&) const = default;
 };
 
-// The datagram as one bundle of messages. Fails the current test (REQUIRE) when it is
-// not a well-formed bundle of messages with i, f and s arguments.
+// The datagram as one bundle of messages with i, f and s arguments (REQUIREs it).
 DecodedBundle Decode(const std::vector<uint8_t>& datagram);
+
+#if defined(__x86_64__)
+#define DEPTHCAP_TEST_OSCPACK_PARSER 1
+DecodedBundle DecodeWithOscpack(const std::vector<uint8_t>& datagram);
+#endif
 
 }  // namespace depthcap::osc::testing

@@ -20,6 +20,9 @@ std::vector<DecodedBundle> DecodeAll(const std::vector<Datagram>& datagrams, siz
     CHECK(d.size() < limit);
     out.push_back(Decode(d));
     CHECK(out.back().timetag == 1);
+#if defined(DEPTHCAP_TEST_OSCPACK_PARSER)
+    CHECK(DecodeWithOscpack(d) == out.back());  // oscpack's parser reads the same
+#endif
   }
   return out;
 }
@@ -57,7 +60,29 @@ FrameMessage OneJointFrame(Joint j, Point3 mm, float confidence = 1) {
 
 }  // namespace
 
-TEST_CASE("depthcap profile: enter event, then a frame header, the motion and all 15 joints in metres", "[osc]") {
+TEST_CASE("osc: golden bytes: a bundle with timetag 1, sized elements, padded strings, big-endian values", "[osc]") {
+  const std::vector<Datagram> d = Encoder(TargetFormat{Profile::kTouchDesigner, Units::kMetres, false, {}})
+                                      .EncodeEvent(7, UserEvent::kEnter);
+  REQUIRE(d.size() == 1);
+  const std::string golden("#bundle\0"                 // 8
+                           "\0\0\0\0\0\0\0\x01"      // timetag 1
+                           "\0\0\0\x14"               // element of 20 bytes
+                           "/p7/present\0"             // 11 + NUL = 12
+                           ",f\0\0"                    // type tags, padded to 4
+                           "\x3f\x80\0\0",             // 1.0f
+                           40);
+  CHECK(d[0] == Datagram(golden.begin(), golden.end()));
+  // User 258 = 0x102 leaving, in the depthcap profile (it must have entered first).
+  const std::string leave("#bundle\0\0\0\0\0\0\0\0\x01\0\0\0\x20/depthcap/user/leave\0\0\0\0,i\0\0\0\0\x01\x02", 52);
+  CHECK(Encoder(TargetFormat{}).EncodeEvent(258, UserEvent::kLeave).empty());  // never entered
+  Encoder enc{TargetFormat{}};
+  enc.EncodeEvent(258, UserEvent::kEnter);
+  const std::vector<Datagram> l = enc.EncodeEvent(258, UserEvent::kLeave);
+  REQUIRE(l.size() == 1);
+  CHECK(l[0] == Datagram(leave.begin(), leave.end()));
+}
+
+TEST_CASE("osc: depthcap profile: enter event, then a frame header, the motion and all 15 joints in metres", "[osc]") {
   Encoder enc(TargetFormat{});
   const std::vector<DecodedBundle> b = DecodeAll(enc.EncodeFrame(FixtureFrame(4, 10)));
   REQUIRE(b.size() == 2);
@@ -98,7 +123,7 @@ TEST_CASE("depthcap profile: enter event, then a frame header, the motion and al
   CHECK(enc.EncodeFrame(FixtureFrame(5, 10)).size() == 1);
 }
 
-TEST_CASE("an unmatched user's motion message says so with empty strings and zeros", "[osc]") {
+TEST_CASE("osc: an unmatched user's motion message says so with empty strings and zeros", "[osc]") {
   Encoder enc(TargetFormat{});
   FrameMessage f = FixtureFrame(0, 10);
   f.users[0].motion_name = "stale";  // ignored when not matched
@@ -110,7 +135,7 @@ TEST_CASE("an unmatched user's motion message says so with empty strings and zer
   CHECK(m[0].Float(3) == 0);
 }
 
-TEST_CASE("units: mm as they are, metres, and OSCeleton's normalisation", "[osc]") {
+TEST_CASE("osc: units: mm as they are, metres, and OSCeleton's normalisation", "[osc]") {
   const FrameMessage f = OneJointFrame(Joint::kHead, {320, -480, 2560});
   auto head = [&](Units u) {
     Encoder enc(TargetFormat{Profile::kDepthcap, u, false, {Joint::kHead}});
@@ -132,7 +157,7 @@ TEST_CASE("units: mm as they are, metres, and OSCeleton's normalisation", "[osc]
   CHECK(n.Float(2) == Approx(2560 * 7.8125 / 10000));  // 2.0
 }
 
-TEST_CASE("mirroring flips X and swaps left and right joint names", "[osc]") {
+TEST_CASE("osc: mirroring flips X and swaps left and right joint names", "[osc]") {
   FrameMessage f = OneJointFrame(Joint::kLeftHand, {-300, 100, 2000});
   f.users[0].skeleton[Joint::kRightHand].position = {250, 50, 2100};
   f.users[0].skeleton[Joint::kHead].position = {40, 600, 2200};
@@ -155,7 +180,7 @@ TEST_CASE("mirroring flips X and swaps left and right joint names", "[osc]") {
   CHECK(find("head").Float(1) == 600.0f);
 }
 
-TEST_CASE("a joint subset sends only those joints, in skeleton order, named as sent", "[osc]") {
+TEST_CASE("osc: a joint subset sends only those joints, in skeleton order, named as sent", "[osc]") {
   FrameMessage f = FixtureFrame(0, 10);
   TargetFormat fmt{Profile::kDepthcap, Units::kMillimetres, false, {Joint::kRightHand, Joint::kHead, Joint::kRightHand}};
   std::vector<DecodedMessage> m = Messages(DecodeAll(Encoder(fmt).EncodeFrame(f)), "/depthcap/user/1/joint/");
@@ -169,7 +194,7 @@ TEST_CASE("a joint subset sends only those joints, in skeleton order, named as s
   CHECK(m[1].Float(0) == -f.users[0].skeleton[Joint::kLeftHand].position.x);
 }
 
-TEST_CASE("osceleton: /new_user then /new_skel once per user, /lost_user once", "[osc]") {
+TEST_CASE("osc: osceleton: /new_user then /new_skel once per user, /lost_user once", "[osc]") {
   Encoder enc(TargetFormat{Profile::kOsceleton, Units::kOsceletonNormalised, false, {}});
   std::vector<DecodedBundle> b = DecodeAll(enc.EncodeEvent(7, UserEvent::kEnter));
   REQUIRE(b.size() == 1);
@@ -197,7 +222,7 @@ TEST_CASE("osceleton: /new_user then /new_skel once per user, /lost_user once", 
   CHECK(Messages(DecodeAll(enc.EncodeFrame(FixtureFrame(2, 10))), "/new_user").size() == 1);
 }
 
-TEST_CASE("osceleton: /joint sifff with name, user, normalised x y z; joints below 0.5 left out", "[osc]") {
+TEST_CASE("osc: osceleton: /joint sifff with name, user, normalised x y z, joints below 0.5 left out", "[osc]") {
   Encoder enc(TargetFormat{Profile::kOsceleton, Units::kOsceletonNormalised, false, {}});
   const std::vector<DecodedBundle> b = DecodeAll(enc.EncodeFrame(FixtureFrame(2, 10)));
   const std::vector<DecodedMessage> header = Messages(b, "/depthcap/frame");
@@ -226,7 +251,7 @@ TEST_CASE("osceleton: /joint sifff with name, user, normalised x y z; joints bel
   CHECK(names == expected);
 }
 
-TEST_CASE("touchdesigner: one float per /p<id>/<joint>:tx|ty|tz channel, presence and motion channels", "[osc]") {
+TEST_CASE("osc: touchdesigner: one float per /p<id>/<joint>:tx|ty|tz channel, presence and motion channels", "[osc]") {
   Encoder enc(TargetFormat{Profile::kTouchDesigner, Units::kMetres, false, {}});
   CHECK(DecodeAll(enc.EncodeEvent(1, UserEvent::kEnter))[0].messages[0].address == "/p1/present");
   const std::vector<Datagram> d = enc.EncodeFrame(FixtureFrame(6, 10));
@@ -263,7 +288,7 @@ TEST_CASE("touchdesigner: one float per /p<id>/<joint>:tx|ty|tz channel, presenc
   CHECK(DecodeAll(enc.EncodeEvent(1, UserEvent::kLeave))[0].messages[0].Float(0) == 0.0f);
 }
 
-TEST_CASE("every datagram stays under the limit: long names, huge user ids, all joints, every profile", "[osc]") {
+TEST_CASE("osc: every datagram stays under the limit: long names, huge user ids, all joints, every profile", "[osc]") {
   FrameMessage f = FixtureFrame(5, 10);
   f.users[0].user_id = INT_MAX;
   f.users[0].motion_name = std::string(5000, 'm');
@@ -300,7 +325,7 @@ TEST_CASE("every datagram stays under the limit: long names, huge user ids, all 
   }
 }
 
-TEST_CASE("a split depthcap frame numbers its parts and repeats the header", "[osc]") {
+TEST_CASE("osc: a split depthcap frame numbers its parts and repeats the header", "[osc]") {
   TargetFormat fmt;
   fmt.max_datagram_bytes = 576;
   Encoder enc(fmt);
@@ -322,7 +347,7 @@ TEST_CASE("a split depthcap frame numbers its parts and repeats the header", "[o
   CHECK(motion[0].String(1) == std::string(kMaxStringBytes, 'x'));
 }
 
-TEST_CASE("long strings are cut at a UTF-8 character boundary", "[osc]") {
+TEST_CASE("osc: long strings are cut at a UTF-8 character boundary", "[osc]") {
   FrameMessage f = FixtureFrame(4, 10);
   std::string e_acute;
   for (int i = 0; i < 100; ++i) e_acute += "\xC3\xA9";  // 200 bytes, 2 per character
@@ -333,7 +358,7 @@ TEST_CASE("long strings are cut at a UTF-8 character boundary", "[osc]") {
   CHECK(m[0].String(2) == e_acute.substr(0, 126));
 }
 
-TEST_CASE("heartbeat: /depthcap/status fssiif, counters modulo 2^31; off when asked", "[osc]") {
+TEST_CASE("osc: heartbeat: /depthcap/status fssiif, counters modulo 2^31, off when asked", "[osc]") {
   const StatusMessage s{29.5, "streaming", "demo.db sha256:ab12", (uint64_t{1} << 31) + 5, 12, 61.25};
   for (Profile p : {Profile::kDepthcap, Profile::kOsceleton}) {
     const std::vector<DecodedBundle> b = DecodeAll(Encoder(TargetFormat{p, Units::kMetres, false, {}}).EncodeStatus(s));
@@ -362,7 +387,7 @@ TEST_CASE("heartbeat: /depthcap/status fssiif, counters modulo 2^31; off when as
   CHECK(Encoder(quiet).EncodeStatus(s).empty());
 }
 
-TEST_CASE("capture times before the epoch of the camera clock split into floor seconds", "[osc]") {
+TEST_CASE("osc: capture times before the epoch of the camera clock split into floor seconds", "[osc]") {
   FrameMessage f = FixtureFrame(0, 10);
   f.capture_time_us = -1;
   f.frame_number = (uint64_t{1} << 32) + 9;
@@ -373,7 +398,7 @@ TEST_CASE("capture times before the epoch of the camera clock split into floor s
   CHECK(h[0].Int(2) == 999999);
 }
 
-TEST_CASE("profile and unit names parse; others are named in the error", "[osc]") {
+TEST_CASE("osc: profile and unit names parse, others are named in the error", "[osc]") {
   CHECK(*ParseProfile("depthcap") == Profile::kDepthcap);
   CHECK(*ParseProfile("osceleton") == Profile::kOsceleton);
   CHECK(*ParseProfile("touchdesigner") == Profile::kTouchDesigner);
