@@ -199,6 +199,15 @@ TEST_CASE("osc udp: a multicast group on the loopback interface with TTL 0 reach
   opts.multicast_ttl = 0;
   opts.multicast_interface = "127.0.0.1";
   Result<UdpSender> tx = UdpSender::Open("239.255.77.1", port, opts);
+#if defined(DEPTHCAP_TESTS_RUN_UNDER_EMULATOR)
+  // qemu's user-mode emulation (7.2) does not translate IP_MULTICAST_IF: ENOPROTOOPT.
+  if (!tx.ok() && tx.status().message().find("IP_MULTICAST_IF") != std::string::npos) {
+    WARN("under qemu: " << tx.status().ToString() << " (not emulated): multicast not checked");
+    close(fd);
+    return;
+  }
+#endif
+  INFO(tx.status().ToString());
   REQUIRE(tx.ok());
   CHECK(tx->multicast());
   const std::vector<uint8_t> d = {'#', 'b', 'u', 'n'};

@@ -295,8 +295,17 @@ def case_pythonosc(profile):
             "--port", str(port), "--profile", profile, "--units", UNITS[profile], "--frames", str(FRAMES)]
         sender = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         deadline = time.monotonic() + WAIT_S * 4
+        quiet_since = None
         while time.monotonic() < deadline:
+            before = len(received)
             server.handle_request()
+            # The sender is done and nothing more comes: stop waiting.
+            if len(received) == before and sender.poll() is not None:
+                quiet_since = quiet_since or time.monotonic()
+                if time.monotonic() - quiet_since > 2:
+                    break
+            else:
+                quiet_since = None
             if received and received[-1][0] == LAST[profile] and (
                     profile != "touchdesigner" or received[-1][2] == [0.0]):
                 break
