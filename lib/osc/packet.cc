@@ -24,10 +24,16 @@ void PutString(Datagram* out, const std::string& s) {
   out->resize(out->size() + PaddedStringSize(s.size()) - s.size(), 0);  // NUL, then zeros to 4
 }
 
+char TypeTag(const OscArg& a) {
+  if (std::holds_alternative<int32_t>(a)) return 'i';
+  if (std::holds_alternative<float>(a)) return 'f';
+  return 's';
+}
+
 void PutMessage(Datagram* out, const OscMessage& m) {
   PutString(out, m.address);
   std::string tags = ",";
-  for (const OscArg& a : m.args) tags += std::holds_alternative<int32_t>(a) ? 'i' : std::holds_alternative<float>(a) ? 'f' : 's';
+  for (const OscArg& a : m.args) tags += TypeTag(a);
   PutString(out, tags);
   for (const OscArg& a : m.args) {
     if (const auto* i = std::get_if<int32_t>(&a)) {
