@@ -1,0 +1,281 @@
+#include "lib/config/config_keys.h"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "lib/config/did_you_mean.h"
+
+namespace depthcap::config_internal {
+namespace {
+
+std::string FormatNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", v);
+  return buffer;
+}
+
+std::string OneOf(const std::vector<std::string_view>& allowed) {
+  std::string text;
+  for (size_t i = 0; i < allowed.size(); ++i) {
+    if (i > 0) text += i + 1 == allowed.size() ? " or " : ", ";
+    text += allowed[i];
+  }
+  return text;
+}
+
+std::string Suggestion(std::string_view word, const std::vector<std::string_view>& names) {
+  const std::string_view close = ClosestName(word, names);
+  return close.empty() ? "" : " (did you mean '" + std::string(close) + "'?)";
+}
+
+template <typename S>
+KeySpec<S> BoolKey(std::string_view name, bool S::*member) {
+  return {name, ValueKind::kBoolean, [member](const Value& v, S* s) {
+            s->*member = v.boolean;
+            return std::string();
+          }};
+}
+
+template <typename S, typename M>
+KeySpec<S> IntKey(std::string_view name, M S::*member, int64_t lo, int64_t hi) {
+  return {name, ValueKind::kInteger, [member, lo, hi](const Value& v, S* s) {
+            if (v.integer < lo || v.integer > hi) {
+              return "must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                     ", not " + std::to_string(v.integer);
+            }
+            s->*member = static_cast<M>(v.integer);
+            return std::string();
+          }};
+}
+
+template <typename S>
+KeySpec<S> NumberKey(std::string_view name, double S::*member, double lo, double hi) {
+  return {name, ValueKind::kNumber, [member, lo, hi](const Value& v, S* s) {
+            if (!std::isfinite(v.number) || v.number < lo || v.number > hi) {
+              return "must be between " + FormatNumber(lo) + " and " + FormatNumber(hi) +
+                     ", not " + FormatNumber(v.number);
+            }
+            s->*member = v.number;
+            return std::string();
+          }};
+}
+
+template <typename S>
+KeySpec<S> EnumKey(std::string_view name, std::string S::*member,
+                   std::vector<std::string_view> allowed) {
+  return {name, ValueKind::kString, [member, allowed](const Value& v, S* s) {
+            for (std::string_view a : allowed) {
+              if (a == v.string) {
+                s->*member = v.string;
+                return std::string();
+              }
+            }
+            return "must be " + OneOf(allowed) + ", not '" + v.string + "'" +
+                   Suggestion(v.string, allowed);
+          }};
+}
+
+// Any string, checked by `check` (returns the problem or "").
+template <typename S>
+KeySpec<S> StringKey(std::string_view name, std::string S::*member,
+                     std::function<std::string(const std::string&)> check) {
+  return {name, ValueKind::kString, [member, check](const Value& v, S* s) {
+            std::string problem = check ? check(v.string) : std::string();
+            if (problem.empty()) s->*member = v.string;
+            return problem;
+          }};
+}
+
+std::string AbsolutePath(const std::string& path) {
+  if (path.empty()) return "must not be empty";
+  if (path[0] != '/') {
+    return "must be an absolute path (the service runs in /), not '" + path + "'";
+  }
+  return "";
+}
+
+bool EndsWith(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+std::string CameraUri(const std::string& uri) {
+  if (EndsWith(uri, ".oni") && uri.find("://") == std::string::npos && uri[0] != '/') {
+    return "must name an .oni file by its absolute path (the service runs in /), not '" +
+           uri + "'";
+  }
+  return "";
+}
+
+std::string HostName(const std::string& host) {
+  if (host.empty()) return "must not be empty";
+  for (char c : host) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '-' || c == ':' || c == '_' || c == '%';
+    if (!ok) return "must be an address or a host name, not '" + host + "'";
+  }
+  return "";
+}
+
+std::string InterfaceName(const std::string& name) {
+  for (char c : name) {
+    if (c == ' ' || c == '/' || c == '\t') return "must be an interface name or address, not '" + name + "'";
+  }
+  return "";
+}
+
+std::string TargetName(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  const char first = name[0];
+  if (!((first >= 'a' && first <= 'z') || (first >= 'A' && first <= 'Z'))) {
+    return "must start with a letter, not '" + name + "'";
+  }
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_';
+    if (!ok) return "may hold only letters, digits, '-' and '_', not '" + name + "'";
+  }
+  return "";
+}
+
+std::vector<std::string_view> AllJointNames() {
+  std::vector<std::string_view> names;
+  for (size_t i = 0; i < kJointCount; ++i) names.push_back(JointName(static_cast<Joint>(i)));
+  return names;
+}
+
+KeySpec<TargetConfig> JointsKey() {
+  return {"joints", ValueKind::kStringList, [](const Value& v, TargetConfig* t) {
+            std::vector<Joint> joints;
+            for (const std::string& name : v.list) {
+              Joint joint;
+              if (!JointFromName(name, &joint)) {
+                const std::vector<std::string_view> all = AllJointNames();
+                return "names an unknown joint '" + name + "'" + Suggestion(name, all) +
+                       "; the joints are " + OneOf(all);
+              }
+              for (Joint seen : joints) {
+                if (seen == joint) return "names '" + name + "' twice";
+              }
+              joints.push_back(joint);
+            }
+            t->joints = std::move(joints);
+            return std::string();
+          }};
+}
+
+std::vector<SectionSpec> MakeSections() {
+  using C = DaemonConfig;
+  return {
+      {"camera",
+       {StringKey<C>("uri", &C::camera_uri, CameraUri),
+        BoolKey<C>("realtime", &C::camera_realtime),
+        BoolKey<C>("repeat", &C::camera_repeat),
+        IntKey<C>("timeout_ms", &C::camera_timeout_ms, 100, 60000),
+        NumberKey<C>("reconnect_min_s", &C::reconnect_min_s, 0.01, 3600),
+        NumberKey<C>("reconnect_max_s", &C::reconnect_max_s, 0.01, 3600)}},
+      {"database",
+       {StringKey<C>("path", &C::database_path, AbsolutePath),
+        StringKey<C>("runtime_dir", &C::runtime_dir, AbsolutePath)}},
+      {"matching",
+       {IntKey<C>("window", &C::window, 1, 64),
+        IntKey<C>("shortlist", &C::shortlist, 0, 4096),
+        NumberKey<C>("max_cost", &C::max_cost, 0, 1e18),
+        EnumKey<C>("features", &C::features, {"paper", "both_signs", "shape", "skeleton"})}},
+      {"output", {NumberKey<C>("heartbeat_hz", &C::heartbeat_hz, 0, 10)}},
+      {"log",
+       {EnumKey<C>("level", &C::log_level, {"error", "warning", "notice", "info", "debug"})}},
+  };
+}
+
+std::vector<KeySpec<TargetConfig>> MakeTargetKeys() {
+  using T = TargetConfig;
+  return {
+      StringKey<T>("name", &T::name, TargetName),
+      EnumKey<T>("profile", &T::profile, {"depthcap", "osceleton", "touchdesigner"}),
+      StringKey<T>("host", &T::host, HostName),
+      IntKey<T>("port", &T::port, 1, 65535),
+      IntKey<T>("multicast_ttl", &T::multicast_ttl, 0, 255),
+      StringKey<T>("multicast_interface", &T::multicast_interface, InterfaceName),
+      EnumKey<T>("units", &T::units, {"mm", "m", "normalised"}),
+      BoolKey<T>("mirror", &T::mirror),
+      JointsKey(),
+  };
+}
+
+}  // namespace
+
+const char* ValueKindName(ValueKind kind) {
+  switch (kind) {
+    case ValueKind::kBoolean: return "a boolean (true or false)";
+    case ValueKind::kInteger: return "an integer";
+    case ValueKind::kNumber: return "a number";
+    case ValueKind::kString: return "a string";
+    case ValueKind::kStringList: return "an array of strings";
+  }
+  return "?";
+}
+
+const std::vector<SectionSpec>& DaemonSections() {
+  static const std::vector<SectionSpec> sections = MakeSections();
+  return sections;
+}
+
+const std::vector<KeySpec<TargetConfig>>& TargetKeys() {
+  static const std::vector<KeySpec<TargetConfig>> keys = MakeTargetKeys();
+  return keys;
+}
+
+std::vector<std::string_view> TopLevelNames() {
+  std::vector<std::string_view> names;
+  for (const SectionSpec& s : DaemonSections()) names.push_back(s.name);
+  names.push_back(kTargetArray);
+  return names;
+}
+
+std::string DefaultTargetName(size_t index) { return "target-" + std::to_string(index); }
+
+std::vector<CrossProblem> CrossCheck(const DaemonConfig& config) {
+  std::vector<CrossProblem> problems;
+  if (config.reconnect_max_s < config.reconnect_min_s) {
+    problems.push_back({"camera", -1, "reconnect_max_s",
+                        "camera.reconnect_max_s (" + FormatNumber(config.reconnect_max_s) +
+                            ") must not be less than camera.reconnect_min_s (" +
+                            FormatNumber(config.reconnect_min_s) + ")"});
+  }
+  if (config.targets.empty()) {
+    problems.push_back({"target", -1, "", "at least one [[target]] is needed"});
+  }
+  if (config.targets.size() > kMaxTargets) {
+    problems.push_back({"target", static_cast<int>(kMaxTargets), "",
+                        "at most " + std::to_string(kMaxTargets) + " targets, not " +
+                            std::to_string(config.targets.size())});
+  }
+  std::set<std::string> names;
+  for (size_t i = 0; i < config.targets.size(); ++i) {
+    const std::string& name = config.targets[i].name;
+    if (!names.insert(name).second) {
+      problems.push_back({"target", static_cast<int>(i), "name",
+                          "target." + std::to_string(i) + ".name '" + name +
+                              "' is used by an earlier target: names must be unique"});
+    }
+  }
+  return problems;
+}
+
+}  // namespace depthcap::config_internal
+
+namespace depthcap {
+
+TargetConfig DaemonConfig::DefaultTarget() {
+  TargetConfig t;
+  t.name = "default";
+  return t;
+}
+
+std::string FormatDiagnostic(const ConfigDiagnostic& d) {
+  if (d.line <= 0) return d.file + ": " + d.message;
+  return d.file + ":" + std::to_string(d.line) + ": " + d.message;
+}
+
+}  // namespace depthcap

@@ -1,0 +1,111 @@
+// The daemon's configuration (depthcapd): read from a TOML file, with command-line
+// overrides, every problem reported with its file and line.
+//
+// Keys (docs/service.md, and systemd/depthcap.toml, the commented example):
+//   [camera]    uri, realtime, repeat, timeout_ms, reconnect_min_s, reconnect_max_s
+//   [database]  path, runtime_dir
+//   [matching]  window, shortlist, max_cost, features
+//   [output]    heartbeat_hz
+//   [[target]]  name, profile, host, port, multicast_ttl, multicast_interface, units,
+//               mirror, joints          (one table per receiver; none = one default)
+//   [log]       level
+// A missing key keeps the default written below. Paths (database.path,
+// database.runtime_dir, an .oni camera.uri) must be absolute: the service runs in /.
+//
+// Errors: InvalidArgument when the text has any problem (syntax, unknown keys or
+// tables, wrong types, out-of-range or unknown values, bad joint names, duplicate
+// target names); its message holds every diagnostic, one "file:line: message" per
+// line. Nothing is half-applied: on error no configuration is returned.
+//
+// Thread-safety: pure functions over values.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lib/core/skeleton.h"
+#include "lib/core/status.h"
+
+namespace depthcap {
+
+// One OSC receiver ([[target]]).
+struct TargetConfig {
+  std::string name;                    // unique; letters, digits, '-', '_'; default "target-N"
+  std::string profile = "depthcap";    // depthcap | osceleton | touchdesigner
+  std::string host = "127.0.0.1";      // IPv4/IPv6 address or host name; multicast allowed
+  uint16_t port = 9000;                // UDP, 1..65535
+  int multicast_ttl = 1;               // 0..255, for multicast hosts only
+  std::string multicast_interface;     // "" = the system's choice; else an interface name or address
+  std::string units = "m";             // mm | m | normalised (OSCeleton's 0..1 mapping)
+  bool mirror = false;                 // negate X (a receiver that wants the camera's view)
+  std::vector<Joint> joints;           // sent joints, in the order given; empty = all 15
+};
+
+struct DaemonConfig {
+  // [camera]
+  std::string camera_uri;            // "" = first OpenNI2 device; an .oni path; depthcap-virtual://...
+  bool camera_realtime = true;       // .oni: at recorded speed (true) or as fast as matched
+  bool camera_repeat = false;        // .oni: loop at the end
+  int camera_timeout_ms = 2000;      // no frame for this long = camera lost; 100..60000
+  double reconnect_min_s = 0.5;      // reconnect back-off: first wait, 0.01..3600 s
+  double reconnect_max_s = 30;       // ... doubling up to this, reconnect_min_s..3600 s
+  // [database]
+  std::string database_path = "/var/lib/depthcap/motions.db";
+  std::string runtime_dir = "/run/depthcapd";  // database.identity is written here
+  // [matching]
+  int window = 8;                    // live frames matched together, 1..64
+  int shortlist = 16;                // candidate motions per frame, 0..4096 (0 = every motion)
+  double max_cost = 0;               // no-match threshold per window frame, >= 0 (0 = none)
+  std::string features = "shape";    // paper | both_signs | shape | skeleton
+  // [output]
+  double heartbeat_hz = 1.0;         // status message rate, 0..10 (0 = off)
+  std::vector<TargetConfig> targets = {DefaultTarget()};
+  // [log]
+  std::string log_level = "info";    // error | warning | notice | info | debug
+
+  // The one target used when the file has no [[target]]: depthcap@127.0.0.1:9000.
+  static TargetConfig DefaultTarget();
+};
+
+// One problem, where it was found. line and column are 1-based; 0 = not known (a
+// problem of the file as a whole, or of a command-line override).
+struct ConfigDiagnostic {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string message;
+};
+
+// "depthcap.toml:12: unknown key 'prot' in [[target]] (did you mean 'port'?)"; without
+// a line, "depthcap.toml: message".
+std::string FormatDiagnostic(const ConfigDiagnostic& d);
+
+// Parses TOML text; `file_name` is used in the diagnostics only. Every problem found
+// is appended to *diagnostics (when not null) and to the Status message.
+Result<DaemonConfig> ParseDaemonConfig(std::string_view text, const std::string& file_name,
+                                       std::vector<ConfigDiagnostic>* diagnostics);
+
+// Reads and parses `path`. NotFound (naming the file) when it does not exist, IOError
+// when it cannot be read, else as ParseDaemonConfig.
+Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
+                                      std::vector<ConfigDiagnostic>* diagnostics);
+
+// A command-line override "KEY=VALUE", KEY being "section.key" as in the file:
+//   camera.uri=depthcap-virtual://synthetic?motion=wave   matching.window=12
+//   log.level=debug   camera.realtime=false   output.heartbeat_hz=0
+// or for a target "target.INDEX.key" / "target.NAME.key":
+//   target.0.port=9001   target.studio.host=10.0.0.7   target.0.joints=head,l_hand
+// INDEX counts from 0 in file order; INDEX == the number of targets appends a new
+// target with the defaults (named "target-INDEX"). VALUE is plain text: strings are
+// taken as they are (no quotes), booleans are true/false, joint lists are
+// comma-separated (empty = all). Validated as the file is; on error (InvalidArgument,
+// naming the override) *config is unchanged.
+Status ApplyOverride(DaemonConfig* config, std::string_view assignment);
+
+// systemd/depthcap.toml, the commented example with every key at its default
+// (embedded at build time).
+std::string ExampleConfigText();
+
+}  // namespace depthcap
