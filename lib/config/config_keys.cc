@@ -1,7 +1,9 @@
 #include "lib/config/config_keys.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include "lib/config/did_you_mean.h"
@@ -13,6 +15,15 @@ std::string FormatNumber(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%g", v);
   return buffer;
+}
+
+// The shortest decimal text that reads back as exactly `v`, as a TOML float.
+std::string TomlNumber(double v) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  std::string text(buffer, result.ptr);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";  // not an integer
+  return text;
 }
 
 std::string OneOf(const std::vector<std::string_view>& allowed) {
@@ -34,7 +45,8 @@ KeySpec<S> BoolKey(std::string_view name, bool S::*member) {
   return {name, ValueKind::kBoolean, [member](const Value& v, S* s) {
             s->*member = v.boolean;
             return std::string();
-          }};
+          },
+          [member](const S& s) { return std::string(s.*member ? "true" : "false"); }};
 }
 
 template <typename S, typename M>
@@ -46,7 +58,8 @@ KeySpec<S> IntKey(std::string_view name, M S::*member, int64_t lo, int64_t hi) {
             }
             s->*member = static_cast<M>(v.integer);
             return std::string();
-          }};
+          },
+          [member](const S& s) { return std::to_string(s.*member); }};
 }
 
 template <typename S>
@@ -58,7 +71,8 @@ KeySpec<S> NumberKey(std::string_view name, double S::*member, double lo, double
             }
             s->*member = v.number;
             return std::string();
-          }};
+          },
+          [member](const S& s) { return TomlNumber(s.*member); }};
 }
 
 template <typename S>
@@ -73,7 +87,8 @@ KeySpec<S> EnumKey(std::string_view name, std::string S::*member,
             }
             return "must be " + OneOf(allowed) + ", not '" + v.string + "'" +
                    Suggestion(v.string, allowed);
-          }};
+          },
+          [member](const S& s) { return TomlString(s.*member); }};
 }
 
 // Any string, checked by `check` (returns the problem or "").
@@ -84,7 +99,8 @@ KeySpec<S> StringKey(std::string_view name, std::string S::*member,
             std::string problem = check ? check(v.string) : std::string();
             if (problem.empty()) s->*member = v.string;
             return problem;
-          }};
+          },
+          [member](const S& s) { return TomlString(s.*member); }};
 }
 
 std::string AbsolutePath(const std::string& path) {
@@ -161,6 +177,13 @@ KeySpec<TargetConfig> JointsKey() {
             }
             t->joints = std::move(joints);
             return std::string();
+          },
+          [](const TargetConfig& t) {
+            std::string text = "[";
+            for (size_t i = 0; i < t.joints.size(); ++i) {
+              text += (i > 0 ? ", " : "") + TomlString(JointName(t.joints[i]));
+            }
+            return text + "]";
           }};
 }
 
@@ -231,6 +254,24 @@ std::vector<std::string_view> TopLevelNames() {
   for (const SectionSpec& s : DaemonSections()) names.push_back(s.name);
   names.push_back(kTargetArray);
   return names;
+}
+
+std::string TomlString(std::string_view s) {
+  std::string text = "\"";
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      text += '\\';
+      text += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof(escape), "\\u%04x", u);
+      text += escape;
+    } else {
+      text += c;
+    }
+  }
+  return text + "\"";
 }
 
 std::string DefaultTargetName(size_t index) { return "target-" + std::to_string(index); }

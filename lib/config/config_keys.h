@@ -31,14 +31,19 @@ struct Value {
   std::vector<std::string> list;
 };
 
-// Applies a value of the key's kind to S; returns "" when accepted, otherwise the
+// apply: sets a value of the key's kind in S; returns "" when accepted, otherwise the
 // problem as words that follow the key's path ("must be between 1 and 65535, not 0").
+// format: the key's current value in S as a TOML value ("9000", "\"m\"").
 template <typename S>
 struct KeySpec {
   std::string_view name;
   ValueKind kind;
   std::function<std::string(const Value&, S*)> apply;
+  std::function<std::string(const S&)> format;
 };
+
+// A TOML basic string: quoted, with \" \\ and control characters escaped.
+std::string TomlString(std::string_view s);
 
 struct SectionSpec {
   std::string_view name;  // the TOML table: "camera"

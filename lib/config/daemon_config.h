@@ -41,6 +41,8 @@ struct TargetConfig {
   std::string units = "m";             // mm | m | normalised (OSCeleton's 0..1 mapping)
   bool mirror = false;                 // negate X (a receiver that wants the camera's view)
   std::vector<Joint> joints;           // sent joints, in the order given; empty = all 15
+
+  bool operator==(const TargetConfig&) const = default;
 };
 
 struct DaemonConfig {
@@ -67,6 +69,9 @@ struct DaemonConfig {
 
   // The one target used when the file has no [[target]]: depthcap@127.0.0.1:9000.
   static TargetConfig DefaultTarget();
+
+  // Field by field (a reload can tell what changed).
+  bool operator==(const DaemonConfig&) const = default;
 };
 
 // One problem, where it was found. line and column are 1-based; 0 = not known (a
@@ -103,6 +108,10 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
 // comma-separated (empty = all). Validated as the file is; on error (InvalidArgument,
 // naming the override) *config is unchanged.
 Status ApplyOverride(DaemonConfig* config, std::string_view assignment);
+
+// `config` as TOML with every key (for `depthcapd --print-config` and logs); parses
+// back to an equal DaemonConfig.
+std::string DaemonConfigToToml(const DaemonConfig& config);
 
 // systemd/depthcap.toml, the commented example with every key at its default
 // (embedded at build time).

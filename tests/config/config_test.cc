@@ -358,3 +358,34 @@ TEST_CASE("ClosestName suggests only likely typos", "[config]") {
   CHECK(ClosestName("xyz", names).empty());
   CHECK(ClosestName("colour", names).empty());
 }
+
+TEST_CASE("A configuration written as TOML parses back equal", "[config]") {
+  DaemonConfig c;
+  CHECK(c == DaemonConfig{});
+  const std::string defaults = DaemonConfigToToml(c);
+  INFO(defaults);
+  const Parsed back = Parse(defaults);
+  REQUIRE(back.config.ok());
+  CHECK(*back.config == c);
+  CHECK(defaults.find("[camera]\nuri = \"\"\nrealtime = true\n") == 0);
+  CHECK(defaults.find("reconnect_max_s = 30.0\n") != std::string::npos);
+  CHECK(defaults.find("[[target]]\nname = \"default\"\n") != std::string::npos);
+
+  REQUIRE(ApplyOverride(&c, "camera.uri=depthcap-virtual://synthetic?motion=\"wave\"\\1").ok());
+  REQUIRE(ApplyOverride(&c, "camera.reconnect_min_s=0.1").ok());
+  REQUIRE(ApplyOverride(&c, "matching.max_cost=123456789.125").ok());
+  REQUIRE(ApplyOverride(&c, "target.0.joints=r_foot,head").ok());
+  REQUIRE(ApplyOverride(&c, "target.1.host=ff02::1").ok());
+  REQUIRE(ApplyOverride(&c, "target.1.multicast_interface=eth0").ok());
+  REQUIRE(ApplyOverride(&c, "target.1.mirror=true").ok());
+  CHECK_FALSE(c == DaemonConfig{});
+  const std::string changed = DaemonConfigToToml(c);
+  INFO(changed);
+  const Parsed again = Parse(changed);
+  REQUIRE(again.config.ok());
+  CHECK(*again.config == c);
+  CHECK(again.config->camera_uri == "depthcap-virtual://synthetic?motion=\"wave\"\\1");
+  CHECK(again.config->reconnect_min_s == 0.1);
+  REQUIRE(again.config->targets.size() == 2);
+  CHECK(again.config->targets[0].joints == std::vector<Joint>{Joint::kRightFoot, Joint::kHead});
+}
