@@ -1,5 +1,6 @@
 #include "lib/config/config_keys.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -163,18 +164,27 @@ std::vector<std::string_view> AllJointNames() {
 KeySpec<TargetConfig> JointsKey() {
   return {"joints", ValueKind::kStringList, [](const Value& v, TargetConfig* t) {
             std::vector<Joint> joints;
+            std::string unknown;  // every unknown name, with its likely joint
+            std::string twice;
+            const std::vector<std::string_view> all = AllJointNames();
             for (const std::string& name : v.list) {
               Joint joint;
               if (!JointFromName(name, &joint)) {
-                const std::vector<std::string_view> all = AllJointNames();
-                return "names an unknown joint '" + name + "'" + Suggestion(name, all) +
-                       "; the joints are " + OneOf(all);
+                unknown += (unknown.empty() ? "'" : ", '") + name + "'" + Suggestion(name, all);
+                continue;
               }
-              for (Joint seen : joints) {
-                if (seen == joint) return "names '" + name + "' twice";
+              if (std::find(joints.begin(), joints.end(), joint) != joints.end()) {
+                if (twice.empty()) twice = "names '" + name + "' twice";
+                continue;
               }
               joints.push_back(joint);
             }
+            if (!unknown.empty()) {
+              std::string names;
+              for (std::string_view n : all) names += (names.empty() ? "" : " ") + std::string(n);
+              return "names unknown joints: " + unknown + "; the joints are " + names;
+            }
+            if (!twice.empty()) return twice;
             t->joints = std::move(joints);
             return std::string();
           },

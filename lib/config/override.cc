@@ -121,7 +121,7 @@ Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
     return Status::InvalidArgument(context + ": expected section.key=value");
   }
   const std::string path = Trim(assignment.substr(0, equals));
-  const std::string text(assignment.substr(equals + 1));
+  const std::string text = Trim(assignment.substr(equals + 1));
   const size_t dot = path.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
     return Status::InvalidArgument(context + ": expected section.key=value");

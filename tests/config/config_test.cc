@@ -245,8 +245,7 @@ name = "9lives"
   CHECK(HasDiagnostic(p, 4, "(did you mean 'shape'?)"));
   CHECK(HasDiagnostic(p, 6, "target.0.profile must be depthcap, osceleton or touchdesigner, not 'osceleton2' (did you mean 'osceleton'?)"));
   CHECK(HasDiagnostic(p, 7, "target.0.units must be mm, m or normalised, not 'normalized' (did you mean 'normalised'?)"));
-  // The first bad joint is named (pelvis is another problem of the same key).
-  CHECK(HasDiagnostic(p, 8, "target.0.joints names an unknown joint 'l_hnd' (did you mean 'l_hand'?); the joints are head, neck"));
+  CHECK(HasDiagnostic(p, 8, "target.0.joints names unknown joints: 'l_hnd' (did you mean 'l_hand'?), 'pelvis'; the joints are head neck torso"));
   CHECK(HasDiagnostic(p, 10, "target.1.joints names 'head' twice"));
   CHECK(HasDiagnostic(p, 11, "target.1.name must start with a letter"));
   CHECK(p.diagnostics.size() == 7);

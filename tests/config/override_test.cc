@@ -18,6 +18,8 @@ TEST_CASE("Overrides set section keys with the file's names and types", "[config
   CHECK(c.reconnect_max_s == 2.5);
   REQUIRE(ApplyOverride(&c, "log.level=debug").ok());
   CHECK(c.log_level == "debug");
+  REQUIRE(ApplyOverride(&c, " log.level = notice ").ok());  // spaces around key and value
+  CHECK(c.log_level == "notice");
   REQUIRE(ApplyOverride(&c, "camera.uri=").ok());
   CHECK(c.camera_uri.empty());
 }
@@ -66,7 +68,8 @@ TEST_CASE("A bad override is refused with its reason and changes nothing", "[con
   refused("target.2.port=1", "there is no target 2");
   refused("target.studio.port=1", "there is no target named 'studio'");
   refused("target.0=1", "target.INDEX.key");
-  refused("target.0.joints=head,nose", "unknown joint 'nose'");
+  refused("target.0.joints=head,nose", "unknown joints: 'nose'");
+  refused("target.0.joints=head,,r_hand", "unknown joints: ''");
   refused("target.0.units=km", "must be mm, m or normalised");
   refused("camera.reconnect_min_s=100", "must not be less than camera.reconnect_min_s (100)");
   refused("target.1.name=default", "names must be unique");
