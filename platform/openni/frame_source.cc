@@ -1,7 +1,9 @@
 #include "platform/openni/frame_source.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 
 #include <OpenNI.h>
 
@@ -21,15 +23,26 @@ struct OpenNiFrameSource::Impl {
   bool finished = false;
   int frames_read = 0;
 
+  // Closing an .oni player: libOniFile's player thread must not be walking or
+  // feeding the stream when it is destroyed. That thread walks its stream list
+  // without its lock (every 10 ms while no stream runs, without pause at the end of a
+  // file), so destroying the stream under it crashed libOniFile now and then (about
+  // 1 run in 10 of a test playing a file to its end); and a frame it was delivering
+  // when the stream stopped crashed OpenNI2. So: manual speed and stop (no delivery
+  // starts after this), a pause for a delivery in flight to land, then close the
+  // device, which joins the thread, and only then destroy the stream. OpenNI2 skips
+  // the driver's stream destruction once the device handle is gone: the player's
+  // small stream object is leaked, once per file opened.
   ~Impl() {
-    // Pause a player first: closing it while its real-time thread runs crashed
-    // libOniFile now and then (about 1 run in 8 of the real-time playback test).
-    if (openni::PlaybackControl* playback = info.is_file ? device.getPlaybackControl() : nullptr) {
-      playback->setSpeed(-1.0f);
-    }
+    openni::PlaybackControl* playback = info.is_file ? device.getPlaybackControl() : nullptr;
+    if (playback != nullptr) playback->setSpeed(-1.0f);
     stream.stop();
+    if (playback != nullptr) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      device.close();
+    }
     stream.destroy();
-    device.close();
+    device.close();  // a no-op when already closed
   }
 };
 

@@ -60,9 +60,9 @@ TEST_CASE("a recording of the virtual camera holds every delivered frame, pixel-
   CHECK(read == report.frames_in_file);
 }
 
-// Hidden ([.]): libOniFile's real-time player thread crashes in about 1 run in 16
-// (SIGSEGV inside libOniFile.so.0, seen natively); run with "[realtime]" to check.
-TEST_CASE("real-time playback of a recording delivers its frames in order and ends", "[.][realtime]") {
+// Was hidden while closing a real-time player crashed libOniFile (1 run in 16); the
+// frame source now parks the player and joins its thread before the stream goes.
+TEST_CASE("real-time playback of a recording delivers its frames in order and ends", "[realtime]") {
   testing::SkipStreamingUnderQemu();
   RecordReport report;
   const std::string oni = Record(3, 6, &report);
