@@ -70,8 +70,18 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
       ++st.no_outline;
       continue;
     }
-    m.frames.push_back(MotionFrame{static_cast<uint32_t>(frame.frame_number), std::move(*d), *skeleton,
-                                   ToStoredStats(seg->stats)});
+    MotionFrame f;
+    f.frame_index = static_cast<uint32_t>(frame.frame_number);
+    f.descriptor = std::move(*d);
+    f.skeleton = *skeleton;
+    f.stats = ToStoredStats(seg->stats);
+    // The live skeleton the matcher's features of this frame are built from (features.h).
+    Result<Skeleton> live = options.skeleton == SkeletonSource::kMorphological
+                                ? skeleton
+                                : MorphologicalSkeleton(frame, seg->mask);
+    f.has_live = live.ok();
+    if (live.ok()) f.live = *live;
+    m.frames.push_back(std::move(f));
   }
   if (m.frames.empty()) return Status::NotFound(label.name + ": no frame with a person to enroll");
   m.content_hash = ContentHash(m.frames);

@@ -43,6 +43,11 @@ std::string ContentHash(const std::vector<MotionFrame>& frames) {
     bytes.insert(bytes.end(), descriptor.begin(), descriptor.end());
     bytes.insert(bytes.end(), skeleton.begin(), skeleton.end());
     bytes.insert(bytes.end(), stats.begin(), stats.end());
+    if (f.has_live) {
+      const std::vector<uint8_t> live = EncodeSkeleton(f.live);
+      bytes.insert(bytes.end(), {'L', 'I', 'V', 'E'});
+      bytes.insert(bytes.end(), live.begin(), live.end());
+    }
     hash.Update(bytes.data(), bytes.size());
   }
   return hash.FinishHex();

@@ -31,6 +31,12 @@ struct MotionFrame {
   Descriptor descriptor;     // params.coefficients values
   Skeleton skeleton;         // mm, with confidences
   StoredPersonStats stats;
+  // The live morphological skeleton of the frame at enrollment (schema 3), what the
+  // matcher's skeleton features of a database frame are built from (lib/match/
+  // features.h) so that they compare like with like with a live frame's; has_live =
+  // false (files enrolled before schema 3): none stored.
+  Skeleton live;
+  bool has_live = false;
 };
 
 struct Motion {
@@ -57,7 +63,9 @@ struct MotionDatabase {
 
 // SHA-256 (hex) over the frames' canonical little-endian encoding (docs/database.md):
 // per frame: index u32, descriptor length u32, descriptor u16s, 15 x 6 float32
-// skeleton, then the statistics. Equal for equal content on every machine.
+// skeleton, then the statistics, then (only when has_live) the marker "LIVE" and the
+// live skeleton as 15 x 6 float32, so frames without one hash as in schema 2.
+// Equal for equal content on every machine.
 std::string ContentHash(const std::vector<MotionFrame>& frames);
 
 // 16 hex digits: SHA-256 over the params id and the sorted (uuid, revision,

@@ -13,6 +13,8 @@ const char* const kMigrations[] = {
     // 1 -> 2
     "ALTER TABLE motions ADD COLUMN source TEXT NOT NULL DEFAULT '';"
     "ALTER TABLE motions ADD COLUMN revision INTEGER NOT NULL DEFAULT 1;",
+    // 2 -> 3
+    "ALTER TABLE frames ADD COLUMN live_skeleton BLOB;",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion - 1, "one migration per version step");
 

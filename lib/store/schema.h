@@ -7,6 +7,7 @@
 //   1  meta, motions (uuid, name, action, fps, frame_count, created_at, content_hash),
 //      frames
 //   2  motions gain source and revision (merge: the newer revision wins)
+//   3  frames gain live_skeleton (the morphological skeleton at enrollment, or NULL)
 #pragma once
 
 #include "lib/core/status.h"
@@ -15,7 +16,7 @@
 
 namespace depthcap {
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 // The text of schema.sql (the newest schema).
 const char* SchemaSql();

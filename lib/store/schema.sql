@@ -1,4 +1,4 @@
--- The motion database, schema version 2 (PRAGMA user_version = 2).
+-- The motion database, schema version 3 (PRAGMA user_version = 3).
 -- This file is the schema of a new database; lib/store/migrations.cc takes older files
 -- forward one version at a time. docs/database.md describes every column.
 
@@ -38,7 +38,8 @@ CREATE TABLE frames (
   centroid_x_mm   REAL NOT NULL,
   centroid_y_mm   REAL NOT NULL,
   centroid_z_mm   REAL NOT NULL,
+  live_skeleton   BLOB,                       -- NULL or as skeleton: the live morphological skeleton
   PRIMARY KEY (motion_id, frame_index)
 ) WITHOUT ROWID;
 
-PRAGMA user_version = 2;
+PRAGMA user_version = 3;

@@ -90,6 +90,8 @@ void SqliteStatement::BindBlob(int index, const std::vector<uint8_t>& bytes) {
   sqlite3_bind_blob(stmt_, index, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
 }
 
+void SqliteStatement::BindNull(int index) { sqlite3_bind_null(stmt_, index); }
+
 Result<bool> SqliteStatement::Step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;

@@ -68,6 +68,7 @@ class SqliteStatement {
   void BindDouble(int index, double value);
   void BindText(int index, const std::string& value);
   void BindBlob(int index, const std::vector<uint8_t>& bytes);
+  void BindNull(int index);
 
   // true: a row is ready; false: done. Errors name the connection's file.
   Result<bool> Step();

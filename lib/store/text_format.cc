@@ -13,12 +13,16 @@ void AppendFloat(std::string* out, double v) {
   *out += buf;
 }
 
+void AppendSkeleton(std::string* out, const Skeleton& s) {
+  for (const JointState& j : s.joints) {
+    for (float v : {j.position.x, j.position.y, j.position.z, j.pixel.u, j.pixel.v, j.confidence}) AppendFloat(out, v);
+  }
+}
+
 void AppendFrame(std::string* out, const MotionFrame& f) {
   *out += "frame " + std::to_string(f.frame_index);
   for (uint16_t v : f.descriptor.values) *out += " " + std::to_string(v);
-  for (const JointState& j : f.skeleton.joints) {
-    for (float v : {j.position.x, j.position.y, j.position.z, j.pixel.u, j.pixel.v, j.confidence}) AppendFloat(out, v);
-  }
+  AppendSkeleton(out, f.skeleton);
   const StoredPersonStats& s = f.stats;
   *out += " " + std::to_string(s.pixel_count);
   for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) *out += " " + std::to_string(v);
@@ -26,6 +30,10 @@ void AppendFrame(std::string* out, const MotionFrame& f) {
   AppendFloat(out, s.centroid_px.v);
   *out += " " + std::to_string(s.median_depth_mm);
   for (float v : {s.centroid_mm.x, s.centroid_mm.y, s.centroid_mm.z}) AppendFloat(out, v);
+  if (f.has_live) {
+    *out += " live";
+    AppendSkeleton(out, f.live);
+  }
   *out += "\n";
 }
 
@@ -59,6 +67,8 @@ class Fields {
     if (w.empty() || *end != '\0') ok_ = false;
     return v;
   }
+  // The next word into *w; false (and the reader still good) at the end of the line.
+  bool More(std::string* w) { return static_cast<bool>(in_ >> *w); }
   bool Done() {
     std::string extra;
     return ok_ && !(in_ >> extra);
@@ -69,21 +79,31 @@ class Fields {
   bool ok_ = true;
 };
 
-bool ParseFrame(Fields& f, size_t k, MotionFrame* out) {
-  out->frame_index = static_cast<uint32_t>(f.Int(0, UINT32_MAX));
-  out->descriptor.values.resize(k);
-  for (uint16_t& v : out->descriptor.values) v = static_cast<uint16_t>(f.Int(0, 65535));
-  for (JointState& j : out->skeleton.joints) {
+void ParseSkeleton(Fields& f, Skeleton* out) {
+  for (JointState& j : out->joints) {
     j.position = {f.Float(), f.Float(), f.Float()};
     j.pixel = {f.Float(), f.Float()};
     j.confidence = f.Float();
   }
+}
+
+bool ParseFrame(Fields& f, size_t k, MotionFrame* out) {
+  out->frame_index = static_cast<uint32_t>(f.Int(0, UINT32_MAX));
+  out->descriptor.values.resize(k);
+  for (uint16_t& v : out->descriptor.values) v = static_cast<uint16_t>(f.Int(0, 65535));
+  ParseSkeleton(f, &out->skeleton);
   StoredPersonStats& s = out->stats;
   s.pixel_count = static_cast<uint32_t>(f.Int(0, UINT32_MAX));
   for (int32_t* v : {&s.min_u, &s.min_v, &s.max_u, &s.max_v}) *v = static_cast<int32_t>(f.Int(INT32_MIN, INT32_MAX));
   s.centroid_px = {f.Float(), f.Float()};
   s.median_depth_mm = static_cast<uint16_t>(f.Int(0, 65535));
   s.centroid_mm = {f.Float(), f.Float(), f.Float()};
+  std::string word;
+  if (f.More(&word)) {
+    if (word != "live") return false;
+    out->has_live = true;
+    ParseSkeleton(f, &out->live);
+  }
   return f.Done();
 }
 

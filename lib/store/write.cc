@@ -132,8 +132,8 @@ Status DatabaseEditor::PutMotion(const Motion& m) {
 Status DatabaseEditor::InsertFrames(int64_t motion_id, const Motion& m) {
   Result<SqliteStatement> ins = db_->Prepare(
       "INSERT INTO frames(motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u, "
-      "max_v, centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm) "
-      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "max_v, centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm, live_skeleton) "
+      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!ins.ok()) return ins.status();
   for (const MotionFrame& f : m.frames) {
     const StoredPersonStats& s = f.stats;
@@ -152,6 +152,8 @@ Status DatabaseEditor::InsertFrames(int64_t motion_id, const Motion& m) {
     ins->BindDouble(13, s.centroid_mm.x);
     ins->BindDouble(14, s.centroid_mm.y);
     ins->BindDouble(15, s.centroid_mm.z);
+    if (f.has_live) ins->BindBlob(16, EncodeSkeleton(f.live));
+    else ins->BindNull(16);
     DEPTHCAP_RETURN_IF_ERROR(ins->Run("cannot insert frame " + std::to_string(f.frame_index) + " of " + m.name));
   }
   return Status::Ok();
