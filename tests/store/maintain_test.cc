@@ -71,6 +71,26 @@ TEST_CASE("export and import round-trip exactly", "[store][export]") {
   CHECK(LoadMotionDatabase(dir + "/copy.db")->identity == db->identity);
 }
 
+TEST_CASE("export and import keep the live skeleton, and only where there is one", "[store][export]") {
+  Motion live = MakeMotion("with_live", 2, 7);
+  live.frames[1].has_live = true;
+  live.frames[1].live[Joint::kLeftFoot].position = {-1.5f, 2.25f, 3000.125f};
+  live.frames[1].live[Joint::kLeftFoot].confidence = 0.5f;
+  live.content_hash = ContentHash(live.frames);
+  const std::string text = ExportText(DescriptorParams{}, {live});
+  CHECK(text.find(" live ") != std::string::npos);
+  Result<ImportedMotions> parsed = ParseExportText(text, "export.txt");
+  REQUIRE(parsed.ok());
+  const Motion& got = parsed->motions[0];
+  CHECK_FALSE(got.frames[0].has_live);
+  REQUIRE(got.frames[1].has_live);
+  CHECK(got.frames[1].live[Joint::kLeftFoot].position.z == 3000.125f);
+  CHECK(got.content_hash == live.content_hash);
+  std::string bad = text;
+  bad.replace(bad.find(" live "), 6, " lime ");
+  CHECK_FALSE(ParseExportText(bad, "export.txt").ok());
+}
+
 TEST_CASE("import refuses truncated and altered export files", "[store][export]") {
   const std::string text = ExportText(DescriptorParams{}, {MakeMotion("a", 3, 1)});
   Result<ImportedMotions> cut = ParseExportText(text.substr(0, text.size() / 2), "cut.txt");

@@ -128,5 +128,72 @@ TEST_CASE("a version-1 file is loaded through the migration, and migrated on edi
   CHECK(after->identity == DatabaseIdentity(after->params, after->motions));
 }
 
+
+// Version 2 as it was shipped: frames without live_skeleton.
+void WriteVersion2(const std::string& path, const Motion& m) {
+  const std::string file = NewDatabase({m});
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(file.c_str(), &db) == SQLITE_OK);
+  const std::string sql =
+      "CREATE TABLE f2 AS SELECT motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u,"
+      " max_v, centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm FROM frames;"
+      "DROP TABLE frames; ALTER TABLE f2 RENAME TO frames; PRAGMA user_version = 2;";
+  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  std::filesystem::rename(file, path);
+}
+
+Motion WithLive(Motion m) {
+  for (MotionFrame& f : m.frames) {
+    f.has_live = true;
+    for (size_t j = 0; j < kJointCount; ++j) {
+      f.live.joints[j].position = {10.0f + static_cast<float>(j), -20.5f, 2100.25f};
+      f.live.joints[j].confidence = j % 2 ? 1.0f : 0.5f;
+    }
+  }
+  m.content_hash = ContentHash(m.frames);
+  return m;
+}
+
+TEST_CASE("the live skeleton round-trips and enters the content hash only when present", "[store]") {
+  const Motion plain = MakeMotion("plain", 3, 4);
+  Motion ignored = plain;
+  ignored.frames[1].live.joints[3].position.x = 99;  // has_live false: not part of the content
+  CHECK(ContentHash(ignored.frames) == plain.content_hash);
+  const Motion live = WithLive(plain);
+  CHECK(live.content_hash != plain.content_hash);
+  const std::string path = NewDatabase({live, MakeMotion("other", 2, 5)});
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(db.ok());
+  const MotionFrame& f = db->motions[0].frames[2];
+  REQUIRE(f.has_live);
+  CHECK(f.live[Joint::kRightHand].position.x == live.frames[2].live[Joint::kRightHand].position.x);
+  CHECK(f.live[Joint::kRightHand].confidence == live.frames[2].live[Joint::kRightHand].confidence);
+  CHECK_FALSE(db->motions[1].frames[0].has_live);
+  CHECK(ContentHash(db->motions[0].frames) == live.content_hash);
+}
+
+TEST_CASE("a version-2 file migrates to 3: frames without a live skeleton, hashes unchanged", "[store][migration]") {
+  const std::string path = testing::MakeTempDir() + "/v2.db";
+  const Motion m = MakeMotion("v2_motion", 4, 3);
+  WriteVersion2(path, m);
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(db.ok());
+  CHECK(db->schema_version == 2);
+  REQUIRE(db->motions.size() == 1);
+  CHECK_FALSE(db->motions[0].frames[0].has_live);
+  CHECK(db->motions[0].content_hash == m.content_hash);
+  auto editor = DatabaseEditor::Begin(path);
+  REQUIRE(editor.ok());
+  REQUIRE((*editor)->PutMotion(WithLive(MakeMotion("v3_motion", 2, 6))).ok());
+  REQUIRE((*editor)->Commit().ok());
+  Result<MotionDatabase> after = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(after.ok());
+  CHECK(after->schema_version == 3);
+  REQUIRE(after->motions.size() == 2);
+  CHECK_FALSE(after->motions[0].frames[0].has_live);
+  CHECK(after->motions[1].frames[1].has_live);
+}
+
 }  // namespace
 }  // namespace depthcap
