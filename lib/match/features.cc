@@ -13,6 +13,7 @@ uint16_t Centred(double x, double weight) {
 }
 
 constexpr Joint kSkeletonTerms[] = {Joint::kLeftHand, Joint::kRightHand, Joint::kLeftElbow, Joint::kRightElbow};
+constexpr Joint kBodyTerms[] = {Joint::kLeftKnee, Joint::kRightKnee, Joint::kLeftFoot, Joint::kRightFoot, Joint::kHead};
 
 void AppendShape(const StoredPersonStats& s, double weight, std::vector<uint16_t>* out) {
   const double w_px = s.max_u - s.min_u + 1, h_px = s.max_v - s.min_v + 1;
@@ -20,16 +21,19 @@ void AppendShape(const StoredPersonStats& s, double weight, std::vector<uint16_t
   out->push_back(Centred(2.0 * (static_cast<double>(s.centroid_px.v) - s.min_v) / h_px - 1.0, weight));
 }
 
-void AppendSkeleton(const FrameObservation& f, const FeatureSpec& spec, std::vector<uint16_t>* out) {
+// Each joint's offset from the torso, over the person's metric height, x y z.
+template <size_t N>
+void AppendSkeleton(const FrameObservation& f, const FeatureSpec& spec, const Joint (&joints)[N], double weight,
+                    std::vector<uint16_t>* out) {
   const double h_px = f.stats.max_v - f.stats.min_v + 1;
   const double height_mm = std::max(1.0, h_px * f.stats.median_depth_mm / spec.fy);
   const Point3 torso = f.live ? (*f.live)[Joint::kTorso].position : Point3{};
-  for (Joint j : kSkeletonTerms) {
+  for (Joint j : joints) {
     const bool ok = f.live && (*f.live)[j].confidence > 0;
     const Point3 p = ok ? (*f.live)[j].position : torso;
-    out->push_back(Centred(2.0 * (p.x - torso.x) / height_mm, spec.weight));
-    out->push_back(Centred(2.0 * (p.y - torso.y) / height_mm, spec.weight));
-    out->push_back(Centred(2.0 * (p.z - torso.z) / height_mm, spec.weight));
+    out->push_back(Centred(2.0 * (p.x - torso.x) / height_mm, weight));
+    out->push_back(Centred(2.0 * (p.y - torso.y) / height_mm, weight));
+    out->push_back(Centred(2.0 * (p.z - torso.z) / height_mm, weight));
   }
 }
 
@@ -41,6 +45,7 @@ const char* FeatureSetName(FeatureSet f) {
     case FeatureSet::kBothSigns: return "+ both frequency signs";
     case FeatureSet::kShape: return "+ bbox aspect, centroid height";
     case FeatureSet::kSkeleton: return "+ live hands/elbows rel. torso (depth)";
+    case FeatureSet::kBody: return "+ live knees/feet/head rel. torso";
   }
   return "?";
 }
@@ -49,13 +54,15 @@ size_t FeatureDim(FeatureSet set, size_t coefficients) {
   size_t dim = coefficients;
   if (set >= FeatureSet::kShape) dim += 2;
   if (set >= FeatureSet::kSkeleton) dim += 3 * std::size(kSkeletonTerms);
+  if (set >= FeatureSet::kBody) dim += 3 * std::size(kBodyTerms);
   return dim;
 }
 
 std::vector<uint16_t> FrameFeatures(const FrameObservation& f, const FeatureSpec& spec) {
   std::vector<uint16_t> out = *f.descriptor;
   if (spec.set >= FeatureSet::kShape) AppendShape(f.stats, spec.weight, &out);
-  if (spec.set >= FeatureSet::kSkeleton) AppendSkeleton(f, spec, &out);
+  if (spec.set >= FeatureSet::kSkeleton) AppendSkeleton(f, spec, kSkeletonTerms, spec.weight, &out);
+  if (spec.set >= FeatureSet::kBody) AppendSkeleton(f, spec, kBodyTerms, spec.weight * spec.body_weight, &out);
   return out;
 }
 
@@ -65,7 +72,8 @@ FeatureDatabase FeaturesOf(const MotionDatabase& db, const FeatureSpec& spec) {
   for (const Motion& m : db.motions) {
     std::vector<uint16_t> frames;
     for (const MotionFrame& f : m.frames) {
-      const std::vector<uint16_t> v = FrameFeatures({&f.descriptor.values, f.stats, nullptr}, spec);
+      const Skeleton* stored = f.has_live ? &f.live : spec.use_stored_skeleton ? &f.skeleton : nullptr;
+      const std::vector<uint16_t> v = FrameFeatures({&f.descriptor.values, f.stats, stored}, spec);
       frames.insert(frames.end(), v.begin(), v.end());
     }
     out.AddMotion(frames, m.frames.size());

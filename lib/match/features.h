@@ -7,9 +7,17 @@
 //                       the matching parameters: positive k, or both signs);
 //   kShape:    + bounding-box aspect and centroid height within the box;
 //   kSkeleton: + live hand and elbow offsets from the torso (x, y, z; mm over the
-//                person's metric height) from the live morphological skeleton.
-// `weight` scales the extra terms against the descriptor; fy is the focal length
-// (pixels) of the frame the statistics come from.
+//                person's metric height) from the live morphological skeleton;
+//   kBody:     + the same offsets of the knees, feet and head.
+// `weight` scales the extra terms against the descriptor (body_weight scales the
+// kBody terms on top of it); fy is the focal length (pixels) of the frame the
+// statistics come from. A joint with confidence 0 (not found) gives neutral terms.
+//
+// Database frames: FeaturesOf() takes the skeleton terms from the live
+// morphological skeleton stored at enrollment (MotionFrame::live, schema 3), like a
+// live frame's; frames without one (databases enrolled before schema 3) from their
+// stored output skeleton (use_stored_skeleton, the default; ground truth for MSR
+// Action3D, which matches worse: 46% instead of 71% action accuracy) or neutral.
 //
 // Thread-safety: pure functions.
 #pragma once
@@ -22,14 +30,16 @@
 
 namespace depthcap {
 
-enum class FeatureSet { kPaper = 0, kBothSigns, kShape, kSkeleton };
-inline constexpr int kFeatureSetCount = 4;
+enum class FeatureSet { kPaper = 0, kBothSigns, kShape, kSkeleton, kBody };
+inline constexpr int kFeatureSetCount = 5;
 const char* FeatureSetName(FeatureSet f);
 
 struct FeatureSpec {
   FeatureSet set = FeatureSet::kShape;
   double weight = 1.0;
   double fy = 285.0;  // pixels; Intrinsics::KinectV1(320, 240).fy
+  double body_weight = 1.0;  // kBody terms (knees, feet, head), times `weight`
+  bool use_stored_skeleton = true;  // FeaturesOf: skeleton terms from the stored skeleton
 };
 
 struct FrameObservation {
@@ -43,8 +53,9 @@ size_t FeatureDim(FeatureSet set, size_t coefficients);
 
 std::vector<uint16_t> FrameFeatures(const FrameObservation& f, const FeatureSpec& spec);
 
-// Every frame of `db` through FrameFeatures (its stored descriptor and statistics;
-// no live skeleton is stored, so kSkeleton terms of database frames are neutral).
+// Every frame of `db` through FrameFeatures: its stored descriptor and statistics,
+// and its live skeleton (else its stored skeleton when spec.use_stored_skeleton, else
+// none: neutral skeleton terms).
 FeatureDatabase FeaturesOf(const MotionDatabase& db, const FeatureSpec& spec);
 
 }  // namespace depthcap

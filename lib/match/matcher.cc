@@ -18,26 +18,17 @@ void StreamingMatcher::Candidates(std::vector<uint32_t>* out) {
     for (uint32_t k = 0; k < db_->motions.size(); ++k) out->push_back(k);
     return;
   }
-  std::vector<uint32_t> votes(db_->motions.size(), 0);
-  for (const std::vector<uint32_t>& h : hits_) {
-    for (uint32_t k : h) ++votes[k];
-  }
-  for (uint32_t k = 0; k < votes.size(); ++k) {
-    if (votes[k] > 0) out->push_back(k);
-  }
-  std::stable_sort(out->begin(), out->end(), [&](uint32_t a, uint32_t b) { return votes[a] > votes[b]; });
-  if (out->size() > params_.shortlist.max_motions) out->resize(params_.shortlist.max_motions);
+  std::vector<const FrameHits*> frames;
+  for (const FrameHits& h : hits_) frames.push_back(&h);
+  RankMotions(frames, db_->motions.size(), params_.shortlist, out);
 }
 
 MatchResult StreamingMatcher::Push(const uint16_t* features) {
   const size_t dim = db_->dim;
   window_.emplace_back(features, features + dim);
-  std::vector<uint32_t> hit;
+  FrameHits hit;
   if (index_ != nullptr && params_.shortlist.max_motions > 0) {
-    std::vector<uint32_t> found(params_.shortlist.neighbours);
-    std::vector<uint64_t> dist(params_.shortlist.neighbours);
-    const size_t got = index_->Knn(features, found.size(), found.data(), dist.data());
-    for (size_t r = 0; r < got; ++r) hit.push_back(db_->motion_of[found[r]]);
+    hit = QueryFrameHits(*index_, *db_, features, params_.shortlist.neighbours);
   }
   hits_.push_back(std::move(hit));
   while (window_.size() > std::max<size_t>(1, params_.window)) {
@@ -49,19 +40,19 @@ MatchResult StreamingMatcher::Push(const uint16_t* features) {
   const SequenceView query{flat_.data(), window_.size(), dim};
   std::vector<uint32_t> candidates;
   Candidates(&candidates);
-  MatchResult best, second;
+  ranked_.clear();
   for (uint32_t k : candidates) {
     size_t end = 0;
     const SequenceView motion = db_->motion(k);
     const uint64_t cost = SubsequenceDtw(query, motion, &end, &ws_);
     cells_ += query.length * motion.length;
-    if (cost < best.cost) {
-      second = best;
-      best = {true, k, static_cast<uint32_t>(end), cost, 0};
-    } else if (cost < second.cost) {
-      second.cost = cost;
-    }
+    if (cost != kDtwInfinity) ranked_.push_back({true, k, static_cast<uint32_t>(end), cost, 0});
   }
+  std::stable_sort(ranked_.begin(), ranked_.end(), [](const MatchResult& a, const MatchResult& b) {
+    return a.cost < b.cost || (a.cost == b.cost && a.motion < b.motion);
+  });
+  MatchResult best = ranked_.empty() ? MatchResult{} : ranked_[0];
+  MatchResult second = ranked_.size() > 1 ? ranked_[1] : MatchResult{};
   if (best.cost == kDtwInfinity) return {};
   const uint64_t limit = params_.max_cost_per_frame;
   if (limit > 0 && best.cost / query.length > limit) best.matched = false;

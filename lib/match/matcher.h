@@ -49,6 +49,12 @@ class StreamingMatcher {
   // Forgets the window (the person left).
   void Reset();
   uint64_t cells() const { return cells_; }  // DTW cells computed so far
+  // Every candidate motion of the last Push with its cost and aligned frame, by
+  // increasing cost (ties: lower motion index); the first is Push's result. For
+  // pose from the top-k motions (lib/pose/refine.h).
+  const std::vector<MatchResult>& ranked() const { return ranked_; }
+  // The newest live frame's nearest database frames (empty without the shortlist).
+  const FrameHits& newest_hits() const { return hits_.back(); }
 
  private:
   void Candidates(std::vector<uint32_t>* out);
@@ -57,7 +63,8 @@ class StreamingMatcher {
   const FrameIndex* index_;
   MatcherParams params_;
   std::deque<std::vector<uint16_t>> window_;
-  std::deque<std::vector<uint32_t>> hits_;  // per window frame: its neighbours' motions
+  std::deque<FrameHits> hits_;  // per window frame: its neighbours, by motion
+  std::vector<MatchResult> ranked_;
   std::vector<uint16_t> flat_;
   DtwWorkspace ws_;
   uint64_t cells_ = 0;

@@ -1,9 +1,17 @@
 // The FLANN shortlist: the database motions whose frames are nearest to some frame
 // of a query (a whole sequence, or the matcher's live window).
 //
-// Each query frame asks the index for its k nearest database frames; a motion's score
-// is the number of such hits. The shortlist is the motions with the most hits
-// (at most max_motions; ties: lower motion index), in decreasing score.
+// Each query frame asks the index for its k nearest database frames (FrameHits).
+// Two rankings of the motions hit by any query frame:
+//   kVotes:        a motion's score is the number of hits; most hits first.
+//   kNearestBound: a motion's score is sum over query frames of its nearest hit's
+//                  distance, or the frame's k-th distance when none of its frames
+//                  is among the k; smallest first. With an exact index this is a
+//                  lower bound of the motion's DTW (and subsequence DTW) cost: every
+//                  query frame is matched to some frame of the motion. Long motions
+//                  and motions the query only brushes get no advantage from it, as
+//                  they do from votes.
+// The shortlist is the best max_motions of them (ties: lower motion index).
 // Thread-safety: as FrameIndex.
 #pragma once
 #include <cstddef>
@@ -16,12 +24,35 @@
 
 namespace depthcap {
 
+enum class ShortlistRanking { kVotes, kNearestBound };
+
 struct ShortlistParams {
   size_t neighbours = 8;    // k per query frame
   size_t max_motions = 16;  // shortlist length
+  ShortlistRanking ranking = ShortlistRanking::kVotes;
 };
 
-// Writes the shortlisted motion indices into *out (cleared first).
+// What one query frame's k nearest database frames say about the motions.
+struct FrameHits {
+  struct Hit {
+    uint32_t motion = 0;
+    uint32_t votes = 0;     // of the k neighbours, how many are this motion's
+    uint64_t nearest = 0;   // squared distance of the nearest of them
+  };
+  std::vector<Hit> hits;    // one per motion hit, in motion order
+  uint64_t bound = 0;       // the k-th (farthest returned) distance
+  std::vector<uint32_t> nearest_frames;  // the k database frames, nearest first (pose from
+                                         // the nearest frames: lib/pose/refine.h)
+};
+
+// The k nearest frames of `frame` (db.dim values), grouped by motion.
+FrameHits QueryFrameHits(const FrameIndex& index, const FeatureDatabase& db, const uint16_t* frame, size_t k);
+
+// The shortlist from per-frame hits (any number of frames), into *out (cleared).
+void RankMotions(const std::vector<const FrameHits*>& frames, size_t motion_count, const ShortlistParams& params,
+                 std::vector<uint32_t>* out);
+
+// Writes the shortlisted motion indices of a whole query into *out (cleared first).
 void Shortlist(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
                const ShortlistParams& params, std::vector<uint32_t>* out);
 

@@ -29,6 +29,7 @@ TEST_CASE("feature vectors grow by set and start with the descriptor", "[match][
   }
   CHECK(FeatureDim(FeatureSet::kShape, 16) == 18);
   CHECK(FeatureDim(FeatureSet::kSkeleton, 16) == 30);
+  CHECK(FeatureDim(FeatureSet::kBody, 16) == 45);
 }
 
 TEST_CASE("shape terms follow the box; skeleton terms follow the live joints", "[match][features]") {
@@ -80,4 +81,45 @@ TEST_CASE("a database's features are its frames' features, motion by motion", "[
       CHECK(features.motion_of[features.motions[m].first + i] == m);
     }
   }
+}
+
+TEST_CASE("body terms follow knees, feet and head at their own weight", "[match][features]") {
+  const std::vector<uint16_t> fd(2, 0);
+  const StoredPersonStats box = Box(100, 20, 139, 219, 120.0f);  // 2000 mm tall
+  Skeleton live;
+  for (JointState& j : live.joints) j.confidence = 1, j.position = {0, 0, 2850};
+  live[Joint::kHead].position = {0, 700, 2850};
+  live[Joint::kLeftKnee].confidence = 0;  // not found: neutral
+  live[Joint::kLeftKnee].position = {400, 0, 2850};
+  FeatureSpec spec{FeatureSet::kBody, 1.0, 285.0};
+  spec.body_weight = 0.5;
+  const std::vector<uint16_t> v = FrameFeatures({&fd, box, &live}, spec);
+  REQUIRE(v.size() == FeatureDim(FeatureSet::kBody, 2));
+  const size_t body = 2 + 2 + 12;  // descriptor, shape, hands/elbows
+  CHECK(v[body] == 32768);                  // left knee x
+  CHECK(v[body + 12 + 1] == 32768 + 5734);  // head y: 2 * 700 / 2000 * 16384 * 0.5
+}
+
+TEST_CASE("database skeleton terms come from the stored live skeleton, else the stored one", "[match][features]") {
+  MotionDatabase db;
+  db.params = {128, 2, true};
+  Motion m;
+  MotionFrame f;
+  f.descriptor.values = {1, 2};
+  f.stats = Box(100, 20, 139, 219, 120.0f);
+  for (JointState& j : f.skeleton.joints) j.confidence = 1, j.position = {0, 0, 2850};
+  f.skeleton[Joint::kLeftHand].position = {500, 0, 2850};  // the output skeleton
+  f.live = f.skeleton;
+  f.live[Joint::kLeftHand].position = {-500, 0, 2850};     // what the camera saw
+  m.frames = {f, f};
+  m.frames[1].has_live = true;
+  db.motions.push_back(m);
+  const FeatureSpec spec{FeatureSet::kSkeleton, 1.0, 285.0};
+  const FeatureDatabase out = FeaturesOf(db, spec);
+  const size_t hand_x = 2 + 2;
+  CHECK(out.frame(0)[hand_x] == 32768 + 8192);  // no live skeleton: the stored one
+  CHECK(out.frame(1)[hand_x] == 32768 - 8192);  // the live one
+  FeatureSpec neutral = spec;
+  neutral.use_stored_skeleton = false;
+  CHECK(FeaturesOf(db, neutral).frame(0)[hand_x] == 32768);
 }

@@ -109,3 +109,27 @@ TEST_CASE("no match: an empty database, and frames far from every motion", "[mat
   CHECK_FALSE(r.matched);
   CHECK(r.cost == nearest);
 }
+
+TEST_CASE("the matcher ranks every candidate by cost and keeps the newest frame's neighbours", "[match][matcher]") {
+  std::mt19937 rng(23);
+  const FeatureDatabase db = RandomDatabase(rng, 12, 8);
+  FrameIndex index;
+  index.Build(db.values.data(), db.frame_count(), db.dim);
+  MatcherParams params;
+  params.window = 5;
+  params.shortlist = {8, 6, ShortlistRanking::kNearestBound};
+  StreamingMatcher matcher(&db, &index, params);
+  const SequenceView motion = db.motion(4);
+  for (size_t i = 0; i < motion.length; ++i) {
+    const MatchResult r = matcher.Push(motion.frame(i));
+    const std::vector<MatchResult>& ranked = matcher.ranked();
+    REQUIRE(!ranked.empty());
+    REQUIRE(ranked.size() <= 6);
+    CHECK(ranked[0].motion == r.motion);
+    CHECK(ranked[0].cost == r.cost);
+    for (size_t k = 1; k < ranked.size(); ++k) CHECK(ranked[k - 1].cost <= ranked[k].cost);
+    const FrameHits& hits = matcher.newest_hits();
+    REQUIRE(hits.nearest_frames.size() == 8);
+    CHECK(hits.nearest_frames[0] == db.motions[4].first + i);  // the frame itself, at distance 0
+  }
+}
