@@ -22,7 +22,10 @@
 
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
+#include "app/depthcap/eval_cache.h"
 #include "app/depthcap/eval_features.h"
+#include "app/depthcap/eval_match.h"
+#include "app/depthcap/eval_pose.h"
 #include "lib/descriptor/descriptor.h"
 #include "lib/enroll/enroll.h"
 #include "lib/image/png.h"
@@ -93,149 +96,81 @@ std::vector<EvalSequence> LoadAll(const std::vector<MsrSequence>& seqs) {
   return out;
 }
 
-struct PoseTally {
-  double abs_sum = 0, root_sum = 0;
-  long frames = 0, right = 0, joints = 0, pck = 0;
-  std::array<double, kJointCount> joint_sum{};
-  std::array<long, kJointCount> joint_count{};
-  std::vector<float> frame_errors;  // root-relative, mm
-
-  void Add(const Skeleton& out, const Skeleton& truth) {
-    const Point3 ro = out[Joint::kTorso].position, rt = truth[Joint::kTorso].position;
-    double abs_frame = 0, root_frame = 0;
-    int n_abs = 0, n_root = 0;
-    for (size_t j = 0; j < kJointCount; ++j) {
-      const Point3 a = out.joints[j].position, b = truth.joints[j].position;
-      abs_frame += std::sqrt(std::pow(a.x - b.x, 2) + std::pow(a.y - b.y, 2) + std::pow(a.z - b.z, 2));
-      ++n_abs;
-      if (j == static_cast<size_t>(Joint::kTorso)) continue;
-      const double e = std::sqrt(std::pow((a.x - ro.x) - (b.x - rt.x), 2) + std::pow((a.y - ro.y) - (b.y - rt.y), 2) +
-                                 std::pow((a.z - ro.z) - (b.z - rt.z), 2));
-      root_frame += e;
-      ++n_root;
-      joint_sum[j] += e;
-      ++joint_count[j];
-      pck += e <= 100.0;
-      ++joints;
-    }
-    abs_sum += abs_frame / n_abs;
-    root_sum += root_frame / n_root;
-    right += root_frame / n_root <= 150.0;
-    frame_errors.push_back(static_cast<float>(root_frame / n_root));
-    ++frames;
+// The per-frame data from `cache` when it holds these sequences; otherwise read and
+// computed, and written to `cache` (when named) for the next run.
+std::vector<EvalSequence> LoadOrCache(const std::vector<MsrSequence>& seqs, const std::string& cache) {
+  if (!cache.empty()) {
+    Result<std::vector<EvalSequence>> cached = LoadEvalCache(cache, seqs);
+    if (cached.ok()) return std::move(*cached);
+    std::fprintf(stderr, "depthcap eval: %s; computing\n", cached.status().ToString().c_str());
   }
-  double mpjpe_abs() const { return frames ? abs_sum / static_cast<double>(frames) : 0; }
-  double mpjpe_root() const { return frames ? root_sum / static_cast<double>(frames) : 0; }
-  double p() const { return frames ? 100.0 * static_cast<double>(right) / static_cast<double>(frames) : 0; }
-  double pck100() const { return joints ? 100.0 * static_cast<double>(pck) / static_cast<double>(joints) : 0; }
-};
-
-struct VariantResult {
-  std::string name;
-  double accuracy_full = 0, accuracy_short = 0, recall = 0;
-  std::vector<std::vector<int>> confusion;  // [truth][predicted], shortlist path
-  PoseTally pose, pose_full;
-  bool has_full_pose = false;
-  DtwStats dtw;
-};
+  std::vector<EvalSequence> loaded = LoadAll(seqs);
+  if (!cache.empty()) {
+    const Status s = SaveEvalCache(cache, loaded);
+    if (!s.ok()) std::fprintf(stderr, "depthcap eval: %s\n", s.ToString().c_str());
+  }
+  return loaded;
+}
 
 struct EvalConfig {
-  double weight = 1.0;
-  size_t window = 8;
-  ShortlistParams shortlist{8, 16};
-  FuseParams fuse{0.0f, 200.0f};
+  FeatureSpec spec;
+  bool db_live_skeleton = false;
+  MatcherParams mp;
+  ShortlistParams action_sp;  // whole-sequence recognition; max_motions 0: bound-ordered exact search
+  size_t keep = 8;  // top motions kept per streamed frame
+  size_t keep_near = 32;  // nearest frames kept per streamed frame
+  bool steady_height = false;
 };
 
-FeatureDatabase BuildDatabase(const std::vector<const EvalSequence*>& train, FeatureSet set, const EvalConfig& cfg) {
-  FeatureDatabase db;
-  for (const EvalSequence* s : train) {
-    std::vector<uint16_t> values;
-    for (const EvalFrame& f : s->frames) {
-      const std::vector<uint16_t> v = FrameFeatures(f, set, cfg.weight, kFy);
-      db.dim = v.size();
-      values.insert(values.end(), v.begin(), v.end());
-    }
-    if (!s->frames.empty()) db.AddMotion(values, s->frames.size());
-  }
-  return db;
-}
+// One feature set of the ablation: actions by whole-sequence DTW and streaming
+// votes, and the streamed frames of every query (for the pose variants).
+struct FeatureRun {
+  std::string name;
+  ActionResult actions;
+  std::vector<StreamedSequence> streams;
+};
 
-// Streams a test sequence through the matcher; adds each frame's retargeted skeleton.
-void ScorePose(const EvalSequence& test, FeatureSet set, const FeatureDatabase& db,
-               const std::vector<const EvalFrame*>& db_frames, const FrameIndex* index, const MatcherParams& mp,
-               const EvalConfig& cfg, PoseTally* tally) {
-  StreamingMatcher matcher(&db, index, mp);
-  const Intrinsics k = Intrinsics::KinectV1(kMsrWidth, kMsrHeight);
-  for (const EvalFrame& f : test.frames) {
-    const std::vector<uint16_t> v = FrameFeatures(f, set, cfg.weight, kFy);
-    const MatchResult r = matcher.Push(v.data());
-    if (!r.matched) continue;
-    const EvalFrame& m = *db_frames[db.motions[r.motion].first + r.frame];
-    Skeleton out = Retarget(m.truth, AnchorOf(m.stats, kFy), AnchorOf(f.stats, kFy), k);
-    if (f.has_morph) out = Fuse(out, f.morph, k, cfg.fuse);
-    tally->Add(out, f.truth);
-  }
-}
-
-VariantResult EvaluateVariant(FeatureSet set, const std::vector<const EvalSequence*>& train,
-                              const std::vector<const EvalSequence*>& test, const EvalConfig& cfg, bool full_pose) {
-  VariantResult res;
-  res.name = FeatureSetName(set);
-  const FeatureDatabase db = BuildDatabase(train, set, cfg);
-  std::vector<const EvalFrame*> db_frames;
-  std::vector<int> db_action;
-  for (const EvalSequence* s : train) {
-    if (s->frames.empty()) continue;
-    for (const EvalFrame& f : s->frames) db_frames.push_back(&f);
-    db_action.push_back(s->seq.action);
-  }
-  FrameIndex index;
-  index.Build(db.values.data(), db.frame_count(), db.dim);
-  std::vector<SequenceView> all;
-  for (size_t k = 0; k < db.motions.size(); ++k) all.push_back(db.motion(k));
-  res.confusion.assign(21, std::vector<int>(21, 0));
-  DtwWorkspace ws;
-  long right_full = 0, right_short = 0, recalled = 0, queries = 0;
-  Progress progress(std::string("eval: ") + res.name, test.size());
+FeatureRun RunFeatures(const FeatureSpec& spec, const EvalConfig& cfg, const std::vector<const EvalSequence*>& train,
+                       const std::vector<const EvalSequence*>& test, bool full) {
+  FeatureRun run;
+  run.name = FeatureSetName(spec.set);
+  MatchSetup setup;
+  BuildSetup(train, spec, cfg.db_live_skeleton, &setup);
+  setup.steady_height = cfg.steady_height;
+  Progress progress(std::string("eval: ") + run.name, test.size());
   for (size_t t = 0; t < test.size(); ++t) {
     progress.Update(t, test[t]->seq.name());
-    const EvalSequence& q = *test[t];
-    if (q.frames.empty()) continue;
-    std::vector<uint16_t> values;
-    for (const EvalFrame& f : q.frames) {
-      const std::vector<uint16_t> v = FrameFeatures(f, set, cfg.weight, kFy);
-      values.insert(values.end(), v.begin(), v.end());
-    }
-    const SequenceView query{values.data(), q.frames.size(), db.dim};
-    uint64_t d = 0;
-    const size_t best = NearestByDtw(query, all, kNoBand, &d, &ws, &res.dtw);
-    std::vector<uint32_t> shortlist;
-    Shortlist(index, db, query, cfg.shortlist, &shortlist);
-    std::vector<SequenceView> cands;
-    for (uint32_t k : shortlist) cands.push_back(all[k]);
-    const size_t pick = NearestByDtw(query, cands, kNoBand, &d, &ws);
-    const int predicted = pick < cands.size() ? db_action[shortlist[pick]] : 0;
-    ++queries;
-    right_full += best < all.size() && db_action[best] == q.seq.action;
-    right_short += predicted == q.seq.action;
-    recalled += std::find(shortlist.begin(), shortlist.end(), best) != shortlist.end();
-    ++res.confusion[static_cast<size_t>(q.seq.action)][static_cast<size_t>(predicted)];
-    MatcherParams mp;
-    mp.window = cfg.window;
-    mp.shortlist = cfg.shortlist;
-    ScorePose(q, set, db, db_frames, &index, mp, cfg, &res.pose);
-    if (full_pose) {
-      mp.shortlist.max_motions = 0;
-      ScorePose(q, set, db, db_frames, nullptr, mp, cfg, &res.pose_full);
-      res.has_full_pose = true;
-    }
+    run.streams.push_back(StreamSequence(*test[t], setup, true, cfg.mp, cfg.keep, cfg.keep_near));
   }
   progress.Finish();
-  const double n = queries > 0 ? static_cast<double>(queries) : 1.0;
-  res.accuracy_full = 100.0 * static_cast<double>(right_full) / n;
-  res.accuracy_short = 100.0 * static_cast<double>(right_short) / n;
-  res.recall = static_cast<double>(recalled) / n;
-  return res;
+  run.actions = RecogniseActions(setup, test, cfg.action_sp, &run.streams, full);
+  return run;
+}
+
+// Leave one train subject out: each train subject's sequences streamed against the
+// other train subjects' database (for choosing pose variants and learning fusion
+// weights on train data only).
+std::vector<StreamedSequence> LeaveOneSubjectOut(const std::vector<const EvalSequence*>& train, const EvalConfig& cfg,
+                                                 ActionResult* actions) {
+  std::set<int> subjects;
+  for (const EvalSequence* s : train) subjects.insert(s->seq.subject);
+  std::vector<StreamedSequence> out;
+  ActionResult total;
+  for (int held : subjects) {
+    std::vector<const EvalSequence*> db, queries;
+    for (const EvalSequence* s : train) (s->seq.subject == held ? queries : db).push_back(s);
+    MatchSetup setup;
+    BuildSetup(db, cfg.spec, cfg.db_live_skeleton, &setup);
+    setup.steady_height = cfg.steady_height;
+    std::vector<StreamedSequence> streams;
+    for (const EvalSequence* q : queries) streams.push_back(StreamSequence(*q, setup, true, cfg.mp, cfg.keep, cfg.keep_near));
+    const ActionResult a = RecogniseActions(setup, queries, cfg.action_sp, &streams, false);
+    total.queries += a.queries, total.right_short += a.right_short, total.right_votes += a.right_votes;
+    for (size_t i = 0; i < a.right_knn.size(); ++i) total.right_knn[i] += a.right_knn[i];
+    out.insert(out.end(), streams.begin(), streams.end());
+  }
+  *actions = total;
+  return out;
 }
 
 // Plots ---------------------------------------------------------------------------
@@ -311,30 +246,128 @@ void PoseRow(std::string* md, const std::string& name, const std::string& acc, c
   *md += line;
 }
 
+struct VariantRow {
+  PoseVariant v;
+  PoseTally train, test;
+};
+
+// The pose variants of the ablation, each scored on the train subjects' leave-one-out
+// streams and on the queries; k, fusion and smoothing chosen on the train streams only.
+std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test,
+                                     JointFusion* fusion, size_t* final_row) {
+  std::vector<VariantRow> rows;
+  auto add = [&](const PoseVariant& v) {
+    rows.push_back({v, ScoreVariant(loso, v, *fusion), ScoreVariant(test, v, *fusion)});
+    return rows.back().train.mpjpe_root();
+  };
+  size_t best_k = 1;
+  double best = add({"retrieval: the best frame's skeleton, retargeted", 1, 0, false, 1.0f});
+  for (size_t k : {3u, 5u, 8u}) {
+    const double e = add({"mean of the top-" + std::to_string(k) + " motions' aligned frames", k, 0, false, 1.0f});
+    if (e < best) best = e, best_k = k;
+  }
+  size_t best_near = 0;
+  for (size_t n : {size_t{8}, size_t{16}, size_t{32}}) {
+    for (size_t k : {size_t{0}, best_k}) {
+      const std::string name = "mean of the " + std::to_string(n) + " nearest frames" +
+                               (k ? " and the top-" + std::to_string(k) + " motions' aligned frames" : "");
+      const double e = add({name, k, n, false, 1.0f});
+      if (e < best) best = e, best_k = k, best_near = n;
+    }
+  }
+  *fusion = LearnFusion(loso, best_k, best_near);
+  PoseVariant chosen{rows[0].v};
+  for (const VariantRow& r : rows) {
+    if (r.train.mpjpe_root() == best) chosen = r.v;
+  }
+  chosen.name = "+ per-joint fusion with the live skeleton (on the best above)";
+  chosen.fuse = true;
+  best = add(chosen);
+  *final_row = rows.size() - 1;
+  for (float a : {0.7f, 0.5f, 0.35f}) {
+    char name[96];
+    std::snprintf(name, sizeof name, "+ temporal smoothing, alpha %.2f", static_cast<double>(a));
+    PoseVariant v = chosen;
+    v.name = name;
+    v.smooth = a;
+    const double e = add(v);
+    if (e < best) best = e, *final_row = rows.size() - 1;
+  }
+  return rows;
+}
+
+struct ShortlistRow {
+  std::string name;
+  ShortlistParams sp;
+  ActionResult r;
+};
+
+std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence*>& train,
+                                            const std::vector<const EvalSequence*>& test, const EvalConfig& cfg) {
+  MatchSetup setup;
+  BuildSetup(train, cfg.spec, cfg.db_live_skeleton, &setup);
+  setup.steady_height = cfg.steady_height;
+  const ShortlistRanking V = ShortlistRanking::kVotes, B = ShortlistRanking::kNearestBound;
+  std::vector<ShortlistRow> rows{{"votes, k 8, 16 motions (before)", {8, 16, V}, {}},
+                                 {"votes, k 64, 16 motions", {64, 16, V}, {}},
+                                 {"nearest bound, k 8, 16 motions", {8, 16, B}, {}},
+                                 {"nearest bound, k 32, 16 motions", {32, 16, B}, {}},
+                                 {"nearest bound, k 64, 16 motions", {64, 16, B}, {}},
+                                 {"nearest bound, k 64, 32 motions", {64, 32, B}, {}},
+                                 {"nearest bound, k 64, 64 motions", {64, 64, B}, {}},
+                                 {"bound-ordered exact search, k 64 (stops at bound >= best)", {64, 0, B}, {}},
+                                 {"bound-ordered exact search, k 256", {256, 0, B}, {}}};
+  Progress progress("eval: shortlists", rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    progress.Update(i, rows[i].name);
+    rows[i].r = RecogniseActions(setup, test, rows[i].sp, nullptr, true);
+  }
+  progress.Finish();
+  return rows;
+}
+
+std::string Fmt(const char* f, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
+}
+
 int RunEval(const std::vector<std::string>& args) {
   ArgParser p("eval", args);
   const std::string data = p.Option("--data", "");
   const std::string report = p.Option("--report", "");
   const std::string train_text = p.Option("--train-subjects", "1,3,5,7");
   const std::string test_text = p.Option("--test-subjects", "2,4,6,8");
-  const std::string descriptor = p.Option("--descriptor", "paper");
+  const std::string descriptor = p.Option("--descriptor", "body");
+  // Defaults: chosen on the train subjects by leaving one out (the report says how).
+  const std::string ranking = p.Option("--ranking", "bound");
+  const std::string db_skeleton = p.Option("--db-skeleton", "live");
   EvalConfig cfg;
-  cfg.weight = p.DoubleOption("--feature-weight", 1.0);
-  cfg.window = static_cast<size_t>(p.IntOption("--window", 8));
-  cfg.shortlist.max_motions = static_cast<size_t>(p.IntOption("--shortlist", 16));
-  cfg.shortlist.neighbours = static_cast<size_t>(p.IntOption("--neighbours", 8));
-  cfg.fuse.live_weight = static_cast<float>(p.DoubleOption("--fuse", 0.0));
+  cfg.spec.weight = p.DoubleOption("--feature-weight", 4.0);
+  cfg.spec.body_weight = p.DoubleOption("--body-weight", 0.5);
+  cfg.mp.window = static_cast<size_t>(p.IntOption("--window", 8));
+  cfg.mp.shortlist.max_motions = static_cast<size_t>(p.IntOption("--shortlist", 16));
+  cfg.mp.shortlist.neighbours = static_cast<size_t>(p.IntOption("--neighbours", 64));
+  cfg.action_sp = cfg.mp.shortlist;
+  cfg.action_sp.max_motions = static_cast<size_t>(p.IntOption("--action-shortlist", 0));
   const long limit = p.IntOption("--limit", 0);
+  const std::string cache = p.Option("--cache", "");
+  const bool quick = p.Flag("--quick");
+  cfg.steady_height = p.Option("--scale", "frame") == "steady";
   std::set<int> train_s, test_s;
   if (!ParseNumberList(train_text, 1, 99, &train_s) || !ParseNumberList(test_text, 1, 99, &test_s)) p.Error("subjects: expected numbers like 1,3,5");
   if (data.empty() || report.empty()) p.Error("--data DIR and --report OUTDIR are required");
   if (train_s.empty() || test_s.empty()) p.Error("--train-subjects and --test-subjects need a subject each at least");
-  FeatureSet chosen = FeatureSet::kPaper;
-  if (descriptor == "paper") chosen = FeatureSet::kPaper;
-  else if (descriptor == "both") chosen = FeatureSet::kBothSigns;
-  else if (descriptor == "shape") chosen = FeatureSet::kShape;
-  else if (descriptor == "depth") chosen = FeatureSet::kSkeleton;
-  else p.Error("--descriptor: paper, both, shape or depth");
+  const char* const sets[] = {"paper", "both", "shape", "depth", "body"};
+  const auto set_it = std::find(std::begin(sets), std::end(sets), descriptor);
+  if (set_it == std::end(sets)) p.Error("--descriptor: paper, both, shape, depth or body");
+  const FeatureSet chosen = static_cast<FeatureSet>(set_it - std::begin(sets));
+  if (ranking != "votes" && ranking != "bound") p.Error("--ranking: votes or bound");
+  cfg.mp.shortlist.ranking = ranking == "votes" ? ShortlistRanking::kVotes : ShortlistRanking::kNearestBound;
+  cfg.action_sp.ranking = cfg.mp.shortlist.ranking;
+  if (db_skeleton != "stored" && db_skeleton != "live") p.Error("--db-skeleton: stored or live");
+  cfg.db_live_skeleton = db_skeleton == "live";
+  cfg.spec.set = chosen;
   if (!p.Finish(0, 0)) return 2;
   std::set<int> both_sides = train_s;
   both_sides.insert(test_s.begin(), test_s.end());
@@ -349,7 +382,7 @@ int RunEval(const std::vector<std::string>& args) {
     for (size_t i = 0; i < chosen_seqs.size(); i += chosen_seqs.size() / static_cast<size_t>(limit) + 1) thin.push_back(chosen_seqs[i]);
     chosen_seqs = thin;
   }
-  const std::vector<EvalSequence> loaded = LoadAll(chosen_seqs);
+  const std::vector<EvalSequence> loaded = LoadOrCache(chosen_seqs, cache);
   std::vector<const EvalSequence*> train, test;
   size_t frames_read = 0, frames_kept = 0, test_read = 0, test_kept = 0;
   for (const EvalSequence& s : loaded) {
@@ -371,70 +404,136 @@ int RunEval(const std::vector<std::string>& args) {
       else ++morph_failed;
     }
   }
-  std::vector<VariantResult> results;
+  // The feature ablation (each row adds to the one above), retrieval pose.
+  std::vector<FeatureRun> runs;
   for (int v = 0; v <= static_cast<int>(chosen); ++v) {
-    const FeatureSet set = static_cast<FeatureSet>(v);
-    results.push_back(EvaluateVariant(set, train, test, cfg, set == chosen));
+    if (quick && v != static_cast<int>(chosen)) continue;
+    FeatureSpec spec = cfg.spec;
+    spec.set = static_cast<FeatureSet>(v);
+    runs.push_back(RunFeatures(spec, cfg, train, test, true));
   }
-  const VariantResult& main = results.back();
+  const FeatureRun& main = runs.back();
+  // Plain DTW over every motion (no shortlist), streamed.
+  MatchSetup setup;
+  BuildSetup(train, cfg.spec, cfg.db_live_skeleton, &setup);
+  setup.steady_height = cfg.steady_height;
+  std::vector<StreamedSequence> full_streams;
+  if (!quick) {
+    Progress progress("eval: plain DTW", test.size());
+    for (size_t t = 0; t < test.size(); ++t) {
+      progress.Update(t, test[t]->seq.name());
+      MatcherParams mp = cfg.mp;
+      mp.shortlist.max_motions = 0;
+      full_streams.push_back(StreamSequence(*test[t], setup, false, mp, cfg.keep, cfg.keep_near));
+    }
+    progress.Finish();
+  }
+  ActionResult loso_actions;
+  const std::vector<StreamedSequence> loso = LeaveOneSubjectOut(train, cfg, &loso_actions);
+  JointFusion fusion;
+  size_t final_row = 0;
+  const std::vector<VariantRow> pose_rows = PoseAblation(loso, main.streams, &fusion, &final_row);
+  const VariantRow& fin = pose_rows[final_row];
+  const PoseTally full_pose = quick ? PoseTally{} : ScoreVariant(full_streams, fin.v, fusion);
+  // The action rule with the best train LOSO accuracy: 1-NN, k-NN (k 3, 5, 7), votes.
+  const char* const rules[] = {"shortlist + DTW 1-NN", "shortlist + DTW 3-NN vote", "shortlist + DTW 5-NN vote",
+                               "shortlist + DTW 7-NN vote", "streaming votes"};
+  auto rule_acc = [](const ActionResult& a, int r) {
+    return r == 0 ? a.acc_short() : r == 4 ? a.acc_votes() : a.acc_knn(static_cast<size_t>(r - 1));
+  };
+  int rule = 0;
+  for (int r = 1; r < 5; ++r) {
+    if (rule_acc(loso_actions, r) > rule_acc(loso_actions, rule)) rule = r;
+  }
+  const double final_acc = rule_acc(main.actions, rule);
+  const std::vector<ShortlistRow> sl_rows = quick ? std::vector<ShortlistRow>{} : ShortlistAblation(train, test, cfg);
   // The report.
   std::string md = "# depthcap eval: MSR Action3D, cross-subject\n\n";
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "Train subjects %s (%zu sequences, the database), test subjects %s (%zu sequences). "
                 "Frames with a segmented person: %zu of %zu (test: %zu of %zu); only those are scored.\n"
-                "Pose: streaming matcher (window %zu live frames, FLANN shortlist of %zu motions from %zu neighbours "
-                "per frame), the matched frame's ground-truth skeleton retargeted onto the live person "
-                "(centroid, height), fused with the live skeleton at weight %.2f. Root = torso (MSR spine). "
-                "Non-descriptor feature weight %.2f.\n\n",
+                "Matching: streaming matcher (window %zu live frames, FLANN shortlist of %zu motions from %zu neighbours "
+                "per frame, ranked by %s). Whole-sequence action recognition: %s. Database frames' skeleton terms from the %s skeleton. Root = torso (MSR spine). "
+                "Non-descriptor feature weight %.2f (knees/feet/head x %.2f).\n"
+                "Everything chosen (top-k, fusion weights, smoothing, the action rule) is chosen on the train subjects "
+                "only, by leaving one train subject out (database: the other three); the test subjects are never used "
+                "for a choice.\n\n",
                 train_text.c_str(), train.size(), test_text.c_str(), test.size(), frames_kept, frames_read, test_kept,
-                test_read, cfg.window, cfg.shortlist.max_motions, cfg.shortlist.neighbours,
-                static_cast<double>(cfg.fuse.live_weight), cfg.weight);
+                test_read, cfg.mp.window, cfg.mp.shortlist.max_motions, cfg.mp.shortlist.neighbours, ranking.c_str(),
+                cfg.action_sp.max_motions == 0 ? "bound-ordered exact DTW search over every motion (NearestByBound)"
+                                               : "FLANN shortlist + pruned DTW",
+                cfg.db_live_skeleton ? "live morphological skeleton of enrollment (schema 3: MotionFrame::live)" : "stored output (ground truth)",
+                cfg.spec.weight, cfg.spec.body_weight);
   md += buf;
-  md += "## Ablation (each row adds to the one above)\n\n";
-  md += "| features | action acc. (full 1-NN DTW) | action acc. (shortlist + pruned DTW) | shortlist recall | "
-        "MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|---|---|\n";
-  for (const VariantResult& r : results) {
-    std::snprintf(buf, sizeof buf, "| %s | %.1f | %.1f | %.3f | %.1f | %.1f | %.1f | %.1f |\n", r.name.c_str(),
-                  r.accuracy_full, r.accuracy_short, r.recall, r.pose.mpjpe_abs(), r.pose.mpjpe_root(),
-                  r.pose.pck100(), r.pose.p());
+  md += "## Features (each row adds to the one above); pose = the best frame's skeleton, retargeted\n\n";
+  md += "| features | action acc. (full 1-NN DTW) | action acc. (index + pruned DTW, 1-NN) | action acc. (streaming votes) | "
+        "shortlist recall | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const FeatureRun& r : runs) {
+    const PoseTally t = ScoreVariant(r.streams, pose_rows[0].v, fusion);
+    std::snprintf(buf, sizeof buf, "| %s | %.1f | %.1f | %.1f | %.3f | %.1f | %.1f | %.1f | %.1f |\n", r.name.c_str(),
+                  r.actions.acc_full(), r.actions.acc_short(), r.actions.acc_votes(), r.actions.recall(), t.mpjpe_abs(),
+                  t.mpjpe_root(), t.pck100(), t.p());
     md += buf;
   }
-  md += "\n## Baselines (features: " + main.name + ")\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|\n";
-  std::snprintf(buf, sizeof buf, "%.1f", main.accuracy_short);
-  PoseRow(&md, "shortlist + pruned DTW (ours)", buf, main.pose);
-  std::snprintf(buf, sizeof buf, "%.1f", main.accuracy_full);
-  if (main.has_full_pose) PoseRow(&md, "plain DTW over every motion, no shortlist", buf, main.pose_full);
+  md += "\n## Pose (features: " + main.name + ")\n\n| pose | train LOSO MPJPE root mm | train LOSO p % | "
+        "MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|---|\n";
+  for (const VariantRow& r : pose_rows) {
+    std::snprintf(buf, sizeof buf, "| %s%s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.v.name.c_str(),
+                  &r == &fin ? " **(chosen)**" : "", r.train.mpjpe_root(), r.train.p(), r.test.mpjpe_abs(),
+                  r.test.mpjpe_root(), r.test.pck100(), r.test.p());
+    md += buf;
+  }
+  md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
+  md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";
+  for (int r = 0; r < 5; ++r) {
+    md += std::string("| ") + rules[r] + (r == rule ? " **(chosen)**" : "") + " | " + Fmt("%.1f", rule_acc(loso_actions, r)) +
+          " | " + Fmt("%.1f", rule_acc(main.actions, r)) + " |\n";
+  }
+  md += "\n## Baselines (features: " + main.name + ", pose: the chosen variant)\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|\n";
+  PoseRow(&md, "shortlist + pruned DTW (ours)", Fmt("%.1f", final_acc), fin.test);
+  if (!quick) PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", main.actions.acc_full()), full_pose);
   std::snprintf(buf, sizeof buf, "live morphological skeleton alone (failed on %ld frames, not scored)", morph_failed);
   PoseRow(&md, buf, "-", morph);
+  md += "\n## Shortlist: sequence-level recall of the exhaustive 1-NN (features: " + main.name + ")\n\n"
+        "| shortlist | recall | action acc. | motions DTW'd per query | ms per query: exhaustive | ms per query: shortlist |\n|---|---|---|---|---|---|\n";
+  for (const ShortlistRow& r : sl_rows) {
+    const double n = r.r.queries ? static_cast<double>(r.r.queries) : 1.0;
+    std::snprintf(buf, sizeof buf, "| %s | %.3f | %.1f | %.1f | %.1f | %.1f |\n", r.name.c_str(), r.r.recall(),
+                  r.r.acc_short(), static_cast<double>(r.r.visited) / n, 1000 * r.r.seconds_full / n,
+                  1000 * r.r.seconds_short / n);
+    md += buf;
+  }
   std::snprintf(buf, sizeof buf,
                 "\nDTW work for the exhaustive 1-NN (features %s): %llu pairs, %llu pruned by LB_Kim, %llu by LB_Keogh, "
                 "%llu abandoned, %llu cells.\n",
-                main.name.c_str(), static_cast<unsigned long long>(main.dtw.pairs),
-                static_cast<unsigned long long>(main.dtw.pruned_by_kim),
-                static_cast<unsigned long long>(main.dtw.pruned_by_keogh),
-                static_cast<unsigned long long>(main.dtw.abandoned), static_cast<unsigned long long>(main.dtw.cells));
+                main.name.c_str(), static_cast<unsigned long long>(main.actions.dtw.pairs),
+                static_cast<unsigned long long>(main.actions.dtw.pruned_by_kim),
+                static_cast<unsigned long long>(main.actions.dtw.pruned_by_keogh),
+                static_cast<unsigned long long>(main.actions.dtw.abandoned),
+                static_cast<unsigned long long>(main.actions.dtw.cells));
   md += buf;
-  md += "\n## Per-action accuracy (shortlist path)\n\n| action | right / total |\n|---|---|\n";
+  md += "\n## Per-action accuracy (shortlist + DTW)\n\n| action | right / total |\n|---|---|\n";
+  const auto& confusion = main.actions.confusion;
   for (int a = 1; a <= 20; ++a) {
     int row = 0;
-    for (int v : main.confusion[static_cast<size_t>(a)]) row += v;
-    std::snprintf(buf, sizeof buf, "| %02d %s | %d / %d |\n", a, MsrActionName(a), main.confusion[static_cast<size_t>(a)][static_cast<size_t>(a)], row);
+    for (int v : confusion[static_cast<size_t>(a)]) row += v;
+    std::snprintf(buf, sizeof buf, "| %02d %s | %d / %d |\n", a, MsrActionName(a), confusion[static_cast<size_t>(a)][static_cast<size_t>(a)], row);
     md += buf;
   }
-  md += "\n## Per-joint root-relative error, mm (ours, plain DTW, morphological)\n\n| joint | ours | plain DTW | morph |\n|---|---|---|---|\n";
+  md += "\n## Per-joint root-relative error, mm (ours, plain DTW, morphological, retrieval only)\n\n| joint | ours | plain DTW | morph | retrieval |\n|---|---|---|---|---|\n";
   for (size_t j = 0; j < kJointCount; ++j) {
     auto mean = [&](const PoseTally& t) { return t.joint_count[j] ? t.joint_sum[j] / static_cast<double>(t.joint_count[j]) : 0.0; };
-    std::snprintf(buf, sizeof buf, "| %s | %.1f | %.1f | %.1f |\n", std::string(JointName(static_cast<Joint>(j))).c_str(),
-                  mean(main.pose), mean(main.pose_full), mean(morph));
+    std::snprintf(buf, sizeof buf, "| %s | %.1f | %.1f | %.1f | %.1f |\n", std::string(JointName(static_cast<Joint>(j))).c_str(),
+                  mean(fin.test), mean(full_pose), mean(morph), mean(pose_rows[0].test));
     md += buf;
   }
   md += "\nPlots: confusion.png (rows: true action 1-20, columns: predicted, 0 = none; darker = larger share), "
         "error_cdf.png (share of frames vs root-relative mean joint error 0-450 mm; red ours, green plain DTW, "
-        "blue morphological; grey line 150 mm), joint_error.png (per joint in the order above, same colours; "
-        "grid every 50 mm).\n";
-  const std::vector<const PoseTally*> tallies{&main.pose, &main.pose_full, &morph};
-  bool ok = WritePng(report + "/confusion.png", ConfusionImage(main.confusion)) &&
+        "blue morphological, orange retrieval only; grey line 150 mm), joint_error.png (per joint in the order above, "
+        "same colours; grid every 50 mm).\n";
+  const std::vector<const PoseTally*> tallies{&fin.test, &full_pose, &morph, &pose_rows[0].test};
+  bool ok = WritePng(report + "/confusion.png", ConfusionImage(confusion)) &&
             WritePng(report + "/error_cdf.png", CdfImage(tallies)) && WritePng(report + "/joint_error.png", JointImage(tallies));
   const Status s = WriteFileAtomically(report + "/report.md", std::vector<uint8_t>(md.begin(), md.end()));
   if (!s.ok()) {
@@ -442,15 +541,16 @@ int RunEval(const std::vector<std::string>& args) {
     ok = false;
   }
   std::fputs(md.c_str(), stdout);
-  std::printf("action accuracy: %.1f%% | p: %.1f%% | mpjpe-root: %.1f mm\n", main.accuracy_short, main.pose.p(),
-              main.pose.mpjpe_root());
+  std::printf("action accuracy: %.1f%% | p: %.1f%% | mpjpe-root: %.1f mm | pck@100: %.1f%%\n", final_acc, fin.test.p(),
+              fin.test.mpjpe_root(), fin.test.pck100());
   return ok ? 0 : 1;
 }
 
 const CommandRegistration kEval{"eval",
                                 "--data DIR --report OUTDIR [--train-subjects 1,3,5,7] [--test-subjects 2,4,6,8] "
-                                "[--descriptor paper|both|shape|depth] [--feature-weight W] [--window N] "
-                                "[--shortlist N] [--neighbours K] [--fuse W] [--limit N]",
+                                "[--descriptor paper|both|shape|depth|body] [--feature-weight W] [--body-weight W] "
+                                "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
+                                "[--db-skeleton stored|live] [--limit N] [--cache FILE] [--quick]",
                                 "action recognition and joint error of the matcher on MSR Action3D", RunEval};
 
 }  // namespace

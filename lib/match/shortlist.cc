@@ -46,6 +46,51 @@ void RankMotions(const std::vector<const FrameHits*>& frames, size_t motion_coun
   if (out->size() > params.max_motions) out->resize(params.max_motions);
 }
 
+std::vector<uint64_t> NearestBounds(const std::vector<const FrameHits*>& frames, size_t motion_count) {
+  uint64_t floor = 0;
+  for (const FrameHits* f : frames) floor = SaturatingAdd(floor, f->bound);
+  std::vector<uint64_t> out(motion_count, floor);
+  for (const FrameHits* f : frames) {
+    for (const FrameHits::Hit& h : f->hits) out[h.motion] -= f->bound - std::min(h.nearest, f->bound);
+  }
+  return out;
+}
+
+void KNearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
+                     size_t k, std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited) {
+  out->clear();
+  std::vector<FrameHits> hits;
+  for (size_t i = 0; i < query.length; ++i) hits.push_back(QueryFrameHits(index, db, query.frame(i), neighbours));
+  std::vector<const FrameHits*> frames;
+  for (const FrameHits& h : hits) frames.push_back(&h);
+  const std::vector<uint64_t> bound = NearestBounds(frames, db.motions.size());
+  std::vector<uint32_t> order(db.motions.size());
+  for (uint32_t m = 0; m < order.size(); ++m) order[m] = m;
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return bound[a] < bound[b]; });
+  auto before = [](const MotionDistance& a, const MotionDistance& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.motion < b.motion);
+  };
+  size_t started = 0;
+  for (uint32_t m : order) {
+    const uint64_t limit = out->size() < k ? kDtwInfinity : out->back().distance;
+    if (k == 0 || bound[m] >= limit) break;
+    ++started;
+    const uint64_t d = PrunedDtw(query, db.motion(m), kNoBand, limit, ws);
+    if (d == kDtwInfinity) continue;
+    out->insert(std::upper_bound(out->begin(), out->end(), MotionDistance{d, m}, before), {d, m});
+    if (out->size() > k) out->pop_back();
+  }
+  if (visited) *visited = started;
+}
+
+size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
+                      size_t neighbours, uint64_t* distance, DtwWorkspace* ws, size_t* visited) {
+  std::vector<MotionDistance> best;
+  KNearestByBound(index, db, query, neighbours, 1, &best, ws, visited);
+  if (distance) *distance = best.empty() ? kDtwInfinity : best[0].distance;
+  return best.empty() ? db.motions.size() : best[0].motion;
+}
+
 void Shortlist(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
                const ShortlistParams& params, std::vector<uint32_t>* out) {
   std::vector<FrameHits> hits;

@@ -52,6 +52,31 @@ FrameHits QueryFrameHits(const FrameIndex& index, const FeatureDatabase& db, con
 void RankMotions(const std::vector<const FrameHits*>& frames, size_t motion_count, const ShortlistParams& params,
                  std::vector<uint32_t>* out);
 
+// Every motion's nearest-bound score (see above) from per-frame hits: out[m] for
+// m < motion_count (a motion no frame hit scores the sum of the frames' bounds).
+std::vector<uint64_t> NearestBounds(const std::vector<const FrameHits*>& frames, size_t motion_count);
+
+// The exhaustive 1-NN of `query` by DTW (no band) among all of db's motions, found
+// without computing most of them: motions are visited in increasing nearest bound
+// (k = neighbours) and the search stops at the first whose bound reaches the best
+// distance so far. With an exact index (kExactChecks) the result is NearestByDtw's
+// over every motion (up to ties between equal distances); with FLANN's approximate trees a missed neighbour can only
+// raise a bound, so rarely, a motion is skipped. Returns the motion index (and
+// *distance), db.motions.size() when there is none; *visited = motions whose DTW
+// was started (optional).
+size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
+                      size_t neighbours, uint64_t* distance, DtwWorkspace* ws, size_t* visited = nullptr);
+
+// The same search for the k nearest motions (stopping when a bound reaches the k-th
+// best distance): (distance, motion) pairs into *out, nearest first (ties: lower
+// motion first), at most k.
+struct MotionDistance {
+  uint64_t distance = kDtwInfinity;
+  uint32_t motion = 0;
+};
+void KNearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
+                     size_t k, std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited = nullptr);
+
 // Writes the shortlisted motion indices of a whole query into *out (cleared first).
 void Shortlist(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
                const ShortlistParams& params, std::vector<uint32_t>* out);

@@ -93,6 +93,26 @@ TEST_CASE("with an exact index the nearest-bound shortlist holds the exhaustive 
     REQUIRE(list.size() <= 3);
     recalled += std::find(list.begin(), list.end(), best) != list.end();
     ++queries;
+    // The bound-ordered search finds the same motion at the same distance, visiting fewer.
+    uint64_t got_d = 0;
+    size_t visited = 0;
+    CHECK(NearestByBound(index, db, query, 16, &got_d, &ws, &visited) == best);
+    CHECK(got_d == d);
+    CHECK(visited < db.motions.size());
+    std::vector<uint64_t> exact;
+    for (const SequenceView& c : all) exact.push_back(FullDtw(query, c));
+    std::sort(exact.begin(), exact.end());
+    std::vector<MotionDistance> three;
+    KNearestByBound(index, db, query, 16, 3, &three, &ws);
+    REQUIRE(three.size() == 3);
+    for (size_t r = 0; r < 3; ++r) CHECK(three[r].distance == exact[r]);
+    CHECK(three[0].motion == best);
   }
   CHECK(recalled == queries);
+}
+
+TEST_CASE("nearest bounds: a motion's sum of nearest hits, else the frames' bounds", "[match][shortlist]") {
+  const FrameHits a = Hits(1000, {{0, 7, 900}, {1, 1, 10}});
+  const FrameHits b = Hits(500, {{0, 8, 450}});
+  CHECK(NearestBounds({&a, &b}, 3) == std::vector<uint64_t>{900 + 450, 10 + 500, 1000 + 500});
 }

@@ -1,0 +1,217 @@
+#include "app/depthcap/eval_pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "lib/io/msr_action3d.h"
+#include "lib/pose/retarget.h"
+
+namespace depthcap::app {
+namespace {
+
+constexpr size_t kRoot = static_cast<size_t>(Joint::kTorso);
+const Intrinsics kK = Intrinsics::KinectV1(kMsrWidth, kMsrHeight);
+
+Point3 Sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double Dist(const Point3& a, const Point3& b) {
+  const Point3 d = Sub(a, b);
+  return std::sqrt(static_cast<double>(d.x) * d.x + static_cast<double>(d.y) * d.y + static_cast<double>(d.z) * d.z);
+}
+
+// The mean of the top-k motions' aligned frames and the near_k nearest frames.
+Skeleton TopAverage(const StreamedFrame& f, size_t k, size_t near_k) {
+  const size_t n = std::min(k, f.top.size()), m = std::min(near_k, f.near.size());
+  if (n == 1 && m == 0) return f.top[0];
+  std::vector<Skeleton> some(f.top.begin(), f.top.begin() + static_cast<long>(n));
+  some.insert(some.end(), f.near.begin(), f.near.begin() + static_cast<long>(m));
+  return AverageSkeletons(some, std::vector<float>(some.size(), 1.0f), kK);
+}
+
+}  // namespace
+
+void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
+  const Point3 ro = out[Joint::kTorso].position, rt = truth[Joint::kTorso].position;
+  double abs_frame = 0, root_frame = 0;
+  int n_root = 0;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Point3 a = out.joints[j].position, b = truth.joints[j].position;
+    abs_frame += Dist(a, b);
+    if (j == kRoot) continue;
+    const double e = Dist(Sub(a, ro), Sub(b, rt));
+    root_frame += e;
+    ++n_root;
+    joint_sum[j] += e;
+    ++joint_count[j];
+    pck += e <= 100.0;
+    ++joints;
+  }
+  abs_sum += abs_frame / kJointCount;
+  root_sum += root_frame / n_root;
+  right += root_frame / n_root <= 150.0;
+  frame_errors.push_back(static_cast<float>(root_frame / n_root));
+  ++frames;
+}
+
+std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec) {
+  const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
+  return FrameFeatures({fd, f.stats, f.has_morph ? &f.morph : nullptr}, spec);
+}
+
+void BuildSetup(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton,
+                MatchSetup* out) {
+  out->spec = spec;
+  out->db_live_skeleton = db_live_skeleton;
+  out->db = FeatureDatabase{};
+  out->db.dim = FeatureDim(spec.set, 16);
+  for (const EvalSequence* s : train) {
+    if (s->frames.empty()) continue;
+    std::vector<uint16_t> values;
+    for (const EvalFrame& f : s->frames) {
+      const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
+      const Skeleton* sk = db_live_skeleton ? (f.has_morph ? &f.morph : nullptr) : &f.truth;
+      const std::vector<uint16_t> v = FrameFeatures({fd, f.stats, sk}, spec);
+      values.insert(values.end(), v.begin(), v.end());
+      out->db_frames.push_back(&f);
+    }
+    std::vector<float> heights;
+    for (const EvalFrame& f : s->frames) heights.push_back(AnchorOf(f.stats, spec.fy).height_mm);
+    std::nth_element(heights.begin(), heights.begin() + static_cast<long>(heights.size() / 2), heights.end());
+    out->db_height.insert(out->db_height.end(), s->frames.size(), heights[heights.size() / 2]);
+    out->db.AddMotion(values, s->frames.size());
+    out->db_action.push_back(s->seq.action);
+  }
+  out->index.Build(out->db.values.data(), out->db.frame_count(), out->db.dim);
+}
+
+StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setup, bool use_index,
+                                const MatcherParams& mp, size_t keep, size_t keep_near) {
+  StreamedSequence out;
+  out.seq = &test;
+  StreamingMatcher matcher(&setup.db, use_index ? &setup.index : nullptr, mp);
+  const double fy = setup.spec.fy;
+  std::map<int, int> votes;
+  std::vector<float> heights;  // the live person's so far (causal)
+  for (const EvalFrame& f : test.frames) {
+    PersonAnchor live = AnchorOf(f.stats, fy);
+    heights.push_back(live.height_mm);
+    if (setup.steady_height) {
+      std::vector<float> h(heights.end() - static_cast<long>(std::min<size_t>(heights.size(), 45)), heights.end());
+      std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
+      live.height_mm = h[h.size() / 2];
+    }
+    auto anchor_of = [&](size_t db_frame) {
+      PersonAnchor a = AnchorOf(setup.db_frames[db_frame]->stats, fy);
+      if (setup.steady_height) a.height_mm = setup.db_height[db_frame];
+      return a;
+    };
+    const std::vector<uint16_t> v = LiveFeatures(f, setup.spec);
+    const MatchResult r = matcher.Push(v.data());
+    if (!r.matched) continue;
+    StreamedFrame sf;
+    sf.frame = &f;
+    for (const MatchResult& c : matcher.ranked()) {
+      if (sf.top.size() >= keep) break;
+      const size_t at = setup.db.motions[c.motion].first + c.frame;
+      sf.top.push_back(Retarget(setup.db_frames[at]->truth, anchor_of(at), live, kK));
+      sf.cost.push_back(c.cost);
+    }
+    std::vector<uint32_t> found(keep_near);
+    std::vector<uint64_t> dist(keep_near);
+    const size_t got = setup.index.Knn(v.data(), keep_near, found.data(), dist.data());
+    for (size_t i = 0; i < got; ++i) {
+      sf.near.push_back(Retarget(setup.db_frames[found[i]]->truth, anchor_of(found[i]), live, kK));
+    }
+    ++votes[setup.db_action[r.motion]];
+    out.frames.push_back(std::move(sf));
+  }
+  int best = 0;
+  for (const auto& [action, n] : votes) {
+    if (n > best) best = n, out.voted_action = action;
+  }
+  return out;
+}
+
+PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion) {
+  PoseTally tally;
+  for (const StreamedSequence& s : streams) {
+    PoseSmoother smoother(v.smooth);
+    for (const StreamedFrame& f : s.frames) {
+      Skeleton out = TopAverage(f, v.top_k, v.near_k);
+      if (v.fuse && f.frame->has_morph) out = FuseRootRelative(out, f.frame->morph, fusion, kK);
+      if (v.smooth < 1.0f) out = smoother.Push(out, kK);
+      tally.Add(out, f.frame->truth);
+    }
+  }
+  return tally;
+}
+
+JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k) {
+  const std::vector<float> gaps{100, 150, 200, 250, 300, 400, 1e6f};
+  constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
+  // err[gap][joint][class][step]; class 0 measured, 1 inferred.
+  std::vector<std::array<std::array<std::array<double, kSteps>, 2>, kJointCount>> err(gaps.size());
+  for (auto& e : err) for (auto& j : e) for (auto& c : j) c.fill(0.0);
+  for (const StreamedSequence& s : streams) {
+    for (const StreamedFrame& f : s.frames) {
+      if (!f.frame->has_morph) continue;
+      const Skeleton r = TopAverage(f, top_k, near_k);
+      const Skeleton& l = f.frame->morph;
+      const Skeleton& t = f.frame->truth;
+      for (size_t j = 0; j < kJointCount; ++j) {
+        const float conf = l.joints[j].confidence;
+        if (conf <= 0) continue;
+        const int cls = conf >= 1.0f ? 0 : 1;
+        const Point3 base = j == kRoot ? r.joints[j].position : Sub(r.joints[j].position, r.joints[kRoot].position);
+        const Point3 live = j == kRoot ? l.joints[j].position : Sub(l.joints[j].position, l.joints[kRoot].position);
+        const Point3 want = j == kRoot ? t.joints[j].position : Sub(t.joints[j].position, t.joints[kRoot].position);
+        const Point3 d = Sub(live, base);
+        const double gap = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+        std::array<double, kSteps> e{};
+        for (int w = 0; w < kSteps; ++w) {
+          const float a = static_cast<float>(w) / (kSteps - 1);
+          e[w] = Dist({base.x + a * d.x, base.y + a * d.y, base.z + a * d.z}, want);
+        }
+        for (size_t g = 0; g < gaps.size(); ++g) {
+          const bool use = j == kRoot || gap <= gaps[g];
+          for (int w = 0; w < kSteps; ++w) err[g][j][cls][w] += use ? e[w] : e[0];
+        }
+      }
+    }
+  }
+  JointFusion best;
+  double best_total = -1;
+  for (size_t g = 0; g < gaps.size(); ++g) {
+    JointFusion f;
+    f.max_gap_mm = gaps[g];
+    double total = 0;
+    for (size_t j = 0; j < kJointCount; ++j) {
+      for (int cls = 0; cls < 2; ++cls) {
+        const auto& e = err[g][j][cls];
+        const int w = static_cast<int>(std::min_element(e.begin(), e.end()) - e.begin());
+        (cls == 0 ? f.measured : f.inferred)[j] = static_cast<float>(w) / (kSteps - 1);
+        if (j != kRoot) total += e[static_cast<size_t>(w)];
+      }
+    }
+    if (best_total < 0 || total < best_total) best_total = total, best = f;
+  }
+  return best;
+}
+
+std::string FusionText(const JointFusion& f) {
+  std::string out = "max_gap_mm " + std::to_string(static_cast<int>(f.max_gap_mm)) + "; measured {";
+  char buf[32];
+  for (size_t j = 0; j < kJointCount; ++j) {
+    std::snprintf(buf, sizeof buf, "%s%.1ff", j ? ", " : "", static_cast<double>(f.measured[j]));
+    out += buf;
+  }
+  out += "}; inferred {";
+  for (size_t j = 0; j < kJointCount; ++j) {
+    std::snprintf(buf, sizeof buf, "%s%.1ff", j ? ", " : "", static_cast<double>(f.inferred[j]));
+    out += buf;
+  }
+  return out + "}";
+}
+
+}  // namespace depthcap::app

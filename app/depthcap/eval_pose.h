@@ -1,0 +1,90 @@
+// Pose scoring for `depthcap eval`: each query sequence streamed through the matcher
+// once, the retargeted skeletons of its best-matching motions kept per frame, and
+// from those every pose variant of the ablation (top-k average, per-joint fusion
+// with the live skeleton, smoothing) scored against the ground truth, plus the
+// per-joint fusion weights learned from such streams of the train subjects.
+//
+// Errors in mm; root = torso. Evaluation only (floats, no fixed point).
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "app/depthcap/eval_features.h"
+#include "lib/match/feature_database.h"
+#include "lib/match/frame_index.h"
+#include "lib/match/matcher.h"
+#include "lib/pose/refine.h"
+
+namespace depthcap::app {
+
+struct PoseTally {
+  double abs_sum = 0, root_sum = 0;
+  long frames = 0, right = 0, joints = 0, pck = 0;
+  std::array<double, kJointCount> joint_sum{};
+  std::array<long, kJointCount> joint_count{};
+  std::vector<float> frame_errors;  // root-relative, mm
+
+  void Add(const Skeleton& out, const Skeleton& truth);
+  double mpjpe_abs() const { return frames ? abs_sum / static_cast<double>(frames) : 0; }
+  double mpjpe_root() const { return frames ? root_sum / static_cast<double>(frames) : 0; }
+  double p() const { return frames ? 100.0 * static_cast<double>(right) / static_cast<double>(frames) : 0; }
+  double pck100() const { return joints ? 100.0 * static_cast<double>(pck) / static_cast<double>(joints) : 0; }
+};
+
+// A database for matching: features, per-frame data, actions, the index.
+struct MatchSetup {
+  FeatureDatabase db;
+  std::vector<const EvalFrame*> db_frames;  // per database frame
+  std::vector<int> db_action;               // per motion
+  FrameIndex index;
+  FeatureSpec spec;
+  bool db_live_skeleton = false;  // database features from the morphological skeleton (else stored)
+  bool steady_height = false;     // retarget by each person's median height over the motion (else per frame)
+  std::vector<float> db_height;   // per database frame: its motion's median height, mm
+};
+
+// Builds the database of `train` for `spec`.
+void BuildSetup(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton,
+                MatchSetup* out);
+
+// The feature vector of a live (query) frame.
+std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec);
+
+struct StreamedFrame {
+  const EvalFrame* frame = nullptr;
+  std::vector<Skeleton> top;   // retargeted skeletons of the best motions, by cost
+  std::vector<uint64_t> cost;  // their window costs
+  std::vector<Skeleton> near;  // retargeted skeletons of the nearest database frames, nearest first
+};
+struct StreamedSequence {
+  const EvalSequence* seq = nullptr;
+  std::vector<StreamedFrame> frames;  // matched frames only
+  int voted_action = 0;               // most frequent action of the per-frame best motion
+};
+
+// Streams `test` through a matcher over `setup` (index null: every motion), keeping
+// the `keep` best motions' skeletons per frame.
+StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setup, bool use_index,
+                                const MatcherParams& mp, size_t keep, size_t keep_near);
+
+struct PoseVariant {
+  std::string name;
+  size_t top_k = 1;
+  size_t near_k = 0;  // + this many nearest frames in the mean
+  bool fuse = false;
+  float smooth = 1.0f;  // PoseSmoother alpha, 1 = none
+};
+
+// The variant's output skeleton for every streamed frame, scored.
+PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion);
+
+// Per-joint fusion weights (grid 0, 0.1, .., 1 per joint and confidence class; gap
+// from a short list) minimising the root-relative error of the top-k average on
+// `streams` (the train subjects' leave-one-out streams).
+JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k);
+
+// The weights as text: a C++ initializer for LearnedJointFusion() and a table row.
+std::string FusionText(const JointFusion& f);
+
+}  // namespace depthcap::app
