@@ -117,7 +117,7 @@ struct EvalConfig {
   bool db_live_skeleton = false;
   MatcherParams mp;
   ShortlistParams action_sp;  // whole-sequence recognition; max_motions 0: bound-ordered exact search
-  size_t keep = 8;  // top motions kept per streamed frame
+  size_t keep = 16;  // top motions kept per streamed frame
   size_t keep_near = 32;  // nearest frames kept per streamed frame
   bool steady_height = false;
 };
@@ -262,13 +262,13 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   };
   size_t best_k = 1;
   double best = add({"retrieval: the best frame's skeleton, retargeted", 1, 0, false, 1.0f});
-  for (size_t k : {3u, 5u, 8u}) {
+  for (size_t k : {3u, 5u, 8u, 12u, 16u}) {
     const double e = add({"mean of the top-" + std::to_string(k) + " motions' aligned frames", k, 0, false, 1.0f});
     if (e < best) best = e, best_k = k;
   }
   size_t best_near = 0;
   for (size_t n : {size_t{8}, size_t{16}, size_t{32}}) {
-    for (size_t k : {size_t{0}, best_k}) {
+    for (size_t k : {size_t{0}, size_t{5}, size_t{8}}) {
       const std::string name = "mean of the " + std::to_string(n) + " nearest frames" +
                                (k ? " and the top-" + std::to_string(k) + " motions' aligned frames" : "");
       const double e = add({name, k, n, false, 1.0f});
@@ -318,10 +318,12 @@ std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence
                                  {"bound-ordered exact search, k 64 (stops at bound >= best)", {64, 0, B}, {}},
                                  {"bound-ordered exact search, k 256", {256, 0, B}, {}}};
   Progress progress("eval: shortlists", rows.size());
+  std::vector<size_t> exhaustive;  // computed (and timed) once, for the first row
   for (size_t i = 0; i < rows.size(); ++i) {
     progress.Update(i, rows[i].name);
-    rows[i].r = RecogniseActions(setup, test, rows[i].sp, nullptr, true);
+    rows[i].r = RecogniseActions(setup, test, rows[i].sp, nullptr, true, &exhaustive);
   }
+  for (size_t i = 1; i < rows.size(); ++i) rows[i].r.seconds_full = rows[0].r.seconds_full;
   progress.Finish();
   return rows;
 }
@@ -343,13 +345,14 @@ int RunEval(const std::vector<std::string>& args) {
   const std::string ranking = p.Option("--ranking", "bound");
   const std::string db_skeleton = p.Option("--db-skeleton", "live");
   EvalConfig cfg;
-  cfg.spec.weight = p.DoubleOption("--feature-weight", 4.0);
-  cfg.spec.body_weight = p.DoubleOption("--body-weight", 0.5);
+  cfg.spec = MatchingFeatureSpec();
+  cfg.spec.weight = p.DoubleOption("--feature-weight", cfg.spec.weight);
+  cfg.spec.body_weight = p.DoubleOption("--body-weight", cfg.spec.body_weight);
   cfg.mp.window = static_cast<size_t>(p.IntOption("--window", 8));
   cfg.mp.shortlist.max_motions = static_cast<size_t>(p.IntOption("--shortlist", 16));
   cfg.mp.shortlist.neighbours = static_cast<size_t>(p.IntOption("--neighbours", 64));
   cfg.action_sp = cfg.mp.shortlist;
-  cfg.action_sp.max_motions = static_cast<size_t>(p.IntOption("--action-shortlist", 0));
+  cfg.action_sp.max_motions = static_cast<size_t>(p.IntOption("--action-shortlist", 16));
   const long limit = p.IntOption("--limit", 0);
   const std::string cache = p.Option("--cache", "");
   const bool quick = p.Flag("--quick");

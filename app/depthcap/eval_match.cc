@@ -29,7 +29,9 @@ double Since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const EvalSequence*>& test,
-                              const ShortlistParams& sp, const std::vector<StreamedSequence>* streams, bool full) {
+                              const ShortlistParams& sp, const std::vector<StreamedSequence>* streams, bool full,
+                              std::vector<size_t>* exhaustive) {
+  const bool reuse = exhaustive != nullptr && !exhaustive->empty();
   ActionResult res;
   res.confusion.assign(21, std::vector<int>(21, 0));
   std::vector<SequenceView> all;
@@ -37,7 +39,10 @@ ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const E
   DtwWorkspace ws;
   for (size_t t = 0; t < test.size(); ++t) {
     const EvalSequence& q = *test[t];
-    if (q.frames.empty()) continue;
+    if (q.frames.empty()) {
+      if (exhaustive != nullptr && !reuse) exhaustive->push_back(all.size());
+      continue;
+    }
     std::vector<uint16_t> values;
     for (const EvalFrame& f : q.frames) {
       const std::vector<uint16_t> v = LiveFeatures(f, setup.spec);
@@ -47,8 +52,10 @@ ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const E
     uint64_t d = 0;
     size_t best = all.size();
     auto t0 = std::chrono::steady_clock::now();
-    if (full) best = NearestByDtw(query, all, kNoBand, &d, &ws, &res.dtw);
-    res.seconds_full += Since(t0);
+    if (reuse) best = (*exhaustive)[t];
+    else if (full) best = NearestByDtw(query, all, kNoBand, &d, &ws, &res.dtw);
+    if (!reuse) res.seconds_full += Since(t0);
+    if (exhaustive != nullptr && !reuse) exhaustive->push_back(best);
     t0 = std::chrono::steady_clock::now();
     std::vector<uint32_t> shortlist;
     std::vector<SequenceView> cands;

@@ -32,7 +32,10 @@ struct ActionResult {
 // order as test) gives the streaming votes. `full` = false skips the exhaustive 1-NN
 // (then recall is not measured). sp.max_motions = 0: the bound-ordered exact search
 // (NearestByBound) instead of a fixed-length shortlist.
+// `exhaustive` (optional): the exhaustive 1-NN per query, filled when empty and
+// reused when not (then seconds_full stays 0).
 ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const EvalSequence*>& test,
-                              const ShortlistParams& sp, const std::vector<StreamedSequence>* streams, bool full);
+                              const ShortlistParams& sp, const std::vector<StreamedSequence>* streams, bool full,
+                              std::vector<size_t>* exhaustive = nullptr);
 
 }  // namespace depthcap::app

@@ -20,15 +20,6 @@ double Dist(const Point3& a, const Point3& b) {
   return std::sqrt(static_cast<double>(d.x) * d.x + static_cast<double>(d.y) * d.y + static_cast<double>(d.z) * d.z);
 }
 
-// The mean of the top-k motions' aligned frames and the near_k nearest frames.
-Skeleton TopAverage(const StreamedFrame& f, size_t k, size_t near_k) {
-  const size_t n = std::min(k, f.top.size()), m = std::min(near_k, f.near.size());
-  if (n == 1 && m == 0) return f.top[0];
-  std::vector<Skeleton> some(f.top.begin(), f.top.begin() + static_cast<long>(n));
-  some.insert(some.end(), f.near.begin(), f.near.begin() + static_cast<long>(m));
-  return AverageSkeletons(some, std::vector<float>(some.size(), 1.0f), kK);
-}
-
 }  // namespace
 
 void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
@@ -138,8 +129,8 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
   for (const StreamedSequence& s : streams) {
     PoseSmoother smoother(v.smooth);
     for (const StreamedFrame& f : s.frames) {
-      Skeleton out = TopAverage(f, v.top_k, v.near_k);
-      if (v.fuse && f.frame->has_morph) out = FuseRootRelative(out, f.frame->morph, fusion, kK);
+      const PoseRecipe recipe{v.top_k, v.near_k, v.fuse, fusion, v.smooth};
+      Skeleton out = RefinePose(f.top, f.near, f.frame->has_morph ? &f.frame->morph : nullptr, recipe, kK);
       if (v.smooth < 1.0f) out = smoother.Push(out, kK);
       tally.Add(out, f.frame->truth);
     }
@@ -156,7 +147,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
-      const Skeleton r = TopAverage(f, top_k, near_k);
+      const Skeleton r = RefinePose(f.top, f.near, nullptr, {top_k, near_k, false, {}, 1.0f}, kK);
       const Skeleton& l = f.frame->morph;
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {

@@ -50,6 +50,14 @@ const char* FeatureSetName(FeatureSet f) {
   return "?";
 }
 
+FeatureSpec MatchingFeatureSpec() {
+  FeatureSpec s;
+  s.set = FeatureSet::kBody;
+  s.weight = 4.0;
+  s.body_weight = 0.5;
+  return s;
+}
+
 size_t FeatureDim(FeatureSet set, size_t coefficients) {
   size_t dim = coefficients;
   if (set >= FeatureSet::kShape) dim += 2;

@@ -48,6 +48,10 @@ struct FrameObservation {
   const Skeleton* live = nullptr;  // the live morphological skeleton, or null
 };
 
+// The features the matcher uses by default, chosen on MSR Action3D's train subjects
+// (leave one subject out; depthcap eval): kBody, weight 4, body_weight 0.5.
+FeatureSpec MatchingFeatureSpec();
+
 // Values per frame for a descriptor of `coefficients` values.
 size_t FeatureDim(FeatureSet set, size_t coefficients);
 

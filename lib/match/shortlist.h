@@ -26,10 +26,11 @@ namespace depthcap {
 
 enum class ShortlistRanking { kVotes, kNearestBound };
 
+// Defaults: chosen on MSR Action3D's train subjects (depthcap eval).
 struct ShortlistParams {
-  size_t neighbours = 8;    // k per query frame
+  size_t neighbours = 64;   // k per query frame
   size_t max_motions = 16;  // shortlist length
-  ShortlistRanking ranking = ShortlistRanking::kVotes;
+  ShortlistRanking ranking = ShortlistRanking::kNearestBound;
 };
 
 // What one query frame's k nearest database frames say about the motions.

@@ -83,9 +83,31 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
   return last_;
 }
 
-JointFusion LearnedJointFusion() {
-  JointFusion f;  // placeholder until learned: retrieval only
-  return f;
+Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
+                    const PoseRecipe& recipe, const Intrinsics& k) {
+  const size_t n = std::min(recipe.top_motions, top.size()), m = std::min(recipe.nearest_frames, nearest.size());
+  Skeleton out;
+  if (n == 1 && m == 0) {
+    out = top[0];
+  } else {
+    std::vector<Skeleton> pool(top.begin(), top.begin() + static_cast<long>(n));
+    pool.insert(pool.end(), nearest.begin(), nearest.begin() + static_cast<long>(m));
+    out = AverageSkeletons(pool, std::vector<float>(pool.size(), 1.0f), k);
+  }
+  if (recipe.fuse && live != nullptr) out = FuseRootRelative(out, *live, recipe.fusion, k);
+  return out;
+}
+
+PoseRecipe LearnedPoseRecipe() {
+  PoseRecipe r;
+  r.top_motions = 8;
+  r.nearest_frames = 8;
+  r.fuse = true;
+  r.fusion.max_gap_mm = 400;
+  r.fusion.measured = {0.4f, 0.0f, 0.5f, 0.0f, 0.1f, 0.6f, 0.1f, 0.2f, 0.5f, 0.0f, 0.1f, 0.2f, 0.2f, 0.1f, 0.1f};
+  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.1f, 0.1f, 0.0f, 0.1f, 0.1f, 0.0f, 0.7f, 0.2f, 0.0f, 0.5f, 0.1f};
+  r.smooth_alpha = 0.7f;
+  return r;
 }
 
 }  // namespace depthcap

@@ -34,12 +34,28 @@ struct JointFusion {
   float max_gap_mm = 250.0f;
 };
 
-// The weights learned on MSR Action3D's train subjects (s01 s03 s05 s07; leave one
-// subject out, `depthcap eval --learn-fusion`), for the matcher's default features.
-JointFusion LearnedJointFusion();
-
 Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const JointFusion& fusion,
                           const Intrinsics& k);
+
+// One frame's pose from what the matcher found (all retargeted onto the live person):
+// the mean of the first top_motions skeletons of `top` (the best motions' aligned
+// frames, by cost) and the first nearest_frames of `nearest` (the nearest database
+// frames), then fused with `live` (the live morphological skeleton; null: none).
+// Smoothing (smooth_alpha) is the caller's, with a PoseSmoother per person.
+struct PoseRecipe {
+  size_t top_motions = 1;
+  size_t nearest_frames = 0;
+  bool fuse = false;
+  JointFusion fusion;
+  float smooth_alpha = 1.0f;
+};
+Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
+                    const PoseRecipe& recipe, const Intrinsics& k);
+
+// The recipe chosen on MSR Action3D's train subjects (s01 s03 s05 s07, leaving one
+// subject out; `depthcap eval` prints it) for the matcher's features
+// (MatchingFeatureSpec(), features.h): the daemon's default.
+PoseRecipe LearnedPoseRecipe();
 
 // Exponential smoothing of a skeleton stream: out = a * new + (1 - a) * previous
 // out, per joint (the first frame, and the first after Reset, pass unchanged).

@@ -70,3 +70,27 @@ TEST_CASE("the smoother blends each frame with the previous output", "[pose][ref
   none.Push(At(100, 0, 2000), k);
   CHECK(none.Push(At(500, 0, 2000), k).joints[0].position.x == Approx(500));
 }
+
+TEST_CASE("a refined pose is the mean of the top motions and nearest frames, then fused", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  const std::vector<Skeleton> top{At(0, 0, 2000), At(300, 0, 2000), At(900, 0, 2000)};
+  const std::vector<Skeleton> near{At(600, 0, 2000), At(5000, 0, 2000)};
+  PoseRecipe r;
+  CHECK(RefinePose(top, near, nullptr, r, k).joints[0].position.x == Approx(0));  // the best only
+  r.top_motions = 2;
+  r.nearest_frames = 1;
+  CHECK(RefinePose(top, near, nullptr, r, k).joints[0].position.x == Approx(300));  // (0 + 300 + 600) / 3
+  r.top_motions = 10;  // more than there are: all of them
+  r.nearest_frames = 0;
+  CHECK(RefinePose(top, near, nullptr, r, k).joints[0].position.x == Approx(400));
+  Skeleton live = At(0, 0, 2000);
+  live[Joint::kLeftHand].position = {100, 0, 2000};
+  r.fuse = true;
+  r.fusion.measured.fill(1.0f);
+  r.fusion.measured[static_cast<size_t>(Joint::kTorso)] = 0;
+  r.fusion.max_gap_mm = 1000;
+  const Skeleton out = RefinePose(top, near, &live, r, k);
+  CHECK(out[Joint::kLeftHand].position.x == Approx(500));  // the root at 400, plus the live 100
+  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(400));  // no live: unfused
+  CHECK(LearnedPoseRecipe().fuse);
+}
