@@ -315,8 +315,8 @@ std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence
                                  {"nearest bound, k 64, 16 motions", {64, 16, B}, {}},
                                  {"nearest bound, k 64, 32 motions", {64, 32, B}, {}},
                                  {"nearest bound, k 64, 64 motions", {64, 64, B}, {}},
-                                 {"bound-ordered exact search, k 64 (stops at bound >= best)", {64, 0, B}, {}},
-                                 {"bound-ordered exact search, k 256", {256, 0, B}, {}}};
+                                 {"nearest-bound-ordered search, k 64 (stops at bound >= 7th best)", {64, 0, B}, {}},
+                                 {"exact row/column-bound search (no index; stops at bound >= 7th best)", {0, 0, B}, {}}};
   Progress progress("eval: shortlists", rows.size());
   std::vector<size_t> exhaustive;  // computed (and timed) once, for the first row
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -498,6 +498,29 @@ int RunEval(const std::vector<std::string>& args) {
   if (!quick) PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", main.actions.acc_full()), full_pose);
   std::snprintf(buf, sizeof buf, "live morphological skeleton alone (failed on %ld frames, not scored)", morph_failed);
   PoseRow(&md, buf, "-", morph);
+  if (!quick) {
+    long same = 0, frames = 0, same_action = 0;
+    for (size_t t = 0; t < full_streams.size(); ++t) {
+      const StreamedSequence& a = main.streams[t];
+      const StreamedSequence& b = full_streams[t];
+      for (size_t i = 0, j = 0; i < a.frames.size() && j < b.frames.size();) {
+        if (a.frames[i].index != b.frames[j].index) {
+          (a.frames[i].index < b.frames[j].index ? i : j)++;
+          continue;
+        }
+        ++frames;
+        same += a.frames[i].motion == b.frames[j].motion;
+        same_action += setup.db_action[a.frames[i].motion] == setup.db_action[b.frames[j].motion];
+        ++i, ++j;
+      }
+    }
+    std::snprintf(buf, sizeof buf,
+                  "\nStreaming matcher (the daemon's path): the shortlist's best motion is the exhaustive one on "
+                  "%.3f of %ld frames (same action: %.3f); pose as above (shortlist vs plain DTW rows).\n",
+                  frames ? static_cast<double>(same) / static_cast<double>(frames) : 0.0, frames,
+                  frames ? static_cast<double>(same_action) / static_cast<double>(frames) : 0.0);
+    md += buf;
+  }
   md += "\n## Shortlist: sequence-level recall of the exhaustive 1-NN (features: " + main.name + ")\n\n"
         "| shortlist | recall | action acc. | motions DTW'd per query | ms per query: exhaustive | ms per query: shortlist |\n|---|---|---|---|---|---|\n";
   for (const ShortlistRow& r : sl_rows) {

@@ -63,7 +63,8 @@ ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const E
     if (sp.max_motions == 0) {
       size_t visited = 0;
       std::vector<MotionDistance> nearest;
-      KNearestByBound(setup.index, setup.db, query, sp.neighbours, 7, &nearest, &ws, &visited);
+      if (sp.neighbours == 0) KNearestByExactBound(setup.db, query, 7, &nearest, &ws, &visited);
+      else KNearestByBound(setup.index, setup.db, query, sp.neighbours, 7, &nearest, &ws, &visited);
       res.visited += static_cast<long>(visited);
       for (const MotionDistance& m : nearest) shortlist.push_back(m.motion), cands.push_back(all[m.motion]);
       predicted = nearest.empty() ? 0 : setup.db_action[nearest[0].motion];

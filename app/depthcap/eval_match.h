@@ -31,7 +31,8 @@ struct ActionResult {
 // Every sequence of `test` (with frames) against `setup`; `streams` (optional, same
 // order as test) gives the streaming votes. `full` = false skips the exhaustive 1-NN
 // (then recall is not measured). sp.max_motions = 0: the bound-ordered exact search
-// (NearestByBound) instead of a fixed-length shortlist.
+// (KNearestByBound; neighbours 0: KNearestByExactBound, no index) instead of a
+// fixed-length shortlist.
 // `exhaustive` (optional): the exhaustive 1-NN per query, filled when empty and
 // reused when not (then seconds_full stays 0).
 ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const EvalSequence*>& test,

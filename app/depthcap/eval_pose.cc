@@ -102,6 +102,8 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
     if (!r.matched) continue;
     StreamedFrame sf;
     sf.frame = &f;
+    sf.motion = r.motion;
+    sf.index = static_cast<size_t>(&f - test.frames.data());
     for (const MatchResult& c : matcher.ranked()) {
       if (sf.top.size() >= keep) break;
       const size_t at = setup.db.motions[c.motion].first + c.frame;

@@ -56,6 +56,8 @@ struct StreamedFrame {
   std::vector<Skeleton> top;   // retargeted skeletons of the best motions, by cost
   std::vector<uint64_t> cost;  // their window costs
   std::vector<Skeleton> near;  // retargeted skeletons of the nearest database frames, nearest first
+  uint32_t motion = 0;         // the best motion
+  size_t index = 0;            // the frame's index in its sequence
 };
 struct StreamedSequence {
   const EvalSequence* seq = nullptr;

@@ -56,14 +56,12 @@ std::vector<uint64_t> NearestBounds(const std::vector<const FrameHits*>& frames,
   return out;
 }
 
-void KNearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
-                     size_t k, std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited) {
+namespace {
+
+// The k best of `order` by DTW, visited in order while bound < the k-th best distance.
+void VisitInOrder(const FeatureDatabase& db, const SequenceView& query, const std::vector<uint64_t>& bound, size_t k,
+                  std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited) {
   out->clear();
-  std::vector<FrameHits> hits;
-  for (size_t i = 0; i < query.length; ++i) hits.push_back(QueryFrameHits(index, db, query.frame(i), neighbours));
-  std::vector<const FrameHits*> frames;
-  for (const FrameHits& h : hits) frames.push_back(&h);
-  const std::vector<uint64_t> bound = NearestBounds(frames, db.motions.size());
   std::vector<uint32_t> order(db.motions.size());
   for (uint32_t m = 0; m < order.size(); ++m) order[m] = m;
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return bound[a] < bound[b]; });
@@ -81,6 +79,45 @@ void KNearestByBound(const FrameIndex& index, const FeatureDatabase& db, const S
     if (out->size() > k) out->pop_back();
   }
   if (visited) *visited = started;
+}
+
+}  // namespace
+
+void KNearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
+                     size_t k, std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited) {
+  std::vector<FrameHits> hits;
+  for (size_t i = 0; i < query.length; ++i) hits.push_back(QueryFrameHits(index, db, query.frame(i), neighbours));
+  std::vector<const FrameHits*> frames;
+  for (const FrameHits& h : hits) frames.push_back(&h);
+  VisitInOrder(db, query, NearestBounds(frames, db.motions.size()), k, out, ws, visited);
+}
+
+std::vector<uint64_t> RowColumnBounds(const SequenceView& query, const FeatureDatabase& db) {
+  std::vector<uint64_t> out(db.motions.size(), 0);
+  std::vector<uint64_t> row;
+  for (size_t m = 0; m < db.motions.size(); ++m) {
+    const SequenceView ref = db.motion(m);
+    row.assign(query.length, kDtwInfinity);
+    uint64_t columns = 0;
+    for (size_t j = 0; j < ref.length; ++j) {
+      uint64_t col = kDtwInfinity;
+      for (size_t i = 0; i < query.length; ++i) {
+        const uint64_t c = FrameCost(query.frame(i), ref.frame(j), query.dim);
+        col = std::min(col, c);
+        row[i] = std::min(row[i], c);
+      }
+      columns = SaturatingAdd(columns, col);
+    }
+    uint64_t rows = 0;
+    for (uint64_t r : row) rows = SaturatingAdd(rows, r);
+    out[m] = query.length == 0 || ref.length == 0 ? kDtwInfinity : std::max(rows, columns);
+  }
+  return out;
+}
+
+void KNearestByExactBound(const FeatureDatabase& db, const SequenceView& query, size_t k,
+                          std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited) {
+  VisitInOrder(db, query, RowColumnBounds(query, db), k, out, ws, visited);
 }
 
 size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,

@@ -78,6 +78,19 @@ struct MotionDistance {
 void KNearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
                      size_t k, std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited = nullptr);
 
+// Exact lower bounds of FullDtw(query, motion) (no band) of every motion of db, from
+// the frame cost matrix: max(sum over query frames of the nearest motion frame's
+// cost, sum over motion frames of the nearest query frame's cost), since a DTW path
+// visits every row and every column. Needs no index: O(query frames x database
+// frames x dim) frame costs, about as many as DTW cells of one exhaustive pass.
+std::vector<uint64_t> RowColumnBounds(const SequenceView& query, const FeatureDatabase& db);
+
+// The exact k nearest motions by DTW (no band), visited in increasing RowColumnBounds
+// and stopped when a bound reaches the k-th best distance: the exhaustive search's
+// result (up to ties) with far fewer DTWs. Output and `visited` as KNearestByBound.
+void KNearestByExactBound(const FeatureDatabase& db, const SequenceView& query, size_t k,
+                          std::vector<MotionDistance>* out, DtwWorkspace* ws, size_t* visited = nullptr);
+
 // Writes the shortlisted motion indices of a whole query into *out (cleared first).
 void Shortlist(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
                const ShortlistParams& params, std::vector<uint32_t>* out);

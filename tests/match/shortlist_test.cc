@@ -107,6 +107,13 @@ TEST_CASE("with an exact index the nearest-bound shortlist holds the exhaustive 
     REQUIRE(three.size() == 3);
     for (size_t r = 0; r < 3; ++r) CHECK(three[r].distance == exact[r]);
     CHECK(three[0].motion == best);
+    // The exact row/column bounds need no index and visit fewer motions still.
+    const std::vector<uint64_t> bounds = RowColumnBounds(query, db);
+    for (size_t c = 0; c < all.size(); ++c) REQUIRE(bounds[c] <= FullDtw(query, all[c]));
+    KNearestByExactBound(db, query, 3, &three, &ws, &visited);
+    REQUIRE(three.size() == 3);
+    for (size_t r = 0; r < 3; ++r) CHECK(three[r].distance == exact[r]);
+    CHECK(visited < db.motions.size());
   }
   CHECK(recalled == queries);
 }
