@@ -150,12 +150,20 @@ FeatureRun RunFeatures(const FeatureSpec& spec, const EvalConfig& cfg, const std
 // Leave one train subject out: each train subject's sequences streamed against the
 // other train subjects' database (for choosing pose variants and learning fusion
 // weights on train data only).
+// The neighbours per frame tried for whole-sequence recognition (chosen on train LOSO).
+constexpr size_t kActionNeighbours[] = {8, 32, 64};
+
+void AddActions(const ActionResult& a, ActionResult* total) {
+  total->queries += a.queries, total->right_short += a.right_short, total->right_votes += a.right_votes;
+  for (size_t i = 0; i < a.right_knn.size(); ++i) total->right_knn[i] += a.right_knn[i];
+}
+
 std::vector<StreamedSequence> LeaveOneSubjectOut(const std::vector<const EvalSequence*>& train, const EvalConfig& cfg,
-                                                 ActionResult* actions) {
+                                                 std::vector<ActionResult>* actions) {
   std::set<int> subjects;
   for (const EvalSequence* s : train) subjects.insert(s->seq.subject);
   std::vector<StreamedSequence> out;
-  ActionResult total;
+  actions->assign(std::size(kActionNeighbours), ActionResult{});
   for (int held : subjects) {
     std::vector<const EvalSequence*> db, queries;
     for (const EvalSequence* s : train) (s->seq.subject == held ? queries : db).push_back(s);
@@ -164,12 +172,13 @@ std::vector<StreamedSequence> LeaveOneSubjectOut(const std::vector<const EvalSeq
     setup.steady_height = cfg.steady_height;
     std::vector<StreamedSequence> streams;
     for (const EvalSequence* q : queries) streams.push_back(StreamSequence(*q, setup, true, cfg.mp, cfg.keep, cfg.keep_near));
-    const ActionResult a = RecogniseActions(setup, queries, cfg.action_sp, &streams, false);
-    total.queries += a.queries, total.right_short += a.right_short, total.right_votes += a.right_votes;
-    for (size_t i = 0; i < a.right_knn.size(); ++i) total.right_knn[i] += a.right_knn[i];
+    for (size_t n = 0; n < std::size(kActionNeighbours); ++n) {
+      ShortlistParams sp = cfg.action_sp;
+      sp.neighbours = kActionNeighbours[n];
+      AddActions(RecogniseActions(setup, queries, sp, &streams, false), &(*actions)[n]);
+    }
     out.insert(out.end(), streams.begin(), streams.end());
   }
-  *actions = total;
   return out;
 }
 
@@ -275,15 +284,21 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
       if (e < best) best = e, best_k = k, best_near = n;
     }
   }
-  *fusion = LearnFusion(loso, best_k, best_near);
   PoseVariant chosen{rows[0].v};
   for (const VariantRow& r : rows) {
     if (r.train.mpjpe_root() == best) chosen = r.v;
   }
   chosen.name = "+ per-joint fusion with the live skeleton (on the best above)";
   chosen.fuse = true;
+  *fusion = LearnFusion(loso, best_k, best_near, false);
+  const JointFusion plain = *fusion;
   best = add(chosen);
   *final_row = rows.size() - 1;
+  *fusion = LearnFusion(loso, best_k, best_near, true);
+  chosen.name = "+ the live joints' mean offset from the truth removed first (learned)";
+  const double biased = add(chosen);
+  if (biased < best) best = biased, *final_row = rows.size() - 1;
+  else *fusion = plain;
   for (float a : {0.7f, 0.5f, 0.35f}) {
     char name[96];
     std::snprintf(name, sizeof name, "+ temporal smoothing, alpha %.2f", static_cast<double>(a));
@@ -431,24 +446,33 @@ int RunEval(const std::vector<std::string>& args) {
     }
     progress.Finish();
   }
-  ActionResult loso_actions;
+  std::vector<ActionResult> loso_actions, test_actions;
   const std::vector<StreamedSequence> loso = LeaveOneSubjectOut(train, cfg, &loso_actions);
+  for (size_t n : kActionNeighbours) {
+    ShortlistParams sp = cfg.action_sp;
+    sp.neighbours = n;
+    test_actions.push_back(RecogniseActions(setup, test, sp, &main.streams, false));
+  }
   JointFusion fusion;
   size_t final_row = 0;
   const std::vector<VariantRow> pose_rows = PoseAblation(loso, main.streams, &fusion, &final_row);
   const VariantRow& fin = pose_rows[final_row];
   const PoseTally full_pose = quick ? PoseTally{} : ScoreVariant(full_streams, fin.v, fusion);
-  // The action rule with the best train LOSO accuracy: 1-NN, k-NN (k 3, 5, 7), votes.
-  const char* const rules[] = {"shortlist + DTW 1-NN", "shortlist + DTW 3-NN vote", "shortlist + DTW 5-NN vote",
-                               "shortlist + DTW 7-NN vote", "streaming votes"};
-  auto rule_acc = [](const ActionResult& a, int r) {
-    return r == 0 ? a.acc_short() : r == 4 ? a.acc_votes() : a.acc_knn(static_cast<size_t>(r - 1));
+  // The action rule with the best train LOSO accuracy: per neighbours value, the
+  // shortlist's DTW 1-NN or k-NN vote (k 3, 5, 7); or the streaming votes.
+  const char* const rules[] = {"DTW 1-NN", "DTW 3-NN vote", "DTW 5-NN vote", "DTW 7-NN vote", "streaming votes"};
+  auto rule_acc = [](const std::vector<ActionResult>& a, int r) {
+    const ActionResult& x = a[static_cast<size_t>(r / 5)];
+    const int k = r % 5;
+    return k == 0 ? x.acc_short() : k == 4 ? x.acc_votes() : x.acc_knn(static_cast<size_t>(k - 1));
   };
+  const int rule_count = 5 * static_cast<int>(std::size(kActionNeighbours));
   int rule = 0;
-  for (int r = 1; r < 5; ++r) {
+  for (int r = 1; r < rule_count; ++r) {
+    if (r % 5 == 4 && r > 4) continue;  // the streaming votes do not depend on the neighbours
     if (rule_acc(loso_actions, r) > rule_acc(loso_actions, rule)) rule = r;
   }
-  const double final_acc = rule_acc(main.actions, rule);
+  const double final_acc = rule_acc(test_actions, rule);
   const std::vector<ShortlistRow> sl_rows = quick ? std::vector<ShortlistRow>{} : ShortlistAblation(train, test, cfg);
   // The report.
   std::string md = "# depthcap eval: MSR Action3D, cross-subject\n\n";
@@ -489,9 +513,13 @@ int RunEval(const std::vector<std::string>& args) {
   }
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
   md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";
-  for (int r = 0; r < 5; ++r) {
-    md += std::string("| ") + rules[r] + (r == rule ? " **(chosen)**" : "") + " | " + Fmt("%.1f", rule_acc(loso_actions, r)) +
-          " | " + Fmt("%.1f", rule_acc(main.actions, r)) + " |\n";
+  for (int r = 0; r < rule_count; ++r) {
+    if (r % 5 == 4 && r > 4) continue;
+    const std::string name = r % 5 == 4 ? std::string(rules[4])
+                                        : "shortlist (" + std::to_string(cfg.action_sp.max_motions) + " motions, k " +
+                                              std::to_string(kActionNeighbours[r / 5]) + ") + " + rules[r % 5];
+    md += "| " + name + (r == rule ? " **(chosen)**" : "") + " | " + Fmt("%.1f", rule_acc(loso_actions, r)) + " | " +
+          Fmt("%.1f", rule_acc(test_actions, r)) + " |\n";
   }
   md += "\n## Baselines (features: " + main.name + ", pose: the chosen variant)\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|\n";
   PoseRow(&md, "shortlist + pruned DTW (ours)", Fmt("%.1f", final_acc), fin.test);

@@ -140,12 +140,33 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
   return tally;
 }
 
-JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k) {
+JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k, bool use_bias) {
   const std::vector<float> gaps{100, 150, 200, 250, 300, 400, 1e6f};
   constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
   // err[gap][joint][class][step]; class 0 measured, 1 inferred.
   std::vector<std::array<std::array<std::array<double, kSteps>, 2>, kJointCount>> err(gaps.size());
   for (auto& e : err) for (auto& j : e) for (auto& c : j) c.fill(0.0);
+  // The live skeleton's mean root-relative offset from the truth, per joint.
+  std::array<Point3, kJointCount> bias{};
+  std::array<double, kJointCount> count{};
+  for (const StreamedSequence& s : streams) {
+    for (const StreamedFrame& f : s.frames) {
+      if (!f.frame->has_morph) continue;
+      const Skeleton& l = f.frame->morph;
+      const Skeleton& t = f.frame->truth;
+      for (size_t j = 0; j < kJointCount; ++j) {
+        if (j == kRoot || l.joints[j].confidence <= 0) continue;
+        const Point3 d = Sub(Sub(l.joints[j].position, l.joints[kRoot].position),
+                             Sub(t.joints[j].position, t.joints[kRoot].position));
+        bias[j] = {bias[j].x + d.x, bias[j].y + d.y, bias[j].z + d.z};
+        ++count[j];
+      }
+    }
+  }
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const float n = static_cast<float>(std::max(1.0, count[j]));
+    bias[j] = use_bias ? Point3{bias[j].x / n, bias[j].y / n, bias[j].z / n} : Point3{};
+  }
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
@@ -157,7 +178,8 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top
         if (conf <= 0) continue;
         const int cls = conf >= 1.0f ? 0 : 1;
         const Point3 base = j == kRoot ? r.joints[j].position : Sub(r.joints[j].position, r.joints[kRoot].position);
-        const Point3 live = j == kRoot ? l.joints[j].position : Sub(l.joints[j].position, l.joints[kRoot].position);
+        const Point3 live = j == kRoot ? l.joints[j].position
+                                       : Sub(Sub(l.joints[j].position, l.joints[kRoot].position), bias[j]);
         const Point3 want = j == kRoot ? t.joints[j].position : Sub(t.joints[j].position, t.joints[kRoot].position);
         const Point3 d = Sub(live, base);
         const double gap = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
@@ -178,6 +200,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top
   for (size_t g = 0; g < gaps.size(); ++g) {
     JointFusion f;
     f.max_gap_mm = gaps[g];
+    f.live_bias = bias;
     double total = 0;
     for (size_t j = 0; j < kJointCount; ++j) {
       for (int cls = 0; cls < 2; ++cls) {
@@ -202,6 +225,13 @@ std::string FusionText(const JointFusion& f) {
   out += "}; inferred {";
   for (size_t j = 0; j < kJointCount; ++j) {
     std::snprintf(buf, sizeof buf, "%s%.1ff", j ? ", " : "", static_cast<double>(f.inferred[j]));
+    out += buf;
+  }
+  out += "}; live_bias {";
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Point3& b = f.live_bias[j];
+    std::snprintf(buf, sizeof buf, "%s{%.0ff, %.0ff, %.0ff}", j ? ", " : "", static_cast<double>(b.x),
+                  static_cast<double>(b.y), static_cast<double>(b.z));
     out += buf;
   }
   return out + "}";

@@ -84,7 +84,8 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
 // Per-joint fusion weights (grid 0, 0.1, .., 1 per joint and confidence class; gap
 // from a short list) minimising the root-relative error of the top-k average on
 // `streams` (the train subjects' leave-one-out streams).
-JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k);
+// use_bias: also learn (and subtract) the live joints' mean offset from the truth.
+JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k, bool use_bias);
 
 // The weights as text: a C++ initializer for LearnedJointFusion() and a table row.
 std::string FusionText(const JointFusion& f);

@@ -55,7 +55,7 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
     const Point3 rel_r = Sub(retrieved.joints[j].position, r_root);
     Point3 rel = rel_r;
     if (j != root) {
-      const Point3 gap = Sub(Sub(live.joints[j].position, l_root), rel_r);
+      const Point3 gap = Sub(Sub(Sub(live.joints[j].position, l_root), fusion.live_bias[j]), rel_r);
       float w = LiveWeight(fusion, j, live.joints[j].confidence);
       if (Norm(gap) > fusion.max_gap_mm) w = 0;
       rel = Add(rel_r, Scale(gap, w));

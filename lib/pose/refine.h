@@ -24,13 +24,16 @@ Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vec
 // Per joint, how far to trust the live skeleton over the retrieved one, in [0, 1]:
 // `measured` for live joints of confidence >= 1, `inferred` for 0 < confidence < 1
 // (live joints of confidence 0 are never used). Root-relative: the output joint is
-//   out_torso + (r_j - r_torso) + w_j * ((l_j - l_torso) - (r_j - r_torso)),
+//   out_torso + (r_j - r_torso) + w_j * ((l_j - l_torso - b_j) - (r_j - r_torso)),
+// b_j = live_bias[j] (mm), the live skeleton's systematic offset from the true joint
+// (a hand found at the fingertips, shoulders inset in the silhouette),
 // out_torso = r_torso + w_torso (l_torso - r_torso), with w_j = 0 where the live
 // root-relative joint is more than max_gap_mm from the retrieved one (a wrong live
 // joint: a limb lost or swapped).
 struct JointFusion {
   std::array<float, kJointCount> measured{};
   std::array<float, kJointCount> inferred{};
+  std::array<Point3, kJointCount> live_bias{};  // mm, root-relative, camera axes
   float max_gap_mm = 250.0f;
 };
 
