@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <set>
 #include <sstream>
@@ -458,6 +459,11 @@ int RunEval(const std::vector<std::string>& args) {
   const std::vector<VariantRow> pose_rows = PoseAblation(loso, main.streams, &fusion, &final_row);
   const VariantRow& fin = pose_rows[final_row];
   const PoseTally full_pose = quick ? PoseTally{} : ScoreVariant(full_streams, fin.v, fusion);
+  // The recipe the daemon ships (LearnedPoseRecipe: the constants, rounded) on the same streams.
+  const PoseRecipe shipped = LearnedPoseRecipe();
+  const PoseTally shipped_pose = ScoreVariant(
+      main.streams, {"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha},
+      shipped.fusion);
   // The action rule with the best train LOSO accuracy: per neighbours value, the
   // shortlist's DTW 1-NN or k-NN vote (k 3, 5, 7); or the streaming votes.
   const char* const rules[] = {"DTW 1-NN", "DTW 3-NN vote", "DTW 5-NN vote", "DTW 7-NN vote", "streaming votes"};
@@ -511,6 +517,10 @@ int RunEval(const std::vector<std::string>& args) {
                   r.test.mpjpe_root(), r.test.pck100(), r.test.p());
     md += buf;
   }
+  std::snprintf(buf, sizeof buf, "\nChosen pose recipe (lib/pose/refine.h PoseRecipe): top_motions %zu, nearest_frames %zu, "
+                "fuse %d, smooth_alpha %.2f.\n", fin.v.top_k, fin.v.near_k, fin.v.fuse ? 1 : 0,
+                static_cast<double>(fin.v.smooth));
+  md += buf;
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
   md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";
   for (int r = 0; r < rule_count; ++r) {
@@ -523,6 +533,7 @@ int RunEval(const std::vector<std::string>& args) {
   }
   md += "\n## Baselines (features: " + main.name + ", pose: the chosen variant)\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|\n";
   PoseRow(&md, "shortlist + pruned DTW (ours)", Fmt("%.1f", final_acc), fin.test);
+  PoseRow(&md, "the same with the daemon's LearnedPoseRecipe() constants", Fmt("%.1f", final_acc), shipped_pose);
   if (!quick) PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", main.actions.acc_full()), full_pose);
   std::snprintf(buf, sizeof buf, "live morphological skeleton alone (failed on %ld frames, not scored)", morph_failed);
   PoseRow(&md, buf, "-", morph);
@@ -587,6 +598,8 @@ int RunEval(const std::vector<std::string>& args) {
         "blue morphological, orange retrieval only; grey line 150 mm), joint_error.png (per joint in the order above, "
         "same colours; grid every 50 mm).\n";
   const std::vector<const PoseTally*> tallies{&fin.test, &full_pose, &morph, &pose_rows[0].test};
+  std::error_code made;
+  std::filesystem::create_directories(report, made);  // a missing OUTDIR is made, not an error
   bool ok = WritePng(report + "/confusion.png", ConfusionImage(confusion)) &&
             WritePng(report + "/error_cdf.png", CdfImage(tallies)) && WritePng(report + "/joint_error.png", JointImage(tallies));
   const Status s = WriteFileAtomically(report + "/report.md", std::vector<uint8_t>(md.begin(), md.end()));
