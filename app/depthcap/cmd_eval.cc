@@ -1,9 +1,13 @@
 // depthcap eval: the whole matching pipeline on MSR Action3D, cross-subject. The
 // database is built in memory from the train subjects (segment + descriptor +
-// ground-truth skeletons, as enrollment does); every test sequence is matched:
-// action recognition (the whole sequence, 1-NN by DTW: the paper's protocol) and the
-// per-frame skeleton of the streaming matcher, retargeted onto the live person,
-// against the ground truth. Writes OUTDIR/report.md and PNG plots.
+// ground-truth skeletons + the live morphological skeleton, as enrollment does);
+// every test sequence is matched: action recognition (the whole sequence: the FLANN
+// shortlist, then DTW 1-NN or k-NN vote, or the streaming matcher's votes) and the
+// per-frame pose of the streaming matcher (lib/pose/refine.h: top motions, nearest
+// frames, fusion with the live skeleton, smoothing), against the ground truth. Every
+// choice (pose recipe, fusion weights, action rule) is made on the train subjects
+// alone, leaving one out (eval_pose.h, eval_match.h). Writes OUTDIR/report.md and PNG
+// plots; docs/accuracy.md explains the tables.
 //
 // Joint errors: absolute MPJPE over the 15 joints; root-relative (root = torso, the
 // dataset's spine joint) over the 14 others; PCK@100 mm and the paper's p (a frame is
@@ -617,7 +621,8 @@ const CommandRegistration kEval{"eval",
                                 "--data DIR --report OUTDIR [--train-subjects 1,3,5,7] [--test-subjects 2,4,6,8] "
                                 "[--descriptor paper|both|shape|depth|body] [--feature-weight W] [--body-weight W] "
                                 "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
-                                "[--db-skeleton stored|live] [--limit N] [--cache FILE] [--quick]",
+                                "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
+                                "[--limit N] [--cache FILE] [--quick]",
                                 "action recognition and joint error of the matcher on MSR Action3D", RunEval};
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Per-frame data of `depthcap eval`, cached in memory, and the feature vectors built
-// from it for each variant of the ablation.
+// Per-frame data of `depthcap eval`, kept in memory (and in a file: eval_cache.h);
+// the feature vectors built from it are LiveFeatures() and BuildSetup() (eval_pose.h).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -26,9 +26,5 @@ struct EvalSequence {
   std::vector<EvalFrame> frames;   // frames with a person and an outline, in order
   size_t frames_read = 0;
 };
-
-// The frame's feature vector for `set` (lib/match/features.h): the paper's descriptor
-// for kPaper, the both-signs one otherwise, and the live skeleton where there is one.
-std::vector<uint16_t> FrameFeatures(const EvalFrame& f, FeatureSet set, double weight, double fy);
 
 }  // namespace depthcap::app
