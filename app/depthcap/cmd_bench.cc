@@ -1,4 +1,5 @@
 // depthcap bench [--data DIR] [--frames N] [--repeat R]
+// depthcap bench --dtw FILE [--out DISTANCES] [--repeat R]   (bench_dtw.h)
 //
 // Times each per-frame stage (segment, contour, descriptor, morphological skeleton)
 // on real frames at 320x240 (MSR Action3D) and 640x480 (raw Kinect frames) and prints
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "app/depthcap/args.h"
+#include "app/depthcap/bench_dtw.h"
 #include "app/depthcap/command.h"
 #include "lib/contour/contour.h"
 #include "lib/descriptor/descriptor.h"
@@ -92,19 +94,26 @@ int RunBench(const std::vector<std::string>& args) {
   ArgParser p("bench", args);
   if (p.HelpRequested()) {
     std::printf("usage: depthcap bench [--data DIR] [--frames N] [--repeat R]\n"
+                "       depthcap bench --dtw FILE [--out DISTANCES] [--repeat R]\n"
                 "  --data DIR   the shared data folder (default ../shared/data)\n"
                 "  --frames N   frames per resolution (default 40)\n"
-                "  --repeat R   runs per frame (default 5)\n");
+                "  --repeat R   runs per frame (default 5); with --dtw: timed runs, best kept\n"
+                "  --dtw FILE   time our DTW on every pair of FILE's sequences (tools/dtw-compare)\n"
+                "  --out PATH   with --dtw: write each pair's distance to PATH\n");
     return 0;
   }
   const std::string data = p.Option("--data", "../shared/data");
   const long frames = p.IntOption("--frames", 40);
   const long repeat = p.IntOption("--repeat", 5);
+  const std::string dtw = p.Option("--dtw", "");
+  const std::string dtw_out = p.Option("--out", "");
+  if (!dtw_out.empty() && dtw.empty()) p.Error("--out needs --dtw");
   if (!p.Finish(0, 0)) return 2;
   if (frames < 1 || repeat < 1) {
     std::fprintf(stderr, "depthcap bench: --frames and --repeat must be at least 1\n");
     return 2;
   }
+  if (!dtw.empty()) return RunDtwBench(dtw, dtw_out, repeat);
   struct Set {
     std::string label;
     std::vector<DepthFrame> frames;
@@ -129,7 +138,7 @@ int RunBench(const std::vector<std::string>& args) {
   return any ? 0 : 1;
 }
 
-const CommandRegistration kBench{"bench", "[--data DIR] [--frames N] [--repeat R]",
+const CommandRegistration kBench{"bench", "[--data DIR] [--frames N] [--repeat R] | --dtw FILE [--out PATH]",
                                  "time each per-frame stage on real frames at 320x240 and 640x480", RunBench};
 
 }  // namespace
