@@ -1,5 +1,13 @@
-// depthcap eval-skeleton: the morphological skeleton against MSR Action3D's ground
-// truth, per joint, over every frame of every (selected) sequence.
+// depthcap eval-skeleton: the morphological skeleton against ground truth, per joint.
+//
+//   --data DIR     MSR Action3D: every frame of every (selected) sequence against its
+//                  skeleton3D.txt (the dataset's own skeleton tracker, not exact).
+//   --synthetic    the built-in synthetic motions (lib/performer) rendered into
+//                  generated rooms as a Kinect v1 sees them (lib/synth), against the
+//                  renderer's exact joints; also per motion, with the frames where no
+//                  person was found. Deterministic for a seed.
+// Errors are 3D distances in mm (camera frame), pixel distances in the 320x240 image.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +21,9 @@
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/performer/motion.h"
+#include "lib/performer/render.h"
+#include "lib/synth/room.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 #include "platform/term/progress.h"
@@ -33,16 +44,31 @@ struct Tally {
   std::array<JointTally, kJointCount> joints{};
   long frames = 0;      // frames with a ground-truth skeleton
   long failed = 0;      // of those, frames where the skeleton failed
+  long not_found = 0;   // of the failed, frames where SegmentPerson found no person
+  std::vector<double> torso_mm;  // per scored frame with a torso: its error
 };
 
+double Distance(const Point3& a, const Point3& b) {
+  return std::sqrt(std::pow(a.x - b.x, 2) + std::pow(a.y - b.y, 2) + std::pow(a.z - b.z, 2));
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t h = v.size() / 2;
+  return v.size() % 2 == 1 ? v[h] : (v[h - 1] + v[h]) / 2;
+}
+
 void AddFrame(const Skeleton& ours, const Skeleton& truth, Tally* t) {
+  if (ours[Joint::kTorso].confidence > 0 && truth[Joint::kTorso].confidence > 0) {
+    t->torso_mm.push_back(Distance(ours[Joint::kTorso].position, truth[Joint::kTorso].position));
+  }
   for (size_t j = 0; j < kJointCount; ++j) {
     const JointState& a = ours.joints[j];
     const JointState& b = truth.joints[j];
     if (a.confidence <= 0 || b.confidence <= 0) continue;
     JointTally& jt = t->joints[j];
-    jt.sum_mm += std::sqrt(std::pow(a.position.x - b.position.x, 2) + std::pow(a.position.y - b.position.y, 2) +
-                           std::pow(a.position.z - b.position.z, 2));
+    jt.sum_mm += Distance(a.position, b.position);
     jt.sum_px += std::hypot(a.pixel.u - b.pixel.u, a.pixel.v - b.pixel.v);
     jt.sum_dz += a.position.z - b.position.z;
     jt.sum_du += a.pixel.u - b.pixel.u;
@@ -53,6 +79,20 @@ void AddFrame(const Skeleton& ours, const Skeleton& truth, Tally* t) {
 
 bool HasTruth(const Skeleton& truth) {
   return truth[Joint::kTorso].confidence > 0 && truth[Joint::kHead].confidence > 0;
+}
+
+// SegmentPerson + MorphologicalSkeleton on one frame, scored against `truth`.
+void ScoreFrame(const DepthFrame& frame, const Skeleton& truth, const SkeletonOptions& options, Tally* t) {
+  ++t->frames;
+  const Result<Segmentation> person = SegmentPerson(frame);
+  if (!person.ok()) ++t->not_found;
+  const Result<Skeleton> ours =
+      person.ok() ? MorphologicalSkeleton(frame, person->mask, options) : Result<Skeleton>(person.status());
+  if (!ours.ok()) {
+    ++t->failed;
+    return;
+  }
+  AddFrame(*ours, truth, t);
 }
 
 // Adds one sequence; false (reported) when it cannot be read.
@@ -68,15 +108,7 @@ bool EvaluateSequence(const MsrSequence& seq, const SkeletonOptions& options, Ta
     const DepthFrame& frame = depth->frames[i];
     const Skeleton gt = MsrToSkeleton((*truth)[i], frame.intrinsics);
     if (!HasTruth(gt)) continue;
-    ++t->frames;
-    const Result<Segmentation> person = SegmentPerson(frame);
-    const Result<Skeleton> ours =
-        person.ok() ? MorphologicalSkeleton(frame, person->mask, options) : Result<Skeleton>(person.status());
-    if (!ours.ok()) {
-      ++t->failed;
-      continue;
-    }
-    AddFrame(*ours, gt, t);
+    ScoreFrame(frame, gt, options, t);
   }
   return true;
 }
@@ -97,13 +129,129 @@ void PrintTable(const Tally& t) {
     count += jt.count;
   }
   const double failed_share = t.frames > 0 ? 100.0 * static_cast<double>(t.failed) / static_cast<double>(t.frames) : 0;
-  std::printf("skeleton failed on %ld of %ld frames (%.2f%%)\n", t.failed, t.frames, failed_share);
+  std::printf("skeleton failed on %ld of %ld frames (%.2f%%); person not found on %ld\n", t.failed, t.frames,
+              failed_share, t.not_found);
+  std::printf("median torso error: %.1f mm\n", Median(t.torso_mm));
   std::printf("mean joint error: %.1f mm over %ld frames\n", count > 0 ? sum / static_cast<double>(count) : 0.0,
               t.frames - t.failed);
 }
 
+void Merge(const Tally& from, Tally* into) {
+  for (size_t j = 0; j < kJointCount; ++j) {
+    JointTally& a = into->joints[j];
+    const JointTally& b = from.joints[j];
+    a.sum_mm += b.sum_mm;
+    a.sum_px += b.sum_px;
+    a.sum_dz += b.sum_dz;
+    a.sum_du += b.sum_du;
+    a.sum_dv += b.sum_dv;
+    a.count += b.count;
+  }
+  into->frames += from.frames;
+  into->failed += from.failed;
+  into->not_found += from.not_found;
+  into->torso_mm.insert(into->torso_mm.end(), from.torso_mm.begin(), from.torso_mm.end());
+}
+
+double MeanOf(const Tally& t, std::initializer_list<Joint> joints) {
+  double sum = 0;
+  long count = 0;
+  for (Joint j : joints) {
+    sum += t.joints[static_cast<size_t>(j)].sum_mm;
+    count += t.joints[static_cast<size_t>(j)].count;
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0;
+}
+
+double MeanAll(const Tally& t) {
+  double sum = 0;
+  long count = 0;
+  for (const JointTally& jt : t.joints) {
+    sum += jt.sum_mm;
+    count += jt.count;
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0;
+}
+
+struct SyntheticArgs {
+  uint32_t seed = 1;
+  long frames = 30;           // per motion, spread over one loop
+  double height_mm = 0;       // 0: the motion's default body
+  double girth = 0;           // 0: the default
+  double distance_mm = 2500;  // from the camera
+  std::set<std::string> motions;  // empty: all
+};
+
+// Every built-in motion, `frames` frames over one loop, each in its own generated
+// room (RandomRoom(seed + k)) with the sensor model; the overall table, then one row
+// per motion.
+int RunSynthetic(const SyntheticArgs& a, const SkeletonOptions& options) {
+  std::vector<std::string> names;
+  for (const std::string& n : MotionNames()) {
+    if (a.motions.empty() || a.motions.count(n) > 0) names.push_back(n);
+  }
+  for (const std::string& n : a.motions) {
+    if (std::find(MotionNames().begin(), MotionNames().end(), n) == MotionNames().end()) {
+      std::fprintf(stderr, "depthcap eval-skeleton: no synthetic motion '%s'\n", n.c_str());
+      return 2;
+    }
+  }
+  Tally total;
+  std::vector<Tally> per_motion(names.size());
+  Progress progress("eval-skeleton", names.size());
+  for (size_t k = 0; k < names.size(); ++k) {
+    progress.Update(k, names[k]);
+    Result<MotionClip> motion = ProceduralMotion(names[k]);
+    if (!motion.ok()) {
+      std::fprintf(stderr, "depthcap eval-skeleton: %s\n", motion.status().ToString().c_str());
+      return 1;
+    }
+    if (a.height_mm > 0) motion->body.height_mm = a.height_mm;
+    if (a.girth > 0) motion->body.girth = a.girth;
+    const uint32_t seed = a.seed + static_cast<uint32_t>(k);
+    Placement where;
+    where.z_mm = a.distance_mm;
+    const PerformerRenderer renderer(RandomRoom(seed, where.x_mm, where.z_mm), 320, 240);
+    for (long i = 0; i < a.frames; ++i) {
+      const double t = motion->duration_s * static_cast<double>(i) / static_cast<double>(a.frames);
+      const PerformerFrame f =
+          renderer.Render(motion->body, SampleMotion(*motion, t), where, FrameSeed(seed, static_cast<uint64_t>(i)));
+      ScoreFrame(f.frame, f.truth, options, &per_motion[k]);
+    }
+    Merge(per_motion[k], &total);
+  }
+  progress.Finish();
+  std::printf("synthetic: %zu motions x %ld frames, 320x240, seed %u, %.0f mm from the camera\n", names.size(),
+              a.frames, a.seed, a.distance_mm);
+  PrintTable(total);
+  std::printf("\n%-13s %6s %9s %7s %9s %10s %9s %9s\n", "motion", "frames", "not_found", "failed", "mean_mm",
+              "torso_med", "hands_mm", "feet_mm");
+  for (size_t k = 0; k < names.size(); ++k) {
+    const Tally& t = per_motion[k];
+    std::printf("%-13s %6ld %9ld %7ld %9.1f %10.1f %9.1f %9.1f\n", names[k].c_str(), t.frames, t.not_found, t.failed,
+                MeanAll(t), Median(t.torso_mm), MeanOf(t, {Joint::kLeftHand, Joint::kRightHand}),
+                MeanOf(t, {Joint::kLeftFoot, Joint::kRightFoot}));
+  }
+  return total.frames - total.failed > 0 ? 0 : 1;
+}
+
 int RunEvalSkeleton(const std::vector<std::string>& args) {
   ArgParser p("eval-skeleton", args);
+  if (p.HelpRequested()) {
+    std::printf("usage: depthcap eval-skeleton --data DIR [--subjects 1,2,...] [--limit N] [--depth-offset MM]\n"
+                "       depthcap eval-skeleton --synthetic [--seed S] [--frames N] [--motions a,b] [--height-mm H]\n"
+                "                              [--girth G] [--distance-mm D] [--depth-offset MM]\n"
+                "  --data DIR       MSR Action3D folder: against its skeleton3D.txt\n"
+                "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
+                "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
+                "  --frames N       frames per motion, over one loop (default 30)\n"
+                "  --motions a,b    a subset of: high_wave both_arms_up squat front_kick punch side_step bow jump idle\n"
+                "  --height-mm H    the performer's height (500..2500; default 1750)\n"
+                "  --girth G        limb and trunk thickness (0.5..2; default 1)\n"
+                "  --distance-mm D  from the camera (800..5000; default 2500)\n");
+    return 0;
+  }
+  const bool synthetic = p.Flag("--synthetic");
   const std::string data = p.Option("--data", "");
   const std::string subjects_text = p.Option("--subjects", "");
   const long limit = p.IntOption("--limit", 0);
@@ -112,7 +260,27 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
       static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
   std::set<int> subjects;
   if (!ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects: expected numbers like 1,2,3");
-  if (data.empty()) p.Error("--data DIR is required");
+  if (synthetic) {
+    SyntheticArgs a;
+    a.seed = static_cast<uint32_t>(p.IntOption("--seed", 1));
+    a.frames = p.IntOption("--frames", 30);
+    a.height_mm = p.DoubleOption("--height-mm", 0);
+    a.girth = p.DoubleOption("--girth", 0);
+    a.distance_mm = p.DoubleOption("--distance-mm", 2500);
+    std::stringstream list(p.Option("--motions", ""));
+    for (std::string name; std::getline(list, name, ',');) {
+      if (name.empty()) p.Error("--motions: an empty name");
+      a.motions.insert(name);
+    }
+    if (!data.empty() || !subjects.empty() || limit != 0) p.Error("--synthetic takes no --data, --subjects or --limit");
+    if (a.frames < 1) p.Error("--frames must be at least 1");
+    if (a.height_mm != 0 && !(a.height_mm >= 500 && a.height_mm <= 2500)) p.Error("--height-mm must be 500..2500");
+    if (a.girth != 0 && !(a.girth >= 0.5 && a.girth <= 2)) p.Error("--girth must be 0.5..2");
+    if (!(a.distance_mm >= 800 && a.distance_mm <= 5000)) p.Error("--distance-mm must be 800..5000");
+    if (!p.Finish(0, 0)) return 2;
+    return RunSynthetic(a, options);
+  }
+  if (data.empty()) p.Error("--data DIR (or --synthetic) is required");
   if (!p.Finish(0, 0)) return 2;
   Result<std::vector<MsrSequence>> listed = ListMsrSequences(data, subjects);
   if (!listed.ok()) {
@@ -133,8 +301,9 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kEvalSkeleton{
-    "eval-skeleton", "--data DIR [--subjects 1,2,...] [--limit N] [--depth-offset MM]",
-    "morphological skeleton vs MSR Action3D ground truth: per-joint error in mm", RunEvalSkeleton};
+    "eval-skeleton", "(--data DIR [--subjects 1,2,...] [--limit N] | --synthetic [--seed S] [--frames N]) [--depth-offset MM]",
+    "morphological skeleton vs ground truth (MSR Action3D, or synthetic with exact joints): per-joint error in mm",
+    RunEvalSkeleton};
 
 }  // namespace
 }  // namespace depthcap::app

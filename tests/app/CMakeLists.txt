@@ -16,3 +16,29 @@ add_test(NAME cli_eval_skeleton_on_one_real_sequence
 set_tests_properties(cli_eval_skeleton_on_one_real_sequence PROPERTIES
   PASS_REGULAR_EXPRESSION "mean joint error: [0-9.]+ mm over [1-9][0-9]* frames"
   SKIP_REGULAR_EXPRESSION "no such folder")
+
+# Synthetic frames with exact joints (no files needed): the whole report, and an honest
+# bound on the torso (deterministic for the seed: 142 mm median at the time of writing).
+add_test(NAME cli_eval_skeleton_synthetic
+  COMMAND depthcap eval-skeleton --synthetic --frames 4 --seed 1)
+set_tests_properties(cli_eval_skeleton_synthetic PROPERTIES
+  PASS_REGULAR_EXPRESSION "person not found on [0-9]+\nmedian torso error: ([0-9]|[1-9][0-9]|1[0-4][0-9])\\.[0-9] mm\n.*\nidle +4 ")
+
+add_test(NAME cli_eval_skeleton_synthetic_bad_motion
+  COMMAND depthcap eval-skeleton --synthetic --motions wave)
+set_tests_properties(cli_eval_skeleton_synthetic_bad_motion PROPERTIES
+  PASS_REGULAR_EXPRESSION "no synthetic motion 'wave'")
+
+# tools/dtw-compare's data writer and reader agree, and depthcap bench --dtw reads the
+# same file and matches a plain Python eq. 8 (no dtaidistance needed).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(depthcap_cmd "$<TARGET_FILE:depthcap>")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+    set(depthcap_cmd "${emulator} $<TARGET_FILE:depthcap>")
+  endif()
+  add_test(NAME dtw_compare_self_test
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/dtw-compare --self-test --depthcap "${depthcap_cmd}")
+  set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test: 28 pairs agree")
+endif()
