@@ -141,10 +141,13 @@ uint64_t PrepareRows(const SequenceView& a, const SequenceView& b, int band, Dtw
 }  // namespace
 
 uint64_t FrameCost(const uint16_t* a, const uint16_t* b, size_t dim) {
+  // |a - b| <= 65535, so its square fits in uint32 (<= 4294836225); the sum is kept
+  // in uint64. Unsigned throughout, which the compiler vectorises.
   uint64_t sum = 0;
   for (size_t d = 0; d < dim; ++d) {
-    const int64_t diff = static_cast<int64_t>(a[d]) - static_cast<int64_t>(b[d]);
-    sum += static_cast<uint64_t>(diff * diff);
+    const uint32_t x = a[d], y = b[d];
+    const uint32_t diff = x > y ? x - y : y - x;
+    sum += diff * diff;
   }
   return sum;
 }
