@@ -248,3 +248,66 @@ TEST_CASE("subsequence DTW is the best span of the reference", "[match][dtw]") {
   CHECK(SubsequenceDtw({nullptr, 0, 1}, {nullptr, 0, 1}, &end, &ws) == kDtwInfinity);
   CHECK(end == 0);
 }
+
+TEST_CASE("descriptor-sized pairs (dim 16-30, lengths 20-80) equal the oracle bit for bit", "[match][dtw]") {
+  std::mt19937 rng(99);
+  DtwWorkspace ws;
+  for (int t = 0; t < 400; ++t) {
+    const size_t dim = 16 + rng() % 15;
+    const Seq a = RandomWalk(rng, 20 + rng() % 61, dim), b = RandomWalk(rng, 20 + rng() % 61, dim);
+    const int band = static_cast<int>(rng() % 14) - 1;
+    const uint64_t oracle = FullDtw(a.view(), b.view(), band);
+    REQUIRE(PrunedDtw(a.view(), b.view(), band, kDtwInfinity, &ws) == oracle);
+    REQUIRE(PrunedDtw(a.view(), b.view(), band, oracle + 1, &ws) == oracle);
+    REQUIRE(PrunedDtw(a.view(), b.view(), band, oracle, &ws) == kDtwInfinity);
+  }
+}
+
+TEST_CASE("length-1 sequences, equal sequences and empty candidates in 1-NN", "[match][dtw]") {
+  std::mt19937 rng(31);
+  DtwWorkspace ws;
+  const Seq one_a = RandomSeq(rng, 1, 20, 65535), one_b = RandomSeq(rng, 1, 20, 65535);
+  const uint64_t cost = FrameCost(one_a.values.data(), one_b.values.data(), 20);
+  for (int band : {-1, 0, 3}) {
+    CHECK(FullDtw(one_a.view(), one_b.view(), band) == cost);
+    CHECK(PrunedDtw(one_a.view(), one_b.view(), band, kDtwInfinity, &ws) == cost);
+    CHECK(LbKim(one_a.view(), one_b.view(), band) == cost);
+  }
+  // Equal sequences: distance 0 under every band; 1-NN finds the copy even after an
+  // empty candidate and a length-1 one.
+  const Seq walk = RandomWalk(rng, 50, 24);
+  for (int band = -1; band <= 6; ++band) {
+    CHECK(FullDtw(walk.view(), walk.view(), band) == 0);
+    CHECK(PrunedDtw(walk.view(), walk.view(), band, 1, &ws) == 0);
+  }
+  const Seq other = RandomWalk(rng, 45, 24), single = RandomWalk(rng, 1, 24);
+  const std::vector<SequenceView> candidates{{nullptr, 0, 24}, single.view(), other.view(), walk.view(), walk.view()};
+  uint64_t d = 99;
+  DtwStats stats;
+  CHECK(NearestByDtw(walk.view(), candidates, 4, &d, &ws, &stats) == 3);
+  CHECK(d == 0);
+  CHECK(stats.pairs == 5);
+  // A length-1 query against the candidates: the brute-force answer.
+  uint64_t best = kDtwInfinity;
+  size_t best_index = candidates.size();
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const uint64_t full = FullDtw(single.view(), candidates[k], 4);
+    if (full < best) best = full, best_index = k;
+  }
+  CHECK(NearestByDtw(single.view(), candidates, 4, &d, &ws) == best_index);
+  CHECK(d == best);
+}
+
+TEST_CASE("sums near 2^64 saturate in the pruned search too", "[match][dtw]") {
+  // Cells cannot reach 2^64 with real lengths, so the bound does: a best-so-far just
+  // below infinity must not wrap when a prefix and the remaining rows' bound add up.
+  const size_t dim = 64;
+  const std::vector<uint16_t> zeros(40 * dim, 0), ones(40 * dim, 65535);
+  const SequenceView a{zeros.data(), 40, dim}, b{ones.data(), 40, dim};
+  DtwWorkspace ws;
+  const uint64_t exact = FullDtw(a, b, 2);
+  CHECK(exact == 40 * dim * 65535ull * 65535ull);
+  CHECK(PrunedDtw(a, b, 2, kDtwInfinity - 1, &ws) == exact);
+  CHECK(PrunedDtw(a, b, 2, exact, &ws) == kDtwInfinity);
+  CHECK(SaturatingAdd(kDtwInfinity / 2 + 1, kDtwInfinity / 2 + 1) == kDtwInfinity);
+}
