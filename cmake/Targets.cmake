@@ -43,10 +43,6 @@ function(depthcap_test name)
     set_target_properties(${name} PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
     add_dependencies(${name} depthcap_openni2_dir)
     list(APPEND environment "LD_LIBRARY_PATH=${DEPTHCAP_OPENNI2_DIR}")
-    if(CMAKE_CROSSCOMPILING_EMULATOR)
-      # ctest runs this binary through the emulator (see tests/openni/test_recordings.h).
-      target_compile_definitions(${name} PRIVATE DEPTHCAP_TESTS_RUN_UNDER_EMULATOR=1)
-    endif()
   endif()
   if(environment)
     catch_discover_tests(${name}

@@ -12,7 +12,6 @@
 namespace depthcap {
 
 TEST_CASE("an .oni recording of the synthetic performer enrolls frame by frame") {
-  testing::SkipStreamingUnderQemu();
   const std::string oni = testing::MakeTempDir() + "/punch.oni";
   RecordRequest request;
   request.uri = "depthcap-virtual://synthetic?motion=punch&seed=2";
@@ -47,7 +46,6 @@ TEST_CASE("an .oni recording of the synthetic performer enrolls frame by frame")
 }
 
 TEST_CASE("a live OpenNI2 source needs a frame count to enroll") {
-  testing::SkipStreamingUnderQemu();
   auto live = OpenOpenNiEnrollmentSource("depthcap-virtual://synthetic?motion=squat", 0);
   REQUIRE_FALSE(live.ok());
   CHECK(live.status().message().find("--frames") != std::string::npos);

@@ -24,7 +24,6 @@ TEST_CASE("the private OpenNI2 folder lists our driver and the synthetic default
 }
 
 TEST_CASE("the virtual camera plays a raw folder in order, at its rate, pixel-exact, and ends with loop=0") {
-  testing::SkipStreamingUnderQemu();
   const int kFrames = 5;
   const std::string dir = testing::WriteGeneratedFrames(kFrames);
   auto source = OpenNiFrameSource::Open(testing::RawUri(dir, "&loop=0&fps=30"));
@@ -62,7 +61,6 @@ TEST_CASE("the virtual camera plays a raw folder in order, at its rate, pixel-ex
 }
 
 TEST_CASE("the synthetic performer is a live 320x240 camera at 30 fps with a person in view") {
-  testing::SkipStreamingUnderQemu();
   auto source = OpenNiFrameSource::Open("depthcap-virtual://synthetic?motion=squat&seed=3");
   REQUIRE(source.ok());
   CHECK((*source)->info().width == 320);

@@ -13,7 +13,6 @@ namespace depthcap {
 namespace {
 
 TEST_CASE("a real MSR sequence through the virtual camera and an .oni is pixel-identical to lib/io") {
-  testing::SkipStreamingUnderQemu();
   const std::string mat = testing::SharedDataOrSkip("msr-action3d/depth/a01_s01_e01_sdepth.mat");
   Result<DepthSequence> truth = ReadMsrDepth(mat);
   REQUIRE(truth.ok());

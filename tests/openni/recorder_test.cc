@@ -35,7 +35,6 @@ std::string Record(int pass, int frames, RecordReport* report) {
 }
 
 TEST_CASE("a recording of the virtual camera holds every delivered frame, pixel-exact, in stepped playback") {
-  testing::SkipStreamingUnderQemu();
   const int kPass = 4, kFrames = 10;
   RecordReport report;
   const std::string oni = Record(kPass, kFrames, &report);
@@ -63,7 +62,6 @@ TEST_CASE("a recording of the virtual camera holds every delivered frame, pixel-
 // Hidden ([.]): libOniFile's real-time player thread crashes in about 1 run in 16
 // (SIGSEGV inside libOniFile.so.0, seen natively); run with "[realtime]" to check.
 TEST_CASE("real-time playback of a recording delivers its frames in order and ends", "[.][realtime]") {
-  testing::SkipStreamingUnderQemu();
   RecordReport report;
   const std::string oni = Record(3, 6, &report);
   FrameSourceOptions options;
@@ -84,7 +82,6 @@ TEST_CASE("real-time playback of a recording delivers its frames in order and en
 }
 
 TEST_CASE("record --seconds takes the stream's rate") {
-  testing::SkipStreamingUnderQemu();
   const std::string dir = testing::WriteGeneratedFrames(2);
   RecordRequest request;
   request.uri = testing::RawUri(dir, "&fps=20");

@@ -37,16 +37,3 @@ std::string RawUri(const std::string& dir, const std::string& extra) {
 }
 
 }  // namespace depthcap::testing
-
-namespace depthcap::testing {
-
-void SkipStreamingUnderQemu() {
-#ifdef DEPTHCAP_TESTS_RUN_UNDER_EMULATOR
-  std::printf("SKIPPED: OpenNI2 streaming hangs under qemu-aarch64 user emulation (in the first "
-              "pthread_create after OpenNI2 loads its drivers); this test runs natively\n");
-  std::fflush(stdout);
-  std::_Exit(77);
-#endif
-}
-
-}  // namespace depthcap::testing

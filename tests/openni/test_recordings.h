@@ -23,13 +23,3 @@ std::string WriteGeneratedFrames(int frames);
 std::string RawUri(const std::string& dir, const std::string& extra = "");
 
 }  // namespace depthcap::testing
-
-namespace depthcap::testing {
-
-// Ends the test as skipped (exit 77, with the reason) in a cross build whose tests
-// ctest runs under qemu-aarch64 user emulation (CMAKE_CROSSCOMPILING_EMULATOR): there,
-// a process streaming from OpenNI2 hangs inside glibc's first pthread_create after
-// OpenNI2 loads its drivers, before the clone system call. Natively these tests run.
-void SkipStreamingUnderQemu();
-
-}  // namespace depthcap::testing
