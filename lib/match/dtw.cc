@@ -141,13 +141,13 @@ uint64_t PrepareRows(const SequenceView& a, const SequenceView& b, int band, Dtw
 }  // namespace
 
 uint64_t FrameCost(const uint16_t* a, const uint16_t* b, size_t dim) {
-  // |a - b| <= 65535, so its square fits in uint32 (<= 4294836225); the sum is kept
-  // in uint64. Unsigned throughout, which the compiler vectorises.
+  // |a - b| fits in uint16 and its square in uint32 (<= 4294836225); the sum is kept
+  // in uint64. A 16 x 16 -> 32-bit widening product, which vectorises well
+  // (pmullw/pmulhuw on x86-64, umull on arm64).
   uint64_t sum = 0;
   for (size_t d = 0; d < dim; ++d) {
-    const uint32_t x = a[d], y = b[d];
-    const uint32_t diff = x > y ? x - y : y - x;
-    sum += diff * diff;
+    const uint16_t diff = static_cast<uint16_t>(a[d] > b[d] ? a[d] - b[d] : b[d] - a[d]);
+    sum += static_cast<uint32_t>(diff) * static_cast<uint32_t>(diff);
   }
   return sum;
 }
@@ -218,7 +218,14 @@ uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint6
                    DtwWorkspace* ws, DtwStats* stats) {
   assert(a.dim == b.dim);
   if (a.length == 0 || b.length == 0) return kDtwInfinity;
-  PrepareRows(a, b, band, ws);
+  if (best_so_far == kDtwInfinity) {
+    // Nothing to prune against: the bounds could only remove paths whose cost
+    // saturates, which are "no better" than infinity either way.
+    RowRanges(a.length, b.length, band, &ws->ranges);
+    ws->rest_lb.assign(a.length, 0);
+  } else {
+    PrepareRows(a, b, band, ws);
+  }
   return PrunedCore(a, b, best_so_far, ws, stats);
 }
 
