@@ -28,24 +28,44 @@ void RowRanges(size_t n, size_t m, int band, std::vector<ColumnRange>* out) {
 // The rows whose band holds each column j (a contiguous interval, as row ranges are
 // non-decreasing and cover every column).
 void ColumnRanges(const std::vector<ColumnRange>& rows, size_t m, std::vector<ColumnRange>* out) {
-  out->assign(m, ColumnRange{0, 0});
-  std::vector<bool> seen(m, false);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    for (size_t j = rows[i].lo; j <= rows[i].hi; ++j) {
-      if (!seen[j]) (*out)[j].lo = i;
-      seen[j] = true;
-      (*out)[j].hi = i;
-    }
+  // Row ranges are non-decreasing in both ends, so a column's first row is the first
+  // whose range reaches it, and its last row the last that starts at or before it.
+  out->resize(m);
+  size_t first = 0, last = 0;
+  for (size_t j = 0; j < m; ++j) {
+    while (rows[first].hi < j) ++first;
+    while (last + 1 < rows.size() && rows[last + 1].lo <= j) ++last;
+    (*out)[j] = {first, last};
   }
 }
 
-// Per-dimension min and max of seq over windows[k] (non-decreasing ends), by
-// monotonic deques: O((windows + seq.length) * dim).
+// Per-dimension min and max of seq over windows[k] (non-decreasing ends): by
+// monotonic deques, O((windows + seq.length) * dim), or for narrow windows directly.
 void Envelope(const SequenceView& seq, const std::vector<ColumnRange>& windows, DtwWorkspace* ws) {
   const size_t count = windows.size();
   const size_t dim = seq.dim;
   ws->lower.resize(count * dim);
   ws->upper.resize(count * dim);
+  size_t widest = 0;
+  for (const ColumnRange& w : windows) widest = std::max(widest, w.hi - w.lo + 1);
+  if (widest <= 16) {
+    // Narrow windows (a band): a direct scan, dimensions innermost (contiguous,
+    // vectorised), is cheaper than the deques' bookkeeping.
+    for (size_t k = 0; k < count; ++k) {
+      uint16_t* lo = ws->lower.data() + k * dim;
+      uint16_t* hi = ws->upper.data() + k * dim;
+      std::copy(seq.frame(windows[k].lo), seq.frame(windows[k].lo) + dim, lo);
+      std::copy(seq.frame(windows[k].lo), seq.frame(windows[k].lo) + dim, hi);
+      for (size_t f = windows[k].lo + 1; f <= windows[k].hi; ++f) {
+        const uint16_t* v = seq.frame(f);
+        for (size_t d = 0; d < dim; ++d) {
+          lo[d] = std::min(lo[d], v[d]);
+          hi[d] = std::max(hi[d], v[d]);
+        }
+      }
+    }
+    return;
+  }
   ws->deque_max.resize(seq.length);
   ws->deque_min.resize(seq.length);
   for (size_t d = 0; d < dim; ++d) {
@@ -67,13 +87,16 @@ void Envelope(const SequenceView& seq, const std::vector<ColumnRange>& windows, 
 }
 
 // sum over k of the distance of frames[k] to the envelope box k.
-uint64_t EnvelopeBound(const SequenceView& frames, const DtwWorkspace& ws, std::vector<uint64_t>* per_frame) {
+uint64_t EnvelopeBound(const SequenceView& frames, const std::vector<uint16_t>& lower,
+                       const std::vector<uint16_t>& upper, std::vector<uint64_t>* per_frame) {
   uint64_t total = 0;
   if (per_frame) per_frame->resize(frames.length);
   for (size_t k = 0; k < frames.length; ++k) {
     uint64_t term = 0;
     const uint16_t* f = frames.frame(k);
-    for (size_t d = 0; d < frames.dim; ++d) term += BoxTerm(f[d], ws.lower[k * frames.dim + d], ws.upper[k * frames.dim + d]);
+    const uint16_t* lo = lower.data() + k * frames.dim;
+    const uint16_t* hi = upper.data() + k * frames.dim;
+    for (size_t d = 0; d < frames.dim; ++d) term += BoxTerm(f[d], lo[d], hi[d]);
     if (per_frame) (*per_frame)[k] = term;
     total = SaturatingAdd(total, term);
   }
@@ -131,11 +154,20 @@ uint64_t PrunedCore(const SequenceView& a, const SequenceView& b, uint64_t best_
 
 // ws->ranges and ws->rest_lb for a against b; returns LB_Keogh.
 uint64_t PrepareRows(const SequenceView& a, const SequenceView& b, int band, DtwWorkspace* ws) {
-  std::vector<uint64_t> row_bounds;
-  const uint64_t lb = LbKeogh(a, b, band, ws, &row_bounds);
+  const uint64_t lb = LbKeogh(a, b, band, ws, &ws->row_bounds);
   ws->rest_lb.assign(a.length, 0);
-  for (size_t i = a.length - 1; i > 0; --i) ws->rest_lb[i - 1] = SaturatingAdd(ws->rest_lb[i], row_bounds[i]);
+  for (size_t i = a.length - 1; i > 0; --i) ws->rest_lb[i - 1] = SaturatingAdd(ws->rest_lb[i], ws->row_bounds[i]);
   return lb;
+}
+
+// a's envelope over the rows whose band holds each of m columns, into
+// ws->reverse_lower/upper (what LbKeoghReverse compares b's frames with).
+void ReverseEnvelope(const SequenceView& a, size_t m, int band, DtwWorkspace* ws) {
+  RowRanges(a.length, m, band, &ws->ranges);
+  ColumnRanges(ws->ranges, m, &ws->columns);
+  Envelope(a, ws->columns, ws);
+  ws->reverse_lower.swap(ws->lower);
+  ws->reverse_upper.swap(ws->upper);
 }
 
 }  // namespace
@@ -202,16 +234,13 @@ uint64_t LbKeogh(const SequenceView& a, const SequenceView& b, int band, DtwWork
   if (a.length == 0 || b.length == 0) return kDtwInfinity;
   RowRanges(a.length, b.length, band, &ws->ranges);
   Envelope(b, ws->ranges, ws);
-  return EnvelopeBound(a, *ws, row_bounds);
+  return EnvelopeBound(a, ws->lower, ws->upper, row_bounds);
 }
 
 uint64_t LbKeoghReverse(const SequenceView& a, const SequenceView& b, int band, DtwWorkspace* ws) {
   if (a.length == 0 || b.length == 0) return kDtwInfinity;
-  std::vector<ColumnRange> rows, columns;
-  RowRanges(a.length, b.length, band, &rows);
-  ColumnRanges(rows, b.length, &columns);
-  Envelope(a, columns, ws);
-  return EnvelopeBound(b, *ws, nullptr);
+  ReverseEnvelope(a, b.length, band, ws);
+  return EnvelopeBound(b, ws->reverse_lower, ws->reverse_upper, nullptr);
 }
 
 uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint64_t best_so_far,
@@ -235,6 +264,7 @@ size_t NearestByDtw(const SequenceView& query, const std::vector<SequenceView>& 
   DtwStats& s = stats ? *stats : local;
   uint64_t best = kDtwInfinity;
   size_t best_index = candidates.size();
+  size_t reverse_length = 0;  // the candidate length ws->reverse_* was built for (0: none)
   for (size_t k = 0; k < candidates.size(); ++k) {
     const SequenceView& c = candidates[k];
     ++s.pairs;
@@ -243,7 +273,13 @@ size_t NearestByDtw(const SequenceView& query, const std::vector<SequenceView>& 
       ++s.pruned_by_kim;
       continue;
     }
-    if (LbKeoghReverse(query, c, band, ws) >= best || PrepareRows(query, c, band, ws) >= best) {
+    // The query's envelope depends only on the candidate's length: built once per length.
+    if (c.length != reverse_length) {
+      ReverseEnvelope(query, c.length, band, ws);
+      reverse_length = c.length;
+    }
+    if (EnvelopeBound(c, ws->reverse_lower, ws->reverse_upper, nullptr) >= best ||
+        PrepareRows(query, c, band, ws) >= best) {
       ++s.pruned_by_keogh;
       continue;
     }

@@ -69,8 +69,10 @@ struct DtwWorkspace {
   std::vector<uint64_t> rows;      // two DP rows
   std::vector<uint64_t> rest_lb;   // lower bound of the rows after i
   std::vector<uint16_t> lower, upper;  // an envelope, length x dim
+  std::vector<uint16_t> reverse_lower, reverse_upper;  // the query's, for LB_Keogh reversed
+  std::vector<uint64_t> row_bounds;    // LB_Keogh's term per row
   std::vector<size_t> deque_max, deque_min;
-  std::vector<ColumnRange> ranges;
+  std::vector<ColumnRange> ranges, columns;
 };
 
 // LB_Kim (first/last cells, and their neighbours for n + m > 6): <= FullDtw(a, b, band).

@@ -311,3 +311,44 @@ TEST_CASE("sums near 2^64 saturate in the pruned search too", "[match][dtw]") {
   CHECK(PrunedDtw(a, b, 2, exact, &ws) == kDtwInfinity);
   CHECK(SaturatingAdd(kDtwInfinity / 2 + 1, kDtwInfinity / 2 + 1) == kDtwInfinity);
 }
+
+namespace {
+
+// LB_Keogh by its definition: each frame of `x` against the per-dimension [min, max]
+// of `y` over the frames that share a band cell with it (rows of x when x is the
+// query, columns when it is the reference).
+uint64_t NaiveKeogh(const SequenceView& a, const SequenceView& b, int band, bool reverse) {
+  const SequenceView& x = reverse ? b : a;
+  const SequenceView& y = reverse ? a : b;
+  uint64_t total = 0;
+  for (size_t k = 0; k < x.length; ++k) {
+    for (size_t d = 0; d < x.dim; ++d) {
+      int lo = 65536, hi = -1;
+      for (size_t l = 0; l < y.length; ++l) {
+        const size_t i = reverse ? l : k, j = reverse ? k : l;
+        const ColumnRange r = BandRange(i, a.length, b.length, band);
+        if (j < r.lo || j > r.hi) continue;
+        lo = std::min<int>(lo, y.frame(l)[d]);
+        hi = std::max<int>(hi, y.frame(l)[d]);
+      }
+      const int v = x.frame(k)[d];
+      const uint64_t gap = static_cast<uint64_t>(v < lo ? lo - v : v > hi ? v - hi : 0);
+      total += gap * gap;
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE("LB_Keogh both ways equals its definition (narrow and wide bands)", "[match][dtw]") {
+  std::mt19937 rng(41);
+  DtwWorkspace ws;
+  for (int t = 0; t < 600; ++t) {
+    const size_t dim = 1 + rng() % 20;
+    const Seq a = RandomWalk(rng, 1 + rng() % 50, dim), b = RandomWalk(rng, 1 + rng() % 50, dim);
+    const int band = static_cast<int>(rng() % 30) - 1;
+    REQUIRE(LbKeogh(a.view(), b.view(), band, &ws) == NaiveKeogh(a.view(), b.view(), band, false));
+    REQUIRE(LbKeoghReverse(a.view(), b.view(), band, &ws) == NaiveKeogh(a.view(), b.view(), band, true));
+  }
+}
