@@ -1,8 +1,8 @@
 #include "app/depthcap/bench_dtw.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <sstream>
 
 #include "lib/io/file_bytes.h"
@@ -12,10 +12,8 @@
 namespace depthcap::app {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 struct Timed {
-  double seconds = 1e300;  // best run
+  double seconds = 1e300;  // best run, process CPU time (robust to a shared machine)
   std::vector<uint64_t> distances;
 };
 
@@ -25,11 +23,11 @@ Timed TimeUpperTriangle(const std::vector<SequenceView>& views, long repeat, Dis
   for (long r = 0; r < repeat; ++r) {
     std::vector<uint64_t> out;
     out.reserve(views.size() * views.size() / 2);
-    const auto start = Clock::now();
+    const std::clock_t start = std::clock();
     for (size_t i = 0; i < views.size(); ++i) {
       for (size_t j = i + 1; j < views.size(); ++j) out.push_back(distance(views[i], views[j]));
     }
-    const double s = std::chrono::duration<double>(Clock::now() - start).count();
+    const double s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     if (s < t.seconds) t.seconds = s;
     t.distances = std::move(out);
   }

@@ -10,7 +10,8 @@
 // warping path, no band; lib/match/dtw.h). With an output path, the distances are
 // written as "i j distance" lines, in (i, j) order, for the caller to compare.
 // Timing: the whole upper triangle, by the oracle (FullDtw) and by PrunedDtw with no
-// band and no bound (two DP rows), best of `repeat` runs, printed on stdout.
+// band and no bound (two DP rows), best of `repeat` runs in process CPU time, printed
+// on stdout.
 #pragma once
 
 #include <cstdint>
