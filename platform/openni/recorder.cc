@@ -1,5 +1,6 @@
 #include "platform/openni/recorder.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -19,14 +20,48 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kRecorderStartLimit = std::chrono::seconds(5);
 constexpr auto kPoll = std::chrono::milliseconds(5);
 
+// Frames the camera delivered, as the recorder saw them. OpenNI2 hands each frame to
+// an attached Recorder synchronously, but raises new-frame listeners from a thread of
+// its own through an auto-reset event: one call may stand for several frames (seen
+// under qemu), and the last call may come after the stream stopped. So the count is
+// the span of frame indices seen (the newest frame's index at each call), never less
+// than the number of calls.
 class FrameCounter : public openni::VideoStream::NewFrameListener {
  public:
-  void onNewFrame(openni::VideoStream&) override { count_.fetch_add(1); }
-  int count() const { return count_.load(); }
+  void onNewFrame(openni::VideoStream& stream) override {
+    openni::VideoFrameRef frame;
+    if (stream.readFrame(&frame) == openni::STATUS_OK) {
+      const int index = frame.getFrameIndex();
+      int unset = -1;
+      first_.compare_exchange_strong(unset, index);
+      last_.store(index);
+    }
+    calls_.fetch_add(1);
+  }
+  int count() const {
+    const int first = first_.load(), last = last_.load();
+    const int span = first >= 0 && last >= first ? last - first + 1 : 0;
+    return std::max(span, calls_.load());
+  }
 
  private:
-  std::atomic<int> count_{0};
+  std::atomic<int> calls_{0};
+  std::atomic<int> first_{-1}, last_{-1};
 };
+
+// After the stream stopped: lets the listener thread catch up with the last frames
+// (until its count has not changed for kSettle, at most kSettleLimit).
+constexpr auto kSettle = std::chrono::milliseconds(250);
+constexpr auto kSettleLimit = std::chrono::seconds(2);
+void WaitUntilSettled(const FrameCounter& counter) {
+  const auto limit = Clock::now() + kSettleLimit;
+  int seen = counter.count();
+  auto quiet_since = Clock::now();
+  while (Clock::now() - quiet_since < kSettle && Clock::now() < limit) {
+    std::this_thread::sleep_for(kPoll);
+    if (counter.count() != seen) seen = counter.count(), quiet_since = Clock::now();
+  }
+}
 
 uintmax_t FileSize(const std::string& path) {
   std::error_code ec;
@@ -93,6 +128,7 @@ Status RunRecorder(const RecordRequest& r, OpenNiFrameSource& source, RecordRepo
     std::this_thread::sleep_for(kPoll);
   }
   source.Stop();  // no frame after this one: all delivered frames are in the Recorder's queue
+  WaitUntilSettled(counter);
   source.stream().removeNewFrameListener(&counter);
   report.frames_delivered = counter.count();
   recorder.stop();
