@@ -22,10 +22,11 @@ constexpr auto kPoll = std::chrono::milliseconds(5);
 
 // Frames the camera delivered, as the recorder saw them. OpenNI2 hands each frame to
 // an attached Recorder synchronously, but raises new-frame listeners from a thread of
-// its own through an auto-reset event: one call may stand for several frames (seen
-// under qemu), and the last call may come after the stream stopped. So the count is
-// the span of frame indices seen (the newest frame's index at each call), never less
-// than the number of calls.
+// its own through an auto-reset event: one call may stand for several frames, and
+// the last call may come after the stream stopped (under qemu, counting calls, even
+// after letting the listener catch up, gave "holds 16 frames, the camera delivered
+// 10" in 8 runs of 14). So the count is the span of frame indices seen (the newest
+// frame's index at each call), never less than the number of calls.
 class FrameCounter : public openni::VideoStream::NewFrameListener {
  public:
   void onNewFrame(openni::VideoStream& stream) override {
