@@ -161,7 +161,9 @@ Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(
   Result<int> in_file = CountFramesInFile(r.output_path, r.timeout_ms);
   if (!in_file.ok()) return in_file.status().WithContext("verifying " + r.output_path);
   report.frames_in_file = *in_file;
-  if (report.frames_in_file != report.frames_delivered) {
+  // Fewer frames in the file than the listener saw is a loss (gaps inside the file are
+  // caught by CountFramesInFile); more is the listener lagging behind the Recorder.
+  if (report.frames_in_file < report.frames_delivered) {
     return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) + " frames, the camera delivered " +
                               std::to_string(report.frames_delivered));
   }

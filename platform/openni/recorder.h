@@ -28,8 +28,9 @@ struct RecordRequest {
 
 struct RecordReport {
   int frames_requested = 0;
-  int frames_delivered = 0;  // by the stream while the Recorder ran
-  int frames_in_file = 0;    // found by playing the file back
+  int frames_delivered = 0;  // seen by a listener while the Recorder ran: a lower bound
+                             // of what reached the Recorder (recorder.cc says why)
+  int frames_in_file = 0;    // found by playing the file back, consecutive
   double fps = 0;
   int width = 0, height = 0;
 };
