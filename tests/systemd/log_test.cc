@@ -149,13 +149,6 @@ TEST_CASE("A stderr Logger uses prefixes only when JOURNAL_STREAM names stderr",
 }
 
 TEST_CASE("Messages from several threads never interleave", "[systemd]") {
-#ifdef DEPTHCAP_TESTS_RUN_UNDER_EMULATOR
-  // qemu-aarch64 user emulation hangs in glibc's pthread_create on this machine (a
-  // two-line program that starts one thread does too); natively this test runs.
-  std::printf("SKIPPED: threads hang under qemu-aarch64 user emulation\n");
-  std::fflush(stdout);
-  std::_Exit(77);
-#endif
   SinkFile sink;
   Logger log(sink.fd(), false, "depthcapd");
   constexpr int kThreads = 4;
