@@ -1,0 +1,117 @@
+#include "lib/pipeline/live_pipeline.h"
+
+#include <cmath>
+#include <utility>
+
+#include "lib/descriptor/descriptor.h"
+#include "lib/enroll/enroll.h"
+
+namespace depthcap {
+
+struct LivePipeline::Seen {
+  StoredPersonStats stats;
+  Descriptor descriptor;
+  bool has_live = false;
+  Skeleton live;
+};
+
+LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
+    : options_(options), presence_(options.enter_frames, options.leave_frames) {
+  pending_ = std::move(model);
+  has_pending_ = true;
+  ApplyPendingModel();
+}
+
+LivePipeline::~LivePipeline() = default;
+
+void LivePipeline::SetModel(std::shared_ptr<const MatchingModel> model) {
+  pending_ = std::move(model);
+  has_pending_ = true;
+}
+
+void LivePipeline::ApplyPendingModel() {
+  if (!has_pending_) return;
+  matcher_.reset();  // it points into the old model: gone before the model may go
+  window_frames_ = 0;
+  model_ = std::move(pending_);
+  pending_.reset();
+  has_pending_ = false;
+  if (model_ && !model_->empty()) {
+    matcher_ = std::make_unique<StreamingMatcher>(&model_->features(), &model_->index(), options_.matcher);
+  }
+}
+
+bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
+  const Result<Segmentation> person = SegmentPerson(frame, options_.segment);
+  if (!person.ok()) return false;
+  const DescriptorParams params = model_ ? model_->database().params : DescriptorParams{};
+  Result<Descriptor> d = DescribeMask(person->mask, params);
+  if (!d.ok()) return false;
+  seen->descriptor = std::move(*d);
+  seen->stats = ToStoredStats(person->stats);
+  Result<Skeleton> live = MorphologicalSkeleton(frame, person->mask, options_.skeleton);
+  seen->has_live = live.ok();
+  if (live.ok()) seen->live = *live;
+  return true;
+}
+
+void LivePipeline::Match(const DepthFrame& frame, const Seen& seen, PipelineOutput* out) {
+  if (!matcher_) return;
+  FeatureSpec spec = model_->options().features;
+  const double db_fy = spec.fy;
+  spec.fy = frame.intrinsics.fy > 0 ? frame.intrinsics.fy : spec.fy;
+  const std::vector<uint16_t> v =
+      FrameFeatures({&seen.descriptor.values, seen.stats, seen.has_live ? &seen.live : nullptr}, spec);
+  const MatchResult r = matcher_->Push(v.data());
+  window_frames_ = std::min(window_frames_ + 1, std::max<size_t>(1, options_.matcher.window));
+  if (!r.matched) return;
+  const Motion& motion = model_->motion(r.motion);
+  const MotionFrame& m = model_->frame(r.motion, r.frame);
+  Skeleton pose = Retarget(m.skeleton, AnchorOf(m.stats, db_fy), AnchorOf(seen.stats, spec.fy), frame.intrinsics,
+                           options_.retarget);
+  if (seen.has_live) pose = Fuse(pose, seen.live, frame.intrinsics, options_.fuse);
+  out->matched = true;
+  out->skeleton = pose;
+  out->has_skeleton = true;
+  out->motion_name = motion.name;
+  out->action = motion.action;
+  out->progress = static_cast<float>(r.frame) / static_cast<float>(motion.frames.size());
+  out->match_cost = static_cast<float>(std::sqrt(static_cast<double>(r.cost) / static_cast<double>(window_frames_)) / 32768.0);
+  out->match_confidence = r.confidence;
+}
+
+void LivePipeline::ResetMatch() {
+  if (matcher_) matcher_->Reset();
+  window_frames_ = 0;
+  has_last_ = false;
+}
+
+PipelineOutput LivePipeline::Process(const DepthFrame& frame) {
+  ApplyPendingModel();
+  PipelineOutput out;
+  out.frame_number = frame.frame_number;
+  out.capture_time_us = frame.capture_time_us;
+  Seen seen;
+  out.person_seen = Observe(frame, &seen);
+  out.change = presence_.Update(out.person_seen);
+  out.user_present = presence_.present();
+  if (out.change == PresenceChange::kLeft) ResetMatch();
+  if (out.person_seen) {
+    Match(frame, seen, &out);
+    if (!out.matched && seen.has_live) {
+      out.skeleton = seen.live;
+      out.has_skeleton = true;
+    }
+  }
+  if (out.has_skeleton) {
+    last_ = out.skeleton;
+    has_last_ = true;
+  } else if (out.user_present && has_last_) {
+    out.skeleton = last_;
+    out.has_skeleton = true;
+    out.held = true;
+  }
+  return out;
+}
+
+}  // namespace depthcap

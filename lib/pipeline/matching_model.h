@@ -1,0 +1,58 @@
+// MatchingModel: a loaded motion database with everything the live pipeline derives
+// from it once: the per-frame feature vectors (FeaturesOf, the same features the live
+// frames get) and the FLANN frame index over them.
+//
+// Immutable once built and handed out as shared_ptr<const MatchingModel>: a reload
+// builds a new model off the frame path and swaps the pointer between two frames;
+// frames in flight keep the old one alive. An empty database gives a model that never
+// matches.
+//
+// Thread-safety: every accessor is const and safe from any thread, except that
+// FrameIndex::Knn keeps search state (frame_index.h): only one thread at a time may
+// match against a model (the daemon's pipeline thread).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lib/match/feature_database.h"
+#include "lib/match/features.h"
+#include "lib/match/frame_index.h"
+#include "lib/store/motion.h"
+
+namespace depthcap {
+
+struct ModelOptions {
+  FeatureSpec features;      // which feature set; fy = the database frames' focal length
+  FrameIndexParams index;    // the FLANN forest (seeded: the same trees every run)
+};
+
+class MatchingModel {
+ public:
+  // Takes the database; builds its features and index (cost: one pass over its
+  // frames plus the index build, ~10 ms for 10^4 frames).
+  static std::shared_ptr<const MatchingModel> Build(MotionDatabase database, const ModelOptions& options);
+
+  const MotionDatabase& database() const { return database_; }
+  const FeatureDatabase& features() const { return features_; }
+  const FrameIndex& index() const { return index_; }
+  const ModelOptions& options() const { return options_; }
+  const std::string& identity() const { return database_.identity; }
+  bool empty() const { return features_.frame_count() == 0; }
+
+  // Frame `frame` of motion `motion` (indices of the FeatureDatabase = of the
+  // database). REQUIRES: both in range.
+  const MotionFrame& frame(uint32_t motion, uint32_t frame) const;
+  const Motion& motion(uint32_t motion) const;
+
+ private:
+  MatchingModel() = default;
+  MotionDatabase database_;
+  ModelOptions options_;
+  FeatureDatabase features_;
+  FrameIndex index_;
+};
+
+}  // namespace depthcap

@@ -1,0 +1,3 @@
+depthcap_test(pipeline_test
+  SOURCES presence_test.cc pipeline_test.cc
+  DEPS depthcap_pipeline depthcap_enroll)

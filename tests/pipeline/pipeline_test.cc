@@ -1,0 +1,186 @@
+// The live pipeline on the synthetic performer: a database enrolled in memory from
+// rendered motions, then another rendering (another room, other sensor noise) played
+// frame by frame as if live.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "lib/enroll/enroll.h"
+#include "lib/enroll/performer_source.h"
+#include "lib/pipeline/live_pipeline.h"
+
+using namespace depthcap;
+
+namespace {
+
+constexpr double kFps = 15;  // half the camera rate: half the rendering, same motions
+
+SyntheticRecording Recording(const std::string& motion, uint32_t seed) {
+  SyntheticRecording r;
+  r.motion = motion;
+  r.placement.z_mm = 3000;
+  r.fps = kFps;
+  r.seed = seed;
+  return r;
+}
+
+const MotionDatabase& Database() {
+  static const MotionDatabase db = [] {
+    MotionDatabase out;
+    for (const char* name : {"high_wave", "squat", "punch"}) {
+      const SyntheticRecording r = Recording(name, 1);
+      auto source = OpenSyntheticSource(r);
+      REQUIRE(source.ok());
+      Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{});
+      REQUIRE(m.ok());
+      out.motions.push_back(std::move(*m));
+    }
+    out.identity = DatabaseIdentity(out.params, out.motions);
+    return out;
+  }();
+  return db;
+}
+
+struct LiveFrame {
+  DepthFrame frame;
+  Skeleton truth;
+};
+
+std::vector<LiveFrame> Live(const std::string& motion, uint32_t seed) {
+  auto source = OpenSyntheticSource(Recording(motion, seed));
+  REQUIRE(source.ok());
+  std::vector<LiveFrame> out;
+  LiveFrame f;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 500 && *(*source)->Next(&f.frame, &truth); ++guard) {
+    f.truth = *truth;
+    out.push_back(f);
+  }
+  return out;
+}
+
+float MeanJointError(const Skeleton& a, const Skeleton& b) {
+  double sum = 0;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Point3 p = a.joints[j].position, q = b.joints[j].position;
+    sum += std::sqrt(std::pow(p.x - q.x, 2) + std::pow(p.y - q.y, 2) + std::pow(p.z - q.z, 2));
+  }
+  return static_cast<float>(sum / kJointCount);
+}
+
+ModelOptions Options() {
+  ModelOptions o;
+  o.features.set = FeatureSet::kShape;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("the pipeline recognises the motion a live performer plays, with bounded joint error", "[pipeline]") {
+  const auto model = MatchingModel::Build(Database(), Options());
+  REQUIRE_FALSE(model->empty());
+  LivePipeline pipeline(PipelineOptions{}, model);
+  std::map<std::string, int> actions;
+  std::vector<float> errors;
+  int entered = 0, present = 0;
+  const std::vector<LiveFrame> frames = Live("squat", 7);
+  for (const LiveFrame& f : frames) {
+    const PipelineOutput out = pipeline.Process(f.frame);
+    CHECK(out.frame_number == f.frame.frame_number);
+    entered += out.change == PresenceChange::kEntered;
+    present += out.user_present;
+    if (out.user_present) REQUIRE(out.has_skeleton);
+    if (!out.matched) continue;
+    ++actions[out.action];
+    CHECK(out.progress >= 0.0f);
+    CHECK(out.progress < 1.0f);
+    CHECK(out.match_confidence >= 0.0f);
+    CHECK(out.match_confidence <= 1.0f);
+    CHECK(out.match_cost >= 0.0f);
+    errors.push_back(MeanJointError(out.skeleton, f.truth));
+  }
+  CHECK(entered == 1);
+  CHECK(present >= static_cast<int>(frames.size()) - 4);
+  REQUIRE(errors.size() >= frames.size() / 2);
+  const auto best = std::max_element(actions.begin(), actions.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  INFO("matched frames per action: squat " << actions["squat"] << ", high_wave " << actions["high_wave"]
+                                           << ", punch " << actions["punch"]);
+  CHECK(best->first == "squat");
+  CHECK(best->second >= static_cast<int>(errors.size()) * 7 / 10);
+  std::sort(errors.begin(), errors.end());
+  const float median = errors[errors.size() / 2];
+  INFO("mean joint error per frame: median " << median << " mm, worst " << errors.back() << " mm");
+  CHECK(median < 120.0f);
+}
+
+TEST_CASE("an empty database never matches and the live skeleton is reported", "[pipeline]") {
+  for (bool null_model : {false, true}) {
+    const auto model = null_model ? nullptr : MatchingModel::Build(MotionDatabase{}, Options());
+    LivePipeline pipeline(PipelineOptions{}, model);
+    int with_skeleton = 0;
+    const std::vector<LiveFrame> frames = Live("punch", 3);
+    for (size_t i = 0; i < 8; ++i) {
+      const PipelineOutput out = pipeline.Process(frames[i].frame);
+      CHECK_FALSE(out.matched);
+      with_skeleton += out.has_skeleton;
+    }
+    CHECK(with_skeleton >= 6);
+  }
+}
+
+TEST_CASE("frames without a person: no user, no crash; a user leaves after the hysteresis", "[pipeline]") {
+  const auto model = MatchingModel::Build(Database(), Options());
+  PipelineOptions options;
+  options.leave_frames = 3;
+  LivePipeline pipeline(options, model);
+  const std::vector<LiveFrame> frames = Live("high_wave", 5);
+  for (size_t i = 0; i < 6; ++i) pipeline.Process(frames[i].frame);
+  DepthFrame empty(320, 240, Intrinsics::KinectV1(320, 240));
+  std::vector<PresenceChange> changes;
+  for (int i = 0; i < 4; ++i) {
+    const PipelineOutput out = pipeline.Process(empty);
+    CHECK_FALSE(out.person_seen);
+    CHECK_FALSE(out.matched);
+    if (i < 2) CHECK(out.held);
+    changes.push_back(out.change);
+  }
+  CHECK(changes[2] == PresenceChange::kLeft);
+  const PipelineOutput none = pipeline.Process(DepthFrame());
+  CHECK_FALSE(none.user_present);
+  CHECK_FALSE(none.has_skeleton);
+}
+
+TEST_CASE("a model swapped between frames takes effect at the next frame", "[pipeline]") {
+  const auto full = MatchingModel::Build(Database(), Options());
+  MotionDatabase only_wave;
+  only_wave.motions.push_back(Database().motions[0]);
+  const auto wave = MatchingModel::Build(std::move(only_wave), Options());
+  LivePipeline pipeline(PipelineOptions{}, full);
+  const std::vector<LiveFrame> frames = Live("squat", 9);
+  for (size_t i = 0; i < 10; ++i) pipeline.Process(frames[i].frame);
+  pipeline.SetModel(wave);
+  CHECK(pipeline.model() == full);  // not before the next frame
+  const PipelineOutput out = pipeline.Process(frames[10].frame);
+  CHECK(pipeline.model() == wave);
+  if (out.matched) CHECK(out.action == "high_wave");
+}
+
+TEST_CASE("the same frames give the same outputs, bit for bit", "[pipeline]") {
+  const std::vector<LiveFrame> frames = Live("punch", 4);
+  std::vector<std::vector<float>> runs[2];
+  for (auto& run : runs) {
+    LivePipeline pipeline(PipelineOptions{}, MatchingModel::Build(Database(), Options()));
+    for (size_t i = 0; i < 12; ++i) {
+      const PipelineOutput out = pipeline.Process(frames[i].frame);
+      std::vector<float> v{out.progress, out.match_cost, out.match_confidence};
+      for (const JointState& j : out.skeleton.joints) v.insert(v.end(), {j.position.x, j.position.y, j.position.z});
+      run.push_back(v);
+    }
+  }
+  CHECK(runs[0] == runs[1]);
+}
