@@ -1,4 +1,6 @@
-# The executables: depthcap (the CLI). May include lib/ and platform/.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/depthcap/CMakeLists.txt)
-  add_subdirectory(depthcap)
-endif()
+# The executables: depthcap (the CLI) and depthcapd (the daemon). May include lib/ and platform/.
+foreach(exe depthcap depthcapd)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${exe}/CMakeLists.txt)
+    add_subdirectory(${exe})
+  endif()
+endforeach()

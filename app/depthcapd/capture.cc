@@ -1,0 +1,129 @@
+#include "app/depthcapd/capture.h"
+
+#include <chrono>
+#include <utility>
+
+#include "app/depthcapd/backoff.h"
+
+namespace depthcap::daemon {
+
+const char* CameraStateName(CameraState state) {
+  switch (state) {
+    case CameraState::kStarting: return "starting";
+    case CameraState::kStreaming: return "streaming";
+    case CameraState::kReconnecting: return "reconnecting";
+    case CameraState::kStopped: return "stopped";
+  }
+  return "?";
+}
+
+CaptureThread::CaptureThread(SourceOpener opener, const CaptureOptions& options, FrameMailbox* mailbox)
+    : opener_(std::move(opener)), options_(options), mailbox_(mailbox) {}
+
+CaptureThread::~CaptureThread() { Stop(); }
+
+void CaptureThread::Start() {
+  if (!thread_.joinable()) thread_ = std::thread([this] { Run(); });
+}
+
+void CaptureThread::Stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  mailbox_->Close();  // a producer waiting in deterministic mode lets go
+  if (thread_.joinable()) thread_.join();
+}
+
+void CaptureThread::DeviceRemoved() { removed_ = true; }
+
+void CaptureThread::DeviceArrived() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arrived_ = true;
+  }
+  wake_.notify_all();
+}
+
+CaptureStatus CaptureThread::status() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return status_;
+}
+
+void CaptureThread::SetState(CameraState state, const std::string& detail) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (state == CameraState::kReconnecting && status_.state == CameraState::kStreaming) ++status_.lost;
+    if (state == CameraState::kStreaming) ++status_.opened;
+    status_.state = state;
+    status_.detail = detail;
+    ++status_.generation;
+  }
+  mailbox_->Poke();  // the pipeline thread looks at the new state now
+}
+
+bool CaptureThread::WaitBackoff(double seconds) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  wake_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return stopping_ || arrived_; });
+  arrived_ = false;
+  return !stopping_;
+}
+
+void CaptureThread::Stream(CaptureSource& source) {
+  for (;;) {
+    Result<DepthFrame> frame = source.Next();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stopping_) return;
+    }
+    if (removed_.exchange(false)) {
+      SetState(CameraState::kReconnecting, source.description() + ": the USB device was removed");
+      return;
+    }
+    if (!frame.ok()) {
+      SetState(CameraState::kReconnecting, frame.status().ToString());
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++status_.frames;
+    }
+    CapturedFrame item{std::move(*frame), std::chrono::steady_clock::now()};
+    if (options_.deterministic) {
+      if (!mailbox_->PutWaiting(std::move(item))) return;
+    } else {
+      mailbox_->Offer(std::move(item));
+    }
+  }
+}
+
+void CaptureThread::Run() {
+  ReconnectBackoff backoff(options_.reconnect_min_s, options_.reconnect_max_s);
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stopping_) break;
+    }
+    removed_ = false;
+    Result<std::unique_ptr<CaptureSource>> source = opener_();
+    if (source.ok()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        status_.fps = (*source)->fps();
+      }
+      SetState(CameraState::kStreaming, (*source)->description());
+      backoff.Reset();
+      Stream(**source);
+      source->reset();  // closed before the wait, so a replugged device can reopen
+    } else {
+      const CameraState state = status().state == CameraState::kStarting ? CameraState::kStarting
+                                                                           : CameraState::kReconnecting;
+      SetState(state, source.status().ToString());
+    }
+    if (!WaitBackoff(backoff.Next())) break;
+  }
+  SetState(CameraState::kStopped, "stopped");
+}
+
+}  // namespace depthcap::daemon

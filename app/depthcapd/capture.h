@@ -1,0 +1,95 @@
+// CaptureThread: the thread that owns the camera. It opens the frame source, reads
+// frames as fast as the source delivers them and hands each to the FrameMailbox
+// (newest replaces unconsumed: the camera never waits for the pipeline), or, in
+// deterministic replay, waits for the pipeline so no frame is lost.
+//
+// Camera loss: a source that ends (an .oni's last frame, a finite virtual camera),
+// fails (NotFound, IOError: no frame within the time-out, a vanished device) or that
+// the USB hot-plug watcher reports removed is closed; the state becomes
+// "reconnecting" and the source is reopened after a back-off of reconnect_min_s
+// doubling to reconnect_max_s (interrupted by Stop() and cut short by DeviceArrived()).
+// Never a busy loop: every reopen waits at least reconnect_min_s.
+//
+// Thread-safety: Start/Stop from one controlling thread; status(), DeviceRemoved(),
+// DeviceArrived() from any thread.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "app/depthcapd/mailbox.h"
+#include "lib/core/depth_frame.h"
+#include "lib/core/status.h"
+
+namespace depthcap::daemon {
+
+// A source of depth frames (the OpenNI2 frame source in the daemon; fakes in tests).
+class CaptureSource {
+ public:
+  virtual ~CaptureSource() = default;
+  // The next frame; any error means the camera is lost (see above).
+  virtual Result<DepthFrame> Next() = 0;
+  virtual std::string description() const = 0;  // for logs: URI and device name
+  virtual double fps() const = 0;                // nominal, 0 = unknown
+};
+
+// Opens a source; called on the capture thread for every (re)connection.
+using SourceOpener = std::function<Result<std::unique_ptr<CaptureSource>>()>;
+
+enum class CameraState { kStarting, kStreaming, kReconnecting, kStopped };
+// "starting", "streaming", "reconnecting", "stopped".
+const char* CameraStateName(CameraState state);
+
+struct CaptureOptions {
+  double reconnect_min_s = 1.0;
+  double reconnect_max_s = 30.0;
+  bool deterministic = false;  // wait for the consumer instead of dropping
+};
+
+struct CaptureStatus {
+  CameraState state = CameraState::kStarting;
+  std::string detail;         // the source while streaming; the last error otherwise
+  double fps = 0;             // the source's nominal rate
+  uint64_t opened = 0;        // successful opens (1 + reconnections)
+  uint64_t lost = 0;          // camera losses
+  uint64_t frames = 0;        // frames received from sources
+  uint64_t generation = 0;    // +1 on every state change
+};
+
+class CaptureThread {
+ public:
+  CaptureThread(SourceOpener opener, const CaptureOptions& options, FrameMailbox* mailbox);
+  ~CaptureThread();  // Stop()
+
+  void Start();
+  // Stops and joins; bounded by one Next() time-out of the source.
+  void Stop();
+  void DeviceRemoved();
+  void DeviceArrived();
+  CaptureStatus status() const;
+
+ private:
+  void Run();
+  void Stream(CaptureSource& source);
+  void SetState(CameraState state, const std::string& detail);
+  bool WaitBackoff(double seconds);  // false when stopping
+
+  SourceOpener opener_;
+  CaptureOptions options_;
+  FrameMailbox* mailbox_;
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  bool arrived_ = false;
+  std::atomic<bool> removed_{false};
+  CaptureStatus status_;
+};
+
+}  // namespace depthcap::daemon

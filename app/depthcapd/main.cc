@@ -1,0 +1,103 @@
+// depthcapd: the appliance daemon. Parses the command line and the config, wires the
+// camera, the database, the OSC targets, systemd and the signals to the Service, and
+// runs it (service.h). docs/daemon.md describes the threads and the policies.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/depthcapd/openni_source.h"
+#include "app/depthcapd/options.h"
+#include "app/depthcapd/pipeline_settings.h"
+#include "app/depthcapd/service.h"
+#include "app/depthcapd/wiring.h"
+#include "platform/usb/hotplug.h"
+
+namespace depthcap::daemon {
+namespace {
+
+FrameSourceOptions CameraOptions(const ServiceSettings& s) {
+  FrameSourceOptions o;
+  o.playback = s.camera_realtime ? OniPlayback::kRealTime : OniPlayback::kStepped;
+  o.repeat = s.camera_repeat;
+  o.timeout_ms = s.camera_timeout_ms;
+  return o;
+}
+
+void PrintStats(const ServiceSettings& s, const ServiceFigures& f) {
+  std::printf("depthcapd stats: frames %llu, sent %llu, dropped %llu, send errors %llu, reloads %llu (%llu failed)\n",
+              static_cast<unsigned long long>(f.frames), static_cast<unsigned long long>(f.sent_frames),
+              static_cast<unsigned long long>(f.dropped), static_cast<unsigned long long>(f.send_errors),
+              static_cast<unsigned long long>(f.reloads), static_cast<unsigned long long>(f.reload_failures));
+  std::printf("latency capture-to-send: %s\n", f.capture_to_send.Summary().c_str());
+  std::printf("latency mailbox wait:    %s\n", f.mailbox_wait.Summary().c_str());
+  std::printf("latency pipeline:        %s\n", f.pipeline.Summary().c_str());
+  std::printf("mode: %s\n", s.deterministic ? "deterministic (stepped, no drops)" : "live (newest frame wins)");
+}
+
+int Run(const CommandLine& line) {
+  SignalWatcher signals;  // first: blocks the signals before any thread starts
+  Result<ServiceSettings> loaded = LoadSettings(line);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "depthcapd: %s\n", loaded.status().ToString().c_str());
+    return 1;
+  }
+  ServiceSettings settings = *loaded;
+  if (Status s = ApplyCommandLine(line, &settings); !s.ok()) {
+    std::fprintf(stderr, "depthcapd: %s\n", s.ToString().c_str());
+    return 2;
+  }
+  if (settings.targets.empty()) settings.targets.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
+  const LogFn log = MakeLogger(settings.log_level);
+  Result<ModelOptions> model_options = ModelOptionsFrom(settings);
+  Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.targets);
+  if (!model_options.ok() || !targets.ok()) {
+    log(LogPriority::kError, (model_options.ok() ? targets.status() : model_options.status()).ToString());
+    return 1;
+  }
+  const std::unique_ptr<ServiceManager> manager = MakeServiceManager();
+  ServiceDeps deps;
+  deps.open_camera = OpenNiOpener(settings.camera_uri, CameraOptions(settings));
+  deps.load_model = DatabaseModelLoader(settings.database_path, *model_options);
+  deps.targets = std::move(*targets);
+  deps.manager = manager.get();
+  deps.log = log;
+  Service service(settings, PipelineOptionsFrom(settings), std::move(deps));
+  UsbHotplug hotplug;
+  const Status watching = hotplug.Start([&](const UsbCameraEvent& e) {
+    log(LogPriority::kNotice, "USB camera " + e.description + (e.arrived ? " arrived" : " removed"));
+    e.arrived ? service.DeviceArrived() : service.DeviceRemoved();
+  });
+  log(watching.ok() ? LogPriority::kInfo : LogPriority::kNotice,
+      watching.ok() ? "watching USB for Kinect v1 / Xtion hot-plug" : watching.message());
+  signals.Watch([&] { service.RequestStop(); }, [&] { service.RequestReload(); });
+  const int rc = service.Run();
+  hotplug.Stop();
+  if (settings.stats) PrintStats(settings, service.figures());
+  return rc;
+}
+
+}  // namespace
+}  // namespace depthcap::daemon
+
+int main(int argc, char** argv) {
+  using depthcap::daemon::CommandLine;
+  try {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    depthcap::Result<CommandLine> line = depthcap::daemon::ParseCommandLine(args);
+    if (!line.ok()) {
+      std::fprintf(stderr, "depthcapd: %s\n", line.status().message().c_str());
+      return 2;
+    }
+    switch (line->action) {
+      case CommandLine::Action::kHelp: std::fputs(depthcap::daemon::UsageText().c_str(), stdout); return 0;
+      case CommandLine::Action::kVersion: std::printf("depthcapd %s\n", DEPTHCAP_VERSION); return 0;
+      case CommandLine::Action::kCheckConfig: return depthcap::daemon::CheckConfig(line->config_path);
+      case CommandLine::Action::kRun: break;
+    }
+    return depthcap::daemon::Run(*line);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "depthcapd: fatal: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,138 @@
+#include "app/depthcapd/options.h"
+
+#include <charconv>
+
+namespace depthcap::daemon {
+namespace {
+
+bool ParseUnsigned(const std::string& text, uint64_t* out) {
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, *out);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
+
+// Options that take a value: "--name VALUE" or "--name=VALUE".
+bool TakeValue(const std::vector<std::string>& args, size_t* i, const std::string& name, std::string* value,
+               Status* error) {
+  const std::string& a = args[*i];
+  if (a.rfind(name + "=", 0) == 0) {
+    *value = a.substr(name.size() + 1);
+    return true;
+  }
+  if (a != name) return false;
+  if (*i + 1 >= args.size()) {
+    *error = Status::InvalidArgument(name + ": needs a value");
+    return true;
+  }
+  *value = args[++*i];
+  return true;
+}
+
+Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* line) {
+  const std::string& a = args[*i];
+  if (a == "--help" || a == "-h") { line->action = CommandLine::Action::kHelp; return Status::Ok(); }
+  if (a == "--version") { line->action = CommandLine::Action::kVersion; return Status::Ok(); }
+  if (a == "--deterministic") { line->deterministic = true; return Status::Ok(); }
+  if (a == "--stats") { line->stats = true; return Status::Ok(); }
+  Status error;
+  std::string v;
+  if (TakeValue(args, i, "--config", &v, &error)) {
+    line->config_path = v;
+    line->config_given = true;
+  } else if (TakeValue(args, i, "--check-config", &v, &error)) {
+    line->action = CommandLine::Action::kCheckConfig;
+    line->config_path = v;
+    line->config_given = true;
+  } else if (TakeValue(args, i, "--set", &v, &error)) {
+    line->overrides.push_back(v);
+  } else if (TakeValue(args, i, "--camera", &v, &error)) {
+    line->camera = v;
+  } else if (TakeValue(args, i, "--database", &v, &error)) {
+    line->database = v;
+  } else if (TakeValue(args, i, "--runtime-dir", &v, &error)) {
+    line->runtime_dir = v;
+  } else if (TakeValue(args, i, "--target", &v, &error)) {
+    line->targets.push_back(v);
+  } else if (TakeValue(args, i, "--frames", &v, &error)) {
+    if (error.ok() && !ParseUnsigned(v, &line->frames)) error = Status::InvalidArgument("--frames: '" + v + "' is not a count");
+  } else {
+    return Status::InvalidArgument("unknown argument '" + a + "' (see depthcapd --help)");
+  }
+  return error;
+}
+
+}  // namespace
+
+Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args) {
+  CommandLine line;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (Status s = ParseOne(args, &i, &line); !s.ok()) return s;
+  }
+  return line;
+}
+
+Result<TargetSettings> ParseTargetShortcut(const std::string& text) {
+  TargetSettings t;
+  std::string rest = text;
+  if (const size_t at = rest.find('@'); at != std::string::npos) {
+    t.profile = rest.substr(0, at);
+    rest = rest.substr(at + 1);
+  }
+  const size_t colon = rest.rfind(':');
+  uint64_t port = 0;
+  if (colon == std::string::npos || colon == 0 || !ParseUnsigned(rest.substr(colon + 1), &port) || port == 0 ||
+      port > 65535 || t.profile.empty()) {
+    return Status::InvalidArgument("--target: '" + text + "' is not profile@host:port (e.g. depthcap@127.0.0.1:9000)");
+  }
+  t.host = rest.substr(0, colon);
+  t.port = static_cast<uint16_t>(port);
+  t.name = t.profile + "@" + rest;
+  return t;
+}
+
+Status ApplyCommandLine(const CommandLine& line, ServiceSettings* s) {
+  if (line.camera) s->camera_uri = *line.camera;
+  if (line.database) s->database_path = *line.database;
+  if (line.runtime_dir) s->runtime_dir = *line.runtime_dir;
+  if (!line.targets.empty()) {
+    s->targets.clear();
+    for (const std::string& text : line.targets) {
+      Result<TargetSettings> t = ParseTargetShortcut(text);
+      if (!t.ok()) return t.status();
+      s->targets.push_back(*t);
+    }
+  }
+  s->max_frames = line.frames;
+  s->deterministic = line.deterministic;
+  s->stats = line.stats;
+  if (line.deterministic) {
+    s->camera_realtime = false;  // .oni files stepped: each read is the next frame
+    s->camera_repeat = false;
+  }
+  return Status::Ok();
+}
+
+std::string UsageText() {
+  return "usage: depthcapd [options]\n"
+         "  the depth-camera motion-capture daemon: camera -> pipeline -> OSC over UDP\n"
+         "\n"
+         "  --config FILE          TOML config (default /etc/depthcap/depthcap.toml; built-in\n"
+         "                         defaults when that default file is absent)\n"
+         "  --check-config FILE    check FILE, print each problem with its line, exit 0 or 1\n"
+         "  --set SECTION.KEY=VAL  override one config value (repeatable)\n"
+         "  --camera URI           OpenNI2 URI: a device, an .oni file, depthcap-virtual://...\n"
+         "  --database PATH        the motion database (SQLite)\n"
+         "  --runtime-dir DIR      where database.identity is written (default /run/depthcapd)\n"
+         "  --target PROFILE@HOST:PORT  send to this target (repeatable; replaces the config's)\n"
+         "                         profiles: depthcap, osceleton, touchdesigner\n"
+         "  --frames N             stop after N frames\n"
+         "  --deterministic        stepped .oni replay: no drops, status by frame count, so the\n"
+         "                         same recording gives the same OSC stream byte for byte\n"
+         "  --stats                print latency (capture to send) and drop figures at exit\n"
+         "  --help, --version\n"
+         "\n"
+         "signals: SIGHUP reloads the database (the old one stays if the new one fails),\n"
+         "SIGTERM/SIGINT stop. Under systemd: Type=notify, READY=1, WATCHDOG=1, STATUS=.\n";
+}
+
+}  // namespace depthcap::daemon

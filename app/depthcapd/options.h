@@ -1,0 +1,43 @@
+// depthcapd's command line. Precedence, lowest first: built-in defaults, the config
+// file, its --set overrides (in order), then the shortcuts (--camera, --database,
+// --runtime-dir, --target: any --target replaces the config's targets).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/depthcapd/settings.h"
+#include "lib/core/status.h"
+
+namespace depthcap::daemon {
+
+inline constexpr const char* kDefaultConfigPath = "/etc/depthcap/depthcap.toml";
+
+struct CommandLine {
+  enum class Action { kRun, kHelp, kVersion, kCheckConfig };
+  Action action = Action::kRun;
+  std::string config_path = kDefaultConfigPath;
+  bool config_given = false;             // --config: the file must exist
+  std::vector<std::string> overrides;    // --set section.key=value, in order
+  std::optional<std::string> camera, database, runtime_dir;
+  std::vector<std::string> targets;      // --target profile@host:port
+  uint64_t frames = 0;
+  bool deterministic = false;
+  bool stats = false;
+};
+
+// InvalidArgument naming the bad argument.
+Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args);
+
+// "depthcap@127.0.0.1:9000" (profile optional: "127.0.0.1:9000" is depthcap).
+Result<TargetSettings> ParseTargetShortcut(const std::string& text);
+
+// The shortcuts and command-line-only options onto settings read from the config.
+Status ApplyCommandLine(const CommandLine& line, ServiceSettings* settings);
+
+// The --help text.
+std::string UsageText();
+
+}  // namespace depthcap::daemon

@@ -1,0 +1,36 @@
+// OutputTarget: where the service sends each frame's user, user events and status
+// (an OSC target over UDP in the daemon; a recorder in tests). A send error is the
+// target's own business to report; the service counts it and goes on.
+// Thread-safety: called from the pipeline thread only.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "lib/core/status.h"
+#include "lib/pipeline/live_pipeline.h"
+
+namespace depthcap::daemon {
+
+struct StatusReport {
+  double fps = 0;                 // frames processed per second, recently
+  std::string camera_state;       // CameraStateName()
+  std::string database_identity;  // 16 hex digits
+  uint64_t frames = 0;            // processed since start
+  uint64_t dropped_frames = 0;    // replaced in the mailbox unprocessed
+  double uptime_s = 0;
+};
+
+inline constexpr int kUserId = 1;  // depthcap follows one person
+
+class OutputTarget {
+ public:
+  virtual ~OutputTarget() = default;
+  virtual std::string name() const = 0;
+  // REQUIRES: frame.user_present && frame.has_skeleton.
+  virtual Status SendFrame(const PipelineOutput& frame) = 0;
+  virtual Status SendEvent(int user_id, PresenceChange change) = 0;
+  virtual Status SendStatus(const StatusReport& status) = 0;
+};
+
+}  // namespace depthcap::daemon

@@ -1,0 +1,28 @@
+#include "app/depthcapd/pipeline_settings.h"
+
+#include <cmath>
+
+#include "lib/pipeline/feature_names.h"
+
+namespace depthcap::daemon {
+
+PipelineOptions PipelineOptionsFrom(const ServiceSettings& s) {
+  PipelineOptions p;
+  p.matcher.window = s.window;
+  p.matcher.shortlist.max_motions = s.shortlist;
+  if (s.max_cost > 0) {
+    const double q = s.max_cost * 32768.0;
+    p.matcher.max_cost_per_frame = static_cast<uint64_t>(std::llround(q * q));
+  }
+  return p;
+}
+
+Result<ModelOptions> ModelOptionsFrom(const ServiceSettings& s) {
+  Result<FeatureSet> set = ParseFeatureSet(s.features);
+  if (!set.ok()) return set.status();
+  ModelOptions m;
+  m.features.set = *set;
+  return m;
+}
+
+}  // namespace depthcap::daemon

@@ -1,0 +1,18 @@
+// The matching settings (window, shortlist, max_cost, features) as the pipeline's
+// and the model's options.
+#pragma once
+
+#include "app/depthcapd/settings.h"
+#include "lib/core/status.h"
+#include "lib/pipeline/live_pipeline.h"
+#include "lib/pipeline/matching_model.h"
+
+namespace depthcap::daemon {
+
+// max_cost (RMS feature distance per frame, descriptor units) becomes the matcher's
+// squared threshold: (max_cost * 32768)^2.
+PipelineOptions PipelineOptionsFrom(const ServiceSettings& s);
+// InvalidArgument for an unknown feature set name.
+Result<ModelOptions> ModelOptionsFrom(const ServiceSettings& s);
+
+}  // namespace depthcap::daemon

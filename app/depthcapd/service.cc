@@ -1,0 +1,262 @@
+#include "app/depthcapd/service.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+namespace depthcap::daemon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int64_t Micros(Clock::duration d) { return std::chrono::duration_cast<std::chrono::microseconds>(d).count(); }
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+constexpr std::chrono::milliseconds kPollPeriod{50};  // longest wait for a frame per loop turn
+
+}  // namespace
+
+struct Service::Loop {
+  std::unique_ptr<LivePipeline> pipeline;
+  std::shared_ptr<const MatchingModel> model;
+  bool ready = false;
+  CaptureStatus camera;
+  Clock::time_point start = Clock::now(), last_frame, last_ping, last_heartbeat, last_status_line;
+  bool any_frame = false;
+  uint64_t frames_at_heartbeat = 0;
+  double fps = 0;  // measured over the last heartbeat period
+  int64_t first_capture_us = -1, last_capture_us = 0;
+  std::string note;  // the last reload's outcome, for STATUS=
+  PipelineOutput last;
+};
+
+Service::Service(const ServiceSettings& settings, const PipelineOptions& pipeline, ServiceDeps deps)
+    : settings_(settings), pipeline_options_(pipeline), deps_(std::move(deps)), loader_(deps_.load_model) {
+  CaptureOptions c;
+  c.reconnect_min_s = settings.reconnect_min_s;
+  c.reconnect_max_s = settings.reconnect_max_s;
+  c.deterministic = settings.deterministic;
+  capture_ = std::make_unique<CaptureThread>(deps_.open_camera, c, &mailbox_);
+}
+
+Service::~Service() { capture_->Stop(); }
+
+void Service::RequestStop() {
+  stop_ = true;
+  mailbox_.Poke();
+}
+
+void Service::RequestReload() {
+  reload_ = true;
+  mailbox_.Poke();
+}
+
+void Service::DeviceRemoved() { capture_->DeviceRemoved(); }
+void Service::DeviceArrived() { capture_->DeviceArrived(); }
+
+bool Service::Start(Loop* loop) {
+  ModelResult model = loader_.Load();
+  if (!model.ok()) {
+    deps_.log(LogPriority::kError, "cannot load the motion database: " + model.status().ToString());
+    deps_.manager->Status("failed: cannot load the motion database: " + model.status().message());
+    return false;
+  }
+  loop->model = *model;
+  loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, loop->model);
+  const MotionDatabase& db = loop->model->database();
+  deps_.log(LogPriority::kNotice, "database " + settings_.database_path + ": identity " + db.identity + ", " +
+                                      std::to_string(db.motions.size()) + " motions, " +
+                                      std::to_string(db.frame_count()) + " frames");
+  if (Status s = WriteIdentityFile(settings_.runtime_dir, db.identity); !s.ok()) {
+    deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
+  }
+  deps_.manager->Status("waiting for the camera " + settings_.camera_uri);
+  capture_->Start();
+  return true;
+}
+
+int Service::Run() {
+  Loop loop;
+  if (!Start(&loop)) return 1;
+  while (!stop_ && !(settings_.max_frames > 0 && figures_.frames >= settings_.max_frames)) Step(&loop);
+  deps_.manager->Stopping();
+  deps_.log(LogPriority::kNotice, "stopping after " + std::to_string(figures_.frames) + " frames");
+  capture_->Stop();
+  figures_.dropped = mailbox_.dropped();
+  return 0;
+}
+
+void Service::Step(Loop* loop) {
+  std::optional<CapturedFrame> item = mailbox_.Take(kPollPeriod);
+  HandleCamera(loop);
+  if (reload_.exchange(false)) {
+    if (loader_.Begin()) {
+      deps_.manager->Reloading();
+      deps_.log(LogPriority::kNotice, "reloading the motion database " + settings_.database_path);
+    } else {
+      deps_.log(LogPriority::kWarning, "reload asked while one is running: ignored");
+    }
+  }
+  HandleReload(loop);
+  if (item) HandleFrame(loop, std::move(*item));
+  FeedWatchdog(loop);
+  if (!settings_.deterministic) Heartbeat(loop, false);
+  const Clock::time_point now = Clock::now();
+  if (now - loop->last_status_line >= std::chrono::seconds(1)) {
+    deps_.manager->Status(StatusLine(*loop));
+    loop->last_status_line = now;
+  }
+}
+
+void Service::HandleCamera(Loop* loop) {
+  const CaptureStatus s = capture_->status();
+  if (s.generation == loop->camera.generation) return;
+  const CameraState before = loop->camera.state;
+  loop->camera = s;
+  switch (s.state) {
+    case CameraState::kStreaming:
+      deps_.log(LogPriority::kNotice, (before == CameraState::kReconnecting ? "camera back: " : "camera open: ") + s.detail);
+      if (!loop->ready) {
+        loop->ready = true;
+        deps_.manager->Ready();
+      }
+      break;
+    case CameraState::kReconnecting:
+      deps_.log(LogPriority::kWarning, "camera lost: " + s.detail + "; reconnecting");
+      break;
+    case CameraState::kStarting:
+      deps_.log(LogPriority::kWarning, "camera not available: " + s.detail + "; retrying");
+      break;
+    case CameraState::kStopped: break;
+  }
+  // Receivers hear about a lost camera at once, not at the next heartbeat (not in
+  // deterministic replay, where the stream must not depend on thread timing).
+  if (!settings_.deterministic && s.state != CameraState::kStopped) SendStatus(loop, Seconds(Clock::now() - loop->start));
+  deps_.manager->Status(StatusLine(*loop));
+  loop->last_status_line = Clock::now();
+}
+
+void Service::HandleReload(Loop* loop) {
+  std::optional<ModelResult> r = loader_.Poll();
+  if (!r) return;
+  if (r->ok()) {
+    loop->model = **r;
+    loop->pipeline->SetModel(loop->model);
+    ++figures_.reloads;
+    const MotionDatabase& db = loop->model->database();
+    loop->note = "reloaded " + db.identity;
+    deps_.log(LogPriority::kNotice, "database reloaded: identity " + db.identity + ", " +
+                                        std::to_string(db.motions.size()) + " motions");
+    if (Status s = WriteIdentityFile(settings_.runtime_dir, db.identity); !s.ok()) {
+      deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
+    }
+  } else {
+    ++figures_.reload_failures;
+    loop->note = "reload failed, kept " + loop->model->identity() + ": " + r->status().message();
+    deps_.log(LogPriority::kError, "database reload failed, keeping identity " + loop->model->identity() + ": " +
+                                       r->status().ToString());
+  }
+  deps_.manager->Ready();
+  deps_.manager->Status(StatusLine(*loop));
+}
+
+void Service::HandleFrame(Loop* loop, CapturedFrame item) {
+  const Clock::time_point taken = Clock::now();
+  loop->any_frame = true;
+  loop->last_frame = taken;
+  if (loop->first_capture_us < 0) loop->first_capture_us = item.frame.capture_time_us;
+  loop->last_capture_us = item.frame.capture_time_us;
+  PipelineOutput out = loop->pipeline->Process(item.frame);
+  const Clock::time_point processed = Clock::now();
+  SendToTargets(out);
+  const Clock::time_point sent = Clock::now();
+  ++figures_.frames;
+  figures_.capture_to_send.Add(Micros(sent - item.arrived));
+  figures_.mailbox_wait.Add(Micros(taken - item.arrived));
+  figures_.pipeline.Add(Micros(processed - taken));
+  loop->last = std::move(out);
+  if (settings_.deterministic) Heartbeat(loop, true);
+}
+
+void Service::SendToTargets(const PipelineOutput& out) {
+  const bool send_frame = out.user_present && out.has_skeleton;
+  for (const std::unique_ptr<OutputTarget>& t : deps_.targets) {
+    Status s;
+    if (out.change == PresenceChange::kEntered) s = t->SendEvent(kUserId, PresenceChange::kEntered);
+    if (s.ok() && send_frame) s = t->SendFrame(out);
+    if (s.ok() && out.change == PresenceChange::kLeft) s = t->SendEvent(kUserId, PresenceChange::kLeft);
+    if (!s.ok() && figures_.send_errors++ % 1000 == 0) {
+      deps_.log(LogPriority::kWarning, "target " + t->name() + ": " + s.ToString() + " (every 1000th error is logged)");
+    }
+  }
+  figures_.sent_frames += send_frame;
+}
+
+void Service::Heartbeat(Loop* loop, bool by_frame) {
+  const double hz = settings_.heartbeat_hz;
+  if (!(hz > 0)) return;
+  if (by_frame) {
+    const double fps = loop->camera.fps > 0 ? loop->camera.fps : 30.0;
+    const uint64_t period = static_cast<uint64_t>(std::max(1.0, std::round(fps / hz)));
+    if (figures_.frames % period != 0) return;
+    loop->fps = fps;
+    SendStatus(loop, static_cast<double>(loop->last_capture_us - loop->first_capture_us) / 1e6);
+    return;
+  }
+  const Clock::time_point now = Clock::now();
+  const double elapsed = Seconds(now - loop->last_heartbeat);
+  if (elapsed < 1.0 / hz) return;
+  if (loop->last_heartbeat != Clock::time_point{}) {
+    loop->fps = static_cast<double>(figures_.frames - loop->frames_at_heartbeat) / elapsed;
+  }
+  loop->frames_at_heartbeat = figures_.frames;
+  loop->last_heartbeat = now;
+  SendStatus(loop, Seconds(now - loop->start));
+}
+
+void Service::SendStatus(Loop* loop, double uptime_s) {
+  StatusReport r;
+  r.fps = loop->fps;
+  // In replay, a status sent after a frame was sent by a streaming camera by
+  // definition (the capture thread may already have reached the file's end).
+  r.camera_state = settings_.deterministic ? CameraStateName(CameraState::kStreaming) : CameraStateName(loop->camera.state);
+  r.database_identity = loop->model ? loop->model->identity() : "";
+  r.frames = figures_.frames;
+  r.dropped_frames = mailbox_.dropped();
+  r.uptime_s = uptime_s;
+  for (const std::unique_ptr<OutputTarget>& t : deps_.targets) {
+    if (Status s = t->SendStatus(r); !s.ok()) ++figures_.send_errors;
+  }
+}
+
+void Service::FeedWatchdog(Loop* loop) {
+  const std::chrono::microseconds period = deps_.manager->WatchdogInterval();
+  if (period.count() <= 0 || !loop->any_frame) return;
+  const Clock::time_point now = Clock::now();
+  if (now - loop->last_frame > period / 2 || now - loop->last_ping < period / 4) return;
+  deps_.manager->Watchdog();
+  loop->last_ping = now;
+}
+
+std::string Service::StatusLine(const Loop& loop) const {
+  char buf[512];
+  const PipelineOutput& o = loop.last;
+  std::string user = "no user";
+  if (o.user_present && o.matched) {
+    char m[160];
+    std::snprintf(m, sizeof m, "user: %s %.0f%% (confidence %.2f)", o.motion_name.c_str(), 100.0 * o.progress,
+                  static_cast<double>(o.match_confidence));
+    user = m;
+  } else if (o.user_present) {
+    user = "user: no motion matched";
+  }
+  std::snprintf(buf, sizeof buf, "camera %s: %s; %.1f fps, %llu frames, %llu dropped; %s; database %s%s%s",
+                CameraStateName(loop.camera.state), loop.camera.detail.c_str(), loop.fps,
+                static_cast<unsigned long long>(figures_.frames), static_cast<unsigned long long>(mailbox_.dropped()),
+                user.c_str(), loop.model ? loop.model->identity().c_str() : "-", loop.note.empty() ? "" : "; ",
+                loop.note.c_str());
+  return buf;
+}
+
+}  // namespace depthcap::daemon

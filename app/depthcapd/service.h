@@ -1,0 +1,96 @@
+// Service: the daemon's main loop, on the calling thread.
+//
+//   start:  load the database and build its model (failure: exit 1), write its
+//           identity, start the capture thread; READY=1 once the camera opened.
+//   frames: mailbox -> LivePipeline -> every target (enter event, the user's frame,
+//           leave event); dropped frames are counted; capture-to-send latency kept.
+//   status: a status message to every target at heartbeat_hz (deterministic
+//           replay: every fps/heartbeat_hz frames, with times from the frames, so
+//           the stream is the same in every run); STATUS= lines at 1 Hz and on
+//           every camera state change; the camera lost/back is also logged.
+//   watchdog: WATCHDOG=1 only while frames flow (a frame within the last half
+//           watchdog period), at a quarter of the period.
+//   reload: RequestReload() (SIGHUP) loads the database again in the background;
+//           on success the model is swapped between two frames and the identity
+//           file rewritten; on failure the old model and identity stay, and the
+//           error is logged and shown in STATUS=.
+//   stop:   RequestStop() (SIGTERM/SIGINT) or max_frames: STOPPING=1, capture
+//           stopped and joined (bounded by the camera time-out), exit 0.
+//
+// Thread-safety: Run() on one thread; RequestStop/RequestReload/DeviceRemoved/
+// DeviceArrived from any thread (signal and hot-plug threads).
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/depthcapd/capture.h"
+#include "app/depthcapd/latency.h"
+#include "app/depthcapd/mailbox.h"
+#include "app/depthcapd/manager.h"
+#include "app/depthcapd/model_loader.h"
+#include "app/depthcapd/output.h"
+#include "app/depthcapd/settings.h"
+#include "lib/pipeline/live_pipeline.h"
+
+namespace depthcap::daemon {
+
+struct ServiceDeps {
+  SourceOpener open_camera;
+  ModelLoadFn load_model;
+  std::vector<std::unique_ptr<OutputTarget>> targets;
+  ServiceManager* manager = nullptr;  // not owned; REQUIRES non-null
+  LogFn log;                          // REQUIRES non-null
+};
+
+struct ServiceFigures {
+  uint64_t frames = 0;          // processed
+  uint64_t dropped = 0;         // replaced in the mailbox
+  uint64_t sent_frames = 0;     // frames with a user sent to the targets
+  uint64_t send_errors = 0;
+  uint64_t reloads = 0, reload_failures = 0;
+  LatencyStats capture_to_send, mailbox_wait, pipeline;
+};
+
+class Service {
+ public:
+  Service(const ServiceSettings& settings, const PipelineOptions& pipeline, ServiceDeps deps);
+  ~Service();
+
+  // Returns the process exit code: 0 after a stop, 1 when start-up failed.
+  int Run();
+
+  void RequestStop();
+  void RequestReload();
+  void DeviceRemoved();
+  void DeviceArrived();
+
+  const ServiceFigures& figures() const { return figures_; }  // after Run()
+
+ private:
+  struct Loop;
+  bool Start(Loop* loop);
+  void Step(Loop* loop);
+  void HandleFrame(Loop* loop, CapturedFrame item);
+  void HandleCamera(Loop* loop);
+  void HandleReload(Loop* loop);
+  void Heartbeat(Loop* loop, bool by_frame);
+  void FeedWatchdog(Loop* loop);
+  void SendToTargets(const PipelineOutput& out);
+  void SendStatus(Loop* loop, double uptime_s);
+  std::string StatusLine(const Loop& loop) const;
+
+  ServiceSettings settings_;
+  PipelineOptions pipeline_options_;
+  ServiceDeps deps_;
+  FrameMailbox mailbox_;
+  std::unique_ptr<CaptureThread> capture_;
+  ModelLoader loader_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> reload_{false};
+  ServiceFigures figures_;
+};
+
+}  // namespace depthcap::daemon

@@ -1,0 +1,50 @@
+// The daemon's connections to the config reader, the OSC encoder and UDP sender,
+// systemd's notify protocol, signals and journald logging: everything main.cc needs
+// besides the service itself, behind these few functions.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/depthcapd/manager.h"
+#include "app/depthcapd/options.h"
+#include "app/depthcapd/output.h"
+#include "app/depthcapd/settings.h"
+#include "lib/core/status.h"
+
+namespace depthcap::daemon {
+
+// Settings from the config file (line.config_path; a missing default file gives the
+// built-in defaults) and line.overrides; diagnostics go to stderr with line numbers.
+// The command-line shortcuts are not applied here (ApplyCommandLine).
+Result<ServiceSettings> LoadSettings(const CommandLine& line);
+
+// --check-config FILE: prints every diagnostic, then "FILE: ok"; 0 or 1.
+int CheckConfig(const std::string& path);
+
+// One output per configured target (profile, units, mirroring, joints, UDP).
+Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetSettings>& targets);
+
+// systemd's notify protocol ($NOTIFY_SOCKET; nothing without it).
+std::unique_ptr<ServiceManager> MakeServiceManager();
+
+// journald-priority lines on stderr, at `level` and above.
+LogFn MakeLogger(const std::string& level);
+
+// Blocks SIGHUP, SIGTERM, SIGINT (and ignores SIGPIPE) for the whole process; must
+// be created before any other thread. Watch() runs a thread that calls on_reload for
+// SIGHUP and on_stop for SIGTERM/SIGINT until the watcher is destroyed.
+class SignalWatcher {
+ public:
+  SignalWatcher();
+  ~SignalWatcher();
+  void Watch(std::function<void()> on_stop, std::function<void()> on_reload);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace depthcap::daemon
