@@ -51,14 +51,24 @@ CaptureStatus CaptureThread::status() const {
   return status_;
 }
 
+std::vector<CaptureStatus> CaptureThread::TakeChanges() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<CaptureStatus> out(changes_.begin(), changes_.end());
+  changes_.clear();
+  return out;
+}
+
 void CaptureThread::SetState(CameraState state, const std::string& detail) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (state == status_.state && detail == status_.detail) return;  // a retry failing the same way
     if (state == CameraState::kReconnecting && status_.state == CameraState::kStreaming) ++status_.lost;
     if (state == CameraState::kStreaming) ++status_.opened;
     status_.state = state;
     status_.detail = detail;
     ++status_.generation;
+    changes_.push_back(status_);
+    if (changes_.size() > kMaxChanges) changes_.pop_front();
   }
   mailbox_->Poke();  // the pipeline thread looks at the new state now
 }

@@ -22,6 +22,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
+#include <deque>
 
 #include "app/depthcapd/mailbox.h"
 #include "lib/core/depth_frame.h"
@@ -73,6 +75,10 @@ class CaptureThread {
   void DeviceRemoved();
   void DeviceArrived();
   CaptureStatus status() const;
+  // The state changes since the last call, oldest first (at most kMaxChanges: the
+  // oldest go first), so a quick lost-and-back is never missed.
+  std::vector<CaptureStatus> TakeChanges();
+  static constexpr size_t kMaxChanges = 16;
 
  private:
   void Run();
@@ -90,6 +96,7 @@ class CaptureThread {
   bool arrived_ = false;
   std::atomic<bool> removed_{false};
   CaptureStatus status_;
+  std::deque<CaptureStatus> changes_;
 };
 
 }  // namespace depthcap::daemon

@@ -110,8 +110,10 @@ void Service::Step(Loop* loop) {
 }
 
 void Service::HandleCamera(Loop* loop) {
-  const CaptureStatus s = capture_->status();
-  if (s.generation == loop->camera.generation) return;
+  for (const CaptureStatus& s : capture_->TakeChanges()) CameraChanged(loop, s);
+}
+
+void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
   const CameraState before = loop->camera.state;
   loop->camera = s;
   switch (s.state) {
@@ -199,7 +201,7 @@ void Service::Heartbeat(Loop* loop, bool by_frame) {
   if (by_frame) {
     const double fps = loop->camera.fps > 0 ? loop->camera.fps : 30.0;
     const uint64_t period = static_cast<uint64_t>(std::max(1.0, std::round(fps / hz)));
-    if (figures_.frames % period != 0) return;
+    if ((figures_.frames - 1) % period != 0) return;
     loop->fps = fps;
     SendStatus(loop, static_cast<double>(loop->last_capture_us - loop->first_capture_us) / 1e6);
     return;

@@ -75,6 +75,7 @@ class Service {
   void Step(Loop* loop);
   void HandleFrame(Loop* loop, CapturedFrame item);
   void HandleCamera(Loop* loop);
+  void CameraChanged(Loop* loop, const CaptureStatus& status);
   void HandleReload(Loop* loop);
   void Heartbeat(Loop* loop, bool by_frame);
   void FeedWatchdog(Loop* loop);

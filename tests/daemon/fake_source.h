@@ -1,0 +1,22 @@
+// Frame sources for the daemon tests: a counted number of frames, then the end
+// (NotFound, as an .oni's end), optionally failing to open after a number of opens.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "app/depthcapd/capture.h"
+
+namespace depthcap::testing {
+
+struct FakeCamera {
+  size_t frames_per_open = 5;  // then "end of stream"
+  size_t opens_allowed = 1000; // later opens fail (NotFound)
+  DepthFrame frame;            // delivered every time, numbered 1, 2, ...
+  std::atomic<size_t> opens{0};
+};
+
+daemon::SourceOpener FakeOpener(std::shared_ptr<FakeCamera> camera);
+
+}  // namespace depthcap::testing

@@ -1,0 +1,50 @@
+#include <catch2/catch.hpp>
+
+#include "app/depthcapd/options.h"
+#include "app/depthcapd/pipeline_settings.h"
+
+using namespace depthcap;
+using namespace depthcap::daemon;
+
+TEST_CASE("command line: shortcuts, repeats, and errors that name the argument", "[daemon][options]") {
+  Result<CommandLine> line = ParseCommandLine({"--camera", "x.oni", "--database=m.db", "--target", "osceleton@127.0.0.1:7110",
+                                               "--target", "127.0.0.1:9000", "--set", "a.b=1", "--set", "c.d=2",
+                                               "--frames", "30", "--deterministic", "--stats"});
+  REQUIRE(line.ok());
+  CHECK(line->overrides == std::vector<std::string>{"a.b=1", "c.d=2"});
+  ServiceSettings s;
+  s.targets.push_back({});
+  REQUIRE(ApplyCommandLine(*line, &s).ok());
+  CHECK(s.camera_uri == "x.oni");
+  CHECK(s.database_path == "m.db");
+  REQUIRE(s.targets.size() == 2);
+  CHECK(s.targets[0].profile == "osceleton");
+  CHECK(s.targets[0].port == 7110);
+  CHECK(s.targets[1].profile == "depthcap");
+  CHECK(s.targets[1].host == "127.0.0.1");
+  CHECK(s.max_frames == 30);
+  CHECK(s.deterministic);
+  CHECK_FALSE(s.camera_realtime);
+  CHECK(ParseCommandLine({"--frames", "x"}).status().message().find("--frames") != std::string::npos);
+  CHECK(ParseCommandLine({"--camera"}).status().message().find("needs a value") != std::string::npos);
+  CHECK(ParseCommandLine({"--bogus"}).status().message().find("'--bogus'") != std::string::npos);
+  CHECK(ParseCommandLine({"--check-config", "f.toml"})->action == CommandLine::Action::kCheckConfig);
+  CHECK_FALSE(ParseTargetShortcut("osceleton@127.0.0.1").ok());
+  CHECK_FALSE(ParseTargetShortcut("@127.0.0.1:9").ok());
+  CHECK_FALSE(ParseTargetShortcut("h:70000").ok());
+}
+
+TEST_CASE("matching settings become pipeline and model options", "[daemon][options]") {
+  ServiceSettings s;
+  s.window = 12;
+  s.shortlist = 4;
+  s.max_cost = 0.5;
+  s.features = "depth";
+  const PipelineOptions p = PipelineOptionsFrom(s);
+  CHECK(p.matcher.window == 12);
+  CHECK(p.matcher.shortlist.max_motions == 4);
+  CHECK(p.matcher.max_cost_per_frame == 16384ull * 16384ull);
+  CHECK(ModelOptionsFrom(s)->features.set == FeatureSet::kSkeleton);
+  s.features = "colour";
+  CHECK_FALSE(ModelOptionsFrom(s).ok());
+}

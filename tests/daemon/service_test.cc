@@ -1,0 +1,260 @@
+// The service loop with a fake camera, fake targets and a recording service manager:
+// READY after the camera opened, frames in order, reload (success and failure), the
+// watchdog only while frames flow, a clean stop.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "app/depthcapd/service.h"
+#include "lib/enroll/performer_source.h"
+#include "tests/daemon/fake_source.h"
+#include <cstdlib>
+
+using namespace depthcap;
+using namespace depthcap::daemon;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Events {
+  std::mutex mutex;
+  std::vector<std::string> list;  // "READY", "WATCHDOG", "STATUS=...", "FRAME n", ...
+  void Add(std::string e) {
+    std::lock_guard<std::mutex> lock(mutex);
+    list.push_back(std::move(e));
+  }
+  std::vector<std::string> Copy() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return list;
+  }
+  size_t Count(const std::string& prefix) {
+    size_t n = 0;
+    for (const std::string& e : Copy()) n += e.rfind(prefix, 0) == 0;
+    return n;
+  }
+};
+
+class RecordingManager : public ServiceManager {
+ public:
+  RecordingManager(Events* e, std::chrono::microseconds watchdog) : e_(e), watchdog_(watchdog) {}
+  void Ready() override { e_->Add("READY"); }
+  void Status(const std::string& text) override { e_->Add("STATUS=" + text); }
+  void Watchdog() override { e_->Add("WATCHDOG"); }
+  void Stopping() override { e_->Add("STOPPING"); }
+  void Reloading() override { e_->Add("RELOADING"); }
+  std::chrono::microseconds WatchdogInterval() const override { return watchdog_; }
+
+ private:
+  Events* e_;
+  std::chrono::microseconds watchdog_;
+};
+
+class RecordingTarget : public OutputTarget {
+ public:
+  explicit RecordingTarget(Events* e) : e_(e) {}
+  std::string name() const override { return "recorder"; }
+  depthcap::Status SendFrame(const PipelineOutput& f) override {
+    e_->Add("FRAME " + std::to_string(f.frame_number));
+    return depthcap::Status::Ok();
+  }
+  depthcap::Status SendEvent(int, PresenceChange c) override {
+    e_->Add(c == PresenceChange::kEntered ? "ENTER" : "LEAVE");
+    return depthcap::Status::Ok();
+  }
+  depthcap::Status SendStatus(const StatusReport& r) override {
+    e_->Add("OSCSTATUS " + r.camera_state + " " + r.database_identity);
+    return depthcap::Status::Ok();
+  }
+
+ private:
+  Events* e_;
+};
+
+std::string TempDir() {
+  std::string t = (std::filesystem::temp_directory_path() / "depthcapd-test-XXXXXX").string();
+  REQUIRE(::mkdtemp(t.data()) != nullptr);
+  return t;
+}
+
+DepthFrame PersonFrame() {
+  SyntheticRecording r;
+  r.motion = "idle";
+  r.placement.z_mm = 3000;
+  r.frames = 1;
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  DepthFrame f;
+  std::optional<Skeleton> truth;
+  REQUIRE(*(*source)->Next(&f, &truth));
+  return f;
+}
+
+// A model whose identity says which load it came from; fails while *fail is set.
+ModelLoadFn CountingLoader(std::shared_ptr<std::atomic<int>> loads, std::shared_ptr<std::atomic<bool>> fail) {
+  return [loads, fail]() -> ModelResult {
+    const int n = ++*loads;
+    if (*fail) return depthcap::Status::Corruption("test.db: not an SQLite file");
+    MotionDatabase db;
+    db.identity = "identity-" + std::to_string(n);
+    return MatchingModel::Build(std::move(db), ModelOptions{});
+  };
+}
+
+std::string ReadIdentity(const std::string& dir) {
+  std::ifstream in(dir + "/database.identity");
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+struct Fixture {
+  Events events;
+  std::shared_ptr<testing::FakeCamera> camera = std::make_shared<testing::FakeCamera>();
+  std::shared_ptr<std::atomic<int>> loads = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<bool>> fail = std::make_shared<std::atomic<bool>>(false);
+  ServiceSettings settings;
+  std::unique_ptr<RecordingManager> manager;
+
+  explicit Fixture(std::chrono::microseconds watchdog = 0us) {
+    camera->frame = PersonFrame();
+    settings.runtime_dir = TempDir();
+    settings.reconnect_min_s = 0.01;
+    settings.reconnect_max_s = 0.01;
+    manager = std::make_unique<RecordingManager>(&events, watchdog);
+  }
+  std::unique_ptr<Service> Make() {
+    ServiceDeps deps;
+    deps.open_camera = testing::FakeOpener(camera);
+    deps.load_model = CountingLoader(loads, fail);
+    deps.targets.push_back(std::make_unique<RecordingTarget>(&events));
+    deps.manager = manager.get();
+    deps.log = [this](LogPriority, const std::string& text) { events.Add("LOG " + text); };
+    return std::make_unique<Service>(settings, PipelineOptions{}, std::move(deps));
+  }
+};
+
+size_t IndexOf(const std::vector<std::string>& list, const std::string& prefix, size_t from = 0) {
+  for (size_t i = from; i < list.size(); ++i) {
+    if (list[i].rfind(prefix, 0) == 0) return i;
+  }
+  return list.size();
+}
+
+}  // namespace
+
+TEST_CASE("READY after the camera opened; every frame sent in order; stop after --frames", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 20;
+  fx.settings.max_frames = 20;
+  fx.settings.deterministic = true;
+  auto service = fx.Make();
+  CHECK(service->Run() == 0);
+  const std::vector<std::string> e = fx.events.Copy();
+  const size_t ready = IndexOf(e, "READY"), opened = IndexOf(e, "LOG camera open");
+  REQUIRE(ready < e.size());
+  CHECK(opened < ready);
+  CHECK(IndexOf(e, "STATUS=waiting for the camera") < ready);
+  std::vector<uint64_t> frames;
+  for (const std::string& s : e) {
+    if (s.rfind("FRAME ", 0) == 0) frames.push_back(std::stoull(s.substr(6)));
+  }
+  // The user enters with the second frame (hysteresis 2); from then on every frame.
+  REQUIRE(frames.size() == 19);
+  for (size_t i = 0; i < frames.size(); ++i) CHECK(frames[i] == i + 2);
+  CHECK(IndexOf(e, "ENTER") < IndexOf(e, "FRAME "));
+  CHECK(service->figures().dropped == 0);
+  CHECK(service->figures().capture_to_send.count() == 20);
+  CHECK(IndexOf(e, "STOPPING") < e.size());
+  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-1");
+  // Deterministic: status by frame count (every 30 frames at 30 fps): frame 0 only.
+  CHECK(fx.events.Count("OSCSTATUS streaming identity-1") == 1);
+}
+
+TEST_CASE("a database that fails at start: exit 1, never READY", "[daemon][service]") {
+  Fixture fx;
+  *fx.fail = true;
+  auto service = fx.Make();
+  CHECK(service->Run() == 1);
+  CHECK(fx.events.Count("READY") == 0);
+  CHECK(fx.events.Count("STATUS=failed: cannot load the motion database") == 1);
+}
+
+TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the old", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 100000000;
+  auto service = fx.Make();
+  int rc = -1;
+  std::thread run([&] { rc = service->Run(); });
+  for (int guard = 0; fx.events.Count("FRAME") < 5 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
+  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-1");
+  service->RequestReload();
+  for (int guard = 0; ReadIdentity(fx.settings.runtime_dir) != "identity-2" && guard < 2000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-2");
+  *fx.fail = true;
+  service->RequestReload();
+  for (int guard = 0; fx.events.Count("STATUS=") == 0 || fx.events.Count("LOG database reload failed") == 0; ++guard) {
+    if (guard > 2000) break;
+    std::this_thread::sleep_for(5ms);
+  }
+  CHECK(fx.events.Count("LOG database reload failed, keeping identity identity-2") == 1);
+  const size_t frames_then = fx.events.Count("FRAME");
+  for (int guard = 0; fx.events.Count("FRAME") < frames_then + 5 && guard < 2000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  CHECK(fx.events.Count("FRAME") >= frames_then + 5);  // the stream goes on
+  service->RequestStop();
+  run.join();
+  CHECK(rc == 0);
+  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-2");
+  CHECK(fx.events.Count("RELOADING") == 2);
+  CHECK(fx.events.Count("READY") == 3);  // start, and after each reload
+  CHECK(service->figures().reloads == 1);
+  CHECK(service->figures().reload_failures == 1);
+}
+
+TEST_CASE("WATCHDOG=1 only while frames flow; the lost camera shows in STATUS=", "[daemon][service]") {
+  Fixture fx(200ms);
+  fx.camera->frames_per_open = 60;  // 60 frames, each as soon as the pipeline is free
+  fx.camera->opens_allowed = 1;     // then gone for good
+  fx.settings.deterministic = true;
+  auto service = fx.Make();
+  std::thread run([&] { service->Run(); });
+  for (int guard = 0; fx.events.Count("STATUS=camera reconnecting") == 0 && guard < 4000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  // Two more 1 Hz status lines after the loss: the frames have stopped for over 1 s.
+  const size_t lines = fx.events.Count("STATUS=");
+  for (int guard = 0; fx.events.Count("STATUS=") < lines + 2 && guard < 1000; ++guard) std::this_thread::sleep_for(5ms);
+  service->RequestStop();
+  run.join();
+  const std::vector<std::string> e = fx.events.Copy();
+  const size_t lost = IndexOf(e, "STATUS=camera reconnecting");
+  REQUIRE(lost < e.size());
+  CHECK(fx.events.Count("LOG camera lost: not found: fake: end of stream") == 1);
+  const size_t later = IndexOf(e, "STATUS=", IndexOf(e, "STATUS=", lost + 1) + 1);
+  REQUIRE(later < e.size());
+  CHECK(IndexOf(e, "WATCHDOG", later) == e.size());  // none once frames had stopped
+  CHECK(IndexOf(e, "WATCHDOG") < lost);               // but some while they flowed
+}
+
+TEST_CASE("receivers hear of a lost camera at once, and frames resume after the reconnection", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 3;
+  auto service = fx.Make();
+  std::thread run([&] { service->Run(); });
+  for (int guard = 0; fx.events.Count("LOG camera back") == 0 && guard < 4000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  service->RequestStop();
+  run.join();
+  const std::vector<std::string> e = fx.events.Copy();
+  const size_t lost = IndexOf(e, "OSCSTATUS reconnecting");
+  REQUIRE(lost < e.size());
+  CHECK(IndexOf(e, "OSCSTATUS streaming", lost) < e.size());
+  CHECK(fx.events.Count("LOG camera back") >= 1);
+}
