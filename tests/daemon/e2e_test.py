@@ -1,0 +1,458 @@
+#!/usr/bin/env python3
+"""depthcapd end to end, with OSC receivers we did not write (oscdump of liblo-tools,
+python-osc) on 127.0.0.1 only.
+
+  e2e_test.py CASE     (exit 0 pass, 1 fail, 77 skipped with the reason)
+
+Environment: DEPTHCAPD and DEPTHCAP (the executables), DEPTHCAP_UNDER_EMULATOR=1 in
+a cross build run under qemu (OpenNI2 streaming hangs there: streaming cases skip),
+PYTHON_OSC_PYTHON (a python with python-osc; default: this one). Every input is made
+here: a small motion database from the synthetic motions (depthcap db enroll
+--synthetic) and an .oni recording of the virtual camera (depthcap record).
+"""
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+DEPTHCAPD = os.environ["DEPTHCAPD"]
+DEPTHCAP = os.environ["DEPTHCAP"]
+UNDER_EMULATOR = os.environ.get("DEPTHCAP_UNDER_EMULATOR") == "1"
+FRAMES = 30
+URI = "depthcap-virtual://synthetic?motion=squat&distance=3000"
+JOINTS = ["head", "neck", "torso", "l_shoulder", "l_elbow", "l_hand", "r_shoulder", "r_elbow", "r_hand",
+          "l_hip", "l_knee", "l_foot", "r_hip", "r_knee", "r_foot"]
+PROFILES = ["depthcap", "osceleton", "touchdesigner"]
+TIMEOUT = 60  # seconds: the longest any one wait may take
+
+
+class Skip(Exception):
+    pass
+
+
+def fail(msg):
+    raise AssertionError(msg)
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def run(argv, **kw):
+    r = subprocess.run(argv, capture_output=True, text=True, timeout=300, **kw)
+    if r.returncode != 0:
+        fail("%s failed (%d): %s%s" % (" ".join(argv), r.returncode, r.stdout, r.stderr))
+    return r
+
+
+class Inputs:
+    """A temp folder with db1 (squat, high_wave), db2 (+ punch) and an .oni of FRAMES frames."""
+
+    def __init__(self):
+        self.dir = tempfile.mkdtemp(prefix="depthcapd-e2e-")
+        self.db1 = os.path.join(self.dir, "db1.db")
+        self.db2 = os.path.join(self.dir, "db2.db")
+        self.oni = os.path.join(self.dir, "squat.oni")
+        self.run_dir = os.path.join(self.dir, "run")
+        run([DEPTHCAP, "db", "enroll", self.db1, "--synthetic", "squat,high_wave"])
+        run([DEPTHCAP, "db", "enroll", self.db2, "--synthetic", "squat,high_wave,punch"])
+        run([DEPTHCAP, "record", URI, self.oni, "--frames", str(FRAMES)])
+
+    def identity(self):
+        with open(os.path.join(self.run_dir, "database.identity")) as f:
+            return f.read().strip()
+
+    def db_identity(self, path):
+        r = run([DEPTHCAP, "db", "info", path])
+        return re.search(r"identity: (\S+)", r.stdout).group(1)
+
+    def cleanup(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+class Daemon:
+    def __init__(self, inputs, args, env=None):
+        self.log_path = os.path.join(inputs.dir, "depthcapd-%d.log" % time.monotonic_ns())
+        self.log = open(self.log_path, "w")
+        argv = [DEPTHCAPD, "--database", inputs.db1, "--runtime-dir", inputs.run_dir] + args
+        full_env = dict(os.environ)
+        full_env.update(env or {})
+        self.proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=self.log, text=True, env=full_env)
+
+    def wait(self, timeout=TIMEOUT):
+        try:
+            out, _ = self.proc.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.communicate()
+            fail("depthcapd did not finish within %d s; log:\n%s" % (timeout, self.text()))
+        self.log.close()
+        return self.proc.returncode, out
+
+    def text(self):
+        self.log.flush()
+        with open(self.log_path) as f:
+            return f.read()
+
+    def signal(self, sig):
+        self.proc.send_signal(sig)
+
+
+# Receivers ---------------------------------------------------------------------------
+
+class RawReceiver:
+    """Our own UDP socket: every datagram as bytes, for the byte-identical comparison."""
+
+    def __init__(self):
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(0.2)
+        self.port = self.sock.getsockname()[1]
+        self.datagrams = []
+
+    def drain(self, quiet_s=0.5, limit_s=TIMEOUT):
+        """Reads until nothing came for quiet_s (or limit_s passed)."""
+        end = time.monotonic() + limit_s
+        last = time.monotonic()
+        while time.monotonic() < end and time.monotonic() - last < quiet_s:
+            try:
+                self.datagrams.append(self.sock.recv(65536))
+                last = time.monotonic()
+            except socket.timeout:
+                pass
+        return self.datagrams
+
+
+class Oscdump:
+    """oscdump (liblo-tools) on a port of ours; its text output, bundle by bundle."""
+
+    def __init__(self):
+        if shutil.which("oscdump") is None:
+            raise Skip("oscdump (liblo-tools) is not installed")
+        self.port = free_port()
+        self.proc = subprocess.Popen(["oscdump", "-L", str(self.port)], stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL, text=True)
+        time.sleep(0.3)  # bound before the daemon sends
+
+    def stop(self, settle_s=0.5):
+        time.sleep(settle_s)
+        self.proc.terminate()
+        out, _ = self.proc.communicate(timeout=10)
+        return out
+
+    @staticmethod
+    def bundles(text):
+        """[(address, [args as text])] per bundle: oscdump prints each message of a
+        bundle with that bundle's time stamp."""
+        out, stamp = [], None
+        for line in text.splitlines():
+            parts = line.split(" ", 3)
+            if len(parts) < 3:
+                continue
+            args = parts[3].split(" ") if len(parts) > 3 else []
+            if parts[0] != stamp:
+                out.append([])
+                stamp = parts[0]
+            out[-1].append((parts[1], [a.strip('"') for a in args]))
+        return out
+
+
+def python_osc_messages(datagrams):
+    """Every datagram parsed by python-osc, as [(address, [args])] per datagram."""
+    from pythonosc.osc_packet import OscPacket
+    out = []
+    for d in datagrams:
+        packet = OscPacket(d)
+        out.append([(m.message.address, list(m.message.params)) for m in packet.messages])
+    return out
+
+
+def require_python_osc():
+    try:
+        import pythonosc  # noqa: F401
+    except ImportError:
+        raise Skip("python-osc is not installed (tools/deps installs it into a venv)")
+
+
+# What each profile's frame bundles look like --------------------------------------
+
+def frame_bundles(profile, bundles):
+    """[(frame number or None, {joint: (x, y, z)})] for the bundles of one frame each."""
+    frames = []
+    for bundle in bundles:
+        joints, number = {}, None
+        for address, args in bundle:
+            if address == "/depthcap/frame":
+                number = int(args[0])
+            elif address == "/depthcap/joint":
+                joints[args[0]] = tuple(float(a) for a in args[2:5])
+        if joints:
+            frames.append((number, joints))
+    return frames
+
+
+def check_stream(profile, frames, sent):
+    if len(frames) != sent:
+        fail("%s: %d frame bundles received, depthcapd sent %d" % (profile, len(frames), sent))
+    numbers = [n for n, _ in frames if n is not None]
+    if numbers and numbers != list(range(numbers[0], numbers[0] + len(numbers))):
+        fail("%s: frames out of order or missing: %s" % (profile, numbers))
+    for n, joints in frames:
+        missing = [j for j in JOINTS if j not in joints]
+        if missing:
+            fail("%s: frame %s lacks joints %s" % (profile, n, missing))
+
+
+def sent_frames(stdout):
+    m = re.search(r"frames (\d+), sent (\d+), dropped (\d+)", stdout)
+    if not m:
+        fail("no --stats line in: " + stdout)
+    return int(m.group(1)), int(m.group(2)), int(m.group(3))
+
+
+# Cases -------------------------------------------------------------------------------
+
+def case_help(inputs):
+    r = run([DEPTHCAPD, "--help"])
+    for option in ["--config", "--check-config", "--set", "--camera", "--database", "--target", "--frames",
+                   "--deterministic"]:
+        if option not in r.stdout:
+            fail("--help does not mention " + option)
+    bad = subprocess.run([DEPTHCAPD, "--frames", "many"], capture_output=True, text=True, timeout=30)
+    if bad.returncode != 2 or "--frames" not in bad.stderr:
+        fail("a bad --frames: exit %d, %s" % (bad.returncode, bad.stderr))
+
+
+def case_oscdump(inputs):
+    """Every frame's joints, in order, in each profile, to three oscdump at once."""
+    dumps = {p: Oscdump() for p in PROFILES}
+    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES), "--stats"]
+    for p, d in dumps.items():
+        args += ["--target", "%s@127.0.0.1:%d" % (p, d.port)]
+    rc, out = Daemon(inputs, args).wait()
+    if rc != 0:
+        fail("depthcapd exit %d" % rc)
+    frames, sent, dropped = sent_frames(out)
+    if frames != FRAMES or dropped != 0:
+        fail("deterministic run: %d frames, %d dropped" % (frames, dropped))
+    for p, d in dumps.items():
+        check_stream(p, frame_bundles(p, Oscdump.bundles(d.stop())), sent)
+
+
+def case_python_osc(inputs):
+    require_python_osc()
+    receivers = {p: RawReceiver() for p in PROFILES}
+    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES), "--stats"]
+    for p, r in receivers.items():
+        args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
+    d = Daemon(inputs, args)
+    for r in receivers.values():
+        r.drain(quiet_s=1.0)
+    rc, out = d.wait()
+    if rc != 0:
+        fail("depthcapd exit %d" % rc)
+    _, sent, _ = sent_frames(out)
+    for p, r in receivers.items():
+        check_stream(p, frame_bundles(p, python_osc_messages(r.datagrams)), sent)
+
+
+def case_replay(inputs):
+    """The same recording twice: the same datagrams, byte for byte, in every profile."""
+    runs = []
+    for _ in range(2):
+        receivers = {p: RawReceiver() for p in PROFILES}
+        args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)]
+        for p, r in receivers.items():
+            args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
+        d = Daemon(inputs, args)
+        for r in receivers.values():
+            r.drain(quiet_s=1.0)
+        rc, _ = d.wait()
+        if rc != 0:
+            fail("depthcapd exit %d" % rc)
+        runs.append({p: r.datagrams for p, r in receivers.items()})
+    for p in PROFILES:
+        a, b = runs[0][p], runs[1][p]
+        if len(a) < FRAMES // 2:
+            fail("%s: only %d datagrams" % (p, len(a)))
+        if a != b:
+            first = next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))
+            fail("%s: the runs differ from datagram %d of %d/%d" % (p, first, len(a), len(b)))
+
+
+def wait_for(predicate, what, limit_s=TIMEOUT):
+    end = time.monotonic() + limit_s
+    while time.monotonic() < end:
+        if predicate():
+            return
+        time.sleep(0.05)
+    fail("timed out waiting for " + what)
+
+
+def case_reload(inputs):
+    """SIGHUP with a new database while streaming; then a corrupt one keeps the old."""
+    receiver = RawReceiver()
+    live = inputs.db1 + ".live"
+    shutil.copy(inputs.db1, live)
+    d = Daemon(inputs, ["--camera", URI, "--database", live, "--target", "depthcap@127.0.0.1:%d" % receiver.port])
+    try:
+        first = inputs.db_identity(inputs.db1)
+        wait_for(lambda: os.path.exists(os.path.join(inputs.run_dir, "database.identity")) and
+                 inputs.identity() == first, "the first identity")
+        receiver.drain(quiet_s=0.1, limit_s=2)
+        if not receiver.datagrams:
+            fail("no datagrams before the reload")
+        os.replace(shutil.copy(inputs.db2, live + ".tmp"), live)  # a new file, atomically
+        d.signal(signal.SIGHUP)
+        second = inputs.db_identity(inputs.db2)
+        wait_for(lambda: inputs.identity() == second, "the new identity %s" % second)
+        before = len(receiver.datagrams)
+        receiver.drain(quiet_s=0.1, limit_s=1)
+        if len(receiver.datagrams) <= before:
+            fail("the stream stopped after the reload")
+        with open(live + ".tmp", "wb") as f:
+            f.write(b"this is not an SQLite database" * 100)
+        os.replace(live + ".tmp", live)
+        d.signal(signal.SIGHUP)
+        wait_for(lambda: "database reload failed" in d.text(), "the failed reload in the log")
+        if inputs.identity() != second:
+            fail("a corrupt database changed the identity file")
+        before = len(receiver.datagrams)
+        receiver.drain(quiet_s=0.1, limit_s=1)
+        if len(receiver.datagrams) <= before:
+            fail("the stream stopped after a failed reload")
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
+def notify_socket(dir):
+    path = os.path.join(dir, "notify.sock")
+    s = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+    s.bind(path)
+    s.settimeout(0.2)
+    return s, path
+
+
+def read_notifications(sock, until, limit_s=TIMEOUT):
+    """(monotonic time, text) per datagram until until(list) or limit_s."""
+    got, end = [], time.monotonic() + limit_s
+    while time.monotonic() < end and not until(got):
+        try:
+            got.append((time.monotonic(), sock.recv(4096).decode()))
+        except socket.timeout:
+            pass
+    return got
+
+
+def case_notify(inputs):
+    """READY=1 after the camera opened, STATUS= lines, WATCHDOG=1 only while frames flow."""
+    sock, path = notify_socket(inputs.dir)
+    oni = os.path.join(inputs.dir, "vanishing.oni")
+    shutil.copy(inputs.oni, oni)
+    env = {"NOTIFY_SOCKET": path, "WATCHDOG_USEC": "1000000"}
+    d = Daemon(inputs, ["--camera", oni], env=env)
+    try:
+        got = read_notifications(sock, lambda g: any("READY=1" in t for _, t in g))
+        texts = [t for _, t in got]
+        if not any("READY=1" in t for t in texts):
+            fail("no READY=1: %s" % texts)
+        if "camera open" not in d.text():
+            fail("READY=1 came before the camera opened:\n" + d.text())
+        if not any(t.startswith("STATUS=waiting for the camera") for t in texts):
+            fail("no STATUS= before READY: %s" % texts)
+        os.remove(oni)  # the recording plays to its end (1 s); then it cannot be reopened
+        got = read_notifications(sock, lambda g: any("reconnecting" in t for _, t in g))
+        texts = [t for _, t in got]
+        if not any("WATCHDOG=1" in t for t in texts):
+            fail("no WATCHDOG=1 while frames flowed: %s" % texts)
+        # Frames have stopped: two more 1 Hz status lines, and no watchdog among or after them.
+        tail = read_notifications(sock, lambda g: sum(t.startswith("STATUS=") for _, t in g) >= 3)
+        texts = [t for _, t in tail]
+        after = texts[next(i for i, t in enumerate(texts) if t.startswith("STATUS=")) + 1:]
+        if any("WATCHDOG=1" in t for t in after):
+            fail("WATCHDOG=1 after the frames stopped: %s" % texts)
+        if not any("reconnecting" in t for t in texts if t.startswith("STATUS=")):
+            fail("STATUS= does not say the camera is reconnecting: %s" % texts)
+        d.signal(signal.SIGTERM)
+        stop = read_notifications(sock, lambda g: any("STOPPING=1" in t for _, t in g), limit_s=15)
+        if not any("STOPPING=1" in t for _, t in stop):
+            fail("no STOPPING=1 after SIGTERM")
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
+def case_camera_loss(inputs):
+    """The .oni ends: the loss reaches receivers and the log, then frames resume."""
+    receiver = RawReceiver()
+    d = Daemon(inputs, ["--camera", inputs.oni, "--target", "depthcap@127.0.0.1:%d" % receiver.port])
+    try:
+        wait_for(lambda: "camera back" in d.text(), "the camera to come back after the .oni ended")
+        if "camera lost" not in d.text():
+            fail("the loss is not logged")
+        received = len(receiver.drain(quiet_s=0.3, limit_s=3))
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("exit %d" % rc)
+        text = b"".join(receiver.datagrams)
+        if b"reconnecting" not in text:
+            fail("no status with 'reconnecting' reached the receiver (%d datagrams)" % received)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
+CASES = {
+    "help": (case_help, False),
+    "oscdump": (case_oscdump, True),
+    "python_osc": (case_python_osc, True),
+    "replay": (case_replay, True),
+    "reload": (case_reload, True),
+    "notify": (case_notify, True),
+    "camera_loss": (case_camera_loss, True),
+}
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
+        print("usage: e2e_test.py " + "|".join(CASES))
+        return 2
+    case, streams = CASES[sys.argv[1]]
+    if UNDER_EMULATOR:
+        print("SKIPPED: OpenNI2 streaming hangs under qemu-aarch64 user emulation (and the daemon's "
+              "end-to-end tests start it directly); they run natively")
+        return 77
+    inputs = Inputs() if streams else None
+    try:
+        case(inputs)
+    except Skip as e:
+        print("SKIPPED: %s" % e)
+        return 77
+    except AssertionError as e:
+        print("FAILED: %s" % e)
+        return 1
+    finally:
+        if inputs:
+            inputs.cleanup()
+    print("passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
