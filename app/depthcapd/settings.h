@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "lib/core/skeleton.h"
+
 namespace depthcap::daemon {
 
 struct TargetSettings {
@@ -16,9 +18,9 @@ struct TargetSettings {
   uint16_t port = 9000;
   int multicast_ttl = 1;
   std::string multicast_interface;  // "" = the system's choice
-  std::string units = "mm";         // as the OSC library names them
+  std::string units = "m";          // mm | m | normalised (docs/osc.md)
   bool mirror = false;
-  std::vector<std::string> joints;  // OSCeleton names; empty = all 15
+  std::vector<Joint> joints;        // joints sent; empty = all 15
 };
 
 struct ServiceSettings {
@@ -26,8 +28,8 @@ struct ServiceSettings {
   std::string camera_uri;
   bool camera_realtime = true;       // .oni files: real time (else stepped)
   bool camera_repeat = false;        // .oni files: start over at the end
-  int camera_timeout_ms = 3000;      // no frame for this long = camera lost
-  double reconnect_min_s = 1.0;      // back-off between reopen attempts, seconds
+  int camera_timeout_ms = 2000;      // no frame for this long = camera lost
+  double reconnect_min_s = 0.5;      // back-off between reopen attempts, seconds
   double reconnect_max_s = 30.0;
   // Database and runtime files.
   std::string database_path = "/var/lib/depthcap/motions.db";
@@ -37,7 +39,7 @@ struct ServiceSettings {
   size_t shortlist = 16;             // candidate motions (0 = all, no index)
   double max_cost = 0;               // no-match above this RMS feature distance per
                                      // frame (the match_cost unit); 0 = no limit
-  std::string features = "shape";    // paper | both | shape | depth
+  std::string features = "shape";    // paper | both_signs | shape | skeleton (feature_names.h)
   // Output.
   double heartbeat_hz = 1.0;         // status messages per second; 0 = none
   std::vector<TargetSettings> targets;

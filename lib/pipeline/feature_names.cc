@@ -7,11 +7,15 @@
 namespace depthcap {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, FeatureSet>, 4> kNames{{
+// The first name of each set is the one FeatureSetConfigName gives; the second
+// spelling is what the config file documents (lib/config).
+constexpr std::array<std::pair<std::string_view, FeatureSet>, 6> kNames{{
     {"paper", FeatureSet::kPaper},
     {"both", FeatureSet::kBothSigns},
     {"shape", FeatureSet::kShape},
     {"depth", FeatureSet::kSkeleton},
+    {"both_signs", FeatureSet::kBothSigns},
+    {"skeleton", FeatureSet::kSkeleton},
 }};
 
 }  // namespace
@@ -20,7 +24,7 @@ Result<FeatureSet> ParseFeatureSet(std::string_view name) {
   for (const auto& [text, set] : kNames) {
     if (text == name) return set;
   }
-  return Status::InvalidArgument("features: '" + std::string(name) + "' is none of paper, both, shape, depth");
+  return Status::InvalidArgument("features: '" + std::string(name) + "' is none of paper, both (both_signs), shape, depth (skeleton)");
 }
 
 std::string_view FeatureSetConfigName(FeatureSet set) {

@@ -10,8 +10,9 @@
 
 namespace depthcap {
 
-// "paper" -> kPaper, "both" -> kBothSigns, "shape" -> kShape, "depth" -> kSkeleton;
-// InvalidArgument naming the accepted names otherwise.
+// "paper" -> kPaper, "both" or "both_signs" -> kBothSigns, "shape" -> kShape,
+// "depth" or "skeleton" -> kSkeleton; InvalidArgument naming the accepted names
+// otherwise.
 Result<FeatureSet> ParseFeatureSet(std::string_view name);
 
 // The inverse: the config name of `set`.

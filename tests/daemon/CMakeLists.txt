@@ -9,7 +9,7 @@ depthcap_test(daemon_test
 # One at a time (OpenNI2, see cmake/Targets.cmake); 77 = skipped, with the reason.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  set(e2e_env "DEPTHCAPD=$<TARGET_FILE:depthcapd>;DEPTHCAP=$<TARGET_FILE:depthcap>")
+  set(e2e_env "DEPTHCAPD=$<TARGET_FILE:depthcapd>;DEPTHCAP=$<TARGET_FILE:depthcap>;DEPTHCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     set(e2e_env "${e2e_env};DEPTHCAP_UNDER_EMULATOR=1")
   endif()

@@ -63,7 +63,20 @@ class Inputs:
         self.run_dir = os.path.join(self.dir, "run")
         run([DEPTHCAP, "db", "enroll", self.db1, "--synthetic", "squat,high_wave"])
         run([DEPTHCAP, "db", "enroll", self.db2, "--synthetic", "squat,high_wave,punch"])
-        run([DEPTHCAP, "record", URI, self.oni, "--frames", str(FRAMES)])
+        self.record()
+
+    def record(self):
+        # Debian's OpenNI2 .oni writer/player crashes now and then when other OpenNI2
+        # processes run on the machine (cmake/Targets.cmake): a recording that died of
+        # a signal is made again, at most twice; any other failure fails the test.
+        argv = [DEPTHCAP, "record", URI, self.oni, "--frames", str(FRAMES)]
+        for attempt in range(3):
+            r = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+            if r.returncode >= 0 or attempt == 2:
+                break
+            print("note: depthcap record died of signal %d; recording again" % -r.returncode)
+        if r.returncode != 0:
+            fail("%s failed (%d): %s%s" % (" ".join(argv), r.returncode, r.stdout, r.stderr))
 
     def identity(self):
         with open(os.path.join(self.run_dir, "database.identity")) as f:
@@ -175,10 +188,19 @@ def python_osc_messages(datagrams):
 
 
 def require_python_osc():
+    """python-osc here, or this case re-run by the test virtualenv's python (tools/deps
+    makes <source>/.venv-test with it)."""
     try:
         import pythonosc  # noqa: F401
+        return
     except ImportError:
-        raise Skip("python-osc is not installed (tools/deps installs it into a venv)")
+        pass
+    venv = os.path.join(os.environ.get("DEPTHCAP_SOURCE_DIR", ""), ".venv-test", "bin", "python")
+    if os.path.exists(venv) and not os.environ.get("DEPTHCAP_E2E_IN_VENV"):
+        sys.stdout.flush()
+        os.environ["DEPTHCAP_E2E_IN_VENV"] = "1"
+        os.execv(venv, [venv] + sys.argv)
+    raise Skip("python-osc is not installed (tools/deps installs it into .venv-test)")
 
 
 # What each profile's frame bundles look like --------------------------------------
@@ -434,6 +456,12 @@ def main():
         print("usage: e2e_test.py " + "|".join(CASES))
         return 2
     case, streams = CASES[sys.argv[1]]
+    if sys.argv[1] == "python_osc" and not UNDER_EMULATOR:
+        try:
+            require_python_osc()  # before making inputs: it may re-run this script
+        except Skip as e:
+            print("SKIPPED: %s" % e)
+            return 77
     if UNDER_EMULATOR:
         print("SKIPPED: OpenNI2 streaming hangs under qemu-aarch64 user emulation (and the daemon's "
               "end-to-end tests start it directly); they run natively")

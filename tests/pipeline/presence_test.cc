@@ -39,6 +39,8 @@ TEST_CASE("feature set names of the config", "[pipeline]") {
     CHECK(*back == f);
   }
   CHECK(ParseFeatureSet("depth").value() == FeatureSet::kSkeleton);
+  CHECK(ParseFeatureSet("skeleton").value() == FeatureSet::kSkeleton);
+  CHECK(ParseFeatureSet("both_signs").value() == FeatureSet::kBothSigns);
   const Result<FeatureSet> bad = ParseFeatureSet("colour");
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.status().message().find("'colour'") != std::string::npos);
