@@ -80,6 +80,19 @@ void LivePipeline::Match(const DepthFrame& frame, const Seen& seen, PipelineOutp
   out->match_confidence = r.confidence;
 }
 
+// The user is there but was not seen in this frame: what was known of them last.
+void LivePipeline::Hold(const PipelineOutput& last, PipelineOutput* out) {
+  out->skeleton = last.skeleton;
+  out->has_skeleton = true;
+  out->held = true;
+  out->matched = last.matched;
+  out->motion_name = last.motion_name;
+  out->action = last.action;
+  out->progress = last.progress;
+  out->match_cost = last.match_cost;
+  out->match_confidence = last.match_confidence;
+}
+
 void LivePipeline::ResetMatch() {
   if (matcher_) matcher_->Reset();
   window_frames_ = 0;
@@ -104,12 +117,10 @@ PipelineOutput LivePipeline::Process(const DepthFrame& frame) {
     }
   }
   if (out.has_skeleton) {
-    last_ = out.skeleton;
+    last_ = out;
     has_last_ = true;
   } else if (out.user_present && has_last_) {
-    out.skeleton = last_;
-    out.has_skeleton = true;
-    out.held = true;
+    Hold(last_, &out);
   }
   return out;
 }

@@ -10,7 +10,7 @@
 //
 // Output skeleton: the retargeted, fused match when there is one, else the live
 // morphological skeleton; while a present user is missed for a few frames (before
-// the leave hysteresis ends) the last skeleton is repeated (`held`).
+// the leave hysteresis ends) the last skeleton and match are repeated (`held`).
 //
 // Model swap: SetModel() takes effect at the next Process(); the matcher's window is
 // reset (a window of another database's features means nothing), the user stays.
@@ -54,7 +54,7 @@ struct PipelineOutput {
   bool user_present = false;    // after the hysteresis: a user to report
   PresenceChange change = PresenceChange::kNone;  // entered / left with this frame
   bool has_skeleton = false;    // `skeleton` is valid (always when user_present)
-  bool held = false;            // skeleton repeated from an earlier frame
+  bool held = false;            // skeleton and match repeated from an earlier frame
   Skeleton skeleton;            // mm, camera frame, with confidences
   bool matched = false;
   std::string motion_name, action;  // of the matched motion
@@ -79,6 +79,7 @@ class LivePipeline {
   void Match(const DepthFrame& frame, const Seen& seen, PipelineOutput* out);
   void ApplyPendingModel();
   void ResetMatch();
+  static void Hold(const PipelineOutput& last, PipelineOutput* out);
 
   PipelineOptions options_;
   std::shared_ptr<const MatchingModel> model_, pending_;
@@ -87,7 +88,7 @@ class LivePipeline {
   size_t window_frames_ = 0;  // live frames in the matcher's window
   PresenceFilter presence_;
   bool has_last_ = false;
-  Skeleton last_;
+  PipelineOutput last_;  // the last frame with a skeleton
 };
 
 }  // namespace depthcap

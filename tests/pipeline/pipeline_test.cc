@@ -145,8 +145,13 @@ TEST_CASE("frames without a person: no user, no crash; a user leaves after the h
   for (int i = 0; i < 4; ++i) {
     const PipelineOutput out = pipeline.Process(empty);
     CHECK_FALSE(out.person_seen);
-    CHECK_FALSE(out.matched);
-    if (i < 2) CHECK(out.held);
+    if (i < 2) {
+      CHECK(out.held);  // the user is still there: their last pose and match, repeated
+      CHECK(out.has_skeleton);
+    } else {
+      CHECK_FALSE(out.matched);
+      CHECK_FALSE(out.has_skeleton);
+    }
     changes.push_back(out.change);
   }
   CHECK(changes[2] == PresenceChange::kLeft);
