@@ -24,6 +24,30 @@ FrameSourceOptions CameraOptions(const ServiceSettings& s) {
   return o;
 }
 
+// SIGHUP: the config read again (with the same command line on top), then the
+// database it names; the targets are rebuilt from it (the service keeps its own when
+// they did not change).
+ReloadFn ConfigAndDatabaseReload(const CommandLine& line) {
+  return [line]() -> ReloadResult {
+    Result<ServiceSettings> settings = LoadSettings(line);
+    if (!settings.ok()) return settings.status().WithContext("config refused");
+    DEPTHCAP_RETURN_IF_ERROR(ApplyCommandLine(line, &*settings));
+    if (settings->targets.empty()) settings->targets.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
+    Result<ModelOptions> model_options = ModelOptionsFrom(*settings);
+    if (!model_options.ok()) return model_options.status().WithContext("config refused");
+    ModelResult model = DatabaseModelLoader(settings->database_path, *model_options)();
+    if (!model.ok()) return model.status();
+    Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings->targets);
+    if (!targets.ok()) return targets.status().WithContext("config refused");
+    Reloaded r;
+    r.model = *model;
+    r.has_settings = true;
+    r.settings = std::move(*settings);
+    r.targets = std::move(*targets);
+    return r;
+  };
+}
+
 void PrintStats(const ServiceSettings& s, const ServiceFigures& f) {
   std::printf("depthcapd stats: frames %llu, sent %llu, dropped %llu, send errors %llu, reloads %llu (%llu failed)\n",
               static_cast<unsigned long long>(f.frames), static_cast<unsigned long long>(f.sent_frames),
@@ -59,6 +83,7 @@ int Run(const CommandLine& line) {
   ServiceDeps deps;
   deps.open_camera = OpenNiOpener(settings.camera_uri, CameraOptions(settings));
   deps.load_model = DatabaseModelLoader(settings.database_path, *model_options);
+  deps.reload = ConfigAndDatabaseReload(line);
   deps.targets = std::move(*targets);
   deps.manager = manager.get();
   deps.log = log;

@@ -18,6 +18,16 @@ ModelLoadFn DatabaseModelLoader(const std::string& path, const ModelOptions& opt
   };
 }
 
+ReloadFn DatabaseOnlyReload(ModelLoadFn load) {
+  return [load]() -> ReloadResult {
+    ModelResult m = load();
+    if (!m.ok()) return m.status();
+    Reloaded r;
+    r.model = *m;
+    return r;
+  };
+}
+
 ModelLoader::~ModelLoader() {
   if (thread_.joinable()) thread_.join();
 }
@@ -29,7 +39,7 @@ bool ModelLoader::Begin() {
   running_ = true;
   done_.reset();
   thread_ = std::thread([this] {
-    ModelResult r = load_();
+    ReloadResult r = reload_();
     std::lock_guard<std::mutex> done_lock(mutex_);
     done_.emplace(std::move(r));
     running_ = false;
@@ -42,9 +52,9 @@ bool ModelLoader::busy() const {
   return running_;
 }
 
-std::optional<ModelResult> ModelLoader::Poll() {
+std::optional<ReloadResult> ModelLoader::Poll() {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::optional<ModelResult> out = std::move(done_);
+  std::optional<ReloadResult> out = std::move(done_);
   done_.reset();
   return out;
 }

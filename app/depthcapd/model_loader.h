@@ -1,7 +1,8 @@
 // ModelLoader: loads a motion database and builds its MatchingModel on a thread of
 // its own, so a SIGHUP reload never stalls the frames; the pipeline thread polls for
 // the result between frames and swaps it in (or keeps the old model on failure).
-// Also the start-up load (Load(), synchronous) and the identity file.
+// A reload may also bring the re-read configuration and the targets built from it
+// (Reloaded). Also the start-up load (Load(), synchronous) and the identity file.
 //
 // Thread-safety: Begin/Poll from one thread (the pipeline's).
 #pragma once
@@ -13,6 +14,10 @@
 #include <string>
 #include <thread>
 
+#include <vector>
+
+#include "app/depthcapd/output.h"
+#include "app/depthcapd/settings.h"
 #include "lib/core/status.h"
 #include "lib/pipeline/matching_model.h"
 
@@ -25,24 +30,39 @@ using ModelLoadFn = std::function<ModelResult()>;
 // MatchingModel::Build with `options`.
 ModelLoadFn DatabaseModelLoader(const std::string& path, const ModelOptions& options);
 
+// What a reload brings: the new model, and, when the configuration was read again,
+// the new settings and the targets built from them.
+struct Reloaded {
+  std::shared_ptr<const MatchingModel> model;
+  bool has_settings = false;
+  ServiceSettings settings;
+  std::vector<std::unique_ptr<OutputTarget>> targets;
+};
+using ReloadResult = Result<Reloaded>;
+using ReloadFn = std::function<ReloadResult()>;
+
+// A reload of the database alone, through `load`.
+ReloadFn DatabaseOnlyReload(ModelLoadFn load);
+
 class ModelLoader {
  public:
-  explicit ModelLoader(ModelLoadFn load) : load_(std::move(load)) {}
+  ModelLoader(ModelLoadFn load, ReloadFn reload) : load_(std::move(load)), reload_(std::move(reload)) {}
   ~ModelLoader();  // waits for a load in progress
 
   ModelResult Load() const { return load_(); }
   // Starts a background load; false (nothing started) when one is still running.
   bool Begin();
   bool busy() const;
-  // The finished background load's result, once; nothing while running or idle.
-  std::optional<ModelResult> Poll();
+  // The finished background reload's result, once; nothing while running or idle.
+  std::optional<ReloadResult> Poll();
 
  private:
   ModelLoadFn load_;
+  ReloadFn reload_;
   std::thread thread_;
   mutable std::mutex mutex_;
   bool running_ = false;
-  std::optional<ModelResult> done_;
+  std::optional<ReloadResult> done_;
 };
 
 // Writes "<identity>\n" to DIR/database.identity atomically (creating DIR).

@@ -32,7 +32,7 @@ struct Service::Loop {
 };
 
 Service::Service(const ServiceSettings& settings, const PipelineOptions& pipeline, ServiceDeps deps)
-    : settings_(settings), pipeline_options_(pipeline), deps_(std::move(deps)), loader_(deps_.load_model) {
+    : settings_(settings), pipeline_options_(pipeline), deps_(std::move(deps)), loader_(deps_.load_model, deps_.reload ? deps_.reload : DatabaseOnlyReload(deps_.load_model)) {
   CaptureOptions c;
   c.reconnect_min_s = settings.reconnect_min_s;
   c.reconnect_max_s = settings.reconnect_max_s;
@@ -93,7 +93,7 @@ void Service::Step(Loop* loop) {
   if (reload_.exchange(false)) {
     if (loader_.Begin()) {
       deps_.manager->Reloading();
-      deps_.log(LogPriority::kNotice, "reloading the motion database " + settings_.database_path);
+      deps_.log(LogPriority::kNotice, "reloading the configuration and the motion database");
     } else {
       deps_.log(LogPriority::kWarning, "reload asked while one is running: ignored");
     }
@@ -140,15 +140,16 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
 }
 
 void Service::HandleReload(Loop* loop) {
-  std::optional<ModelResult> r = loader_.Poll();
+  std::optional<ReloadResult> r = loader_.Poll();
   if (!r) return;
   if (r->ok()) {
-    loop->model = **r;
+    ApplySettings(&r->value());
+    loop->model = (*r)->model;
     loop->pipeline->SetModel(loop->model);
     ++figures_.reloads;
     const MotionDatabase& db = loop->model->database();
     loop->note = "reloaded " + db.identity;
-    deps_.log(LogPriority::kNotice, "database reloaded: identity " + db.identity + ", " +
+    deps_.log(LogPriority::kNotice, "database reloaded: " + db.path + ", identity " + db.identity + ", " +
                                         std::to_string(db.motions.size()) + " motions");
     if (Status s = WriteIdentityFile(settings_.runtime_dir, db.identity); !s.ok()) {
       deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
@@ -161,6 +162,40 @@ void Service::HandleReload(Loop* loop) {
   }
   deps_.manager->Ready();
   deps_.manager->Status(StatusLine(*loop));
+}
+
+namespace {
+
+// The settings a reload does not apply (the camera runs on; the pipeline keeps its
+// window), by name, "" when none changed.
+std::string NeedRestart(const ServiceSettings& a, const ServiceSettings& b) {
+  std::string out;
+  auto note = [&out](bool changed, const char* name) {
+    if (changed) out += (out.empty() ? "" : ", ") + std::string(name);
+  };
+  note(a.camera_uri != b.camera_uri || a.camera_realtime != b.camera_realtime || a.camera_repeat != b.camera_repeat ||
+           a.camera_timeout_ms != b.camera_timeout_ms || a.reconnect_min_s != b.reconnect_min_s ||
+           a.reconnect_max_s != b.reconnect_max_s,
+       "camera");
+  note(a.runtime_dir != b.runtime_dir, "database.runtime_dir");
+  note(a.window != b.window || a.shortlist != b.shortlist || a.max_cost != b.max_cost, "matching");
+  return out;
+}
+
+}  // namespace
+
+void Service::ApplySettings(Reloaded* r) {
+  if (!r->has_settings) return;
+  const std::string restart = NeedRestart(settings_, r->settings);
+  if (!restart.empty()) deps_.log(LogPriority::kNotice, "config: changes to " + restart + " apply at the next start");
+  settings_.heartbeat_hz = r->settings.heartbeat_hz;
+  settings_.database_path = r->settings.database_path;
+  settings_.features = r->settings.features;
+  if (!r->targets.empty() && r->settings.targets != settings_.targets) {
+    deps_.targets = std::move(r->targets);  // the old sockets close here
+    settings_.targets = r->settings.targets;
+    deps_.log(LogPriority::kNotice, "config: now sending to " + std::to_string(deps_.targets.size()) + " targets");
+  }
 }
 
 void Service::HandleFrame(Loop* loop, CapturedFrame item) {

@@ -10,10 +10,13 @@
 //           every camera state change; the camera lost/back is also logged.
 //   watchdog: WATCHDOG=1 only while frames flow (a frame within the last half
 //           watchdog period), at a quarter of the period.
-//   reload: RequestReload() (SIGHUP) loads the database again in the background;
-//           on success the model is swapped between two frames and the identity
-//           file rewritten; on failure the old model and identity stay, and the
-//           error is logged and shown in STATUS=.
+//   reload: RequestReload() (SIGHUP) runs deps.reload in the background (the
+//           daemon's reads the config again, then the database it names); on
+//           success the model (and, with a re-read config, the targets and the
+//           heartbeat rate) are swapped between two frames and the identity file
+//           rewritten; settings that need a restart are named in the log; on
+//           failure everything stays as it was, and the error is logged and shown
+//           in STATUS=.
 //   stop:   RequestStop() (SIGTERM/SIGINT) or max_frames: STOPPING=1, capture
 //           stopped and joined (bounded by the camera time-out), exit 0.
 //
@@ -39,7 +42,8 @@ namespace depthcap::daemon {
 
 struct ServiceDeps {
   SourceOpener open_camera;
-  ModelLoadFn load_model;
+  ModelLoadFn load_model;             // at start
+  ReloadFn reload;                    // on SIGHUP; empty: load_model again
   std::vector<std::unique_ptr<OutputTarget>> targets;
   ServiceManager* manager = nullptr;  // not owned; REQUIRES non-null
   LogFn log;                          // REQUIRES non-null
@@ -77,6 +81,7 @@ class Service {
   void HandleCamera(Loop* loop);
   void CameraChanged(Loop* loop, const CaptureStatus& status);
   void HandleReload(Loop* loop);
+  void ApplySettings(Reloaded* reloaded);
   void Heartbeat(Loop* loop, bool by_frame);
   void FeedWatchdog(Loop* loop);
   void SendToTargets(const PipelineOutput& out);

@@ -21,6 +21,7 @@ struct TargetSettings {
   std::string units = "m";          // mm | m | normalised (docs/osc.md)
   bool mirror = false;
   std::vector<Joint> joints;        // joints sent; empty = all 15
+  friend bool operator==(const TargetSettings&, const TargetSettings&) = default;
 };
 
 struct ServiceSettings {

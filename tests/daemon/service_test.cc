@@ -54,10 +54,10 @@ class RecordingManager : public ServiceManager {
 
 class RecordingTarget : public OutputTarget {
  public:
-  explicit RecordingTarget(Events* e) : e_(e) {}
+  explicit RecordingTarget(Events* e, std::string tag = "") : e_(e), tag_(std::move(tag)) {}
   std::string name() const override { return "recorder"; }
   depthcap::Status SendFrame(const PipelineOutput& f) override {
-    e_->Add("FRAME " + std::to_string(f.frame_number));
+    e_->Add(tag_ + "FRAME " + std::to_string(f.frame_number));
     return depthcap::Status::Ok();
   }
   depthcap::Status SendEvent(int, PresenceChange c) override {
@@ -71,6 +71,7 @@ class RecordingTarget : public OutputTarget {
 
  private:
   Events* e_;
+  std::string tag_;
 };
 
 std::string TempDir() {
@@ -257,4 +258,45 @@ TEST_CASE("receivers hear of a lost camera at once, and frames resume after the 
   REQUIRE(lost < e.size());
   CHECK(IndexOf(e, "OSCSTATUS streaming", lost) < e.size());
   CHECK(fx.events.Count("LOG camera back") >= 1);
+}
+
+TEST_CASE("a reload with a re-read config swaps the targets when they changed", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 100000000;
+  auto service_deps_reload = [&fx](int port) {
+    return [&fx, port]() -> ReloadResult {
+      Reloaded r;
+      MotionDatabase db;
+      db.identity = "identity-config";
+      r.model = MatchingModel::Build(std::move(db), ModelOptions{});
+      r.has_settings = true;
+      r.settings = fx.settings;
+      TargetSettings t;
+      t.port = static_cast<uint16_t>(port);
+      r.settings.targets = {t};
+      r.settings.window = 3;  // needs a restart: named in the log
+      r.targets.push_back(std::make_unique<RecordingTarget>(&fx.events, "NEW "));
+      return r;
+    };
+  };
+  ServiceDeps deps;
+  deps.open_camera = testing::FakeOpener(fx.camera);
+  deps.load_model = CountingLoader(fx.loads, fx.fail);
+  deps.reload = service_deps_reload(9100);
+  deps.targets.push_back(std::make_unique<RecordingTarget>(&fx.events));
+  deps.manager = fx.manager.get();
+  deps.log = [&fx](LogPriority, const std::string& text) { fx.events.Add("LOG " + text); };
+  Service service(fx.settings, PipelineOptions{}, std::move(deps));
+  std::thread run([&] { service.Run(); });
+  for (int guard = 0; fx.events.Count("FRAME") < 3 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
+  service.RequestReload();
+  for (int guard = 0; fx.events.Count("NEW FRAME") < 3 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
+  service.RequestStop();
+  run.join();
+  CHECK(fx.events.Count("NEW FRAME") >= 3);
+  const std::vector<std::string> e = fx.events.Copy();
+  const size_t first_new = IndexOf(e, "NEW FRAME");
+  CHECK(IndexOf(e, "FRAME", first_new) == e.size());  // the old target got nothing after
+  CHECK(fx.events.Count("LOG config: changes to matching apply at the next start") == 1);
+  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-config");
 }
