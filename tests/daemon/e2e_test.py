@@ -25,6 +25,9 @@ DEPTHCAP = os.environ["DEPTHCAP"]
 UNDER_EMULATOR = os.environ.get("DEPTHCAP_UNDER_EMULATOR") == "1"
 FRAMES = 30
 URI = "depthcap-virtual://synthetic?motion=squat&distance=3000"
+# Recorded at 10 fps: on a loaded machine the recorder, stopping, may catch frames of
+# a 30 fps camera beyond the count ("holds 33 frames, the camera delivered 30").
+RECORD_URI = URI + "&fps=10"
 JOINTS = ["head", "neck", "torso", "l_shoulder", "l_elbow", "l_hand", "r_shoulder", "r_elbow", "r_hand",
           "l_hip", "l_knee", "l_foot", "r_hip", "r_knee", "r_foot"]
 PROFILES = ["depthcap", "osceleton", "touchdesigner"]
@@ -67,14 +70,14 @@ class Inputs:
 
     def record(self):
         # Debian's OpenNI2 .oni writer/player crashes now and then when other OpenNI2
-        # processes run on the machine (cmake/Targets.cmake): a recording that died of
-        # a signal is made again, at most twice; any other failure fails the test.
-        argv = [DEPTHCAP, "record", URI, self.oni, "--frames", str(FRAMES)]
+        # processes run on the machine (cmake/Targets.cmake), and a loaded machine can
+        # make the recorder overshoot: a failed recording is made again, at most twice.
+        argv = [DEPTHCAP, "record", RECORD_URI, self.oni, "--frames", str(FRAMES)]
         for attempt in range(3):
             r = subprocess.run(argv, capture_output=True, text=True, timeout=300)
-            if r.returncode >= 0 or attempt == 2:
+            if r.returncode == 0 or attempt == 2:
                 break
-            print("note: depthcap record died of signal %d; recording again" % -r.returncode)
+            print("note: depthcap record failed (%d: %s); recording again" % (r.returncode, r.stderr.strip()))
         if r.returncode != 0:
             fail("%s failed (%d): %s%s" % (" ".join(argv), r.returncode, r.stdout, r.stderr))
 
@@ -394,7 +397,7 @@ def case_notify(inputs):
             fail("READY=1 came before the camera opened:\n" + d.text())
         if not any(t.startswith("STATUS=waiting for the camera") for t in texts):
             fail("no STATUS= before READY: %s" % texts)
-        os.remove(oni)  # the recording plays to its end (1 s); then it cannot be reopened
+        os.remove(oni)  # the recording plays to its end (3 s); then it cannot be reopened
         got = read_notifications(sock, lambda g: any("reconnecting" in t for _, t in g))
         texts = [t for _, t in got]
         if not any("WATCHDOG=1" in t for t in texts):
