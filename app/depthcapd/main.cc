@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/utility.hpp>
+
 #include "app/depthcapd/openni_source.h"
 #include "app/depthcapd/options.h"
 #include "app/depthcapd/pipeline_settings.h"
@@ -107,6 +109,9 @@ int Run(const CommandLine& line) {
 
 int main(int argc, char** argv) {
   using depthcap::daemon::CommandLine;
+  // The per-frame stages run on the pipeline thread alone (as in depthcap): OpenCV's
+  // worker pool adds nothing at these image sizes and would compete with capture.
+  cv::setNumThreads(0);
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
     depthcap::Result<CommandLine> line = depthcap::daemon::ParseCommandLine(args);

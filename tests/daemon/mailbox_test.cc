@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "app/depthcapd/mailbox.h"
+#include "tests/daemon/emulator.h"
 
 using namespace depthcap;
 using namespace depthcap::daemon;
@@ -33,6 +34,7 @@ TEST_CASE("the newest frame replaces an unconsumed one and the drop is counted",
 }
 
 TEST_CASE("in deterministic mode the producer waits for the consumer: nothing is dropped", "[daemon][mailbox]") {
+  testing::SkipTimedWaitsUnderQemu();
   FrameMailbox box;
   constexpr uint64_t kFrames = 200;
   std::thread producer([&] {
@@ -49,6 +51,7 @@ TEST_CASE("in deterministic mode the producer waits for the consumer: nothing is
 }
 
 TEST_CASE("closing wakes a waiting producer and consumer", "[daemon][mailbox]") {
+  testing::SkipTimedWaitsUnderQemu();
   FrameMailbox box;
   REQUIRE(box.PutWaiting(Numbered(1)));
   bool put = true;
@@ -62,6 +65,7 @@ TEST_CASE("closing wakes a waiting producer and consumer", "[daemon][mailbox]") 
 }
 
 TEST_CASE("a poke ends a wait without a frame", "[daemon][mailbox]") {
+  testing::SkipTimedWaitsUnderQemu();
   FrameMailbox box;
   std::thread poker([&] { box.Poke(); });
   poker.join();
