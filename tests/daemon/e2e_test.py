@@ -18,6 +18,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 DEPTHCAPD = os.environ["DEPTHCAPD"]
@@ -94,10 +95,10 @@ class Inputs:
 
 
 class Daemon:
-    def __init__(self, inputs, args, env=None):
+    def __init__(self, inputs, args, env=None, shortcuts=True):
         self.log_path = os.path.join(inputs.dir, "depthcapd-%d.log" % time.monotonic_ns())
         self.log = open(self.log_path, "w")
-        argv = [DEPTHCAPD, "--database", inputs.db1, "--runtime-dir", inputs.run_dir] + args
+        argv = [DEPTHCAPD] + (["--database", inputs.db1, "--runtime-dir", inputs.run_dir] if shortcuts else []) + args
         full_env = dict(os.environ)
         full_env.update(env or {})
         self.proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=self.log, text=True, env=full_env)
@@ -155,13 +156,26 @@ class Oscdump:
         self.port = free_port()
         self.proc = subprocess.Popen(["oscdump", "-L", str(self.port)], stdout=subprocess.PIPE,
                                      stderr=subprocess.DEVNULL, text=True)
+        self.lines = []
+        self.last = time.monotonic()
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
         time.sleep(0.3)  # bound before the daemon sends
 
-    def stop(self, settle_s=0.5):
-        time.sleep(settle_s)
+    def _read(self):
+        for line in self.proc.stdout:
+            self.lines.append(line)
+            self.last = time.monotonic()
+
+    def stop(self, quiet_s=1.0):
+        """Its output once it printed nothing for quiet_s (it may lag behind a burst)."""
+        end = time.monotonic() + TIMEOUT
+        while time.monotonic() < end and time.monotonic() - self.last < quiet_s:
+            time.sleep(0.05)
         self.proc.terminate()
-        out, _ = self.proc.communicate(timeout=10)
-        return out
+        self.proc.wait(timeout=10)
+        self.reader.join(timeout=10)
+        return "".join(self.lines)
 
     @staticmethod
     def bundles(text):
@@ -206,33 +220,83 @@ def require_python_osc():
     raise Skip("python-osc is not installed (tools/deps installs it into .venv-test)")
 
 
-# What each profile's frame bundles look like --------------------------------------
+# What each profile's frame bundles look like (docs/osc.md) -----------------------
+
+TD_NAMES = {"head": "head", "neck": "neck", "torso": "torso", "shoulder_l": "l_shoulder", "elbow_l": "l_elbow",
+            "hand_l": "l_hand", "shoulder_r": "r_shoulder", "elbow_r": "r_elbow", "hand_r": "r_hand",
+            "hip_l": "l_hip", "knee_l": "l_knee", "foot_l": "l_foot", "hip_r": "r_hip", "knee_r": "r_knee",
+            "foot_r": "r_foot"}
+DEPTHCAP_JOINT = re.compile(r"^/depthcap/user/1/joint/([a-z_]+)$")
+TD_CHANNEL = re.compile(r"^/p1/([a-z_]+):t([xyz])$")
+
+
+def bundle_frame(profile, bundle):
+    """(frame number, {joint: [x, y, z, confidence or None]}) of one bundle; number None
+    when the bundle is no frame (an event, the heartbeat)."""
+    number, joints = None, {}
+    for address, args in bundle:
+        if profile == "depthcap":
+            if address == "/depthcap/user/1/frame":
+                number = int(args[0])
+            m = DEPTHCAP_JOINT.match(address)
+            if m:
+                joints[m.group(1)] = [float(a) for a in args[0:4]]
+        elif profile == "osceleton":
+            if address == "/depthcap/frame":
+                number = int(args[1])
+            elif address == "/joint":
+                joints[args[0]] = [float(a) for a in args[2:5]] + [None]
+        else:
+            if address == "/p1/frame":
+                number = int(args[0])
+            m = TD_CHANNEL.match(address)
+            if m:
+                joint = joints.setdefault(TD_NAMES[m.group(1)], [None, None, None, None])
+                joint["xyz".index(m.group(2))] = float(args[0])
+    return number, joints
+
 
 def frame_bundles(profile, bundles):
-    """[(frame number or None, {joint: (x, y, z)})] for the bundles of one frame each."""
+    """[(frame number, {joint: [x, y, z, confidence]})], the parts of a split frame merged."""
     frames = []
     for bundle in bundles:
-        joints, number = {}, None
-        for address, args in bundle:
-            if address == "/depthcap/frame":
-                number = int(args[0])
-            elif address == "/depthcap/joint":
-                joints[args[0]] = tuple(float(a) for a in args[2:5])
-        if joints:
+        number, joints = bundle_frame(profile, bundle)
+        if number is None:
+            continue
+        if frames and frames[-1][0] == number:
+            frames[-1][1].update(joints)
+        else:
             frames.append((number, joints))
     return frames
 
 
-def check_stream(profile, frames, sent):
+def check_stream(profile, frames, sent, reference=None):
+    """Every frame once, in order, with its joints; `reference` (the depthcap profile's
+    frames of the same run, same units) gives the positions and which joints OSCeleton
+    sends (confidence >= 0.5)."""
     if len(frames) != sent:
-        fail("%s: %d frame bundles received, depthcapd sent %d" % (profile, len(frames), sent))
-    numbers = [n for n, _ in frames if n is not None]
-    if numbers and numbers != list(range(numbers[0], numbers[0] + len(numbers))):
+        fail("%s: %d frames received, depthcapd sent %d" % (profile, len(frames), sent))
+    numbers = [n for n, _ in frames]
+    if numbers != list(range(numbers[0], numbers[0] + len(numbers))):
         fail("%s: frames out of order or missing: %s" % (profile, numbers))
-    for n, joints in frames:
-        missing = [j for j in JOINTS if j not in joints]
-        if missing:
-            fail("%s: frame %s lacks joints %s" % (profile, n, missing))
+    for i, (n, joints) in enumerate(frames):
+        expected = JOINTS
+        if reference is not None and profile == "osceleton":
+            expected = [j for j in JOINTS if reference[i][1][j][3] >= 0.5]
+        if sorted(joints) != sorted(expected):
+            fail("%s: frame %d has joints %s, expected %s" % (profile, n, sorted(joints), sorted(expected)))
+        if reference is None:
+            continue
+        for j in expected:
+            if any(abs(a - b) > 2e-5 for a, b in zip(joints[j][:3], reference[i][1][j][:3])):
+                fail("%s: frame %d %s at %s, the depthcap profile says %s" % (profile, n, j, joints[j], reference[i][1][j]))
+
+
+def check_profiles(streams, sent):
+    """streams: {profile: frames} of one run; the depthcap profile is the reference."""
+    check_stream("depthcap", streams["depthcap"], sent)
+    for p in PROFILES[1:]:
+        check_stream(p, streams[p], sent, reference=streams["depthcap"])
 
 
 def sent_frames(stdout):
@@ -267,8 +331,7 @@ def case_oscdump(inputs):
     frames, sent, dropped = sent_frames(out)
     if frames != FRAMES or dropped != 0:
         fail("deterministic run: %d frames, %d dropped" % (frames, dropped))
-    for p, d in dumps.items():
-        check_stream(p, frame_bundles(p, Oscdump.bundles(d.stop())), sent)
+    check_profiles({p: frame_bundles(p, Oscdump.bundles(d.stop())) for p, d in dumps.items()}, sent)
 
 
 def case_python_osc(inputs):
@@ -284,8 +347,7 @@ def case_python_osc(inputs):
     if rc != 0:
         fail("depthcapd exit %d" % rc)
     _, sent, _ = sent_frames(out)
-    for p, r in receivers.items():
-        check_stream(p, frame_bundles(p, python_osc_messages(r.datagrams)), sent)
+    check_profiles({p: frame_bundles(p, python_osc_messages(r.datagrams)) for p, r in receivers.items()}, sent)
 
 
 def case_replay(inputs):
@@ -443,7 +505,122 @@ def case_camera_loss(inputs):
             d.proc.kill()
 
 
+CONFIG = """# written by tests/daemon/e2e_test.py
+[camera]
+uri = "%(oni)s"
+realtime = false
+
+[database]
+path = "%(db)s"
+runtime_dir = "%(run)s"
+
+[[target]]
+name = "studio"
+profile = "depthcap"
+port = %(port1)d
+units = "mm"
+
+[[target]]
+name = "patch"
+profile = "osceleton"
+port = %(port2)d
+"""
+
+
+def case_check_config(inputs):
+    """--check-config: every problem with its line; exit 1; a good file: exit 0."""
+    good = os.path.join(inputs.dir, "good.toml")
+    with open(good, "w") as f:
+        f.write(CONFIG % {"oni": inputs.oni, "db": inputs.db1, "run": inputs.run_dir, "port1": 9000, "port2": 7110})
+    r = subprocess.run([DEPTHCAPD, "--check-config", good], capture_output=True, text=True, timeout=30)
+    if r.returncode != 0:
+        fail("a good config: exit %d: %s%s" % (r.returncode, r.stdout, r.stderr))
+    bad = os.path.join(inputs.dir, "bad.toml")
+    with open(bad, "w") as f:
+        f.write("[camera]\nuri = \"depthcap-virtual://synthetic\"\n\n[[target]]\nprot = 9000\n\n"
+                "[matching]\nwindow = 0\n")
+    r = subprocess.run([DEPTHCAPD, "--check-config", bad], capture_output=True, text=True, timeout=30)
+    if r.returncode != 1:
+        fail("a bad config: exit %d" % r.returncode)
+    for needle in ["bad.toml:5:", "'prot'", "bad.toml:8:", "window"]:
+        if needle not in r.stderr:
+            fail("--check-config output lacks %r:\n%s" % (needle, r.stderr))
+    r = subprocess.run([DEPTHCAPD, "--config", bad], capture_output=True, text=True, timeout=30)
+    if r.returncode != 1 or "bad.toml:5:" not in r.stderr:
+        fail("depthcapd --config BAD: exit %d, %s" % (r.returncode, r.stderr))
+
+
+def case_config(inputs):
+    """The camera, database, runtime folder and targets from a TOML file, one target
+    moved by --set: each target gets the stream in its own profile and units."""
+    studio, patch, unused = RawReceiver(), RawReceiver(), RawReceiver()
+    path = os.path.join(inputs.dir, "depthcap.toml")
+    with open(path, "w") as f:
+        f.write(CONFIG % {"oni": inputs.oni, "db": inputs.db1, "run": inputs.run_dir, "port1": unused.port,
+                          "port2": patch.port})
+    d = Daemon(inputs, ["--config", path, "--set", "target.studio.port=%d" % studio.port, "--deterministic",
+                        "--frames", str(FRAMES), "--stats"], shortcuts=False)
+    for r in (studio, patch, unused):
+        r.drain(quiet_s=1.0)
+    rc, out = d.wait()
+    if rc != 0:
+        fail("depthcapd exit %d:\n%s" % (rc, d.text()))
+    if unused.datagrams:
+        fail("the overridden port still got %d datagrams" % len(unused.datagrams))
+    require_python_osc()
+    _, sent, _ = sent_frames(out)
+    mm = frame_bundles("depthcap", python_osc_messages(studio.datagrams))
+    check_stream("depthcap", mm, sent)
+    check_stream("osceleton", frame_bundles("osceleton", python_osc_messages(patch.datagrams)), sent)
+    head = mm[0][1]["head"]
+    if not 500 < abs(head[2]) < 10000:
+        fail("units = \"mm\": the head's depth is %s" % head[2])
+    if inputs.identity() != inputs.db_identity(inputs.db1):
+        fail("the identity file is not where the config says")
+
+
+def case_config_reload(inputs):
+    """SIGHUP reads the config again: a new database.path is loaded; a config with an
+    error is refused and everything stays, the stream too."""
+    receiver = RawReceiver()
+    path = os.path.join(inputs.dir, "depthcap.toml")
+
+    def write(db, extra=""):
+        with open(path + ".tmp", "w") as f:
+            f.write((CONFIG % {"oni": URI, "db": db, "run": inputs.run_dir, "port1": receiver.port,
+                               "port2": free_port()}).replace("realtime = false\n", "") + extra)
+        os.replace(path + ".tmp", path)
+
+    write(inputs.db1)
+    d = Daemon(inputs, ["--config", path], shortcuts=False)
+    try:
+        first, second = inputs.db_identity(inputs.db1), inputs.db_identity(inputs.db2)
+        wait_for(lambda: os.path.exists(os.path.join(inputs.run_dir, "database.identity")) and
+                 inputs.identity() == first, "the first identity")
+        write(inputs.db2)
+        d.signal(signal.SIGHUP)
+        wait_for(lambda: inputs.identity() == second, "the identity of the database the new config names")
+        write(inputs.db1, "\n[matching]\nwindow = 0\n")
+        d.signal(signal.SIGHUP)
+        wait_for(lambda: "config refused" in d.text(), "the refused config in the log")
+        if "window" not in d.text() or inputs.identity() != second:
+            fail("a refused config: identity %s, log:\n%s" % (inputs.identity(), d.text()))
+        before = len(receiver.drain(quiet_s=0.1, limit_s=0.5))
+        if len(receiver.drain(quiet_s=0.1, limit_s=1)) <= before:
+            fail("the stream stopped after a refused config")
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
 CASES = {
+    "check_config": (case_check_config, True),
+    "config_reload": (case_config_reload, True),
+    "config": (case_config, True),
     "help": (case_help, False),
     "oscdump": (case_oscdump, True),
     "python_osc": (case_python_osc, True),
@@ -459,7 +636,7 @@ def main():
         print("usage: e2e_test.py " + "|".join(CASES))
         return 2
     case, streams = CASES[sys.argv[1]]
-    if sys.argv[1] == "python_osc" and not UNDER_EMULATOR:
+    if sys.argv[1] in ("python_osc", "config") and not UNDER_EMULATOR:
         try:
             require_python_osc()  # before making inputs: it may re-run this script
         except Skip as e:

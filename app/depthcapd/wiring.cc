@@ -1,0 +1,216 @@
+// The daemon's wiring: the config (lib/config), OSC encoding (lib/osc) over UDP
+// (platform/net), systemd's notify protocol, journald logging and signals
+// (platform/systemd).
+#include "app/depthcapd/wiring.h"
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "lib/config/daemon_config.h"
+#include "lib/osc/messages.h"
+#include "platform/net/udp_sender.h"
+#include "platform/systemd/log.h"
+#include "platform/systemd/notify.h"
+#include "platform/systemd/signals.h"
+
+namespace depthcap::daemon {
+namespace {
+
+TargetSettings TargetFrom(const TargetConfig& t) {
+  TargetSettings s;
+  s.name = t.name;
+  s.profile = t.profile;
+  s.host = t.host;
+  s.port = t.port;
+  s.multicast_ttl = t.multicast_ttl;
+  s.multicast_interface = t.multicast_interface;
+  s.units = t.units;
+  s.mirror = t.mirror;
+  s.joints = t.joints;
+  return s;
+}
+
+ServiceSettings SettingsFrom(const DaemonConfig& c) {
+  ServiceSettings s;
+  s.camera_uri = c.camera_uri;
+  s.camera_realtime = c.camera_realtime;
+  s.camera_repeat = c.camera_repeat;
+  s.camera_timeout_ms = c.camera_timeout_ms;
+  s.reconnect_min_s = c.reconnect_min_s;
+  s.reconnect_max_s = c.reconnect_max_s;
+  s.database_path = c.database_path;
+  s.runtime_dir = c.runtime_dir;
+  s.window = static_cast<size_t>(c.window);
+  s.shortlist = static_cast<size_t>(c.shortlist);
+  s.max_cost = c.max_cost;
+  s.features = c.features;
+  s.heartbeat_hz = c.heartbeat_hz;
+  for (const TargetConfig& t : c.targets) s.targets.push_back(TargetFrom(t));
+  s.log_level = c.log_level;
+  return s;
+}
+
+osc::UserFrame UserOf(const PipelineOutput& f) {
+  osc::UserFrame u;
+  u.user_id = kUserId;
+  u.skeleton = f.skeleton;
+  u.matched = f.matched;
+  u.motion_name = f.motion_name;
+  u.action = f.action;
+  u.progress = f.progress;
+  u.match_cost = f.match_cost;
+  u.match_confidence = f.match_confidence;
+  return u;
+}
+
+class OscTarget : public OutputTarget {
+ public:
+  OscTarget(std::string name, const osc::TargetFormat& format, UdpSender sender)
+      : name_(std::move(name)), encoder_(format), sender_(std::move(sender)) {}
+  std::string name() const override { return name_; }
+  Status SendFrame(const PipelineOutput& f) override {
+    osc::FrameMessage m;
+    m.frame_number = f.frame_number;
+    m.capture_time_us = f.capture_time_us;
+    m.users.push_back(UserOf(f));
+    return SendAll(encoder_.EncodeFrame(m));
+  }
+  Status SendEvent(int user_id, PresenceChange c) override {
+    return SendAll(encoder_.EncodeEvent(user_id, c == PresenceChange::kEntered ? osc::UserEvent::kEnter
+                                                                                : osc::UserEvent::kLeave));
+  }
+  Status SendStatus(const StatusReport& r) override {
+    osc::StatusMessage s;
+    s.fps = r.fps;
+    s.camera_state = r.camera_state;
+    s.database_identity = r.database_identity;
+    s.frames = r.frames;
+    s.dropped_frames = r.dropped_frames;
+    s.uptime_s = r.uptime_s;
+    return SendAll(encoder_.EncodeStatus(s));
+  }
+
+ private:
+  Status SendAll(const std::vector<osc::Datagram>& datagrams) {
+    Status first;
+    for (const osc::Datagram& d : datagrams) {
+      Status s = sender_.Send(d);
+      if (!s.ok() && first.ok()) first = s;
+    }
+    return first;
+  }
+  std::string name_;
+  osc::Encoder encoder_;
+  UdpSender sender_;
+};
+
+class NotifyManager : public ServiceManager {
+ public:
+  void Ready() override { (void)notifier_.Ready(); }
+  void Status(const std::string& text) override { (void)notifier_.Status(text); }
+  void Watchdog() override { (void)notifier_.Watchdog(); }
+  void Stopping() override { (void)notifier_.Stopping(); }
+  void Reloading() override { (void)notifier_.Reloading(); }
+  std::chrono::microseconds WatchdogInterval() const override { return Notifier::WatchdogInterval(); }
+
+ private:
+  Notifier notifier_;
+};
+
+}  // namespace
+
+Result<ServiceSettings> LoadSettings(const CommandLine& line) {
+  DaemonConfig config;
+  std::error_code ec;
+  if (line.config_given || std::filesystem::exists(line.config_path, ec)) {
+    std::vector<ConfigDiagnostic> diagnostics;
+    Result<DaemonConfig> loaded = LoadDaemonConfig(line.config_path, &diagnostics);
+    if (!loaded.ok()) return loaded.status();  // its message holds every diagnostic
+    config = std::move(*loaded);
+  }
+  for (const std::string& o : line.overrides) DEPTHCAP_RETURN_IF_ERROR(ApplyOverride(&config, o));
+  return SettingsFrom(config);
+}
+
+int CheckConfig(const std::string& path) {
+  std::vector<ConfigDiagnostic> diagnostics;
+  Result<DaemonConfig> config = LoadDaemonConfig(path, &diagnostics);
+  for (const ConfigDiagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", FormatDiagnostic(d).c_str());
+  if (!config.ok()) {
+    if (diagnostics.empty()) std::fprintf(stderr, "%s\n", config.status().ToString().c_str());
+    return 1;
+  }
+  std::printf("%s: ok (%zu target%s)\n", path.c_str(), config->targets.size(), config->targets.size() == 1 ? "" : "s");
+  return 0;
+}
+
+Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetSettings>& targets) {
+  std::vector<std::unique_ptr<OutputTarget>> out;
+  for (const TargetSettings& t : targets) {
+    Result<osc::Profile> profile = osc::ParseProfile(t.profile);
+    if (!profile.ok()) return profile.status().WithContext("target " + t.name);
+    Result<osc::Units> units = osc::ParseUnits(t.units);
+    if (!units.ok()) return units.status().WithContext("target " + t.name);
+    osc::TargetFormat format;
+    format.profile = *profile;
+    format.units = *units;
+    format.mirror = t.mirror;
+    format.joints = t.joints;
+    UdpOptions options;
+    options.multicast_ttl = t.multicast_ttl;
+    options.multicast_interface = t.multicast_interface;
+    Result<UdpSender> sender = UdpSender::Open(t.host, t.port, options);
+    if (!sender.ok()) return sender.status().WithContext("target " + t.name);
+    out.push_back(std::make_unique<OscTarget>(t.name, format, std::move(*sender)));
+  }
+  return out;
+}
+
+std::unique_ptr<ServiceManager> MakeServiceManager() { return std::make_unique<NotifyManager>(); }
+
+LogFn MakeLogger(const std::string& level) {
+  auto logger = std::make_shared<Logger>("depthcapd");
+  LogLevel l = LogLevel::kInfo;
+  if (LogLevelFromName(level, &l)) logger->SetLevel(l);
+  return [logger](LogPriority p, const std::string& text) { logger->Log(static_cast<LogLevel>(p), text); };
+}
+
+struct SignalWatcher::Impl {
+  std::unique_ptr<SignalSet> set;
+  std::atomic<bool> done{false};
+  std::thread thread;
+};
+
+SignalWatcher::SignalWatcher() : impl_(std::make_unique<Impl>()) {
+  IgnoreBrokenPipe();
+  Result<std::unique_ptr<SignalSet>> set = SignalSet::Create();
+  if (set.ok()) {
+    impl_->set = std::move(*set);
+  } else {
+    std::fprintf(stderr, "depthcapd: signals: %s\n", set.status().ToString().c_str());
+  }
+}
+
+SignalWatcher::~SignalWatcher() {
+  impl_->done = true;
+  if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+void SignalWatcher::Watch(std::function<void()> on_stop, std::function<void()> on_reload) {
+  if (!impl_->set) return;
+  impl_->thread = std::thread([impl = impl_.get(), on_stop, on_reload] {
+    while (!impl->done) {
+      const std::optional<int> signo = impl->set->Wait(200);
+      if (!signo) continue;
+      if (*signo == SIGHUP) {
+        on_reload();
+      } else {
+        on_stop();
+      }
+    }
+  });
+}
+
+}  // namespace depthcap::daemon
