@@ -147,7 +147,7 @@ size_t IndexOf(const std::vector<std::string>& list, const std::string& prefix, 
 
 }  // namespace
 
-TEST_CASE("READY after the camera opened; every frame sent in order; stop after --frames", "[daemon][service]") {
+TEST_CASE("READY after the camera opened, every frame sent in order, a stop after --frames", "[daemon][service]") {
   testing::SkipTimedWaitsUnderQemu();
   Fixture fx;
   fx.camera->frames_per_open = 20;
@@ -222,7 +222,7 @@ TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the 
   CHECK(service->figures().reload_failures == 1);
 }
 
-TEST_CASE("WATCHDOG=1 only while frames flow; the lost camera shows in STATUS=", "[daemon][service]") {
+TEST_CASE("WATCHDOG=1 only while frames flow, and the lost camera shows in STATUS=", "[daemon][service]") {
   testing::SkipTimedWaitsUnderQemu();
   Fixture fx(200ms);
   fx.camera->frames_per_open = 60;  // 60 frames, each as soon as the pipeline is free

@@ -133,7 +133,7 @@ TEST_CASE("an empty database never matches and the live skeleton is reported", "
   }
 }
 
-TEST_CASE("frames without a person: no user, no crash; a user leaves after the hysteresis", "[pipeline]") {
+TEST_CASE("frames without a person: no user and no crash, and a user leaves after the hysteresis", "[pipeline]") {
   const auto model = MatchingModel::Build(Database(), Options());
   PipelineOptions options;
   options.leave_frames = 3;
