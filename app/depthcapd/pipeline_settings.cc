@@ -21,6 +21,8 @@ Result<ModelOptions> ModelOptionsFrom(const ServiceSettings& s) {
   Result<FeatureSet> set = ParseFeatureSet(s.features);
   if (!set.ok()) return set.status();
   ModelOptions m;
+  // kBody with the weights chosen for it on MSR Action3D (lib/match/features.h).
+  m.features = *set == FeatureSet::kBody ? MatchingFeatureSpec() : FeatureSpec{};
   m.features.set = *set;
   return m;
 }

@@ -9,11 +9,12 @@ namespace {
 
 // The first name of each set is the one FeatureSetConfigName gives; the second
 // spelling is what the config file documents (lib/config).
-constexpr std::array<std::pair<std::string_view, FeatureSet>, 6> kNames{{
+constexpr std::array<std::pair<std::string_view, FeatureSet>, 7> kNames{{
     {"paper", FeatureSet::kPaper},
     {"both", FeatureSet::kBothSigns},
     {"shape", FeatureSet::kShape},
     {"depth", FeatureSet::kSkeleton},
+    {"body", FeatureSet::kBody},
     {"both_signs", FeatureSet::kBothSigns},
     {"skeleton", FeatureSet::kSkeleton},
 }};
@@ -24,7 +25,7 @@ Result<FeatureSet> ParseFeatureSet(std::string_view name) {
   for (const auto& [text, set] : kNames) {
     if (text == name) return set;
   }
-  return Status::InvalidArgument("features: '" + std::string(name) + "' is none of paper, both (both_signs), shape, depth (skeleton)");
+  return Status::InvalidArgument("features: '" + std::string(name) + "' is none of paper, both (both_signs), shape, depth (skeleton), body");
 }
 
 std::string_view FeatureSetConfigName(FeatureSet set) {

@@ -11,8 +11,8 @@
 namespace depthcap {
 
 // "paper" -> kPaper, "both" or "both_signs" -> kBothSigns, "shape" -> kShape,
-// "depth" or "skeleton" -> kSkeleton; InvalidArgument naming the accepted names
-// otherwise.
+// "depth" or "skeleton" -> kSkeleton, "body" -> kBody; InvalidArgument naming the
+// accepted names otherwise.
 Result<FeatureSet> ParseFeatureSet(std::string_view name);
 
 // The inverse: the config name of `set`.

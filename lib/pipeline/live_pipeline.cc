@@ -1,5 +1,6 @@
 #include "lib/pipeline/live_pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -16,7 +17,9 @@ struct LivePipeline::Seen {
 };
 
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
-    : options_(options), presence_(options.enter_frames, options.leave_frames) {
+    : options_(options),
+      presence_(options.enter_frames, options.leave_frames),
+      smoother_(options.pose.smooth_alpha) {
   pending_ = std::move(model);
   has_pending_ = true;
   ApplyPendingModel();
@@ -66,12 +69,8 @@ void LivePipeline::Match(const DepthFrame& frame, const Seen& seen, PipelineOutp
   window_frames_ = std::min(window_frames_ + 1, std::max<size_t>(1, options_.matcher.window));
   if (!r.matched) return;
   const Motion& motion = model_->motion(r.motion);
-  const MotionFrame& m = model_->frame(r.motion, r.frame);
-  Skeleton pose = Retarget(m.skeleton, AnchorOf(m.stats, db_fy), AnchorOf(seen.stats, spec.fy), frame.intrinsics,
-                           options_.retarget);
-  if (seen.has_live) pose = Fuse(pose, seen.live, frame.intrinsics, options_.fuse);
   out->matched = true;
-  out->skeleton = pose;
+  out->skeleton = Pose(frame, seen, db_fy, spec.fy);
   out->has_skeleton = true;
   out->motion_name = motion.name;
   out->action = motion.action;
@@ -95,8 +94,33 @@ void LivePipeline::Hold(const PipelineOutput& last, PipelineOutput* out) {
 
 void LivePipeline::ResetMatch() {
   if (matcher_) matcher_->Reset();
+  smoother_.Reset();
   window_frames_ = 0;
   has_last_ = false;
+}
+
+// The matched frames' skeletons (the best motions', the nearest frames') placed onto
+// the live person, refined with the live skeleton, smoothed.
+Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db_fy, double live_fy) {
+  const PoseRecipe& recipe = options_.pose;
+  const PersonAnchor live = AnchorOf(seen.stats, live_fy);
+  auto placed = [&](uint32_t motion, uint32_t index) {
+    const MotionFrame& m = model_->frame(motion, index);
+    return Retarget(m.skeleton, AnchorOf(m.stats, db_fy), live, frame.intrinsics, options_.retarget);
+  };
+  std::vector<Skeleton> top, near;
+  for (const MatchResult& c : matcher_->ranked()) {
+    if (top.size() >= std::max<size_t>(1, recipe.top_motions)) break;
+    top.push_back(placed(c.motion, c.frame));
+  }
+  const FeatureDatabase& f = model_->features();
+  for (uint32_t at : matcher_->newest_hits().nearest_frames) {
+    if (near.size() >= recipe.nearest_frames) break;
+    const uint32_t motion = f.motion_of[at];
+    near.push_back(placed(motion, static_cast<uint32_t>(at - f.motions[motion].first)));
+  }
+  const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics);
+  return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics) : pose;
 }
 
 PipelineOutput LivePipeline::Process(const DepthFrame& frame) {

@@ -4,8 +4,10 @@
 // Per frame: SegmentPerson -> DescribeMask (with the model's DescriptorParams) ->
 // MorphologicalSkeleton -> FrameFeatures (the model's FeatureSpec, with the live
 // frame's focal length) -> StreamingMatcher (window, shortlist, no-match threshold)
-// -> the matched database frame's skeleton Retarget-ed onto the live person and
-// Fuse-d with the live skeleton. A person is "seen" in a frame when segmentation and
+// -> the skeletons of the best motions' aligned frames and of the nearest database
+// frames, each Retarget-ed onto the live person, combined and fused with the live
+// skeleton by RefinePose (lib/pose/refine.h; PoseRecipe, by default the learned one)
+// and smoothed over time (PoseSmoother, reset when the user leaves). A person is "seen" in a frame when segmentation and
 // the descriptor succeed; PresenceFilter turns that into enter/leave events.
 //
 // Output skeleton: the retargeted, fused match when there is one, else the live
@@ -31,6 +33,7 @@
 #include "lib/match/matcher.h"
 #include "lib/pipeline/matching_model.h"
 #include "lib/pipeline/presence.h"
+#include "lib/pose/refine.h"
 #include "lib/pose/retarget.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
@@ -42,7 +45,7 @@ struct PipelineOptions {
   SkeletonOptions skeleton;
   MatcherParams matcher;     // window, shortlist, max_cost_per_frame
   RetargetParams retarget;
-  FuseParams fuse;
+  PoseRecipe pose = LearnedPoseRecipe();
   int enter_frames = 2;      // presence hysteresis, frames
   int leave_frames = 5;
 };
@@ -77,6 +80,7 @@ class LivePipeline {
   struct Seen;
   bool Observe(const DepthFrame& frame, Seen* seen) const;
   void Match(const DepthFrame& frame, const Seen& seen, PipelineOutput* out);
+  Skeleton Pose(const DepthFrame& frame, const Seen& seen, double db_fy, double live_fy);
   void ApplyPendingModel();
   void ResetMatch();
   static void Hold(const PipelineOutput& last, PipelineOutput* out);
@@ -87,6 +91,7 @@ class LivePipeline {
   std::unique_ptr<StreamingMatcher> matcher_;
   size_t window_frames_ = 0;  // live frames in the matcher's window
   PresenceFilter presence_;
+  PoseSmoother smoother_;
   bool has_last_ = false;
   PipelineOutput last_;  // the last frame with a skeleton
 };

@@ -45,6 +45,8 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
   CHECK(p.matcher.shortlist.max_motions == 4);
   CHECK(p.matcher.max_cost_per_frame == 16384ull * 16384ull);
   CHECK(ModelOptionsFrom(s)->features.set == FeatureSet::kSkeleton);
+  s.features = "body";
+  CHECK(ModelOptionsFrom(s)->features.weight == MatchingFeatureSpec().weight);
   s.features = "colour";
   CHECK_FALSE(ModelOptionsFrom(s).ok());
 }
