@@ -13,7 +13,6 @@ namespace depthcap {
 namespace {
 
 TEST_CASE("a real MSR sequence through the virtual camera and an .oni is pixel-identical to lib/io") {
-  testing::SkipStreamingUnderQemu();
   const std::string mat = testing::SharedDataOrSkip("msr-action3d/depth/a01_s01_e01_sdepth.mat");
   Result<DepthSequence> truth = ReadMsrDepth(mat);
   REQUIRE(truth.ok());
@@ -26,7 +25,7 @@ TEST_CASE("a real MSR sequence through the virtual camera and an .oni is pixel-i
   REQUIRE(report.ok());
   CHECK(report->fps == 15);
   CHECK(report->width == 320);
-  CHECK(report->frames_in_file == report->frames_delivered);
+  CHECK(report->frames_in_file >= report->frames_delivered);  // the listener may lag (recorder.cc)
 
   auto player = OpenNiFrameSource::Open(request.output_path);
   REQUIRE(player.ok());

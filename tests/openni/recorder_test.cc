@@ -35,13 +35,12 @@ std::string Record(int pass, int frames, RecordReport* report) {
 }
 
 TEST_CASE("a recording of the virtual camera holds every delivered frame, pixel-exact, in stepped playback") {
-  testing::SkipStreamingUnderQemu();
   const int kPass = 4, kFrames = 10;
   RecordReport report;
   const std::string oni = Record(kPass, kFrames, &report);
   CHECK(report.frames_requested == kFrames);
   CHECK(report.frames_delivered >= kFrames);
-  CHECK(report.frames_in_file == report.frames_delivered);
+  CHECK(report.frames_in_file >= report.frames_delivered);  // the listener may lag (recorder.cc)
 
   auto player = OpenNiFrameSource::Open(oni);
   REQUIRE(player.ok());
@@ -63,7 +62,6 @@ TEST_CASE("a recording of the virtual camera holds every delivered frame, pixel-
 // Was hidden while closing a real-time player crashed libOniFile (1 run in 16); the
 // frame source now parks the player and joins its thread before the stream goes.
 TEST_CASE("real-time playback of a recording delivers its frames in order and ends", "[realtime]") {
-  testing::SkipStreamingUnderQemu();
   RecordReport report;
   const std::string oni = Record(3, 6, &report);
   FrameSourceOptions options;
@@ -84,7 +82,6 @@ TEST_CASE("real-time playback of a recording delivers its frames in order and en
 }
 
 TEST_CASE("record --seconds takes the stream's rate") {
-  testing::SkipStreamingUnderQemu();
   const std::string dir = testing::WriteGeneratedFrames(2);
   RecordRequest request;
   request.uri = testing::RawUri(dir, "&fps=20");
