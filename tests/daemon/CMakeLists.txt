@@ -3,10 +3,6 @@
 depthcap_test(daemon_test
   SOURCES fake_source.cc mailbox_test.cc capture_test.cc service_test.cc options_test.cc hotplug_test.cc
   DEPS depthcapd_core depthcap_enroll)
-if(CMAKE_CROSSCOMPILING_EMULATOR)
-  # Timed waits hang under qemu-aarch64 user emulation: those tests skip (emulator.h).
-  target_compile_definitions(daemon_test PRIVATE DEPTHCAP_TESTS_RUN_UNDER_EMULATOR=1)
-endif()
 
 # End to end: depthcapd on the virtual camera and .oni recordings of it, to oscdump and
 # python-osc on 127.0.0.1, with SIGHUP/SIGTERM and a NOTIFY_SOCKET of the test's own.

@@ -3,7 +3,6 @@
 #include "app/depthcapd/backoff.h"
 #include "app/depthcapd/capture.h"
 #include "tests/daemon/fake_source.h"
-#include "tests/daemon/emulator.h"
 
 using namespace depthcap;
 using namespace depthcap::daemon;
@@ -23,7 +22,6 @@ TEST_CASE("back-off doubles from min to max and starts over after a success", "[
 }
 
 TEST_CASE("a source that ends is reopened and frames resume", "[daemon][capture]") {
-  testing::SkipTimedWaitsUnderQemu();
   auto camera = std::make_shared<testing::FakeCamera>();
   camera->frames_per_open = 3;
   FrameMailbox box;
@@ -48,7 +46,6 @@ TEST_CASE("a source that ends is reopened and frames resume", "[daemon][capture]
 }
 
 TEST_CASE("a camera that never opens stays 'starting', retries, and stops when asked", "[daemon][capture]") {
-  testing::SkipTimedWaitsUnderQemu();
   auto camera = std::make_shared<testing::FakeCamera>();
   camera->opens_allowed = 0;
   FrameMailbox box;
@@ -66,7 +63,6 @@ TEST_CASE("a camera that never opens stays 'starting', retries, and stops when a
 }
 
 TEST_CASE("a long back-off is interrupted by Stop and cut short by a device arrival", "[daemon][capture]") {
-  testing::SkipTimedWaitsUnderQemu();
   auto camera = std::make_shared<testing::FakeCamera>();
   camera->frames_per_open = 1;
   FrameMailbox box;
@@ -86,7 +82,6 @@ TEST_CASE("a long back-off is interrupted by Stop and cut short by a device arri
 }
 
 TEST_CASE("a removed device is a lost camera at once", "[daemon][capture]") {
-  testing::SkipTimedWaitsUnderQemu();
   auto camera = std::make_shared<testing::FakeCamera>();
   camera->frames_per_open = 1000000;
   FrameMailbox box;
@@ -106,7 +101,6 @@ TEST_CASE("a removed device is a lost camera at once", "[daemon][capture]") {
 }
 
 TEST_CASE("under overload frames are dropped and counted, never queued", "[daemon][capture]") {
-  testing::SkipTimedWaitsUnderQemu();
   auto camera = std::make_shared<testing::FakeCamera>();
   camera->frames_per_open = 2000;
   camera->opens_allowed = 1;

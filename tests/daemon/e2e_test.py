@@ -5,7 +5,7 @@ python-osc) on 127.0.0.1 only.
   e2e_test.py CASE     (exit 0 pass, 1 fail, 77 skipped with the reason)
 
 Environment: DEPTHCAPD and DEPTHCAP (the executables), DEPTHCAP_UNDER_EMULATOR=1 in
-a cross build run under qemu (OpenNI2 streaming hangs there: streaming cases skip),
+a cross build run under qemu (every case skips: they start the executables directly),
 PYTHON_OSC_PYTHON (a python with python-osc; default: this one). Every input is made
 here: a small motion database from the synthetic motions (depthcap db enroll
 --synthetic) and an .oni recording of the virtual camera (depthcap record).
@@ -643,8 +643,8 @@ def main():
             print("SKIPPED: %s" % e)
             return 77
     if UNDER_EMULATOR:
-        print("SKIPPED: OpenNI2 streaming hangs under qemu-aarch64 user emulation (and the daemon's "
-              "end-to-end tests start it directly); they run natively")
+        print("SKIPPED: the daemon's end-to-end tests start depthcapd and depthcap directly, not through "
+              "the emulator; they run natively")
         return 77
     inputs = Inputs() if streams else None
     try:

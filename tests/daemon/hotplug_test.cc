@@ -3,12 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include "platform/usb/hotplug.h"
-#include "tests/daemon/emulator.h"
 
 using namespace depthcap;
 
 TEST_CASE("the hot-plug watcher starts and stops cleanly, or reports hot-plug unsupported", "[daemon][usb]") {
-  testing::SkipTimedWaitsUnderQemu();
   for (int round = 0; round < 3; ++round) {
     UsbHotplug watcher;
     const Status s = watcher.Start([](const UsbCameraEvent&) {});

@@ -3,7 +3,6 @@
 #include <thread>
 
 #include "app/depthcapd/mailbox.h"
-#include "tests/daemon/emulator.h"
 
 using namespace depthcap;
 using namespace depthcap::daemon;
@@ -34,7 +33,6 @@ TEST_CASE("the newest frame replaces an unconsumed one and the drop is counted",
 }
 
 TEST_CASE("in deterministic mode the producer waits for the consumer: nothing is dropped", "[daemon][mailbox]") {
-  testing::SkipTimedWaitsUnderQemu();
   FrameMailbox box;
   constexpr uint64_t kFrames = 200;
   std::thread producer([&] {
@@ -51,7 +49,6 @@ TEST_CASE("in deterministic mode the producer waits for the consumer: nothing is
 }
 
 TEST_CASE("closing wakes a waiting producer and consumer", "[daemon][mailbox]") {
-  testing::SkipTimedWaitsUnderQemu();
   FrameMailbox box;
   REQUIRE(box.PutWaiting(Numbered(1)));
   bool put = true;
@@ -65,7 +62,6 @@ TEST_CASE("closing wakes a waiting producer and consumer", "[daemon][mailbox]") 
 }
 
 TEST_CASE("a poke ends a wait without a frame", "[daemon][mailbox]") {
-  testing::SkipTimedWaitsUnderQemu();
   FrameMailbox box;
   std::thread poker([&] { box.Poke(); });
   poker.join();

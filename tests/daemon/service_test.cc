@@ -11,7 +11,6 @@
 #include "app/depthcapd/service.h"
 #include "lib/enroll/performer_source.h"
 #include "tests/daemon/fake_source.h"
-#include "tests/daemon/emulator.h"
 #include <cstdlib>
 
 using namespace depthcap;
@@ -148,7 +147,6 @@ size_t IndexOf(const std::vector<std::string>& list, const std::string& prefix, 
 }  // namespace
 
 TEST_CASE("READY after the camera opened, every frame sent in order, a stop after --frames", "[daemon][service]") {
-  testing::SkipTimedWaitsUnderQemu();
   Fixture fx;
   fx.camera->frames_per_open = 20;
   fx.settings.max_frames = 20;
@@ -177,7 +175,6 @@ TEST_CASE("READY after the camera opened, every frame sent in order, a stop afte
 }
 
 TEST_CASE("a database that fails at start: exit 1, never READY", "[daemon][service]") {
-  testing::SkipTimedWaitsUnderQemu();
   Fixture fx;
   *fx.fail = true;
   auto service = fx.Make();
@@ -187,7 +184,6 @@ TEST_CASE("a database that fails at start: exit 1, never READY", "[daemon][servi
 }
 
 TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the old", "[daemon][service]") {
-  testing::SkipTimedWaitsUnderQemu();
   Fixture fx;
   fx.camera->frames_per_open = 100000000;
   auto service = fx.Make();
@@ -223,7 +219,6 @@ TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the 
 }
 
 TEST_CASE("WATCHDOG=1 only while frames flow, and the lost camera shows in STATUS=", "[daemon][service]") {
-  testing::SkipTimedWaitsUnderQemu();
   Fixture fx(200ms);
   fx.camera->frames_per_open = 60;  // 60 frames, each as soon as the pipeline is free
   fx.camera->opens_allowed = 1;     // then gone for good
@@ -249,7 +244,6 @@ TEST_CASE("WATCHDOG=1 only while frames flow, and the lost camera shows in STATU
 }
 
 TEST_CASE("receivers hear of a lost camera at once, and frames resume after the reconnection", "[daemon][service]") {
-  testing::SkipTimedWaitsUnderQemu();
   Fixture fx;
   fx.camera->frames_per_open = 3;
   auto service = fx.Make();
@@ -267,7 +261,6 @@ TEST_CASE("receivers hear of a lost camera at once, and frames resume after the 
 }
 
 TEST_CASE("a reload with a re-read config swaps the targets when they changed", "[daemon][service]") {
-  testing::SkipTimedWaitsUnderQemu();
   Fixture fx;
   fx.camera->frames_per_open = 100000000;
   auto service_deps_reload = [&fx](int port) {
