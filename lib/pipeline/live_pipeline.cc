@@ -1,0 +1,152 @@
+#include "lib/pipeline/live_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "lib/descriptor/descriptor.h"
+#include "lib/enroll/enroll.h"
+
+namespace depthcap {
+
+struct LivePipeline::Seen {
+  StoredPersonStats stats;
+  Descriptor descriptor;
+  bool has_live = false;
+  Skeleton live;
+};
+
+LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
+    : options_(options),
+      presence_(options.enter_frames, options.leave_frames),
+      smoother_(options.pose.smooth_alpha) {
+  pending_ = std::move(model);
+  has_pending_ = true;
+  ApplyPendingModel();
+}
+
+LivePipeline::~LivePipeline() = default;
+
+void LivePipeline::SetModel(std::shared_ptr<const MatchingModel> model) {
+  pending_ = std::move(model);
+  has_pending_ = true;
+}
+
+void LivePipeline::ApplyPendingModel() {
+  if (!has_pending_) return;
+  matcher_.reset();  // it points into the old model: gone before the model may go
+  window_frames_ = 0;
+  model_ = std::move(pending_);
+  pending_.reset();
+  has_pending_ = false;
+  if (model_ && !model_->empty()) {
+    matcher_ = std::make_unique<StreamingMatcher>(&model_->features(), &model_->index(), options_.matcher);
+  }
+}
+
+bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
+  const Result<Segmentation> person = SegmentPerson(frame, options_.segment);
+  if (!person.ok()) return false;
+  const DescriptorParams params = model_ ? model_->database().params : DescriptorParams{};
+  Result<Descriptor> d = DescribeMask(person->mask, params);
+  if (!d.ok()) return false;
+  seen->descriptor = std::move(*d);
+  seen->stats = ToStoredStats(person->stats);
+  Result<Skeleton> live = MorphologicalSkeleton(frame, person->mask, options_.skeleton);
+  seen->has_live = live.ok();
+  if (live.ok()) seen->live = *live;
+  return true;
+}
+
+void LivePipeline::Match(const DepthFrame& frame, const Seen& seen, PipelineOutput* out) {
+  if (!matcher_) return;
+  FeatureSpec spec = model_->options().features;
+  const double db_fy = spec.fy;
+  spec.fy = frame.intrinsics.fy > 0 ? frame.intrinsics.fy : spec.fy;
+  const std::vector<uint16_t> v =
+      FrameFeatures({&seen.descriptor.values, seen.stats, seen.has_live ? &seen.live : nullptr}, spec);
+  const MatchResult r = matcher_->Push(v.data());
+  window_frames_ = std::min(window_frames_ + 1, std::max<size_t>(1, options_.matcher.window));
+  if (!r.matched) return;
+  const Motion& motion = model_->motion(r.motion);
+  out->matched = true;
+  out->skeleton = Pose(frame, seen, db_fy, spec.fy);
+  out->has_skeleton = true;
+  out->motion_name = motion.name;
+  out->action = motion.action;
+  out->progress = static_cast<float>(r.frame) / static_cast<float>(motion.frames.size());
+  out->match_cost = static_cast<float>(std::sqrt(static_cast<double>(r.cost) / static_cast<double>(window_frames_)) / 32768.0);
+  out->match_confidence = r.confidence;
+}
+
+// The user is there but was not seen in this frame: what was known of them last.
+void LivePipeline::Hold(const PipelineOutput& last, PipelineOutput* out) {
+  out->skeleton = last.skeleton;
+  out->has_skeleton = true;
+  out->held = true;
+  out->matched = last.matched;
+  out->motion_name = last.motion_name;
+  out->action = last.action;
+  out->progress = last.progress;
+  out->match_cost = last.match_cost;
+  out->match_confidence = last.match_confidence;
+}
+
+void LivePipeline::ResetMatch() {
+  if (matcher_) matcher_->Reset();
+  smoother_.Reset();
+  window_frames_ = 0;
+  has_last_ = false;
+}
+
+// The matched frames' skeletons (the best motions', the nearest frames') placed onto
+// the live person, refined with the live skeleton, smoothed.
+Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db_fy, double live_fy) {
+  const PoseRecipe& recipe = options_.pose;
+  const PersonAnchor live = AnchorOf(seen.stats, live_fy);
+  auto placed = [&](uint32_t motion, uint32_t index) {
+    const MotionFrame& m = model_->frame(motion, index);
+    return Retarget(m.skeleton, AnchorOf(m.stats, db_fy), live, frame.intrinsics, options_.retarget);
+  };
+  std::vector<Skeleton> top, near;
+  for (const MatchResult& c : matcher_->ranked()) {
+    if (top.size() >= std::max<size_t>(1, recipe.top_motions)) break;
+    top.push_back(placed(c.motion, c.frame));
+  }
+  const FeatureDatabase& f = model_->features();
+  for (uint32_t at : matcher_->newest_hits().nearest_frames) {
+    if (near.size() >= recipe.nearest_frames) break;
+    const uint32_t motion = f.motion_of[at];
+    near.push_back(placed(motion, static_cast<uint32_t>(at - f.motions[motion].first)));
+  }
+  const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics);
+  return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics) : pose;
+}
+
+PipelineOutput LivePipeline::Process(const DepthFrame& frame) {
+  ApplyPendingModel();
+  PipelineOutput out;
+  out.frame_number = frame.frame_number;
+  out.capture_time_us = frame.capture_time_us;
+  Seen seen;
+  out.person_seen = Observe(frame, &seen);
+  out.change = presence_.Update(out.person_seen);
+  out.user_present = presence_.present();
+  if (out.change == PresenceChange::kLeft) ResetMatch();
+  if (out.person_seen) {
+    Match(frame, seen, &out);
+    if (!out.matched && seen.has_live) {
+      out.skeleton = seen.live;
+      out.has_skeleton = true;
+    }
+  }
+  if (out.has_skeleton) {
+    last_ = out;
+    has_last_ = true;
+  } else if (out.user_present && has_last_) {
+    Hold(last_, &out);
+  }
+  return out;
+}
+
+}  // namespace depthcap
