@@ -116,6 +116,10 @@ void CaptureThread::Run() {
       if (stopping_) break;
     }
     removed_ = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++status_.attempts;
+    }
     Result<std::unique_ptr<CaptureSource>> source = opener_();
     if (source.ok()) {
       {

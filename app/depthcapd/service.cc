@@ -22,8 +22,9 @@ struct Service::Loop {
   std::shared_ptr<const MatchingModel> model;
   bool ready = false;
   CaptureStatus camera;
-  Clock::time_point start = Clock::now(), last_frame, last_ping, last_heartbeat, last_status_line;
+  Clock::time_point start = Clock::now(), last_frame, last_ping, last_heartbeat, last_status_line, last_attempt;
   bool any_frame = false;
+  uint64_t attempts_seen = 0;  // the capture's open attempts at last_attempt
   uint64_t frames_at_heartbeat = 0;
   double fps = 0;  // measured over the last heartbeat period
   int64_t first_capture_us = -1, last_capture_us = 0;
@@ -267,11 +268,23 @@ void Service::SendStatus(Loop* loop, double uptime_s) {
   }
 }
 
+bool Service::Retrying(Loop* loop, Clock::time_point now) const {
+  const CaptureStatus c = capture_->status();
+  if (c.attempts != loop->attempts_seen) {
+    loop->attempts_seen = c.attempts;
+    loop->last_attempt = now;
+  }
+  if (c.state != CameraState::kReconnecting && c.state != CameraState::kStarting) return false;
+  const auto window = std::chrono::duration<double>(settings_.reconnect_max_s + settings_.camera_timeout_ms / 1000.0 + 5.0);
+  return now - loop->last_attempt <= window;
+}
+
 void Service::FeedWatchdog(Loop* loop) {
   const std::chrono::microseconds period = deps_.manager->WatchdogInterval();
-  if (period.count() <= 0 || !loop->any_frame) return;
+  if (period.count() <= 0) return;
   const Clock::time_point now = Clock::now();
-  if (now - loop->last_frame > period / 2 || now - loop->last_ping < period / 4) return;
+  const bool flowing = loop->any_frame && now - loop->last_frame <= period / 2;
+  if (!(flowing || Retrying(loop, now)) || now - loop->last_ping < period / 4) return;
   deps_.manager->Watchdog();
   loop->last_ping = now;
 }

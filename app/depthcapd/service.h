@@ -8,8 +8,13 @@
 //           replay: every fps/heartbeat_hz frames, with times from the frames, so
 //           the stream is the same in every run); STATUS= lines at 1 Hz and on
 //           every camera state change; the camera lost/back is also logged.
-//   watchdog: WATCHDOG=1 only while frames flow (a frame within the last half
-//           watchdog period), at a quarter of the period.
+//   watchdog: WATCHDOG=1, at a quarter of the period, while frames flow (a frame
+//           within the last half watchdog period) or while a lost camera is being
+//           retried (state starting/reconnecting and an open attempted within
+//           reconnect_max_s + camera_timeout + 5 s): an unplugged camera is a
+//           reported outage, not a failure. A capture stuck inside a driver (no
+//           frames, no attempts) or a stuck main loop stops the pings: systemd
+//           restarts the service.
 //   reload: RequestReload() (SIGHUP) runs deps.reload in the background (the
 //           daemon's reads the config again, then the database it names); on
 //           success the model (and, with a re-read config, the targets and the
@@ -25,6 +30,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +90,7 @@ class Service {
   void ApplySettings(Reloaded* reloaded);
   void Heartbeat(Loop* loop, bool by_frame);
   void FeedWatchdog(Loop* loop);
+  bool Retrying(Loop* loop, std::chrono::steady_clock::time_point now) const;  // a lost camera being retried
   void SendToTargets(const PipelineOutput& out);
   void SendStatus(Loop* loop, double uptime_s);
   std::string StatusLine(const Loop& loop) const;

@@ -1,5 +1,8 @@
 #include "tests/daemon/fake_source.h"
 
+#include <chrono>
+#include <thread>
+
 namespace depthcap::testing {
 namespace {
 
@@ -25,7 +28,10 @@ class FakeSource : public daemon::CaptureSource {
 
 daemon::SourceOpener FakeOpener(std::shared_ptr<FakeCamera> camera) {
   return [camera]() -> Result<std::unique_ptr<daemon::CaptureSource>> {
-    if (camera->opens++ >= camera->opens_allowed) return Status::NotFound("fake: no device");
+    if (camera->opens++ >= camera->opens_allowed) {
+      if (camera->stuck_open_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(camera->stuck_open_ms));
+      return Status::NotFound("fake: no device");
+    }
     return std::unique_ptr<daemon::CaptureSource>(new FakeSource(camera));
   };
 }

@@ -218,29 +218,69 @@ TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the 
   CHECK(service->figures().reload_failures == 1);
 }
 
-TEST_CASE("WATCHDOG=1 only while frames flow, and the lost camera shows in STATUS=", "[daemon][service]") {
-  Fixture fx(200ms);
-  fx.camera->frames_per_open = 60;  // 60 frames, each as soon as the pipeline is free
-  fx.camera->opens_allowed = 1;     // then gone for good
-  fx.settings.deterministic = true;
+// Runs the service until two more 1 Hz STATUS= lines follow the camera's loss (the
+// frames have stopped for over a second), then stops it; the events in order.
+std::vector<std::string> RunPastTheLoss(Fixture& fx) {
   auto service = fx.Make();
   std::thread run([&] { service->Run(); });
   for (int guard = 0; fx.events.Count("STATUS=camera reconnecting") == 0 && guard < 4000; ++guard) {
     std::this_thread::sleep_for(5ms);
   }
-  // Two more 1 Hz status lines after the loss: the frames have stopped for over 1 s.
   const size_t lines = fx.events.Count("STATUS=");
   for (int guard = 0; fx.events.Count("STATUS=") < lines + 2 && guard < 1000; ++guard) std::this_thread::sleep_for(5ms);
   service->RequestStop();
   run.join();
-  const std::vector<std::string> e = fx.events.Copy();
+  return fx.events.Copy();
+}
+
+TEST_CASE("WATCHDOG=1 while frames flow and while a lost camera is retried; the loss shows in STATUS=",
+          "[daemon][service]") {
+  Fixture fx(200ms);
+  fx.camera->frames_per_open = 60;  // 60 frames, each as soon as the pipeline is free
+  fx.camera->opens_allowed = 1;     // then gone: every reopen fails at once
+  fx.settings.deterministic = true;
+  fx.settings.reconnect_min_s = 0.05;
+  fx.settings.reconnect_max_s = 0.2;
+  const std::vector<std::string> e = RunPastTheLoss(fx);
   const size_t lost = IndexOf(e, "STATUS=camera reconnecting");
   REQUIRE(lost < e.size());
   CHECK(fx.events.Count("LOG camera lost: not found: fake: end of stream") == 1);
-  const size_t later = IndexOf(e, "STATUS=", IndexOf(e, "STATUS=", lost + 1) + 1);
+  CHECK(IndexOf(e, "WATCHDOG") < lost);  // while the frames flowed
+  const size_t next = IndexOf(e, "STATUS=", lost + 1), later = IndexOf(e, "STATUS=", next + 1);
   REQUIRE(later < e.size());
-  CHECK(IndexOf(e, "WATCHDOG", later) == e.size());  // none once frames had stopped
-  CHECK(IndexOf(e, "WATCHDOG") < lost);               // but some while they flowed
+  CHECK(IndexOf(e, "WATCHDOG", next) < later);  // and on, a second into the retries
+  CHECK(fx.camera->opens > 3);
+}
+
+TEST_CASE("no WATCHDOG=1 once frames stopped and no reopen is even attempted (a stuck driver)", "[daemon][service]") {
+  Fixture fx(200ms);
+  fx.camera->frames_per_open = 60;
+  fx.camera->opens_allowed = 1;
+  fx.camera->stuck_open_ms = 7500;  // the first reopen hangs past the retry window
+  fx.settings.deterministic = true;
+  fx.settings.reconnect_min_s = 0.05;
+  fx.settings.reconnect_max_s = 0.05;
+  fx.settings.camera_timeout_ms = 100;  // retry window: 0.05 + 0.1 + 5 s
+  auto service = fx.Make();
+  std::thread run([&] { service->Run(); });
+  for (int guard = 0; fx.events.Count("STATUS=camera reconnecting") == 0 && guard < 4000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  std::this_thread::sleep_for(6500ms);  // past the window, the open still hanging
+  const std::vector<std::string> e = fx.events.Copy();
+  service->RequestStop();
+  run.join();  // bounded: the hanging open returns after 7.5 s
+  const size_t lost = IndexOf(e, "STATUS=camera reconnecting");
+  REQUIRE(lost < e.size());
+  size_t last_ping = 0;
+  for (size_t i = 0; i < e.size(); ++i) {
+    if (e[i] == "WATCHDOG") last_ping = i;
+  }
+  // The status lines of the last second carry no ping between them.
+  size_t status_lines_after = 0;
+  for (size_t i = last_ping; i < e.size(); ++i) status_lines_after += e[i].rfind("STATUS=", 0) == 0;
+  CHECK(status_lines_after >= 1);
+  CHECK(fx.camera->opens == 2);
 }
 
 TEST_CASE("receivers hear of a lost camera at once, and frames resume after the reconnection", "[daemon][service]") {
