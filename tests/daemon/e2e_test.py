@@ -444,7 +444,7 @@ def read_notifications(sock, until, limit_s=TIMEOUT):
 
 
 def case_notify(inputs):
-    """READY=1 after the camera opened, STATUS= lines, WATCHDOG=1 only while frames flow."""
+    """READY=1 after the camera opened, STATUS= lines, WATCHDOG=1 while frames flow and while a lost camera is retried."""
     sock, path = notify_socket(inputs.dir)
     oni = os.path.join(inputs.dir, "vanishing.oni")
     shutil.copy(inputs.oni, oni)
@@ -464,12 +464,14 @@ def case_notify(inputs):
         texts = [t for _, t in got]
         if not any("WATCHDOG=1" in t for t in texts):
             fail("no WATCHDOG=1 while frames flowed: %s" % texts)
-        # Frames have stopped: two more 1 Hz status lines, and no watchdog among or after them.
+        # Frames have stopped and the reopen attempts fail: a reported outage being
+        # retried, so the watchdog goes on (a capture stuck with no attempts at all
+        # stops it: tests/daemon/service_test.cc).
         tail = read_notifications(sock, lambda g: sum(t.startswith("STATUS=") for _, t in g) >= 3)
         texts = [t for _, t in tail]
         after = texts[next(i for i, t in enumerate(texts) if t.startswith("STATUS=")) + 1:]
-        if any("WATCHDOG=1" in t for t in after):
-            fail("WATCHDOG=1 after the frames stopped: %s" % texts)
+        if not any("WATCHDOG=1" in t for t in after):
+            fail("no WATCHDOG=1 while the lost camera was retried: %s" % texts)
         if not any("reconnecting" in t for t in texts if t.startswith("STATUS=")):
             fail("STATUS= does not say the camera is reconnecting: %s" % texts)
         d.signal(signal.SIGTERM)
