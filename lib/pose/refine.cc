@@ -21,6 +21,20 @@ float LiveWeight(const JointFusion& f, size_t j, float confidence) {
   return 0.0f;
 }
 
+// The median of `v` (reordered); the mean of the middle two for an even count.
+float Median(std::vector<float>* v) {
+  std::sort(v->begin(), v->end());
+  const size_t n = v->size();
+  return n % 2 ? (*v)[n / 2] : 0.5f * ((*v)[n / 2 - 1] + (*v)[n / 2]);
+}
+
+// The first n of `top` and the first m of `nearest` (fewer where they hold fewer).
+std::vector<Skeleton> Pool(const std::vector<Skeleton>& top, size_t n, const std::vector<Skeleton>& nearest, size_t m) {
+  std::vector<Skeleton> pool(top.begin(), top.begin() + static_cast<long>(std::min(n, top.size())));
+  pool.insert(pool.end(), nearest.begin(), nearest.begin() + static_cast<long>(std::min(m, nearest.size())));
+  return pool;
+}
+
 }  // namespace
 
 Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vector<float>& weights,
@@ -40,6 +54,47 @@ Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vec
     o.position = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
     o.confidence = static_cast<float>(c);
     Reproject(&o, k);
+  }
+  return out;
+}
+
+Skeleton RobustAverageSkeletons(const std::vector<Skeleton>& skeletons, float keep_share, const Intrinsics& k) {
+  Skeleton out = AverageSkeletons(skeletons, std::vector<float>(skeletons.size(), 1.0f), k);
+  const size_t n = skeletons.size();
+  if (n == 0) return out;
+  const float share = std::clamp(keep_share, 1e-6f, 1.0f);
+  const size_t keep = std::clamp<size_t>(static_cast<size_t>(std::ceil(share * static_cast<float>(n) - 1e-4f)), 1, n);
+  const size_t root = static_cast<size_t>(Joint::kTorso);
+  const Point3 out_root = out.joints[root].position;
+  std::vector<Point3> rel(n);
+  std::vector<float> xs(n), ys(n), zs(n);
+  std::vector<size_t> order(n);
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root) continue;
+    for (size_t s = 0; s < n; ++s) {
+      rel[s] = Sub(skeletons[s].joints[j].position, skeletons[s].joints[root].position);
+      xs[s] = rel[s].x, ys[s] = rel[s].y, zs[s] = rel[s].z;
+    }
+    const Point3 median{Median(&xs), Median(&ys), Median(&zs)};
+    for (size_t s = 0; s < n; ++s) order[s] = s;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return Norm(Sub(rel[a], median)) < Norm(Sub(rel[b], median)); });
+    Point3 sum{};
+    for (size_t i = 0; i < keep; ++i) sum = Add(sum, rel[order[i]]);
+    out.joints[j].position = Add(out_root, Scale(sum, 1.0f / static_cast<float>(keep)));
+    Reproject(&out.joints[j], k);
+  }
+  return out;
+}
+
+Skeleton CalibrateRootRelative(const Skeleton& s, const PoseCalibration& c, const Intrinsics& k) {
+  const size_t root = static_cast<size_t>(Joint::kTorso);
+  const Point3 r = s.joints[root].position;
+  Skeleton out = s;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root) continue;
+    out.joints[j].position = Add(r, Add(Scale(Sub(s.joints[j].position, r), c.scale[j]), c.offset[j]));
+    Reproject(&out.joints[j], k);
   }
   return out;
 }
@@ -66,8 +121,29 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
   return out;
 }
 
+float PoseSpread(const std::vector<Skeleton>& skeletons) {
+  const size_t n = skeletons.size(), root = static_cast<size_t>(Joint::kTorso);
+  if (n < 2) return 0;
+  double total = 0;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root) continue;
+    Point3 mean{};
+    for (const Skeleton& s : skeletons) mean = Add(mean, Sub(s.joints[j].position, s.joints[root].position));
+    mean = Scale(mean, 1.0f / static_cast<float>(n));
+    for (const Skeleton& s : skeletons) total += Norm(Sub(Sub(s.joints[j].position, s.joints[root].position), mean));
+  }
+  return static_cast<float>(total / static_cast<double>(n * (kJointCount - 1)));
+}
+
+PoseSmoother::PoseSmoother(float alpha, float extremity_alpha) {
+  alpha_.fill(alpha);
+  if (extremity_alpha <= 0) return;
+  for (Joint j : {Joint::kLeftHand, Joint::kRightHand, Joint::kLeftFoot, Joint::kRightFoot}) {
+    alpha_[static_cast<size_t>(j)] = extremity_alpha;
+  }
+}
+
 Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
-  const float a = std::clamp(alpha_, 1e-3f, 1.0f);
   if (!has_) {
     last_ = s;
     has_ = true;
@@ -76,6 +152,7 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
   for (size_t j = 0; j < kJointCount; ++j) {
     JointState& o = last_.joints[j];
     const JointState& in = s.joints[j];
+    const float a = std::clamp(alpha_[j], 1e-3f, 1.0f);
     o.position = Add(Scale(in.position, a), Scale(o.position, 1.0f - a));
     o.confidence = in.confidence;
     Reproject(&o, k);
@@ -85,15 +162,18 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
 
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
                     const PoseRecipe& recipe, const Intrinsics& k) {
-  const size_t n = std::min(recipe.top_motions, top.size()), m = std::min(recipe.nearest_frames, nearest.size());
-  Skeleton out;
-  if (n == 1 && m == 0) {
-    out = top[0];
-  } else {
-    std::vector<Skeleton> pool(top.begin(), top.begin() + static_cast<long>(n));
-    pool.insert(pool.end(), nearest.begin(), nearest.begin() + static_cast<long>(m));
-    out = AverageSkeletons(pool, std::vector<float>(pool.size(), 1.0f), k);
+  std::vector<Skeleton> pool = Pool(top, recipe.top_motions, nearest, recipe.nearest_frames);
+  if (recipe.widen_above_mm > 0 && PoseSpread(pool) > recipe.widen_above_mm) {
+    pool = Pool(top, recipe.wide_top_motions, nearest, recipe.wide_nearest_frames);
   }
+  Skeleton out;
+  if (pool.size() == 1) {
+    out = pool[0];
+  } else if (!pool.empty()) {
+    out = recipe.keep_share < 1.0f ? RobustAverageSkeletons(pool, recipe.keep_share, k)
+                                   : AverageSkeletons(pool, std::vector<float>(pool.size(), 1.0f), k);
+  }
+  if (recipe.calibrate && !pool.empty()) out = CalibrateRootRelative(out, recipe.calibration, k);
   if (recipe.fuse && live != nullptr) out = FuseRootRelative(out, *live, recipe.fusion, k);
   return out;
 }

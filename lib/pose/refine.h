@@ -21,6 +21,21 @@ namespace depthcap {
 Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vector<float>& weights,
                           const Intrinsics& k);
 
+// A robust root-relative mean of `skeletons` (equal weights), per joint: the torso is
+// the mean of the torsos; every other joint is that torso plus the mean offset (mm,
+// the joint minus its own skeleton's torso) of the ceil(keep_share * n) candidates
+// whose offsets lie nearest (Euclidean) to the per-coordinate median offset. So one
+// candidate's stray limb (an arm raised where the others hang) no longer drags the
+// joint. keep_share 1: the plain mean (AverageSkeletons with equal weights); near 0:
+// the candidate nearest the median alone. Confidences: the plain mean; pixels
+// re-projected with k. keep_share is clamped to (0, 1]; empty input: a default Skeleton.
+Skeleton RobustAverageSkeletons(const std::vector<Skeleton>& skeletons, float keep_share, const Intrinsics& k);
+
+// How much `skeletons` disagree, mm: the mean over the skeletons and the non-torso
+// joints of the distance between a skeleton's root-relative joint (joint minus its
+// torso) and the mean root-relative joint of all of them. 0 for fewer than two.
+float PoseSpread(const std::vector<Skeleton>& skeletons);
+
 // Per joint, how far to trust the live skeleton over the retrieved one, in [0, 1]:
 // `measured` for live joints of confidence >= 1, `inferred` for 0 < confidence < 1
 // (live joints of confidence 0 are never used). Root-relative: the output joint is
@@ -40,10 +55,33 @@ struct JointFusion {
 Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const JointFusion& fusion,
                           const Intrinsics& k);
 
+// A learned linear correction of an averaged pose, per joint, root-relative:
+//   rel'_j = scale_j * rel_j + offset_j   (rel_j = joint minus torso, mm)
+// with the torso kept. Averaging candidates draws the extremities towards the body
+// and retargeting by height misjudges limb lengths; both are systematic, so a
+// per-joint least-squares fit on training frames removes part of them.
+struct PoseCalibration {
+  std::array<float, kJointCount> scale = Ones();
+  std::array<Point3, kJointCount> offset{};  // mm, camera axes
+
+  static constexpr std::array<float, kJointCount> Ones() {
+    std::array<float, kJointCount> a{};
+    for (float& x : a) x = 1.0f;
+    return a;
+  }
+};
+Skeleton CalibrateRootRelative(const Skeleton& s, const PoseCalibration& c, const Intrinsics& k);
+
 // One frame's pose from what the matcher found (all retargeted onto the live person):
 // the mean of the first top_motions skeletons of `top` (the best motions' aligned
 // frames, by cost) and the first nearest_frames of `nearest` (the nearest database
-// frames), then fused with `live` (the live morphological skeleton; null: none).
+// frames), averaged robustly when keep_share < 1 (RobustAverageSkeletons), then fused
+// with `live` (the live morphological skeleton; null: none); `calibration` (when
+// calibrate) applied to the average before the fusion.
+// An unsure match averages wider: when widen_above_mm > 0 and the PoseSpread of that
+// pool exceeds it, the first wide_top_motions of `top` and wide_nearest_frames of
+// `nearest` are averaged instead (extremities drawn towards the pose most candidates
+// share, where the few best disagree).
 // Smoothing (smooth_alpha) is the caller's, with a PoseSmoother per person.
 struct PoseRecipe {
   size_t top_motions = 1;
@@ -51,6 +89,13 @@ struct PoseRecipe {
   bool fuse = false;
   JointFusion fusion;
   float smooth_alpha = 1.0f;
+  float keep_share = 1.0f;  // of the candidates averaged per joint; 1: the plain mean
+  float widen_above_mm = 0;  // PoseSpread threshold, mm; 0: never widen
+  size_t wide_top_motions = 8;
+  size_t wide_nearest_frames = 32;
+  float extremity_alpha = 0;  // PoseSmoother alpha for hands and feet; 0: smooth_alpha
+  bool calibrate = false;
+  PoseCalibration calibration{};
 };
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
                     const PoseRecipe& recipe, const Intrinsics& k);
@@ -62,15 +107,18 @@ PoseRecipe LearnedPoseRecipe();
 
 // Exponential smoothing of a skeleton stream: out = a * new + (1 - a) * previous
 // out, per joint (the first frame, and the first after Reset, pass unchanged).
-// alpha = 1: no smoothing. alpha is clamped to (0, 1].
+// alpha = 1: no smoothing. alpha is clamped to (0, 1]. The second constructor smooths
+// the hands and feet with their own alpha (<= 0: alpha), the joints whose retrieved
+// position flickers most between neighbouring frames.
 class PoseSmoother {
  public:
-  explicit PoseSmoother(float alpha) : alpha_(alpha) {}
+  explicit PoseSmoother(float alpha) { alpha_.fill(alpha); }
+  PoseSmoother(float alpha, float extremity_alpha);
   Skeleton Push(const Skeleton& s, const Intrinsics& k);
   void Reset() { has_ = false; }
 
  private:
-  float alpha_;
+  std::array<float, kJointCount> alpha_{};
   bool has_ = false;
   Skeleton last_;
 };

@@ -29,6 +29,87 @@ TEST_CASE("skeletons average with their weights", "[pose][refine]") {
   CHECK(AverageSkeletons({}, {}, k).joints[3].confidence == 0);
 }
 
+TEST_CASE("a robust average keeps the candidates nearest the median, per joint", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  // Four candidates, torsos at x 0, 40, 80, 120; the left hand 100 mm right of the
+  // torso in three of them, 900 mm in the fourth (a stray arm).
+  std::vector<Skeleton> c;
+  for (int i = 0; i < 4; ++i) {
+    Skeleton s = At(40.0f * static_cast<float>(i), 0, 2000);
+    s[Joint::kLeftHand].position.x += i == 3 ? 900.0f : 100.0f;
+    c.push_back(s);
+  }
+  const Skeleton mean = AverageSkeletons(c, std::vector<float>(4, 1.0f), k);
+  const Skeleton all = RobustAverageSkeletons(c, 1.0f, k);  // keep all: the plain mean
+  for (size_t j = 0; j < kJointCount; ++j) {
+    CHECK(all.joints[j].position.x == Approx(mean.joints[j].position.x));
+    CHECK(all.joints[j].position.z == Approx(mean.joints[j].position.z));
+  }
+  CHECK(mean[Joint::kLeftHand].position.x == Approx(60 + 300));
+  const Skeleton robust = RobustAverageSkeletons(c, 0.75f, k);  // 3 of 4 kept
+  CHECK(robust[Joint::kTorso].position.x == Approx(60));          // the mean torso
+  CHECK(robust[Joint::kLeftHand].position.x == Approx(60 + 100));  // the stray arm dropped
+  CHECK(robust[Joint::kHead].position.x == Approx(60));
+  CHECK(robust[Joint::kLeftHand].pixel.u == Approx(Project(k, robust[Joint::kLeftHand].position).u));
+  CHECK(RobustAverageSkeletons(c, 0.0f, k)[Joint::kLeftHand].position.x == Approx(160));  // one kept
+  CHECK(RobustAverageSkeletons({}, 0.5f, k).joints[3].confidence == 0);
+  PoseRecipe r;
+  r.top_motions = 4;
+  r.keep_share = 0.75f;
+  CHECK(RefinePose(c, {}, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(160));
+}
+
+TEST_CASE("an unsure pool (large spread) is averaged wider", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  // Two top motions whose left hands disagree by 400 mm, two nearest frames that agree.
+  Skeleton a = At(0, 0, 2000), b = At(0, 0, 2000);
+  a[Joint::kLeftHand].position.x = 200;
+  b[Joint::kLeftHand].position.x = -200;
+  const std::vector<Skeleton> top{a, b}, near{At(0, 0, 2000), At(0, 0, 2000)};
+  // Each hand 200 mm off the mean; the other 13 non-torso joints 0: 200 / 14.
+  CHECK(PoseSpread(top) == Approx(200.0 / 14));
+  CHECK(PoseSpread(near) == Approx(0));
+  CHECK(PoseSpread({a}) == 0);
+  // Root-relative: the same pose shifted is no spread.
+  CHECK(PoseSpread({At(0, 0, 2000), At(500, 0, 2000)}) == Approx(0));
+  PoseRecipe r;
+  r.top_motions = 1;
+  r.wide_top_motions = 2;
+  r.wide_nearest_frames = 2;
+  r.widen_above_mm = 10;  // a pool of one never widens (spread 0)
+  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(200));
+  r.top_motions = 2;  // spread 14.3 > 10: the four are averaged
+  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(0));
+  r.top_motions = 1;
+  r.nearest_frames = 1;  // {a, flat}: spread 100 / 14 = 7.1 <= 10: not widened
+  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(100));
+  r.widen_above_mm = 5;  // 7.1 > 5: widened
+  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(0));
+}
+
+TEST_CASE("a calibration scales and shifts the joints about the torso", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  Skeleton s = At(100, 0, 2000);
+  s[Joint::kLeftHand].position = {400, -100, 2100};  // (300, -100, 100) from the torso
+  PoseCalibration c;
+  CHECK(CalibrateRootRelative(s, c, k)[Joint::kLeftHand].position.x == Approx(400));  // identity
+  c.scale[static_cast<size_t>(Joint::kLeftHand)] = 1.5f;
+  c.offset[static_cast<size_t>(Joint::kLeftHand)] = {-20, 10, 0};
+  c.scale[static_cast<size_t>(Joint::kTorso)] = 3.0f;  // the torso is never moved
+  c.offset[static_cast<size_t>(Joint::kTorso)] = {99, 99, 99};
+  const Skeleton out = CalibrateRootRelative(s, c, k);
+  CHECK(out[Joint::kLeftHand].position.x == Approx(100 + 450 - 20));
+  CHECK(out[Joint::kLeftHand].position.y == Approx(-150 + 10));
+  CHECK(out[Joint::kLeftHand].position.z == Approx(2000 + 150));
+  CHECK(out[Joint::kLeftHand].pixel.u == Approx(Project(k, out[Joint::kLeftHand].position).u));
+  CHECK(out[Joint::kTorso].position.x == Approx(100));
+  CHECK(out[Joint::kHead].position.x == Approx(100));
+  PoseRecipe r;
+  r.calibrate = true;
+  r.calibration = c;
+  CHECK(RefinePose({s}, {}, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(530));
+}
+
 TEST_CASE("root-relative fusion moves trusted live joints, keeps the rest", "[pose][refine]") {
   const Intrinsics k = Intrinsics::KinectV1(320, 240);
   Skeleton r = At(0, 0, 2000), live = At(1000, 0, 2000);
@@ -66,6 +147,16 @@ TEST_CASE("the smoother blends each frame with the previous output", "[pose][ref
   CHECK(s.Push(At(200, 0, 2000), k).joints[0].position.x == Approx(200));
   s.Reset();
   CHECK(s.Push(At(-40, 0, 2000), k).joints[0].position.x == Approx(-40));
+  PoseSmoother ext(1.0f, 0.5f);  // hands and feet smoothed, the rest passed
+  ext.Push(At(100, 0, 2000), k);
+  const Skeleton second = ext.Push(At(300, 0, 2000), k);
+  CHECK(second[Joint::kLeftHand].position.x == Approx(200));
+  CHECK(second[Joint::kRightFoot].position.x == Approx(200));
+  CHECK(second[Joint::kLeftElbow].position.x == Approx(300));
+  CHECK(second[Joint::kHead].position.x == Approx(300));
+  PoseSmoother same(0.25f, 0.0f);  // extremity alpha <= 0: the common alpha
+  same.Push(At(100, 0, 2000), k);
+  CHECK(same.Push(At(500, 0, 2000), k)[Joint::kLeftHand].position.x == Approx(200));
   PoseSmoother none(1.0f);
   none.Push(At(100, 0, 2000), k);
   CHECK(none.Push(At(500, 0, 2000), k).joints[0].position.x == Approx(500));
