@@ -265,6 +265,106 @@ struct VariantRow {
   PoseTally train, test;
 };
 
+// True when `candidate` (train LOSO) is better in p and no worse in mean error than
+// `incumbent`: the rule for the steps added for p (a higher p bought with a higher
+// mean error, or a gain within a few frames, is not taken).
+bool BetterForP(const PoseTally& candidate, const PoseTally& incumbent) {
+  return candidate.p() > incumbent.p() && candidate.mpjpe_root() <= incumbent.mpjpe_root();
+}
+
+// The robust per-joint average (RefinePose's keep_share) of the mean `plain` (its
+// pool of top motions and nearest frames) and of wider pools (16 nearest frames and
+// the top-8 motions; 32 and 8), keeping 3/4, 1/2 or 1/4 of the candidates per joint.
+// Added to `rows` through `add`; returns the best by BetterForP (`plain` unless one
+// beats it): p is the measure these steps aim at (the tail of bad frames).
+template <typename Add>
+PoseVariant RobustAverageRows(const PoseVariant& plain, std::vector<VariantRow>* rows, Add add) {
+  PoseVariant best = plain;
+  PoseTally best_tally;
+  for (const VariantRow& r : *rows) {
+    if (r.v.top_k == plain.top_k && r.v.near_k == plain.near_k && r.v.keep == 1.0f) best_tally = r.train;
+  }
+  std::vector<std::pair<size_t, size_t>> pools{{plain.near_k, plain.top_k}};
+  for (std::pair<size_t, size_t> p : {std::pair<size_t, size_t>{16, 8}, {32, 8}}) {
+    if (p != pools[0]) pools.push_back(p);
+  }
+  for (const auto& [near, top] : pools) {
+    for (float keep : {0.75f, 0.5f, 0.25f}) {
+      char name[160];
+      std::snprintf(name, sizeof name, "robust mean of the %zu nearest frames and the top-%zu motions' frames, "
+                    "per joint the %.0f%% nearest the median", near, top, static_cast<double>(100 * keep));
+      PoseVariant v = plain;
+      v.name = name, v.near_k = near, v.top_k = top, v.keep = keep;
+      add(v);
+      if (BetterForP(rows->back().train, best_tally)) best_tally = rows->back().train, best = v;
+    }
+  }
+  return best;
+}
+
+// Unsure frames averaged wider (PoseRecipe::widen_above_mm; wide pool: the top-8
+// motions and 32 nearest frames): thresholds at the 50th, 70th, 85th and 95th
+// percentile of the pool's PoseSpread over the train LOSO frames. Returns the best by
+// BetterForP (`plain` unless one beats it), like RobustAverageRows.
+template <typename Add>
+PoseVariant WidenRows(const PoseVariant& plain, const std::vector<StreamedSequence>& loso,
+                      std::vector<VariantRow>* rows, Add add) {
+  std::vector<float> spread;
+  for (const StreamedSequence& s : loso) {
+    for (const StreamedFrame& f : s.frames) {
+      std::vector<Skeleton> pool(f.top.begin(), f.top.begin() + static_cast<long>(std::min(plain.top_k, f.top.size())));
+      pool.insert(pool.end(), f.near.begin(), f.near.begin() + static_cast<long>(std::min(plain.near_k, f.near.size())));
+      spread.push_back(PoseSpread(pool));
+    }
+  }
+  PoseVariant best = plain;
+  if (spread.empty()) return best;
+  std::sort(spread.begin(), spread.end());
+  PoseTally best_tally = rows->back().train;
+  for (const VariantRow& r : *rows) {
+    if (r.v.top_k == plain.top_k && r.v.near_k == plain.near_k && r.v.keep == plain.keep && r.v.widen == 0) {
+      best_tally = r.train;
+    }
+  }
+  for (double q : {0.5, 0.7, 0.85, 0.95}) {
+    PoseVariant v = plain;
+    v.widen = std::round(spread[static_cast<size_t>(q * static_cast<double>(spread.size() - 1))]);
+    char name[192];
+    std::snprintf(name, sizeof name, "the same, but frames whose candidates spread more than %.0f mm (train "
+                  "percentile %.0f) average the top-8 motions and 32 nearest frames", static_cast<double>(v.widen), 100 * q);
+    v.name = name;
+    add(v);
+    if (BetterForP(rows->back().train, best_tally)) best_tally = rows->back().train, best = v;
+  }
+  return best;
+}
+
+// The per-joint calibration of the average (PoseCalibration), its train figure
+// cross-fitted: each train subject's frames corrected by the calibration learned on
+// the other train subjects' (a calibration scored on the frames it was fitted to
+// looks better than it is). The test row uses the one learned on all train frames.
+// Returns the calibrated variant when BetterForP than `plain`'s row, else `plain`.
+PoseVariant CalibrationRow(const PoseVariant& plain, const std::vector<StreamedSequence>& loso,
+                           const std::vector<StreamedSequence>& test, const JointFusion& fusion,
+                           std::vector<VariantRow>* rows) {
+  PoseVariant v = plain;
+  v.calibrate = true;
+  v.name = "+ per-joint scale and offset of the average (least squares; train figures cross-fitted by subject)";
+  std::set<int> subjects;
+  for (const StreamedSequence& s : loso) subjects.insert(s.seq->seq.subject);
+  PoseTally train;
+  for (int held : subjects) {
+    std::vector<StreamedSequence> fit, score;
+    for (const StreamedSequence& s : loso) (s.seq->seq.subject == held ? score : fit).push_back(s);
+    v.calibration = LearnCalibration(fit, plain);
+    train.Merge(ScoreVariant(score, v, fusion));
+  }
+  v.calibration = LearnCalibration(loso, plain);
+  rows->push_back({v, train, ScoreVariant(test, v, fusion)});
+  const PoseTally incumbent = ScoreVariant(loso, plain, fusion);
+  return BetterForP(train, incumbent) ? v : plain;
+}
+
 // The pose variants of the ablation, each scored on the train subjects' leave-one-out
 // streams and on the queries; k, fusion and smoothing chosen on the train streams only.
 std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test,
@@ -274,32 +374,33 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
     rows.push_back({v, ScoreVariant(loso, v, *fusion), ScoreVariant(test, v, *fusion)});
     return rows.back().train.mpjpe_root();
   };
-  size_t best_k = 1;
   double best = add({"retrieval: the best frame's skeleton, retargeted", 1, 0, false, 1.0f});
   for (size_t k : {3u, 5u, 8u, 12u, 16u}) {
     const double e = add({"mean of the top-" + std::to_string(k) + " motions' aligned frames", k, 0, false, 1.0f});
-    if (e < best) best = e, best_k = k;
+    if (e < best) best = e;
   }
-  size_t best_near = 0;
   for (size_t n : {size_t{8}, size_t{16}, size_t{32}}) {
     for (size_t k : {size_t{0}, size_t{5}, size_t{8}}) {
       const std::string name = "mean of the " + std::to_string(n) + " nearest frames" +
                                (k ? " and the top-" + std::to_string(k) + " motions' aligned frames" : "");
       const double e = add({name, k, n, false, 1.0f});
-      if (e < best) best = e, best_k = k, best_near = n;
+      if (e < best) best = e;
     }
   }
   PoseVariant chosen{rows[0].v};
   for (const VariantRow& r : rows) {
     if (r.train.mpjpe_root() == best) chosen = r.v;
   }
+  chosen = RobustAverageRows(chosen, &rows, add);
+  chosen = WidenRows(chosen, loso, &rows, add);
+  chosen = CalibrationRow(chosen, loso, test, *fusion, &rows);
   chosen.name = "+ per-joint fusion with the live skeleton (on the best above)";
   chosen.fuse = true;
-  *fusion = LearnFusion(loso, best_k, best_near, false);
+  *fusion = LearnFusion(loso, chosen, false);
   const JointFusion plain = *fusion;
   best = add(chosen);
   *final_row = rows.size() - 1;
-  *fusion = LearnFusion(loso, best_k, best_near, true);
+  *fusion = LearnFusion(loso, chosen, true);
   chosen.name = "+ the live joints' mean offset from the truth removed first (learned)";
   const double biased = add(chosen);
   if (biased < best) best = biased, *final_row = rows.size() - 1;
@@ -312,6 +413,20 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
     v.smooth = a;
     const double e = add(v);
     if (e < best) best = e, *final_row = rows.size() - 1;
+  }
+  // Hands and feet smoothed more than the rest (on the chosen row), chosen by
+  // BetterForP like the averaging rows.
+  const PoseVariant base = rows[*final_row].v;
+  PoseTally best_tally = rows[*final_row].train;
+  for (float a : {0.5f, 0.35f, 0.25f}) {
+    if (a >= base.smooth) continue;
+    char name[96];
+    std::snprintf(name, sizeof name, "+ hands and feet smoothed with alpha %.2f", static_cast<double>(a));
+    PoseVariant v = base;
+    v.name = name;
+    v.smooth_ext = a;
+    add(v);
+    if (BetterForP(rows.back().train, best_tally)) best_tally = rows.back().train, *final_row = rows.size() - 1;
   }
   return rows;
 }
@@ -466,7 +581,9 @@ int RunEval(const std::vector<std::string>& args) {
   // The recipe the daemon ships (LearnedPoseRecipe: the constants, rounded) on the same streams.
   const PoseRecipe shipped = LearnedPoseRecipe();
   const PoseTally shipped_pose = ScoreVariant(
-      main.streams, {"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha},
+      main.streams, {"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha,
+                     shipped.keep_share, shipped.widen_above_mm, shipped.extremity_alpha, shipped.calibrate,
+                     shipped.calibration},
       shipped.fusion);
   // The action rule with the best train LOSO accuracy: per neighbours value, the
   // shortlist's DTW 1-NN or k-NN vote (k 3, 5, 7); or the streaming votes.
@@ -522,8 +639,9 @@ int RunEval(const std::vector<std::string>& args) {
     md += buf;
   }
   std::snprintf(buf, sizeof buf, "\nChosen pose recipe (lib/pose/refine.h PoseRecipe): top_motions %zu, nearest_frames %zu, "
-                "fuse %d, smooth_alpha %.2f.\n", fin.v.top_k, fin.v.near_k, fin.v.fuse ? 1 : 0,
-                static_cast<double>(fin.v.smooth));
+                "fuse %d, smooth_alpha %.2f, keep_share %.2f, widen_above_mm %.0f, extremity_alpha %.2f.\n", fin.v.top_k,
+                fin.v.near_k, fin.v.fuse ? 1 : 0, static_cast<double>(fin.v.smooth), static_cast<double>(fin.v.keep),
+                static_cast<double>(fin.v.widen), static_cast<double>(fin.v.smooth_ext));
   md += buf;
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
   md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";

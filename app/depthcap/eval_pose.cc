@@ -45,6 +45,13 @@ void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
   ++frames;
 }
 
+void PoseTally::Merge(const PoseTally& o) {
+  abs_sum += o.abs_sum, root_sum += o.root_sum;
+  frames += o.frames, right += o.right, joints += o.joints, pck += o.pck;
+  for (size_t j = 0; j < kJointCount; ++j) joint_sum[j] += o.joint_sum[j], joint_count[j] += o.joint_count[j];
+  frame_errors.insert(frame_errors.end(), o.frame_errors.begin(), o.frame_errors.end());
+}
+
 std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec) {
   const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
   return FrameFeatures({fd, f.stats, f.has_morph ? &f.morph : nullptr}, spec);
@@ -126,21 +133,71 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
   return out;
 }
 
+PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion) {
+  PoseRecipe r;
+  r.top_motions = v.top_k, r.nearest_frames = v.near_k, r.fuse = v.fuse, r.fusion = fusion;
+  r.smooth_alpha = v.smooth, r.keep_share = v.keep, r.widen_above_mm = v.widen, r.extremity_alpha = v.smooth_ext;
+  r.calibrate = v.calibrate, r.calibration = v.calibration;
+  return r;
+}
+
+PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& streams, const PoseVariant& v) {
+  PoseVariant plain = v;
+  plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0, plain.calibrate = false;
+  const PoseRecipe recipe = RecipeOf(plain, {});
+  // Per joint: sums for the centred fit t = s r + b (r, t root-relative, mm).
+  std::array<Point3, kJointCount> sum_r{}, sum_t{};
+  std::array<double, kJointCount> rr{}, rt{}, n{};
+  for (const StreamedSequence& s : streams) {
+    for (const StreamedFrame& f : s.frames) {
+      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK);
+      const Skeleton& t = f.frame->truth;
+      for (size_t j = 0; j < kJointCount; ++j) {
+        if (j == kRoot) continue;
+        const Point3 a = Sub(out.joints[j].position, out.joints[kRoot].position);
+        const Point3 b = Sub(t.joints[j].position, t.joints[kRoot].position);
+        sum_r[j] = {sum_r[j].x + a.x, sum_r[j].y + a.y, sum_r[j].z + a.z};
+        sum_t[j] = {sum_t[j].x + b.x, sum_t[j].y + b.y, sum_t[j].z + b.z};
+        rr[j] += static_cast<double>(a.x) * a.x + static_cast<double>(a.y) * a.y + static_cast<double>(a.z) * a.z;
+        rt[j] += static_cast<double>(a.x) * b.x + static_cast<double>(a.y) * b.y + static_cast<double>(a.z) * b.z;
+        ++n[j];
+      }
+    }
+  }
+  PoseCalibration c;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == kRoot || n[j] < 2) continue;
+    const double m = n[j];
+    const Point3 mr{static_cast<float>(sum_r[j].x / m), static_cast<float>(sum_r[j].y / m), static_cast<float>(sum_r[j].z / m)};
+    const Point3 mt{static_cast<float>(sum_t[j].x / m), static_cast<float>(sum_t[j].y / m), static_cast<float>(sum_t[j].z / m)};
+    const double var = rr[j] - m * (static_cast<double>(mr.x) * mr.x + static_cast<double>(mr.y) * mr.y + static_cast<double>(mr.z) * mr.z);
+    const double cov = rt[j] - m * (static_cast<double>(mr.x) * mt.x + static_cast<double>(mr.y) * mt.y + static_cast<double>(mr.z) * mt.z);
+    const float scale = var > 0 ? static_cast<float>(cov / var) : 1.0f;
+    c.scale[j] = scale;
+    c.offset[j] = {mt.x - scale * mr.x, mt.y - scale * mr.y, mt.z - scale * mr.z};
+  }
+  return c;
+}
+
 PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion) {
   PoseTally tally;
   for (const StreamedSequence& s : streams) {
-    PoseSmoother smoother(v.smooth);
+    PoseSmoother smoother(v.smooth, v.smooth_ext);
+    const PoseRecipe recipe = RecipeOf(v, fusion);
+    const bool smooth = v.smooth < 1.0f || (v.smooth_ext > 0 && v.smooth_ext < 1.0f);
     for (const StreamedFrame& f : s.frames) {
-      const PoseRecipe recipe{v.top_k, v.near_k, v.fuse, fusion, v.smooth};
       Skeleton out = RefinePose(f.top, f.near, f.frame->has_morph ? &f.frame->morph : nullptr, recipe, kK);
-      if (v.smooth < 1.0f) out = smoother.Push(out, kK);
+      if (smooth) out = smoother.Push(out, kK);
       tally.Add(out, f.frame->truth);
     }
   }
   return tally;
 }
 
-JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k, bool use_bias) {
+JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, const PoseVariant& variant, bool use_bias) {
+  PoseVariant plain = variant;
+  plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;  // the calibration stays
+  const PoseRecipe unfused = RecipeOf(plain, {});
   const std::vector<float> gaps{100, 150, 200, 250, 300, 400, 1e6f};
   constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
   // err[gap][joint][class][step]; class 0 measured, 1 inferred.
@@ -170,7 +227,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
-      const Skeleton r = RefinePose(f.top, f.near, nullptr, {top_k, near_k, false, {}, 1.0f}, kK);
+      const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK);
       const Skeleton& l = f.frame->morph;
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {

@@ -26,6 +26,7 @@ struct PoseTally {
   std::vector<float> frame_errors;  // root-relative, mm
 
   void Add(const Skeleton& out, const Skeleton& truth);
+  void Merge(const PoseTally& other);  // as if other's frames were added here
   double mpjpe_abs() const { return frames ? abs_sum / static_cast<double>(frames) : 0; }
   double mpjpe_root() const { return frames ? root_sum / static_cast<double>(frames) : 0; }
   double p() const { return frames ? 100.0 * static_cast<double>(right) / static_cast<double>(frames) : 0; }
@@ -76,7 +77,19 @@ struct PoseVariant {
   size_t near_k = 0;  // + this many nearest frames in the mean
   bool fuse = false;
   float smooth = 1.0f;  // PoseSmoother alpha, 1 = none
+  float keep = 1.0f;    // PoseRecipe::keep_share (robust average), 1 = the plain mean
+  float widen = 0;      // PoseRecipe::widen_above_mm (wide pool: 8 top motions, 32 nearest), 0 = never
+  float smooth_ext = 0;  // PoseRecipe::extremity_alpha, 0 = smooth
+  bool calibrate = false;
+  PoseCalibration calibration{};
 };
+
+// The per-joint least-squares PoseCalibration of the variant's unfused, unsmoothed
+// average (scale and offset of each root-relative joint onto the truth's) on `streams`.
+PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& streams, const PoseVariant& v);
+
+// The variant as the recipe RefinePose takes.
+PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion);
 
 // The variant's output skeleton for every streamed frame, scored.
 PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion);
@@ -85,7 +98,8 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
 // from a short list) minimising the root-relative error of the top-k average on
 // `streams` (the train subjects' leave-one-out streams).
 // use_bias: also learn (and subtract) the live joints' mean offset from the truth.
-JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, size_t top_k, size_t near_k, bool use_bias);
+// base: the pose variant fused (its fuse and smoothing are ignored).
+JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, const PoseVariant& base, bool use_bias);
 
 // The weights as text: a C++ initializer for LearnedJointFusion() and a table row.
 std::string FusionText(const JointFusion& f);
