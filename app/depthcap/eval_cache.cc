@@ -9,7 +9,11 @@ namespace depthcap::app {
 namespace {
 
 constexpr char kMagic[] = "depthcap-eval-cache";
-constexpr uint32_t kVersion = 1;
+// Raised whenever what a frame holds would be computed differently (the format, or
+// segmentation / descriptor / skeleton code): the key is only the version and the
+// sequence names, so an old cache would otherwise pass silently.
+// 2: lib/segment's flat-face rule (flat_face_min_fill) changed the MSR masks.
+constexpr uint32_t kVersion = 2;
 
 class Writer {
  public:

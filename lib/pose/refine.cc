@@ -182,15 +182,19 @@ PoseRecipe LearnedPoseRecipe() {
   PoseRecipe r;
   // depthcap eval (MSR Action3D, train s01 s03 s05 s07 by leaving one subject out;
   // features MatchingFeatureSpec(); printed in its report). Joint order: skeleton.h.
-  r.top_motions = 5;
+  // Re-chosen after lib/segment's flat-face rule changed the masks (eval cache
+  // version 2): top-8 motions instead of 5 (LOSO 112.0 mm either way, top-8 lower),
+  // the right hand's measured weight 0.4 instead of 0.3. The robust average,
+  // widening, calibration and hands/feet smoothing were not taken (docs/accuracy.md).
+  r.top_motions = 8;
   r.nearest_frames = 8;
   r.fuse = true;
   r.fusion.max_gap_mm = 300;
-  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.3f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
+  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.4f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
   r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.3f, 0.1f, 0.0f, 0.7f, 0.1f, 0.0f, 0.5f, 0.0f};
   r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
                          {-40, 135, 52}, {-22, 71, -11}, {2, 53, 37}, {92, 18, 138}, {61, -80, -42},
-                         {2, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
+                         {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
   r.smooth_alpha = 0.7f;
   return r;
 }
