@@ -365,6 +365,30 @@ PoseVariant CalibrationRow(const PoseVariant& plain, const std::vector<StreamedS
   return BetterForP(train, incumbent) ? v : plain;
 }
 
+// The nearest frames weighted by their feature distance (PoseRecipe::nearness_power
+// 0.5, 1, 2, 4, 8); the best by BetterForP (`plain` unless one beats it).
+template <typename Add>
+PoseVariant NearnessRows(const PoseVariant& plain, std::vector<VariantRow>* rows, Add add) {
+  PoseVariant best = plain;
+  PoseTally best_tally = rows->back().train;
+  for (const VariantRow& r : *rows) {
+    if (r.v.top_k == plain.top_k && r.v.near_k == plain.near_k && r.v.keep == plain.keep && r.v.widen == plain.widen &&
+        r.v.calibrate == plain.calibrate && r.v.nearness == 0 && !r.v.fuse) {
+      best_tally = r.train;
+    }
+  }
+  for (float power : {0.5f, 1.0f, 2.0f, 4.0f, 8.0f}) {
+    char name[160];
+    std::snprintf(name, sizeof name, "the chosen mean, nearest frames weighted by (nearest distance / distance)^%.1f",
+                  static_cast<double>(power));
+    PoseVariant v = plain;
+    v.name = name, v.nearness = power;
+    add(v);
+    if (BetterForP(rows->back().train, best_tally)) best_tally = rows->back().train, best = v;
+  }
+  return best;
+}
+
 // The pose variants of the ablation, each scored on the train subjects' leave-one-out
 // streams and on the queries; k, fusion and smoothing chosen on the train streams only.
 std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test,
@@ -394,6 +418,7 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   chosen = RobustAverageRows(chosen, &rows, add);
   chosen = WidenRows(chosen, loso, &rows, add);
   chosen = CalibrationRow(chosen, loso, test, *fusion, &rows);
+  chosen = NearnessRows(chosen, &rows, add);
   chosen.name = "+ per-joint fusion with the live skeleton (on the best above)";
   chosen.fuse = true;
   *fusion = LearnFusion(loso, chosen, false);
@@ -583,7 +608,7 @@ int RunEval(const std::vector<std::string>& args) {
   const PoseTally shipped_pose = ScoreVariant(
       main.streams, {"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha,
                      shipped.keep_share, shipped.widen_above_mm, shipped.extremity_alpha, shipped.calibrate,
-                     shipped.calibration},
+                     shipped.calibration, shipped.nearness_power},
       shipped.fusion);
   // The action rule with the best train LOSO accuracy: per neighbours value, the
   // shortlist's DTW 1-NN or k-NN vote (k 3, 5, 7); or the streaming votes.
@@ -639,9 +664,10 @@ int RunEval(const std::vector<std::string>& args) {
     md += buf;
   }
   std::snprintf(buf, sizeof buf, "\nChosen pose recipe (lib/pose/refine.h PoseRecipe): top_motions %zu, nearest_frames %zu, "
-                "fuse %d, smooth_alpha %.2f, keep_share %.2f, widen_above_mm %.0f, extremity_alpha %.2f.\n", fin.v.top_k,
-                fin.v.near_k, fin.v.fuse ? 1 : 0, static_cast<double>(fin.v.smooth), static_cast<double>(fin.v.keep),
-                static_cast<double>(fin.v.widen), static_cast<double>(fin.v.smooth_ext));
+                "fuse %d, smooth_alpha %.2f, keep_share %.2f, widen_above_mm %.0f, extremity_alpha %.2f, calibrate %d, "
+                "nearness_power %.1f.\n", fin.v.top_k, fin.v.near_k, fin.v.fuse ? 1 : 0, static_cast<double>(fin.v.smooth),
+                static_cast<double>(fin.v.keep), static_cast<double>(fin.v.widen), static_cast<double>(fin.v.smooth_ext),
+                fin.v.calibrate ? 1 : 0, static_cast<double>(fin.v.nearness));
   md += buf;
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
   md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";

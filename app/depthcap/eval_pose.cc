@@ -122,6 +122,7 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
     const size_t got = setup.index.Knn(v.data(), keep_near, found.data(), dist.data());
     for (size_t i = 0; i < got; ++i) {
       sf.near.push_back(Retarget(setup.db_frames[found[i]]->truth, anchor_of(found[i]), live, kK));
+      sf.near_dist.push_back(dist[i]);
     }
     ++votes[setup.db_action[r.motion]];
     out.frames.push_back(std::move(sf));
@@ -137,7 +138,7 @@ PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion) {
   PoseRecipe r;
   r.top_motions = v.top_k, r.nearest_frames = v.near_k, r.fuse = v.fuse, r.fusion = fusion;
   r.smooth_alpha = v.smooth, r.keep_share = v.keep, r.widen_above_mm = v.widen, r.extremity_alpha = v.smooth_ext;
-  r.calibrate = v.calibrate, r.calibration = v.calibration;
+  r.calibrate = v.calibrate, r.calibration = v.calibration, r.nearness_power = v.nearness;
   return r;
 }
 
@@ -150,7 +151,7 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& streams, c
   std::array<double, kJointCount> rr{}, rt{}, n{};
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK);
+      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK, &f.near_dist);
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot) continue;
@@ -186,7 +187,8 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
     const PoseRecipe recipe = RecipeOf(v, fusion);
     const bool smooth = v.smooth < 1.0f || (v.smooth_ext > 0 && v.smooth_ext < 1.0f);
     for (const StreamedFrame& f : s.frames) {
-      Skeleton out = RefinePose(f.top, f.near, f.frame->has_morph ? &f.frame->morph : nullptr, recipe, kK);
+      Skeleton out =
+          RefinePose(f.top, f.near, f.frame->has_morph ? &f.frame->morph : nullptr, recipe, kK, &f.near_dist);
       if (smooth) out = smoother.Push(out, kK);
       tally.Add(out, f.frame->truth);
     }
@@ -227,7 +229,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, const Pose
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
-      const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK);
+      const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist);
       const Skeleton& l = f.frame->morph;
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {

@@ -57,6 +57,7 @@ struct StreamedFrame {
   std::vector<Skeleton> top;   // retargeted skeletons of the best motions, by cost
   std::vector<uint64_t> cost;  // their window costs
   std::vector<Skeleton> near;  // retargeted skeletons of the nearest database frames, nearest first
+  std::vector<uint64_t> near_dist;  // their squared feature distances
   uint32_t motion = 0;         // the best motion
   size_t index = 0;            // the frame's index in its sequence
 };
@@ -82,6 +83,7 @@ struct PoseVariant {
   float smooth_ext = 0;  // PoseRecipe::extremity_alpha, 0 = smooth
   bool calibrate = false;
   PoseCalibration calibration{};
+  float nearness = 0;  // PoseRecipe::nearness_power, 0 = equal weights
 };
 
 // The per-joint least-squares PoseCalibration of the variant's unfused, unsmoothed

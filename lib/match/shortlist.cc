@@ -11,6 +11,7 @@ FrameHits QueryFrameHits(const FrameIndex& index, const FeatureDatabase& db, con
   const size_t got = index.Knn(frame, k, found.data(), dist.data());
   for (size_t r = 0; r < got; ++r) {
     out.nearest_frames.push_back(found[r]);
+    out.nearest_distances.push_back(dist[r]);
     const uint32_t m = db.motion_of[found[r]];
     auto it = std::lower_bound(out.hits.begin(), out.hits.end(), m,
                                [](const FrameHits::Hit& h, uint32_t v) { return h.motion < v; });

@@ -44,6 +44,8 @@ struct FrameHits {
   uint64_t bound = 0;       // the k-th (farthest returned) distance
   std::vector<uint32_t> nearest_frames;  // the k database frames, nearest first (pose from
                                          // the nearest frames: lib/pose/refine.h)
+  std::vector<uint64_t> nearest_distances;  // their squared distances, same order
+                                            // (RefinePose's nearest_distances)
 };
 
 // The k nearest frames of `frame` (db.dim values), grouped by motion.

@@ -121,6 +121,19 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
   return out;
 }
 
+std::vector<float> NearnessWeights(const std::vector<uint64_t>& squared_distances, float power) {
+  std::vector<float> w(squared_distances.size(), 1.0f);
+  if (w.empty() || power <= 0) return w;
+  const double d0 = static_cast<double>(*std::min_element(squared_distances.begin(), squared_distances.end())) + 1;
+  double sum = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    w[i] = static_cast<float>(std::pow(d0 / (static_cast<double>(squared_distances[i]) + 1), power));
+    sum += w[i];
+  }
+  for (float& x : w) x = static_cast<float>(x * static_cast<double>(w.size()) / sum);
+  return w;
+}
+
 float PoseSpread(const std::vector<Skeleton>& skeletons) {
   const size_t n = skeletons.size(), root = static_cast<size_t>(Joint::kTorso);
   if (n < 2) return 0;
@@ -161,17 +174,27 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
 }
 
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
-                    const PoseRecipe& recipe, const Intrinsics& k) {
-  std::vector<Skeleton> pool = Pool(top, recipe.top_motions, nearest, recipe.nearest_frames);
+                    const PoseRecipe& recipe, const Intrinsics& k, const std::vector<uint64_t>* nearest_distances) {
+  size_t n = recipe.top_motions, m = recipe.nearest_frames;
+  std::vector<Skeleton> pool = Pool(top, n, nearest, m);
   if (recipe.widen_above_mm > 0 && PoseSpread(pool) > recipe.widen_above_mm) {
-    pool = Pool(top, recipe.wide_top_motions, nearest, recipe.wide_nearest_frames);
+    n = recipe.wide_top_motions, m = recipe.wide_nearest_frames;
+    pool = Pool(top, n, nearest, m);
+  }
+  std::vector<float> weights(pool.size(), 1.0f);
+  const size_t first_near = std::min(n, top.size());
+  if (nearest_distances != nullptr && recipe.nearness_power > 0 && nearest_distances->size() >= pool.size() - first_near) {
+    const std::vector<uint64_t> d(nearest_distances->begin(),
+                                  nearest_distances->begin() + static_cast<long>(pool.size() - first_near));
+    const std::vector<float> w = NearnessWeights(d, recipe.nearness_power);
+    std::copy(w.begin(), w.end(), weights.begin() + static_cast<long>(first_near));
   }
   Skeleton out;
   if (pool.size() == 1) {
     out = pool[0];
   } else if (!pool.empty()) {
     out = recipe.keep_share < 1.0f ? RobustAverageSkeletons(pool, recipe.keep_share, k)
-                                   : AverageSkeletons(pool, std::vector<float>(pool.size(), 1.0f), k);
+                                   : AverageSkeletons(pool, weights, k);
   }
   if (recipe.calibrate && !pool.empty()) out = CalibrateRootRelative(out, recipe.calibration, k);
   if (recipe.fuse && live != nullptr) out = FuseRootRelative(out, *live, recipe.fusion, k);
@@ -183,15 +206,18 @@ PoseRecipe LearnedPoseRecipe() {
   // depthcap eval (MSR Action3D, train s01 s03 s05 s07 by leaving one subject out;
   // features MatchingFeatureSpec(); printed in its report). Joint order: skeleton.h.
   // Re-chosen after lib/segment's flat-face rule changed the masks (eval cache
-  // version 2): top-8 motions instead of 5 (LOSO 112.0 mm either way, top-8 lower),
-  // the right hand's measured weight 0.4 instead of 0.3. The robust average,
-  // widening, calibration and hands/feet smoothing were not taken (docs/accuracy.md).
+  // version 2): top-8 motions instead of 5 (LOSO 112.0 mm either way, top-8 lower).
+  // The nearest frames weighted by feature distance, power 4 (LOSO 111.7 mm, p 83.5%
+  // against 112.0 / 83.1), and the fusion re-learned on that mean. The robust
+  // average, widening, calibration and hands/feet smoothing were not taken
+  // (docs/accuracy.md). Pass the matcher's FrameHits::nearest_distances to RefinePose.
   r.top_motions = 8;
   r.nearest_frames = 8;
+  r.nearness_power = 4.0f;
   r.fuse = true;
   r.fusion.max_gap_mm = 300;
-  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.4f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
-  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.3f, 0.1f, 0.0f, 0.7f, 0.1f, 0.0f, 0.5f, 0.0f};
+  r.fusion.measured = {0.6f, 0.2f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.4f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
+  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.3f, 0.0f, 0.0f, 0.7f, 0.1f, 0.0f, 0.5f, 0.0f};
   r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
                          {-40, 135, 52}, {-22, 71, -11}, {2, 53, 37}, {92, 18, 138}, {61, -80, -42},
                          {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};

@@ -7,6 +7,7 @@
 // Thread-safety: pure functions; a PoseSmoother belongs to one thread.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "lib/core/depth_frame.h"
@@ -30,6 +31,11 @@ Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vec
 // the candidate nearest the median alone. Confidences: the plain mean; pixels
 // re-projected with k. keep_share is clamped to (0, 1]; empty input: a default Skeleton.
 Skeleton RobustAverageSkeletons(const std::vector<Skeleton>& skeletons, float keep_share, const Intrinsics& k);
+
+// Weights for candidates found at feature-space `squared_distances` (any order):
+// ((d_min + 1) / (d_i + 1))^power, scaled so that their mean is 1 (together they weigh
+// as much as unweighted). power 0 or an empty input: all 1.
+std::vector<float> NearnessWeights(const std::vector<uint64_t>& squared_distances, float power);
 
 // How much `skeletons` disagree, mm: the mean over the skeletons and the non-torso
 // joints of the distance between a skeleton's root-relative joint (joint minus its
@@ -78,6 +84,9 @@ Skeleton CalibrateRootRelative(const Skeleton& s, const PoseCalibration& c, cons
 // frames), averaged robustly when keep_share < 1 (RobustAverageSkeletons), then fused
 // with `live` (the live morphological skeleton; null: none); `calibration` (when
 // calibrate) applied to the average before the fusion.
+// With nearest_distances (the feature-space squared distances of `nearest`, in its
+// order) and nearness_power > 0, the nearest frames are weighted by NearnessWeights
+// in the plain mean (top motions weigh 1 each; the robust average ignores weights).
 // An unsure match averages wider: when widen_above_mm > 0 and the PoseSpread of that
 // pool exceeds it, the first wide_top_motions of `top` and wide_nearest_frames of
 // `nearest` are averaged instead (extremities drawn towards the pose most candidates
@@ -96,9 +105,11 @@ struct PoseRecipe {
   float extremity_alpha = 0;  // PoseSmoother alpha for hands and feet; 0: smooth_alpha
   bool calibrate = false;
   PoseCalibration calibration{};
+  float nearness_power = 0;  // NearnessWeights for the nearest frames; 0: equal weights
 };
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
-                    const PoseRecipe& recipe, const Intrinsics& k);
+                    const PoseRecipe& recipe, const Intrinsics& k,
+                    const std::vector<uint64_t>* nearest_distances = nullptr);
 
 // The recipe chosen on MSR Action3D's train subjects (s01 s03 s05 s07, leaving one
 // subject out; `depthcap eval` prints it) for the matcher's features

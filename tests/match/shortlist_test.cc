@@ -45,6 +45,10 @@ TEST_CASE("a frame's hits are grouped by motion with votes, nearest distance and
   CHECK(h.hits[1].votes == 1);
   CHECK(h.bound == 988u * 988u);
   CHECK(h.nearest_frames == std::vector<uint32_t>{1, 2, 0, 3});
+  REQUIRE(h.nearest_distances.size() == 4);
+  CHECK(h.nearest_distances.front() == 4u);  // frame 1, the nearest hit's distance
+  CHECK(h.nearest_distances.back() == h.bound);
+  CHECK(std::is_sorted(h.nearest_distances.begin(), h.nearest_distances.end()));
 }
 
 TEST_CASE("nearest-bound ranking prefers a close motion over one with many far hits", "[match][shortlist]") {

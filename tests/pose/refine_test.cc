@@ -110,6 +110,26 @@ TEST_CASE("a calibration scales and shifts the joints about the torso", "[pose][
   CHECK(RefinePose({s}, {}, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(530));
 }
 
+TEST_CASE("nearest frames can be weighted by their feature distance", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  // d = 0 and 1: raw weights 1 and 1/2, scaled to mean 1: 4/3 and 2/3.
+  const std::vector<float> w = NearnessWeights({0, 1}, 1.0f);
+  REQUIRE(w.size() == 2);
+  CHECK(w[0] == Approx(4.0 / 3));
+  CHECK(w[1] == Approx(2.0 / 3));
+  CHECK(NearnessWeights({5, 900}, 0.0f) == std::vector<float>{1.0f, 1.0f});
+  CHECK(NearnessWeights({}, 1.0f).empty());
+  const std::vector<Skeleton> top{At(0, 0, 2000)}, near{At(300, 0, 2000), At(600, 0, 2000)};
+  const std::vector<uint64_t> dist{0, 1};
+  PoseRecipe r;
+  r.nearest_frames = 2;
+  CHECK(RefinePose(top, near, nullptr, r, k, &dist).joints[0].position.x == Approx(300));  // power 0: equal
+  r.nearness_power = 1.0f;
+  CHECK(RefinePose(top, near, nullptr, r, k).joints[0].position.x == Approx(300));  // no distances: equal
+  // Weights 1 (the top motion), 4/3, 2/3: (0 + 400 + 400) / 3.
+  CHECK(RefinePose(top, near, nullptr, r, k, &dist).joints[0].position.x == Approx(800.0 / 3));
+}
+
 TEST_CASE("root-relative fusion moves trusted live joints, keeps the rest", "[pose][refine]") {
   const Intrinsics k = Intrinsics::KinectV1(320, 240);
   Skeleton r = At(0, 0, 2000), live = At(1000, 0, 2000);
