@@ -21,6 +21,20 @@ float LiveWeight(const JointFusion& f, size_t j, float confidence) {
   return 0.0f;
 }
 
+// The median of `v` (reordered); the mean of the middle two for an even count.
+float Median(std::vector<float>* v) {
+  std::sort(v->begin(), v->end());
+  const size_t n = v->size();
+  return n % 2 ? (*v)[n / 2] : 0.5f * ((*v)[n / 2 - 1] + (*v)[n / 2]);
+}
+
+// The first n of `top` and the first m of `nearest` (fewer where they hold fewer).
+std::vector<Skeleton> Pool(const std::vector<Skeleton>& top, size_t n, const std::vector<Skeleton>& nearest, size_t m) {
+  std::vector<Skeleton> pool(top.begin(), top.begin() + static_cast<long>(std::min(n, top.size())));
+  pool.insert(pool.end(), nearest.begin(), nearest.begin() + static_cast<long>(std::min(m, nearest.size())));
+  return pool;
+}
+
 }  // namespace
 
 Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vector<float>& weights,
@@ -40,6 +54,47 @@ Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vec
     o.position = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
     o.confidence = static_cast<float>(c);
     Reproject(&o, k);
+  }
+  return out;
+}
+
+Skeleton RobustAverageSkeletons(const std::vector<Skeleton>& skeletons, float keep_share, const Intrinsics& k) {
+  Skeleton out = AverageSkeletons(skeletons, std::vector<float>(skeletons.size(), 1.0f), k);
+  const size_t n = skeletons.size();
+  if (n == 0) return out;
+  const float share = std::clamp(keep_share, 1e-6f, 1.0f);
+  const size_t keep = std::clamp<size_t>(static_cast<size_t>(std::ceil(share * static_cast<float>(n) - 1e-4f)), 1, n);
+  const size_t root = static_cast<size_t>(Joint::kTorso);
+  const Point3 out_root = out.joints[root].position;
+  std::vector<Point3> rel(n);
+  std::vector<float> xs(n), ys(n), zs(n);
+  std::vector<size_t> order(n);
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root) continue;
+    for (size_t s = 0; s < n; ++s) {
+      rel[s] = Sub(skeletons[s].joints[j].position, skeletons[s].joints[root].position);
+      xs[s] = rel[s].x, ys[s] = rel[s].y, zs[s] = rel[s].z;
+    }
+    const Point3 median{Median(&xs), Median(&ys), Median(&zs)};
+    for (size_t s = 0; s < n; ++s) order[s] = s;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return Norm(Sub(rel[a], median)) < Norm(Sub(rel[b], median)); });
+    Point3 sum{};
+    for (size_t i = 0; i < keep; ++i) sum = Add(sum, rel[order[i]]);
+    out.joints[j].position = Add(out_root, Scale(sum, 1.0f / static_cast<float>(keep)));
+    Reproject(&out.joints[j], k);
+  }
+  return out;
+}
+
+Skeleton CalibrateRootRelative(const Skeleton& s, const PoseCalibration& c, const Intrinsics& k) {
+  const size_t root = static_cast<size_t>(Joint::kTorso);
+  const Point3 r = s.joints[root].position;
+  Skeleton out = s;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root) continue;
+    out.joints[j].position = Add(r, Add(Scale(Sub(s.joints[j].position, r), c.scale[j]), c.offset[j]));
+    Reproject(&out.joints[j], k);
   }
   return out;
 }
@@ -66,8 +121,42 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
   return out;
 }
 
+std::vector<float> NearnessWeights(const std::vector<uint64_t>& squared_distances, float power) {
+  std::vector<float> w(squared_distances.size(), 1.0f);
+  if (w.empty() || power <= 0) return w;
+  const double d0 = static_cast<double>(*std::min_element(squared_distances.begin(), squared_distances.end())) + 1;
+  double sum = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    w[i] = static_cast<float>(std::pow(d0 / (static_cast<double>(squared_distances[i]) + 1), power));
+    sum += w[i];
+  }
+  for (float& x : w) x = static_cast<float>(x * static_cast<double>(w.size()) / sum);
+  return w;
+}
+
+float PoseSpread(const std::vector<Skeleton>& skeletons) {
+  const size_t n = skeletons.size(), root = static_cast<size_t>(Joint::kTorso);
+  if (n < 2) return 0;
+  double total = 0;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root) continue;
+    Point3 mean{};
+    for (const Skeleton& s : skeletons) mean = Add(mean, Sub(s.joints[j].position, s.joints[root].position));
+    mean = Scale(mean, 1.0f / static_cast<float>(n));
+    for (const Skeleton& s : skeletons) total += Norm(Sub(Sub(s.joints[j].position, s.joints[root].position), mean));
+  }
+  return static_cast<float>(total / static_cast<double>(n * (kJointCount - 1)));
+}
+
+PoseSmoother::PoseSmoother(float alpha, float extremity_alpha) {
+  alpha_.fill(alpha);
+  if (extremity_alpha <= 0) return;
+  for (Joint j : {Joint::kLeftHand, Joint::kRightHand, Joint::kLeftFoot, Joint::kRightFoot}) {
+    alpha_[static_cast<size_t>(j)] = extremity_alpha;
+  }
+}
+
 Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
-  const float a = std::clamp(alpha_, 1e-3f, 1.0f);
   if (!has_) {
     last_ = s;
     has_ = true;
@@ -76,6 +165,7 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
   for (size_t j = 0; j < kJointCount; ++j) {
     JointState& o = last_.joints[j];
     const JointState& in = s.joints[j];
+    const float a = std::clamp(alpha_[j], 1e-3f, 1.0f);
     o.position = Add(Scale(in.position, a), Scale(o.position, 1.0f - a));
     o.confidence = in.confidence;
     Reproject(&o, k);
@@ -84,16 +174,29 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
 }
 
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
-                    const PoseRecipe& recipe, const Intrinsics& k) {
-  const size_t n = std::min(recipe.top_motions, top.size()), m = std::min(recipe.nearest_frames, nearest.size());
-  Skeleton out;
-  if (n == 1 && m == 0) {
-    out = top[0];
-  } else {
-    std::vector<Skeleton> pool(top.begin(), top.begin() + static_cast<long>(n));
-    pool.insert(pool.end(), nearest.begin(), nearest.begin() + static_cast<long>(m));
-    out = AverageSkeletons(pool, std::vector<float>(pool.size(), 1.0f), k);
+                    const PoseRecipe& recipe, const Intrinsics& k, const std::vector<uint64_t>* nearest_distances) {
+  size_t n = recipe.top_motions, m = recipe.nearest_frames;
+  std::vector<Skeleton> pool = Pool(top, n, nearest, m);
+  if (recipe.widen_above_mm > 0 && PoseSpread(pool) > recipe.widen_above_mm) {
+    n = recipe.wide_top_motions, m = recipe.wide_nearest_frames;
+    pool = Pool(top, n, nearest, m);
   }
+  std::vector<float> weights(pool.size(), 1.0f);
+  const size_t first_near = std::min(n, top.size());
+  if (nearest_distances != nullptr && recipe.nearness_power > 0 && nearest_distances->size() >= pool.size() - first_near) {
+    const std::vector<uint64_t> d(nearest_distances->begin(),
+                                  nearest_distances->begin() + static_cast<long>(pool.size() - first_near));
+    const std::vector<float> w = NearnessWeights(d, recipe.nearness_power);
+    std::copy(w.begin(), w.end(), weights.begin() + static_cast<long>(first_near));
+  }
+  Skeleton out;
+  if (pool.size() == 1) {
+    out = pool[0];
+  } else if (!pool.empty()) {
+    out = recipe.keep_share < 1.0f ? RobustAverageSkeletons(pool, recipe.keep_share, k)
+                                   : AverageSkeletons(pool, weights, k);
+  }
+  if (recipe.calibrate && !pool.empty()) out = CalibrateRootRelative(out, recipe.calibration, k);
   if (recipe.fuse && live != nullptr) out = FuseRootRelative(out, *live, recipe.fusion, k);
   return out;
 }
@@ -102,15 +205,22 @@ PoseRecipe LearnedPoseRecipe() {
   PoseRecipe r;
   // depthcap eval (MSR Action3D, train s01 s03 s05 s07 by leaving one subject out;
   // features MatchingFeatureSpec(); printed in its report). Joint order: skeleton.h.
-  r.top_motions = 5;
+  // Re-chosen after lib/segment's flat-face rule changed the masks (eval cache
+  // version 2): top-8 motions instead of 5 (LOSO 112.0 mm either way, top-8 lower).
+  // The nearest frames weighted by feature distance, power 4 (LOSO 111.7 mm, p 83.5%
+  // against 112.0 / 83.1), and the fusion re-learned on that mean. The robust
+  // average, widening, calibration and hands/feet smoothing were not taken
+  // (docs/accuracy.md). Pass the matcher's FrameHits::nearest_distances to RefinePose.
+  r.top_motions = 8;
   r.nearest_frames = 8;
+  r.nearness_power = 4.0f;
   r.fuse = true;
   r.fusion.max_gap_mm = 300;
-  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.3f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
-  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.3f, 0.1f, 0.0f, 0.7f, 0.1f, 0.0f, 0.5f, 0.0f};
+  r.fusion.measured = {0.6f, 0.2f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.4f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
+  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.3f, 0.0f, 0.0f, 0.7f, 0.1f, 0.0f, 0.5f, 0.0f};
   r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
                          {-40, 135, 52}, {-22, 71, -11}, {2, 53, 37}, {92, 18, 138}, {61, -80, -42},
-                         {2, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
+                         {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
   r.smooth_alpha = 0.7f;
   return r;
 }
