@@ -114,12 +114,16 @@ Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db
     top.push_back(placed(c.motion, c.frame));
   }
   const FeatureDatabase& f = model_->features();
-  for (uint32_t at : matcher_->newest_hits().nearest_frames) {
-    if (near.size() >= recipe.nearest_frames) break;
-    const uint32_t motion = f.motion_of[at];
+  const FrameHits& hits = matcher_->newest_hits();
+  std::vector<uint64_t> near_distances;  // the same frames' feature distances, for the weights
+  for (size_t i = 0; i < hits.nearest_frames.size() && near.size() < recipe.nearest_frames; ++i) {
+    const uint32_t at = hits.nearest_frames[i], motion = f.motion_of[at];
     near.push_back(placed(motion, static_cast<uint32_t>(at - f.motions[motion].first)));
+    if (i < hits.nearest_distances.size()) near_distances.push_back(hits.nearest_distances[i]);
   }
-  const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics);
+  const bool weighted = near_distances.size() == near.size();
+  const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics,
+                                   weighted ? &near_distances : nullptr);
   return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics) : pose;
 }
 
