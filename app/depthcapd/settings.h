@@ -40,7 +40,7 @@ struct ServiceSettings {
   size_t shortlist = 16;             // candidate motions (0 = all, no index)
   double max_cost = 0;               // no-match above this RMS feature distance per
                                      // frame (the match_cost unit); 0 = no limit
-  std::string features = "shape";    // paper | both_signs | shape | skeleton (feature_names.h)
+  std::string features = "body";     // paper | both_signs | shape | skeleton | body (feature_names.h)
   // Output.
   double heartbeat_hz = 1.0;         // status messages per second; 0 = none
   std::vector<TargetSettings> targets;

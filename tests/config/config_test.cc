@@ -54,7 +54,7 @@ TEST_CASE("An empty file gives the documented defaults", "[config]") {
   CHECK(c.window == 8);
   CHECK(c.shortlist == 16);
   CHECK(c.max_cost == 0.0);
-  CHECK(c.features == "shape");
+  CHECK(c.features == "body");
   CHECK(c.heartbeat_hz == 1.0);
   CHECK(c.log_level == "info");
   REQUIRE(c.targets.size() == 1);
