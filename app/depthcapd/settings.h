@@ -7,22 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "lib/config/daemon_config.h"
 #include "lib/core/skeleton.h"
 
 namespace depthcap::daemon {
 
-struct TargetSettings {
-  std::string name;                 // for logs
-  std::string profile = "depthcap"; // depthcap | osceleton | touchdesigner
-  std::string host = "127.0.0.1";
-  uint16_t port = 9000;
-  int multicast_ttl = 1;
-  std::string multicast_interface;  // "" = the system's choice
-  std::string units = "m";          // mm | m | normalised (docs/osc.md)
-  bool mirror = false;
-  std::vector<Joint> joints;        // joints sent; empty = all 15
-  friend bool operator==(const TargetSettings&, const TargetSettings&) = default;
-};
+// One OSC target, as the config file spells it (lib/config/daemon_config.h).
+using TargetSettings = TargetConfig;
 
 struct ServiceSettings {
   // Camera: an OpenNI2 URI ("" = the first device), .oni file or virtual camera.

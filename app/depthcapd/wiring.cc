@@ -18,20 +18,6 @@
 namespace depthcap::daemon {
 namespace {
 
-TargetSettings TargetFrom(const TargetConfig& t) {
-  TargetSettings s;
-  s.name = t.name;
-  s.profile = t.profile;
-  s.host = t.host;
-  s.port = t.port;
-  s.multicast_ttl = t.multicast_ttl;
-  s.multicast_interface = t.multicast_interface;
-  s.units = t.units;
-  s.mirror = t.mirror;
-  s.joints = t.joints;
-  return s;
-}
-
 ServiceSettings SettingsFrom(const DaemonConfig& c) {
   ServiceSettings s;
   s.camera_uri = c.camera_uri;
@@ -47,7 +33,7 @@ ServiceSettings SettingsFrom(const DaemonConfig& c) {
   s.max_cost = c.max_cost;
   s.features = c.features;
   s.heartbeat_hz = c.heartbeat_hz;
-  for (const TargetConfig& t : c.targets) s.targets.push_back(TargetFrom(t));
+  s.targets = c.targets;
   s.log_level = c.log_level;
   return s;
 }
