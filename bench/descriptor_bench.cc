@@ -1,5 +1,6 @@
 // Contour extraction + fixed-point Fourier descriptor on generated person masks at
-// 320x240 and 640x480 (hermetic: no data files).
+// 320x240 and 640x480, and the side/top projection descriptors of a box person
+// ray-cast at 320x240 (hermetic: no data files).
 //   ninja -C build depthcap_descriptor_bench && build/bench/depthcap_descriptor_bench
 #include <benchmark/benchmark.h>
 
@@ -7,6 +8,8 @@
 
 #include "lib/contour/contour.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/descriptor/projection.h"
+#include "tests/descriptor/box_person.h"
 
 namespace {
 
@@ -54,9 +57,28 @@ void BM_FourierDescriptorOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(depthcap::FourierDescriptor(contour->points, params));
 }
 
+// ProjectPerson + both views' descriptors, 320x240, a person of about 6000 pixels at
+// 2.9 m; range(0) = M (K = M / 8, both signs).
+void BM_DescribeProjections(benchmark::State& state) {
+  const depthcap::testing::BoxScene scene = depthcap::testing::RenderBoxes(depthcap::testing::BoxPerson(0, 2900, true));
+  const int m = static_cast<int>(state.range(0));
+  const depthcap::DescriptorParams params{m, m / 8, true};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(depthcap::DescribeProjections(scene.frame, scene.mask, {}, params));
+  }
+  state.counters["mask_pixels"] = static_cast<double>(scene.mask.count());
+}
+
+void BM_ProjectPersonOnly(benchmark::State& state) {
+  const depthcap::testing::BoxScene scene = depthcap::testing::RenderBoxes(depthcap::testing::BoxPerson(0, 2900, true));
+  for (auto _ : state) benchmark::DoNotOptimize(depthcap::ProjectPerson(scene.frame, scene.mask, {}));
+}
+
 }  // namespace
 
 BENCHMARK(BM_ExtractContour)->Arg(1)->Arg(2)->ArgName("scale");  // 1 = 320x240, 2 = 640x480
 BENCHMARK(BM_DescribeMask)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->ArgNames({"scale", "both"});
 BENCHMARK(BM_FourierDescriptorOnly);
+BENCHMARK(BM_DescribeProjections)->Arg(64)->Arg(128)->ArgName("M");
+BENCHMARK(BM_ProjectPersonOnly);
 BENCHMARK_MAIN();
