@@ -20,9 +20,9 @@ namespace {
 
 FrameSourceOptions CameraOptions(const ServiceSettings& s) {
   FrameSourceOptions o;
-  o.playback = s.camera_realtime ? OniPlayback::kRealTime : OniPlayback::kStepped;
-  o.repeat = s.camera_repeat;
-  o.timeout_ms = s.camera_timeout_ms;
+  o.playback = s.config.camera_realtime ? OniPlayback::kRealTime : OniPlayback::kStepped;
+  o.repeat = s.config.camera_repeat;
+  o.timeout_ms = s.config.camera_timeout_ms;
   return o;
 }
 
@@ -34,12 +34,13 @@ ReloadFn ConfigAndDatabaseReload(const CommandLine& line) {
     Result<ServiceSettings> settings = LoadSettings(line);
     if (!settings.ok()) return settings.status().WithContext("config refused");
     DEPTHCAP_RETURN_IF_ERROR(ApplyCommandLine(line, &*settings));
-    if (settings->targets.empty()) settings->targets.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
+    std::vector<TargetConfig>& configured = settings->config.targets;
+    if (configured.empty()) configured.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
     Result<ModelOptions> model_options = ModelOptionsFrom(*settings);
     if (!model_options.ok()) return model_options.status().WithContext("config refused");
-    ModelResult model = DatabaseModelLoader(settings->database_path, *model_options)();
+    ModelResult model = DatabaseModelLoader(settings->config.database_path, *model_options)();
     if (!model.ok()) return model.status();
-    Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings->targets);
+    Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings->config.targets);
     if (!targets.ok()) return targets.status().WithContext("config refused");
     Reloaded r;
     r.model = *model;
@@ -73,18 +74,19 @@ int Run(const CommandLine& line) {
     std::fprintf(stderr, "depthcapd: %s\n", s.ToString().c_str());
     return 2;
   }
-  if (settings.targets.empty()) settings.targets.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
-  const LogFn log = MakeLogger(settings.log_level);
+  std::vector<TargetConfig>& configured = settings.config.targets;
+  if (configured.empty()) configured.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
+  const LogFn log = MakeLogger(settings.config.log_level);
   Result<ModelOptions> model_options = ModelOptionsFrom(settings);
-  Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.targets);
+  Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.config.targets);
   if (!model_options.ok() || !targets.ok()) {
     log(LogPriority::kError, (model_options.ok() ? targets.status() : model_options.status()).ToString());
     return 1;
   }
   const std::unique_ptr<ServiceManager> manager = MakeServiceManager();
   ServiceDeps deps;
-  deps.open_camera = OpenNiOpener(settings.camera_uri, CameraOptions(settings));
-  deps.load_model = DatabaseModelLoader(settings.database_path, *model_options);
+  deps.open_camera = OpenNiOpener(settings.config.camera_uri, CameraOptions(settings));
+  deps.load_model = DatabaseModelLoader(settings.config.database_path, *model_options);
   deps.reload = ConfigAndDatabaseReload(line);
   deps.targets = std::move(*targets);
   deps.manager = manager.get();

@@ -71,8 +71,8 @@ Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args) {
   return line;
 }
 
-Result<TargetSettings> ParseTargetShortcut(const std::string& text) {
-  TargetSettings t;
+Result<TargetConfig> ParseTargetShortcut(const std::string& text) {
+  TargetConfig t;
   std::string rest = text;
   if (const size_t at = rest.find('@'); at != std::string::npos) {
     t.profile = rest.substr(0, at);
@@ -91,23 +91,24 @@ Result<TargetSettings> ParseTargetShortcut(const std::string& text) {
 }
 
 Status ApplyCommandLine(const CommandLine& line, ServiceSettings* s) {
-  if (line.camera) s->camera_uri = *line.camera;
-  if (line.database) s->database_path = *line.database;
-  if (line.runtime_dir) s->runtime_dir = *line.runtime_dir;
+  DaemonConfig& c = s->config;
+  if (line.camera) c.camera_uri = *line.camera;
+  if (line.database) c.database_path = *line.database;
+  if (line.runtime_dir) c.runtime_dir = *line.runtime_dir;
   if (!line.targets.empty()) {
-    s->targets.clear();
+    c.targets.clear();
     for (const std::string& text : line.targets) {
-      Result<TargetSettings> t = ParseTargetShortcut(text);
+      Result<TargetConfig> t = ParseTargetShortcut(text);
       if (!t.ok()) return t.status();
-      s->targets.push_back(*t);
+      c.targets.push_back(*t);
     }
   }
   s->max_frames = line.frames;
   s->deterministic = line.deterministic;
   s->stats = line.stats;
   if (line.deterministic) {
-    s->camera_realtime = false;  // .oni files stepped: each read is the next frame
-    s->camera_repeat = false;
+    c.camera_realtime = false;  // .oni files stepped: each read is the next frame
+    c.camera_repeat = false;
   }
   return Status::Ok();
 }

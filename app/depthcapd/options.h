@@ -32,7 +32,7 @@ struct CommandLine {
 Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args);
 
 // "depthcap@127.0.0.1:9000" (profile optional: "127.0.0.1:9000" is depthcap).
-Result<TargetSettings> ParseTargetShortcut(const std::string& text);
+Result<TargetConfig> ParseTargetShortcut(const std::string& text);
 
 // The shortcuts and command-line-only options onto settings read from the config.
 Status ApplyCommandLine(const CommandLine& line, ServiceSettings* settings);

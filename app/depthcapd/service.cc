@@ -35,8 +35,8 @@ struct Service::Loop {
 Service::Service(const ServiceSettings& settings, const PipelineOptions& pipeline, ServiceDeps deps)
     : settings_(settings), pipeline_options_(pipeline), deps_(std::move(deps)), loader_(deps_.load_model, deps_.reload ? deps_.reload : DatabaseOnlyReload(deps_.load_model)) {
   CaptureOptions c;
-  c.reconnect_min_s = settings.reconnect_min_s;
-  c.reconnect_max_s = settings.reconnect_max_s;
+  c.reconnect_min_s = settings.config.reconnect_min_s;
+  c.reconnect_max_s = settings.config.reconnect_max_s;
   c.deterministic = settings.deterministic;
   capture_ = std::make_unique<CaptureThread>(deps_.open_camera, c, &mailbox_);
 }
@@ -66,13 +66,13 @@ bool Service::Start(Loop* loop) {
   loop->model = *model;
   loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, loop->model);
   const MotionDatabase& db = loop->model->database();
-  deps_.log(LogPriority::kNotice, "database " + settings_.database_path + ": identity " + db.identity + ", " +
+  deps_.log(LogPriority::kNotice, "database " + settings_.config.database_path + ": identity " + db.identity + ", " +
                                       std::to_string(db.motions.size()) + " motions, " +
                                       std::to_string(db.frame_count()) + " frames");
-  if (Status s = WriteIdentityFile(settings_.runtime_dir, db.identity); !s.ok()) {
+  if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
     deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
   }
-  deps_.manager->Status("waiting for the camera " + settings_.camera_uri);
+  deps_.manager->Status("waiting for the camera " + settings_.config.camera_uri);
   capture_->Start();
   return true;
 }
@@ -152,7 +152,7 @@ void Service::HandleReload(Loop* loop) {
     loop->note = "reloaded " + db.identity;
     deps_.log(LogPriority::kNotice, "database reloaded: " + db.path + ", identity " + db.identity + ", " +
                                         std::to_string(db.motions.size()) + " motions");
-    if (Status s = WriteIdentityFile(settings_.runtime_dir, db.identity); !s.ok()) {
+    if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
       deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
     }
   } else {
@@ -169,7 +169,7 @@ namespace {
 
 // The settings a reload does not apply (the camera runs on; the pipeline keeps its
 // window), by name, "" when none changed.
-std::string NeedRestart(const ServiceSettings& a, const ServiceSettings& b) {
+std::string NeedRestart(const DaemonConfig& a, const DaemonConfig& b) {
   std::string out;
   auto note = [&out](bool changed, const char* name) {
     if (changed) out += (out.empty() ? "" : ", ") + std::string(name);
@@ -187,14 +187,14 @@ std::string NeedRestart(const ServiceSettings& a, const ServiceSettings& b) {
 
 void Service::ApplySettings(Reloaded* r) {
   if (!r->has_settings) return;
-  const std::string restart = NeedRestart(settings_, r->settings);
+  const std::string restart = NeedRestart(settings_.config, r->settings.config);
   if (!restart.empty()) deps_.log(LogPriority::kNotice, "config: changes to " + restart + " apply at the next start");
-  settings_.heartbeat_hz = r->settings.heartbeat_hz;
-  settings_.database_path = r->settings.database_path;
-  settings_.features = r->settings.features;
-  if (!r->targets.empty() && r->settings.targets != settings_.targets) {
+  settings_.config.heartbeat_hz = r->settings.config.heartbeat_hz;
+  settings_.config.database_path = r->settings.config.database_path;
+  settings_.config.features = r->settings.config.features;
+  if (!r->targets.empty() && r->settings.config.targets != settings_.config.targets) {
     deps_.targets = std::move(r->targets);  // the old sockets close here
-    settings_.targets = r->settings.targets;
+    settings_.config.targets = r->settings.config.targets;
     deps_.log(LogPriority::kNotice, "config: now sending to " + std::to_string(deps_.targets.size()) + " targets");
   }
 }
@@ -232,7 +232,7 @@ void Service::SendToTargets(const PipelineOutput& out) {
 }
 
 void Service::Heartbeat(Loop* loop, bool by_frame) {
-  const double hz = settings_.heartbeat_hz;
+  const double hz = settings_.config.heartbeat_hz;
   if (!(hz > 0)) return;
   if (by_frame) {
     const double fps = loop->camera.fps > 0 ? loop->camera.fps : 30.0;
@@ -275,7 +275,8 @@ bool Service::Retrying(Loop* loop, Clock::time_point now) const {
     loop->last_attempt = now;
   }
   if (c.state != CameraState::kReconnecting && c.state != CameraState::kStarting) return false;
-  const auto window = std::chrono::duration<double>(settings_.reconnect_max_s + settings_.camera_timeout_ms / 1000.0 + 5.0);
+  const DaemonConfig& config = settings_.config;
+  const auto window = std::chrono::duration<double>(config.reconnect_max_s + config.camera_timeout_ms / 1000.0 + 5.0);
   return now - loop->last_attempt <= window;
 }
 

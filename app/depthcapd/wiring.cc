@@ -18,26 +18,6 @@
 namespace depthcap::daemon {
 namespace {
 
-ServiceSettings SettingsFrom(const DaemonConfig& c) {
-  ServiceSettings s;
-  s.camera_uri = c.camera_uri;
-  s.camera_realtime = c.camera_realtime;
-  s.camera_repeat = c.camera_repeat;
-  s.camera_timeout_ms = c.camera_timeout_ms;
-  s.reconnect_min_s = c.reconnect_min_s;
-  s.reconnect_max_s = c.reconnect_max_s;
-  s.database_path = c.database_path;
-  s.runtime_dir = c.runtime_dir;
-  s.window = static_cast<size_t>(c.window);
-  s.shortlist = static_cast<size_t>(c.shortlist);
-  s.max_cost = c.max_cost;
-  s.features = c.features;
-  s.heartbeat_hz = c.heartbeat_hz;
-  s.targets = c.targets;
-  s.log_level = c.log_level;
-  return s;
-}
-
 osc::UserFrame UserOf(const PipelineOutput& f) {
   osc::UserFrame u;
   u.user_id = kUserId;
@@ -108,7 +88,8 @@ class NotifyManager : public ServiceManager {
 }  // namespace
 
 Result<ServiceSettings> LoadSettings(const CommandLine& line) {
-  DaemonConfig config;
+  ServiceSettings settings;
+  DaemonConfig& config = settings.config;
   std::error_code ec;
   if (line.config_given || std::filesystem::exists(line.config_path, ec)) {
     std::vector<ConfigDiagnostic> diagnostics;
@@ -117,7 +98,7 @@ Result<ServiceSettings> LoadSettings(const CommandLine& line) {
     config = std::move(*loaded);
   }
   for (const std::string& o : line.overrides) DEPTHCAP_RETURN_IF_ERROR(ApplyOverride(&config, o));
-  return SettingsFrom(config);
+  return settings;
 }
 
 int CheckConfig(const std::string& path) {
@@ -132,9 +113,9 @@ int CheckConfig(const std::string& path) {
   return 0;
 }
 
-Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetSettings>& targets) {
+Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetConfig>& targets) {
   std::vector<std::unique_ptr<OutputTarget>> out;
-  for (const TargetSettings& t : targets) {
+  for (const TargetConfig& t : targets) {
     Result<osc::Profile> profile = osc::ParseProfile(t.profile);
     if (!profile.ok()) return profile.status().WithContext("target " + t.name);
     Result<osc::Units> units = osc::ParseUnits(t.units);

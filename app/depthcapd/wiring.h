@@ -25,7 +25,7 @@ Result<ServiceSettings> LoadSettings(const CommandLine& line);
 int CheckConfig(const std::string& path);
 
 // One output per configured target (profile, units, mirroring, joints, UDP).
-Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetSettings>& targets);
+Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetConfig>& targets);
 
 // systemd's notify protocol ($NOTIFY_SOCKET; nothing without it).
 std::unique_ptr<ServiceManager> MakeServiceManager();

@@ -13,18 +13,19 @@ TEST_CASE("command line: shortcuts, repeats, and errors that name the argument",
   REQUIRE(line.ok());
   CHECK(line->overrides == std::vector<std::string>{"a.b=1", "c.d=2"});
   ServiceSettings s;
-  s.targets.push_back({});
+  REQUIRE(s.config.targets.size() == 1);  // the config's default target, replaced below
   REQUIRE(ApplyCommandLine(*line, &s).ok());
-  CHECK(s.camera_uri == "x.oni");
-  CHECK(s.database_path == "m.db");
-  REQUIRE(s.targets.size() == 2);
-  CHECK(s.targets[0].profile == "osceleton");
-  CHECK(s.targets[0].port == 7110);
-  CHECK(s.targets[1].profile == "depthcap");
-  CHECK(s.targets[1].host == "127.0.0.1");
+  CHECK(s.config.camera_uri == "x.oni");
+  CHECK(s.config.database_path == "m.db");
+  REQUIRE(s.config.targets.size() == 2);
+  CHECK(s.config.targets[0].profile == "osceleton");
+  CHECK(s.config.targets[0].port == 7110);
+  CHECK(s.config.targets[1].profile == "depthcap");
+  CHECK(s.config.targets[1].host == "127.0.0.1");
   CHECK(s.max_frames == 30);
   CHECK(s.deterministic);
-  CHECK_FALSE(s.camera_realtime);
+  CHECK(s.stats);
+  CHECK_FALSE(s.config.camera_realtime);
   CHECK(ParseCommandLine({"--frames", "x"}).status().message().find("--frames") != std::string::npos);
   CHECK(ParseCommandLine({"--camera"}).status().message().find("needs a value") != std::string::npos);
   CHECK(ParseCommandLine({"--bogus"}).status().message().find("'--bogus'") != std::string::npos);
@@ -36,17 +37,17 @@ TEST_CASE("command line: shortcuts, repeats, and errors that name the argument",
 
 TEST_CASE("matching settings become pipeline and model options", "[daemon][options]") {
   ServiceSettings s;
-  s.window = 12;
-  s.shortlist = 4;
-  s.max_cost = 0.5;
-  s.features = "depth";
+  s.config.window = 12;
+  s.config.shortlist = 4;
+  s.config.max_cost = 0.5;
+  s.config.features = "depth";
   const PipelineOptions p = PipelineOptionsFrom(s);
   CHECK(p.matcher.window == 12);
   CHECK(p.matcher.shortlist.max_motions == 4);
   CHECK(p.matcher.max_cost_per_frame == 16384ull * 16384ull);
   CHECK(ModelOptionsFrom(s)->features.set == FeatureSet::kSkeleton);
-  s.features = "body";
+  s.config.features = "body";
   CHECK(ModelOptionsFrom(s)->features.weight == MatchingFeatureSpec().weight);
-  s.features = "colour";
+  s.config.features = "colour";
   CHECK_FALSE(ModelOptionsFrom(s).ok());
 }

@@ -121,9 +121,9 @@ struct Fixture {
 
   explicit Fixture(std::chrono::microseconds watchdog = 0us) {
     camera->frame = PersonFrame();
-    settings.runtime_dir = TempDir();
-    settings.reconnect_min_s = 0.01;
-    settings.reconnect_max_s = 0.01;
+    settings.config.runtime_dir = TempDir();
+    settings.config.reconnect_min_s = 0.01;
+    settings.config.reconnect_max_s = 0.01;
     manager = std::make_unique<RecordingManager>(&events, watchdog);
   }
   std::unique_ptr<Service> Make() {
@@ -169,7 +169,7 @@ TEST_CASE("READY after the camera opened, every frame sent in order, a stop afte
   CHECK(service->figures().dropped == 0);
   CHECK(service->figures().capture_to_send.count() == 20);
   CHECK(IndexOf(e, "STOPPING") < e.size());
-  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-1");
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-1");
   // Deterministic: status by frame count (every 30 frames at 30 fps): frame 0 only.
   CHECK(fx.events.Count("OSCSTATUS streaming identity-1") == 1);
 }
@@ -190,12 +190,12 @@ TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the 
   int rc = -1;
   std::thread run([&] { rc = service->Run(); });
   for (int guard = 0; fx.events.Count("FRAME") < 5 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
-  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-1");
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-1");
   service->RequestReload();
-  for (int guard = 0; ReadIdentity(fx.settings.runtime_dir) != "identity-2" && guard < 2000; ++guard) {
+  for (int guard = 0; ReadIdentity(fx.settings.config.runtime_dir) != "identity-2" && guard < 2000; ++guard) {
     std::this_thread::sleep_for(5ms);
   }
-  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-2");
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-2");
   *fx.fail = true;
   service->RequestReload();
   for (int guard = 0; fx.events.Count("STATUS=") == 0 || fx.events.Count("LOG database reload failed") == 0; ++guard) {
@@ -211,7 +211,7 @@ TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the 
   service->RequestStop();
   run.join();
   CHECK(rc == 0);
-  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-2");
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-2");
   CHECK(fx.events.Count("RELOADING") == 2);
   CHECK(fx.events.Count("READY") == 3);  // start, and after each reload
   CHECK(service->figures().reloads == 1);
@@ -239,8 +239,8 @@ TEST_CASE("WATCHDOG=1 while frames flow and while a lost camera is retried; the 
   fx.camera->frames_per_open = 60;  // 60 frames, each as soon as the pipeline is free
   fx.camera->opens_allowed = 1;     // then gone: every reopen fails at once
   fx.settings.deterministic = true;
-  fx.settings.reconnect_min_s = 0.05;
-  fx.settings.reconnect_max_s = 0.2;
+  fx.settings.config.reconnect_min_s = 0.05;
+  fx.settings.config.reconnect_max_s = 0.2;
   const std::vector<std::string> e = RunPastTheLoss(fx);
   const size_t lost = IndexOf(e, "STATUS=camera reconnecting");
   REQUIRE(lost < e.size());
@@ -258,9 +258,9 @@ TEST_CASE("no WATCHDOG=1 once frames stopped and no reopen is even attempted (a 
   fx.camera->opens_allowed = 1;
   fx.camera->stuck_open_ms = 7500;  // the first reopen hangs past the retry window
   fx.settings.deterministic = true;
-  fx.settings.reconnect_min_s = 0.05;
-  fx.settings.reconnect_max_s = 0.05;
-  fx.settings.camera_timeout_ms = 100;  // retry window: 0.05 + 0.1 + 5 s
+  fx.settings.config.reconnect_min_s = 0.05;
+  fx.settings.config.reconnect_max_s = 0.05;
+  fx.settings.config.camera_timeout_ms = 100;  // retry window: 0.05 + 0.1 + 5 s
   auto service = fx.Make();
   std::thread run([&] { service->Run(); });
   for (int guard = 0; fx.events.Count("STATUS=camera reconnecting") == 0 && guard < 4000; ++guard) {
@@ -311,10 +311,10 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
       r.model = MatchingModel::Build(std::move(db), ModelOptions{});
       r.has_settings = true;
       r.settings = fx.settings;
-      TargetSettings t;
+      TargetConfig t;
       t.port = static_cast<uint16_t>(port);
-      r.settings.targets = {t};
-      r.settings.window = 3;  // needs a restart: named in the log
+      r.settings.config.targets = {t};
+      r.settings.config.window = 3;  // needs a restart: named in the log
       r.targets.push_back(std::make_unique<RecordingTarget>(&fx.events, "NEW "));
       return r;
     };
@@ -338,5 +338,5 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
   const size_t first_new = IndexOf(e, "NEW FRAME");
   CHECK(IndexOf(e, "FRAME", first_new) == e.size());  // the old target got nothing after
   CHECK(fx.events.Count("LOG config: changes to matching apply at the next start") == 1);
-  CHECK(ReadIdentity(fx.settings.runtime_dir) == "identity-config");
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-config");
 }
