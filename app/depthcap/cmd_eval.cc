@@ -32,6 +32,7 @@
 #include "app/depthcap/eval_match.h"
 #include "app/depthcap/eval_pose.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/descriptor/projection.h"
 #include "lib/enroll/enroll.h"
 #include "lib/image/png.h"
 #include "lib/image/rgb_image.h"
@@ -70,6 +71,8 @@ Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
     EvalFrame f;
     f.fd_paper = a->values;
     f.fd_both = b->values;
+    const Result<Descriptor> proj = DescribeProjections(frame, person->mask, ProjectionParams{}, kProjectionDescriptor);
+    if (proj.ok()) f.fd_proj = proj->values;
     f.stats = ToStoredStats(person->stats);
     f.truth = MsrToSkeleton((*truth)[i], frame.intrinsics);
     const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask);
@@ -125,6 +128,9 @@ struct EvalConfig {
   size_t keep = 16;  // top motions kept per streamed frame
   size_t keep_near = 32;  // nearest frames kept per streamed frame
   bool steady_height = false;
+  bool separate_pose = false;  // nearest frames for the pose by pose_spec's features
+  FeatureSpec pose_spec;
+  const FeatureSpec* pose() const { return separate_pose ? &pose_spec : nullptr; }
 };
 
 // One feature set of the ablation: actions by whole-sequence DTW and streaming
@@ -140,7 +146,7 @@ FeatureRun RunFeatures(const FeatureSpec& spec, const EvalConfig& cfg, const std
   FeatureRun run;
   run.name = FeatureSetName(spec.set);
   MatchSetup setup;
-  BuildSetup(train, spec, cfg.db_live_skeleton, &setup);
+  BuildSetup(train, spec, cfg.db_live_skeleton, &setup, spec.set == cfg.spec.set ? cfg.pose() : nullptr);
   setup.steady_height = cfg.steady_height;
   Progress progress(std::string("eval: ") + run.name, test.size());
   for (size_t t = 0; t < test.size(); ++t) {
@@ -173,7 +179,7 @@ std::vector<StreamedSequence> LeaveOneSubjectOut(const std::vector<const EvalSeq
     std::vector<const EvalSequence*> db, queries;
     for (const EvalSequence* s : train) (s->seq.subject == held ? queries : db).push_back(s);
     MatchSetup setup;
-    BuildSetup(db, cfg.spec, cfg.db_live_skeleton, &setup);
+    BuildSetup(db, cfg.spec, cfg.db_live_skeleton, &setup, cfg.pose());
     setup.steady_height = cfg.steady_height;
     std::vector<StreamedSequence> streams;
     for (const EvalSequence* q : queries) streams.push_back(StreamSequence(*q, setup, true, cfg.mp, cfg.keep, cfg.keep_near));
@@ -460,6 +466,7 @@ struct ShortlistRow {
   std::string name;
   ShortlistParams sp;
   ActionResult r;
+  size_t exact_k = 7;  // bound-ordered searches (sp.max_motions 0): stop at the k-th best
 };
 
 std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence*>& train,
@@ -476,12 +483,16 @@ std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence
                                  {"nearest bound, k 64, 32 motions", {64, 32, B}, {}},
                                  {"nearest bound, k 64, 64 motions", {64, 64, B}, {}},
                                  {"nearest-bound-ordered search, k 64 (stops at bound >= 7th best)", {64, 0, B}, {}},
-                                 {"exact row/column-bound search (no index; stops at bound >= 7th best)", {0, 0, B}, {}}};
+                                 {"nearest-bound-ordered search, k 16 / 1-NN (stops at bound >= best)", {16, 0, B}, {}, 1},
+                                 {"nearest-bound-ordered search, k 32 / 1-NN (stops at bound >= best)", {32, 0, B}, {}, 1},
+                                 {"nearest-bound-ordered search, k 64 / 1-NN (stops at bound >= best)", {64, 0, B}, {}, 1},
+                                 {"exact row/column-bound search (no index; stops at bound >= 7th best)", {0, 0, B}, {}},
+                                 {"exact row/column-bound search (no index; 1-NN, stops at bound >= best)", {0, 0, B}, {}, 1}};
   Progress progress("eval: shortlists", rows.size());
   std::vector<size_t> exhaustive;  // computed (and timed) once, for the first row
   for (size_t i = 0; i < rows.size(); ++i) {
     progress.Update(i, rows[i].name);
-    rows[i].r = RecogniseActions(setup, test, rows[i].sp, nullptr, true, &exhaustive);
+    rows[i].r = RecogniseActions(setup, test, rows[i].sp, nullptr, true, &exhaustive, rows[i].exact_k);
   }
   for (size_t i = 1; i < rows.size(); ++i) rows[i].r.seconds_full = rows[0].r.seconds_full;
   progress.Finish();
@@ -508,6 +519,13 @@ int RunEval(const std::vector<std::string>& args) {
   cfg.spec = MatchingFeatureSpec();
   cfg.spec.weight = p.DoubleOption("--feature-weight", cfg.spec.weight);
   cfg.spec.body_weight = p.DoubleOption("--body-weight", cfg.spec.body_weight);
+  cfg.spec.projection_weight = p.DoubleOption("--projection-weight", cfg.spec.projection_weight);
+  cfg.pose_spec = cfg.spec;
+  cfg.pose_spec.weight = p.DoubleOption("--pose-weight", 0);
+  cfg.pose_spec.body_weight = p.DoubleOption("--pose-body-weight", 0);
+  cfg.separate_pose = cfg.pose_spec.weight > 0 || cfg.pose_spec.body_weight > 0;
+  if (cfg.pose_spec.weight <= 0) cfg.pose_spec.weight = cfg.spec.weight;
+  if (cfg.pose_spec.body_weight <= 0) cfg.pose_spec.body_weight = cfg.spec.body_weight;
   cfg.mp.window = static_cast<size_t>(p.IntOption("--window", 8));
   cfg.mp.shortlist.max_motions = static_cast<size_t>(p.IntOption("--shortlist", 16));
   cfg.mp.shortlist.neighbours = static_cast<size_t>(p.IntOption("--neighbours", 64));
@@ -531,6 +549,7 @@ int RunEval(const std::vector<std::string>& args) {
   if (db_skeleton != "stored" && db_skeleton != "live") p.Error("--db-skeleton: stored or live");
   cfg.db_live_skeleton = db_skeleton == "live";
   cfg.spec.set = chosen;
+  cfg.pose_spec.set = chosen;
   if (!p.Finish(0, 0)) return 2;
   std::set<int> both_sides = train_s;
   both_sides.insert(test_s.begin(), test_s.end());
@@ -578,7 +597,7 @@ int RunEval(const std::vector<std::string>& args) {
   const FeatureRun& main = runs.back();
   // Plain DTW over every motion (no shortlist), streamed.
   MatchSetup setup;
-  BuildSetup(train, cfg.spec, cfg.db_live_skeleton, &setup);
+  BuildSetup(train, cfg.spec, cfg.db_live_skeleton, &setup, cfg.pose());
   setup.steady_height = cfg.steady_height;
   std::vector<StreamedSequence> full_streams;
   if (!quick) {
@@ -670,6 +689,24 @@ int RunEval(const std::vector<std::string>& args) {
                 fin.v.calibrate ? 1 : 0, static_cast<double>(fin.v.nearness));
   md += buf;
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
+  md += "\nThe chosen pose per test subject:\n\n| subject | frames | MPJPE root mm | PCK@100 % | p % | live skeleton alone: root mm | p % |\n|---|---|---|---|---|---|---|\n";
+  for (int subject : test_s) {
+    std::vector<StreamedSequence> mine;
+    for (const StreamedSequence& st : main.streams) {
+      if (st.seq->seq.subject == subject) mine.push_back(st);
+    }
+    const PoseTally t = ScoreVariant(mine, fin.v, fusion);
+    PoseTally alone;
+    for (const EvalSequence* q : test) {
+      if (q->seq.subject != subject) continue;
+      for (const EvalFrame& f : q->frames) {
+        if (f.has_morph) alone.Add(f.morph, f.truth);
+      }
+    }
+    std::snprintf(buf, sizeof buf, "| s%02d | %ld | %.1f | %.1f | %.1f | %.1f | %.1f |\n", subject, t.frames, t.mpjpe_root(),
+                  t.pck100(), t.p(), alone.mpjpe_root(), alone.p());
+    md += buf;
+  }
   md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";
   for (int r = 0; r < rule_count; ++r) {
     if (r % 5 == 4 && r > 4) continue;

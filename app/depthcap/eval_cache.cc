@@ -13,7 +13,8 @@ constexpr char kMagic[] = "depthcap-eval-cache";
 // segmentation / descriptor / skeleton code): the key is only the version and the
 // sequence names, so an old cache would otherwise pass silently.
 // 2: lib/segment's flat-face rule (flat_face_min_fill) changed the MSR masks.
-constexpr uint32_t kVersion = 2;
+// 3: the side/top projection descriptors (EvalFrame::fd_proj).
+constexpr uint32_t kVersion = 3;
 
 class Writer {
  public:
@@ -66,6 +67,7 @@ class Reader {
 void PutFrame(const EvalFrame& f, Writer* w) {
   w->Values(f.fd_paper);
   w->Values(f.fd_both);
+  w->Values(f.fd_proj);
   w->Pod(f.stats);
   w->Pod(f.truth);
   w->Pod(f.morph);
@@ -74,7 +76,7 @@ void PutFrame(const EvalFrame& f, Writer* w) {
 
 bool GetFrame(Reader* r, EvalFrame* f) {
   uint8_t has = 0;
-  const bool ok = r->Values(&f->fd_paper) && r->Values(&f->fd_both) && r->Pod(&f->stats) && r->Pod(&f->truth) &&
+  const bool ok = r->Values(&f->fd_paper) && r->Values(&f->fd_both) && r->Values(&f->fd_proj) && r->Pod(&f->stats) && r->Pod(&f->truth) &&
                   r->Pod(&f->morph) && r->Pod(&has);
   f->has_morph = has != 0;
   return ok;

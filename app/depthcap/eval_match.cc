@@ -30,7 +30,7 @@ double Since(std::chrono::steady_clock::time_point t0) {
 
 ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const EvalSequence*>& test,
                               const ShortlistParams& sp, const std::vector<StreamedSequence>* streams, bool full,
-                              std::vector<size_t>* exhaustive) {
+                              std::vector<size_t>* exhaustive, size_t exact_k) {
   const bool reuse = exhaustive != nullptr && !exhaustive->empty();
   ActionResult res;
   res.confusion.assign(21, std::vector<int>(21, 0));
@@ -63,8 +63,8 @@ ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const E
     if (sp.max_motions == 0) {
       size_t visited = 0;
       std::vector<MotionDistance> nearest;
-      if (sp.neighbours == 0) KNearestByExactBound(setup.db, query, 7, &nearest, &ws, &visited);
-      else KNearestByBound(setup.index, setup.db, query, sp.neighbours, 7, &nearest, &ws, &visited);
+      if (sp.neighbours == 0) KNearestByExactBound(setup.db, query, exact_k, &nearest, &ws, &visited);
+      else KNearestByBound(setup.index, setup.db, query, sp.neighbours, exact_k, &nearest, &ws, &visited);
       res.visited += static_cast<long>(visited);
       for (const MotionDistance& m : nearest) shortlist.push_back(m.motion), cands.push_back(all[m.motion]);
       predicted = nearest.empty() ? 0 : setup.db_action[nearest[0].motion];

@@ -32,11 +32,12 @@ struct ActionResult {
 // order as test) gives the streaming votes. `full` = false skips the exhaustive 1-NN
 // (then recall is not measured). sp.max_motions = 0: the bound-ordered exact search
 // (KNearestByBound; neighbours 0: KNearestByExactBound, no index) instead of a
-// fixed-length shortlist.
+// fixed-length shortlist, stopped at the `exact_k`-th best distance (the k-NN vote
+// needs 7; 1 finds the 1-NN alone, the fewest DTWs).
 // `exhaustive` (optional): the exhaustive 1-NN per query, filled when empty and
 // reused when not (then seconds_full stays 0).
 ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const EvalSequence*>& test,
                               const ShortlistParams& sp, const std::vector<StreamedSequence>* streams, bool full,
-                              std::vector<size_t>* exhaustive = nullptr);
+                              std::vector<size_t>* exhaustive = nullptr, size_t exact_k = 7);
 
 }  // namespace depthcap::app

@@ -54,33 +54,52 @@ void PoseTally::Merge(const PoseTally& o) {
 
 std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec) {
   const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
-  return FrameFeatures({fd, f.stats, f.has_morph ? &f.morph : nullptr}, spec);
+  return FrameFeatures({fd, f.stats, f.has_morph ? &f.morph : nullptr, &f.fd_proj}, spec);
 }
 
-void BuildSetup(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton,
-                MatchSetup* out) {
-  out->spec = spec;
-  out->db_live_skeleton = db_live_skeleton;
-  out->db = FeatureDatabase{};
-  out->db.dim = FeatureDim(spec.set, 16);
+namespace {
+
+// The feature database of `train` for `spec`.
+FeatureDatabase DatabaseOf(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton) {
+  FeatureDatabase db;
+  db.dim = FeatureDim(spec, 16);
   for (const EvalSequence* s : train) {
     if (s->frames.empty()) continue;
     std::vector<uint16_t> values;
     for (const EvalFrame& f : s->frames) {
       const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
       const Skeleton* sk = db_live_skeleton ? (f.has_morph ? &f.morph : nullptr) : &f.truth;
-      const std::vector<uint16_t> v = FrameFeatures({fd, f.stats, sk}, spec);
+      const std::vector<uint16_t> v = FrameFeatures({fd, f.stats, sk, &f.fd_proj}, spec);
       values.insert(values.end(), v.begin(), v.end());
-      out->db_frames.push_back(&f);
     }
+    db.AddMotion(values, s->frames.size());
+  }
+  return db;
+}
+
+}  // namespace
+
+void BuildSetup(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton,
+                MatchSetup* out, const FeatureSpec* pose_spec) {
+  out->spec = spec;
+  out->db_live_skeleton = db_live_skeleton;
+  out->db = DatabaseOf(train, spec, db_live_skeleton);
+  for (const EvalSequence* s : train) {
+    if (s->frames.empty()) continue;
+    for (const EvalFrame& f : s->frames) out->db_frames.push_back(&f);
     std::vector<float> heights;
     for (const EvalFrame& f : s->frames) heights.push_back(AnchorOf(f.stats, spec.fy).height_mm);
     std::nth_element(heights.begin(), heights.begin() + static_cast<long>(heights.size() / 2), heights.end());
     out->db_height.insert(out->db_height.end(), s->frames.size(), heights[heights.size() / 2]);
-    out->db.AddMotion(values, s->frames.size());
     out->db_action.push_back(s->seq.action);
   }
   out->index.Build(out->db.values.data(), out->db.frame_count(), out->db.dim);
+  out->separate_pose = pose_spec != nullptr;
+  if (pose_spec) {
+    out->pose_spec = *pose_spec;
+    out->pose_db = DatabaseOf(train, *pose_spec, db_live_skeleton);
+    out->pose_index.Build(out->pose_db.values.data(), out->pose_db.frame_count(), out->pose_db.dim);
+  }
 }
 
 StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setup, bool use_index,
@@ -119,7 +138,9 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
     }
     std::vector<uint32_t> found(keep_near);
     std::vector<uint64_t> dist(keep_near);
-    const size_t got = setup.index.Knn(v.data(), keep_near, found.data(), dist.data());
+    const std::vector<uint16_t> pv = setup.separate_pose ? LiveFeatures(f, setup.pose_spec) : std::vector<uint16_t>{};
+    const size_t got = setup.separate_pose ? setup.pose_index.Knn(pv.data(), keep_near, found.data(), dist.data())
+                                           : setup.index.Knn(v.data(), keep_near, found.data(), dist.data());
     for (size_t i = 0; i < got; ++i) {
       sf.near.push_back(Retarget(setup.db_frames[found[i]]->truth, anchor_of(found[i]), live, kK));
       sf.near_dist.push_back(dist[i]);

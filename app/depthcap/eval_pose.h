@@ -43,11 +43,18 @@ struct MatchSetup {
   bool db_live_skeleton = false;  // database features from the morphological skeleton (else stored)
   bool steady_height = false;     // retarget by each person's median height over the motion (else per frame)
   std::vector<float> db_height;   // per database frame: its motion's median height, mm
+  // The nearest frames for the pose from features of their own (pose_spec), when
+  // separate_pose; else from the matching features' index above.
+  bool separate_pose = false;
+  FeatureSpec pose_spec;
+  FeatureDatabase pose_db;
+  FrameIndex pose_index;
 };
 
-// Builds the database of `train` for `spec`.
+// Builds the database of `train` for `spec` (and, when pose_spec is given, the
+// separate pose index).
 void BuildSetup(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton,
-                MatchSetup* out);
+                MatchSetup* out, const FeatureSpec* pose_spec = nullptr);
 
 // The feature vector of a live (query) frame.
 std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec);

@@ -37,6 +37,15 @@ void AppendSkeleton(const FrameObservation& f, const FeatureSpec& spec, const Jo
   }
 }
 
+// The projection descriptors' values times weight (saturated), or zeros.
+void AppendProjection(const std::vector<uint16_t>* values, double weight, std::vector<uint16_t>* out) {
+  const bool ok = values != nullptr && values->size() == kProjectionValues;
+  for (size_t i = 0; i < kProjectionValues; ++i) {
+    const double v = ok ? (*values)[i] * weight : 0.0;
+    out->push_back(static_cast<uint16_t>(std::lround(std::min(v, 65535.0))));
+  }
+}
+
 }  // namespace
 
 const char* FeatureSetName(FeatureSet f) {
@@ -66,17 +75,22 @@ size_t FeatureDim(FeatureSet set, size_t coefficients) {
   return dim;
 }
 
+size_t FeatureDim(const FeatureSpec& spec, size_t coefficients) {
+  return FeatureDim(spec.set, coefficients) + (spec.projection_weight > 0 ? kProjectionValues : 0);
+}
+
 std::vector<uint16_t> FrameFeatures(const FrameObservation& f, const FeatureSpec& spec) {
   std::vector<uint16_t> out = *f.descriptor;
   if (spec.set >= FeatureSet::kShape) AppendShape(f.stats, spec.weight, &out);
   if (spec.set >= FeatureSet::kSkeleton) AppendSkeleton(f, spec, kSkeletonTerms, spec.weight, &out);
   if (spec.set >= FeatureSet::kBody) AppendSkeleton(f, spec, kBodyTerms, spec.weight * spec.body_weight, &out);
+  if (spec.projection_weight > 0) AppendProjection(f.projection, spec.projection_weight, &out);
   return out;
 }
 
 FeatureDatabase FeaturesOf(const MotionDatabase& db, const FeatureSpec& spec) {
   FeatureDatabase out;
-  out.dim = FeatureDim(spec.set, static_cast<size_t>(db.params.coefficients));
+  out.dim = FeatureDim(spec, static_cast<size_t>(db.params.coefficients));
   for (const Motion& m : db.motions) {
     std::vector<uint16_t> frames;
     for (const MotionFrame& f : m.frames) {

@@ -9,6 +9,9 @@
 //   kSkeleton: + live hand and elbow offsets from the torso (x, y, z; mm over the
 //                person's metric height) from the live morphological skeleton;
 //   kBody:     + the same offsets of the knees, feet and head.
+// Any set: + the side and top projection descriptors (lib/descriptor/projection.h,
+// kProjectionDescriptor each) times projection_weight, when that is > 0 (zeros for a
+// frame without them).
 // `weight` scales the extra terms against the descriptor (body_weight scales the
 // kBody terms on top of it); fy is the focal length (pixels) of the frame the
 // statistics come from. A joint with confidence 0 (not found) gives neutral terms.
@@ -34,18 +37,24 @@ enum class FeatureSet { kPaper = 0, kBothSigns, kShape, kSkeleton, kBody };
 inline constexpr int kFeatureSetCount = 5;
 const char* FeatureSetName(FeatureSet f);
 
+// The projection descriptors' parameters (each of the two views): M 64, K 8, both signs.
+inline constexpr DescriptorParams kProjectionDescriptor{64, 8, true};
+inline constexpr size_t kProjectionValues = 16;  // side then top, 8 each
+
 struct FeatureSpec {
   FeatureSet set = FeatureSet::kShape;
   double weight = 1.0;
   double fy = 285.0;  // pixels; Intrinsics::KinectV1(320, 240).fy
   double body_weight = 1.0;  // kBody terms (knees, feet, head), times `weight`
   bool use_stored_skeleton = true;  // FeaturesOf: skeleton terms from the stored skeleton
+  double projection_weight = 0;  // side/top projection terms; 0 = none
 };
 
 struct FrameObservation {
   const std::vector<uint16_t>* descriptor = nullptr;  // UQ1.15 values, never null
   StoredPersonStats stats;
   const Skeleton* live = nullptr;  // the live morphological skeleton, or null
+  const std::vector<uint16_t>* projection = nullptr;  // kProjectionValues values, or null
 };
 
 // The features the matcher uses by default, chosen on MSR Action3D's train subjects
@@ -54,6 +63,7 @@ FeatureSpec MatchingFeatureSpec();
 
 // Values per frame for a descriptor of `coefficients` values.
 size_t FeatureDim(FeatureSet set, size_t coefficients);
+size_t FeatureDim(const FeatureSpec& spec, size_t coefficients);
 
 std::vector<uint16_t> FrameFeatures(const FrameObservation& f, const FeatureSpec& spec);
 

@@ -123,3 +123,25 @@ TEST_CASE("database skeleton terms come from the stored live skeleton, else the 
   neutral.use_stored_skeleton = false;
   CHECK(FeaturesOf(db, neutral).frame(0)[hand_x] == 32768);
 }
+
+TEST_CASE("projection terms follow the feature set, scaled, and are zeros when missing", "[match][features]") {
+  const std::vector<uint16_t> fd(2, 0);
+  std::vector<uint16_t> proj(kProjectionValues);
+  for (size_t i = 0; i < proj.size(); ++i) proj[i] = static_cast<uint16_t>(1000 * (i + 1));
+  FeatureSpec spec{FeatureSet::kShape, 1.0, 285.0};
+  CHECK(FeatureDim(spec, 2) == 4);  // weight 0: no projection terms
+  spec.projection_weight = 2.5;
+  REQUIRE(FeatureDim(spec, 2) == 4 + kProjectionValues);
+  const StoredPersonStats box = Box(100, 20, 139, 219, 120.0f);
+  const std::vector<uint16_t> v = FrameFeatures({&fd, box, nullptr, &proj}, spec);
+  REQUIRE(v.size() == FeatureDim(spec, 2));
+  CHECK(v[4] == 2500);                     // 1000 x 2.5
+  CHECK(v[4 + 15] == 40000);               // 16000 x 2.5
+  proj[3] = 60000;                         // x 2.5 saturates
+  CHECK(FrameFeatures({&fd, box, nullptr, &proj}, spec)[4 + 3] == 65535);
+  const std::vector<uint16_t> none = FrameFeatures({&fd, box, nullptr, nullptr}, spec);
+  REQUIRE(none.size() == v.size());
+  for (size_t i = 4; i < none.size(); ++i) CHECK(none[i] == 0);
+  const std::vector<uint16_t> wrong_size(3, 7);
+  CHECK(FrameFeatures({&fd, box, nullptr, &wrong_size}, spec)[4] == 0);
+}
