@@ -395,6 +395,29 @@ PoseVariant NearnessRows(const PoseVariant& plain, std::vector<VariantRow>* rows
   return best;
 }
 
+// The chosen mean's pools cut to the action the last N frames' best motions vote for
+// (PoolWithinAction), N = 15, 30, 60 frames (0.5-2 s at 30 fps; the daemon can keep
+// such a window) or the whole sequence so far (an upper reference: a person doing one
+// action), chosen by BetterForP among the windows the daemon could use.
+template <typename Add>
+PoseVariant WithinActionRows(const PoseVariant& plain, std::vector<VariantRow>* rows, Add add) {
+  PoseVariant best = plain;
+  PoseTally best_tally = rows->back().train;
+  for (const VariantRow& r : *rows) {
+    if (r.v.name == plain.name) best_tally = r.train;
+  }
+  for (size_t window : {size_t{15}, size_t{30}, size_t{60}, size_t{100000}}) {
+    PoseVariant v = plain;
+    v.vote_window = window;
+    v.name = window == 100000 ? "the chosen pool within the action the sequence so far votes for (reference)"
+                              : "the chosen pool within the action the last " + std::to_string(window) +
+                                    " frames' best motions vote for";
+    add(v);
+    if (window != 100000 && BetterForP(rows->back().train, best_tally)) best_tally = rows->back().train, best = v;
+  }
+  return best;
+}
+
 // The pose variants of the ablation, each scored on the train subjects' leave-one-out
 // streams and on the queries; k, fusion and smoothing chosen on the train streams only.
 std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test,
@@ -425,6 +448,7 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   chosen = WidenRows(chosen, loso, &rows, add);
   chosen = CalibrationRow(chosen, loso, test, *fusion, &rows);
   chosen = NearnessRows(chosen, &rows, add);
+  chosen = WithinActionRows(chosen, &rows, add);
   chosen.name = "+ per-joint fusion with the live skeleton (on the best above)";
   chosen.fuse = true;
   *fusion = LearnFusion(loso, chosen, false);
@@ -523,7 +547,9 @@ int RunEval(const std::vector<std::string>& args) {
   cfg.pose_spec = cfg.spec;
   cfg.pose_spec.weight = p.DoubleOption("--pose-weight", 0);
   cfg.pose_spec.body_weight = p.DoubleOption("--pose-body-weight", 0);
-  cfg.separate_pose = cfg.pose_spec.weight > 0 || cfg.pose_spec.body_weight > 0;
+  cfg.pose_spec.projection_weight = p.DoubleOption("--pose-projection-weight", -1);
+  cfg.separate_pose = cfg.pose_spec.weight > 0 || cfg.pose_spec.body_weight > 0 || cfg.pose_spec.projection_weight >= 0;
+  if (cfg.pose_spec.projection_weight < 0) cfg.pose_spec.projection_weight = cfg.spec.projection_weight;
   if (cfg.pose_spec.weight <= 0) cfg.pose_spec.weight = cfg.spec.weight;
   if (cfg.pose_spec.body_weight <= 0) cfg.pose_spec.body_weight = cfg.spec.body_weight;
   cfg.mp.window = static_cast<size_t>(p.IntOption("--window", 8));

@@ -129,12 +129,14 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
     StreamedFrame sf;
     sf.frame = &f;
     sf.motion = r.motion;
+    sf.action = setup.db_action[r.motion];
     sf.index = static_cast<size_t>(&f - test.frames.data());
     for (const MatchResult& c : matcher.ranked()) {
       if (sf.top.size() >= keep) break;
       const size_t at = setup.db.motions[c.motion].first + c.frame;
       sf.top.push_back(Retarget(setup.db_frames[at]->truth, anchor_of(at), live, kK));
       sf.cost.push_back(c.cost);
+      sf.top_action.push_back(setup.db_action[c.motion]);
     }
     std::vector<uint32_t> found(keep_near);
     std::vector<uint64_t> dist(keep_near);
@@ -144,6 +146,7 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
     for (size_t i = 0; i < got; ++i) {
       sf.near.push_back(Retarget(setup.db_frames[found[i]]->truth, anchor_of(found[i]), live, kK));
       sf.near_dist.push_back(dist[i]);
+      sf.near_action.push_back(setup.db_action[setup.db.motion_of[found[i]]]);
     }
     ++votes[setup.db_action[r.motion]];
     out.frames.push_back(std::move(sf));
@@ -151,6 +154,46 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
   int best = 0;
   for (const auto& [action, n] : votes) {
     if (n > best) best = n, out.voted_action = action;
+  }
+  return out;
+}
+
+namespace {
+
+// f's pools cut to `action`'s candidates (unchanged when none is of it).
+void CutToAction(int action, StreamedFrame* f) {
+  StreamedFrame cut = *f;
+  cut.top.clear(), cut.cost.clear(), cut.top_action.clear();
+  cut.near.clear(), cut.near_dist.clear(), cut.near_action.clear();
+  for (size_t i = 0; i < f->top.size(); ++i) {
+    if (f->top_action[i] != action) continue;
+    cut.top.push_back(f->top[i]), cut.cost.push_back(f->cost[i]), cut.top_action.push_back(action);
+  }
+  for (size_t i = 0; i < f->near.size(); ++i) {
+    if (f->near_action[i] != action) continue;
+    cut.near.push_back(f->near[i]), cut.near_dist.push_back(f->near_dist[i]), cut.near_action.push_back(action);
+  }
+  if (cut.top.empty() && cut.near.empty()) return;
+  if (cut.top.empty()) cut.top = f->top, cut.cost = f->cost, cut.top_action = f->top_action;
+  *f = std::move(cut);
+}
+
+}  // namespace
+
+std::vector<StreamedSequence> PoolWithinAction(const std::vector<StreamedSequence>& streams, size_t window) {
+  std::vector<StreamedSequence> out = streams;
+  for (StreamedSequence& s : out) {
+    std::map<int, size_t> votes;
+    for (size_t i = 0; i < s.frames.size(); ++i) {
+      ++votes[s.frames[i].action];
+      if (i >= window) --votes[s.frames[i - window].action];
+      int voted = s.frames[i].action;
+      size_t most = votes[voted];
+      for (const auto& [action, n] : votes) {
+        if (n > most) most = n, voted = action;
+      }
+      CutToAction(voted, &s.frames[i]);
+    }
   }
   return out;
 }
@@ -163,7 +206,10 @@ PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion) {
   return r;
 }
 
-PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& streams, const PoseVariant& v) {
+PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const PoseVariant& v) {
+  const std::vector<StreamedSequence> pooled = v.vote_window ? PoolWithinAction(all, v.vote_window)
+                                                                : std::vector<StreamedSequence>{};
+  const std::vector<StreamedSequence>& streams = v.vote_window ? pooled : all;
   PoseVariant plain = v;
   plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0, plain.calibrate = false;
   const PoseRecipe recipe = RecipeOf(plain, {});
@@ -201,7 +247,10 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& streams, c
   return c;
 }
 
-PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion) {
+PoseTally ScoreVariant(const std::vector<StreamedSequence>& all, const PoseVariant& v, const JointFusion& fusion) {
+  const std::vector<StreamedSequence> pooled = v.vote_window ? PoolWithinAction(all, v.vote_window)
+                                                                : std::vector<StreamedSequence>{};
+  const std::vector<StreamedSequence>& streams = v.vote_window ? pooled : all;
   PoseTally tally;
   for (const StreamedSequence& s : streams) {
     PoseSmoother smoother(v.smooth, v.smooth_ext);
@@ -217,7 +266,10 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
   return tally;
 }
 
-JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, const PoseVariant& variant, bool use_bias) {
+JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVariant& variant, bool use_bias) {
+  const std::vector<StreamedSequence> pooled = variant.vote_window ? PoolWithinAction(all, variant.vote_window)
+                                                                : std::vector<StreamedSequence>{};
+  const std::vector<StreamedSequence>& streams = variant.vote_window ? pooled : all;
   PoseVariant plain = variant;
   plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;  // the calibration stays
   const PoseRecipe unfused = RecipeOf(plain, {});

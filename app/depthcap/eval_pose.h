@@ -65,7 +65,9 @@ struct StreamedFrame {
   std::vector<uint64_t> cost;  // their window costs
   std::vector<Skeleton> near;  // retargeted skeletons of the nearest database frames, nearest first
   std::vector<uint64_t> near_dist;  // their squared feature distances
+  std::vector<int> top_action, near_action;  // the action of each of top and near
   uint32_t motion = 0;         // the best motion
+  int action = 0;              // its action
   size_t index = 0;            // the frame's index in its sequence
 };
 struct StreamedSequence {
@@ -91,7 +93,15 @@ struct PoseVariant {
   bool calibrate = false;
   PoseCalibration calibration{};
   float nearness = 0;  // PoseRecipe::nearness_power, 0 = equal weights
+  size_t vote_window = 0;  // > 0: pools only from the action most of the last this
+                           // many frames' best motions vote for (PoolWithinAction)
 };
+
+// Causal pools within the voted action: per frame, the action the best motions of
+// this frame and the window - 1 before it (in its sequence) vote for most (ties: the
+// newest frame's), and top / near cut to the candidates of that action (unchanged
+// when none is of it).
+std::vector<StreamedSequence> PoolWithinAction(const std::vector<StreamedSequence>& streams, size_t window);
 
 // The per-joint least-squares PoseCalibration of the variant's unfused, unsmoothed
 // average (scale and offset of each root-relative joint onto the truth's) on `streams`.
