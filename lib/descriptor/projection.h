@@ -71,6 +71,12 @@ struct ProjectionParams {
   friend bool operator==(const ProjectionParams&, const ProjectionParams&) = default;
 };
 
+// The projection descriptors' parameters (each of the two views): M 64, K 8, both
+// signs; what the matcher's projection terms (lib/match/features.h) and the stored
+// projection of a database frame (lib/store/motion.h, schema 4) are made with.
+inline constexpr DescriptorParams kProjectionDescriptor{64, 8, true};
+inline constexpr size_t kProjectionValues = 16;  // side then top, 8 each
+
 struct ProjectionMasks {
   Mask side;             // size x size: u = depth Z, v = image-down Y (see above)
   Mask top;              // size x size: u = X, v = depth Z (see above)

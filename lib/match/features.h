@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "lib/core/skeleton.h"
+#include "lib/descriptor/projection.h"
 #include "lib/match/feature_database.h"
 #include "lib/store/motion.h"
 
@@ -37,9 +38,7 @@ enum class FeatureSet { kPaper = 0, kBothSigns, kShape, kSkeleton, kBody };
 inline constexpr int kFeatureSetCount = 5;
 const char* FeatureSetName(FeatureSet f);
 
-// The projection descriptors' parameters (each of the two views): M 64, K 8, both signs.
-inline constexpr DescriptorParams kProjectionDescriptor{64, 8, true};
-inline constexpr size_t kProjectionValues = 16;  // side then top, 8 each
+// kProjectionDescriptor, kProjectionValues: lib/descriptor/projection.h.
 
 struct FeatureSpec {
   FeatureSet set = FeatureSet::kShape;
