@@ -49,6 +49,22 @@ bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out) {
   return true;
 }
 
+std::vector<uint8_t> EncodeProjection(const std::vector<uint16_t>& values) {
+  std::vector<uint8_t> out;
+  out.reserve(values.size() * 2);
+  for (uint16_t v : values) AppendU16(&out, v);
+  return out;
+}
+
+bool DecodeProjection(const std::vector<uint8_t>& bytes, std::vector<uint16_t>* out) {
+  if (bytes.size() != kProjectionBlobBytes) return false;
+  out->resize(kProjectionValues);
+  for (size_t i = 0; i < kProjectionValues; ++i) {
+    (*out)[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
+  }
+  return true;
+}
+
 std::vector<uint8_t> EncodeSkeleton(const Skeleton& s) {
   std::vector<uint8_t> out;
   out.reserve(kSkeletonBlobBytes);

@@ -8,10 +8,12 @@
 #include "lib/core/skeleton.h"
 #include "lib/core/status.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/descriptor/projection.h"
 
 namespace depthcap {
 
 inline constexpr size_t kSkeletonBlobBytes = kJointCount * 6 * 4;
+inline constexpr size_t kProjectionBlobBytes = kProjectionValues * 2;
 
 std::vector<uint8_t> EncodeDescriptor(const Descriptor& d);
 // Corruption-free decode; false when the byte count is odd.
@@ -21,6 +23,11 @@ bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out);
 std::vector<uint8_t> EncodeSkeleton(const Skeleton& s);
 // false unless bytes.size() == kSkeletonBlobBytes.
 bool DecodeSkeleton(const std::vector<uint8_t>& bytes, Skeleton* out);
+
+// kProjectionValues x uint16 LE (UQ1.15), side then top.
+std::vector<uint8_t> EncodeProjection(const std::vector<uint16_t>& values);
+// false unless bytes.size() == kProjectionBlobBytes.
+bool DecodeProjection(const std::vector<uint8_t>& bytes, std::vector<uint16_t>* out);
 
 void AppendU16(std::vector<uint8_t>* out, uint16_t v);
 void AppendU32(std::vector<uint8_t>* out, uint32_t v);

@@ -45,14 +45,20 @@ Status DecodeFrame(const SqliteStatement& row, const std::string& where, MotionF
   const std::vector<uint8_t> live = row.ColumnBlob(15);
   f->has_live = !live.empty();
   if (f->has_live && !DecodeSkeleton(live, &f->live)) return Status::Corruption(where + ": bad live_skeleton BLOB");
+  if (row.ColumnIsNull(16)) {
+    f->projection.clear();
+  } else if (!DecodeProjection(row.ColumnBlob(16), &f->projection)) {
+    return Status::Corruption(where + ": bad projection BLOB (" + std::to_string(row.ColumnBlob(16).size()) +
+                              " bytes, not " + std::to_string(kProjectionBlobBytes) + ")");
+  }
   return Status::Ok();
 }
 
 Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_of_id, MotionDatabase* out) {
   Result<SqliteStatement> q = db.Prepare(
       "SELECT motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u, max_v, "
-      "centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm, live_skeleton "
-      "FROM frames ORDER BY motion_id, frame_index");
+      "centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm, live_skeleton, "
+      "projection FROM frames ORDER BY motion_id, frame_index");
   if (!q.ok()) return q.status();
   const size_t k = static_cast<size_t>(out->params.coefficients);
   for (;;) {

@@ -48,6 +48,11 @@ std::string ContentHash(const std::vector<MotionFrame>& frames) {
       bytes.insert(bytes.end(), {'L', 'I', 'V', 'E'});
       bytes.insert(bytes.end(), live.begin(), live.end());
     }
+    if (!f.projection.empty()) {
+      const std::vector<uint8_t> projection = EncodeProjection(f.projection);
+      bytes.insert(bytes.end(), {'P', 'R', 'O', 'J'});
+      bytes.insert(bytes.end(), projection.begin(), projection.end());
+    }
     hash.Update(bytes.data(), bytes.size());
   }
   return hash.FinishHex();

@@ -37,6 +37,13 @@ struct MotionFrame {
   // false (files enrolled before schema 3): none stored.
   Skeleton live;
   bool has_live = false;
+  // The side and top projection descriptors of the frame at enrollment (schema 4):
+  // kProjectionValues UQ1.15 values, side then top, DescribeProjections() with
+  // ProjectionParams{} and kProjectionDescriptor (lib/descriptor/projection.h), what
+  // the matcher's projection terms are built from (lib/match/features.h). Empty = none
+  // (files enrolled before schema 4, or a frame whose projection failed); any other
+  // length is refused by the writer and is Corruption in a file.
+  std::vector<uint16_t> projection;
 };
 
 struct Motion {
@@ -64,8 +71,9 @@ struct MotionDatabase {
 // SHA-256 (hex) over the frames' canonical little-endian encoding (docs/database.md):
 // per frame: index u32, descriptor length u32, descriptor u16s, 15 x 6 float32
 // skeleton, then the statistics, then (only when has_live) the marker "LIVE" and the
-// live skeleton as 15 x 6 float32, so frames without one hash as in schema 2.
-// Equal for equal content on every machine.
+// live skeleton as 15 x 6 float32, so frames without one hash as in schema 2, then
+// (only when the projection is not empty) the marker "PROJ" and its u16 values, so
+// frames without one hash as in schema 3. Equal for equal content on every machine.
 std::string ContentHash(const std::vector<MotionFrame>& frames);
 
 // 16 hex digits: SHA-256 over the params id and the sorted (uuid, revision,

@@ -15,6 +15,8 @@ const char* const kMigrations[] = {
     "ALTER TABLE motions ADD COLUMN revision INTEGER NOT NULL DEFAULT 1;",
     // 2 -> 3
     "ALTER TABLE frames ADD COLUMN live_skeleton BLOB;",
+    // 3 -> 4
+    "ALTER TABLE frames ADD COLUMN projection BLOB;",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion - 1, "one migration per version step");
 

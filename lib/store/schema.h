@@ -8,6 +8,7 @@
 //      frames
 //   2  motions gain source and revision (merge: the newer revision wins)
 //   3  frames gain live_skeleton (the morphological skeleton at enrollment, or NULL)
+//   4  frames gain projection (side/top projection descriptors at enrollment, or NULL)
 #pragma once
 
 #include "lib/core/status.h"
@@ -16,7 +17,7 @@
 
 namespace depthcap {
 
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 // The text of schema.sql (the newest schema).
 const char* SchemaSql();

@@ -1,4 +1,4 @@
--- The motion database, schema version 3 (PRAGMA user_version = 3).
+-- The motion database, schema version 4 (PRAGMA user_version = 4).
 -- This file is the schema of a new database; lib/store/migrations.cc takes older files
 -- forward one version at a time. docs/database.md describes every column.
 
@@ -39,7 +39,8 @@ CREATE TABLE frames (
   centroid_y_mm   REAL NOT NULL,
   centroid_z_mm   REAL NOT NULL,
   live_skeleton   BLOB,                       -- NULL or as skeleton: the live morphological skeleton
+  projection      BLOB,                       -- NULL or 16 x uint16 LE, UQ1.15: side then top projection descriptors
   PRIMARY KEY (motion_id, frame_index)
 ) WITHOUT ROWID;
 
-PRAGMA user_version = 3;
+PRAGMA user_version = 4;

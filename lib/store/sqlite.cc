@@ -120,6 +120,8 @@ std::vector<uint8_t> SqliteStatement::ColumnBlob(int column) const {
   return data != nullptr ? std::vector<uint8_t>(data, data + size) : std::vector<uint8_t>();
 }
 
+bool SqliteStatement::ColumnIsNull(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
+
 Status BackupDatabase(const SqliteConnection& from, const SqliteConnection& to) {
   sqlite3_backup* backup = sqlite3_backup_init(to.raw(), "main", from.raw(), "main");
   if (backup == nullptr) return to.Error(sqlite3_errcode(to.raw()), "cannot start a copy of " + from.path());

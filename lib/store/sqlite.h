@@ -80,6 +80,7 @@ class SqliteStatement {
   double ColumnDouble(int column) const;
   std::string ColumnText(int column) const;
   std::vector<uint8_t> ColumnBlob(int column) const;
+  bool ColumnIsNull(int column) const;
 
  private:
   const SqliteConnection* conn_;

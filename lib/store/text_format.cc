@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "lib/descriptor/projection.h"
+
 namespace depthcap {
 namespace {
 
@@ -33,6 +35,10 @@ void AppendFrame(std::string* out, const MotionFrame& f) {
   if (f.has_live) {
     *out += " live";
     AppendSkeleton(out, f.live);
+  }
+  if (!f.projection.empty()) {
+    *out += " projection";
+    for (uint16_t v : f.projection) *out += " " + std::to_string(v);
   }
   *out += "\n";
 }
@@ -98,12 +104,20 @@ bool ParseFrame(Fields& f, size_t k, MotionFrame* out) {
   s.centroid_px = {f.Float(), f.Float()};
   s.median_depth_mm = static_cast<uint16_t>(f.Int(0, 65535));
   s.centroid_mm = {f.Float(), f.Float(), f.Float()};
+  // Optional parts, in this order: "live <skeleton>", "projection <16 values>".
   std::string word;
-  if (f.More(&word)) {
-    if (word != "live") return false;
+  bool more = f.More(&word);
+  if (more && word == "live") {
     out->has_live = true;
     ParseSkeleton(f, &out->live);
+    more = f.More(&word);
   }
+  if (more && word == "projection") {
+    out->projection.resize(kProjectionValues);
+    for (uint16_t& v : out->projection) v = static_cast<uint16_t>(f.Int(0, 65535));
+    more = false;
+  }
+  if (more) return false;
   return f.Done();
 }
 

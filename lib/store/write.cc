@@ -100,6 +100,11 @@ Status DatabaseEditor::CheckMotion(const Motion& m) const {
       return Status::InvalidArgument(where + ": descriptor of " + std::to_string(f.descriptor.values.size()) +
                                      " values, the database holds " + DescriptorParamsId(params_));
     }
+    if (!f.projection.empty() && f.projection.size() != kProjectionValues) {
+      return Status::InvalidArgument(where + ": frame " + std::to_string(f.frame_index) + ": projection of " +
+                                     std::to_string(f.projection.size()) + " values, not " +
+                                     std::to_string(kProjectionValues));
+    }
   }
   return Status::Ok();
 }
@@ -132,8 +137,8 @@ Status DatabaseEditor::PutMotion(const Motion& m) {
 Status DatabaseEditor::InsertFrames(int64_t motion_id, const Motion& m) {
   Result<SqliteStatement> ins = db_->Prepare(
       "INSERT INTO frames(motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u, "
-      "max_v, centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm, live_skeleton) "
-      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "max_v, centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm, live_skeleton, "
+      "projection) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!ins.ok()) return ins.status();
   for (const MotionFrame& f : m.frames) {
     const StoredPersonStats& s = f.stats;
@@ -154,6 +159,8 @@ Status DatabaseEditor::InsertFrames(int64_t motion_id, const Motion& m) {
     ins->BindDouble(15, s.centroid_mm.z);
     if (f.has_live) ins->BindBlob(16, EncodeSkeleton(f.live));
     else ins->BindNull(16);
+    if (!f.projection.empty()) ins->BindBlob(17, EncodeProjection(f.projection));
+    else ins->BindNull(17);
     DEPTHCAP_RETURN_IF_ERROR(ins->Run("cannot insert frame " + std::to_string(f.frame_index) + " of " + m.name));
   }
   return Status::Ok();

@@ -99,5 +99,46 @@ TEST_CASE("a changed frame is caught by the content hash", "[store][faults]") {
   CHECK_FALSE(LoadMotionDatabase(path, {nullptr, true, true}).ok());
 }
 
+TEST_CASE("a projection BLOB of the wrong size is Corruption naming the file, motion and frame", "[store][faults]") {
+  // x'' (empty, not NULL), one value short, one value too many, an odd byte count.
+  for (const char* blob : {"x''", "randomblob(30)", "randomblob(34)", "randomblob(33)"}) {
+    INFO("projection = " << blob);
+    const std::string path = DatabaseWithFrames(2);
+    Result<MotionDatabase> before = LoadMotionDatabase(path);
+    REQUIRE(before.ok());
+    REQUIRE(before->motions.size() == 2);
+    REQUIRE(before->motions[1].name == "m1");
+    const std::string uuid = before->motions[1].uuid;
+    sqlite3* db = nullptr;
+    REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+    const std::string sql = std::string("UPDATE frames SET projection = ") + blob +
+                            " WHERE frame_index = 7 AND motion_id = (SELECT id FROM motions WHERE name = 'm1')";
+    REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+    REQUIRE(sqlite3_changes(db) == 1);
+    sqlite3_close(db);
+    ExpectFailure(path, StatusCode::kCorruption);
+    Result<MotionDatabase> r = LoadMotionDatabase(path);
+    CHECK_THAT(r.status().message(), Catch::Contains("motion " + uuid + " frame 7") &&
+                                         Catch::Contains("projection"));
+    Result<VerifyReport> report = VerifyDatabase(path);
+    CHECK((!report.ok() || !report->problems.empty()));
+  }
+}
+
+TEST_CASE("a projection BLOB of the right size loads, and NULL is none", "[store][faults]") {
+  const std::string path = DatabaseWithFrames(1);
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db, "UPDATE frames SET projection = randomblob(32) WHERE frame_index = 7", nullptr, nullptr,
+                       nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  Result<MotionDatabase> r = LoadMotionDatabase(path);  // hashes not checked: only the decoding
+  REQUIRE(r.ok());
+  CHECK(r->motions[0].frames[7].projection.size() == 16);
+  CHECK(r->motions[0].frames[6].projection.empty());
+  // The content hash covers it: the file's stored hash no longer matches.
+  CHECK_FALSE(LoadMotionDatabase(path, {nullptr, true, true}).ok());
+}
+
 }  // namespace
 }  // namespace depthcap

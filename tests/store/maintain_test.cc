@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "lib/descriptor/projection.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
 #include "lib/store/text_format.h"
@@ -89,6 +90,51 @@ TEST_CASE("export and import keep the live skeleton, and only where there is one
   std::string bad = text;
   bad.replace(bad.find(" live "), 6, " lime ");
   CHECK_FALSE(ParseExportText(bad, "export.txt").ok());
+}
+
+TEST_CASE("export and import keep the projection, with and without a live skeleton, through a file", "[store][export]") {
+  const std::string dir = testing::MakeTempDir();
+  Motion m = MakeMotion("with_projection", 4, 8);
+  for (size_t i : {size_t{1}, size_t{2}}) {
+    m.frames[i].projection.resize(kProjectionValues);
+    for (size_t k = 0; k < kProjectionValues; ++k) m.frames[i].projection[k] = static_cast<uint16_t>(65535 - 3 * k - i);
+  }
+  m.frames[2].has_live = true;  // frame 2: "live ... projection ..."
+  m.frames[2].live[Joint::kHead].position = {1.0f, 2.0f, 3.0f};
+  m.content_hash = ContentHash(m.frames);
+  const std::string src = Build(dir, "src.db", {m, MakeMotion("plain", 2, 9)});
+  Result<MotionDatabase> db = LoadMotionDatabase(src, {nullptr, true, true});
+  REQUIRE(db.ok());
+  const std::string text = ExportText(db->params, db->motions);
+  CHECK(text.find(" projection 65534 ") != std::string::npos);
+  CHECK(text.find(" projection 65533 ") != std::string::npos);
+  Result<ImportedMotions> parsed = ParseExportText(text, "export.txt");
+  REQUIRE(parsed.ok());
+  REQUIRE(parsed->motions.size() == 2);
+  const Motion& got = parsed->motions[0];
+  for (size_t i = 0; i < 4; ++i) CHECK(got.frames[i].projection == m.frames[i].projection);
+  CHECK(got.frames[2].has_live);
+  CHECK_FALSE(got.frames[1].has_live);
+  CHECK(got.content_hash == m.content_hash);
+  for (const MotionFrame& f : parsed->motions[1].frames) CHECK(f.projection.empty());
+  REQUIRE(MergeMotions(dir + "/copy.db", parsed->params, parsed->motions).ok());
+  Result<MotionDatabase> copy = LoadMotionDatabase(dir + "/copy.db", {nullptr, true, true});
+  REQUIRE(copy.ok());
+  CHECK(copy->identity == db->identity);
+  CHECK(copy->motions[0].frames[1].projection == m.frames[1].projection);
+  // A projection of 15 values, or "projection" before "live", is a bad frame line.
+  std::string short_line = text;
+  const size_t at = short_line.find(" projection 65534 ");
+  short_line.erase(at + 11, 6);  // drops "65534 "
+  CHECK_FALSE(ParseExportText(short_line, "short.txt").ok());
+  std::string swapped = ExportText(db->params, db->motions);
+  const size_t live_at = swapped.find(" live "), proj_at = swapped.find(" projection 65533 ");
+  REQUIRE(live_at < proj_at);
+  const size_t line_end = swapped.find('\n', proj_at);
+  const std::string live_part = swapped.substr(live_at, proj_at - live_at);
+  const std::string proj_part = swapped.substr(proj_at, line_end - proj_at);
+  swapped.replace(live_at, line_end - live_at, proj_part + live_part);
+  CHECK_FALSE(ParseExportText(swapped, "swapped.txt").ok());
 }
 
 TEST_CASE("import refuses truncated and altered export files", "[store][export]") {

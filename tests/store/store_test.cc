@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "lib/descriptor/projection.h"
 #include "lib/store/load.h"
 #include "lib/store/schema.h"
 #include "lib/store/write.h"
@@ -173,7 +174,8 @@ TEST_CASE("the live skeleton round-trips and enters the content hash only when p
   CHECK(ContentHash(db->motions[0].frames) == live.content_hash);
 }
 
-TEST_CASE("a version-2 file migrates to 3: frames without a live skeleton, hashes unchanged", "[store][migration]") {
+TEST_CASE("a version-2 file migrates to the current schema: frames without a live skeleton, hashes unchanged",
+          "[store][migration]") {
   const std::string path = testing::MakeTempDir() + "/v2.db";
   const Motion m = MakeMotion("v2_motion", 4, 3);
   WriteVersion2(path, m);
@@ -189,10 +191,114 @@ TEST_CASE("a version-2 file migrates to 3: frames without a live skeleton, hashe
   REQUIRE((*editor)->Commit().ok());
   Result<MotionDatabase> after = LoadMotionDatabase(path, {nullptr, true, true});
   REQUIRE(after.ok());
-  CHECK(after->schema_version == 3);
+  CHECK(after->schema_version == 4);
   REQUIRE(after->motions.size() == 2);
   CHECK_FALSE(after->motions[0].frames[0].has_live);
   CHECK(after->motions[1].frames[1].has_live);
+}
+
+int FileUserVersion(const std::string& path) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  REQUIRE(sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &q, nullptr) == SQLITE_OK);
+  REQUIRE(sqlite3_step(q) == SQLITE_ROW);
+  const int version = sqlite3_column_int(q, 0);
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+  return version;
+}
+
+// Version 3 as it was shipped: frames with live_skeleton, without projection.
+void WriteVersion3(const std::string& path, const Motion& m) {
+  const std::string file = NewDatabase({m});
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(file.c_str(), &db) == SQLITE_OK);
+  const char* sql = "ALTER TABLE frames DROP COLUMN projection; PRAGMA user_version = 3;";
+  REQUIRE(sqlite3_exec(db, sql, nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  std::filesystem::rename(file, path);
+  REQUIRE(FileUserVersion(path) == 3);
+}
+
+Motion WithProjection(Motion m, size_t every = 1) {
+  for (size_t i = 0; i < m.frames.size(); i += every) {
+    m.frames[i].projection.resize(kProjectionValues);
+    for (size_t k = 0; k < kProjectionValues; ++k) {
+      m.frames[i].projection[k] = static_cast<uint16_t>(40000 - 1000 * k - 7 * i);
+    }
+  }
+  m.content_hash = ContentHash(m.frames);
+  return m;
+}
+
+TEST_CASE("a version-3 file migrates to 4: frames without a projection, hashes and identity unchanged",
+          "[store][migration]") {
+  const std::string path = testing::MakeTempDir() + "/v3.db";
+  const Motion m = WithLive(MakeMotion("v3_motion", 4, 8));
+  WriteVersion3(path, m);
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true});  // migrated in memory
+  REQUIRE(db.ok());
+  CHECK(db->schema_version == 3);
+  REQUIRE(db->motions.size() == 1);
+  for (const MotionFrame& f : db->motions[0].frames) {
+    CHECK(f.has_live);
+    CHECK(f.projection.empty());
+  }
+  CHECK(db->motions[0].content_hash == m.content_hash);
+  CHECK(ContentHash(db->motions[0].frames) == m.content_hash);
+  CHECK(db->identity == DatabaseIdentity(db->params, {m}));
+  CHECK(FileUserVersion(path) == 3);  // loading never writes
+  auto editor = DatabaseEditor::Begin(path);
+  REQUIRE(editor.ok());
+  REQUIRE((*editor)->PutMotion(WithProjection(MakeMotion("v4_motion", 3, 9))).ok());
+  REQUIRE((*editor)->Commit().ok());
+  CHECK(FileUserVersion(path) == 4);
+  Result<MotionDatabase> after = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(after.ok());
+  CHECK(after->schema_version == 4);
+  REQUIRE(after->motions.size() == 2);
+  CHECK(after->motions[0].content_hash == m.content_hash);
+  CHECK(after->motions[0].frames[0].projection.empty());
+  REQUIRE(after->motions[1].frames[2].projection.size() == kProjectionValues);
+  CHECK(after->identity == DatabaseIdentity(after->params, after->motions));
+}
+
+TEST_CASE("the projection round-trips and enters the content hash only when present", "[store]") {
+  const Motion plain = MakeMotion("plain", 5, 11);
+  Motion some = WithProjection(plain, 2);  // frames 0, 2, 4
+  some.uuid = NewUuid();  // another motion of the same frames
+  some.name = "some";
+  CHECK(some.content_hash != plain.content_hash);
+  Motion changed = some;
+  changed.frames[2].projection[15] ^= 1;
+  CHECK(ContentHash(changed.frames) != some.content_hash);
+  const std::string path = NewDatabase({some, plain});
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true});
+  REQUIRE(db.ok());
+  REQUIRE(db->motions.size() == 2);
+  const Motion& got = db->motions[0];
+  REQUIRE(got.frames.size() == 5);
+  for (size_t i = 0; i < 5; ++i) {
+    INFO("frame " << i);
+    CHECK(got.frames[i].projection == some.frames[i].projection);
+    CHECK(got.frames[i].projection.size() == (i % 2 == 0 ? kProjectionValues : 0));
+  }
+  CHECK(ContentHash(got.frames) == some.content_hash);
+  for (const MotionFrame& f : db->motions[1].frames) CHECK(f.projection.empty());
+  CHECK(db->motions[1].content_hash == plain.content_hash);
+}
+
+TEST_CASE("PutMotion refuses a projection of the wrong length", "[store]") {
+  auto editor = DatabaseEditor::BeginNew(testing::MakeTempDir() + "/p.db", DescriptorParams{});
+  REQUIRE(editor.ok());
+  Motion bad = MakeMotion("short_projection", 2, 1);
+  bad.frames[1].projection.assign(kProjectionValues - 1, 5);
+  bad.content_hash = ContentHash(bad.frames);
+  const Status s = (*editor)->PutMotion(bad);
+  CHECK(s.code() == StatusCode::kInvalidArgument);
+  CHECK_THAT(s.message(), Catch::Contains("projection"));
+  CHECK((*editor)->PutMotion(WithProjection(MakeMotion("ok", 2, 1))).ok());
 }
 
 }  // namespace

@@ -26,10 +26,12 @@ K = 16
 
 def content_hash(frames):
     h = hashlib.sha256()
-    for index, desc, skel, stats in frames:
+    for index, desc, skel, stats, proj in frames:
         h.update(struct.pack("<II%dH" % len(desc), index, len(desc), *desc))
         h.update(struct.pack("<90f", *skel))
         h.update(struct.pack("<IiiiiffH3f", *stats))
+        if proj:  # schema 4: only frames with a projection, behind the marker
+            h.update(b"PROJ" + struct.pack("<16H", *proj))
     return h.hexdigest()
 
 
@@ -41,12 +43,14 @@ def export_text(motions):
             desc = [(seed * 131 + i * 7 + j) % 65536 for j in range(K)]
             skel = [float((seed + i + j) % 50) * 0.5 for j in range(90)]
             stats = (1000 + i, 1, 2, 300, 230, 100.5, 120.25, 2000, -10.5, 20.0, 2001.0)
-            frames.append((i, desc, skel, stats))
+            proj = [(seed * 17 + i * 5 + j * 1000) % 65536 for j in range(16)] if i % 3 == 0 else None
+            frames.append((i, desc, skel, stats, proj))
         lines.append("motion %s %d 15 %d 2026-01-01T00:00:00Z %s %s wave test" %
                      (uuid, revision, nframes, content_hash(frames), name))
-        for i, desc, skel, stats in frames:
-            lines.append("frame %d %s %s %s" % (i, " ".join(map(str, desc)), " ".join("%.9g" % v for v in skel),
-                                                " ".join("%.9g" % v if isinstance(v, float) else str(v) for v in stats)))
+        for i, desc, skel, stats, proj in frames:
+            lines.append("frame %d %s %s %s%s" % (i, " ".join(map(str, desc)), " ".join("%.9g" % v for v in skel),
+                                                  " ".join("%.9g" % v if isinstance(v, float) else str(v) for v in stats),
+                                                  " projection " + " ".join(map(str, proj)) if proj else ""))
     lines.append("end %d" % len(motions))
     return "\n".join(lines) + "\n"
 
@@ -164,7 +168,7 @@ def case_newer_schema(work):
     new, old, _, id_old = setup(work)
     env = fake_tool(work, "old-depthcap", 'if [ "$1 $2" = "db schema-version" ]; then echo 1; exit 0; fi\nexec %s "$@"\n' % DEPTHCAP)
     r = sh([sys.executable, SYNC, "push", new, old, "--remote-depthcap", "old-depthcap"], env=dict(os.environ, DEPTHCAP=DEPTHCAP, **env))
-    expect_fail(r, ["schema 3 is newer", "supports (1)"])
+    expect_fail(r, ["schema 4 is newer", "supports (1)"])
     assert identity(old) == id_old
 
 
