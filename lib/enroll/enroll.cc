@@ -1,5 +1,6 @@
 #include "lib/enroll/enroll.h"
 
+#include "lib/descriptor/projection.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 
@@ -81,6 +82,10 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
                                 : MorphologicalSkeleton(frame, seg->mask);
     f.has_live = live.ok();
     if (live.ok()) f.live = *live;
+    // The side and top projection descriptors, as the live pipeline computes them;
+    // none (empty) when the person gives no usable projection.
+    Result<Descriptor> projection = DescribeProjections(frame, seg->mask, ProjectionParams{}, kProjectionDescriptor);
+    if (projection.ok()) f.projection = std::move(projection->values);
     m.frames.push_back(std::move(f));
   }
   if (m.frames.empty()) return Status::NotFound(label.name + ": no frame with a person to enroll");

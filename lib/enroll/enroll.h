@@ -5,7 +5,10 @@
 // OpenNI2 .oni file or a live camera will not). Per frame: SegmentPerson (lib/segment)
 // gives the mask and the person statistics, DescribeMask the descriptor; the skeleton
 // is the ground truth (SkeletonSource::kGroundTruth) or the morphological skeleton
-// (kMorphological, from the segmented mask). Frames with no person, no usable
+// (kMorphological, from the segmented mask); the live morphological skeleton and the
+// side/top projection descriptors (DescribeProjections with ProjectionParams{} and
+// kProjectionDescriptor, lib/descriptor/projection.h) are stored beside them when
+// they can be computed (MotionFrame::live, ::projection). Frames with no person, no usable
 // outline or (kMorphological) no skeleton are skipped (EnrollStats counts them);
 // their frame numbers leave gaps.
 //

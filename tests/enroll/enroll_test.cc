@@ -7,6 +7,8 @@
 
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/performer_source.h"
+#include "lib/descriptor/projection.h"
+#include "lib/segment/segment.h"
 
 using namespace depthcap;
 
@@ -100,4 +102,44 @@ TEST_CASE("Enrolling with the morphological skeleton", "[enroll]") {
   CHECK(differs);          // it is measured, not copied from the truth
   CHECK(median < 150.0f);  // and on the typical frame it found the head (the worst frames
                            // are segmentation failures, measured in tests/segment)
+}
+
+TEST_CASE("Enrollment stores each frame's side and top projection descriptors", "[enroll]") {
+  const SyntheticRecording r = Punch(10);
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{});
+  REQUIRE(m.ok());
+  REQUIRE(m->frames.size() >= 8);
+  // The frames again, to compute what the projection must be: DescribeProjections on
+  // the segmented person with ProjectionParams{} and kProjectionDescriptor.
+  auto again = OpenSyntheticSource(r);
+  REQUIRE(again.ok());
+  std::vector<DepthFrame> frames;
+  DepthFrame frame;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 100 && *(*again)->Next(&frame, &truth); ++guard) frames.push_back(frame);
+  size_t with = 0;
+  for (const MotionFrame& f : m->frames) {
+    INFO("frame " << f.frame_index);
+    REQUIRE(f.frame_index < frames.size());
+    const Result<Segmentation> seg = SegmentPerson(frames[f.frame_index]);
+    REQUIRE(seg.ok());
+    const Result<Descriptor> want =
+        DescribeProjections(frames[f.frame_index], seg->mask, ProjectionParams{}, kProjectionDescriptor);
+    if (!want.ok()) {
+      CHECK(f.projection.empty());
+      continue;
+    }
+    REQUIRE(f.projection.size() == kProjectionValues);
+    CHECK(f.projection == want->values);
+    ++with;
+  }
+  CHECK(with == m->frames.size());  // a whole standing person at 3 m always projects
+  // The projections differ between frames of a punch (the arm moves toward the camera).
+  CHECK(m->frames.front().projection != m->frames.back().projection);
+  // And they are part of the content: the hash differs without them.
+  std::vector<MotionFrame> without = m->frames;
+  for (MotionFrame& f : without) f.projection.clear();
+  CHECK(ContentHash(without) != m->content_hash);
 }
