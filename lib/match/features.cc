@@ -64,6 +64,7 @@ FeatureSpec MatchingFeatureSpec() {
   s.set = FeatureSet::kBody;
   s.weight = 4.0;
   s.body_weight = 0.5;
+  s.projection_weight = kMatchingProjectionWeight;
   return s;
 }
 
@@ -95,7 +96,8 @@ FeatureDatabase FeaturesOf(const MotionDatabase& db, const FeatureSpec& spec) {
     std::vector<uint16_t> frames;
     for (const MotionFrame& f : m.frames) {
       const Skeleton* stored = f.has_live ? &f.live : spec.use_stored_skeleton ? &f.skeleton : nullptr;
-      const std::vector<uint16_t> v = FrameFeatures({&f.descriptor.values, f.stats, stored}, spec);
+      const std::vector<uint16_t>* projection = f.projection.empty() ? nullptr : &f.projection;
+      const std::vector<uint16_t> v = FrameFeatures({&f.descriptor.values, f.stats, stored, projection}, spec);
       frames.insert(frames.end(), v.begin(), v.end());
     }
     out.AddMotion(frames, m.frames.size());

@@ -21,6 +21,9 @@
 // live frame's; frames without one (databases enrolled before schema 3) from their
 // stored output skeleton (use_stored_skeleton, the default; ground truth for MSR
 // Action3D, which matches worse: 46% instead of 71% action accuracy) or neutral.
+// The projection terms come from the projection stored at enrollment
+// (MotionFrame::projection, schema 4); frames without one (databases enrolled before
+// schema 4) get zeros there: re-enroll them.
 //
 // Thread-safety: pure functions.
 #pragma once
@@ -56,8 +59,13 @@ struct FrameObservation {
   const std::vector<uint16_t>* projection = nullptr;  // kProjectionValues values, or null
 };
 
+// The projection terms' weight of the matcher's default features (one constant: the
+// daemon's "body" set and depthcap eval's default --projection-weight).
+inline constexpr double kMatchingProjectionWeight = 2.0;
+
 // The features the matcher uses by default, chosen on MSR Action3D's train subjects
-// (leave one subject out; depthcap eval): kBody, weight 4, body_weight 0.5.
+// (leave one subject out; depthcap eval): kBody, weight 4, body_weight 0.5, plus the
+// projection terms at kMatchingProjectionWeight.
 FeatureSpec MatchingFeatureSpec();
 
 // Values per frame for a descriptor of `coefficients` values.
@@ -67,8 +75,9 @@ size_t FeatureDim(const FeatureSpec& spec, size_t coefficients);
 std::vector<uint16_t> FrameFeatures(const FrameObservation& f, const FeatureSpec& spec);
 
 // Every frame of `db` through FrameFeatures: its stored descriptor and statistics,
-// and its live skeleton (else its stored skeleton when spec.use_stored_skeleton, else
-// none: neutral skeleton terms).
+// its live skeleton (else its stored skeleton when spec.use_stored_skeleton, else
+// none: neutral skeleton terms) and its stored projection (MotionFrame::projection,
+// schema 4; none: zero projection terms).
 FeatureDatabase FeaturesOf(const MotionDatabase& db, const FeatureSpec& spec);
 
 }  // namespace depthcap

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "lib/descriptor/descriptor.h"
+#include "lib/descriptor/projection.h"
 #include "lib/enroll/enroll.h"
 
 namespace depthcap {
@@ -14,6 +15,9 @@ struct LivePipeline::Seen {
   Descriptor descriptor;
   bool has_live = false;
   Skeleton live;
+  // Side then top projection descriptors; empty when not asked for (the model's
+  // projection_weight is 0) or when the person gives no usable projection.
+  std::vector<uint16_t> projection;
 };
 
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
@@ -55,6 +59,12 @@ bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
   Result<Skeleton> live = MorphologicalSkeleton(frame, person->mask, options_.skeleton);
   seen->has_live = live.ok();
   if (live.ok()) seen->live = *live;
+  // The projection descriptors, only when the model's features use them; made as
+  // enrollment makes the database frames' (lib/enroll).
+  if (model_ && !model_->empty() && model_->options().features.projection_weight > 0) {
+    Result<Descriptor> projection = DescribeProjections(frame, person->mask, ProjectionParams{}, kProjectionDescriptor);
+    if (projection.ok()) seen->projection = std::move(projection->values);
+  }
   return true;
 }
 
@@ -64,7 +74,9 @@ void LivePipeline::Match(const DepthFrame& frame, const Seen& seen, PipelineOutp
   const double db_fy = spec.fy;
   spec.fy = frame.intrinsics.fy > 0 ? frame.intrinsics.fy : spec.fy;
   const std::vector<uint16_t> v =
-      FrameFeatures({&seen.descriptor.values, seen.stats, seen.has_live ? &seen.live : nullptr}, spec);
+      FrameFeatures({&seen.descriptor.values, seen.stats, seen.has_live ? &seen.live : nullptr,
+                     seen.projection.empty() ? nullptr : &seen.projection},
+                    spec);
   const MatchResult r = matcher_->Push(v.data());
   window_frames_ = std::min(window_frames_ + 1, std::max<size_t>(1, options_.matcher.window));
   if (!r.matched) return;

@@ -2,7 +2,9 @@
 // recognised motion, and whether a user entered or left.
 //
 // Per frame: SegmentPerson -> DescribeMask (with the model's DescriptorParams) ->
-// MorphologicalSkeleton -> FrameFeatures (the model's FeatureSpec, with the live
+// MorphologicalSkeleton -> DescribeProjections (ProjectionParams{},
+// kProjectionDescriptor; only when the model's FeatureSpec has projection_weight > 0)
+// -> FrameFeatures (the model's FeatureSpec, with the live
 // frame's focal length) -> StreamingMatcher (window, shortlist, no-match threshold)
 // -> the skeletons of the best motions' aligned frames and of the nearest database
 // frames, each Retarget-ed onto the live person, combined and fused with the live

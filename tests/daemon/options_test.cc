@@ -46,8 +46,15 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
   CHECK(p.matcher.shortlist.max_motions == 4);
   CHECK(p.matcher.max_cost_per_frame == 16384ull * 16384ull);
   CHECK(ModelOptionsFrom(s)->features.set == FeatureSet::kSkeleton);
+  CHECK(ModelOptionsFrom(s)->features.projection_weight == 0);
   s.config.features = "body";
   CHECK(ModelOptionsFrom(s)->features.weight == MatchingFeatureSpec().weight);
+  CHECK(ModelOptionsFrom(s)->features.projection_weight == kMatchingProjectionWeight);
+  for (const char* other : {"paper", "both", "both_signs", "shape", "depth", "skeleton"}) {
+    INFO(other);
+    s.config.features = other;
+    CHECK(ModelOptionsFrom(s)->features.projection_weight == 0);
+  }
   s.config.features = "colour";
   CHECK_FALSE(ModelOptionsFrom(s).ok());
 }

@@ -145,3 +145,40 @@ TEST_CASE("projection terms follow the feature set, scaled, and are zeros when m
   const std::vector<uint16_t> wrong_size(3, 7);
   CHECK(FrameFeatures({&fd, box, nullptr, &wrong_size}, spec)[4] == 0);
 }
+
+TEST_CASE("database projection terms come from the stored projection, zeros without one", "[match][features]") {
+  MotionDatabase db;
+  db.params = {128, 2, true};
+  Motion m;
+  MotionFrame f;
+  f.descriptor.values = {1, 2};
+  f.stats = Box(100, 20, 139, 219, 120.0f);
+  m.frames = {f, f};
+  m.frames[1].projection.resize(kProjectionValues);
+  for (size_t i = 0; i < kProjectionValues; ++i) m.frames[1].projection[i] = static_cast<uint16_t>(100 * (i + 1));
+  db.motions.push_back(m);
+  FeatureSpec spec{FeatureSet::kShape, 1.0, 285.0};
+  spec.projection_weight = 2.0;
+  const FeatureDatabase out = FeaturesOf(db, spec);
+  REQUIRE(out.dim == 4 + kProjectionValues);
+  const std::vector<uint16_t> without(out.frame(0), out.frame(0) + out.dim);
+  const std::vector<uint16_t> with(out.frame(1), out.frame(1) + out.dim);
+  CHECK(without != with);
+  CHECK(with == FrameFeatures({&f.descriptor.values, f.stats, nullptr, &m.frames[1].projection}, spec));
+  CHECK(with[4] == 200);                         // 100 x 2
+  CHECK(with[4 + 15] == 3200);                   // 1600 x 2
+  for (size_t i = 4; i < without.size(); ++i) CHECK(without[i] == 0);
+  for (size_t i = 0; i < 4; ++i) CHECK(without[i] == with[i]);
+  // Weight 0: no projection terms, and the two frames are alike.
+  spec.projection_weight = 0;
+  const FeatureDatabase plain = FeaturesOf(db, spec);
+  REQUIRE(plain.dim == 4);
+  CHECK(std::vector<uint16_t>(plain.frame(0), plain.frame(0) + 4) == std::vector<uint16_t>(plain.frame(1), plain.frame(1) + 4));
+}
+
+TEST_CASE("the matching features carry the projection terms at kMatchingProjectionWeight", "[match][features]") {
+  CHECK(MatchingFeatureSpec().projection_weight == kMatchingProjectionWeight);
+  CHECK(kMatchingProjectionWeight > 0);
+  CHECK(FeatureDim(MatchingFeatureSpec(), 16) == FeatureDim(FeatureSet::kBody, 16) + kProjectionValues);
+  CHECK(FeatureSpec{}.projection_weight == 0);
+}

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/enroll/enroll.h"
+#include "lib/descriptor/projection.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/pipeline/live_pipeline.h"
 
@@ -188,4 +189,38 @@ TEST_CASE("the same frames give the same outputs, bit for bit", "[pipeline]") {
     }
   }
   CHECK(runs[0] == runs[1]);
+}
+
+TEST_CASE("with projection terms the live frames' projections are computed and matched", "[pipeline]") {
+  ModelOptions with = Options();
+  with.features.projection_weight = 2.0;
+  for (const Motion& m : Database().motions) {
+    for (const MotionFrame& f : m.frames) REQUIRE(f.projection.size() == kProjectionValues);
+  }
+  MotionDatabase stripped = Database();  // as migrated from schema 3: no projections
+  for (Motion& m : stripped.motions) {
+    for (MotionFrame& f : m.frames) f.projection.clear();
+  }
+  // The very rendering the database was enrolled from, played live: with projections
+  // on both sides its frames' features equal the database's, and the best match costs
+  // nothing; against the stripped database the live projections cost.
+  const std::vector<LiveFrame> frames = Live("squat", 1);
+  float best[2] = {1e9f, 1e9f};
+  int matched[2] = {0, 0}, squats = 0;
+  const std::shared_ptr<const MatchingModel> models[2] = {MatchingModel::Build(Database(), with),
+                                                          MatchingModel::Build(std::move(stripped), with)};
+  for (int i = 0; i < 2; ++i) {
+    LivePipeline pipeline(PipelineOptions{}, models[i]);
+    for (const LiveFrame& f : frames) {
+      const PipelineOutput out = pipeline.Process(f.frame);
+      if (!out.matched) continue;
+      ++matched[i];
+      best[i] = std::min(best[i], out.match_cost);
+      if (i == 0) squats += out.action == "squat";
+    }
+  }
+  REQUIRE(matched[0] > 0);
+  CHECK(squats >= matched[0] * 7 / 10);
+  CHECK(best[0] == 0.0f);
+  if (matched[1] > 0) CHECK(best[1] > 0.0f);
 }
