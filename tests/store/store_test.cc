@@ -289,6 +289,15 @@ TEST_CASE("the projection round-trips and enters the content hash only when pres
   CHECK(db->motions[1].content_hash == plain.content_hash);
 }
 
+TEST_CASE("content hashes with and without projections match an independent computation", "[store]") {
+  // SHA-256 of the bytes docs/database.md lists, computed outside depthcap (Python's
+  // struct and hashlib) for MakeMotion("...", 3, 4): without projections (the hash
+  // schemas 2 and 3 give these frames), and with WithProjection(.., 2) (frames 0, 2).
+  const Motion plain = MakeMotion("golden", 3, 4);
+  CHECK(plain.content_hash == "b65b12aa9831446a090500ccaffde6fcb9ff92ed0502dc0e87a3c8fcc8461634");
+  CHECK(WithProjection(plain, 2).content_hash == "efd1e18977b9971d519d4c4d3551d3d17be1c14a0b9802be7ad9d4b77c9f6d49");
+}
+
 TEST_CASE("PutMotion refuses a projection of the wrong length", "[store]") {
   auto editor = DatabaseEditor::BeginNew(testing::MakeTempDir() + "/p.db", DescriptorParams{});
   REQUIRE(editor.ok());
