@@ -13,8 +13,9 @@ constexpr char kMagic[] = "depthcap-eval-cache";
 // segmentation / descriptor / skeleton code): the key is only the version and the
 // sequence names, so an old cache would otherwise pass silently.
 // 2: lib/segment's flat-face rule (flat_face_min_fill) changed the MSR masks.
-// 3: the side/top projection descriptors (EvalFrame::fd_proj).
-constexpr uint32_t kVersion = 3;
+// 3: the side/top projection descriptors (EvalFrame::fd_proj; M 64, K 8 each).
+// 4: the projection descriptors with M 128, K 16 each.
+constexpr uint32_t kVersion = 4;
 
 class Writer {
  public:

@@ -16,7 +16,7 @@ struct EvalFrame {
   std::vector<uint16_t> fd_paper;  // M=128, K=16, positive k (the paper's)
   std::vector<uint16_t> fd_both;   // M=128, K=16, both signs
   std::vector<uint16_t> fd_proj;   // side + top projections (lib/descriptor/projection.h;
-                                   // M=64, K=8 each, both signs), empty when not found
+                                   // kProjectionDescriptor each), empty when not found
   StoredPersonStats stats;
   Skeleton truth;                  // ground truth, mm
   Skeleton morph;                  // the live morphological skeleton

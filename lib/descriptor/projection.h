@@ -71,11 +71,11 @@ struct ProjectionParams {
   friend bool operator==(const ProjectionParams&, const ProjectionParams&) = default;
 };
 
-// The projection descriptors' parameters (each of the two views): M 64, K 8, both
-// signs; what the matcher's projection terms (lib/match/features.h) and the stored
+// The projection descriptors' parameters (each of the two views): M 128, K 16, both
+// signs (K 8 with M 64 was measured less accurate: docs/accuracy.md); what the matcher's projection terms (lib/match/features.h) and the stored
 // projection of a database frame (lib/store/motion.h, schema 4) are made with.
-inline constexpr DescriptorParams kProjectionDescriptor{64, 8, true};
-inline constexpr size_t kProjectionValues = 16;  // side then top, 8 each
+inline constexpr DescriptorParams kProjectionDescriptor{128, 16, true};
+inline constexpr size_t kProjectionValues = 32;  // side then top, 16 each
 
 struct ProjectionMasks {
   Mask side;             // size x size: u = depth Z, v = image-down Y (see above)

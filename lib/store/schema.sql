@@ -39,7 +39,7 @@ CREATE TABLE frames (
   centroid_y_mm   REAL NOT NULL,
   centroid_z_mm   REAL NOT NULL,
   live_skeleton   BLOB,                       -- NULL or as skeleton: the live morphological skeleton
-  projection      BLOB,                       -- NULL or 16 x uint16 LE, UQ1.15: side then top projection descriptors
+  projection      BLOB,                       -- NULL or 32 x uint16 LE, UQ1.15: side then top projection descriptors
   PRIMARY KEY (motion_id, frame_index)
 ) WITHOUT ROWID;
 

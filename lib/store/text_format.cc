@@ -104,7 +104,7 @@ bool ParseFrame(Fields& f, size_t k, MotionFrame* out) {
   s.centroid_px = {f.Float(), f.Float()};
   s.median_depth_mm = static_cast<uint16_t>(f.Int(0, 65535));
   s.centroid_mm = {f.Float(), f.Float(), f.Float()};
-  // Optional parts, in this order: "live <skeleton>", "projection <16 values>".
+  // Optional parts, in this order: "live <skeleton>", "projection <32 values>".
   std::string word;
   bool more = f.More(&word);
   if (more && word == "live") {

@@ -7,7 +7,7 @@
 //   frame <index> <K descriptor values> <15 x (x y z u v confidence)> <pixel_count>
 //         <min_u> <min_v> <max_u> <max_v> <centroid_u> <centroid_v> <median_depth_mm>
 //         <centroid_x_mm> <centroid_y_mm> <centroid_z_mm>
-//         [live <15 x (x y z u v confidence)>] [projection <16 values, side then top>]
+//         [live <15 x (x y z u v confidence)>] [projection <32 values, side then top>]
 //   end <motion count>
 //
 // Text fields are percent-encoded (%20 for a space, ...); floats are written with 9

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lib/descriptor/projection.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
 #include "lib/store/schema.h"
@@ -129,12 +130,12 @@ TEST_CASE("a projection BLOB of the right size loads, and NULL is none", "[store
   const std::string path = DatabaseWithFrames(1);
   sqlite3* db = nullptr;
   REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, "UPDATE frames SET projection = randomblob(32) WHERE frame_index = 7", nullptr, nullptr,
+  REQUIRE(sqlite3_exec(db, "UPDATE frames SET projection = randomblob(64) WHERE frame_index = 7", nullptr, nullptr,
                        nullptr) == SQLITE_OK);
   sqlite3_close(db);
   Result<MotionDatabase> r = LoadMotionDatabase(path);  // hashes not checked: only the decoding
   REQUIRE(r.ok());
-  CHECK(r->motions[0].frames[7].projection.size() == 16);
+  CHECK(r->motions[0].frames[7].projection.size() == kProjectionValues);
   CHECK(r->motions[0].frames[6].projection.empty());
   // The content hash covers it: the file's stored hash no longer matches.
   CHECK_FALSE(LoadMotionDatabase(path, {nullptr, true, true}).ok());

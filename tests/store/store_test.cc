@@ -295,7 +295,7 @@ TEST_CASE("content hashes with and without projections match an independent comp
   // schemas 2 and 3 give these frames), and with WithProjection(.., 2) (frames 0, 2).
   const Motion plain = MakeMotion("golden", 3, 4);
   CHECK(plain.content_hash == "b65b12aa9831446a090500ccaffde6fcb9ff92ed0502dc0e87a3c8fcc8461634");
-  CHECK(WithProjection(plain, 2).content_hash == "efd1e18977b9971d519d4c4d3551d3d17be1c14a0b9802be7ad9d4b77c9f6d49");
+  CHECK(WithProjection(plain, 2).content_hash == "a8aad8378b6a2d6b7c2a7f64065c9cfc2097862e45b2d9673a189d8fbb8b9ec4");
 }
 
 TEST_CASE("PutMotion refuses a projection of the wrong length", "[store]") {

@@ -22,6 +22,7 @@ import time
 DEPTHCAP = os.environ["DEPTHCAP"]
 SYNC = os.environ["SYNC"]
 K = 16
+PROJECTION_VALUES = 32  # kProjectionValues (lib/descriptor/projection.h): side then top, 16 each
 
 
 def content_hash(frames):
@@ -31,7 +32,7 @@ def content_hash(frames):
         h.update(struct.pack("<90f", *skel))
         h.update(struct.pack("<IiiiiffH3f", *stats))
         if proj:  # schema 4: only frames with a projection, behind the marker
-            h.update(b"PROJ" + struct.pack("<16H", *proj))
+            h.update(b"PROJ" + struct.pack("<%dH" % len(proj), *proj))
     return h.hexdigest()
 
 
@@ -43,7 +44,7 @@ def export_text(motions):
             desc = [(seed * 131 + i * 7 + j) % 65536 for j in range(K)]
             skel = [float((seed + i + j) % 50) * 0.5 for j in range(90)]
             stats = (1000 + i, 1, 2, 300, 230, 100.5, 120.25, 2000, -10.5, 20.0, 2001.0)
-            proj = [(seed * 17 + i * 5 + j * 1000) % 65536 for j in range(16)] if i % 3 == 0 else None
+            proj = [(seed * 17 + i * 5 + j * 1000) % 65536 for j in range(PROJECTION_VALUES)] if i % 3 == 0 else None
             frames.append((i, desc, skel, stats, proj))
         lines.append("motion %s %d 15 %d 2026-01-01T00:00:00Z %s %s wave test" %
                      (uuid, revision, nframes, content_hash(frames), name))
