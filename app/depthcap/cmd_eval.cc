@@ -53,6 +53,13 @@ namespace {
 
 constexpr double kFy = 285.0;  // Intrinsics::KinectV1(320, 240).fy
 
+std::string Fmt(const char* f, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
+}
+
+
 Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
   out->seq = seq;
   Result<DepthSequence> depth = ReadMsrDepth(seq.depth_path);
@@ -145,6 +152,7 @@ FeatureRun RunFeatures(const FeatureSpec& spec, const EvalConfig& cfg, const std
                        const std::vector<const EvalSequence*>& test, bool full) {
   FeatureRun run;
   run.name = FeatureSetName(spec.set);
+  if (spec.projection_weight > 0) run.name = "+ side/top projection descriptors (weight " + Fmt("%g", spec.projection_weight) + ")";
   MatchSetup setup;
   BuildSetup(train, spec, cfg.db_live_skeleton, &setup, spec.set == cfg.spec.set ? cfg.pose() : nullptr);
   setup.steady_height = cfg.steady_height;
@@ -523,12 +531,6 @@ std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence
   return rows;
 }
 
-std::string Fmt(const char* f, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, a);
-  return buf;
-}
-
 int RunEval(const std::vector<std::string>& args) {
   ArgParser p("eval", args);
   const std::string data = p.Option("--data", "");
@@ -614,12 +616,18 @@ int RunEval(const std::vector<std::string>& args) {
   }
   // The feature ablation (each row adds to the one above), retrieval pose.
   std::vector<FeatureRun> runs;
+  // The sets without projection terms first, then the chosen set with them (when
+  // its projection weight is > 0).
+  const bool with_projection = cfg.spec.projection_weight > 0;
   for (int v = 0; v <= static_cast<int>(chosen); ++v) {
-    if (quick && v != static_cast<int>(chosen)) continue;
+    const bool last = v == static_cast<int>(chosen) && !with_projection;
+    if (quick && !last) continue;
     FeatureSpec spec = cfg.spec;
     spec.set = static_cast<FeatureSet>(v);
+    spec.projection_weight = 0;
     runs.push_back(RunFeatures(spec, cfg, train, test, true));
   }
+  if (with_projection) runs.push_back(RunFeatures(cfg.spec, cfg, train, test, true));
   const FeatureRun& main = runs.back();
   // Plain DTW over every motion (no shortlist), streamed.
   MatchSetup setup;
@@ -826,7 +834,8 @@ int RunEval(const std::vector<std::string>& args) {
 
 const CommandRegistration kEval{"eval",
                                 "--data DIR --report OUTDIR [--train-subjects 1,3,5,7] [--test-subjects 2,4,6,8] "
-                                "[--descriptor paper|both|shape|depth|body] [--feature-weight W] [--body-weight W] "
+                                "[--descriptor paper|both|shape|depth|body] [--feature-weight W] [--body-weight W] [--projection-weight W] "
+                                "[--pose-weight W] [--pose-body-weight W] [--pose-projection-weight W] "
                                 "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
                                 "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
                                 "[--limit N] [--cache FILE] [--quick]",

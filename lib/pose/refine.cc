@@ -211,13 +211,15 @@ PoseRecipe LearnedPoseRecipe() {
   // against 112.0 / 83.1), and the fusion re-learned on that mean. The robust
   // average, widening, calibration and hands/feet smoothing were not taken
   // (docs/accuracy.md). Pass the matcher's FrameHits::nearest_distances to RefinePose.
-  r.top_motions = 8;
+  // Re-chosen with the side/top projection terms in the features (eval cache version
+  // 4): top-5 motions (LOSO 107.7 mm against 108.0 for top-8), fusion re-learned.
+  r.top_motions = 5;
   r.nearest_frames = 8;
   r.nearness_power = 4.0f;
   r.fuse = true;
   r.fusion.max_gap_mm = 300;
-  r.fusion.measured = {0.6f, 0.2f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.3f, 0.4f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
-  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.3f, 0.0f, 0.0f, 0.7f, 0.1f, 0.0f, 0.5f, 0.0f};
+  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.2f, 0.3f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
+  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.3f, 0.7f, 0.0f, 0.2f, 0.1f, 0.0f, 0.6f, 0.0f, 0.0f, 0.5f, 0.0f};
   r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
                          {-40, 135, 52}, {-22, 71, -11}, {2, 53, 37}, {92, 18, 138}, {61, -80, -42},
                          {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
