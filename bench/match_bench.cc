@@ -285,9 +285,9 @@ void BM_IndexKnn(benchmark::State& state) {
 }
 BENCHMARK(BM_IndexKnn)->ArgsProduct({{10000, 100000, 1000000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
-// One live frame pushed into the streaming matcher (window 8, 8 neighbours per frame,
-// 16 shortlisted motions: MatcherParams' defaults); the live stream is a real run with
-// the database's noise, looping.
+// One live frame pushed into the streaming matcher (window 8, 64 neighbours per
+// frame, 16 shortlisted motions by nearest bound: MatcherParams' defaults); the live
+// stream is a real run with the database's noise, looping.
 void BM_MatcherPush(benchmark::State& state) {
   if (!NeedReal(state)) return;
   const size_t count = static_cast<size_t>(state.range(0));
