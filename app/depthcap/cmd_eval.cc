@@ -201,6 +201,96 @@ std::vector<StreamedSequence> LeaveOneSubjectOut(const std::vector<const EvalSeq
   return out;
 }
 
+// The retrieval floor: per query frame (every `step`-th), the root-relative mean joint
+// error of the database frame whose output skeleton, scaled as Retarget scales it,
+// is nearest the truth; the mean over those frames and their share within 150 mm.
+struct Floor {
+  double mean_mm = 0, p = 0;
+};
+Floor RetrievalFloor(const MatchSetup& setup, const std::vector<const EvalSequence*>& queries, size_t step) {
+  constexpr size_t kRoot = static_cast<size_t>(Joint::kTorso);
+  auto relative = [](const Skeleton& s, std::vector<Point3>* out) {
+    for (size_t j = 0; j < kJointCount; ++j) {
+      if (j == kRoot) continue;
+      const Point3 a = s.joints[j].position, r = s.joints[kRoot].position;
+      out->push_back({a.x - r.x, a.y - r.y, a.z - r.z});
+    }
+  };
+  std::vector<Point3> db;  // per database frame, its 14 root-relative joints
+  std::vector<float> db_height;
+  for (const EvalFrame* f : setup.db_frames) {
+    relative(f->truth, &db);
+    db_height.push_back(AnchorOf(f->stats, setup.spec.fy).height_mm);
+  }
+  const size_t n = kJointCount - 1;
+  double sum = 0;
+  long frames = 0, right = 0;
+  for (const EvalSequence* q : queries) {
+    for (size_t i = 0; i < q->frames.size(); i += step) {
+      const EvalFrame& f = q->frames[i];
+      std::vector<Point3> truth;
+      relative(f.truth, &truth);
+      const float live_h = AnchorOf(f.stats, setup.spec.fy).height_mm;
+      double best = 1e30;
+      for (size_t d = 0; d < db_height.size(); ++d) {
+        const float s = db_height[d] > 0 && live_h > 0 ? std::clamp(live_h / db_height[d], 0.8f, 1.25f) : 1.0f;
+        double e = 0;
+        for (size_t j = 0; j < n && e < best * static_cast<double>(n); ++j) {
+          const Point3& a = db[d * n + j];
+          const double dx = s * a.x - truth[j].x, dy = s * a.y - truth[j].y, dz = s * a.z - truth[j].z;
+          e += std::sqrt(dx * dx + dy * dy + dz * dz);
+        }
+        best = std::min(best, e / static_cast<double>(n));
+      }
+      sum += best;
+      right += best <= 150.0;
+      ++frames;
+    }
+  }
+  return frames ? Floor{sum / static_cast<double>(frames), 100.0 * static_cast<double>(right) / static_cast<double>(frames)} : Floor{};
+}
+
+// The truth with its knees and feet swapped left for right (MSR Action3D's tracker
+// crosses them: in s02 the left knee and foot lie right of the right ones while the
+// hips and shoulders do not in 56% of frames, in the other subjects 0-3%).
+Skeleton LegsSwapped(const Skeleton& s) {
+  Skeleton out = s;
+  std::swap(out[Joint::kLeftKnee], out[Joint::kRightKnee]);
+  std::swap(out[Joint::kLeftFoot], out[Joint::kRightFoot]);
+  return out;
+}
+
+// `streams` scored with each frame's truth read either way round for the knees and
+// feet (whichever is nearer the output): a diagnostic of that defect, never a headline.
+PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion) {
+  std::vector<StreamedSequence> a = streams;
+  std::vector<EvalFrame> swapped_frames;
+  size_t n = 0;
+  for (const StreamedSequence& s : streams) n += s.frames.size();
+  swapped_frames.reserve(n);
+  for (StreamedSequence& s : a) {
+    for (StreamedFrame& f : s.frames) {
+      swapped_frames.push_back(*f.frame);
+      swapped_frames.back().truth = LegsSwapped(f.frame->truth);
+    }
+  }
+  const PoseTally as_is = ScoreVariant(streams, v, fusion);
+  size_t k = 0;
+  for (StreamedSequence& s : a) {
+    for (StreamedFrame& f : s.frames) f.frame = &swapped_frames[k++];
+  }
+  const PoseTally other = ScoreVariant(a, v, fusion);
+  PoseTally best;  // per frame the smaller error; only the frame-level figures
+  for (size_t i = 0; i < as_is.frame_errors.size(); ++i) {
+    const float e = std::min(as_is.frame_errors[i], other.frame_errors[i]);
+    best.frame_errors.push_back(e);
+    best.root_sum += e;
+    best.right += e <= 150.0f;
+    ++best.frames;
+  }
+  return best;
+}
+
 // Plots ---------------------------------------------------------------------------
 
 Rgb Heat(double x) {
@@ -468,6 +558,17 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   const double biased = add(chosen);
   if (biased < best) best = biased, *final_row = rows.size() - 1;
   else *fusion = plain;
+  // The live skeleton as a difference from the candidates' own live skeletons of
+  // enrollment (DifferentialLive), its weights learned the same way (no bias: the
+  // difference already cancels it).
+  PoseVariant diff = chosen;
+  diff.name = "+ fusion with the live skeleton's difference from the candidates' enrollment skeletons instead (learned)";
+  diff.differential = true;
+  const JointFusion kept = *fusion;
+  *fusion = LearnFusion(loso, diff, false);
+  const double differential = add(diff);
+  if (differential < best) best = differential, *final_row = rows.size() - 1, chosen = diff;
+  else *fusion = kept;
   for (float a : {0.7f, 0.5f, 0.35f}) {
     char name[96];
     std::snprintf(name, sizeof name, "+ temporal smoothing, alpha %.2f", static_cast<double>(a));
@@ -723,7 +824,9 @@ int RunEval(const std::vector<std::string>& args) {
                 fin.v.calibrate ? 1 : 0, static_cast<double>(fin.v.nearness));
   md += buf;
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
-  md += "\nThe chosen pose per test subject:\n\n| subject | frames | MPJPE root mm | PCK@100 % | p % | live skeleton alone: root mm | p % |\n|---|---|---|---|---|---|---|\n";
+  md += "\nThe chosen pose per test subject:\n\n| subject | frames | MPJPE root mm | PCK@100 % | p % | live skeleton alone: root mm | p % | "
+        "retrieval floor (best database frame by the truth, every 4th frame): root mm | p % | "
+        "truth's knees and feet read either way round: root mm | p % |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (int subject : test_s) {
     std::vector<StreamedSequence> mine;
     for (const StreamedSequence& st : main.streams) {
@@ -737,10 +840,21 @@ int RunEval(const std::vector<std::string>& args) {
         if (f.has_morph) alone.Add(f.morph, f.truth);
       }
     }
-    std::snprintf(buf, sizeof buf, "| s%02d | %ld | %.1f | %.1f | %.1f | %.1f | %.1f |\n", subject, t.frames, t.mpjpe_root(),
-                  t.pck100(), t.p(), alone.mpjpe_root(), alone.p());
+    std::vector<const EvalSequence*> queries;
+    for (const EvalSequence* q : test) {
+      if (q->seq.subject == subject) queries.push_back(q);
+    }
+    const Floor floor = RetrievalFloor(setup, queries, 4);
+    const PoseTally either = ScoreLegsEitherWay(mine, fin.v, fusion);
+    std::snprintf(buf, sizeof buf, "| s%02d | %ld | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", subject,
+                  t.frames, t.mpjpe_root(), t.pck100(), t.p(), alone.mpjpe_root(), alone.p(), floor.mean_mm, floor.p,
+                  either.mpjpe_root(), either.p());
     md += buf;
   }
+  const PoseTally either_all = ScoreLegsEitherWay(main.streams, fin.v, fusion);
+  std::snprintf(buf, sizeof buf, "| all | %ld | %.1f | %.1f | %.1f | | | | | %.1f | %.1f |\n", fin.test.frames,
+                fin.test.mpjpe_root(), fin.test.pck100(), fin.test.p(), either_all.mpjpe_root(), either_all.p());
+  md += buf;
   md += "\n## Action rule (features: " + main.name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";
   for (int r = 0; r < rule_count; ++r) {
     if (r % 5 == 4 && r > 4) continue;

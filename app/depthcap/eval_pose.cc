@@ -20,6 +20,15 @@ double Dist(const Point3& a, const Point3& b) {
   return std::sqrt(static_cast<double>(d.x) * d.x + static_cast<double>(d.y) * d.y + static_cast<double>(d.z) * d.z);
 }
 
+// A database frame's live skeleton of enrollment placed like its output skeleton
+// (confidences 0 when it has none).
+Skeleton EnrolledLive(const EvalFrame& db, const PersonAnchor& from, const PersonAnchor& to) {
+  if (db.has_morph) return Retarget(db.morph, from, to, kK);
+  Skeleton none;
+  for (JointState& j : none.joints) j.confidence = 0;
+  return none;
+}
+
 }  // namespace
 
 void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
@@ -137,6 +146,7 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
       sf.top.push_back(Retarget(setup.db_frames[at]->truth, anchor_of(at), live, kK));
       sf.cost.push_back(c.cost);
       sf.top_action.push_back(setup.db_action[c.motion]);
+      sf.top_live.push_back(EnrolledLive(*setup.db_frames[at], anchor_of(at), live));
     }
     std::vector<uint32_t> found(keep_near);
     std::vector<uint64_t> dist(keep_near);
@@ -147,6 +157,7 @@ StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setu
       sf.near.push_back(Retarget(setup.db_frames[found[i]]->truth, anchor_of(found[i]), live, kK));
       sf.near_dist.push_back(dist[i]);
       sf.near_action.push_back(setup.db_action[setup.db.motion_of[found[i]]]);
+      sf.near_live.push_back(EnrolledLive(*setup.db_frames[found[i]], anchor_of(found[i]), live));
     }
     ++votes[setup.db_action[r.motion]];
     out.frames.push_back(std::move(sf));
@@ -163,18 +174,20 @@ namespace {
 // f's pools cut to `action`'s candidates (unchanged when none is of it).
 void CutToAction(int action, StreamedFrame* f) {
   StreamedFrame cut = *f;
-  cut.top.clear(), cut.cost.clear(), cut.top_action.clear();
-  cut.near.clear(), cut.near_dist.clear(), cut.near_action.clear();
+  cut.top.clear(), cut.cost.clear(), cut.top_action.clear(), cut.top_live.clear();
+  cut.near.clear(), cut.near_dist.clear(), cut.near_action.clear(), cut.near_live.clear();
   for (size_t i = 0; i < f->top.size(); ++i) {
     if (f->top_action[i] != action) continue;
     cut.top.push_back(f->top[i]), cut.cost.push_back(f->cost[i]), cut.top_action.push_back(action);
+    cut.top_live.push_back(f->top_live[i]);
   }
   for (size_t i = 0; i < f->near.size(); ++i) {
     if (f->near_action[i] != action) continue;
     cut.near.push_back(f->near[i]), cut.near_dist.push_back(f->near_dist[i]), cut.near_action.push_back(action);
+    cut.near_live.push_back(f->near_live[i]);
   }
   if (cut.top.empty() && cut.near.empty()) return;
-  if (cut.top.empty()) cut.top = f->top, cut.cost = f->cost, cut.top_action = f->top_action;
+  if (cut.top.empty()) cut.top = f->top, cut.cost = f->cost, cut.top_action = f->top_action, cut.top_live = f->top_live;
   *f = std::move(cut);
 }
 
@@ -247,6 +260,26 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const
   return c;
 }
 
+Skeleton CandidatesLive(const StreamedFrame& f, const PoseVariant& v) {
+  std::vector<Skeleton> pool(f.top_live.begin(), f.top_live.begin() + static_cast<long>(std::min(v.top_k, f.top_live.size())));
+  const size_t near = std::min(v.near_k, f.near_live.size());
+  pool.insert(pool.end(), f.near_live.begin(), f.near_live.begin() + static_cast<long>(near));
+  std::vector<float> weights(pool.size() - near, 1.0f);
+  const std::vector<uint64_t> d(f.near_dist.begin(), f.near_dist.begin() + static_cast<long>(near));
+  const std::vector<float> w = NearnessWeights(d, v.nearness);
+  weights.insert(weights.end(), w.begin(), w.end());
+  return AverageSkeletons(pool, weights, kK);
+}
+
+Skeleton PoseOf(const StreamedFrame& f, const PoseVariant& v, const PoseRecipe& recipe) {
+  const Skeleton* live = f.frame->has_morph ? &f.frame->morph : nullptr;
+  if (!v.differential || !recipe.fuse || live == nullptr) return RefinePose(f.top, f.near, live, recipe, kK, &f.near_dist);
+  PoseRecipe unfused = recipe;
+  unfused.fuse = false;
+  const Skeleton average = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist);
+  return FuseRootRelative(average, DifferentialLive(average, *live, CandidatesLive(f, v), kK), recipe.fusion, kK);
+}
+
 PoseTally ScoreVariant(const std::vector<StreamedSequence>& all, const PoseVariant& v, const JointFusion& fusion) {
   const std::vector<StreamedSequence> pooled = v.vote_window ? PoolWithinAction(all, v.vote_window)
                                                                 : std::vector<StreamedSequence>{};
@@ -257,8 +290,7 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& all, const PoseVaria
     const PoseRecipe recipe = RecipeOf(v, fusion);
     const bool smooth = v.smooth < 1.0f || (v.smooth_ext > 0 && v.smooth_ext < 1.0f);
     for (const StreamedFrame& f : s.frames) {
-      Skeleton out =
-          RefinePose(f.top, f.near, f.frame->has_morph ? &f.frame->morph : nullptr, recipe, kK, &f.near_dist);
+      Skeleton out = PoseOf(f, v, recipe);
       if (smooth) out = smoother.Push(out, kK);
       tally.Add(out, f.frame->truth);
     }
@@ -303,7 +335,8 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
       const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist);
-      const Skeleton& l = f.frame->morph;
+      const Skeleton l = variant.differential ? DifferentialLive(r, f.frame->morph, CandidatesLive(f, variant), kK)
+                                              : f.frame->morph;
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {
         const float conf = l.joints[j].confidence;

@@ -66,6 +66,8 @@ struct StreamedFrame {
   std::vector<Skeleton> near;  // retargeted skeletons of the nearest database frames, nearest first
   std::vector<uint64_t> near_dist;  // their squared feature distances
   std::vector<int> top_action, near_action;  // the action of each of top and near
+  std::vector<Skeleton> top_live, near_live;  // their live skeletons of enrollment, retargeted
+                                              // the same way (confidences 0: none)
   uint32_t motion = 0;         // the best motion
   int action = 0;              // its action
   size_t index = 0;            // the frame's index in its sequence
@@ -93,6 +95,7 @@ struct PoseVariant {
   bool calibrate = false;
   PoseCalibration calibration{};
   float nearness = 0;  // PoseRecipe::nearness_power, 0 = equal weights
+  bool differential = false;  // fuse with DifferentialLive (refine.h) instead of the live skeleton
   size_t vote_window = 0;  // > 0: pools only from the action most of the last this
                            // many frames' best motions vote for (PoolWithinAction)
 };

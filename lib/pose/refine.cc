@@ -121,6 +121,24 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
   return out;
 }
 
+Skeleton DifferentialLive(const Skeleton& average, const Skeleton& live, const Skeleton& candidates_live,
+                          const Intrinsics& k) {
+  const size_t root = static_cast<size_t>(Joint::kTorso);
+  const Point3 a_root = average.joints[root].position, l_root = live.joints[root].position;
+  const Point3 c_root = candidates_live.joints[root].position;
+  const Point3 out_root = Add(a_root, Sub(l_root, c_root));
+  Skeleton out = average;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    JointState& o = out.joints[j];
+    const Point3 seen = Sub(live.joints[j].position, l_root), usual = Sub(candidates_live.joints[j].position, c_root);
+    o.position = j == root ? out_root : Add(Add(out_root, Sub(average.joints[j].position, a_root)), Sub(seen, usual));
+    const bool both = live.joints[j].confidence > 0 && candidates_live.joints[j].confidence > 0;
+    o.confidence = both ? live.joints[j].confidence : 0.0f;
+    Reproject(&o, k);
+  }
+  return out;
+}
+
 std::vector<float> NearnessWeights(const std::vector<uint64_t>& squared_distances, float power) {
   std::vector<float> w(squared_distances.size(), 1.0f);
   if (w.empty() || power <= 0) return w;

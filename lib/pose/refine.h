@@ -61,6 +61,20 @@ struct JointFusion {
 Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const JointFusion& fusion,
                           const Intrinsics& k);
 
+// The live observation as a correction of the candidates rather than as a skeleton:
+// the candidates' own live morphological skeletons (stored at enrollment, retargeted
+// like them) averaged into `candidates_live`, and the live skeleton's difference from
+// that average added to `average` (the candidates' averaged output skeleton):
+//   torso:   average_torso + (live_torso - candidates_live_torso)
+//   joint j: that torso + (average_j - average_torso)
+//            + ((live_j - live_torso) - (candidates_live_j - candidates_live_torso))
+// The morphological skeleton's systematic errors (a hand found at the fingertips,
+// shoulders inset in the silhouette), which depend on the pose, cancel in the
+// difference. Confidences: the live one's, 0 where either live skeleton lacks the
+// joint. Pass the result to FuseRootRelative as its `live` (live_bias zero).
+Skeleton DifferentialLive(const Skeleton& average, const Skeleton& live, const Skeleton& candidates_live,
+                          const Intrinsics& k);
+
 // A learned linear correction of an averaged pose, per joint, root-relative:
 //   rel'_j = scale_j * rel_j + offset_j   (rel_j = joint minus torso, mm)
 // with the torso kept. Averaging candidates draws the extremities towards the body
