@@ -1,7 +1,8 @@
 // depthcap bench [--data DIR] [--frames N] [--repeat R]
 // depthcap bench --dtw FILE [--out DISTANCES] [--repeat R]   (bench_dtw.h)
 //
-// Times each per-frame stage (segment, contour, descriptor, morphological skeleton)
+// Times each per-frame stage (segment, contour, descriptor, side/top projection
+// descriptors, morphological skeleton)
 // on real frames at 320x240 (MSR Action3D) and 640x480 (raw Kinect frames) and prints
 // the median and 90th percentile per stage per frame. Meant to be run on the appliance
 // itself: the figures say how much of a frame period the pipeline takes there.
@@ -18,6 +19,7 @@
 #include "app/depthcap/command.h"
 #include "lib/contour/contour.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/descriptor/projection.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/io/recording.h"
 #include "lib/segment/segment.h"
@@ -29,7 +31,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct StageTimes {
-  std::vector<double> segment, contour, descriptor, skeleton, total;  // microseconds
+  std::vector<double> segment, contour, descriptor, projection, skeleton, total;  // microseconds
 };
 
 double Micros(Clock::time_point a, Clock::time_point b) {
@@ -53,13 +55,16 @@ bool TimeFrame(const DepthFrame& frame, StageTimes* t) {
   const auto t2 = Clock::now();
   if (contour.ok()) (void)FourierDescriptor(contour->points, params);
   const auto t3 = Clock::now();
-  (void)MorphologicalSkeleton(frame, seg->mask);
+  (void)DescribeProjections(frame, seg->mask, ProjectionParams{}, kProjectionDescriptor);
   const auto t4 = Clock::now();
+  (void)MorphologicalSkeleton(frame, seg->mask);
+  const auto t5 = Clock::now();
   t->segment.push_back(Micros(t0, t1));
   t->contour.push_back(Micros(t1, t2));
   t->descriptor.push_back(Micros(t2, t3));
-  t->skeleton.push_back(Micros(t3, t4));
-  t->total.push_back(Micros(t0, t4));
+  t->projection.push_back(Micros(t3, t4));
+  t->skeleton.push_back(Micros(t4, t5));
+  t->total.push_back(Micros(t0, t5));
   return true;
 }
 
@@ -68,7 +73,7 @@ void Report(const std::string& label, const StageTimes& t) {
   std::printf("  %-12s %10s %10s\n", "stage", "median us", "p90 us");
   const std::pair<const char*, const std::vector<double>*> rows[] = {
       {"segment", &t.segment}, {"contour", &t.contour}, {"descriptor", &t.descriptor},
-      {"skeleton", &t.skeleton}, {"total", &t.total}};
+      {"projection", &t.projection}, {"skeleton", &t.skeleton}, {"total", &t.total}};
   for (const auto& [name, v] : rows) {
     std::printf("  %-12s %10.1f %10.1f\n", name, Percentile(*v, 0.5), Percentile(*v, 0.9));
   }

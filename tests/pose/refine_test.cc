@@ -205,3 +205,26 @@ TEST_CASE("a refined pose is the mean of the top motions and nearest frames, the
   CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(400));  // no live: unfused
   CHECK(LearnedPoseRecipe().fuse);
 }
+
+TEST_CASE("the differential live skeleton adds the live skeleton's difference from the candidates'", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  Skeleton average = At(0, 0, 2500), live = At(50, 0, 2500), candidates = At(0, 0, 2500);
+  average[Joint::kLeftHand].position = {300, 100, 2500};   // averaged output: hand 300 mm out
+  candidates[Joint::kLeftHand].position = {400, 0, 2500};  // the candidates' morphological hands: 400 out
+  live[Joint::kLeftHand].position = {50 + 460, 30, 2440};  // the live one: 460 out, 30 up, 60 nearer
+  live[Joint::kHead].confidence = 0;                       // not found live
+  const Skeleton d = DifferentialLive(average, live, candidates, k);
+  // torso: average's plus the live torso's offset from the candidates' (50 mm in x).
+  CHECK(d[Joint::kTorso].position.x == Approx(50));
+  // hand: torso + the average's offset + (live offset - candidates' offset) = 50 + 300 + 60.
+  CHECK(d[Joint::kLeftHand].position.x == Approx(410));
+  CHECK(d[Joint::kLeftHand].position.y == Approx(130));
+  CHECK(d[Joint::kLeftHand].position.z == Approx(2440));
+  CHECK(d[Joint::kLeftHand].pixel.u == Approx(Project(k, d[Joint::kLeftHand].position).u));
+  // a joint the live skeleton lacks keeps no confidence; the others keep the live one's.
+  CHECK(d[Joint::kHead].confidence == 0);
+  CHECK(d[Joint::kLeftHand].confidence == 1);
+  // the same skeletons everywhere: the average itself.
+  const Skeleton same = DifferentialLive(average, candidates, candidates, k);
+  for (size_t j = 0; j < kJointCount; ++j) CHECK(same.joints[j].position.x == Approx(average.joints[j].position.x));
+}
