@@ -102,8 +102,9 @@ struct PoseVariant {
 
 // Causal pools within the voted action: per frame, the action the best motions of
 // this frame and the window - 1 before it (in its sequence) vote for most (ties: the
-// newest frame's), and top / near cut to the candidates of that action (unchanged
-// when none is of it).
+// newest frame's when it is among them, else the lowest action number), and top /
+// near cut to the candidates of that action (unchanged when none is of it; top
+// unchanged when only near has some).
 std::vector<StreamedSequence> PoolWithinAction(const std::vector<StreamedSequence>& streams, size_t window);
 
 // The per-joint least-squares PoseCalibration of the variant's unfused, unsmoothed
