@@ -261,8 +261,10 @@ Skeleton LegsSwapped(const Skeleton& s) {
 }
 
 // `streams` scored with each frame's truth read either way round for the knees and
-// feet (whichever is nearer the output): a diagnostic of that defect, never a headline.
-PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion) {
+// feet (whichever is nearer the output), given `as_is`, their ScoreVariant with the
+// truth as it is: a diagnostic of that defect, never a headline.
+PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion,
+                             const PoseTally& as_is) {
   std::vector<StreamedSequence> a = streams;
   std::vector<EvalFrame> swapped_frames;
   size_t n = 0;
@@ -274,7 +276,6 @@ PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const
       swapped_frames.back().truth = LegsSwapped(f.frame->truth);
     }
   }
-  const PoseTally as_is = ScoreVariant(streams, v, fusion);
   size_t k = 0;
   for (StreamedSequence& s : a) {
     for (StreamedFrame& f : s.frames) f.frame = &swapped_frames[k++];
@@ -845,13 +846,13 @@ int RunEval(const std::vector<std::string>& args) {
       if (q->seq.subject == subject) queries.push_back(q);
     }
     const Floor floor = RetrievalFloor(setup, queries, 4);
-    const PoseTally either = ScoreLegsEitherWay(mine, fin.v, fusion);
+    const PoseTally either = ScoreLegsEitherWay(mine, fin.v, fusion, t);
     std::snprintf(buf, sizeof buf, "| s%02d | %ld | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", subject,
                   t.frames, t.mpjpe_root(), t.pck100(), t.p(), alone.mpjpe_root(), alone.p(), floor.mean_mm, floor.p,
                   either.mpjpe_root(), either.p());
     md += buf;
   }
-  const PoseTally either_all = ScoreLegsEitherWay(main.streams, fin.v, fusion);
+  const PoseTally either_all = ScoreLegsEitherWay(main.streams, fin.v, fusion, fin.test);
   std::snprintf(buf, sizeof buf, "| all | %ld | %.1f | %.1f | %.1f | | | | | %.1f | %.1f |\n", fin.test.frames,
                 fin.test.mpjpe_root(), fin.test.pck100(), fin.test.p(), either_all.mpjpe_root(), either_all.p());
   md += buf;

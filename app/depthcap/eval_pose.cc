@@ -260,15 +260,13 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const
   return c;
 }
 
+// The candidates' live skeletons of enrollment pooled and weighted as RefinePose pools
+// their output skeletons (the variant's plain weighted mean: no robust average,
+// widening or calibration, which belong to output skeletons).
 Skeleton CandidatesLive(const StreamedFrame& f, const PoseVariant& v) {
-  std::vector<Skeleton> pool(f.top_live.begin(), f.top_live.begin() + static_cast<long>(std::min(v.top_k, f.top_live.size())));
-  const size_t near = std::min(v.near_k, f.near_live.size());
-  pool.insert(pool.end(), f.near_live.begin(), f.near_live.begin() + static_cast<long>(near));
-  std::vector<float> weights(pool.size() - near, 1.0f);
-  const std::vector<uint64_t> d(f.near_dist.begin(), f.near_dist.begin() + static_cast<long>(near));
-  const std::vector<float> w = NearnessWeights(d, v.nearness);
-  weights.insert(weights.end(), w.begin(), w.end());
-  return AverageSkeletons(pool, weights, kK);
+  PoseRecipe mean = RecipeOf(v, {});
+  mean.fuse = false, mean.calibrate = false, mean.keep_share = 1.0f, mean.widen_above_mm = 0;
+  return RefinePose(f.top_live, f.near_live, nullptr, mean, kK, &f.near_dist);
 }
 
 Skeleton PoseOf(const StreamedFrame& f, const PoseVariant& v, const PoseRecipe& recipe) {
