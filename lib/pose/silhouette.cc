@@ -1,0 +1,268 @@
+#include "lib/pose/silhouette.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace depthcap {
+namespace {
+
+// Cells around the person kept in a view: points beyond them are measured to the
+// crop's edge and onward in a straight line.
+constexpr int kMarginCells = 12;
+constexpr int kFar = 255;  // chamfer saturation, thirds of a cell
+
+using Bone = std::pair<Joint, Joint>;
+// The limbs, and the torso's outline (shoulder to hip) so its sides are explained.
+constexpr std::array<Bone, 16> kBones = {{
+    {Joint::kHead, Joint::kNeck},
+    {Joint::kNeck, Joint::kLeftShoulder},
+    {Joint::kNeck, Joint::kRightShoulder},
+    {Joint::kLeftShoulder, Joint::kLeftElbow},
+    {Joint::kLeftElbow, Joint::kLeftHand},
+    {Joint::kRightShoulder, Joint::kRightElbow},
+    {Joint::kRightElbow, Joint::kRightHand},
+    {Joint::kNeck, Joint::kTorso},
+    {Joint::kTorso, Joint::kLeftHip},
+    {Joint::kTorso, Joint::kRightHip},
+    {Joint::kLeftShoulder, Joint::kLeftHip},
+    {Joint::kRightShoulder, Joint::kRightHip},
+    {Joint::kLeftHip, Joint::kLeftKnee},
+    {Joint::kLeftKnee, Joint::kLeftFoot},
+    {Joint::kRightHip, Joint::kRightKnee},
+    {Joint::kRightKnee, Joint::kRightFoot},
+}};
+
+const Point3& At(const Skeleton& s, Joint j) { return s[j].position; }
+
+// Two-pass 3-4 chamfer distance to the nonzero cells of `depth` (w x h), saturating.
+// Computed on a copy with a one-cell border of far cells, so no pass checks bounds.
+std::vector<uint8_t> Chamfer(const std::vector<uint16_t>& depth, int w, int h) {
+  const size_t pw = static_cast<size_t>(w) + 2;
+  std::vector<int> d(pw * (static_cast<size_t>(h) + 2), kFar);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      if (depth[static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u)]) {
+        d[(static_cast<size_t>(v) + 1) * pw + static_cast<size_t>(u) + 1] = 0;
+      }
+    }
+  }
+  for (size_t v = 1; v <= static_cast<size_t>(h); ++v) {
+    for (size_t i = v * pw + 1, end = v * pw + static_cast<size_t>(w); i <= end; ++i) {
+      d[i] = std::min({d[i], d[i - 1] + 3, d[i - pw] + 3, d[i - pw - 1] + 4, d[i - pw + 1] + 4});
+    }
+  }
+  for (size_t v = static_cast<size_t>(h); v >= 1; --v) {
+    for (size_t i = v * pw + static_cast<size_t>(w), begin = v * pw + 1; i >= begin; --i) {
+      d[i] = std::min({d[i], d[i + 1] + 3, d[i + pw] + 3, d[i + pw + 1] + 4, d[i + pw - 1] + 4});
+    }
+  }
+  std::vector<uint8_t> out(static_cast<size_t>(w) * static_cast<size_t>(h));
+  for (size_t v = 0; v < static_cast<size_t>(h); ++v) {
+    for (size_t u = 0; u < static_cast<size_t>(w); ++u) {
+      out[v * static_cast<size_t>(w) + u] = static_cast<uint8_t>(std::min(d[(v + 1) * pw + u + 1], kFar));
+    }
+  }
+  return out;
+}
+
+// Squared distance from point p to the segment a-b, all in pixels.
+float SegmentDistance2(const Point2& p, const Point2& a, const Point2& b) {
+  const float bx = b.u - a.u, by = b.v - a.v, px = p.u - a.u, py = p.v - a.v;
+  const float len2 = bx * bx + by * by;
+  const float t = len2 > 0 ? std::clamp((px * bx + py * by) / len2, 0.0f, 1.0f) : 0.0f;
+  const float dx = px - t * bx, dy = py - t * by;
+  return dx * dx + dy * dy;
+}
+
+// How far outside the silhouette the point at pixel `px` lies, in cells.
+float OutsideCells(const PersonView& view, const Point2& px) {
+  const float fu = px.u / static_cast<float>(view.step) - static_cast<float>(view.origin_u);
+  const float fv = px.v / static_cast<float>(view.step) - static_cast<float>(view.origin_v);
+  const int cu = std::clamp(static_cast<int>(std::lround(fu)), 0, view.width - 1);
+  const int cv = std::clamp(static_cast<int>(std::lround(fv)), 0, view.height - 1);
+  const float beyond = std::hypot(fu - static_cast<float>(cu), fv - static_cast<float>(cv));
+  const float inside = static_cast<float>(view.outside[static_cast<size_t>(cv) * static_cast<size_t>(view.width) +
+                                                       static_cast<size_t>(cu)]) / 3.0f;
+  return inside + (beyond > 0.5f ? beyond : 0.0f);
+}
+
+// The person's depth at pixel `px`, 0 where it is not the person.
+uint16_t DepthAt(const PersonView& view, const Point2& px) {
+  const int cu = static_cast<int>(std::lround(px.u / static_cast<float>(view.step))) - view.origin_u;
+  const int cv = static_cast<int>(std::lround(px.v / static_cast<float>(view.step))) - view.origin_v;
+  if (cu < 0 || cv < 0 || cu >= view.width || cv >= view.height) return 0;
+  return view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
+}
+
+// One point's cost: outside the silhouette, or in front of the surface seen there.
+float PointCost(const PersonView& view, const Intrinsics& k, const Point3& p, const SilhouetteParams& params) {
+  if (p.z <= 0) return params.cap_mm;
+  const Point2 px = Project(k, p);
+  const float outside = OutsideCells(view, px);
+  float cost = 0;
+  if (outside > 0) {
+    cost = outside * static_cast<float>(view.step) * p.z / static_cast<float>(k.fx);
+  } else {
+    const float surface = DepthAt(view, px);
+    cost = std::max(0.0f, surface - params.front_tolerance_mm - p.z);
+  }
+  return std::min(cost, params.cap_mm);
+}
+
+// The points' costs: their mean (SilhouetteFit::points) and each part's mean
+// (without the cover term) in `part`.
+float PointCosts(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params,
+                 std::array<float, kBodyPartCount>* part) {
+  std::array<double, kBodyPartCount> sum{};
+  std::array<int, kBodyPartCount> n{};
+  auto add = [&](BodyPart b, const Point3& p) {
+    const size_t i = static_cast<size_t>(b);
+    sum[i] += PointCost(view, k, p, params), ++n[i];
+  };
+  auto lower_leg = [](Joint j) { return j == Joint::kLeftFoot || j == Joint::kRightFoot; };
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Joint joint = static_cast<Joint>(j);
+    if (joint == Joint::kTorso || (!params.lower_legs && lower_leg(joint))) continue;
+    add(PartOf(joint), s.joints[j].position);
+  }
+  const int samples = std::max(0, params.bone_samples);
+  for (const Bone& b : kBones) {
+    if (!params.lower_legs && lower_leg(b.second)) continue;
+    const Point3 &a = At(s, b.first), &c = At(s, b.second);
+    // A bone belongs to the part of its outer joint (a shoulder-to-elbow bone to the arm).
+    const BodyPart part_of_bone = PartOf(b.second) == BodyPart::kTrunk ? PartOf(b.first) : PartOf(b.second);
+    for (int i = 1; i <= samples; ++i) {
+      const float t = static_cast<float>(i) / static_cast<float>(samples + 1);
+      add(part_of_bone, {a.x + t * (c.x - a.x), a.y + t * (c.y - a.y), a.z + t * (c.z - a.z)});
+    }
+  }
+  double all = 0;
+  int count = 0;
+  for (size_t i = 0; i < kBodyPartCount; ++i) {
+    (*part)[i] = n[i] ? static_cast<float>(sum[i] / n[i]) : 0.0f;
+    all += sum[i], count += n[i];
+  }
+  return count ? static_cast<float>(all / count) : 0.0f;
+}
+
+// The mean, over the person's cells, of their distance beyond the cover radius from
+// the nearest projected bone.
+float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
+  std::array<std::pair<Point2, Point2>, kBones.size()> bones{};
+  size_t nb = 0;
+  for (const Bone& b : kBones) {
+    const Point3 &a = At(s, b.first), &c = At(s, b.second);
+    if (a.z > 0 && c.z > 0) bones[nb++] = {Project(k, a), Project(k, c)};
+  }
+  if (nb == 0) return params.cap_mm;
+  double sum = 0;
+  long n = 0;
+  const int stride = std::max(1, params.cover_stride);
+  for (int cv = 0; cv < view.height; cv += stride) {
+    for (int cu = 0; cu < view.width; cu += stride) {
+      const uint16_t z = view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
+      if (z == 0) continue;
+      const Point2 p{static_cast<float>((view.origin_u + cu) * view.step), static_cast<float>((view.origin_v + cv) * view.step)};
+      float nearest2 = 1e18f;
+      for (size_t i = 0; i < nb; ++i) nearest2 = std::min(nearest2, SegmentDistance2(p, bones[i].first, bones[i].second));
+      const float mm = std::sqrt(nearest2) * static_cast<float>(z) / static_cast<float>(k.fx);
+      sum += std::min(params.cap_mm, std::max(0.0f, mm - params.cover_radius_mm)), ++n;
+    }
+  }
+  return n ? static_cast<float>(sum / static_cast<double>(n)) : 0.0f;
+}
+
+}  // namespace
+
+PersonView ViewFromCells(int step, int origin_u, int origin_v, int width, int height, std::vector<uint16_t> depth_mm) {
+  PersonView v;
+  if (width <= 0 || height <= 0 || depth_mm.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) return v;
+  v.step = std::max(1, step);
+  v.origin_u = origin_u - kMarginCells, v.origin_v = origin_v - kMarginCells;
+  v.width = width + 2 * kMarginCells, v.height = height + 2 * kMarginCells;
+  v.depth_mm.assign(static_cast<size_t>(v.width) * static_cast<size_t>(v.height), 0);
+  for (int r = 0; r < height; ++r) {
+    std::copy_n(depth_mm.begin() + static_cast<long>(r) * width, width,
+                v.depth_mm.begin() + static_cast<long>(r + kMarginCells) * v.width + kMarginCells);
+  }
+  v.outside = Chamfer(v.depth_mm, v.width, v.height);
+  return v;
+}
+
+PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step) {
+  step = std::max(1, step);
+  const int w = (frame.width + step - 1) / step, h = (frame.height + step - 1) / step;
+  int u0 = w, v0 = h, u1 = -1, v1 = -1;
+  auto sample = [&](int cu, int cv) -> uint16_t {
+    const int u = cu * step, v = cv * step;
+    return mask.at(u, v) ? frame.at(u, v) : 0;
+  };
+  for (int cv = 0; cv < h; ++cv) {
+    for (int cu = 0; cu < w; ++cu) {
+      if (sample(cu, cv) == 0) continue;
+      u0 = std::min(u0, cu), v0 = std::min(v0, cv), u1 = std::max(u1, cu), v1 = std::max(v1, cv);
+    }
+  }
+  if (u1 < 0) return {};
+  const int cw = u1 - u0 + 1, ch = v1 - v0 + 1;
+  std::vector<uint16_t> cells(static_cast<size_t>(cw) * static_cast<size_t>(ch));
+  for (int cv = 0; cv < ch; ++cv) {
+    for (int cu = 0; cu < cw; ++cu) cells[static_cast<size_t>(cv) * static_cast<size_t>(cw) + static_cast<size_t>(cu)] = sample(u0 + cu, v0 + cv);
+  }
+  return ViewFromCells(step, u0, v0, cw, ch, std::move(cells));
+}
+
+PersonCells CellsOf(const PersonView& view) {
+  PersonCells c;
+  if (view.empty()) return c;
+  c.origin_u = view.origin_u + kMarginCells, c.origin_v = view.origin_v + kMarginCells;
+  c.width = view.width - 2 * kMarginCells, c.height = view.height - 2 * kMarginCells;
+  c.depth_mm.resize(static_cast<size_t>(c.width) * static_cast<size_t>(c.height));
+  for (int r = 0; r < c.height; ++r) {
+    std::copy_n(view.depth_mm.begin() + static_cast<long>(r + kMarginCells) * view.width + kMarginCells, c.width,
+                c.depth_mm.begin() + static_cast<long>(r) * c.width);
+  }
+  return c;
+}
+
+BodyPart PartOf(Joint j) {
+  switch (j) {
+    case Joint::kLeftElbow:
+    case Joint::kLeftHand: return BodyPart::kLeftArm;
+    case Joint::kRightElbow:
+    case Joint::kRightHand: return BodyPart::kRightArm;
+    case Joint::kLeftKnee:
+    case Joint::kLeftFoot: return BodyPart::kLeftLeg;
+    case Joint::kRightKnee:
+    case Joint::kRightFoot: return BodyPart::kRightLeg;
+    default: return BodyPart::kTrunk;
+  }
+}
+
+SilhouetteFit FitSilhouette(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
+  SilhouetteFit fit;
+  if (view.empty() || k.fx <= 0) return fit;
+  fit.points = PointCosts(s, view, k, params, &fit.part);
+  fit.cover = MeanCoverCost(s, view, k, params);
+  for (float& c : fit.part) c += fit.cover;
+  return fit;
+}
+
+std::vector<JointWeights> SilhouetteWeights(const std::vector<SilhouetteFit>& fits, float tau_mm, bool per_part) {
+  JointWeights ones{};
+  ones.fill(1.0f);
+  std::vector<JointWeights> w(fits.size(), ones);
+  if (tau_mm <= 0 || fits.empty()) return w;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const size_t part = static_cast<size_t>(PartOf(static_cast<Joint>(j)));
+    auto cost = [&](const SilhouetteFit& f) { return per_part ? f.part[part] : f.total(); };
+    float best = cost(fits[0]);
+    for (const SilhouetteFit& f : fits) best = std::min(best, cost(f));
+    for (size_t i = 0; i < fits.size(); ++i) w[i][j] = std::exp(-(cost(fits[i]) - best) / tau_mm);
+  }
+  return w;
+}
+
+}  // namespace depthcap

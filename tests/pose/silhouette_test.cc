@@ -1,0 +1,203 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "lib/pose/refine.h"
+#include "lib/pose/silhouette.h"
+
+using namespace depthcap;
+
+namespace {
+
+const Intrinsics kK = Intrinsics::KinectV1(320, 240);
+
+void Set(Skeleton* s, Joint j, float x, float y, float z = 3000) { (*s)[j].position = {x, y, z}, (*s)[j].confidence = 1; }
+
+// A person standing 3 m away, facing the camera, arms hanging (mm; right is +X).
+Skeleton Standing() {
+  Skeleton s;
+  Set(&s, Joint::kHead, 0, 420), Set(&s, Joint::kNeck, 0, 250), Set(&s, Joint::kTorso, 0, 0);
+  Set(&s, Joint::kLeftShoulder, -170, 220), Set(&s, Joint::kLeftElbow, -190, -20), Set(&s, Joint::kLeftHand, -200, -250);
+  Set(&s, Joint::kRightShoulder, 170, 220), Set(&s, Joint::kRightElbow, 190, -20), Set(&s, Joint::kRightHand, 200, -250);
+  Set(&s, Joint::kLeftHip, -100, -200), Set(&s, Joint::kLeftKnee, -110, -620), Set(&s, Joint::kLeftFoot, -110, -1000);
+  Set(&s, Joint::kRightHip, 100, -200), Set(&s, Joint::kRightKnee, 110, -620), Set(&s, Joint::kRightFoot, 110, -1000);
+  return s;
+}
+
+// The same person with the left arm raised above the head.
+Skeleton LeftArmRaised() {
+  Skeleton s = Standing();
+  Set(&s, Joint::kLeftElbow, -200, 480), Set(&s, Joint::kLeftHand, -210, 740);
+  return s;
+}
+
+float SegmentDistance(float pu, float pv, Point2 a, Point2 b) {
+  const float bx = b.u - a.u, by = b.v - a.v;
+  const float len2 = bx * bx + by * by;
+  const float t = len2 > 0 ? std::fmax(0.0f, std::fmin(1.0f, ((pu - a.u) * bx + (pv - a.v) * by) / len2)) : 0.0f;
+  return std::hypot(pu - a.u - t * bx, pv - a.v - t * by);
+}
+
+// The frame and mask a camera would see of `s`: every limb a tube 60 mm in radius
+// whose near surface lies 50 mm in front of its joints, the trunk filled between the
+// shoulders and hips.
+struct Scene {
+  DepthFrame frame{320, 240, kK};
+  Mask mask{320, 240};
+};
+Scene Render(const Skeleton& s) {
+  Scene scene;
+  const std::pair<Joint, Joint> limbs[] = {
+      {Joint::kHead, Joint::kNeck},           {Joint::kNeck, Joint::kTorso},          {Joint::kLeftShoulder, Joint::kLeftElbow},
+      {Joint::kLeftElbow, Joint::kLeftHand},   {Joint::kRightShoulder, Joint::kRightElbow},
+      {Joint::kRightElbow, Joint::kRightHand}, {Joint::kLeftHip, Joint::kLeftKnee},   {Joint::kLeftKnee, Joint::kLeftFoot},
+      {Joint::kRightHip, Joint::kRightKnee},   {Joint::kRightKnee, Joint::kRightFoot}};
+  const float radius_px = 60.0f * static_cast<float>(kK.fx) / 3000.0f;
+  const Point2 ls = Project(kK, s[Joint::kLeftShoulder].position), rh = Project(kK, s[Joint::kRightHip].position);
+  for (int v = 0; v < 240; ++v) {
+    for (int u = 0; u < 320; ++u) {
+      const float fu = static_cast<float>(u), fv = static_cast<float>(v);
+      bool on = fu >= ls.u && fu <= rh.u && fv >= ls.v && fv <= rh.v;  // the trunk
+      float z = 2950;
+      for (const auto& [a, b] : limbs) {
+        const Point3 &pa = s[a].position, &pb = s[b].position;
+        if (SegmentDistance(fu, fv, Project(kK, pa), Project(kK, pb)) <= radius_px) {
+          on = true, z = std::fmin(z, std::fmin(pa.z, pb.z) - 50.0f);
+        }
+      }
+      if (!on) continue;
+      scene.mask.at(u, v) = 1;
+      scene.frame.at(u, v) = static_cast<uint16_t>(z);
+    }
+  }
+  return scene;
+}
+
+PersonView ViewOf(const Skeleton& s) {
+  const Scene scene = Render(s);
+  return ViewPerson(scene.frame, scene.mask, 2);
+}
+
+}  // namespace
+
+TEST_CASE("the pose the camera sees costs least", "[pose][silhouette]") {
+  const PersonView hanging = ViewOf(Standing()), raised = ViewOf(LeftArmRaised());
+  REQUIRE(!hanging.empty());
+  REQUIRE(!raised.empty());
+  const float own = SilhouetteCost(Standing(), hanging, kK), own_raised = SilhouetteCost(LeftArmRaised(), raised, kK);
+  CHECK(own < 10.0f);
+  CHECK(own_raised < 10.0f);
+  // An arm raised where the silhouette shows it hanging: its points lie outside.
+  CHECK(SilhouetteCost(LeftArmRaised(), hanging, kK) > own + 20.0f);
+  // An arm hanging where the silhouette shows it raised: the raised arm's pixels are
+  // far from every bone.
+  CHECK(SilhouetteCost(Standing(), raised, kK) > own_raised + 5.0f);
+}
+
+TEST_CASE("a limb in front of the surface the camera sees costs", "[pose][silhouette]") {
+  const PersonView view = ViewOf(Standing());
+  Skeleton punch = Standing();
+  // The left hand 400 mm nearer the camera, in front of where the silhouette shows it.
+  punch[Joint::kLeftHand].position.z -= 400.0f;
+  punch[Joint::kLeftElbow].position.z -= 200.0f;
+  CHECK(SilhouetteCost(punch, view, kK) > SilhouetteCost(Standing(), view, kK) + 5.0f);
+  // Behind the surface (hidden by the body) costs nothing more.
+  Skeleton hidden = Standing();
+  hidden[Joint::kLeftHand].position.z += 400.0f;
+  hidden[Joint::kLeftElbow].position.z += 200.0f;
+  SilhouetteParams wide;
+  wide.cover_radius_mm = 1000.0f;  // only the points' term
+  CHECK(SilhouetteCost(hidden, view, kK, wide) <= SilhouetteCost(Standing(), view, kK, wide) + 0.5f);
+}
+
+std::vector<SilhouetteFit> FitsOf(const std::vector<Skeleton>& pool, const PersonView& view) {
+  std::vector<SilhouetteFit> fits;
+  for (const Skeleton& s : pool) fits.push_back(FitSilhouette(s, view, kK));
+  return fits;
+}
+
+TEST_CASE("silhouette weights favour the agreeing candidate", "[pose][silhouette]") {
+  const PersonView view = ViewOf(LeftArmRaised());
+  const std::vector<Skeleton> pool{Standing(), LeftArmRaised()};
+  const std::vector<JointWeights> w = SilhouetteWeights(FitsOf(pool, view), 25.0f, false);
+  REQUIRE(w.size() == 2);
+  for (size_t j = 0; j < kJointCount; ++j) {
+    CHECK(w[1][j] == Approx(1.0f));
+    CHECK(w[0][j] < 0.9f);
+    CHECK(w[0][j] > 0.0f);
+  }
+  for (const JointWeights& c : SilhouetteWeights(FitsOf(pool, view), 0.0f, true)) {
+    for (float x : c) CHECK(x == 1.0f);
+  }
+  CHECK(FitSilhouette(Standing(), PersonView{}, kK).total() == 0.0f);
+
+  // RefinePose with the view moves the mean's left hand towards the raised one; the
+  // fits computed beforehand give the same.
+  PoseRecipe r;
+  r.top_motions = 2;
+  const float plain = RefinePose(pool, {}, nullptr, r, kK)[Joint::kLeftHand].position.y;
+  r.silhouette_tau_mm = 25.0f;
+  const float weighted = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view})[Joint::kLeftHand].position.y;
+  CHECK(plain == Approx((-250.0f + 740.0f) / 2));
+  CHECK(weighted > plain + 20.0f);
+  const std::vector<SilhouetteFit> fits = FitsOf(pool, view), none;
+  CHECK(RefinePose(pool, {}, nullptr, r, kK, nullptr, {nullptr, &fits, &none})[Joint::kLeftHand].position.y == weighted);
+  CHECK(RefinePose(pool, {}, nullptr, r, kK)[Joint::kLeftHand].position.y == Approx(plain));  // no view: unchanged
+}
+
+TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "[pose][silhouette]") {
+  // The camera sees the left arm raised and the right one hanging. One candidate
+  // raises both arms, the other neither: each is right about one arm.
+  const PersonView view = ViewOf(LeftArmRaised());
+  Skeleton both = LeftArmRaised();
+  Set(&both, Joint::kRightElbow, 200, 480), Set(&both, Joint::kRightHand, 210, 740);
+  const std::vector<Skeleton> pool{both, Standing()};
+  const std::vector<JointWeights> w = SilhouetteWeights(FitsOf(pool, view), 25.0f, true);
+  const size_t left = static_cast<size_t>(Joint::kLeftHand), right = static_cast<size_t>(Joint::kRightHand);
+  CHECK(w[0][left] == Approx(1.0f));
+  CHECK(w[1][left] < 0.5f);
+  CHECK(w[1][right] == Approx(1.0f));
+  CHECK(w[0][right] < 0.5f);
+  PoseRecipe r;
+  r.top_motions = 2;
+  r.silhouette_tau_mm = 25.0f;
+  r.silhouette_per_part = true;
+  const Skeleton out = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view});
+  CHECK(out[Joint::kLeftHand].position.y > 400.0f);    // mostly raised
+  CHECK(out[Joint::kRightHand].position.y < 100.0f);   // mostly hanging
+  r.silhouette_per_part = false;  // one weight per candidate: both hands alike
+  const Skeleton whole = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view});
+  CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) < 1.0f);
+}
+
+TEST_CASE("a person view round-trips through its cells", "[pose][silhouette]") {
+  const PersonView view = ViewOf(Standing());
+  const PersonCells cells = CellsOf(view);
+  CHECK(cells.width < view.width);
+  CHECK(cells.height < view.height);
+  const PersonView back = ViewFromCells(2, cells.origin_u, cells.origin_v, cells.width, cells.height, cells.depth_mm);
+  CHECK(back.origin_u == view.origin_u);
+  CHECK(back.origin_v == view.origin_v);
+  CHECK(back.depth_mm == view.depth_mm);
+  CHECK(back.outside == view.outside);
+  CHECK(SilhouetteCost(LeftArmRaised(), back, kK) == SilhouetteCost(LeftArmRaised(), view, kK));
+}
+
+TEST_CASE("no person, or a pose off the crop, is handled", "[pose][silhouette]") {
+  const Scene empty = Render(Standing());
+  const Mask none(320, 240);
+  const PersonView nobody = ViewPerson(empty.frame, none, 2);
+  CHECK(nobody.empty());
+  CHECK(SilhouetteCost(Standing(), nobody, kK) == 0.0f);
+  CHECK(ViewFromCells(2, 0, 0, 3, 3, {1, 2}).empty());  // wrong cell count
+  // Every point 2 m to the side: each costs the cap; the person's cells are far from
+  // every bone, so they cost the cap too.
+  const PersonView view = ViewOf(Standing());
+  Skeleton away = Standing();
+  for (JointState& j : away.joints) j.position.x += 2000.0f;
+  const SilhouetteParams p;
+  CHECK(SilhouetteCost(away, view, kK, p) == Approx(2 * p.cap_mm).epsilon(0.02));
+  Skeleton behind_camera = Standing();
+  for (JointState& j : behind_camera.joints) j.position.z = -1.0f;
+  CHECK(SilhouetteCost(behind_camera, view, kK, p) == Approx(2 * p.cap_mm));
+}
