@@ -35,18 +35,45 @@ std::vector<Skeleton> Pool(const std::vector<Skeleton>& top, size_t n, const std
   return pool;
 }
 
+// The silhouette fits of Pool(top, n, nearest, m): given, or computed from the view;
+// empty when there is neither.
+std::vector<SilhouetteFit> PoolFits(const SilhouetteEvidence& e, const std::vector<Skeleton>& top, size_t n,
+                                    const std::vector<Skeleton>& nearest, size_t m, const PoseRecipe& recipe,
+                                    const Intrinsics& k) {
+  const size_t nt = std::min(n, top.size()), nn = std::min(m, nearest.size());
+  std::vector<SilhouetteFit> fits;
+  if (e.top_fits != nullptr && e.nearest_fits != nullptr && e.top_fits->size() >= nt && e.nearest_fits->size() >= nn) {
+    fits.assign(e.top_fits->begin(), e.top_fits->begin() + static_cast<long>(nt));
+    fits.insert(fits.end(), e.nearest_fits->begin(), e.nearest_fits->begin() + static_cast<long>(nn));
+  } else if (e.view != nullptr && !e.view->empty()) {
+    for (size_t i = 0; i < nt; ++i) fits.push_back(FitSilhouette(top[i], *e.view, k, recipe.silhouette));
+    for (size_t i = 0; i < nn; ++i) fits.push_back(FitSilhouette(nearest[i], *e.view, k, recipe.silhouette));
+  }
+  return fits;
+}
+
 }  // namespace
 
 Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vector<float>& weights,
                           const Intrinsics& k) {
-  Skeleton out;
   double total = 0;
   for (float w : weights) total += std::max(0.0f, w);
-  if (skeletons.empty() || total <= 0) return out;
+  if (skeletons.empty() || total <= 0) return Skeleton{};
+  std::vector<JointWeights> per_joint(weights.size());
+  for (size_t s = 0; s < weights.size(); ++s) per_joint[s].fill(weights[s]);
+  return AverageSkeletonsPerJoint(skeletons, per_joint, k);
+}
+
+Skeleton AverageSkeletonsPerJoint(const std::vector<Skeleton>& skeletons, const std::vector<JointWeights>& weights,
+                                  const Intrinsics& k) {
+  Skeleton out;
   for (size_t j = 0; j < kJointCount; ++j) {
+    double total = 0;
+    for (const JointWeights& w : weights) total += std::max(0.0f, w[j]);
+    if (total <= 0) continue;
     double x = 0, y = 0, z = 0, c = 0;
     for (size_t s = 0; s < skeletons.size(); ++s) {
-      const double w = std::max(0.0f, weights[s]) / total;
+      const double w = std::max(0.0f, weights[s][j]) / total;
       const JointState& in = skeletons[s].joints[j];
       x += w * in.position.x, y += w * in.position.y, z += w * in.position.z, c += w * in.confidence;
     }
@@ -192,7 +219,7 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
 }
 
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
-                    const PoseRecipe& recipe, const Intrinsics& k, const std::vector<uint64_t>* nearest_distances) {
+                    const PoseRecipe& recipe, const Intrinsics& k, const std::vector<uint64_t>* nearest_distances, const SilhouetteEvidence& silhouette) {
   size_t n = recipe.top_motions, m = recipe.nearest_frames;
   std::vector<Skeleton> pool = Pool(top, n, nearest, m);
   if (recipe.widen_above_mm > 0 && PoseSpread(pool) > recipe.widen_above_mm) {
@@ -210,9 +237,21 @@ Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton
   Skeleton out;
   if (pool.size() == 1) {
     out = pool[0];
+  } else if (!pool.empty() && recipe.keep_share < 1.0f) {
+    out = RobustAverageSkeletons(pool, recipe.keep_share, k);
   } else if (!pool.empty()) {
-    out = recipe.keep_share < 1.0f ? RobustAverageSkeletons(pool, recipe.keep_share, k)
-                                   : AverageSkeletons(pool, weights, k);
+    const std::vector<SilhouetteFit> fits = recipe.silhouette_tau_mm > 0
+                                                ? PoolFits(silhouette, top, n, nearest, m, recipe, k)
+                                                : std::vector<SilhouetteFit>{};
+    if (fits.size() == pool.size()) {
+      std::vector<JointWeights> per_joint = SilhouetteWeights(fits, recipe.silhouette_tau_mm, recipe.silhouette_per_part);
+      for (size_t i = 0; i < pool.size(); ++i) {
+        for (float& w : per_joint[i]) w *= weights[i];
+      }
+      out = AverageSkeletonsPerJoint(pool, per_joint, k);
+    } else {
+      out = AverageSkeletons(pool, weights, k);
+    }
   }
   if (recipe.calibrate && !pool.empty()) out = CalibrateRootRelative(out, recipe.calibration, k);
   if (recipe.fuse && live != nullptr) out = FuseRootRelative(out, *live, recipe.fusion, k);
@@ -231,17 +270,21 @@ PoseRecipe LearnedPoseRecipe() {
   // (docs/accuracy.md). Pass the matcher's FrameHits::nearest_distances to RefinePose.
   // Re-chosen with the side/top projection terms in the features (eval cache version
   // 4): top-5 motions (LOSO 107.7 mm against 108.0 for top-8), fusion re-learned.
+  // The candidates weighted by their agreement with the live silhouette and depth
+  // (silhouette.h, tau 25 mm; eval cache version 5): LOSO 105.9 mm, p 86.2% against
+  // 107.2 / 85.5 before the fusion; fusion re-learned. Pass the live person's view.
   r.top_motions = 5;
   r.nearest_frames = 8;
   r.nearness_power = 4.0f;
   r.fuse = true;
   r.fusion.max_gap_mm = 300;
-  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.2f, 0.3f, 0.3f, 0.0f, 0.3f, 0.5f, 0.1f, 0.2f};
-  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.3f, 0.7f, 0.0f, 0.2f, 0.1f, 0.0f, 0.6f, 0.0f, 0.0f, 0.5f, 0.0f};
+  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.2f, 0.3f, 0.3f, 0.0f, 0.3f, 0.5f, 0.0f, 0.2f};
+  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.2f, 0.1f, 0.0f, 0.6f, 0.0f, 0.0f, 0.5f, 0.0f};
   r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
                          {-40, 135, 52}, {-22, 71, -11}, {2, 53, 37}, {92, 18, 138}, {61, -80, -42},
                          {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
   r.smooth_alpha = 0.7f;
+  r.silhouette_tau_mm = 25.0f;
   return r;
 }
 

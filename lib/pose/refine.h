@@ -12,6 +12,7 @@
 
 #include "lib/core/depth_frame.h"
 #include "lib/core/skeleton.h"
+#include "lib/pose/silhouette.h"
 
 namespace depthcap {
 
@@ -21,6 +22,11 @@ namespace depthcap {
 // REQUIRES: weights.size() == skeletons.size().
 Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vector<float>& weights,
                           const Intrinsics& k);
+
+// The same with a weight per skeleton and joint (weights[s][j] >= 0).
+// REQUIRES: weights.size() == skeletons.size().
+Skeleton AverageSkeletonsPerJoint(const std::vector<Skeleton>& skeletons, const std::vector<JointWeights>& weights,
+                                  const Intrinsics& k);
 
 // A robust root-relative mean of `skeletons` (equal weights), per joint: the torso is
 // the mean of the torsos; every other joint is that torso plus the mean offset (mm,
@@ -105,6 +111,10 @@ Skeleton CalibrateRootRelative(const Skeleton& s, const PoseCalibration& c, cons
 // pool exceeds it, the first wide_top_motions of `top` and wide_nearest_frames of
 // `nearest` are averaged instead (extremities drawn towards the pose most candidates
 // share, where the few best disagree).
+// With the live person's silhouette (SilhouetteEvidence) and silhouette_tau_mm > 0,
+// every pooled candidate's weight is also multiplied by its SilhouetteWeights
+// (silhouette.h; per joint with silhouette_per_part): candidates whose limbs the
+// silhouette and depth contradict weigh less (the plain mean only).
 // Smoothing (smooth_alpha) is the caller's, with a PoseSmoother per person.
 struct PoseRecipe {
   size_t top_motions = 1;
@@ -120,10 +130,23 @@ struct PoseRecipe {
   bool calibrate = false;
   PoseCalibration calibration{};
   float nearness_power = 0;  // NearnessWeights for the nearest frames; 0: equal weights
+  float silhouette_tau_mm = 0;  // SilhouetteWeights' tau; 0: the silhouette is not used
+  bool silhouette_per_part = false;
+  SilhouetteParams silhouette{};
+};
+
+// The live person for the silhouette weights: their view, from which the candidates'
+// fits are computed, or those fits already computed (one per `top` and one per
+// `nearest` candidate, in their orders; used when both are given and long enough).
+struct SilhouetteEvidence {
+  const PersonView* view = nullptr;
+  const std::vector<SilhouetteFit>* top_fits = nullptr;
+  const std::vector<SilhouetteFit>* nearest_fits = nullptr;
 };
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
                     const PoseRecipe& recipe, const Intrinsics& k,
-                    const std::vector<uint64_t>* nearest_distances = nullptr);
+                    const std::vector<uint64_t>* nearest_distances = nullptr,
+                    const SilhouetteEvidence& silhouette = {});
 
 // The recipe chosen on MSR Action3D's train subjects (s01 s03 s05 s07, leaving one
 // subject out; `depthcap eval` prints it) for the matcher's features
