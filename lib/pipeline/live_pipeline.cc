@@ -18,7 +18,14 @@ struct LivePipeline::Seen {
   // Side then top projection descriptors; empty when not asked for (the model's
   // projection_weight is 0) or when the person gives no usable projection.
   std::vector<uint16_t> projection;
+  // The person for the pose's silhouette weights (lib/pose/silhouette.h), one cell per
+  // kViewCellsAcross-th of the frame's width; empty when the recipe does not use it.
+  PersonView view;
 };
+
+namespace {
+constexpr int kViewCellsAcross = 160;  // as `depthcap eval` chose the weights on (MSR 320 px, step 2)
+}  // namespace
 
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
     : options_(options),
@@ -64,6 +71,9 @@ bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
   if (model_ && !model_->empty() && model_->options().features.projection_weight > 0) {
     Result<Descriptor> projection = DescribeProjections(frame, person->mask, ProjectionParams{}, kProjectionDescriptor);
     if (projection.ok()) seen->projection = std::move(projection->values);
+  }
+  if (options_.pose.silhouette_tau_mm > 0) {
+    seen->view = ViewPerson(frame, person->mask, std::max(1, frame.width / kViewCellsAcross));
   }
   return true;
 }
@@ -135,7 +145,7 @@ Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db
   }
   const bool weighted = near_distances.size() == near.size();
   const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics,
-                                   weighted ? &near_distances : nullptr);
+                                   weighted ? &near_distances : nullptr, SilhouetteEvidence{&seen.view});
   return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics) : pose;
 }
 

@@ -8,7 +8,8 @@
 // frame's focal length) -> StreamingMatcher (window, shortlist, no-match threshold)
 // -> the skeletons of the best motions' aligned frames and of the nearest database
 // frames, each Retarget-ed onto the live person, combined and fused with the live
-// skeleton by RefinePose (lib/pose/refine.h; PoseRecipe, by default the learned one)
+// skeleton by RefinePose (lib/pose/refine.h; PoseRecipe, by default the learned one;
+// with the person's silhouette and depth when the recipe weighs candidates by them)
 // and smoothed over time (PoseSmoother, reset when the user leaves). A person is "seen" in a frame when segmentation and
 // the descriptor succeed; PresenceFilter turns that into enter/leave events.
 //
