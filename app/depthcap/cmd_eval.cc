@@ -85,6 +85,7 @@ Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
     const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask);
     f.has_morph = morph.ok();
     if (morph.ok()) f.morph = *morph;
+    f.view = ViewPerson(frame, person->mask, kEvalViewStep);
     out->frames.push_back(std::move(f));
   }
   return Status::Ok();
@@ -137,6 +138,7 @@ struct EvalConfig {
   bool steady_height = false;
   bool separate_pose = false;  // nearest frames for the pose by pose_spec's features
   FeatureSpec pose_spec;
+  SilhouetteParams silhouette;  // the pose's silhouette weights (--silhouette-*)
   const FeatureSpec* pose() const { return separate_pose ? &pose_spec : nullptr; }
 };
 
@@ -494,6 +496,39 @@ PoseVariant NearnessRows(const PoseVariant& plain, std::vector<VariantRow>* rows
   return best;
 }
 
+// The chosen mean's candidates weighted by how well they agree with the live
+// silhouette and depth (PoseRecipe::silhouette_tau_mm 10, 25, 50 mm), as a whole or
+// per body part, in the chosen pool and in wider ones (the silhouette then chooses
+// among more); the best by BetterForP (`plain` unless one beats it).
+template <typename Add>
+PoseVariant SilhouetteRows(const PoseVariant& plain, const SilhouetteParams& params, std::vector<VariantRow>* rows, Add add) {
+  PoseVariant best = plain;
+  PoseTally best_tally;
+  for (const VariantRow& r : *rows) {
+    if (r.v.name == plain.name) best_tally = r.train;
+  }
+  const std::pair<size_t, size_t> pools[] = {{plain.top_k, plain.near_k}, {8, 16}, {8, 32}};
+  for (const auto& [top, near] : pools) {
+    if ((top != plain.top_k || near != plain.near_k) && top == pools[0].first && near == pools[0].second) continue;
+    for (bool per_part : {false, true}) {
+      for (float tau : {10.0f, 25.0f, 50.0f}) {
+        char name[200];
+        std::snprintf(name, sizeof name, "the chosen mean%s, candidates weighted by silhouette agreement%s, exp(-cost / %.0f mm)",
+                      top == plain.top_k && near == plain.near_k
+                          ? ""
+                          : (" over the top-" + std::to_string(top) + " motions and " + std::to_string(near) + " nearest frames").c_str(),
+                      per_part ? " per body part" : "", static_cast<double>(tau));
+        PoseVariant v = plain;
+        v.name = name, v.silhouette = tau, v.per_part = per_part, v.top_k = top, v.near_k = near;
+        v.silhouette_params = params;
+        add(v);
+        if (BetterForP(rows->back().train, best_tally)) best_tally = rows->back().train, best = v;
+      }
+    }
+  }
+  return best;
+}
+
 // The chosen mean's pools cut to the action the last N frames' best motions vote for
 // (PoolWithinAction), N = 15, 30, 60 frames (0.5-2 s at 30 fps; the daemon can keep
 // such a window) or the whole sequence so far (an upper reference: a person doing one
@@ -517,10 +552,47 @@ PoseVariant WithinActionRows(const PoseVariant& plain, std::vector<VariantRow>* 
   return best;
 }
 
+// `v` scored on each train subject's LOSO streams with the fusion `learn` finds on
+// the other train subjects' streams.
+template <typename Learn>
+PoseTally CrossFitted(const std::vector<StreamedSequence>& loso, const PoseVariant& v, Learn learn) {
+  std::set<int> subjects;
+  for (const StreamedSequence& s : loso) subjects.insert(s.seq->seq.subject);
+  PoseTally tally;
+  for (int held : subjects) {
+    std::vector<StreamedSequence> others, mine;
+    for (const StreamedSequence& s : loso) (s.seq->seq.subject == held ? mine : others).push_back(s);
+    tally.Merge(ScoreVariant(mine, v, learn(others)));
+  }
+  return tally;
+}
+
+// The fusion weights re-chosen for p (LearnFusionForP from the weights LearnFusion
+// gives), taken when their train p, cross-fitted by subject (each train subject with
+// weights learned on the other three), beats the LearnFusion weights' cross-fitted
+// p: both rows' train figures are cross-fitted, so the choice is not in-sample.
+void ForPRows(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test, bool use_bias,
+              PoseVariant* chosen, JointFusion* fusion, std::vector<VariantRow>* rows, double* best, size_t* final_row) {
+  auto by_error = [&](const std::vector<StreamedSequence>& s) { return LearnFusion(s, *chosen, use_bias); };
+  auto for_p = [&](const std::vector<StreamedSequence>& s) { return LearnFusionForP(s, *chosen, by_error(s)); };
+  PoseVariant v = *chosen;
+  v.name = "(the fusion above, train figures cross-fitted by subject)";
+  rows->push_back({v, CrossFitted(loso, v, by_error), ScoreVariant(test, v, *fusion)});
+  const PoseTally incumbent = rows->back().train;
+  const JointFusion p_fusion = for_p(loso);
+  v.name = "+ fusion weights re-chosen for p (train figures cross-fitted by subject)";
+  rows->push_back({v, CrossFitted(loso, v, for_p), ScoreVariant(test, v, p_fusion)});
+  if (rows->back().train.p() <= incumbent.p()) return;
+  *fusion = p_fusion;
+  *final_row = rows->size() - 1;
+  *best = ScoreVariant(loso, v, p_fusion).mpjpe_root();  // in-sample, as the smoothing rows are
+  *chosen = v;
+}
+
 // The pose variants of the ablation, each scored on the train subjects' leave-one-out
 // streams and on the queries; k, fusion and smoothing chosen on the train streams only.
 std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test,
-                                     JointFusion* fusion, size_t* final_row) {
+                                     const SilhouetteParams& silhouette, JointFusion* fusion, size_t* final_row) {
   std::vector<VariantRow> rows;
   auto add = [&](const PoseVariant& v) {
     rows.push_back({v, ScoreVariant(loso, v, *fusion), ScoreVariant(test, v, *fusion)});
@@ -547,12 +619,14 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   chosen = WidenRows(chosen, loso, &rows, add);
   chosen = CalibrationRow(chosen, loso, test, *fusion, &rows);
   chosen = NearnessRows(chosen, &rows, add);
+  chosen = SilhouetteRows(chosen, silhouette, &rows, add);
   chosen = WithinActionRows(chosen, &rows, add);
   chosen.name = "+ per-joint fusion with the live skeleton (on the best above)";
   chosen.fuse = true;
   *fusion = LearnFusion(loso, chosen, false);
   const JointFusion plain = *fusion;
   best = add(chosen);
+  const double plain_error = best;
   *final_row = rows.size() - 1;
   *fusion = LearnFusion(loso, chosen, true);
   chosen.name = "+ the live joints' mean offset from the truth removed first (learned)";
@@ -570,6 +644,7 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   const double differential = add(diff);
   if (differential < best) best = differential, *final_row = rows.size() - 1, chosen = diff;
   else *fusion = kept;
+  if (!chosen.differential) ForPRows(loso, test, biased < plain_error, &chosen, fusion, &rows, &best, final_row);
   for (float a : {0.7f, 0.5f, 0.35f}) {
     char name[96];
     std::snprintf(name, sizeof name, "+ temporal smoothing, alpha %.2f", static_cast<double>(a));
@@ -657,6 +732,13 @@ int RunEval(const std::vector<std::string>& args) {
   if (cfg.pose_spec.weight <= 0) cfg.pose_spec.weight = cfg.spec.weight;
   if (cfg.pose_spec.body_weight <= 0) cfg.pose_spec.body_weight = cfg.spec.body_weight;
   cfg.mp.window = static_cast<size_t>(p.IntOption("--window", 8));
+  // The silhouette weights' parameters (SilhouetteParams' defaults unless given); the
+  // candidates' fits are computed once with them and serve every variant.
+  const SilhouetteParams sil;
+  cfg.silhouette.front_tolerance_mm = static_cast<float>(p.DoubleOption("--silhouette-front", sil.front_tolerance_mm));
+  cfg.silhouette.cover_radius_mm = static_cast<float>(p.DoubleOption("--silhouette-cover", sil.cover_radius_mm));
+  cfg.silhouette.cap_mm = static_cast<float>(p.DoubleOption("--silhouette-cap", sil.cap_mm));
+  cfg.silhouette.lower_legs = p.IntOption("--silhouette-feet", sil.lower_legs ? 1 : 0) != 0;
   cfg.mp.shortlist.max_motions = static_cast<size_t>(p.IntOption("--shortlist", 16));
   cfg.mp.shortlist.neighbours = static_cast<size_t>(p.IntOption("--neighbours", 64));
   cfg.action_sp = cfg.mp.shortlist;
@@ -747,7 +829,9 @@ int RunEval(const std::vector<std::string>& args) {
     progress.Finish();
   }
   std::vector<ActionResult> loso_actions, test_actions;
-  const std::vector<StreamedSequence> loso = LeaveOneSubjectOut(train, cfg, &loso_actions);
+  std::vector<StreamedSequence> loso = LeaveOneSubjectOut(train, cfg, &loso_actions);
+  AddSilhouetteFits(&loso, cfg.silhouette);
+  AddSilhouetteFits(&runs.back().streams, cfg.silhouette);
   for (size_t n : kActionNeighbours) {
     ShortlistParams sp = cfg.action_sp;
     sp.neighbours = n;
@@ -755,16 +839,17 @@ int RunEval(const std::vector<std::string>& args) {
   }
   JointFusion fusion;
   size_t final_row = 0;
-  const std::vector<VariantRow> pose_rows = PoseAblation(loso, main.streams, &fusion, &final_row);
+  const std::vector<VariantRow> pose_rows = PoseAblation(loso, main.streams, cfg.silhouette, &fusion, &final_row);
   const VariantRow& fin = pose_rows[final_row];
   const PoseTally full_pose = quick ? PoseTally{} : ScoreVariant(full_streams, fin.v, fusion);
   // The recipe the daemon ships (LearnedPoseRecipe: the constants, rounded) on the same streams.
   const PoseRecipe shipped = LearnedPoseRecipe();
-  const PoseTally shipped_pose = ScoreVariant(
-      main.streams, {"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha,
-                     shipped.keep_share, shipped.widen_above_mm, shipped.extremity_alpha, shipped.calibrate,
-                     shipped.calibration, shipped.nearness_power},
-      shipped.fusion);
+  PoseVariant shipped_variant{"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha,
+                              shipped.keep_share, shipped.widen_above_mm, shipped.extremity_alpha, shipped.calibrate,
+                              shipped.calibration, shipped.nearness_power};
+  shipped_variant.silhouette = shipped.silhouette_tau_mm, shipped_variant.per_part = shipped.silhouette_per_part;
+  shipped_variant.silhouette_params = shipped.silhouette;
+  const PoseTally shipped_pose = ScoreVariant(main.streams, shipped_variant, shipped.fusion);
   // The action rule with the best train LOSO accuracy: per neighbours value, the
   // shortlist's DTW 1-NN or k-NN vote (k 3, 5, 7); or the streaming votes.
   const char* const rules[] = {"DTW 1-NN", "DTW 3-NN vote", "DTW 5-NN vote", "DTW 7-NN vote", "streaming votes"};
@@ -820,9 +905,10 @@ int RunEval(const std::vector<std::string>& args) {
   }
   std::snprintf(buf, sizeof buf, "\nChosen pose recipe (lib/pose/refine.h PoseRecipe): top_motions %zu, nearest_frames %zu, "
                 "fuse %d, smooth_alpha %.2f, keep_share %.2f, widen_above_mm %.0f, extremity_alpha %.2f, calibrate %d, "
-                "nearness_power %.1f.\n", fin.v.top_k, fin.v.near_k, fin.v.fuse ? 1 : 0, static_cast<double>(fin.v.smooth),
-                static_cast<double>(fin.v.keep), static_cast<double>(fin.v.widen), static_cast<double>(fin.v.smooth_ext),
-                fin.v.calibrate ? 1 : 0, static_cast<double>(fin.v.nearness));
+                "nearness_power %.1f, silhouette_tau_mm %.0f, silhouette_per_part %d.\n", fin.v.top_k, fin.v.near_k,
+                fin.v.fuse ? 1 : 0, static_cast<double>(fin.v.smooth), static_cast<double>(fin.v.keep),
+                static_cast<double>(fin.v.widen), static_cast<double>(fin.v.smooth_ext), fin.v.calibrate ? 1 : 0,
+                static_cast<double>(fin.v.nearness), static_cast<double>(fin.v.silhouette), fin.v.per_part ? 1 : 0);
   md += buf;
   md += "\nFusion weights learned on the train subjects (leave one out): " + FusionText(fusion) + "\n";
   md += "\nThe chosen pose per test subject:\n\n| subject | frames | MPJPE root mm | PCK@100 % | p % | live skeleton alone: root mm | p % | "
@@ -953,6 +1039,7 @@ const CommandRegistration kEval{"eval",
                                 "[--pose-weight W] [--pose-body-weight W] [--pose-projection-weight W] "
                                 "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
                                 "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
+                                "[--silhouette-front MM] [--silhouette-cover MM] [--silhouette-cap MM] [--silhouette-feet 0|1] "
                                 "[--limit N] [--cache FILE] [--quick]",
                                 "action recognition and joint error of the matcher on MSR Action3D", RunEval};
 

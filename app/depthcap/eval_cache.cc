@@ -1,6 +1,7 @@
 #include "app/depthcap/eval_cache.h"
 
 #include <cstring>
+#include <utility>
 
 #include "lib/io/file_bytes.h"
 #include "platform/fs/atomic_file.h"
@@ -15,7 +16,8 @@ constexpr char kMagic[] = "depthcap-eval-cache";
 // 2: lib/segment's flat-face rule (flat_face_min_fill) changed the MSR masks.
 // 3: the side/top projection descriptors (EvalFrame::fd_proj; M 64, K 8 each).
 // 4: the projection descriptors with M 128, K 16 each.
-constexpr uint32_t kVersion = 4;
+// 5: the person's view (EvalFrame::view) for the silhouette weights.
+constexpr uint32_t kVersion = 5;
 
 class Writer {
  public:
@@ -73,6 +75,10 @@ void PutFrame(const EvalFrame& f, Writer* w) {
   w->Pod(f.truth);
   w->Pod(f.morph);
   w->Pod(static_cast<uint8_t>(f.has_morph));
+  const PersonCells c = CellsOf(f.view);
+  w->Pod(static_cast<int32_t>(c.origin_u)), w->Pod(static_cast<int32_t>(c.origin_v));
+  w->Pod(static_cast<int32_t>(c.width)), w->Pod(static_cast<int32_t>(c.height));
+  w->Values(c.depth_mm);
 }
 
 bool GetFrame(Reader* r, EvalFrame* f) {
@@ -80,7 +86,11 @@ bool GetFrame(Reader* r, EvalFrame* f) {
   const bool ok = r->Values(&f->fd_paper) && r->Values(&f->fd_both) && r->Values(&f->fd_proj) && r->Pod(&f->stats) && r->Pod(&f->truth) &&
                   r->Pod(&f->morph) && r->Pod(&has);
   f->has_morph = has != 0;
-  return ok;
+  int32_t u = 0, v = 0, width = 0, height = 0;
+  std::vector<uint16_t> cells;
+  if (!ok || !r->Pod(&u) || !r->Pod(&v) || !r->Pod(&width) || !r->Pod(&height) || !r->Values(&cells)) return false;
+  f->view = ViewFromCells(kEvalViewStep, u, v, width, height, std::move(cells));
+  return true;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "lib/core/skeleton.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/match/features.h"
+#include "lib/pose/silhouette.h"
 #include "lib/store/motion.h"
 
 namespace depthcap::app {
@@ -21,7 +22,10 @@ struct EvalFrame {
   Skeleton truth;                  // ground truth, mm
   Skeleton morph;                  // the live morphological skeleton
   bool has_morph = false;
+  PersonView view;                 // the person at 1/kEvalViewStep resolution (silhouette.h)
 };
+
+inline constexpr int kEvalViewStep = 2;  // 160 x 120 cells for MSR's 320 x 240
 
 struct EvalSequence {
   MsrSequence seq;

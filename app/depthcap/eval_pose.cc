@@ -1,9 +1,11 @@
 #include "app/depthcap/eval_pose.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <thread>
 
 #include "lib/io/msr_action3d.h"
 #include "lib/pose/retarget.h"
@@ -29,7 +31,27 @@ Skeleton EnrolledLive(const EvalFrame& db, const PersonAnchor& from, const Perso
   return none;
 }
 
+// The frame's silhouette for RefinePose: the fits computed beforehand
+// (AddSilhouetteFits), else (RefinePose falls back) the view.
+SilhouetteEvidence EvidenceOf(const StreamedFrame& f) { return {&f.frame->view, &f.top_fit, &f.near_fit}; }
+
 }  // namespace
+
+void AddSilhouetteFits(std::vector<StreamedSequence>* streams, const SilhouetteParams& params) {
+  std::atomic<size_t> next{0};
+  auto worker = [&]() {
+    for (size_t i = next++; i < streams->size(); i = next++) {
+      for (StreamedFrame& f : (*streams)[i].frames) {
+        f.top_fit.clear(), f.near_fit.clear();
+        for (const Skeleton& s : f.top) f.top_fit.push_back(FitSilhouette(s, f.frame->view, kK, params));
+        for (const Skeleton& s : f.near) f.near_fit.push_back(FitSilhouette(s, f.frame->view, kK, params));
+      }
+    }
+  };
+  std::thread other(worker);
+  worker();
+  other.join();
+}
 
 void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
   const Point3 ro = out[Joint::kTorso].position, rt = truth[Joint::kTorso].position;
@@ -216,6 +238,7 @@ PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion) {
   r.top_motions = v.top_k, r.nearest_frames = v.near_k, r.fuse = v.fuse, r.fusion = fusion;
   r.smooth_alpha = v.smooth, r.keep_share = v.keep, r.widen_above_mm = v.widen, r.extremity_alpha = v.smooth_ext;
   r.calibrate = v.calibrate, r.calibration = v.calibration, r.nearness_power = v.nearness;
+  r.silhouette_tau_mm = v.silhouette, r.silhouette_per_part = v.per_part, r.silhouette = v.silhouette_params;
   return r;
 }
 
@@ -231,7 +254,7 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const
   std::array<double, kJointCount> rr{}, rt{}, n{};
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK, &f.near_dist);
+      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK, &f.near_dist, EvidenceOf(f));
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot) continue;
@@ -266,15 +289,15 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const
 Skeleton CandidatesLive(const StreamedFrame& f, const PoseVariant& v) {
   PoseRecipe mean = RecipeOf(v, {});
   mean.fuse = false, mean.calibrate = false, mean.keep_share = 1.0f, mean.widen_above_mm = 0;
-  return RefinePose(f.top_live, f.near_live, nullptr, mean, kK, &f.near_dist);
+  return RefinePose(f.top_live, f.near_live, nullptr, mean, kK, &f.near_dist, EvidenceOf(f));
 }
 
 Skeleton PoseOf(const StreamedFrame& f, const PoseVariant& v, const PoseRecipe& recipe) {
   const Skeleton* live = f.frame->has_morph ? &f.frame->morph : nullptr;
-  if (!v.differential || !recipe.fuse || live == nullptr) return RefinePose(f.top, f.near, live, recipe, kK, &f.near_dist);
+  if (!v.differential || !recipe.fuse || live == nullptr) return RefinePose(f.top, f.near, live, recipe, kK, &f.near_dist, EvidenceOf(f));
   PoseRecipe unfused = recipe;
   unfused.fuse = false;
-  const Skeleton average = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist);
+  const Skeleton average = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist, EvidenceOf(f));
   return FuseRootRelative(average, DifferentialLive(average, *live, CandidatesLive(f, v), kK), recipe.fusion, kK);
 }
 
@@ -332,7 +355,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
-      const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist);
+      const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist, EvidenceOf(f));
       const Skeleton l = variant.differential ? DifferentialLive(r, f.frame->morph, CandidatesLive(f, variant), kK)
                                               : f.frame->morph;
       const Skeleton& t = f.frame->truth;
@@ -376,6 +399,89 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
     if (best_total < 0 || total < best_total) best_total = total, best = f;
   }
   return best;
+}
+
+JointFusion LearnFusionForP(const std::vector<StreamedSequence>& streams, const PoseVariant& variant,
+                            const JointFusion& start) {
+  constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
+  constexpr double kThreshold = 150.0 * (kJointCount - 1);  // on a frame's sum of root-relative errors
+  PoseVariant plain = variant;
+  plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;
+  const PoseRecipe unfused = RecipeOf(plain, {});
+  // Per (joint, class): the frames where that weight acts, with the joint's error per step.
+  struct Use {
+    size_t frame;
+    std::array<float, kSteps> e;
+  };
+  std::array<std::array<std::vector<Use>, 2>, kJointCount> uses;
+  std::vector<double> sum;  // per frame: the sum of its root-relative joint errors at `start`
+  JointFusion f = start;
+  auto weight_of = [&](size_t j, int cls) -> float& { return cls == 0 ? f.measured[j] : f.inferred[j]; };
+  auto step_of = [&](float w) { return static_cast<size_t>(std::lround(std::clamp(w, 0.0f, 1.0f) * (kSteps - 1))); };
+  for (const StreamedSequence& s : streams) {
+    for (const StreamedFrame& fr : s.frames) {
+      const Skeleton r = RefinePose(fr.top, fr.near, nullptr, unfused, kK, &fr.near_dist, EvidenceOf(fr));
+      const Skeleton& t = fr.frame->truth;
+      double frame_sum = 0;
+      for (size_t j = 0; j < kJointCount; ++j) {
+        if (j == kRoot) continue;
+        const Point3 base = Sub(r.joints[j].position, r.joints[kRoot].position);
+        const Point3 want = Sub(t.joints[j].position, t.joints[kRoot].position);
+        const JointState* l = fr.frame->has_morph ? &fr.frame->morph.joints[j] : nullptr;
+        if (l == nullptr || l->confidence <= 0) {
+          frame_sum += Dist(base, want);
+          continue;
+        }
+        const Point3 live = Sub(Sub(l->position, fr.frame->morph.joints[kRoot].position), f.live_bias[j]);
+        const Point3 d = Sub(live, base);
+        if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) > f.max_gap_mm) {
+          frame_sum += Dist(base, want);
+          continue;
+        }
+        const int cls = l->confidence >= 1.0f ? 0 : 1;
+        Use u{sum.size(), {}};
+        for (int w = 0; w < kSteps; ++w) {
+          const float a = static_cast<float>(w) / (kSteps - 1);
+          u.e[static_cast<size_t>(w)] = static_cast<float>(Dist({base.x + a * d.x, base.y + a * d.y, base.z + a * d.z}, want));
+        }
+        frame_sum += u.e[step_of(weight_of(j, cls))];
+        uses[j][static_cast<size_t>(cls)].push_back(u);
+      }
+      sum.push_back(frame_sum);
+    }
+  }
+  long right = 0;
+  double total = 0;
+  for (double x : sum) right += x <= kThreshold, total += x;
+  for (int sweep = 0; sweep < 4; ++sweep) {
+    bool changed = false;
+    for (size_t j = 0; j < kJointCount; ++j) {
+      for (int cls = 0; cls < 2; ++cls) {
+        const std::vector<Use>& u = uses[j][static_cast<size_t>(cls)];
+        const size_t now = step_of(weight_of(j, cls));
+        size_t best = now;
+        long best_right = right;
+        double best_total = total;
+        for (size_t w = 0; w < kSteps; ++w) {
+          if (w == now) continue;
+          long r = right;
+          double tot = total;
+          for (const Use& x : u) {
+            const double before = sum[x.frame], after = before - x.e[now] + x.e[w];
+            r += (after <= kThreshold) - (before <= kThreshold);
+            tot += after - before;
+          }
+          if (r > best_right || (r == best_right && tot < best_total)) best = w, best_right = r, best_total = tot;
+        }
+        if (best == now) continue;
+        for (const Use& x : u) sum[x.frame] += x.e[best] - x.e[now];
+        right = best_right, total = best_total, changed = true;
+        weight_of(j, cls) = static_cast<float>(best) / (kSteps - 1);
+      }
+    }
+    if (!changed) break;
+  }
+  return f;
 }
 
 std::string FusionText(const JointFusion& f) {

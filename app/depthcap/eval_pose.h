@@ -68,6 +68,7 @@ struct StreamedFrame {
   std::vector<int> top_action, near_action;  // the action of each of top and near
   std::vector<Skeleton> top_live, near_live;  // their live skeletons of enrollment, retargeted
                                               // the same way (confidences 0: none)
+  std::vector<SilhouetteFit> top_fit, near_fit;  // per candidate of top and near (AddSilhouetteFits)
   uint32_t motion = 0;         // the best motion
   int action = 0;              // its action
   size_t index = 0;            // the frame's index in its sequence
@@ -83,6 +84,10 @@ struct StreamedSequence {
 StreamedSequence StreamSequence(const EvalSequence& test, const MatchSetup& setup, bool use_index,
                                 const MatcherParams& mp, size_t keep, size_t keep_near);
 
+// Every candidate's SilhouetteFit against its frame's view, once, so the variants
+// weighing by the silhouette (with these params) do not compute them again.
+void AddSilhouetteFits(std::vector<StreamedSequence>* streams, const SilhouetteParams& params);
+
 struct PoseVariant {
   std::string name;
   size_t top_k = 1;
@@ -96,6 +101,9 @@ struct PoseVariant {
   PoseCalibration calibration{};
   float nearness = 0;  // PoseRecipe::nearness_power, 0 = equal weights
   bool differential = false;  // fuse with DifferentialLive (refine.h) instead of the live skeleton
+  float silhouette = 0;  // PoseRecipe::silhouette_tau_mm, 0 = the silhouette unused
+  bool per_part = false;  // PoseRecipe::silhouette_per_part
+  SilhouetteParams silhouette_params{};  // PoseRecipe::silhouette (the fits' own)
   size_t vote_window = 0;  // > 0: pools only from the action most of the last this
                            // many frames' best motions vote for (PoolWithinAction)
 };
@@ -123,6 +131,13 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseV
 // use_bias: also learn (and subtract) the live joints' mean offset from the truth.
 // base: the pose variant fused (its fuse and smoothing are ignored).
 JointFusion LearnFusion(const std::vector<StreamedSequence>& streams, const PoseVariant& base, bool use_bias);
+
+// The fusion weights of `start` (its gap and bias kept) re-chosen for p: one weight at
+// a time (joint and confidence class, grid 0, 0.1, .., 1; up to 4 sweeps), the one
+// giving the most frames of `streams` whose root-relative mean error of the fused,
+// unsmoothed pose is <= 150 mm (ties: the lower total error). Non-differential fusion.
+JointFusion LearnFusionForP(const std::vector<StreamedSequence>& streams, const PoseVariant& base,
+                            const JointFusion& start);
 
 // The weights as text: a C++ initializer for LearnedJointFusion() and a table row.
 std::string FusionText(const JointFusion& f);
