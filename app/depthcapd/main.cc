@@ -28,14 +28,13 @@ FrameSourceOptions CameraOptions(const ServiceSettings& s) {
 
 // SIGHUP: the config read again (with the same command line on top), then the
 // database it names; the targets are rebuilt from it (the service keeps its own when
-// they did not change).
+// they did not change). There is always a target: the default config has one, and the
+// config checks (parse, overrides) refuse an empty list.
 ReloadFn ConfigAndDatabaseReload(const CommandLine& line) {
   return [line]() -> ReloadResult {
     Result<ServiceSettings> settings = LoadSettings(line);
     if (!settings.ok()) return settings.status().WithContext("config refused");
     DEPTHCAP_RETURN_IF_ERROR(ApplyCommandLine(line, &*settings));
-    std::vector<TargetConfig>& configured = settings->config.targets;
-    if (configured.empty()) configured.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
     Result<ModelOptions> model_options = ModelOptionsFrom(*settings);
     if (!model_options.ok()) return model_options.status().WithContext("config refused");
     ModelResult model = DatabaseModelLoader(settings->config.database_path, *model_options)();
@@ -74,8 +73,6 @@ int Run(const CommandLine& line) {
     std::fprintf(stderr, "depthcapd: %s\n", s.ToString().c_str());
     return 2;
   }
-  std::vector<TargetConfig>& configured = settings.config.targets;
-  if (configured.empty()) configured.push_back(*ParseTargetShortcut("depthcap@127.0.0.1:9000"));
   const LogFn log = MakeLogger(settings.config.log_level);
   Result<ModelOptions> model_options = ModelOptionsFrom(settings);
   Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.config.targets);
