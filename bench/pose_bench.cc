@@ -24,7 +24,7 @@ struct Scene {
 
 Scene MakeScene(int scale) {
   const int width = 320 * scale, height = 240 * scale;
-  Scene s{DepthFrame(width, height, Intrinsics::KinectV1(width, height)), Mask(width, height), {}, 2 * scale};
+  Scene s{DepthFrame(width, height, Intrinsics::KinectV1(width, height)), Mask(width, height), {}, ViewStepFor(width)};
   const auto figure = testing::Scaled(testing::ArmsOutFigure(), static_cast<float>(scale));
   testing::DrawFigure(figure, 2500, &s.frame, &s.mask);
   for (size_t j = 0; j < kJointCount; ++j) {

@@ -25,7 +25,7 @@ struct EvalFrame {
   PersonView view;                 // the person at 1/kEvalViewStep resolution (silhouette.h)
 };
 
-inline constexpr int kEvalViewStep = 2;  // 160 x 120 cells for MSR's 320 x 240
+inline constexpr int kEvalViewStep = ViewStepFor(kMsrWidth);  // 2: 160 x 120 cells for MSR's 320 x 240
 
 struct EvalSequence {
   MsrSequence seq;

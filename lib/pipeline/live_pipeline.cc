@@ -18,14 +18,11 @@ struct LivePipeline::Seen {
   // Side then top projection descriptors; empty when not asked for (the model's
   // projection_weight is 0) or when the person gives no usable projection.
   std::vector<uint16_t> projection;
-  // The person for the pose's silhouette weights (lib/pose/silhouette.h), one cell per
-  // kViewCellsAcross-th of the frame's width; empty when the recipe does not use it.
+  // The person for the pose's silhouette weights (lib/pose/silhouette.h, cells of
+  // ViewStepFor the frame's width); empty when the recipe does not use it.
   PersonView view;
 };
 
-namespace {
-constexpr int kViewCellsAcross = 160;  // as `depthcap eval` chose the weights on (MSR 320 px, step 2)
-}  // namespace
 
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
     : options_(options),
@@ -73,7 +70,7 @@ bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
     if (projection.ok()) seen->projection = std::move(projection->values);
   }
   if (options_.pose.silhouette_tau_mm > 0) {
-    seen->view = ViewPerson(frame, person->mask, std::max(1, frame.width / kViewCellsAcross));
+    seen->view = ViewPerson(frame, person->mask, ViewStepFor(frame.width));
   }
   return true;
 }

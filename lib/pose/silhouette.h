@@ -48,6 +48,11 @@ struct PersonView {
   bool empty() const { return width <= 0 || height <= 0; }
 };
 
+// The cell size, pixels, for frames `frame_width` wide: one cell per 1/160 of the width
+// (2 pixels at 320x240, 4 at 640x480), the cells the silhouette weights were chosen on
+// (depthcap eval, MSR Action3D at 320x240).
+constexpr int ViewStepFor(int frame_width) { return frame_width >= 320 ? frame_width / 160 : 1; }
+
 // The person of `mask` (same size as `frame`) at 1/step resolution (step >= 1;
 // depth from `frame`, person pixels without a reading are not the person). An empty
 // view when the mask holds no person pixel with a reading.

@@ -170,6 +170,21 @@ TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "
   CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) < 1.0f);
 }
 
+TEST_CASE("views have one cell per 1/160 of the frame's width", "[pose][silhouette]") {
+  CHECK(ViewStepFor(320) == 2);
+  CHECK(ViewStepFor(640) == 4);
+  CHECK(ViewStepFor(160) == 1);
+  const Scene scene = Render(Standing());
+  const PersonView view = ViewPerson(scene.frame, scene.mask, ViewStepFor(320));
+  CHECK(view.step == 2);
+  // The crop is centred on the person: standing at x 0 (pixel column 160, cell 80),
+  // from the top of the head (y 480 mm: row 75, cell 37) to under the feet (y -1060
+  // mm: row 222, cell 111) at 3 m.
+  CHECK(std::abs(view.origin_u + view.width / 2 - 80) <= 2);
+  CHECK(std::abs(view.origin_v + view.height / 2 - 74) <= 2);
+  CHECK(view.width < 160);
+}
+
 TEST_CASE("a person view round-trips through its cells", "[pose][silhouette]") {
   const PersonView view = ViewOf(Standing());
   const PersonCells cells = CellsOf(view);
