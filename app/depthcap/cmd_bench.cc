@@ -2,7 +2,9 @@
 // depthcap bench --dtw FILE [--out DISTANCES] [--repeat R]   (bench_dtw.h)
 //
 // Times each per-frame stage (segment, contour, descriptor, side/top projection
-// descriptors, morphological skeleton)
+// descriptors, morphological skeleton, the person's view for the silhouette weights,
+// and the silhouette fits of 13 candidates: the learned pool's size, the live
+// skeleton standing in for each)
 // on real frames at 320x240 (MSR Action3D) and 640x480 (raw Kinect frames) and prints
 // the median and 90th percentile per stage per frame. Meant to be run on the appliance
 // itself: the figures say how much of a frame period the pipeline takes there.
@@ -22,6 +24,7 @@
 #include "lib/descriptor/projection.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/io/recording.h"
+#include "lib/pose/silhouette.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 
@@ -31,7 +34,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct StageTimes {
-  std::vector<double> segment, contour, descriptor, projection, skeleton, total;  // microseconds
+  std::vector<double> segment, contour, descriptor, projection, skeleton, view, fits, total;  // microseconds
 };
 
 double Micros(Clock::time_point a, Clock::time_point b) {
@@ -57,14 +60,21 @@ bool TimeFrame(const DepthFrame& frame, StageTimes* t) {
   const auto t3 = Clock::now();
   (void)DescribeProjections(frame, seg->mask, ProjectionParams{}, kProjectionDescriptor);
   const auto t4 = Clock::now();
-  (void)MorphologicalSkeleton(frame, seg->mask);
+  const Result<Skeleton> live = MorphologicalSkeleton(frame, seg->mask);
   const auto t5 = Clock::now();
+  const PersonView view = ViewPerson(frame, seg->mask, ViewStepFor(frame.width));
+  const auto t6 = Clock::now();
+  constexpr int kPool = 13;  // LearnedPoseRecipe(): top 5 motions + 8 nearest frames
+  for (int i = 0; live.ok() && i < kPool; ++i) (void)FitSilhouette(*live, view, frame.intrinsics);
+  const auto t7 = Clock::now();
   t->segment.push_back(Micros(t0, t1));
   t->contour.push_back(Micros(t1, t2));
   t->descriptor.push_back(Micros(t2, t3));
   t->projection.push_back(Micros(t3, t4));
   t->skeleton.push_back(Micros(t4, t5));
-  t->total.push_back(Micros(t0, t5));
+  t->view.push_back(Micros(t5, t6));
+  t->fits.push_back(Micros(t6, t7));
+  t->total.push_back(Micros(t0, t7));
   return true;
 }
 
@@ -73,7 +83,8 @@ void Report(const std::string& label, const StageTimes& t) {
   std::printf("  %-12s %10s %10s\n", "stage", "median us", "p90 us");
   const std::pair<const char*, const std::vector<double>*> rows[] = {
       {"segment", &t.segment}, {"contour", &t.contour}, {"descriptor", &t.descriptor},
-      {"projection", &t.projection}, {"skeleton", &t.skeleton}, {"total", &t.total}};
+      {"projection", &t.projection}, {"skeleton", &t.skeleton},
+      {"view", &t.view},         {"fits x13", &t.fits},       {"total", &t.total}};
   for (const auto& [name, v] : rows) {
     std::printf("  %-12s %10.1f %10.1f\n", name, Percentile(*v, 0.5), Percentile(*v, 0.9));
   }
