@@ -12,12 +12,12 @@
 // intrinsics k), the sum of two means:
 //   * its points (the joints but the torso, and bone_samples points inside each
 //     bone): how far outside the silhouette each projects (mm at the point's depth),
-//     plus how far it lies in front of the surface seen there beyond
-//     front_tolerance_mm (a limb held out where the camera sees the body behind it);
-//     each point's cost capped at cap_mm;
-//   * the person's cells (every cover_stride-th in each direction): how far each lies from the nearest projected bone beyond
-//     cover_radius_mm (mm at the cell's depth; a raised arm the pose does not raise),
-//     capped at cap_mm.
+//     or, where it projects onto the person, how far it lies in front of the surface
+//     seen there beyond front_tolerance_mm (a limb held out where the camera sees
+//     the body behind it); each point's cost capped at cap_mm;
+//   * the person's cells (every cover_stride-th in each direction): how far each
+//     lies from the nearest projected bone beyond cover_radius_mm (mm at the cell's
+//     depth; a raised arm the pose does not raise), capped at cap_mm.
 // Points behind the surface cost nothing (the body hides them).
 // Per body part (SilhouetteFit::part), the same with only that part's points: the
 // limbs' costs apart, so each part of the pose can follow the candidates whose
