@@ -98,7 +98,7 @@ uint16_t DepthAt(const PersonView& view, const Point2& px) {
 
 // One point's cost: outside the silhouette, or in front of the surface seen there.
 float PointCost(const PersonView& view, const Intrinsics& k, const Point3& p, const SilhouetteParams& params) {
-  if (p.z <= 0) return params.cap_mm;
+  if (!(p.z > 0)) return params.cap_mm;  // behind the camera, or not a number
   const Point2 px = Project(k, p);
   const float outside = OutsideCells(view, px);
   float cost = 0;
@@ -192,6 +192,7 @@ PersonView ViewFromCells(int step, int origin_u, int origin_v, int width, int he
 }
 
 PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step) {
+  if (frame.empty() || mask.width != frame.width || mask.height != frame.height) return {};
   step = std::max(1, step);
   const int w = (frame.width + step - 1) / step, h = (frame.height + step - 1) / step;
   int u0 = w, v0 = h, u1 = -1, v1 = -1;

@@ -55,7 +55,7 @@ constexpr int ViewStepFor(int frame_width) { return frame_width >= 320 ? frame_w
 
 // The person of `mask` (same size as `frame`) at 1/step resolution (step >= 1;
 // depth from `frame`, person pixels without a reading are not the person). An empty
-// view when the mask holds no person pixel with a reading.
+// view when the mask holds no person pixel with a reading, or is not the frame's size.
 PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step);
 
 // A view from cells already sampled (depth_mm: width * height cells, row-major,

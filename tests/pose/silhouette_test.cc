@@ -205,6 +205,9 @@ TEST_CASE("no person, or a pose off the crop, is handled", "[pose][silhouette]")
   CHECK(nobody.empty());
   CHECK(SilhouetteCost(Standing(), nobody, kK) == 0.0f);
   CHECK(ViewFromCells(2, 0, 0, 3, 3, {1, 2}).empty());  // wrong cell count
+  const Scene scene = Render(Standing());
+  CHECK(!ViewPerson(scene.frame, scene.mask, 2).empty());
+  CHECK(ViewPerson(scene.frame, Mask(160, 120), 2).empty());  // a mask of another size
   // Every point 2 m to the side: each costs the cap; the person's cells are far from
   // every bone, so they cost the cap too.
   const PersonView view = ViewOf(Standing());
@@ -215,4 +218,7 @@ TEST_CASE("no person, or a pose off the crop, is handled", "[pose][silhouette]")
   Skeleton behind_camera = Standing();
   for (JointState& j : behind_camera.joints) j.position.z = -1.0f;
   CHECK(SilhouetteCost(behind_camera, view, kK, p) == Approx(2 * p.cap_mm));
+  Skeleton broken = Standing();
+  broken[Joint::kLeftHand].position.z = std::nanf("");
+  CHECK(std::isfinite(SilhouetteCost(broken, view, kK, p)));
 }
