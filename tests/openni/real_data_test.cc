@@ -29,11 +29,22 @@ TEST_CASE("a real MSR sequence through the virtual camera and an .oni is pixel-i
 
   auto player = OpenNiFrameSource::Open(request.output_path);
   REQUIRE(player.ok());
+  // OpenNI2's Recorder takes frames only once its own thread has handled the start
+  // (OniRecorder.cpp: record() refuses them before), so under a slow emulator the
+  // file may begin a frame or two into the sequence; the file's numbers are its own
+  // (1..n). From the sequence frame the file begins with, every frame follows in order.
+  size_t first = 0;
   for (int i = 0; i < report->frames_in_file; ++i) {
     Result<DepthFrame> f = (*player)->Next();
     REQUIRE(f.ok());
     REQUIRE(f->frame_number == static_cast<uint64_t>(i + 1));
-    CHECK(f->depth_mm == truth->frames[static_cast<size_t>(i)].depth_mm);
+    if (i == 0) {
+      while (first < 3 && f->depth_mm != truth->frames[first].depth_mm) ++first;
+      INFO("the file's first frame is none of the sequence's first 3");
+      REQUIRE(first < 3);
+    }
+    REQUIRE(first + static_cast<size_t>(i) < truth->frames.size());
+    CHECK(f->depth_mm == truth->frames[first + static_cast<size_t>(i)].depth_mm);
     CHECK(f->intrinsics.fx == Approx(285.0).epsilon(0.001));
   }
 }
