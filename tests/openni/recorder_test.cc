@@ -1,5 +1,8 @@
 // Virtual camera -> openni::Recorder -> .oni -> Debian's OniFile player: every frame
-// present, pixels identical to the source frames, stepped and real-time playback.
+// from the first recorded present, pixels identical to the source frames, stepped and
+// real-time playback. OpenNI2's Recorder takes frames only once its own thread has
+// handled the start (docs/virtual-camera.md), so the file may begin a frame into the
+// camera's loop: the tests find where from its first frame.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -18,6 +21,14 @@ int CountMismatches(const DepthFrame& f, int i) {
     for (int u = 0; u < f.width; ++u) mismatches += f.at(u, v) != testing::GeneratedDepth(i, u, v);
   }
   return mismatches;
+}
+
+// Which of the `pass` generated frames `f` is; -1 when none.
+int PatternOf(const DepthFrame& f, int pass) {
+  for (int i = 0; i < pass; ++i) {
+    if (CountMismatches(f, i) == 0) return i;
+  }
+  return -1;
 }
 
 // Records `frames` frames of a looping generated folder of `pass` frames.
@@ -47,13 +58,15 @@ TEST_CASE("a recording of the virtual camera holds every delivered frame, pixel-
   CHECK((*player)->info().is_file);
   CHECK((*player)->info().frame_count == report.frames_in_file);
   CHECK((*player)->info().fps == 30);
-  int read = 0;
+  int read = 0, first = 0;
   for (; read < 2 * kFrames && !(*player)->finished(); ++read) {
     Result<DepthFrame> f = (*player)->Next();
     if (!f.ok() && (*player)->finished()) break;
     REQUIRE(f.ok());
     CHECK(f->frame_number == static_cast<uint64_t>(read + 1));
-    CHECK(CountMismatches(*f, read % kPass) == 0);  // the camera looped over 4 frames
+    if (read == 0) first = PatternOf(*f, kPass);
+    REQUIRE(first >= 0);
+    CHECK(CountMismatches(*f, (first + read) % kPass) == 0);  // the camera looped over 4 frames
     CHECK(f->intrinsics.fx == Approx(571.0).epsilon(0.01));
   }
   CHECK(read == report.frames_in_file);
@@ -69,13 +82,19 @@ TEST_CASE("real-time playback of a recording delivers its frames in order and en
   auto player = OpenNiFrameSource::Open(oni, options);
   REQUIRE(player.ok());
   uint64_t last = 0;
-  int read = 0;
+  int read = 0, first = 0;  // the pattern of the file's frame 1
   for (; read < 20 && !(*player)->finished(); ++read) {
     Result<DepthFrame> f = (*player)->Next();
     REQUIRE(f.ok());
     CHECK(f->frame_number > last);
     last = f->frame_number;
-    CHECK(CountMismatches(*f, static_cast<int>(f->frame_number - 1) % 3) == 0);
+    const int shift = static_cast<int>((f->frame_number - 1) % 3);
+    if (read == 0) {
+      const int pattern = PatternOf(*f, 3);
+      REQUIRE(pattern >= 0);
+      first = (pattern - shift + 3) % 3;
+    }
+    CHECK(CountMismatches(*f, (first + shift) % 3) == 0);
   }
   CHECK((*player)->finished());
   CHECK(last == static_cast<uint64_t>(report.frames_in_file));
