@@ -16,6 +16,21 @@ float ReadFloat(const uint8_t* p) {
   return v;
 }
 
+// Little-endian u16s, the layout of descriptors and projections.
+std::vector<uint8_t> EncodeU16s(const std::vector<uint16_t>& values) {
+  std::vector<uint8_t> out;
+  out.reserve(values.size() * 2);
+  for (uint16_t v : values) AppendU16(&out, v);
+  return out;
+}
+
+// REQUIRES: bytes.size() is even.
+std::vector<uint16_t> DecodeU16s(const std::vector<uint8_t>& bytes) {
+  std::vector<uint16_t> out(bytes.size() / 2);
+  for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
+  return out;
+}
+
 }  // namespace
 
 void AppendU16(std::vector<uint8_t>* out, uint16_t v) {
@@ -33,35 +48,19 @@ void AppendFloat(std::vector<uint8_t>* out, float v) {
   AppendU32(out, bits);
 }
 
-std::vector<uint8_t> EncodeDescriptor(const Descriptor& d) {
-  std::vector<uint8_t> out;
-  out.reserve(d.values.size() * 2);
-  for (uint16_t v : d.values) AppendU16(&out, v);
-  return out;
-}
+std::vector<uint8_t> EncodeDescriptor(const Descriptor& d) { return EncodeU16s(d.values); }
 
 bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out) {
   if (bytes.size() % 2 != 0) return false;
-  out->values.resize(bytes.size() / 2);
-  for (size_t i = 0; i < out->values.size(); ++i) {
-    out->values[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
-  }
+  out->values = DecodeU16s(bytes);
   return true;
 }
 
-std::vector<uint8_t> EncodeProjection(const std::vector<uint16_t>& values) {
-  std::vector<uint8_t> out;
-  out.reserve(values.size() * 2);
-  for (uint16_t v : values) AppendU16(&out, v);
-  return out;
-}
+std::vector<uint8_t> EncodeProjection(const std::vector<uint16_t>& values) { return EncodeU16s(values); }
 
 bool DecodeProjection(const std::vector<uint8_t>& bytes, std::vector<uint16_t>* out) {
   if (bytes.size() != kProjectionBlobBytes) return false;
-  out->resize(kProjectionValues);
-  for (size_t i = 0; i < kProjectionValues; ++i) {
-    (*out)[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
-  }
+  *out = DecodeU16s(bytes);
   return true;
 }
 
