@@ -219,7 +219,8 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
 }
 
 Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton>& nearest, const Skeleton* live,
-                    const PoseRecipe& recipe, const Intrinsics& k, const std::vector<uint64_t>* nearest_distances, const SilhouetteEvidence& silhouette) {
+                    const PoseRecipe& recipe, const Intrinsics& k, const std::vector<uint64_t>* nearest_distances,
+                    const SilhouetteEvidence& silhouette) {
   size_t n = recipe.top_motions, m = recipe.nearest_frames;
   std::vector<Skeleton> pool = Pool(top, n, nearest, m);
   if (recipe.widen_above_mm > 0 && PoseSpread(pool) > recipe.widen_above_mm) {
@@ -243,15 +244,16 @@ Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton
     const std::vector<SilhouetteFit> fits = recipe.silhouette_tau_mm > 0
                                                 ? PoolFits(silhouette, top, n, nearest, m, recipe, k)
                                                 : std::vector<SilhouetteFit>{};
+    // The candidates' weights, per joint times their silhouette weights when there are fits.
+    std::vector<JointWeights> per_joint(pool.size());
+    for (size_t i = 0; i < pool.size(); ++i) per_joint[i].fill(weights[i]);
     if (fits.size() == pool.size()) {
-      std::vector<JointWeights> per_joint = SilhouetteWeights(fits, recipe.silhouette_tau_mm, recipe.silhouette_per_part);
+      const std::vector<JointWeights> fit = SilhouetteWeights(fits, recipe.silhouette_tau_mm, recipe.silhouette_per_part);
       for (size_t i = 0; i < pool.size(); ++i) {
-        for (float& w : per_joint[i]) w *= weights[i];
+        for (size_t j = 0; j < kJointCount; ++j) per_joint[i][j] *= fit[i][j];
       }
-      out = AverageSkeletonsPerJoint(pool, per_joint, k);
-    } else {
-      out = AverageSkeletons(pool, weights, k);
     }
+    out = AverageSkeletonsPerJoint(pool, per_joint, k);
   }
   if (recipe.calibrate && !pool.empty()) out = CalibrateRootRelative(out, recipe.calibration, k);
   if (recipe.fuse && live != nullptr) out = FuseRootRelative(out, *live, recipe.fusion, k);
