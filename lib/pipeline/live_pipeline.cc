@@ -18,11 +18,9 @@ struct LivePipeline::Seen {
   // Side then top projection descriptors; empty when not asked for (the model's
   // projection_weight is 0) or when the person gives no usable projection.
   std::vector<uint16_t> projection;
-  // The person for the pose's silhouette weights (lib/pose/silhouette.h, cells of
-  // ViewStepFor the frame's width); empty when the recipe does not use it.
-  PersonView view;
+  // The person's mask, for the pose's silhouette weights (lib/pose/silhouette.h).
+  Mask mask;
 };
-
 
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
     : options_(options),
@@ -53,7 +51,7 @@ void LivePipeline::ApplyPendingModel() {
 }
 
 bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
-  const Result<Segmentation> person = SegmentPerson(frame, options_.segment);
+  Result<Segmentation> person = SegmentPerson(frame, options_.segment);
   if (!person.ok()) return false;
   const DescriptorParams params = model_ ? model_->database().params : DescriptorParams{};
   Result<Descriptor> d = DescribeMask(person->mask, params);
@@ -69,9 +67,7 @@ bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
     Result<Descriptor> projection = DescribeProjections(frame, person->mask, ProjectionParams{}, kProjectionDescriptor);
     if (projection.ok()) seen->projection = std::move(projection->values);
   }
-  if (options_.pose.silhouette_tau_mm > 0) {
-    seen->view = ViewPerson(frame, person->mask, ViewStepFor(frame.width));
-  }
+  seen->mask = std::move(person->mask);
   return true;
 }
 
@@ -141,8 +137,11 @@ Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db
     if (i < hits.nearest_distances.size()) near_distances.push_back(hits.nearest_distances[i]);
   }
   const bool weighted = near_distances.size() == near.size();
+  // The person's view only for a recipe that weighs by it (cells of ViewStepFor the width).
+  const PersonView view = recipe.silhouette_tau_mm > 0 ? ViewPerson(frame, seen.mask, ViewStepFor(frame.width))
+                                                       : PersonView{};
   const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics,
-                                   weighted ? &near_distances : nullptr, SilhouetteEvidence{&seen.view});
+                                   weighted ? &near_distances : nullptr, SilhouetteEvidence{&view});
   return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics) : pose;
 }
 
