@@ -59,7 +59,6 @@ std::string Fmt(const char* f, double a) {
   return buf;
 }
 
-
 Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
   out->seq = seq;
   Result<DepthSequence> depth = ReadMsrDepth(seq.depth_path);
@@ -446,6 +445,22 @@ PoseVariant WidenRows(const PoseVariant& plain, const std::vector<StreamedSequen
   return best;
 }
 
+// Train figures cross-fitted by subject: per train subject, `score(others, held)` on
+// its LOSO streams (held) with what is learned on the other train subjects' (others),
+// merged (a step learned and scored on the same frames looks better than it is).
+template <typename Score>
+PoseTally CrossFitted(const std::vector<StreamedSequence>& loso, Score score) {
+  std::set<int> subjects;
+  for (const StreamedSequence& s : loso) subjects.insert(s.seq->seq.subject);
+  PoseTally tally;
+  for (int held : subjects) {
+    std::vector<StreamedSequence> others, mine;
+    for (const StreamedSequence& s : loso) (s.seq->seq.subject == held ? mine : others).push_back(s);
+    tally.Merge(score(others, mine));
+  }
+  return tally;
+}
+
 // The per-joint calibration of the average (PoseCalibration), its train figure
 // cross-fitted: each train subject's frames corrected by the calibration learned on
 // the other train subjects' (a calibration scored on the frames it was fitted to
@@ -457,15 +472,12 @@ PoseVariant CalibrationRow(const PoseVariant& plain, const std::vector<StreamedS
   PoseVariant v = plain;
   v.calibrate = true;
   v.name = "+ per-joint scale and offset of the average (least squares; train figures cross-fitted by subject)";
-  std::set<int> subjects;
-  for (const StreamedSequence& s : loso) subjects.insert(s.seq->seq.subject);
-  PoseTally train;
-  for (int held : subjects) {
-    std::vector<StreamedSequence> fit, score;
-    for (const StreamedSequence& s : loso) (s.seq->seq.subject == held ? score : fit).push_back(s);
-    v.calibration = LearnCalibration(fit, plain);
-    train.Merge(ScoreVariant(score, v, fusion));
-  }
+  const PoseTally train = CrossFitted(loso, [&](const std::vector<StreamedSequence>& fit,
+                                                const std::vector<StreamedSequence>& held) {
+    PoseVariant c = v;
+    c.calibration = LearnCalibration(fit, plain);
+    return ScoreVariant(held, c, fusion);
+  });
   v.calibration = LearnCalibration(loso, plain);
   rows->push_back({v, train, ScoreVariant(test, v, fusion)});
   const PoseTally incumbent = ScoreVariant(loso, plain, fusion);
@@ -508,14 +520,14 @@ PoseVariant SilhouetteRows(const PoseVariant& plain, const SilhouetteParams& par
     if (r.v.name == plain.name) best_tally = r.train;
   }
   const std::pair<size_t, size_t> pools[] = {{plain.top_k, plain.near_k}, {8, 16}, {8, 32}};
-  for (const auto& [top, near] : pools) {
-    if ((top != plain.top_k || near != plain.near_k) && top == pools[0].first && near == pools[0].second) continue;
+  for (size_t i = 0; i < std::size(pools); ++i) {
+    const auto [top, near] = pools[i];
+    if (i > 0 && pools[i] == pools[0]) continue;  // a wider pool that is the chosen one
     for (bool per_part : {false, true}) {
       for (float tau : {10.0f, 25.0f, 50.0f}) {
         char name[200];
         std::snprintf(name, sizeof name, "the chosen mean%s, candidates weighted by silhouette agreement%s, exp(-cost / %.0f mm)",
-                      top == plain.top_k && near == plain.near_k
-                          ? ""
+                      i == 0 ? ""
                           : (" over the top-" + std::to_string(top) + " motions and " + std::to_string(near) + " nearest frames").c_str(),
                       per_part ? " per body part" : "", static_cast<double>(tau));
         PoseVariant v = plain;
@@ -552,21 +564,6 @@ PoseVariant WithinActionRows(const PoseVariant& plain, std::vector<VariantRow>* 
   return best;
 }
 
-// `v` scored on each train subject's LOSO streams with the fusion `learn` finds on
-// the other train subjects' streams.
-template <typename Learn>
-PoseTally CrossFitted(const std::vector<StreamedSequence>& loso, const PoseVariant& v, Learn learn) {
-  std::set<int> subjects;
-  for (const StreamedSequence& s : loso) subjects.insert(s.seq->seq.subject);
-  PoseTally tally;
-  for (int held : subjects) {
-    std::vector<StreamedSequence> others, mine;
-    for (const StreamedSequence& s : loso) (s.seq->seq.subject == held ? mine : others).push_back(s);
-    tally.Merge(ScoreVariant(mine, v, learn(others)));
-  }
-  return tally;
-}
-
 // The fusion weights re-chosen for p (LearnFusionForP from the weights LearnFusion
 // gives), taken when their train p, cross-fitted by subject (each train subject with
 // weights learned on the other three), beats the LearnFusion weights' cross-fitted
@@ -577,11 +574,16 @@ void ForPRows(const std::vector<StreamedSequence>& loso, const std::vector<Strea
   auto for_p = [&](const std::vector<StreamedSequence>& s) { return LearnFusionForP(s, *chosen, by_error(s)); };
   PoseVariant v = *chosen;
   v.name = "(the fusion above, train figures cross-fitted by subject)";
-  rows->push_back({v, CrossFitted(loso, v, by_error), ScoreVariant(test, v, *fusion)});
+  auto scored_with = [&v](auto learn) {
+    return [&v, learn](const std::vector<StreamedSequence>& fit, const std::vector<StreamedSequence>& held) {
+      return ScoreVariant(held, v, learn(fit));
+    };
+  };
+  rows->push_back({v, CrossFitted(loso, scored_with(by_error)), ScoreVariant(test, v, *fusion)});
   const PoseTally incumbent = rows->back().train;
   const JointFusion p_fusion = for_p(loso);
   v.name = "+ fusion weights re-chosen for p (train figures cross-fitted by subject)";
-  rows->push_back({v, CrossFitted(loso, v, for_p), ScoreVariant(test, v, p_fusion)});
+  rows->push_back({v, CrossFitted(loso, scored_with(for_p)), ScoreVariant(test, v, p_fusion)});
   if (rows->back().train.p() <= incumbent.p()) return;
   *fusion = p_fusion;
   *final_row = rows->size() - 1;
@@ -844,12 +846,7 @@ int RunEval(const std::vector<std::string>& args) {
   const PoseTally full_pose = quick ? PoseTally{} : ScoreVariant(full_streams, fin.v, fusion);
   // The recipe the daemon ships (LearnedPoseRecipe: the constants, rounded) on the same streams.
   const PoseRecipe shipped = LearnedPoseRecipe();
-  PoseVariant shipped_variant{"shipped", shipped.top_motions, shipped.nearest_frames, shipped.fuse, shipped.smooth_alpha,
-                              shipped.keep_share, shipped.widen_above_mm, shipped.extremity_alpha, shipped.calibrate,
-                              shipped.calibration, shipped.nearness_power};
-  shipped_variant.silhouette = shipped.silhouette_tau_mm, shipped_variant.per_part = shipped.silhouette_per_part;
-  shipped_variant.silhouette_params = shipped.silhouette;
-  const PoseTally shipped_pose = ScoreVariant(main.streams, shipped_variant, shipped.fusion);
+  const PoseTally shipped_pose = ScoreVariant(main.streams, VariantOf(shipped, "shipped"), shipped.fusion);
   // The action rule with the best train LOSO accuracy: per neighbours value, the
   // shortlist's DTW 1-NN or k-NN vote (k 3, 5, 7); or the streaming votes.
   const char* const rules[] = {"DTW 1-NN", "DTW 3-NN vote", "DTW 5-NN vote", "DTW 7-NN vote", "streaming votes"};

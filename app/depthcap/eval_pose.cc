@@ -196,21 +196,36 @@ namespace {
 // f's pools cut to `action`'s candidates (unchanged when none is of it).
 void CutToAction(int action, StreamedFrame* f) {
   StreamedFrame cut = *f;
-  cut.top.clear(), cut.cost.clear(), cut.top_action.clear(), cut.top_live.clear();
-  cut.near.clear(), cut.near_dist.clear(), cut.near_action.clear(), cut.near_live.clear();
+  cut.top.clear(), cut.cost.clear(), cut.top_action.clear(), cut.top_live.clear(), cut.top_fit.clear();
+  cut.near.clear(), cut.near_dist.clear(), cut.near_action.clear(), cut.near_live.clear(), cut.near_fit.clear();
+  const bool top_fits = f->top_fit.size() == f->top.size(), near_fits = f->near_fit.size() == f->near.size();
   for (size_t i = 0; i < f->top.size(); ++i) {
     if (f->top_action[i] != action) continue;
     cut.top.push_back(f->top[i]), cut.cost.push_back(f->cost[i]), cut.top_action.push_back(action);
     cut.top_live.push_back(f->top_live[i]);
+    if (top_fits) cut.top_fit.push_back(f->top_fit[i]);
   }
   for (size_t i = 0; i < f->near.size(); ++i) {
     if (f->near_action[i] != action) continue;
     cut.near.push_back(f->near[i]), cut.near_dist.push_back(f->near_dist[i]), cut.near_action.push_back(action);
     cut.near_live.push_back(f->near_live[i]);
+    if (near_fits) cut.near_fit.push_back(f->near_fit[i]);
   }
   if (cut.top.empty() && cut.near.empty()) return;
-  if (cut.top.empty()) cut.top = f->top, cut.cost = f->cost, cut.top_action = f->top_action, cut.top_live = f->top_live;
+  if (cut.top.empty()) {
+    cut.top = f->top, cut.cost = f->cost, cut.top_action = f->top_action, cut.top_live = f->top_live;
+    cut.top_fit = f->top_fit;
+  }
   *f = std::move(cut);
+}
+
+// The streams a variant is scored and learned on: `all`, or with a vote window, their
+// pools cut to the voted action (kept in *pooled).
+const std::vector<StreamedSequence>& StreamsOf(const std::vector<StreamedSequence>& all, const PoseVariant& v,
+                                               std::vector<StreamedSequence>* pooled) {
+  if (v.vote_window == 0) return all;
+  *pooled = PoolWithinAction(all, v.vote_window);
+  return *pooled;
 }
 
 }  // namespace
@@ -242,10 +257,18 @@ PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion) {
   return r;
 }
 
+PoseVariant VariantOf(const PoseRecipe& r, const std::string& name) {
+  PoseVariant v;
+  v.name = name, v.top_k = r.top_motions, v.near_k = r.nearest_frames, v.fuse = r.fuse, v.smooth = r.smooth_alpha;
+  v.keep = r.keep_share, v.widen = r.widen_above_mm, v.smooth_ext = r.extremity_alpha;
+  v.calibrate = r.calibrate, v.calibration = r.calibration, v.nearness = r.nearness_power;
+  v.silhouette = r.silhouette_tau_mm, v.per_part = r.silhouette_per_part, v.silhouette_params = r.silhouette;
+  return v;
+}
+
 PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const PoseVariant& v) {
-  const std::vector<StreamedSequence> pooled = v.vote_window ? PoolWithinAction(all, v.vote_window)
-                                                                : std::vector<StreamedSequence>{};
-  const std::vector<StreamedSequence>& streams = v.vote_window ? pooled : all;
+  std::vector<StreamedSequence> pooled;
+  const std::vector<StreamedSequence>& streams = StreamsOf(all, v, &pooled);
   PoseVariant plain = v;
   plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0, plain.calibrate = false;
   const PoseRecipe recipe = RecipeOf(plain, {});
@@ -302,9 +325,8 @@ Skeleton PoseOf(const StreamedFrame& f, const PoseVariant& v, const PoseRecipe& 
 }
 
 PoseTally ScoreVariant(const std::vector<StreamedSequence>& all, const PoseVariant& v, const JointFusion& fusion) {
-  const std::vector<StreamedSequence> pooled = v.vote_window ? PoolWithinAction(all, v.vote_window)
-                                                                : std::vector<StreamedSequence>{};
-  const std::vector<StreamedSequence>& streams = v.vote_window ? pooled : all;
+  std::vector<StreamedSequence> pooled;
+  const std::vector<StreamedSequence>& streams = StreamsOf(all, v, &pooled);
   PoseTally tally;
   for (const StreamedSequence& s : streams) {
     PoseSmoother smoother(v.smooth, v.smooth_ext);
@@ -320,9 +342,8 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& all, const PoseVaria
 }
 
 JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVariant& variant, bool use_bias) {
-  const std::vector<StreamedSequence> pooled = variant.vote_window ? PoolWithinAction(all, variant.vote_window)
-                                                                : std::vector<StreamedSequence>{};
-  const std::vector<StreamedSequence>& streams = variant.vote_window ? pooled : all;
+  std::vector<StreamedSequence> pooled;
+  const std::vector<StreamedSequence>& streams = StreamsOf(all, variant, &pooled);
   PoseVariant plain = variant;
   plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;  // the calibration stays
   const PoseRecipe unfused = RecipeOf(plain, {});
@@ -401,8 +422,10 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
   return best;
 }
 
-JointFusion LearnFusionForP(const std::vector<StreamedSequence>& streams, const PoseVariant& variant,
+JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const PoseVariant& variant,
                             const JointFusion& start) {
+  std::vector<StreamedSequence> pooled;
+  const std::vector<StreamedSequence>& streams = StreamsOf(all, variant, &pooled);
   constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
   constexpr double kThreshold = 150.0 * (kJointCount - 1);  // on a frame's sum of root-relative errors
   PoseVariant plain = variant;

@@ -119,8 +119,10 @@ std::vector<StreamedSequence> PoolWithinAction(const std::vector<StreamedSequenc
 // average (scale and offset of each root-relative joint onto the truth's) on `streams`.
 PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& streams, const PoseVariant& v);
 
-// The variant as the recipe RefinePose takes.
+// The variant as the recipe RefinePose takes, and a recipe as a variant (its fusion
+// weights stay the recipe's: pass them to ScoreVariant).
 PoseRecipe RecipeOf(const PoseVariant& v, const JointFusion& fusion);
+PoseVariant VariantOf(const PoseRecipe& r, const std::string& name);
 
 // The variant's output skeleton for every streamed frame, scored.
 PoseTally ScoreVariant(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion);
