@@ -16,6 +16,21 @@ StoredPersonStats Box(int min_u, int min_v, int max_u, int max_v, float centroid
   return s;
 }
 
+// A database of descriptors of 2 coefficients (M 128, both signs), no motion yet.
+MotionDatabase DatabaseOf2Descriptors() {
+  MotionDatabase db;
+  db.params = {128, 2, true};
+  return db;
+}
+
+// A database frame: descriptor {1, 2}, a person box 40 x 200 px.
+MotionFrame BoxFrame() {
+  MotionFrame f;
+  f.descriptor.values = {1, 2};
+  f.stats = Box(100, 20, 139, 219, 120.0f);
+  return f;
+}
+
 }  // namespace
 
 TEST_CASE("feature vectors grow by set and start with the descriptor", "[match][features]") {
@@ -101,12 +116,9 @@ TEST_CASE("body terms follow knees, feet and head at their own weight", "[match]
 }
 
 TEST_CASE("database skeleton terms come from the stored live skeleton, else the stored one", "[match][features]") {
-  MotionDatabase db;
-  db.params = {128, 2, true};
+  MotionDatabase db = DatabaseOf2Descriptors();
   Motion m;
-  MotionFrame f;
-  f.descriptor.values = {1, 2};
-  f.stats = Box(100, 20, 139, 219, 120.0f);
+  MotionFrame f = BoxFrame();
   for (JointState& j : f.skeleton.joints) j.confidence = 1, j.position = {0, 0, 2850};
   f.skeleton[Joint::kLeftHand].position = {500, 0, 2850};  // the output skeleton
   f.live = f.skeleton;
@@ -147,12 +159,9 @@ TEST_CASE("projection terms follow the feature set, scaled, and are zeros when m
 }
 
 TEST_CASE("database projection terms come from the stored projection, zeros without one", "[match][features]") {
-  MotionDatabase db;
-  db.params = {128, 2, true};
+  MotionDatabase db = DatabaseOf2Descriptors();
   Motion m;
-  MotionFrame f;
-  f.descriptor.values = {1, 2};
-  f.stats = Box(100, 20, 139, 219, 120.0f);
+  const MotionFrame f = BoxFrame();
   m.frames = {f, f};
   m.frames[1].projection.resize(kProjectionValues);
   for (size_t i = 0; i < kProjectionValues; ++i) m.frames[1].projection[i] = static_cast<uint16_t>(100 * (i + 1));

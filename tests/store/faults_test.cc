@@ -26,6 +26,16 @@ std::string DatabaseWithFrames(int motions) {
   return path;
 }
 
+// Runs `sql` on the file through a connection of its own (what another program, or
+// damage, would do); with changes >= 0 it must change exactly that many rows.
+void ExecSql(const std::string& path, const std::string& sql, int changes = -1) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  if (changes >= 0) REQUIRE(sqlite3_changes(db) == changes);
+  sqlite3_close(db);
+}
+
 void ExpectFailure(const std::string& path, StatusCode code) {
   Result<MotionDatabase> db = LoadMotionDatabase(path);
   REQUIRE_FALSE(db.ok());
@@ -75,11 +85,7 @@ TEST_CASE("a file locked exclusively by another connection is Busy", "[store][fa
 
 TEST_CASE("a schema from the future is NotSupported", "[store][faults]") {
   const std::string path = DatabaseWithFrames(1);
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  const std::string sql = "PRAGMA user_version = " + std::to_string(kSchemaVersion + 1);
-  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
-  sqlite3_close(db);
+  ExecSql(path, "PRAGMA user_version = " + std::to_string(kSchemaVersion + 1));
   ExpectFailure(path, StatusCode::kNotSupported);
   Result<MotionDatabase> r = LoadMotionDatabase(path);
   CHECK_THAT(r.status().message(), Catch::Contains("newer"));
@@ -88,11 +94,7 @@ TEST_CASE("a schema from the future is NotSupported", "[store][faults]") {
 
 TEST_CASE("a changed frame is caught by the content hash", "[store][faults]") {
   const std::string path = DatabaseWithFrames(2);
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, "UPDATE frames SET pixel_count = pixel_count + 1 WHERE frame_index = 3", nullptr, nullptr,
-                       nullptr) == SQLITE_OK);
-  sqlite3_close(db);
+  ExecSql(path, "UPDATE frames SET pixel_count = pixel_count + 1 WHERE frame_index = 3");
   Result<VerifyReport> report = VerifyDatabase(path);
   REQUIRE(report.ok());
   REQUIRE_FALSE(report->problems.empty());
@@ -110,13 +112,10 @@ TEST_CASE("a projection BLOB of the wrong size is Corruption naming the file, mo
     REQUIRE(before->motions.size() == 2);
     REQUIRE(before->motions[1].name == "m1");
     const std::string uuid = before->motions[1].uuid;
-    sqlite3* db = nullptr;
-    REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-    const std::string sql = std::string("UPDATE frames SET projection = ") + blob +
-                            " WHERE frame_index = 7 AND motion_id = (SELECT id FROM motions WHERE name = 'm1')";
-    REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
-    REQUIRE(sqlite3_changes(db) == 1);
-    sqlite3_close(db);
+    ExecSql(path,
+            std::string("UPDATE frames SET projection = ") + blob +
+                " WHERE frame_index = 7 AND motion_id = (SELECT id FROM motions WHERE name = 'm1')",
+            1);
     ExpectFailure(path, StatusCode::kCorruption);
     Result<MotionDatabase> r = LoadMotionDatabase(path);
     CHECK_THAT(r.status().message(), Catch::Contains("motion " + uuid + " frame 7") &&
@@ -128,11 +127,7 @@ TEST_CASE("a projection BLOB of the wrong size is Corruption naming the file, mo
 
 TEST_CASE("a projection BLOB of the right size loads, and NULL is none", "[store][faults]") {
   const std::string path = DatabaseWithFrames(1);
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, "UPDATE frames SET projection = randomblob(64) WHERE frame_index = 7", nullptr, nullptr,
-                       nullptr) == SQLITE_OK);
-  sqlite3_close(db);
+  ExecSql(path, "UPDATE frames SET projection = randomblob(64) WHERE frame_index = 7");
   Result<MotionDatabase> r = LoadMotionDatabase(path);  // hashes not checked: only the decoding
   REQUIRE(r.ok());
   CHECK(r->motions[0].frames[7].projection.size() == kProjectionValues);
