@@ -17,7 +17,8 @@ constexpr char kMagic[] = "depthcap-eval-cache";
 // 3: the side/top projection descriptors (EvalFrame::fd_proj; M 64, K 8 each).
 // 4: the projection descriptors with M 128, K 16 each.
 // 5: the person's view (EvalFrame::view) for the silhouette weights.
-constexpr uint32_t kVersion = 5;
+// 6: lib/skeleton's hands in front of the body (forward_hand.h).
+constexpr uint32_t kVersion = 6;
 
 class Writer {
  public:

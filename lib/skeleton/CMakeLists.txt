@@ -1,5 +1,5 @@
 # Skeleton by morphology (the paper's section 2.3): torso by opening, shoulders and
 # hips by width scans, head above the neck, limbs by geodesic search; 3D by pinhole.
 depthcap_library(depthcap_skeleton
-  SOURCES morphological_skeleton.cc body_image.cc torso.cc geodesic.cc limbs.cc joint_depth.cc
+  SOURCES morphological_skeleton.cc body_image.cc torso.cc geodesic.cc limbs.cc joint_depth.cc forward_hand.cc
   DEPS depthcap_core dep::opencv)

@@ -26,4 +26,8 @@ struct Limbs {
 // the hip beside the torso, the foot below the hip at the body's bottom.
 Limbs FindLimbs(const cv::Mat& body, const Torso& torso, const SkeletonOptions& options);
 
+// The fewest pixels a limb piece (or a hand in front of the body) may have in a body
+// of `body_pixels`: options.min_limb_share of them, at least 4.
+int MinLimbArea(int body_pixels, const SkeletonOptions& options);
+
 }  // namespace depthcap::skeleton_internal

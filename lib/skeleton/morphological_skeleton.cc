@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lib/skeleton/body_image.h"
+#include "lib/skeleton/forward_hand.h"
 #include "lib/skeleton/joint_depth.h"
 #include "lib/skeleton/limbs.h"
 #include "lib/skeleton/torso.h"
@@ -66,14 +67,21 @@ Skeleton JointPixels(const Torso& t, const HeadEstimate& head, const Limbs& limb
   return s;
 }
 
+// The elbow of an arm reaching toward the camera: halfway between the shoulder and
+// the hand in 3D (its pixel's surface depth is the torso's, behind the arm).
+void PlaceForwardElbow(Joint shoulder, Joint elbow, Joint hand, const Intrinsics& k, Skeleton* s) {
+  const Point3 a = (*s)[shoulder].position, b = (*s)[hand].position;
+  JointState& e = (*s)[elbow];
+  e.position = {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
+  if (e.position.z > 0) e.pixel = Project(k, e.position);
+}
+
 // Lifts every joint to 3D. The torso joint takes the median depth of the whole torso
 // (hands held in front of it would pull a local window toward the camera); a joint
 // with no depth near it takes the torso's too.
-Status LiftTo3D(const DepthFrame& frame, const cv::Mat& body, const Torso& torso, const SkeletonOptions& options,
+Status LiftTo3D(const DepthFrame& frame, const cv::Mat& body, float torso_z, const SkeletonOptions& options,
                 Skeleton* s) {
   const int radius = std::max(1, static_cast<int>(std::lround(options.depth_window_radius * frame.width / 320.0)));
-  const float torso_z = skeleton_internal::MedianDepthOf(frame, torso.region);
-  if (torso_z <= 0) return Status::NotFound("skeleton: no depth reading on the torso");
   for (JointState& j : s->joints) {
     float z = &j == &(*s)[Joint::kTorso] ? torso_z : skeleton_internal::RobustDepthAt(frame, body, j.pixel, radius);
     if (z <= 0) {
@@ -98,10 +106,18 @@ Result<Skeleton> MorphologicalSkeleton(const DepthFrame& frame, const Mask& mask
   }
   Result<Torso> torso = FindTorso(body, options);
   if (!torso.ok()) return torso.status();
+  const float torso_z = skeleton_internal::MedianDepthOf(frame, torso->region);
+  if (torso_z <= 0) return Status::NotFound("skeleton: no depth reading on the torso");
   const HeadEstimate head = FindHead(body, *torso);
-  const Limbs limbs = FindLimbs(body, *torso, options);
+  Limbs limbs = FindLimbs(body, *torso, options);
+  const int min_area = skeleton_internal::MinLimbArea(pixels, options);
+  const skeleton_internal::ForwardArms forward = skeleton_internal::TakeForwardHands(
+      skeleton_internal::FindForwardBlobs(frame, body, *torso, torso_z, min_area, options), options, &limbs);
   Skeleton skeleton = JointPixels(*torso, head, limbs);
-  DEPTHCAP_RETURN_IF_ERROR(LiftTo3D(frame, body, *torso, options, &skeleton));
+  DEPTHCAP_RETURN_IF_ERROR(LiftTo3D(frame, body, torso_z, options, &skeleton));
+  const Intrinsics& k = frame.intrinsics;
+  if (forward.left) PlaceForwardElbow(Joint::kLeftShoulder, Joint::kLeftElbow, Joint::kLeftHand, k, &skeleton);
+  if (forward.right) PlaceForwardElbow(Joint::kRightShoulder, Joint::kRightElbow, Joint::kRightHand, k, &skeleton);
   return skeleton;
 }
 

@@ -9,6 +9,10 @@
 //   4. Arms and legs: what the torso leaves; hands and feet are the geodesic
 //      extremities of each limb, elbows and knees the bend of the limb's path (its
 //      midpoint when straight).
+//   4b. An arm with no piece beside the torso may reach toward the camera: blobs
+//      of the body well in front of the torso's depth are hands (their nearest
+//      points; two blobs each their side's, one blob the dominant arm's), the elbow
+//      halfway to the shoulder in 3D (forward_hand.h).
 //   5. 3D: a robust depth at each joint pixel (median of valid body pixels nearby),
 //      plus a constant offset to the joint centre behind the body surface, through
 //      the frame's pinhole intrinsics.
@@ -50,6 +54,14 @@ struct SkeletonOptions {
   // ... and pieces reaching less than this share of W from the torso (the corners
   // the opening rounds off).
   double min_limb_reach_share = 0.2;
+  // A hand held in front of the body (step 4b): body pixels at least this much
+  // nearer than the torso's median depth, mm (chosen on MSR's train subjects s01 s03,
+  // docs/accuracy.md); 0: not looked for.
+  float forward_hand_mm = 300.0f;
+  // A single such blob is the right hand's (else the left's), when that arm shows no
+  // piece: one blob cannot tell a hand crossing the body from the other one. MSR
+  // Action3D's protocol asks one-armed actions of the right arm.
+  bool right_handed = true;
   // Window radius for a joint's depth, pixels at 320x240 (scaled with the width).
   int depth_window_radius = 2;
   // Joint centres lie this far behind the body surface seen by the camera, mm.

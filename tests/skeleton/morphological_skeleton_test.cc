@@ -178,3 +178,92 @@ TEST_CASE("degenerate masks give NotFound or a low-confidence skeleton and never
     CHECK(MorphologicalSkeleton(DepthFrame(), Mask()).status().code() == StatusCode::kInvalidArgument);
   }
 }
+
+namespace {
+
+// The figure with both arms folded into the torso (the silhouette shows no arm).
+Drawn ArmsUnseen() {
+  StickFigure f = ArmsOutFigure();
+  for (Joint j : {Joint::kLeftElbow, Joint::kLeftHand}) f[j] = f[Joint::kLeftShoulder];
+  for (Joint j : {Joint::kRightElbow, Joint::kRightHand}) f[j] = f[Joint::kRightShoulder];
+  return Draw(f);
+}
+
+// A fist held `nearer_mm` in front of the body at `at`: a disc of radius 6 px whose
+// depth grows 10 mm per pixel from its centre (so the centre is nearest).
+void FistAt(Point2 at, float nearer_mm, Drawn* d) {
+  for (int v = 0; v < d->frame.height; ++v) {
+    for (int u = 0; u < d->frame.width; ++u) {
+      const float r = std::hypot(static_cast<float>(u) - at.u, static_cast<float>(v) - at.v);
+      if (r > 6 || d->mask.at(u, v) == 0) continue;
+      d->frame.at(u, v) = static_cast<uint16_t>(kDepthMm - nearer_mm + 10 * r);
+    }
+  }
+}
+
+float Away(const Skeleton& s, Joint j, Point2 p) { return std::hypot(s[j].pixel.u - p.u, s[j].pixel.v - p.v); }
+
+}  // namespace
+
+TEST_CASE("a hand held in front of the body is found by its depth", "[skeleton]") {
+  const Point2 right_of_centre{172, 88};
+  Drawn d = ArmsUnseen();
+  FistAt(right_of_centre, 450, &d);
+  Result<Skeleton> s = MorphologicalSkeleton(d.frame, d.mask);
+  REQUIRE(s.ok());
+  CHECK((*s)[Joint::kRightHand].confidence == 1.0f);
+  CHECK(Away(*s, Joint::kRightHand, right_of_centre) <= 1.5f);
+  CHECK((*s)[Joint::kRightHand].position.z == Approx(kDepthMm - 450).margin(30));  // a 5x5 window's median
+  // The elbow halfway between the shoulder and the hand in 3D, in front of the body.
+  const float shoulder_z = (*s)[Joint::kRightShoulder].position.z, hand_z = (*s)[Joint::kRightHand].position.z;
+  CHECK((*s)[Joint::kRightElbow].position.z == Approx((shoulder_z + hand_z) / 2).margin(1));
+  CHECK((*s)[Joint::kRightElbow].confidence == 0.5f);
+  CHECK((*s)[Joint::kLeftHand].confidence < 1.0f);  // the other arm stays a guess
+
+  SkeletonOptions off;
+  off.forward_hand_mm = 0;
+  s = MorphologicalSkeleton(d.frame, d.mask, off);
+  REQUIRE(s.ok());
+  CHECK((*s)[Joint::kRightHand].confidence < 1.0f);
+
+  Drawn shallow = ArmsUnseen();
+  FistAt(right_of_centre, 150, &shallow);  // less than forward_hand_mm in front
+  s = MorphologicalSkeleton(shallow.frame, shallow.mask);
+  REQUIRE(s.ok());
+  CHECK((*s)[Joint::kRightHand].confidence < 1.0f);
+}
+
+TEST_CASE("one hand in front is the dominant hand's, two are each their side's", "[skeleton]") {
+  const Point2 right_of_centre{172, 88}, left_of_centre{148, 88};
+  Drawn one = ArmsUnseen();
+  FistAt(left_of_centre, 450, &one);  // a right hand crossing the body, or the left hand
+  Result<Skeleton> s = MorphologicalSkeleton(one.frame, one.mask);
+  REQUIRE(s.ok());
+  CHECK(Away(*s, Joint::kRightHand, left_of_centre) <= 1.5f);
+  CHECK((*s)[Joint::kLeftHand].confidence < 1.0f);
+  SkeletonOptions left_handed;
+  left_handed.right_handed = false;
+  s = MorphologicalSkeleton(one.frame, one.mask, left_handed);
+  REQUIRE(s.ok());
+  CHECK(Away(*s, Joint::kLeftHand, left_of_centre) <= 1.5f);
+  CHECK((*s)[Joint::kRightHand].confidence < 1.0f);
+
+  Drawn two = ArmsUnseen();
+  FistAt(left_of_centre, 450, &two);
+  FistAt(right_of_centre, 400, &two);
+  s = MorphologicalSkeleton(two.frame, two.mask);
+  REQUIRE(s.ok());
+  CHECK(Away(*s, Joint::kLeftHand, left_of_centre) <= 1.5f);
+  CHECK(Away(*s, Joint::kRightHand, right_of_centre) <= 1.5f);
+  CHECK((*s)[Joint::kLeftHand].confidence == 1.0f);
+  CHECK((*s)[Joint::kRightHand].confidence == 1.0f);
+}
+
+TEST_CASE("an arm seen beside the body keeps its traced hand", "[skeleton]") {
+  Drawn d = Draw(ArmsOutFigure());
+  FistAt({172, 88}, 450, &d);  // something in front of the right chest
+  const Result<Skeleton> s = MorphologicalSkeleton(d.frame, d.mask);
+  REQUIRE(s.ok());
+  CHECK(PixelError(*s, ArmsOutFigure(), Joint::kRightHand) <= kLimbTolerance);
+  CHECK(PixelError(*s, ArmsOutFigure(), Joint::kLeftHand) <= kLimbTolerance);
+}
