@@ -26,6 +26,7 @@ LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const
     : options_(options),
       presence_(options.enter_frames, options.leave_frames),
       smoother_(options.pose.smooth_alpha) {
+  smoother_.SetReferenceRate(options.pose.smooth_reference_hz);
   pending_ = std::move(model);
   has_pending_ = true;
   ApplyPendingModel();
@@ -142,7 +143,7 @@ Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db
                                                        : PersonView{};
   const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics,
                                    weighted ? &near_distances : nullptr, SilhouetteEvidence{&view});
-  return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics) : pose;
+  return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics, frame.capture_time_us) : pose;
 }
 
 PipelineOutput LivePipeline::Process(const DepthFrame& frame) {

@@ -201,7 +201,17 @@ PoseSmoother::PoseSmoother(float alpha, float extremity_alpha) {
   }
 }
 
-Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
+Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k, int64_t capture_time_us) {
+  float intervals = 1.0f;
+  if (has_ && reference_hz_ > 0 && capture_time_us > last_time_us_) {
+    const double elapsed_s = static_cast<double>(capture_time_us - last_time_us_) * 1e-6;
+    intervals = std::clamp(static_cast<float>(elapsed_s * reference_hz_), 0.1f, 10.0f);
+  }
+  last_time_us_ = capture_time_us;
+  return Blend(s, k, intervals);
+}
+
+Skeleton PoseSmoother::Blend(const Skeleton& s, const Intrinsics& k, float intervals) {
   if (!has_) {
     last_ = s;
     has_ = true;
@@ -210,7 +220,8 @@ Skeleton PoseSmoother::Push(const Skeleton& s, const Intrinsics& k) {
   for (size_t j = 0; j < kJointCount; ++j) {
     JointState& o = last_.joints[j];
     const JointState& in = s.joints[j];
-    const float a = std::clamp(alpha_[j], 1e-3f, 1.0f);
+    const float per_frame = std::clamp(alpha_[j], 1e-3f, 1.0f);
+    const float a = intervals == 1.0f ? per_frame : 1.0f - std::pow(1.0f - per_frame, intervals);
     o.position = Add(Scale(in.position, a), Scale(o.position, 1.0f - a));
     o.confidence = in.confidence;
     Reproject(&o, k);

@@ -122,6 +122,7 @@ struct PoseRecipe {
   bool fuse = false;
   JointFusion fusion;
   float smooth_alpha = 1.0f;
+  float smooth_reference_hz = 15.0f;  // smooth_alpha is per frame at this rate (MSR Action3D's)
   float keep_share = 1.0f;  // of the candidates averaged per joint; 1: the plain mean
   float widen_above_mm = 0;  // PoseSpread threshold, mm; 0: never widen
   size_t wide_top_motions = 8;
@@ -158,16 +159,27 @@ PoseRecipe LearnedPoseRecipe();
 // alpha = 1: no smoothing. alpha is clamped to (0, 1]. The second constructor smooths
 // the hands and feet with their own alpha (<= 0: alpha), the joints whose retrieved
 // position flickers most between neighbouring frames.
+// Alpha is per frame at the rate it was chosen at. Pushed with capture times and a
+// reference rate (SetReferenceRate, frames per second), a frame that comes n
+// reference intervals after the previous one is blended with 1 - (1 - a)^n, so the
+// smoothing lasts as long in seconds at any camera rate (n clamped to 0.1..10; a time
+// that does not advance counts as one interval).
 class PoseSmoother {
  public:
   explicit PoseSmoother(float alpha) { alpha_.fill(alpha); }
   PoseSmoother(float alpha, float extremity_alpha);
-  Skeleton Push(const Skeleton& s, const Intrinsics& k);
+  void SetReferenceRate(float hz) { reference_hz_ = hz; }
+  Skeleton Push(const Skeleton& s, const Intrinsics& k) { return Blend(s, k, 1.0f); }
+  Skeleton Push(const Skeleton& s, const Intrinsics& k, int64_t capture_time_us);
   void Reset() { has_ = false; }
 
  private:
+  Skeleton Blend(const Skeleton& s, const Intrinsics& k, float intervals);
+
   std::array<float, kJointCount> alpha_{};
+  float reference_hz_ = 0;
   bool has_ = false;
+  int64_t last_time_us_ = 0;
   Skeleton last_;
 };
 

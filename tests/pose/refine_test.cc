@@ -182,6 +182,25 @@ TEST_CASE("the smoother blends each frame with the previous output", "[pose][ref
   CHECK(none.Push(At(500, 0, 2000), k).joints[0].position.x == Approx(500));
 }
 
+TEST_CASE("the smoother's alpha is per reference interval when pushed with capture times", "[pose][refine]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  PoseSmoother at_rate(0.5f), faster(0.5f), untimed(0.5f);
+  at_rate.SetReferenceRate(15), faster.SetReferenceRate(15);
+  constexpr int64_t kInterval15 = 1000000 / 15, kInterval30 = 1000000 / 30;
+  at_rate.Push(At(0, 0, 2000), k, 1000);
+  faster.Push(At(0, 0, 2000), k, 1000);
+  // One 15 fps interval: alpha itself.
+  CHECK(at_rate.Push(At(400, 0, 2000), k, 1000 + kInterval15).joints[0].position.x == Approx(200));
+  // Two 30 fps frames span the same time and blend as much: 1 - 0.5^(1/2) each.
+  faster.Push(At(400, 0, 2000), k, 1000 + kInterval30);
+  const float x = faster.Push(At(400, 0, 2000), k, 1000 + 2 * kInterval30).joints[0].position.x;
+  CHECK(x == Approx(200).margin(0.5));
+  // A time that does not advance counts one interval; without a rate, every push is one.
+  CHECK(at_rate.Push(At(400, 0, 2000), k, 1000 + kInterval15).joints[0].position.x == Approx(300));
+  untimed.Push(At(0, 0, 2000), k, 0);
+  CHECK(untimed.Push(At(400, 0, 2000), k, 5000000).joints[0].position.x == Approx(200));
+}
+
 TEST_CASE("a refined pose is the mean of the top motions and nearest frames, then fused", "[pose][refine]") {
   const Intrinsics k = Intrinsics::KinectV1(320, 240);
   const std::vector<Skeleton> top{At(0, 0, 2000), At(300, 0, 2000), At(900, 0, 2000)};
