@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <set>
 #include <sstream>
@@ -564,26 +565,57 @@ PoseVariant WithinActionRows(const PoseVariant& plain, std::vector<VariantRow>* 
   return best;
 }
 
-// The fusion weights re-chosen for p (LearnFusionForP from the weights LearnFusion
-// gives), taken when their train p, cross-fitted by subject (each train subject with
-// weights learned on the other three), beats the LearnFusion weights' cross-fitted
-// p: both rows' train figures are cross-fitted, so the choice is not in-sample.
-void ForPRows(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test, bool use_bias,
-              PoseVariant* chosen, JointFusion* fusion, std::vector<VariantRow>* rows, double* best, size_t* final_row) {
-  auto by_error = [&](const std::vector<StreamedSequence>& s) { return LearnFusion(s, *chosen, use_bias); };
-  auto for_p = [&](const std::vector<StreamedSequence>& s) { return LearnFusionForP(s, *chosen, by_error(s)); };
-  PoseVariant v = *chosen;
-  v.name = "(the fusion above, train figures cross-fitted by subject)";
-  auto scored_with = [&v](auto learn) {
-    return [&v, learn](const std::vector<StreamedSequence>& fit, const std::vector<StreamedSequence>& held) {
-      return ScoreVariant(held, v, learn(fit));
-    };
+// A fusion learned from train streams (LearnFusion with the chosen options).
+using FusionLearner = std::function<JointFusion(const std::vector<StreamedSequence>&)>;
+
+// The variant's train figures with fusion weights cross-fitted by subject: each train
+// subject's streams fused with the weights `learn` gives on the other three.
+PoseTally CrossFittedFusion(const std::vector<StreamedSequence>& loso, const PoseVariant& v, const FusionLearner& learn) {
+  return CrossFitted(loso, [&](const std::vector<StreamedSequence>& fit, const std::vector<StreamedSequence>& held) {
+    return ScoreVariant(held, v, learn(fit));
+  });
+}
+
+// The fusion weights learned per camera axis (LearnFusion's per_axis), taken when
+// their train figures, cross-fitted by subject, are BetterForP than *incumbent (the
+// incoming weights' cross-fitted figures: more weights fit their own frames better, so
+// in-sample figures cannot judge them). Adds its row; when taken, updates the chosen
+// variant, fusion, *learn and *incumbent.
+void PerAxisRows(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test, bool use_bias,
+                 PoseVariant* chosen, JointFusion* fusion, FusionLearner* learn, PoseTally* incumbent,
+                 std::vector<VariantRow>* rows, double* best, size_t* final_row) {
+  const PoseVariant base = *chosen;
+  FusionLearner per_axis = [base, use_bias](const std::vector<StreamedSequence>& s) {
+    return LearnFusion(s, base, use_bias, true);
   };
-  rows->push_back({v, CrossFitted(loso, scored_with(by_error)), ScoreVariant(test, v, *fusion)});
-  const PoseTally incumbent = rows->back().train;
+  const JointFusion axis_fusion = per_axis(loso);
+  PoseVariant v = *chosen;
+  v.name = "+ fusion weights per camera axis (learned; train figures cross-fitted by subject)";
+  rows->push_back({v, CrossFittedFusion(loso, v, per_axis), ScoreVariant(test, v, axis_fusion)});
+  if (!BetterForP(rows->back().train, *incumbent)) return;
+  *incumbent = rows->back().train;
+  *fusion = axis_fusion;
+  *learn = per_axis;
+  *final_row = rows->size() - 1;
+  *best = ScoreVariant(loso, v, axis_fusion).mpjpe_root();  // in-sample, as the smoothing rows are
+  *chosen = v;
+}
+
+// The fusion weights re-chosen for p (LearnFusionForP from the weights `by_error`
+// learns), taken when their train p, cross-fitted by subject (each train subject with
+// weights learned on the other three), beats `incumbent`'s (the incoming weights'
+// cross-fitted figures): both are cross-fitted, so the choice is not in-sample.
+void ForPRows(const std::vector<StreamedSequence>& loso, const std::vector<StreamedSequence>& test,
+              const FusionLearner& by_error, const PoseTally& incumbent, PoseVariant* chosen, JointFusion* fusion,
+              std::vector<VariantRow>* rows, double* best, size_t* final_row) {
+  const PoseVariant base = *chosen;
+  FusionLearner for_p = [&by_error, base](const std::vector<StreamedSequence>& s) {
+    return LearnFusionForP(s, base, by_error(s));
+  };
   const JointFusion p_fusion = for_p(loso);
+  PoseVariant v = *chosen;
   v.name = "+ fusion weights re-chosen for p (train figures cross-fitted by subject)";
-  rows->push_back({v, CrossFitted(loso, scored_with(for_p)), ScoreVariant(test, v, p_fusion)});
+  rows->push_back({v, CrossFittedFusion(loso, v, for_p), ScoreVariant(test, v, p_fusion)});
   if (rows->back().train.p() <= incumbent.p()) return;
   *fusion = p_fusion;
   *final_row = rows->size() - 1;
@@ -646,7 +678,19 @@ std::vector<VariantRow> PoseAblation(const std::vector<StreamedSequence>& loso, 
   const double differential = add(diff);
   if (differential < best) best = differential, *final_row = rows.size() - 1, chosen = diff;
   else *fusion = kept;
-  if (!chosen.differential) ForPRows(loso, test, biased < plain_error, &chosen, fusion, &rows, &best, final_row);
+  if (!chosen.differential) {
+    const bool use_bias = biased < plain_error;
+    const PoseVariant fused = chosen;
+    FusionLearner learn = [fused, use_bias](const std::vector<StreamedSequence>& s) {
+      return LearnFusion(s, fused, use_bias);
+    };
+    PoseVariant v = chosen;
+    v.name = "(the fusion above, train figures cross-fitted by subject)";
+    rows.push_back({v, CrossFittedFusion(loso, v, learn), ScoreVariant(test, v, *fusion)});
+    PoseTally incumbent = rows.back().train;
+    PerAxisRows(loso, test, use_bias, &chosen, fusion, &learn, &incumbent, &rows, &best, final_row);
+    ForPRows(loso, test, learn, incumbent, &chosen, fusion, &rows, &best, final_row);
+  }
   for (float a : {0.7f, 0.5f, 0.35f}) {
     char name[96];
     std::snprintf(name, sizeof name, "+ temporal smoothing, alpha %.2f", static_cast<double>(a));

@@ -341,18 +341,59 @@ PoseTally ScoreVariant(const std::vector<StreamedSequence>& all, const PoseVaria
   return tally;
 }
 
-JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVariant& variant, bool use_bias) {
-  std::vector<StreamedSequence> pooled;
-  const std::vector<StreamedSequence>& streams = StreamsOf(all, variant, &pooled);
-  PoseVariant plain = variant;
-  plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;  // the calibration stays
-  const PoseRecipe unfused = RecipeOf(plain, {});
-  const std::vector<float> gaps{100, 150, 200, 250, 300, 400, 1e6f};
-  constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
-  // err[gap][joint][class][step]; class 0 measured, 1 inferred.
-  std::vector<std::array<std::array<std::array<double, kSteps>, 2>, kJointCount>> err(gaps.size());
-  for (auto& e : err) for (auto& j : e) for (auto& c : j) c.fill(0.0);
-  // The live skeleton's mean root-relative offset from the truth, per joint.
+namespace {
+
+constexpr int kFusionSteps = 11;  // weights 0, 0.1, .., 1
+
+float StepWeight(int w) { return static_cast<float>(w) / (kFusionSteps - 1); }
+
+// One live joint as LearnFusion weighs it: the retrieved joint (root-relative; the
+// root itself absolute), the live joint's difference from it, the truth, and the
+// length of that difference (0 for the root, which is always fused).
+struct FusionUse {
+  Point3 base, d, want;
+  float gap;
+};
+
+double FusedError(const FusionUse& u, const AxisWeights& w) {
+  return Dist({u.base.x + w.x * u.d.x, u.base.y + w.y * u.d.y, u.base.z + w.z * u.d.z}, u.want);
+}
+
+// The summed error of `uses` fused with w where their gap is within max_gap, unfused
+// beyond it.
+double GroupError(const std::vector<FusionUse>& uses, float max_gap, const AxisWeights& w) {
+  double e = 0;
+  for (const FusionUse& u : uses) e += u.gap <= max_gap ? FusedError(u, w) : Dist(u.base, u.want);
+  return e;
+}
+
+// The grid weight, the same on every axis, with the lowest GroupError (ties: the
+// lower); with per_axis, then each axis's own weight in turn (3 sweeps, a change only
+// when it lowers the error). The error is left in *error.
+AxisWeights BestWeights(const std::vector<FusionUse>& uses, float max_gap, bool per_axis, double* error) {
+  AxisWeights best;
+  *error = GroupError(uses, max_gap, best);
+  for (int w = 1; w < kFusionSteps; ++w) {
+    const double e = GroupError(uses, max_gap, AxisWeights::All(StepWeight(w)));
+    if (e < *error) *error = e, best = AxisWeights::All(StepWeight(w));
+  }
+  if (!per_axis) return best;
+  for (int sweep = 0; sweep < 3; ++sweep) {
+    for (float AxisWeights::*axis : {&AxisWeights::x, &AxisWeights::y, &AxisWeights::z}) {
+      for (int w = 0; w < kFusionSteps; ++w) {
+        AxisWeights trial = best;
+        trial.*axis = StepWeight(w);
+        const double e = GroupError(uses, max_gap, trial);
+        if (e < *error) *error = e, best = trial;
+      }
+    }
+  }
+  return best;
+}
+
+// The live skeleton's mean root-relative offset from the truth per joint, over the
+// frames that have it.
+std::array<Point3, kJointCount> LiveBias(const std::vector<StreamedSequence>& streams) {
   std::array<Point3, kJointCount> bias{};
   std::array<double, kJointCount> count{};
   for (const StreamedSequence& s : streams) {
@@ -371,8 +412,23 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
   }
   for (size_t j = 0; j < kJointCount; ++j) {
     const float n = static_cast<float>(std::max(1.0, count[j]));
-    bias[j] = use_bias ? Point3{bias[j].x / n, bias[j].y / n, bias[j].z / n} : Point3{};
+    bias[j] = {bias[j].x / n, bias[j].y / n, bias[j].z / n};
   }
+  return bias;
+}
+
+}  // namespace
+
+JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVariant& variant, bool use_bias,
+                        bool per_axis) {
+  std::vector<StreamedSequence> pooled;
+  const std::vector<StreamedSequence>& streams = StreamsOf(all, variant, &pooled);
+  PoseVariant plain = variant;
+  plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;  // the calibration stays
+  const PoseRecipe unfused = RecipeOf(plain, {});
+  const std::array<Point3, kJointCount> bias = use_bias ? LiveBias(streams) : std::array<Point3, kJointCount>{};
+  // uses[joint][class]; class 0 measured, 1 inferred.
+  std::array<std::array<std::vector<FusionUse>, 2>, kJointCount> uses;
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
       if (!f.frame->has_morph) continue;
@@ -383,38 +439,28 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
       for (size_t j = 0; j < kJointCount; ++j) {
         const float conf = l.joints[j].confidence;
         if (conf <= 0) continue;
-        const int cls = conf >= 1.0f ? 0 : 1;
         const Point3 base = j == kRoot ? r.joints[j].position : Sub(r.joints[j].position, r.joints[kRoot].position);
         const Point3 live = j == kRoot ? l.joints[j].position
                                        : Sub(Sub(l.joints[j].position, l.joints[kRoot].position), bias[j]);
         const Point3 want = j == kRoot ? t.joints[j].position : Sub(t.joints[j].position, t.joints[kRoot].position);
         const Point3 d = Sub(live, base);
-        const double gap = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-        std::array<double, kSteps> e{};
-        for (int w = 0; w < kSteps; ++w) {
-          const float a = static_cast<float>(w) / (kSteps - 1);
-          e[w] = Dist({base.x + a * d.x, base.y + a * d.y, base.z + a * d.z}, want);
-        }
-        for (size_t g = 0; g < gaps.size(); ++g) {
-          const bool use = j == kRoot || gap <= gaps[g];
-          for (int w = 0; w < kSteps; ++w) err[g][j][cls][w] += use ? e[w] : e[0];
-        }
+        const float gap = j == kRoot ? 0.0f : std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+        uses[j][conf >= 1.0f ? 0 : 1].push_back({base, d, want, gap});
       }
     }
   }
   JointFusion best;
   double best_total = -1;
-  for (size_t g = 0; g < gaps.size(); ++g) {
+  for (float gap : {100.0f, 150.0f, 200.0f, 250.0f, 300.0f, 400.0f, 1e6f}) {
     JointFusion f;
-    f.max_gap_mm = gaps[g];
+    f.max_gap_mm = gap;
     f.live_bias = bias;
     double total = 0;
     for (size_t j = 0; j < kJointCount; ++j) {
       for (int cls = 0; cls < 2; ++cls) {
-        const auto& e = err[g][j][cls];
-        const int w = static_cast<int>(std::min_element(e.begin(), e.end()) - e.begin());
-        (cls == 0 ? f.measured : f.inferred)[j] = static_cast<float>(w) / (kSteps - 1);
-        if (j != kRoot) total += e[static_cast<size_t>(w)];
+        double error = 0;
+        (cls == 0 ? f.measured : f.inferred)[j] = BestWeights(uses[j][static_cast<size_t>(cls)], gap, per_axis, &error);
+        if (j != kRoot) total += error;
       }
     }
     if (best_total < 0 || total < best_total) best_total = total, best = f;
@@ -426,21 +472,30 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
                             const JointFusion& start) {
   std::vector<StreamedSequence> pooled;
   const std::vector<StreamedSequence>& streams = StreamsOf(all, variant, &pooled);
-  constexpr int kSteps = 11;  // w = 0, 0.1, .., 1
+  constexpr int kSteps = kFusionSteps;
   constexpr double kThreshold = 150.0 * (kJointCount - 1);  // on a frame's sum of root-relative errors
   PoseVariant plain = variant;
   plain.fuse = false, plain.smooth = 1.0f, plain.smooth_ext = 0;
   const PoseRecipe unfused = RecipeOf(plain, {});
-  // Per (joint, class): the frames where that weight acts, with the joint's error per step.
+  // Per (joint, class): the frames where that weight acts, with the joint's error per
+  // step (the same weight on every axis) and, last, at the start's own weights.
+  constexpr size_t kStart = kSteps;
   struct Use {
     size_t frame;
-    std::array<float, kSteps> e;
+    std::array<float, kSteps + 1> e;
   };
   std::array<std::array<std::vector<Use>, 2>, kJointCount> uses;
   std::vector<double> sum;  // per frame: the sum of its root-relative joint errors at `start`
   JointFusion f = start;
-  auto weight_of = [&](size_t j, int cls) -> float& { return cls == 0 ? f.measured[j] : f.inferred[j]; };
-  auto step_of = [&](float w) { return static_cast<size_t>(std::lround(std::clamp(w, 0.0f, 1.0f) * (kSteps - 1))); };
+  auto weight_of = [&](size_t j, int cls) -> AxisWeights& { return cls == 0 ? f.measured[j] : f.inferred[j]; };
+  // The grid step of weights the same on every axis and on the grid, else kStart.
+  auto step_of = [&](const AxisWeights& w) {
+    for (size_t step = 0; step < kSteps; ++step) {
+      const float a = StepWeight(static_cast<int>(step));
+      if (w.x == a && w.y == a && w.z == a) return step;
+    }
+    return kStart;
+  };
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& fr : s.frames) {
       const Skeleton r = RefinePose(fr.top, fr.near, nullptr, unfused, kK, &fr.near_dist, EvidenceOf(fr));
@@ -463,11 +518,12 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
         }
         const int cls = l->confidence >= 1.0f ? 0 : 1;
         Use u{sum.size(), {}};
+        const FusionUse fused{base, d, want, 0};
         for (int w = 0; w < kSteps; ++w) {
-          const float a = static_cast<float>(w) / (kSteps - 1);
-          u.e[static_cast<size_t>(w)] = static_cast<float>(Dist({base.x + a * d.x, base.y + a * d.y, base.z + a * d.z}, want));
+          u.e[static_cast<size_t>(w)] = static_cast<float>(FusedError(fused, AxisWeights::All(StepWeight(w))));
         }
-        frame_sum += u.e[step_of(weight_of(j, cls))];
+        u.e[kStart] = static_cast<float>(FusedError(fused, weight_of(j, cls)));
+        frame_sum += u.e[kStart];
         uses[j][static_cast<size_t>(cls)].push_back(u);
       }
       sum.push_back(frame_sum);
@@ -499,7 +555,7 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
         if (best == now) continue;
         for (const Use& x : u) sum[x.frame] += x.e[best] - x.e[now];
         right = best_right, total = best_total, changed = true;
-        weight_of(j, cls) = static_cast<float>(best) / (kSteps - 1);
+        weight_of(j, cls) = AxisWeights::All(StepWeight(static_cast<int>(best)));
       }
     }
     if (!changed) break;
@@ -508,22 +564,23 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
 }
 
 std::string FusionText(const JointFusion& f) {
-  std::string out = "max_gap_mm " + std::to_string(static_cast<int>(f.max_gap_mm)) + "; measured {";
-  char buf[32];
-  for (size_t j = 0; j < kJointCount; ++j) {
-    std::snprintf(buf, sizeof buf, "%s%.1ff", j ? ", " : "", static_cast<double>(f.measured[j]));
-    out += buf;
-  }
-  out += "}; inferred {";
-  for (size_t j = 0; j < kJointCount; ++j) {
-    std::snprintf(buf, sizeof buf, "%s%.1ff", j ? ", " : "", static_cast<double>(f.inferred[j]));
-    out += buf;
-  }
-  out += "}; live_bias {";
+  char buf[48];
+  auto weights = [&buf](const std::array<AxisWeights, kJointCount>& w) {
+    std::string text = "{{";
+    for (size_t j = 0; j < kJointCount; ++j) {
+      std::snprintf(buf, sizeof buf, "%s{%.1ff, %.1ff, %.1ff}", j ? ", " : "", static_cast<double>(w[j].x),
+                    static_cast<double>(w[j].y), static_cast<double>(w[j].z));
+      text += buf;
+    }
+    return text + "}}";
+  };
+  std::string out = "max_gap_mm " + std::to_string(static_cast<int>(f.max_gap_mm)) + "; measured " +
+                    weights(f.measured) + "; inferred " + weights(f.inferred);
+  out += "; live_bias {";
+  auto mm = [](float x) { return std::round(x) == 0.0f ? 0.0 : static_cast<double>(x); };  // never "-0"
   for (size_t j = 0; j < kJointCount; ++j) {
     const Point3& b = f.live_bias[j];
-    std::snprintf(buf, sizeof buf, "%s{%.0ff, %.0ff, %.0ff}", j ? ", " : "", static_cast<double>(b.x),
-                  static_cast<double>(b.y), static_cast<double>(b.z));
+    std::snprintf(buf, sizeof buf, "%s{%.0ff, %.0ff, %.0ff}", j ? ", " : "", mm(b.x), mm(b.y), mm(b.z));
     out += buf;
   }
   return out + "}";

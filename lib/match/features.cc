@@ -63,7 +63,7 @@ FeatureSpec MatchingFeatureSpec() {
   FeatureSpec s;
   s.set = FeatureSet::kBody;
   s.weight = 4.0;
-  s.body_weight = 0.5;
+  s.body_weight = 0.25;
   s.projection_weight = kMatchingProjectionWeight;
   return s;
 }

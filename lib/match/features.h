@@ -64,8 +64,9 @@ struct FrameObservation {
 inline constexpr double kMatchingProjectionWeight = 2.0;
 
 // The features the matcher uses by default, chosen on MSR Action3D's train subjects
-// (leave one subject out; depthcap eval): kBody, weight 4, body_weight 0.5, plus the
-// projection terms at kMatchingProjectionWeight.
+// (leave one subject out; depthcap eval): kBody, weight 4, body_weight 0.25 (0.5
+// before the live skeleton found hands in front of the body), plus the projection
+// terms at kMatchingProjectionWeight.
 FeatureSpec MatchingFeatureSpec();
 
 // Values per frame for a descriptor of `coefficients` values.

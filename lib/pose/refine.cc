@@ -15,11 +15,17 @@ Point3 Add(const Point3& a, const Point3& b) { return {a.x + b.x, a.y + b.y, a.z
 Point3 Scale(const Point3& a, float s) { return {a.x * s, a.y * s, a.z * s}; }
 float Norm(const Point3& a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
 
-float LiveWeight(const JointFusion& f, size_t j, float confidence) {
-  if (confidence >= 1.0f) return std::clamp(f.measured[j], 0.0f, 1.0f);
-  if (confidence > 0.0f) return std::clamp(f.inferred[j], 0.0f, 1.0f);
-  return 0.0f;
+AxisWeights Clamped(const AxisWeights& w) {
+  return {std::clamp(w.x, 0.0f, 1.0f), std::clamp(w.y, 0.0f, 1.0f), std::clamp(w.z, 0.0f, 1.0f)};
 }
+
+AxisWeights LiveWeight(const JointFusion& f, size_t j, float confidence) {
+  if (confidence >= 1.0f) return Clamped(f.measured[j]);
+  if (confidence > 0.0f) return Clamped(f.inferred[j]);
+  return {};
+}
+
+Point3 ScaleAxes(const Point3& a, const AxisWeights& w) { return {a.x * w.x, a.y * w.y, a.z * w.z}; }
 
 // The median of `v` (reordered); the mean of the middle two for an even count.
 float Median(std::vector<float>* v) {
@@ -130,17 +136,15 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
                           const Intrinsics& k) {
   const size_t root = static_cast<size_t>(Joint::kTorso);
   const Point3 r_root = retrieved.joints[root].position, l_root = live.joints[root].position;
-  const float w_root = LiveWeight(fusion, root, live.joints[root].confidence);
-  const Point3 out_root = Add(r_root, Scale(Sub(l_root, r_root), w_root));
+  const AxisWeights w_root = LiveWeight(fusion, root, live.joints[root].confidence);
+  const Point3 out_root = Add(r_root, ScaleAxes(Sub(l_root, r_root), w_root));
   Skeleton out = retrieved;
   for (size_t j = 0; j < kJointCount; ++j) {
     const Point3 rel_r = Sub(retrieved.joints[j].position, r_root);
     Point3 rel = rel_r;
     if (j != root) {
       const Point3 gap = Sub(Sub(Sub(live.joints[j].position, l_root), fusion.live_bias[j]), rel_r);
-      float w = LiveWeight(fusion, j, live.joints[j].confidence);
-      if (Norm(gap) > fusion.max_gap_mm) w = 0;
-      rel = Add(rel_r, Scale(gap, w));
+      if (Norm(gap) <= fusion.max_gap_mm) rel = Add(rel_r, ScaleAxes(gap, LiveWeight(fusion, j, live.joints[j].confidence)));
     }
     out.joints[j].position = Add(out_root, rel);
     Reproject(&out.joints[j], k);
@@ -286,15 +290,25 @@ PoseRecipe LearnedPoseRecipe() {
   // The candidates weighted by their agreement with the live silhouette and depth
   // (silhouette.h, tau 25 mm; eval cache version 5): LOSO 105.9 mm, p 86.2% against
   // 107.2 / 85.5 before the fusion; fusion re-learned. Pass the live person's view.
-  r.top_motions = 5;
+  // lib/skeleton's hands in front of the body (eval cache version 6), the knee / foot /
+  // head feature terms at body_weight 0.25 (features.h; LOSO 95.6 mm against 96.8 at
+  // 0.5), the top-8 motions, the fusion weights learned per camera axis (taken on train
+  // figures cross-fitted by subject: 102.5 mm, p 86.9% against 104.3 / 86.5), tau 25.
+  r.top_motions = 8;
   r.nearest_frames = 8;
   r.nearness_power = 4.0f;
   r.fuse = true;
-  r.fusion.max_gap_mm = 300;
-  r.fusion.measured = {0.6f, 0.1f, 0.5f, 0.2f, 0.2f, 0.4f, 0.1f, 0.2f, 0.3f, 0.3f, 0.0f, 0.3f, 0.5f, 0.0f, 0.2f};
-  r.fusion.inferred = {0.0f, 0.0f, 0.0f, 0.0f, 0.4f, 0.7f, 0.0f, 0.2f, 0.1f, 0.0f, 0.6f, 0.0f, 0.0f, 0.5f, 0.0f};
+  r.fusion.max_gap_mm = 400;
+  r.fusion.measured = {{{0.6f, 0.6f, 0.4f}, {0.0f, 0.2f, 0.2f}, {0.2f, 0.5f, 1.0f}, {0.2f, 0.2f, 0.1f},
+                        {0.2f, 0.0f, 0.3f}, {0.8f, 0.3f, 0.9f}, {0.1f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.4f},
+                        {0.6f, 0.2f, 0.6f}, {0.6f, 0.0f, 0.1f}, {0.2f, 0.0f, 0.5f}, {0.5f, 0.0f, 0.8f},
+                        {1.0f, 0.0f, 0.3f}, {0.2f, 0.0f, 0.0f}, {0.3f, 0.0f, 0.7f}}};
+  r.fusion.inferred = {{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f},
+                        {0.3f, 0.7f, 0.2f}, {0.2f, 1.0f, 0.6f}, {0.0f, 0.0f, 0.0f}, {0.3f, 0.2f, 0.3f},
+                        {0.2f, 0.2f, 0.3f}, {0.0f, 0.0f, 0.0f}, {0.7f, 0.2f, 0.9f}, {0.0f, 0.0f, 0.9f},
+                        {0.0f, 0.0f, 0.0f}, {0.6f, 0.2f, 0.8f}, {0.0f, 0.0f, 0.8f}}};
   r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
-                         {-40, 135, 52}, {-22, 71, -11}, {2, 53, 37}, {92, 18, 138}, {61, -80, -42},
+                         {-40, 135, 51}, {-22, 71, -11}, {-16, 86, 0}, {56, 85, 67}, {61, -80, -42},
                          {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
   r.smooth_alpha = 0.7f;
   r.silhouette_tau_mm = 25.0f;

@@ -48,18 +48,27 @@ std::vector<float> NearnessWeights(const std::vector<uint64_t>& squared_distance
 // torso) and the mean root-relative joint of all of them. 0 for fewer than two.
 float PoseSpread(const std::vector<Skeleton>& skeletons);
 
-// Per joint, how far to trust the live skeleton over the retrieved one, in [0, 1]:
+// How far to trust a live joint over the retrieved one along each camera axis, each
+// in [0, 1]: the live skeleton reads x and y from the image and z from the surface
+// depth, and the retrieved pose errs differently along each.
+struct AxisWeights {
+  float x = 0, y = 0, z = 0;
+  static constexpr AxisWeights All(float w) { return {w, w, w}; }
+};
+
+// Per joint, how far to trust the live skeleton over the retrieved one, per axis:
 // `measured` for live joints of confidence >= 1, `inferred` for 0 < confidence < 1
 // (live joints of confidence 0 are never used). Root-relative: the output joint is
 //   out_torso + (r_j - r_torso) + w_j * ((l_j - l_torso - b_j) - (r_j - r_torso)),
+// w_j multiplying each axis by its own weight,
 // b_j = live_bias[j] (mm), the live skeleton's systematic offset from the true joint
 // (a hand found at the fingertips, shoulders inset in the silhouette),
 // out_torso = r_torso + w_torso (l_torso - r_torso), with w_j = 0 where the live
 // root-relative joint is more than max_gap_mm from the retrieved one (a wrong live
 // joint: a limb lost or swapped).
 struct JointFusion {
-  std::array<float, kJointCount> measured{};
-  std::array<float, kJointCount> inferred{};
+  std::array<AxisWeights, kJointCount> measured{};
+  std::array<AxisWeights, kJointCount> inferred{};
   std::array<Point3, kJointCount> live_bias{};  // mm, root-relative, camera axes
   float max_gap_mm = 250.0f;
 };

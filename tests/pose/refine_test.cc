@@ -141,9 +141,9 @@ TEST_CASE("root-relative fusion moves trusted live joints, keeps the rest", "[po
   live[Joint::kLeftFoot].position = {1000, -100, 2000};
   live[Joint::kLeftFoot].confidence = 0.5f;            // inferred
   JointFusion f;
-  f.measured.fill(0.5f);
-  f.inferred.fill(1.0f);
-  f.measured[static_cast<size_t>(Joint::kTorso)] = 0;  // the root stays the retrieved one
+  f.measured.fill(AxisWeights::All(0.5f));
+  f.inferred.fill(AxisWeights::All(1.0f));
+  f.measured[static_cast<size_t>(Joint::kTorso)] = {};  // the root stays the retrieved one
   f.max_gap_mm = 250;
   Skeleton out = FuseRootRelative(r, live, f, k);
   CHECK(out[Joint::kTorso].position.x == Approx(0));
@@ -152,11 +152,19 @@ TEST_CASE("root-relative fusion moves trusted live joints, keeps the rest", "[po
   CHECK(out[Joint::kHead].position.y == Approx(0));
   CHECK(out[Joint::kLeftFoot].position.y == Approx(-100));
   // Trusting the live root moves the whole skeleton with it, relative offsets kept.
-  f.measured[static_cast<size_t>(Joint::kTorso)] = 1;
+  f.measured[static_cast<size_t>(Joint::kTorso)] = AxisWeights::All(1.0f);
   out = FuseRootRelative(r, live, f, k);
   CHECK(out[Joint::kTorso].position.x == Approx(1000));
   CHECK(out[Joint::kLeftHand].position.x == Approx(1050));
   CHECK(out[Joint::kHead].position.x == Approx(1000));
+  // Each axis by its own weight: x trusted fully, y not at all, z half.
+  live[Joint::kLeftHand].position = {1100, 60, 2080};
+  f.measured[static_cast<size_t>(Joint::kTorso)] = {};
+  f.measured[static_cast<size_t>(Joint::kLeftHand)] = {1.0f, 0.0f, 0.5f};
+  out = FuseRootRelative(r, live, f, k);
+  CHECK(out[Joint::kLeftHand].position.x == Approx(100));
+  CHECK(out[Joint::kLeftHand].position.y == Approx(0));
+  CHECK(out[Joint::kLeftHand].position.z == Approx(2040));
 }
 
 TEST_CASE("the smoother blends each frame with the previous output", "[pose][refine]") {
@@ -216,8 +224,8 @@ TEST_CASE("a refined pose is the mean of the top motions and nearest frames, the
   Skeleton live = At(0, 0, 2000);
   live[Joint::kLeftHand].position = {100, 0, 2000};
   r.fuse = true;
-  r.fusion.measured.fill(1.0f);
-  r.fusion.measured[static_cast<size_t>(Joint::kTorso)] = 0;
+  r.fusion.measured.fill(AxisWeights::All(1.0f));
+  r.fusion.measured[static_cast<size_t>(Joint::kTorso)] = {};
   r.fusion.max_gap_mm = 1000;
   const Skeleton out = RefinePose(top, near, &live, r, k);
   CHECK(out[Joint::kLeftHand].position.x == Approx(500));  // the root at 400, plus the live 100
