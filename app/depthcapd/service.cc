@@ -179,7 +179,9 @@ std::string NeedRestart(const DaemonConfig& a, const DaemonConfig& b) {
            a.reconnect_max_s != b.reconnect_max_s,
        "camera");
   note(a.runtime_dir != b.runtime_dir, "database.runtime_dir");
-  note(a.window != b.window || a.shortlist != b.shortlist || a.max_cost != b.max_cost, "matching");
+  note(a.window != b.window || a.shortlist != b.shortlist || a.max_cost != b.max_cost ||
+           a.right_handed != b.right_handed,
+       "matching");
   return out;
 }
 

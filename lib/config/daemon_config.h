@@ -61,6 +61,7 @@ struct DaemonConfig {
   int shortlist = 16;                // candidate motions per frame, 0..4096 (0 = every motion)
   double max_cost = 0;               // no-match threshold per window frame, >= 0 (0 = none)
   std::string features = "body";     // paper | both_signs | shape | skeleton | body
+  bool right_handed = true;          // a single hand held in front of the body is the right one
   // [output]
   double heartbeat_hz = 1.0;         // status message rate, 0..10 (0 = off)
   std::vector<TargetConfig> targets = {DefaultTarget()};

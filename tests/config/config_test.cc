@@ -55,6 +55,7 @@ TEST_CASE("An empty file gives the documented defaults", "[config]") {
   CHECK(c.shortlist == 16);
   CHECK(c.max_cost == 0.0);
   CHECK(c.features == "body");
+  CHECK(c.right_handed);
   CHECK(c.heartbeat_hz == 1.0);
   CHECK(c.log_level == "info");
   REQUIRE(c.targets.size() == 1);
@@ -89,6 +90,7 @@ window = 12
 shortlist = 0
 max_cost = 1500.5
 features = "skeleton"
+right_handed = false
 
 [output]
 heartbeat_hz = 2.5
@@ -127,6 +129,7 @@ units = "normalised"
   CHECK(c.shortlist == 0);
   CHECK(c.max_cost == 1500.5);
   CHECK(c.features == "skeleton");
+  CHECK_FALSE(c.right_handed);
   CHECK(c.heartbeat_hz == 2.5);
   CHECK(c.log_level == "debug");
   REQUIRE(c.targets.size() == 2);
@@ -336,6 +339,7 @@ TEST_CASE("The example config parses without diagnostics and holds the defaults"
   CHECK(c.database_path == defaults.database_path);
   CHECK(c.window == defaults.window);
   CHECK(c.features == defaults.features);
+  CHECK(c.right_handed == defaults.right_handed);
   CHECK(c.heartbeat_hz == defaults.heartbeat_hz);
   REQUIRE(c.targets.size() == 1);
   CHECK(c.targets[0].name == defaults.targets[0].name);

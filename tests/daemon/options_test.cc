@@ -45,6 +45,9 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
   CHECK(p.matcher.window == 12);
   CHECK(p.matcher.shortlist.max_motions == 4);
   CHECK(p.matcher.max_cost_per_frame == 16384ull * 16384ull);
+  CHECK(p.skeleton.right_handed);
+  s.config.right_handed = false;
+  CHECK_FALSE(PipelineOptionsFrom(s).skeleton.right_handed);
   CHECK(ModelOptionsFrom(s)->features.set == FeatureSet::kSkeleton);
   CHECK(ModelOptionsFrom(s)->features.projection_weight == 0);
   s.config.features = "body";
