@@ -1,7 +1,8 @@
 // Time of the pose's silhouette weights (lib/pose/silhouette.h) on a drawn figure
 // (arms out, legs apart) at the two Kinect resolutions, with cells of 1/160 of the
 // width as the daemon makes them: the person's view, one candidate's fit, and
-// RefinePose over the learned pool of 13 candidates with and without the weights.
+// RefinePose over the learned pool (LearnedPoseRecipe's top motions and nearest
+// frames) with and without the weights.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -34,10 +35,10 @@ Scene MakeScene(int scale) {
   return s;
 }
 
-// 13 candidates: the figure with its hands moved by up to 150 mm.
-std::vector<Skeleton> Pool(const Skeleton& pose) {
+// Candidates first .. first + count - 1: the figure with its hands moved by up to 150 mm.
+std::vector<Skeleton> Candidates(const Skeleton& pose, size_t first, size_t count) {
   std::vector<Skeleton> pool;
-  for (int i = 0; i < 13; ++i) {
+  for (size_t i = first; i < first + count; ++i) {
     Skeleton c = pose;
     c[Joint::kLeftHand].position.y += static_cast<float>(25 * (i % 7));
     c[Joint::kRightHand].position.x -= static_cast<float>(20 * (i % 5));
@@ -70,9 +71,9 @@ BENCHMARK(BM_FitSilhouette)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 // range(1): 0 without the silhouette, 1 with it.
 void BM_RefinePose(benchmark::State& state) {
   const Scene s = MakeScene(static_cast<int>(state.range(0)));
-  const std::vector<Skeleton> top = Pool(s.pose);
-  const std::vector<Skeleton> near(top.begin() + 5, top.end());
   PoseRecipe recipe = LearnedPoseRecipe();
+  const std::vector<Skeleton> top = Candidates(s.pose, 0, recipe.top_motions);
+  const std::vector<Skeleton> near = Candidates(s.pose, recipe.top_motions, recipe.nearest_frames);
   recipe.silhouette_tau_mm = state.range(1) ? 25.0f : 0.0f;
   for (auto _ : state) {
     const PersonView view = state.range(1) ? ViewPerson(s.frame, s.mask, s.step) : PersonView{};

@@ -3,8 +3,8 @@
 //
 // Times each per-frame stage (segment, contour, descriptor, side/top projection
 // descriptors, morphological skeleton, the person's view for the silhouette weights,
-// and the silhouette fits of 13 candidates: the learned pool's size, the live
-// skeleton standing in for each)
+// and the silhouette fits of the learned pool's candidates, LearnedPoseRecipe's top
+// motions and nearest frames, the live skeleton standing in for each)
 // on real frames at 320x240 (MSR Action3D) and 640x480 (raw Kinect frames) and prints
 // the median and 90th percentile per stage per frame. Meant to be run on the appliance
 // itself: the figures say how much of a frame period the pipeline takes there.
@@ -24,6 +24,7 @@
 #include "lib/descriptor/projection.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/io/recording.h"
+#include "lib/pose/refine.h"
 #include "lib/pose/silhouette.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
@@ -36,6 +37,12 @@ using Clock = std::chrono::steady_clock;
 struct StageTimes {
   std::vector<double> segment, contour, descriptor, projection, skeleton, view, fits, total;  // microseconds
 };
+
+// The candidates RefinePose weighs with the learned recipe.
+size_t LearnedPool() {
+  const PoseRecipe r = LearnedPoseRecipe();
+  return r.top_motions + r.nearest_frames;
+}
 
 double Micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
@@ -64,8 +71,7 @@ bool TimeFrame(const DepthFrame& frame, StageTimes* t) {
   const auto t5 = Clock::now();
   const PersonView view = ViewPerson(frame, seg->mask, ViewStepFor(frame.width));
   const auto t6 = Clock::now();
-  constexpr int kPool = 13;  // LearnedPoseRecipe(): top 5 motions + 8 nearest frames
-  for (int i = 0; live.ok() && i < kPool; ++i) (void)FitSilhouette(*live, view, frame.intrinsics);
+  for (size_t i = 0; live.ok() && i < LearnedPool(); ++i) (void)FitSilhouette(*live, view, frame.intrinsics);
   const auto t7 = Clock::now();
   t->segment.push_back(Micros(t0, t1));
   t->contour.push_back(Micros(t1, t2));
@@ -81,10 +87,11 @@ bool TimeFrame(const DepthFrame& frame, StageTimes* t) {
 void Report(const std::string& label, const StageTimes& t) {
   std::printf("%s: %zu frame runs\n", label.c_str(), t.total.size());
   std::printf("  %-12s %10s %10s\n", "stage", "median us", "p90 us");
+  const std::string fits = "fits x" + std::to_string(LearnedPool());
   const std::pair<const char*, const std::vector<double>*> rows[] = {
       {"segment", &t.segment}, {"contour", &t.contour}, {"descriptor", &t.descriptor},
       {"projection", &t.projection}, {"skeleton", &t.skeleton},
-      {"view", &t.view},         {"fits x13", &t.fits},       {"total", &t.total}};
+      {"view", &t.view},         {fits.c_str(), &t.fits},     {"total", &t.total}};
   for (const auto& [name, v] : rows) {
     std::printf("  %-12s %10.1f %10.1f\n", name, Percentile(*v, 0.5), Percentile(*v, 0.9));
   }

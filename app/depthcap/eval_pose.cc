@@ -355,6 +355,17 @@ struct FusionUse {
   float gap;
 };
 
+// Joint j of a frame as the fusion sees it: the retrieved skeleton r, the live one l
+// (its bias removed) and the truth t, root-relative (the root itself absolute).
+FusionUse UseOf(const Skeleton& r, const Skeleton& l, const Skeleton& t, size_t j, const Point3& bias) {
+  auto placed = [j](const Skeleton& s) {
+    return j == kRoot ? s.joints[j].position : Sub(s.joints[j].position, s.joints[kRoot].position);
+  };
+  const Point3 base = placed(r), want = placed(t);
+  const Point3 d = Sub(j == kRoot ? placed(l) : Sub(placed(l), bias), base);
+  return {base, d, want, j == kRoot ? 0.0f : std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z)};
+}
+
 double FusedError(const FusionUse& u, const AxisWeights& w) {
   return Dist({u.base.x + w.x * u.d.x, u.base.y + w.y * u.d.y, u.base.z + w.z * u.d.z}, u.want);
 }
@@ -438,14 +449,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {
         const float conf = l.joints[j].confidence;
-        if (conf <= 0) continue;
-        const Point3 base = j == kRoot ? r.joints[j].position : Sub(r.joints[j].position, r.joints[kRoot].position);
-        const Point3 live = j == kRoot ? l.joints[j].position
-                                       : Sub(Sub(l.joints[j].position, l.joints[kRoot].position), bias[j]);
-        const Point3 want = j == kRoot ? t.joints[j].position : Sub(t.joints[j].position, t.joints[kRoot].position);
-        const Point3 d = Sub(live, base);
-        const float gap = j == kRoot ? 0.0f : std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-        uses[j][conf >= 1.0f ? 0 : 1].push_back({base, d, want, gap});
+        if (conf > 0) uses[j][conf >= 1.0f ? 0 : 1].push_back(UseOf(r, l, t, j, bias[j]));
       }
     }
   }
@@ -503,22 +507,15 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
       double frame_sum = 0;
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot) continue;
-        const Point3 base = Sub(r.joints[j].position, r.joints[kRoot].position);
-        const Point3 want = Sub(t.joints[j].position, t.joints[kRoot].position);
-        const JointState* l = fr.frame->has_morph ? &fr.frame->morph.joints[j] : nullptr;
-        if (l == nullptr || l->confidence <= 0) {
-          frame_sum += Dist(base, want);
+        const float conf = fr.frame->has_morph ? fr.frame->morph.joints[j].confidence : 0.0f;
+        // Without a live joint, the live skeleton is the retrieved one: no difference.
+        const FusionUse fused = conf > 0 ? UseOf(r, fr.frame->morph, t, j, f.live_bias[j]) : UseOf(r, r, t, j, {});
+        if (conf <= 0 || fused.gap > f.max_gap_mm) {
+          frame_sum += Dist(fused.base, fused.want);
           continue;
         }
-        const Point3 live = Sub(Sub(l->position, fr.frame->morph.joints[kRoot].position), f.live_bias[j]);
-        const Point3 d = Sub(live, base);
-        if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) > f.max_gap_mm) {
-          frame_sum += Dist(base, want);
-          continue;
-        }
-        const int cls = l->confidence >= 1.0f ? 0 : 1;
+        const int cls = conf >= 1.0f ? 0 : 1;
         Use u{sum.size(), {}};
-        const FusionUse fused{base, d, want, 0};
         for (int w = 0; w < kSteps; ++w) {
           u.e[static_cast<size_t>(w)] = static_cast<float>(FusedError(fused, AxisWeights::All(StepWeight(w))));
         }

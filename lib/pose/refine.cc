@@ -62,9 +62,7 @@ std::vector<SilhouetteFit> PoolFits(const SilhouetteEvidence& e, const std::vect
 
 Skeleton AverageSkeletons(const std::vector<Skeleton>& skeletons, const std::vector<float>& weights,
                           const Intrinsics& k) {
-  double total = 0;
-  for (float w : weights) total += std::max(0.0f, w);
-  if (skeletons.empty() || total <= 0) return Skeleton{};
+  if (skeletons.empty()) return Skeleton{};  // all weights zero: every joint stays default too
   std::vector<JointWeights> per_joint(weights.size());
   for (size_t s = 0; s < weights.size(); ++s) per_joint[s].fill(weights[s]);
   return AverageSkeletonsPerJoint(skeletons, per_joint, k);
