@@ -120,14 +120,16 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
     total.frames_read += stats.frames_read;
     total.no_person += stats.no_person;
     total.no_outline += stats.no_outline;
+    total.no_truth += stats.no_truth;
   }
   progress.Update(items.size());
   progress.Finish();
   if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("enroll", s);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%s: enrolled %zu motions, %zu frames (of %zu read; skipped %zu without a person, %zu without an "
-              "outline) in %.1f s\n",
-              db_path.c_str(), items.size(), frames, total.frames_read, total.no_person, total.no_outline, seconds);
+              "outline, %zu whose ground truth lacks joints) in %.1f s\n",
+              db_path.c_str(), items.size(), frames, total.frames_read, total.no_person, total.no_outline,
+              total.no_truth, seconds);
   return 0;
 }
 

@@ -230,6 +230,7 @@ Floor RetrievalFloor(const MatchSetup& setup, const std::vector<const EvalSequen
   for (const EvalSequence* q : queries) {
     for (size_t i = 0; i < q->frames.size(); i += step) {
       const EvalFrame& f = q->frames[i];
+      if (!HasEveryJoint(f.truth)) continue;  // the tracker lost the person: no truth
       std::vector<Point3> truth;
       relative(f.truth, &truth);
       const float live_h = AnchorOf(f.stats, setup.spec.fy).height_mm;
@@ -824,10 +825,14 @@ int RunEval(const std::vector<std::string>& args) {
   }
   const std::vector<EvalSequence> loaded = LoadOrCache(chosen_seqs, cache);
   std::vector<const EvalSequence*> train, test;
-  size_t frames_read = 0, frames_kept = 0, test_read = 0, test_kept = 0;
+  size_t frames_read = 0, frames_kept = 0, test_read = 0, test_kept = 0, lost = 0, test_lost = 0;
   for (const EvalSequence& s : loaded) {
     frames_read += s.frames_read;
     frames_kept += s.frames.size();
+    const size_t no_truth = static_cast<size_t>(
+        std::count_if(s.frames.begin(), s.frames.end(), [](const EvalFrame& f) { return !HasEveryJoint(f.truth); }));
+    lost += no_truth;
+    if (!train_s.count(s.seq.subject)) test_lost += no_truth;
     if (train_s.count(s.seq.subject)) train.push_back(&s);
     else {
       test.push_back(&s);
@@ -909,10 +914,12 @@ int RunEval(const std::vector<std::string>& args) {
   const std::vector<ShortlistRow> sl_rows = quick ? std::vector<ShortlistRow>{} : ShortlistAblation(train, test, cfg);
   // The report.
   std::string md = "# depthcap eval: MSR Action3D, cross-subject\n\n";
-  char buf[1024];
+  char buf[2048];
   std::snprintf(buf, sizeof buf,
                 "Train subjects %s (%zu sequences, the database), test subjects %s (%zu sequences). "
-                "Frames with a segmented person: %zu of %zu (test: %zu of %zu); only those are scored.\n"
+                "Frames with a segmented person: %zu of %zu (test: %zu of %zu); only those are scored, except %zu "
+                "(test: %zu) whose ground truth is every joint at 0 (the tracker lost the person, mostly while "
+                "bending): those are matched like the others but neither scored nor put in a database.\n"
                 "Matching: streaming matcher (window %zu live frames, FLANN shortlist of %zu motions from %zu neighbours "
                 "per frame, ranked by %s). Whole-sequence action recognition: %s. Database frames' skeleton terms from the %s skeleton. Root = torso (MSR spine). "
                 "Non-descriptor feature weight %.2f (knees/feet/head x %.2f).\n"
@@ -920,7 +927,7 @@ int RunEval(const std::vector<std::string>& args) {
                 "only, by leaving one train subject out (database: the other three); the test subjects are never used "
                 "for a choice.\n\n",
                 train_text.c_str(), train.size(), test_text.c_str(), test.size(), frames_kept, frames_read, test_kept,
-                test_read, cfg.mp.window, cfg.mp.shortlist.max_motions, cfg.mp.shortlist.neighbours, ranking.c_str(),
+                test_read, lost, test_lost, cfg.mp.window, cfg.mp.shortlist.max_motions, cfg.mp.shortlist.neighbours, ranking.c_str(),
                 cfg.action_sp.max_motions == 0 ? "bound-ordered exact DTW search over every motion (NearestByBound)"
                                                : "FLANN shortlist + pruned DTW",
                 cfg.db_live_skeleton ? "live morphological skeleton of enrollment (schema 3: MotionFrame::live)" : "stored output (ground truth)",

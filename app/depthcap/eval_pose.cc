@@ -54,6 +54,10 @@ void AddSilhouetteFits(std::vector<StreamedSequence>* streams, const SilhouetteP
 }
 
 void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
+  if (!HasEveryJoint(truth)) {
+    ++unscored;
+    return;
+  }
   const Point3 ro = out[Joint::kTorso].position, rt = truth[Joint::kTorso].position;
   double abs_frame = 0, root_frame = 0;
   int n_root = 0;
@@ -78,7 +82,7 @@ void PoseTally::Add(const Skeleton& out, const Skeleton& truth) {
 
 void PoseTally::Merge(const PoseTally& o) {
   abs_sum += o.abs_sum, root_sum += o.root_sum;
-  frames += o.frames, right += o.right, joints += o.joints, pck += o.pck;
+  frames += o.frames, right += o.right, joints += o.joints, pck += o.pck, unscored += o.unscored;
   for (size_t j = 0; j < kJointCount; ++j) joint_sum[j] += o.joint_sum[j], joint_count[j] += o.joint_count[j];
   frame_errors.insert(frame_errors.end(), o.frame_errors.begin(), o.frame_errors.end());
 }
@@ -90,20 +94,31 @@ std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec) 
 
 namespace {
 
+// The frames of `s` a database holds: those whose truth has every joint, as
+// enrollment keeps them (lib/enroll/enroll.h: a lost tracker gives no pose).
+std::vector<const EvalFrame*> EnrolledFrames(const EvalSequence& s) {
+  std::vector<const EvalFrame*> out;
+  for (const EvalFrame& f : s.frames) {
+    if (HasEveryJoint(f.truth)) out.push_back(&f);
+  }
+  return out;
+}
+
 // The feature database of `train` for `spec`.
 FeatureDatabase DatabaseOf(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton) {
   FeatureDatabase db;
   db.dim = FeatureDim(spec, 16);
   for (const EvalSequence* s : train) {
-    if (s->frames.empty()) continue;
+    const std::vector<const EvalFrame*> frames = EnrolledFrames(*s);
+    if (frames.empty()) continue;
     std::vector<uint16_t> values;
-    for (const EvalFrame& f : s->frames) {
-      const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
-      const Skeleton* sk = db_live_skeleton ? (f.has_morph ? &f.morph : nullptr) : &f.truth;
-      const std::vector<uint16_t> v = FrameFeatures({fd, f.stats, sk, &f.fd_proj}, spec);
+    for (const EvalFrame* f : frames) {
+      const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f->fd_paper : &f->fd_both;
+      const Skeleton* sk = db_live_skeleton ? (f->has_morph ? &f->morph : nullptr) : &f->truth;
+      const std::vector<uint16_t> v = FrameFeatures({fd, f->stats, sk, &f->fd_proj}, spec);
       values.insert(values.end(), v.begin(), v.end());
     }
-    db.AddMotion(values, s->frames.size());
+    db.AddMotion(values, frames.size());
   }
   return db;
 }
@@ -116,12 +131,13 @@ void BuildSetup(const std::vector<const EvalSequence*>& train, const FeatureSpec
   out->db_live_skeleton = db_live_skeleton;
   out->db = DatabaseOf(train, spec, db_live_skeleton);
   for (const EvalSequence* s : train) {
-    if (s->frames.empty()) continue;
-    for (const EvalFrame& f : s->frames) out->db_frames.push_back(&f);
+    const std::vector<const EvalFrame*> frames = EnrolledFrames(*s);
+    if (frames.empty()) continue;
+    out->db_frames.insert(out->db_frames.end(), frames.begin(), frames.end());
     std::vector<float> heights;
-    for (const EvalFrame& f : s->frames) heights.push_back(AnchorOf(f.stats, spec.fy).height_mm);
+    for (const EvalFrame* f : frames) heights.push_back(AnchorOf(f->stats, spec.fy).height_mm);
     std::nth_element(heights.begin(), heights.begin() + static_cast<long>(heights.size() / 2), heights.end());
-    out->db_height.insert(out->db_height.end(), s->frames.size(), heights[heights.size() / 2]);
+    out->db_height.insert(out->db_height.end(), frames.size(), heights[heights.size() / 2]);
     out->db_action.push_back(s->seq.action);
   }
   out->index.Build(out->db.values.data(), out->db.frame_count(), out->db.dim);
@@ -277,8 +293,9 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const
   std::array<double, kJointCount> rr{}, rt{}, n{};
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK, &f.near_dist, EvidenceOf(f));
       const Skeleton& t = f.frame->truth;
+      if (!HasEveryJoint(t)) continue;
+      const Skeleton out = RefinePose(f.top, f.near, nullptr, recipe, kK, &f.near_dist, EvidenceOf(f));
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot) continue;
         const Point3 a = Sub(out.joints[j].position, out.joints[kRoot].position);
@@ -409,7 +426,7 @@ std::array<Point3, kJointCount> LiveBias(const std::vector<StreamedSequence>& st
   std::array<double, kJointCount> count{};
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      if (!f.frame->has_morph) continue;
+      if (!f.frame->has_morph || !HasEveryJoint(f.frame->truth)) continue;
       const Skeleton& l = f.frame->morph;
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {
@@ -442,7 +459,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
   std::array<std::array<std::vector<FusionUse>, 2>, kJointCount> uses;
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      if (!f.frame->has_morph) continue;
+      if (!f.frame->has_morph || !HasEveryJoint(f.frame->truth)) continue;
       const Skeleton r = RefinePose(f.top, f.near, nullptr, unfused, kK, &f.near_dist, EvidenceOf(f));
       const Skeleton l = variant.differential ? DifferentialLive(r, f.frame->morph, CandidatesLive(f, variant), kK)
                                               : f.frame->morph;
@@ -502,8 +519,9 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
   };
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& fr : s.frames) {
-      const Skeleton r = RefinePose(fr.top, fr.near, nullptr, unfused, kK, &fr.near_dist, EvidenceOf(fr));
       const Skeleton& t = fr.frame->truth;
+      if (!HasEveryJoint(t)) continue;
+      const Skeleton r = RefinePose(fr.top, fr.near, nullptr, unfused, kK, &fr.near_dist, EvidenceOf(fr));
       double frame_sum = 0;
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot) continue;

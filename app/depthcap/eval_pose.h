@@ -21,10 +21,13 @@ namespace depthcap::app {
 struct PoseTally {
   double abs_sum = 0, root_sum = 0;
   long frames = 0, right = 0, joints = 0, pck = 0;
+  long unscored = 0;  // frames whose truth lacks joints (HasEveryJoint): not scored
   std::array<double, kJointCount> joint_sum{};
   std::array<long, kJointCount> joint_count{};
   std::vector<float> frame_errors;  // root-relative, mm
 
+  // Scores `out` against `truth`; a truth without every joint (the tracker lost the
+  // person) is no pose to score against: counted in unscored only.
   void Add(const Skeleton& out, const Skeleton& truth);
   void Merge(const PoseTally& other);  // as if other's frames were added here
   double mpjpe_abs() const { return frames ? abs_sum / static_cast<double>(frames) : 0; }

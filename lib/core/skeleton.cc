@@ -20,4 +20,11 @@ bool JointFromName(std::string_view name, Joint* out) {
   return false;
 }
 
+bool HasEveryJoint(const Skeleton& s) {
+  for (const JointState& j : s.joints) {
+    if (!(j.confidence > 0)) return false;
+  }
+  return true;
+}
+
 }  // namespace depthcap

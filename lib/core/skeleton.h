@@ -50,4 +50,10 @@ struct Skeleton {
   const JointState& operator[](Joint j) const { return joints[static_cast<size_t>(j)]; }
 };
 
+// True when every joint has a confidence > 0. A ground-truth record without it is
+// not a pose: a tracker that lost the person writes every joint at 0 (MSR Action3D
+// does, for 0-5% of a subject's frames, mostly while bending), and such a frame can
+// neither be enrolled as a pose nor score one.
+bool HasEveryJoint(const Skeleton& s);
+
 }  // namespace depthcap

@@ -66,6 +66,10 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
       continue;
     }
     if (!skeleton.ok()) return skeleton.status().WithContext(label.name);
+    if (options.skeleton == SkeletonSource::kGroundTruth && !HasEveryJoint(*skeleton)) {
+      ++st.no_truth;  // the tracker lost the person: no pose to enroll
+      continue;
+    }
     Result<Descriptor> d = DescribeMask(seg->mask, options.params);
     if (!d.ok()) {
       ++st.no_outline;

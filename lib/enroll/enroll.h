@@ -9,8 +9,9 @@
 // side/top projection descriptors (DescribeProjections with ProjectionParams{} and
 // kProjectionDescriptor, lib/descriptor/projection.h) are stored beside them when
 // they can be computed (MotionFrame::live, ::projection). Frames with no person, no usable
-// outline or (kMorphological) no skeleton are skipped (EnrollStats counts them);
-// their frame numbers leave gaps.
+// outline, (kMorphological) no skeleton or (kGroundTruth) a ground truth that lacks
+// joints (HasEveryJoint, skeleton.h: the tracker lost the person) are skipped
+// (EnrollStats counts them); their frame numbers leave gaps.
 //
 // Thread-safety: one source per thread; EnrollMotion is reentrant.
 #pragma once
@@ -50,6 +51,7 @@ struct EnrollStats {
   size_t frames_read = 0;
   size_t no_person = 0;   // SegmentPerson found nobody
   size_t no_outline = 0;  // DescribeMask failed
+  size_t no_truth = 0;    // kGroundTruth: the source's skeleton lacks joints (HasEveryJoint)
 };
 
 // What the database records about a motion besides its frames.

@@ -6,9 +6,11 @@
 #include <cmath>
 
 #include "lib/enroll/enroll.h"
+#include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/descriptor/projection.h"
 #include "lib/segment/segment.h"
+#include "tests/support/shared_data.h"
 
 using namespace depthcap;
 
@@ -32,6 +34,25 @@ std::vector<Skeleton> Truths(const SyntheticRecording& r) {
   for (size_t guard = 0; guard < 1000 && *(*source)->Next(&frame, &truth); ++guard) out.push_back(*truth);
   return out;
 }
+
+// A source whose ground truth is lost (every joint at 0, confidence 0, as MSR
+// Action3D's files record a tracker that lost the person) on the frames in `lost`.
+class LosingTracker : public EnrollmentSource {
+ public:
+  LosingTracker(std::unique_ptr<EnrollmentSource> inner, std::vector<uint64_t> lost)
+      : inner_(std::move(inner)), lost_(std::move(lost)) {}
+  double fps() const override { return inner_->fps(); }
+  size_t frame_count() const override { return inner_->frame_count(); }
+  Result<bool> Next(DepthFrame* frame, std::optional<Skeleton>* truth) override {
+    Result<bool> more = inner_->Next(frame, truth);
+    if (more.ok() && *more && std::count(lost_.begin(), lost_.end(), frame->frame_number) > 0) *truth = Skeleton{};
+    return more;
+  }
+
+ private:
+  std::unique_ptr<EnrollmentSource> inner_;
+  std::vector<uint64_t> lost_;
+};
 
 float Distance(const Point3& a, const Point3& b) {
   return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
@@ -61,7 +82,8 @@ TEST_CASE("Enrolling a synthetic motion with its ground truth", "[enroll]") {
   Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{}, &stats);
   REQUIRE(m.ok());
   CHECK(stats.frames_read == 12);
-  CHECK(m->frames.size() + stats.no_person + stats.no_outline == 12);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline + stats.no_truth == 12);
+  CHECK(stats.no_truth == 0);
   REQUIRE(m->frames.size() >= 8);
   const std::vector<Skeleton> truths = Truths(r);
   for (const MotionFrame& f : m->frames) {
@@ -142,4 +164,59 @@ TEST_CASE("Enrollment stores each frame's side and top projection descriptors", 
   std::vector<MotionFrame> without = m->frames;
   for (MotionFrame& f : without) f.projection.clear();
   CHECK(ContentHash(without) != m->content_hash);
+}
+
+TEST_CASE("Frames whose ground truth the tracker lost are not enrolled", "[enroll]") {
+  const SyntheticRecording r = Punch(10);
+  auto inner = OpenSyntheticSource(r);
+  REQUIRE(inner.ok());
+  LosingTracker source(std::move(*inner), {3, 4, 7});
+  EnrollStats stats;
+  Result<Motion> m = EnrollMotion(source, SyntheticLabel(r), EnrollOptions{}, &stats);
+  REQUIRE(m.ok());
+  CHECK(stats.no_truth == 3);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline + stats.no_truth == 10);
+  for (const MotionFrame& f : m->frames) {
+    CHECK(f.frame_index != 3);
+    CHECK(f.frame_index != 4);
+    CHECK(f.frame_index != 7);
+    CHECK(HasEveryJoint(f.skeleton));
+  }
+  // A truth with one joint missing is not a pose either; a whole one is.
+  Skeleton one_missing;
+  for (JointState& j : one_missing.joints) j.confidence = 1.0f;
+  CHECK(HasEveryJoint(one_missing));
+  one_missing[Joint::kLeftFoot].confidence = 0;
+  CHECK_FALSE(HasEveryJoint(one_missing));
+  // The morphological skeleton does not need the truth: every frame with a person enrolls.
+  auto again = OpenSyntheticSource(r);
+  REQUIRE(again.ok());
+  LosingTracker morph_source(std::move(*again), {3, 4, 7});
+  EnrollOptions morph;
+  morph.skeleton = SkeletonSource::kMorphological;
+  EnrollStats morph_stats;
+  REQUIRE(EnrollMotion(morph_source, SyntheticLabel(r), morph, &morph_stats).ok());
+  CHECK(morph_stats.no_truth == 0);
+}
+
+TEST_CASE("A real MSR sequence whose tracker lost the bending person enrolls only its posed frames", "[enroll][data]") {
+  const std::string dir = depthcap::testing::SharedDataOrSkip("msr-action3d");
+  const std::string name = "a13_s06_e01";  // bend: the truth is every joint at 0 mid-bend
+  auto source = OpenMsrSource(dir + "/depth/" + name + "_sdepth.mat", dir + "/skeleton/" + name + "_skeleton3D.txt");
+  REQUIRE(source.ok());
+  Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(dir + "/skeleton/" + name + "_skeleton3D.txt");
+  REQUIRE(truth.ok());
+  size_t lost = 0;
+  for (const MsrSkeleton& s : *truth) lost += HasEveryJoint(MsrToSkeleton(s, Intrinsics::KinectV1(320, 240))) ? 0 : 1;
+  REQUIRE(lost > 0);
+  EnrollStats stats;
+  Result<Motion> m = EnrollMotion(**source, MsrLabel({13, 6, 1, "", ""}), EnrollOptions{}, &stats);
+  REQUIRE(m.ok());
+  CHECK(stats.no_truth > 0);
+  CHECK(stats.no_truth <= lost);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline + stats.no_truth == stats.frames_read);
+  for (const MotionFrame& f : m->frames) {
+    REQUIRE(f.frame_index < truth->size());
+    CHECK(HasEveryJoint(MsrToSkeleton((*truth)[f.frame_index], Intrinsics::KinectV1(320, 240))));
+  }
 }
