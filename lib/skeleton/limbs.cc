@@ -174,8 +174,7 @@ int MinLimbArea(int body_pixels, const SkeletonOptions& options) {
   return std::max(4, static_cast<int>(options.min_limb_share * body_pixels));
 }
 
-Limbs FindLimbs(const cv::Mat& body, const Torso& torso, const SkeletonOptions& options) {
-  const int min_area = MinLimbArea(cv::countNonZero(body), options);
+Limbs FindLimbs(const cv::Mat& body, const Torso& torso, int min_area, const SkeletonOptions& options) {
   const double min_reach = options.min_limb_reach_share * torso.mean_width;
   const std::vector<Piece> pieces = CutPieces(body, torso, min_area, min_reach);
   Limbs limbs;

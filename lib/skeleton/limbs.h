@@ -23,8 +23,9 @@ struct Limbs {
 // What `body` (8-bit, 255 = the person) holds beyond the torso, sorted into arms and
 // legs by where each piece joins the torso and on which side of it. A limb with no
 // piece (an arm held in front of the body) is guessed at confidence 0.2: the hand at
-// the hip beside the torso, the foot below the hip at the body's bottom.
-Limbs FindLimbs(const cv::Mat& body, const Torso& torso, const SkeletonOptions& options);
+// the hip beside the torso, the foot below the hip at the body's bottom. Pieces of
+// fewer than `min_area` pixels (MinLimbArea of the body's pixels) are not limbs.
+Limbs FindLimbs(const cv::Mat& body, const Torso& torso, int min_area, const SkeletonOptions& options);
 
 // The fewest pixels a limb piece (or a hand in front of the body) may have in a body
 // of `body_pixels`: options.min_limb_share of them, at least 4.

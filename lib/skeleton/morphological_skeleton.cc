@@ -109,8 +109,8 @@ Result<Skeleton> MorphologicalSkeleton(const DepthFrame& frame, const Mask& mask
   const float torso_z = skeleton_internal::MedianDepthOf(frame, torso->region);
   if (torso_z <= 0) return Status::NotFound("skeleton: no depth reading on the torso");
   const HeadEstimate head = FindHead(body, *torso);
-  Limbs limbs = FindLimbs(body, *torso, options);
   const int min_area = skeleton_internal::MinLimbArea(pixels, options);
+  Limbs limbs = FindLimbs(body, *torso, min_area, options);
   const skeleton_internal::ForwardArms forward = skeleton_internal::TakeForwardHands(
       skeleton_internal::FindForwardBlobs(frame, body, *torso, torso_z, min_area, options), options, &limbs);
   Skeleton skeleton = JointPixels(*torso, head, limbs);
