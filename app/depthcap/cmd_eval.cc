@@ -832,10 +832,10 @@ int RunEval(const std::vector<std::string>& args) {
     const size_t no_truth = static_cast<size_t>(
         std::count_if(s.frames.begin(), s.frames.end(), [](const EvalFrame& f) { return !HasEveryJoint(f.truth); }));
     lost += no_truth;
-    if (!train_s.count(s.seq.subject)) test_lost += no_truth;
     if (train_s.count(s.seq.subject)) train.push_back(&s);
     else {
       test.push_back(&s);
+      test_lost += no_truth;
       test_read += s.frames_read;
       test_kept += s.frames.size();
     }
