@@ -130,8 +130,10 @@ void PrintMerge(const std::string& dst, const MergeReport& r) {
   for (const std::string& c : r.conflicts) {
     std::fprintf(stderr, "%s: %s: same revision, other content: kept the destination's\n", dst.c_str(), c.c_str());
   }
-  std::printf("%s: %zu added, %zu replaced by a newer revision, %zu unchanged\n", dst.c_str(), r.added,
-              r.replaced, r.unchanged);
+  std::printf("%s: %zu added, %zu replaced by a newer revision, %zu unchanged", dst.c_str(), r.added, r.replaced,
+              r.unchanged);
+  if (r.duplicates > 0) std::printf(", %zu duplicate(s) in the input (same UUID, merged once)", r.duplicates);
+  std::printf("\n");
 }
 
 int Merge(const std::vector<std::string>& args) {

@@ -12,6 +12,7 @@ ModelLoadFn DatabaseModelLoader(const std::string& path, const ModelOptions& opt
   return [path, options]() -> ModelResult {
     LoadOptions load;
     load.verify_hashes = true;
+    load.verify_identity = true;  // the identity published is the one the content gives
     Result<MotionDatabase> db = LoadMotionDatabase(path, load);
     if (!db.ok()) return db.status();
     return MatchingModel::Build(std::move(*db), options);

@@ -26,8 +26,10 @@ namespace depthcap::daemon {
 using ModelResult = Result<std::shared_ptr<const MatchingModel>>;
 using ModelLoadFn = std::function<ModelResult()>;
 
-// LoadMotionDatabase (read-only, quick_check and content hashes verified) +
-// MatchingModel::Build with `options`.
+// LoadMotionDatabase (read-only; quick_check, every content hash and the identity
+// recomputed, as `depthcap db verify` does: a mismatch is Corruption, so a reload keeps
+// the old model) + MatchingModel::Build with `options`. The model's identity is the
+// stored one only because it equals the computed one.
 ModelLoadFn DatabaseModelLoader(const std::string& path, const ModelOptions& options);
 
 // What a reload brings: the new model, and, when the configuration was read again,

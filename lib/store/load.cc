@@ -76,15 +76,20 @@ Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_o
   }
 }
 
-Status CheckMotions(const MotionDatabase& db, const std::vector<size_t>& declared, bool verify_hashes) {
+Status CheckMotions(const MotionDatabase& db, const std::vector<size_t>& declared, const LoadOptions& options) {
   for (size_t i = 0; i < db.motions.size(); ++i) {
     const Motion& m = db.motions[i];
     if (m.frames.size() != declared[i]) {
       return Status::Corruption(db.path + ": motion " + m.name + " declares " + std::to_string(declared[i]) +
                                 " frames and has " + std::to_string(m.frames.size()));
     }
-    if (verify_hashes && ContentHash(m.frames) != m.content_hash) {
+    if (options.verify_hashes && ContentHash(m.frames) != m.content_hash) {
       return Status::Corruption(db.path + ": motion " + m.name + " (" + m.uuid + "): content hash mismatch");
+    }
+  }
+  if (options.verify_identity) {
+    if (const std::string problem = IdentityProblem(db); !problem.empty()) {
+      return Status::Corruption(db.path + ": " + problem);
     }
   }
   return Status::Ok();
@@ -121,11 +126,18 @@ Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, i
     declared.push_back(static_cast<size_t>(ids->ColumnInt(1)));
   }
   DEPTHCAP_RETURN_IF_ERROR(ReadFrames(db, index_of_id, &out));
-  DEPTHCAP_RETURN_IF_ERROR(CheckMotions(out, declared, options.verify_hashes));
+  DEPTHCAP_RETURN_IF_ERROR(CheckMotions(out, declared, options));
   return out;
 }
 
 }  // namespace
+
+std::string IdentityProblem(const MotionDatabase& db) {
+  const std::string computed = DatabaseIdentity(db.params, db.motions);
+  if (computed == db.identity) return "";
+  return "identity " + (db.identity.empty() ? std::string("(none)") : db.identity) + " in meta, content gives " +
+         computed;
+}
 
 Result<std::string> ReadMeta(SqliteConnection& db, const std::string& key) {
   Result<SqliteStatement> q = db.Prepare("SELECT value FROM meta WHERE key = ?");

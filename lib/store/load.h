@@ -6,7 +6,8 @@
 //   NotFound     the file does not exist
 //   Busy         another program holds an exclusive lock (waits ~250 ms first)
 //   Corruption   not an SQLite file, truncated, quick_check fails, a bad BLOB, a frame
-//                count or (with verify_hashes) a content hash that does not match
+//                count or (with verify_hashes) a content hash that does not match, or
+//                (with verify_identity) an identity in meta other than the motions give
 //   NotSupported a schema version newer than kSchemaVersion
 //   InvalidArgument  descriptor parameters other than `expected`
 // Thread-safety: reentrant; each call uses its own connection.
@@ -25,6 +26,7 @@ struct LoadOptions {
   const DescriptorParams* expected = nullptr;  // when set, other params are refused
   bool verify_hashes = false;                  // recompute every motion's content hash
   bool quick_check = true;                     // PRAGMA quick_check before reading
+  bool verify_identity = false;                // recompute the identity (IdentityProblem)
 };
 
 Result<MotionDatabase> LoadMotionDatabase(const std::string& path, const LoadOptions& options = {});
@@ -35,6 +37,11 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db);
 
 // The motions (without frames) of an open, current-schema database.
 Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db);
+
+// "identity <stored> in meta, content gives <computed>" when db.identity is not
+// DatabaseIdentity(db.params, db.motions); "" when they agree. The identity covers
+// each motion's stored content_hash: check those (verify_hashes) for the whole content.
+std::string IdentityProblem(const MotionDatabase& db);
 
 // One value of the meta table, "" when absent.
 Result<std::string> ReadMeta(SqliteConnection& db, const std::string& key);

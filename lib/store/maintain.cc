@@ -14,62 +14,6 @@
 #include "lib/store/write.h"
 
 namespace depthcap {
-namespace {
-
-Status IntegrityCheck(SqliteConnection& db, std::vector<std::string>* problems) {
-  Result<SqliteStatement> check = db.Prepare("PRAGMA integrity_check(20)");
-  if (!check.ok()) return check.status();
-  for (int i = 0; i < 100; ++i) {
-    Result<bool> row = check->Step();
-    if (!row.ok()) {
-      problems->push_back(row.status().message());
-      return Status::Ok();
-    }
-    if (!*row) break;
-    if (check->ColumnText(0) != "ok") problems->push_back("integrity_check: " + check->ColumnText(0));
-  }
-  return Status::Ok();
-}
-
-void CheckContent(const MotionDatabase& db, std::vector<std::string>* problems) {
-  for (const Motion& m : db.motions) {
-    if (ContentHash(m.frames) != m.content_hash) {
-      problems->push_back("motion " + m.name + " (" + m.uuid + "): content hash mismatch");
-    }
-  }
-  const std::string identity = DatabaseIdentity(db.params, db.motions);
-  if (identity != db.identity) {
-    problems->push_back("identity " + db.identity + " in meta, content gives " + identity);
-  }
-}
-
-}  // namespace
-
-Result<VerifyReport> VerifyDatabase(const std::string& path) {
-  VerifyReport report;
-  {
-    Result<std::unique_ptr<SqliteConnection>> db = SqliteConnection::Open(path, OpenMode::kReadOnly);
-    if (!db.ok()) return db.status();
-    Result<int> version = ReadSchemaVersion(**db);
-    if (!version.ok()) return version.status();
-    DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(path, *version));
-    report.schema_version = *version;
-    DEPTHCAP_RETURN_IF_ERROR(IntegrityCheck(**db, &report.problems));
-  }
-  LoadOptions options;
-  options.quick_check = false;
-  Result<MotionDatabase> loaded = LoadMotionDatabase(path, options);
-  if (!loaded.ok()) {
-    if (loaded.status().code() == StatusCode::kBusy) return loaded.status();
-    report.problems.push_back(loaded.status().message());
-    return report;
-  }
-  report.motions = loaded->motions.size();
-  report.frames = loaded->frame_count();
-  report.identity = loaded->identity;
-  CheckContent(*loaded, &report.problems);
-  return report;
-}
 
 Status SnapshotDatabase(const std::string& from, const std::string& to) {
   std::error_code ec;
@@ -94,6 +38,27 @@ Status SnapshotDatabase(const std::string& from, const std::string& to) {
   return copied;
 }
 
+namespace {
+
+// One motion per UUID, in first-seen order: the highest revision, the first of equal
+// ones. `duplicates` counts the others.
+std::vector<const Motion*> OnePerUuid(const std::vector<Motion>& motions, size_t* duplicates) {
+  std::vector<const Motion*> out;
+  std::map<std::string, size_t> slot_of_uuid;
+  for (const Motion& m : motions) {
+    const auto [it, inserted] = slot_of_uuid.emplace(m.uuid, out.size());
+    if (inserted) {
+      out.push_back(&m);
+      continue;
+    }
+    ++*duplicates;
+    if (m.revision > out[it->second]->revision) out[it->second] = &m;
+  }
+  return out;
+}
+
+}  // namespace
+
 Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams& params,
                                  const std::vector<Motion>& motions) {
   std::error_code ec;
@@ -110,15 +75,15 @@ Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams&
   std::map<std::string, const Motion*> by_uuid;
   for (const Motion& m : *existing) by_uuid[m.uuid] = &m;
   MergeReport report;
-  for (const Motion& m : motions) {
-    const auto it = by_uuid.find(m.uuid);
-    if (it != by_uuid.end() && it->second->revision >= m.revision) {
-      const bool same = it->second->revision == m.revision && it->second->content_hash == m.content_hash;
-      if (!same && it->second->revision == m.revision) report.conflicts.push_back(m.uuid + " (" + m.name + ")");
+  for (const Motion* m : OnePerUuid(motions, &report.duplicates)) {
+    const auto it = by_uuid.find(m->uuid);
+    if (it != by_uuid.end() && it->second->revision >= m->revision) {
+      const bool same = it->second->revision == m->revision && it->second->content_hash == m->content_hash;
+      if (!same && it->second->revision == m->revision) report.conflicts.push_back(m->uuid + " (" + m->name + ")");
       ++report.unchanged;
       continue;
     }
-    DEPTHCAP_RETURN_IF_ERROR((*editor)->PutMotion(m));
+    DEPTHCAP_RETURN_IF_ERROR((*editor)->PutMotion(*m));
     ++(it == by_uuid.end() ? report.added : report.replaced);
   }
   if (exists && report.added == 0 && report.replaced == 0) return report;  // nothing to write

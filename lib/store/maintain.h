@@ -1,5 +1,5 @@
-// Maintenance of motion database files: verify, snapshot, merge. Each names the file
-// and the reason on failure and never leaves a half-written file (see write.h).
+// Maintenance of motion database files: verify (verify.h), snapshot, merge. Each names
+// the file and the reason on failure and never leaves a half-written file (write.h).
 // Thread-safety: reentrant; each call opens its own connections.
 #pragma once
 
@@ -8,22 +8,9 @@
 
 #include "lib/core/status.h"
 #include "lib/store/motion.h"
+#include "lib/store/verify.h"
 
 namespace depthcap {
-
-struct VerifyReport {
-  int schema_version = 0;
-  size_t motions = 0;
-  size_t frames = 0;
-  std::string identity;               // as stored
-  std::vector<std::string> problems;  // empty: the file is sound
-};
-
-// PRAGMA integrity_check, then a full load recomputing every content hash and the
-// identity. The returned Status is an error only when the file cannot be examined at
-// all (missing, locked, not a database, newer schema); damage found is listed in
-// problems.
-Result<VerifyReport> VerifyDatabase(const std::string& path);
 
 // A consistent copy of `from` at `to` with SQLite's online backup API, correct while
 // other programs read `from`. Written to "<to>.tmp-<pid>", flushed, then renamed.
@@ -33,6 +20,8 @@ struct MergeReport {
   size_t added = 0;      // UUIDs only in the source
   size_t replaced = 0;   // the source had a newer revision
   size_t unchanged = 0;  // same revision and content, or the destination was newer
+  size_t duplicates = 0; // motions whose UUID came earlier in the same input: merged
+                         // once (the highest revision, the first of equal ones)
   std::vector<std::string> conflicts;  // same revision, other content: destination kept
 };
 
@@ -43,7 +32,8 @@ struct MergeReport {
 Result<MergeReport> MergeDatabases(const std::string& dst, const std::string& src);
 
 // Adds `motions` to `dst` with the merge rule above, creating `dst` with `params` when
-// it does not exist. Used by merge and import.
+// it does not exist. A UUID that occurs more than once in `motions` counts once in
+// added/replaced/unchanged and the others in duplicates. Used by merge and import.
 Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams& params,
                                  const std::vector<Motion>& motions);
 

@@ -11,6 +11,7 @@
 #include "lib/store/codec.h"
 #include "lib/store/load.h"
 #include "lib/store/schema.h"
+#include "lib/store/verify.h"
 
 namespace depthcap {
 namespace {
@@ -54,6 +55,7 @@ DatabaseEditor::~DatabaseEditor() {
 }
 
 Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::Begin(const std::string& path) {
+  DEPTHCAP_RETURN_IF_ERROR(CheckBeforeWrite(path));
   Result<std::unique_ptr<SqliteConnection>> source = SqliteConnection::Open(path, OpenMode::kReadOnly);
   if (!source.ok()) return source.status();
   Result<int> version = ReadSchemaVersion(**source);

@@ -1,8 +1,10 @@
 // Changing a motion database without ever leaving a half-written file.
 //
-// A DatabaseEditor works on a private copy, "<path>.tmp-<pid>": Begin() copies the
-// existing file with SQLite's backup API (a consistent copy even while the daemon
-// reads it) and migrates it to the current schema; BeginNew() creates an empty one.
+// A DatabaseEditor works on a private copy, "<path>.tmp-<pid>": Begin() first checks
+// the existing file as `depthcap db verify` does (CheckBeforeWrite, verify.h) and
+// refuses a damaged one, so no change is ever built on top of damage; then it copies
+// the file with SQLite's backup API (a consistent copy even while the daemon reads
+// it) and migrates the copy to the current schema. BeginNew() creates an empty one.
 // All changes happen in one transaction on the copy. Commit() updates the identity,
 // closes and fsyncs the copy and renames it over `path`; readers that have the old
 // file open keep reading the old one. Without Commit(), the destructor deletes the copy
@@ -24,7 +26,9 @@ namespace depthcap {
 
 class DatabaseEditor {
  public:
-  // NotFound when `path` is missing; Corruption/NotSupported as LoadMotionDatabase.
+  // NotFound when `path` is missing; Corruption when VerifyDatabase finds a problem
+  // (a damaged B-tree, a bad BLOB, a content hash or identity mismatch: the message
+  // names the file and the problems); NotSupported/Busy as LoadMotionDatabase.
   static Result<std::unique_ptr<DatabaseEditor>> Begin(const std::string& path);
   // InvalidArgument when `path` already exists or the params are invalid.
   static Result<std::unique_ptr<DatabaseEditor>> BeginNew(const std::string& path, const DescriptorParams& params);

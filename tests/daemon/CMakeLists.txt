@@ -1,8 +1,10 @@
-# depthcapd: the mailbox, capture thread, service loop, options and USB hot-plug
-# (unit tests with fake cameras), then end to end (daemon_e2e_*, below).
+# depthcapd: the mailbox, capture thread, service loop, options, USB hot-plug and the
+# database loader (unit tests with fake cameras, real SQLite files), then end to end
+# (daemon_e2e_*, below).
 depthcap_test(daemon_test
   SOURCES fake_source.cc mailbox_test.cc capture_test.cc service_test.cc options_test.cc hotplug_test.cc
-  DEPS depthcapd_core depthcap_enroll)
+          model_loader_test.cc
+  DEPS depthcapd_core depthcap_enroll depthcap_test_io dep::sqlite)
 
 # End to end: depthcapd on the virtual camera and .oni recordings of it, to oscdump and
 # python-osc on 127.0.0.1, with SIGHUP/SIGTERM and a NOTIFY_SOCKET of the test's own.
@@ -13,7 +15,7 @@ if(Python3_Interpreter_FOUND)
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     set(e2e_env "${e2e_env};DEPTHCAP_UNDER_EMULATOR=1")
   endif()
-  foreach(case help check_config config config_reload oscdump python_osc replay reload notify camera_loss)
+  foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_loss)
     add_test(NAME daemon_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py ${case})
     set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE

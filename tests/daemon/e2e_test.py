@@ -15,6 +15,7 @@ import re
 import shutil
 import signal
 import socket
+import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -424,6 +425,65 @@ def case_reload(inputs):
             d.proc.kill()
 
 
+def with_sql(source, path, statement):
+    """A copy of `source` at `path` with one SQL statement applied (no depthcap write)."""
+    shutil.copy(source, path)
+    con = sqlite3.connect(path)
+    try:
+        con.execute(statement)
+        con.commit()
+    finally:
+        con.close()
+    return path
+
+
+def case_identity(inputs):
+    """A database whose stored identity is not the one its motions give (zeroed, or a
+    motion's UUID changed): refused at start and on reload, as `db verify` refuses it;
+    the identity file keeps the computed identity of the database in use."""
+    zeroed = with_sql(inputs.db2, os.path.join(inputs.dir, "zeroed.db"),
+                      "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'")
+    moved = with_sql(inputs.db2, os.path.join(inputs.dir, "moved.db"),
+                     "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1")
+    for bad in (zeroed, moved):
+        if subprocess.run([DEPTHCAP, "db", "verify", bad], capture_output=True, timeout=120).returncode == 0:
+            fail("db verify accepted " + bad)
+    d = Daemon(inputs, ["--camera", URI, "--database", zeroed, "--target", "depthcap@127.0.0.1:%d" % free_port()])
+    rc, _ = d.wait()
+    with open(d.log_path) as f:
+        log = f.read()
+    if rc == 0 or "identity 0000000000000000 in meta, content gives" not in log:
+        fail("started on a zeroed identity: exit %d, log:\n%s" % (rc, log))
+    if os.path.exists(os.path.join(inputs.run_dir, "database.identity")):
+        fail("a refused database wrote the identity file")
+    live = inputs.db1 + ".live"
+    shutil.copy(inputs.db1, live)
+    receiver = RawReceiver()
+    d = Daemon(inputs, ["--camera", URI, "--database", live, "--target", "depthcap@127.0.0.1:%d" % receiver.port])
+    try:
+        first = inputs.db_identity(inputs.db1)
+        wait_for(lambda: os.path.exists(os.path.join(inputs.run_dir, "database.identity")) and
+                 inputs.identity() == first, "the first identity")
+        for n, bad in enumerate((zeroed, moved), start=1):
+            os.replace(shutil.copy(bad, live + ".tmp"), live)
+            d.signal(signal.SIGHUP)
+            wait_for(lambda: d.text().count("database reload failed") == n, "failed reload %d in the log" % n)
+            if inputs.identity() != first:
+                fail("%s changed the identity file to %s" % (bad, inputs.identity()))
+        if d.text().count("in meta, content gives") != 2:
+            fail("the refusals do not name the identity mismatch:\n" + d.text())
+        before = len(receiver.drain(quiet_s=0.1, limit_s=1))
+        if len(receiver.drain(quiet_s=0.1, limit_s=1)) <= before:
+            fail("the stream stopped after the refused reloads")
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
 def notify_socket(dir):
     path = os.path.join(dir, "notify.sock")
     s = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
@@ -628,6 +688,7 @@ CASES = {
     "python_osc": (case_python_osc, True),
     "replay": (case_replay, True),
     "reload": (case_reload, True),
+    "identity": (case_identity, True),
     "notify": (case_notify, True),
     "camera_loss": (case_camera_loss, True),
 }

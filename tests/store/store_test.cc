@@ -84,8 +84,11 @@ TEST_CASE("PutMotion refuses a wrong hash and a wrong descriptor length", "[stor
   CHECK((*editor)->PutMotion(MakeMotion("b", 2, 1, 8)).code() == StatusCode::kInvalidArgument);
 }
 
-// Version 1 as it was shipped: no source, no revision.
+// Version 1 as it was shipped: no source, no revision (so its identity is that of
+// revision 1, what the migration gives; writes refuse a file whose identity is wrong).
 void WriteVersion1(const std::string& path, const Motion& m) {
+  REQUIRE(m.revision == 1);
+  const std::string identity = DatabaseIdentity(DescriptorParams{}, {m});
   sqlite3* db = nullptr;
   REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
   const std::string sql =
@@ -100,7 +103,7 @@ void WriteVersion1(const std::string& path, const Motion& m) {
       " median_depth_mm INTEGER NOT NULL, centroid_x_mm REAL NOT NULL, centroid_y_mm REAL NOT NULL,"
       " centroid_z_mm REAL NOT NULL, PRIMARY KEY (motion_id, frame_index)) WITHOUT ROWID;"
       "INSERT INTO meta VALUES('descriptor_params','fd1-m128-k16-pos'),('descriptor_m','128'),"
-      "('descriptor_k','16'),('descriptor_both_signs','0'),('identity','old');"
+      "('descriptor_k','16'),('descriptor_both_signs','0'),('identity','" + identity + "');"
       "INSERT INTO motions VALUES(1,'" + m.uuid + "','" + m.name + "','wave',15,0,'2025-01-01T00:00:00Z','" +
       ContentHash({}) + "');"
       "PRAGMA user_version = 1;";

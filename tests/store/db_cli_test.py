@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""depthcap db write commands as a technician runs them, on real SQLite files.
+
+  db_cli_test.py CASE     (CASE: see CASES below; exit 0 pass, 1 fail)
+
+Needs DEPTHCAP (the depthcap command, possibly behind an emulator). The databases are
+made here with `depthcap db enroll --synthetic` and damaged with Python's sqlite3 or by
+overwriting one byte of a B-tree page.
+"""
+import hashlib
+import os
+import re
+import shlex
+import shutil
+import sqlite3
+import subprocess
+import sys
+import tempfile
+
+DEPTHCAP = shlex.split(os.environ["DEPTHCAP"])
+REFUSAL = "damaged database, not changed"
+
+
+def db(*args):
+    return subprocess.run(DEPTHCAP + ["db"] + list(args), capture_output=True, text=True, timeout=300)
+
+
+def ok(*args):
+    r = db(*args)
+    assert r.returncode == 0, "db %s: exit %d: %s" % (" ".join(args), r.returncode, r.stderr)
+    return r
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def sql(path, statement):
+    con = sqlite3.connect(path)
+    try:
+        con.execute(statement)
+        con.commit()
+    finally:
+        con.close()
+
+
+def damage_btree(path):
+    """Zeroes the page-type byte of the middle page (a frames B-tree page)."""
+    con = sqlite3.connect("file:%s?mode=ro" % path, uri=True)
+    page_size, pages, free = (con.execute("PRAGMA " + p).fetchone()[0] for p in ("page_size", "page_count",
+                                                                                  "freelist_count"))
+    con.close()
+    assert free == 0 and pages > 8, (free, pages)
+    with open(path, "r+b") as f:
+        f.seek((pages // 2 - 1) * page_size)
+        f.write(b"\0")
+
+
+DAMAGES = {
+    "btree": damage_btree,
+    "content_hash": lambda p: sql(p, "UPDATE frames SET pixel_count = 7 WHERE frame_index = 3"),
+    "zero_identity": lambda p: sql(p, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'"),
+    "uuid": lambda p: sql(p, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1"),
+}
+
+
+def first_motion_name(path):
+    out = ok("list", path).stdout.splitlines()
+    return out[1].split()[3]
+
+
+def case_damaged_writes(work):
+    """enroll, remove, merge, import and migrate: exit 1 naming the file, file unchanged."""
+    pristine = os.path.join(work, "pristine.db")
+    ok("enroll", pristine, "--synthetic", "squat,high_wave")
+    src = os.path.join(work, "src.db")
+    ok("enroll", src, "--synthetic", "punch")
+    export = os.path.join(work, "src.txt")
+    ok("export", src, export)
+    name = first_motion_name(pristine)
+    for kind, damage in DAMAGES.items():
+        folder = os.path.join(work, kind)
+        os.makedirs(folder)
+        target = os.path.join(folder, "motions.db")
+        shutil.copy(pristine, target)
+        damage(target)
+        r = db("verify", target)
+        assert r.returncode == 1, "%s: verify accepted it: %s" % (kind, r.stdout)
+        before = sha256(target)
+        for args in (["enroll", target, "--synthetic", "punch"], ["remove", target, name], ["merge", target, src],
+                     ["import", target, export], ["migrate", target]):
+            r = db(*args)
+            what = "%s: db %s" % (kind, args[0])
+            assert r.returncode == 1, "%s: exit %d: %s%s" % (what, r.returncode, r.stdout, r.stderr)
+            assert target in r.stderr and REFUSAL in r.stderr, "%s: %s" % (what, r.stderr)
+            assert " added" not in r.stdout, "%s: %s" % (what, r.stdout)
+            assert sha256(target) == before, what + ": the file changed"
+            assert os.listdir(folder) == ["motions.db"], "%s: left %s" % (what, os.listdir(folder))
+    r = ok("remove", shutil.copy(pristine, os.path.join(work, "sound.db")), name)  # a sound file still changes
+    assert "removed 1 motion" in r.stdout, r.stdout
+
+
+def duplicate_first_motion(text):
+    """The export text with its first motion (header and frames) given twice."""
+    lines = text.splitlines()
+    motion_at = [i for i, line in enumerate(lines) if line.startswith("motion ")]
+    end_at = len(lines) - 1
+    assert lines[end_at].startswith("end "), lines[end_at]
+    block = lines[motion_at[0]:motion_at[1] if len(motion_at) > 1 else end_at]
+    count = int(lines[end_at].split()[1])
+    return "\n".join(lines[:end_at] + block + ["end %d" % (count + 1)]) + "\n"
+
+
+def case_import_duplicates(work):
+    """A file holding the same motion twice: 1 added for it, 1 duplicate, 1 in the file."""
+    src = os.path.join(work, "src.db")
+    ok("enroll", src, "--synthetic", "squat,high_wave")
+    export = os.path.join(work, "src.txt")
+    ok("export", src, export)
+    with open(export) as f:
+        text = f.read()
+    twice = os.path.join(work, "twice.txt")
+    with open(twice, "w") as f:
+        f.write(duplicate_first_motion(text))
+    target = os.path.join(work, "new.db")
+    r = ok("import", target, twice)
+    assert re.search(r": 2 added, 0 replaced by a newer revision, 0 unchanged, 1 duplicate", r.stdout), r.stdout
+    assert "motions: 2" in ok("info", target).stdout
+    r = ok("import", target, twice)  # again: nothing new
+    assert re.search(r": 0 added, 0 replaced by a newer revision, 2 unchanged, 1 duplicate", r.stdout), r.stdout
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
+        print("usage: db_cli_test.py " + "|".join(sorted(CASES)))
+        return 2
+    work = tempfile.mkdtemp(prefix="depthcap-db-cli-")
+    try:
+        CASES[sys.argv[1]](work)
+        print("PASS " + sys.argv[1])
+        return 0
+    except AssertionError as e:
+        print("FAIL %s: %s" % (sys.argv[1], e))
+        return 1
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
