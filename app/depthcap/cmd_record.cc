@@ -16,7 +16,9 @@ void PrintUsage() {
       "usage: depthcap record URI OUT.oni (--frames N | --seconds S) [--timeout-ms MS]\n\n"
       "URI: \"\" for the first device, a device URI from 'depthcap devices', an .oni file,\n"
       "or a virtual camera (depthcap-virtual://...). The file is played back afterwards\n"
-      "and the command fails if it lacks any frame the camera delivered.\n");
+      "and the command fails if it lacks any frame the camera delivered. OUT.oni is\n"
+      "replaced only by a complete recording: after a failure an existing OUT.oni is\n"
+      "unchanged. OUT.oni must not be a directory.\n");
 }
 
 int RunRecord(const std::vector<std::string>& args) {
@@ -42,6 +44,10 @@ int RunRecord(const std::vector<std::string>& args) {
   if (bar) bar->Finish();
   if (!report.ok()) {
     std::fprintf(stderr, "depthcap record: %s\n", report.status().ToString().c_str());
+    if (report.status().code() != StatusCode::kInvalidArgument) {
+      std::fprintf(stderr, "depthcap record: %s was not written (a file there is as it was)\n",
+                   request.output_path.c_str());
+    }
     return 1;
   }
   std::printf("%s: %d frames %dx%d at %.0f fps (requested %d), all %d delivered frames in the file\n",

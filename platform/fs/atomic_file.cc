@@ -1,33 +1,71 @@
 #include "platform/fs/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 namespace depthcap {
+namespace {
+
+// Flushes a written, closed file to disk, so that the rename cannot overtake its data.
+int SyncToDisk(const std::string& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY);
+  if (fd < 0) return errno;
+  const int err = ::fsync(fd) == 0 ? 0 : errno;
+  ::close(fd);
+  return err;
+}
+
+}  // namespace
+
+Result<PendingFile> PendingFile::Begin(const std::string& path, const std::string& suffix) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    return Status::InvalidArgument(path + ": is a directory; give the path of a file to write");
+  }
+  const fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, ec)) {
+    return Status::IOError(path + ": cannot create: no such folder " + folder.string());
+  }
+  return PendingFile(path, path + ".tmp-" + std::to_string(::getpid()) + suffix);
+}
+
+PendingFile::PendingFile(PendingFile&& other) noexcept
+    : path_(std::move(other.path_)), temp_path_(std::move(other.temp_path_)) {
+  other.temp_path_.clear();
+}
+
+PendingFile::~PendingFile() {
+  if (!temp_path_.empty()) std::remove(temp_path_.c_str());
+}
+
+Status PendingFile::Commit() {
+  if (temp_path_.empty()) return Status::IOError(path_ + ": nothing to commit");
+  if (const int err = SyncToDisk(temp_path_); err != 0) {
+    return Status::IOError(path_ + ": cannot flush the new file to disk: " + std::strerror(err));
+  }
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    return Status::IOError(path_ + ": cannot rename the new file into place: " + std::strerror(errno));
+  }
+  temp_path_.clear();
+  return Status::Ok();
+}
 
 Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  Result<PendingFile> pending = PendingFile::Begin(path);
+  if (!pending.ok()) return pending.status();
+  std::FILE* f = std::fopen(pending->temp_path().c_str(), "wb");
   if (f == nullptr) return Status::IOError(path + ": cannot create: " + std::strerror(errno));
   int err = 0;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fflush(f) != 0 ||
-      fsync(fileno(f)) != 0) {
-    err = errno;
-  }
+  if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fflush(f) != 0) err = errno;
   if (std::fclose(f) != 0 && err == 0) err = errno;
-  if (err != 0) {
-    std::remove(tmp.c_str());
-    return Status::IOError(path + ": write failed: " + std::strerror(err));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    err = errno;
-    std::remove(tmp.c_str());
-    return Status::IOError(path + ": cannot rename the new file into place: " + std::strerror(err));
-  }
-  return Status::Ok();
+  if (err != 0) return Status::IOError(path + ": write failed: " + std::strerror(err));
+  return pending->Commit();
 }
 
 }  // namespace depthcap

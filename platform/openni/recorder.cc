@@ -9,6 +9,7 @@
 
 #include <OpenNI.h>
 
+#include "platform/fs/atomic_file.h"
 #include "platform/openni/frame_source.h"
 #include "platform/openni/oni_status.h"
 #include "platform/openni/runtime.h"
@@ -71,11 +72,11 @@ uintmax_t FileSize(const std::string& path) {
 }
 
 // The Recorder's thread writes the file header, then the attached stream's header
-// and properties; once the size stops being just the header the thread runs.
-Status WaitForRecorderThread(const std::string& path, uintmax_t initial) {
+// and properties; once the size of `file` stops being just the header the thread runs.
+Status WaitForRecorderThread(const std::string& file, const std::string& path, uintmax_t initial) {
   const auto deadline = Clock::now() + kRecorderStartLimit;
   while (Clock::now() < deadline) {
-    const uintmax_t now = FileSize(path);
+    const uintmax_t now = FileSize(file);
     if (now > initial && now > 0) {
       std::this_thread::sleep_for(kPoll * 4);  // let it finish the property records
       return Status::Ok();
@@ -108,14 +109,15 @@ int TargetFrames(const RecordRequest& r, double fps) {
   return std::max(1, static_cast<int>(std::lround(r.seconds * fps)));
 }
 
-Status RunRecorder(const RecordRequest& r, OpenNiFrameSource& source, RecordReport& report,
+// Records into `file` (the temporary file beside r.output_path; messages name the latter).
+Status RunRecorder(const RecordRequest& r, const std::string& file, OpenNiFrameSource& source, RecordReport& report,
                    const std::function<void(int, int)>& progress) {
   openni::Recorder recorder;
-  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.create(r.output_path.c_str()), r.output_path + ": create recorder"));
-  const uintmax_t header_size = FileSize(r.output_path);
+  DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.create(file.c_str()), r.output_path + ": create recorder"));
+  const uintmax_t header_size = FileSize(file);
   DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.attach(source.stream(), false), r.output_path + ": attach stream"));
   DEPTHCAP_RETURN_IF_ERROR(FromOpenNi(recorder.start(), r.output_path + ": start recorder"));
-  Status status = WaitForRecorderThread(r.output_path, header_size);
+  Status status = WaitForRecorderThread(file, r.output_path, header_size);
   FrameCounter counter;
   source.stream().addNewFrameListener(&counter);
   if (status.ok()) status = source.Start();
@@ -141,6 +143,11 @@ Status RunRecorder(const RecordRequest& r, OpenNiFrameSource& source, RecordRepo
 
 Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(int, int)>& progress) {
   if (r.frames <= 0 && !(r.seconds > 0)) return Status::InvalidArgument("record: give a frame count or seconds > 0");
+  // The recording goes to a temporary .oni beside the output (OpenNI2's player takes
+  // files by their extension); it replaces the output only once it played back whole.
+  Result<PendingFile> output = PendingFile::Begin(r.output_path, ".oni");
+  if (!output.ok()) return output.status();
+  const std::string& file = output->temp_path();
   OpenNiRuntime runtime;  // one OpenNI2 session for recording and verifying
   DEPTHCAP_RETURN_IF_ERROR(runtime.status());
   RecordReport report;
@@ -154,11 +161,9 @@ Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(
     report.width = (*source)->info().width;
     report.height = (*source)->info().height;
     report.frames_requested = TargetFrames(r, report.fps);
-    std::error_code ec;
-    std::filesystem::remove(r.output_path, ec);
-    DEPTHCAP_RETURN_IF_ERROR(RunRecorder(r, **source, report, progress));
+    DEPTHCAP_RETURN_IF_ERROR(RunRecorder(r, file, **source, report, progress));
   }
-  Result<int> in_file = CountFramesInFile(r.output_path, r.timeout_ms);
+  Result<int> in_file = CountFramesInFile(file, r.timeout_ms);
   if (!in_file.ok()) return in_file.status().WithContext("verifying " + r.output_path);
   report.frames_in_file = *in_file;
   // Fewer frames in the file than the listener saw is a loss (gaps inside the file are
@@ -167,6 +172,7 @@ Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(
     return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) + " frames, the camera delivered " +
                               std::to_string(report.frames_delivered));
   }
+  DEPTHCAP_RETURN_IF_ERROR(output->Commit());
   return report;
 }
 

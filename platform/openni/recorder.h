@@ -7,6 +7,11 @@
 // stream. Every frame the stream delivers is counted by a listener; the recording
 // stops once `frames` (or `seconds` worth of) frames have been delivered; then the
 // file is played back stepped and must hold every delivered frame, in order.
+//
+// The recording is written to "<output_path>.tmp-<pid>.oni" beside the output and
+// renamed over output_path only after that playback check passed: a failed recording
+// (a source that stops, a full disk, missing frames) leaves an existing output file
+// byte for byte as it was, and no temporary file behind.
 // Thread-safety: one call at a time per output file.
 #pragma once
 
@@ -20,7 +25,7 @@ namespace depthcap {
 
 struct RecordRequest {
   std::string uri;          // anything OpenNiFrameSource opens ("" = the first device)
-  std::string output_path;  // the .oni to write (replaced if it exists)
+  std::string output_path;  // the .oni to write (replaced on success; not a directory)
   int frames = 0;           // stop after this many frames, or
   double seconds = 0;       // after this many seconds at the stream's rate
   int timeout_ms = 3000;    // longest wait for one frame
@@ -36,8 +41,9 @@ struct RecordReport {
 };
 
 // `progress(done, total)` is called from the calling thread as frames arrive (may be
-// empty). Errors: the source's (see frame_source.h); IOError if the file cannot be
-// written; Corruption naming the counts when the file lacks frames.
+// empty). Errors: InvalidArgument when output_path is a directory; the source's (see
+// frame_source.h); IOError if the file cannot be written; Corruption naming the counts
+// when the file lacks frames.
 Result<RecordReport> RecordOni(const RecordRequest& request,
                                const std::function<void(int done, int total)>& progress = {});
 
