@@ -1,6 +1,9 @@
 // LoadMotionDatabase on generated databases of 10^4 and 10^5 frames (100-frame
-// motions, K = 16), with and without recomputing the content hashes.
+// motions, K = 16), with and without recomputing the content hashes and the identity
+// (what depthcapd does); SQLite's quick_check and integrity_check alone; and the
+// check every write makes first (CheckBeforeWrite = VerifyDatabase).
 #include <benchmark/benchmark.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,6 +11,7 @@
 #include <string>
 
 #include "lib/store/load.h"
+#include "lib/store/verify.h"
 #include "lib/store/write.h"
 
 namespace depthcap {
@@ -49,6 +53,7 @@ void BM_LoadDatabase(benchmark::State& state) {
   const int frames = static_cast<int>(state.range(0));
   LoadOptions options;
   options.verify_hashes = state.range(1) != 0;
+  options.verify_identity = state.range(2) != 0;
   const std::string& path = DatabaseOf(frames);
   for (auto _ : state) {
     Result<MotionDatabase> db = LoadMotionDatabase(path, options);
@@ -62,8 +67,55 @@ void BM_LoadDatabase(benchmark::State& state) {
   state.counters["file_MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
   state.SetItemsProcessed(state.iterations() * frames);
 }
-BENCHMARK(BM_LoadDatabase)->Args({10000, 0})->Args({10000, 1})->Args({100000, 0})->Args({100000, 1})
+// Args: frames, hashes, identity.
+BENCHMARK(BM_LoadDatabase)->Args({10000, 0, 0})->Args({10000, 1, 0})->Args({10000, 1, 1})
+    ->Args({100000, 0, 0})->Args({100000, 1, 0})->Args({100000, 1, 1})->Unit(benchmark::kMillisecond);
+
+// The identity check alone (what verify_identity adds to a load): DatabaseIdentity
+// over the motion headers, 100 and 1000 motions (10^4 and 10^5 frames here).
+void BM_DatabaseIdentity(benchmark::State& state) {
+  std::vector<Motion> motions;
+  for (int i = 0; i < state.range(0); ++i) motions.push_back(GeneratedMotion(i, 0));
+  for (auto _ : state) benchmark::DoNotOptimize(DatabaseIdentity(DescriptorParams{}, motions));
+  state.counters["motions"] = static_cast<double>(motions.size());
+}
+BENCHMARK(BM_DatabaseIdentity)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// PRAGMA quick_check (range 1 = 0) or integrity_check (1) on the whole file.
+void BM_SqliteCheck(benchmark::State& state) {
+  const int frames = static_cast<int>(state.range(0));
+  const char* pragma = state.range(1) != 0 ? "PRAGMA integrity_check" : "PRAGMA quick_check";
+  const std::string& path = DatabaseOf(frames);
+  for (auto _ : state) {
+    sqlite3* db = nullptr;
+    sqlite3_stmt* stmt = nullptr;
+    const bool ran = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK &&
+                     sqlite3_prepare_v2(db, pragma, -1, &stmt, nullptr) == SQLITE_OK && sqlite3_step(stmt) == SQLITE_ROW;
+    const bool sound = ran && std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0))) == "ok";
+    sqlite3_finalize(stmt);
+    sqlite3_close(db);
+    if (!sound) {
+      state.SkipWithError("the check did not answer ok");
+      break;
+    }
+  }
+  state.counters["frames"] = frames;
+}
+BENCHMARK(BM_SqliteCheck)->Args({10000, 0})->Args({10000, 1})->Args({100000, 0})->Args({100000, 1})
     ->Unit(benchmark::kMillisecond);
+
+void BM_CheckBeforeWrite(benchmark::State& state) {
+  const int frames = static_cast<int>(state.range(0));
+  const std::string& path = DatabaseOf(frames);
+  for (auto _ : state) {
+    if (Status s = CheckBeforeWrite(path); !s.ok()) {
+      state.SkipWithError(s.ToString().c_str());
+      break;
+    }
+  }
+  state.counters["frames"] = frames;
+}
+BENCHMARK(BM_CheckBeforeWrite)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace depthcap
