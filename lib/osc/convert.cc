@@ -10,6 +10,8 @@ constexpr std::array<std::string_view, kJointCount> kTouchDesignerNames = {
     "hand_r", "hip_l",  "knee_l",     "foot_l",     "hip_r",   "knee_r", "foot_r"};
 
 // OSCeleton's normalisation (docs/osc.md, "osceleton"): mm to its 0..1 x, y and 0..7 z.
+// OSCeleton turns OpenNI's mirroring off and computes (1280 - X) / 2560 from the
+// camera's own view; our camera frame is the mirror view (X = -X of that), hence + X.
 constexpr float kOsceletonHalfWidthMm = 1280, kOsceletonWidthMm = 2560;
 constexpr float kOsceletonHalfHeightMm = 960, kOsceletonHeightMm = 1920;
 constexpr float kOsceletonDepthScale = 7.8125f / 10000;
@@ -24,31 +26,11 @@ Vec3f ConvertPosition(const Point3& mm, Units units, bool mirror) {
     case Units::kMetres:
       return {x / 1000, mm.y / 1000, mm.z / 1000};
     case Units::kOsceletonNormalised:
-      return {(kOsceletonHalfWidthMm - x) / kOsceletonWidthMm, (kOsceletonHalfHeightMm - mm.y) / kOsceletonHeightMm,
+      return {(kOsceletonHalfWidthMm + x) / kOsceletonWidthMm, (kOsceletonHalfHeightMm - mm.y) / kOsceletonHeightMm,
               mm.z * kOsceletonDepthScale};
   }
   return {x, mm.y, mm.z};
 }
-
-Joint MirrorJoint(Joint j) {
-  switch (j) {
-    case Joint::kLeftShoulder: return Joint::kRightShoulder;
-    case Joint::kLeftElbow: return Joint::kRightElbow;
-    case Joint::kLeftHand: return Joint::kRightHand;
-    case Joint::kRightShoulder: return Joint::kLeftShoulder;
-    case Joint::kRightElbow: return Joint::kLeftElbow;
-    case Joint::kRightHand: return Joint::kLeftHand;
-    case Joint::kLeftHip: return Joint::kRightHip;
-    case Joint::kLeftKnee: return Joint::kRightKnee;
-    case Joint::kLeftFoot: return Joint::kRightFoot;
-    case Joint::kRightHip: return Joint::kLeftHip;
-    case Joint::kRightKnee: return Joint::kLeftKnee;
-    case Joint::kRightFoot: return Joint::kLeftFoot;
-    default: return j;
-  }
-}
-
-Joint SourceJoint(Joint sent, bool mirror) { return mirror ? MirrorJoint(sent) : sent; }
 
 std::vector<Joint> SentJoints(const TargetFormat& f) {
   std::vector<Joint> out;

@@ -18,16 +18,11 @@ struct Vec3f {
   float x = 0, y = 0, z = 0;
 };
 
-// A position in mm (camera frame) in `units`, X negated first when `mirror`.
+// A position in mm (camera frame) in `units`, X negated first when `mirror` (joint
+// names are never swapped: r_hand is always the person's right hand).
 Vec3f ConvertPosition(const Point3& mm, Units units, bool mirror);
 
-// The joint whose data is sent under the name of `sent`: itself, or with mirroring
-// its left/right counterpart (head, neck and torso are their own).
-Joint SourceJoint(Joint sent, bool mirror);
-// The left/right counterpart of `j`.
-Joint MirrorJoint(Joint j);
-
-// The joints a target sends (by their names as sent), in the skeleton's order
+// The joints a target sends, in the skeleton's order
 // (head, neck, torso, l_shoulder, ...), each once; all 15 when `f.joints` is empty.
 std::vector<Joint> SentJoints(const TargetFormat& f);
 

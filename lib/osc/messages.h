@@ -5,11 +5,14 @@
 // OSC 1.0 writer (packet.h), not oscpack's OutboundPacketStream: Debian's liboscpack
 // 1.1.0 typedefs osc::int32 as long on every 64-bit target but x86-64, so on arm64 its
 // OutboundPacketStream constructor aborts (assert sizeof(osc::int32) == 4).
-// Every datagram is one OSC bundle with timetag 1 ("immediately"; receivers such as
-// python-osc and liblo hold future-dated bundles back) and is shorter than
-// TargetFormat::max_datagram_bytes (default 1400, safe under any Ethernet MTU): a
-// frame that does not fit is split between joints into several bundles, each
-// repeating the frame header. Strings longer than kMaxStringBytes are cut (at a UTF-8
+// By default every datagram is one OSC bundle with timetag 1 ("immediately"; receivers
+// such as python-osc and liblo hold future-dated bundles back); with
+// TargetFormat::bundles false every message is a datagram of its own (for clients such
+// as node-osc that report bundles apart from messages), and the osceleton profile's
+// user events are always plain messages, as OSCeleton sent them. Every datagram is
+// shorter than TargetFormat::max_datagram_bytes (default 1400, safe under any
+// Ethernet MTU): a frame that does not fit is split between joints into several
+// bundles, each repeating the frame header. Strings longer than kMaxStringBytes are cut (at a UTF-8
 // character boundary). Integers that OSC receivers may not take as 64-bit values
 // (frame numbers, counters) are sent as int32 modulo 2^31.
 //
@@ -56,26 +59,39 @@ struct StatusMessage {
   uint64_t frames = 0;            // frames processed since start
   uint64_t dropped_frames = 0;    // frames the camera delivered that were not processed
   double uptime_s = 0;            // s
+  uint64_t send_errors = 0;       // datagrams not sent since start (all targets), see docs/osc.md
 };
 
 enum class Profile { kDepthcap, kOsceleton, kTouchDesigner };
-// kOsceletonNormalised: OSCeleton's default coordinates, x = (1280 - X) / 2560,
-// y = (960 - Y) / 1920, z = Z * 7.8125 / 10000 with X, Y, Z in mm (docs/osc.md).
+// kOsceletonNormalised: OSCeleton's default coordinates, the picture its own sketches
+// draw with `x * width, y * height`: x = (1280 + X) / 2560 (0 at the image's left, the
+// person's right hand, +X, towards 1), y = (960 - Y) / 1920 (0 at the top),
+// z = Z * 7.8125 / 10000, with X, Y, Z in mm in the camera frame (docs/osc.md).
 enum class Units { kMillimetres, kMetres, kOsceletonNormalised };
 
+// The units a target of profile `p` gets when its config names none: kOsceletonNormalised
+// for the osceleton profile (what unmodified OSCeleton patches expect), else kMetres.
+Units DefaultUnits(Profile p);
+
 inline constexpr size_t kDefaultMaxDatagramBytes = 1400;
-// Smaller limits are raised to this (576: what every IPv4 host must accept).
+// Smaller limits are raised to this (576: what every IPv4 host must accept), larger
+// ones lowered to kMaxMaxDatagramBytes (macOS drops UDP datagrams over about 9 KB).
 inline constexpr size_t kMinMaxDatagramBytes = 576;
+inline constexpr size_t kMaxMaxDatagramBytes = 9000;
 inline constexpr size_t kMaxStringBytes = 127;       // longer string arguments are cut
 
 struct TargetFormat {
   Profile profile = Profile::kDepthcap;
   Units units = Units::kMetres;
-  bool mirror = false;        // X -> -X and left <-> right (the person as in a mirror)
-  std::vector<Joint> joints;  // joints sent, by their names as sent; empty = all 15
-  // Every datagram is strictly shorter than this many bytes.
+  // X -> -X: the picture flipped left-right (the camera frame is already the mirror
+  // view; flipped, it is the camera's view). Joint names stay the person's own.
+  bool mirror = false;
+  std::vector<Joint> joints;  // joints sent; empty = all 15
+  // Every datagram is strictly shorter than this many bytes (kept within
+  // kMinMaxDatagramBytes..kMaxMaxDatagramBytes).
   size_t max_datagram_bytes = kDefaultMaxDatagramBytes;
   bool heartbeat = true;      // false: EncodeStatus returns nothing
+  bool bundles = true;        // false: every message is a datagram of its own
 };
 
 using Datagram = std::vector<uint8_t>;
@@ -92,7 +108,11 @@ class Encoder {
   std::vector<Datagram> EncodeFrame(const FrameMessage& m);
   // kEnter for an announced user and kLeave for an unknown one give no datagram.
   std::vector<Datagram> EncodeEvent(int user_id, UserEvent e);
-  // The heartbeat (one bundle), meant to be sent once a second.
+  // kLeave for every announced user, in id order (for a stop or a lost camera); then
+  // no user is announced, so the next frame of a user announces it again.
+  std::vector<Datagram> EncodeLeaveAll();
+  // The heartbeat (one bundle, split between messages should it not fit under the
+  // limit; one datagram per message without bundles), sent once a second by default.
   std::vector<Datagram> EncodeStatus(const StatusMessage& s);
 
   const TargetFormat& format() const { return format_; }

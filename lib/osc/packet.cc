@@ -76,6 +76,14 @@ Datagram EncodeBundle(const std::vector<OscMessage>& messages) {
   return out;
 }
 
+Datagram EncodeMessage(const OscMessage& m) {
+  Datagram out;
+  out.reserve(EncodedSize(m));
+  PutMessage(&out, m);
+  assert(out.size() == EncodedSize(m));
+  return out;
+}
+
 std::vector<Datagram> PackBundles(const std::vector<OscMessage>& header, const std::vector<OscGroup>& groups,
                                   size_t limit, PartSetter set_part) {
   // First decide the split (sizes do not depend on the part numbers: int32s), then encode.

@@ -35,6 +35,8 @@ size_t BundleSize(const std::vector<OscMessage>& messages);  // "#bundle", timet
 
 // One bundle with timetag 1 holding `messages` in order.
 Datagram EncodeBundle(const std::vector<OscMessage>& messages);
+// `m` alone, as a datagram of its own (no bundle).
+Datagram EncodeMessage(const OscMessage& m);
 
 // Bundles of `header` followed by as many whole groups as fit, in order, each bundle
 // strictly shorter than `limit` bytes; every bundle repeats `header`. With no groups,

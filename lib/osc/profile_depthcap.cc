@@ -30,7 +30,7 @@ FrameParts DepthcapFrame(const TargetFormat& f, const FrameMessage& m, const Use
                           FitString(u.matched ? u.action : ""), u.matched ? u.progress : 0.0f,
                           u.matched ? u.match_cost : 0.0f, u.matched ? u.match_confidence : 0.0f}}});
   for (Joint j : SentJoints(f)) {
-    const JointState& s = u.skeleton[SourceJoint(j, f.mirror)];
+    const JointState& s = u.skeleton[j];
     const Vec3f p = ConvertPosition(s.position, f.units, f.mirror);
     out.groups.push_back({{prefix + "/joint/" + std::string(JointName(j)), {p.x, p.y, p.z, s.confidence}}});
   }
@@ -44,7 +44,7 @@ std::vector<OscMessage> DepthcapEvent(int user_id, UserEvent e) {
 std::vector<OscMessage> DepthcapStatus(const StatusMessage& s) {
   return {{"/depthcap/status",
            {static_cast<float>(s.fps), FitString(s.camera_state), FitString(s.database_identity), Wrap31(s.frames),
-            Wrap31(s.dropped_frames), static_cast<float>(s.uptime_s)}}};
+            Wrap31(s.dropped_frames), static_cast<float>(s.uptime_s), Wrap31(s.send_errors)}}};
 }
 
 }  // namespace depthcap::osc

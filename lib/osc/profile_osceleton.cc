@@ -25,7 +25,7 @@ FrameParts OsceletonFrame(const TargetFormat& f, const FrameMessage& m, const Us
       {"/depthcap/frame", {int32_t{u.user_id}, Wrap31(m.frame_number), seconds, micros, int32_t{0}, int32_t{1}}});
   out.set_part = SetPart;
   for (Joint j : SentJoints(f)) {
-    const JointState& s = u.skeleton[SourceJoint(j, f.mirror)];
+    const JointState& s = u.skeleton[j];
     if (s.confidence < kOsceletonMinConfidence) continue;
     const Vec3f p = ConvertPosition(s.position, f.units, f.mirror);
     out.groups.push_back({{"/joint", {std::string(JointName(j)), int32_t{u.user_id}, p.x, p.y, p.z}}});

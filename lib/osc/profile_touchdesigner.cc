@@ -27,7 +27,7 @@ FrameParts TouchDesignerFrame(const TargetFormat& f, const FrameMessage& m, cons
   out.groups.push_back({One(p + "/motion", FitString(u.matched ? u.motion_name : ""))});
   out.groups.push_back({One(p + "/action", FitString(u.matched ? u.action : ""))});
   for (Joint j : SentJoints(f)) {
-    const JointState& s = u.skeleton[SourceJoint(j, f.mirror)];
+    const JointState& s = u.skeleton[j];
     const Vec3f v = ConvertPosition(s.position, f.units, f.mirror);
     const std::string joint = p + "/" + std::string(TouchDesignerJointName(j));
     out.groups.push_back({One(joint + ":tx", v.x), One(joint + ":ty", v.y), One(joint + ":tz", v.z)});
@@ -46,7 +46,8 @@ std::vector<OscMessage> TouchDesignerStatus(const StatusMessage& s) {
           One("/depthcap/status/dropped_frames", Wrap31(s.dropped_frames)),
           One("/depthcap/status/uptime", static_cast<float>(s.uptime_s)),
           One("/depthcap/status/camera", FitString(s.camera_state)),
-          One("/depthcap/status/database", FitString(s.database_identity))};
+          One("/depthcap/status/database", FitString(s.database_identity)),
+          One("/depthcap/status/send_errors", Wrap31(s.send_errors))};
 }
 
 }  // namespace depthcap::osc

@@ -90,31 +90,51 @@ DecodedBundle Decode(const std::vector<uint8_t>& datagram) {
   return b;
 }
 
+DecodedBundle DecodePacket(const std::vector<uint8_t>& datagram) {
+  if (datagram.size() >= 8 && std::memcmp(datagram.data(), "#bundle", 8) == 0) return Decode(datagram);
+  REQUIRE(datagram.size() % 4 == 0);
+  DecodedBundle b;
+  b.bundle = false;
+  b.messages.push_back(ReadMessage(datagram.data(), datagram.size()));
+  return b;
+}
+
 #if defined(DEPTHCAP_TEST_OSCPACK_PARSER)
+namespace {
+
+DecodedMessage FromOscpack(const ::osc::ReceivedMessage& m) {
+  DecodedMessage d;
+  d.address = m.AddressPattern();
+  d.tags = m.TypeTags();
+  for (auto a = m.ArgumentsBegin(); a != m.ArgumentsEnd(); ++a) {
+    if (a->IsInt32()) {
+      d.args.emplace_back(static_cast<int32_t>(a->AsInt32()));
+    } else if (a->IsFloat()) {
+      d.args.emplace_back(a->AsFloat());
+    } else {
+      REQUIRE(a->IsString());
+      d.args.emplace_back(std::string(a->AsString()));
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
 DecodedBundle DecodeWithOscpack(const std::vector<uint8_t>& datagram) {
   DecodedBundle out;
   try {
     const ::osc::ReceivedPacket packet(reinterpret_cast<const char*>(datagram.data()), datagram.size());
-    REQUIRE(packet.IsBundle());
+    if (packet.IsMessage()) {
+      out.bundle = false;
+      out.messages.push_back(FromOscpack(::osc::ReceivedMessage(packet)));
+      return out;
+    }
     const ::osc::ReceivedBundle bundle(packet);
     out.timetag = bundle.TimeTag();
     for (auto e = bundle.ElementsBegin(); e != bundle.ElementsEnd(); ++e) {
       REQUIRE(e->IsMessage());
-      const ::osc::ReceivedMessage m(*e);
-      DecodedMessage d;
-      d.address = m.AddressPattern();
-      d.tags = m.TypeTags();
-      for (auto a = m.ArgumentsBegin(); a != m.ArgumentsEnd(); ++a) {
-        if (a->IsInt32()) {
-          d.args.emplace_back(static_cast<int32_t>(a->AsInt32()));
-        } else if (a->IsFloat()) {
-          d.args.emplace_back(a->AsFloat());
-        } else {
-          REQUIRE(a->IsString());
-          d.args.emplace_back(std::string(a->AsString()));
-        }
-      }
-      out.messages.push_back(std::move(d));
+      out.messages.push_back(FromOscpack(::osc::ReceivedMessage(*e)));
     }
   } catch (const ::osc::Exception& e) {
     FAIL("oscpack could not parse the datagram: " << e.what());

@@ -3,7 +3,7 @@
 // Decode is a strict OSC 1.0 reader written for the tests from the specification (not
 // from lib/osc): it fails the test on any padding byte that is not zero, an element
 // size that is not the element's, a missing ',' or an argument past the end.
-// DecodeWithOscpack reads the same with oscpack's parser (ReceivedPacket), where that
+// DecodeWithOscpack reads the same (a bundle or a plain message) with oscpack's parser (ReceivedPacket), where that
 // works: x86-64 only (Debian's oscpack asserts on arm64, see lib/osc/messages.h).
 #pragma once
 
@@ -28,6 +28,7 @@ struct DecodedMessage {
 };
 
 struct DecodedBundle {
+  bool bundle = true;  // false: the datagram was one plain message (timetag 0)
   uint64_t timetag = 0;
   std::vector<DecodedMessage> messages;
   bool operator==(const DecodedBundle&) const = default;
@@ -35,6 +36,8 @@ struct DecodedBundle {
 
 // The datagram as one bundle of messages with i, f and s arguments (REQUIREs it).
 DecodedBundle Decode(const std::vector<uint8_t>& datagram);
+// A bundle as Decode reads it, or one plain message (bundle = false).
+DecodedBundle DecodePacket(const std::vector<uint8_t>& datagram);
 
 #if defined(__x86_64__)
 #define DEPTHCAP_TEST_OSCPACK_PARSER 1

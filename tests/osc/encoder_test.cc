@@ -14,12 +14,13 @@ using namespace depthcap::osc::testing;
 
 namespace {
 
+// Bundles (timetag 1) and plain messages (bundle = false) alike.
 std::vector<DecodedBundle> DecodeAll(const std::vector<Datagram>& datagrams, size_t limit = 1400) {
   std::vector<DecodedBundle> out;
   for (const Datagram& d : datagrams) {
     CHECK(d.size() < limit);
-    out.push_back(Decode(d));
-    CHECK(out.back().timetag == 1);
+    out.push_back(DecodePacket(d));
+    if (out.back().bundle) CHECK(out.back().timetag == 1);
 #if defined(DEPTHCAP_TEST_OSCPACK_PARSER)
     CHECK(DecodeWithOscpack(d) == out.back());  // oscpack's parser reads the same
 #endif
@@ -151,13 +152,15 @@ TEST_CASE("osc: units: mm as they are, metres, and OSCeleton's normalisation", "
   CHECK(m.Float(0) == Approx(0.32));
   CHECK(m.Float(1) == Approx(-0.48));
   CHECK(m.Float(2) == Approx(2.56));
+  // OSCeleton's picture: x from the image's left (0) to its right (1); our +X is the
+  // image's right (the person's right hand), so x grows with X.
   DecodedMessage n = head(Units::kOsceletonNormalised);
-  CHECK(n.Float(0) == Approx((1280.0 - 320) / 2560));  // 0.375
+  CHECK(n.Float(0) == Approx((1280.0 + 320) / 2560));  // 0.625
   CHECK(n.Float(1) == Approx((960.0 + 480) / 1920));   // 0.75
   CHECK(n.Float(2) == Approx(2560 * 7.8125 / 10000));  // 2.0
 }
 
-TEST_CASE("osc: mirroring flips X and swaps left and right joint names", "[osc]") {
+TEST_CASE("osc: mirroring flips X; joint names stay the person's own", "[osc]") {
   FrameMessage f = OneJointFrame(Joint::kLeftHand, {-300, 100, 2000});
   f.users[0].skeleton[Joint::kRightHand].position = {250, 50, 2100};
   f.users[0].skeleton[Joint::kHead].position = {40, 600, 2200};
@@ -171,11 +174,11 @@ TEST_CASE("osc: mirroring flips X and swaps left and right joint names", "[osc]"
     FAIL("no joint " << name);
     return m[0];
   };
-  CHECK(find("r_hand").Float(0) == 300.0f);  // the left hand, mirrored
-  CHECK(find("r_hand").Float(1) == 100.0f);
-  CHECK(find("r_hand").Float(3) == 1.0f);
-  CHECK(find("l_hand").Float(0) == -250.0f);
-  CHECK(find("l_hand").Float(2) == 2100.0f);
+  CHECK(find("l_hand").Float(0) == 300.0f);  // the left hand, X flipped
+  CHECK(find("l_hand").Float(1) == 100.0f);
+  CHECK(find("l_hand").Float(3) == 1.0f);
+  CHECK(find("r_hand").Float(0) == -250.0f);  // the right hand, X flipped
+  CHECK(find("r_hand").Float(2) == 2100.0f);
   CHECK(find("head").Float(0) == -40.0f);
   CHECK(find("head").Float(1) == 600.0f);
 }
@@ -186,33 +189,38 @@ TEST_CASE("osc: a joint subset sends only those joints, in skeleton order, named
   std::vector<DecodedMessage> m = Messages(DecodeAll(Encoder(fmt).EncodeFrame(f)), "/depthcap/user/1/joint/");
   CHECK(Addresses(m) == std::vector<std::string>{"/depthcap/user/1/joint/head", "/depthcap/user/1/joint/r_hand"});
   CHECK(m[1].Float(0) == f.users[0].skeleton[Joint::kRightHand].position.x);
-  // Mirrored, r_hand carries the left hand.
+  // Mirrored, r_hand is still the right hand, X flipped.
   fmt.mirror = true;
   m = Messages(DecodeAll(Encoder(fmt).EncodeFrame(f)), "/depthcap/user/1/joint/");
   REQUIRE(m.size() == 2);
   CHECK(m[1].address == "/depthcap/user/1/joint/r_hand");
-  CHECK(m[1].Float(0) == -f.users[0].skeleton[Joint::kLeftHand].position.x);
+  CHECK(m[1].Float(0) == -f.users[0].skeleton[Joint::kRightHand].position.x);
 }
 
-TEST_CASE("osc: osceleton: /new_user then /new_skel once per user, /lost_user once", "[osc]") {
+TEST_CASE("osc: osceleton: /new_user then /new_skel once per user, /lost_user once, as plain messages", "[osc]") {
   Encoder enc(TargetFormat{Profile::kOsceleton, Units::kOsceletonNormalised, false, {}});
+  // As OSCeleton sent them: each event a datagram of its own, not in a bundle.
   std::vector<DecodedBundle> b = DecodeAll(enc.EncodeEvent(7, UserEvent::kEnter));
-  REQUIRE(b.size() == 1);
-  REQUIRE(Addresses(b[0].messages) == std::vector<std::string>{"/new_user", "/new_skel"});
+  REQUIRE(b.size() == 2);
+  CHECK_FALSE(b[0].bundle);
+  CHECK_FALSE(b[1].bundle);
+  REQUIRE(Addresses(Messages(b, "/")) == std::vector<std::string>{"/new_user", "/new_skel"});
   CHECK(b[0].messages[0].tags == "i");
   CHECK(b[0].messages[0].Int(0) == 7);
-  CHECK(b[0].messages[1].Int(0) == 7);
+  CHECK(b[1].messages[0].Int(0) == 7);
   CHECK(enc.EncodeEvent(7, UserEvent::kEnter).empty());
 
   // A frame of a user never announced announces it first; the next frame does not.
   b = DecodeAll(enc.EncodeFrame(FixtureFrame(0, 10)));
-  REQUIRE(b.size() == 2);
-  CHECK(Addresses(b[0].messages) == std::vector<std::string>{"/new_user", "/new_skel"});
+  REQUIRE(b.size() == 3);
+  CHECK(Addresses({b[0].messages[0], b[1].messages[0]}) == std::vector<std::string>{"/new_user", "/new_skel"});
   CHECK(b[0].messages[0].Int(0) == 1);
+  CHECK(b[2].bundle);  // the joints: one bundle per frame, as OSCeleton's
   CHECK(Messages(DecodeAll(enc.EncodeFrame(FixtureFrame(1, 10))), "/new_").empty());
 
   b = DecodeAll(enc.EncodeEvent(1, UserEvent::kLeave));
   REQUIRE(b.size() == 1);
+  CHECK_FALSE(b[0].bundle);
   REQUIRE(b[0].messages.size() == 1);
   CHECK(b[0].messages[0].address == "/lost_user");
   CHECK(b[0].messages[0].Int(0) == 1);
@@ -239,7 +247,7 @@ TEST_CASE("osc: osceleton: /joint sifff with name, user, normalised x y z, joint
     Joint j{};
     REQUIRE(JointFromName(m.String(0), &j));
     const int ji = static_cast<int>(j);
-    CHECK(m.Float(2) == Approx((1280.0 - (100 * ji - 700 + 2)) / 2560));
+    CHECK(m.Float(2) == Approx((1280.0 + (100 * ji - 700 + 2)) / 2560));
     CHECK(m.Float(3) == Approx((960.0 - (1000 - 50 * ji)) / 1920));
     CHECK(m.Float(4) == Approx(2520 * 7.8125 / 10000));
   }
@@ -358,21 +366,22 @@ TEST_CASE("osc: long strings are cut at a UTF-8 character boundary", "[osc]") {
   CHECK(m[0].String(2) == e_acute.substr(0, 126));
 }
 
-TEST_CASE("osc: heartbeat: /depthcap/status fssiif, counters modulo 2^31, off when asked", "[osc]") {
-  const StatusMessage s{29.5, "streaming", "demo.db sha256:ab12", (uint64_t{1} << 31) + 5, 12, 61.25};
+TEST_CASE("osc: heartbeat: /depthcap/status fssiifi, counters modulo 2^31, off when asked", "[osc]") {
+  const StatusMessage s{29.5, "streaming", "demo.db sha256:ab12", (uint64_t{1} << 31) + 5, 12, 61.25, 42};
   for (Profile p : {Profile::kDepthcap, Profile::kOsceleton}) {
     const std::vector<DecodedBundle> b = DecodeAll(Encoder(TargetFormat{p, Units::kMetres, false, {}}).EncodeStatus(s));
     REQUIRE(b.size() == 1);
     REQUIRE(b[0].messages.size() == 1);
     const DecodedMessage& m = b[0].messages[0];
     CHECK(m.address == "/depthcap/status");
-    CHECK(m.tags == "fssiif");
+    CHECK(m.tags == "fssiifi");
     CHECK(m.Float(0) == 29.5f);
     CHECK(m.String(1) == "streaming");
     CHECK(m.String(2) == "demo.db sha256:ab12");
     CHECK(m.Int(3) == 5);
     CHECK(m.Int(4) == 12);
     CHECK(m.Float(5) == 61.25f);
+    CHECK(m.Int(6) == 42);  // send errors
   }
   const std::vector<DecodedBundle> td =
       DecodeAll(Encoder(TargetFormat{Profile::kTouchDesigner, Units::kMetres, false, {}}).EncodeStatus(s));
@@ -380,8 +389,10 @@ TEST_CASE("osc: heartbeat: /depthcap/status fssiif, counters modulo 2^31, off wh
   CHECK(Addresses(td[0].messages) ==
         std::vector<std::string>{"/depthcap/status/fps", "/depthcap/status/streaming", "/depthcap/status/frames",
                                  "/depthcap/status/dropped_frames", "/depthcap/status/uptime",
-                                 "/depthcap/status/camera", "/depthcap/status/database"});
+                                 "/depthcap/status/camera", "/depthcap/status/database",
+                                 "/depthcap/status/send_errors"});
   CHECK(td[0].messages[1].Float(0) == 1.0f);
+  CHECK(td[0].messages[7].Int(0) == 42);
   TargetFormat quiet;
   quiet.heartbeat = false;
   CHECK(Encoder(quiet).EncodeStatus(s).empty());
@@ -417,4 +428,91 @@ TEST_CASE("osc: profile and unit names parse, others are named in the error", "[
     CHECK(*ParseProfile(ProfileName(x)) == x);
   }
   for (Units x : {Units::kMillimetres, Units::kMetres, Units::kOsceletonNormalised}) CHECK(*ParseUnits(UnitsName(x)) == x);
+}
+
+TEST_CASE("osc: without bundles every message is a datagram of its own, in the bundles' order", "[osc]") {
+  const FrameMessage f = FixtureFrame(4, 10);
+  const StatusMessage s{30, "streaming", "demo.db", 5, 0, 2.5, 0};
+  for (Profile p : {Profile::kDepthcap, Profile::kOsceleton, Profile::kTouchDesigner}) {
+    INFO(ProfileName(p));
+    TargetFormat bundled{p, Units::kMetres, false, {}};
+    TargetFormat plain = bundled;
+    plain.bundles = false;
+    Encoder a(bundled), b(plain);
+    auto flat = [](const std::vector<DecodedBundle>& bundles) {
+      std::vector<DecodedMessage> out;
+      for (const DecodedBundle& x : bundles) out.insert(out.end(), x.messages.begin(), x.messages.end());
+      return out;
+    };
+    const std::vector<DecodedBundle> pb = DecodeAll(b.EncodeFrame(f));
+    for (const DecodedBundle& x : pb) {
+      CHECK_FALSE(x.bundle);
+      CHECK(x.messages.size() == 1);
+    }
+    std::vector<DecodedMessage> from_bundles = flat(DecodeAll(a.EncodeFrame(f)));
+    std::vector<DecodedMessage> from_plain = flat(pb);
+    if (p == Profile::kTouchDesigner) {
+      // Two bundles, each repeating /p1/frame and /p1/time: the plain stream has them once.
+      std::vector<DecodedMessage> once;
+      size_t headers = 0;
+      for (const DecodedMessage& m : from_bundles) {
+        const bool header = m.address == "/p1/frame" || m.address == "/p1/time";
+        if (!header || ++headers <= 2) once.push_back(m);
+      }
+      from_bundles = once;
+    }
+    CHECK(Addresses(from_plain) == Addresses(from_bundles));
+    CHECK(from_plain == from_bundles);
+    for (const DecodedBundle& x : DecodeAll(b.EncodeStatus(s))) CHECK_FALSE(x.bundle);
+    for (const DecodedBundle& x : DecodeAll(b.EncodeEvent(1, UserEvent::kLeave))) CHECK_FALSE(x.bundle);
+  }
+}
+
+TEST_CASE("osc: EncodeLeaveAll says every announced user left, once, and the next frame enters again", "[osc]") {
+  for (Profile p : {Profile::kDepthcap, Profile::kOsceleton, Profile::kTouchDesigner}) {
+    INFO(ProfileName(p));
+    Encoder enc(TargetFormat{p, Units::kMetres, false, {}});
+    CHECK(enc.EncodeLeaveAll().empty());  // nobody announced
+    FrameMessage f = FixtureFrame(0, 10);
+    f.users.push_back(f.users[0]);
+    f.users[1].user_id = 2;
+    enc.EncodeFrame(f);
+    const std::vector<DecodedMessage> leaves = Messages(DecodeAll(enc.EncodeLeaveAll()), "/");
+    REQUIRE(leaves.size() == 2);
+    if (p == Profile::kDepthcap) {
+      CHECK(Addresses(leaves) == std::vector<std::string>{"/depthcap/user/leave", "/depthcap/user/leave"});
+      CHECK(leaves[0].Int(0) == 1);
+      CHECK(leaves[1].Int(0) == 2);
+    } else if (p == Profile::kOsceleton) {
+      CHECK(Addresses(leaves) == std::vector<std::string>{"/lost_user", "/lost_user"});
+    } else {
+      CHECK(Addresses(leaves) == std::vector<std::string>{"/p1/present", "/p2/present"});
+      CHECK(leaves[0].Float(0) == 0.0f);
+    }
+    CHECK(enc.EncodeLeaveAll().empty());
+    const std::vector<DecodedBundle> again = DecodeAll(enc.EncodeFrame(FixtureFrame(1, 10)));
+    const std::string enter = p == Profile::kDepthcap ? "/depthcap/user/enter" : p == Profile::kOsceleton ? "/new_user" : "/p1/present";
+    REQUIRE(!again.empty());
+    CHECK(again[0].messages[0].address == enter);
+  }
+}
+
+TEST_CASE("osc: the datagram limit is kept within 576..9000 bytes", "[osc]") {
+  FrameMessage f = FixtureFrame(2, 10);
+  TargetFormat big{Profile::kTouchDesigner, Units::kMetres, false, {}};
+  big.max_datagram_bytes = 100000;
+  CHECK(Encoder(big).format().max_datagram_bytes == kMaxMaxDatagramBytes);
+  // 9000 bytes hold the whole touchdesigner frame (two datagrams at 1400).
+  std::vector<Datagram> d = Encoder(big).EncodeFrame(f);
+  CHECK(d.size() == 2);  // the enter event and one frame datagram
+  for (const Datagram& x : d) CHECK(x.size() < kMaxMaxDatagramBytes);
+  TargetFormat small = big;
+  small.max_datagram_bytes = 10;
+  CHECK(Encoder(small).format().max_datagram_bytes == kMinMaxDatagramBytes);
+}
+
+TEST_CASE("osc: the osceleton profile's own units are OSCeleton's normalised ones", "[osc]") {
+  CHECK(DefaultUnits(Profile::kOsceleton) == Units::kOsceletonNormalised);
+  CHECK(DefaultUnits(Profile::kDepthcap) == Units::kMetres);
+  CHECK(DefaultUnits(Profile::kTouchDesigner) == Units::kMetres);
 }
