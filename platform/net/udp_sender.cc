@@ -106,7 +106,17 @@ Result<UdpSender> UdpSender::Open(const std::string& host, uint16_t port, const 
     close(fd);
     return set_up;
   }
-  return UdpSender(fd, target, std::string(text) + ":" + std::to_string(port), address->s_addr, htons(port), multicast);
+  UdpSender sender(fd, target, std::string(text) + ":" + std::to_string(port), address->s_addr, htons(port), multicast);
+  sender.Connect();  // when there is no route yet, Send tries again
+  return sender;
+}
+
+void UdpSender::Connect() {
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = port_be_;
+  to.sin_addr.s_addr = address_be_;
+  connected_ = connect(fd_, reinterpret_cast<const sockaddr*>(&to), sizeof to) == 0;
 }
 
 UdpSender::UdpSender(int fd, std::string target, std::string resolved, uint32_t address_be, uint16_t port_be,
@@ -125,6 +135,7 @@ UdpSender::UdpSender(UdpSender&& other) noexcept
       address_be_(other.address_be_),
       port_be_(other.port_be_),
       multicast_(other.multicast_),
+      connected_(other.connected_),
       counters_(other.counters_) {}
 
 UdpSender& UdpSender::operator=(UdpSender&& other) noexcept {
@@ -136,6 +147,7 @@ UdpSender& UdpSender::operator=(UdpSender&& other) noexcept {
     address_be_ = other.address_be_;
     port_be_ = other.port_be_;
     multicast_ = other.multicast_;
+    connected_ = other.connected_;
     counters_ = other.counters_;
   }
   return *this;
@@ -146,23 +158,35 @@ UdpSender::~UdpSender() {
 }
 
 Status UdpSender::Send(const std::vector<uint8_t>& datagram) {
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = port_be_;
-  to.sin_addr.s_addr = address_be_;
-  const ssize_t n = sendto(fd_, datagram.data(), datagram.size(), MSG_DONTWAIT | MSG_NOSIGNAL,
-                           reinterpret_cast<const sockaddr*>(&to), sizeof to);
-  if (n >= 0 && static_cast<size_t>(n) == datagram.size()) {
+  if (!connected_) Connect();
+  if (!connected_) {  // no route yet: sendto says why
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = port_be_;
+    to.sin_addr.s_addr = address_be_;
+    return Finish(datagram.size(), sendto(fd_, datagram.data(), datagram.size(), MSG_DONTWAIT | MSG_NOSIGNAL,
+                                          reinterpret_cast<const sockaddr*>(&to), sizeof to));
+  }
+  return Finish(datagram.size(), send(fd_, datagram.data(), datagram.size(), MSG_DONTWAIT | MSG_NOSIGNAL));
+}
+
+Status UdpSender::Finish(size_t size, ssize_t n) {
+  const int err = n < 0 ? errno : EMSGSIZE;
+  if (n >= 0 && static_cast<size_t>(n) == size) {
     ++counters_.sent;
     return Status::Ok();
   }
-  const int err = n < 0 ? errno : EMSGSIZE;
   if (err == EAGAIN || err == EWOULDBLOCK || err == ENOBUFS) {
     ++counters_.dropped;
-    return Status::Busy("osc target " + target_ + ": socket buffer full, datagram of " +
-                        std::to_string(datagram.size()) + " bytes dropped");
+    return Status::Busy("osc target " + target_ + ": socket buffer full, datagram of " + std::to_string(size) +
+                        " bytes dropped");
   }
   ++counters_.failed;
+  if (err == ECONNREFUSED) {
+    // An ICMP port unreachable for an earlier datagram: nothing listens there (yet).
+    return Status::IOError("osc target " + target_ + ": send: " + std::strerror(err) +
+                           " (nothing listens on that port: is the receiver running?)");
+  }
   return ErrnoStatus(target_, "send", err);
 }
 

@@ -5,11 +5,16 @@
 // outside the frame loop). Send never blocks: the socket is non-blocking, and a full
 // socket buffer drops the datagram (counted, and reported as Busy) instead of waiting.
 // Errors name host:port and the OS's reason ("osc target 10.0.0.5:9000: send: Network
-// is unreachable"). Destinations that do not listen are not reported: UDP has no
-// delivery, and the socket is not connected, so no ICMP error comes back to Send.
+// is unreachable"). The socket is connected to the destination (when a route exists;
+// until then each Send tries again), so a receiver's host that answers with ICMP
+// port unreachable makes a later Send fail with ECONNREFUSED ("Connection refused"),
+// counted as failed: that datagram is not sent. UDP has no delivery otherwise:
+// a host that drops datagrams silently is not noticed.
 //
 // Thread-safety: one thread at a time per UdpSender. Move-only; closes its socket.
 #pragma once
+
+#include <sys/types.h>
 
 #include <cstdint>
 #include <string>
@@ -30,7 +35,7 @@ struct UdpOptions {
 struct UdpCounters {
   uint64_t sent = 0;     // datagrams handed to the kernel whole
   uint64_t dropped = 0;  // not sent because the socket buffer was full
-  uint64_t failed = 0;   // not sent for any other reason
+  uint64_t failed = 0;   // not sent for any other reason (refused, no route, too large)
 };
 
 class UdpSender {
@@ -61,6 +66,8 @@ class UdpSender {
 
  private:
   UdpSender(int fd, std::string target, std::string resolved, uint32_t address_be, uint16_t port_be, bool multicast);
+  void Connect();                        // sets connected_
+  Status Finish(size_t size, ssize_t n);  // counts and reports one send's result
 
   int fd_ = -1;
   std::string target_;
@@ -68,6 +75,7 @@ class UdpSender {
   uint32_t address_be_ = 0;  // network byte order
   uint16_t port_be_ = 0;     // network byte order
   bool multicast_ = false;
+  bool connected_ = false;
   UdpCounters counters_;
 };
 

@@ -238,3 +238,29 @@ TEST_CASE("osc udp: a sender moves and closes its socket once", "[net]") {
   CHECK(!a.Send({1}).ok());  // NOLINT: moved-from sends fail, never crash
   CHECK(a.counters().failed == 1);
 }
+
+TEST_CASE("osc udp: a port nothing listens on is reported as refused and counted as failed", "[net]") {
+  uint16_t port = 0;
+  {
+    Receiver gone;  // a port that was free a moment ago; closed again before sending
+    port = gone.port();
+  }
+  Result<UdpSender> tx = UdpSender::Open("127.0.0.1", port);
+  REQUIRE(tx.ok());
+  // The first datagram goes out; the kernel's ICMP port unreachable makes a later
+  // send fail (at once on loopback; a few tries at most).
+  const std::vector<uint8_t> d(64, 7);
+  std::optional<Status> refused;
+  for (int i = 0; i < 20 && !refused; ++i) {
+    Status s = tx->Send(d);
+    if (!s.ok()) refused = s;
+    if (!refused) poll(nullptr, 0, 10);
+  }
+  REQUIRE(refused.has_value());
+  CHECK(refused->code() == StatusCode::kIOError);
+  CHECK(refused->message().find("127.0.0.1:" + std::to_string(port)) != std::string::npos);
+  CHECK(refused->message().find(std::strerror(ECONNREFUSED)) != std::string::npos);
+  CHECK(refused->message().find("is the receiver running?") != std::string::npos);
+  CHECK(tx->counters().failed >= 1);
+  CHECK(tx->counters().dropped == 0);
+}
