@@ -197,6 +197,18 @@ KeySpec<TargetConfig> JointsKey() {
           }};
 }
 
+// units: one of the names, or "" for the profile's own (normalised for osceleton).
+KeySpec<TargetConfig> UnitsKey() {
+  KeySpec<TargetConfig> named = EnumKey<TargetConfig>("units", &TargetConfig::units, {"mm", "m", "normalised"});
+  auto apply = named.apply;
+  named.apply = [apply](const Value& v, TargetConfig* t) {
+    if (!v.string.empty()) return apply(v, t);
+    t->units.clear();
+    return std::string();
+  };
+  return named;
+}
+
 std::vector<SectionSpec> MakeSections() {
   using C = DaemonConfig;
   return {
@@ -231,9 +243,12 @@ std::vector<KeySpec<TargetConfig>> MakeTargetKeys() {
       IntKey<T>("port", &T::port, 1, 65535),
       IntKey<T>("multicast_ttl", &T::multicast_ttl, 0, 255),
       StringKey<T>("multicast_interface", &T::multicast_interface, InterfaceName),
-      EnumKey<T>("units", &T::units, {"mm", "m", "normalised"}),
+      UnitsKey(),
       BoolKey<T>("mirror", &T::mirror),
       JointsKey(),
+      BoolKey<T>("heartbeat", &T::heartbeat),
+      IntKey<T>("max_datagram", &T::max_datagram, 576, 9000),
+      BoolKey<T>("bundles", &T::bundles),
   };
 }
 

@@ -7,7 +7,8 @@
 //   [matching]  window, shortlist, max_cost, features
 //   [output]    heartbeat_hz
 //   [[target]]  name, profile, host, port, multicast_ttl, multicast_interface, units,
-//               mirror, joints          (one table per receiver; none = one default)
+//               mirror, joints, heartbeat, max_datagram, bundles
+//                                       (one table per receiver; none = one default)
 //   [log]       level
 // A missing key keeps the default written below. Paths (database.path,
 // database.runtime_dir, an .oni camera.uri) must be absolute: the service runs in /.
@@ -38,9 +39,13 @@ struct TargetConfig {
   uint16_t port = 9000;                // UDP, 1..65535
   int multicast_ttl = 1;               // 0..255, for multicast hosts only
   std::string multicast_interface;     // "" = the system's choice; else an interface name or address
-  std::string units = "m";             // mm | m | normalised (OSCeleton's 0..1 mapping)
-  bool mirror = false;                 // negate X (a receiver that wants the camera's view)
+  std::string units;                   // mm | m | normalised (OSCeleton's 0..1 mapping);
+                                       // "" = the profile's: normalised for osceleton, else m
+  bool mirror = false;                 // negate X: the camera's view instead of the mirror view
   std::vector<Joint> joints;           // sent joints, in the order given; empty = all 15
+  bool heartbeat = true;               // send this target the status heartbeat
+  int max_datagram = 1400;             // bytes, 576..9000: every datagram is shorter
+  bool bundles = true;                 // false: every OSC message in a datagram of its own
 
   bool operator==(const TargetConfig&) const = default;
 };

@@ -66,7 +66,7 @@ TEST_CASE("An empty file gives the documented defaults", "[config]") {
   CHECK(t.port == 9000);
   CHECK(t.multicast_ttl == 1);
   CHECK(t.multicast_interface.empty());
-  CHECK(t.units == "m");
+  CHECK(t.units.empty());  // the profile's own
   CHECK_FALSE(t.mirror);
   CHECK(t.joints.empty());
 }
