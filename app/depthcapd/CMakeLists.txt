@@ -2,7 +2,7 @@
 # (tests/daemon) can drive the capture thread, the mailbox and the service directly.
 add_library(depthcapd_core STATIC
   mailbox.cc capture.cc openni_source.cc latency.cc model_loader.cc options.cc pipeline_settings.cc
-  service.cc wiring.cc)
+  send_errors.cc service.cc wiring.cc)
 depthcap_target_defaults(depthcapd_core)
 target_link_libraries(depthcapd_core PUBLIC depthcap_pipeline depthcap_openni depthcap_fs depthcap_store
   depthcap_usb depthcap_config depthcap_osc depthcap_net depthcap_systemd Threads::Threads)

@@ -95,11 +95,12 @@ void CaptureThread::Stream(CaptureSource& source) {
       SetState(CameraState::kReconnecting, frame.status().ToString());
       return;
     }
+    uint64_t sequence = 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      ++status_.frames;
+      sequence = ++status_.frames;
     }
-    CapturedFrame item{std::move(*frame), std::chrono::steady_clock::now()};
+    CapturedFrame item{std::move(*frame), std::chrono::steady_clock::now(), sequence};
     if (options_.deterministic) {
       if (!mailbox_->PutWaiting(std::move(item))) return;
     } else {

@@ -60,7 +60,7 @@ struct CaptureStatus {
   double fps = 0;             // the source's nominal rate
   uint64_t opened = 0;        // successful opens (1 + reconnections)
   uint64_t lost = 0;          // camera losses
-  uint64_t frames = 0;        // frames received from sources
+  uint64_t frames = 0;        // frames received from sources (CapturedFrame::sequence of the last)
   uint64_t attempts = 0;      // opens tried (the first and every reconnection attempt)
   uint64_t generation = 0;    // +1 on every state change
 };

@@ -25,7 +25,8 @@ using SteadyTime = std::chrono::steady_clock::time_point;
 
 struct CapturedFrame {
   DepthFrame frame;
-  SteadyTime arrived;  // when the capture thread received it (steady clock)
+  SteadyTime arrived;     // when the capture thread received it (steady clock)
+  uint64_t sequence = 0;  // frames the capture thread received so far, this one included
 };
 
 class FrameMailbox {

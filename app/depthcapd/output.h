@@ -1,6 +1,7 @@
 // OutputTarget: where the service sends each frame's user, user events and status
-// (an OSC target over UDP in the daemon; a recorder in tests). A send error is the
-// target's own business to report; the service counts it and goes on.
+// (an OSC target over UDP in the daemon; a recorder in tests). A send error comes
+// back as the Status (naming the target's address and the OS's reason); the service
+// counts it, logs it (rate-limited, send_errors.h) and goes on.
 // Thread-safety: called from the pipeline thread only.
 #pragma once
 
@@ -19,6 +20,7 @@ struct StatusReport {
   uint64_t frames = 0;            // processed since start
   uint64_t dropped_frames = 0;    // replaced in the mailbox unprocessed
   double uptime_s = 0;
+  uint64_t send_errors = 0;       // failed sends (any target) since start
 };
 
 inline constexpr int kUserId = 1;  // depthcap follows one person
@@ -30,6 +32,9 @@ class OutputTarget {
   // REQUIRES: frame.user_present && frame.has_skeleton.
   virtual Status SendFrame(const PipelineOutput& frame) = 0;
   virtual Status SendEvent(int user_id, PresenceChange change) = 0;
+  // The leave event of every user this target announced and has not seen leave (a
+  // stop, a lost camera, a target replaced by a reload); nothing when there is none.
+  virtual Status SendLeaveAll() = 0;
   virtual Status SendStatus(const StatusReport& status) = 0;
 };
 

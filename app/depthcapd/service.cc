@@ -77,12 +77,18 @@ bool Service::Start(Loop* loop) {
   return true;
 }
 
+bool Service::Done() const {
+  return stop_ || (settings_.max_frames > 0 && figures_.frames >= settings_.max_frames);
+}
+
 int Service::Run() {
   Loop loop;
   if (!Start(&loop)) return 1;
-  while (!stop_ && !(settings_.max_frames > 0 && figures_.frames >= settings_.max_frames)) Step(&loop);
+  while (!Done()) Step(&loop);
   deps_.manager->Stopping();
   deps_.log(LogPriority::kNotice, "stopping after " + std::to_string(figures_.frames) + " frames");
+  LeaveAll();  // receivers drop the user instead of keeping a frozen skeleton
+  for (const std::string& line : send_log_.Flush(Clock::now())) deps_.log(LogPriority::kWarning, line);
   capture_->Stop();
   figures_.dropped = mailbox_.dropped();
   return 0;
@@ -90,7 +96,7 @@ int Service::Run() {
 
 void Service::Step(Loop* loop) {
   std::optional<CapturedFrame> item = mailbox_.Take(kPollPeriod);
-  HandleCamera(loop);
+  HandleCamera(loop, &item);
   if (reload_.exchange(false)) {
     if (loader_.Begin()) {
       deps_.manager->Reloading();
@@ -100,7 +106,7 @@ void Service::Step(Loop* loop) {
     }
   }
   HandleReload(loop);
-  if (item) HandleFrame(loop, std::move(*item));
+  if (item && !Done()) HandleFrame(loop, std::move(*item));  // (a lost camera's last frames may have reached max_frames)
   FeedWatchdog(loop);
   if (!settings_.deterministic) Heartbeat(loop, false);
   const Clock::time_point now = Clock::now();
@@ -108,10 +114,25 @@ void Service::Step(Loop* loop) {
     deps_.manager->Status(StatusLine(*loop));
     loop->last_status_line = now;
   }
+  for (const std::string& line : send_log_.Due(now)) deps_.log(LogPriority::kWarning, line);
 }
 
-void Service::HandleCamera(Loop* loop) {
-  for (const CaptureStatus& s : capture_->TakeChanges()) CameraChanged(loop, s);
+void Service::HandleCamera(Loop* loop, std::optional<CapturedFrame>* item) {
+  for (const CaptureStatus& s : capture_->TakeChanges()) {
+    if (s.state == CameraState::kReconnecting) FramesBefore(loop, s.frames, item);
+    CameraChanged(loop, s);
+  }
+}
+
+void Service::FramesBefore(Loop* loop, uint64_t sequence, std::optional<CapturedFrame>* item) {
+  // The frames the camera delivered before it was lost go out before the leave
+  // events: `item` and the one the mailbox may hold (its one slot). A frame of the
+  // reopened camera (a quick loss and return) stays in `item`, for after the change.
+  if (!*item) *item = mailbox_.Take(std::chrono::milliseconds(0));
+  while (*item && (*item)->sequence <= sequence && !Done()) {
+    HandleFrame(loop, std::move(**item));
+    *item = mailbox_.Take(std::chrono::milliseconds(0));
+  }
 }
 
 void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
@@ -127,6 +148,7 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
       break;
     case CameraState::kReconnecting:
       deps_.log(LogPriority::kWarning, "camera lost: " + s.detail + "; reconnecting");
+      CameraLost(loop);
       break;
     case CameraState::kStarting:
       deps_.log(LogPriority::kWarning, "camera not available: " + s.detail + "; retrying");
@@ -138,6 +160,26 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
   if (!settings_.deterministic && s.state != CameraState::kStopped) SendStatus(loop, Seconds(Clock::now() - loop->start));
   deps_.manager->Status(StatusLine(*loop));
   loop->last_status_line = Clock::now();
+}
+
+void Service::CameraLost(Loop* loop) {
+  LeaveAll();
+  // The frames after the outage do not continue the ones before it: presence, the
+  // matcher's window and the smoothing start again, so a user still there enters
+  // anew (and receivers hear the enter event) once the camera is back.
+  loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, loop->model);
+  loop->last = PipelineOutput{};
+}
+
+void Service::LeaveAll() {
+  for (const std::unique_ptr<OutputTarget>& t : deps_.targets) CountSend(*t, t->SendLeaveAll());
+}
+
+void Service::CountSend(const OutputTarget& target, const Status& s) {
+  if (s.ok()) return;
+  ++figures_.send_errors;
+  const std::string line = send_log_.Failed(target.name(), s, Clock::now());
+  if (!line.empty()) deps_.log(LogPriority::kWarning, line);
 }
 
 void Service::HandleReload(Loop* loop) {
@@ -195,6 +237,7 @@ void Service::ApplySettings(Reloaded* r) {
   settings_.config.database_path = r->settings.config.database_path;
   settings_.config.features = r->settings.config.features;
   if (!r->targets.empty() && r->settings.config.targets != settings_.config.targets) {
+    LeaveAll();  // the new targets announce the user again with its next frame
     deps_.targets = std::move(r->targets);  // the old sockets close here
     settings_.config.targets = r->settings.config.targets;
     deps_.log(LogPriority::kNotice, "config: now sending to " + std::to_string(deps_.targets.size()) + " targets");
@@ -226,9 +269,7 @@ void Service::SendToTargets(const PipelineOutput& out) {
     if (out.change == PresenceChange::kEntered) s = t->SendEvent(kUserId, PresenceChange::kEntered);
     if (s.ok() && send_frame) s = t->SendFrame(out);
     if (s.ok() && out.change == PresenceChange::kLeft) s = t->SendEvent(kUserId, PresenceChange::kLeft);
-    if (!s.ok() && figures_.send_errors++ % 1000 == 0) {
-      deps_.log(LogPriority::kWarning, "target " + t->name() + ": " + s.ToString() + " (every 1000th error is logged)");
-    }
+    CountSend(*t, s);
   }
   figures_.sent_frames += send_frame;
 }
@@ -265,9 +306,8 @@ void Service::SendStatus(Loop* loop, double uptime_s) {
   r.frames = figures_.frames;
   r.dropped_frames = mailbox_.dropped();
   r.uptime_s = uptime_s;
-  for (const std::unique_ptr<OutputTarget>& t : deps_.targets) {
-    if (Status s = t->SendStatus(r); !s.ok()) ++figures_.send_errors;
-  }
+  r.send_errors = figures_.send_errors;
+  for (const std::unique_ptr<OutputTarget>& t : deps_.targets) CountSend(*t, t->SendStatus(r));
 }
 
 bool Service::Retrying(Loop* loop, Clock::time_point now) const {

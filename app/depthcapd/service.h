@@ -4,6 +4,14 @@
 //           identity, start the capture thread; READY=1 once the camera opened.
 //   frames: mailbox -> LivePipeline -> every target (enter event, the user's frame,
 //           leave event); dropped frames are counted; capture-to-send latency kept.
+//           A failed send is counted (figures, and the heartbeat's send_errors) and
+//           logged: the first of a target at once, the rest summed up once a
+//           minute (send_errors.h).
+//   leave:  every target gets the leave event of each user it announced when the
+//           service stops (SIGTERM, max_frames), when the camera is lost (the
+//           frames delivered before the loss go first; the pipeline then starts
+//           afresh, so a user still there enters again once the camera is back)
+//           and when a reload replaces the targets.
 //   status: a status message to every target at heartbeat_hz (deterministic
 //           replay: every fps/heartbeat_hz frames, with times from the frames, so
 //           the stream is the same in every run); STATUS= lines at 1 Hz and on
@@ -32,6 +40,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +50,7 @@
 #include "app/depthcapd/manager.h"
 #include "app/depthcapd/model_loader.h"
 #include "app/depthcapd/output.h"
+#include "app/depthcapd/send_errors.h"
 #include "app/depthcapd/settings.h"
 #include "lib/pipeline/live_pipeline.h"
 
@@ -84,8 +94,13 @@ class Service {
   bool Start(Loop* loop);
   void Step(Loop* loop);
   void HandleFrame(Loop* loop, CapturedFrame item);
-  void HandleCamera(Loop* loop);
+  bool Done() const;  // stop asked or max_frames reached
+  void HandleCamera(Loop* loop, std::optional<CapturedFrame>* item);
   void CameraChanged(Loop* loop, const CaptureStatus& status);
+  void FramesBefore(Loop* loop, uint64_t sequence, std::optional<CapturedFrame>* item);
+  void CameraLost(Loop* loop);
+  void LeaveAll();
+  void CountSend(const OutputTarget& target, const Status& s);
   void HandleReload(Loop* loop);
   void ApplySettings(Reloaded* reloaded);
   void Heartbeat(Loop* loop, bool by_frame);
@@ -104,6 +119,7 @@ class Service {
   std::atomic<bool> stop_{false};
   std::atomic<bool> reload_{false};
   ServiceFigures figures_;
+  SendErrorLog send_log_;
 };
 
 }  // namespace depthcap::daemon

@@ -47,6 +47,7 @@ class OscTarget : public OutputTarget {
     return SendAll(encoder_.EncodeEvent(user_id, c == PresenceChange::kEntered ? osc::UserEvent::kEnter
                                                                                 : osc::UserEvent::kLeave));
   }
+  Status SendLeaveAll() override { return SendAll(encoder_.EncodeLeaveAll()); }
   Status SendStatus(const StatusReport& r) override {
     osc::StatusMessage s;
     s.fps = r.fps;
@@ -55,6 +56,7 @@ class OscTarget : public OutputTarget {
     s.frames = r.frames;
     s.dropped_frames = r.dropped_frames;
     s.uptime_s = r.uptime_s;
+    s.send_errors = r.send_errors;
     return SendAll(encoder_.EncodeStatus(s));
   }
 
@@ -118,13 +120,19 @@ Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector
   for (const TargetConfig& t : targets) {
     Result<osc::Profile> profile = osc::ParseProfile(t.profile);
     if (!profile.ok()) return profile.status().WithContext("target " + t.name);
-    Result<osc::Units> units = osc::ParseUnits(t.units);
-    if (!units.ok()) return units.status().WithContext("target " + t.name);
     osc::TargetFormat format;
     format.profile = *profile;
-    format.units = *units;
+    format.units = osc::DefaultUnits(*profile);
+    if (!t.units.empty()) {
+      Result<osc::Units> units = osc::ParseUnits(t.units);
+      if (!units.ok()) return units.status().WithContext("target " + t.name);
+      format.units = *units;
+    }
     format.mirror = t.mirror;
     format.joints = t.joints;
+    format.heartbeat = t.heartbeat;
+    format.max_datagram_bytes = static_cast<size_t>(t.max_datagram);
+    format.bundles = t.bundles;
     UdpOptions options;
     options.multicast_ttl = t.multicast_ttl;
     options.multicast_interface = t.multicast_interface;

@@ -2,6 +2,7 @@
 # (unit tests with fake cameras), then end to end (daemon_e2e_*, below).
 depthcap_test(daemon_test
   SOURCES fake_source.cc mailbox_test.cc capture_test.cc service_test.cc options_test.cc hotplug_test.cc
+    send_errors_test.cc
   DEPS depthcapd_core depthcap_enroll)
 
 # End to end: depthcapd on the virtual camera and .oni recordings of it, to oscdump and
@@ -13,7 +14,8 @@ if(Python3_Interpreter_FOUND)
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     set(e2e_env "${e2e_env};DEPTHCAP_UNDER_EMULATOR=1")
   endif()
-  foreach(case help check_config config config_reload oscdump python_osc replay reload notify camera_loss)
+  foreach(case help check_config config config_reload oscdump python_osc replay reload notify camera_loss
+               leave target_options)
     add_test(NAME daemon_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py ${case})
     set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE

@@ -58,20 +58,44 @@ class RecordingTarget : public OutputTarget {
   std::string name() const override { return "recorder"; }
   depthcap::Status SendFrame(const PipelineOutput& f) override {
     e_->Add(tag_ + "FRAME " + std::to_string(f.frame_number));
+    announced_ = true;
     return depthcap::Status::Ok();
   }
   depthcap::Status SendEvent(int, PresenceChange c) override {
     e_->Add(c == PresenceChange::kEntered ? "ENTER" : "LEAVE");
+    announced_ = c == PresenceChange::kEntered;
+    return depthcap::Status::Ok();
+  }
+  // As the OSC encoder: a leave only for a user announced and not yet gone.
+  depthcap::Status SendLeaveAll() override {
+    if (announced_) e_->Add(tag_ + "LEAVEALL");
+    announced_ = false;
     return depthcap::Status::Ok();
   }
   depthcap::Status SendStatus(const StatusReport& r) override {
-    e_->Add("OSCSTATUS " + r.camera_state + " " + r.database_identity);
+    e_->Add("OSCSTATUS " + r.camera_state + " " + r.database_identity + " errors " + std::to_string(r.send_errors));
     return depthcap::Status::Ok();
   }
 
  private:
   Events* e_;
   std::string tag_;
+  bool announced_ = false;
+};
+
+// A receiver whose host refuses every datagram (as a closed port does).
+class RefusingTarget : public OutputTarget {
+ public:
+  std::string name() const override { return "refusing"; }
+  depthcap::Status SendFrame(const PipelineOutput&) override { return Refused(); }
+  depthcap::Status SendEvent(int, PresenceChange) override { return Refused(); }
+  depthcap::Status SendLeaveAll() override { return depthcap::Status::Ok(); }
+  depthcap::Status SendStatus(const StatusReport&) override { return Refused(); }
+
+ private:
+  static depthcap::Status Refused() {
+    return depthcap::Status::IOError("osc target 127.0.0.1:9 send: Connection refused");
+  }
 };
 
 std::string TempDir() {
@@ -137,6 +161,12 @@ struct Fixture {
   }
 };
 
+std::string Joined(const std::vector<std::string>& list) {
+  std::string out;
+  for (const std::string& s : list) out += s + "\n";
+  return out;
+}
+
 size_t IndexOf(const std::vector<std::string>& list, const std::string& prefix, size_t from = 0) {
   for (size_t i = from; i < list.size(); ++i) {
     if (list[i].rfind(prefix, 0) == 0) return i;
@@ -169,6 +199,13 @@ TEST_CASE("READY after the camera opened, every frame sent in order, a stop afte
   CHECK(service->figures().dropped == 0);
   CHECK(service->figures().capture_to_send.count() == 20);
   CHECK(IndexOf(e, "STOPPING") < e.size());
+  // The stop tells the receivers the user left, after the last frame.
+  size_t last_frame = 0;
+  for (size_t i = 0; i < e.size(); ++i) {
+    if (e[i].rfind("FRAME ", 0) == 0) last_frame = i;
+  }
+  CHECK(fx.events.Count("LEAVEALL") == 1);
+  CHECK(IndexOf(e, "LEAVEALL") > last_frame);
   CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-1");
   // Deterministic: status by frame count (every 30 frames at 30 fps): frame 0 only.
   CHECK(fx.events.Count("OSCSTATUS streaming identity-1") == 1);
@@ -298,6 +335,51 @@ TEST_CASE("receivers hear of a lost camera at once, and frames resume after the 
   REQUIRE(lost < e.size());
   CHECK(IndexOf(e, "OSCSTATUS streaming", lost) < e.size());
   CHECK(fx.events.Count("LOG camera back") >= 1);
+}
+
+TEST_CASE("a lost camera: the frames before it, the leave, then a new enter once it is back", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 6;
+  fx.settings.max_frames = 12;  // two opens
+  fx.settings.deterministic = true;
+  auto service = fx.Make();
+  CHECK(service->Run() == 0);
+  std::vector<std::string> users;
+  for (const std::string& s : fx.events.Copy()) {
+    if (s == "ENTER" || s == "LEAVEALL" || s.rfind("FRAME ", 0) == 0) users.push_back(s);
+  }
+  // The user enters with the second frame of each open (the pipeline starts afresh
+  // after the loss), and leaves at the loss and at the stop.
+  const std::vector<std::string> want = {"ENTER",   "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL",
+                                         "ENTER",   "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL"};
+  INFO(Joined(fx.events.Copy()));
+  CHECK(users == want);
+}
+
+TEST_CASE("a target whose sends fail: the first failure logged with its reason, the rest counted", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 30;
+  fx.settings.max_frames = 30;
+  fx.settings.deterministic = true;
+  fx.settings.config.heartbeat_hz = 10;  // a status every 3 frames
+  ServiceDeps deps;
+  deps.open_camera = testing::FakeOpener(fx.camera);
+  deps.load_model = CountingLoader(fx.loads, fx.fail);
+  deps.targets.push_back(std::make_unique<RefusingTarget>());
+  deps.targets.push_back(std::make_unique<RecordingTarget>(&fx.events));
+  deps.manager = fx.manager.get();
+  deps.log = [&fx](LogPriority, const std::string& text) { fx.events.Add("LOG " + text); };
+  Service service(fx.settings, PipelineOptions{}, std::move(deps));
+  CHECK(service.Run() == 0);
+  // 29 frames (from the second on: the refused enter event, the frame not tried) and 10 heartbeats.
+  CHECK(service.figures().send_errors == 29 + 10);
+  CHECK(fx.events.Count("LOG target refusing: send failed: ") == 1);
+  CHECK(fx.events.Count("LOG target refusing: send failed: I/O error: osc target 127.0.0.1:9 send: Connection refused") == 1);
+  // The rest were summed up at the stop, in one line.
+  CHECK(fx.events.Count("LOG target refusing: 38 more send errors in the last ") == 1);
+  // The heartbeat counts them: the last one (frame 28) after 9 heartbeats and 27 frames failed.
+  CHECK(fx.events.Count("OSCSTATUS streaming identity-1 errors 0") == 1);
+  CHECK(fx.events.Count("OSCSTATUS streaming identity-1 errors 36") == 1);
 }
 
 TEST_CASE("a reload with a re-read config swaps the targets when they changed", "[daemon][service]") {
