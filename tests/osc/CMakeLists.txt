@@ -17,7 +17,7 @@ target_link_libraries(osc_fixture_sender PRIVATE depthcap_osc depthcap_net)
 
 # End to end through receivers we did not write, and through tools/depthcap-watch. The
 # sender runs under the emulator in a cross build; Python and oscdump run natively.
-# 77 = skipped (oscdump or python-osc missing; the output says which and why).
+# 77 = skipped (oscdump, python-osc or Pure Data missing; the output says which and why).
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   return()
@@ -32,7 +32,7 @@ set(DEPTHCAP_TEST_PYTHON "${PROJECT_SOURCE_DIR}/.venv-test/bin/python" CACHE FIL
     "Python with the test-only packages (tools/deps makes .venv-test)")
 foreach(case oscdump_depthcap oscdump_osceleton oscdump_touchdesigner
              pythonosc_depthcap pythonosc_osceleton pythonosc_touchdesigner
-             watch_once watch_count watch_timeout watch_wrong_profile)
+             watch_once watch_count watch_timeout watch_wrong_profile pd_depthcap)
   add_test(NAME osc_receiver_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/receivers_test.py ${case})
   set_tests_properties(osc_receiver_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120

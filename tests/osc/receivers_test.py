@@ -5,6 +5,7 @@ did not write, and through tools/depthcap-watch. One case per run:
     receivers_test.py oscdump_depthcap|oscdump_osceleton|oscdump_touchdesigner
     receivers_test.py pythonosc_depthcap|pythonosc_osceleton|pythonosc_touchdesigner
     receivers_test.py watch_once|watch_count|watch_timeout|watch_wrong_profile
+    receivers_test.py pd_depthcap       (docs/examples/depthcap-receive.pd in Pure Data)
 
 Environment: OSC_FIXTURE_SENDER (the sender's command, with the emulator in a cross
 build), DEPTHCAP_WATCH (tools/depthcap-watch), DEPTHCAP_TEST_PYTHON (the test
@@ -17,6 +18,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 FRAMES = 20
@@ -60,14 +62,15 @@ def convert(x, y, z, units):
         return x / 1000.0, y / 1000.0, z / 1000.0
     if units == "mm":
         return float(x), float(y), float(z)
-    return (1280.0 - x) / 2560.0, (960.0 - y) / 1920.0, z * 7.8125 / 10000.0
+    # OSCeleton's picture: x from the image's left (0) to its right (1), +X towards 1.
+    return (1280.0 + x) / 2560.0, (960.0 - y) / 1920.0, z * 7.8125 / 10000.0
 
 
 def expected(profile, n=FRAMES):
     """(frame or None, address, args) in the order sent, without the per-datagram headers."""
     units = UNITS[profile]
     out = []
-    status_depthcap = [(None, "/depthcap/status", [30.0, "streaming", "fixture.db", n, 0, 1.5])]
+    status_depthcap = [(None, "/depthcap/status", [30.0, "streaming", "fixture.db", n, 0, 1.5, 0])]
     if profile == "depthcap":
         out.append((None, "/depthcap/user/enter", [1]))
         for k in range(n):
@@ -102,7 +105,7 @@ def expected(profile, n=FRAMES):
         out += [(None, "/depthcap/status/fps", [30.0]), (None, "/depthcap/status/streaming", [1.0]),
                 (None, "/depthcap/status/frames", [n]), (None, "/depthcap/status/dropped_frames", [0]),
                 (None, "/depthcap/status/uptime", [1.5]), (None, "/depthcap/status/camera", ["streaming"]),
-                (None, "/depthcap/status/database", ["fixture.db"])]
+                (None, "/depthcap/status/database", ["fixture.db"]), (None, "/depthcap/status/send_errors", [0])]
         out.append((None, "/p1/present", [0.0]))
     return out
 
@@ -185,12 +188,16 @@ def free_port():
 
 
 def udp_bound(port):
-    try:
-        with open("/proc/net/udp") as f:
-            next(f)
-            return any(line.split()[1].endswith(":%04X" % port) for line in f)
-    except OSError:
-        return False
+    """Whether a UDP socket is bound to `port` (IPv4, or IPv6 dual-stack as Pd's)."""
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        try:
+            with open(table) as f:
+                next(f)
+                if any(line.split()[1].endswith(":%04X" % port) for line in f):
+                    return True
+        except OSError:
+            pass
+    return False
 
 
 def wait_bound(port, proc, what):
@@ -205,11 +212,15 @@ def wait_bound(port, proc, what):
     fail("%s did not listen on port %d within %d s" % (what, port, WAIT_S))
 
 
-def run_sender(profile, port, frames=FRAMES):
+def run_sender(profile, port, frames=FRAMES, receiver_may_quit=False):
+    """Sends the fixture; receiver_may_quit: a receiver that exits once it has what it
+    wants (depthcap-watch --once) makes the rest "Connection refused", which is fine."""
     cmd = shlex.split(os.environ["OSC_FIXTURE_SENDER"]) + [
         "--port", str(port), "--profile", profile, "--units", UNITS.get(profile, "m"), "--frames", str(frames)]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=WAIT_S * 4)
-    if r.returncode != 0:
+    errors = [line for line in r.stderr.splitlines() if line.strip()]
+    refused_only = errors and all("Connection refused" in line for line in errors)
+    if r.returncode != 0 and not (receiver_may_quit and refused_only):
         fail("sender failed (%d): %s%s" % (r.returncode, r.stdout, r.stderr))
     print(r.stdout.strip())
 
@@ -318,6 +329,81 @@ def case_pythonosc(profile):
     compare(profile, received)
 
 
+def read_lines_until(stream, done, what):
+    """Lines of a child's pipe until done(line) or WAIT_S; fails when done never came."""
+    import selectors
+    os.set_blocking(stream.fileno(), False)
+    sel = selectors.DefaultSelector()
+    sel.register(stream, selectors.EVENT_READ)
+    lines, buffered, deadline = [], "", time.monotonic() + WAIT_S
+    while time.monotonic() < deadline:
+        if not sel.select(timeout=0.2):
+            continue
+        chunk = stream.read()
+        if not chunk:
+            break
+        buffered += chunk
+        *complete, buffered = buffered.split("\n")
+        for line in complete:
+            lines.append(line)
+            if done(line):
+                return lines
+    fail("%s printed %d lines, never the last one within %d s:\n%s" % (what, len(lines), WAIT_S, "\n".join(lines)))
+
+
+def case_pd():
+    """docs/examples/depthcap-receive.pd in Pure Data: the joints through the chain the
+    docs give ([oscparse] -> [route depthcap] -> [route user] -> [route \\1] ...)."""
+    pd = shutil.which("pd") or shutil.which("puredata")
+    if pd is None:
+        skip("Pure Data is not installed (Debian package puredata-core; tools/deps installs it)")
+    example = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "examples",
+                           "depthcap-receive.pd")
+    with open(example) as f:
+        patch = f.read()
+    if "netreceive -u -b 9000;" not in patch:
+        fail("the example patch does not listen with [netreceive -u -b 9000]")
+    port = free_port()
+    folder = tempfile.mkdtemp(prefix="depthcap-pd-")
+    path = os.path.join(folder, "receive.pd")
+    with open(path, "w") as f:
+        f.write(patch.replace("netreceive -u -b 9000;", "netreceive -u -b %d;" % port))
+    proc = subprocess.Popen([pd, "-nogui", "-nrt", "-noaudio", "-nomidi", "-stderr", "-open", path],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        wait_bound(port, proc, "pd")
+        run_sender("depthcap", port)
+        lines = read_lines_until(proc.stderr, lambda line: line.startswith("leave:"), "pd")
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(timeout=5)
+        shutil.rmtree(folder, ignore_errors=True)
+    printed = {}
+    for line in lines:
+        name, _, values = line.partition(": ")
+        printed.setdefault(name, []).append(values.split())
+    if printed.get("enter") != [["1"]] or printed.get("leave") != [["1"]]:
+        fail("enter/leave as Pd printed them: %r / %r" % (printed.get("enter"), printed.get("leave")))
+    for joint, j in (("head", 0), ("r_hand", 8), ("l_hand", 5)):
+        got = printed.get(joint, [])
+        if len(got) != FRAMES:
+            fail("Pd printed %d %s lines, %d frames were sent:\n%s" % (len(got), joint, FRAMES, "\n".join(lines)))
+        for k, values in enumerate(got):
+            _, x, y, z, c = fixture(k, FRAMES)["joints"][j]
+            want = list(convert(x, y, z, "m")) + [c]
+            if len(values) != 4 or any(abs(float(a) - b) > 1e-5 + 1e-5 * abs(b) for a, b in zip(values, want)):
+                fail("frame %d %s: Pd printed %r, expected %r" % (k, joint, values, want))
+    status = printed.get("status", [])
+    if status != [["30", "streaming", "fixture.db", str(FRAMES), "0", "1.5", "0"]]:
+        fail("the heartbeat as Pd printed it: %r" % status)
+    print("pd: head, r_hand and l_hand of all %d frames, enter, leave and the heartbeat arrived through "
+          "the example patch" % FRAMES)
+
+
 def watch(args, timeout=WAIT_S * 2):
     cmd = [sys.executable, os.environ["DEPTHCAP_WATCH"]] + args
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True), timeout
@@ -345,7 +431,7 @@ def case_watch(kind):
     if kind == "watch_wrong_profile":
         proc, t = watch(["--port", str(port), "--once", "--timeout", "3"])
         wait_bound(port, proc, "depthcap-watch")
-        run_sender("osceleton", port, frames=3)
+        run_sender("osceleton", port, frames=3, receiver_may_quit=True)
         rc, out, err = finish(proc, t)
         if rc != 1 or "is the target's profile 'depthcap'?" not in err:
             fail("expected exit 1 and a question about the profile; got %d, %r %r" % (rc, out, err))
@@ -355,7 +441,7 @@ def case_watch(kind):
     proc, t = watch(["--port", str(port)] + (["--once"] if count == 1 else ["--count", str(count)]) +
                     ["--timeout", str(WAIT_S)])
     wait_bound(port, proc, "depthcap-watch")
-    run_sender("depthcap", port)
+    run_sender("depthcap", port, receiver_may_quit=True)
     rc, out, err = finish(proc, t)
     if rc != 0:
         fail("depthcap-watch exited %d: %s%s" % (rc, out, err))
@@ -393,6 +479,8 @@ def main():
         case_pythonosc(case[len("pythonosc_"):])
     elif case.startswith("watch_"):
         case_watch(case)
+    elif case == "pd_depthcap":
+        case_pd()
     else:
         fail("unknown case " + case)
 
