@@ -272,8 +272,8 @@ def frame_bundles(profile, bundles):
 
 def check_stream(profile, frames, sent, reference=None):
     """Every frame once, in order, with its joints; `reference` (the depthcap profile's
-    frames of the same run, same units) gives the positions and which joints OSCeleton
-    sends (confidence >= 0.5)."""
+    frames of the same run, in metres) gives the positions (the osceleton profile's in
+    its own normalised units) and which joints OSCeleton sends (confidence >= 0.5)."""
     if len(frames) != sent:
         fail("%s: %d frames received, depthcapd sent %d" % (profile, len(frames), sent))
     numbers = [n for n, _ in frames]
@@ -288,8 +288,17 @@ def check_stream(profile, frames, sent, reference=None):
         if reference is None:
             continue
         for j in expected:
-            if any(abs(a - b) > 2e-5 for a, b in zip(joints[j][:3], reference[i][1][j][:3])):
-                fail("%s: frame %d %s at %s, the depthcap profile says %s" % (profile, n, j, joints[j], reference[i][1][j]))
+            want = reference[i][1][j][:3]
+            if profile == "osceleton":
+                want = normalised(*want)
+            if any(abs(a - b) > 2e-5 for a, b in zip(joints[j][:3], want)):
+                fail("%s: frame %d %s at %s, the depthcap profile says %s" % (profile, n, j, joints[j], want))
+
+
+def normalised(x, y, z):
+    """Metres as OSCeleton's normalised units, the osceleton profile's own (docs/osc.md):
+    x grows to the picture's right (+X), y downwards, z = mm * 7.8125 / 10000."""
+    return (1280 + 1000 * x) / 2560, (960 - 1000 * y) / 1920, 1000 * z * 7.8125 / 10000
 
 
 def check_profiles(streams, sent):
@@ -486,25 +495,104 @@ def case_notify(inputs):
             d.proc.kill()
 
 
+def flat_messages(datagrams):
+    """python-osc's reading of the datagrams: [(address, [args])] in order."""
+    return [m for datagram in python_osc_messages(datagrams) for m in datagram]
+
+
+def user_events(messages):
+    """(index, "enter"/"leave"/"frame") of the depthcap profile's user messages."""
+    out = []
+    for i, (address, _) in enumerate(messages):
+        if address == "/depthcap/user/enter":
+            out.append((i, "enter"))
+        elif address == "/depthcap/user/leave":
+            out.append((i, "leave"))
+        elif address == "/depthcap/user/1/frame":
+            out.append((i, "frame"))
+    return out
+
+
 def case_camera_loss(inputs):
-    """The .oni ends: the loss reaches receivers and the log, then frames resume."""
+    """The .oni ends: the loss reaches receivers (the user's leave, then the status) and
+    the log, then frames resume, after a new enter event."""
+    require_python_osc()
     receiver = RawReceiver()
     d = Daemon(inputs, ["--camera", inputs.oni, "--target", "depthcap@127.0.0.1:%d" % receiver.port])
     try:
         wait_for(lambda: "camera back" in d.text(), "the camera to come back after the .oni ended")
         if "camera lost" not in d.text():
             fail("the loss is not logged")
-        received = len(receiver.drain(quiet_s=0.3, limit_s=3))
+        receiver.drain(quiet_s=1.0, limit_s=1.5)  # frames after the camera came back
         d.signal(signal.SIGTERM)
         rc, _ = d.wait(timeout=15)
         if rc != 0:
             fail("exit %d" % rc)
-        text = b"".join(receiver.datagrams)
-        if b"reconnecting" not in text:
-            fail("no status with 'reconnecting' reached the receiver (%d datagrams)" % received)
+        receiver.drain(quiet_s=0.3, limit_s=3)
+        messages = flat_messages(receiver.datagrams)
+        lost = next((i for i, (a, args) in enumerate(messages) if a == "/depthcap/status" and "reconnecting" in args),
+                    None)
+        if lost is None:
+            fail("no status with 'reconnecting' reached the receiver (%d messages)" % len(messages))
+        events = user_events(messages)
+        before = [e for i, e in events if i < lost]
+        after = [e for i, e in events if i > lost]
+        if not before or before[-1] != "leave" or "frame" not in before:
+            fail("before the loss's status the receiver got %s...%s: the user's leave should close it" % (
+                before[:3], before[-3:]))
+        if "frame" not in after or after[after.index("frame") - 1:after.index("frame")] != ["enter"]:
+            fail("after the loss the receiver got %s...: an enter should come before the first frame" % after[:4])
+        if after[-1] != "leave":
+            fail("SIGTERM: the last user message is %s, not the leave" % after[-1])
+        print("camera loss: %d frames, leave, status 'reconnecting', enter, %d frames, leave at SIGTERM" % (
+            before.count("frame"), after.count("frame")))
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
+
+
+def case_leave(inputs):
+    """The end of --frames and SIGTERM: every profile's leave reaches the receivers, so
+    none keeps a frozen skeleton (TouchDesigner's /p1/present goes to 0)."""
+    require_python_osc()
+    receivers = {p: RawReceiver() for p in PROFILES}
+    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)]
+    for p, r in receivers.items():
+        args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
+    d = Daemon(inputs, args)
+    for r in receivers.values():
+        r.drain(quiet_s=1.0)
+    rc, _ = d.wait()
+    if rc != 0:
+        fail("depthcapd exit %d" % rc)
+    last = {"depthcap": ("/depthcap/user/leave", [1]), "osceleton": ("/lost_user", [1]),
+            "touchdesigner": ("/p1/present", [0.0])}
+    for p, r in receivers.items():
+        messages = flat_messages(r.datagrams)
+        if not messages or messages[-1] != last[p]:
+            fail("%s: after --frames the last message is %r, not %r" % (p, messages[-1:], last[p]))
+        if p == "osceleton":
+            # As OSCeleton sent them: plain messages, not bundles.
+            plain = [x for x in r.datagrams if not x.startswith(b"#bundle")]
+            names = [m[0] for x in plain for m in python_osc_messages([x])[0]]
+            if names != ["/new_user", "/new_skel", "/lost_user"]:
+                fail("osceleton: the plain messages are %s, expected /new_user, /new_skel, /lost_user" % names)
+    # SIGTERM while the live virtual camera streams, to oscdump.
+    dump = Oscdump()
+    d = Daemon(inputs, ["--camera", URI, "--target", "depthcap@127.0.0.1:%d" % dump.port])
+    try:
+        wait_for(lambda: sum("/depthcap/user/1/frame" in line for line in dump.lines) >= 5, "frames at oscdump")
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+    lines = [line for line in dump.stop().splitlines() if "/depthcap/user/" in line]
+    if not lines or "/depthcap/user/leave i 1" not in lines[-1]:
+        fail("SIGTERM: oscdump's last user line is %r, not the leave" % lines[-1:])
+    print("leave: every profile after --frames, and the depthcap profile at oscdump after SIGTERM")
 
 
 CONFIG = """# written by tests/daemon/e2e_test.py
@@ -619,6 +707,99 @@ def case_config_reload(inputs):
             d.proc.kill()
 
 
+OPTIONS_CONFIG = """# written by tests/daemon/e2e_test.py
+[camera]
+uri = "%(oni)s"
+realtime = false
+
+[database]
+path = "%(db)s"
+runtime_dir = "%(run)s"
+
+[output]
+heartbeat_hz = 10
+
+[[target]]
+name = "reference"
+port = %(reference)d
+
+[[target]]
+name = "flipped"
+port = %(flipped)d
+mirror = true
+bundles = false
+heartbeat = false
+
+[[target]]
+name = "small"
+profile = "touchdesigner"
+port = %(small)d
+max_datagram = 600
+"""
+
+
+def plain_frames(messages):
+    """[(frame number, {joint: [x, y, z, confidence]})] of a depthcap stream of plain
+    messages: a frame's joints follow its /depthcap/user/1/frame message."""
+    frames = []
+    for address, args in messages:
+        if address == "/depthcap/user/1/frame":
+            frames.append((int(args[0]), {}))
+        m = DEPTHCAP_JOINT.match(address)
+        if m and frames:
+            frames[-1][1][m.group(1)] = [float(a) for a in args[0:4]]
+    return frames
+
+
+def case_target_options(inputs):
+    """Per-target keys from a config file: mirror (X flipped, names the person's own),
+    bundles = false (plain messages only), heartbeat = false, max_datagram."""
+    require_python_osc()
+    receivers = {name: RawReceiver() for name in ("reference", "flipped", "small")}
+    path = os.path.join(inputs.dir, "options.toml")
+    with open(path, "w") as f:
+        f.write(OPTIONS_CONFIG % dict({"oni": inputs.oni, "db": inputs.db1, "run": inputs.run_dir},
+                                      **{n: r.port for n, r in receivers.items()}))
+    d = Daemon(inputs, ["--config", path, "--deterministic", "--frames", str(FRAMES), "--stats"], shortcuts=False)
+    # All at once: plain messages are many small datagrams, more than a socket buffers
+    # while another receiver is being read.
+    readers = [threading.Thread(target=r.drain, kwargs={"quiet_s": 1.0}) for r in receivers.values()]
+    for t in readers:
+        t.start()
+    for t in readers:
+        t.join()
+    rc, out = d.wait()
+    if rc != 0:
+        fail("depthcapd exit %d:\n%s" % (rc, d.text()))
+    _, sent, _ = sent_frames(out)
+    reference = frame_bundles("depthcap", python_osc_messages(receivers["reference"].datagrams))
+    check_stream("depthcap", reference, sent)
+    flipped_datagrams = receivers["flipped"].datagrams
+    bundled = [x for x in flipped_datagrams if x.startswith(b"#bundle")]
+    if bundled:
+        fail("bundles = false: %d of %d datagrams are bundles" % (len(bundled), len(flipped_datagrams)))
+    messages = flat_messages(flipped_datagrams)
+    if any(a.startswith("/depthcap/status") for a, _ in messages):
+        fail("heartbeat = false: the target got a status message")
+    if not any(a.startswith("/depthcap/status") for a, _ in flat_messages(receivers["reference"].datagrams)):
+        fail("the reference target got no status message (heartbeat_hz = 10)")
+    flipped = plain_frames(messages)
+    check_stream("depthcap", flipped, sent)
+    for (n, a), (_, b) in zip(reference, flipped):
+        for joint in JOINTS:
+            x, y, z, c = a[joint]
+            if b[joint] != [-x, y, z, c]:
+                fail("mirror: frame %d %s is %s, the reference %s: expected X flipped, the same joint" % (
+                    n, joint, b[joint], a[joint]))
+    small = receivers["small"].datagrams
+    if any(len(x) >= 600 for x in small):
+        fail("max_datagram = 600: a datagram of %d bytes" % max(len(x) for x in small))
+    check_stream("touchdesigner", frame_bundles("touchdesigner", python_osc_messages(small)), sent)
+    if len(small) < 3 * sent:
+        fail("max_datagram = 600: %d datagrams for %d frames (at least 3 each expected)" % (len(small), sent))
+    print("target options: mirror, bundles = false and heartbeat = false on one target, max_datagram on another")
+
+
 CASES = {
     "check_config": (case_check_config, True),
     "config_reload": (case_config_reload, True),
@@ -630,6 +811,8 @@ CASES = {
     "reload": (case_reload, True),
     "notify": (case_notify, True),
     "camera_loss": (case_camera_loss, True),
+    "leave": (case_leave, True),
+    "target_options": (case_target_options, True),
 }
 
 
@@ -638,7 +821,7 @@ def main():
         print("usage: e2e_test.py " + "|".join(CASES))
         return 2
     case, streams = CASES[sys.argv[1]]
-    if sys.argv[1] in ("python_osc", "config") and not UNDER_EMULATOR:
+    if sys.argv[1] in ("python_osc", "config", "camera_loss", "leave", "target_options") and not UNDER_EMULATOR:
         try:
             require_python_osc()  # before making inputs: it may re-run this script
         except Skip as e:
