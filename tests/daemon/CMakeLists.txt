@@ -2,7 +2,7 @@
 # (unit tests with fake cameras), then end to end (daemon_e2e_*, below).
 depthcap_test(daemon_test
   SOURCES fake_source.cc mailbox_test.cc capture_test.cc service_test.cc options_test.cc hotplug_test.cc
-    send_errors_test.cc
+    send_errors_test.cc target_keys_test.cc
   DEPS depthcapd_core depthcap_enroll)
 
 # End to end: depthcapd on the virtual camera and .oni recordings of it, to oscdump and
