@@ -24,7 +24,8 @@ Result<ServiceSettings> LoadSettings(const CommandLine& line);
 // --check-config FILE: prints every diagnostic, then "FILE: ok"; 0 or 1.
 int CheckConfig(const std::string& path);
 
-// One output per configured target (profile, units, mirroring, joints, UDP).
+// One output per configured target (profile, units (none given: the profile's own,
+// osc::DefaultUnits), mirroring, joints, heartbeat, datagram limit, bundles, UDP).
 Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetConfig>& targets);
 
 // systemd's notify protocol ($NOTIFY_SOCKET; nothing without it).
