@@ -304,10 +304,13 @@ TEST_CASE("osc: every datagram stays under the limit: long names, huge user ids,
   f.users.push_back(FixtureFrame(7, 10).users[0]);
   StatusMessage s{29.97, std::string(900, 'c'), std::string(2000, 'd'), 123456, 7, 3600.5};
   for (Profile p : {Profile::kDepthcap, Profile::kOsceleton, Profile::kTouchDesigner}) {
-    for (size_t limit : {size_t{576}, size_t{700}, size_t{1000}, size_t{1400}}) {
-      INFO(ProfileName(p) << " under " << limit);
+    for (int k = 0; k < 8; ++k) {
+      const size_t limit = std::vector<size_t>{576, 700, 1000, 1400}[static_cast<size_t>(k / 2)];
+      const bool bundles = k % 2 == 0;
+      INFO(ProfileName(p) << " under " << limit << (bundles ? ", bundles" : ", plain messages"));
       TargetFormat fmt{p, Units::kMillimetres, false, {}};
       fmt.max_datagram_bytes = limit;
+      fmt.bundles = bundles;
       Encoder enc(fmt);
       const std::vector<DecodedBundle> b = DecodeAll(enc.EncodeFrame(f), limit);
       DecodeAll(enc.EncodeStatus(s), limit);
