@@ -1,6 +1,8 @@
 # Helpers that give every depthcap target the same flags and the repository root as
 # include root, so includes read as "lib/segment/...", "platform/...": the arrows of
-# the data path are visible in every #include.
+# the data path are visible in every #include. The root being everyone's include
+# directory, the compiler alone would accept any arrow: tools/check-includes (run by
+# ctest, tests/tools) refuses those against the folder rules and the DEPS below.
 set(DEPTHCAP_WARNINGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
 if(DEPTHCAP_WERROR)
   list(APPEND DEPTHCAP_WARNINGS -Werror)

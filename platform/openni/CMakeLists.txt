@@ -2,7 +2,7 @@
 # recorder behind `depthcap record`, and what OpenNI2 sees (`depthcap devices`).
 depthcap_library(depthcap_openni
   SOURCES oni_status.cc runtime.cc frame_source.cc recorder.cc oni_recording.cc
-  DEPS depthcap_core dep::openni2 ${CMAKE_DL_LIBS})
+  DEPS depthcap_core depthcap_io dep::openni2 ${CMAKE_DL_LIBS})
 
 # Enrollment from OpenNI2 sources (depthcap db enroll --oni / --uri).
 depthcap_library(depthcap_openni_enroll
