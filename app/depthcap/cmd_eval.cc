@@ -40,6 +40,7 @@
 #include "lib/io/msr_action3d.h"
 #include "lib/match/dtw.h"
 #include "lib/match/feature_database.h"
+#include "lib/match/features.h"
 #include "lib/match/frame_index.h"
 #include "lib/match/matcher.h"
 #include "lib/match/shortlist.h"

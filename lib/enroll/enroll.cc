@@ -1,6 +1,7 @@
 #include "lib/enroll/enroll.h"
 
 #include "lib/descriptor/projection.h"
+#include "lib/match/features.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 
@@ -20,19 +21,6 @@ Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const Mask& person, cons
 }
 
 }  // namespace
-
-StoredPersonStats ToStoredStats(const PersonStats& s) {
-  StoredPersonStats out;
-  out.pixel_count = static_cast<uint32_t>(s.pixel_count);
-  out.min_u = s.min_u;
-  out.min_v = s.min_v;
-  out.max_u = s.max_u;
-  out.max_v = s.max_v;
-  out.centroid_px = s.centroid_px;
-  out.median_depth_mm = s.median_depth_mm;
-  out.centroid_mm = s.centroid_mm;
-  return out;
-}
 
 Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
                             EnrollStats* stats) {

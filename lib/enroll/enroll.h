@@ -69,8 +69,4 @@ struct MotionLabel {
 Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
                             EnrollStats* stats = nullptr);
 
-// The statistics of lib/segment in the stored form.
-struct PersonStats;
-StoredPersonStats ToStoredStats(const PersonStats& s);
-
 }  // namespace depthcap

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lib/segment/segment.h"
+
 namespace depthcap {
 namespace {
 
@@ -47,6 +49,19 @@ void AppendProjection(const std::vector<uint16_t>* values, double weight, std::v
 }
 
 }  // namespace
+
+StoredPersonStats ToStoredStats(const PersonStats& s) {
+  StoredPersonStats out;
+  out.pixel_count = static_cast<uint32_t>(s.pixel_count);
+  out.min_u = s.min_u;
+  out.min_v = s.min_v;
+  out.max_u = s.max_u;
+  out.max_v = s.max_v;
+  out.centroid_px = s.centroid_px;
+  out.median_depth_mm = s.median_depth_mm;
+  out.centroid_mm = s.centroid_mm;
+  return out;
+}
 
 const char* FeatureSetName(FeatureSet f) {
   switch (f) {

@@ -54,10 +54,15 @@ struct FeatureSpec {
 
 struct FrameObservation {
   const std::vector<uint16_t>* descriptor = nullptr;  // UQ1.15 values, never null
-  StoredPersonStats stats;
+  StoredPersonStats stats;  // a live frame's: ToStoredStats(its Segmentation's stats)
   const Skeleton* live = nullptr;  // the live morphological skeleton, or null
   const std::vector<uint16_t>* projection = nullptr;  // kProjectionValues values, or null
 };
+
+// lib/segment's person statistics in the stored form (lib/store/motion.h), field by
+// field: a live frame's observation holds them as enrollment stored the database's.
+struct PersonStats;
+StoredPersonStats ToStoredStats(const PersonStats& s);
 
 // The projection terms' weight of the matcher's default features (one constant: the
 // daemon's "body" set and depthcap eval's default --projection-weight).

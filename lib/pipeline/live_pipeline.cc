@@ -6,7 +6,7 @@
 
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
-#include "lib/enroll/enroll.h"
+#include "lib/match/features.h"
 
 namespace depthcap {
 
