@@ -1,5 +1,8 @@
-// The matching settings (window, shortlist, max_cost, features) as the pipeline's
-// and the model's options.
+// The [matching] settings as the pipeline's and the model's options: window,
+// shortlist and max_cost for the matcher, features for the model, right_handed for
+// SkeletonOptions. The configuration reaches only the installation-facing fields of
+// SegmenterOptions and SkeletonOptions; their `tuning` (lib/segment/segment_tuning.h,
+// lib/skeleton/skeleton_tuning.h: constants measured on recordings) keeps its defaults.
 #pragma once
 
 #include "app/depthcapd/settings.h"

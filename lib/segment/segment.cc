@@ -19,7 +19,7 @@ Mask Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorP
       if (z == 0 || (o.far_plane_mm > 0 && z > o.far_plane_mm)) continue;
       if (floor.valid) {
         const float zm = static_cast<float>(z) * 0.001f;
-        const float tol = static_cast<float>(o.floor_tolerance_mm + o.floor_tolerance_per_m2_mm * zm * zm);
+        const float tol = static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
         const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
         if (floor.HeightMm(p) < tol) continue;
       }
@@ -31,8 +31,8 @@ Mask Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorP
 
 bool SplitSeparatesBackground(const DepthSplit& s, const SegmenterOptions& o) {
   return s.near_count >= o.min_person_pixels && s.far_count > 0 &&
-         s.far_mean_mm - s.near_mean_mm >= o.min_class_separation_mm &&
-         s.valley_ratio <= o.max_valley_ratio;
+         s.far_mean_mm - s.near_mean_mm >= o.tuning.min_class_separation_mm &&
+         s.valley_ratio <= o.tuning.max_valley_ratio;
 }
 
 void KeepNear(Mask& m, const DepthFrame& frame, uint16_t threshold_mm) {
@@ -63,7 +63,7 @@ struct Pick {
 // face, or two boxes side by side) fail at least one of these.
 double FurnitureLikeness(const Region& reg, const std::vector<double>& shares, const SegmenterOptions& o) {
   double f = std::max(BoxFill(reg), shares[0]);
-  if (shares.size() > 1) f = std::max(f, shares[1] - o.second_plane_allowance);
+  if (shares.size() > 1) f = std::max(f, shares[1] - o.tuning.second_plane_allowance);
   return f;
 }
 
@@ -73,11 +73,11 @@ bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const D
                 const SegmenterOptions& o, Pick* pick, double* score) {
   if (reg.pixel_count < o.min_person_pixels) return false;
   if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
-  if (BoxFill(reg) > o.max_box_fill) return false;                      // a rectangle: furniture
+  if (BoxFill(reg) > o.tuning.max_box_fill) return false;                      // a rectangle: furniture
   if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
   const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u,
-                                                 reg.min_v, reg.max_u, reg.max_v, reg.pixel_count, o.planarity);
-  if (shares[0] > o.max_plane_share && BoxFill(reg) >= o.flat_face_min_fill) return false;  // a flat face
+                                                 reg.min_v, reg.max_u, reg.max_v, reg.pixel_count, o.tuning.planarity);
+  if (shares[0] > o.tuning.max_plane_share && BoxFill(reg) >= o.tuning.flat_face_min_fill) return false;  // a flat face
   *pick = {static_cast<int>(r), shares[0]};
   *score = FurnitureLikeness(reg, shares, o);
   return true;
@@ -112,13 +112,13 @@ std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const S
   keep[static_cast<size_t>(person)] = true;
   const Region& p = labels.regions[static_cast<size_t>(person)];
   const double z = p.MeanDepthMm();
-  const int m = o.satellite_margin_px;
+  const int m = o.tuning.satellite_margin_px;
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& s = labels.regions[r];
-    if (static_cast<int>(r) == person || static_cast<double>(s.pixel_count) > o.satellite_max_share * static_cast<double>(p.pixel_count)) continue;
+    if (static_cast<int>(r) == person || static_cast<double>(s.pixel_count) > o.tuning.satellite_max_share * static_cast<double>(p.pixel_count)) continue;
     if (s.min_u < p.min_u - m || s.max_u > p.max_u + m || s.min_v < p.min_v - m || s.max_v > p.max_v + m) continue;
     const double sz = s.MeanDepthMm();
-    keep[r] = sz >= z - o.satellite_nearer_mm && sz <= z + o.satellite_farther_mm;
+    keep[r] = sz >= z - o.tuning.satellite_nearer_mm && sz <= z + o.tuning.satellite_farther_mm;
   }
   return keep;
 }
@@ -139,7 +139,7 @@ struct Contact {
 // Returns whether any region was added.
 bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, int person, const SegmenterOptions& o,
                      std::vector<bool>* keep) {
-  const int gap = static_cast<int>(o.satellite_gap_fraction * frame.width + 0.5);
+  const int gap = static_cast<int>(o.tuning.satellite_gap_fraction * frame.width + 0.5);
   if (gap <= 0) return false;
   const Region& p = labels.regions[static_cast<size_t>(person)];
   const int u0 = std::max(0, p.min_u - gap), v0 = std::max(0, p.min_v - gap);
@@ -163,16 +163,16 @@ bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, int pe
       ++c.pixels;
       c.step_sum_mm += static_cast<double>(near) - static_cast<double>(frame.at(u, v));
     }
-  const double max_pixels = o.satellite_max_share * static_cast<double>(p.pixel_count);
+  const double max_pixels = o.tuning.satellite_max_share * static_cast<double>(p.pixel_count);
   bool added = false;
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& s = labels.regions[r];
     const Contact& c = contact[r];
     if ((*keep)[r] || c.pixels == 0 || static_cast<double>(s.pixel_count) > max_pixels) continue;
     const double extent_px = std::max(s.max_u - s.min_u + 1, s.max_v - s.min_v + 1);
-    if (extent_px * s.MeanDepthMm() / frame.intrinsics.fx > o.satellite_max_extent_mm) continue;
+    if (extent_px * s.MeanDepthMm() / frame.intrinsics.fx > o.tuning.satellite_max_extent_mm) continue;
     const double step = c.step_sum_mm / static_cast<double>(c.pixels);
-    (*keep)[r] = step > 0 && step <= o.satellite_nearer_mm;
+    (*keep)[r] = step > 0 && step <= o.tuning.satellite_nearer_mm;
     added = added || (*keep)[r];
   }
   return added;
@@ -244,24 +244,24 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
                                    std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                                    " with " + std::to_string(frame.depth_mm.size()) + " samples");
   Segmentation seg;
-  if (o.remove_floor) seg.floor = o.known_floor.valid ? o.known_floor : FindFloorPlane(frame, o.floor_search);
+  if (o.remove_floor) seg.floor = o.known_floor.valid ? o.known_floor : FindFloorPlane(frame, o.tuning.floor_search);
   seg.floor_removed = seg.floor.valid;
   Mask candidates = Candidates(frame, o, seg.floor);
   const std::vector<uint32_t> hist = DepthHistogram(frame, &candidates);
-  seg.threshold_mm = IterativeThreshold(hist, o.threshold_tolerance_mm);
-  seg.split = AnalyzeSplit(hist, seg.threshold_mm, o.valley_half_width_mm);
+  seg.threshold_mm = IterativeThreshold(hist, o.tuning.threshold_tolerance_mm);
+  seg.split = AnalyzeSplit(hist, seg.threshold_mm, o.tuning.valley_half_width_mm);
   seg.background_split = SplitSeparatesBackground(seg.split, o);
   RegionLabels labels;
   Pick pick;
   if (seg.background_split) {  // the near class first; furniture may be nearer still
     Mask near = candidates;
     KeepNear(near, frame, seg.threshold_mm);
-    labels = LabelDepthRegions(frame, near, o.continuity);
+    labels = LabelDepthRegions(frame, near, o.tuning.continuity);
     pick = PickPerson(labels, frame, o);
     seg.background_split = pick.region >= 0;
   }
   if (pick.region < 0) {
-    labels = LabelDepthRegions(frame, candidates, o.continuity);
+    labels = LabelDepthRegions(frame, candidates, o.tuning.continuity);
     pick = PickPerson(labels, frame, o);
   }
   const int person = pick.region;
@@ -272,7 +272,7 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
                             " pixels and " + std::to_string(static_cast<int>(o.min_person_height_mm)) + " mm tall)");
   std::vector<bool> keep = WithSatellites(labels, person, o);
   // A hand may touch only a forearm piece that itself rejoins: a few rounds.
-  for (int round = 0; round < o.satellite_rounds && AddNearContacts(frame, labels, person, o, &keep); ++round) {
+  for (int round = 0; round < o.tuning.satellite_rounds && AddNearContacts(frame, labels, person, o, &keep); ++round) {
   }
   seg.mask = Mask(frame.width, frame.height);
   Region r = labels.regions[static_cast<size_t>(person)];
@@ -284,7 +284,7 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
     r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
     r.min_v = std::min(r.min_v, v), r.max_v = std::max(r.max_v, v);
   }
-  const size_t max_hole = static_cast<size_t>(o.max_hole_fraction * static_cast<double>(seg.mask.data.size()));
+  const size_t max_hole = static_cast<size_t>(o.tuning.max_hole_fraction * static_cast<double>(seg.mask.data.size()));
   FillSmallHoles(seg.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);
   seg.stats = ComputeStats(frame, seg.mask, r);
   return seg;

@@ -21,6 +21,9 @@
 //      toward the camera touching it from in front) rejoin it;
 //      holes inside it of at most max_hole_fraction of the image are filled.
 //
+// The names above are fields of SegmenterOptions (what an installation sets) or of
+// its `tuning` (SegmenterTuning, segment_tuning.h: constants measured on recordings).
+//
 // Cost: a few passes over the frame, no allocation beyond frame-sized buffers; meant
 // for every frame at 30 fps on a Raspberry Pi-class core (see bench/segment_bench.cc).
 // Thread-safety: pure function; concurrent calls on different frames are safe.
@@ -36,6 +39,7 @@
 #include "lib/segment/components.h"
 #include "lib/segment/floor.h"
 #include "lib/segment/planarity.h"
+#include "lib/segment/segment_tuning.h"
 #include "lib/segment/threshold.h"
 
 namespace depthcap {
@@ -48,54 +52,15 @@ struct PersonStats {
   Point3 centroid_mm;                              // mean 3D point of those pixels, mm
 };
 
+// What an installation may set: the scene the camera sees and the smallest person it
+// is to report. Everything else is measured tuning (segment_tuning.h), in `tuning`.
 struct SegmenterOptions {
-  // Person plausibility.
+  uint16_t far_plane_mm = 0;           // 0 = none; deeper pixels are background
+  bool remove_floor = true;            // step 1; false: floor pixels stay candidates
+  FloorPlane known_floor;              // used when valid; else searched for
   size_t min_person_pixels = 150;      // fewer: NotFound
   double min_person_height_mm = 600;   // bounding-box height at the mean depth
-  double max_plane_share = 0.8;        // regions one plane explains more of are flat
-                                       // faces (furniture, doors), not people...
-  double flat_face_min_fill = 0.55;    // ...when they also fill at least this share of
-                                       // their bounding box: a person facing the camera
-                                       // with arms spread is nearly one plane, but thin
-  PlanarityOptions planarity{.planes = 2};  // the first plane for max_plane_share,
-                                            // both for the furniture likeness
-  double second_plane_allowance = 0.15;  // two planes explain this much more of a
-                                         // person than one (arms, legs, torso)
-  double max_box_fill = 0.78;          // regions filling more of their bounding box are
-                                       // rectangles (furniture), not people
-  // Eq. (1) and its validity check.
-  double threshold_tolerance_mm = 0.5;
-  double min_class_separation_mm = 700;  // u2 - u1 must exceed a person's depth extent
-  double max_valley_ratio = 0.3;         // density at T / lower class peak (threshold.h)
-  int valley_half_width_mm = 25;
-  // Cleanup.
-  double max_hole_fraction = 0.0008;     // of the image area (61 px at 320x240)
-  uint16_t far_plane_mm = 0;             // 0 = none; deeper pixels are background
-  DepthContinuity continuity;
-  // Small regions cut off from the person (a hand behind its own shadow) rejoin it
-  // when inside its bounding box grown by this margin, at most this share of its
-  // size, and from `nearer` in front of to `farther` behind its mean depth.
-  int satellite_margin_px = 4;
-  double satellite_max_share = 0.3;
-  double satellite_nearer_mm = 500;
-  double satellite_farther_mm = 250;
-  // Regions touching the person (or its satellites) from in front rejoin it too (a
-  // hand held toward the camera, cut off by its depth step or a shadow band): within
-  // satellite_gap_fraction of the image width of a kept pixel, at most
-  // satellite_max_share of its size and satellite_max_extent_mm across, and on
-  // average 0 to satellite_nearer_mm nearer than the nearest kept pixel there.
-  double satellite_gap_fraction = 0.025;  // 16 px at 640, 8 px at 320
-  double satellite_max_extent_mm = 600;
-  int satellite_rounds = 3;               // a hand may touch only a rejoined forearm
-  // Floor.
-  bool remove_floor = true;
-  FloorPlane known_floor;                 // used when valid; else searched for
-  FloorSearchOptions floor_search;
-  // Removed: height < this + per_m2 * (Z/1 m)^2 (60 mm at 3 m: Kinect v1 noise and
-  // disparity steps leave floor pixels that far up, and they would join the feet to
-  // the floor's remains).
-  double floor_tolerance_mm = 15;
-  double floor_tolerance_per_m2_mm = 5;
+  SegmenterTuning tuning;              // measured constants; the defaults are the measured values
 };
 
 struct Segmentation {

@@ -50,8 +50,8 @@ bool Take(const ForwardBlob& blob, LimbJoints* arm) {
 
 std::vector<ForwardBlob> FindForwardBlobs(const DepthFrame& frame, const cv::Mat& body, const Torso& torso,
                                           float torso_depth_mm, int min_area, const SkeletonOptions& options) {
-  if (options.forward_hand_mm <= 0 || torso_depth_mm <= options.forward_hand_mm) return {};
-  const float limit = torso_depth_mm - options.forward_hand_mm;
+  if (options.tuning.forward_hand_mm <= 0 || torso_depth_mm <= options.tuning.forward_hand_mm) return {};
+  const float limit = torso_depth_mm - options.tuning.forward_hand_mm;
   const Components blobs = LabelComponents(NearPixels(frame, body, torso.hip_row, limit));
   std::vector<int> labels;
   for (int i = 1; i <= blobs.count(); ++i) {

@@ -109,7 +109,7 @@ void PlaceMiddle(const std::vector<Pixel>& path, Point2 root, double straight_sh
 
 // Hand or foot: the piece's point farthest from the root along the body (the
 // piece together with the torso); elbow or knee: the bend of that path.
-bool TraceLimb(const cv::Mat& piece, const Torso& torso, Point2 root, const SkeletonOptions& options,
+bool TraceLimb(const cv::Mat& piece, const Torso& torso, Point2 root, const SkeletonTuning& tuning,
                LimbJoints* limb) {
   const cv::Mat walkable = piece | torso.grown;
   const GeodesicField field(walkable, ToPixel(root));
@@ -118,7 +118,7 @@ bool TraceLimb(const cv::Mat& piece, const Torso& torso, Point2 root, const Skel
   const std::vector<Pixel> path = field.PathFrom(tip);
   limb->end = ToPoint(tip);
   limb->end_confidence = 1.0f;
-  PlaceMiddle(path, root, options.straight_limb_share, limb);
+  PlaceMiddle(path, root, tuning.straight_limb_share, limb);
   return true;
 }
 
@@ -132,11 +132,11 @@ LimbJoints Guess(Point2 root, Point2 end) {
 }
 
 LimbJoints FindArm(const std::vector<Piece>& pieces, const Torso& torso, bool left,
-                   const SkeletonOptions& options) {
+                   const SkeletonTuning& tuning) {
   const Point2 shoulder = left ? torso.left_shoulder : torso.right_shoulder;
   LimbJoints arm;
   const Piece* piece = LargestOnSide(pieces, PieceKind::kArm, torso.centre.u, left);
-  if (piece && TraceLimb(piece->pixels, torso, shoulder, options, &arm)) return arm;
+  if (piece && TraceLimb(piece->pixels, torso, shoulder, tuning, &arm)) return arm;
   const float side_u = static_cast<float>(left ? torso.hip_span.left : torso.hip_span.right);
   return Guess(shoulder, Point2{side_u, static_cast<float>(torso.hip_row)});
 }
@@ -159,29 +159,29 @@ cv::Mat LegSide(const std::vector<Piece>& pieces, const Torso& torso, bool left)
 }
 
 LimbJoints FindLeg(const std::vector<Piece>& pieces, const Torso& torso, const cv::Mat& body, bool left,
-                   const SkeletonOptions& options) {
+                   const SkeletonTuning& tuning) {
   const Point2 hip = left ? torso.left_hip : torso.right_hip;
   LimbJoints leg;
   const cv::Mat side = LegSide(pieces, torso, left);
-  if (!side.empty() && cv::countNonZero(side) > 0 && TraceLimb(side, torso, hip, options, &leg)) return leg;
+  if (!side.empty() && cv::countNonZero(side) > 0 && TraceLimb(side, torso, hip, tuning, &leg)) return leg;
   const cv::Rect box = cv::boundingRect(body);
   return Guess(hip, Point2{hip.u, static_cast<float>(box.y + box.height - 1)});
 }
 
 }  // namespace
 
-int MinLimbArea(int body_pixels, const SkeletonOptions& options) {
-  return std::max(4, static_cast<int>(options.min_limb_share * body_pixels));
+int MinLimbArea(int body_pixels, const SkeletonTuning& tuning) {
+  return std::max(4, static_cast<int>(tuning.min_limb_share * body_pixels));
 }
 
-Limbs FindLimbs(const cv::Mat& body, const Torso& torso, int min_area, const SkeletonOptions& options) {
-  const double min_reach = options.min_limb_reach_share * torso.mean_width;
+Limbs FindLimbs(const cv::Mat& body, const Torso& torso, int min_area, const SkeletonTuning& tuning) {
+  const double min_reach = tuning.min_limb_reach_share * torso.mean_width;
   const std::vector<Piece> pieces = CutPieces(body, torso, min_area, min_reach);
   Limbs limbs;
-  limbs.left_arm = FindArm(pieces, torso, true, options);
-  limbs.right_arm = FindArm(pieces, torso, false, options);
-  limbs.left_leg = FindLeg(pieces, torso, body, true, options);
-  limbs.right_leg = FindLeg(pieces, torso, body, false, options);
+  limbs.left_arm = FindArm(pieces, torso, true, tuning);
+  limbs.right_arm = FindArm(pieces, torso, false, tuning);
+  limbs.left_leg = FindLeg(pieces, torso, body, true, tuning);
+  limbs.right_leg = FindLeg(pieces, torso, body, false, tuning);
   return limbs;
 }
 

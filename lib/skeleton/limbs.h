@@ -25,10 +25,10 @@ struct Limbs {
 // piece (an arm held in front of the body) is guessed at confidence 0.2: the hand at
 // the hip beside the torso, the foot below the hip at the body's bottom. Pieces of
 // fewer than `min_area` pixels (MinLimbArea of the body's pixels) are not limbs.
-Limbs FindLimbs(const cv::Mat& body, const Torso& torso, int min_area, const SkeletonOptions& options);
+Limbs FindLimbs(const cv::Mat& body, const Torso& torso, int min_area, const SkeletonTuning& tuning);
 
 // The fewest pixels a limb piece (or a hand in front of the body) may have in a body
-// of `body_pixels`: options.min_limb_share of them, at least 4.
-int MinLimbArea(int body_pixels, const SkeletonOptions& options);
+// of `body_pixels`: tuning.min_limb_share of them, at least 4.
+int MinLimbArea(int body_pixels, const SkeletonTuning& tuning);
 
 }  // namespace depthcap::skeleton_internal

@@ -81,14 +81,16 @@ void PlaceForwardElbow(Joint shoulder, Joint elbow, Joint hand, const Intrinsics
 // with no depth near it takes the torso's too.
 Status LiftTo3D(const DepthFrame& frame, const cv::Mat& body, float torso_z, const SkeletonOptions& options,
                 Skeleton* s) {
-  const int radius = std::max(1, static_cast<int>(std::lround(options.depth_window_radius * frame.width / 320.0)));
+  const int radius =
+      std::max(1, static_cast<int>(std::lround(options.tuning.depth_window_radius * frame.width / 320.0)));
   for (JointState& j : s->joints) {
     float z = &j == &(*s)[Joint::kTorso] ? torso_z : skeleton_internal::RobustDepthAt(frame, body, j.pixel, radius);
     if (z <= 0) {
       z = torso_z;
       j.confidence = std::min(j.confidence, 0.2f);
     }
-    const float offset = options.joint_depth_offset_mm + (&j == &(*s)[Joint::kTorso] ? options.torso_depth_offset_mm : 0.0f);
+    const float torso_extra = &j == &(*s)[Joint::kTorso] ? options.tuning.torso_depth_offset_mm : 0.0f;
+    const float offset = options.joint_depth_offset_mm + torso_extra;
     j.position = Unproject(frame.intrinsics, j.pixel.u, j.pixel.v, z + offset);
   }
   return Status::Ok();
@@ -104,13 +106,13 @@ Result<Skeleton> MorphologicalSkeleton(const DepthFrame& frame, const Mask& mask
     return Status::NotFound("skeleton: the mask's largest piece has " + std::to_string(pixels) +
                             " pixels, too few for a body");
   }
-  Result<Torso> torso = FindTorso(body, options);
+  Result<Torso> torso = FindTorso(body, options.tuning);
   if (!torso.ok()) return torso.status();
   const float torso_z = skeleton_internal::MedianDepthOf(frame, torso->region);
   if (torso_z <= 0) return Status::NotFound("skeleton: no depth reading on the torso");
   const HeadEstimate head = FindHead(body, *torso);
-  const int min_area = skeleton_internal::MinLimbArea(pixels, options);
-  Limbs limbs = FindLimbs(body, *torso, min_area, options);
+  const int min_area = skeleton_internal::MinLimbArea(pixels, options.tuning);
+  Limbs limbs = FindLimbs(body, *torso, min_area, options.tuning);
   const skeleton_internal::ForwardArms forward = skeleton_internal::TakeForwardHands(
       skeleton_internal::FindForwardBlobs(frame, body, *torso, torso_z, min_area, options), options, &limbs);
   Skeleton skeleton = JointPixels(*torso, head, limbs);

@@ -10,7 +10,7 @@ namespace {
 
 // The opening (erode N times, dilate N times) with N from the body's thickness, and
 // of what remains the piece holding the body's thickest point.
-cv::Mat OpenToTorso(const cv::Mat& body, const SkeletonOptions& options) {
+cv::Mat OpenToTorso(const cv::Mat& body, const SkeletonTuning& tuning) {
   // A zero border: the image's edge is outside the body (a body filling the image
   // must not look infinitely thick).
   cv::Mat padded, dist;
@@ -20,7 +20,7 @@ cv::Mat OpenToTorso(const cv::Mat& body, const SkeletonOptions& options) {
   cv::Point thickest;
   cv::minMaxLoc(dist, nullptr, &max_radius, nullptr, &thickest);
   thickest -= cv::Point(1, 1);
-  const int n = static_cast<int>(std::lround(options.torso_opening_share * max_radius));
+  const int n = static_cast<int>(std::lround(tuning.torso_opening_share * max_radius));
   if (n < 1) return cv::Mat::zeros(body.size(), CV_8U);
   // Eroding by a disc of radius n keeps the pixels farther than n from the outside;
   // dilating back adds those within n of what is kept. Two distance transforms do
@@ -71,11 +71,11 @@ Point2 NeckOnTop(const Torso& torso) {
   return Point2{static_cast<float>(u), static_cast<float>(v)};
 }
 
-void PlaceJoints(const SkeletonOptions& options, Torso* t) {
-  t->left_shoulder = Inset(t->shoulder_span, t->shoulder_row, options.shoulder_inset_share, true);
-  t->right_shoulder = Inset(t->shoulder_span, t->shoulder_row, options.shoulder_inset_share, false);
-  t->left_hip = Inset(t->hip_span, t->hip_row, options.hip_inset_share, true);
-  t->right_hip = Inset(t->hip_span, t->hip_row, options.hip_inset_share, false);
+void PlaceJoints(const SkeletonTuning& tuning, Torso* t) {
+  t->left_shoulder = Inset(t->shoulder_span, t->shoulder_row, tuning.shoulder_inset_share, true);
+  t->right_shoulder = Inset(t->shoulder_span, t->shoulder_row, tuning.shoulder_inset_share, false);
+  t->left_hip = Inset(t->hip_span, t->hip_row, tuning.hip_inset_share, true);
+  t->right_hip = Inset(t->hip_span, t->hip_row, tuning.hip_inset_share, false);
   t->neck = NeckOnTop(*t);
   t->hip_centre = Midpoint(t->left_hip, t->right_hip);
   t->centre = Midpoint(t->neck, t->hip_centre);
@@ -83,23 +83,23 @@ void PlaceJoints(const SkeletonOptions& options, Torso* t) {
 
 }  // namespace
 
-Result<Torso> FindTorso(const cv::Mat& body, const SkeletonOptions& options) {
+Result<Torso> FindTorso(const cv::Mat& body, const SkeletonTuning& tuning) {
   Torso t;
-  t.region = OpenToTorso(body, options);
+  t.region = OpenToTorso(body, tuning);
   if (!RowRange(t.region, &t.top, &t.bottom) || t.bottom - t.top < 2) {
     return Status::NotFound("skeleton: the body mask is too thin to hold a torso");
   }
   cv::dilate(t.region, t.grown, cv::Mat());
   t.grown &= body;
   t.mean_width = cv::countNonZero(t.region) / static_cast<double>(t.bottom - t.top + 1);
-  t.shoulder_row = FirstWideRow(t.region, t.top, t.bottom, options.shoulder_width_share * t.mean_width);
-  t.hip_row = FirstWideRow(t.region, t.bottom, t.top, options.hip_width_share * t.mean_width);
+  t.shoulder_row = FirstWideRow(t.region, t.top, t.bottom, tuning.shoulder_width_share * t.mean_width);
+  t.hip_row = FirstWideRow(t.region, t.bottom, t.top, tuning.hip_width_share * t.mean_width);
   if (t.hip_row <= t.shoulder_row) t.hip_row = t.bottom;
-  const int max_drop = static_cast<int>(std::lround(options.hip_drop_widths * t.mean_width));
+  const int max_drop = static_cast<int>(std::lround(tuning.hip_drop_widths * t.mean_width));
   t.hip_row = std::min(t.hip_row, t.shoulder_row + std::max(1, max_drop));
   t.shoulder_span = SpanOfRow(t.region, t.shoulder_row);
   t.hip_span = SpanOfRow(t.region, t.hip_row);
-  PlaceJoints(options, &t);
+  PlaceJoints(tuning, &t);
   return t;
 }
 

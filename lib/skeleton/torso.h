@@ -28,7 +28,7 @@ struct Torso {
 
 // The torso of `body` (8-bit, 255 = the person, one component).
 // Errors: NotFound when the body is too thin to hold a torso.
-Result<Torso> FindTorso(const cv::Mat& body, const SkeletonOptions& options);
+Result<Torso> FindTorso(const cv::Mat& body, const SkeletonTuning& tuning);
 
 struct HeadEstimate {
   Point2 pixel;

@@ -79,7 +79,7 @@ TEST_CASE("joints are lifted to 3D at the body's depth", "[skeleton]") {
   const Drawn d = Draw(ArmsOutFigure());
   SkeletonOptions options;
   options.joint_depth_offset_mm = 40;
-  options.torso_depth_offset_mm = 0;
+  options.tuning.torso_depth_offset_mm = 0;
   const Result<Skeleton> s = MorphologicalSkeleton(d.frame, d.mask, options);
   REQUIRE(s.ok());
   for (const JointState& j : s->joints) {
@@ -221,7 +221,7 @@ TEST_CASE("a hand held in front of the body is found by its depth", "[skeleton]"
   CHECK((*s)[Joint::kLeftHand].confidence < 1.0f);  // the other arm stays a guess
 
   SkeletonOptions off;
-  off.forward_hand_mm = 0;
+  off.tuning.forward_hand_mm = 0;
   s = MorphologicalSkeleton(d.frame, d.mask, off);
   REQUIRE(s.ok());
   CHECK((*s)[Joint::kRightHand].confidence < 1.0f);
