@@ -162,7 +162,8 @@ int RunBench(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kBench{"bench", "[--data DIR] [--frames N] [--repeat R] | --dtw FILE [--out PATH]",
-                                 "time each per-frame stage on real frames at 320x240 and 640x480", RunBench};
+                                 "time each per-frame stage on real frames at 320x240 and 640x480", RunBench,
+                                 Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

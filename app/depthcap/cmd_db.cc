@@ -3,7 +3,6 @@
 #include <sys/stat.h>
 
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -20,23 +19,6 @@
 
 namespace depthcap::app {
 namespace {
-
-constexpr const char* kUsage =
-    "SUBCOMMAND ...\n"
-    "  create DB [--m 128] [--k 16] [--both-signs]   a new, empty database\n"
-    "  enroll DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph]\n"
-    "  enroll DB --mat FILE --skeleton-file FILE [--name N] [--action A]\n"
-    "  enroll DB --synthetic all|MOTION,... [--heights 1600,1750,...] [--seed S] [--skeleton truth|morph]\n"
-    "  enroll DB (--oni FILE | --uri URI) --skeleton morph [--frames N] [--name N] [--action A]\n"
-    "  info DB | list DB | verify DB\n"
-    "  remove DB UUID|NAME      merge DST SRC      migrate DB\n"
-    "  export DB FILE           import DB FILE     snapshot DB OUT\n"
-    "  schema-version           the newest schema this depthcap reads";
-
-int Usage() {
-  std::fprintf(stderr, "usage: depthcap db %s\n", kUsage);
-  return 2;
-}
 
 // Parses the subcommand's arguments: exactly `n` positionals, no options.
 bool Positionals(const std::string& sub, const std::vector<std::string>& args, size_t n,
@@ -196,28 +178,28 @@ int SchemaVersion(const std::vector<std::string>& args) {
   return 0;
 }
 
-int RunDb(const std::vector<std::string>& args) {
-  using Sub = int (*)(const std::vector<std::string>&);
-  static const std::map<std::string, Sub> kSubcommands = {
-      {"create", Create}, {"enroll", RunDbEnroll}, {"info", Info},       {"list", List},
-      {"verify", Verify}, {"remove", Remove},      {"merge", Merge},     {"migrate", Migrate},
-      {"export", Export}, {"import", Import},      {"snapshot", Snapshot}, {"schema-version", SchemaVersion},
-  };
-  if (args.empty()) return Usage();
-  if (args[0] == "--help" || args[0] == "-h") {
-    std::printf("usage: depthcap db %s\n", kUsage);
-    return 0;
-  }
-  const auto it = kSubcommands.find(args[0]);
-  if (it == kSubcommands.end()) {
-    std::fprintf(stderr, "depthcap db: unknown subcommand '%s'\n", args[0].c_str());
-    return Usage();
-  }
-  return it->second(std::vector<std::string>(args.begin() + 1, args.end()));
-}
-
-const CommandRegistration kDb{"db", "create|enroll|info|list|verify|remove|merge|export|import|snapshot ...",
-                              "build, check and maintain motion databases", RunDb};
+// The registry dispatches "depthcap db SUB ARGS" and answers --help (command.h).
+const CommandRegistration kDb{
+    "db", "build, check and maintain motion databases",
+    {
+        {"create", "DB [--m 128] [--k 16] [--both-signs]", "a new, empty database", Create},
+        {"enroll",
+         "DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph]\n"
+         "DB --mat FILE --skeleton-file FILE [--name N] [--action A]\n"
+         "DB --synthetic all|MOTION,... [--heights 1600,1750,...] [--seed S] [--skeleton truth|morph]\n"
+         "DB (--oni FILE | --uri URI) --skeleton morph [--frames N] [--name N] [--action A]",
+         "add the motions of recordings (docs/database.md)", RunDbEnroll},
+        {"info", "DB", "schema, descriptor, identity, counts and size", Info},
+        {"list", "DB", "every motion: uuid, revision, frames, name, action", List},
+        {"verify", "DB", "integrity check and a full load recomputing every hash", Verify},
+        {"remove", "DB UUID|NAME", "remove motions by uuid or name", Remove},
+        {"merge", "DST SRC", "add SRC's motions to DST (by uuid, the higher revision wins)", Merge},
+        {"migrate", "DB", "bring DB to the newest schema", Migrate},
+        {"export", "DB FILE", "every motion as text (depthcap-motions 1)", Export},
+        {"import", "DB FILE", "merge an exported text file into DB (created when missing)", Import},
+        {"snapshot", "DB OUT", "a consistent copy, also while the daemon reads DB", Snapshot},
+        {"schema-version", "", "the newest schema this depthcap reads", SchemaVersion},
+    }};
 
 }  // namespace
 

@@ -47,7 +47,7 @@ int RunDevices(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration kDevices{"devices", "", "list OpenNI2's drivers, devices and URIs", RunDevices};
+const CommandRegistration kDevices{"devices", "", "list OpenNI2's drivers, devices and URIs", RunDevices, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

@@ -207,7 +207,7 @@ int RunEvalSegment(const std::vector<std::string>& args) {
 
 const CommandRegistration kEvalSegment{
     "eval-segment", "--data DIR [--frames N] [--seed S] [--worst K [--png-dir D]]",
-    "background removal IoU on MSR frames, as they are and in generated rooms", RunEvalSegment};
+    "background removal IoU on MSR frames, as they are and in generated rooms", RunEvalSegment, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

@@ -303,7 +303,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
 const CommandRegistration kEvalSkeleton{
     "eval-skeleton", "(--data DIR [--subjects 1,2,...] [--limit N] | --synthetic [--seed S] [--frames N]) [--depth-offset MM]",
     "morphological skeleton vs ground truth (MSR Action3D, or synthetic with exact joints): per-joint error in mm",
-    RunEvalSkeleton};
+    RunEvalSkeleton, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

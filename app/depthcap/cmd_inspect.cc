@@ -148,7 +148,7 @@ int RunInspect(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kInspect{"inspect", "RECORDING [--frame N] [--png OUT.png]",
-                                   "draw what each stage did on one frame of a recording", RunInspect};
+                                   "draw what each stage did on one frame of a recording", RunInspect, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

@@ -51,7 +51,7 @@ int RunRecord(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kRecord{"record", "URI OUT.oni (--frames N | --seconds S)",
-                                  "record any OpenNI2 source into an .oni file, no frame lost", RunRecord};
+                                  "record any OpenNI2 source into an .oni file, no frame lost", RunRecord, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

@@ -38,6 +38,15 @@ if(Python3_Interpreter_FOUND)
     list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
     set(depthcap_cmd "${emulator} $<TARGET_FILE:depthcap>")
   endif()
+  # Every command and db subcommand answers --help (the registry's or its own), and
+  # so does depthcapd.
+  set(depthcapd_cmd "$<TARGET_FILE:depthcapd>")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(depthcapd_cmd "${emulator} $<TARGET_FILE:depthcapd>")
+  endif()
+  add_test(NAME cli_help_on_every_command COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_help_test.py)
+  set_tests_properties(cli_help_on_every_command PROPERTIES TIMEOUT 600
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAPD=${depthcapd_cmd}")
   add_test(NAME dtw_compare_self_test
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/dtw-compare --self-test --depthcap "${depthcap_cmd}")
   set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test: 28 pairs agree")
