@@ -9,7 +9,7 @@
 #include "lib/contour/contour.h"
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
-#include "tests/descriptor/box_person.h"
+#include "tests/support/box_person.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lib/descriptor/projection.h"
-#include "tests/descriptor/box_person.h"
+#include "tests/support/box_person.h"
 #include "tests/descriptor/helpers.h"
 
 using namespace depthcap;

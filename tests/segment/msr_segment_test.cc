@@ -10,7 +10,7 @@
 #include "lib/io/msr_action3d.h"
 #include "lib/segment/segment.h"
 #include "lib/synth/room.h"
-#include "tests/segment/box_person.h"
+#include "tests/support/box_person.h"
 #include "tests/support/shared_data.h"
 
 namespace depthcap {

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "lib/synth/room.h"
-#include "tests/segment/box_person.h"
+#include "tests/support/box_person.h"
 
 namespace depthcap {
 namespace {
@@ -159,7 +159,7 @@ TEST_CASE("A near box casts a projector shadow on its left", "[synth]") {
 TEST_CASE("CompositePerson stands the person on the floor and z-buffers them", "[synth]") {
   RoomSpec camera;
   camera.camera_pitch_deg = 5;
-  const DepthFrame person = testing::BoxPerson(camera, 320, 240, 0, 2700, true);
+  const DepthFrame person = testing::BoxPersonInRoom(camera, 320, 240, 0, 2700, true);
   const Composite c = CompositePerson(person, 21);
   const Mask all = testing::NonZero(person);
   size_t truth_outside_person = 0;

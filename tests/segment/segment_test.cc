@@ -4,12 +4,12 @@
 
 #include "lib/segment/segment.h"
 #include "lib/synth/room.h"
-#include "tests/segment/box_person.h"
+#include "tests/support/box_person.h"
 
 namespace depthcap {
 namespace {
 
-using testing::BoxPerson;
+using testing::BoxPersonInRoom;
 using testing::NonZero;
 
 RoomSpec PlainRoom() {
@@ -22,7 +22,7 @@ RoomSpec PlainRoom() {
 
 TEST_CASE("SegmentPerson keeps the whole person when the background is already gone", "[segment]") {
   for (bool arm_forward : {false, true}) {
-    const DepthFrame person = BoxPerson(PlainRoom(), 320, 240, 150, 2600, arm_forward);
+    const DepthFrame person = BoxPersonInRoom(PlainRoom(), 320, 240, 150, 2600, arm_forward);
     const Result<Segmentation> seg = SegmentPerson(person);
     REQUIRE(seg.ok());
     CHECK_FALSE(seg->background_split);
@@ -33,7 +33,7 @@ TEST_CASE("SegmentPerson keeps the whole person when the background is already g
 
 TEST_CASE("SegmentPerson finds a box person in furnished rooms", "[segment]") {
   for (uint32_t seed = 1; seed <= 12; ++seed) {
-    const DepthFrame person = BoxPerson(PlainRoom(), 320, 240, 0, 2600, seed % 2 == 0);
+    const DepthFrame person = BoxPersonInRoom(PlainRoom(), 320, 240, 0, 2600, seed % 2 == 0);
     const Composite scene = CompositePerson(person, seed);
     const Result<Segmentation> seg = SegmentPerson(scene.frame);
     INFO("seed " << seed);
@@ -45,7 +45,7 @@ TEST_CASE("SegmentPerson finds a box person in furnished rooms", "[segment]") {
 }
 
 TEST_CASE("SegmentPerson reports the person's statistics", "[segment]") {
-  const DepthFrame person = BoxPerson(PlainRoom(), 320, 240, 0, 2600, false);
+  const DepthFrame person = BoxPersonInRoom(PlainRoom(), 320, 240, 0, 2600, false);
   const Result<Segmentation> seg = SegmentPerson(person);
   REQUIRE(seg.ok());
   const PersonStats& s = seg->stats;
@@ -61,7 +61,7 @@ TEST_CASE("SegmentPerson reports the person's statistics", "[segment]") {
 }
 
 TEST_CASE("SegmentPerson removes a floor given as known", "[segment]") {
-  const DepthFrame person = BoxPerson(PlainRoom(), 320, 240, 0, 2600, false);
+  const DepthFrame person = BoxPersonInRoom(PlainRoom(), 320, 240, 0, 2600, false);
   RoomSpec room = PlainRoom();
   const Composite scene = CompositePerson(person, 3, &room);
   SegmenterOptions options;
@@ -117,7 +117,7 @@ TEST_CASE("SegmentPerson never crashes on degenerate frames", "[segment]") {
 }
 
 TEST_CASE("BareThresholdMask cuts a background-free person", "[segment]") {
-  const DepthFrame person = BoxPerson(PlainRoom(), 320, 240, 0, 2600, true);
+  const DepthFrame person = BoxPersonInRoom(PlainRoom(), 320, 240, 0, 2600, true);
   const Mask bare = BareThresholdMask(person);
   const Mask all = NonZero(person);
   CHECK(bare.count() > 0);

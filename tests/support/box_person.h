@@ -1,5 +1,11 @@
-// A person made of axis-aligned boxes, ray-cast into a Kinect v1 depth frame (ideal:
-// no noise, no background), for the projection tests and benchmark. Header-only.
+// People made of boxes, as depth frames with exact ground truth, for tests and
+// benchmarks that need no data files. Header-only; two models:
+//   - BoxPerson + RenderBoxes: axis-aligned boxes in the camera frame, ray-cast into
+//     an ideal Kinect v1 frame (no noise, no background) with the hit mask (the
+//     projection tests and bench/descriptor_bench.cc);
+//   - BoxPersonInRoom: boxes standing on the floor of a lib/synth room, rendered
+//     with its camera, the room itself removed (the segmentation tests; the caller
+//     links depthcap_synth).
 #pragma once
 
 #include <algorithm>
@@ -9,6 +15,7 @@
 
 #include "lib/core/depth_frame.h"
 #include "lib/core/mask.h"
+#include "lib/synth/room.h"
 
 namespace depthcap::testing {
 
@@ -70,6 +77,42 @@ inline std::vector<Box> BoxPerson(double x, double z, bool forward_arm) {
   };
   if (forward_arm) b.push_back({x + 40, x + 140, 250, 370, z - 500, z});
   return b;
+}
+
+// Standing at (x_mm, z_mm) on the floor of `room` (its furniture left out), about
+// 1.75 m tall, the right arm reaching 0.35 m toward the camera when `arm_forward`;
+// rendered with `room`'s camera (lib/synth, noise-free), only the person non-zero.
+inline DepthFrame BoxPersonInRoom(const RoomSpec& room, int width, int height, float x_mm, float z_mm,
+                                  bool arm_forward) {
+  RoomSpec with = room;
+  with.boxes.clear();
+  auto add = [&](float dx, float dz, float w, float d, float h, float up) {
+    with.boxes.push_back(RoomBox{x_mm + dx, z_mm + dz, w, d, h, up});
+  };
+  // Parts at distinct depths (fronts: torso 120 mm before the centre, head 150, legs
+  // 40, arms 50), so that no one plane explains most of the person.
+  add(-100, 60, 140, 200, 850, 0);     // left leg
+  add(100, 60, 140, 200, 850, 0);      // right leg
+  add(0, 0, 420, 240, 600, 850);       // torso
+  add(0, -50, 180, 200, 290, 1440);    // head (overlapping the torso: a neck)
+  add(-255, 20, 110, 140, 600, 850);   // left arm, hanging (touching the torso)
+  if (arm_forward) add(255, -250, 110, 500, 110, 1300);  // right arm, forward
+  else add(255, 20, 110, 140, 600, 850);
+  RoomSpec empty = room;
+  empty.boxes.clear();
+  const Intrinsics k = Intrinsics::KinectV1(width, height);
+  DepthFrame person = RenderRoomIdeal(with, k, width, height);
+  const DepthFrame bare = RenderRoomIdeal(empty, k, width, height);
+  for (size_t i = 0; i < person.depth_mm.size(); ++i)
+    if (person.depth_mm[i] == bare.depth_mm[i]) person.depth_mm[i] = 0;
+  return person;
+}
+
+// The pixels with a depth reading: the exact person mask of a background-free frame.
+inline Mask NonZero(const DepthFrame& f) {
+  Mask m(f.width, f.height);
+  for (size_t i = 0; i < m.data.size(); ++i) m.data[i] = f.depth_mm[i] != 0;
+  return m;
 }
 
 }  // namespace depthcap::testing
