@@ -1,10 +1,12 @@
 // depthcap render: a synthetic performer (procedural motion or BVH) rendered into a
-// generated room, written as raw depth frames with the exact ground-truth skeleton.
+// generated room, written as raw depth frames with the exact ground-truth skeleton,
+// or as a fakenect dump that the Kinect v1 driver replays (docs/kinect-v1.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -15,13 +17,14 @@
 #include "lib/performer/motion.h"
 #include "lib/performer/render.h"
 #include "platform/fs/atomic_file.h"
+#include "platform/kinect/fakenect_dump.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
 namespace {
 
 struct RenderArgs {
-  std::string motion, bvh, out;
+  std::string motion, bvh, out, fakenect;
   long frames = 0;  // 0 = one loop
   double fps = 30, height_mm = 0, distance_mm = 2500;
   int width = 320, height = 240;
@@ -39,15 +42,18 @@ bool ParseRenderArgs(const std::vector<std::string>& args, RenderArgs* a) {
   a->motion = p.Option("--motion", "");
   a->bvh = p.Option("--bvh", "");
   a->out = p.Option("--out", "");
+  a->fakenect = p.Option("--fakenect", "");
   a->frames = p.IntOption("--frames", 0);
   a->fps = p.DoubleOption("--fps", 30);
   a->seed = static_cast<uint32_t>(p.IntOption("--seed", 1));
   a->height_mm = p.DoubleOption("--height-mm", 0);
   a->distance_mm = p.DoubleOption("--distance-mm", 2500);
-  const std::string size = p.Option("--size", "320x240");
+  const bool dump = !a->fakenect.empty();
+  const std::string size = p.Option("--size", dump ? "640x480" : "320x240");
   if (a->motion.empty() == a->bvh.empty()) p.Error("give exactly one of --motion NAME and --bvh FILE");
-  if (a->out.empty()) p.Error("--out DIR is required");
+  if (a->out.empty() == a->fakenect.empty()) p.Error("give exactly one of --out DIR and --fakenect DIR");
   if (!ParseSize(size, &a->width, &a->height)) p.Error("--size must be 320x240 or 640x480, not '" + size + "'");
+  if (dump && a->width != kinect::kWidth) p.Error("a fakenect dump is 640x480 (the Kinect's depth size)");
   if (!(a->fps > 0 && a->fps <= 1000)) p.Error("--fps must be in (0, 1000]");
   if (a->frames < 0) p.Error("--frames must not be negative");
   if (a->height_mm != 0 && !(a->height_mm >= 500 && a->height_mm <= 2500)) p.Error("--height-mm must be 500..2500");
@@ -94,6 +100,39 @@ std::string FrameName(size_t i) {
   return name;
 }
 
+// Where the frames go: DIR/frame-NNNNN.u16 (mm, little-endian), or a fakenect dump
+// (11-bit raw values, INDEX.txt written at the end).
+class FrameSink {
+ public:
+  static Result<FrameSink> Open(const RenderArgs& a) {
+    FrameSink sink;
+    sink.dir_ = a.fakenect.empty() ? a.out : a.fakenect;
+    if (a.fakenect.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(a.out, ec);
+      if (ec) return Status::IOError(a.out + ": cannot create folder: " + ec.message());
+      return sink;
+    }
+    kinect::DumpOptions options;
+    options.fps = a.fps;
+    Result<kinect::FakenectDumpWriter> writer = kinect::FakenectDumpWriter::Create(a.fakenect, options);
+    if (!writer.ok()) return writer.status();
+    sink.dump_ = std::make_unique<kinect::FakenectDumpWriter>(std::move(*writer));
+    return sink;
+  }
+  const std::string& dir() const { return dir_; }
+  std::string Name(size_t i) const { return dump_ ? dump_->FrameName(i) : FrameName(i); }
+  Status Add(size_t i, const DepthFrame& frame) {
+    if (dump_) return dump_->Add(frame);
+    return WriteFileAtomically(dir_ + "/" + FrameName(i), LittleEndian(frame.depth_mm));
+  }
+  Status Finish() { return dump_ ? dump_->Finish() : Status::Ok(); }
+
+ private:
+  std::string dir_;
+  std::unique_ptr<kinect::FakenectDumpWriter> dump_;
+};
+
 int RunRender(const std::vector<std::string>& args) {
   RenderArgs a;
   if (!ParseRenderArgs(args, &a)) return 2;
@@ -102,10 +141,9 @@ int RunRender(const std::vector<std::string>& args) {
     std::fprintf(stderr, "depthcap render: %s\n", motion.status().ToString().c_str());
     return 1;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) {
-    std::fprintf(stderr, "depthcap render: %s: cannot create folder: %s\n", a.out.c_str(), ec.message().c_str());
+  Result<FrameSink> sink = FrameSink::Open(a);
+  if (!sink.ok()) {
+    std::fprintf(stderr, "depthcap render: %s\n", sink.status().ToString().c_str());
     return 1;
   }
   const size_t frames = a.frames > 0 ? static_cast<size_t>(a.frames)
@@ -121,31 +159,34 @@ int RunRender(const std::vector<std::string>& args) {
     const auto start = std::chrono::steady_clock::now();
     PerformerFrame f = renderer.Render(motion->body, pose, where, FrameSeed(a.seed, i));
     render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const std::string path = a.out + "/" + FrameName(i);
-    const Status written = WriteFileAtomically(path, LittleEndian(f.frame.depth_mm));
+    const Status written = sink->Add(i, f.frame);
     if (!written.ok()) {
       std::fprintf(stderr, "depthcap render: %s\n", written.ToString().c_str());
       return 1;
     }
     AppendSkeleton(i, f.truth, &skeleton);
-    progress.Update(i + 1, FrameName(i));
+    progress.Update(i + 1, sink->Name(i));
   }
   progress.Finish();
-  const Status written = WriteFileAtomically(a.out + "/skeleton.txt", std::vector<uint8_t>(skeleton.begin(), skeleton.end()));
+  Status written = WriteFileAtomically(sink->dir() + "/skeleton.txt", std::vector<uint8_t>(skeleton.begin(), skeleton.end()));
+  if (written.ok()) written = sink->Finish();
   if (!written.ok()) {
     std::fprintf(stderr, "depthcap render: %s\n", written.ToString().c_str());
     return 1;
   }
-  std::printf("render: %zu frames of %s, %dx%d, into %s; %.2f ms per frame (render + sensor model)\n", frames,
-              motion->name.c_str(), a.width, a.height, a.out.c_str(), render_ms / static_cast<double>(frames));
+  std::printf("render: %zu frames of %s, %dx%d, into %s%s; %.2f ms per frame (render + sensor model)\n", frames,
+              motion->name.c_str(), a.width, a.height, sink->dir().c_str(), a.fakenect.empty() ? "" : " (fakenect dump)",
+              render_ms / static_cast<double>(frames));
   return 0;
 }
 
 const CommandRegistration kRender{
     "render",
-    "(--motion NAME | --bvh FILE) --out DIR [--frames N] [--fps F] [--size 320x240|640x480] [--seed S] "
-    "[--height-mm H] [--distance-mm D]",
-    "render a synthetic performer into a generated room: DIR/frame-NNNNN.u16 + DIR/skeleton.txt", RunRender};
+    "(--motion NAME | --bvh FILE) (--out DIR | --fakenect DIR) [--frames N] [--fps F] [--size 320x240|640x480] "
+    "[--seed S] [--height-mm H] [--distance-mm D]",
+    "render a synthetic performer into a generated room: DIR/frame-NNNNN.u16 (or a fakenect dump: INDEX.txt + "
+    "d-*.pgm, 640x480) + DIR/skeleton.txt",
+    RunRender};
 
 }  // namespace
 }  // namespace depthcap::app

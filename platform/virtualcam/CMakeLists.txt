@@ -7,6 +7,7 @@
 #   <build>/openni2/libOpenNI2.so.0                  a copy of the system library
 #   <build>/openni2/OpenNI2/Drivers/libDepthcapVirtual.so.0
 #   <build>/openni2/OpenNI2/Drivers/libOniFile.so.0  -> the system .oni player
+#   <build>/openni2/OpenNI2/Drivers/libDepthcapKinect.so.0  (platform/kinect)
 # OpenNI2 loads drivers from the folder beside the libOpenNI2.so.0 it was loaded
 # from, so executables with this folder first in their run path see exactly these.
 depthcap_library(depthcap_virtualcam
@@ -39,6 +40,9 @@ add_custom_command(
   COMMENT "Private OpenNI2 folder with the virtual camera driver")
 add_custom_target(depthcap_openni2_dir ALL
   DEPENDS ${DEPTHCAP_OPENNI2_DIR}/libOpenNI2.so.0 ${DEPTHCAP_DRIVERS_DIR}/libOniFile.so.0 depthcap_virtual_driver)
+if(TARGET depthcap_kinect_driver)
+  add_dependencies(depthcap_openni2_dir depthcap_kinect_driver)
+endif()
 
 # An installed system uses the system's OpenNI2 and its drivers folder.
 include(GNUInstallDirs)

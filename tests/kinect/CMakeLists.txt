@@ -1,0 +1,39 @@
+# The Kinect v1 driver: the raw <-> mm conversion and fakenect dumps (kinect_test),
+# then the driver itself through Debian's OpenNI2 and fakenect, libfreenect's replay
+# library (kinect_driver_test), and the executables end to end (kinect_e2e_*).
+depthcap_test(kinect_test
+  SOURCES conversion_test.cc dump_test.cc
+  DEPS depthcap_kinect)
+
+# fakenect ships in libfreenect0.5 as <libdir>/fakenect/libfreenect.so.0.5: first on
+# LD_LIBRARY_PATH, after the private OpenNI2 folder, it replaces libfreenect for the
+# driver (also under qemu, where libdir is the arm64 one).
+pkg_get_variable(DEPTHCAP_FREENECT_LIBDIR libfreenect libdir)
+set(DEPTHCAP_FAKENECT_DIR ${DEPTHCAP_FREENECT_LIBDIR}/fakenect)
+set(fakenect_env "LD_LIBRARY_PATH=${DEPTHCAP_OPENNI2_DIR}:${DEPTHCAP_FAKENECT_DIR}")
+
+add_executable(kinect_driver_test driver_test.cc fakenect_child.cc performer_dump.cc)
+depthcap_target_defaults(kinect_driver_test)
+target_link_libraries(kinect_driver_test PRIVATE depthcap_test_main depthcap_openni depthcap_kinect
+  depthcap_performer dep::openni2 ${CMAKE_DL_LIBS})
+target_compile_definitions(kinect_driver_test PRIVATE DEPTHCAP_KINECT_DRIVER="$<TARGET_FILE:depthcap_kinect_driver>")
+set_target_properties(kinect_driver_test PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
+add_dependencies(kinect_driver_test depthcap_openni2_dir)
+catch_discover_tests(kinect_driver_test
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "${fakenect_env}"
+  DISCOVERY_TIMEOUT 120)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(e2e_env "DEPTHCAPD=$<TARGET_FILE:depthcapd>;DEPTHCAP=$<TARGET_FILE:depthcap>;DEPTHCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "DEPTHCAP_FAKENECT_DIR=${DEPTHCAP_FAKENECT_DIR}")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(APPEND e2e_env "DEPTHCAP_UNDER_EMULATOR=1")
+  endif()
+  foreach(case devices record daemon missing_dump)
+    add_test(NAME kinect_e2e_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kinect_e2e_test.py ${case})
+    set_tests_properties(kinect_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
+      ENVIRONMENT "${e2e_env}")
+  endforeach()
+endif()
