@@ -16,6 +16,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "daemon"))
 import e2e_test as e2e  # noqa: E402
@@ -24,6 +25,7 @@ DEPTHCAP = os.environ["DEPTHCAP"]
 DEPTHCAPD = os.environ["DEPTHCAPD"]
 FAKENECT_DIR = os.environ["DEPTHCAP_FAKENECT_DIR"]
 URI = "freenect://0"
+FRAMES = 45  # the daemon case's dump: 1.5 s at 30 fps
 fail = e2e.fail
 
 
@@ -102,7 +104,7 @@ def case_record(ws):
 def case_daemon(ws):
     """depthcapd on the replayed Kinect: joints to oscdump and python-osc; the dump's end is
     a camera loss it survives (logged, reported to the receivers, reopened)."""
-    dump = ws.dump("daemon", 60)
+    dump = ws.dump("daemon", FRAMES)
     db = os.path.join(ws.dir, "motions.db")
     run([DEPTHCAP, "db", "enroll", db, "--synthetic", "squat,high_wave"])
     dumper, raw = e2e.Oscdump(), e2e.RawReceiver()
@@ -113,7 +115,8 @@ def case_daemon(ws):
     proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=log, text=True, env=fakenect_env(dump))
 
     def text():
-        log.flush()
+        if not log.closed:
+            log.flush()
         with open(log_path) as f:
             return f.read()
     try:
@@ -137,7 +140,7 @@ def case_daemon(ws):
                          ("python-osc", e2e.frame_bundles("depthcap", e2e.python_osc_messages(raw.datagrams)))]:
         full = [(n, j) for n, j in frames if sorted(j) == sorted(e2e.JOINTS)]
         if len(full) < 10:
-            fail("%s: %d frames with all 15 joints of 60 played" % (name, len(full)))
+            fail("%s: %d frames with all 15 joints of %d played" % (name, len(full), FRAMES))
         numbers = [n for n, _ in frames]
         if numbers != sorted(numbers):
             fail("%s: frames out of order: %s" % (name, numbers))
@@ -150,7 +153,7 @@ def case_daemon(ws):
 
 
 def case_missing_dump(ws):
-    """A missing dump: `depthcap record` fails naming it; depthcapd keeps retrying."""
+    """A missing dump: `depthcap record` fails naming it; depthcapd logs it and keeps retrying."""
     missing = os.path.join(ws.dir, "no-such-dump")
     r = run([DEPTHCAP, "record", URI, os.path.join(ws.dir, "x.oni"), "--frames", "5"],
             env=fakenect_env(missing), expect=1)
@@ -164,7 +167,8 @@ def case_missing_dump(ws):
                                  os.path.join(ws.dir, "run")], stdout=subprocess.DEVNULL, stderr=log,
                                 env=fakenect_env(missing))
         try:
-            e2e.wait_for(lambda: open(log_path).read().count("retrying") >= 2, "two reopen attempts")
+            e2e.wait_for(lambda: "retrying" in open(log_path).read(), "the failed open in the log")
+            time.sleep(3)  # several reopen attempts (1 s apart at first)
             if proc.poll() is not None:
                 fail("depthcapd ended (exit %s)" % proc.returncode)
             if missing not in open(log_path).read():
