@@ -15,6 +15,7 @@
 // the URI could never be opened again in that process (depthcapd's reconnect would
 // fail until a restart). Left listed, reopening it reaches deviceOpen, which opens
 // the Kinect anew or fails with the reason while it is unplugged.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
