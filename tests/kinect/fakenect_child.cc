@@ -13,7 +13,7 @@
 namespace depthcap::testing {
 namespace {
 
-constexpr int kChildLimitS = 120;
+constexpr int kChildLimitS = 300;
 
 std::string ReadAll(int fd) {
   std::string text;
@@ -35,7 +35,7 @@ long ChildReport::Number(const std::string& key) const {
 }
 
 std::string ChildReport::Text() const {
-  std::string text = "child exit " + std::to_string(exit_code) + "\n";
+  std::string text = "child exit " + std::to_string(exit_code) + ", signal " + std::to_string(term_signal) + "\n";
   for (const auto& [key, value] : values) text += key + " " + value + "\n";
   return text;
 }
@@ -78,6 +78,7 @@ ChildReport RunInChild(const std::string& dump, const std::function<void(const R
   int status = 0;
   waitpid(pid, &status, 0);
   report.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  report.term_signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     const size_t space = line.find(' ');

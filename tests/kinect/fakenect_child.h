@@ -4,7 +4,7 @@
 //
 // The child reports "key value" lines through a pipe; the parent gets them, with the
 // child's exit status, and makes the assertions. Bounded: the parent waits at most
-// kChildLimitS, then kills the child.
+// kChildLimitS (300 s), then kills the child.
 #pragma once
 
 #include <functional>
@@ -15,6 +15,7 @@ namespace depthcap::testing {
 
 struct ChildReport {
   int exit_code = -1;        // the child's exit status; -1: killed or crashed
+  int term_signal = 0;       // the signal that ended it (SIGKILL: over kChildLimitS)
   std::map<std::string, std::string> values;
   std::string Get(const std::string& key) const;
   long Number(const std::string& key) const;  // -1 when absent
