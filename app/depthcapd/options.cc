@@ -1,6 +1,7 @@
 #include "app/depthcapd/options.h"
 
 #include <charconv>
+#include <utility>
 
 namespace depthcap::daemon {
 namespace {
@@ -52,6 +53,7 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
   } else if (TakeValue(args, i, "--runtime-dir", &v, &error)) {
     line->runtime_dir = v;
   } else if (TakeValue(args, i, "--target", &v, &error)) {
+    if (error.ok()) error = ParseTargetShortcut(v).status();  // checked here: a usage error
     line->targets.push_back(v);
   } else if (TakeValue(args, i, "--frames", &v, &error)) {
     if (error.ok() && !ParseUnsigned(v, &line->frames)) error = Status::InvalidArgument("--frames: '" + v + "' is not a count");
@@ -90,8 +92,8 @@ Result<TargetConfig> ParseTargetShortcut(const std::string& text) {
   return t;
 }
 
-Status ApplyCommandLine(const CommandLine& line, ServiceSettings* s) {
-  DaemonConfig& c = s->config;
+Status ApplyConfigOptions(const CommandLine& line, DaemonConfig* config) {
+  DaemonConfig c = *config;
   if (line.camera) c.camera_uri = *line.camera;
   if (line.database) c.database_path = *line.database;
   if (line.runtime_dir) c.runtime_dir = *line.runtime_dir;
@@ -103,13 +105,26 @@ Status ApplyCommandLine(const CommandLine& line, ServiceSettings* s) {
       c.targets.push_back(*t);
     }
   }
+  for (const std::string& o : line.overrides) DEPTHCAP_RETURN_IF_ERROR(ApplyOverride(&c, o));
+  *config = std::move(c);
+  return Status::Ok();
+}
+
+Status ApplyCommandLine(const CommandLine& line, ServiceSettings* s) {
+  if (line.deterministic) {
+    for (const std::string& o : line.overrides) {
+      const std::string key = o.substr(0, o.find('='));
+      if (key.find("camera.realtime") != std::string::npos || key.find("camera.repeat") != std::string::npos) {
+        return Status::InvalidArgument("--set " + o + ": --deterministic steps the recording once, without " +
+                                       "camera.realtime or camera.repeat; leave one of them out");
+      }
+    }
+    s->config.camera_realtime = false;  // .oni files stepped: each read is the next frame
+    s->config.camera_repeat = false;
+  }
   s->max_frames = line.frames;
   s->deterministic = line.deterministic;
   s->stats = line.stats;
-  if (line.deterministic) {
-    c.camera_realtime = false;  // .oni files stepped: each read is the next frame
-    c.camera_repeat = false;
-  }
   return Status::Ok();
 }
 
@@ -120,11 +135,14 @@ std::string UsageText() {
          "  --config FILE          TOML config (default /etc/depthcap/depthcap.toml; built-in\n"
          "                         defaults when that default file is absent)\n"
          "  --check-config FILE    check FILE, print each problem with its line, exit 0 or 1\n"
-         "  --set SECTION.KEY=VAL  override one config value (repeatable)\n"
+         "  --set SECTION.KEY=VAL  override one config value (repeatable; applied in order, after\n"
+         "                         the config file and the shortcuts below, so --set target.0.KEY\n"
+         "                         changes the first --target)\n"
          "  --camera URI           OpenNI2 URI: a device, an .oni file, depthcap-virtual://...\n"
          "  --database PATH        the motion database (SQLite)\n"
          "  --runtime-dir DIR      where database.identity is written (default /run/depthcapd)\n"
-         "  --target PROFILE@HOST:PORT  send to this target (repeatable; replaces the config's)\n"
+         "  --target PROFILE@HOST:PORT  send to this target (repeatable; replaces the config's;\n"
+         "                         numbered from 0 for --set target.N.KEY=VAL)\n"
          "                         profiles: depthcap, osceleton, touchdesigner\n"
          "  --frames N             stop after N frames\n"
          "  --deterministic        stepped .oni replay: no drops, status by frame count, so the\n"

@@ -1,6 +1,9 @@
 // depthcapd's command line. Precedence, lowest first: built-in defaults, the config
-// file, its --set overrides (in order), then the shortcuts (--camera, --database,
-// --runtime-dir, --target: any --target replaces the config's targets).
+// file, the shortcuts (--camera, --database, --runtime-dir, --target: any --target
+// replaces the config's targets), then the --set overrides in order. So an override
+// can refine a shortcut: `--target osceleton@H:P --set target.0.units=normalised`
+// sets the units of that target. --deterministic's stepped replay comes last and
+// refuses an override of camera.realtime or camera.repeat (it would be ignored).
 #pragma once
 
 #include <cstdint>
@@ -34,7 +37,14 @@ Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args);
 // "depthcap@127.0.0.1:9000" (profile optional: "127.0.0.1:9000" is depthcap).
 Result<TargetConfig> ParseTargetShortcut(const std::string& text);
 
-// The shortcuts and command-line-only options onto settings read from the config.
+// The shortcuts, then the --set overrides in order, onto `config` as read from the
+// file; InvalidArgument naming the argument (a bad --target, an override that does
+// not apply) leaves *config unchanged.
+Status ApplyConfigOptions(const CommandLine& line, DaemonConfig* config);
+
+// The command-line-only options (--frames, --deterministic, --stats) onto settings
+// whose config ApplyConfigOptions made; InvalidArgument when --deterministic meets
+// an override of camera.realtime or camera.repeat.
 Status ApplyCommandLine(const CommandLine& line, ServiceSettings* settings);
 
 // The --help text.

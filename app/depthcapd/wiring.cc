@@ -97,7 +97,7 @@ Result<ServiceSettings> LoadSettings(const CommandLine& line) {
     if (!loaded.ok()) return loaded.status();  // its message holds every diagnostic
     config = std::move(*loaded);
   }
-  for (const std::string& o : line.overrides) DEPTHCAP_RETURN_IF_ERROR(ApplyOverride(&config, o));
+  DEPTHCAP_RETURN_IF_ERROR(ApplyConfigOptions(line, &config));  // shortcuts, then --set
   return settings;
 }
 

@@ -17,8 +17,8 @@
 namespace depthcap::daemon {
 
 // Settings from the config file (line.config_path; a missing default file gives the
-// built-in defaults) and line.overrides; diagnostics go to stderr with line numbers.
-// The command-line shortcuts are not applied here (ApplyCommandLine).
+// built-in defaults), then the shortcuts and line.overrides (ApplyConfigOptions).
+// The command-line-only options are not applied here (ApplyCommandLine).
 Result<ServiceSettings> LoadSettings(const CommandLine& line);
 
 // --check-config FILE: prints every diagnostic, then "FILE: ok"; 0 or 1.

@@ -7,7 +7,7 @@ file(READ ${DEPTHCAP_EXAMPLE_CONFIG} DEPTHCAP_EXAMPLE_CONFIG_TEXT)
 configure_file(example_config.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/config/example_config.h @ONLY)
 
 depthcap_library(depthcap_config
-  SOURCES daemon_config.h config_keys.cc did_you_mean.cc parse.cc override.cc format.cc example.cc
+  SOURCES daemon_config.h config_keys.cc did_you_mean.cc text_limits.cc parse.cc override.cc format.cc example.cc
   DEPS depthcap_core depthcap_io)
 target_include_directories(depthcap_config PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(depthcap_config SYSTEM PRIVATE ${TOMLPP_INCLUDE})

@@ -36,6 +36,13 @@ std::string OneOf(const std::vector<std::string_view>& allowed) {
   return text;
 }
 
+// A value as quoted in a message: at most 64 bytes of it.
+std::string Shown(const std::string& value) {
+  constexpr size_t kShown = 64;
+  if (value.size() <= kShown) return "'" + value + "'";
+  return "'" + value.substr(0, kShown) + "...' (" + std::to_string(value.size()) + " bytes)";
+}
+
 std::string Suggestion(std::string_view word, const std::vector<std::string_view>& names) {
   const std::string_view close = ClosestName(word, names);
   return close.empty() ? "" : " (did you mean '" + std::string(close) + "'?)";
@@ -86,17 +93,29 @@ KeySpec<S> EnumKey(std::string_view name, std::string S::*member,
                 return std::string();
               }
             }
-            return "must be " + OneOf(allowed) + ", not '" + v.string + "'" +
+            return "must be " + OneOf(allowed) + ", not " + Shown(v.string) +
                    Suggestion(v.string, allowed);
           },
           [member](const S& s) { return TomlString(s.*member); }};
 }
 
-// Any string, checked by `check` (returns the problem or "").
+// The longest string a key takes unless it says otherwise, in bytes.
+constexpr size_t kMaxStringBytes = 256;
+// A path: PATH_MAX (4096) less its terminating NUL.
+constexpr size_t kMaxPathBytes = 4095;
+// An OpenNI2 URI: ONI_MAX_STR (256) less its terminating NUL.
+constexpr size_t kMaxUriBytes = 255;
+
+// A string of at most `max_bytes` bytes, checked by `check` (returns the problem or "").
 template <typename S>
 KeySpec<S> StringKey(std::string_view name, std::string S::*member,
-                     std::function<std::string(const std::string&)> check) {
-  return {name, ValueKind::kString, [member, check](const Value& v, S* s) {
+                     std::function<std::string(const std::string&)> check,
+                     size_t max_bytes = kMaxStringBytes) {
+  return {name, ValueKind::kString, [member, check, max_bytes](const Value& v, S* s) {
+            if (v.string.size() > max_bytes) {
+              return "must be at most " + std::to_string(max_bytes) + " bytes long, not " +
+                     std::to_string(v.string.size());
+            }
             std::string problem = check ? check(v.string) : std::string();
             if (problem.empty()) s->*member = v.string;
             return problem;
@@ -170,11 +189,11 @@ KeySpec<TargetConfig> JointsKey() {
             for (const std::string& name : v.list) {
               Joint joint;
               if (!JointFromName(name, &joint)) {
-                unknown += (unknown.empty() ? "'" : ", '") + name + "'" + Suggestion(name, all);
+                unknown += (unknown.empty() ? "" : ", ") + Shown(name) + Suggestion(name, all);
                 continue;
               }
               if (std::find(joints.begin(), joints.end(), joint) != joints.end()) {
-                if (twice.empty()) twice = "names '" + name + "' twice";
+                if (twice.empty()) twice = "names " + Shown(name) + " twice";
                 continue;
               }
               joints.push_back(joint);
@@ -201,15 +220,15 @@ std::vector<SectionSpec> MakeSections() {
   using C = DaemonConfig;
   return {
       {"camera",
-       {StringKey<C>("uri", &C::camera_uri, CameraUri),
+       {StringKey<C>("uri", &C::camera_uri, CameraUri, kMaxUriBytes),
         BoolKey<C>("realtime", &C::camera_realtime),
         BoolKey<C>("repeat", &C::camera_repeat),
         IntKey<C>("timeout_ms", &C::camera_timeout_ms, 100, 60000),
         NumberKey<C>("reconnect_min_s", &C::reconnect_min_s, 0.01, 3600),
         NumberKey<C>("reconnect_max_s", &C::reconnect_max_s, 0.01, 3600)}},
       {"database",
-       {StringKey<C>("path", &C::database_path, AbsolutePath),
-        StringKey<C>("runtime_dir", &C::runtime_dir, AbsolutePath)}},
+       {StringKey<C>("path", &C::database_path, AbsolutePath, kMaxPathBytes),
+        StringKey<C>("runtime_dir", &C::runtime_dir, AbsolutePath, kMaxPathBytes)}},
       {"matching",
        {IntKey<C>("window", &C::window, 1, 64),
         IntKey<C>("shortlist", &C::shortlist, 0, 4096),
@@ -225,12 +244,12 @@ std::vector<SectionSpec> MakeSections() {
 std::vector<KeySpec<TargetConfig>> MakeTargetKeys() {
   using T = TargetConfig;
   return {
-      StringKey<T>("name", &T::name, TargetName),
+      StringKey<T>("name", &T::name, TargetName, 64),
       EnumKey<T>("profile", &T::profile, {"depthcap", "osceleton", "touchdesigner"}),
-      StringKey<T>("host", &T::host, HostName),
+      StringKey<T>("host", &T::host, HostName, 253),
       IntKey<T>("port", &T::port, 1, 65535),
       IntKey<T>("multicast_ttl", &T::multicast_ttl, 0, 255),
-      StringKey<T>("multicast_interface", &T::multicast_interface, InterfaceName),
+      StringKey<T>("multicast_interface", &T::multicast_interface, InterfaceName, 64),
       EnumKey<T>("units", &T::units, {"mm", "m", "normalised"}),
       BoolKey<T>("mirror", &T::mirror),
       JointsKey(),

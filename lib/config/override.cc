@@ -115,7 +115,9 @@ Status ApplyTargetOverride(DaemonConfig* config, const std::string& path, const 
 }  // namespace
 
 Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
-  const std::string context = "override '" + std::string(assignment) + "'";
+  constexpr size_t kShown = 96;  // of the assignment, in messages
+  const std::string context = "override '" + std::string(assignment.substr(0, kShown)) +
+                              (assignment.size() > kShown ? "...'" : "'");
   const size_t equals = assignment.find('=');
   if (equals == std::string_view::npos) {
     return Status::InvalidArgument(context + ": expected section.key=value");

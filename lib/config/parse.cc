@@ -1,6 +1,7 @@
 // TOML text -> DaemonConfig through the key tables of config_keys.h.
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #define TOML_EXCEPTIONS 0
 #include <toml++/toml.h>
@@ -8,7 +9,7 @@
 #include "lib/config/config_keys.h"
 #include "lib/config/daemon_config.h"
 #include "lib/config/did_you_mean.h"
-#include "lib/io/file_bytes.h"
+#include "lib/config/text_limits.h"
 
 namespace depthcap {
 namespace {
@@ -211,6 +212,21 @@ class Parser {
 
   std::vector<ConfigDiagnostic>& diagnostics() { return diagnostics_; }
 
+  // The diagnostics in line order, appended to *out (when not null); `config` when
+  // there are none, else InvalidArgument holding them all.
+  Result<DaemonConfig> Finish(std::vector<ConfigDiagnostic>* out, const DaemonConfig& config) {
+    std::stable_sort(diagnostics_.begin(), diagnostics_.end(),
+                     [](const ConfigDiagnostic& a, const ConfigDiagnostic& b) { return a.line < b.line; });
+    if (out != nullptr) out->insert(out->end(), diagnostics_.begin(), diagnostics_.end());
+    if (diagnostics_.empty()) return config;
+    std::string message;
+    for (const ConfigDiagnostic& d : diagnostics_) {
+      if (!message.empty()) message += "\n";
+      message += FormatDiagnostic(d);
+    }
+    return Status::InvalidArgument(message);
+  }
+
  private:
   std::string file_;
   std::vector<ConfigDiagnostic> diagnostics_;
@@ -224,6 +240,10 @@ Result<DaemonConfig> ParseDaemonConfig(std::string_view text, const std::string&
                                        std::vector<ConfigDiagnostic>* diagnostics) {
   Parser parser(file_name);
   DaemonConfig config;
+  if (std::optional<ConfigDiagnostic> refused = config_internal::CheckTextLimits(text, file_name)) {
+    parser.diagnostics().push_back(std::move(*refused));
+    return parser.Finish(diagnostics, config);
+  }
   toml::parse_result parsed = toml::parse(text, std::string_view(file_name));
   if (!parsed) {
     const toml::parse_error& error = parsed.error();
@@ -232,23 +252,12 @@ Result<DaemonConfig> ParseDaemonConfig(std::string_view text, const std::string&
     parser.ParseRoot(parsed.table(), &config);
     parser.CrossCheck(config);
   }
-  std::vector<ConfigDiagnostic>& found = parser.diagnostics();
-  std::stable_sort(found.begin(), found.end(), [](const ConfigDiagnostic& a, const ConfigDiagnostic& b) {
-    return a.line < b.line;
-  });
-  if (diagnostics != nullptr) diagnostics->insert(diagnostics->end(), found.begin(), found.end());
-  if (found.empty()) return config;
-  std::string message;
-  for (const ConfigDiagnostic& d : found) {
-    if (!message.empty()) message += "\n";
-    message += FormatDiagnostic(d);
-  }
-  return Status::InvalidArgument(message);
+  return parser.Finish(diagnostics, config);
 }
 
 Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
                                       std::vector<ConfigDiagnostic>* diagnostics) {
-  Result<std::string> text = ReadFileText(path);
+  Result<std::string> text = config_internal::ReadConfigText(path);
   if (!text.ok()) return text.status();
   return ParseDaemonConfig(*text, path, diagnostics);
 }

@@ -1,3 +1,19 @@
-depthcap_test(config_test SOURCES config_test.cc override_test.cc DEPS depthcap_config)
+depthcap_test(config_test SOURCES config_test.cc override_test.cc limits_test.cc DEPS depthcap_config)
 # The example config is read from the source tree.
 target_compile_definitions(config_test PRIVATE DEPTHCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# depthcapd with hostile config files (--check-config, start-up, SIGHUP) and --set on
+# a --target, end to end; the helpers of tests/daemon/e2e_test.py, one at a time.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(config_e2e_env "DEPTHCAPD=$<TARGET_FILE:depthcapd>;DEPTHCAP=$<TARGET_FILE:depthcap>;DEPTHCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(config_e2e_env "${config_e2e_env};DEPTHCAP_UNDER_EMULATOR=1")
+  endif()
+  foreach(case check_config reload target_set)
+    add_test(NAME config_e2e_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/config_e2e_test.py ${case})
+    set_tests_properties(config_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
+      ENVIRONMENT "${config_e2e_env}")
+  endforeach()
+endif()

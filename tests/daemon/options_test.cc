@@ -2,6 +2,7 @@
 
 #include "app/depthcapd/options.h"
 #include "app/depthcapd/pipeline_settings.h"
+#include "app/depthcapd/wiring.h"
 
 using namespace depthcap;
 using namespace depthcap::daemon;
@@ -14,6 +15,8 @@ TEST_CASE("command line: shortcuts, repeats, and errors that name the argument",
   CHECK(line->overrides == std::vector<std::string>{"a.b=1", "c.d=2"});
   ServiceSettings s;
   REQUIRE(s.config.targets.size() == 1);  // the config's default target, replaced below
+  line->overrides.clear();
+  REQUIRE(ApplyConfigOptions(*line, &s.config).ok());
   REQUIRE(ApplyCommandLine(*line, &s).ok());
   CHECK(s.config.camera_uri == "x.oni");
   CHECK(s.config.database_path == "m.db");
@@ -60,4 +63,38 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
   }
   s.config.features = "colour";
   CHECK_FALSE(ModelOptionsFrom(s).ok());
+}
+
+TEST_CASE("--set applies to the --target targets, after the shortcuts", "[daemon][options]") {
+  // As main.cc and the SIGHUP reload read them: LoadSettings, then ApplyCommandLine.
+  Result<CommandLine> line = ParseCommandLine({"--config", "/nonexistent/depthcap.toml", "--target",
+                                               "osceleton@127.0.0.1:7110", "--set", "target.0.units=normalised",
+                                               "--camera", "x.oni", "--set", "camera.uri=/y.oni"});
+  REQUIRE(line.ok());
+  line->config_given = false;  // the absent file gives the built-in defaults
+  Result<ServiceSettings> s = LoadSettings(*line);
+  REQUIRE(s.ok());
+  REQUIRE(ApplyCommandLine(*line, &*s).ok());
+  REQUIRE(s->config.targets.size() == 1);
+  CHECK(s->config.targets[0].profile == "osceleton");
+  CHECK(s->config.targets[0].units == "normalised");
+  CHECK(s->config.camera_uri == "/y.oni");  // --set comes after --camera
+
+  // An override naming a target that the --target list does not have is refused.
+  line->overrides = {"target.osceleton.units=mm"};
+  const Result<ServiceSettings> unnamed = LoadSettings(*line);
+  CHECK(unnamed.status().message().find("there is no target named 'osceleton'") != std::string::npos);
+  line->overrides = {"target.2.units=mm"};
+  CHECK(LoadSettings(*line).status().message().find("there is no target 2") != std::string::npos);
+
+  // --deterministic would overrule these overrides: refused rather than ignored.
+  Result<CommandLine> stepped = ParseCommandLine({"--deterministic", "--set", "camera.realtime=true"});
+  REQUIRE(stepped.ok());
+  ServiceSettings settings;
+  const Status refused = ApplyCommandLine(*stepped, &settings);
+  CHECK(refused.message().find("--deterministic") != std::string::npos);
+  CHECK(refused.message().find("camera.realtime") != std::string::npos);
+
+  // A bad --target is a usage error, found with the command line.
+  CHECK(ParseCommandLine({"--target", "osceleton@nowhere"}).status().message().find("--target") != std::string::npos);
 }

@@ -1,0 +1,39 @@
+// Limits on a config file's text, checked before the TOML parser sees it: toml++
+// recurses once per nesting level (a key of 150000 dotted parts overflows the stack),
+// keeps the whole document in memory (a file of 10^6 tables takes hundreds of MB) and
+// has undefined behaviour on some non-ASCII characters outside strings. A daemon
+// config needs none of these, so a file that goes beyond them is refused unparsed.
+//
+// Internal to lib/config (parse.cc); the limits are documented in docs/service.md.
+// Thread-safety: pure functions.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "lib/config/daemon_config.h"
+#include "lib/core/status.h"
+
+namespace depthcap::config_internal {
+
+inline constexpr size_t kMaxConfigBytes = 64 * 1024;  // the whole file
+inline constexpr size_t kMaxLineBytes = 8192;         // one line, without its line break
+inline constexpr size_t kMaxKeyBytes = 64;            // one key as written, dots and quotes included
+inline constexpr size_t kMaxNesting = 8;              // dotted key parts + tables + arrays + inline tables
+inline constexpr size_t kMaxEntries = 2048;           // key/value pairs + table headers + array elements
+
+// The first limit `text` goes beyond, as a diagnostic of `file_name` with its line;
+// nullopt when the text may be given to the parser. Also refused: text that is not
+// valid UTF-8 (overlong forms, surrogates and code points above U+10FFFF included),
+// and non-ASCII characters outside quoted strings and comments (bare keys are ASCII:
+// A-Z a-z 0-9 _ -). A UTF-8 byte order mark at the start is allowed.
+std::optional<ConfigDiagnostic> CheckTextLimits(std::string_view text, const std::string& file_name);
+
+// The text of `path`, reading at most kMaxConfigBytes + 1 bytes (so a huge file or
+// a device is not read whole). NotFound when it does not exist, IOError when it
+// cannot be read; each message starts with the path.
+Result<std::string> ReadConfigText(const std::string& path);
+
+}  // namespace depthcap::config_internal
