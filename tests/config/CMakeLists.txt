@@ -17,3 +17,12 @@ if(Python3_Interpreter_FOUND)
       ENVIRONMENT "${config_e2e_env}")
   endforeach()
 endif()
+
+# tools/soak for 24 s: SIGHUPs with good and bad databases and configs (the deep
+# TOML among them), a receiver coming and going; its PASS/FAIL verdict. Native only.
+if(Python3_Interpreter_FOUND AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME soak_short
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/soak --build ${PROJECT_BINARY_DIR}
+                   --minutes 0.4 --step 3)
+  set_tests_properties(soak_short PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
