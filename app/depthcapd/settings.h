@@ -1,6 +1,6 @@
 // ServiceSettings: everything the daemon's service needs. `config` is the
 // configuration as read (the config file, default /etc/depthcap/depthcap.toml, then
-// its --set overrides, then the command-line shortcuts: options.h); its fields, with
+// the command-line shortcuts, then the --set overrides: options.h); its fields, with
 // their units, ranges and defaults, are DaemonConfig's (lib/config/daemon_config.h).
 // The other fields exist on the command line only.
 #pragma once

@@ -13,9 +13,12 @@
 // database.runtime_dir, an .oni camera.uri) must be absolute: the service runs in /.
 //
 // Errors: InvalidArgument when the text has any problem (syntax, unknown keys or
-// tables, wrong types, out-of-range or unknown values, bad joint names, duplicate
-// target names); its message holds every diagnostic, one "file:line: message" per
-// line. Nothing is half-applied: on error no configuration is returned.
+// tables, wrong types, out-of-range or unknown values, over-long strings, bad joint
+// names, duplicate target names); its message holds every diagnostic, one
+// "file:line: message" per line. A text beyond the limits of text_limits.h (64 KiB,
+// 8192-byte lines, 64-byte keys, 8 levels of nesting, 2048 entries, UTF-8 with
+// ASCII outside strings and comments) is refused with one diagnostic before it is
+// parsed. Nothing is half-applied: on error no configuration is returned.
 //
 // Thread-safety: pure functions over values.
 #pragma once
@@ -93,8 +96,8 @@ std::string FormatDiagnostic(const ConfigDiagnostic& d);
 Result<DaemonConfig> ParseDaemonConfig(std::string_view text, const std::string& file_name,
                                        std::vector<ConfigDiagnostic>* diagnostics);
 
-// Reads and parses `path`. NotFound (naming the file) when it does not exist, IOError
-// when it cannot be read, else as ParseDaemonConfig.
+// Reads (at most 64 KiB and one byte) and parses `path`. NotFound (naming the file)
+// when it does not exist, IOError when it cannot be read, else as ParseDaemonConfig.
 Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
                                       std::vector<ConfigDiagnostic>* diagnostics);
 
