@@ -166,7 +166,9 @@ class StructureScan {
       in_header_ = true;
       StartKey();
       CountEntry();
-      i_ += (i_ + 1 < text_.size() && text_[i_ + 1] == '[') ? 2 : 1;
+      const bool array_of_tables = i_ + 1 < text_.size() && text_[i_ + 1] == '[';
+      i_ += array_of_tables ? 2 : 1;
+      HeaderStartsWithKey(array_of_tables);
       return;
     }
     if (c == ']' && in_header_) {
@@ -195,6 +197,19 @@ class StructureScan {
                    ": bare keys may hold only A-Z a-z 0-9 _ and -");
     } else {
       ValueChar(c);  // brackets and commas of inline tables; anything else the parser reports
+    }
+  }
+
+  // toml++ reads a header's key without checking its first character (a debug
+  // assertion, an assumption in some release builds): "[[# note" must stop here.
+  // "[ [" and "[ ]" it reports itself.
+  void HeaderStartsWithKey(bool array_of_tables) {
+    size_t j = i_;
+    while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t')) ++j;
+    const char c = j < text_.size() ? text_[j] : '\n';
+    const bool reported = c == ']' || (c == '[' && !array_of_tables);
+    if (!IsBareKeyChar(c) && c != '"' && c != '\'' && !reported) {
+      Fail(j, "a [table] header must start with its name (A-Z a-z 0-9 _ - or a quoted name)");
     }
   }
 

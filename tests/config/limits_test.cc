@@ -150,6 +150,20 @@ TEST_CASE("Invalid UTF-8 anywhere is refused with its line and byte", "[config][
   CheckRefused("a = \"\xE2\x82\"", 1, {"byte 0xE2"});                           // cut at the end
 }
 
+TEST_CASE("A table header without a name is refused before the parser", "[config][limits]") {
+  // toml++ 3.3.0 asserts (in a debug build) that a header's key starts with a key
+  // character; found by mutating the example config under ASan and UBSan.
+  CheckRefused("[camera]\n[[# note\n", 2, {"header must start with its name"});
+  CheckRefused("[ =a]\n", 1, {"header must start with its name"});
+  CheckRefused("[\n", 1, {"header must start with its name"});
+  CheckRefused("[[[a]]]\n", 1, {"header must start with its name"});
+  CHECK(Mentions(Parse("[ [a]]\n"), "t.toml:1: not valid TOML"));
+  const Parsed blank = Parse("[]\n");  // the parser's own message
+  CHECK(Mentions(blank, "t.toml:1: not valid TOML"));
+  CHECK_FALSE(Mentions(blank, "not parsed"));
+  CHECK(Parse("[ camera ]\n[[ \"target\" ]]\n").config.ok());
+}
+
 TEST_CASE("Strings, literal strings and comments do not count as structure", "[config][limits]") {
   const std::string brackets = Repeat("[{", 20);
   const Parsed p = Parse("# " + brackets + "\n[camera]\nuri = \"depthcap-virtual://x?" + brackets +
