@@ -65,7 +65,7 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
   CHECK_FALSE(ModelOptionsFrom(s).ok());
 }
 
-TEST_CASE("--set applies to the --target targets, after the shortcuts", "[daemon][options]") {
+TEST_CASE("Overrides apply to the --target targets, after the shortcuts", "[daemon][options]") {
   // As main.cc and the SIGHUP reload read them: LoadSettings, then ApplyCommandLine.
   Result<CommandLine> line = ParseCommandLine({"--config", "/nonexistent/depthcap.toml", "--target",
                                                "osceleton@127.0.0.1:7110", "--set", "target.0.units=normalised",
