@@ -74,7 +74,7 @@ void BM_RefinePose(benchmark::State& state) {
   PoseRecipe recipe = LearnedPoseRecipe();
   const std::vector<Skeleton> top = Candidates(s.pose, 0, recipe.top_motions);
   const std::vector<Skeleton> near = Candidates(s.pose, recipe.top_motions, recipe.nearest_frames);
-  recipe.silhouette_tau_mm = state.range(1) ? 25.0f : 0.0f;
+  if (!state.range(1)) recipe.silhouette.reset();
   for (auto _ : state) {
     const PersonView view = state.range(1) ? ViewPerson(s.frame, s.mask, s.step) : PersonView{};
     Skeleton out = RefinePose(top, near, &s.pose, recipe, s.frame.intrinsics, nullptr, {&view});

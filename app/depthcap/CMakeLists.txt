@@ -1,10 +1,11 @@
 # depthcap: the CLI. Every cmd_*.cc registers one command (see command.h).
 file(GLOB DEPTHCAP_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
-add_executable(depthcap main.cc args.cc bench_dtw.cc eval_cache.cc eval_pose.cc eval_match.cc ${DEPTHCAP_COMMANDS})
+add_subdirectory(eval)
+add_executable(depthcap main.cc args.cc bench_dtw.cc ${DEPTHCAP_COMMANDS})
 depthcap_target_defaults(depthcap)
 # Every library target of lib/ and platform/ (depthcap_library records them).
 get_property(DEPTHCAP_LIBS GLOBAL PROPERTY DEPTHCAP_LIBRARIES)
-target_link_libraries(depthcap PRIVATE ${DEPTHCAP_LIBS} dep::opencv)
+target_link_libraries(depthcap PRIVATE depthcap_eval ${DEPTHCAP_LIBS} dep::opencv)
 # In the build tree the CLI finds the private OpenNI2 folder (our driver + the .oni
 # player) through its run path, so no LD_LIBRARY_PATH is needed; installed, it uses
 # the system's OpenNI2 and drivers folder (docs/virtual-camera.md).

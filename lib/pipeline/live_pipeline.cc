@@ -25,8 +25,7 @@ struct LivePipeline::Seen {
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
     : options_(options),
       presence_(options.enter_frames, options.leave_frames),
-      smoother_(options.pose.smooth_alpha) {
-  smoother_.SetReferenceRate(options.pose.smooth_reference_hz);
+      smoother_(options.pose) {
   pending_ = std::move(model);
   has_pending_ = true;
   ApplyPendingModel();
@@ -139,11 +138,10 @@ Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db
   }
   const bool weighted = near_distances.size() == near.size();
   // The person's view only for a recipe that weighs by it (cells of ViewStepFor the width).
-  const PersonView view = recipe.silhouette_tau_mm > 0 ? ViewPerson(frame, seen.mask, ViewStepFor(frame.width))
-                                                       : PersonView{};
+  const PersonView view = recipe.silhouette ? ViewPerson(frame, seen.mask, ViewStepFor(frame.width)) : PersonView{};
   const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics,
                                    weighted ? &near_distances : nullptr, SilhouetteEvidence{&view});
-  return recipe.smooth_alpha < 1.0f ? smoother_.Push(pose, frame.intrinsics, frame.capture_time_us) : pose;
+  return smoother_.Push(pose, frame.intrinsics, frame.capture_time_us);
 }
 
 PipelineOutput LivePipeline::Process(const DepthFrame& frame) {

@@ -12,6 +12,13 @@ Skeleton At(float x, float y, float z, float confidence = 1.0f) {
   return s;
 }
 
+// The smoother of a recipe that smooths with `alpha` (at the default reference rate).
+PoseSmoother SmootherOf(float alpha) {
+  PoseRecipe r;
+  r.smooth_alpha = alpha;
+  return PoseSmoother(r);
+}
+
 }  // namespace
 
 TEST_CASE("skeletons average with their weights", "[pose][refine]") {
@@ -27,87 +34,6 @@ TEST_CASE("skeletons average with their weights", "[pose][refine]") {
   }
   CHECK(AverageSkeletons({a, b}, {0.0f, 0.0f}, k).joints[3].position.x == 0);
   CHECK(AverageSkeletons({}, {}, k).joints[3].confidence == 0);
-}
-
-TEST_CASE("a robust average keeps the candidates nearest the median, per joint", "[pose][refine]") {
-  const Intrinsics k = Intrinsics::KinectV1(320, 240);
-  // Four candidates, torsos at x 0, 40, 80, 120; the left hand 100 mm right of the
-  // torso in three of them, 900 mm in the fourth (a stray arm).
-  std::vector<Skeleton> c;
-  for (int i = 0; i < 4; ++i) {
-    Skeleton s = At(40.0f * static_cast<float>(i), 0, 2000);
-    s[Joint::kLeftHand].position.x += i == 3 ? 900.0f : 100.0f;
-    c.push_back(s);
-  }
-  const Skeleton mean = AverageSkeletons(c, std::vector<float>(4, 1.0f), k);
-  const Skeleton all = RobustAverageSkeletons(c, 1.0f, k);  // keep all: the plain mean
-  for (size_t j = 0; j < kJointCount; ++j) {
-    CHECK(all.joints[j].position.x == Approx(mean.joints[j].position.x));
-    CHECK(all.joints[j].position.z == Approx(mean.joints[j].position.z));
-  }
-  CHECK(mean[Joint::kLeftHand].position.x == Approx(60 + 300));
-  const Skeleton robust = RobustAverageSkeletons(c, 0.75f, k);  // 3 of 4 kept
-  CHECK(robust[Joint::kTorso].position.x == Approx(60));          // the mean torso
-  CHECK(robust[Joint::kLeftHand].position.x == Approx(60 + 100));  // the stray arm dropped
-  CHECK(robust[Joint::kHead].position.x == Approx(60));
-  CHECK(robust[Joint::kLeftHand].pixel.u == Approx(Project(k, robust[Joint::kLeftHand].position).u));
-  CHECK(RobustAverageSkeletons(c, 0.0f, k)[Joint::kLeftHand].position.x == Approx(160));  // one kept
-  CHECK(RobustAverageSkeletons({}, 0.5f, k).joints[3].confidence == 0);
-  PoseRecipe r;
-  r.top_motions = 4;
-  r.keep_share = 0.75f;
-  CHECK(RefinePose(c, {}, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(160));
-}
-
-TEST_CASE("an unsure pool (large spread) is averaged wider", "[pose][refine]") {
-  const Intrinsics k = Intrinsics::KinectV1(320, 240);
-  // Two top motions whose left hands disagree by 400 mm, two nearest frames that agree.
-  Skeleton a = At(0, 0, 2000), b = At(0, 0, 2000);
-  a[Joint::kLeftHand].position.x = 200;
-  b[Joint::kLeftHand].position.x = -200;
-  const std::vector<Skeleton> top{a, b}, near{At(0, 0, 2000), At(0, 0, 2000)};
-  // Each hand 200 mm off the mean; the other 13 non-torso joints 0: 200 / 14.
-  CHECK(PoseSpread(top) == Approx(200.0 / 14));
-  CHECK(PoseSpread(near) == Approx(0));
-  CHECK(PoseSpread({a}) == 0);
-  // Root-relative: the same pose shifted is no spread.
-  CHECK(PoseSpread({At(0, 0, 2000), At(500, 0, 2000)}) == Approx(0));
-  PoseRecipe r;
-  r.top_motions = 1;
-  r.wide_top_motions = 2;
-  r.wide_nearest_frames = 2;
-  r.widen_above_mm = 10;  // a pool of one never widens (spread 0)
-  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(200));
-  r.top_motions = 2;  // spread 14.3 > 10: the four are averaged
-  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(0));
-  r.top_motions = 1;
-  r.nearest_frames = 1;  // {a, flat}: spread 100 / 14 = 7.1 <= 10: not widened
-  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(100));
-  r.widen_above_mm = 5;  // 7.1 > 5: widened
-  CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(0));
-}
-
-TEST_CASE("a calibration scales and shifts the joints about the torso", "[pose][refine]") {
-  const Intrinsics k = Intrinsics::KinectV1(320, 240);
-  Skeleton s = At(100, 0, 2000);
-  s[Joint::kLeftHand].position = {400, -100, 2100};  // (300, -100, 100) from the torso
-  PoseCalibration c;
-  CHECK(CalibrateRootRelative(s, c, k)[Joint::kLeftHand].position.x == Approx(400));  // identity
-  c.scale[static_cast<size_t>(Joint::kLeftHand)] = 1.5f;
-  c.offset[static_cast<size_t>(Joint::kLeftHand)] = {-20, 10, 0};
-  c.scale[static_cast<size_t>(Joint::kTorso)] = 3.0f;  // the torso is never moved
-  c.offset[static_cast<size_t>(Joint::kTorso)] = {99, 99, 99};
-  const Skeleton out = CalibrateRootRelative(s, c, k);
-  CHECK(out[Joint::kLeftHand].position.x == Approx(100 + 450 - 20));
-  CHECK(out[Joint::kLeftHand].position.y == Approx(-150 + 10));
-  CHECK(out[Joint::kLeftHand].position.z == Approx(2000 + 150));
-  CHECK(out[Joint::kLeftHand].pixel.u == Approx(Project(k, out[Joint::kLeftHand].position).u));
-  CHECK(out[Joint::kTorso].position.x == Approx(100));
-  CHECK(out[Joint::kHead].position.x == Approx(100));
-  PoseRecipe r;
-  r.calibrate = true;
-  r.calibration = c;
-  CHECK(RefinePose({s}, {}, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(530));
 }
 
 TEST_CASE("nearest frames can be weighted by their feature distance", "[pose][refine]") {
@@ -169,31 +95,40 @@ TEST_CASE("root-relative fusion moves trusted live joints, keeps the rest", "[po
 
 TEST_CASE("the smoother blends each frame with the previous output", "[pose][refine]") {
   const Intrinsics k = Intrinsics::KinectV1(320, 240);
-  PoseSmoother s(0.25f);
+  PoseSmoother s = SmootherOf(0.25f);
   CHECK(s.Push(At(100, 0, 2000), k).joints[0].position.x == Approx(100));
   CHECK(s.Push(At(500, 0, 2000), k).joints[0].position.x == Approx(200));
   CHECK(s.Push(At(200, 0, 2000), k).joints[0].position.x == Approx(200));
   s.Reset();
   CHECK(s.Push(At(-40, 0, 2000), k).joints[0].position.x == Approx(-40));
-  PoseSmoother ext(1.0f, 0.5f);  // hands and feet smoothed, the rest passed
-  ext.Push(At(100, 0, 2000), k);
-  const Skeleton second = ext.Push(At(300, 0, 2000), k);
+  std::array<float, kJointCount> alpha{};
+  alpha.fill(1.0f);
+  alpha[static_cast<size_t>(Joint::kLeftHand)] = alpha[static_cast<size_t>(Joint::kRightFoot)] = 0.5f;
+  PoseSmoother per_joint(alpha, 0);  // hands and feet smoothed, the rest passed
+  per_joint.Push(At(100, 0, 2000), k);
+  const Skeleton second = per_joint.Push(At(300, 0, 2000), k);
   CHECK(second[Joint::kLeftHand].position.x == Approx(200));
   CHECK(second[Joint::kRightFoot].position.x == Approx(200));
   CHECK(second[Joint::kLeftElbow].position.x == Approx(300));
   CHECK(second[Joint::kHead].position.x == Approx(300));
-  PoseSmoother same(0.25f, 0.0f);  // extremity alpha <= 0: the common alpha
-  same.Push(At(100, 0, 2000), k);
-  CHECK(same.Push(At(500, 0, 2000), k)[Joint::kLeftHand].position.x == Approx(200));
-  PoseSmoother none(1.0f);
-  none.Push(At(100, 0, 2000), k);
-  CHECK(none.Push(At(500, 0, 2000), k).joints[0].position.x == Approx(500));
+  // Alpha 1 (the default recipe) passes every frame as it is, pixels included.
+  PoseSmoother none{PoseRecipe{}};
+  Skeleton first = At(100, 0, 2000), next = At(500, 0, 0);
+  next.joints[0].pixel = {7, 9};
+  none.Push(first, k);
+  const Skeleton passed = none.Push(next, k, 1000);
+  CHECK(passed.joints[0].position.x == 500);
+  CHECK(passed.joints[0].pixel.u == 7);
 }
 
 TEST_CASE("the smoother's alpha is per reference interval when pushed with capture times", "[pose][refine]") {
   const Intrinsics k = Intrinsics::KinectV1(320, 240);
-  PoseSmoother at_rate(0.5f), faster(0.5f), untimed(0.5f);
-  at_rate.SetReferenceRate(15), faster.SetReferenceRate(15);
+  PoseRecipe r;
+  r.smooth_alpha = 0.5f;
+  r.smooth_reference_hz = 15;
+  std::array<float, kJointCount> half{};
+  half.fill(0.5f);
+  PoseSmoother at_rate(r), faster(r), untimed(half, 0);
   constexpr int64_t kInterval15 = 1000000 / 15, kInterval30 = 1000000 / 30;
   at_rate.Push(At(0, 0, 2000), k, 1000);
   faster.Push(At(0, 0, 2000), k, 1000);
@@ -231,27 +166,4 @@ TEST_CASE("a refined pose is the mean of the top motions and nearest frames, the
   CHECK(out[Joint::kLeftHand].position.x == Approx(500));  // the root at 400, plus the live 100
   CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(400));  // no live: unfused
   CHECK(LearnedPoseRecipe().fuse);
-}
-
-TEST_CASE("the differential live skeleton adds the live skeleton's difference from the candidates'", "[pose][refine]") {
-  const Intrinsics k = Intrinsics::KinectV1(320, 240);
-  Skeleton average = At(0, 0, 2500), live = At(50, 0, 2500), candidates = At(0, 0, 2500);
-  average[Joint::kLeftHand].position = {300, 100, 2500};   // averaged output: hand 300 mm out
-  candidates[Joint::kLeftHand].position = {400, 0, 2500};  // the candidates' morphological hands: 400 out
-  live[Joint::kLeftHand].position = {50 + 460, 30, 2440};  // the live one: 460 out, 30 up, 60 nearer
-  live[Joint::kHead].confidence = 0;                       // not found live
-  const Skeleton d = DifferentialLive(average, live, candidates, k);
-  // torso: average's plus the live torso's offset from the candidates' (50 mm in x).
-  CHECK(d[Joint::kTorso].position.x == Approx(50));
-  // hand: torso + the average's offset + (live offset - candidates' offset) = 50 + 300 + 60.
-  CHECK(d[Joint::kLeftHand].position.x == Approx(410));
-  CHECK(d[Joint::kLeftHand].position.y == Approx(130));
-  CHECK(d[Joint::kLeftHand].position.z == Approx(2440));
-  CHECK(d[Joint::kLeftHand].pixel.u == Approx(Project(k, d[Joint::kLeftHand].position).u));
-  // a joint the live skeleton lacks keeps no confidence; the others keep the live one's.
-  CHECK(d[Joint::kHead].confidence == 0);
-  CHECK(d[Joint::kLeftHand].confidence == 1);
-  // the same skeletons everywhere: the average itself.
-  const Skeleton same = DifferentialLive(average, candidates, candidates, k);
-  for (size_t j = 0; j < kJointCount; ++j) CHECK(same.joints[j].position.x == Approx(average.joints[j].position.x));
 }

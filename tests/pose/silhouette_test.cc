@@ -136,7 +136,7 @@ TEST_CASE("silhouette weights favour the agreeing candidate", "[pose][silhouette
   PoseRecipe r;
   r.top_motions = 2;
   const float plain = RefinePose(pool, {}, nullptr, r, kK)[Joint::kLeftHand].position.y;
-  r.silhouette_tau_mm = 25.0f;
+  r.silhouette = SilhouetteWeighting{25.0f, {}};
   const float weighted = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view})[Joint::kLeftHand].position.y;
   CHECK(plain == Approx((-250.0f + 740.0f) / 2));
   CHECK(weighted > plain + 20.0f);
@@ -158,14 +158,12 @@ TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "
   CHECK(w[1][left] < 0.5f);
   CHECK(w[1][right] == Approx(1.0f));
   CHECK(w[0][right] < 0.5f);
-  PoseRecipe r;
-  r.top_motions = 2;
-  r.silhouette_tau_mm = 25.0f;
-  r.silhouette_per_part = true;
-  const Skeleton out = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view});
+  const Skeleton out = AverageSkeletonsPerJoint(pool, w, kK);
   CHECK(out[Joint::kLeftHand].position.y > 400.0f);    // mostly raised
   CHECK(out[Joint::kRightHand].position.y < 100.0f);   // mostly hanging
-  r.silhouette_per_part = false;  // one weight per candidate: both hands alike
+  PoseRecipe r;  // RefinePose: one weight per candidate, both hands alike
+  r.top_motions = 2;
+  r.silhouette = SilhouetteWeighting{25.0f, {}};
   const Skeleton whole = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view});
   CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) < 1.0f);
 }

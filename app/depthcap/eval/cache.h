@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "app/depthcap/eval_features.h"
+#include "app/depthcap/eval/frames.h"
 #include "lib/core/status.h"
 
 namespace depthcap::app {

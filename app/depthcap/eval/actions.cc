@@ -1,4 +1,4 @@
-#include "app/depthcap/eval_match.h"
+#include "app/depthcap/eval/actions.h"
 
 #include <algorithm>
 #include <chrono>

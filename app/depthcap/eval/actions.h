@@ -2,12 +2,12 @@
 // query sequence's action is its 1-NN database motion's by DTW), exhaustive and
 // through the FLANN shortlist, with the shortlist's recall of the exhaustive 1-NN
 // and the time of each; plus the action voted by the streaming matcher's per-frame
-// best motions (eval_pose.h).
+// best motions (setup.h).
 #pragma once
 #include <array>
 #include <vector>
 
-#include "app/depthcap/eval_pose.h"
+#include "app/depthcap/eval/setup.h"
 #include "lib/match/dtw.h"
 #include "lib/match/shortlist.h"
 

@@ -1,5 +1,5 @@
-// Per-frame data of `depthcap eval`, kept in memory (and in a file: eval_cache.h);
-// the feature vectors built from it are LiveFeatures() and BuildSetup() (eval_pose.h).
+// Per-frame data of `depthcap eval`, kept in memory (and in a file: cache.h); the
+// feature vectors built from it are LiveFeatures() and BuildSetup() (setup.h).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -26,6 +26,7 @@ struct EvalFrame {
 };
 
 inline constexpr int kEvalViewStep = ViewStepFor(kMsrWidth);  // 2: 160 x 120 cells for MSR's 320 x 240
+inline const Intrinsics kEvalK = Intrinsics::KinectV1(kMsrWidth, kMsrHeight);  // MSR Action3D's camera
 
 struct EvalSequence {
   MsrSequence seq;

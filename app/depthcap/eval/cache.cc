@@ -1,4 +1,4 @@
-#include "app/depthcap/eval_cache.h"
+#include "app/depthcap/eval/cache.h"
 
 #include <cstring>
 #include <utility>

@@ -1,0 +1,89 @@
+#include "app/depthcap/eval/load.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <future>
+
+#include "app/depthcap/eval/cache.h"
+#include "lib/descriptor/descriptor.h"
+#include "lib/descriptor/projection.h"
+#include "lib/enroll/enroll.h"
+#include "lib/segment/segment.h"
+#include "lib/skeleton/morphological_skeleton.h"
+#include "platform/term/progress.h"
+
+namespace depthcap::app {
+
+Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
+  out->seq = seq;
+  Result<DepthSequence> depth = ReadMsrDepth(seq.depth_path);
+  if (!depth.ok()) return depth.status();
+  Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(seq.skeleton_path);
+  if (!truth.ok()) return truth.status();
+  const size_t n = std::min(depth->frames.size(), truth->size());
+  out->frames_read = n;
+  const DescriptorParams paper{128, 16, false}, both{128, 16, true};
+  for (size_t i = 0; i < n; ++i) {
+    const DepthFrame& frame = depth->frames[i];
+    const Result<Segmentation> person = SegmentPerson(frame);
+    if (!person.ok()) continue;
+    const Result<Descriptor> a = DescribeMask(person->mask, paper), b = DescribeMask(person->mask, both);
+    if (!a.ok() || !b.ok()) continue;
+    EvalFrame f;
+    f.fd_paper = a->values;
+    f.fd_both = b->values;
+    const Result<Descriptor> proj = DescribeProjections(frame, person->mask, ProjectionParams{}, kProjectionDescriptor);
+    if (proj.ok()) f.fd_proj = proj->values;
+    f.stats = ToStoredStats(person->stats);
+    f.truth = MsrToSkeleton((*truth)[i], frame.intrinsics);
+    const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask);
+    f.has_morph = morph.ok();
+    if (morph.ok()) f.morph = *morph;
+    f.view = ViewPerson(frame, person->mask, kEvalViewStep);
+    out->frames.push_back(std::move(f));
+  }
+  return Status::Ok();
+}
+
+namespace {
+
+// Reads and describes every sequence, two at a time, with progress on a terminal.
+std::vector<EvalSequence> LoadAll(const std::vector<MsrSequence>& seqs) {
+  std::vector<EvalSequence> out(seqs.size());
+  std::atomic<size_t> next{0};
+  Progress progress("eval: reading", seqs.size());
+  auto worker = [&]() {
+    for (size_t i = next++; i < seqs.size(); i = next++) {
+      const Status s = LoadSequence(seqs[i], &out[i]);
+      if (!s.ok()) std::fprintf(stderr, "depthcap eval: %s\n", s.ToString().c_str());
+    }
+  };
+  std::future<void> other = std::async(std::launch::async, worker);
+  while (other.wait_for(std::chrono::milliseconds(200)) != std::future_status::ready) {
+    progress.Update(std::min(next.load(), seqs.size()), "");
+  }
+  progress.Finish();
+  other.get();
+  (void)worker;
+  return out;
+}
+
+}  // namespace
+
+std::vector<EvalSequence> LoadOrCache(const std::vector<MsrSequence>& seqs, const std::string& cache) {
+  if (!cache.empty()) {
+    Result<std::vector<EvalSequence>> cached = LoadEvalCache(cache, seqs);
+    if (cached.ok()) return std::move(*cached);
+    std::fprintf(stderr, "depthcap eval: %s; computing\n", cached.status().ToString().c_str());
+  }
+  std::vector<EvalSequence> loaded = LoadAll(seqs);
+  if (!cache.empty()) {
+    const Status s = SaveEvalCache(cache, loaded);
+    if (!s.ok()) std::fprintf(stderr, "depthcap eval: %s\n", s.ToString().c_str());
+  }
+  return loaded;
+}
+
+}  // namespace depthcap::app
