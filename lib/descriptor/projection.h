@@ -4,50 +4,28 @@
 // changes these two.
 //
 // Points: every mask pixel with a depth reading, unprojected with the frame's
-// intrinsics (depth_frame.h) in integer arithmetic only: fx, fy, cx, cy are converted
-// once per call to Q16, a per-column factor (u - cx) / (fx * cell_mm) and a per-row
-// factor (v - cy) / (fy * cell_mm) are made in Q24 by integer division, and each point
-// then costs multiplications and shifts: X = (u - cx) * Z / fx, Y_down = (v - cy) * Z / fy
-// and Z, in Q24 grid cells, rounded to whole cells (lib/fixed rounding rule). No
-// floating point after the Q16 conversion: masks and descriptors are bit-identical on
+// intrinsics in integer arithmetic only (the intrinsics converted once to Q16, cells
+// in Q24, rounded by lib/fixed's rule): masks and descriptors are bit-identical on
 // every machine.
 //
-// Grid: each view is `size` x `size` cells of `cell_mm` mm. It is centred on the
-// person: across on the mean X / Y cell of the points (rounded), in depth on their
-// median Z cell, so the views do not depend on where the person stands (the
-// descriptors are translation invariant anyway; centring only keeps the person on the
-// grid). Points whose cell falls outside the grid, or on its outermost ring (kept
-// empty so the outline never touches the border), are dropped from that view.
+// Grid: each view is `size` x `size` cells of `cell_mm` mm, centred across on the
+// points' mean X / Y cell and in depth on their median Z cell. Points outside the
+// grid or on its outermost ring (kept empty) are dropped from that view.
 //   side view: u (column) = depth Z, nearest to the camera at the left;
 //              v (row)    = image-down Y, head at the top.
 //   top view:  u (column) = X, image right at the right;
 //              v (row)    = depth Z, nearest to the camera at the top.
 //
-// Closing rule (the camera sees only the front surface, so raw occupancy is thin):
-//   1. For every line across depth (a row of the side view, a column of the top view)
-//      the nearest and the farthest depth cell of its points are kept. The line is
-//      filled from its nearest cell to the farther of (its farthest cell + 1) and the
-//      back plane, body_depth_mm (rounded to whole cells) behind the grid's centre
-//      depth (the median): what the camera cannot see is taken to be body with a
-//      flat back, so only the seen front profile and surfaces seen deeper than the
-//      back plane shape the outline, not how much of a flank the viewpoint reveals.
-//   2. Lines without points between the first and the last line with points take the
-//      run of the line before them; a run that does not overlap the previous line's
-//      run is extended toward it until they share a cell.
-// Every line's run is therefore solid, at least two cells long and overlaps its
-// neighbour's: each view is one 4-connected region without holes (ExtractContour-
-// ready). cell_mm should exceed the pixel footprint at the person's depth (Z / fx:
-// 8.8 mm at 2.5 m, 14 mm at 4 m for a 320x240 Kinect), or many lines get no points
-// and copy their neighbours.
-//
-// Cost: one pass over the frame reading the mask (8 bytes at a time where unset); per
-// mask pixel with a reading 3 integer multiplications, a few additions, shifts and
-// clamps, and later 3 subtractions and shifts and 4 min/max updates; an O(n) median
-// (nth_element) over the depths; then O(size^2) to fill the two masks and two
-// DescribeMask calls. Allocates the point list (12 bytes a point) and two size x size
-// masks. Measured (bench/descriptor_bench.cc, 320x240, a 6155-pixel person, x86-64
-// 2.2 GHz, CPU time): ProjectPerson 0.11 ms, DescribeProjections 0.15 ms (M = 64,
-// K = 8) to 0.16 ms (M = 128, K = 16).
+// Closing (the camera sees only the front surface): every line across depth (a row
+// of the side view, a column of the top view) is filled from its nearest point's cell
+// to the farther of its farthest cell + 1 and a flat back plane body_depth_mm behind
+// the median depth; lines without points between the first and the last line with
+// points take the run of the line before them, and a run that does not overlap its
+// neighbour's is extended until they share a cell. So each view is one 4-connected
+// region without holes (ExtractContour-ready). cell_mm should exceed the pixel
+// footprint at the person's depth (Z / fx: 8.8 mm at 2.5 m for a 320x240 Kinect), or
+// many lines get no points and copy their neighbours. Cost: O(mask pixels + size^2);
+// timings in bench/descriptor_bench.cc and docs/accuracy.md.
 //
 // Thread-safety: pure functions; concurrent calls are safe.
 #pragma once
