@@ -1,7 +1,7 @@
 // depthcapd's command line. Precedence, lowest first: built-in defaults, the config
 // file, the shortcuts (--camera, --database, --runtime-dir, --target: any --target
 // replaces the config's targets), then the --set overrides in order. So an override
-// can refine a shortcut: `--target osceleton@H:P --set target.0.units=normalised`
+// can refine a shortcut: `--target osceleton@H:P --set target.0.units=m`
 // sets the units of that target. --deterministic's stepped replay comes last and
 // refuses an override of camera.realtime or camera.repeat (it would be ignored).
 #pragma once

@@ -20,7 +20,7 @@ set(DEPTHCAP_KINECT_DRIVERS_DIR ${CMAKE_BINARY_DIR}/openni2/OpenNI2/Drivers)
 add_library(depthcap_kinect_driver MODULE kinect_driver.cc kinect_device.cc kinect_stream.cc freenect_library.cc)
 depthcap_target_defaults(depthcap_kinect_driver)
 target_include_directories(depthcap_kinect_driver SYSTEM PRIVATE ${DEPTHCAP_KINECT_OPENNI2_INCLUDE})
-target_link_libraries(depthcap_kinect_driver PRIVATE depthcap_kinect PkgConfig::FREENECT Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(depthcap_kinect_driver PRIVATE depthcap_kinect depthcap_oni_driver PkgConfig::FREENECT Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(depthcap_kinect_driver PROPERTIES
   PREFIX "lib" OUTPUT_NAME "DepthcapKinect" SUFFIX ".so.0"
   LIBRARY_OUTPUT_DIRECTORY ${DEPTHCAP_KINECT_DRIVERS_DIR}

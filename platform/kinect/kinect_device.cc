@@ -7,12 +7,12 @@
 #include <cstring>
 
 #include "platform/kinect/freenect_library.h"
-#include "platform/virtualcam/property_answer.h"
+#include "platform/onidriver/property_answer.h"
 
 namespace depthcap::kinect {
 namespace {
 
-using virtualcam::AnswerProperty;
+using onidriver::AnswerProperty;
 
 constexpr OniVersion kDriverVersion{0, 1, 0, 0};
 constexpr int kHardwareVersion = 1;

@@ -7,12 +7,12 @@
 
 #include "platform/kinect/fakenect_dump.h"
 #include "platform/kinect/kinect_device.h"
-#include "platform/virtualcam/property_answer.h"
+#include "platform/onidriver/property_answer.h"
 
 namespace depthcap::kinect {
 namespace {
 
-using virtualcam::AnswerProperty;
+using onidriver::AnswerProperty;
 
 float FieldOfView(int pixels, double focal_px) {
   return static_cast<float>(2.0 * std::atan(0.5 * static_cast<double>(pixels) / focal_px));

@@ -23,7 +23,7 @@ set(DEPTHCAP_DRIVERS_DIR ${DEPTHCAP_OPENNI2_DIR}/OpenNI2/Drivers)
 add_library(depthcap_virtual_driver MODULE virtual_driver.cc virtual_device.cc virtual_stream.cc)
 depthcap_target_defaults(depthcap_virtual_driver)
 target_include_directories(depthcap_virtual_driver SYSTEM PRIVATE ${DEPTHCAP_OPENNI2_INCLUDE})
-target_link_libraries(depthcap_virtual_driver PRIVATE depthcap_virtualcam Threads::Threads)
+target_link_libraries(depthcap_virtual_driver PRIVATE depthcap_virtualcam depthcap_oni_driver Threads::Threads)
 set_target_properties(depthcap_virtual_driver PROPERTIES
   PREFIX "lib" OUTPUT_NAME "DepthcapVirtual" SUFFIX ".so.0"
   LIBRARY_OUTPUT_DIRECTORY ${DEPTHCAP_DRIVERS_DIR}

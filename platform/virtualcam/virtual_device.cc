@@ -5,9 +5,12 @@
 #include <cstring>
 #include <functional>
 
-#include "platform/virtualcam/property_answer.h"
+#include "platform/onidriver/property_answer.h"
 
 namespace depthcap::virtualcam {
+
+using onidriver::AnswerProperty;
+
 namespace {
 
 constexpr OniVersion kDriverVersion{0, 1, 0, 0};

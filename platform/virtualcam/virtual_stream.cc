@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "platform/virtualcam/property_answer.h"
+#include "platform/onidriver/property_answer.h"
 
 namespace depthcap::virtualcam {
+
+using onidriver::AnswerProperty;
+
 namespace {
 
 constexpr int kMaxDepthMm = 10000;

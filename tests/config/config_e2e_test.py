@@ -105,13 +105,14 @@ def head_z(inputs, extra):
 
 
 def case_target_set(inputs):
-    """--set target.0.units=normalised changes the --target target's units:
-    normalised z = Z[mm] x 7.8125 / 10000 = Z[m] x 0.78125 (docs/osc.md)."""
+    """--set target.0.units=m changes the --target target's units: an osceleton
+    target sends OSCeleton's normalised units by default, and normalised
+    z = Z[mm] x 7.8125 / 10000 = Z[m] x 0.78125 (docs/osc.md)."""
     e2e.require_python_osc()
-    metres = head_z(inputs, [])
-    normalised = head_z(inputs, ["--set", "target.0.units=normalised"])
+    metres = head_z(inputs, ["--set", "target.0.units=m"])
+    normalised = head_z(inputs, [])
     if not 1.0 < metres < 9.0 or abs(normalised - metres * 0.78125) > 1e-4:
-        e2e.fail("head z: %.6f in metres, %.6f with units=normalised (expected %.6f)" %
+        e2e.fail("head z: %.6f with units=m, %.6f by default (expected %.6f, normalised)" %
                  (metres, normalised, metres * 0.78125))
 
 

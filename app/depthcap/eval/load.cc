@@ -9,7 +9,6 @@
 #include "app/depthcap/eval/cache.h"
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
-#include "lib/enroll/enroll.h"
 #include "lib/match/features.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"

@@ -1,11 +1,12 @@
-// Answering OpenNI2 property queries from the driver side.
+// Answering OpenNI2 property queries from the driver side (shared by the project's
+// OpenNI2 drivers: the virtual camera and the Kinect v1).
 #pragma once
 
 #include <cstring>
 
 #include <OniCTypes.h>
 
-namespace depthcap::virtualcam {
+namespace depthcap::onidriver {
 
 // Copies `value` into an OpenNI2 property buffer of at least its size and sets *size
 // to the size written (the Recorder asks with a larger generic buffer).
@@ -17,4 +18,4 @@ OniStatus AnswerProperty(const T& value, void* data, int* size) {
   return ONI_STATUS_OK;
 }
 
-}  // namespace depthcap::virtualcam
+}  // namespace depthcap::onidriver
