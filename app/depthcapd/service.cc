@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <utility>
 
 namespace depthcap::daemon {
@@ -14,6 +15,13 @@ int64_t Micros(Clock::duration d) { return std::chrono::duration_cast<std::chron
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 constexpr std::chrono::milliseconds kPollPeriod{50};  // longest wait for a frame per loop turn
+
+// A load that failed because there is no file at `path` (not one that is unreadable
+// or corrupt: those stay start-up failures).
+bool DatabaseAbsent(const Status& load, const std::string& path) {
+  std::error_code ec;
+  return load.code() == StatusCode::kNotFound && !std::filesystem::exists(path, ec) && !ec;
+}
 
 }  // namespace
 
@@ -58,6 +66,16 @@ void Service::DeviceArrived() { capture_->DeviceArrived(); }
 
 bool Service::Start(Loop* loop) {
   ModelResult model = loader_.Load();
+  if (!model.ok() && DatabaseAbsent(model.status(), settings_.config.database_path)) {
+    // A fresh appliance: the live skeleton now, a database on the next reload.
+    loop->note = "no motion database at " + settings_.config.database_path +
+                 ": live skeleton only until a reload finds one";
+    deps_.log(LogPriority::kWarning, loop->note + " (" + model.status().message() + ")");
+    loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, nullptr);
+    deps_.manager->Status("waiting for the camera " + settings_.config.camera_uri + "; " + loop->note);
+    capture_->Start();
+    return true;
+  }
   if (!model.ok()) {
     deps_.log(LogPriority::kError, "cannot load the motion database: " + model.status().ToString());
     deps_.manager->Status("failed: cannot load the motion database: " + model.status().message());
@@ -157,9 +175,9 @@ void Service::HandleReload(Loop* loop) {
     }
   } else {
     ++figures_.reload_failures;
-    loop->note = "reload failed, kept " + loop->model->identity() + ": " + r->status().message();
-    deps_.log(LogPriority::kError, "database reload failed, keeping identity " + loop->model->identity() + ": " +
-                                       r->status().ToString());
+    const std::string kept = loop->model ? loop->model->identity() : "none (live skeleton only)";
+    loop->note = "reload failed, kept " + kept + ": " + r->status().message();
+    deps_.log(LogPriority::kError, "database reload failed, keeping identity " + kept + ": " + r->status().ToString());
   }
   deps_.manager->Ready();
   deps_.manager->Status(StatusLine(*loop));

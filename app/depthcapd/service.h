@@ -2,6 +2,9 @@
 //
 //   start:  load the database and build its model (failure: exit 1), write its
 //           identity, start the capture thread; READY=1 once the camera opened.
+//           No file at database.path (a fresh install) is not a failure: the live
+//           skeleton is streamed without matching, the log and STATUS= say so, no
+//           identity file is written, and a reload loads the database once it is there.
 //   frames: mailbox -> LivePipeline -> every target (enter event, the user's frame,
 //           leave event); dropped frames are counted; capture-to-send latency kept.
 //   status: a status message to every target at heartbeat_hz (deterministic

@@ -183,6 +183,54 @@ TEST_CASE("a database that fails at start: exit 1, never READY", "[daemon][servi
   CHECK(fx.events.Count("STATUS=failed: cannot load the motion database") == 1);
 }
 
+// Fails with NotFound, as LoadMotionDatabase does, until a file exists at `path`.
+ModelLoadFn LoaderOfFile(const std::string& path) {
+  return [path]() -> ModelResult {
+    if (!std::filesystem::exists(path)) return depthcap::Status::NotFound(path + ": no such database file");
+    MotionDatabase db;
+    db.identity = "identity-synced";
+    return MatchingModel::Build(std::move(db), ModelOptions{});
+  };
+}
+
+TEST_CASE("no database file at start: live skeleton streamed, said so, loaded on reload", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 100000000;
+  fx.settings.config.database_path = fx.settings.config.runtime_dir + "/motions.db";
+  ServiceDeps deps;
+  deps.open_camera = testing::FakeOpener(fx.camera);
+  deps.load_model = LoaderOfFile(fx.settings.config.database_path);
+  deps.targets.push_back(std::make_unique<RecordingTarget>(&fx.events));
+  deps.manager = fx.manager.get();
+  deps.log = [&fx](LogPriority, const std::string& text) { fx.events.Add("LOG " + text); };
+  Service service(fx.settings, PipelineOptions{}, std::move(deps));
+  int rc = -1;
+  std::thread run([&] { rc = service.Run(); });
+  for (int guard = 0; fx.events.Count("FRAME") < 5 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
+  CHECK(fx.events.Count("FRAME") >= 5);  // the live skeleton goes out
+  CHECK(fx.events.Count("READY") == 1);
+  CHECK(fx.events.Count("LOG no motion database at " + fx.settings.config.database_path) == 1);
+  CHECK(!std::filesystem::exists(fx.settings.config.runtime_dir + "/database.identity"));
+  for (int guard = 0; fx.events.Count("STATUS=camera streaming") == 0 && guard < 2000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  bool said = false;
+  for (const std::string& e : fx.events.Copy()) {
+    said |= e.rfind("STATUS=camera streaming", 0) == 0 && e.find("database -; no motion database at") != std::string::npos;
+  }
+  CHECK(said);
+  { std::ofstream(fx.settings.config.database_path) << "synced"; }
+  service.RequestReload();
+  for (int guard = 0; ReadIdentity(fx.settings.config.runtime_dir) != "identity-synced" && guard < 2000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-synced");
+  service.RequestStop();
+  run.join();
+  CHECK(rc == 0);
+  CHECK(service.figures().reloads == 1);
+}
+
 TEST_CASE("SIGHUP reload: a new database is swapped in, a failing one keeps the old", "[daemon][service]") {
   Fixture fx;
   fx.camera->frames_per_open = 100000000;
