@@ -16,12 +16,25 @@ option(DEPTHCAP_WERROR "Treat warnings as errors" OFF)
 option(DEPTHCAP_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DEPTHCAP_TESTS "Build the tests" ON)
 
+# Install locations (bin, lib/<triplet>, etc, share/doc) follow the GNU conventions;
+# `cmake --install` installs every file the packages ship (debian/, docs/service.md).
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Targets.cmake)
 
 add_subdirectory(lib)
 add_subdirectory(platform)
 add_subdirectory(app)
+add_subdirectory(systemd)
+
+# The technician's scripts beside the executables, and the documentation they need.
+install(PROGRAMS tools/depthcap-sync tools/depthcap-watch DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT depthcap)
+install(FILES README.md docs/service.md docs/daemon.md docs/database.md docs/osc.md docs/kinect-v1.md
+              docs/virtual-camera.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT depthcap)
+install(FILES docs/man/depthcap.1 docs/man/depthcap-sync.1 docs/man/depthcap-watch.1
+        DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT depthcap)
+install(FILES docs/man/depthcapd.8 DESTINATION ${CMAKE_INSTALL_MANDIR}/man8 COMPONENT depthcap)
 if(DEPTHCAP_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -40,6 +40,9 @@ add_custom_command(
 add_custom_target(depthcap_openni2_dir ALL
   DEPENDS ${DEPTHCAP_OPENNI2_DIR}/libOpenNI2.so.0 ${DEPTHCAP_DRIVERS_DIR}/libOniFile.so.0 depthcap_virtual_driver)
 
-# An installed system uses the system's OpenNI2 and its drivers folder.
-include(GNUInstallDirs)
-install(TARGETS depthcap_virtual_driver LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/OpenNI2/Drivers)
+# An installed system uses the system's OpenNI2 and its drivers folder. A component
+# (and a package, depthcap-virtualcam) of its own: wherever it is installed, OpenNI2
+# lists the synthetic performer first, so an appliance that should open its real
+# camera (camera.uri = "") must not have it.
+install(TARGETS depthcap_virtual_driver LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/OpenNI2/Drivers
+        COMPONENT virtualcam)

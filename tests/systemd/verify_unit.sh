@@ -3,8 +3,8 @@
 #
 #   verify_unit.sh unit UNIT_FILE [EXECUTABLE]
 #       `systemd-analyze verify` on a copy of the unit whose ExecStart= runs
-#       EXECUTABLE (default /bin/true; the real /usr/local/bin/depthcapd is not
-#       installed here). Fails on any line naming the unit. Then proves the check can
+#       EXECUTABLE (default /bin/true; the depthcapd the generated unit names, under
+#       the install prefix, need not be installed here). Fails on any line naming the unit. Then proves the check can
 #       fail: deliberately broken copies (a misspelt key, a bad Type=, a relative
 #       ExecStart=) must each draw a complaint naming them.
 #   verify_unit.sh sysusers SYSUSERS_FILE
