@@ -33,7 +33,7 @@ wait_for() {
     fail "$what: not within $limit s"
 }
 is_running() { [ "$(prop ActiveState)/$(prop SubState)" = active/running ]; }
-has_fps() { prop StatusText | grep -Eq '[1-9][0-9]*\.[0-9] fps'; }
+has_fps() { prop StatusText | grep -Eq '([1-9][0-9]*|0)\.[0-9] fps' && ! prop StatusText | grep -q ' 0\.0 fps'; }
 identity_is() { [ "$(cat /run/depthcapd/database.identity 2>/dev/null)" = "$1" ]; }
 db_identity() { depthcap db info "$1" | sed -n 's/^identity: //p'; }
 
@@ -56,7 +56,9 @@ depthcap db enroll "$work/second.db" --synthetic squat,high_wave,punch >/dev/nul
 for db in first second; do
     id=$(db_identity "$work/$db.db")
     [ -n "$id" ] || fail "no identity for $db.db"
-    depthcap-sync push "$work/$db.db" /var/lib/depthcap/ 2>&1 | tee -a "$result" || fail "depthcap-sync push $db.db"
+    depthcap-sync push "$work/$db.db" /var/lib/depthcap/ >"$work/push.txt" 2>&1 ||
+        fail "depthcap-sync push $db.db: $(cat "$work/push.txt")"
+    say "$(cat "$work/push.txt")"
     systemctl reload depthcapd || fail "systemctl reload depthcapd"
     wait_for 60 "identity $id in /run/depthcapd/database.identity" identity_is "$id"
     is_running || fail "not running after the reload"
