@@ -12,14 +12,15 @@ include(GNUInstallDirs)
 
 # bookworm keeps units in /lib/systemd/system (systemd.pc says so); elsewhere units
 # go below the prefix, which systemd also reads for /usr/local.
-set(default_unit_dir "${CMAKE_INSTALL_PREFIX}/lib/systemd/system")
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-  pkg_get_variable(systemd_pc_unit_dir systemd systemdsystemunitdir)
-  if(systemd_pc_unit_dir)
-    set(default_unit_dir "${systemd_pc_unit_dir}")
-  endif()
+# Empty (the default): derived from the prefix at each configure.
+set(DEPTHCAP_SYSTEMD_UNIT_DIR "" CACHE PATH "where depthcapd.service is installed (empty: from the prefix)")
+set(unit_dir "${DEPTHCAP_SYSTEMD_UNIT_DIR}")
+if(NOT unit_dir AND CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  pkg_get_variable(unit_dir systemd systemdsystemunitdir)
 endif()
-set(DEPTHCAP_SYSTEMD_UNIT_DIR "${default_unit_dir}" CACHE PATH "where depthcapd.service is installed")
+if(NOT unit_dir)
+  set(unit_dir "${CMAKE_INSTALL_PREFIX}/lib/systemd/system")
+endif()
 option(DEPTHCAP_INSTALL_UDEV_RULE "install 99-depthcap-cameras.rules (not needed with Debian's libopenni2-0)" OFF)
 set(DEPTHCAP_UDEV_RULES_DIR "/etc/udev/rules.d" CACHE PATH "where the udev rule is installed, when it is")
 
@@ -30,7 +31,7 @@ set(DEPTHCAP_CONFIG_FILE "${DEPTHCAP_CONFIG_DIR}/depthcap.toml")
 configure_file(depthcapd.service.in ${CMAKE_CURRENT_BINARY_DIR}/depthcapd.service @ONLY)
 set(DEPTHCAP_UNIT_FILE ${CMAKE_CURRENT_BINARY_DIR}/depthcapd.service CACHE INTERNAL "the generated unit")
 
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/depthcapd.service DESTINATION ${DEPTHCAP_SYSTEMD_UNIT_DIR}
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/depthcapd.service DESTINATION ${unit_dir}
         COMPONENT depthcap)
 install(FILES depthcap.sysusers DESTINATION lib/sysusers.d RENAME depthcap.conf
         COMPONENT depthcap)
