@@ -44,6 +44,9 @@ if(TARGET depthcap_kinect_driver)
   add_dependencies(depthcap_openni2_dir depthcap_kinect_driver)
 endif()
 
-# An installed system uses the system's OpenNI2 and its drivers folder.
-include(GNUInstallDirs)
-install(TARGETS depthcap_virtual_driver LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/OpenNI2/Drivers)
+# An installed system uses the system's OpenNI2 and its drivers folder. A component
+# (and a package, depthcap-virtualcam) of its own: wherever it is installed, OpenNI2
+# lists the synthetic performer first, so an appliance that should open its real
+# camera (camera.uri = "") must not have it.
+install(TARGETS depthcap_virtual_driver LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/OpenNI2/Drivers
+        COMPONENT virtualcam)
