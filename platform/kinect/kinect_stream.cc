@@ -119,27 +119,7 @@ OniStatus KinectDepthStream::getProperty(int propertyId, void* data, int* size) 
 }
 
 OniStatus KinectDepthStream::setProperty(int propertyId, const void* data, int size) {
-  if (data == nullptr) return ONI_STATUS_BAD_PARAMETER;
-  if (propertyId == ONI_STREAM_PROPERTY_VIDEO_MODE && size == static_cast<int>(sizeof(OniVideoMode))) {
-    OniVideoMode wanted;
-    std::memcpy(&wanted, data, sizeof wanted);
-    const OniVideoMode mine = VideoMode();
-    const bool same = wanted.pixelFormat == mine.pixelFormat && wanted.resolutionX == mine.resolutionX &&
-                      wanted.resolutionY == mine.resolutionY && wanted.fps == mine.fps;
-    return same ? ONI_STATUS_OK : ONI_STATUS_NOT_SUPPORTED;
-  }
-  if (propertyId == ONI_STREAM_PROPERTY_CROPPING && size == static_cast<int>(sizeof(OniCropping))) {
-    OniCropping wanted;
-    std::memcpy(&wanted, data, sizeof wanted);
-    return wanted.enabled ? ONI_STATUS_NOT_SUPPORTED : ONI_STATUS_OK;
-  }
-  if (propertyId == ONI_STREAM_PROPERTY_MIRRORING && size == static_cast<int>(sizeof(OniBool))) {
-    OniBool on;
-    std::memcpy(&on, data, sizeof on);
-    mirrored_.store(on != FALSE);
-    return ONI_STATUS_OK;
-  }
-  return isPropertySupported(propertyId) ? ONI_STATUS_BAD_PARAMETER : ONI_STATUS_NOT_SUPPORTED;
+  return onidriver::SetFixedModeProperty(propertyId, data, size, VideoMode(), isPropertySupported(propertyId), &mirrored_);
 }
 
 }  // namespace depthcap::kinect

@@ -2,8 +2,10 @@
 // OpenNI2 drivers: the virtual camera and the Kinect v1).
 #pragma once
 
+#include <atomic>
 #include <cstring>
 
+#include <OniCProperties.h>
 #include <OniCTypes.h>
 
 namespace depthcap::onidriver {
@@ -16,6 +18,35 @@ OniStatus AnswerProperty(const T& value, void* data, int* size) {
   std::memcpy(data, &value, sizeof(T));
   *size = static_cast<int>(sizeof(T));
   return ONI_STATUS_OK;
+}
+
+// setProperty for a depth stream with one fixed video mode, no cropping and a
+// mirroring flag (both project drivers' streams): the same video mode or cropping
+// off is ONI_STATUS_OK, another mode or cropping on ONI_STATUS_NOT_SUPPORTED;
+// mirroring is stored in *mirrored. A null `data`, or a `supported` property of the
+// wrong size, is ONI_STATUS_BAD_PARAMETER; anything else ONI_STATUS_NOT_SUPPORTED.
+inline OniStatus SetFixedModeProperty(int property, const void* data, int size, const OniVideoMode& mode,
+                                      bool supported, std::atomic<bool>* mirrored) {
+  if (data == nullptr) return ONI_STATUS_BAD_PARAMETER;
+  if (property == ONI_STREAM_PROPERTY_VIDEO_MODE && size == static_cast<int>(sizeof(OniVideoMode))) {
+    OniVideoMode wanted;
+    std::memcpy(&wanted, data, sizeof wanted);
+    const bool same = wanted.pixelFormat == mode.pixelFormat && wanted.resolutionX == mode.resolutionX &&
+                      wanted.resolutionY == mode.resolutionY && wanted.fps == mode.fps;
+    return same ? ONI_STATUS_OK : ONI_STATUS_NOT_SUPPORTED;
+  }
+  if (property == ONI_STREAM_PROPERTY_CROPPING && size == static_cast<int>(sizeof(OniCropping))) {
+    OniCropping wanted;
+    std::memcpy(&wanted, data, sizeof wanted);
+    return wanted.enabled ? ONI_STATUS_NOT_SUPPORTED : ONI_STATUS_OK;
+  }
+  if (property == ONI_STREAM_PROPERTY_MIRRORING && size == static_cast<int>(sizeof(OniBool))) {
+    OniBool on;
+    std::memcpy(&on, data, sizeof on);
+    mirrored->store(on != FALSE);
+    return ONI_STATUS_OK;
+  }
+  return supported ? ONI_STATUS_BAD_PARAMETER : ONI_STATUS_NOT_SUPPORTED;
 }
 
 }  // namespace depthcap::onidriver
