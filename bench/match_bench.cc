@@ -134,10 +134,10 @@ void BM_DtwAgreement(benchmark::State& state) {
       const size_t m = tiny ? 1 + rng() % 4 : 20 + rng() % 61;
       const int kind = static_cast<int>(rng() % 3);
       const int band = static_cast<int>(rng() % 14) - 1;
-      const std::vector<uint16_t> a = kind == 0 ? RandomValues(rng, n * dim, 65535)
+      const std::vector<uint16_t> a = kind == 0   ? RandomValues(rng, n * dim, 65535)
                                       : kind == 1 ? RandomValues(rng, n * dim, 3)
                                                   : RandomWalk(rng, n, dim);
-      const std::vector<uint16_t> b = kind == 0 ? RandomValues(rng, m * dim, 65535)
+      const std::vector<uint16_t> b = kind == 0   ? RandomValues(rng, m * dim, 65535)
                                       : kind == 1 ? RandomValues(rng, m * dim, 3)
                                                   : RandomWalk(rng, m, dim);
       const SequenceView va{a.data(), n, dim}, vb{b.data(), m, dim};
@@ -266,8 +266,10 @@ void BM_IndexKnn(benchmark::State& state) {
   for (auto _ : state) {
     const uint16_t* query = queries.data() + q * kDim;
     q = (q + 1) % query_count;
-    if (brute) benchmark::DoNotOptimize(BruteForceKnn(f.db.values.data(), count, kDim, query, 8, idx, dist));
-    else benchmark::DoNotOptimize(f.index.Knn(query, 8, idx, dist));
+    if (brute)
+      benchmark::DoNotOptimize(BruteForceKnn(f.db.values.data(), count, kDim, query, 8, idx, dist));
+    else
+      benchmark::DoNotOptimize(f.index.Knn(query, 8, idx, dist));
   }
   if (!brute) {
     size_t hits = 0, total = 0;

@@ -11,8 +11,8 @@ namespace {
 // A room whose furniture includes a person-sized stack of boxes at 2.6 m.
 DepthFrame Scene(int width, int height) {
   RoomSpec room = RandomRoom(7, 0, 2600);
-  room.boxes.push_back(RoomBox{0, 2600, 420, 240, 900, 800});     // torso and head
-  room.boxes.push_back(RoomBox{-100, 2660, 140, 200, 820, 0});    // legs
+  room.boxes.push_back(RoomBox{0, 2600, 420, 240, 900, 800});   // torso and head
+  room.boxes.push_back(RoomBox{-100, 2660, 140, 200, 820, 0});  // legs
   room.boxes.push_back(RoomBox{100, 2660, 140, 200, 820, 0});
   room.boxes.push_back(RoomBox{260, 2450, 110, 500, 110, 1300});  // an arm forward
   return RenderRoom(room, Intrinsics::KinectV1(width, height), width, height, 3);

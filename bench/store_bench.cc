@@ -27,7 +27,8 @@ Motion GeneratedMotion(int index, int frames) {
   for (int i = 0; i < frames; ++i) {
     MotionFrame f;
     f.frame_index = static_cast<uint32_t>(i);
-    for (int k = 0; k < 16; ++k) f.descriptor.values.push_back(static_cast<uint16_t>((index * 977 + i * 13 + k) & 0xffff));
+    for (int k = 0; k < 16; ++k)
+      f.descriptor.values.push_back(static_cast<uint16_t>((index * 977 + i * 13 + k) & 0xffff));
     for (JointState& j : f.skeleton.joints) j.position = {static_cast<float>(i), static_cast<float>(index % 50), 2000};
     f.stats.pixel_count = 5000;
     m.frames.push_back(f);
@@ -40,8 +41,9 @@ const std::string& DatabaseOf(int frames) {
   static std::string paths[2];
   std::string& path = paths[frames > 10000 ? 1 : 0];
   if (!path.empty()) return path;
-  path = (std::filesystem::temp_directory_path() / ("depthcap_store_bench_" + std::to_string(getpid()) + "_" +
-                                                    std::to_string(frames) + ".db")).string();
+  path = (std::filesystem::temp_directory_path() /
+          ("depthcap_store_bench_" + std::to_string(getpid()) + "_" + std::to_string(frames) + ".db"))
+             .string();
   auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
   if (!editor.ok()) return path;
   for (int i = 0; i < frames / 100; ++i) (void)(*editor)->PutMotion(GeneratedMotion(i, 100));
@@ -68,8 +70,14 @@ void BM_LoadDatabase(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * frames);
 }
 // Args: frames, hashes, identity.
-BENCHMARK(BM_LoadDatabase)->Args({10000, 0, 0})->Args({10000, 1, 0})->Args({10000, 1, 1})
-    ->Args({100000, 0, 0})->Args({100000, 1, 0})->Args({100000, 1, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadDatabase)
+    ->Args({10000, 0, 0})
+    ->Args({10000, 1, 0})
+    ->Args({10000, 1, 1})
+    ->Args({100000, 0, 0})
+    ->Args({100000, 1, 0})
+    ->Args({100000, 1, 1})
+    ->Unit(benchmark::kMillisecond);
 
 // The identity check alone (what verify_identity adds to a load): DatabaseIdentity
 // over the motion headers, 100 and 1000 motions (10^4 and 10^5 frames here).
@@ -90,7 +98,8 @@ void BM_SqliteCheck(benchmark::State& state) {
     sqlite3* db = nullptr;
     sqlite3_stmt* stmt = nullptr;
     const bool ran = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK &&
-                     sqlite3_prepare_v2(db, pragma, -1, &stmt, nullptr) == SQLITE_OK && sqlite3_step(stmt) == SQLITE_ROW;
+                     sqlite3_prepare_v2(db, pragma, -1, &stmt, nullptr) == SQLITE_OK &&
+                     sqlite3_step(stmt) == SQLITE_ROW;
     const bool sound = ran && std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0))) == "ok";
     sqlite3_finalize(stmt);
     sqlite3_close(db);
@@ -101,7 +110,11 @@ void BM_SqliteCheck(benchmark::State& state) {
   }
   state.counters["frames"] = frames;
 }
-BENCHMARK(BM_SqliteCheck)->Args({10000, 0})->Args({10000, 1})->Args({100000, 0})->Args({100000, 1})
+BENCHMARK(BM_SqliteCheck)
+    ->Args({10000, 0})
+    ->Args({10000, 1})
+    ->Args({100000, 0})
+    ->Args({100000, 1})
     ->Unit(benchmark::kMillisecond);
 
 void BM_CheckBeforeWrite(benchmark::State& state) {

@@ -46,8 +46,10 @@ bool LikelyBadKeyStart(std::string_view text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     const bool header = line_start && c == '[';
-    if (c == '\n') line_start = true;
-    else if (c != ' ' && c != '\t') line_start = false;
+    if (c == '\n')
+      line_start = true;
+    else if (c != ' ' && c != '\t')
+      line_start = false;
     if (!header && c != '.') continue;
     size_t j = i + 1;
     if (header && j < text.size() && text[j] == '[') ++j;
@@ -62,7 +64,8 @@ bool LikelyBadKeyStart(std::string_view text) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace depthcap;
   const std::string_view text = fuzz::AsText(data, size);
-  if (MaxNesting(text) > kMaxNesting || !PlainAscii(text) || LikelyBadKeyStart(text)) return -1;  // not kept in the corpus
+  if (MaxNesting(text) > kMaxNesting || !PlainAscii(text) || LikelyBadKeyStart(text))
+    return -1;  // not kept in the corpus
   std::vector<ConfigDiagnostic> diagnostics;
   const Result<DaemonConfig> config = ParseDaemonConfig(text, "input.toml", &diagnostics);
   if (!config.ok()) {

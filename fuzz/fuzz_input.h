@@ -32,7 +32,7 @@ bool IsUtf8(std::string_view text);
 
 }  // namespace depthcap::fuzz
 
-#define DEPTHCAP_FUZZ_CHECK(condition, detail) \
-  do {                                           \
+#define DEPTHCAP_FUZZ_CHECK(condition, detail)                                \
+  do {                                                                        \
     if (!(condition)) ::depthcap::fuzz::PropertyFailed(#condition, (detail)); \
   } while (0)

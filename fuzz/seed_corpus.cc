@@ -75,7 +75,8 @@ std::vector<double> MsrVolume(const std::vector<PerformerFrame>& frames, size_t 
   std::vector<double> v;
   for (size_t t = 0; t < count; ++t) {
     for (int c = 0; c < kWidth; ++c) {
-      for (int r = 0; r < kHeight; ++r) v.push_back(std::round(frames[t].frame.at(c, r) * kMsrDepthUnitsPerMetre / 1000.0));
+      for (int r = 0; r < kHeight; ++r)
+        v.push_back(std::round(frames[t].frame.at(c, r) * kMsrDepthUnitsPerMetre / 1000.0));
     }
   }
   return v;
@@ -129,14 +130,15 @@ std::string RawFrame(const DepthFrame& frame) {
 // A BVH hierarchy named as lib/performer/bvh_motion.h maps it, offsets in mm from the
 // first frame's joints; frames move the root and bend the spine.
 std::string BvhText(const Skeleton& s) {
-  struct Node { const char* name; int joint; int parent; };  // parent: index into nodes
-  const Node nodes[] = {
-      {"Hips", -1, -1},        {"Spine", 2, 0},           {"Neck", 1, 1},
-      {"Head", 0, 2},          {"LeftArm", 3, 1},         {"LeftForeArm", 4, 4},
-      {"LeftHand", 5, 5},      {"RightArm", 6, 1},        {"RightForeArm", 7, 7},
-      {"RightHand", 8, 8},     {"LeftUpLeg", 9, 0},       {"LeftLeg", 10, 10},
-      {"LeftFoot", 11, 11},    {"RightUpLeg", 12, 0},     {"RightLeg", 13, 13},
-      {"RightFoot", 14, 14}};
+  struct Node {
+    const char* name;
+    int joint;
+    int parent;
+  };  // parent: index into nodes
+  const Node nodes[] = {{"Hips", -1, -1},       {"Spine", 2, 0},       {"Neck", 1, 1},       {"Head", 0, 2},
+                        {"LeftArm", 3, 1},      {"LeftForeArm", 4, 4}, {"LeftHand", 5, 5},   {"RightArm", 6, 1},
+                        {"RightForeArm", 7, 7}, {"RightHand", 8, 8},   {"LeftUpLeg", 9, 0},  {"LeftLeg", 10, 10},
+                        {"LeftFoot", 11, 11},   {"RightUpLeg", 12, 0}, {"RightLeg", 13, 13}, {"RightFoot", 14, 14}};
   constexpr int kNodes = sizeof nodes / sizeof nodes[0];
   auto position = [&](int n) {
     if (nodes[n].joint >= 0) return s.joints[static_cast<size_t>(nodes[n].joint)].position;
@@ -150,7 +152,8 @@ std::string BvhText(const Skeleton& s) {
     const Point3 q = nodes[n].parent >= 0 ? position(nodes[n].parent) : Point3{0, 0, 0};
     bvh << pad << (n == 0 ? "ROOT " : "JOINT ") << nodes[n].name << "\n" << pad << "{\n";
     bvh << pad << "  OFFSET " << p.x - q.x << ' ' << p.y - q.y << ' ' << p.z - q.z << "\n";
-    bvh << pad << "  CHANNELS " << (n == 0 ? "6 Xposition Yposition Zposition " : "3 ") << "Zrotation Xrotation Yrotation\n";
+    bvh << pad << "  CHANNELS " << (n == 0 ? "6 Xposition Yposition Zposition " : "3 ")
+        << "Zrotation Xrotation Yrotation\n";
     bool leaf = true;
     for (int c = 0; c < kNodes; ++c) {
       if (nodes[c].parent == n) {
@@ -265,7 +268,8 @@ int Main(int argc, char** argv) {
 
   const std::string bvh = BvhText(frames[0].truth);
   WriteSeed(out, "bvh", "performer.bvh", bvh);
-  Expect(ParseBvh(bvh, "performer.bvh").ok(), "BVH seed refused: " + ParseBvh(bvh, "performer.bvh").status().ToString());
+  Expect(ParseBvh(bvh, "performer.bvh").ok(),
+         "BVH seed refused: " + ParseBvh(bvh, "performer.bvh").status().ToString());
 
   ConfigSeeds(out);
 

@@ -1,7 +1,7 @@
 #include "app/depthcap/args.h"
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 namespace depthcap::app {

@@ -79,9 +79,8 @@ int RunDtwBench(const std::string& path, const std::string& out_path, long repea
     for (size_t j = i + 1; j < views.size(); ++j) cells += views[i].length * views[j].length;
   }
   DtwWorkspace ws;
-  const Timed full = TimeUpperTriangle(views, repeat, [](const SequenceView& a, const SequenceView& b) {
-    return FullDtw(a, b);
-  });
+  const Timed full =
+      TimeUpperTriangle(views, repeat, [](const SequenceView& a, const SequenceView& b) { return FullDtw(a, b); });
   const Timed pruned = TimeUpperTriangle(views, repeat, [&ws](const SequenceView& a, const SequenceView& b) {
     return PrunedDtw(a, b, kNoBand, kDtwInfinity, &ws);
   });

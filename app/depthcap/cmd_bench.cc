@@ -89,9 +89,8 @@ void Report(const std::string& label, const StageTimes& t) {
   std::printf("  %-12s %10s %10s\n", "stage", "median us", "p90 us");
   const std::string fits = "fits x" + std::to_string(LearnedPool());
   const std::pair<const char*, const std::vector<double>*> rows[] = {
-      {"segment", &t.segment}, {"contour", &t.contour}, {"descriptor", &t.descriptor},
-      {"projection", &t.projection}, {"skeleton", &t.skeleton},
-      {"view", &t.view},         {fits.c_str(), &t.fits},     {"total", &t.total}};
+      {"segment", &t.segment},   {"contour", &t.contour}, {"descriptor", &t.descriptor}, {"projection", &t.projection},
+      {"skeleton", &t.skeleton}, {"view", &t.view},       {fits.c_str(), &t.fits},       {"total", &t.total}};
   for (const auto& [name, v] : rows) {
     std::printf("  %-12s %10.1f %10.1f\n", name, Percentile(*v, 0.5), Percentile(*v, 0.9));
   }
@@ -116,13 +115,14 @@ std::vector<DepthFrame> MsrFrames(const std::string& dir, size_t count) {
 int RunBench(const std::vector<std::string>& args) {
   ArgParser p("bench", args);
   if (p.HelpRequested()) {
-    std::printf("usage: depthcap bench [--data DIR] [--frames N] [--repeat R]\n"
-                "       depthcap bench --dtw FILE [--out DISTANCES] [--repeat R]\n"
-                "  --data DIR   the shared data folder (default ../shared/data)\n"
-                "  --frames N   frames per resolution (default 40)\n"
-                "  --repeat R   runs per frame (default 5); with --dtw: timed runs, best kept\n"
-                "  --dtw FILE   time our DTW on every pair of FILE's sequences (tools/dtw-compare)\n"
-                "  --out PATH   with --dtw: write each pair's distance to PATH\n");
+    std::printf(
+        "usage: depthcap bench [--data DIR] [--frames N] [--repeat R]\n"
+        "       depthcap bench --dtw FILE [--out DISTANCES] [--repeat R]\n"
+        "  --data DIR   the shared data folder (default ../shared/data)\n"
+        "  --frames N   frames per resolution (default 40)\n"
+        "  --repeat R   runs per frame (default 5); with --dtw: timed runs, best kept\n"
+        "  --dtw FILE   time our DTW on every pair of FILE's sequences (tools/dtw-compare)\n"
+        "  --out PATH   with --dtw: write each pair's distance to PATH\n");
     return 0;
   }
   const std::string data = p.Option("--data", "../shared/data");

@@ -53,10 +53,11 @@ int Info(const std::vector<std::string>& args) {
   if (!Positionals("info", args, 1, &pos)) return 2;
   Result<MotionDatabase> db = LoadMotionDatabase(pos[0]);
   if (!db.ok()) return ReportDbFailure("info", db.status());
-  std::printf("file: %s\nschema_version: %d\nsupported_schema_version: %d\ndescriptor: %s\nidentity: %s\n"
-              "motions: %zu\nframes: %zu\nsize_bytes: %lld\n",
-              pos[0].c_str(), db->schema_version, kSchemaVersion, DescriptorParamsId(db->params).c_str(),
-              db->identity.c_str(), db->motions.size(), db->frame_count(), FileSize(pos[0]));
+  std::printf(
+      "file: %s\nschema_version: %d\nsupported_schema_version: %d\ndescriptor: %s\nidentity: %s\n"
+      "motions: %zu\nframes: %zu\nsize_bytes: %lld\n",
+      pos[0].c_str(), db->schema_version, kSchemaVersion, DescriptorParamsId(db->params).c_str(), db->identity.c_str(),
+      db->motions.size(), db->frame_count(), FileSize(pos[0]));
   return 0;
 }
 
@@ -182,7 +183,8 @@ int SchemaVersion(const std::vector<std::string>& args) {
 
 // The registry dispatches "depthcap db SUB ARGS" and answers --help (command.h).
 const CommandRegistration kDb{
-    "db", "build, check and maintain motion databases",
+    "db",
+    "build, check and maintain motion databases",
     {
         {"create", "DB [--m 128] [--k 16] [--both-signs]", "a new, empty database", Create},
         {"enroll",

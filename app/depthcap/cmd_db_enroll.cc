@@ -5,11 +5,11 @@
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
 #include <chrono>
-#include <functional>
-#include <memory>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -18,8 +18,8 @@
 #include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/performer/motion.h"
-#include "platform/openni/enroll_source.h"
 #include "lib/store/write.h"
+#include "platform/openni/enroll_source.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
@@ -126,10 +126,11 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   progress.Finish();
   if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("enroll", s);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: enrolled %zu motions, %zu frames (of %zu read; skipped %zu without a person, %zu without an "
-              "outline, %zu whose ground truth lacks joints) in %.1f s\n",
-              db_path.c_str(), items.size(), frames, total.frames_read, total.no_person, total.no_outline,
-              total.no_truth, seconds);
+  std::printf(
+      "%s: enrolled %zu motions, %zu frames (of %zu read; skipped %zu without a person, %zu without an "
+      "outline, %zu whose ground truth lacks joints) in %.1f s\n",
+      db_path.c_str(), items.size(), frames, total.frames_read, total.no_person, total.no_outline, total.no_truth,
+      seconds);
   return 0;
 }
 
@@ -152,12 +153,13 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   const std::string action = p.Option("--action", "");
   const std::vector<std::string> pos = p.Positionals();
   std::set<int> subjects;
-  if (!subjects_text.empty() && !ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects takes a list like 1,3,5,7");
+  if (!subjects_text.empty() && !ParseNumberList(subjects_text, 1, 99, &subjects))
+    p.Error("--subjects takes a list like 1,3,5,7");
   if (skeleton_text != "truth" && skeleton_text != "morph") p.Error("--skeleton is truth or morph");
   const std::string uri = oni.empty() ? uri_option : oni;
   const bool openni_source = !uri.empty();
-  if (int(!msr.empty()) + int(!mat.empty()) + int(!synthetic.empty()) + int(!oni.empty()) +
-          int(!uri_option.empty()) != 1) {
+  if (int(!msr.empty()) + int(!mat.empty()) + int(!synthetic.empty()) + int(!oni.empty()) + int(!uri_option.empty()) !=
+      1) {
     p.Error("give one of --msr DIR, --mat FILE --skeleton-file FILE, --synthetic MOTIONS, --oni FILE or --uri URI");
   }
   if (openni_source && skeleton_text != "morph") {
@@ -165,7 +167,8 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   }
   if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
   if (!p.Finish(1, 1)) return 2;
-  const SkeletonSource skeleton = skeleton_text == "morph" ? SkeletonSource::kMorphological : SkeletonSource::kGroundTruth;
+  const SkeletonSource skeleton =
+      skeleton_text == "morph" ? SkeletonSource::kMorphological : SkeletonSource::kGroundTruth;
   std::vector<EnrollItem> items;
   if (openni_source) {
     const int limit = static_cast<int>(max_frames);

@@ -69,7 +69,8 @@ Result<std::vector<MsrSequence>> ChosenSequences(const std::string& data, const 
   Result<std::vector<MsrSequence>> listed = ListMsrSequences(data, both_sides);
   if (!listed.ok() || limit <= 0 || listed->size() <= static_cast<size_t>(limit)) return listed;
   std::vector<MsrSequence> thin;
-  for (size_t i = 0; i < listed->size(); i += listed->size() / static_cast<size_t>(limit) + 1) thin.push_back((*listed)[i]);
+  for (size_t i = 0; i < listed->size(); i += listed->size() / static_cast<size_t>(limit) + 1)
+    thin.push_back((*listed)[i]);
   return thin;
 }
 
@@ -91,7 +92,8 @@ int RunEval(const std::vector<std::string>& args) {
   const std::string cache = p.Option("--cache", "");
   o.quick = p.Flag("--quick");
   if (data.empty() || report.empty()) p.Error("--data DIR and --report OUTDIR are required");
-  if (o.train_subjects.empty() || o.test_subjects.empty()) p.Error("--train-subjects and --test-subjects need a subject each at least");
+  if (o.train_subjects.empty() || o.test_subjects.empty())
+    p.Error("--train-subjects and --test-subjects need a subject each at least");
   if (!p.Finish(0, 0)) return 2;
   const Result<std::vector<MsrSequence>> seqs = ChosenSequences(data, o, limit);
   if (!seqs.ok()) {
@@ -107,15 +109,16 @@ int RunEval(const std::vector<std::string>& args) {
   return written.ok() ? 0 : 1;
 }
 
-const CommandRegistration kEval{"eval",
-                                "--data DIR --report OUTDIR [--train-subjects 1,3,5,7] [--test-subjects 2,4,6,8] "
-                                "[--descriptor paper|both|shape|depth|body] [--feature-weight W] [--body-weight W] [--projection-weight W] "
-                                "[--pose-weight W] [--pose-body-weight W] [--pose-projection-weight W] "
-                                "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
-                                "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
-                                "[--silhouette-front MM] [--silhouette-cover MM] [--silhouette-cap MM] [--silhouette-feet 0|1] "
-                                "[--limit N] [--cache FILE] [--quick]",
-                                "action recognition and joint error of the matcher on MSR Action3D", RunEval};
+const CommandRegistration kEval{
+    "eval",
+    "--data DIR --report OUTDIR [--train-subjects 1,3,5,7] [--test-subjects 2,4,6,8] "
+    "[--descriptor paper|both|shape|depth|body] [--feature-weight W] [--body-weight W] [--projection-weight W] "
+    "[--pose-weight W] [--pose-body-weight W] [--pose-projection-weight W] "
+    "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
+    "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
+    "[--silhouette-front MM] [--silhouette-cover MM] [--silhouette-cap MM] [--silhouette-feet 0|1] "
+    "[--limit N] [--cache FILE] [--quick]",
+    "action recognition and joint error of the matcher on MSR Action3D", RunEval};
 
 }  // namespace
 }  // namespace depthcap::app

@@ -51,15 +51,15 @@ struct Case {
 struct Tally {
   IoUs as_is, composited, bare_as_is, bare_composited;
   size_t split_as_is = 0, split_composited = 0, floor_composited = 0;
-  size_t keep_worst = 0;      // how many of the worst composited cases to keep
-  std::vector<Case> worst;    // ascending IoU, at most keep_worst
+  size_t keep_worst = 0;    // how many of the worst composited cases to keep
+  std::vector<Case> worst;  // ascending IoU, at most keep_worst
 };
 
 void KeepIfWorst(Tally* t, Case c) {
   if (t->keep_worst == 0) return;
   if (t->worst.size() == t->keep_worst && c.iou >= t->worst.back().iou) return;
-  const auto at = std::upper_bound(t->worst.begin(), t->worst.end(), c.iou,
-                                   [](double iou, const Case& k) { return iou < k.iou; });
+  const auto at =
+      std::upper_bound(t->worst.begin(), t->worst.end(), c.iou, [](double iou, const Case& k) { return iou < k.iou; });
   t->worst.insert(at, std::move(c));
   if (t->worst.size() > t->keep_worst) t->worst.pop_back();
 }
@@ -158,12 +158,13 @@ int RunEvalSegment(const std::vector<std::string>& args) {
   const long worst = p.IntOption("--worst", 0);
   const std::string png_dir = p.Option("--png-dir", "");
   if (p.HelpRequested()) {
-    std::printf("usage: depthcap eval-segment --data DIR [--frames N] [--seed S] [--worst K [--png-dir D]]\n"
-                "  DIR: an MSR Action3D folder (depth/ and skeleton/); N frames (default 500),\n"
-                "  %zu per sequence, from a seeded shuffle of the sequences.\n"
-                "  K: list the K frames of lowest composited IoU; D: write D/worst-<i>.png for each\n"
-                "  (green = person found, red = person missed, yellow = wrongly taken).\n",
-                kFramesPerSequence);
+    std::printf(
+        "usage: depthcap eval-segment --data DIR [--frames N] [--seed S] [--worst K [--png-dir D]]\n"
+        "  DIR: an MSR Action3D folder (depth/ and skeleton/); N frames (default 500),\n"
+        "  %zu per sequence, from a seeded shuffle of the sequences.\n"
+        "  K: list the K frames of lowest composited IoU; D: write D/worst-<i>.png for each\n"
+        "  (green = person found, red = person missed, yellow = wrongly taken).\n",
+        kFramesPerSequence);
     return 0;
   }
   if (data.empty()) p.Error("--data DIR is required");
@@ -205,9 +206,9 @@ int RunEvalSegment(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration kEvalSegment{
-    "eval-segment", "--data DIR [--frames N] [--seed S] [--worst K [--png-dir D]]",
-    "background removal IoU on MSR frames, as they are and in generated rooms", RunEvalSegment, Help::kOwn};
+const CommandRegistration kEvalSegment{"eval-segment", "--data DIR [--frames N] [--seed S] [--worst K [--png-dir D]]",
+                                       "background removal IoU on MSR frames, as they are and in generated rooms",
+                                       RunEvalSegment, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

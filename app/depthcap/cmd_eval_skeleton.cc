@@ -23,28 +23,28 @@
 #include "lib/io/msr_action3d.h"
 #include "lib/performer/motion.h"
 #include "lib/performer/render.h"
-#include "lib/synth/room.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
+#include "lib/synth/room.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
 namespace {
 
 struct JointTally {
-  double sum_mm = 0;    // 3D distance to the truth
-  double sum_px = 0;    // image distance to the truth
-  double sum_dz = 0;    // ours minus truth along Z, mm (signed)
-  double sum_du = 0;    // ours minus truth in the image, pixels (signed)
+  double sum_mm = 0;  // 3D distance to the truth
+  double sum_px = 0;  // image distance to the truth
+  double sum_dz = 0;  // ours minus truth along Z, mm (signed)
+  double sum_du = 0;  // ours minus truth in the image, pixels (signed)
   double sum_dv = 0;
   long count = 0;
 };
 
 struct Tally {
   std::array<JointTally, kJointCount> joints{};
-  long frames = 0;      // frames with a ground-truth skeleton
-  long failed = 0;      // of those, frames where the skeleton failed
-  long not_found = 0;   // of the failed, frames where SegmentPerson found no person
+  long frames = 0;               // frames with a ground-truth skeleton
+  long failed = 0;               // of those, frames where the skeleton failed
+  long not_found = 0;            // of the failed, frames where SegmentPerson found no person
   std::vector<double> torso_mm;  // per scored frame with a torso: its error
 };
 
@@ -114,17 +114,16 @@ bool EvaluateSequence(const MsrSequence& seq, const SkeletonOptions& options, Ta
 }
 
 void PrintTable(const Tally& t) {
-  std::printf("%-11s %9s %8s %7s %7s %8s %7s\n", "joint", "error_mm", "error_px", "du_px", "dv_px", "dz_mm",
-              "found");
+  std::printf("%-11s %9s %8s %7s %7s %8s %7s\n", "joint", "error_mm", "error_px", "du_px", "dv_px", "dz_mm", "found");
   double sum = 0;
   long count = 0;
   for (size_t j = 0; j < kJointCount; ++j) {
     const JointTally& jt = t.joints[j];
     const double n = jt.count > 0 ? static_cast<double>(jt.count) : 1.0;
     const double scored = static_cast<double>(t.frames - t.failed);
-    std::printf("%-11s %9.1f %8.2f %7.2f %7.2f %8.1f %6.1f%%\n",
-                std::string(JointName(static_cast<Joint>(j))).c_str(), jt.sum_mm / n, jt.sum_px / n,
-                jt.sum_du / n, jt.sum_dv / n, jt.sum_dz / n, scored > 0 ? 100.0 * static_cast<double>(jt.count) / scored : 0.0);
+    std::printf("%-11s %9.1f %8.2f %7.2f %7.2f %8.1f %6.1f%%\n", std::string(JointName(static_cast<Joint>(j))).c_str(),
+                jt.sum_mm / n, jt.sum_px / n, jt.sum_du / n, jt.sum_dv / n, jt.sum_dz / n,
+                scored > 0 ? 100.0 * static_cast<double>(jt.count) / scored : 0.0);
     sum += jt.sum_mm;
     count += jt.count;
   }
@@ -175,10 +174,10 @@ double MeanAll(const Tally& t) {
 
 struct SyntheticArgs {
   uint32_t seed = 1;
-  long frames = 30;           // per motion, spread over one loop
-  double height_mm = 0;       // 0: the motion's default body
-  double girth = 0;           // 0: the default
-  double distance_mm = 2500;  // from the camera
+  long frames = 30;               // per motion, spread over one loop
+  double height_mm = 0;           // 0: the motion's default body
+  double girth = 0;               // 0: the default
+  double distance_mm = 2500;      // from the camera
   std::set<std::string> motions;  // empty: all
 };
 
@@ -238,17 +237,18 @@ int RunSynthetic(const SyntheticArgs& a, const SkeletonOptions& options) {
 int RunEvalSkeleton(const std::vector<std::string>& args) {
   ArgParser p("eval-skeleton", args);
   if (p.HelpRequested()) {
-    std::printf("usage: depthcap eval-skeleton --data DIR [--subjects 1,2,...] [--limit N] [--depth-offset MM]\n"
-                "       depthcap eval-skeleton --synthetic [--seed S] [--frames N] [--motions a,b] [--height-mm H]\n"
-                "                              [--girth G] [--distance-mm D] [--depth-offset MM]\n"
-                "  --data DIR       MSR Action3D folder: against its skeleton3D.txt\n"
-                "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
-                "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
-                "  --frames N       frames per motion, over one loop (default 30)\n"
-                "  --motions a,b    a subset of: high_wave both_arms_up squat front_kick punch side_step bow jump idle\n"
-                "  --height-mm H    the performer's height (500..2500; default 1750)\n"
-                "  --girth G        limb and trunk thickness (0.5..2; default 1)\n"
-                "  --distance-mm D  from the camera (800..5000; default 2500)\n");
+    std::printf(
+        "usage: depthcap eval-skeleton --data DIR [--subjects 1,2,...] [--limit N] [--depth-offset MM]\n"
+        "       depthcap eval-skeleton --synthetic [--seed S] [--frames N] [--motions a,b] [--height-mm H]\n"
+        "                              [--girth G] [--distance-mm D] [--depth-offset MM]\n"
+        "  --data DIR       MSR Action3D folder: against its skeleton3D.txt\n"
+        "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
+        "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
+        "  --frames N       frames per motion, over one loop (default 30)\n"
+        "  --motions a,b    a subset of: high_wave both_arms_up squat front_kick punch side_step bow jump idle\n"
+        "  --height-mm H    the performer's height (500..2500; default 1750)\n"
+        "  --girth G        limb and trunk thickness (0.5..2; default 1)\n"
+        "  --distance-mm D  from the camera (800..5000; default 2500)\n");
     return 0;
   }
   const bool synthetic = p.Flag("--synthetic");
@@ -256,8 +256,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   const std::string subjects_text = p.Option("--subjects", "");
   const long limit = p.IntOption("--limit", 0);
   SkeletonOptions options;
-  options.joint_depth_offset_mm =
-      static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
+  options.joint_depth_offset_mm = static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
   std::set<int> subjects;
   if (!ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects: expected numbers like 1,2,3");
   if (synthetic) {
@@ -301,7 +300,8 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kEvalSkeleton{
-    "eval-skeleton", "(--data DIR [--subjects 1,2,...] [--limit N] | --synthetic [--seed S] [--frames N]) [--depth-offset MM]",
+    "eval-skeleton",
+    "(--data DIR [--subjects 1,2,...] [--limit N] | --synthetic [--seed S] [--frames N]) [--depth-offset MM]",
     "morphological skeleton vs ground truth (MSR Action3D, or synthetic with exact joints): per-joint error in mm",
     RunEvalSkeleton, Help::kOwn};
 

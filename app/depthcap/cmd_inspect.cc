@@ -31,13 +31,20 @@ constexpr Rgb kJoint{255, 255, 255};
 
 // Pairs of joints drawn as bones.
 constexpr Joint kBones[][2] = {
-    {Joint::kHead, Joint::kNeck},           {Joint::kNeck, Joint::kTorso},
-    {Joint::kNeck, Joint::kLeftShoulder},   {Joint::kLeftShoulder, Joint::kLeftElbow},
-    {Joint::kLeftElbow, Joint::kLeftHand},  {Joint::kNeck, Joint::kRightShoulder},
-    {Joint::kRightShoulder, Joint::kRightElbow}, {Joint::kRightElbow, Joint::kRightHand},
-    {Joint::kTorso, Joint::kLeftHip},       {Joint::kLeftHip, Joint::kLeftKnee},
-    {Joint::kLeftKnee, Joint::kLeftFoot},   {Joint::kTorso, Joint::kRightHip},
-    {Joint::kRightHip, Joint::kRightKnee},  {Joint::kRightKnee, Joint::kRightFoot},
+    {Joint::kHead, Joint::kNeck},
+    {Joint::kNeck, Joint::kTorso},
+    {Joint::kNeck, Joint::kLeftShoulder},
+    {Joint::kLeftShoulder, Joint::kLeftElbow},
+    {Joint::kLeftElbow, Joint::kLeftHand},
+    {Joint::kNeck, Joint::kRightShoulder},
+    {Joint::kRightShoulder, Joint::kRightElbow},
+    {Joint::kRightElbow, Joint::kRightHand},
+    {Joint::kTorso, Joint::kLeftHip},
+    {Joint::kLeftHip, Joint::kLeftKnee},
+    {Joint::kLeftKnee, Joint::kLeftFoot},
+    {Joint::kTorso, Joint::kRightHip},
+    {Joint::kRightHip, Joint::kRightKnee},
+    {Joint::kRightKnee, Joint::kRightFoot},
 };
 
 void DrawSkeleton(RgbImage* img, const Skeleton& s, float scale) {
@@ -86,11 +93,12 @@ void PrintSkeleton(const Result<Skeleton>& s) {
 int RunInspect(const std::vector<std::string>& args) {
   ArgParser p("inspect", args);
   if (p.HelpRequested()) {
-    std::printf("usage: depthcap inspect RECORDING [--frame N] [--png OUT.png]\n"
-                "  RECORDING  an MSR .mat sequence, a .u16 frame, a folder of .u16 frames, an\n"
-                "             OpenNI2 .oni file or a depthcap-virtual:// camera URI\n"
-                "  --frame N  which frame, from 0 (default 0)\n"
-                "  --png F    write the picture to F (default: inspect.png)\n");
+    std::printf(
+        "usage: depthcap inspect RECORDING [--frame N] [--png OUT.png]\n"
+        "  RECORDING  an MSR .mat sequence, a .u16 frame, a folder of .u16 frames, an\n"
+        "             OpenNI2 .oni file or a depthcap-virtual:// camera URI\n"
+        "  --frame N  which frame, from 0 (default 0)\n"
+        "  --png F    write the picture to F (default: inspect.png)\n");
     return 0;
   }
   const long frame_index = p.IntOption("--frame", 0);
@@ -128,7 +136,8 @@ int RunInspect(const std::vector<std::string>& args) {
     Result<Contour> contour = ExtractContour(seg->mask, params.sample_count);
     if (contour.ok()) {
       const float q8 = static_cast<float>(scale) / 256.0f;
-      for (const auto& pt : contour->points) DrawDisc(&picture, static_cast<float>(pt.x) * q8, static_cast<float>(pt.y) * q8, 1, kContour);
+      for (const auto& pt : contour->points)
+        DrawDisc(&picture, static_cast<float>(pt.x) * q8, static_cast<float>(pt.y) * q8, 1, kContour);
       std::printf("contour: %zu points\n", contour->points.size());
       PrintDescriptor(FourierDescriptor(contour->points, params), params);
     } else {

@@ -168,15 +168,16 @@ int RunRender(const std::vector<std::string>& args) {
     progress.Update(i + 1, sink->Name(i));
   }
   progress.Finish();
-  Status written = WriteFileAtomically(sink->dir() + "/skeleton.txt", std::vector<uint8_t>(skeleton.begin(), skeleton.end()));
+  Status written =
+      WriteFileAtomically(sink->dir() + "/skeleton.txt", std::vector<uint8_t>(skeleton.begin(), skeleton.end()));
   if (written.ok()) written = sink->Finish();
   if (!written.ok()) {
     std::fprintf(stderr, "depthcap render: %s\n", written.ToString().c_str());
     return 1;
   }
   std::printf("render: %zu frames of %s, %dx%d, into %s%s; %.2f ms per frame (render + sensor model)\n", frames,
-              motion->name.c_str(), a.width, a.height, sink->dir().c_str(), a.fakenect.empty() ? "" : " (fakenect dump)",
-              render_ms / static_cast<double>(frames));
+              motion->name.c_str(), a.width, a.height, sink->dir().c_str(),
+              a.fakenect.empty() ? "" : " (fakenect dump)", render_ms / static_cast<double>(frames));
   return 0;
 }
 

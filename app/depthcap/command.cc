@@ -52,8 +52,8 @@ int RunSubcommand(const Command& c, const std::vector<std::string>& args) {
     PrintSubcommands(stdout, c);
     return 0;
   }
-  const auto it = std::find_if(c.subcommands.begin(), c.subcommands.end(),
-                               [&](const Subcommand& s) { return s.name == args[0]; });
+  const auto it =
+      std::find_if(c.subcommands.begin(), c.subcommands.end(), [&](const Subcommand& s) { return s.name == args[0]; });
   if (it == c.subcommands.end()) {
     std::fprintf(stderr, "depthcap %s: unknown subcommand '%s'\n\n", c.name.c_str(), args[0].c_str());
     PrintSubcommands(stderr, c);

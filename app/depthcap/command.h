@@ -40,10 +40,10 @@ struct Subcommand {
 
 struct Command {
   std::string name;
-  std::string usage;    // the arguments, as shown in help
-  std::string summary;  // one line
-  CommandFn run = nullptr;               // null for a command of subcommands
-  std::vector<Subcommand> subcommands;   // in the order registered
+  std::string usage;                    // the arguments, as shown in help
+  std::string summary;                  // one line
+  CommandFn run = nullptr;              // null for a command of subcommands
+  std::vector<Subcommand> subcommands;  // in the order registered
   Help help = Help::kGeneric;
 };
 

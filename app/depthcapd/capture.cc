@@ -132,8 +132,8 @@ void CaptureThread::Run() {
       Stream(**source);
       source->reset();  // closed before the wait, so a replugged device can reopen
     } else {
-      const CameraState state = status().state == CameraState::kStarting ? CameraState::kStarting
-                                                                           : CameraState::kReconnecting;
+      const CameraState state =
+          status().state == CameraState::kStarting ? CameraState::kStarting : CameraState::kReconnecting;
       SetState(state, source.status().ToString());
     }
     if (!WaitBackoff(backoff.Next())) break;

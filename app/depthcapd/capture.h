@@ -17,13 +17,13 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
-#include <deque>
 
 #include "app/depthcapd/mailbox.h"
 #include "lib/core/depth_frame.h"
@@ -38,7 +38,7 @@ class CaptureSource {
   // The next frame; any error means the camera is lost (see above).
   virtual Result<DepthFrame> Next() = 0;
   virtual std::string description() const = 0;  // for logs: URI and device name
-  virtual double fps() const = 0;                // nominal, 0 = unknown
+  virtual double fps() const = 0;               // nominal, 0 = unknown
 };
 
 // Opens a source; called on the capture thread for every (re)connection.
@@ -56,13 +56,13 @@ struct CaptureOptions {
 
 struct CaptureStatus {
   CameraState state = CameraState::kStarting;
-  std::string detail;         // the source while streaming; the last error otherwise
-  double fps = 0;             // the source's nominal rate
-  uint64_t opened = 0;        // successful opens (1 + reconnections)
-  uint64_t lost = 0;          // camera losses
-  uint64_t frames = 0;        // frames received from sources (CapturedFrame::sequence of the last)
-  uint64_t attempts = 0;      // opens tried (the first and every reconnection attempt)
-  uint64_t generation = 0;    // +1 on every state change
+  std::string detail;       // the source while streaming; the last error otherwise
+  double fps = 0;           // the source's nominal rate
+  uint64_t opened = 0;      // successful opens (1 + reconnections)
+  uint64_t lost = 0;        // camera losses
+  uint64_t frames = 0;      // frames received from sources (CapturedFrame::sequence of the last)
+  uint64_t attempts = 0;    // opens tried (the first and every reconnection attempt)
+  uint64_t generation = 0;  // +1 on every state change
 };
 
 class CaptureThread {

@@ -12,11 +12,11 @@ namespace depthcap::daemon {
 class ServiceManager {
  public:
   virtual ~ServiceManager() = default;
-  virtual void Ready() = 0;                       // READY=1
+  virtual void Ready() = 0;                          // READY=1
   virtual void Status(const std::string& text) = 0;  // STATUS=...
-  virtual void Watchdog() = 0;                    // WATCHDOG=1
-  virtual void Stopping() = 0;                    // STOPPING=1
-  virtual void Reloading() = 0;                   // RELOADING=1
+  virtual void Watchdog() = 0;                       // WATCHDOG=1
+  virtual void Stopping() = 0;                       // STOPPING=1
+  virtual void Reloading() = 0;                      // RELOADING=1
   // The watchdog period asked for (WATCHDOG_USEC); zero = no watchdog.
   virtual std::chrono::microseconds WatchdogInterval() const = 0;
 };

@@ -31,10 +31,22 @@ bool TakeValue(const std::vector<std::string>& args, size_t* i, const std::strin
 
 Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* line) {
   const std::string& a = args[*i];
-  if (a == "--help" || a == "-h") { line->action = CommandLine::Action::kHelp; return Status::Ok(); }
-  if (a == "--version") { line->action = CommandLine::Action::kVersion; return Status::Ok(); }
-  if (a == "--deterministic") { line->deterministic = true; return Status::Ok(); }
-  if (a == "--stats") { line->stats = true; return Status::Ok(); }
+  if (a == "--help" || a == "-h") {
+    line->action = CommandLine::Action::kHelp;
+    return Status::Ok();
+  }
+  if (a == "--version") {
+    line->action = CommandLine::Action::kVersion;
+    return Status::Ok();
+  }
+  if (a == "--deterministic") {
+    line->deterministic = true;
+    return Status::Ok();
+  }
+  if (a == "--stats") {
+    line->stats = true;
+    return Status::Ok();
+  }
   Status error;
   std::string v;
   if (TakeValue(args, i, "--config", &v, &error)) {
@@ -56,7 +68,8 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
     if (error.ok()) error = ParseTargetShortcut(v).status();  // checked here: a usage error
     line->targets.push_back(v);
   } else if (TakeValue(args, i, "--frames", &v, &error)) {
-    if (error.ok() && !ParseUnsigned(v, &line->frames)) error = Status::InvalidArgument("--frames: '" + v + "' is not a count");
+    if (error.ok() && !ParseUnsigned(v, &line->frames))
+      error = Status::InvalidArgument("--frames: '" + v + "' is not a count");
   } else {
     return Status::InvalidArgument("unknown argument '" + a + "' (see depthcapd --help)");
   }

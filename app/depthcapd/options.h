@@ -22,10 +22,10 @@ struct CommandLine {
   enum class Action { kRun, kHelp, kVersion, kCheckConfig };
   Action action = Action::kRun;
   std::string config_path = kDefaultConfigPath;
-  bool config_given = false;             // --config: the file must exist
-  std::vector<std::string> overrides;    // --set section.key=value, in order
+  bool config_given = false;           // --config: the file must exist
+  std::vector<std::string> overrides;  // --set section.key=value, in order
   std::optional<std::string> camera, database, runtime_dir;
-  std::vector<std::string> targets;      // --target profile@host:port
+  std::vector<std::string> targets;  // --target profile@host:port
   uint64_t frames = 0;
   bool deterministic = false;
   bool stats = false;

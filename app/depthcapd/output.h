@@ -20,7 +20,7 @@ struct StatusReport {
   uint64_t frames = 0;            // processed since start
   uint64_t dropped_frames = 0;    // replaced in the mailbox unprocessed
   double uptime_s = 0;
-  uint64_t send_errors = 0;       // failed sends (any target) since start
+  uint64_t send_errors = 0;  // failed sends (any target) since start
 };
 
 inline constexpr int kUserId = 1;  // depthcap follows one person

@@ -21,8 +21,8 @@ std::string SendErrorLog::Failed(const std::string& target, const Status& error,
 std::string SendErrorLog::Summary(const std::string& name, Target* t, Clock::time_point now) const {
   const long seconds = std::lround(std::chrono::duration<double>(now - t->last_line).count());
   std::string line = "target " + name + ": " + std::to_string(t->pending) + " more send error" +
-                     (t->pending == 1 ? "" : "s") + " in the last " + std::to_string(seconds) + " s; the last: " +
-                     t->last_error;
+                     (t->pending == 1 ? "" : "s") + " in the last " + std::to_string(seconds) +
+                     " s; the last: " + t->last_error;
   t->pending = 0;
   t->last_line = now;
   return line;

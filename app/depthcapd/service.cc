@@ -41,7 +41,10 @@ struct Service::Loop {
 };
 
 Service::Service(const ServiceSettings& settings, const PipelineOptions& pipeline, ServiceDeps deps)
-    : settings_(settings), pipeline_options_(pipeline), deps_(std::move(deps)), loader_(deps_.load_model, deps_.reload ? deps_.reload : DatabaseOnlyReload(deps_.load_model)) {
+    : settings_(settings),
+      pipeline_options_(pipeline),
+      deps_(std::move(deps)),
+      loader_(deps_.load_model, deps_.reload ? deps_.reload : DatabaseOnlyReload(deps_.load_model)) {
   CaptureOptions c;
   c.reconnect_min_s = settings.config.reconnect_min_s;
   c.reconnect_max_s = settings.config.reconnect_max_s;
@@ -68,8 +71,8 @@ bool Service::Start(Loop* loop) {
   ModelResult model = loader_.Load();
   if (!model.ok() && DatabaseAbsent(model.status(), settings_.config.database_path)) {
     // A fresh appliance: the live skeleton now, a database on the next reload.
-    loop->note = "no motion database at " + settings_.config.database_path +
-                 ": live skeleton only until a reload finds one";
+    loop->note =
+        "no motion database at " + settings_.config.database_path + ": live skeleton only until a reload finds one";
     deps_.log(LogPriority::kWarning, loop->note + " (" + model.status().message() + ")");
     loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, nullptr);
     deps_.manager->Status("waiting for the camera " + settings_.config.camera_uri + "; " + loop->note);
@@ -95,9 +98,7 @@ bool Service::Start(Loop* loop) {
   return true;
 }
 
-bool Service::Done() const {
-  return stop_ || (settings_.max_frames > 0 && figures_.frames >= settings_.max_frames);
-}
+bool Service::Done() const { return stop_ || (settings_.max_frames > 0 && figures_.frames >= settings_.max_frames); }
 
 int Service::Run() {
   Loop loop;
@@ -124,7 +125,8 @@ void Service::Step(Loop* loop) {
     }
   }
   HandleReload(loop);
-  if (item && !Done()) HandleFrame(loop, std::move(*item));  // (a lost camera's last frames may have reached max_frames)
+  if (item && !Done())
+    HandleFrame(loop, std::move(*item));  // (a lost camera's last frames may have reached max_frames)
   FeedWatchdog(loop);
   if (!settings_.deterministic) Heartbeat(loop, false);
   const Clock::time_point now = Clock::now();
@@ -158,7 +160,8 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
   loop->camera = s;
   switch (s.state) {
     case CameraState::kStreaming:
-      deps_.log(LogPriority::kNotice, (before == CameraState::kReconnecting ? "camera back: " : "camera open: ") + s.detail);
+      deps_.log(LogPriority::kNotice,
+                (before == CameraState::kReconnecting ? "camera back: " : "camera open: ") + s.detail);
       if (!loop->ready) {
         loop->ready = true;
         deps_.manager->Ready();
@@ -175,7 +178,8 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
   }
   // Receivers hear about a lost camera at once, not at the next heartbeat (not in
   // deterministic replay, where the stream must not depend on thread timing).
-  if (!settings_.deterministic && s.state != CameraState::kStopped) SendStatus(loop, Seconds(Clock::now() - loop->start));
+  if (!settings_.deterministic && s.state != CameraState::kStopped)
+    SendStatus(loop, Seconds(Clock::now() - loop->start));
   deps_.manager->Status(StatusLine(*loop));
   loop->last_status_line = Clock::now();
 }
@@ -255,7 +259,7 @@ void Service::ApplySettings(Reloaded* r) {
   settings_.config.database_path = r->settings.config.database_path;
   settings_.config.features = r->settings.config.features;
   if (!r->targets.empty() && r->settings.config.targets != settings_.config.targets) {
-    LeaveAll();  // the new targets announce the user again with its next frame
+    LeaveAll();                             // the new targets announce the user again with its next frame
     deps_.targets = std::move(r->targets);  // the old sockets close here
     settings_.config.targets = r->settings.config.targets;
     deps_.log(LogPriority::kNotice, "config: now sending to " + std::to_string(deps_.targets.size()) + " targets");
@@ -319,7 +323,8 @@ void Service::SendStatus(Loop* loop, double uptime_s) {
   r.fps = loop->fps;
   // In replay, a status sent after a frame was sent by a streaming camera by
   // definition (the capture thread may already have reached the file's end).
-  r.camera_state = settings_.deterministic ? CameraStateName(CameraState::kStreaming) : CameraStateName(loop->camera.state);
+  r.camera_state =
+      settings_.deterministic ? CameraStateName(CameraState::kStreaming) : CameraStateName(loop->camera.state);
   r.database_identity = loop->model ? loop->model->identity() : "";
   r.frames = figures_.frames;
   r.dropped_frames = mailbox_.dropped();

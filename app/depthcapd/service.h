@@ -61,17 +61,17 @@ namespace depthcap::daemon {
 
 struct ServiceDeps {
   SourceOpener open_camera;
-  ModelLoadFn load_model;             // at start
-  ReloadFn reload;                    // on SIGHUP; empty: load_model again
+  ModelLoadFn load_model;  // at start
+  ReloadFn reload;         // on SIGHUP; empty: load_model again
   std::vector<std::unique_ptr<OutputTarget>> targets;
   ServiceManager* manager = nullptr;  // not owned; REQUIRES non-null
   LogFn log;                          // REQUIRES non-null
 };
 
 struct ServiceFigures {
-  uint64_t frames = 0;          // processed
-  uint64_t dropped = 0;         // replaced in the mailbox
-  uint64_t sent_frames = 0;     // frames with a user sent to the targets
+  uint64_t frames = 0;       // processed
+  uint64_t dropped = 0;      // replaced in the mailbox
+  uint64_t sent_frames = 0;  // frames with a user sent to the targets
   uint64_t send_errors = 0;
   uint64_t reloads = 0, reload_failures = 0;
   LatencyStats capture_to_send, mailbox_wait, pipeline;

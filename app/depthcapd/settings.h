@@ -14,9 +14,9 @@ namespace depthcap::daemon {
 struct ServiceSettings {
   DaemonConfig config;
   // Command line only.
-  uint64_t max_frames = 0;           // stop after this many frames; 0 = never
-  bool deterministic = false;        // stepped replay, no drops, heartbeat by frame count
-  bool stats = false;                // print latency and drop figures at exit
+  uint64_t max_frames = 0;     // stop after this many frames; 0 = never
+  bool deterministic = false;  // stepped replay, no drops, heartbeat by frame count
+  bool stats = false;          // print latency and drop figures at exit
 };
 
 }  // namespace depthcap::daemon

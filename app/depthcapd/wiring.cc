@@ -44,8 +44,8 @@ class OscTarget : public OutputTarget {
     return SendAll(encoder_.EncodeFrame(m));
   }
   Status SendEvent(int user_id, PresenceChange c) override {
-    return SendAll(encoder_.EncodeEvent(user_id, c == PresenceChange::kEntered ? osc::UserEvent::kEnter
-                                                                                : osc::UserEvent::kLeave));
+    return SendAll(
+        encoder_.EncodeEvent(user_id, c == PresenceChange::kEntered ? osc::UserEvent::kEnter : osc::UserEvent::kLeave));
   }
   Status SendLeaveAll() override { return SendAll(encoder_.EncodeLeaveAll()); }
   Status SendStatus(const StatusReport& r) override {

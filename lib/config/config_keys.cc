@@ -50,7 +50,8 @@ std::string Suggestion(std::string_view word, const std::vector<std::string_view
 
 template <typename S>
 KeySpec<S> BoolKey(std::string_view name, bool S::*member) {
-  return {name, ValueKind::kBoolean, [member](const Value& v, S* s) {
+  return {name, ValueKind::kBoolean,
+          [member](const Value& v, S* s) {
             s->*member = v.boolean;
             return std::string();
           },
@@ -59,10 +60,11 @@ KeySpec<S> BoolKey(std::string_view name, bool S::*member) {
 
 template <typename S, typename M>
 KeySpec<S> IntKey(std::string_view name, M S::*member, int64_t lo, int64_t hi) {
-  return {name, ValueKind::kInteger, [member, lo, hi](const Value& v, S* s) {
+  return {name, ValueKind::kInteger,
+          [member, lo, hi](const Value& v, S* s) {
             if (v.integer < lo || v.integer > hi) {
-              return "must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
-                     ", not " + std::to_string(v.integer);
+              return "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " +
+                     std::to_string(v.integer);
             }
             s->*member = static_cast<M>(v.integer);
             return std::string();
@@ -72,10 +74,11 @@ KeySpec<S> IntKey(std::string_view name, M S::*member, int64_t lo, int64_t hi) {
 
 template <typename S>
 KeySpec<S> NumberKey(std::string_view name, double S::*member, double lo, double hi) {
-  return {name, ValueKind::kNumber, [member, lo, hi](const Value& v, S* s) {
+  return {name, ValueKind::kNumber,
+          [member, lo, hi](const Value& v, S* s) {
             if (!std::isfinite(v.number) || v.number < lo || v.number > hi) {
-              return "must be between " + FormatNumber(lo) + " and " + FormatNumber(hi) +
-                     ", not " + FormatNumber(v.number);
+              return "must be between " + FormatNumber(lo) + " and " + FormatNumber(hi) + ", not " +
+                     FormatNumber(v.number);
             }
             s->*member = v.number;
             return std::string();
@@ -84,17 +87,16 @@ KeySpec<S> NumberKey(std::string_view name, double S::*member, double lo, double
 }
 
 template <typename S>
-KeySpec<S> EnumKey(std::string_view name, std::string S::*member,
-                   std::vector<std::string_view> allowed) {
-  return {name, ValueKind::kString, [member, allowed](const Value& v, S* s) {
+KeySpec<S> EnumKey(std::string_view name, std::string S::*member, std::vector<std::string_view> allowed) {
+  return {name, ValueKind::kString,
+          [member, allowed](const Value& v, S* s) {
             for (std::string_view a : allowed) {
               if (a == v.string) {
                 s->*member = v.string;
                 return std::string();
               }
             }
-            return "must be " + OneOf(allowed) + ", not " + Shown(v.string) +
-                   Suggestion(v.string, allowed);
+            return "must be " + OneOf(allowed) + ", not " + Shown(v.string) + Suggestion(v.string, allowed);
           },
           [member](const S& s) { return TomlString(s.*member); }};
 }
@@ -109,9 +111,9 @@ constexpr size_t kMaxUriBytes = 255;
 // A string of at most `max_bytes` bytes, checked by `check` (returns the problem or "").
 template <typename S>
 KeySpec<S> StringKey(std::string_view name, std::string S::*member,
-                     std::function<std::string(const std::string&)> check,
-                     size_t max_bytes = kMaxStringBytes) {
-  return {name, ValueKind::kString, [member, check, max_bytes](const Value& v, S* s) {
+                     std::function<std::string(const std::string&)> check, size_t max_bytes = kMaxStringBytes) {
+  return {name, ValueKind::kString,
+          [member, check, max_bytes](const Value& v, S* s) {
             if (v.string.size() > max_bytes) {
               return "must be at most " + std::to_string(max_bytes) + " bytes long, not " +
                      std::to_string(v.string.size());
@@ -137,8 +139,7 @@ bool EndsWith(std::string_view s, std::string_view suffix) {
 
 std::string CameraUri(const std::string& uri) {
   if (EndsWith(uri, ".oni") && uri.find("://") == std::string::npos && uri[0] != '/') {
-    return "must name an .oni file by its absolute path (the service runs in /), not '" +
-           uri + "'";
+    return "must name an .oni file by its absolute path (the service runs in /), not '" + uri + "'";
   }
   return "";
 }
@@ -146,8 +147,8 @@ std::string CameraUri(const std::string& uri) {
 std::string HostName(const std::string& host) {
   if (host.empty()) return "must not be empty";
   for (char c : host) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '-' || c == ':' || c == '_' || c == '%';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '-' || c == ':' || c == '_' || c == '%';
     if (!ok) return "must be an address or a host name, not '" + host + "'";
   }
   return "";
@@ -167,8 +168,7 @@ std::string TargetName(const std::string& name) {
     return "must start with a letter, not '" + name + "'";
   }
   for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
     if (!ok) return "may hold only letters, digits, '-' and '_', not '" + name + "'";
   }
   return "";
@@ -181,7 +181,8 @@ std::vector<std::string_view> AllJointNames() {
 }
 
 KeySpec<TargetConfig> JointsKey() {
-  return {"joints", ValueKind::kStringList, [](const Value& v, TargetConfig* t) {
+  return {"joints", ValueKind::kStringList,
+          [](const Value& v, TargetConfig* t) {
             std::vector<Joint> joints;
             std::string unknown;  // every unknown name, with its likely joint
             std::string twice;
@@ -232,24 +233,20 @@ std::vector<SectionSpec> MakeSections() {
   using C = DaemonConfig;
   return {
       {"camera",
-       {StringKey<C>("uri", &C::camera_uri, CameraUri, kMaxUriBytes),
-        BoolKey<C>("realtime", &C::camera_realtime),
-        BoolKey<C>("repeat", &C::camera_repeat),
-        IntKey<C>("timeout_ms", &C::camera_timeout_ms, 100, 60000),
+       {StringKey<C>("uri", &C::camera_uri, CameraUri, kMaxUriBytes), BoolKey<C>("realtime", &C::camera_realtime),
+        BoolKey<C>("repeat", &C::camera_repeat), IntKey<C>("timeout_ms", &C::camera_timeout_ms, 100, 60000),
         NumberKey<C>("reconnect_min_s", &C::reconnect_min_s, 0.01, 3600),
         NumberKey<C>("reconnect_max_s", &C::reconnect_max_s, 0.01, 3600)}},
       {"database",
        {StringKey<C>("path", &C::database_path, AbsolutePath, kMaxPathBytes),
         StringKey<C>("runtime_dir", &C::runtime_dir, AbsolutePath, kMaxPathBytes)}},
       {"matching",
-       {IntKey<C>("window", &C::window, 1, 64),
-        IntKey<C>("shortlist", &C::shortlist, 0, 4096),
+       {IntKey<C>("window", &C::window, 1, 64), IntKey<C>("shortlist", &C::shortlist, 0, 4096),
         NumberKey<C>("max_cost", &C::max_cost, 0, 1e18),
         EnumKey<C>("features", &C::features, {"paper", "both_signs", "shape", "skeleton", "body"}),
         BoolKey<C>("right_handed", &C::right_handed)}},
       {"output", {NumberKey<C>("heartbeat_hz", &C::heartbeat_hz, 0, 10)}},
-      {"log",
-       {EnumKey<C>("level", &C::log_level, {"error", "warning", "notice", "info", "debug"})}},
+      {"log", {EnumKey<C>("level", &C::log_level, {"error", "warning", "notice", "info", "debug"})}},
   };
 }
 
@@ -326,24 +323,24 @@ std::vector<CrossProblem> CrossCheck(const DaemonConfig& config) {
   if (config.reconnect_max_s < config.reconnect_min_s) {
     problems.push_back({"camera", -1, "reconnect_max_s",
                         "camera.reconnect_max_s (" + FormatNumber(config.reconnect_max_s) +
-                            ") must not be less than camera.reconnect_min_s (" +
-                            FormatNumber(config.reconnect_min_s) + ")"});
+                            ") must not be less than camera.reconnect_min_s (" + FormatNumber(config.reconnect_min_s) +
+                            ")"});
   }
   if (config.targets.empty()) {
     problems.push_back({"target", -1, "", "at least one [[target]] is needed"});
   }
   if (config.targets.size() > kMaxTargets) {
-    problems.push_back({"target", static_cast<int>(kMaxTargets), "",
-                        "at most " + std::to_string(kMaxTargets) + " targets, not " +
-                            std::to_string(config.targets.size())});
+    problems.push_back(
+        {"target", static_cast<int>(kMaxTargets), "",
+         "at most " + std::to_string(kMaxTargets) + " targets, not " + std::to_string(config.targets.size())});
   }
   std::set<std::string> names;
   for (size_t i = 0; i < config.targets.size(); ++i) {
     const std::string& name = config.targets[i].name;
     if (!names.insert(name).second) {
-      problems.push_back({"target", static_cast<int>(i), "name",
-                          "target." + std::to_string(i) + ".name '" + name +
-                              "' is used by an earlier target: names must be unique"});
+      problems.push_back(
+          {"target", static_cast<int>(i), "name",
+           "target." + std::to_string(i) + ".name '" + name + "' is used by an earlier target: names must be unique"});
     }
   }
   return problems;

@@ -36,45 +36,45 @@ namespace depthcap {
 
 // One OSC receiver ([[target]]).
 struct TargetConfig {
-  std::string name;                    // unique; letters, digits, '-', '_'; default "target-N"
-  std::string profile = "depthcap";    // depthcap | osceleton | touchdesigner
-  std::string host = "127.0.0.1";      // IPv4/IPv6 address or host name; multicast allowed
-  uint16_t port = 9000;                // UDP, 1..65535
-  int multicast_ttl = 1;               // 0..255, for multicast hosts only
-  std::string multicast_interface;     // "" = the system's choice; else an interface name or address
-  std::string units;                   // mm | m | normalised (OSCeleton's 0..1 mapping);
-                                       // "" = the profile's: normalised for osceleton, else m
-  bool mirror = false;                 // negate X: the camera's view instead of the mirror view
-  std::vector<Joint> joints;           // sent joints, in the order given; empty = all 15
-  bool heartbeat = true;               // send this target the status heartbeat
-  int max_datagram = 1400;             // bytes, 576..9000: every datagram is shorter
-  bool bundles = true;                 // false: every OSC message in a datagram of its own
+  std::string name;                  // unique; letters, digits, '-', '_'; default "target-N"
+  std::string profile = "depthcap";  // depthcap | osceleton | touchdesigner
+  std::string host = "127.0.0.1";    // IPv4/IPv6 address or host name; multicast allowed
+  uint16_t port = 9000;              // UDP, 1..65535
+  int multicast_ttl = 1;             // 0..255, for multicast hosts only
+  std::string multicast_interface;   // "" = the system's choice; else an interface name or address
+  std::string units;                 // mm | m | normalised (OSCeleton's 0..1 mapping);
+                                     // "" = the profile's: normalised for osceleton, else m
+  bool mirror = false;               // negate X: the camera's view instead of the mirror view
+  std::vector<Joint> joints;         // sent joints, in the order given; empty = all 15
+  bool heartbeat = true;             // send this target the status heartbeat
+  int max_datagram = 1400;           // bytes, 576..9000: every datagram is shorter
+  bool bundles = true;               // false: every OSC message in a datagram of its own
 
   bool operator==(const TargetConfig&) const = default;
 };
 
 struct DaemonConfig {
   // [camera]
-  std::string camera_uri;            // "" = first OpenNI2 device; an .oni path; depthcap-virtual://...
-  bool camera_realtime = true;       // .oni: at recorded speed (true) or as fast as matched
-  bool camera_repeat = false;        // .oni: loop at the end
-  int camera_timeout_ms = 2000;      // no frame for this long = camera lost; 100..60000
-  double reconnect_min_s = 0.5;      // reconnect back-off: first wait, 0.01..3600 s
-  double reconnect_max_s = 30;       // ... doubling up to this, reconnect_min_s..3600 s
+  std::string camera_uri;        // "" = first OpenNI2 device; an .oni path; depthcap-virtual://...
+  bool camera_realtime = true;   // .oni: at recorded speed (true) or as fast as matched
+  bool camera_repeat = false;    // .oni: loop at the end
+  int camera_timeout_ms = 2000;  // no frame for this long = camera lost; 100..60000
+  double reconnect_min_s = 0.5;  // reconnect back-off: first wait, 0.01..3600 s
+  double reconnect_max_s = 30;   // ... doubling up to this, reconnect_min_s..3600 s
   // [database]
   std::string database_path = "/var/lib/depthcap/motions.db";
   std::string runtime_dir = "/run/depthcapd";  // database.identity is written here
   // [matching]
-  int window = 8;                    // live frames matched together, 1..64
-  int shortlist = 16;                // candidate motions per frame, 0..4096 (0 = every motion)
-  double max_cost = 0;               // no-match threshold per window frame, >= 0 (0 = none)
-  std::string features = "body";     // paper | both_signs | shape | skeleton | body
-  bool right_handed = true;          // a single hand held in front of the body is the right one
+  int window = 8;                 // live frames matched together, 1..64
+  int shortlist = 16;             // candidate motions per frame, 0..4096 (0 = every motion)
+  double max_cost = 0;            // no-match threshold per window frame, >= 0 (0 = none)
+  std::string features = "body";  // paper | both_signs | shape | skeleton | body
+  bool right_handed = true;       // a single hand held in front of the body is the right one
   // [output]
-  double heartbeat_hz = 1.0;         // status message rate, 0..10 (0 = off)
+  double heartbeat_hz = 1.0;  // status message rate, 0..10 (0 = off)
   std::vector<TargetConfig> targets = {DefaultTarget()};
   // [log]
-  std::string log_level = "info";    // error | warning | notice | info | debug
+  std::string log_level = "info";  // error | warning | notice | info | debug
 
   // The one target used when the file has no [[target]]: depthcap@127.0.0.1:9000.
   static TargetConfig DefaultTarget();
@@ -103,8 +103,7 @@ Result<DaemonConfig> ParseDaemonConfig(std::string_view text, const std::string&
 
 // Reads (at most 64 KiB and one byte) and parses `path`. NotFound (naming the file)
 // when it does not exist, IOError when it cannot be read, else as ParseDaemonConfig.
-Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
-                                      std::vector<ConfigDiagnostic>* diagnostics);
+Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<ConfigDiagnostic>* diagnostics);
 
 // A command-line override "KEY=VALUE", KEY being "section.key" as in the file:
 //   camera.uri=depthcap-virtual://synthetic?motion=wave   matching.window=12

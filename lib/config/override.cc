@@ -43,9 +43,7 @@ std::string ParseValue(const std::string& text, ValueKind kind, Value* out) {
       if (ec == std::errc() && ptr == end && !text.empty()) return "";
       break;
     }
-    case ValueKind::kString:
-      out->string = text;
-      return "";
+    case ValueKind::kString: out->string = text; return "";
     case ValueKind::kStringList: {
       size_t start = 0;
       while (start <= text.size() && !text.empty()) {
@@ -61,11 +59,9 @@ std::string ParseValue(const std::string& text, ValueKind kind, Value* out) {
 }
 
 template <typename S>
-Status ApplyKey(const std::vector<KeySpec<S>>& keys, const std::string& key,
-                const std::string& path_prefix, const std::string& where, const std::string& text,
-                S* into) {
-  const auto spec = std::find_if(keys.begin(), keys.end(),
-                                 [&](const KeySpec<S>& k) { return k.name == key; });
+Status ApplyKey(const std::vector<KeySpec<S>>& keys, const std::string& key, const std::string& path_prefix,
+                const std::string& where, const std::string& text, S* into) {
+  const auto spec = std::find_if(keys.begin(), keys.end(), [&](const KeySpec<S>& k) { return k.name == key; });
   if (spec == keys.end()) {
     const std::string_view close = ClosestName(key, config_internal::KeyNames(keys));
     return Status::InvalidArgument("unknown key '" + key + "' in " + where +
@@ -83,8 +79,7 @@ Status ApplyTargetOverride(DaemonConfig* config, const std::string& path, const 
   const size_t dot1 = path.find('.');
   const size_t dot2 = path.find('.', dot1 + 1);
   if (dot2 == std::string::npos) {
-    return Status::InvalidArgument("a target key is written target.INDEX.key or target.NAME.key, not '" +
-                                   path + "'");
+    return Status::InvalidArgument("a target key is written target.INDEX.key or target.NAME.key, not '" + path + "'");
   }
   const std::string selector = path.substr(dot1 + 1, dot2 - dot1 - 1);
   const std::string key = path.substr(dot2 + 1);
@@ -108,16 +103,16 @@ Status ApplyTargetOverride(DaemonConfig* config, const std::string& path, const 
     added.name = config_internal::DefaultTargetName(index);
     config->targets.push_back(std::move(added));
   }
-  return ApplyKey(config_internal::TargetKeys(), key, "target." + std::to_string(index) + ".",
-                  "[[target]]", text, &config->targets[index]);
+  return ApplyKey(config_internal::TargetKeys(), key, "target." + std::to_string(index) + ".", "[[target]]", text,
+                  &config->targets[index]);
 }
 
 }  // namespace
 
 Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
   constexpr size_t kShown = 96;  // of the assignment, in messages
-  const std::string context = "override '" + std::string(assignment.substr(0, kShown)) +
-                              (assignment.size() > kShown ? "...'" : "'");
+  const std::string context =
+      "override '" + std::string(assignment.substr(0, kShown)) + (assignment.size() > kShown ? "...'" : "'");
   const size_t equals = assignment.find('=');
   if (equals == std::string_view::npos) {
     return Status::InvalidArgument(context + ": expected section.key=value");
@@ -135,15 +130,15 @@ Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
     status = ApplyTargetOverride(&changed, path, text);
   } else {
     const auto& sections = config_internal::DaemonSections();
-    const auto section = std::find_if(sections.begin(), sections.end(),
-                                      [&](const SectionSpec& s) { return s.name == section_name; });
+    const auto section =
+        std::find_if(sections.begin(), sections.end(), [&](const SectionSpec& s) { return s.name == section_name; });
     if (section == sections.end()) {
       const std::string_view close = ClosestName(section_name, config_internal::TopLevelNames());
       status = Status::InvalidArgument("unknown section '" + section_name + "'" +
                                        (close.empty() ? "" : " (did you mean '" + std::string(close) + "'?)"));
     } else {
-      status = ApplyKey(section->keys, path.substr(dot + 1), section_name + ".",
-                        "[" + section_name + "]", text, &changed);
+      status =
+          ApplyKey(section->keys, path.substr(dot + 1), section_name + ".", "[" + section_name + "]", text, &changed);
     }
   }
   if (status.ok()) {

@@ -45,9 +45,7 @@ class Parser {
   void Problem(const toml::source_region& where, std::string message) {
     diagnostics_.push_back({file_, LineOf(where), ColumnOf(where), std::move(message)});
   }
-  void Problem(int line, std::string message) {
-    diagnostics_.push_back({file_, line, 0, std::move(message)});
-  }
+  void Problem(int line, std::string message) { diagnostics_.push_back({file_, line, 0, std::move(message)}); }
 
   // The node as a Value of `kind`; false (with a diagnostic) when it is not one.
   bool ToValue(const toml::node& node, ValueKind kind, const std::string& path, Value* out) {
@@ -76,8 +74,7 @@ class Parser {
           ok = true;
           for (const toml::node& element : *array) {
             if (!element.is_string()) {
-              Problem(element.source(), path + " must be an array of strings, but holds " +
-                                            NodeKindName(element));
+              Problem(element.source(), path + " must be an array of strings, but holds " + NodeKindName(element));
               return false;
             }
             out->list.push_back(element.as_string()->get());
@@ -86,8 +83,7 @@ class Parser {
         break;
     }
     if (!ok) {
-      Problem(node.source(), path + " must be " + config_internal::ValueKindName(kind) +
-                                 ", not " + NodeKindName(node));
+      Problem(node.source(), path + " must be " + config_internal::ValueKindName(kind) + ", not " + NodeKindName(node));
     }
     return ok;
   }
@@ -95,12 +91,11 @@ class Parser {
   // Applies every key of `table` through `keys`; `where` names the table in messages
   // ("[camera]", "[[target]]"), `prefix` starts each key's path ("camera.").
   template <typename S>
-  void ApplyTable(const toml::table& table, const std::vector<KeySpec<S>>& keys,
-                  const std::string& where, const std::string& prefix, S* into) {
+  void ApplyTable(const toml::table& table, const std::vector<KeySpec<S>>& keys, const std::string& where,
+                  const std::string& prefix, S* into) {
     for (auto&& [key, node] : table) {
       const std::string name(key.str());
-      const auto spec = std::find_if(keys.begin(), keys.end(),
-                                     [&](const KeySpec<S>& k) { return k.name == name; });
+      const auto spec = std::find_if(keys.begin(), keys.end(), [&](const KeySpec<S>& k) { return k.name == name; });
       if (spec == keys.end()) {
         Problem(key.source(), "unknown key '" + name + "' in " + where + Hint(name, keys));
         continue;
@@ -138,9 +133,8 @@ class Parser {
       return;
     }
     if (array == nullptr || !array->is_array_of_tables()) {
-      Problem(node.source(), node.is_table()
-                                 ? "[target] must be written [[target]]: one table per receiver"
-                                 : "target must be an array of tables: write each receiver as [[target]]");
+      Problem(node.source(), node.is_table() ? "[target] must be written [[target]]: one table per receiver"
+                                             : "target must be an array of tables: write each receiver as [[target]]");
       return;
     }
     config->targets.clear();
@@ -163,8 +157,8 @@ class Parser {
         ParseTargets(node, config);
         continue;
       }
-      const auto section = std::find_if(sections.begin(), sections.end(),
-                                        [&](const SectionSpec& s) { return s.name == name; });
+      const auto section =
+          std::find_if(sections.begin(), sections.end(), [&](const SectionSpec& s) { return s.name == name; });
       if (section == sections.end()) {
         const std::string_view close = ClosestName(name, config_internal::TopLevelNames());
         std::string hint;
@@ -255,8 +249,7 @@ Result<DaemonConfig> ParseDaemonConfig(std::string_view text, const std::string&
   return parser.Finish(diagnostics, config);
 }
 
-Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
-                                      std::vector<ConfigDiagnostic>* diagnostics) {
+Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<ConfigDiagnostic>* diagnostics) {
   Result<std::string> text = config_internal::ReadConfigText(path);
   if (!text.ok()) return text.status();
   return ParseDaemonConfig(*text, path, diagnostics);

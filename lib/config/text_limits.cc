@@ -59,9 +59,8 @@ std::optional<Found> CheckEncodingAndLines(std::string_view text, size_t start) 
   const auto line_too_long = [&](size_t end) -> std::optional<Found> {
     if (end > line_start && text[end - 1] == '\r') --end;
     if (end - line_start <= kMaxLineBytes) return std::nullopt;
-    return Found{line_start, "this line is " + std::to_string(end - line_start) +
-                                 " bytes long; the limit is " + std::to_string(kMaxLineBytes) +
-                                 " bytes per line"};
+    return Found{line_start, "this line is " + std::to_string(end - line_start) + " bytes long; the limit is " +
+                                 std::to_string(kMaxLineBytes) + " bytes per line"};
   };
   for (size_t i = start; i < text.size();) {
     if (text[i] == '\n') {
@@ -72,9 +71,8 @@ std::optional<Found> CheckEncodingAndLines(std::string_view text, size_t start) 
     char32_t cp = 0;
     const size_t length = Utf8Sequence(text, i, &cp);
     if (length == 0) {
-      return Found{i, "is not valid UTF-8 (byte 0x" + Hex(static_cast<unsigned char>(text[i]), 2) +
-                          " at column " + std::to_string(i - line_start + 1) +
-                          "): a config must be UTF-8 text"};
+      return Found{i, "is not valid UTF-8 (byte 0x" + Hex(static_cast<unsigned char>(text[i]), 2) + " at column " +
+                          std::to_string(i - line_start + 1) + "): a config must be UTF-8 text"};
     }
     i += length;
   }
@@ -82,8 +80,7 @@ std::optional<Found> CheckEncodingAndLines(std::string_view text, size_t start) 
 }
 
 bool IsBareKeyChar(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '-';
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
 }
 
 // One pass over valid UTF-8 text. Contexts: a key (at a line's start at the top
@@ -225,7 +222,10 @@ class StructureScan {
       kinds_.push_back(c);
       value_key_parts_ = 0;
       ++i_;
-      if (c == '{') StartKey(); else context_ = Context::kValue;
+      if (c == '{')
+        StartKey();
+      else
+        context_ = Context::kValue;
     } else if (c == ']' || c == '}') {
       if (!containers_.empty()) containers_.pop_back(), kinds_.pop_back();
       value_key_parts_ = 0;
@@ -235,7 +235,10 @@ class StructureScan {
       const bool in_table = !kinds_.empty() && kinds_.back() == '{';
       if (!kinds_.empty() && !in_table) CountEntry();
       ++i_;
-      if (in_table) StartKey(); else context_ = Context::kValue;
+      if (in_table)
+        StartKey();
+      else
+        context_ = Context::kValue;
     } else if (static_cast<unsigned char>(c) >= 0x80) {
       Fail(i_, "the non-ASCII character " + CodePointAt(i_) +
                    " is outside a quoted string (only strings and comments may hold one)");
@@ -291,8 +294,8 @@ class StructureScan {
   std::vector<char> kinds_;         // '[' or '{', parallel to containers_
   bool in_header_ = false;
   bool in_bare_part_ = false;
-  size_t header_parts_ = 0;     // the last [table] header's dotted parts
-  size_t key_parts_ = 0;        // of the key being read
+  size_t header_parts_ = 0;  // the last [table] header's dotted parts
+  size_t key_parts_ = 0;     // of the key being read
   size_t key_bytes_ = 0;
   size_t value_key_parts_ = 0;  // the parts of the key whose value is being read
   size_t entries_ = 0;

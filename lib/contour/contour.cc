@@ -24,9 +24,7 @@ int64_t TwiceSignedArea(const std::vector<PixelPoint>& p) {
   return sum;
 }
 
-bool IsAboveOrLeftOf(const PixelPoint& a, const PixelPoint& b) {
-  return a.v < b.v || (a.v == b.v && a.u < b.u);
-}
+bool IsAboveOrLeftOf(const PixelPoint& a, const PixelPoint& b) { return a.v < b.v || (a.v == b.v && a.u < b.u); }
 
 std::vector<PixelPoint> ToPixelPoints(const std::vector<cv::Point>& chain) {
   std::vector<PixelPoint> out;
@@ -44,8 +42,7 @@ int64_t StepLengthQ16(const PixelPoint& a, const PixelPoint& b) {
 }
 
 // The point at `offset_q16` along the segment a -> b of length `length_q16`, Q8.
-FixedPoint2 Interpolate(const PixelPoint& a, const PixelPoint& b, int64_t offset_q16,
-                        int64_t length_q16) {
+FixedPoint2 Interpolate(const PixelPoint& a, const PixelPoint& b, int64_t offset_q16, int64_t length_q16) {
   const auto along = [&](int32_t from, int32_t to) {
     const int64_t delta_q8 = (int64_t{to} - from) * (1 << fixed::kPointFractionBits);
     const int64_t start_q8 = int64_t{from} * (1 << fixed::kPointFractionBits);
@@ -56,13 +53,13 @@ FixedPoint2 Interpolate(const PixelPoint& a, const PixelPoint& b, int64_t offset
 
 Status CheckPolygon(const std::vector<PixelPoint>& pixels, int sample_count) {
   if (sample_count < 3 || sample_count > kMaxSampleCount) {
-    return Status::InvalidArgument("contour sample count " + std::to_string(sample_count) +
-                                   " is outside 3.." + std::to_string(kMaxSampleCount));
+    return Status::InvalidArgument("contour sample count " + std::to_string(sample_count) + " is outside 3.." +
+                                   std::to_string(kMaxSampleCount));
   }
   for (const PixelPoint& p : pixels) {
     if (std::abs(p.u) > kMaxCoordinate || std::abs(p.v) > kMaxCoordinate) {
-      return Status::InvalidArgument("contour point (" + std::to_string(p.u) + ", " +
-                                     std::to_string(p.v) + ") is outside -4095..4095 pixels");
+      return Status::InvalidArgument("contour point (" + std::to_string(p.u) + ", " + std::to_string(p.v) +
+                                     ") is outside -4095..4095 pixels");
     }
   }
   return Status::Ok();
@@ -88,14 +85,12 @@ int64_t NormaliseStartAndOrientation(std::vector<PixelPoint>* pixels) {
 }
 
 Result<BoundaryPolygon> ExtractBoundary(const Mask& mask) {
-  if (mask.width < 1 || mask.height < 1 || mask.width > kMaxImageSide ||
-      mask.height > kMaxImageSide) {
-    return Status::InvalidArgument("mask size " + std::to_string(mask.width) + "x" +
-                                   std::to_string(mask.height) + " is outside 1..4095 pixels");
+  if (mask.width < 1 || mask.height < 1 || mask.width > kMaxImageSide || mask.height > kMaxImageSide) {
+    return Status::InvalidArgument("mask size " + std::to_string(mask.width) + "x" + std::to_string(mask.height) +
+                                   " is outside 1..4095 pixels");
   }
   if (mask.data.size() != static_cast<size_t>(mask.width) * static_cast<size_t>(mask.height)) {
-    return Status::InvalidArgument("mask holds " + std::to_string(mask.data.size()) +
-                                   " bytes, not width*height");
+    return Status::InvalidArgument("mask holds " + std::to_string(mask.data.size()) + " bytes, not width*height");
   }
   const cv::Mat image(mask.height, mask.width, CV_8UC1, const_cast<uint8_t*>(mask.data.data()));
   std::vector<std::vector<cv::Point>> chains;
@@ -107,8 +102,7 @@ Result<BoundaryPolygon> ExtractBoundary(const Mask& mask) {
     if (area > best.twice_area) best = {std::move(pixels), area};
   }
   if (best.twice_area == 0) {
-    return Status::NotFound(chains.empty() ? "mask has no set pixel"
-                                           : "mask's largest outline encloses no area");
+    return Status::NotFound(chains.empty() ? "mask has no set pixel" : "mask's largest outline encloses no area");
   }
   best.twice_area = NormaliseStartAndOrientation(&best.pixels);
   return best;
@@ -137,8 +131,8 @@ Result<Contour> ResampleByArcLength(const std::vector<PixelPoint>& pixels, int s
   for (int i = 0; i < sample_count; ++i) {
     const int64_t target = int64_t{i} * perimeter / sample_count;  // floor, < perimeter
     while (segment_start + lengths[segment] <= target) segment_start += lengths[segment++];
-    out.points.push_back(Interpolate(pixels[segment], pixels[(segment + 1) % n],
-                                     target - segment_start, lengths[segment]));
+    out.points.push_back(
+        Interpolate(pixels[segment], pixels[(segment + 1) % n], target - segment_start, lengths[segment]));
   }
   return out;
 }

@@ -61,7 +61,9 @@ struct DepthFrame {
       : width(w), height(h), depth_mm(static_cast<size_t>(w) * static_cast<size_t>(h), 0), intrinsics(k) {}
 
   bool empty() const { return width <= 0 || height <= 0; }
-  size_t index(int u, int v) const { return static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u); }
+  size_t index(int u, int v) const {
+    return static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u);
+  }
   uint16_t at(int u, int v) const { return depth_mm[index(u, v)]; }
   uint16_t& at(int u, int v) { return depth_mm[index(u, v)]; }
 };

@@ -15,7 +15,9 @@ struct Mask {
   Mask() = default;
   Mask(int w, int h) : width(w), height(h), data(static_cast<size_t>(w) * static_cast<size_t>(h), 0) {}
 
-  size_t index(int u, int v) const { return static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u); }
+  size_t index(int u, int v) const {
+    return static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u);
+  }
   uint8_t at(int u, int v) const { return data[index(u, v)]; }
   uint8_t& at(int u, int v) { return data[index(u, v)]; }
   size_t count() const;  // pixels set

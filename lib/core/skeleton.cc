@@ -3,9 +3,8 @@
 namespace depthcap {
 namespace {
 constexpr std::array<std::string_view, kJointCount> kNames = {
-    "head",       "neck",    "torso",  "l_shoulder", "l_elbow",
-    "l_hand",     "r_shoulder", "r_elbow", "r_hand", "l_hip",
-    "l_knee",     "l_foot",  "r_hip",  "r_knee",     "r_foot"};
+    "head",   "neck",  "torso",  "l_shoulder", "l_elbow", "l_hand", "r_shoulder", "r_elbow",
+    "r_hand", "l_hip", "l_knee", "l_foot",     "r_hip",   "r_knee", "r_foot"};
 }  // namespace
 
 std::string_view JointName(Joint j) { return kNames[static_cast<size_t>(j)]; }

@@ -38,9 +38,9 @@ std::string_view JointName(Joint j);
 bool JointFromName(std::string_view name, Joint* out);
 
 struct JointState {
-  Point3 position;        // mm, camera frame
-  Point2 pixel;           // where it lies in the depth image, pixels
-  float confidence = 0;   // 0 = not found, 1 = measured; between: inferred
+  Point3 position;       // mm, camera frame
+  Point2 pixel;          // where it lies in the depth image, pixels
+  float confidence = 0;  // 0 = not found, 1 = measured; between: inferred
 };
 
 struct Skeleton {

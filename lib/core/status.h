@@ -62,7 +62,7 @@ class Status {
 template <typename T>
 class Result {
  public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : v_(std::move(value)) {}        // NOLINT: implicit by design
   Result(Status status) : v_(std::move(status)) {  // NOLINT: implicit by design
     assert(!std::get<Status>(v_).ok());
   }
@@ -72,9 +72,18 @@ class Result {
   Status status() const { return ok() ? Status::Ok() : std::get<Status>(v_); }
 
   // REQUIRES: ok().
-  T& value() & { assert(ok()); return std::get<T>(v_); }
-  const T& value() const& { assert(ok()); return std::get<T>(v_); }
-  T&& value() && { assert(ok()); return std::get<T>(std::move(v_)); }
+  T& value() & {
+    assert(ok());
+    return std::get<T>(v_);
+  }
+  const T& value() const& {
+    assert(ok());
+    return std::get<T>(v_);
+  }
+  T&& value() && {
+    assert(ok());
+    return std::get<T>(std::move(v_));
+  }
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
   T* operator->() { return &value(); }
@@ -87,8 +96,8 @@ class Result {
 }  // namespace depthcap
 
 // Returns early from the enclosing function when `expr` (a Status) is not OK.
-#define DEPTHCAP_RETURN_IF_ERROR(expr)            \
-  do {                                            \
-    ::depthcap::Status depthcap_status_ = (expr); \
+#define DEPTHCAP_RETURN_IF_ERROR(expr)                   \
+  do {                                                   \
+    ::depthcap::Status depthcap_status_ = (expr);        \
     if (!depthcap_status_.ok()) return depthcap_status_; \
   } while (0)

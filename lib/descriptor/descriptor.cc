@@ -6,15 +6,15 @@
 namespace depthcap {
 
 std::string DescriptorParamsId(const DescriptorParams& params) {
-  return "fd" + std::to_string(kDescriptorFormatVersion) + "-m" + std::to_string(params.sample_count) +
-         "-k" + std::to_string(params.coefficients) + (params.both_signs ? "-both" : "-pos");
+  return "fd" + std::to_string(kDescriptorFormatVersion) + "-m" + std::to_string(params.sample_count) + "-k" +
+         std::to_string(params.coefficients) + (params.both_signs ? "-both" : "-pos");
 }
 
 Status ValidateDescriptorParams(const DescriptorParams& params) {
   const std::string id = DescriptorParamsId(params);
   if (!IsValidFourierSampleCount(params.sample_count)) {
-    return Status::InvalidArgument("descriptor " + id + ": sample_count " +
-                                   std::to_string(params.sample_count) + " is not a power of two in 8..256");
+    return Status::InvalidArgument("descriptor " + id + ": sample_count " + std::to_string(params.sample_count) +
+                                   " is not a power of two in 8..256");
   }
   if (params.coefficients < 1) {
     return Status::InvalidArgument("descriptor " + id + ": coefficients must be at least 1");
@@ -42,8 +42,7 @@ std::vector<int> DescriptorFrequencies(const DescriptorParams& params) {
   return k;
 }
 
-Result<Descriptor> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points,
-                                     const DescriptorParams& params) {
+Result<Descriptor> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points, const DescriptorParams& params) {
   DEPTHCAP_RETURN_IF_ERROR(ValidateDescriptorParams(params));
   if (points.size() != static_cast<size_t>(params.sample_count)) {
     return Status::InvalidArgument("descriptor " + DescriptorParamsId(params) + ": got " +

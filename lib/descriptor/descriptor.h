@@ -55,8 +55,7 @@ struct Descriptor {
 // The descriptor of M contour points (Q8 pixels); points.size() must equal
 // params.sample_count. InvalidArgument: bad params or points (see fourier.h), or
 // |Z(1)| = 0 (a degenerate contour with no first harmonic).
-Result<Descriptor> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points,
-                                     const DescriptorParams& params);
+Result<Descriptor> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points, const DescriptorParams& params);
 
 // ExtractContour(mask, params.sample_count) + FourierDescriptor. NotFound when the
 // mask holds no usable outline (contour.h).

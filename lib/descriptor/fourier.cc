@@ -54,8 +54,7 @@ Result<std::vector<ComplexQ16>> FourierCoefficients(const std::vector<fixed::Fix
                                                     const std::vector<int>& frequencies) {
   DEPTHCAP_RETURN_IF_ERROR(CheckPoints(points));
   const int log2_m = std::countr_zero(static_cast<unsigned>(points.size()));
-  const int shift = log2_m + fixed::kPointFractionBits + fixed::kTwiddleFractionBits -
-                    fixed::kCoefficientFractionBits;
+  const int shift = log2_m + fixed::kPointFractionBits + fixed::kTwiddleFractionBits - fixed::kCoefficientFractionBits;
   std::vector<ComplexQ16> out;
   out.reserve(frequencies.size());
   for (int k : frequencies) out.push_back(OneCoefficient(points, k, shift));

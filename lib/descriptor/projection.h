@@ -42,22 +42,22 @@ namespace depthcap {
 // The defaults fit a standing adult (1800 mm tall, arms up to about 2300 mm; 600-1000 mm
 // deep with arms forward) with room to spare: 96 cells of 25 mm = 2400 mm each way.
 struct ProjectionParams {
-  int cell_mm = 25;          // edge of one grid cell, mm; 1..1000
-  int size = 96;             // cells per side of both views; 8..1024
-  int body_depth_mm = 300;   // the unseen back plane behind the median depth, mm; 0..4000
-  int min_points = 150;      // fewer points (on the grid) than this: NotFound; >= 1
+  int cell_mm = 25;         // edge of one grid cell, mm; 1..1000
+  int size = 96;            // cells per side of both views; 8..1024
+  int body_depth_mm = 300;  // the unseen back plane behind the median depth, mm; 0..4000
+  int min_points = 150;     // fewer points (on the grid) than this: NotFound; >= 1
   friend bool operator==(const ProjectionParams&, const ProjectionParams&) = default;
 };
 
 // The projection descriptors' parameters (each of the two views): M 128, K 16, both
-// signs (K 8 with M 64 was measured less accurate: docs/accuracy.md); what the matcher's projection terms (lib/match/features.h) and the stored
-// projection of a database frame (lib/store/motion.h, schema 4) are made with.
+// signs (K 8 with M 64 was measured less accurate: docs/accuracy.md); what the matcher's projection terms
+// (lib/match/features.h) and the stored projection of a database frame (lib/store/motion.h, schema 4) are made with.
 inline constexpr DescriptorParams kProjectionDescriptor{128, 16, true};
 inline constexpr size_t kProjectionValues = 32;  // side then top, 16 each
 
 struct ProjectionMasks {
-  Mask side;             // size x size: u = depth Z, v = image-down Y (see above)
-  Mask top;              // size x size: u = X, v = depth Z (see above)
+  Mask side;               // size x size: u = depth Z, v = image-down Y (see above)
+  Mask top;                // size x size: u = X, v = depth Z (see above)
   size_t point_count = 0;  // mask pixels with a depth reading
 };
 
@@ -70,8 +70,7 @@ Status ValidateProjectionParams(const ProjectionParams& params);
 // fy outside 10..1e5 pixels, cx or cy beyond +-1e4 pixels (these bounds keep every
 // intermediate below 2^63). NotFound: fewer than params.min_points mask pixels with a
 // reading, or fewer than that land on the grid of either view.
-Result<ProjectionMasks> ProjectPerson(const DepthFrame& frame, const Mask& person,
-                                      const ProjectionParams& params);
+Result<ProjectionMasks> ProjectPerson(const DepthFrame& frame, const Mask& person, const ProjectionParams& params);
 
 // DescribeMask(side) values followed by DescribeMask(top) values: 2 * K values in
 // DescriptorFrequencies() order for each view. InvalidArgument: bad descriptor params.
@@ -79,8 +78,7 @@ Result<ProjectionMasks> ProjectPerson(const DepthFrame& frame, const Mask& perso
 Result<Descriptor> DescribeProjectionMasks(const ProjectionMasks& masks, const DescriptorParams& descriptor);
 
 // ProjectPerson + DescribeProjectionMasks; both parameter sets are validated first.
-Result<Descriptor> DescribeProjections(const DepthFrame& frame, const Mask& person,
-                                       const ProjectionParams& projection,
+Result<Descriptor> DescribeProjections(const DepthFrame& frame, const Mask& person, const ProjectionParams& projection,
                                        const DescriptorParams& descriptor);
 
 }  // namespace depthcap

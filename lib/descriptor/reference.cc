@@ -22,8 +22,7 @@ std::vector<std::complex<double>> FourierCoefficients(const std::vector<fixed::F
   return out;
 }
 
-std::vector<double> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points,
-                                      const DescriptorParams& params) {
+std::vector<double> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points, const DescriptorParams& params) {
   const std::vector<int> frequencies = DescriptorFrequencies(params);
   const std::vector<std::complex<double>> z = FourierCoefficients(points, frequencies);
   const double first = std::abs(FourierCoefficients(points, {1})[0]);

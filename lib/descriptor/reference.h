@@ -16,7 +16,6 @@ std::vector<std::complex<double>> FourierCoefficients(const std::vector<fixed::F
 
 // FD(k) = |Z(k)| / |Z(1)| as doubles, in DescriptorFrequencies(params) order.
 // REQUIRES: valid params and points.size() == params.sample_count.
-std::vector<double> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points,
-                                      const DescriptorParams& params);
+std::vector<double> FourierDescriptor(const std::vector<fixed::FixedPoint2>& points, const DescriptorParams& params);
 
 }  // namespace depthcap::reference

@@ -69,9 +69,8 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
     f.skeleton = *skeleton;
     f.stats = ToStoredStats(seg->stats);
     // The live skeleton the matcher's features of this frame are built from (features.h).
-    Result<Skeleton> live = options.skeleton == SkeletonSource::kMorphological
-                                ? skeleton
-                                : MorphologicalSkeleton(frame, seg->mask);
+    Result<Skeleton> live =
+        options.skeleton == SkeletonSource::kMorphological ? skeleton : MorphologicalSkeleton(frame, seg->mask);
     f.has_live = live.ok();
     if (live.ok()) f.live = *live;
     // The side and top projection descriptors, as the live pipeline computes them;

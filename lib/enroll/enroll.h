@@ -56,7 +56,7 @@ struct EnrollStats {
 
 // What the database records about a motion besides its frames.
 struct MotionLabel {
-  std::string uuid;    // empty: a new random UUID
+  std::string uuid;  // empty: a new random UUID
   int64_t revision = 1;
   std::string name;
   std::string action;

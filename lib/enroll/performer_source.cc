@@ -13,8 +13,7 @@ class SyntheticSource : public EnrollmentSource {
       : r_(r),
         clip_(std::move(clip)),
         renderer_(RandomRoom(r.seed, r.placement.x_mm, r.placement.z_mm), r.width, r.height),
-        frames_(r.frames > 0 ? r.frames
-                             : static_cast<size_t>(std::max(1.0, std::round(clip_.duration_s * r.fps)))) {
+        frames_(r.frames > 0 ? r.frames : static_cast<size_t>(std::max(1.0, std::round(clip_.duration_s * r.fps)))) {
     clip_.body = r.body;
   }
 

@@ -14,14 +14,14 @@
 namespace depthcap {
 
 struct SyntheticRecording {
-  std::string motion;          // a name from MotionNames() (lib/performer/motion.h)
-  BodyShape body;              // the performer's height and girth
-  Placement placement;         // where they stand, mm
-  int width = 320;             // frame size, pixels
+  std::string motion;   // a name from MotionNames() (lib/performer/motion.h)
+  BodyShape body;       // the performer's height and girth
+  Placement placement;  // where they stand, mm
+  int width = 320;      // frame size, pixels
   int height = 240;
-  double fps = 30;             // frames per second
-  size_t frames = 0;           // 0 = one loop of the motion
-  uint32_t seed = 1;           // room layout and sensor noise
+  double fps = 30;    // frames per second
+  size_t frames = 0;  // 0 = one loop of the motion
+  uint32_t seed = 1;  // room layout and sensor noise
 };
 
 // NotFound for an unknown motion name; InvalidArgument for a bad size, fps or height.

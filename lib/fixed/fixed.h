@@ -51,7 +51,7 @@ constexpr int64_t RoundingShiftRight(int64_t value, int shift) {
 constexpr int64_t RoundingDivide(int64_t numerator, int64_t denominator) {
   const int64_t twice = 2 * numerator + denominator;
   const int64_t d2 = 2 * denominator;
-  const int64_t q = twice / d2;  // truncates toward zero
+  const int64_t q = twice / d2;                       // truncates toward zero
   return (twice % d2 != 0 && twice < 0) ? q - 1 : q;  // make it a floor
 }
 

@@ -25,7 +25,7 @@ constexpr std::array<CosSinQ30, kStepsPerTurn> BuildFullTurn() {
   std::array<CosSinQ30, kStepsPerTurn> table{};
   for (int s = 0; s < kStepsPerTurn; ++s) {
     table[static_cast<std::size_t>(s)] = {SineOfReducedStep((s + kQuarter) % kStepsPerTurn),  // cos x = sin(x + pi/2)
-                                     SineOfReducedStep(s)};
+                                          SineOfReducedStep(s)};
   }
   return table;
 }

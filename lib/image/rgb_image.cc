@@ -30,7 +30,8 @@ Rgb RgbImage::Get(int u, int v) const {
 RgbImage DepthToImage(const DepthFrame& frame, uint16_t near_mm, uint16_t far_mm) {
   if (near_mm == 0 && far_mm == 0) {
     std::vector<uint16_t> valid;
-    for (uint16_t d : frame.depth_mm) if (d) valid.push_back(d);
+    for (uint16_t d : frame.depth_mm)
+      if (d) valid.push_back(d);
     if (!valid.empty()) {
       std::sort(valid.begin(), valid.end());
       near_mm = valid[valid.size() * 2 / 100];
@@ -64,8 +65,9 @@ void OverlayMask(RgbImage* image, const Mask& mask, Rgb tint, Rgb outline) {
         image->Set(u, v, outline);
       } else {
         const Rgb p = image->Get(u, v);
-        image->Set(u, v, Rgb{static_cast<uint8_t>((p.r + tint.r) / 2), static_cast<uint8_t>((p.g + tint.g) / 2),
-                             static_cast<uint8_t>((p.b + tint.b) / 2)});
+        image->Set(u, v,
+                   Rgb{static_cast<uint8_t>((p.r + tint.r) / 2), static_cast<uint8_t>((p.g + tint.g) / 2),
+                       static_cast<uint8_t>((p.b + tint.b) / 2)});
       }
     }
   }

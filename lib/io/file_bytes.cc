@@ -36,9 +36,7 @@ Result<Container> ReadAll(const std::string& path) {
 
 }  // namespace
 
-Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
-  return ReadAll<std::vector<uint8_t>>(path);
-}
+Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path) { return ReadAll<std::vector<uint8_t>>(path); }
 
 Result<std::string> ReadFileText(const std::string& path) { return ReadAll<std::string>(path); }
 

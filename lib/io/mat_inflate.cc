@@ -89,8 +89,7 @@ Status InflateStream::Finish(const std::string& where, const std::string& what) 
                               " declares " + std::to_string(declared));
   }
   if (z_.avail_in != 0) {
-    return Status::Corruption(where + ": " + std::to_string(z_.avail_in) +
-                              " bytes follow the end of its zlib stream");
+    return Status::Corruption(where + ": " + std::to_string(z_.avail_in) + " bytes follow the end of its zlib stream");
   }
   return Status::Ok();
 }

@@ -47,7 +47,7 @@ class InflateStream : public ByteStream {
   bool initialised_ = false;
   bool ended_ = false;    // zlib reached the end of the stream
   bool ran_out_ = false;  // a Read or Skip found the stream ended
-  std::string error_;  // zlib's complaint, or that the stream was cut
+  std::string error_;     // zlib's complaint, or that the stream was cut
   uint8_t buffer_[1 << 16];
   size_t begin_ = 0, end_ = 0;  // unread inflated bytes: buffer_[begin_, end_)
   uint64_t position_ = 0;

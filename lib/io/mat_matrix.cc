@@ -10,8 +10,8 @@ namespace {
 constexpr uint32_t kMiInt8 = 1;
 constexpr uint32_t kMiInt32 = 5;
 constexpr uint32_t kMiUint32 = 6;
-constexpr uint32_t kFirstNumericClass = 6;   // mxDOUBLE_CLASS
-constexpr uint32_t kLastNumericClass = 15;   // mxUINT64_CLASS
+constexpr uint32_t kFirstNumericClass = 6;  // mxDOUBLE_CLASS
+constexpr uint32_t kLastNumericClass = 15;  // mxUINT64_CLASS
 constexpr uint32_t kComplexFlag = 0x0800;
 constexpr size_t kMaxDimensions = 64;
 constexpr size_t kMaxNameBytes = 256;
@@ -19,10 +19,16 @@ constexpr size_t kMaxNameBytes = 256;
 // Bytes per value of a numeric data type; 0 for the others.
 uint32_t NumericTypeSize(uint32_t type) {
   switch (type) {
-    case 1: case 2: return 1;             // miINT8, miUINT8
-    case 3: case 4: return 2;             // miINT16, miUINT16
-    case 5: case 6: case 7: return 4;     // miINT32, miUINT32, miSINGLE
-    case 9: case 12: case 13: return 8;   // miDOUBLE, miINT64, miUINT64
+    case 1:
+    case 2: return 1;  // miINT8, miUINT8
+    case 3:
+    case 4: return 2;  // miINT16, miUINT16
+    case 5:
+    case 6:
+    case 7: return 4;  // miINT32, miUINT32, miSINGLE
+    case 9:
+    case 12:
+    case 13: return 8;  // miDOUBLE, miINT64, miUINT64
     default: return 0;
   }
 }
@@ -74,8 +80,9 @@ class MatrixWalker {
       tag->small = true;
       tag->type = first & 0xffffu;
       tag->bytes = first >> 16;
-      if (tag->bytes > 4) return Error(std::string("the small element of ") + what + " claims " +
-                                       std::to_string(tag->bytes) + " bytes (at most 4)");
+      if (tag->bytes > 4)
+        return Error(std::string("the small element of ") + what + " claims " + std::to_string(tag->bytes) +
+                     " bytes (at most 4)");
       // A small element's 4 data bytes follow its first word in file order.
       std::memcpy(tag->inline_data, raw + 4, 4);
       return Status::Ok();
@@ -139,8 +146,8 @@ Status ReadDimensions(MatrixWalker* walk, bool swap, Dimensions* dims) {
   Tag tag;
   DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the dimensions", &tag));
   if (tag.type != kMiInt32 || tag.bytes % 4 != 0 || tag.bytes < 8) {
-    return walk->Error("the dimensions are not two or more int32 values (type " + std::to_string(tag.type) +
-                       ", " + std::to_string(tag.bytes) + " bytes)");
+    return walk->Error("the dimensions are not two or more int32 values (type " + std::to_string(tag.type) + ", " +
+                       std::to_string(tag.bytes) + " bytes)");
   }
   if (tag.bytes / 4 > kMaxDimensions) {
     return walk->Error("the matrix has " + std::to_string(tag.bytes / 4) + " dimensions (at most " +
@@ -150,7 +157,8 @@ Status ReadDimensions(MatrixWalker* walk, bool swap, Dimensions* dims) {
   DEPTHCAP_RETURN_IF_ERROR(walk->ReadData(tag, "the dimensions", tag.bytes, &raw));
   for (size_t i = 0; i + 4 <= raw.size(); i += 4) {
     const int32_t d = static_cast<int32_t>(ReadWord(raw.data() + i, swap));
-    if (d < 0) return walk->Error("dimension " + std::to_string(i / 4 + 1) + " is negative (" + std::to_string(d) + ")");
+    if (d < 0)
+      return walk->Error("dimension " + std::to_string(i / 4 + 1) + " is negative (" + std::to_string(d) + ")");
     const uint32_t size = static_cast<uint32_t>(d);
     if (size != 0 && dims->count > UINT64_MAX / 8 / size) return walk->Error("the dimensions' product overflows");
     dims->count *= size;
@@ -160,8 +168,7 @@ Status ReadDimensions(MatrixWalker* walk, bool swap, Dimensions* dims) {
 }
 
 // The real or imaginary part of a numeric matrix: exactly count values of one type.
-Status CheckNumericPart(MatrixWalker* walk, const char* part, const std::string& variable,
-                        const Dimensions& dims) {
+Status CheckNumericPart(MatrixWalker* walk, const char* part, const std::string& variable, const Dimensions& dims) {
   Tag tag;
   DEPTHCAP_RETURN_IF_ERROR(walk->NextTag(part, &tag));
   const uint32_t value_size = NumericTypeSize(tag.type);

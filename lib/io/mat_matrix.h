@@ -46,7 +46,6 @@ uint32_t ReadWord(const uint8_t* p, bool swap);
 // after its 8-byte tag. On success `in` stands after the last sub-element checked,
 // *used holding the bytes consumed (<= size). Messages start with `where` (the file
 // and element: "x.mat: element 1").
-Status CheckMatrixContent(const std::string& where, ByteStream* in, bool swap, uint64_t size,
-                          uint64_t* used);
+Status CheckMatrixContent(const std::string& where, ByteStream* in, bool swap, uint64_t size, uint64_t* used);
 
 }  // namespace depthcap::mat_internal

@@ -72,16 +72,14 @@ Status CheckMatV5Structure(const std::string& name, const std::vector<uint8_t>& 
     const uint32_t type = Read32(bytes, pos, swap);
     const uint32_t size = Read32(bytes, pos + 4, swap);
     if (type != kMiMatrix && type != kMiCompressed) {
-      return Status::Corruption(name + ": element " + std::to_string(elements + 1) + " at byte " +
-                                std::to_string(pos) + " has data type " + std::to_string(type) +
-                                ", expected a matrix or compressed element");
+      return Status::Corruption(name + ": element " + std::to_string(elements + 1) + " at byte " + std::to_string(pos) +
+                                " has data type " + std::to_string(type) + ", expected a matrix or compressed element");
     }
     const uint64_t end = uint64_t{pos} + kTagBytes + size;
     if (end > bytes.size()) {
-      return Status::Corruption(name + ": truncated: element " + std::to_string(elements + 1) +
-                                " declares " + std::to_string(size) + " bytes at byte " +
-                                std::to_string(pos) + ", but the file ends after " +
-                                std::to_string(bytes.size()));
+      return Status::Corruption(name + ": truncated: element " + std::to_string(elements + 1) + " declares " +
+                                std::to_string(size) + " bytes at byte " + std::to_string(pos) +
+                                ", but the file ends after " + std::to_string(bytes.size()));
     }
     ++elements;
     const std::string where = name + ": element " + std::to_string(elements) + " at byte " + std::to_string(pos);

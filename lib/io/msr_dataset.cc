@@ -71,11 +71,11 @@ Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const 
 }
 
 const char* MsrActionName(int action) {
-  static const char* const kNames[] = {
-      "high arm wave", "horizontal arm wave", "hammer",      "hand catch",   "forward punch",
-      "high throw",    "draw x",              "draw tick",   "draw circle",  "hand clap",
-      "two hand wave", "side-boxing",         "bend",        "forward kick", "side kick",
-      "jogging",       "tennis swing",        "tennis serve", "golf swing",  "pick up and throw"};
+  static const char* const kNames[] = {"high arm wave", "horizontal arm wave", "hammer",        "hand catch",
+                                       "forward punch", "high throw",          "draw x",        "draw tick",
+                                       "draw circle",   "hand clap",           "two hand wave", "side-boxing",
+                                       "bend",          "forward kick",        "side kick",     "jogging",
+                                       "tennis swing",  "tennis serve",        "golf swing",    "pick up and throw"};
   if (action < 1 || action > 20) return "unknown action";
   return kNames[action - 1];
 }

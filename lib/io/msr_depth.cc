@@ -56,9 +56,8 @@ Result<DepthSequence> ConvertFrames(const std::string& path, const matvar_t* var
         const double v = values[t * plane + static_cast<size_t>(c) * kMsrHeight + static_cast<size_t>(r)];
         const double mm = v * mm_per_unit;
         if (!std::isfinite(v) || mm < 0 || mm > 65535) {
-          return Status::Corruption(path + ": frame " + std::to_string(t) + " row " + std::to_string(r) +
-                                    " column " + std::to_string(c) + " holds " + std::to_string(v) +
-                                    ", which is not a depth");
+          return Status::Corruption(path + ": frame " + std::to_string(t) + " row " + std::to_string(r) + " column " +
+                                    std::to_string(c) + " holds " + std::to_string(v) + ", which is not a depth");
         }
         frame.at(c, r) = static_cast<uint16_t>(std::lround(mm));
       }

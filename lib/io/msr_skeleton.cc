@@ -71,8 +71,7 @@ Result<std::vector<MsrSkeleton>> ReadMsrSkeletons(const std::string& path) {
     }
   }
   if (joint != 0) {
-    return Status::Corruption(path + ": truncated: the last skeleton has " + std::to_string(joint) +
-                              " of 20 joints");
+    return Status::Corruption(path + ": truncated: the last skeleton has " + std::to_string(joint) + " of 20 joints");
   }
   if (out.empty()) return Status::Corruption(path + ": holds no skeleton");
   return out;

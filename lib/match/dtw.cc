@@ -110,8 +110,8 @@ uint64_t PrunedCore(const SequenceView& a, const SequenceView& b, uint64_t best_
   ws->rows.resize(2 * m);
   uint64_t* prev = ws->rows.data();
   uint64_t* cur = ws->rows.data() + m;
-  long prev_first = 0, prev_last = -1;       // alive cells of the previous row
-  long prev_lo = 0, prev_hi = -1;            // written cells of the previous row
+  long prev_first = 0, prev_last = -1;  // alive cells of the previous row
+  long prev_lo = 0, prev_hi = -1;       // written cells of the previous row
   uint64_t cells = 0;
   for (size_t i = 0; i < n; ++i) {
     const ColumnRange r = ws->ranges[i];
@@ -221,8 +221,8 @@ uint64_t LbKim(const SequenceView& a, const SequenceView& b, int band) {
   lb = SaturatingAdd(lb, FrameCost(a.frame(a.length - 1), b.frame(b.length - 1), a.dim));
   if (n + m <= 6) return lb;
   // The path's second and second-to-last cells: distinct from each other and the ends.
-  const uint64_t second = std::min({AdmissibleCost(a, b, band, 1, 0), AdmissibleCost(a, b, band, 0, 1),
-                                    AdmissibleCost(a, b, band, 1, 1)});
+  const uint64_t second =
+      std::min({AdmissibleCost(a, b, band, 1, 0), AdmissibleCost(a, b, band, 0, 1), AdmissibleCost(a, b, band, 1, 1)});
   const uint64_t before_last =
       std::min({AdmissibleCost(a, b, band, n - 2, m - 1), AdmissibleCost(a, b, band, n - 1, m - 2),
                 AdmissibleCost(a, b, band, n - 2, m - 2)});
@@ -243,8 +243,8 @@ uint64_t LbKeoghReverse(const SequenceView& a, const SequenceView& b, int band, 
   return EnvelopeBound(b, ws->reverse_lower, ws->reverse_upper, nullptr);
 }
 
-uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint64_t best_so_far,
-                   DtwWorkspace* ws, DtwStats* stats) {
+uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint64_t best_so_far, DtwWorkspace* ws,
+                   DtwStats* stats) {
   assert(a.dim == b.dim);
   if (a.length == 0 || b.length == 0) return kDtwInfinity;
   if (best_so_far == kDtwInfinity) {

@@ -66,11 +66,11 @@ struct DtwStats {
 
 // Scratch memory, reused between calls to avoid allocation per query.
 struct DtwWorkspace {
-  std::vector<uint64_t> rows;      // two DP rows
-  std::vector<uint64_t> rest_lb;   // lower bound of the rows after i
-  std::vector<uint16_t> lower, upper;  // an envelope, length x dim
+  std::vector<uint64_t> rows;                          // two DP rows
+  std::vector<uint64_t> rest_lb;                       // lower bound of the rows after i
+  std::vector<uint16_t> lower, upper;                  // an envelope, length x dim
   std::vector<uint16_t> reverse_lower, reverse_upper;  // the query's, for LB_Keogh reversed
-  std::vector<uint64_t> row_bounds;    // LB_Keogh's term per row
+  std::vector<uint64_t> row_bounds;                    // LB_Keogh's term per row
   std::vector<size_t> deque_max, deque_min;
   std::vector<ColumnRange> ranges, columns;
 };
@@ -92,8 +92,8 @@ uint64_t LbKeoghReverse(const SequenceView& a, const SequenceView& b, int band, 
 // and kDtwInfinity otherwise (then the true distance is >= best_so_far). Cells whose
 // prefix cost plus the LB_Keogh of the remaining rows reaches best_so_far are pruned,
 // and the row is abandoned when all of its cells are. `stats` may be null.
-uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint64_t best_so_far,
-                   DtwWorkspace* ws, DtwStats* stats = nullptr);
+uint64_t PrunedDtw(const SequenceView& a, const SequenceView& b, int band, uint64_t best_so_far, DtwWorkspace* ws,
+                   DtwStats* stats = nullptr);
 
 // The 1-NN of `query` among `candidates` by DTW with the band: LB_Kim, then both
 // LB_Keoghs, then PrunedDtw against the best so far. Returns the index of the

@@ -46,16 +46,16 @@ const char* FeatureSetName(FeatureSet f);
 struct FeatureSpec {
   FeatureSet set = FeatureSet::kShape;
   double weight = 1.0;
-  double fy = 285.0;  // pixels; Intrinsics::KinectV1(320, 240).fy
-  double body_weight = 1.0;  // kBody terms (knees, feet, head), times `weight`
+  double fy = 285.0;                // pixels; Intrinsics::KinectV1(320, 240).fy
+  double body_weight = 1.0;         // kBody terms (knees, feet, head), times `weight`
   bool use_stored_skeleton = true;  // FeaturesOf: skeleton terms from the stored skeleton
-  double projection_weight = 0;  // side/top projection terms; 0 = none
+  double projection_weight = 0;     // side/top projection terms; 0 = none
 };
 
 struct FrameObservation {
   const std::vector<uint16_t>* descriptor = nullptr;  // UQ1.15 values, never null
-  StoredPersonStats stats;  // a live frame's: ToStoredStats(its Segmentation's stats)
-  const Skeleton* live = nullptr;  // the live morphological skeleton, or null
+  StoredPersonStats stats;                            // a live frame's: ToStoredStats(its Segmentation's stats)
+  const Skeleton* live = nullptr;                     // the live morphological skeleton, or null
   const std::vector<uint16_t>* projection = nullptr;  // kProjectionValues values, or null
 };
 

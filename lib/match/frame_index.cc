@@ -18,7 +18,7 @@ struct FrameIndex::Impl {
   size_t count = 0;
   size_t dim = 0;
   FrameIndexParams params;
-  cv::Mat features;              // CV_32F, count x dim; FLANN reads it in place
+  cv::Mat features;  // CV_32F, count x dim; FLANN reads it in place
   std::unique_ptr<FlannL2> flann;
   mutable std::vector<int> found;
   mutable std::vector<float> found_dist;

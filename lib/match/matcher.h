@@ -35,10 +35,10 @@ struct MatcherParams {
 
 struct MatchResult {
   bool matched = false;
-  uint32_t motion = 0;       // index into the FeatureDatabase's motions
-  uint32_t frame = 0;        // frame within that motion, aligned with the newest live frame
+  uint32_t motion = 0;           // index into the FeatureDatabase's motions
+  uint32_t frame = 0;            // frame within that motion, aligned with the newest live frame
   uint64_t cost = kDtwInfinity;  // subsequence DTW cost of the window
-  float confidence = 0;      // 0 = a tie with the runner-up, 1 = no runner-up
+  float confidence = 0;          // 0 = a tie with the runner-up, 1 = no runner-up
 };
 
 class StreamingMatcher {

@@ -121,8 +121,8 @@ void KNearestByExactBound(const FeatureDatabase& db, const SequenceView& query, 
   VisitInOrder(db, query, RowColumnBounds(query, db), k, out, ws, visited);
 }
 
-size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
-                      size_t neighbours, uint64_t* distance, DtwWorkspace* ws, size_t* visited) {
+size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
+                      uint64_t* distance, DtwWorkspace* ws, size_t* visited) {
   std::vector<MotionDistance> best;
   KNearestByBound(index, db, query, neighbours, 1, &best, ws, visited);
   if (distance) *distance = best.empty() ? kDtwInfinity : best[0].distance;
@@ -133,7 +133,8 @@ void Shortlist(const FrameIndex& index, const FeatureDatabase& db, const Sequenc
                const ShortlistParams& params, std::vector<uint32_t>* out) {
   std::vector<FrameHits> hits;
   hits.reserve(query.length);
-  for (size_t i = 0; i < query.length; ++i) hits.push_back(QueryFrameHits(index, db, query.frame(i), params.neighbours));
+  for (size_t i = 0; i < query.length; ++i)
+    hits.push_back(QueryFrameHits(index, db, query.frame(i), params.neighbours));
   std::vector<const FrameHits*> frames;
   for (const FrameHits& h : hits) frames.push_back(&h);
   RankMotions(frames, db.motions.size(), params, out);

@@ -37,13 +37,13 @@ struct ShortlistParams {
 struct FrameHits {
   struct Hit {
     uint32_t motion = 0;
-    uint32_t votes = 0;     // of the k neighbours, how many are this motion's
-    uint64_t nearest = 0;   // squared distance of the nearest of them
+    uint32_t votes = 0;    // of the k neighbours, how many are this motion's
+    uint64_t nearest = 0;  // squared distance of the nearest of them
   };
-  std::vector<Hit> hits;    // one per motion hit, in motion order
-  uint64_t bound = 0;       // the k-th (farthest returned) distance
-  std::vector<uint32_t> nearest_frames;  // the k database frames, nearest first (pose from
-                                         // the nearest frames: lib/pose/refine.h)
+  std::vector<Hit> hits;                    // one per motion hit, in motion order
+  uint64_t bound = 0;                       // the k-th (farthest returned) distance
+  std::vector<uint32_t> nearest_frames;     // the k database frames, nearest first (pose from
+                                            // the nearest frames: lib/pose/refine.h)
   std::vector<uint64_t> nearest_distances;  // their squared distances, same order
                                             // (RefinePose's nearest_distances)
 };
@@ -67,8 +67,8 @@ std::vector<uint64_t> NearestBounds(const std::vector<const FrameHits*>& frames,
 // raise a bound, so rarely, a motion is skipped. Returns the motion index (and
 // *distance), db.motions.size() when there is none; *visited = motions whose DTW
 // was started (optional).
-size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query,
-                      size_t neighbours, uint64_t* distance, DtwWorkspace* ws, size_t* visited = nullptr);
+size_t NearestByBound(const FrameIndex& index, const FeatureDatabase& db, const SequenceView& query, size_t neighbours,
+                      uint64_t* distance, DtwWorkspace* ws, size_t* visited = nullptr);
 
 // The same search for the k nearest motions (stopping when a bound reaches the k-th
 // best distance): (distance, motion) pairs into *out, nearest first (ties: lower

@@ -6,8 +6,8 @@ namespace depthcap::osc {
 namespace {
 
 constexpr std::array<std::string_view, kJointCount> kTouchDesignerNames = {
-    "head",   "neck",   "torso",      "shoulder_l", "elbow_l", "hand_l", "shoulder_r", "elbow_r",
-    "hand_r", "hip_l",  "knee_l",     "foot_l",     "hip_r",   "knee_r", "foot_r"};
+    "head",   "neck",  "torso",  "shoulder_l", "elbow_l", "hand_l", "shoulder_r", "elbow_r",
+    "hand_r", "hip_l", "knee_l", "foot_l",     "hip_r",   "knee_r", "foot_r"};
 
 // OSCeleton's normalisation (docs/osc.md, "osceleton"): mm to its 0..1 x, y and 0..7 z.
 // OSCeleton turns OpenNI's mirroring off and computes (1280 - X) / 2560 from the
@@ -21,10 +21,8 @@ constexpr float kOsceletonDepthScale = 7.8125f / 10000;
 Vec3f ConvertPosition(const Point3& mm, Units units, bool mirror) {
   const float x = mirror ? -mm.x : mm.x;
   switch (units) {
-    case Units::kMillimetres:
-      return {x, mm.y, mm.z};
-    case Units::kMetres:
-      return {x / 1000, mm.y / 1000, mm.z / 1000};
+    case Units::kMillimetres: return {x, mm.y, mm.z};
+    case Units::kMetres: return {x / 1000, mm.y / 1000, mm.z / 1000};
     case Units::kOsceletonNormalised:
       return {(kOsceletonHalfWidthMm + x) / kOsceletonWidthMm, (kOsceletonHalfHeightMm - mm.y) / kOsceletonHeightMm,
               mm.z * kOsceletonDepthScale};

@@ -42,9 +42,9 @@ std::vector<Datagram> Encoder::EncodeFrame(const FrameMessage& m) {
       case Profile::kOsceleton: parts = OsceletonFrame(format_, m, u); break;
       case Profile::kTouchDesigner: parts = TouchDesignerFrame(format_, m, u); break;
     }
-    std::vector<Datagram> frame = format_.bundles
-                                      ? PackBundles(parts.header, parts.groups, format_.max_datagram_bytes, parts.set_part)
-                                      : PackPlain(std::move(parts));
+    std::vector<Datagram> frame =
+        format_.bundles ? PackBundles(parts.header, parts.groups, format_.max_datagram_bytes, parts.set_part)
+                        : PackPlain(std::move(parts));
     for (Datagram& d : frame) out.push_back(std::move(d));
   }
   return out;

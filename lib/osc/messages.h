@@ -78,7 +78,7 @@ inline constexpr size_t kDefaultMaxDatagramBytes = 1400;
 // ones lowered to kMaxMaxDatagramBytes (macOS drops UDP datagrams over about 9 KB).
 inline constexpr size_t kMinMaxDatagramBytes = 576;
 inline constexpr size_t kMaxMaxDatagramBytes = 9000;
-inline constexpr size_t kMaxStringBytes = 127;       // longer string arguments are cut
+inline constexpr size_t kMaxStringBytes = 127;  // longer string arguments are cut
 
 struct TargetFormat {
   Profile profile = Profile::kDepthcap;
@@ -90,8 +90,8 @@ struct TargetFormat {
   // Every datagram is strictly shorter than this many bytes (kept within
   // kMinMaxDatagramBytes..kMaxMaxDatagramBytes).
   size_t max_datagram_bytes = kDefaultMaxDatagramBytes;
-  bool heartbeat = true;      // false: EncodeStatus returns nothing
-  bool bundles = true;        // false: every message is a datagram of its own
+  bool heartbeat = true;  // false: EncodeStatus returns nothing
+  bool bundles = true;    // false: every message is a datagram of its own
 };
 
 using Datagram = std::vector<uint8_t>;

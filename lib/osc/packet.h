@@ -29,8 +29,8 @@ struct OscMessage {
 // A run of messages that must travel in the same datagram (one joint's messages).
 using OscGroup = std::vector<OscMessage>;
 
-size_t PaddedStringSize(size_t length);           // length + NUL, rounded up to 4
-size_t EncodedSize(const OscMessage& m);          // the message alone
+size_t PaddedStringSize(size_t length);                      // length + NUL, rounded up to 4
+size_t EncodedSize(const OscMessage& m);                     // the message alone
 size_t BundleSize(const std::vector<OscMessage>& messages);  // "#bundle", timetag, sized elements
 
 // One bundle with timetag 1 holding `messages` in order.

@@ -25,10 +25,10 @@ FrameParts DepthcapFrame(const TargetFormat& f, const FrameMessage& m, const Use
   SplitMicros(m.capture_time_us, &seconds, &micros);
   out.header.push_back({prefix + "/frame", {Wrap31(m.frame_number), seconds, micros, int32_t{0}, int32_t{1}}});
   out.set_part = SetPart;
-  out.groups.push_back({{prefix + "/motion",
-                         {int32_t{u.matched ? 1 : 0}, FitString(u.matched ? u.motion_name : ""),
-                          FitString(u.matched ? u.action : ""), u.matched ? u.progress : 0.0f,
-                          u.matched ? u.match_cost : 0.0f, u.matched ? u.match_confidence : 0.0f}}});
+  out.groups.push_back(
+      {{prefix + "/motion",
+        {int32_t{u.matched ? 1 : 0}, FitString(u.matched ? u.motion_name : ""), FitString(u.matched ? u.action : ""),
+         u.matched ? u.progress : 0.0f, u.matched ? u.match_cost : 0.0f, u.matched ? u.match_confidence : 0.0f}}});
   for (Joint j : SentJoints(f)) {
     const JointState& s = u.skeleton[j];
     const Vec3f p = ConvertPosition(s.position, f.units, f.mirror);

@@ -39,10 +39,12 @@ Pose JointsAroundPelvis(const BodyDimensions& d, const PoseAngles& a) {
   p[Joint::kNeck] = ToPoint3(neck);
   p[Joint::kHead] = ToPoint3(neck + up * d.neck_to_head);
   const Vec3 trunk_down = up * -1.0;
-  SetLimb(p, Joint::kLeftShoulder, Joint::kLeftElbow, Joint::kLeftHand,
-          PlaceLimb(neck + left * d.shoulder_half_width, a.left_arm, d.upper_arm, d.forearm, trunk_down, forward, left));
-  SetLimb(p, Joint::kRightShoulder, Joint::kRightElbow, Joint::kRightHand,
-          PlaceLimb(neck + right * d.shoulder_half_width, a.right_arm, d.upper_arm, d.forearm, trunk_down, forward, right));
+  SetLimb(
+      p, Joint::kLeftShoulder, Joint::kLeftElbow, Joint::kLeftHand,
+      PlaceLimb(neck + left * d.shoulder_half_width, a.left_arm, d.upper_arm, d.forearm, trunk_down, forward, left));
+  SetLimb(
+      p, Joint::kRightShoulder, Joint::kRightElbow, Joint::kRightHand,
+      PlaceLimb(neck + right * d.shoulder_half_width, a.right_arm, d.upper_arm, d.forearm, trunk_down, forward, right));
   const Vec3 down{0, -1, 0}, ahead{0, 0, 1};
   SetLimb(p, Joint::kLeftHip, Joint::kLeftKnee, Joint::kLeftFoot,
           PlaceLimb(left * d.hip_half_width, a.left_leg, d.thigh, d.shin, down, ahead, left));

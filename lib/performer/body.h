@@ -51,8 +51,8 @@ struct LimbAngles {
 // at ankle height, horizontally where the rest pose has it), then root_offset is
 // added: a jump is root_offset.y > 0, a side step root_offset.x.
 struct PoseAngles {
-  Point3 root_offset;         // mm, body frame, scaled by height / 1750
-  float spine_bend_deg = 0;   // trunk leaning forward about the hips (a bow)
+  Point3 root_offset;        // mm, body frame, scaled by height / 1750
+  float spine_bend_deg = 0;  // trunk leaning forward about the hips (a bow)
   LimbAngles left_arm, right_arm, left_leg, right_leg;
 };
 

@@ -27,8 +27,7 @@ std::vector<Token> Tokenize(std::string_view s) {
     }
     size_t j = i + 1;
     if (c != '{' && c != '}') {
-      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\r' && s[j] != '\n' && s[j] != '{' &&
-             s[j] != '}')
+      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\r' && s[j] != '\n' && s[j] != '{' && s[j] != '}')
         ++j;
     }
     out.push_back({s.substr(i, j - i), line});

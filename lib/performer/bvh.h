@@ -20,21 +20,21 @@ enum class BvhChannel { kXposition, kYposition, kZposition, kXrotation, kYrotati
 
 struct BvhJoint {
   std::string name;
-  int parent = -1;   // index into BvhClip::joints; -1 for the root
-  Vec3 offset;       // from the parent, file units
+  int parent = -1;  // index into BvhClip::joints; -1 for the root
+  Vec3 offset;      // from the parent, file units
   std::vector<BvhChannel> channels;
   size_t first_channel = 0;  // index of its first value in a frame
   bool has_end_site = false;
-  Vec3 end_offset;   // the End Site's OFFSET, when has_end_site
+  Vec3 end_offset;  // the End Site's OFFSET, when has_end_site
 };
 
 struct BvhClip {
-  std::string source;             // file name, for messages
-  std::vector<BvhJoint> joints;   // parents before children (file order)
-  size_t channel_count = 0;       // values per frame
+  std::string source;            // file name, for messages
+  std::vector<BvhJoint> joints;  // parents before children (file order)
+  size_t channel_count = 0;      // values per frame
   double frame_time_s = 0;
   size_t frame_count = 0;
-  std::vector<double> values;     // frame_count * channel_count, frame-major
+  std::vector<double> values;  // frame_count * channel_count, frame-major
 };
 
 // Parses BVH text. Corruption naming `source` and the line for anything malformed:

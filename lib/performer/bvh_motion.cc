@@ -14,7 +14,8 @@ std::string Normalise(std::string_view name) {
   if (colon != std::string_view::npos) name.remove_prefix(colon + 1);
   std::string out;
   for (char c : name)
-    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 
@@ -69,13 +70,15 @@ Status MapJoints(const BvhClip& clip, std::array<int, kJointCount>* map) {
   if ((*map)[static_cast<size_t>(Joint::kTorso)] < 0) (*map)[static_cast<size_t>(Joint::kTorso)] = kTorsoFromSpine;
   for (size_t j = 0; j < kJointCount; ++j) {
     if ((*map)[j] == -1)
-      return Status::NotSupported(clip.source + ": no BVH joint maps onto " + std::string(JointName(static_cast<Joint>(j))));
+      return Status::NotSupported(clip.source + ": no BVH joint maps onto " +
+                                  std::string(JointName(static_cast<Joint>(j))));
   }
   return Status::Ok();
 }
 
 // Our 15 joints in file units and axes for one frame's positions.
-std::array<Vec3, kJointCount> Pick(const BvhClip& clip, const BvhFramePositions& p, const std::array<int, kJointCount>& map) {
+std::array<Vec3, kJointCount> Pick(const BvhClip& clip, const BvhFramePositions& p,
+                                   const std::array<int, kJointCount>& map) {
   std::array<Vec3, kJointCount> out;
   for (size_t j = 0; j < kJointCount; ++j) {
     const int i = map[j];
@@ -119,7 +122,8 @@ double DetectBvhUnitMm(const BvhClip& clip) {
 }
 
 Result<MotionClip> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& options) {
-  if (clip.joints.empty() || clip.frame_count == 0) return Status::InvalidArgument(clip.source + ": no joints or frames");
+  if (clip.joints.empty() || clip.frame_count == 0)
+    return Status::InvalidArgument(clip.source + ": no joints or frames");
   std::array<int, kJointCount> map{};
   DEPTHCAP_RETURN_IF_ERROR(MapJoints(clip, &map));
   const double unit = DetectBvhUnitMm(clip);
@@ -130,7 +134,8 @@ Result<MotionClip> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& op
     const BvhFramePositions p = BvhPositions(clip, f);
     floor_y = std::min(floor_y, LowestY(p));
     raw.push_back(Pick(clip, p, map));
-    across = across + (raw.back()[static_cast<size_t>(Joint::kRightHip)] - raw.back()[static_cast<size_t>(Joint::kLeftHip)]);
+    across =
+        across + (raw.back()[static_cast<size_t>(Joint::kRightHip)] - raw.back()[static_cast<size_t>(Joint::kLeftHip)]);
   }
   // Body frame: x = -BVH x (BVH puts the left side at +X, facing +Z), then a turn
   // about y that brings the hips' average left-to-right direction onto +x.
@@ -142,8 +147,10 @@ Result<MotionClip> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& op
       const double x = -v.x, z = v.z;
       v = Vec3{x * c + z * s, v.y - floor_y, -x * s + z * c} * unit;
     }
-    const Vec3 hips = (frame[static_cast<size_t>(Joint::kLeftHip)] + frame[static_cast<size_t>(Joint::kRightHip)]) * 0.5;
-    lo_x = std::min(lo_x, hips.x), hi_x = std::max(hi_x, hips.x), lo_z = std::min(lo_z, hips.z), hi_z = std::max(hi_z, hips.z);
+    const Vec3 hips =
+        (frame[static_cast<size_t>(Joint::kLeftHip)] + frame[static_cast<size_t>(Joint::kRightHip)]) * 0.5;
+    lo_x = std::min(lo_x, hips.x), hi_x = std::max(hi_x, hips.x), lo_z = std::min(lo_z, hips.z),
+    hi_z = std::max(hi_z, hips.z);
   }
   MotionClip m;
   m.name = clip.source.substr(clip.source.find_last_of('/') + 1);
@@ -152,7 +159,8 @@ Result<MotionClip> MotionFromBvh(const BvhClip& clip, const BvhImportOptions& op
   m.native_height_mm = BvhRestHeight(clip) * unit;
   m.body.height_mm = options.height_mm > 0 ? options.height_mm : m.native_height_mm;
   for (const auto& frame : raw) {
-    const Vec3 hips = (frame[static_cast<size_t>(Joint::kLeftHip)] + frame[static_cast<size_t>(Joint::kRightHip)]) * 0.5;
+    const Vec3 hips =
+        (frame[static_cast<size_t>(Joint::kLeftHip)] + frame[static_cast<size_t>(Joint::kRightHip)]) * 0.5;
     const Vec3 centre = options.keep_travel ? Vec3{(lo_x + hi_x) / 2, 0, (lo_z + hi_z) / 2} : Vec3{hips.x, 0, hips.z};
     Pose p;
     for (size_t j = 0; j < kJointCount; ++j) p.joints[j] = ToPoint3(frame[j] - centre);

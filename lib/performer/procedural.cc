@@ -28,12 +28,15 @@ MotionClip Make(const std::string& name, double duration, std::vector<Keyframe> 
 }
 
 MotionClip HighWave() {
-  auto raised = [](float forearm) {
-    return Rest([forearm](PoseAngles& a) { a.right_arm = {10, 150, 10, forearm}; });
-  };
+  auto raised = [](float forearm) { return Rest([forearm](PoseAngles& a) { a.right_arm = {10, 150, 10, forearm}; }); };
   return Make("high_wave", 3.0,
-              {{0.0, Rest()}, {0.7, raised(165)}, {1.0, raised(135)}, {1.3, raised(200)},
-               {1.6, raised(135)}, {1.9, raised(200)}, {2.3, raised(165)}});
+              {{0.0, Rest()},
+               {0.7, raised(165)},
+               {1.0, raised(135)},
+               {1.3, raised(200)},
+               {1.6, raised(135)},
+               {1.9, raised(200)},
+               {2.3, raised(165)}});
 }
 
 MotionClip BothArmsUp() {
@@ -92,8 +95,12 @@ MotionClip SideStep() {
     });
   };
   return Make("side_step", 3.2,
-              {{0.0, step(0, 0, 0)}, {0.6, step(60, 0, 22)}, {1.2, step(350, 4, 4)},
-               {1.6, step(350, 4, 4)}, {2.2, step(290, 22, 0)}, {2.8, step(0, 0, 0)}});
+              {{0.0, step(0, 0, 0)},
+               {0.6, step(60, 0, 22)},
+               {1.2, step(350, 4, 4)},
+               {1.6, step(350, 4, 4)},
+               {2.2, step(290, 22, 0)},
+               {2.8, step(0, 0, 0)}});
 }
 
 MotionClip Bow() {

@@ -25,7 +25,8 @@ Result<FeatureSet> ParseFeatureSet(std::string_view name) {
   for (const auto& [text, set] : kNames) {
     if (text == name) return set;
   }
-  return Status::InvalidArgument("features: '" + std::string(name) + "' is none of paper, both (both_signs), shape, depth (skeleton), body");
+  return Status::InvalidArgument("features: '" + std::string(name) +
+                                 "' is none of paper, both (both_signs), shape, depth (skeleton), body");
 }
 
 std::string_view FeatureSetConfigName(FeatureSet set) {

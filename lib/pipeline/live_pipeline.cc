@@ -23,9 +23,7 @@ struct LivePipeline::Seen {
 };
 
 LivePipeline::LivePipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
-    : options_(options),
-      presence_(options.enter_frames, options.leave_frames),
-      smoother_(options.pose) {
+    : options_(options), presence_(options.enter_frames, options.leave_frames), smoother_(options.pose) {
   pending_ = std::move(model);
   has_pending_ = true;
   ApplyPendingModel();
@@ -90,7 +88,8 @@ void LivePipeline::Match(const DepthFrame& frame, const Seen& seen, PipelineOutp
   out->motion_name = motion.name;
   out->action = motion.action;
   out->progress = static_cast<float>(r.frame) / static_cast<float>(motion.frames.size());
-  out->match_cost = static_cast<float>(std::sqrt(static_cast<double>(r.cost) / static_cast<double>(window_frames_)) / 32768.0);
+  out->match_cost =
+      static_cast<float>(std::sqrt(static_cast<double>(r.cost) / static_cast<double>(window_frames_)) / 32768.0);
   out->match_confidence = r.confidence;
 }
 

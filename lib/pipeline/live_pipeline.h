@@ -10,8 +10,8 @@
 // frames, each Retarget-ed onto the live person, combined and fused with the live
 // skeleton by RefinePose (lib/pose/refine.h; PoseRecipe, by default the learned one;
 // with the person's silhouette and depth when the recipe weighs candidates by them)
-// and smoothed over time (PoseSmoother, reset when the user leaves). A person is "seen" in a frame when segmentation and
-// the descriptor succeed; PresenceFilter turns that into enter/leave events.
+// and smoothed over time (PoseSmoother, reset when the user leaves). A person is "seen" in a frame when segmentation
+// and the descriptor succeed; PresenceFilter turns that into enter/leave events.
 //
 // Output skeleton: the retargeted, fused match when there is one, else the live
 // morphological skeleton; while a present user is missed for a few frames (before
@@ -46,27 +46,27 @@ namespace depthcap {
 struct PipelineOptions {
   SegmenterOptions segment;
   SkeletonOptions skeleton;
-  MatcherParams matcher;     // window, shortlist, max_cost_per_frame
+  MatcherParams matcher;  // window, shortlist, max_cost_per_frame
   RetargetParams retarget;
   PoseRecipe pose = LearnedPoseRecipe();
-  int enter_frames = 2;      // presence hysteresis, frames
+  int enter_frames = 2;  // presence hysteresis, frames
   int leave_frames = 5;
 };
 
 struct PipelineOutput {
-  uint64_t frame_number = 0;    // the frame's, as the source numbered it
-  int64_t capture_time_us = 0;  // the frame's capture time, us
-  bool person_seen = false;     // segmented with an outline in this frame
-  bool user_present = false;    // after the hysteresis: a user to report
+  uint64_t frame_number = 0;                      // the frame's, as the source numbered it
+  int64_t capture_time_us = 0;                    // the frame's capture time, us
+  bool person_seen = false;                       // segmented with an outline in this frame
+  bool user_present = false;                      // after the hysteresis: a user to report
   PresenceChange change = PresenceChange::kNone;  // entered / left with this frame
-  bool has_skeleton = false;    // `skeleton` is valid (always when user_present)
-  bool held = false;            // skeleton and match repeated from an earlier frame
-  Skeleton skeleton;            // mm, camera frame, with confidences
+  bool has_skeleton = false;                      // `skeleton` is valid (always when user_present)
+  bool held = false;                              // skeleton and match repeated from an earlier frame
+  Skeleton skeleton;                              // mm, camera frame, with confidences
   bool matched = false;
   std::string motion_name, action;  // of the matched motion
-  float progress = 0;           // aligned frame / motion length, in [0, 1)
-  float match_cost = 0;         // RMS feature distance per window frame, UQ1.15 units / 32768
-  float match_confidence = 0;   // 0..1 (matcher.h)
+  float progress = 0;               // aligned frame / motion length, in [0, 1)
+  float match_cost = 0;             // RMS feature distance per window frame, UQ1.15 units / 32768
+  float match_confidence = 0;       // 0..1 (matcher.h)
 };
 
 class LivePipeline {

@@ -25,8 +25,8 @@
 namespace depthcap {
 
 struct ModelOptions {
-  FeatureSpec features;      // which feature set; fy = the database frames' focal length
-  FrameIndexParams index;    // the FLANN forest (seeded: the same trees every run)
+  FeatureSpec features;    // which feature set; fy = the database frames' focal length
+  FrameIndexParams index;  // the FLANN forest (seeded: the same trees every run)
 };
 
 class MatchingModel {

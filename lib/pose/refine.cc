@@ -65,7 +65,8 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
     Point3 rel = rel_r;
     if (j != root) {
       const Point3 gap = Sub(Sub(Sub(live.joints[j].position, l_root), fusion.live_bias[j]), rel_r);
-      if (Norm(gap) <= fusion.max_gap_mm) rel = Add(rel_r, ScaleAxes(gap, LiveWeight(fusion, j, live.joints[j].confidence)));
+      if (Norm(gap) <= fusion.max_gap_mm)
+        rel = Add(rel_r, ScaleAxes(gap, LiveWeight(fusion, j, live.joints[j].confidence)));
     }
     out.joints[j].position = Add(out_root, rel);
     Reproject(&out.joints[j], k);
@@ -87,8 +88,8 @@ std::vector<float> NearnessWeights(const std::vector<uint64_t>& squared_distance
 }
 
 std::vector<SilhouetteFit> CandidateFits(const SilhouetteEvidence& e, const std::vector<Skeleton>& top, size_t n,
-                                         const std::vector<Skeleton>& nearest, size_t m,
-                                         const SilhouetteParams& params, const Intrinsics& k) {
+                                         const std::vector<Skeleton>& nearest, size_t m, const SilhouetteParams& params,
+                                         const Intrinsics& k) {
   const size_t nt = std::min(n, top.size()), nn = std::min(m, nearest.size());
   std::vector<SilhouetteFit> fits;
   if (e.top_fits != nullptr && e.nearest_fits != nullptr && e.top_fits->size() >= nt && e.nearest_fits->size() >= nn) {
@@ -117,8 +118,7 @@ PoseCandidates PoolCandidates(const std::vector<Skeleton>& top, const std::vecto
   c.weights.resize(c.skeletons.size());
   for (size_t i = 0; i < c.skeletons.size(); ++i) c.weights[i].fill(weights[i]);
   if (!recipe.silhouette || c.skeletons.size() < 2) return c;
-  const std::vector<SilhouetteFit> fits =
-      CandidateFits(silhouette, top, nt, nearest, nn, recipe.silhouette->params, k);
+  const std::vector<SilhouetteFit> fits = CandidateFits(silhouette, top, nt, nearest, nn, recipe.silhouette->params, k);
   if (fits.size() != c.skeletons.size()) return c;
   c.Weigh(SilhouetteWeights(fits, recipe.silhouette->tau_mm, false));
   return c;
@@ -189,17 +189,51 @@ PoseRecipe LearnedPoseRecipe() {
   r.nearness_power = 4.0f;
   r.fuse = true;
   r.fusion.max_gap_mm = 400;
-  r.fusion.measured = {{{0.6f, 0.6f, 0.4f}, {0.0f, 0.2f, 0.2f}, {0.2f, 0.5f, 1.0f}, {0.2f, 0.2f, 0.1f},
-                        {0.2f, 0.0f, 0.3f}, {0.8f, 0.3f, 0.9f}, {0.1f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.4f},
-                        {0.6f, 0.2f, 0.6f}, {0.6f, 0.0f, 0.1f}, {0.2f, 0.0f, 0.5f}, {0.5f, 0.0f, 0.8f},
-                        {1.0f, 0.0f, 0.3f}, {0.2f, 0.0f, 0.0f}, {0.3f, 0.0f, 0.7f}}};
-  r.fusion.inferred = {{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f},
-                        {0.3f, 0.7f, 0.2f}, {0.2f, 1.0f, 0.6f}, {0.0f, 0.0f, 0.0f}, {0.3f, 0.2f, 0.3f},
-                        {0.2f, 0.2f, 0.3f}, {0.0f, 0.0f, 0.0f}, {0.7f, 0.2f, 0.9f}, {0.0f, 0.0f, 0.9f},
-                        {0.0f, 0.0f, 0.0f}, {0.6f, 0.2f, 0.8f}, {0.0f, 0.0f, 0.8f}}};
-  r.fusion.live_bias = {{{24, -37, -3}, {42, 99, 36}, {0, 0, 0}, {73, 81, -34}, {50, 82, -13},
-                         {-40, 135, 51}, {-22, 71, -11}, {-16, 86, 0}, {56, 85, 67}, {61, -80, -42},
-                         {3, 15, 1}, {2, 5, 89}, {-33, -83, -7}, {22, 14, 4}, {63, -4, 101}}};
+  r.fusion.measured = {{{0.6f, 0.6f, 0.4f},
+                        {0.0f, 0.2f, 0.2f},
+                        {0.2f, 0.5f, 1.0f},
+                        {0.2f, 0.2f, 0.1f},
+                        {0.2f, 0.0f, 0.3f},
+                        {0.8f, 0.3f, 0.9f},
+                        {0.1f, 0.1f, 0.1f},
+                        {0.2f, 0.2f, 0.4f},
+                        {0.6f, 0.2f, 0.6f},
+                        {0.6f, 0.0f, 0.1f},
+                        {0.2f, 0.0f, 0.5f},
+                        {0.5f, 0.0f, 0.8f},
+                        {1.0f, 0.0f, 0.3f},
+                        {0.2f, 0.0f, 0.0f},
+                        {0.3f, 0.0f, 0.7f}}};
+  r.fusion.inferred = {{{0.0f, 0.0f, 0.0f},
+                        {0.0f, 0.0f, 0.0f},
+                        {0.0f, 0.0f, 0.0f},
+                        {0.0f, 0.0f, 0.0f},
+                        {0.3f, 0.7f, 0.2f},
+                        {0.2f, 1.0f, 0.6f},
+                        {0.0f, 0.0f, 0.0f},
+                        {0.3f, 0.2f, 0.3f},
+                        {0.2f, 0.2f, 0.3f},
+                        {0.0f, 0.0f, 0.0f},
+                        {0.7f, 0.2f, 0.9f},
+                        {0.0f, 0.0f, 0.9f},
+                        {0.0f, 0.0f, 0.0f},
+                        {0.6f, 0.2f, 0.8f},
+                        {0.0f, 0.0f, 0.8f}}};
+  r.fusion.live_bias = {{{24, -37, -3},
+                         {42, 99, 36},
+                         {0, 0, 0},
+                         {73, 81, -34},
+                         {50, 82, -13},
+                         {-40, 135, 51},
+                         {-22, 71, -11},
+                         {-16, 86, 0},
+                         {56, 85, 67},
+                         {61, -80, -42},
+                         {3, 15, 1},
+                         {2, 5, 89},
+                         {-33, -83, -7},
+                         {22, 14, 4},
+                         {63, -4, 101}}};
   r.smooth_alpha = 0.7f;
   r.silhouette = SilhouetteWeighting{25.0f, {}};
   return r;

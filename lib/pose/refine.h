@@ -73,13 +73,13 @@ struct SilhouetteWeighting {
 // How RefinePose makes one frame's pose, and how the caller smooths the stream
 // (PoseSmoother(recipe)).
 struct PoseRecipe {
-  size_t top_motions = 1;     // of `top`, the best motions' aligned frames
-  size_t nearest_frames = 0;  // of `nearest`, the nearest database frames
-  float nearness_power = 0;   // NearnessWeights' power for the nearest frames (0: equal weights)
+  size_t top_motions = 1;                         // of `top`, the best motions' aligned frames
+  size_t nearest_frames = 0;                      // of `nearest`, the nearest database frames
+  float nearness_power = 0;                       // NearnessWeights' power for the nearest frames (0: equal weights)
   std::optional<SilhouetteWeighting> silhouette;  // none: the silhouette is not used
-  bool fuse = false;          // fuse with the live skeleton by `fusion`
+  bool fuse = false;                              // fuse with the live skeleton by `fusion`
   JointFusion fusion;
-  float smooth_alpha = 1.0f;  // PoseSmoother's alpha; 1: no smoothing
+  float smooth_alpha = 1.0f;          // PoseSmoother's alpha; 1: no smoothing
   float smooth_reference_hz = 15.0f;  // smooth_alpha is per frame at this rate (MSR Action3D's)
 };
 
@@ -119,8 +119,8 @@ PoseCandidates PoolCandidates(const std::vector<Skeleton>& top, const std::vecto
 // PoolCandidates takes them): the evidence's own when it has enough, else computed
 // from its view with `params`; empty when it has neither.
 std::vector<SilhouetteFit> CandidateFits(const SilhouetteEvidence& evidence, const std::vector<Skeleton>& top, size_t n,
-                                         const std::vector<Skeleton>& nearest, size_t m,
-                                         const SilhouetteParams& params, const Intrinsics& k);
+                                         const std::vector<Skeleton>& nearest, size_t m, const SilhouetteParams& params,
+                                         const Intrinsics& k);
 
 // The weighted mean of the candidates (AverageSkeletonsPerJoint); a single candidate
 // is itself, none a default Skeleton.

@@ -24,7 +24,8 @@ PersonAnchor AnchorOf(const StoredPersonStats& stats, double fy) {
 Skeleton Retarget(const Skeleton& matched, const PersonAnchor& from, const PersonAnchor& to, const Intrinsics& k,
                   const RetargetParams& params) {
   float s = 1.0f;
-  if (from.height_mm > 0 && to.height_mm > 0) s = std::clamp(to.height_mm / from.height_mm, params.min_scale, params.max_scale);
+  if (from.height_mm > 0 && to.height_mm > 0)
+    s = std::clamp(to.height_mm / from.height_mm, params.min_scale, params.max_scale);
   Skeleton out = matched;
   for (JointState& j : out.joints) {
     j.position.x = to.centroid_mm.x + s * (j.position.x - from.centroid_mm.x);

@@ -83,8 +83,10 @@ float OutsideCells(const PersonView& view, const Point2& px) {
   const int cu = std::clamp(static_cast<int>(std::lround(fu)), 0, view.width - 1);
   const int cv = std::clamp(static_cast<int>(std::lround(fv)), 0, view.height - 1);
   const float beyond = std::hypot(fu - static_cast<float>(cu), fv - static_cast<float>(cv));
-  const float inside = static_cast<float>(view.outside[static_cast<size_t>(cv) * static_cast<size_t>(view.width) +
-                                                       static_cast<size_t>(cu)]) / 3.0f;
+  const float inside =
+      static_cast<float>(
+          view.outside[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)]) /
+      3.0f;
   return inside + (beyond > 0.5f ? beyond : 0.0f);
 }
 
@@ -162,11 +164,14 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
   const int stride = std::max(1, params.cover_stride);
   for (int cv = 0; cv < view.height; cv += stride) {
     for (int cu = 0; cu < view.width; cu += stride) {
-      const uint16_t z = view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
+      const uint16_t z =
+          view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
       if (z == 0) continue;
-      const Point2 p{static_cast<float>((view.origin_u + cu) * view.step), static_cast<float>((view.origin_v + cv) * view.step)};
+      const Point2 p{static_cast<float>((view.origin_u + cu) * view.step),
+                     static_cast<float>((view.origin_v + cv) * view.step)};
       float nearest2 = 1e18f;
-      for (size_t i = 0; i < nb; ++i) nearest2 = std::min(nearest2, SegmentDistance2(p, bones[i].first, bones[i].second));
+      for (size_t i = 0; i < nb; ++i)
+        nearest2 = std::min(nearest2, SegmentDistance2(p, bones[i].first, bones[i].second));
       const float mm = std::sqrt(nearest2) * static_cast<float>(z) / static_cast<float>(k.fx);
       sum += std::min(params.cap_mm, std::max(0.0f, mm - params.cover_radius_mm)), ++n;
     }
@@ -178,7 +183,8 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
 
 PersonView ViewFromCells(int step, int origin_u, int origin_v, int width, int height, std::vector<uint16_t> depth_mm) {
   PersonView v;
-  if (width <= 0 || height <= 0 || depth_mm.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) return v;
+  if (width <= 0 || height <= 0 || depth_mm.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
+    return v;
   v.step = std::max(1, step);
   v.origin_u = origin_u - kMarginCells, v.origin_v = origin_v - kMarginCells;
   v.width = width + 2 * kMarginCells, v.height = height + 2 * kMarginCells;
@@ -210,7 +216,8 @@ PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step) {
   const int cw = u1 - u0 + 1, ch = v1 - v0 + 1;
   std::vector<uint16_t> cells(static_cast<size_t>(cw) * static_cast<size_t>(ch));
   for (int cv = 0; cv < ch; ++cv) {
-    for (int cu = 0; cu < cw; ++cu) cells[static_cast<size_t>(cv) * static_cast<size_t>(cw) + static_cast<size_t>(cu)] = sample(u0 + cu, v0 + cv);
+    for (int cu = 0; cu < cw; ++cu)
+      cells[static_cast<size_t>(cv) * static_cast<size_t>(cw) + static_cast<size_t>(cu)] = sample(u0 + cu, v0 + cv);
   }
   return ViewFromCells(step, u0, v0, cw, ch, std::move(cells));
 }
@@ -242,7 +249,8 @@ BodyPart PartOf(Joint j) {
   }
 }
 
-SilhouetteFit FitSilhouette(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
+SilhouetteFit FitSilhouette(const Skeleton& s, const PersonView& view, const Intrinsics& k,
+                            const SilhouetteParams& params) {
   SilhouetteFit fit;
   if (view.empty() || k.fx <= 0) return fit;
   fit.points = PointCosts(s, view, k, params, &fit.part);

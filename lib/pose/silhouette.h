@@ -37,10 +37,10 @@
 namespace depthcap {
 
 struct PersonView {
-  int step = 1;             // pixels per cell side
-  int origin_u = 0;         // the crop's first cell, in cells of the whole frame
+  int step = 1;      // pixels per cell side
+  int origin_u = 0;  // the crop's first cell, in cells of the whole frame
   int origin_v = 0;
-  int width = 0;            // the crop, cells
+  int width = 0;  // the crop, cells
   int height = 0;
   std::vector<uint16_t> depth_mm;  // per crop cell, row-major; 0: not the person
   std::vector<uint8_t> outside;    // per crop cell: chamfer distance, thirds of a cell
@@ -61,8 +61,7 @@ PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step);
 // A view from cells already sampled (depth_mm: width * height cells, row-major,
 // origin in cells of the frame; 0 = not the person): the crop grown by the margin and
 // the chamfer distances computed. What ViewPerson builds, from stored cells.
-PersonView ViewFromCells(int step, int origin_u, int origin_v, int width, int height,
-                         std::vector<uint16_t> depth_mm);
+PersonView ViewFromCells(int step, int origin_u, int origin_v, int width, int height, std::vector<uint16_t> depth_mm);
 
 // The tight crop of `view`'s person cells (for storing; ViewFromCells restores it).
 struct PersonCells {
@@ -89,8 +88,8 @@ inline constexpr size_t kBodyPartCount = 5;
 BodyPart PartOf(Joint j);
 
 struct SilhouetteFit {
-  float points = 0;  // mm, the mean point cost
-  float cover = 0;   // mm, the mean cost of the person's cells
+  float points = 0;                          // mm, the mean point cost
+  float cover = 0;                           // mm, the mean cost of the person's cells
   std::array<float, kBodyPartCount> part{};  // mm, per part: its points' mean + cover
   float total() const { return points + cover; }
 };

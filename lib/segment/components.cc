@@ -48,8 +48,7 @@ std::vector<uint16_t> StepTable(const DepthContinuity& c) {
 
 }  // namespace
 
-RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate,
-                               const DepthContinuity& continuity) {
+RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity) {
   const int w = frame.width, h = frame.height;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
   const std::vector<uint16_t> steps = StepTable(continuity);

@@ -75,7 +75,7 @@ FloorPlane LevelPlaneThrough(const Intrinsics& k, float v1, const Point3& p1, fl
   if (v1 == v2 || p1.z <= 0 || p2.z <= 0) return p;
   const double a = (1.0 / p1.z - 1.0 / p2.z) / (v1 - v2);
   const double b = 1.0 / p1.z - a * v1;
-  if (a <= 0) return p;  // depth must shrink toward the image bottom
+  if (a <= 0) return p;                         // depth must shrink toward the image bottom
   const double c = a * k.fy, s = b + a * k.cy;  // both divided by h
   const double len = std::sqrt(c * c + s * s);
   p.normal = {0, static_cast<float>(c / len), static_cast<float>(-s / len)};
@@ -91,8 +91,10 @@ long PlaneScore(const std::vector<Point3>& pts, const FloorPlane& plane, double 
   long score = 0;
   for (const Point3& p : pts) {
     const float h = plane.HeightMm(p);
-    if (std::fabs(h) <= tol) ++score;
-    else if (h < -2 * tol) score -= 2;
+    if (std::fabs(h) <= tol)
+      ++score;
+    else if (h < -2 * tol)
+      score -= 2;
   }
   return score;
 }

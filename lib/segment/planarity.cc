@@ -11,9 +11,8 @@ struct Sample {
   float tolerance_mm;
 };
 
-std::vector<Sample> SubsampleRegion(const DepthFrame& f, const std::vector<int32_t>& label, int32_t region,
-                                    int min_u, int min_v, int max_u, int max_v, size_t count,
-                                    const PlanarityOptions& o) {
+std::vector<Sample> SubsampleRegion(const DepthFrame& f, const std::vector<int32_t>& label, int32_t region, int min_u,
+                                    int min_v, int max_u, int max_v, size_t count, const PlanarityOptions& o) {
   const double ratio = static_cast<double>(count) / std::max(1, o.max_points);
   const int step = std::max(1, static_cast<int>(std::sqrt(ratio)));
   std::vector<Sample> s;
@@ -47,9 +46,8 @@ bool OnPlane(const Sample& q, const double n[4]) {
 
 }  // namespace
 
-std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
-                                int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
-                                const PlanarityOptions& o) {
+std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
+                                int min_v, int max_u, int max_v, size_t pixel_count, const PlanarityOptions& o) {
   std::vector<double> shares(static_cast<size_t>(std::max(1, o.planes)), 0.0);
   const std::vector<Sample> s = SubsampleRegion(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o);
   if (s.size() < 3) return shares;
@@ -88,9 +86,8 @@ std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32
   return shares;
 }
 
-double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
-                          int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
-                          const PlanarityOptions& o) {
+double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
+                          int min_v, int max_u, int max_v, size_t pixel_count, const PlanarityOptions& o) {
   return PlaneShares(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o).back();
 }
 

@@ -12,11 +12,11 @@
 namespace depthcap {
 
 struct PlanarityOptions {
-  int max_points = 600;       // the region is subsampled to about this many points
-  int planes = 1;             // how many planes may explain the region
-  int hypotheses = 24;        // RANSAC planes per plane, each through 3 nearby points
-  double base_mm = 12;        // a point is on the plane within base + per_m2 * (Z/1 m)^2
-  double per_m2_mm = 4;       // (about 3 sigma of Kinect v1 noise with quantisation)
+  int max_points = 600;  // the region is subsampled to about this many points
+  int planes = 1;        // how many planes may explain the region
+  int hypotheses = 24;   // RANSAC planes per plane, each through 3 nearby points
+  double base_mm = 12;   // a point is on the plane within base + per_m2 * (Z/1 m)^2
+  double per_m2_mm = 4;  // (about 3 sigma of Kinect v1 noise with quantisation)
   uint32_t seed = 0x2545F491u;
 };
 
@@ -25,13 +25,12 @@ struct PlanarityOptions {
 // earlier ones leave (two planes cover a box's front and side, or two boxes).
 // Element k is the share the first k + 1 planes explain together (non-decreasing);
 // options.planes elements, all 0 for regions of fewer than 3 pixels with depth.
-std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
-                                int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
+std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
+                                int min_v, int max_u, int max_v, size_t pixel_count,
                                 const PlanarityOptions& options = {});
 
 // The share all options.planes planes explain: PlaneShares(...).back().
-double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region,
-                          int min_u, int min_v, int max_u, int max_v, size_t pixel_count,
-                          const PlanarityOptions& options = {});
+double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
+                          int min_v, int max_u, int max_v, size_t pixel_count, const PlanarityOptions& options = {});
 
 }  // namespace depthcap

@@ -19,7 +19,8 @@ Mask Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorP
       if (z == 0 || (o.far_plane_mm > 0 && z > o.far_plane_mm)) continue;
       if (floor.valid) {
         const float zm = static_cast<float>(z) * 0.001f;
-        const float tol = static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
+        const float tol =
+            static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
         const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
         if (floor.HeightMm(p) < tol) continue;
       }
@@ -52,8 +53,8 @@ double BoxFill(const Region& r) {
 }
 
 struct Pick {
-  int region = -1;        // index into the labels' regions; -1 = none
-  double plane_share = 0; // its DominantPlaneShare (one plane)
+  int region = -1;         // index into the labels' regions; -1 = none
+  double plane_share = 0;  // its DominantPlaneShare (one plane)
 };
 
 // How much a region looks like furniture (about 0..1; lower = more like a person):
@@ -73,10 +74,10 @@ bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const D
                 const SegmenterOptions& o, Pick* pick, double* score) {
   if (reg.pixel_count < o.min_person_pixels) return false;
   if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
-  if (BoxFill(reg) > o.tuning.max_box_fill) return false;                      // a rectangle: furniture
-  if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;     // wall to wall
-  const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u,
-                                                 reg.min_v, reg.max_u, reg.max_v, reg.pixel_count, o.tuning.planarity);
+  if (BoxFill(reg) > o.tuning.max_box_fill) return false;            // a rectangle: furniture
+  if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;  // wall to wall
+  const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
+                                                 reg.max_u, reg.max_v, reg.pixel_count, o.tuning.planarity);
   if (shares[0] > o.tuning.max_plane_share && BoxFill(reg) >= o.tuning.flat_face_min_fill) return false;  // a flat face
   *pick = {static_cast<int>(r), shares[0]};
   *score = FurnitureLikeness(reg, shares, o);
@@ -115,7 +116,9 @@ std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const S
   const int m = o.tuning.satellite_margin_px;
   for (size_t r = 0; r < labels.regions.size(); ++r) {
     const Region& s = labels.regions[r];
-    if (static_cast<int>(r) == person || static_cast<double>(s.pixel_count) > o.tuning.satellite_max_share * static_cast<double>(p.pixel_count)) continue;
+    if (static_cast<int>(r) == person ||
+        static_cast<double>(s.pixel_count) > o.tuning.satellite_max_share * static_cast<double>(p.pixel_count))
+      continue;
     if (s.min_u < p.min_u - m || s.max_u > p.max_u + m || s.min_v < p.min_v - m || s.max_v > p.max_v + m) continue;
     const double sz = s.MeanDepthMm();
     keep[r] = sz >= z - o.tuning.satellite_nearer_mm && sz <= z + o.tuning.satellite_farther_mm;
@@ -241,8 +244,8 @@ Mask BareThresholdMask(const DepthFrame& frame) {
 Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptions& o) {
   if (frame.empty() || frame.depth_mm.size() != static_cast<size_t>(frame.width) * static_cast<size_t>(frame.height))
     return Status::InvalidArgument("depth frame " + std::to_string(frame.frame_number) + ": " +
-                                   std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                                   " with " + std::to_string(frame.depth_mm.size()) + " samples");
+                                   std::to_string(frame.width) + "x" + std::to_string(frame.height) + " with " +
+                                   std::to_string(frame.depth_mm.size()) + " samples");
   Segmentation seg;
   if (o.remove_floor) seg.floor = o.known_floor.valid ? o.known_floor : FindFloorPlane(frame, o.tuning.floor_search);
   seg.floor_removed = seg.floor.valid;
@@ -280,7 +283,8 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
     const int32_t l = labels.label[i];
     if (l < 0 || !keep[static_cast<size_t>(l)]) continue;
     seg.mask.data[i] = 1;
-    const int u = static_cast<int>(i % static_cast<size_t>(frame.width)), v = static_cast<int>(i / static_cast<size_t>(frame.width));
+    const int u = static_cast<int>(i % static_cast<size_t>(frame.width)),
+              v = static_cast<int>(i / static_cast<size_t>(frame.width));
     r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
     r.min_v = std::min(r.min_v, v), r.max_v = std::max(r.max_v, v);
   }

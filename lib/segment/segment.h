@@ -55,23 +55,23 @@ struct PersonStats {
 // What an installation may set: the scene the camera sees and the smallest person it
 // is to report. Everything else is measured tuning (segment_tuning.h), in `tuning`.
 struct SegmenterOptions {
-  uint16_t far_plane_mm = 0;           // 0 = none; deeper pixels are background
-  bool remove_floor = true;            // step 1; false: floor pixels stay candidates
-  FloorPlane known_floor;              // used when valid; else searched for
-  size_t min_person_pixels = 150;      // fewer: NotFound
-  double min_person_height_mm = 600;   // bounding-box height at the mean depth
-  SegmenterTuning tuning;              // measured constants; the defaults are the measured values
+  uint16_t far_plane_mm = 0;          // 0 = none; deeper pixels are background
+  bool remove_floor = true;           // step 1; false: floor pixels stay candidates
+  FloorPlane known_floor;             // used when valid; else searched for
+  size_t min_person_pixels = 150;     // fewer: NotFound
+  double min_person_height_mm = 600;  // bounding-box height at the mean depth
+  SegmenterTuning tuning;             // measured constants; the defaults are the measured values
 };
 
 struct Segmentation {
-  Mask mask;                 // the frame's size; 1 = the person
+  Mask mask;  // the frame's size; 1 = the person
   PersonStats stats;
-  uint16_t threshold_mm = 0; // eq. (1)'s T on the floor-free histogram (0: no pixels)
+  uint16_t threshold_mm = 0;      // eq. (1)'s T on the floor-free histogram (0: no pixels)
   bool background_split = false;  // whether the person came from eq. (1)'s near class
   bool floor_removed = false;
-  FloorPlane floor;          // the plane used (valid == floor_removed)
-  DepthSplit split;          // the classes at T, for diagnostics
-  double plane_share = 0;    // the person region's DominantPlaneShare, for diagnostics
+  FloorPlane floor;        // the plane used (valid == floor_removed)
+  DepthSplit split;        // the classes at T, for diagnostics
+  double plane_share = 0;  // the person region's DominantPlaneShare, for diagnostics
 };
 
 // The person in `frame`. NotFound when no person-sized region is present (including

@@ -14,24 +14,24 @@ namespace depthcap {
 
 struct SegmenterTuning {
   // Person plausibility (beyond SegmenterOptions' minimum size).
-  double max_plane_share = 0.8;        // regions one plane explains more of are flat
-                                       // faces (furniture, doors), not people...
-  double flat_face_min_fill = 0.55;    // ...when they also fill at least this share of
-                                       // their bounding box: a person facing the camera
-                                       // with arms spread is nearly one plane, but thin
+  double max_plane_share = 0.8;             // regions one plane explains more of are flat
+                                            // faces (furniture, doors), not people...
+  double flat_face_min_fill = 0.55;         // ...when they also fill at least this share of
+                                            // their bounding box: a person facing the camera
+                                            // with arms spread is nearly one plane, but thin
   PlanarityOptions planarity{.planes = 2};  // the first plane for max_plane_share,
                                             // both for the furniture likeness
-  double second_plane_allowance = 0.15;  // two planes explain this much more of a
-                                         // person than one (arms, legs, torso)
-  double max_box_fill = 0.78;          // regions filling more of their bounding box are
-                                       // rectangles (furniture), not people
+  double second_plane_allowance = 0.15;     // two planes explain this much more of a
+                                            // person than one (arms, legs, torso)
+  double max_box_fill = 0.78;               // regions filling more of their bounding box are
+                                            // rectangles (furniture), not people
   // Eq. (1) and its validity check.
   double threshold_tolerance_mm = 0.5;
   double min_class_separation_mm = 700;  // u2 - u1 must exceed a person's depth extent
   double max_valley_ratio = 0.3;         // density at T / lower class peak (threshold.h)
   int valley_half_width_mm = 25;
   // Cleanup.
-  double max_hole_fraction = 0.0008;     // of the image area (61 px at 320x240)
+  double max_hole_fraction = 0.0008;  // of the image area (61 px at 320x240)
   DepthContinuity continuity;
   // Small regions cut off from the person (a hand behind its own shadow) rejoin it
   // when inside its bounding box grown by this margin, at most this share of its
@@ -47,7 +47,7 @@ struct SegmenterTuning {
   // average 0 to satellite_nearer_mm nearer than the nearest kept pixel there.
   double satellite_gap_fraction = 0.025;  // 16 px at 640, 8 px at 320
   double satellite_max_extent_mm = 600;
-  int satellite_rounds = 3;               // a hand may touch only a rejoined forearm
+  int satellite_rounds = 3;  // a hand may touch only a rejoined forearm
   // Floor search, when SegmenterOptions gives no known floor.
   FloorSearchOptions floor_search;
   // Removed: height < this + per_m2 * (Z/1 m)^2 (60 mm at 3 m: Kinect v1 noise and

@@ -41,8 +41,7 @@ double PeakDensity(const PrefixSums& p, size_t lo, size_t hi, size_t width) {
 
 }  // namespace
 
-uint16_t IterativeThreshold(const std::vector<uint32_t>& histogram, double tolerance_mm,
-                            int max_iterations) {
+uint16_t IterativeThreshold(const std::vector<uint32_t>& histogram, double tolerance_mm, int max_iterations) {
   size_t lo = 0;
   size_t hi = 0;
   for (size_t i = 1; i < histogram.size(); ++i) {
@@ -67,8 +66,7 @@ uint16_t IterativeThreshold(const std::vector<uint32_t>& histogram, double toler
   return static_cast<uint16_t>(std::floor(t));
 }
 
-DepthSplit AnalyzeSplit(const std::vector<uint32_t>& histogram, uint16_t threshold_mm,
-                        int window_half_width_mm) {
+DepthSplit AnalyzeSplit(const std::vector<uint32_t>& histogram, uint16_t threshold_mm, int window_half_width_mm) {
   DepthSplit s;
   if (histogram.size() < 2) return s;
   const PrefixSums p(histogram);
@@ -82,8 +80,7 @@ DepthSplit AnalyzeSplit(const std::vector<uint32_t>& histogram, uint16_t thresho
   const size_t half = static_cast<size_t>(window_half_width_mm);
   const size_t width = 2 * half + 1;
   const size_t valley_lo = split > half + 1 ? split - 1 - half : 1;
-  const double valley = static_cast<double>(p.Count(valley_lo, valley_lo + width)) /
-                        static_cast<double>(width);
+  const double valley = static_cast<double>(p.Count(valley_lo, valley_lo + width)) / static_cast<double>(width);
   const double near_peak = PeakDensity(p, 1, split, width);
   const double far_peak = PeakDensity(p, split, end, width);
   const double peak = std::min(near_peak, far_peak);

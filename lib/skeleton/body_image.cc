@@ -19,8 +19,8 @@ namespace {
 
 // Labels the component holding `seed` with `label` by a flood fill; returns its
 // bounding box and area.
-void Flood(const cv::Mat& binary, Pixel seed, int label, cv::Mat* labels, std::vector<Pixel>* stack,
-           cv::Rect* box, int* area) {
+void Flood(const cv::Mat& binary, Pixel seed, int label, cv::Mat* labels, std::vector<Pixel>* stack, cv::Rect* box,
+           int* area) {
   int u0 = seed.u, u1 = seed.u, v0 = seed.v, v1 = seed.v;
   *area = 0;
   stack->clear();

@@ -57,9 +57,8 @@ std::vector<ForwardBlob> FindForwardBlobs(const DepthFrame& frame, const cv::Mat
   for (int i = 1; i <= blobs.count(); ++i) {
     if (blobs.area[static_cast<size_t>(i)] >= min_area) labels.push_back(i);
   }
-  std::sort(labels.begin(), labels.end(), [&](int a, int b) {
-    return blobs.area[static_cast<size_t>(a)] > blobs.area[static_cast<size_t>(b)];
-  });
+  std::sort(labels.begin(), labels.end(),
+            [&](int a, int b) { return blobs.area[static_cast<size_t>(a)] > blobs.area[static_cast<size_t>(b)]; });
   if (labels.size() > 2) labels.resize(2);
   std::vector<ForwardBlob> out;
   for (int label : labels) {

@@ -16,7 +16,7 @@
 namespace depthcap::skeleton_internal {
 
 struct ForwardBlob {
-  Point2 nearest;        // the blob's pixel nearest the camera: the hand (a fist toward it)
+  Point2 nearest;          // the blob's pixel nearest the camera: the hand (a fist toward it)
   bool left_side = false;  // the blob's box centre lies left of the torso's centre
 };
 

@@ -25,9 +25,9 @@ class GeodesicField {
   std::vector<Pixel> PathFrom(Pixel target) const;
 
  private:
-  cv::Rect box_;       // the region's bounding box; the fields below are box-sized
-  cv::Mat distance_;   // CV_32F
-  cv::Mat parent_;     // CV_32S, index into the box (v * width + u), -1 at the source
+  cv::Rect box_;      // the region's bounding box; the fields below are box-sized
+  cv::Mat distance_;  // CV_32F
+  cv::Mat parent_;    // CV_32S, index into the box (v * width + u), -1 at the source
 };
 
 }  // namespace depthcap::skeleton_internal

@@ -14,11 +14,11 @@ namespace {
 enum class PieceKind { kHead, kArm, kLeg };
 
 struct Piece {
-  cv::Mat pixels;          // 255 on the piece
+  cv::Mat pixels;  // 255 on the piece
   int area = 0;
-  double join_u = 0;       // mean of the pixels touching the torso
+  double join_u = 0;  // mean of the pixels touching the torso
   double join_v = 0;
-  int bottom = 0;          // lowest row
+  int bottom = 0;  // lowest row
   PieceKind kind = PieceKind::kArm;
 };
 
@@ -109,8 +109,7 @@ void PlaceMiddle(const std::vector<Pixel>& path, Point2 root, double straight_sh
 
 // Hand or foot: the piece's point farthest from the root along the body (the
 // piece together with the torso); elbow or knee: the bend of that path.
-bool TraceLimb(const cv::Mat& piece, const Torso& torso, Point2 root, const SkeletonTuning& tuning,
-               LimbJoints* limb) {
+bool TraceLimb(const cv::Mat& piece, const Torso& torso, Point2 root, const SkeletonTuning& tuning, LimbJoints* limb) {
   const cv::Mat walkable = piece | torso.grown;
   const GeodesicField field(walkable, ToPixel(root));
   Pixel tip;
@@ -131,8 +130,7 @@ LimbJoints Guess(Point2 root, Point2 end) {
   return limb;
 }
 
-LimbJoints FindArm(const std::vector<Piece>& pieces, const Torso& torso, bool left,
-                   const SkeletonTuning& tuning) {
+LimbJoints FindArm(const std::vector<Piece>& pieces, const Torso& torso, bool left, const SkeletonTuning& tuning) {
   const Point2 shoulder = left ? torso.left_shoulder : torso.right_shoulder;
   LimbJoints arm;
   const Piece* piece = LargestOnSide(pieces, PieceKind::kArm, torso.centre.u, left);

@@ -27,8 +27,8 @@ Status CheckInputs(const DepthFrame& frame, const Mask& mask) {
   if (frame.empty()) return Status::InvalidArgument("skeleton: the depth frame is empty");
   if (mask.width != frame.width || mask.height != frame.height) {
     return Status::InvalidArgument("skeleton: mask is " + std::to_string(mask.width) + "x" +
-                                   std::to_string(mask.height) + ", frame is " + std::to_string(frame.width) +
-                                   "x" + std::to_string(frame.height));
+                                   std::to_string(mask.height) + ", frame is " + std::to_string(frame.width) + "x" +
+                                   std::to_string(frame.height));
   }
   if (frame.depth_mm.size() != frame.index(0, frame.height) || mask.data.size() != mask.index(0, mask.height)) {
     return Status::InvalidArgument("skeleton: frame or mask holds fewer samples than its size");

@@ -54,7 +54,6 @@ struct SkeletonOptions {
 // REQUIRES nothing of the inputs; errors:
 //   InvalidArgument  mask and frame differ in size, or the frame is empty;
 //   NotFound         the mask holds no body (too few pixels, no torso, no depth).
-Result<Skeleton> MorphologicalSkeleton(const DepthFrame& frame, const Mask& mask,
-                                       const SkeletonOptions& options = {});
+Result<Skeleton> MorphologicalSkeleton(const DepthFrame& frame, const Mask& mask, const SkeletonOptions& options = {});
 
 }  // namespace depthcap

@@ -59,9 +59,7 @@ Point2 Inset(const RowSpan& span, int row, double share, bool from_left) {
   return Point2{static_cast<float>(u), static_cast<float>(row)};
 }
 
-Point2 Midpoint(const Point2& a, const Point2& b) {
-  return Point2{(a.u + b.u) / 2.0f, (a.v + b.v) / 2.0f};
-}
+Point2 Midpoint(const Point2& a, const Point2& b) { return Point2{(a.u + b.u) / 2.0f, (a.v + b.v) / 2.0f}; }
 
 // b: the top of the torso in the column between the shoulders.
 Point2 NeckOnTop(const Torso& torso) {

@@ -11,19 +11,19 @@
 namespace depthcap::skeleton_internal {
 
 struct Torso {
-  cv::Mat region;            // 255 on the torso (the opened body), image size
-  cv::Mat grown;             // the region grown by one pixel, within the body
-  int top = 0, bottom = 0;   // first and last torso rows
-  double mean_width = 0;     // W: torso pixels / torso rows, pixels
-  int shoulder_row = 0;      // first row from the top about W wide
-  int hip_row = 0;           // first row from the bottom about W wide
-  RowSpan shoulder_span;     // a1 .. a2
-  RowSpan hip_span;          // d1 .. d2
+  cv::Mat region;                        // 255 on the torso (the opened body), image size
+  cv::Mat grown;                         // the region grown by one pixel, within the body
+  int top = 0, bottom = 0;               // first and last torso rows
+  double mean_width = 0;                 // W: torso pixels / torso rows, pixels
+  int shoulder_row = 0;                  // first row from the top about W wide
+  int hip_row = 0;                       // first row from the bottom about W wide
+  RowSpan shoulder_span;                 // a1 .. a2
+  RowSpan hip_span;                      // d1 .. d2
   Point2 left_shoulder, right_shoulder;  // person's left = image left (smaller u)
   Point2 left_hip, right_hip;
-  Point2 neck;               // b: on top of the torso, between the shoulders
-  Point2 hip_centre;         // e: midpoint of the hips
-  Point2 centre;             // the torso joint: between neck and hip centre
+  Point2 neck;        // b: on top of the torso, between the shoulders
+  Point2 hip_centre;  // e: midpoint of the hips
+  Point2 centre;      // the torso joint: between neck and hip centre
 };
 
 // The torso of `body` (8-bit, 255 = the person, one component).

@@ -170,8 +170,8 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db) {
 }
 
 Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db) {
-  Result<SqliteStatement> q = db.Prepare(
-      "SELECT uuid, name, action, source, fps, revision, created_at, content_hash FROM motions ORDER BY id");
+  Result<SqliteStatement> q =
+      db.Prepare("SELECT uuid, name, action, source, fps, revision, created_at, content_hash FROM motions ORDER BY id");
   if (!q.ok()) return q.status();
   std::vector<Motion> out;
   for (;;) {

@@ -17,11 +17,11 @@ namespace depthcap {
 Status SnapshotDatabase(const std::string& from, const std::string& to);
 
 struct MergeReport {
-  size_t added = 0;      // UUIDs only in the source
-  size_t replaced = 0;   // the source had a newer revision
-  size_t unchanged = 0;  // same revision and content, or the destination was newer
-  size_t duplicates = 0; // motions whose UUID came earlier in the same input: merged
-                         // once (the highest revision, the first of equal ones)
+  size_t added = 0;                    // UUIDs only in the source
+  size_t replaced = 0;                 // the source had a newer revision
+  size_t unchanged = 0;                // same revision and content, or the destination was newer
+  size_t duplicates = 0;               // motions whose UUID came earlier in the same input: merged
+                                       // once (the highest revision, the first of equal ones)
   std::vector<std::string> conflicts;  // same revision, other content: destination kept
 };
 

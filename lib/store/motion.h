@@ -47,22 +47,22 @@ struct MotionFrame {
 };
 
 struct Motion {
-  std::string uuid;        // "xxxxxxxx-xxxx-4xxx-yxxx-xxxxxxxxxxxx", lower case
-  std::string name;        // "a01_s01_e01"
-  std::string action;      // action label, "high arm wave"
-  std::string source;      // where it came from ("msr-action3d/a01_s01_e01")
+  std::string uuid;    // "xxxxxxxx-xxxx-4xxx-yxxx-xxxxxxxxxxxx", lower case
+  std::string name;    // "a01_s01_e01"
+  std::string action;  // action label, "high arm wave"
+  std::string source;  // where it came from ("msr-action3d/a01_s01_e01")
   double fps = 0;
-  int64_t revision = 1;    // the larger revision wins a merge
-  std::string created_at;  // ISO 8601 UTC, "2026-01-31T12:00:00Z"
+  int64_t revision = 1;      // the larger revision wins a merge
+  std::string created_at;    // ISO 8601 UTC, "2026-01-31T12:00:00Z"
   std::string content_hash;  // ContentHash(frames), 64 hex digits
   std::vector<MotionFrame> frames;
 };
 
 struct MotionDatabase {
-  std::string path;           // the file it was loaded from
-  int schema_version = 0;     // PRAGMA user_version of the file
+  std::string path;        // the file it was loaded from
+  int schema_version = 0;  // PRAGMA user_version of the file
   DescriptorParams params;
-  std::string identity;       // DatabaseIdentity() as stored in meta
+  std::string identity;  // DatabaseIdentity() as stored in meta
   std::vector<Motion> motions;
 
   size_t frame_count() const;

@@ -57,8 +57,8 @@ Status CheckSchemaVersion(const std::string& path, int version) {
                                 "): update depthcap");
   }
   if (version < 1) {
-    return Status::NotSupported(path + ": not a depthcap motion database (schema version " +
-                                std::to_string(version) + ")");
+    return Status::NotSupported(path + ": not a depthcap motion database (schema version " + std::to_string(version) +
+                                ")");
   }
   return Status::Ok();
 }

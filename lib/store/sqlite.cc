@@ -10,19 +10,14 @@ Status SqliteError(int rc, const std::string& file, const std::string& what, con
   const std::string message = file + ": " + what + ": " + (reason != nullptr ? reason : sqlite3_errstr(rc));
   switch (rc & 0xff) {
     case SQLITE_BUSY:
-    case SQLITE_LOCKED:
-      return Status::Busy(message + " (another program holds a lock on the database)");
+    case SQLITE_LOCKED: return Status::Busy(message + " (another program holds a lock on the database)");
     case SQLITE_CORRUPT:
-    case SQLITE_NOTADB:
-      return Status::Corruption(message);
-    case SQLITE_CANTOPEN:
-      return Status::NotFound(message);
+    case SQLITE_NOTADB: return Status::Corruption(message);
+    case SQLITE_CANTOPEN: return Status::NotFound(message);
     case SQLITE_CONSTRAINT:
     case SQLITE_MISMATCH:
-    case SQLITE_RANGE:
-      return Status::InvalidArgument(message);
-    default:
-      return Status::IOError(message);
+    case SQLITE_RANGE: return Status::InvalidArgument(message);
+    default: return Status::IOError(message);
   }
 }
 
@@ -112,7 +107,9 @@ int64_t SqliteStatement::ColumnInt(int column) const { return sqlite3_column_int
 double SqliteStatement::ColumnDouble(int column) const { return sqlite3_column_double(stmt_, column); }
 std::string SqliteStatement::ColumnText(int column) const {
   const unsigned char* text = sqlite3_column_text(stmt_, column);
-  return text != nullptr ? std::string(reinterpret_cast<const char*>(text), static_cast<size_t>(sqlite3_column_bytes(stmt_, column))) : std::string();
+  return text != nullptr ? std::string(reinterpret_cast<const char*>(text),
+                                       static_cast<size_t>(sqlite3_column_bytes(stmt_, column)))
+                         : std::string();
 }
 std::vector<uint8_t> SqliteStatement::ColumnBlob(int column) const {
   const auto* data = static_cast<const uint8_t*>(sqlite3_column_blob(stmt_, column));

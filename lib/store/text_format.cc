@@ -146,7 +146,8 @@ struct Parser {
   Status CloseMotion(size_t line) const {
     if (out.motions.empty()) return Status::Ok();
     const Motion& m = out.motions.back();
-    if (static_cast<long long>(m.frames.size()) != expected_frames) return Error(line, m.name + ": frame count does not match");
+    if (static_cast<long long>(m.frames.size()) != expected_frames)
+      return Error(line, m.name + ": frame count does not match");
     if (ContentHash(m.frames) != m.content_hash) return Error(line, m.name + ": content hash mismatch");
     return Status::Ok();
   }
@@ -154,7 +155,9 @@ struct Parser {
     if (ended) return Error(n, "text after the end line");
     Fields f(line);
     const std::string kind = f.Word();
-    if (n == 1) return kind == "depthcap-motions" && f.Int(1, 1) == 1 && f.Done() ? Status::Ok() : Error(n, "not a depthcap export (version 1)");
+    if (n == 1)
+      return kind == "depthcap-motions" && f.Int(1, 1) == 1 && f.Done() ? Status::Ok()
+                                                                        : Error(n, "not a depthcap export (version 1)");
     if (kind == "params") {
       const std::string id = f.Word();
       out.params.sample_count = static_cast<int>(f.Int(1, 4096));
@@ -178,7 +181,9 @@ struct Parser {
     if (kind == "end") {
       DEPTHCAP_RETURN_IF_ERROR(CloseMotion(n));
       ended = true;
-      return f.Int(0, INT32_MAX) == static_cast<long long>(out.motions.size()) && f.Done() ? Status::Ok() : Error(n, "motion count does not match");
+      return f.Int(0, INT32_MAX) == static_cast<long long>(out.motions.size()) && f.Done()
+                 ? Status::Ok()
+                 : Error(n, "motion count does not match");
     }
     return Error(n, "unknown record '" + kind + "'");
   }

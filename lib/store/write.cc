@@ -2,11 +2,11 @@
 
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fcntl.h>
 
 #include "lib/store/codec.h"
 #include "lib/store/load.h"
@@ -159,10 +159,14 @@ Status DatabaseEditor::InsertFrames(int64_t motion_id, const Motion& m) {
     ins->BindDouble(13, s.centroid_mm.x);
     ins->BindDouble(14, s.centroid_mm.y);
     ins->BindDouble(15, s.centroid_mm.z);
-    if (f.has_live) ins->BindBlob(16, EncodeSkeleton(f.live));
-    else ins->BindNull(16);
-    if (!f.projection.empty()) ins->BindBlob(17, EncodeProjection(f.projection));
-    else ins->BindNull(17);
+    if (f.has_live)
+      ins->BindBlob(16, EncodeSkeleton(f.live));
+    else
+      ins->BindNull(16);
+    if (!f.projection.empty())
+      ins->BindBlob(17, EncodeProjection(f.projection));
+    else
+      ins->BindNull(17);
     DEPTHCAP_RETURN_IF_ERROR(ins->Run("cannot insert frame " + std::to_string(f.frame_index) + " of " + m.name));
   }
   return Status::Ok();

@@ -21,7 +21,8 @@ PersonPlacement Place(const DepthFrame& person, const RoomSpec& room) {
     for (int u = 0; u < person.width; ++u) {
       const uint16_t z = person.at(u, v);
       if (z == 0) continue;
-      const Point3 w = CameraToWorld(at_zero, Unproject(person.intrinsics, static_cast<float>(u), static_cast<float>(v), z));
+      const Point3 w =
+          CameraToWorld(at_zero, Unproject(person.intrinsics, static_cast<float>(u), static_cast<float>(v), z));
       heights.push_back(w.y), xs.push_back(w.x), zs.push_back(w.z);
     }
   }

@@ -77,7 +77,8 @@ Ray PixelRay(const RoomSpec& room, const Intrinsics& k, int u, int v) {
 // Slab test: the nearest t > 0 at which the ray enters the box.
 double HitBox(const Ray& r, const RoomBox& b) {
   const double lo[3] = {b.center_x_mm - b.width_mm / 2.0, b.elevation_mm, b.center_z_mm - b.depth_mm / 2.0};
-  const double hi[3] = {b.center_x_mm + b.width_mm / 2.0, b.elevation_mm + b.height_mm, b.center_z_mm + b.depth_mm / 2.0};
+  const double hi[3] = {b.center_x_mm + b.width_mm / 2.0, b.elevation_mm + b.height_mm,
+                        b.center_z_mm + b.depth_mm / 2.0};
   const double o[3] = {r.ox, r.oy, r.oz}, d[3] = {r.dx, r.dy, r.dz};
   double t0 = 0, t1 = kNoHit;
   for (int a = 0; a < 3; ++a) {
@@ -115,8 +116,10 @@ void CastRowShadows(uint16_t* row, int width, double fb) {
     uint16_t& z = row[u];
     if (z == 0) continue;
     const double up = u - fb / z;
-    if (up > lowest + 0.5) z = 0;
-    else lowest = std::min(lowest, up);
+    if (up > lowest + 0.5)
+      z = 0;
+    else
+      lowest = std::min(lowest, up);
   }
 }
 
@@ -132,9 +135,7 @@ struct NoiseModel {
   uint32_t drop_key = 0, edge_key = 0, noise_key = 0;
 };
 
-uint32_t RateQ20(double rate) {
-  return static_cast<uint32_t>(std::clamp(rate, 0.0, 1.0) * 1048576.0 + 0.5);
-}
+uint32_t RateQ20(double rate) { return static_cast<uint32_t>(std::clamp(rate, 0.0, 1.0) * 1048576.0 + 0.5); }
 
 NoiseModel MakeNoiseModel(const SensorModel& s, uint32_t seed) {
   NoiseModel m;

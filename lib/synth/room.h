@@ -28,13 +28,13 @@ struct RoomBox {
 
 // What the sensor does to the ideal depth (Kinect v1, structured light).
 struct SensorModel {
-  double noise_per_m2_mm = 1.5;         // sigma = this * (Z / 1 m)^2 (Khoshelham & Elberink)
-  double disparity_constant = 348000;   // quantisation: Z = C / round(C / Z); 0 = none
-  double baseline_mm = 75;              // projector offset: shadows left of near objects
+  double noise_per_m2_mm = 1.5;        // sigma = this * (Z / 1 m)^2 (Khoshelham & Elberink)
+  double disparity_constant = 348000;  // quantisation: Z = C / round(C / Z); 0 = none
+  double baseline_mm = 75;             // projector offset: shadows left of near objects
   bool projector_shadows = true;
-  double edge_dropout_rate = 0.3;       // far-side pixels at depth edges (> 5% jump)
-  double dropout_rate = 0.002;          // random single-pixel dropouts
-  uint16_t min_range_mm = 500;          // readings outside [min, max] become 0
+  double edge_dropout_rate = 0.3;  // far-side pixels at depth edges (> 5% jump)
+  double dropout_rate = 0.002;     // random single-pixel dropouts
+  uint16_t min_range_mm = 500;     // readings outside [min, max] become 0
   uint16_t max_range_mm = 6000;
 };
 

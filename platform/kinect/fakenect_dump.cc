@@ -63,7 +63,8 @@ size_t HeaderLength(const std::string& path, std::string* header) {
 Status CheckFrameFile(const std::string& path, char type) {
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec || !std::filesystem::is_regular_file(path, ec)) return Status::NotFound(path + ": listed in INDEX.txt but missing");
+  if (ec || !std::filesystem::is_regular_file(path, ec))
+    return Status::NotFound(path + ": listed in INDEX.txt but missing");
   if (type != 'd' && type != 'r') return Status::Ok();
   std::string header;
   const size_t header_length = HeaderLength(path, &header);
@@ -71,7 +72,8 @@ Status CheckFrameFile(const std::string& path, char type) {
   const size_t wanted = header_length + (type == 'd' ? kDepthBytes : kColourBytes);
   if (type == 'd' && header.rfind("P5 ", 0) != 0) return Status::Corruption(path + ": depth frame without a P5 header");
   if (size < wanted) {
-    return Status::Corruption(path + ": " + std::to_string(size) + " bytes, a 640x480 frame needs " + std::to_string(wanted));
+    return Status::Corruption(path + ": " + std::to_string(size) + " bytes, a 640x480 frame needs " +
+                              std::to_string(wanted));
   }
   return Status::Ok();
 }

@@ -49,12 +49,14 @@ Result<std::unique_ptr<KinectDevice>> KinectDevice::Open(int index, std::string 
   freenect_select_subdevices(d->context_, FREENECT_DEVICE_CAMERA);
   if (freenect_open_device(d->context_, &d->device_, index) < 0) {
     d->device_ = nullptr;
-    return Status::NotFound(label + ": libfreenect cannot open the Kinect (unplugged, or no USB permission: "
-                                    "docs/kinect-v1.md)");
+    return Status::NotFound(label +
+                            ": libfreenect cannot open the Kinect (unplugged, or no USB permission: "
+                            "docs/kinect-v1.md)");
   }
   freenect_set_user(d->device_, d.get());
   freenect_set_depth_callback(d->device_, &KinectDevice::OnDepth);
-  if (freenect_set_depth_mode(d->device_, freenect_find_depth_mode(FREENECT_RESOLUTION_MEDIUM, FREENECT_DEPTH_11BIT)) < 0) {
+  if (freenect_set_depth_mode(d->device_, freenect_find_depth_mode(FREENECT_RESOLUTION_MEDIUM, FREENECT_DEPTH_11BIT)) <
+      0) {
     return Status::IOError(label + ": libfreenect refused 640x480 11-bit depth");
   }
   d->ReadParameters();
@@ -121,7 +123,8 @@ void KinectDevice::EventLoop() {
 void KinectDevice::OnDepth(freenect_device* dev, void* data, uint32_t timestamp) {
   auto* self = static_cast<KinectDevice*>(freenect_get_user(dev));
   if (self == nullptr || data == nullptr) return;
-  if (KinectDepthStream* stream = self->delivering_.load()) stream->Deliver(static_cast<const uint16_t*>(data), timestamp);
+  if (KinectDepthStream* stream = self->delivering_.load())
+    stream->Deliver(static_cast<const uint16_t*>(data), timestamp);
 }
 
 OniStatus KinectDevice::getSensorInfoList(OniSensorInfo** sensors, int* count) {

@@ -68,7 +68,7 @@ class KinectDevice : public oni::driver::DeviceBase {
   OniVideoMode mode_{};
   OniSensorInfo sensor_{};
   std::unique_ptr<KinectDepthStream> stream_;
-  std::mutex mutex_;                     // StartDepth / StopDepth
+  std::mutex mutex_;  // StartDepth / StopDepth
   std::atomic<KinectDepthStream*> delivering_{nullptr};
   std::atomic<bool> stopping_{false};
   std::atomic<bool> lost_{false};

@@ -75,7 +75,8 @@ class KinectDriver : public oni::driver::DriverBase {
     if (status != ONI_STATUS_OK) return status;
     Result<std::vector<std::string>> devices = CountDevices();
     if (!devices.ok()) {
-      if (FreenectLibrary::Get().fakenect()) std::fprintf(stderr, "depthcap kinect driver: %s\n", devices.status().message().c_str());
+      if (FreenectLibrary::Get().fakenect())
+        std::fprintf(stderr, "depthcap kinect driver: %s\n", devices.status().message().c_str());
       return ONI_STATUS_OK;  // no Kinect: the driver stays, with no devices
     }
     serials_ = *devices;

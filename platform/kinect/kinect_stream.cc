@@ -108,7 +108,8 @@ OniStatus KinectDepthStream::getProperty(int propertyId, void* data, int* size) 
   switch (propertyId) {
     case ONI_STREAM_PROPERTY_VIDEO_MODE: return AnswerProperty(VideoMode(), data, size);
     case ONI_STREAM_PROPERTY_CROPPING: return AnswerProperty(OniCropping{FALSE, 0, 0, kWidth, kHeight}, data, size);
-    case ONI_STREAM_PROPERTY_STRIDE: return AnswerProperty(kWidth * static_cast<int>(sizeof(OniDepthPixel)), data, size);
+    case ONI_STREAM_PROPERTY_STRIDE:
+      return AnswerProperty(kWidth * static_cast<int>(sizeof(OniDepthPixel)), data, size);
     case ONI_STREAM_PROPERTY_HORIZONTAL_FOV: return AnswerProperty(FieldOfView(kWidth, focal_px_), data, size);
     case ONI_STREAM_PROPERTY_VERTICAL_FOV: return AnswerProperty(FieldOfView(kHeight, focal_px_), data, size);
     case ONI_STREAM_PROPERTY_MAX_VALUE: return AnswerProperty(static_cast<int>(kMaxDepthMm), data, size);
@@ -119,7 +120,8 @@ OniStatus KinectDepthStream::getProperty(int propertyId, void* data, int* size) 
 }
 
 OniStatus KinectDepthStream::setProperty(int propertyId, const void* data, int size) {
-  return onidriver::SetFixedModeProperty(propertyId, data, size, VideoMode(), isPropertySupported(propertyId), &mirrored_);
+  return onidriver::SetFixedModeProperty(propertyId, data, size, VideoMode(), isPropertySupported(propertyId),
+                                         &mirrored_);
 }
 
 }  // namespace depthcap::kinect

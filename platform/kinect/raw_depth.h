@@ -35,7 +35,7 @@ struct DepthParameters {
   double dcmos_emitter_dist_cm = 7.5;    // IR camera to IR emitter
   double reference_distance_mm = 120.0;  // zero-plane distance
   double reference_pixel_size_mm = 0.1052;
-  double const_shift = 200.0;            // raw shift of the zero plane, / 4
+  double const_shift = 200.0;  // raw shift of the zero plane, / 4
 
   // The values OpenNI's Kinect support and libfreenect's OpenNI2 driver use when a
   // device reports none (OpenNI2-FreenectDriver/src/DepthStream.hpp).

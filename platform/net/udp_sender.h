@@ -66,7 +66,7 @@ class UdpSender {
 
  private:
   UdpSender(int fd, std::string target, std::string resolved, uint32_t address_be, uint16_t port_be, bool multicast);
-  void Connect();                        // sets connected_
+  void Connect();                         // sets connected_
   Status Finish(size_t size, ssize_t n);  // counts and reports one send's result
 
   int fd_ = -1;

@@ -37,13 +37,13 @@ struct FrameSourceOptions {
 };
 
 struct FrameSourceInfo {
-  std::string uri;     // as OpenNI2 reports it
-  std::string name;    // device name
+  std::string uri;   // as OpenNI2 reports it
+  std::string name;  // device name
   std::string vendor;
   int width = 0, height = 0;  // pixels
   double fps = 0;
-  bool is_file = false;       // an .oni played back
-  int frame_count = 0;        // frames before the end; 0 = endless or unknown
+  bool is_file = false;  // an .oni played back
+  int frame_count = 0;   // frames before the end; 0 = endless or unknown
 };
 
 class OpenNiFrameSource {

@@ -126,7 +126,8 @@ Status RunRecorder(const RecordRequest& r, const std::string& file, OpenNiFrameS
   int seen = 0;
   while (status.ok() && counter.count() < report.frames_requested) {
     if (counter.count() > seen) seen = counter.count(), give_up = deadline();
-    if (Clock::now() > give_up) status = Status::IOError(r.uri + ": no frame within " + std::to_string(r.timeout_ms) + " ms");
+    if (Clock::now() > give_up)
+      status = Status::IOError(r.uri + ": no frame within " + std::to_string(r.timeout_ms) + " ms");
     if (progress) progress(seen, report.frames_requested);
     std::this_thread::sleep_for(kPoll);
   }
@@ -169,8 +170,8 @@ Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(
   // Fewer frames in the file than the listener saw is a loss (gaps inside the file are
   // caught by CountFramesInFile); more is the listener lagging behind the Recorder.
   if (report.frames_in_file < report.frames_delivered) {
-    return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) + " frames, the camera delivered " +
-                              std::to_string(report.frames_delivered));
+    return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) +
+                              " frames, the camera delivered " + std::to_string(report.frames_delivered));
   }
   DEPTHCAP_RETURN_IF_ERROR(output->Commit());
   return report;

@@ -11,8 +11,8 @@
 namespace depthcap {
 namespace {
 
-constexpr LogLevel kLevels[] = {LogLevel::kError, LogLevel::kWarning, LogLevel::kNotice,
-                                LogLevel::kInfo, LogLevel::kDebug};
+constexpr LogLevel kLevels[] = {LogLevel::kError, LogLevel::kWarning, LogLevel::kNotice, LogLevel::kInfo,
+                                LogLevel::kDebug};
 
 }  // namespace
 
@@ -50,12 +50,10 @@ bool IsJournalStream(int fd, const char* journal_stream) {
   return static_cast<uintmax_t>(st.st_dev) == device && static_cast<uintmax_t>(st.st_ino) == inode;
 }
 
-Logger::Logger(int fd, bool journal, std::string program)
-    : fd_(fd), journal_(journal), program_(std::move(program)) {}
+Logger::Logger(int fd, bool journal, std::string program) : fd_(fd), journal_(journal), program_(std::move(program)) {}
 
 Logger::Logger(std::string program)
-    : Logger(STDERR_FILENO, IsJournalStream(STDERR_FILENO, std::getenv("JOURNAL_STREAM")),
-             std::move(program)) {}
+    : Logger(STDERR_FILENO, IsJournalStream(STDERR_FILENO, std::getenv("JOURNAL_STREAM")), std::move(program)) {}
 
 std::string Logger::Format(LogLevel level, std::string_view message) const {
   std::string prefix;

@@ -18,8 +18,8 @@ bool Notifier::Enabled() {
   if (!Enabled()) return ::depthcap::Status::Ok();
   const int r = sd_notify(0, message.c_str());
   if (r < 0) {
-    return ::depthcap::Status::IOError("sd_notify to " + std::string(std::getenv("NOTIFY_SOCKET")) +
-                                       ": " + std::strerror(-r));
+    return ::depthcap::Status::IOError("sd_notify to " + std::string(std::getenv("NOTIFY_SOCKET")) + ": " +
+                                       std::strerror(-r));
   }
   return ::depthcap::Status::Ok();
 }
@@ -39,8 +39,8 @@ bool Notifier::Enabled() {
 ::depthcap::Status Notifier::Reloading() {
   timespec now{};
   clock_gettime(CLOCK_MONOTONIC, &now);
-  const unsigned long long usec = static_cast<unsigned long long>(now.tv_sec) * 1000000ull +
-                                  static_cast<unsigned long long>(now.tv_nsec) / 1000ull;
+  const unsigned long long usec =
+      static_cast<unsigned long long>(now.tv_sec) * 1000000ull + static_cast<unsigned long long>(now.tv_nsec) / 1000ull;
   return Send("RELOADING=1\nMONOTONIC_USEC=" + std::to_string(usec));
 }
 

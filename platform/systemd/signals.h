@@ -24,8 +24,7 @@ namespace depthcap {
 class SignalSet {
  public:
   // Blocks `signals` and opens a signalfd for them. IOError when the OS refuses.
-  static Result<std::unique_ptr<SignalSet>> Create(
-      std::initializer_list<int> signals = {SIGHUP, SIGTERM, SIGINT});
+  static Result<std::unique_ptr<SignalSet>> Create(std::initializer_list<int> signals = {SIGHUP, SIGTERM, SIGINT});
   ~SignalSet();
   SignalSet(const SignalSet&) = delete;
   SignalSet& operator=(const SignalSet&) = delete;

@@ -17,7 +17,8 @@ void Progress::Update(size_t done, const std::string& what) {
   if (done < total_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   constexpr int kWidth = 30;
-  const int filled = total_ == 0 ? kWidth : static_cast<int>(static_cast<double>(done) * kWidth / static_cast<double>(total_));
+  const int filled =
+      total_ == 0 ? kWidth : static_cast<int>(static_cast<double>(done) * kWidth / static_cast<double>(total_));
   std::string bar(static_cast<size_t>(filled), '=');
   bar.resize(kWidth, ' ');
   std::fprintf(stderr, "\r%s [%s] %zu/%zu %-24.24s", label_.c_str(), bar.c_str(), done, total_, what.c_str());

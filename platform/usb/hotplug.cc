@@ -65,7 +65,8 @@ Status UsbHotplug::Start(std::function<void(const UsbCameraEvent&)> on_event) {
     return Unsupported(std::string("libusb cannot start: ") + libusb_error_name(rc));
   }
   impl_->on_event = std::move(on_event);
-  const auto events = static_cast<libusb_hotplug_event>(LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED | LIBUSB_HOTPLUG_EVENT_DEVICE_LEFT);
+  const auto events =
+      static_cast<libusb_hotplug_event>(LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED | LIBUSB_HOTPLUG_EVENT_DEVICE_LEFT);
   for (const UsbCameraId& id : WatchedUsbCameras()) {
     libusb_hotplug_callback_handle h = 0;
     const int r = libusb_hotplug_register_callback(impl_->ctx, events, LIBUSB_HOTPLUG_NO_FLAGS, id.vendor, id.product,

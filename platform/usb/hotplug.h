@@ -31,7 +31,7 @@ struct UsbCameraId {
 const std::vector<UsbCameraId>& WatchedUsbCameras();
 
 struct UsbCameraEvent {
-  bool arrived = false;     // false: removed
+  bool arrived = false;  // false: removed
   uint16_t vendor = 0, product = 0;
   std::string description;  // "Kinect v1 (045e:02ae)"
 };

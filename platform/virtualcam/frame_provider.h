@@ -22,10 +22,10 @@ class FrameProvider {
   virtual ~FrameProvider() = default;
   virtual int width() const = 0;
   virtual int height() const = 0;
-  virtual double fps() const = 0;                 // frames per second, > 0
-  virtual size_t frame_count() const = 0;         // frames in one pass, > 0
+  virtual double fps() const = 0;          // frames per second, > 0
+  virtual size_t frame_count() const = 0;  // frames in one pass, > 0
   virtual const Intrinsics& intrinsics() const = 0;
-  virtual std::string description() const = 0;   // for the device name, e.g. "msr a01_s01_e01"
+  virtual std::string description() const = 0;  // for the device name, e.g. "msr a01_s01_e01"
   // Frame i of the pass (depth in mm); REQUIRES: i < frame_count().
   virtual DepthFrame Frame(size_t i) const = 0;
 };

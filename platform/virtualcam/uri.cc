@@ -56,8 +56,8 @@ Result<double> Number(const Query& q, const std::string& key, double fallback, d
   char* end = nullptr;
   const double v = std::strtod(it->second.c_str(), &end);
   if (it->second.empty() || *end != '\0' || !(v >= min && v <= max)) {
-    return Status::InvalidArgument(key + "=" + it->second + ": expected a number in [" + std::to_string(min) +
-                                   ", " + std::to_string(max) + "]");
+    return Status::InvalidArgument(key + "=" + it->second + ": expected a number in [" + std::to_string(min) + ", " +
+                                   std::to_string(max) + "]");
   }
   return v;
 }
@@ -110,7 +110,8 @@ Status FillSpec(const Query& q, VirtualCameraSpec& spec) {
   const char* path_key = spec.kind == SourceKind::kRaw ? "dir" : "file";
   if (spec.kind != SourceKind::kSynthetic) {
     const auto it = q.find(path_key);
-    if (it == q.end() || it->second.empty()) return Status::InvalidArgument(std::string("missing ") + path_key + "=PATH");
+    if (it == q.end() || it->second.empty())
+      return Status::InvalidArgument(std::string("missing ") + path_key + "=PATH");
     spec.path = it->second;
   }
   if (const auto it = q.find("motion"); it != q.end()) {

@@ -26,14 +26,14 @@ enum class SourceKind { kSynthetic, kBvh, kMsr, kRaw };
 
 struct VirtualCameraSpec {
   SourceKind kind = SourceKind::kSynthetic;
-  std::string path;              // file (bvh, msr) or folder (raw)
-  std::string motion = "high_wave";  // synthetic: a lib/performer motion name
+  std::string path;                   // file (bvh, msr) or folder (raw)
+  std::string motion = "high_wave";   // synthetic: a lib/performer motion name
   double performer_height_mm = 1750;  // synthetic; bvh: 0 = as captured
-  uint32_t seed = 1;             // room and sensor noise (synthetic, bvh)
-  double distance_mm = 2500;     // performer's distance from the camera (synthetic, bvh)
-  int width = 320;               // image size, pixels (synthetic, bvh)
+  uint32_t seed = 1;                  // room and sensor noise (synthetic, bvh)
+  double distance_mm = 2500;          // performer's distance from the camera (synthetic, bvh)
+  int width = 320;                    // image size, pixels (synthetic, bvh)
   int height = 240;
-  double fps = 0;                // 0 = the source's own rate
+  double fps = 0;  // 0 = the source's own rate
   bool loop = true;
 };
 

@@ -78,8 +78,7 @@ OniStatus VirtualDevice::getProperty(int propertyId, void* data, int* size) {
     case ONI_DEVICE_PROPERTY_DRIVER_VERSION: return AnswerProperty(kDriverVersion, data, size);
     case ONI_DEVICE_PROPERTY_HARDWARE_VERSION: return AnswerProperty(kHardwareVersion, data, size);
     case ONI_DEVICE_PROPERTY_FIRMWARE_VERSION: return AnswerString("depthcap-virtual 0.1", data, size);
-    case ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION:
-      return AnswerProperty(ONI_IMAGE_REGISTRATION_OFF, data, size);
+    case ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION: return AnswerProperty(ONI_IMAGE_REGISTRATION_OFF, data, size);
     default: return ONI_STATUS_NOT_SUPPORTED;
   }
 }

@@ -119,20 +119,26 @@ OniBool VirtualDepthStream::isPropertySupported(int propertyId) {
 OniStatus VirtualDepthStream::getProperty(int propertyId, void* data, int* size) {
   switch (propertyId) {
     case ONI_STREAM_PROPERTY_VIDEO_MODE: return AnswerProperty(videoMode(), data, size);
-    case ONI_STREAM_PROPERTY_CROPPING: return AnswerProperty(OniCropping{FALSE, 0, 0, provider_.width(), provider_.height()}, data, size);
-    case ONI_STREAM_PROPERTY_STRIDE: return AnswerProperty(provider_.width() * static_cast<int>(sizeof(OniDepthPixel)), data, size);
-    case ONI_STREAM_PROPERTY_HORIZONTAL_FOV: return AnswerProperty(FieldOfView(provider_.width(), provider_.intrinsics().fx), data, size);
-    case ONI_STREAM_PROPERTY_VERTICAL_FOV: return AnswerProperty(FieldOfView(provider_.height(), provider_.intrinsics().fy), data, size);
+    case ONI_STREAM_PROPERTY_CROPPING:
+      return AnswerProperty(OniCropping{FALSE, 0, 0, provider_.width(), provider_.height()}, data, size);
+    case ONI_STREAM_PROPERTY_STRIDE:
+      return AnswerProperty(provider_.width() * static_cast<int>(sizeof(OniDepthPixel)), data, size);
+    case ONI_STREAM_PROPERTY_HORIZONTAL_FOV:
+      return AnswerProperty(FieldOfView(provider_.width(), provider_.intrinsics().fx), data, size);
+    case ONI_STREAM_PROPERTY_VERTICAL_FOV:
+      return AnswerProperty(FieldOfView(provider_.height(), provider_.intrinsics().fy), data, size);
     case ONI_STREAM_PROPERTY_MAX_VALUE: return AnswerProperty(kMaxDepthMm, data, size);
     case ONI_STREAM_PROPERTY_MIN_VALUE: return AnswerProperty(0, data, size);
     case ONI_STREAM_PROPERTY_MIRRORING: return AnswerProperty(OniBool{mirrored_.load() ? TRUE : FALSE}, data, size);
-    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES: return AnswerProperty(loop_ ? 0 : static_cast<int>(provider_.frame_count()), data, size);
+    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:
+      return AnswerProperty(loop_ ? 0 : static_cast<int>(provider_.frame_count()), data, size);
     default: return ONI_STATUS_NOT_SUPPORTED;
   }
 }
 
 OniStatus VirtualDepthStream::setProperty(int propertyId, const void* data, int size) {
-  return onidriver::SetFixedModeProperty(propertyId, data, size, videoMode(), isPropertySupported(propertyId), &mirrored_);
+  return onidriver::SetFixedModeProperty(propertyId, data, size, videoMode(), isPropertySupported(propertyId),
+                                         &mirrored_);
 }
 
 }  // namespace depthcap::virtualcam

@@ -155,8 +155,7 @@ TEST_CASE("An unknown key is named with its line and the likely key", "[config]"
   const Parsed p = Parse("[[target]]\nname = \"a\"\nprot = 9001\n");
   REQUIRE_FALSE(p.config.ok());
   REQUIRE(p.diagnostics.size() == 1);
-  CHECK(FormatDiagnostic(p.diagnostics[0]) ==
-        "t.toml:3: unknown key 'prot' in [[target]] (did you mean 'port'?)");
+  CHECK(FormatDiagnostic(p.diagnostics[0]) == "t.toml:3: unknown key 'prot' in [[target]] (did you mean 'port'?)");
   CHECK(p.diagnostics[0].column == 1);
   CHECK(p.config.status().code() == StatusCode::kInvalidArgument);
   CHECK(p.config.status().message() == FormatDiagnostic(p.diagnostics[0]));
@@ -175,8 +174,9 @@ TEST_CASE("An unknown key is named with its line and the likely key", "[config]"
 }
 
 TEST_CASE("A value of the wrong type is named with its line", "[config]") {
-  const Parsed p = Parse("[camera]\ntimeout_ms = \"2000\"\nrealtime = 1\n[[target]]\nport = 9000.0\n"
-                         "joints = [\"head\", 3]\n");
+  const Parsed p = Parse(
+      "[camera]\ntimeout_ms = \"2000\"\nrealtime = 1\n[[target]]\nport = 9000.0\n"
+      "joints = [\"head\", 3]\n");
   INFO(Dump(p));
   REQUIRE_FALSE(p.config.ok());
   CHECK(p.diagnostics.size() == 4);
@@ -244,11 +244,17 @@ joints = ["head", "head"]
 name = "9lives"
 )");
   INFO(Dump(p));
-  CHECK(HasDiagnostic(p, 2, "log.level must be error, warning, notice, info or debug, not 'warn' (did you mean 'warning'?)"));
+  CHECK(HasDiagnostic(p, 2,
+                      "log.level must be error, warning, notice, info or debug, not 'warn' (did you mean 'warning'?)"));
   CHECK(HasDiagnostic(p, 4, "(did you mean 'shape'?)"));
-  CHECK(HasDiagnostic(p, 6, "target.0.profile must be depthcap, osceleton or touchdesigner, not 'osceleton2' (did you mean 'osceleton'?)"));
-  CHECK(HasDiagnostic(p, 7, "target.0.units must be mm, m or normalised, not 'normalized' (did you mean 'normalised'?)"));
-  CHECK(HasDiagnostic(p, 8, "target.0.joints names unknown joints: 'l_hnd' (did you mean 'l_hand'?), 'pelvis'; the joints are head neck torso"));
+  CHECK(HasDiagnostic(
+      p, 6,
+      "target.0.profile must be depthcap, osceleton or touchdesigner, not 'osceleton2' (did you mean 'osceleton'?)"));
+  CHECK(
+      HasDiagnostic(p, 7, "target.0.units must be mm, m or normalised, not 'normalized' (did you mean 'normalised'?)"));
+  CHECK(HasDiagnostic(p, 8,
+                      "target.0.joints names unknown joints: 'l_hnd' (did you mean 'l_hand'?), 'pelvis'; the joints "
+                      "are head neck torso"));
   CHECK(HasDiagnostic(p, 10, "target.1.joints names 'head' twice"));
   CHECK(HasDiagnostic(p, 11, "target.1.name must start with a letter"));
   CHECK(p.diagnostics.size() == 7);

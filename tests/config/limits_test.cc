@@ -51,9 +51,7 @@ std::string Repeat(const std::string& piece, size_t n, const std::string& separa
   return s;
 }
 
-bool Mentions(const Parsed& p, const std::string& fragment) {
-  return p.Dump().find(fragment) != std::string::npos;
-}
+bool Mentions(const Parsed& p, const std::string& fragment) { return p.Dump().find(fragment) != std::string::npos; }
 
 }  // namespace
 
@@ -99,15 +97,14 @@ TEST_CASE("A file beyond 64 KiB is refused before it is parsed or read whole", "
   CHECK(p.diagnostics[0].message.find("at most 65536 bytes") != std::string::npos);
 
   const std::string path = "limits_test_targets.toml";
-  {
-    std::ofstream(path, std::ios::binary) << targets;
-  }
+  { std::ofstream(path, std::ios::binary) << targets; }
   std::vector<ConfigDiagnostic> diagnostics;
   const Result<DaemonConfig> loaded = LoadDaemonConfig(path, &diagnostics);
   std::remove(path.c_str());
   CHECK_FALSE(loaded.ok());
-  CHECK(loaded.status().message() == path + ": is 65537 bytes or more; a config may be at most 65536 bytes "
-                                              "(the file was not parsed)");
+  CHECK(loaded.status().message() == path +
+                                         ": is 65537 bytes or more; a config may be at most 65536 bytes "
+                                         "(the file was not parsed)");
   // Just within the limit: parsed (and refused for its 16+ targets, not its size).
   std::string big = "[[target]]\n" + Repeat("# filler " + std::string(90, '.'), 650, "\n") + "\n";
   REQUIRE(big.size() <= 65536);
@@ -125,10 +122,11 @@ TEST_CASE("Non-ASCII outside strings is refused before the parser", "[config][li
 }
 
 TEST_CASE("Non-ASCII in strings, quoted keys and comments is parsed as before", "[config][limits]") {
-  const Parsed p = Parse("\xEF\xBB\xBF# Kinect im Flur, Gerät 2 — ünïcödé 😀\n"
-                         "[camera]\nuri = \"depthcap-virtual://synthetic?label=café\"  # é\n"
-                         "[database]\npath = '/var/lib/dépthcap/motions.db'\n"
-                         "runtime_dir = \"\"\"/run/dépthcap\"\"\"\n");
+  const Parsed p = Parse(
+      "\xEF\xBB\xBF# Kinect im Flur, Gerät 2 — ünïcödé 😀\n"
+      "[camera]\nuri = \"depthcap-virtual://synthetic?label=café\"  # é\n"
+      "[database]\npath = '/var/lib/dépthcap/motions.db'\n"
+      "runtime_dir = \"\"\"/run/dépthcap\"\"\"\n");
   INFO(p.Dump());
   REQUIRE(p.config.ok());
   CHECK(p.config->camera_uri == "depthcap-virtual://synthetic?label=café");
@@ -141,13 +139,13 @@ TEST_CASE("Non-ASCII in strings, quoted keys and comments is parsed as before", 
 
 TEST_CASE("Invalid UTF-8 anywhere is refused with its line and byte", "[config][limits]") {
   CheckRefused("[camera]\nuri = \"\xFF\"\n", 2, {"not valid UTF-8 (byte 0xFF at column 8)"});
-  CheckRefused("# \xC3\n", 1, {"not valid UTF-8 (byte 0xC3"});                 // truncated
-  CheckRefused("# ok\n# \xC0\xAF overlong\n", 2, {"byte 0xC0"});                // overlong '/'
-  CheckRefused("a = '\xE0\x80\xAF'\n", 1, {"byte 0xE0"});                       // overlong, 3 bytes
-  CheckRefused("a = \"\xED\xA0\x80\"\n", 1, {"byte 0xED"});                     // a surrogate
-  CheckRefused("a = \"\xF4\x90\x80\x80\"\n", 1, {"byte 0xF4"});                 // above U+10FFFF
-  CheckRefused("a = \"x\"\n\x80\n", 2, {"byte 0x80 at column 1"});              // a lone continuation
-  CheckRefused("a = \"\xE2\x82\"", 1, {"byte 0xE2"});                           // cut at the end
+  CheckRefused("# \xC3\n", 1, {"not valid UTF-8 (byte 0xC3"});      // truncated
+  CheckRefused("# ok\n# \xC0\xAF overlong\n", 2, {"byte 0xC0"});    // overlong '/'
+  CheckRefused("a = '\xE0\x80\xAF'\n", 1, {"byte 0xE0"});           // overlong, 3 bytes
+  CheckRefused("a = \"\xED\xA0\x80\"\n", 1, {"byte 0xED"});         // a surrogate
+  CheckRefused("a = \"\xF4\x90\x80\x80\"\n", 1, {"byte 0xF4"});     // above U+10FFFF
+  CheckRefused("a = \"x\"\n\x80\n", 2, {"byte 0x80 at column 1"});  // a lone continuation
+  CheckRefused("a = \"\xE2\x82\"", 1, {"byte 0xE2"});               // cut at the end
 }
 
 TEST_CASE("A table header without a name is refused before the parser", "[config][limits]") {
@@ -167,8 +165,10 @@ TEST_CASE("A table header without a name is refused before the parser", "[config
 TEST_CASE("Strings, literal strings and comments do not count as structure", "[config][limits]") {
   const std::string brackets = Repeat("[{", 20);
   const Parsed p = Parse("# " + brackets + "\n[camera]\nuri = \"depthcap-virtual://x?" + brackets +
-                         "\\\"#\"\n[database]\npath = '/a" + brackets + "'\n"
-                         "runtime_dir = \"\"\"/r\\\"\"\"" + brackets + "\"\"\"\"\n");
+                         "\\\"#\"\n[database]\npath = '/a" + brackets +
+                         "'\n"
+                         "runtime_dir = \"\"\"/r\\\"\"\"" +
+                         brackets + "\"\"\"\"\n");
   INFO(p.Dump());
   REQUIRE(p.config.ok());
   CHECK(p.config->camera_uri == "depthcap-virtual://x?" + brackets + "\"#");

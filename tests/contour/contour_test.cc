@@ -15,9 +15,7 @@ using depthcap::testing::FillRect;
 
 namespace {
 
-double DistancePixels(const FixedPoint2& a, const FixedPoint2& b) {
-  return std::hypot(a.x - b.x, a.y - b.y) / 256.0;
-}
+double DistancePixels(const FixedPoint2& a, const FixedPoint2& b) { return std::hypot(a.x - b.x, a.y - b.y) / 256.0; }
 
 }  // namespace
 
@@ -72,8 +70,8 @@ TEST_CASE("Resampling a square hits corners and midpoints exactly", "[contour]")
   const std::vector<PixelPoint> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   Result<Contour> c = ResampleByArcLength(square, 8);
   REQUIRE(c.ok());
-  const std::vector<FixedPoint2> expected = {{0, 0},       {1280, 0},    {2560, 0},    {2560, 1280},
-                                             {2560, 2560}, {1280, 2560}, {0, 2560},    {0, 1280}};
+  const std::vector<FixedPoint2> expected = {{0, 0},       {1280, 0},    {2560, 0}, {2560, 1280},
+                                             {2560, 2560}, {1280, 2560}, {0, 2560}, {0, 1280}};
   CHECK(c->points == expected);
   CHECK(c->perimeter_q16 == 40 * 65536);
 }
@@ -98,8 +96,8 @@ TEST_CASE("Resampled points are M, equally spaced in arc length, start on the st
     CHECK(c->points[1].x > c->points[0].x);  // clockwise on screen from the top
     const double step = static_cast<double>(c->perimeter_q16) / 65536.0 / count;
     for (int i = 0; i < count; ++i) {
-      const double d = DistancePixels(c->points[static_cast<size_t>(i)],
-                                      c->points[static_cast<size_t>((i + 1) % count)]);
+      const double d =
+          DistancePixels(c->points[static_cast<size_t>(i)], c->points[static_cast<size_t>((i + 1) % count)]);
       // a chord is never longer than its arc (plus rounding) and, on a convex pixel
       // chain, never shorter than arc / sqrt(2)
       CHECK(d <= step + 0.01);

@@ -34,13 +34,13 @@ inline void FillRect(Mask* m, int u0, int v0, int u1, int v1) {  // inclusive co
 // ellipses and rectangles, scaled by `s` (a whole number) and placed at (ou, ov).
 inline Mask IntegerPersonMask(int width, int height, int s = 1, int ou = 0, int ov = 0) {
   Mask m(width, height);
-  FillEllipse(&m, ou + 80 * s, ov + 18 * s, 9 * s, 11 * s);             // head
-  FillRect(&m, ou + 66 * s, ov + 30 * s, ou + 94 * s, ov + 70 * s);      // torso
-  FillRect(&m, ou + 40 * s, ov + 14 * s, ou + 65 * s, ov + 21 * s);      // left upper arm
-  FillRect(&m, ou + 40 * s, ov + 14 * s, ou + 47 * s, ov + 35 * s);      // (bent up)
-  FillRect(&m, ou + 95 * s, ov + 32 * s, ou + 102 * s, ov + 66 * s);     // right arm
-  FillRect(&m, ou + 67 * s, ov + 71 * s, ou + 77 * s, ov + 110 * s);     // left leg
-  FillRect(&m, ou + 83 * s, ov + 71 * s, ou + 93 * s, ov + 110 * s);     // right leg
+  FillEllipse(&m, ou + 80 * s, ov + 18 * s, 9 * s, 11 * s);           // head
+  FillRect(&m, ou + 66 * s, ov + 30 * s, ou + 94 * s, ov + 70 * s);   // torso
+  FillRect(&m, ou + 40 * s, ov + 14 * s, ou + 65 * s, ov + 21 * s);   // left upper arm
+  FillRect(&m, ou + 40 * s, ov + 14 * s, ou + 47 * s, ov + 35 * s);   // (bent up)
+  FillRect(&m, ou + 95 * s, ov + 32 * s, ou + 102 * s, ov + 66 * s);  // right arm
+  FillRect(&m, ou + 67 * s, ov + 71 * s, ou + 77 * s, ov + 110 * s);  // left leg
+  FillRect(&m, ou + 83 * s, ov + 71 * s, ou + 93 * s, ov + 110 * s);  // right leg
   return m;
 }
 

@@ -11,11 +11,11 @@
 namespace depthcap::testing {
 
 struct FakeCamera {
-  size_t frames_per_open = 5;  // then "end of stream"
-  size_t opens_allowed = 1000; // later opens fail (NotFound)
-  int stuck_open_ms = 0;       // > 0: opens after the allowed ones hang this long first
-                               // (a driver stuck in open), then fail
-  DepthFrame frame;            // delivered every time, numbered 1, 2, ...
+  size_t frames_per_open = 5;   // then "end of stream"
+  size_t opens_allowed = 1000;  // later opens fail (NotFound)
+  int stuck_open_ms = 0;        // > 0: opens after the allowed ones hang this long first
+                                // (a driver stuck in open), then fail
+  DepthFrame frame;             // delivered every time, numbered 1, 2, ...
   std::atomic<size_t> opens{0};
 };
 

@@ -56,7 +56,7 @@ TEST_CASE("closing wakes a waiting producer and consumer", "[daemon][mailbox]") 
   box.Close();
   producer.join();
   CHECK_FALSE(put);
-  CHECK(box.Take(0ms));  // what was in the slot stays takeable
+  CHECK(box.Take(0ms));        // what was in the slot stays takeable
   CHECK_FALSE(box.Take(10s));  // returns at once: closed
   CHECK_FALSE(box.Offer(Numbered(3)));
 }

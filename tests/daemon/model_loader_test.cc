@@ -77,7 +77,8 @@ TEST_CASE("the daemon's loader refuses a motion UUID changed under the stored id
   REQUIRE_FALSE(model.ok());
   CHECK_THAT(model.status().message(), Catch::Contains("identity " + stored + " in meta, content gives " + computed));
   // A reload through the loader reports the failure (the service then keeps its model).
-  ModelLoader loader(DatabaseModelLoader(path, ModelOptions{}), DatabaseOnlyReload(DatabaseModelLoader(path, ModelOptions{})));
+  ModelLoader loader(DatabaseModelLoader(path, ModelOptions{}),
+                     DatabaseOnlyReload(DatabaseModelLoader(path, ModelOptions{})));
   REQUIRE(loader.Begin());
   std::optional<ReloadResult> done;
   for (int guard = 0; !done && guard < 5000; ++guard) {

@@ -8,9 +8,9 @@ using namespace depthcap;
 using namespace depthcap::daemon;
 
 TEST_CASE("command line: shortcuts, repeats, and errors that name the argument", "[daemon][options]") {
-  Result<CommandLine> line = ParseCommandLine({"--camera", "x.oni", "--database=m.db", "--target", "osceleton@127.0.0.1:7110",
-                                               "--target", "127.0.0.1:9000", "--set", "a.b=1", "--set", "c.d=2",
-                                               "--frames", "30", "--deterministic", "--stats"});
+  Result<CommandLine> line = ParseCommandLine(
+      {"--camera", "x.oni", "--database=m.db", "--target", "osceleton@127.0.0.1:7110", "--target", "127.0.0.1:9000",
+       "--set", "a.b=1", "--set", "c.d=2", "--frames", "30", "--deterministic", "--stats"});
   REQUIRE(line.ok());
   CHECK(line->overrides == std::vector<std::string>{"a.b=1", "c.d=2"});
   ServiceSettings s;
@@ -67,9 +67,9 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
 
 TEST_CASE("Overrides apply to the --target targets, after the shortcuts", "[daemon][options]") {
   // As main.cc and the SIGHUP reload read them: LoadSettings, then ApplyCommandLine.
-  Result<CommandLine> line = ParseCommandLine({"--config", "/nonexistent/depthcap.toml", "--target",
-                                               "osceleton@127.0.0.1:7110", "--set", "target.0.units=normalised",
-                                               "--camera", "x.oni", "--set", "camera.uri=/y.oni"});
+  Result<CommandLine> line =
+      ParseCommandLine({"--config", "/nonexistent/depthcap.toml", "--target", "osceleton@127.0.0.1:7110", "--set",
+                        "target.0.units=normalised", "--camera", "x.oni", "--set", "camera.uri=/y.oni"});
   REQUIRE(line.ok());
   line->config_given = false;  // the absent file gives the built-in defaults
   Result<ServiceSettings> s = LoadSettings(*line);

@@ -13,8 +13,9 @@ TEST_CASE("send errors: the first is logged with the target and reason, the rest
   const SendErrorLog::Clock::time_point t0{};
   const Status refused = Status::IOError("osc target 127.0.0.1:9000: send: Connection refused");
   const std::string first = log.Failed("studio", refused, t0 + 1s);
-  CHECK(first == "target studio: send failed: I/O error: osc target 127.0.0.1:9000: send: Connection refused "
-                 "(further send errors to it: one summary per 60 s)");
+  CHECK(first ==
+        "target studio: send failed: I/O error: osc target 127.0.0.1:9000: send: Connection refused "
+        "(further send errors to it: one summary per 60 s)");
   // 30 a second for the next minute: counted, not logged.
   size_t logged = 0;
   for (int i = 1; i <= 1799; ++i) logged += !log.Failed("studio", refused, t0 + 1s + i * 33ms).empty();
@@ -24,8 +25,9 @@ TEST_CASE("send errors: the first is logged with the target and reason, the rest
   CHECK_FALSE(log.Failed("patch", Status::Busy("osc target 10.0.0.2:7110: socket buffer full"), t0 + 2s).empty());
   const std::vector<std::string> due = log.Due(t0 + 61s);
   REQUIRE(due.size() == 1);
-  CHECK(due[0] == "target studio: 1799 more send errors in the last 60 s; the last: I/O error: osc target "
-                  "127.0.0.1:9000: send: Connection refused");
+  CHECK(due[0] ==
+        "target studio: 1799 more send errors in the last 60 s; the last: I/O error: osc target "
+        "127.0.0.1:9000: send: Connection refused");
   CHECK(log.Due(t0 + 62s).empty());
   // Quiet for over a minute, then a failure: logged at once again.
   CHECK_FALSE(log.Failed("studio", refused, t0 + 200s).empty());

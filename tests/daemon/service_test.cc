@@ -8,10 +8,10 @@
 #include <mutex>
 #include <thread>
 
+#include <cstdlib>
 #include "app/depthcapd/service.h"
 #include "lib/enroll/performer_source.h"
 #include "tests/daemon/fake_source.h"
-#include <cstdlib>
 
 using namespace depthcap;
 using namespace depthcap::daemon;
@@ -253,7 +253,8 @@ TEST_CASE("no database file at start: live skeleton streamed, said so, loaded on
   }
   bool said = false;
   for (const std::string& e : fx.events.Copy()) {
-    said |= e.rfind("STATUS=camera streaming", 0) == 0 && e.find("database -; no motion database at") != std::string::npos;
+    said |=
+        e.rfind("STATUS=camera streaming", 0) == 0 && e.find("database -; no motion database at") != std::string::npos;
   }
   CHECK(said);
   { std::ofstream(fx.settings.config.database_path) << "synced"; }
@@ -398,13 +399,14 @@ TEST_CASE("a lost camera: the frames before it, the leave, then a new enter once
   }
   // The user enters with the second frame of each open (the pipeline starts afresh
   // after the loss), and leaves at the loss and at the stop.
-  const std::vector<std::string> want = {"ENTER",   "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL",
-                                         "ENTER",   "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL"};
+  const std::vector<std::string> want = {"ENTER", "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL",
+                                         "ENTER", "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL"};
   INFO(Joined(fx.events.Copy()));
   CHECK(users == want);
 }
 
-TEST_CASE("a target whose sends fail: the first failure logged with its reason, the rest counted", "[daemon][service]") {
+TEST_CASE("a target whose sends fail: the first failure logged with its reason, the rest counted",
+          "[daemon][service]") {
   Fixture fx;
   fx.camera->frames_per_open = 30;
   fx.settings.max_frames = 30;
@@ -422,7 +424,8 @@ TEST_CASE("a target whose sends fail: the first failure logged with its reason, 
   // 29 frames (from the second on: the refused enter event, the frame not tried) and 10 heartbeats.
   CHECK(service.figures().send_errors == 29 + 10);
   CHECK(fx.events.Count("LOG target refusing: send failed: ") == 1);
-  CHECK(fx.events.Count("LOG target refusing: send failed: I/O error: osc target 127.0.0.1:9 send: Connection refused") == 1);
+  CHECK(fx.events.Count(
+            "LOG target refusing: send failed: I/O error: osc target 127.0.0.1:9 send: Connection refused") == 1);
   // The rest were summed up at the stop, in one line.
   CHECK(fx.events.Count("LOG target refusing: 38 more send errors in the last ") == 1);
   // The heartbeat counts them: the last one (frame 28) after 9 heartbeats and 27 frames failed.

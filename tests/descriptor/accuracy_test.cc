@@ -70,8 +70,8 @@ TEST_CASE("Fixed-point descriptor matches the double reference on generated shap
                                     DescriptorParams{64, 8, false}, DescriptorParams{256, 32, true}}) {
     Errors e;
     for (const Contour& c : GeneratedContours(p.sample_count)) Accumulate(c, p, &e);
-    std::printf("fixed vs double, %s: max |dFD| = %.3g (%.2f LSB), max |dZ| = %.3g px\n",
-                DescriptorParamsId(p).c_str(), e.descriptor, e.descriptor * 32768, e.coefficient);
+    std::printf("fixed vs double, %s: max |dFD| = %.3g (%.2f LSB), max |dZ| = %.3g px\n", DescriptorParamsId(p).c_str(),
+                e.descriptor, e.descriptor * 32768, e.coefficient);
     // Z(k) is rounded once to Q16 (error 2^-17 per part) after an exact sum of terms
     // whose twiddles are off by at most 2^-31 each; FD rounds once to 2^-16.
     CHECK(e.coefficient <= 1.5 / 65536);  // measured 0.69 Q16 steps

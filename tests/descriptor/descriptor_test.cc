@@ -24,8 +24,8 @@ TEST_CASE("DescriptorParams are validated and name their frequencies", "[descrip
   CHECK_FALSE(ValidateDescriptorParams({100, 16, false}).ok());  // not a power of two
   CHECK_FALSE(ValidateDescriptorParams({512, 16, false}).ok());
   CHECK_FALSE(ValidateDescriptorParams({128, 0, false}).ok());
-  CHECK_FALSE(ValidateDescriptorParams({128, 15, true}).ok());   // odd K with both signs
-  CHECK_FALSE(ValidateDescriptorParams({32, 15, false}).ok());   // k = 16 aliases at M = 32
+  CHECK_FALSE(ValidateDescriptorParams({128, 15, true}).ok());  // odd K with both signs
+  CHECK_FALSE(ValidateDescriptorParams({32, 15, false}).ok());  // k = 16 aliases at M = 32
   CHECK(ValidateDescriptorParams({32, 14, false}).ok());
   CHECK(DescriptorFrequencies({128, 4, false}) == std::vector<int>{2, 3, 4, 5});
   CHECK(DescriptorFrequencies({128, 4, true}) == std::vector<int>{-2, -1, 2, 3});

@@ -89,8 +89,10 @@ TEST_CASE("Golden: integer person mask, contour and descriptors", "[descriptor][
   Print("both", both->values);
   CHECK(Checksum(contour->points) == 13221351529108339540ull);
   CHECK(contour->perimeter_q16 == 24592672);
-  CHECK(paper->values == std::vector<uint16_t>{8426, 6176, 3919, 2290, 2184, 2650, 1034, 1114, 643, 454, 493, 514, 100, 384, 88, 20});
-  CHECK(both->values == std::vector<uint16_t>{496, 258, 1095, 826, 4651, 5032, 5551, 15020, 8426, 6176, 3919, 2290, 2184, 2650, 1034, 1114});
+  CHECK(paper->values ==
+        std::vector<uint16_t>{8426, 6176, 3919, 2290, 2184, 2650, 1034, 1114, 643, 454, 493, 514, 100, 384, 88, 20});
+  CHECK(both->values == std::vector<uint16_t>{496, 258, 1095, 826, 4651, 5032, 5551, 15020, 8426, 6176, 3919, 2290,
+                                              2184, 2650, 1034, 1114});
 }
 
 TEST_CASE("Golden: a fixed star point list, coefficients and descriptor", "[descriptor][golden]") {
@@ -103,6 +105,7 @@ TEST_CASE("Golden: a fixed star point list, coefficients and descriptor", "[desc
   Print("star_z", Flatten(*z));
   Print("star_fd", d->values);
   CHECK(Checksum(star) == 2020942945369653204ull);
-  CHECK(Flatten(*z) == std::vector<int64_t>{-432, -2132, -2337, -5885, 9827784, 7851608, 1545596, -7, -2617, 12735, -434, 2130, -3376, 3667});
+  CHECK(Flatten(*z) == std::vector<int64_t>{-432, -2132, -2337, -5885, 9827784, 7851608, 1545596, -7, -2617, 12735,
+                                            -434, 2130, -3376, 3667});
   CHECK(d->values == std::vector<uint16_t>{101, 46, 82, 134, 276, 134, 82, 46});
 }

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "lib/descriptor/projection.h"
-#include "tests/support/box_person.h"
 #include "tests/descriptor/helpers.h"
+#include "tests/support/box_person.h"
 
 using namespace depthcap;
 using depthcap::testing::BoxPerson;
@@ -77,8 +77,7 @@ bool IsOneSolidBlob(const Mask& m) {
 
 }  // namespace
 
-TEST_CASE("A flat person's side view is thin and tall, and each view is one solid blob",
-          "[descriptor][projection]") {
+TEST_CASE("A flat person's side view is thin and tall, and each view is one solid blob", "[descriptor][projection]") {
   const BoxScene plain = RenderBoxes(BoxPerson(0, 2500, false));
   const ProjectionMasks m = Project(plain);
   CHECK(m.point_count == plain.mask.count());
@@ -94,8 +93,7 @@ TEST_CASE("A flat person's side view is thin and tall, and each view is one soli
   CHECK(top.width <= 26);
 }
 
-TEST_CASE("A forward arm changes the side and top views more than the front outline",
-          "[descriptor][projection]") {
+TEST_CASE("A forward arm changes the side and top views more than the front outline", "[descriptor][projection]") {
   const BoxScene plain = RenderBoxes(BoxPerson(0, 2500, false));
   const BoxScene punch = RenderBoxes(BoxPerson(0, 2500, true));
   const uint64_t front = SquaredDistance(testing::Describe(plain.mask, kFront), testing::Describe(punch.mask, kFront));
@@ -155,8 +153,7 @@ TEST_CASE("A gappy surface still closes into one blob per view", "[descriptor][p
   CHECK(DescribeProjectionMasks(m, kFront).ok());
 }
 
-TEST_CASE("Too few points are NotFound, bad parameters InvalidArgument naming the field",
-          "[descriptor][projection]") {
+TEST_CASE("Too few points are NotFound, bad parameters InvalidArgument naming the field", "[descriptor][projection]") {
   BoxScene s = RenderBoxes(BoxPerson(0, 2500, false));
   const Mask empty(s.frame.width, s.frame.height);
   CHECK(ProjectPerson(s.frame, empty, kDefaults).status().code() == StatusCode::kNotFound);
@@ -187,8 +184,7 @@ TEST_CASE("Too few points are NotFound, bad parameters InvalidArgument naming th
   CHECK(ProjectPerson(no_focal, s.mask, kDefaults).status().code() == StatusCode::kInvalidArgument);
 }
 
-TEST_CASE("Projection descriptors are integer-only: same bits in every FP rounding mode",
-          "[descriptor][projection]") {
+TEST_CASE("Projection descriptors are integer-only: same bits in every FP rounding mode", "[descriptor][projection]") {
   const BoxScene s = RenderBoxes(BoxPerson(120, 2700, true));
   const Descriptor reference = DescribeViews(s, kFront);
   CHECK(DescribeViews(s, kFront) == reference);

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lib/descriptor/projection.h"
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
-#include "lib/descriptor/projection.h"
 #include "lib/segment/segment.h"
 #include "tests/support/shared_data.h"
 

@@ -27,7 +27,7 @@ using namespace depthcap::app;
 
 namespace {
 
-constexpr size_t kFrames = 16;  // per sequence, at MSR's 15 fps
+constexpr size_t kFrames = 16;                                          // per sequence, at MSR's 15 fps
 const char* const kMotions[] = {"high_wave", "both_arms_up", "squat"};  // actions 1, 2, 3
 
 // Our joint j is the dataset's joint index[j] (found through MsrToSkeleton itself).
@@ -36,7 +36,8 @@ std::array<size_t, kJointCount> MsrIndexOfJoint() {
   for (size_t i = 0; i < probe.size(); ++i) probe[i] = {static_cast<float>(i + 1), 0, 1, 1};
   const Skeleton s = MsrToSkeleton(probe, kEvalK);
   std::array<size_t, kJointCount> index{};
-  for (size_t j = 0; j < kJointCount; ++j) index[j] = static_cast<size_t>(std::lround(s.joints[j].position.x / 1000) - 1);
+  for (size_t j = 0; j < kJointCount; ++j)
+    index[j] = static_cast<size_t>(std::lround(s.joints[j].position.x / 1000) - 1);
   return index;
 }
 
@@ -58,7 +59,8 @@ void WriteSequence(const std::string& dir, int action, int subject) {
   std::ostringstream joints;
   for (size_t t = 0; t < kFrames; ++t) {
     const Pose pose = SampleMotion(*motion, static_cast<double>(t) / kMsrFps);
-    const PerformerFrame f = renderer.Render(body, pose, where, FrameSeed(static_cast<uint32_t>(10 * action + subject), t));
+    const PerformerFrame f =
+        renderer.Render(body, pose, where, FrameSeed(static_cast<uint32_t>(10 * action + subject), t));
     for (int c = 0; c < kMsrWidth; ++c) {
       for (int r = 0; r < kMsrHeight; ++r) {
         depth[t * plane + static_cast<size_t>(c) * kMsrHeight + static_cast<size_t>(r)] =
@@ -140,7 +142,7 @@ TEST_CASE("a quick eval on a small dataset reports its rows and the recipe it ch
   CHECK(r.train_sequences == 6);
   CHECK(r.test_sequences == 3);
   CHECK(r.frames_read == 9 * kFrames);
-  CHECK(r.lost == 0);  // every truth has every joint
+  CHECK(r.lost == 0);         // every truth has every joint
   CHECK(r.runs.size() == 1);  // quick: the chosen features only, no shortlist table
   CHECK(r.shortlists.empty());
   const std::string md = FormatReport(r);
@@ -164,8 +166,8 @@ TEST_CASE("a quick eval on a small dataset reports its rows and the recipe it ch
   const PoseVariant& chosen = r.chosen().v;
   const std::string recipe = RecipeText(chosen);
   CHECK(md.find("\n" + recipe + "\n") != std::string::npos);
-  CHECK(recipe.find("top_motions " + std::to_string(chosen.top_k) + ", nearest_frames " + std::to_string(chosen.near_k)) !=
-        std::string::npos);
+  CHECK(recipe.find("top_motions " + std::to_string(chosen.top_k) + ", nearest_frames " +
+                    std::to_string(chosen.near_k)) != std::string::npos);
   CHECK(recipe.find(std::string("fuse ") + (chosen.fuse ? "1" : "0")) != std::string::npos);
   if (chosen.IsRecipe()) {
     const PoseRecipe as_shipped = RecipeOf(chosen, r.pose.fusion);
@@ -184,8 +186,9 @@ TEST_CASE("a quick eval on a small dataset reports its rows and the recipe it ch
 
   // The headline.
   const std::string headline = Headline(r);
-  CHECK(std::regex_match(headline, std::regex("action accuracy: [0-9.]+% \\| p: [0-9.]+% \\| mpjpe-root: [0-9.]+ mm \\| "
-                                              "pck@100: [0-9.]+%\n")));
+  CHECK(
+      std::regex_match(headline, std::regex("action accuracy: [0-9.]+% \\| p: [0-9.]+% \\| mpjpe-root: [0-9.]+ mm \\| "
+                                            "pck@100: [0-9.]+%\n")));
 
   // The cache gives the same report; the files are written.
   CHECK(FormatReport(Evaluate(o, LoadOrCache(*seqs, cache))) == md);

@@ -46,8 +46,8 @@ TEST_CASE("a robust average keeps the candidates nearest the median, per joint",
     CHECK(all.joints[j].position.z == Approx(mean.joints[j].position.z));
   }
   CHECK(mean[Joint::kLeftHand].position.x == Approx(60 + 300));
-  const Skeleton robust = RobustAverageSkeletons(c, 0.75f, k);  // 3 of 4 kept
-  CHECK(robust[Joint::kTorso].position.x == Approx(60));          // the mean torso
+  const Skeleton robust = RobustAverageSkeletons(c, 0.75f, k);     // 3 of 4 kept
+  CHECK(robust[Joint::kTorso].position.x == Approx(60));           // the mean torso
   CHECK(robust[Joint::kLeftHand].position.x == Approx(60 + 100));  // the stray arm dropped
   CHECK(robust[Joint::kHead].position.x == Approx(60));
   CHECK(robust[Joint::kLeftHand].pixel.u == Approx(Project(k, robust[Joint::kLeftHand].position).u));
@@ -112,7 +112,8 @@ TEST_CASE("a calibration scales and shifts the joints about the torso", "[eval][
   CHECK(VariantPose(FrameOf({s}, {}), v, {})[Joint::kLeftHand].position.x == Approx(530));
 }
 
-TEST_CASE("the differential live skeleton adds the live skeleton's difference from the candidates'", "[eval][untaken]") {
+TEST_CASE("the differential live skeleton adds the live skeleton's difference from the candidates'",
+          "[eval][untaken]") {
   const Intrinsics k = Intrinsics::KinectV1(320, 240);
   Skeleton average = At(0, 0, 2500), live = At(50, 0, 2500), candidates = At(0, 0, 2500);
   average[Joint::kLeftHand].position = {300, 100, 2500};   // averaged output: hand 300 mm out

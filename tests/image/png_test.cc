@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <zlib.h>
+#include <catch2/catch.hpp>
 
 #include "lib/image/png.h"
 #include "lib/image/rgb_image.h"
@@ -33,7 +33,8 @@ TEST_CASE("PNG: chunks, CRCs and pixels decode back", "[image]") {
       CHECK(Get32(png, pos + 8) == 5);
       CHECK(Get32(png, pos + 12) == 3);
     }
-    if (type == "IDAT") idat.assign(png.begin() + static_cast<long>(pos) + 8, png.begin() + static_cast<long>(pos) + 8 + len);
+    if (type == "IDAT")
+      idat.assign(png.begin() + static_cast<long>(pos) + 8, png.begin() + static_cast<long>(pos) + 8 + len);
     pos += 12 + len;
   }
   CHECK(pos == png.size());

@@ -1,8 +1,8 @@
 // The MATLAB v5 checks that libmatio does not make: a data element that does not
 // match the dimensions, and a corrupted or mis-sized zlib stream (crafted files, and a
 // real MSR file with one bit flipped, skipped where ../shared/data is absent).
-#include <catch2/catch.hpp>
 #include <zlib.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -98,8 +98,7 @@ TEST_CASE("MAT check: a corrupted zlib stream is refused, not read as other pixe
     // matrix's head (72: its tag, flags, dimensions, name and the data's tag).
     const std::vector<uint8_t> good = CraftMat(Uint16Depth(kPlane), Compression::kStored);
     const std::string path = dir + "/flipped.mat";
-    RequireCorruption(ReadCrafted(path, FlipBit(good, 128 + 8 + 2 + 5 + 72 + 1001)), path,
-                      "incorrect data check");
+    RequireCorruption(ReadCrafted(path, FlipBit(good, 128 + 8 + 2 + 5 + 72 + 1001)), path, "incorrect data check");
   }
   SECTION("a flipped bit in the adler32 of a file libmatio wrote") {
     const std::string path = dir + "/adler.mat";

@@ -12,17 +12,17 @@
 
 namespace depthcap::testing {
 
-bool WriteMat(const std::string& path, const std::string& name, size_t rows, size_t cols,
-              size_t frames, const std::vector<double>& values, MatKind kind) {
+bool WriteMat(const std::string& path, const std::string& name, size_t rows, size_t cols, size_t frames,
+              const std::vector<double>& values, MatKind kind) {
   mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
   if (mat == nullptr) return false;
   size_t dims[3] = {rows, cols, frames};
   std::vector<int32_t> ints(values.begin(), values.end());
   void* data = kind == MatKind::kDouble ? static_cast<void*>(const_cast<double*>(values.data()))
                                         : static_cast<void*>(ints.data());
-  matvar_t* var = Mat_VarCreate(name.c_str(), kind == MatKind::kDouble ? MAT_C_DOUBLE : MAT_C_INT32,
-                                kind == MatKind::kDouble ? MAT_T_DOUBLE : MAT_T_INT32, 3, dims, data,
-                                MAT_F_DONT_COPY_DATA);
+  matvar_t* var =
+      Mat_VarCreate(name.c_str(), kind == MatKind::kDouble ? MAT_C_DOUBLE : MAT_C_INT32,
+                    kind == MatKind::kDouble ? MAT_T_DOUBLE : MAT_T_INT32, 3, dims, data, MAT_F_DONT_COPY_DATA);
   bool ok = var != nullptr && Mat_VarWrite(mat, var, MAT_COMPRESSION_ZLIB) == 0;
   if (var != nullptr) Mat_VarFree(var);
   Mat_Close(mat);
@@ -55,7 +55,7 @@ std::vector<uint8_t> MatrixElement(const CraftedVariable& var) {
   PutElement(&content, 6, flags);  // miUINT32
   std::vector<uint8_t> dims;
   for (int32_t d : var.dims) Put32(&dims, static_cast<uint32_t>(d));
-  PutElement(&content, 5, dims);  // miINT32
+  PutElement(&content, 5, dims);                                                    // miINT32
   PutElement(&content, 1, std::vector<uint8_t>(var.name.begin(), var.name.end()));  // miINT8
   PutElement(&content, var.data_type, var.data);
   std::vector<uint8_t> element;

@@ -12,17 +12,17 @@ enum class MatKind { kDouble, kInt32 };
 
 // Writes variable `name` with dims rows x cols x frames (column-major `values`),
 // zlib-compressed as the MSR files are. Returns false if libmatio fails.
-bool WriteMat(const std::string& path, const std::string& name, size_t rows, size_t cols,
-              size_t frames, const std::vector<double>& values, MatKind kind = MatKind::kDouble);
+bool WriteMat(const std::string& path, const std::string& name, size_t rows, size_t cols, size_t frames,
+              const std::vector<double>& values, MatKind kind = MatKind::kDouble);
 
 // A numeric variable written element by element, for files libmatio would not write
 // (a data element that does not match the dimensions, a stored zlib stream).
 struct CraftedVariable {
   std::string name = "depth";
   std::vector<int32_t> dims = {240, 320, 1};
-  uint32_t array_class = 6;        // mxDOUBLE_CLASS
-  uint32_t data_type = 9;          // of the real part: miDOUBLE; 4 = miUINT16, ...
-  std::vector<uint8_t> data;       // the real part's bytes, little-endian
+  uint32_t array_class = 6;   // mxDOUBLE_CLASS
+  uint32_t data_type = 9;     // of the real part: miDOUBLE; 4 = miUINT16, ...
+  std::vector<uint8_t> data;  // the real part's bytes, little-endian
 };
 
 enum class Compression { kNone, kStored, kDeflate };  // kStored: zlib level 0

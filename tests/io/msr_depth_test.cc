@@ -46,7 +46,7 @@ TEST_CASE("MSR depth: a valid file reads as frames in mm", "[io]") {
   const DepthFrame& f0 = seq->frames[0];
   CHECK(f0.width == 320);
   CHECK(f0.height == 240);
-  CHECK(f0.at(0, 0) == 1000);                       // 194 units = 1 m
+  CHECK(f0.at(0, 0) == 1000);                                   // 194 units = 1 m
   CHECK(f0.at(120, 100) == std::lround(500 * 1000.0 / 194.0));  // column 120 = u, row 100 = v
   CHECK(seq->frames[2].at(120, 100) == std::lround(502 * 1000.0 / 194.0));
   CHECK(f0.at(20, 100) == 0);
@@ -107,9 +107,7 @@ TEST_CASE("MSR depth: wrong type, shape, name or content is refused", "[io]") {
     REQUIRE_FALSE(seq.ok());
     CHECK(seq.status().code() == StatusCode::kNotFound);
   }
-  SECTION("a folder") {
-    CHECK(ReadMsrDepth(dir).status().code() == StatusCode::kIOError);
-  }
+  SECTION("a folder") { CHECK(ReadMsrDepth(dir).status().code() == StatusCode::kIOError); }
 }
 
 TEST_CASE("Recordings open by kind", "[io]") {

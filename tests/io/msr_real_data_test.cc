@@ -30,7 +30,8 @@ TEST_CASE("Real MSR sequence: depth in mm agrees with its skeleton", "[io][data]
     const DepthFrame& f = depth->frames[t];
     const Skeleton s = MsrToSkeleton((*skel)[t], f.intrinsics);
     std::vector<uint16_t> body;
-    for (uint16_t d : f.depth_mm) if (d) body.push_back(d);
+    for (uint16_t d : f.depth_mm)
+      if (d) body.push_back(d);
     REQUIRE(body.size() > 1000);
     std::nth_element(body.begin(), body.begin() + static_cast<long>(body.size() / 2), body.end());
     CHECK(std::abs(body[body.size() / 2] - s[Joint::kTorso].position.z) < 150.0f);
@@ -57,7 +58,8 @@ TEST_CASE("Real raw Kinect frames read at 640x480", "[io][data]") {
   CHECK(seq->frames.size() == 12);
   for (const DepthFrame& f : seq->frames) {
     CHECK(f.width == 640);
-    const size_t nonzero = static_cast<size_t>(std::count_if(f.depth_mm.begin(), f.depth_mm.end(), [](uint16_t d) { return d > 0; }));
+    const size_t nonzero =
+        static_cast<size_t>(std::count_if(f.depth_mm.begin(), f.depth_mm.end(), [](uint16_t d) { return d > 0; }));
     CHECK(nonzero > 10000);
     CHECK(*std::max_element(f.depth_mm.begin(), f.depth_mm.end()) < 8000);
   }

@@ -61,9 +61,7 @@ TEST_CASE("MSR skeletons: bad files are refused with the line", "[io]") {
     text.insert(text.find('\n'), " 7");
     CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "m.txt", text)).ok());
   }
-  SECTION("empty") {
-    CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "e.txt", "")).ok());
-  }
+  SECTION("empty") { CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "e.txt", "")).ok()); }
   SECTION("binary junk") {
     CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "b.txt", std::string("\x01\x02\xff\x00zz", 6))).ok());
   }

@@ -11,7 +11,7 @@ using namespace depthcap;
 TEST_CASE("Raw u16 frames: little-endian mm, exact size", "[io]") {
   const std::string dir = depthcap::testing::MakeTempDir();
   std::string bytes(4 * 3 * 2, '\0');
-  bytes[2 * 5] = '\x34';      // pixel 5 (u=1, v=1) = 0x1234 = 4660 mm
+  bytes[2 * 5] = '\x34';  // pixel 5 (u=1, v=1) = 0x1234 = 4660 mm
   bytes[2 * 5 + 1] = '\x12';
   std::ofstream(dir + "/f.u16", std::ios::binary) << bytes;
   Result<DepthFrame> f = ReadRawU16(dir + "/f.u16", 4, 3);

@@ -53,7 +53,7 @@ TEST_CASE("mm -> raw -> mm is off by at most the quantisation error, which grows
   CHECK(MmToRaw(t, 0) == kRawNoReading);
   CHECK(MmToRaw(t, 9999) == 1052);            // the farthest entry, 9870 mm, within half its step
   CHECK(MmToRaw(t, 20000) == kRawNoReading);  // beyond it by more
-  CHECK(MmToRaw(t, 100) == kRawNoReading);   // nearer than raw 0 reaches
+  CHECK(MmToRaw(t, 100) == kRawNoReading);    // nearer than raw 0 reaches
 }
 
 TEST_CASE("every valid raw value survives raw -> mm -> raw as the same depth") {

@@ -70,7 +70,8 @@ TEST_CASE("OpenNI2 lists the Kinect driver and the replayed Kinect as freenect:/
     OpenNiRuntime runtime;
     report("runtime", runtime.status().ok() ? "ok" : runtime.status().ToString());
     const std::vector<std::string> drivers = ListOpenNiDriverFiles();
-    report("driver", std::find(drivers.begin(), drivers.end(), "libDepthcapKinect.so.0") != drivers.end() ? "yes" : "no");
+    report("driver",
+           std::find(drivers.begin(), drivers.end(), "libDepthcapKinect.so.0") != drivers.end() ? "yes" : "no");
     for (const OpenNiDeviceInfo& d : ListOpenNiDevices()) {
       if (d.uri != kUri) continue;
       report("name", d.name);
@@ -110,9 +111,11 @@ TEST_CASE("every frame of a dump arrives in order, in mm within the 11-bit quant
     double mean_sum = 0;
     for (size_t k = 0; k < frames.size() && k < dump.depth.size(); ++k) {
       if (frames[k].frame_number != k + 1) ++order_errors;
-      if (frames[k].capture_time_us != static_cast<int64_t>(std::llround(static_cast<double>(k) * 1e6 / kFps))) ++stamp_errors;
+      if (frames[k].capture_time_us != static_cast<int64_t>(std::llround(static_cast<double>(k) * 1e6 / kFps)))
+        ++stamp_errors;
       const testing::DepthComparison c = testing::CompareDepth(frames[k], dump.depth[k]);
-      if (c.violations > 0 && violations == 0) report("first_violation", "frame " + std::to_string(k) + " " + c.first_violation);
+      if (c.violations > 0 && violations == 0)
+        report("first_violation", "frame " + std::to_string(k) + " " + c.first_violation);
       violations += c.violations;
       compared += c.compared;
       max_error = std::max(max_error, c.max_error_mm);
@@ -139,7 +142,7 @@ TEST_CASE("every frame of a dump arrives in order, in mm within the 11-bit quant
   CHECK(r.Get("end_code") == "I/O error");  // no frame after the last: the camera is gone
   CHECK(std::stod(r.Get("fx")) == Approx(kinect::FocalLengthPx(kinect::DepthParameters::Nominal())).epsilon(1e-4));
   WARN("depth through the driver vs the performer: max " << r.Get("max_error_mm") << " mm, mean "
-                                                        << r.Get("mean_error_mm") << " mm per pixel");
+                                                         << r.Get("mean_error_mm") << " mm per pixel");
 }
 
 TEST_CASE("a 30 fps dump plays at its rate: frame timestamps on its grid, no faster than recorded") {
@@ -166,8 +169,9 @@ TEST_CASE("a 30 fps dump plays at its rate: frame timestamps on its grid, no fas
     report("off_grid", std::to_string(off_grid));
     if (frames.size() < 2) return;
     report("index_span", std::to_string(frames.back().frame_number - frames.front().frame_number));
-    report("elapsed_us", std::to_string(std::chrono::duration_cast<std::chrono::microseconds>(
-                                            arrivals.back() - arrivals.front()).count()));
+    report("elapsed_us",
+           std::to_string(
+               std::chrono::duration_cast<std::chrono::microseconds>(arrivals.back() - arrivals.front()).count()));
   });
   INFO(r.Text());
   std::filesystem::remove_all(dump.dir);
@@ -308,7 +312,8 @@ TEST_CASE("openni::Recorder records the Kinect stream and the .oni plays back th
       const size_t n = played_frame.depth_mm.size();
       for (size_t p = n - kCodecTail; p < n; ++p) played_frame.depth_mm[p] = dump.depth[k].depth_mm[p];
       const testing::DepthComparison c = testing::CompareDepth(played_frame, dump.depth[k]);
-      if (c.violations > 0 && violations == 0) report("first_violation", "frame " + std::to_string(k) + " " + c.first_violation);
+      if (c.violations > 0 && violations == 0)
+        report("first_violation", "frame " + std::to_string(k) + " " + c.first_violation);
       violations += c.violations;
       ++played;
     }

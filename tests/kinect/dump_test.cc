@@ -15,8 +15,8 @@ namespace depthcap::kinect {
 namespace {
 
 std::string TempDir(const std::string& name) {
-  const std::string dir = (std::filesystem::temp_directory_path() /
-                           ("depthcap-dump-" + name + "-" + std::to_string(getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("depthcap-dump-" + name + "-" + std::to_string(getpid()))).string();
   std::filesystem::remove_all(dir);
   return dir;
 }

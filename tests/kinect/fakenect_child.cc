@@ -54,7 +54,9 @@ ChildReport RunInChild(const std::string& dump, const std::function<void(const R
       setenv("FAKENECT_PATH", dump.c_str(), 1);
     }
     FILE* out = fdopen(fds[1], "w");
-    body([out](const std::string& key, const std::string& value) { std::fprintf(out, "%s %s\n", key.c_str(), value.c_str()); });
+    body([out](const std::string& key, const std::string& value) {
+      std::fprintf(out, "%s %s\n", key.c_str(), value.c_str());
+    });
     std::fclose(out);
     std::fflush(nullptr);
     _exit(0);

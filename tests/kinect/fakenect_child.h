@@ -14,8 +14,8 @@
 namespace depthcap::testing {
 
 struct ChildReport {
-  int exit_code = -1;        // the child's exit status; -1: killed or crashed
-  int term_signal = 0;       // the signal that ended it (SIGKILL: over kChildLimitS)
+  int exit_code = -1;   // the child's exit status; -1: killed or crashed
+  int term_signal = 0;  // the signal that ended it (SIGKILL: over kChildLimitS)
   std::map<std::string, std::string> values;
   std::string Get(const std::string& key) const;
   long Number(const std::string& key) const;  // -1 when absent

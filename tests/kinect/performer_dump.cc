@@ -13,7 +13,8 @@ namespace depthcap::testing {
 
 PerformerDump MakePerformerDump(const std::string& name, int frames, double fps) {
   PerformerDump dump;
-  dump.dir = (std::filesystem::temp_directory_path() / ("depthcap-kinect-" + name + "-" + std::to_string(getpid()))).string();
+  dump.dir =
+      (std::filesystem::temp_directory_path() / ("depthcap-kinect-" + name + "-" + std::to_string(getpid()))).string();
   std::filesystem::remove_all(dump.dir);
   kinect::DumpOptions options;
   options.fps = fps;

@@ -10,8 +10,8 @@
 namespace depthcap::testing {
 
 struct PerformerDump {
-  std::string dir;                  // a fresh temp folder holding the dump
-  std::vector<DepthFrame> depth;    // frame k as the performer rendered it, mm
+  std::string dir;                // a fresh temp folder holding the dump
+  std::vector<DepthFrame> depth;  // frame k as the performer rendered it, mm
 };
 
 // `frames` frames of high_wave at `fps`, 2500 mm away, 640x480, written with
@@ -22,8 +22,8 @@ PerformerDump MakePerformerDump(const std::string& name, int frames, double fps)
 // that depth (where the writer can represent the depth), or not 0 where it cannot.
 struct DepthComparison {
   long violations = 0;
-  long compared = 0;       // pixels with a representable depth
-  int max_error_mm = 0;    // over those
+  long compared = 0;     // pixels with a representable depth
+  int max_error_mm = 0;  // over those
   double mean_error_mm = 0;
   std::string first_violation;  // "pixel (u, v): got G mm, expected E mm", for messages
 };

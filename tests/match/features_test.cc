@@ -110,7 +110,7 @@ TEST_CASE("body terms follow knees, feet and head at their own weight", "[match]
   spec.body_weight = 0.5;
   const std::vector<uint16_t> v = FrameFeatures({&fd, box, &live}, spec);
   REQUIRE(v.size() == FeatureDim(FeatureSet::kBody, 2));
-  const size_t body = 2 + 2 + 12;  // descriptor, shape, hands/elbows
+  const size_t body = 2 + 2 + 12;           // descriptor, shape, hands/elbows
   CHECK(v[body] == 32768);                  // left knee x
   CHECK(v[body + 12 + 1] == 32768 + 5734);  // head y: 2 * 700 / 2000 * 16384 * 0.5
 }
@@ -122,7 +122,7 @@ TEST_CASE("database skeleton terms come from the stored live skeleton, else the 
   for (JointState& j : f.skeleton.joints) j.confidence = 1, j.position = {0, 0, 2850};
   f.skeleton[Joint::kLeftHand].position = {500, 0, 2850};  // the output skeleton
   f.live = f.skeleton;
-  f.live[Joint::kLeftHand].position = {-500, 0, 2850};     // what the camera saw
+  f.live[Joint::kLeftHand].position = {-500, 0, 2850};  // what the camera saw
   m.frames = {f, f};
   m.frames[1].has_live = true;
   db.motions.push_back(m);
@@ -147,9 +147,9 @@ TEST_CASE("projection terms follow the feature set, scaled, and are zeros when m
   const StoredPersonStats box = Box(100, 20, 139, 219, 120.0f);
   const std::vector<uint16_t> v = FrameFeatures({&fd, box, nullptr, &proj}, spec);
   REQUIRE(v.size() == FeatureDim(spec, 2));
-  CHECK(v[4] == 2500);                     // 1000 x 2.5
-  CHECK(v[4 + 15] == 40000);               // 16000 x 2.5
-  proj[3] = 60000;                         // x 2.5 saturates
+  CHECK(v[4] == 2500);        // 1000 x 2.5
+  CHECK(v[4 + 15] == 40000);  // 16000 x 2.5
+  proj[3] = 60000;            // x 2.5 saturates
   CHECK(FrameFeatures({&fd, box, nullptr, &proj}, spec)[4 + 3] == 65535);
   const std::vector<uint16_t> none = FrameFeatures({&fd, box, nullptr, nullptr}, spec);
   REQUIRE(none.size() == v.size());
@@ -174,15 +174,16 @@ TEST_CASE("database projection terms come from the stored projection, zeros with
   const std::vector<uint16_t> with(out.frame(1), out.frame(1) + out.dim);
   CHECK(without != with);
   CHECK(with == FrameFeatures({&f.descriptor.values, f.stats, nullptr, &m.frames[1].projection}, spec));
-  CHECK(with[4] == 200);                         // 100 x 2
-  CHECK(with[4 + 15] == 3200);                   // 1600 x 2
+  CHECK(with[4] == 200);        // 100 x 2
+  CHECK(with[4 + 15] == 3200);  // 1600 x 2
   for (size_t i = 4; i < without.size(); ++i) CHECK(without[i] == 0);
   for (size_t i = 0; i < 4; ++i) CHECK(without[i] == with[i]);
   // Weight 0: no projection terms, and the two frames are alike.
   spec.projection_weight = 0;
   const FeatureDatabase plain = FeaturesOf(db, spec);
   REQUIRE(plain.dim == 4);
-  CHECK(std::vector<uint16_t>(plain.frame(0), plain.frame(0) + 4) == std::vector<uint16_t>(plain.frame(1), plain.frame(1) + 4));
+  CHECK(std::vector<uint16_t>(plain.frame(0), plain.frame(0) + 4) ==
+        std::vector<uint16_t>(plain.frame(1), plain.frame(1) + 4));
 }
 
 TEST_CASE("the matching features carry the projection terms at kMatchingProjectionWeight", "[match][features]") {

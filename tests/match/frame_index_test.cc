@@ -85,8 +85,10 @@ TEST_CASE("approximate search keeps most true neighbours", "[match][index]") {
   size_t hits = 0, total = 0;
   for (int q = 0; q < 200; ++q) {
     // Queries near database points, as live frames are near recorded ones.
-    std::vector<uint16_t> query(pts.begin() + q * 7 * static_cast<long>(dim), pts.begin() + (q * 7 + 1) * static_cast<long>(dim));
-    for (uint16_t& v : query) v = static_cast<uint16_t>(std::clamp<int>(v + static_cast<int>(rng() % 2001) - 1000, 0, 65535));
+    std::vector<uint16_t> query(pts.begin() + q * 7 * static_cast<long>(dim),
+                                pts.begin() + (q * 7 + 1) * static_cast<long>(dim));
+    for (uint16_t& v : query)
+      v = static_cast<uint16_t>(std::clamp<int>(v + static_cast<int>(rng() % 2001) - 1000, 0, 65535));
     uint32_t gi[5], bi[5];
     uint64_t gd[5], bd[5];
     const size_t got = index.Knn(query.data(), 5, gi, gd);

@@ -101,7 +101,8 @@ TEST_CASE("no match: an empty database, and frames far from every motion", "[mat
   StreamingMatcher strict(&db, &index, params);
   CHECK(strict.Push(db.frame(3)).matched);  // exact frame: cost 0
   strict.Reset();
-  const uint16_t far[2] = {static_cast<uint16_t>(db.frame(0)[0] ^ 0x8000), static_cast<uint16_t>(db.frame(0)[1] ^ 0x8000)};
+  const uint16_t far[2] = {static_cast<uint16_t>(db.frame(0)[0] ^ 0x8000),
+                           static_cast<uint16_t>(db.frame(0)[1] ^ 0x8000)};
   uint64_t nearest = kDtwInfinity;
   for (size_t i = 0; i < db.frame_count(); ++i) nearest = std::min(nearest, FrameCost(far, db.frame(i), 2));
   REQUIRE(nearest > 1000);  // the flipped top bits put it far from every frame

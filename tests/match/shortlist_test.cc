@@ -75,7 +75,8 @@ TEST_CASE("with an exact index the nearest-bound shortlist holds the exhaustive 
     std::vector<uint16_t> frames(length * db.dim);
     for (size_t d = 0; d < db.dim; ++d) {
       int v = start(rng);
-      for (size_t i = 0; i < length; ++i) frames[i * db.dim + d] = static_cast<uint16_t>(v = std::clamp(v + step(rng), 0, 65535));
+      for (size_t i = 0; i < length; ++i)
+        frames[i * db.dim + d] = static_cast<uint16_t>(v = std::clamp(v + step(rng), 0, 65535));
     }
     db.AddMotion(frames, length);
   }

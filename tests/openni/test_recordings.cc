@@ -2,8 +2,8 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <fstream>
+#include <string>
 
 #include "tests/io/mat_writer.h"
 

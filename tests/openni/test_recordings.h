@@ -8,7 +8,7 @@
 
 namespace depthcap::testing {
 
-inline constexpr int kRawWidth = 640;   // ReadRawU16's default size
+inline constexpr int kRawWidth = 640;  // ReadRawU16's default size
 inline constexpr int kRawHeight = 480;
 
 // Depth (mm) of pixel (u, v) in generated frame `i`: a person-sized block moving

@@ -18,7 +18,8 @@ class Reader {
 
   uint32_t U32() {
     REQUIRE(left() >= 4);
-    const uint32_t v = (uint32_t{p_[i_]} << 24) | (uint32_t{p_[i_ + 1]} << 16) | (uint32_t{p_[i_ + 2]} << 8) | p_[i_ + 3];
+    const uint32_t v =
+        (uint32_t{p_[i_]} << 24) | (uint32_t{p_[i_ + 1]} << 16) | (uint32_t{p_[i_ + 2]} << 8) | p_[i_ + 3];
     i_ += 4;
     return v;
   }

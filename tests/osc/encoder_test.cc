@@ -62,16 +62,17 @@ FrameMessage OneJointFrame(Joint j, Point3 mm, float confidence = 1) {
 }  // namespace
 
 TEST_CASE("osc: golden bytes: a bundle with timetag 1, sized elements, padded strings, big-endian values", "[osc]") {
-  const std::vector<Datagram> d = Encoder(TargetFormat{Profile::kTouchDesigner, Units::kMetres, false, {}})
-                                      .EncodeEvent(7, UserEvent::kEnter);
+  const std::vector<Datagram> d =
+      Encoder(TargetFormat{Profile::kTouchDesigner, Units::kMetres, false, {}}).EncodeEvent(7, UserEvent::kEnter);
   REQUIRE(d.size() == 1);
-  const std::string golden("#bundle\0"                 // 8
-                           "\0\0\0\0\0\0\0\x01"      // timetag 1
-                           "\0\0\0\x14"               // element of 20 bytes
-                           "/p7/present\0"             // 11 + NUL = 12
-                           ",f\0\0"                    // type tags, padded to 4
-                           "\x3f\x80\0\0",             // 1.0f
-                           40);
+  const std::string golden(
+      "#bundle\0"           // 8
+      "\0\0\0\0\0\0\0\x01"  // timetag 1
+      "\0\0\0\x14"          // element of 20 bytes
+      "/p7/present\0"       // 11 + NUL = 12
+      ",f\0\0"              // type tags, padded to 4
+      "\x3f\x80\0\0",       // 1.0f
+      40);
   CHECK(d[0] == Datagram(golden.begin(), golden.end()));
   // User 258 = 0x102 leaving, in the depthcap profile (it must have entered first).
   const std::string leave("#bundle\0\0\0\0\0\0\0\0\x01\0\0\0\x20/depthcap/user/leave\0\0\0\0,i\0\0\0\0\x01\x02", 52);
@@ -185,7 +186,8 @@ TEST_CASE("osc: mirroring flips X; joint names stay the person's own", "[osc]") 
 
 TEST_CASE("osc: a joint subset sends only those joints, in skeleton order, named as sent", "[osc]") {
   FrameMessage f = FixtureFrame(0, 10);
-  TargetFormat fmt{Profile::kDepthcap, Units::kMillimetres, false, {Joint::kRightHand, Joint::kHead, Joint::kRightHand}};
+  TargetFormat fmt{
+      Profile::kDepthcap, Units::kMillimetres, false, {Joint::kRightHand, Joint::kHead, Joint::kRightHand}};
   std::vector<DecodedMessage> m = Messages(DecodeAll(Encoder(fmt).EncodeFrame(f)), "/depthcap/user/1/joint/");
   CHECK(Addresses(m) == std::vector<std::string>{"/depthcap/user/1/joint/head", "/depthcap/user/1/joint/r_hand"});
   CHECK(m[1].Float(0) == f.users[0].skeleton[Joint::kRightHand].position.x);
@@ -286,8 +288,8 @@ TEST_CASE("osc: touchdesigner: one float per /p<id>/<joint>:tx|ty|tz channel, pr
     if (m.address == "/p1/hand_l:tx") CHECK(m.Float(0) == Approx((500 - 700 + 6) / 1000.0));
     if (m.address == "/p1/hand_l:tz") CHECK(m.Float(0) == Approx(2.56));
   }
-  std::vector<std::string> expected = {"/p1/present", "/p1/matched",  "/p1/progress", "/p1/confidence",
-                                       "/p1/cost",    "/p1/motion",   "/p1/action"};
+  std::vector<std::string> expected = {"/p1/present", "/p1/matched", "/p1/progress", "/p1/confidence",
+                                       "/p1/cost",    "/p1/motion",  "/p1/action"};
   for (const char* j : {"head", "neck", "torso", "shoulder_l", "elbow_l", "hand_l", "shoulder_r", "elbow_r", "hand_r",
                         "hip_l", "knee_l", "foot_l", "hip_r", "knee_r", "foot_r"}) {
     for (const char* axis : {":tx", ":ty", ":tz"}) expected.push_back(std::string("/p1/") + j + axis);
@@ -323,7 +325,8 @@ TEST_CASE("osc: every datagram stays under the limit: long names, huge user ids,
             if (m.address.rfind(depthcap_prefix, 0) == 0) names.push_back(m.address.substr(depthcap_prefix.size()));
             if (m.address == "/joint" && m.Int(1) == user) names.push_back(m.String(0));
             const std::string td = "/p" + std::to_string(user) + "/";
-            if (m.address.rfind(td, 0) == 0 && m.address.size() > 3 && m.address.substr(m.address.size() - 3) == ":tx") {
+            if (m.address.rfind(td, 0) == 0 && m.address.size() > 3 &&
+                m.address.substr(m.address.size() - 3) == ":tx") {
               names.push_back(m.address.substr(td.size(), m.address.size() - td.size() - 3));
             }
           }
@@ -405,7 +408,8 @@ TEST_CASE("osc: capture times before the epoch of the camera clock split into fl
   FrameMessage f = FixtureFrame(0, 10);
   f.capture_time_us = -1;
   f.frame_number = (uint64_t{1} << 32) + 9;
-  const std::vector<DecodedMessage> h = Messages(DecodeAll(Encoder(TargetFormat{}).EncodeFrame(f)), "/depthcap/user/1/frame");
+  const std::vector<DecodedMessage> h =
+      Messages(DecodeAll(Encoder(TargetFormat{}).EncodeFrame(f)), "/depthcap/user/1/frame");
   REQUIRE(h.size() == 1);
   CHECK(h[0].Int(0) == 9);
   CHECK(h[0].Int(1) == -1);
@@ -430,7 +434,8 @@ TEST_CASE("osc: profile and unit names parse, others are named in the error", "[
   for (Profile x : {Profile::kDepthcap, Profile::kOsceleton, Profile::kTouchDesigner}) {
     CHECK(*ParseProfile(ProfileName(x)) == x);
   }
-  for (Units x : {Units::kMillimetres, Units::kMetres, Units::kOsceletonNormalised}) CHECK(*ParseUnits(UnitsName(x)) == x);
+  for (Units x : {Units::kMillimetres, Units::kMetres, Units::kOsceletonNormalised})
+    CHECK(*ParseUnits(UnitsName(x)) == x);
 }
 
 TEST_CASE("osc: without bundles every message is a datagram of its own, in the bundles' order", "[osc]") {
@@ -494,7 +499,9 @@ TEST_CASE("osc: EncodeLeaveAll says every announced user left, once, and the nex
     }
     CHECK(enc.EncodeLeaveAll().empty());
     const std::vector<DecodedBundle> again = DecodeAll(enc.EncodeFrame(FixtureFrame(1, 10)));
-    const std::string enter = p == Profile::kDepthcap ? "/depthcap/user/enter" : p == Profile::kOsceleton ? "/new_user" : "/p1/present";
+    const std::string enter = p == Profile::kDepthcap    ? "/depthcap/user/enter"
+                              : p == Profile::kOsceleton ? "/new_user"
+                                                         : "/p1/present";
     REQUIRE(!again.empty());
     CHECK(again[0].messages[0].address == enter);
   }

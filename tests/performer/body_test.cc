@@ -30,7 +30,8 @@ TEST_CASE("rest pose is as tall as the BodyShape says and stands on the floor", 
     const Pose p = PoseFromAngles(shape, RestAngles());
     const BodySolids s = SolidsOf(shape, p, {0, 1, 0}, {0, 0, 1});
     CHECK(HighestPoint(s) == Approx(h).margin(1.0));
-    CHECK(std::min(p[Joint::kLeftFoot].y, p[Joint::kRightFoot].y) == Approx(DimensionsOf(shape).ankle_height).margin(0.5));
+    CHECK(std::min(p[Joint::kLeftFoot].y, p[Joint::kRightFoot].y) ==
+          Approx(DimensionsOf(shape).ankle_height).margin(0.5));
     CHECK(p[Joint::kRightHand].x > 0);  // body frame: x is the person's right
     CHECK(p[Joint::kLeftHand].x < 0);
   }

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "lib/performer/bvh_motion.h"
 #include "lib/io/file_bytes.h"
+#include "lib/performer/bvh_motion.h"
 #include "tests/support/shared_data.h"
 
 namespace depthcap {
@@ -13,8 +13,7 @@ namespace {
 // Subject 131's skeleton is 1.37 m from toe tips to the top of the head in both files
 // (the CMU unit is 1/0.45 inch; the scaled file uses the same factor): a short person,
 // so the plausible range here starts at 1.2 m.
-TEST_CASE("CMU 131_01 and its metre-scaled copy read as the same person facing the camera",
-          "[performer][bvh][data]") {
+TEST_CASE("CMU 131_01 and its metre-scaled copy read as the same person facing the camera", "[performer][bvh][data]") {
   const std::string dir = testing::SharedDataOrSkip("cmu-mocap");
   for (const char* name : {"131_01.bvh", "scaled_131_01.bvh"}) {
     INFO(name);

@@ -11,7 +11,8 @@ namespace {
 std::string Chain(const std::string& rotation_channels, const std::string& frames) {
   return "HIERARCHY\nROOT A\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition " + rotation_channels +
          "\n  JOINT B\n  {\n    OFFSET 0 10 0\n    CHANNELS 3 " + rotation_channels +
-         "\n    End Site\n    {\n      OFFSET 0 10 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: .0083333\n" + frames;
+         "\n    End Site\n    {\n      OFFSET 0 10 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: .0083333\n" +
+         frames;
 }
 
 void CheckNear(Vec3 got, Vec3 want) {
@@ -21,8 +22,8 @@ void CheckNear(Vec3 got, Vec3 want) {
 }
 
 TEST_CASE("a two-joint chain with known rotations lands where expected", "[performer][bvh]") {
-  const Result<BvhClip> clip = ParseBvh(Chain("Zrotation Xrotation Yrotation",
-                                              "1 2 3 90 0 0 0 0 0\n0 0 0 90 90 0 0 0 0\n"), "chain.bvh");
+  const Result<BvhClip> clip =
+      ParseBvh(Chain("Zrotation Xrotation Yrotation", "1 2 3 90 0 0 0 0 0\n0 0 0 90 90 0 0 0 0\n"), "chain.bvh");
   REQUIRE(clip.ok());
   REQUIRE(clip->joints.size() == 2);
   CHECK(clip->channel_count == 9);
@@ -30,7 +31,7 @@ TEST_CASE("a two-joint chain with known rotations lands where expected", "[perfo
   CHECK(clip->frame_time_s == Approx(0.0083333));
   const BvhFramePositions f0 = BvhPositions(*clip, 0);
   CheckNear(f0.joints[0], {1, 2, 3});
-  CheckNear(f0.joints[1], {-9, 2, 3});   // Rz(90) turns +Y into -X
+  CheckNear(f0.joints[1], {-9, 2, 3});  // Rz(90) turns +Y into -X
   CheckNear(f0.end_sites[1], {-19, 2, 3});
   // Rz(90) * Rx(90): Rx first turns +Y into +Z, which Rz leaves alone.
   const BvhFramePositions f1 = BvhPositions(*clip, 1);
@@ -38,8 +39,8 @@ TEST_CASE("a two-joint chain with known rotations lands where expected", "[perfo
 }
 
 TEST_CASE("rotations apply in the order the channels list them", "[performer][bvh]") {
-  const Result<BvhClip> clip = ParseBvh(Chain("Xrotation Zrotation Yrotation",
-                                              "0 0 0 90 90 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"), "order.bvh");
+  const Result<BvhClip> clip =
+      ParseBvh(Chain("Xrotation Zrotation Yrotation", "0 0 0 90 90 0 0 0 0\n0 0 0 0 0 0 0 0 0\n"), "order.bvh");
   REQUIRE(clip.ok());
   // Rx(90) * Rz(90): Rz first turns +Y into -X, which Rx leaves alone.
   CheckNear(BvhPositions(*clip, 0).joints[1], {-10, 0, 0});

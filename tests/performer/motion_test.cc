@@ -9,13 +9,18 @@
 namespace depthcap {
 namespace {
 
-constexpr std::pair<Joint, Joint> kBones[] = {
-    {Joint::kNeck, Joint::kHead},            {Joint::kLeftShoulder, Joint::kLeftElbow},
-    {Joint::kLeftElbow, Joint::kLeftHand},   {Joint::kRightShoulder, Joint::kRightElbow},
-    {Joint::kRightElbow, Joint::kRightHand}, {Joint::kLeftHip, Joint::kLeftKnee},
-    {Joint::kLeftKnee, Joint::kLeftFoot},    {Joint::kRightHip, Joint::kRightKnee},
-    {Joint::kRightKnee, Joint::kRightFoot},  {Joint::kLeftShoulder, Joint::kRightShoulder},
-    {Joint::kLeftHip, Joint::kRightHip},     {Joint::kTorso, Joint::kNeck}};
+constexpr std::pair<Joint, Joint> kBones[] = {{Joint::kNeck, Joint::kHead},
+                                              {Joint::kLeftShoulder, Joint::kLeftElbow},
+                                              {Joint::kLeftElbow, Joint::kLeftHand},
+                                              {Joint::kRightShoulder, Joint::kRightElbow},
+                                              {Joint::kRightElbow, Joint::kRightHand},
+                                              {Joint::kLeftHip, Joint::kLeftKnee},
+                                              {Joint::kLeftKnee, Joint::kLeftFoot},
+                                              {Joint::kRightHip, Joint::kRightKnee},
+                                              {Joint::kRightKnee, Joint::kRightFoot},
+                                              {Joint::kLeftShoulder, Joint::kRightShoulder},
+                                              {Joint::kLeftHip, Joint::kRightHip},
+                                              {Joint::kTorso, Joint::kNeck}};
 
 double Bone(const Pose& p, std::pair<Joint, Joint> b) { return Length(ToVec3(p[b.first]) - ToVec3(p[b.second])); }
 

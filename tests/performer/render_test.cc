@@ -34,7 +34,8 @@ TEST_CASE("the person is drawn where the ground-truth joints are, at both sizes"
     for (Joint j : {Joint::kHead, Joint::kNeck, Joint::kTorso}) CHECK(InMask(f, j));
     // The torso pixel's depth lies in front of the torso joint by about the trunk's depth radius.
     const JointState& torso = f.truth[Joint::kTorso];
-    const uint16_t z = f.frame.at(static_cast<int>(std::lround(torso.pixel.u)), static_cast<int>(std::lround(torso.pixel.v)));
+    const uint16_t z =
+        f.frame.at(static_cast<int>(std::lround(torso.pixel.u)), static_cast<int>(std::lround(torso.pixel.v)));
     const double girth = DimensionsOf(shape).trunk_radius_z;
     CHECK(z < torso.position.z);
     CHECK(z > torso.position.z - girth - 15);

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "lib/enroll/enroll.h"
 #include "lib/descriptor/projection.h"
+#include "lib/enroll/enroll.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/pipeline/live_pipeline.h"
 
@@ -109,8 +109,8 @@ TEST_CASE("the pipeline recognises the motion a live performer plays, with bound
   REQUIRE(errors.size() >= frames.size() / 2);
   const auto best = std::max_element(actions.begin(), actions.end(),
                                      [](const auto& a, const auto& b) { return a.second < b.second; });
-  INFO("matched frames per action: squat " << actions["squat"] << ", high_wave " << actions["high_wave"]
-                                           << ", punch " << actions["punch"]);
+  INFO("matched frames per action: squat " << actions["squat"] << ", high_wave " << actions["high_wave"] << ", punch "
+                                           << actions["punch"]);
   CHECK(best->first == "squat");
   CHECK(best->second >= static_cast<int>(errors.size()) * 7 / 10);
   std::sort(errors.begin(), errors.end());

@@ -33,8 +33,8 @@ TEST_CASE("hysteresis of 0 or 1 frame follows every frame", "[pipeline]") {
 }
 
 TEST_CASE("feature set names of the config", "[pipeline]") {
-  for (FeatureSet f : {FeatureSet::kPaper, FeatureSet::kBothSigns, FeatureSet::kShape, FeatureSet::kSkeleton,
-                       FeatureSet::kBody}) {
+  for (FeatureSet f :
+       {FeatureSet::kPaper, FeatureSet::kBothSigns, FeatureSet::kShape, FeatureSet::kSkeleton, FeatureSet::kBody}) {
     const Result<FeatureSet> back = ParseFeatureSet(FeatureSetConfigName(f));
     REQUIRE(back.ok());
     CHECK(*back == f);

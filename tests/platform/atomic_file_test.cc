@@ -40,7 +40,7 @@ TEST_CASE("A pending file replaces its path only when committed", "[platform]") 
     CHECK(temp.ends_with(".oni"));
     CHECK(fs::path(temp).parent_path() == dir);
     REQUIRE(WriteFileAtomically(temp, {9}).ok());  // stands for a writer that takes a path
-  }  // not committed
+  }                                                // not committed
   CHECK_FALSE(fs::exists(temp));
   CHECK(*ReadFileBytes(path) == std::vector<uint8_t>{1, 2, 3});
   {

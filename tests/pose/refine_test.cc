@@ -63,9 +63,9 @@ TEST_CASE("root-relative fusion moves trusted live joints, keeps the rest", "[po
   live[Joint::kLeftHand].position = {1100, 0, 2000};   // 100 mm right of its torso
   live[Joint::kRightHand].position = {1500, 0, 2000};  // 500 mm: beyond the gap
   live[Joint::kHead].position = {1000, 100, 2000};
-  live[Joint::kHead].confidence = 0;                   // not found
+  live[Joint::kHead].confidence = 0;  // not found
   live[Joint::kLeftFoot].position = {1000, -100, 2000};
-  live[Joint::kLeftFoot].confidence = 0.5f;            // inferred
+  live[Joint::kLeftFoot].confidence = 0.5f;  // inferred
   JointFusion f;
   f.measured.fill(AxisWeights::All(0.5f));
   f.inferred.fill(AxisWeights::All(1.0f));
@@ -153,7 +153,7 @@ TEST_CASE("a refined pose is the mean of the top motions and nearest frames, the
   r.top_motions = 2;
   r.nearest_frames = 1;
   CHECK(RefinePose(top, near, nullptr, r, k).joints[0].position.x == Approx(300));  // (0 + 300 + 600) / 3
-  r.top_motions = 10;  // more than there are: all of them
+  r.top_motions = 10;                                                               // more than there are: all of them
   r.nearest_frames = 0;
   CHECK(RefinePose(top, near, nullptr, r, k).joints[0].position.x == Approx(400));
   Skeleton live = At(0, 0, 2000);

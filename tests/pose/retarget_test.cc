@@ -30,8 +30,8 @@ TEST_CASE("fusion moves only confident, nearby live joints", "[pose]") {
     live.joints[i].position = {100, 0, 2000};
     live.joints[i].confidence = 1;
   }
-  live.joints[0].confidence = 0.5f;            // inferred: not used
-  live.joints[1].position = {500, 0, 2000};    // too far from the match: not used
+  live.joints[0].confidence = 0.5f;          // inferred: not used
+  live.joints[1].position = {500, 0, 2000};  // too far from the match: not used
   const Skeleton f = Fuse(a, live, k, {0.5f, 200});
   CHECK(f.joints[0].position.x == 0);
   CHECK(f.joints[1].position.x == 0);

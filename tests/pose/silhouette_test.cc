@@ -11,14 +11,18 @@ namespace {
 
 const Intrinsics kK = Intrinsics::KinectV1(320, 240);
 
-void Set(Skeleton* s, Joint j, float x, float y, float z = 3000) { (*s)[j].position = {x, y, z}, (*s)[j].confidence = 1; }
+void Set(Skeleton* s, Joint j, float x, float y, float z = 3000) {
+  (*s)[j].position = {x, y, z}, (*s)[j].confidence = 1;
+}
 
 // A person standing 3 m away, facing the camera, arms hanging (mm; right is +X).
 Skeleton Standing() {
   Skeleton s;
   Set(&s, Joint::kHead, 0, 420), Set(&s, Joint::kNeck, 0, 250), Set(&s, Joint::kTorso, 0, 0);
-  Set(&s, Joint::kLeftShoulder, -170, 220), Set(&s, Joint::kLeftElbow, -190, -20), Set(&s, Joint::kLeftHand, -200, -250);
-  Set(&s, Joint::kRightShoulder, 170, 220), Set(&s, Joint::kRightElbow, 190, -20), Set(&s, Joint::kRightHand, 200, -250);
+  Set(&s, Joint::kLeftShoulder, -170, 220), Set(&s, Joint::kLeftElbow, -190, -20),
+      Set(&s, Joint::kLeftHand, -200, -250);
+  Set(&s, Joint::kRightShoulder, 170, 220), Set(&s, Joint::kRightElbow, 190, -20),
+      Set(&s, Joint::kRightHand, 200, -250);
   Set(&s, Joint::kLeftHip, -100, -200), Set(&s, Joint::kLeftKnee, -110, -620), Set(&s, Joint::kLeftFoot, -110, -1000);
   Set(&s, Joint::kRightHip, 100, -200), Set(&s, Joint::kRightKnee, 110, -620), Set(&s, Joint::kRightFoot, 110, -1000);
   return s;
@@ -47,11 +51,16 @@ struct Scene {
 };
 Scene Render(const Skeleton& s) {
   Scene scene;
-  const std::pair<Joint, Joint> limbs[] = {
-      {Joint::kHead, Joint::kNeck},           {Joint::kNeck, Joint::kTorso},          {Joint::kLeftShoulder, Joint::kLeftElbow},
-      {Joint::kLeftElbow, Joint::kLeftHand},   {Joint::kRightShoulder, Joint::kRightElbow},
-      {Joint::kRightElbow, Joint::kRightHand}, {Joint::kLeftHip, Joint::kLeftKnee},   {Joint::kLeftKnee, Joint::kLeftFoot},
-      {Joint::kRightHip, Joint::kRightKnee},   {Joint::kRightKnee, Joint::kRightFoot}};
+  const std::pair<Joint, Joint> limbs[] = {{Joint::kHead, Joint::kNeck},
+                                           {Joint::kNeck, Joint::kTorso},
+                                           {Joint::kLeftShoulder, Joint::kLeftElbow},
+                                           {Joint::kLeftElbow, Joint::kLeftHand},
+                                           {Joint::kRightShoulder, Joint::kRightElbow},
+                                           {Joint::kRightElbow, Joint::kRightHand},
+                                           {Joint::kLeftHip, Joint::kLeftKnee},
+                                           {Joint::kLeftKnee, Joint::kLeftFoot},
+                                           {Joint::kRightHip, Joint::kRightKnee},
+                                           {Joint::kRightKnee, Joint::kRightFoot}};
   const float radius_px = 60.0f * static_cast<float>(kK.fx) / 3000.0f;
   const Point2 ls = Project(kK, s[Joint::kLeftShoulder].position), rh = Project(kK, s[Joint::kRightHip].position);
   for (int v = 0; v < 240; ++v) {
@@ -141,7 +150,8 @@ TEST_CASE("silhouette weights favour the agreeing candidate", "[pose][silhouette
   CHECK(plain == Approx((-250.0f + 740.0f) / 2));
   CHECK(weighted > plain + 20.0f);
   const std::vector<SilhouetteFit> fits = FitsOf(pool, view), none;
-  CHECK(RefinePose(pool, {}, nullptr, r, kK, nullptr, {nullptr, &fits, &none})[Joint::kLeftHand].position.y == weighted);
+  CHECK(RefinePose(pool, {}, nullptr, r, kK, nullptr, {nullptr, &fits, &none})[Joint::kLeftHand].position.y ==
+        weighted);
   CHECK(RefinePose(pool, {}, nullptr, r, kK)[Joint::kLeftHand].position.y == Approx(plain));  // no view: unchanged
 }
 
@@ -159,13 +169,14 @@ TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "
   CHECK(w[1][right] == Approx(1.0f));
   CHECK(w[0][right] < 0.5f);
   const Skeleton out = AverageSkeletonsPerJoint(pool, w, kK);
-  CHECK(out[Joint::kLeftHand].position.y > 400.0f);    // mostly raised
-  CHECK(out[Joint::kRightHand].position.y < 100.0f);   // mostly hanging
-  PoseRecipe r;  // RefinePose: one weight per candidate, both hands alike
+  CHECK(out[Joint::kLeftHand].position.y > 400.0f);   // mostly raised
+  CHECK(out[Joint::kRightHand].position.y < 100.0f);  // mostly hanging
+  PoseRecipe r;                                       // RefinePose: one weight per candidate, both hands alike
   r.top_motions = 2;
   r.silhouette = SilhouetteWeighting{25.0f, {}};
   const Skeleton whole = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view});
-  CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) < 1.0f);
+  CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) <
+        1.0f);
 }
 
 TEST_CASE("views have one cell per 1/160 of the frame's width", "[pose][silhouette]") {

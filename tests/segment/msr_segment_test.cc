@@ -61,10 +61,10 @@ TEST_CASE("SegmentPerson on real MSR frames, as they are and in generated rooms"
     composited.Add(in_room.ok() ? MaskIoU(in_room->mask, scene.truth) : 0.0, frames.size());
     split_composited += in_room.ok() && in_room->background_split;
   }
-  std::printf("msr segment over %zu frames: as-is IoU mean %.4f min %.4f (split used %zu) | "
-              "composited IoU mean %.4f min %.4f (split used %zu) | bare eq.1 as-is mean %.4f\n",
-              frames.size(), as_is.mean, as_is.min, split_as_is, composited.mean, composited.min,
-              split_composited, bare.mean);
+  std::printf(
+      "msr segment over %zu frames: as-is IoU mean %.4f min %.4f (split used %zu) | "
+      "composited IoU mean %.4f min %.4f (split used %zu) | bare eq.1 as-is mean %.4f\n",
+      frames.size(), as_is.mean, as_is.min, split_as_is, composited.mean, composited.min, split_composited, bare.mean);
   CHECK(as_is.mean >= 0.98);
   CHECK(composited.mean >= 0.95);
   CHECK(bare.mean < as_is.mean);

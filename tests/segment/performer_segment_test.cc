@@ -13,7 +13,8 @@
 
 using namespace depthcap;
 
-TEST_CASE("SegmentPerson finds the synthetic performer in every frame of every built-in motion", "[segment][performer]") {
+TEST_CASE("SegmentPerson finds the synthetic performer in every frame of every built-in motion",
+          "[segment][performer]") {
   const Placement where;  // the renderer's default spot
   PerformerRenderer renderer(RandomRoom(1, where.x_mm, where.z_mm), 320, 240);
   for (const std::string& name : MotionNames()) {
@@ -22,7 +23,8 @@ TEST_CASE("SegmentPerson finds the synthetic performer in every frame of every b
     int found = 0, frames = 0;
     double iou_sum = 0;
     for (double t = 0; t < clip->duration_s; t += 0.2, ++frames) {
-      const PerformerFrame f = renderer.Render(clip->body, SampleMotion(*clip, t), where, 7 + static_cast<uint32_t>(frames));
+      const PerformerFrame f =
+          renderer.Render(clip->body, SampleMotion(*clip, t), where, 7 + static_cast<uint32_t>(frames));
       const Result<Segmentation> s = SegmentPerson(f.frame);
       if (!s.ok()) continue;
       ++found;

@@ -171,7 +171,8 @@ TEST_CASE("CompositePerson stands the person on the floor and z-buffers them", "
   for (int v = 0; v < person.height; ++v)
     for (int u = 0; u < person.width; ++u)
       if (person.at(u, v)) {
-        const Point3 w = CameraToWorld(c.room, Unproject(person.intrinsics, static_cast<float>(u), static_cast<float>(v), person.at(u, v)));
+        const Point3 w = CameraToWorld(
+            c.room, Unproject(person.intrinsics, static_cast<float>(u), static_cast<float>(v), person.at(u, v)));
         lowest = std::min(lowest, w.y);
       }
   CHECK(std::fabs(lowest) < 40);

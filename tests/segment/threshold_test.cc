@@ -56,8 +56,8 @@ TEST_CASE("IterativeThreshold of a single value is that value", "[segment][thres
 
 TEST_CASE("IterativeThreshold splits a bimodal histogram in its valley", "[segment][threshold]") {
   std::vector<uint32_t> h;
-  AddBump(h, 2500, 150, 40);  // a person
-  AddBump(h, 4000, 100, 200); // a wall
+  AddBump(h, 2500, 150, 40);   // a person
+  AddBump(h, 4000, 100, 200);  // a wall
   const uint16_t t = IterativeThreshold(h);
   CHECK(t > 2650);
   CHECK(t < 3900);
@@ -79,13 +79,15 @@ TEST_CASE("IterativeThreshold cuts a unimodal histogram through its body", "[seg
 
 TEST_CASE("IterativeThreshold matches the per-sample isodata loop", "[segment][threshold]") {
   uint32_t state = 12345;
-  auto next = [&] { state = state * 1664525u + 1013904223u; return state >> 8; };
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<uint32_t> h;
     const int bumps = 1 + static_cast<int>(next() % 3);
     for (int b = 0; b < bumps; ++b)
-      AddBump(h, 600 + static_cast<int>(next() % 4000), 5 + static_cast<int>(next() % 200),
-              1 + next() % 30);
+      AddBump(h, 600 + static_cast<int>(next() % 4000), 5 + static_cast<int>(next() % 200), 1 + next() % 30);
     const double reference = ReferenceIsodata(h);
     INFO("trial " << trial << " reference " << reference);
     CHECK(std::abs(static_cast<double>(IterativeThreshold(h)) - std::floor(reference)) <= 1.0);

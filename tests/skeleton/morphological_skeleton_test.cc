@@ -33,16 +33,16 @@ float PixelError(const Skeleton& s, const StickFigure& f, Joint j) {
 // Every listed joint is found (confidence > 0) within `tolerance_px` of the truth.
 void RequireNear(const Skeleton& s, const StickFigure& f, std::initializer_list<Joint> joints, float tolerance_px) {
   for (Joint j : joints) {
-    INFO(std::string(JointName(j)) << " at (" << s[j].pixel.u << ", " << s[j].pixel.v << "), truth (" << f[j].u
-                                   << ", " << f[j].v << ")");
+    INFO(std::string(JointName(j)) << " at (" << s[j].pixel.u << ", " << s[j].pixel.v << "), truth (" << f[j].u << ", "
+                                   << f[j].v << ")");
     CHECK(s[j].confidence > 0.0f);
     CHECK(PixelError(s, f, j) <= tolerance_px);
   }
 }
 
-constexpr std::initializer_list<Joint> kTrunk = {Joint::kHead, Joint::kNeck, Joint::kTorso,
-                                                 Joint::kLeftShoulder, Joint::kRightShoulder,
-                                                 Joint::kLeftHip, Joint::kRightHip};
+constexpr std::initializer_list<Joint> kTrunk = {Joint::kHead,         Joint::kNeck,          Joint::kTorso,
+                                                 Joint::kLeftShoulder, Joint::kRightShoulder, Joint::kLeftHip,
+                                                 Joint::kRightHip};
 constexpr std::initializer_list<Joint> kLegs = {Joint::kLeftKnee, Joint::kRightKnee, Joint::kLeftFoot,
                                                 Joint::kRightFoot};
 constexpr std::initializer_list<Joint> kArms = {Joint::kLeftElbow, Joint::kRightElbow, Joint::kLeftHand,
@@ -144,9 +144,7 @@ TEST_CASE("640x480: the same figure twice the size", "[skeleton]") {
 TEST_CASE("degenerate masks give NotFound or a low-confidence skeleton and never crash", "[skeleton]") {
   DepthFrame frame(320, 240, Intrinsics::KinectV1(320, 240));
   Mask mask(320, 240);
-  SECTION("empty") {
-    CHECK(MorphologicalSkeleton(frame, mask).status().code() == StatusCode::kNotFound);
-  }
+  SECTION("empty") { CHECK(MorphologicalSkeleton(frame, mask).status().code() == StatusCode::kNotFound); }
   SECTION("one pixel then a tiny blob") {
     mask.at(10, 10) = 1;
     CHECK(MorphologicalSkeleton(frame, mask).status().code() == StatusCode::kNotFound);

@@ -13,7 +13,7 @@ namespace depthcap::testing {
 
 struct StickFigure {
   std::array<Point2, kJointCount> joints{};  // truth, pixels
-  float limb_radius = 5;     // arms, pixels; legs are 1.4 times thicker
+  float limb_radius = 5;                     // arms, pixels; legs are 1.4 times thicker
   float head_radius = 11;
   float torso_half_width = 25;
 

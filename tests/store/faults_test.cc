@@ -21,7 +21,8 @@ std::string DatabaseWithFrames(int motions) {
   const std::string path = testing::MakeTempDir() + "/motions.db";
   auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
   REQUIRE(editor.ok());
-  for (int i = 0; i < motions; ++i) REQUIRE((*editor)->PutMotion(testing::MakeMotion("m" + std::to_string(i), 40, i)).ok());
+  for (int i = 0; i < motions; ++i)
+    REQUIRE((*editor)->PutMotion(testing::MakeMotion("m" + std::to_string(i), 40, i)).ok());
   REQUIRE((*editor)->Commit().ok());
   return path;
 }
@@ -76,7 +77,8 @@ TEST_CASE("a file locked exclusively by another connection is Busy", "[store][fa
   const std::string path = DatabaseWithFrames(1);
   sqlite3* holder = nullptr;
   REQUIRE(sqlite3_open(path.c_str(), &holder) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(holder, "PRAGMA locking_mode = EXCLUSIVE; BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(holder, "PRAGMA locking_mode = EXCLUSIVE; BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr) ==
+          SQLITE_OK);
   ExpectFailure(path, StatusCode::kBusy);
   sqlite3_exec(holder, "COMMIT", nullptr, nullptr, nullptr);
   sqlite3_close(holder);
@@ -118,8 +120,7 @@ TEST_CASE("a projection BLOB of the wrong size is Corruption naming the file, mo
             1);
     ExpectFailure(path, StatusCode::kCorruption);
     Result<MotionDatabase> r = LoadMotionDatabase(path);
-    CHECK_THAT(r.status().message(), Catch::Contains("motion " + uuid + " frame 7") &&
-                                         Catch::Contains("projection"));
+    CHECK_THAT(r.status().message(), Catch::Contains("motion " + uuid + " frame 7") && Catch::Contains("projection"));
     Result<VerifyReport> report = VerifyDatabase(path);
     CHECK((!report.ok() || !report->problems.empty()));
   }

@@ -77,11 +77,16 @@ struct Damage {
 
 const Damage kDamages[] = {
     {"a damaged B-tree", DamageBtreePage, "damaged database"},
-    {"a changed frame", [](const std::string& p) { ExecSql(p, "UPDATE frames SET pixel_count = 7 WHERE frame_index = 3"); },
+    {"a changed frame",
+     [](const std::string& p) { ExecSql(p, "UPDATE frames SET pixel_count = 7 WHERE frame_index = 3"); },
      "content hash mismatch"},
-    {"an identity of zeros", [](const std::string& p) { ExecSql(p, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'"); },
+    {"an identity of zeros",
+     [](const std::string& p) { ExecSql(p, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'"); },
      "identity 0000000000000000 in meta, content gives "},
-    {"a changed motion uuid", [](const std::string& p) { ExecSql(p, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1"); },
+    {"a changed motion uuid",
+     [](const std::string& p) {
+       ExecSql(p, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1");
+     },
      "in meta, content gives "},
 };
 
@@ -135,8 +140,8 @@ TEST_CASE("a sound database is still changed, and a refusal lists at most three 
   CHECK(verified->problems.size() == 6);
   Result<std::unique_ptr<DatabaseEditor>> editor = DatabaseEditor::Begin(path);
   REQUIRE_FALSE(editor.ok());
-  CHECK_THAT(editor.status().message(), Catch::Contains("(6 problems)") && Catch::Contains("; ...") &&
-                                            Catch::Contains("depthcap db verify"));
+  CHECK_THAT(editor.status().message(),
+             Catch::Contains("(6 problems)") && Catch::Contains("; ...") && Catch::Contains("depthcap db verify"));
 }
 
 TEST_CASE("the daemon's load (identity verified) refuses an identity mismatch and gives the computed one",
@@ -154,8 +159,9 @@ TEST_CASE("the daemon's load (identity verified) refuses an identity mismatch an
   Result<MotionDatabase> zeros = LoadMotionDatabase(path, checked);
   REQUIRE_FALSE(zeros.ok());
   CHECK(zeros.status().code() == StatusCode::kCorruption);
-  CHECK_THAT(zeros.status().message(),
-             Catch::Contains(path) && Catch::Contains("identity 0000000000000000 in meta, content gives " + sound->identity));
+  CHECK_THAT(
+      zeros.status().message(),
+      Catch::Contains(path) && Catch::Contains("identity 0000000000000000 in meta, content gives " + sound->identity));
   CHECK(LoadMotionDatabase(path).ok());  // without the option: what `db info` shows
 
   ExecSql(path, "UPDATE meta SET value = '" + sound->identity + "' WHERE key = 'identity'");

@@ -92,7 +92,8 @@ TEST_CASE("export and import keep the live skeleton, and only where there is one
   CHECK_FALSE(ParseExportText(bad, "export.txt").ok());
 }
 
-TEST_CASE("export and import keep the projection, with and without a live skeleton, through a file", "[store][export]") {
+TEST_CASE("export and import keep the projection, with and without a live skeleton, through a file",
+          "[store][export]") {
   const std::string dir = testing::MakeTempDir();
   Motion m = MakeMotion("with_projection", 4, 8);
   for (size_t i : {size_t{1}, size_t{2}}) {

@@ -19,7 +19,8 @@ inline Motion MakeMotion(const std::string& name, int frames, int seed, int k = 
   for (int i = 0; i < frames; ++i) {
     MotionFrame f;
     f.frame_index = static_cast<uint32_t>(i);
-    for (int j = 0; j < k; ++j) f.descriptor.values.push_back(static_cast<uint16_t>((seed * 7919 + i * 31 + j) % 65536));
+    for (int j = 0; j < k; ++j)
+      f.descriptor.values.push_back(static_cast<uint16_t>((seed * 7919 + i * 31 + j) % 65536));
     for (size_t j = 0; j < f.skeleton.joints.size(); ++j) {
       f.skeleton.joints[j].position = {0.5f * static_cast<float>(seed + i), 1.25f * static_cast<float>(j), 2000.1f};
       f.skeleton.joints[j].pixel = {160.3f, 120.7f};

@@ -103,9 +103,12 @@ void WriteVersion1(const std::string& path, const Motion& m) {
       " median_depth_mm INTEGER NOT NULL, centroid_x_mm REAL NOT NULL, centroid_y_mm REAL NOT NULL,"
       " centroid_z_mm REAL NOT NULL, PRIMARY KEY (motion_id, frame_index)) WITHOUT ROWID;"
       "INSERT INTO meta VALUES('descriptor_params','fd1-m128-k16-pos'),('descriptor_m','128'),"
-      "('descriptor_k','16'),('descriptor_both_signs','0'),('identity','" + identity + "');"
-      "INSERT INTO motions VALUES(1,'" + m.uuid + "','" + m.name + "','wave',15,0,'2025-01-01T00:00:00Z','" +
-      ContentHash({}) + "');"
+      "('descriptor_k','16'),('descriptor_both_signs','0'),('identity','" +
+      identity +
+      "');"
+      "INSERT INTO motions VALUES(1,'" +
+      m.uuid + "','" + m.name + "','wave',15,0,'2025-01-01T00:00:00Z','" + ContentHash({}) +
+      "');"
       "PRAGMA user_version = 1;";
   REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
   sqlite3_close(db);
@@ -131,7 +134,6 @@ TEST_CASE("a version-1 file is loaded through the migration, and migrated on edi
   CHECK(after->motions.size() == 2);
   CHECK(after->identity == DatabaseIdentity(after->params, after->motions));
 }
-
 
 // Version 2 as it was shipped: frames without live_skeleton.
 void WriteVersion2(const std::string& path, const Motion& m) {
@@ -270,7 +272,7 @@ TEST_CASE("a version-3 file migrates to 4: frames without a projection, hashes a
 TEST_CASE("the projection round-trips and enters the content hash only when present", "[store]") {
   const Motion plain = MakeMotion("plain", 5, 11);
   Motion some = WithProjection(plain, 2);  // frames 0, 2, 4
-  some.uuid = NewUuid();  // another motion of the same frames
+  some.uuid = NewUuid();                   // another motion of the same frames
   some.name = "some";
   CHECK(some.content_hash != plain.content_hash);
   Motion changed = some;

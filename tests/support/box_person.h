@@ -68,11 +68,10 @@ inline BoxScene RenderBoxes(const std::vector<Box>& boxes, int width = 320, int 
 // the camera from the chest, inside the torso's front outline when x = 0.
 inline std::vector<Box> BoxPerson(double x, double z, bool forward_arm) {
   std::vector<Box> b = {
-      {x - 200, x + 200, -100, 500, z, z + 250},        // torso
-      {x - 90, x + 90, 520, 750, z + 20, z + 200},      // head
-      {x - 180, x - 30, -950, -100, z + 30, z + 200},   // legs
-      {x + 30, x + 180, -950, -100, z + 30, z + 200},
-      {x - 300, x - 210, 0, 480, z + 10, z + 110},      // arms at the sides
+      {x - 200, x + 200, -100, 500, z, z + 250},                                                    // torso
+      {x - 90, x + 90, 520, 750, z + 20, z + 200},                                                  // head
+      {x - 180, x - 30, -950, -100, z + 30, z + 200},                                               // legs
+      {x + 30, x + 180, -950, -100, z + 30, z + 200}, {x - 300, x - 210, 0, 480, z + 10, z + 110},  // arms at the sides
       {x + 210, x + 300, 0, 480, z + 10, z + 110},
   };
   if (forward_arm) b.push_back({x + 40, x + 140, 250, 370, z - 500, z});
@@ -91,13 +90,15 @@ inline DepthFrame BoxPersonInRoom(const RoomSpec& room, int width, int height, f
   };
   // Parts at distinct depths (fronts: torso 120 mm before the centre, head 150, legs
   // 40, arms 50), so that no one plane explains most of the person.
-  add(-100, 60, 140, 200, 850, 0);     // left leg
-  add(100, 60, 140, 200, 850, 0);      // right leg
-  add(0, 0, 420, 240, 600, 850);       // torso
-  add(0, -50, 180, 200, 290, 1440);    // head (overlapping the torso: a neck)
-  add(-255, 20, 110, 140, 600, 850);   // left arm, hanging (touching the torso)
-  if (arm_forward) add(255, -250, 110, 500, 110, 1300);  // right arm, forward
-  else add(255, 20, 110, 140, 600, 850);
+  add(-100, 60, 140, 200, 850, 0);    // left leg
+  add(100, 60, 140, 200, 850, 0);     // right leg
+  add(0, 0, 420, 240, 600, 850);      // torso
+  add(0, -50, 180, 200, 290, 1440);   // head (overlapping the torso: a neck)
+  add(-255, 20, 110, 140, 600, 850);  // left arm, hanging (touching the torso)
+  if (arm_forward)
+    add(255, -250, 110, 500, 110, 1300);  // right arm, forward
+  else
+    add(255, 20, 110, 140, 600, 850);
   RoomSpec empty = room;
   empty.boxes.clear();
   const Intrinsics k = Intrinsics::KinectV1(width, height);

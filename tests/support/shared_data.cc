@@ -14,9 +14,10 @@ std::string SharedDataDir() {
 std::string SharedDataOrSkip(const std::string& relative) {
   const std::string path = SharedDataDir() + "/" + relative;
   if (std::filesystem::exists(path)) return path;
-  std::printf("SKIPPED: %s not found (the real recordings live in ../shared/data beside "
-              "the repository; set DEPTHCAP_SHARED_DATA to point elsewhere)\n",
-              path.c_str());
+  std::printf(
+      "SKIPPED: %s not found (the real recordings live in ../shared/data beside "
+      "the repository; set DEPTHCAP_SHARED_DATA to point elsewhere)\n",
+      path.c_str());
   std::fflush(stdout);
   std::_Exit(77);
 }

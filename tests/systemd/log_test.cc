@@ -74,13 +74,11 @@ TEST_CASE("Terminal lines name the program and the level", "[systemd]") {
 
 TEST_CASE("Every line of a message gets the prefix", "[systemd]") {
   Logger journal(-1, true, "depthcapd");
-  CHECK(journal.Format(LogLevel::kError, "a.toml:2: bad\na.toml:5: worse") ==
-        "<3>a.toml:2: bad\n<3>a.toml:5: worse\n");
+  CHECK(journal.Format(LogLevel::kError, "a.toml:2: bad\na.toml:5: worse") == "<3>a.toml:2: bad\n<3>a.toml:5: worse\n");
   CHECK(journal.Format(LogLevel::kInfo, "ends with newline\n") == "<6>ends with newline\n");
   CHECK(journal.Format(LogLevel::kInfo, "") == "<6>\n");
   Logger terminal(-1, false, "depthcapd");
-  CHECK(terminal.Format(LogLevel::kWarning, "one\ntwo") ==
-        "depthcapd: warning: one\ndepthcapd: warning: two\n");
+  CHECK(terminal.Format(LogLevel::kWarning, "one\ntwo") == "depthcapd: warning: one\ndepthcapd: warning: two\n");
 }
 
 TEST_CASE("The level filter drops less important messages", "[systemd]") {
@@ -157,7 +155,8 @@ TEST_CASE("Messages from several threads never interleave", "[systemd]") {
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&log, t] {
       const std::string body(200, static_cast<char>('a' + t));
-      for (int i = 0; i < kLines; ++i) log.Info("thread " + std::to_string(t) + " " + body + "\nsecond line " + std::to_string(t));
+      for (int i = 0; i < kLines; ++i)
+        log.Info("thread " + std::to_string(t) + " " + body + "\nsecond line " + std::to_string(t));
     });
   }
   for (std::thread& thread : threads) thread.join();
@@ -172,8 +171,7 @@ TEST_CASE("Messages from several threads never interleave", "[systemd]") {
       const std::string head = "depthcapd: info: thread ";
       REQUIRE(line.rfind(head, 0) == 0);
       last_thread = line[head.size()] - '0';
-      CHECK(line == head + std::to_string(last_thread) + " " +
-                        std::string(200, static_cast<char>('a' + last_thread)));
+      CHECK(line == head + std::to_string(last_thread) + " " + std::string(200, static_cast<char>('a' + last_thread)));
     } else if (line != "depthcapd: info: second line " + std::to_string(last_thread)) {
       pairs_intact = false;
     }

@@ -16,8 +16,9 @@ bool BetterForP(const PoseTally& candidate, const PoseTally& incumbent) {
 
 std::optional<std::string> WhyWeightsCannotDiffer(const PoseVariant& chosen, Weighting weighting) {
   if (chosen.keep < 1.0f) {
-    return std::string("the chosen mean is the robust one, which weighs every candidate alike, so each would repeat "
-                       "its figures.");
+    return std::string(
+        "the chosen mean is the robust one, which weighs every candidate alike, so each would repeat "
+        "its figures.");
   }
   if (chosen.top_k + chosen.near_k < 2) {
     return std::string("the chosen pose is one candidate, which no weight changes, so each would repeat its figures.");
@@ -50,8 +51,10 @@ PoseVariant RobustAverageRows(const PoseVariant& plain, std::vector<VariantRow>*
   for (const auto& [near, top] : pools) {
     for (float keep : {0.75f, 0.5f, 0.25f}) {
       char name[160];
-      std::snprintf(name, sizeof name, "robust mean of the %zu nearest frames and the top-%zu motions' frames, "
-                    "per joint the %.0f%% nearest the median", near, top, static_cast<double>(100 * keep));
+      std::snprintf(name, sizeof name,
+                    "robust mean of the %zu nearest frames and the top-%zu motions' frames, "
+                    "per joint the %.0f%% nearest the median",
+                    near, top, static_cast<double>(100 * keep));
       PoseVariant v = plain;
       v.name = name, v.near_k = near, v.top_k = top, v.keep = keep;
       add(v);
@@ -72,7 +75,8 @@ PoseVariant WidenRows(const PoseVariant& plain, const std::vector<StreamedSequen
   for (const StreamedSequence& s : loso) {
     for (const StreamedFrame& f : s.frames) {
       std::vector<Skeleton> pool(f.top.begin(), f.top.begin() + static_cast<long>(std::min(plain.top_k, f.top.size())));
-      pool.insert(pool.end(), f.near.begin(), f.near.begin() + static_cast<long>(std::min(plain.near_k, f.near.size())));
+      pool.insert(pool.end(), f.near.begin(),
+                  f.near.begin() + static_cast<long>(std::min(plain.near_k, f.near.size())));
       spread.push_back(PoseSpread(pool));
     }
   }
@@ -90,8 +94,10 @@ PoseVariant WidenRows(const PoseVariant& plain, const std::vector<StreamedSequen
     v.widen = std::round(spread[static_cast<size_t>(q * static_cast<double>(spread.size() - 1))]);
     const double widen = static_cast<double>(*v.widen);
     char name[192];
-    std::snprintf(name, sizeof name, "the same, but frames whose candidates spread more than %.0f mm (train "
-                  "percentile %.0f) average the top-8 motions and 32 nearest frames", widen, 100 * q);
+    std::snprintf(name, sizeof name,
+                  "the same, but frames whose candidates spread more than %.0f mm (train "
+                  "percentile %.0f) average the top-8 motions and 32 nearest frames",
+                  widen, 100 * q);
     v.name = name;
     add(v);
     if (BetterForP(rows->back().train, best_tally)) best_tally = rows->back().train, best = v;
@@ -125,12 +131,12 @@ PoseVariant CalibrationRow(const PoseVariant& plain, const std::vector<StreamedS
                            std::vector<VariantRow>* rows) {
   PoseVariant v = plain;
   v.name = "+ per-joint scale and offset of the average (least squares; train figures cross-fitted by subject)";
-  const PoseTally train = CrossFitted(loso, [&](const std::vector<StreamedSequence>& fit,
-                                                const std::vector<StreamedSequence>& held) {
-    PoseVariant c = v;
-    c.calibration = LearnCalibration(fit, plain);
-    return ScoreVariant(held, c, fusion);
-  });
+  const PoseTally train =
+      CrossFitted(loso, [&](const std::vector<StreamedSequence>& fit, const std::vector<StreamedSequence>& held) {
+        PoseVariant c = v;
+        c.calibration = LearnCalibration(fit, plain);
+        return ScoreVariant(held, c, fusion);
+      });
   v.calibration = LearnCalibration(loso, plain);
   rows->push_back({v, train, ScoreVariant(test, v, fusion)});
   const PoseTally incumbent = ScoreVariant(loso, plain, fusion);
@@ -166,7 +172,8 @@ PoseVariant NearnessRows(const PoseVariant& plain, std::vector<VariantRow>* rows
 // per body part, in the chosen pool and in wider ones (the silhouette then chooses
 // among more); the best by BetterForP (`plain` unless one beats it).
 template <typename Add>
-PoseVariant SilhouetteRows(const PoseVariant& plain, const SilhouetteParams& params, std::vector<VariantRow>* rows, Add add) {
+PoseVariant SilhouetteRows(const PoseVariant& plain, const SilhouetteParams& params, std::vector<VariantRow>* rows,
+                           Add add) {
   PoseVariant best = plain;
   PoseTally best_tally;
   for (const VariantRow& r : *rows) {
@@ -180,10 +187,13 @@ PoseVariant SilhouetteRows(const PoseVariant& plain, const SilhouetteParams& par
     for (bool per_part : {false, true}) {
       for (float tau : {10.0f, 25.0f, 50.0f}) {
         char name[200];
-        std::snprintf(name, sizeof name, "the chosen mean%s, candidates weighted by silhouette agreement%s, exp(-cost / %.0f mm)",
-                      i == 0 ? ""
-                          : (" over the top-" + std::to_string(top) + " motions and " + std::to_string(near) + " nearest frames").c_str(),
-                      per_part ? " per body part" : "", static_cast<double>(tau));
+        std::snprintf(
+            name, sizeof name, "the chosen mean%s, candidates weighted by silhouette agreement%s, exp(-cost / %.0f mm)",
+            i == 0
+                ? ""
+                : (" over the top-" + std::to_string(top) + " motions and " + std::to_string(near) + " nearest frames")
+                      .c_str(),
+            per_part ? " per body part" : "", static_cast<double>(tau));
         PoseVariant v = plain;
         v.name = name, v.silhouette = tau, v.per_part = per_part, v.top_k = top, v.near_k = near;
         v.silhouette_params = params;
@@ -223,7 +233,8 @@ using FusionLearner = std::function<JointFusion(const std::vector<StreamedSequen
 
 // The variant's train figures with fusion weights cross-fitted by subject: each train
 // subject's streams fused with the weights `learn` gives on the other three.
-PoseTally CrossFittedFusion(const std::vector<StreamedSequence>& loso, const PoseVariant& v, const FusionLearner& learn) {
+PoseTally CrossFittedFusion(const std::vector<StreamedSequence>& loso, const PoseVariant& v,
+                            const FusionLearner& learn) {
   return CrossFitted(loso, [&](const std::vector<StreamedSequence>& fit, const std::vector<StreamedSequence>& held) {
     return ScoreVariant(held, v, learn(fit));
   });
@@ -328,19 +339,24 @@ PoseAblationResult PoseAblation(const std::vector<StreamedSequence>& loso, const
   *fusion = LearnFusion(loso, chosen, true);
   chosen.name = "+ the live joints' mean offset from the truth removed first (learned)";
   const double biased = add(chosen);
-  if (biased < best) best = biased, *final_row = rows.size() - 1;
-  else *fusion = plain;
+  if (biased < best)
+    best = biased, *final_row = rows.size() - 1;
+  else
+    *fusion = plain;
   // The live skeleton as a difference from the candidates' own live skeletons of
   // enrollment (DifferentialLive), its weights learned the same way (no bias: the
   // difference already cancels it).
   PoseVariant diff = chosen;
-  diff.name = "+ fusion with the live skeleton's difference from the candidates' enrollment skeletons instead (learned)";
+  diff.name =
+      "+ fusion with the live skeleton's difference from the candidates' enrollment skeletons instead (learned)";
   diff.differential = true;
   const JointFusion kept = *fusion;
   *fusion = LearnFusion(loso, diff, false);
   const double differential = add(diff);
-  if (differential < best) best = differential, *final_row = rows.size() - 1, chosen = diff;
-  else *fusion = kept;
+  if (differential < best)
+    best = differential, *final_row = rows.size() - 1, chosen = diff;
+  else
+    *fusion = kept;
   if (!chosen.differential) {
     const bool use_bias = biased < plain_error;
     const PoseVariant fused = chosen;

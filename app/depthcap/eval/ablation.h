@@ -29,9 +29,9 @@ enum class Weighting { kNearness, kSilhouette };
 std::optional<std::string> WhyWeightsCannotDiffer(const PoseVariant& chosen, Weighting weighting);
 
 struct PoseAblationResult {
-  std::vector<VariantRow> rows;  // in the order they were tried
-  size_t final_row = 0;          // the chosen pose
-  JointFusion fusion;            // its fusion weights, learned on the train subjects
+  std::vector<VariantRow> rows;    // in the order they were tried
+  size_t final_row = 0;            // the chosen pose
+  JointFusion fusion;              // its fusion weights, learned on the train subjects
   std::vector<std::string> notes;  // rows left out, and why
 };
 

@@ -52,8 +52,10 @@ ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const E
     uint64_t d = 0;
     size_t best = all.size();
     auto t0 = std::chrono::steady_clock::now();
-    if (reuse) best = (*exhaustive)[t];
-    else if (full) best = NearestByDtw(query, all, kNoBand, &d, &ws, &res.dtw);
+    if (reuse)
+      best = (*exhaustive)[t];
+    else if (full)
+      best = NearestByDtw(query, all, kNoBand, &d, &ws, &res.dtw);
     if (!reuse) res.seconds_full += Since(t0);
     if (exhaustive != nullptr && !reuse) exhaustive->push_back(best);
     t0 = std::chrono::steady_clock::now();
@@ -63,8 +65,10 @@ ActionResult RecogniseActions(const MatchSetup& setup, const std::vector<const E
     if (sp.max_motions == 0) {
       size_t visited = 0;
       std::vector<MotionDistance> nearest;
-      if (sp.neighbours == 0) KNearestByExactBound(setup.db, query, exact_k, &nearest, &ws, &visited);
-      else KNearestByBound(setup.index, setup.db, query, sp.neighbours, exact_k, &nearest, &ws, &visited);
+      if (sp.neighbours == 0)
+        KNearestByExactBound(setup.db, query, exact_k, &nearest, &ws, &visited);
+      else
+        KNearestByBound(setup.index, setup.db, query, sp.neighbours, exact_k, &nearest, &ws, &visited);
       res.visited += static_cast<long>(visited);
       for (const MotionDistance& m : nearest) shortlist.push_back(m.motion), cands.push_back(all[m.motion]);
       predicted = nearest.empty() ? 0 : setup.db_action[nearest[0].motion];

@@ -15,11 +15,11 @@ namespace depthcap::app {
 
 struct ActionResult {
   long queries = 0, right_full = 0, right_short = 0, right_votes = 0, recalled = 0;
-  std::array<long, 3> right_knn{};  // shortlist + DTW, k-NN vote over k = 3, 5, 7 motions
-  double seconds_full = 0, seconds_short = 0;     // summed over the queries
-  long visited = 0;  // motions whose DTW was started on the shortlist path
-  std::vector<std::vector<int>> confusion;        // [truth][predicted] 0..20, shortlist path
-  DtwStats dtw;                                   // of the exhaustive 1-NN
+  std::array<long, 3> right_knn{};             // shortlist + DTW, k-NN vote over k = 3, 5, 7 motions
+  double seconds_full = 0, seconds_short = 0;  // summed over the queries
+  long visited = 0;                            // motions whose DTW was started on the shortlist path
+  std::vector<std::vector<int>> confusion;     // [truth][predicted] 0..20, shortlist path
+  DtwStats dtw;                                // of the exhaustive 1-NN
   double acc_full() const { return Share(right_full); }
   double acc_short() const { return Share(right_short); }
   double acc_votes() const { return Share(right_votes); }

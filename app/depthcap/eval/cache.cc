@@ -84,8 +84,8 @@ void PutFrame(const EvalFrame& f, Writer* w) {
 
 bool GetFrame(Reader* r, EvalFrame* f) {
   uint8_t has = 0;
-  const bool ok = r->Values(&f->fd_paper) && r->Values(&f->fd_both) && r->Values(&f->fd_proj) && r->Pod(&f->stats) && r->Pod(&f->truth) &&
-                  r->Pod(&f->morph) && r->Pod(&has);
+  const bool ok = r->Values(&f->fd_paper) && r->Values(&f->fd_both) && r->Values(&f->fd_proj) && r->Pod(&f->stats) &&
+                  r->Pod(&f->truth) && r->Pod(&f->morph) && r->Pod(&has);
   f->has_morph = has != 0;
   int32_t u = 0, v = 0, width = 0, height = 0;
   std::vector<uint16_t> cells;

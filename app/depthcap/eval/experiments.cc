@@ -54,7 +54,8 @@ std::vector<StreamedSequence> LeaveOneSubjectOut(const std::vector<const EvalSeq
     BuildSetup(db, cfg.spec, cfg.db_live_skeleton, &setup, cfg.pose());
     setup.steady_height = cfg.steady_height;
     std::vector<StreamedSequence> streams;
-    for (const EvalSequence* q : queries) streams.push_back(StreamSequence(*q, setup, true, cfg.mp, cfg.keep, cfg.keep_near));
+    for (const EvalSequence* q : queries)
+      streams.push_back(StreamSequence(*q, setup, true, cfg.mp, cfg.keep, cfg.keep_near));
     for (size_t n = 0; n < std::size(kActionNeighbours); ++n) {
       ShortlistParams sp = cfg.action_sp;
       sp.neighbours = kActionNeighbours[n];
@@ -106,7 +107,9 @@ Floor RetrievalFloor(const MatchSetup& setup, const std::vector<const EvalSequen
       ++frames;
     }
   }
-  return frames ? Floor{sum / static_cast<double>(frames), 100.0 * static_cast<double>(right) / static_cast<double>(frames)} : Floor{};
+  return frames ? Floor{sum / static_cast<double>(frames),
+                        100.0 * static_cast<double>(right) / static_cast<double>(frames)}
+                : Floor{};
 }
 
 namespace {
@@ -123,8 +126,8 @@ Skeleton LegsSwapped(const Skeleton& s) {
 
 }  // namespace
 
-PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion,
-                             const PoseTally& as_is) {
+PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v,
+                             const JointFusion& fusion, const PoseTally& as_is) {
   std::vector<StreamedSequence> a = streams;
   std::vector<EvalFrame> swapped_frames;
   size_t n = 0;
@@ -158,19 +161,20 @@ std::vector<ShortlistRow> ShortlistAblation(const std::vector<const EvalSequence
   BuildSetup(train, cfg.spec, cfg.db_live_skeleton, &setup);
   setup.steady_height = cfg.steady_height;
   const ShortlistRanking V = ShortlistRanking::kVotes, B = ShortlistRanking::kNearestBound;
-  std::vector<ShortlistRow> rows{{"votes, k 8, 16 motions (before)", {8, 16, V}, {}},
-                                 {"votes, k 64, 16 motions", {64, 16, V}, {}},
-                                 {"nearest bound, k 8, 16 motions", {8, 16, B}, {}},
-                                 {"nearest bound, k 32, 16 motions", {32, 16, B}, {}},
-                                 {"nearest bound, k 64, 16 motions", {64, 16, B}, {}},
-                                 {"nearest bound, k 64, 32 motions", {64, 32, B}, {}},
-                                 {"nearest bound, k 64, 64 motions", {64, 64, B}, {}},
-                                 {"nearest-bound-ordered search, k 64 (stops at bound >= 7th best)", {64, 0, B}, {}},
-                                 {"nearest-bound-ordered search, k 16 / 1-NN (stops at bound >= best)", {16, 0, B}, {}, 1},
-                                 {"nearest-bound-ordered search, k 32 / 1-NN (stops at bound >= best)", {32, 0, B}, {}, 1},
-                                 {"nearest-bound-ordered search, k 64 / 1-NN (stops at bound >= best)", {64, 0, B}, {}, 1},
-                                 {"exact row/column-bound search (no index; stops at bound >= 7th best)", {0, 0, B}, {}},
-                                 {"exact row/column-bound search (no index; 1-NN, stops at bound >= best)", {0, 0, B}, {}, 1}};
+  std::vector<ShortlistRow> rows{
+      {"votes, k 8, 16 motions (before)", {8, 16, V}, {}},
+      {"votes, k 64, 16 motions", {64, 16, V}, {}},
+      {"nearest bound, k 8, 16 motions", {8, 16, B}, {}},
+      {"nearest bound, k 32, 16 motions", {32, 16, B}, {}},
+      {"nearest bound, k 64, 16 motions", {64, 16, B}, {}},
+      {"nearest bound, k 64, 32 motions", {64, 32, B}, {}},
+      {"nearest bound, k 64, 64 motions", {64, 64, B}, {}},
+      {"nearest-bound-ordered search, k 64 (stops at bound >= 7th best)", {64, 0, B}, {}},
+      {"nearest-bound-ordered search, k 16 / 1-NN (stops at bound >= best)", {16, 0, B}, {}, 1},
+      {"nearest-bound-ordered search, k 32 / 1-NN (stops at bound >= best)", {32, 0, B}, {}, 1},
+      {"nearest-bound-ordered search, k 64 / 1-NN (stops at bound >= best)", {64, 0, B}, {}, 1},
+      {"exact row/column-bound search (no index; stops at bound >= 7th best)", {0, 0, B}, {}},
+      {"exact row/column-bound search (no index; 1-NN, stops at bound >= best)", {0, 0, B}, {}, 1}};
   Progress progress("eval: shortlists", rows.size());
   std::vector<size_t> exhaustive;  // computed (and timed) once, for the first row
   for (size_t i = 0; i < rows.size(); ++i) {

@@ -47,8 +47,8 @@ Floor RetrievalFloor(const MatchSetup& setup, const std::vector<const EvalSequen
 // `streams` scored with each frame's truth read either way round for the knees and
 // feet (whichever is nearer the output), given `as_is`, their ScoreVariant with the
 // truth as it is: a diagnostic of that defect, never a headline.
-PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v, const JointFusion& fusion,
-                             const PoseTally& as_is);
+PoseTally ScoreLegsEitherWay(const std::vector<StreamedSequence>& streams, const PoseVariant& v,
+                             const JointFusion& fusion, const PoseTally& as_is);
 
 struct ShortlistRow {
   std::string name;

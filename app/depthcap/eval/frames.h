@@ -19,18 +19,18 @@ struct EvalFrame {
   std::vector<uint16_t> fd_proj;   // side + top projections (lib/descriptor/projection.h;
                                    // kProjectionDescriptor each), empty when not found
   StoredPersonStats stats;
-  Skeleton truth;                  // ground truth, mm
-  Skeleton morph;                  // the live morphological skeleton
+  Skeleton truth;  // ground truth, mm
+  Skeleton morph;  // the live morphological skeleton
   bool has_morph = false;
-  PersonView view;                 // the person at 1/kEvalViewStep resolution (silhouette.h)
+  PersonView view;  // the person at 1/kEvalViewStep resolution (silhouette.h)
 };
 
-inline constexpr int kEvalViewStep = ViewStepFor(kMsrWidth);  // 2: 160 x 120 cells for MSR's 320 x 240
+inline constexpr int kEvalViewStep = ViewStepFor(kMsrWidth);                   // 2: 160 x 120 cells for MSR's 320 x 240
 inline const Intrinsics kEvalK = Intrinsics::KinectV1(kMsrWidth, kMsrHeight);  // MSR Action3D's camera
 
 struct EvalSequence {
   MsrSequence seq;
-  std::vector<EvalFrame> frames;   // frames with a person and an outline, in order
+  std::vector<EvalFrame> frames;  // frames with a person and an outline, in order
   size_t frames_read = 0;
 };
 

@@ -11,8 +11,8 @@ namespace {
 
 constexpr size_t kRoot = static_cast<size_t>(Joint::kTorso);
 
-using pose_math::Sub;
 using pose_math::Distance;
+using pose_math::Sub;
 
 constexpr int kFusionSteps = 11;  // weights 0, 0.1, .., 1
 

@@ -16,9 +16,9 @@ struct EvalConfig {
   FeatureSpec spec = MatchingFeatureSpec();
   bool db_live_skeleton = true;  // database features from the live skeleton of enrollment (else the stored one)
   MatcherParams mp;
-  ShortlistParams action_sp;  // whole-sequence recognition; max_motions 0: bound-ordered exact search
-  size_t keep = 16;  // top motions kept per streamed frame
-  size_t keep_near = 32;  // nearest frames kept per streamed frame
+  ShortlistParams action_sp;   // whole-sequence recognition; max_motions 0: bound-ordered exact search
+  size_t keep = 16;            // top motions kept per streamed frame
+  size_t keep_near = 32;       // nearest frames kept per streamed frame
   bool steady_height = false;  // retarget by each person's median height over the motion (else per frame)
   // The nearest frames for the pose by features of their own (a second index); none:
   // by the matching features.

@@ -23,7 +23,8 @@ RgbImage ConfusionImage(const std::vector<std::vector<int>>& m) {
     for (size_t p = 0; p <= 20; ++p) {
       const double share = row > 0 ? static_cast<double>(m[t][p]) / row : 0;
       for (int y = 0; y < cell - 1; ++y)
-        for (int x = 0; x < cell - 1; ++x) img.Set(static_cast<int>(p) * cell + x, static_cast<int>(t) * cell + y, Heat(share));
+        for (int x = 0; x < cell - 1; ++x)
+          img.Set(static_cast<int>(p) * cell + x, static_cast<int>(t) * cell + y, Heat(share));
     }
   }
   return Enlarge(img, 2);
@@ -33,7 +34,8 @@ RgbImage CdfImage(const std::vector<const PoseTally*>& tallies) {
   const int w = 500, h = 300;
   RgbImage img(w, h, {255, 255, 255});
   const Rgb colours[] = {{200, 0, 0}, {0, 120, 0}, {0, 0, 200}, {200, 120, 0}, {120, 0, 160}};
-  for (int x = 0; x <= 400; x += 50) DrawLine(&img, static_cast<float>(x + 50), 0, static_cast<float>(x + 50), h - 20, {220, 220, 220});
+  for (int x = 0; x <= 400; x += 50)
+    DrawLine(&img, static_cast<float>(x + 50), 0, static_cast<float>(x + 50), h - 20, {220, 220, 220});
   DrawLine(&img, 50 + 150, 0, 50 + 150, h - 20, {120, 120, 120});  // 150 mm
   for (size_t k = 0; k < tallies.size(); ++k) {
     std::vector<float> e = tallies[k]->frame_errors;
@@ -51,7 +53,9 @@ RgbImage JointImage(const std::vector<const PoseTally*>& tallies) {
   const int bar = 8, group = bar * static_cast<int>(tallies.size()) + 6, h = 300;
   RgbImage img(group * static_cast<int>(kJointCount) + 10, h, {255, 255, 255});
   const Rgb colours[] = {{200, 0, 0}, {0, 120, 0}, {0, 0, 200}, {200, 120, 0}, {120, 0, 160}};
-  for (int mm = 0; mm <= 300; mm += 50) DrawLine(&img, 0, static_cast<float>(h - mm * h / 320), static_cast<float>(img.width), static_cast<float>(h - mm * h / 320), {225, 225, 225});
+  for (int mm = 0; mm <= 300; mm += 50)
+    DrawLine(&img, 0, static_cast<float>(h - mm * h / 320), static_cast<float>(img.width),
+             static_cast<float>(h - mm * h / 320), {225, 225, 225});
   for (size_t j = 0; j < kJointCount; ++j) {
     for (size_t k = 0; k < tallies.size(); ++k) {
       const long n = tallies[k]->joint_count[j];

@@ -61,7 +61,8 @@ std::string Header(const EvalResults& r) {
           "(test: %zu) whose ground truth is every joint at 0 (the tracker lost the person, mostly while "
           "bending): those are matched like the others but neither scored nor put in a database.\n"
           "Matching: streaming matcher (window %zu live frames, FLANN shortlist of %zu motions from %zu neighbours "
-          "per frame, ranked by %s). Whole-sequence action recognition: %s. Database frames' skeleton terms from the %s skeleton. Root = torso (MSR spine). "
+          "per frame, ranked by %s). Whole-sequence action recognition: %s. Database frames' skeleton terms from the "
+          "%s skeleton. Root = torso (MSR spine). "
           "Non-descriptor feature weight %.2f (knees/feet/head x %.2f).\n"
           "Everything chosen (top-k, fusion weights, smoothing, the action rule) is chosen on the train subjects "
           "only, by leaving one train subject out (database: the other three); the test subjects are never used "
@@ -71,8 +72,9 @@ std::string Header(const EvalResults& r) {
           r.test_read, r.lost, r.test_lost, cfg.mp.window, cfg.mp.shortlist.max_motions, cfg.mp.shortlist.neighbours,
           cfg.mp.shortlist.ranking == ShortlistRanking::kVotes ? "votes" : "bound",
           cfg.action_sp.max_motions == 0 ? "bound-ordered exact DTW search over every motion (NearestByBound)"
-          : "FLANN shortlist + pruned DTW",
-          cfg.db_live_skeleton ? "live morphological skeleton of enrollment (schema 3: MotionFrame::live)" : "stored output (ground truth)",
+                                         : "FLANN shortlist + pruned DTW",
+          cfg.db_live_skeleton ? "live morphological skeleton of enrollment (schema 3: MotionFrame::live)"
+                               : "stored output (ground truth)",
           cfg.spec.weight, cfg.spec.body_weight);
   return md;
 }
@@ -81,14 +83,16 @@ std::string Header(const EvalResults& r) {
 std::string FeatureTable(const EvalResults& r) {
   std::string md;
   md += "## Features (each row adds to the one above); pose = the best frame's skeleton, retargeted\n\n";
-  md += "| features | action acc. (full 1-NN DTW) | action acc. (index + pruned DTW, 1-NN) | action acc. (streaming votes) | "
-        "shortlist recall | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "| features | action acc. (full 1-NN DTW) | action acc. (index + pruned DTW, 1-NN) | action acc. (streaming "
+      "votes) | "
+      "shortlist recall | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < r.runs.size(); ++i) {
     const FeatureRun& run = r.runs[i];
     const PoseTally& t = r.runs_pose[i];
     Appendf(&md, "| %s | %.1f | %.1f | %.1f | %.3f | %.1f | %.1f | %.1f | %.1f |\n", run.name.c_str(),
-            run.actions.acc_full(), run.actions.acc_short(), run.actions.acc_votes(), run.actions.recall(), t.mpjpe_abs(),
-            t.mpjpe_root(), t.pck100(), t.p());
+            run.actions.acc_full(), run.actions.acc_short(), run.actions.acc_votes(), run.actions.recall(),
+            t.mpjpe_abs(), t.mpjpe_root(), t.pck100(), t.p());
   }
   return md;
 }
@@ -96,7 +100,8 @@ std::string FeatureTable(const EvalResults& r) {
 // Every pose variant, the chosen recipe and its fusion weights.
 std::string PoseTable(const EvalResults& r) {
   std::string md;
-  md += "\n## Pose (features: " + r.main().name + ")\n\n| pose | train LOSO MPJPE root mm | train LOSO p % | "
+  md += "\n## Pose (features: " + r.main().name +
+        ")\n\n| pose | train LOSO MPJPE root mm | train LOSO p % | "
         "MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|---|\n";
   for (const VariantRow& row : r.pose.rows) {
     Appendf(&md, "| %s%s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", row.v.name.c_str(),
@@ -112,17 +117,19 @@ std::string PoseTable(const EvalResults& r) {
 // The chosen pose per test subject, then the action rules.
 std::string SubjectAndRuleTables(const EvalResults& r) {
   std::string md;
-  md += "\nThe chosen pose per test subject:\n\n| subject | frames | MPJPE root mm | PCK@100 % | p % | live skeleton alone: root mm | p % | "
-        "retrieval floor (best database frame by the truth, every 4th frame): root mm | p % | "
-        "truth's knees and feet read either way round: root mm | p % |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "\nThe chosen pose per test subject:\n\n| subject | frames | MPJPE root mm | PCK@100 % | p % | live skeleton "
+      "alone: root mm | p % | "
+      "retrieval floor (best database frame by the truth, every 4th frame): root mm | p % | "
+      "truth's knees and feet read either way round: root mm | p % |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SubjectRow& s : r.subjects) {
     Appendf(&md, "| s%02d | %ld | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", s.subject,
             s.chosen.frames, s.chosen.mpjpe_root(), s.chosen.pck100(), s.chosen.p(), s.alone.mpjpe_root(), s.alone.p(),
             s.floor.mean_mm, s.floor.p, s.either.mpjpe_root(), s.either.p());
   }
   const PoseTally& all = r.chosen().test;
-  Appendf(&md, "| all | %ld | %.1f | %.1f | %.1f | | | | | %.1f | %.1f |\n", all.frames,
-          all.mpjpe_root(), all.pck100(), all.p(), r.either_all.mpjpe_root(), r.either_all.p());
+  Appendf(&md, "| all | %ld | %.1f | %.1f | %.1f | | | | | %.1f | %.1f |\n", all.frames, all.mpjpe_root(), all.pck100(),
+          all.p(), r.either_all.mpjpe_root(), r.either_all.p());
   md += "\n## Action rule (features: " + r.main().name + ")\n\n| rule | train LOSO % | test % |\n|---|---|---|\n";
   for (size_t i = 0; i < r.rules.size(); ++i) {
     md += "| " + r.rules[i].name + (i == r.rule ? " **(chosen)**" : "") + " | " + Fmt("%.1f", r.rules[i].train_loso) +
@@ -134,12 +141,17 @@ std::string SubjectAndRuleTables(const EvalResults& r) {
 // The chosen pose against the shipped constants, plain DTW and the live skeleton.
 std::string Baselines(const EvalResults& r) {
   std::string md;
-  md += "\n## Baselines (features: " + r.main().name + ", pose: the chosen variant)\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % |\n|---|---|---|---|---|---|\n";
+  md += "\n## Baselines (features: " + r.main().name +
+        ", pose: the chosen variant)\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % "
+        "|\n|---|---|---|---|---|---|\n";
   PoseRow(&md, "shortlist + pruned DTW (ours)", Fmt("%.1f", r.action_accuracy()), r.chosen().test);
   PoseRow(&md, "the same with the daemon's LearnedPoseRecipe() constants", Fmt("%.1f", r.action_accuracy()), r.shipped);
-  if (!r.options.quick) PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", r.main().actions.acc_full()), r.plain_dtw);
-  PoseRow(&md, Fmt("live morphological skeleton alone (failed on %.0f frames, not scored)", static_cast<double>(r.morph_failed)),
-          "-", r.morph);
+  if (!r.options.quick)
+    PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", r.main().actions.acc_full()), r.plain_dtw);
+  PoseRow(
+      &md,
+      Fmt("live morphological skeleton alone (failed on %.0f frames, not scored)", static_cast<double>(r.morph_failed)),
+      "-", r.morph);
   if (!r.options.quick) {
     const double frames = static_cast<double>(r.stream_frames);
     Appendf(&md,
@@ -154,13 +166,14 @@ std::string Baselines(const EvalResults& r) {
 // Sequence-level recall per shortlist, and the exhaustive 1-NN's DTW work.
 std::string ShortlistTable(const EvalResults& r) {
   std::string md;
-  md += "\n## Shortlist: sequence-level recall of the exhaustive 1-NN (features: " + r.main().name + ")\n\n"
-        "| shortlist | recall | action acc. | motions DTW'd per query | ms per query: exhaustive | ms per query: shortlist |\n|---|---|---|---|---|---|\n";
+  md += "\n## Shortlist: sequence-level recall of the exhaustive 1-NN (features: " + r.main().name +
+        ")\n\n"
+        "| shortlist | recall | action acc. | motions DTW'd per query | ms per query: exhaustive | ms per query: "
+        "shortlist |\n|---|---|---|---|---|---|\n";
   for (const ShortlistRow& row : r.shortlists) {
     const double n = row.r.queries ? static_cast<double>(row.r.queries) : 1.0;
-    Appendf(&md, "| %s | %.3f | %.1f | %.1f | %.1f | %.1f |\n", row.name.c_str(), row.r.recall(),
-            row.r.acc_short(), static_cast<double>(row.r.visited) / n, 1000 * row.r.seconds_full / n,
-            1000 * row.r.seconds_short / n);
+    Appendf(&md, "| %s | %.3f | %.1f | %.1f | %.1f | %.1f |\n", row.name.c_str(), row.r.recall(), row.r.acc_short(),
+            static_cast<double>(row.r.visited) / n, 1000 * row.r.seconds_full / n, 1000 * row.r.seconds_short / n);
   }
   Appendf(&md,
           "\nDTW work for the exhaustive 1-NN (features %s): %llu pairs, %llu pruned by LB_Kim, %llu by LB_Keogh, "
@@ -181,18 +194,24 @@ std::string PerActionAndJoint(const EvalResults& r) {
   for (int a = 1; a <= 20; ++a) {
     int row = 0;
     for (int v : confusion[static_cast<size_t>(a)]) row += v;
-    Appendf(&md, "| %02d %s | %d / %d |\n", a, MsrActionName(a), confusion[static_cast<size_t>(a)][static_cast<size_t>(a)], row);
+    Appendf(&md, "| %02d %s | %d / %d |\n", a, MsrActionName(a),
+            confusion[static_cast<size_t>(a)][static_cast<size_t>(a)], row);
   }
-  md += "\n## Per-joint root-relative error, mm (ours, plain DTW, morphological, retrieval only)\n\n| joint | ours | plain DTW | morph | retrieval |\n|---|---|---|---|---|\n";
+  md +=
+      "\n## Per-joint root-relative error, mm (ours, plain DTW, morphological, retrieval only)\n\n| joint | ours | "
+      "plain DTW | morph | retrieval |\n|---|---|---|---|---|\n";
   for (size_t j = 0; j < kJointCount; ++j) {
-    auto mean = [&](const PoseTally& t) { return t.joint_count[j] ? t.joint_sum[j] / static_cast<double>(t.joint_count[j]) : 0.0; };
+    auto mean = [&](const PoseTally& t) {
+      return t.joint_count[j] ? t.joint_sum[j] / static_cast<double>(t.joint_count[j]) : 0.0;
+    };
     Appendf(&md, "| %s | %.1f | %.1f | %.1f | %.1f |\n", std::string(JointName(static_cast<Joint>(j))).c_str(),
             mean(r.chosen().test), mean(r.plain_dtw), mean(r.morph), mean(r.pose.rows[0].test));
   }
-  md += "\nPlots: confusion.png (rows: true action 1-20, columns: predicted, 0 = none; darker = larger share), "
-        "error_cdf.png (share of frames vs root-relative mean joint error 0-450 mm; red ours, green plain DTW, "
-        "blue morphological, orange retrieval only; grey line 150 mm), joint_error.png (per joint in the order above, "
-        "same colours; grid every 50 mm).\n";
+  md +=
+      "\nPlots: confusion.png (rows: true action 1-20, columns: predicted, 0 = none; darker = larger share), "
+      "error_cdf.png (share of frames vs root-relative mean joint error 0-450 mm; red ours, green plain DTW, "
+      "blue morphological, orange retrieval only; grey line 150 mm), joint_error.png (per joint in the order above, "
+      "same colours; grid every 50 mm).\n";
   return md;
 }
 

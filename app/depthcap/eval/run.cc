@@ -147,16 +147,18 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   Split(o, sequences, &train, &test, &r);
   for (const EvalSequence* s : test) {  // the live morphological skeleton alone (baseline 1)
     for (const EvalFrame& f : s->frames) {
-      if (f.has_morph) r.morph.Add(f.morph, f.truth);
-      else ++r.morph_failed;
+      if (f.has_morph)
+        r.morph.Add(f.morph, f.truth);
+      else
+        ++r.morph_failed;
     }
   }
   r.runs = FeatureRuns(o, train, test);
   MatchSetup setup;
   BuildSetup(train, cfg.spec, cfg.db_live_skeleton, &setup, cfg.pose());
   setup.steady_height = cfg.steady_height;
-  const std::vector<StreamedSequence> plain_dtw = o.quick ? std::vector<StreamedSequence>{}
-                                                          : PlainDtwStreams(cfg, setup, test);
+  const std::vector<StreamedSequence> plain_dtw =
+      o.quick ? std::vector<StreamedSequence>{} : PlainDtwStreams(cfg, setup, test);
   std::vector<ActionResult> loso_actions, test_actions;
   std::vector<StreamedSequence> loso = LeaveOneSubjectOut(train, cfg, &loso_actions);
   AddSilhouetteFits(&loso, cfg.silhouette);
@@ -174,7 +176,8 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   r.shipped = ScoreVariant(r.main().streams, VariantOf(shipped, "shipped"), shipped.fusion);
   ActionRules(cfg, loso_actions, test_actions, &r);
   if (!o.quick) r.shortlists = ShortlistAblation(train, test, cfg);
-  for (const FeatureRun& run : r.runs) r.runs_pose.push_back(ScoreVariant(run.streams, r.pose.rows[0].v, r.pose.fusion));
+  for (const FeatureRun& run : r.runs)
+    r.runs_pose.push_back(ScoreVariant(run.streams, r.pose.rows[0].v, r.pose.fusion));
   r.subjects = SubjectRows(o, setup, test, r);
   r.either_all = ScoreLegsEitherWay(r.main().streams, fin.v, r.pose.fusion, fin.test);
   if (!o.quick) CompareStreams(r.main().streams, plain_dtw, setup, &r);

@@ -16,10 +16,10 @@ namespace depthcap::app {
 // The chosen pose of one test subject and its diagnostics.
 struct SubjectRow {
   int subject = 0;
-  PoseTally chosen;   // the chosen pose
-  PoseTally alone;    // the live morphological skeleton alone
-  Floor floor;        // the retrieval floor, every 4th frame
-  PoseTally either;   // the truth's knees and feet read either way round
+  PoseTally chosen;  // the chosen pose
+  PoseTally alone;   // the live morphological skeleton alone
+  Floor floor;       // the retrieval floor, every 4th frame
+  PoseTally either;  // the truth's knees and feet read either way round
 };
 
 // One whole-sequence action rule: its name and accuracy, %.
@@ -33,17 +33,17 @@ struct EvalResults {
   size_t train_sequences = 0, test_sequences = 0;
   // Frames read, with a segmented person, and of those without a truth; all and test.
   size_t frames_read = 0, frames_kept = 0, lost = 0, test_read = 0, test_kept = 0, test_lost = 0;
-  std::vector<FeatureRun> runs;       // the feature ablation; the last is the chosen features'
-  std::vector<PoseTally> runs_pose;   // per run: the retrieval pose (the ablation's first row)
+  std::vector<FeatureRun> runs;      // the feature ablation; the last is the chosen features'
+  std::vector<PoseTally> runs_pose;  // per run: the retrieval pose (the ablation's first row)
   PoseAblationResult pose;
   std::vector<SubjectRow> subjects;
-  PoseTally either_all;               // the chosen pose, the legs either way round, all subjects
+  PoseTally either_all;  // the chosen pose, the legs either way round, all subjects
   std::vector<ActionRuleRow> rules;
-  size_t rule = 0;                    // the chosen rule (best train LOSO accuracy)
-  PoseTally shipped;                  // LearnedPoseRecipe() on the chosen features' streams
-  PoseTally plain_dtw;                // the chosen pose over plain DTW (not with quick)
-  PoseTally morph;                    // the live morphological skeleton alone
-  long morph_failed = 0;              // test frames where it failed
+  size_t rule = 0;        // the chosen rule (best train LOSO accuracy)
+  PoseTally shipped;      // LearnedPoseRecipe() on the chosen features' streams
+  PoseTally plain_dtw;    // the chosen pose over plain DTW (not with quick)
+  PoseTally morph;        // the live morphological skeleton alone
+  long morph_failed = 0;  // test frames where it failed
   // The streaming matcher: frames compared with plain DTW, same best motion, same action.
   long stream_frames = 0, stream_same = 0, stream_same_action = 0;
   std::vector<ShortlistRow> shortlists;  // not with quick

@@ -55,7 +55,8 @@ std::vector<const EvalFrame*> EnrolledFrames(const EvalSequence& s) {
 }
 
 // The feature database of `train` for `spec`.
-FeatureDatabase DatabaseOf(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec, bool db_live_skeleton) {
+FeatureDatabase DatabaseOf(const std::vector<const EvalSequence*>& train, const FeatureSpec& spec,
+                           bool db_live_skeleton) {
   FeatureDatabase db;
   db.dim = FeatureDim(spec, 16);
   for (const EvalSequence* s : train) {

@@ -44,17 +44,17 @@ std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec);
 
 struct StreamedFrame {
   const EvalFrame* frame = nullptr;
-  std::vector<Skeleton> top;   // retargeted skeletons of the best motions, by cost
-  std::vector<uint64_t> cost;  // their window costs
-  std::vector<Skeleton> near;  // retargeted skeletons of the nearest database frames, nearest first
-  std::vector<uint64_t> near_dist;  // their squared feature distances
-  std::vector<int> top_action, near_action;  // the action of each of top and near
-  std::vector<Skeleton> top_live, near_live;  // their live skeletons of enrollment, retargeted
-                                              // the same way (confidences 0: none)
+  std::vector<Skeleton> top;                     // retargeted skeletons of the best motions, by cost
+  std::vector<uint64_t> cost;                    // their window costs
+  std::vector<Skeleton> near;                    // retargeted skeletons of the nearest database frames, nearest first
+  std::vector<uint64_t> near_dist;               // their squared feature distances
+  std::vector<int> top_action, near_action;      // the action of each of top and near
+  std::vector<Skeleton> top_live, near_live;     // their live skeletons of enrollment, retargeted
+                                                 // the same way (confidences 0: none)
   std::vector<SilhouetteFit> top_fit, near_fit;  // per candidate of top and near (AddSilhouetteFits)
-  uint32_t motion = 0;         // the best motion
-  int action = 0;              // its action
-  size_t index = 0;            // the frame's index in its sequence
+  uint32_t motion = 0;                           // the best motion
+  int action = 0;                                // its action
+  size_t index = 0;                              // the frame's index in its sequence
 };
 struct StreamedSequence {
   const EvalSequence* seq = nullptr;

@@ -151,10 +151,14 @@ PoseCalibration LearnCalibration(const std::vector<StreamedSequence>& all, const
   for (size_t j = 0; j < kJointCount; ++j) {
     if (j == kRoot || n[j] < 2) continue;
     const double m = n[j];
-    const Point3 mr{static_cast<float>(sum_r[j].x / m), static_cast<float>(sum_r[j].y / m), static_cast<float>(sum_r[j].z / m)};
-    const Point3 mt{static_cast<float>(sum_t[j].x / m), static_cast<float>(sum_t[j].y / m), static_cast<float>(sum_t[j].z / m)};
-    const double var = rr[j] - m * (static_cast<double>(mr.x) * mr.x + static_cast<double>(mr.y) * mr.y + static_cast<double>(mr.z) * mr.z);
-    const double cov = rt[j] - m * (static_cast<double>(mr.x) * mt.x + static_cast<double>(mr.y) * mt.y + static_cast<double>(mr.z) * mt.z);
+    const Point3 mr{static_cast<float>(sum_r[j].x / m), static_cast<float>(sum_r[j].y / m),
+                    static_cast<float>(sum_r[j].z / m)};
+    const Point3 mt{static_cast<float>(sum_t[j].x / m), static_cast<float>(sum_t[j].y / m),
+                    static_cast<float>(sum_t[j].z / m)};
+    const double var = rr[j] - m * (static_cast<double>(mr.x) * mr.x + static_cast<double>(mr.y) * mr.y +
+                                    static_cast<double>(mr.z) * mr.z);
+    const double cov = rt[j] - m * (static_cast<double>(mr.x) * mt.x + static_cast<double>(mr.y) * mt.y +
+                                    static_cast<double>(mr.z) * mt.z);
     const float scale = var > 0 ? static_cast<float>(cov / var) : 1.0f;
     c.scale[j] = scale;
     c.offset[j] = {mt.x - scale * mr.x, mt.y - scale * mr.y, mt.z - scale * mr.z};

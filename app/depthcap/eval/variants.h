@@ -19,22 +19,22 @@ namespace depthcap::app {
 
 struct PoseVariant {
   std::string name;
-  size_t top_k = 1;     // PoseRecipe::top_motions
-  size_t near_k = 0;    // PoseRecipe::nearest_frames
-  bool fuse = false;    // PoseRecipe::fuse (the weights: ScoreVariant's fusion)
-  float smooth = 1.0f;  // PoseRecipe::smooth_alpha, 1 = none
-  float nearness = 0;   // PoseRecipe::nearness_power, 0 = equal weights
-  std::optional<float> silhouette{};  // PoseRecipe::silhouette's tau_mm; none: the silhouette unused
+  size_t top_k = 1;                      // PoseRecipe::top_motions
+  size_t near_k = 0;                     // PoseRecipe::nearest_frames
+  bool fuse = false;                     // PoseRecipe::fuse (the weights: ScoreVariant's fusion)
+  float smooth = 1.0f;                   // PoseRecipe::smooth_alpha, 1 = none
+  float nearness = 0;                    // PoseRecipe::nearness_power, 0 = equal weights
+  std::optional<float> silhouette{};     // PoseRecipe::silhouette's tau_mm; none: the silhouette unused
   SilhouetteParams silhouette_params{};  // PoseRecipe::silhouette's params (the fits' own)
-  size_t vote_window = 0;  // > 0: pools only from the action most of the last this
-                           // many frames' best motions vote for (PoolWithinAction)
+  size_t vote_window = 0;                // > 0: pools only from the action most of the last this
+                                         // many frames' best motions vote for (PoolWithinAction)
   // Not taken (untaken.h; docs/accuracy.md):
-  float keep = 1.0f;  // RobustAverageSkeletons' keep_share of the pool, 1 = the plain mean
-  std::optional<float> widen{};  // PoseSpread (mm) above which the pool is the top-8 motions and 32 nearest frames
+  float keep = 1.0f;                  // RobustAverageSkeletons' keep_share of the pool, 1 = the plain mean
+  std::optional<float> widen{};       // PoseSpread (mm) above which the pool is the top-8 motions and 32 nearest frames
   std::optional<float> smooth_ext{};  // PoseSmoother alpha for hands and feet (else smooth)
   std::optional<PoseCalibration> calibration{};  // applied to the average, before the fusion
-  bool per_part = false;  // silhouette weights per body part (SilhouetteWeights' per_part)
-  bool differential = false;  // fuse with DifferentialLive instead of the live skeleton
+  bool per_part = false;                         // silhouette weights per body part (SilhouetteWeights' per_part)
+  bool differential = false;                     // fuse with DifferentialLive instead of the live skeleton
 
   // True when the variant is a PoseRecipe alone (no step of the untaken ones).
   bool IsRecipe() const;
