@@ -37,18 +37,20 @@ function(depthcap_test name)
   depthcap_target_defaults(${name})
   target_link_libraries(${name} PRIVATE depthcap_test_main ${ARG_DEPS})
   set(environment ${ARG_ENVIRONMENT})
-  set(serial FALSE)
+  set(lock "")
   if(ARG_OPENNI2)
-    # One OpenNI2 process at a time: Debian's libOniFile player crashed now and then
-    # when two test processes played and recorded at once (never seen serially).
-    set(serial TRUE)
+    # One OpenNI2 process at a time (the lock `openni2`, shared with the end-to-end
+    # tests that start depthcapd or depthcap record): Debian's libOniFile player crashed
+    # now and then when two test processes played and recorded at once (never seen one
+    # at a time). Tests without OpenNI2 run beside them.
+    set(lock RESOURCE_LOCK openni2)
     set_target_properties(${name} PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
     add_dependencies(${name} depthcap_openni2_dir)
     list(APPEND environment "LD_LIBRARY_PATH=${DEPTHCAP_OPENNI2_DIR}")
   endif()
   if(environment)
     catch_discover_tests(${name}
-      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ${serial} ENVIRONMENT "${environment}"
+      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ${lock} ENVIRONMENT "${environment}"
       DISCOVERY_TIMEOUT 120)
   else()
     catch_discover_tests(${name}

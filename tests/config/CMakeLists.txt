@@ -13,7 +13,7 @@ if(Python3_Interpreter_FOUND)
   foreach(case check_config reload target_set)
     add_test(NAME config_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/config_e2e_test.py ${case})
-    set_tests_properties(config_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
+    set_tests_properties(config_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
       ENVIRONMENT "${config_e2e_env}")
   endforeach()
 endif()
@@ -24,5 +24,5 @@ if(Python3_Interpreter_FOUND AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME soak_short
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/soak --build ${PROJECT_BINARY_DIR}
                    --minutes 0.4 --step 3)
-  set_tests_properties(soak_short PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  set_tests_properties(soak_short PROPERTIES TIMEOUT 300 RESOURCE_LOCK openni2)
 endif()

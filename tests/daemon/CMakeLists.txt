@@ -15,11 +15,23 @@ if(Python3_Interpreter_FOUND)
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     set(e2e_env "${e2e_env};DEPTHCAP_UNDER_EMULATOR=1")
   endif()
+  # The databases and the recording every case starts from are made once, by the
+  # fixture daemon_e2e_inputs (ctest runs it first, also for a single case with -R).
+  # Under the emulator every case skips, and there is no fixture.
+  set(e2e_inputs "${CMAKE_CURRENT_BINARY_DIR}/e2e-inputs")
+  set(e2e_fixture "")
+  if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    add_test(NAME daemon_e2e_inputs
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py --inputs ${e2e_inputs})
+    set_tests_properties(daemon_e2e_inputs PROPERTIES TIMEOUT 300 RESOURCE_LOCK openni2
+      FIXTURES_SETUP daemon_e2e_inputs ENVIRONMENT "${e2e_env}")
+    set(e2e_fixture FIXTURES_REQUIRED daemon_e2e_inputs)
+  endif()
   foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_loss
                leave target_options)
     add_test(NAME daemon_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py ${case})
-    set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
-      ENVIRONMENT "${e2e_env}")
+    set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
+      ${e2e_fixture} ENVIRONMENT "${e2e_env};DEPTHCAP_E2E_INPUTS=${e2e_inputs}")
   endforeach()
 endif()

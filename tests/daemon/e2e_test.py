@@ -2,7 +2,9 @@
 """depthcapd end to end, with OSC receivers we did not write (oscdump of liblo-tools,
 python-osc) on 127.0.0.1 only.
 
-  e2e_test.py CASE     (exit 0 pass, 1 fail, 77 skipped with the reason)
+  e2e_test.py CASE            (exit 0 pass, 1 fail, 77 skipped with the reason)
+  e2e_test.py --inputs DIR    makes the shared inputs in DIR (the ctest fixture
+                              daemon_e2e_inputs); each case then copies them
 
 Environment: DEPTHCAPD and DEPTHCAP (the executables), DEPTHCAP_UNDER_EMULATOR=1 in
 a cross build run under qemu (every case skips: they start the executables directly),
@@ -57,8 +59,37 @@ def run(argv, **kw):
     return r
 
 
+INPUT_FILES = ("db1.db", "db2.db", "squat.oni")
+
+
+def record(oni):
+    # Debian's OpenNI2 .oni writer/player crashes now and then when other OpenNI2
+    # processes run on the machine (cmake/Targets.cmake), and a loaded machine can
+    # make the recorder overshoot: a failed recording is made again, at most twice.
+    argv = [DEPTHCAP, "record", RECORD_URI, oni, "--frames", str(FRAMES)]
+    for attempt in range(3):
+        r = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+        if r.returncode == 0 or attempt == 2:
+            break
+        print("note: depthcap record failed (%d: %s); recording again" % (r.returncode, r.stderr.strip()))
+    if r.returncode != 0:
+        fail("%s failed (%d): %s%s" % (" ".join(argv), r.returncode, r.stdout, r.stderr))
+
+
+def make_inputs(folder):
+    """db1 (squat, high_wave), db2 (+ punch) and an .oni of FRAMES frames, in folder."""
+    os.makedirs(folder, exist_ok=True)
+    for name in INPUT_FILES:
+        if os.path.exists(os.path.join(folder, name)):
+            os.remove(os.path.join(folder, name))
+    run([DEPTHCAP, "db", "enroll", os.path.join(folder, "db1.db"), "--synthetic", "squat,high_wave"])
+    run([DEPTHCAP, "db", "enroll", os.path.join(folder, "db2.db"), "--synthetic", "squat,high_wave,punch"])
+    record(os.path.join(folder, "squat.oni"))
+
+
 class Inputs:
-    """A temp folder with db1 (squat, high_wave), db2 (+ punch) and an .oni of FRAMES frames."""
+    """A temp folder of the case's own with copies of the inputs that make_inputs made in
+    DEPTHCAP_E2E_INPUTS (the fixture), or made here when that is unset."""
 
     def __init__(self):
         self.dir = tempfile.mkdtemp(prefix="depthcapd-e2e-")
@@ -66,22 +97,15 @@ class Inputs:
         self.db2 = os.path.join(self.dir, "db2.db")
         self.oni = os.path.join(self.dir, "squat.oni")
         self.run_dir = os.path.join(self.dir, "run")
-        run([DEPTHCAP, "db", "enroll", self.db1, "--synthetic", "squat,high_wave"])
-        run([DEPTHCAP, "db", "enroll", self.db2, "--synthetic", "squat,high_wave,punch"])
-        self.record()
-
-    def record(self):
-        # Debian's OpenNI2 .oni writer/player crashes now and then when other OpenNI2
-        # processes run on the machine (cmake/Targets.cmake), and a loaded machine can
-        # make the recorder overshoot: a failed recording is made again, at most twice.
-        argv = [DEPTHCAP, "record", RECORD_URI, self.oni, "--frames", str(FRAMES)]
-        for attempt in range(3):
-            r = subprocess.run(argv, capture_output=True, text=True, timeout=300)
-            if r.returncode == 0 or attempt == 2:
-                break
-            print("note: depthcap record failed (%d: %s); recording again" % (r.returncode, r.stderr.strip()))
-        if r.returncode != 0:
-            fail("%s failed (%d): %s%s" % (" ".join(argv), r.returncode, r.stdout, r.stderr))
+        shared = os.environ.get("DEPTHCAP_E2E_INPUTS")
+        if not shared:
+            make_inputs(self.dir)
+            return
+        for name in INPUT_FILES:
+            source = os.path.join(shared, name)
+            if not os.path.isfile(source):
+                fail("%s is missing: run the fixture daemon_e2e_inputs first (ctest does)" % source)
+            shutil.copy(source, self.dir)
 
     def identity(self):
         with open(os.path.join(self.run_dir, "database.identity")) as f:
@@ -878,8 +902,16 @@ CASES = {
 
 
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--inputs":
+        try:
+            make_inputs(sys.argv[2])
+        except AssertionError as e:
+            print("FAILED: %s" % e)
+            return 1
+        print("inputs made in %s" % sys.argv[2])
+        return 0
     if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: e2e_test.py " + "|".join(CASES))
+        print("usage: e2e_test.py --inputs DIR | " + "|".join(CASES))
         return 2
     case, streams = CASES[sys.argv[1]]
     if sys.argv[1] in ("python_osc", "config", "camera_loss", "leave", "target_options") and not UNDER_EMULATOR:

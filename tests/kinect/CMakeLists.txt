@@ -20,7 +20,7 @@ target_compile_definitions(kinect_driver_test PRIVATE DEPTHCAP_KINECT_DRIVER="$<
 set_target_properties(kinect_driver_test PROPERTIES BUILD_RPATH ${DEPTHCAP_OPENNI2_DIR})
 add_dependencies(kinect_driver_test depthcap_openni2_dir)
 catch_discover_tests(kinect_driver_test
-  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "${fakenect_env}"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK openni2 ENVIRONMENT "${fakenect_env}"
   DISCOVERY_TIMEOUT 120)
 
 find_package(Python3 COMPONENTS Interpreter)
@@ -33,7 +33,7 @@ if(Python3_Interpreter_FOUND)
   foreach(case devices record daemon missing_dump)
     add_test(NAME kinect_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kinect_e2e_test.py ${case})
-    set_tests_properties(kinect_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
+    set_tests_properties(kinect_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
       ENVIRONMENT "${e2e_env}")
   endforeach()
 endif()
