@@ -17,11 +17,11 @@ constexpr size_t kDepthBytes = static_cast<size_t>(kWidth) * kHeight * 2;
 constexpr size_t kColourBytes = static_cast<size_t>(kWidth) * kHeight * 3;
 constexpr size_t kLongestHeader = 64;
 
-std::vector<uint8_t> DepthFileBytes(const DepthFrame& frame, const RawToMmTable& table) {
+std::vector<uint8_t> DepthFileBytes(const DepthFrame& frame, const MmToRawLookup& lookup) {
   std::vector<uint8_t> bytes(kDepthHeader, kDepthHeader + sizeof kDepthHeader - 1);
   bytes.reserve(bytes.size() + kDepthBytes);
   for (const uint16_t mm : frame.depth_mm) {
-    const uint16_t raw = MmToRaw(table, mm);
+    const uint16_t raw = lookup.Raw(mm);
     bytes.push_back(static_cast<uint8_t>(raw & 0xFF));  // libfreenect's byte order: little-endian
     bytes.push_back(static_cast<uint8_t>(raw >> 8));
   }
@@ -91,7 +91,7 @@ bool ParseLine(const std::string& line, char* type) {
 }  // namespace
 
 FakenectDumpWriter::FakenectDumpWriter(std::string dir, const DumpOptions& options)
-    : dir_(std::move(dir)), options_(options), table_(MakeRawToMmTable(options.parameters)) {}
+    : dir_(std::move(dir)), options_(options), lookup_(MakeRawToMmTable(options.parameters)) {}
 
 Result<FakenectDumpWriter> FakenectDumpWriter::Create(const std::string& dir, const DumpOptions& options) {
   if (!(options.fps > 0)) return Status::InvalidArgument("fakenect dump: fps must be > 0");
@@ -119,7 +119,7 @@ Status FakenectDumpWriter::Add(const DepthFrame& frame) {
                                    std::to_string(frame.height));
   }
   const std::string name = FrameName(names_.size());
-  DEPTHCAP_RETURN_IF_ERROR(WriteFrameFile(dir_ + "/" + name, DepthFileBytes(frame, table_)));
+  DEPTHCAP_RETURN_IF_ERROR(WriteFrameFile(dir_ + "/" + name, DepthFileBytes(frame, lookup_)));
   names_.push_back(name);
   return Status::Ok();
 }

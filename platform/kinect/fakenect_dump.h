@@ -65,7 +65,7 @@ class FakenectDumpWriter {
   FakenectDumpWriter(std::string dir, const DumpOptions& options);
   std::string dir_;
   DumpOptions options_;
-  RawToMmTable table_;
+  MmToRawLookup lookup_;
   std::vector<std::string> names_;
 };
 

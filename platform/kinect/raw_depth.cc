@@ -40,10 +40,11 @@ RawToMmTable MakeRawToMmTable(const DepthParameters& p) {
   return table;
 }
 
-uint16_t MmToRaw(const RawToMmTable& table, uint16_t mm) {
-  if (mm == 0) return kRawNoReading;
-  const int end = ValidEnd(table);
-  if (end == 0) return kRawNoReading;
+namespace {
+
+// MmToRaw over the table's first `end` entries (ValidEnd).
+uint16_t RawWithin(const RawToMmTable& table, int end, uint16_t mm) {
+  if (mm == 0 || end == 0) return kRawNoReading;
   const uint16_t* first = table.data();
   const uint16_t* it = std::lower_bound(first, first + end, mm);  // first entry >= mm
   if (it == first + end) {
@@ -57,14 +58,28 @@ uint16_t MmToRaw(const RawToMmTable& table, uint16_t mm) {
   return static_cast<uint16_t>((mm - *below <= *it - mm ? below : it) - first);
 }
 
-uint16_t QuantisationErrorMm(const RawToMmTable& table, uint16_t mm) {
-  const uint16_t raw = MmToRaw(table, mm);
+// QuantisationErrorMm over the table's first `end` entries.
+uint16_t ErrorWithin(const RawToMmTable& table, int end, uint16_t mm) {
+  const uint16_t raw = RawWithin(table, end, mm);
   if (raw == kRawNoReading) return 0;
-  const int end = ValidEnd(table);
   const int at = table[raw];
   const int below = raw > 0 ? at - table[raw - 1u] : 0;
   const int above = raw + 1 < end ? table[raw + 1u] - at : below;
   return static_cast<uint16_t>((std::max(below, above) + 1) / 2);
+}
+
+}  // namespace
+
+uint16_t MmToRaw(const RawToMmTable& table, uint16_t mm) { return RawWithin(table, ValidEnd(table), mm); }
+
+uint16_t QuantisationErrorMm(const RawToMmTable& table, uint16_t mm) { return ErrorWithin(table, ValidEnd(table), mm); }
+
+MmToRawLookup::MmToRawLookup(const RawToMmTable& table) : raw_(65536), error_mm_(65536) {
+  const int end = ValidEnd(table);
+  for (size_t mm = 0; mm < raw_.size(); ++mm) {
+    raw_[mm] = RawWithin(table, end, static_cast<uint16_t>(mm));
+    error_mm_[mm] = ErrorWithin(table, end, static_cast<uint16_t>(mm));
+  }
 }
 
 double FocalLengthPx(const DepthParameters& p) { return p.reference_distance_mm / (2.0 * p.reference_pixel_size_mm); }

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace depthcap::kinect {
 
@@ -54,6 +55,20 @@ uint16_t MmToRaw(const RawToMmTable& table, uint16_t mm);
 // Half the spacing of the table around `mm`: the largest error the 11-bit
 // quantisation causes at that depth, whole mm rounded up (0 for no depth).
 uint16_t QuantisationErrorMm(const RawToMmTable& table, uint16_t mm);
+
+// MmToRaw and QuantisationErrorMm of every depth 0..65535, computed once from one
+// table: a frame then costs one load per pixel (each function alone searches the
+// table, which for 640x480 pixels takes seconds).
+class MmToRawLookup {
+ public:
+  explicit MmToRawLookup(const RawToMmTable& table);
+  uint16_t Raw(uint16_t mm) const { return raw_[mm]; }
+  uint16_t ErrorMm(uint16_t mm) const { return error_mm_[mm]; }
+
+ private:
+  std::vector<uint16_t> raw_;       // 65536 entries
+  std::vector<uint16_t> error_mm_;  // 65536 entries
+};
 
 // Focal length in pixels at 640x480 (see above).
 double FocalLengthPx(const DepthParameters& p);

@@ -56,6 +56,21 @@ TEST_CASE("mm -> raw -> mm is off by at most the quantisation error, which grows
   CHECK(MmToRaw(t, 100) == kRawNoReading);    // nearer than raw 0 reaches
 }
 
+TEST_CASE("MmToRawLookup answers what MmToRaw and QuantisationErrorMm answer, for every depth") {
+  RawToMmTable odd = MakeRawToMmTable(DepthParameters::Nominal());
+  odd[600] = 0;  // a table cut short: the functions and the lookup stop at the same entry
+  for (const RawToMmTable& t : {MakeRawToMmTable(DepthParameters::Nominal()), odd, RawToMmTable{}}) {
+    const MmToRawLookup lookup(t);
+    long differences = 0;
+    for (int mm = 0; mm <= 65535; ++mm) {
+      const auto depth = static_cast<uint16_t>(mm);
+      if (lookup.Raw(depth) != MmToRaw(t, depth) || lookup.ErrorMm(depth) != QuantisationErrorMm(t, depth))
+        ++differences;
+    }
+    CHECK(differences == 0);
+  }
+}
+
 TEST_CASE("every valid raw value survives raw -> mm -> raw as the same depth") {
   const RawToMmTable t = MakeRawToMmTable(DepthParameters::Nominal());
   for (size_t raw = 0; raw < kRawNoReading; ++raw) {

@@ -36,14 +36,14 @@ PerformerDump MakePerformerDump(const std::string& name, int frames, double fps)
 }
 
 DepthComparison CompareDepth(const DepthFrame& got, const DepthFrame& expected) {
-  static const kinect::RawToMmTable table = kinect::MakeRawToMmTable(kinect::DepthParameters::Nominal());
+  static const kinect::MmToRawLookup lookup(kinect::MakeRawToMmTable(kinect::DepthParameters::Nominal()));
   DepthComparison c;
   double sum = 0;
   for (size_t i = 0; i < expected.depth_mm.size() && i < got.depth_mm.size(); ++i) {
     const uint16_t want = expected.depth_mm[i], have = got.depth_mm[i];
-    const bool representable = kinect::MmToRaw(table, want) != kinect::kRawNoReading;
+    const bool representable = lookup.Raw(want) != kinect::kRawNoReading;
     const int error = std::abs(static_cast<int>(have) - static_cast<int>(want));
-    if (representable ? error > kinect::QuantisationErrorMm(table, want) : have != 0) {
+    if (representable ? error > lookup.ErrorMm(want) : have != 0) {
       if (c.violations++ == 0) {
         c.first_violation = "pixel (" + std::to_string(i % static_cast<size_t>(expected.width)) + ", " +
                             std::to_string(i / static_cast<size_t>(expected.width)) + "): got " + std::to_string(have) +
