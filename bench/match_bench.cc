@@ -118,7 +118,7 @@ std::vector<uint16_t> RandomWalk(std::mt19937& rng, size_t length, size_t dim) {
   return v;
 }
 
-// Pairs as in tests/match/dtw_test.cc but descriptor-sized: dim 16-30, lengths
+// Pairs as in tests/lib/match/dtw_test.cc but descriptor-sized: dim 16-30, lengths
 // 20-80, a tenth degenerate (lengths 1-4, dim 1-3); values over the full range,
 // narrow (0..3: many ties) or walks; band -1 (none) to 12.
 void BM_DtwAgreement(benchmark::State& state) {

@@ -10,7 +10,7 @@
 
 #include "lib/pose/refine.h"
 #include "lib/pose/silhouette.h"
-#include "tests/skeleton/stick_figure.h"
+#include "tests/support/stick_figure.h"
 
 namespace {
 

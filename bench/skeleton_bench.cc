@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "lib/skeleton/morphological_skeleton.h"
-#include "tests/skeleton/stick_figure.h"
+#include "tests/support/stick_figure.h"
 
 namespace {
 

@@ -7,7 +7,7 @@ file(STRINGS ${DEPTHCAP_FUZZ_TARGETS_FILE} depthcap_fuzz_lines REGEX "^[a-z]")
 
 # The crafted-.mat writer of the tests, also when the tests are not configured.
 if(NOT TARGET depthcap_test_io)
-  add_library(depthcap_test_io STATIC ${PROJECT_SOURCE_DIR}/tests/io/mat_writer.cc)
+  add_library(depthcap_test_io STATIC ${PROJECT_SOURCE_DIR}/tests/support/mat_writer.cc)
   depthcap_target_defaults(depthcap_test_io)
   target_link_libraries(depthcap_test_io PUBLIC dep::matio ZLIB::ZLIB)
 endif()

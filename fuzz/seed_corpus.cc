@@ -1,6 +1,6 @@
 // depthcap_fuzz_seeds OUT DOCS: writes the fuzzers' seed corpus into OUT/<target>/,
 // every seed made by the project's own code (nothing copied from data sets):
-//   mat             crafted .mat files (tests/io/mat_writer.h) of a rendered frame
+//   mat             crafted .mat files (tests/support/mat_writer.h) of a rendered frame
 //   msr_skeleton    skeleton3D.txt of the performer's exact joints
 //   raw_u16         a rendered performer frame, 320x240
 //   bvh             a BVH clip built from the performer's joints
@@ -28,7 +28,7 @@
 #include "lib/performer/render.h"
 #include "lib/store/text_format.h"
 #include "platform/virtualcam/uri.h"
-#include "tests/io/mat_writer.h"
+#include "tests/support/mat_writer.h"
 
 namespace depthcap {
 namespace {

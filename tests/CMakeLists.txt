@@ -1,9 +1,11 @@
-# Catch2 tests mirroring lib/ and platform/, plus end-to-end tests.
-add_library(depthcap_test_main STATIC support/test_main.cc support/shared_data.cc)
-target_link_libraries(depthcap_test_main PUBLIC Catch2::Catch2 dep::opencv)
-target_include_directories(depthcap_test_main PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(depthcap_test_main PRIVATE DEPTHCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-depthcap_test(core_test SOURCES lib/core_test.cc DEPS depthcap_core)
-
+# The tests, one folder per folder of the tree they test: tests/lib/<module> for
+# lib/<module>, tests/platform/<module> for platform/<module>, tests/app/<executable>
+# for app/<executable> (tests/app/depthcap/eval for app/depthcap/eval), tests/tools
+# for tools/, tests/systemd for systemd/. A folder holds that code's Catch2 tests and
+# its end-to-end tests, also those that start the executables to check it (the
+# Kinect driver's, in tests/platform/kinect); an end-to-end test of what an
+# executable does as a whole lives beside that executable's tests. Helpers that one
+# folder's tests use live there; helpers of several folders (or of bench/, fuzz/) in
+# tests/support, which tests nothing. tests/package: scripts tools/package-tests runs
+# inside installed systems (not ctest tests).
 depthcap_add_module_folders()

@@ -1,5 +1,5 @@
 # depthcapd: the appliance daemon. Everything but main.cc is a library so the tests
-# (tests/daemon) can drive the capture thread, the mailbox and the service directly.
+# (tests/app/depthcapd) can drive the capture thread, the mailbox and the service directly.
 add_library(depthcapd_core STATIC
   mailbox.cc capture.cc openni_source.cc latency.cc model_loader.cc options.cc pipeline_settings.cc
   send_errors.cc service.cc wiring.cc)

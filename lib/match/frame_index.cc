@@ -40,7 +40,7 @@ void FrameIndex::Build(const uint16_t* points, size_t count, size_t dim, const F
     impl->features.create(static_cast<int>(count), static_cast<int>(dim), CV_32F);
     for (size_t i = 0; i < count * dim; ++i) impl->features.ptr<float>()[i] = static_cast<float>(points[i]);
     // FLANN's "exact" kd search is not exact (its branch bound counts a dimension split
-    // twice on one path; tests/match caught misses), so exact queries scan all points.
+    // twice on one path; tests/lib/match caught misses), so exact queries scan all points.
     if (params.checks != kExactChecks) {
       cvflann::seed_random(params.seed);
       impl->flann = std::make_unique<FlannL2>(impl->features, cvflann::KDTreeIndexParams(std::max(1, params.trees)));

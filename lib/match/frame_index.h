@@ -4,7 +4,7 @@
 //
 // Distances are squared Euclidean, exact integers (FrameCost in dtw.h). Results are
 // sorted by (distance, point index). The trees are approximate: a query may miss a
-// true neighbour (recall measured in tests/match and bench/match_bench.cc), never
+// true neighbour (recall measured in tests/lib/match and bench/match_bench.cc), never
 // returns a distance below the true r-th nearest one's, and every distance it returns
 // is exact. With `checks = kExactChecks` the result is BruteForceKnn's. (FLANN's own
 // unlimited-checks kd search is not exact, so it is not used for that.)

@@ -1,5 +1,5 @@
 // SHA-256 (FIPS 180-4), written for depthcap: the motions' content hashes and the
-// database identity. Checked against the FIPS 180-4 example vectors in tests/store.
+// database identity. Checked against the FIPS 180-4 example vectors in tests/lib/store.
 //
 // Thread-safety: a Sha256 object is used by one thread at a time.
 #pragma once

@@ -1,1 +1,2 @@
-depthcap_test(platform_test SOURCES atomic_file_test.cc DEPS depthcap_fs depthcap_io)
+# The tests of platform/, one folder per folder of platform/ (tests/CMakeLists.txt).
+depthcap_add_module_folders()

@@ -1,3 +1,5 @@
+# tools/ scripts.
+#
 # tools/check-includes: the folder rules (README.md) on this tree, and on generated
 # trees with one wrong include each, which it must refuse naming the file and line.
 find_package(Python3 COMPONENTS Interpreter)
@@ -15,3 +17,33 @@ foreach(case good_tree_passes not_a_tree lib_includes_platform lib_includes_app 
   set_tests_properties(check_includes_${case} PROPERTIES TIMEOUT 120
     ENVIRONMENT "CHECK=${DEPTHCAP_CHECK_INCLUDES}")
 endforeach()
+
+# tools/dtw-compare's data writer and reader agree, and depthcap bench --dtw reads the
+# same file and matches a plain Python eq. 8 (no dtaidistance needed).
+set(depthcap_cmd "$<TARGET_FILE:depthcap>")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+  set(depthcap_cmd "${emulator} $<TARGET_FILE:depthcap>")
+endif()
+add_test(NAME dtw_compare_self_test
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/dtw-compare --self-test --depthcap "${depthcap_cmd}")
+set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test: 28 pairs agree")
+
+# tools/depthcap-sync end to end: local folders, injected faults and a real sshd on
+# 127.0.0.1 (each case is one ctest test; 77 = skipped, e.g. no sshd or not root).
+foreach(case local cut_transfer corrupt_transfer corrupt_source newer_schema reload_failure full_disk
+             reader_during_swap ssh)
+  add_test(NAME sync_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sync_test.py ${case})
+  set_tests_properties(sync_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};SYNC=${PROJECT_SOURCE_DIR}/tools/depthcap-sync")
+endforeach()
+
+# tools/soak for 24 s: SIGHUPs with good and bad databases and configs (the deep
+# TOML among them), a receiver coming and going; its PASS/FAIL verdict. Native only.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME soak_short
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/soak --build ${PROJECT_BINARY_DIR}
+                   --minutes 0.4 --step 3)
+  set_tests_properties(soak_short PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

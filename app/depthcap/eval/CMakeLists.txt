@@ -1,4 +1,4 @@
-# depthcap eval as a library: the CLI's command (cmd_eval.cc) and tests/eval link it.
+# depthcap eval as a library: the CLI's command (cmd_eval.cc) and tests/app/depthcap/eval link it.
 add_library(depthcap_eval STATIC
   ablation.cc actions.cc cache.cc experiments.cc fusion.cc load.cc options.cc plots.cc report.cc run.cc setup.cc
   tally.cc untaken.cc variants.cc)

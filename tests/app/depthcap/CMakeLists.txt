@@ -1,0 +1,55 @@
+# The depthcap CLI as a technician runs it (through the emulator in a cross build).
+set(DEPTHCAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
+
+add_test(NAME cli_help_lists_the_commands COMMAND depthcap help)
+set_tests_properties(cli_help_lists_the_commands PROPERTIES
+  PASS_REGULAR_EXPRESSION "inspect.*\n.*\n.*record")
+
+add_test(NAME cli_bad_subject_list_is_named
+  COMMAND depthcap eval-skeleton --data ${DEPTHCAP_SHARED_DATA}/msr-action3d --subjects 3,)
+set_tests_properties(cli_bad_subject_list_is_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "--subjects: expected numbers")
+
+# The real recordings: skipped (with the reason in the output) where they are absent.
+add_test(NAME cli_eval_skeleton_on_one_real_sequence
+  COMMAND depthcap eval-skeleton --data ${DEPTHCAP_SHARED_DATA}/msr-action3d --limit 1)
+set_tests_properties(cli_eval_skeleton_on_one_real_sequence PROPERTIES
+  PASS_REGULAR_EXPRESSION "mean joint error: [0-9.]+ mm over [1-9][0-9]* frames"
+  SKIP_REGULAR_EXPRESSION "no such folder")
+
+# Synthetic frames with exact joints (no files needed): the whole report, and an honest
+# bound on the torso (deterministic for the seed: 142 mm median at the time of writing).
+add_test(NAME cli_eval_skeleton_synthetic
+  COMMAND depthcap eval-skeleton --synthetic --frames 4 --seed 1)
+set_tests_properties(cli_eval_skeleton_synthetic PROPERTIES
+  PASS_REGULAR_EXPRESSION "person not found on [0-9]+\nmedian torso error: ([0-9]|[1-9][0-9]|1[0-4][0-9])\\.[0-9] mm\n.*\nidle +4 ")
+
+add_test(NAME cli_eval_skeleton_synthetic_bad_motion
+  COMMAND depthcap eval-skeleton --synthetic --motions wave)
+set_tests_properties(cli_eval_skeleton_synthetic_bad_motion PROPERTIES
+  PASS_REGULAR_EXPRESSION "no synthetic motion 'wave'")
+
+# Every command and db subcommand answers --help (the registry's or its own), and so
+# does depthcapd.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(depthcap_cmd "$<TARGET_FILE:depthcap>")
+  set(depthcapd_cmd "$<TARGET_FILE:depthcapd>")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+    set(depthcap_cmd "${emulator} $<TARGET_FILE:depthcap>")
+    set(depthcapd_cmd "${emulator} $<TARGET_FILE:depthcapd>")
+  endif()
+  add_test(NAME cli_help_on_every_command COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_help_test.py)
+  set_tests_properties(cli_help_on_every_command PROPERTIES TIMEOUT 600
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAPD=${depthcapd_cmd}")
+
+  # The write commands of `depthcap db` on damaged and duplicated input, end to end.
+  foreach(case damaged_writes import_duplicates)
+    add_test(NAME db_cli_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
+    set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")
+  endforeach()
+endif()
+
+add_subdirectory(eval)

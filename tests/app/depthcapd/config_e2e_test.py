@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""depthcapd's config end to end: hostile config files (too deep, too big, non-ASCII
+keys, invalid UTF-8) at start-up, under --check-config and over a running daemon's
+config with SIGHUP; --set on a --target target. Receivers on 127.0.0.1 only.
+
+  config_e2e_test.py CASE     (exit 0 pass, 1 fail, 77 skipped with the reason)
+
+Environment as e2e_test.py beside it (whose inputs, daemon and receivers it uses).
+"""
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+
+import e2e_test as e2e  # beside this file
+
+
+def hostile_files(dir):
+    """{name: (bytes, fragment the refusal must hold)}."""
+    return {
+        "deep.toml": (("." .join(["a"] * 150000) + " = 1\n").encode(), "deep.toml: is 65537 bytes or more"),
+        "long.toml": (("." .join(["a"] * 30000) + " = 1\n").encode(), "long.toml:1: this line is 60003 bytes"),
+        "nested.toml": (b"x = 1\na = " + b"[\n" * 20000 + b"\n", "nested.toml:9: a value nests deeper than 8"),
+        "targets.toml": (b"[[target]]\n" * 1000000, "targets.toml: is 65537 bytes or more"),
+        "unicode.toml": (b"a\xc3\x80 = 1\n", "unicode.toml:1: a bare key holds the non-ASCII character U+00C0"),
+        "utf8.toml": (b"[camera]\nuri = \"\xff\"\n", "utf8.toml:2: is not valid UTF-8 (byte 0xFF"),
+    }
+
+
+def write(path, data):
+    with open(path + ".tmp", "wb") as f:
+        f.write(data)
+    os.replace(path + ".tmp", path)
+
+
+def case_check_config(inputs):
+    """Every hostile file: exit 1 (not a signal) with its file, line and limit."""
+    for name, (data, fragment) in hostile_files(inputs.dir).items():
+        path = os.path.join(inputs.dir, name)
+        write(path, data)
+        for argv in ([e2e.DEPTHCAPD, "--check-config", path], [e2e.DEPTHCAPD, "--config", path]):
+            r = subprocess.run(argv, capture_output=True, text=True, timeout=60, errors="replace")
+            if r.returncode != 1 or os.path.join(inputs.dir, fragment) not in r.stderr:
+                e2e.fail("%s: exit %d, expected 1 and %r in:\n%s" % (" ".join(argv[1:2] + [name]), r.returncode,
+                                                                       fragment, r.stderr[:2000]))
+
+
+def case_reload(inputs):
+    """Each hostile file renamed over a running daemon's config, then SIGHUP: refused,
+    the daemon and its stream go on; a good config afterwards is taken."""
+    receiver = e2e.RawReceiver()
+    path = os.path.join(inputs.dir, "depthcap.toml")
+    good = (e2e.CONFIG % {"oni": e2e.URI, "db": inputs.db1, "run": inputs.run_dir, "port1": receiver.port,
+                          "port2": e2e.free_port()}).replace("realtime = false\n", "")
+    write(path, good.encode())
+    d = e2e.Daemon(inputs, ["--config", path], shortcuts=False)
+    try:
+        first = inputs.db_identity(inputs.db1)
+        e2e.wait_for(lambda: os.path.exists(os.path.join(inputs.run_dir, "database.identity")) and
+                     inputs.identity() == first, "the first identity")
+        for name, (data, fragment) in hostile_files(inputs.dir).items():
+            write(path, data)
+            refusals = d.text().count("config refused")
+            d.signal(signal.SIGHUP)
+            e2e.wait_for(lambda: d.text().count("config refused") > refusals or d.proc.poll() is not None,
+                         "the refusal of %s" % name)
+            if d.proc.poll() is not None:
+                e2e.fail("SIGHUP with %s: depthcapd exited (%d); log:\n%s" % (name, d.proc.returncode, d.text()[-3000:]))
+            if fragment.split(":", 1)[1] not in d.text():
+                e2e.fail("SIGHUP with %s: the log lacks %r:\n%s" % (name, fragment, d.text()[-3000:]))
+            before = len(receiver.drain(quiet_s=0.1, limit_s=0.5))
+            if len(receiver.drain(quiet_s=2.0, limit_s=3)) <= before:  # a loaded machine may pause it
+                e2e.fail("the stream stopped after SIGHUP with %s; log:\n%s" % (name, d.text()[-3000:]))
+        write(path, good.replace(inputs.db1, inputs.db2).encode())
+        d.signal(signal.SIGHUP)
+        second = inputs.db_identity(inputs.db2)
+        e2e.wait_for(lambda: inputs.identity() == second, "the good config after the hostile ones")
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            e2e.fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
+def head_z(inputs, extra):
+    """The head's z in the first frame an OSCeleton --target gets, with `extra` arguments."""
+    receiver = e2e.RawReceiver()
+    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(e2e.FRAMES),
+            "--target", "osceleton@127.0.0.1:%d" % receiver.port] + extra
+    d = e2e.Daemon(inputs, args)
+    receiver.drain(quiet_s=1.0)
+    rc, _ = d.wait()
+    if rc != 0:
+        e2e.fail("depthcapd %s: exit %d:\n%s" % (" ".join(extra), rc, d.text()))
+    frames = e2e.frame_bundles("osceleton", e2e.python_osc_messages(receiver.datagrams))
+    heads = [joints["head"] for _, joints in frames if "head" in joints]
+    if not heads:
+        e2e.fail("depthcapd %s: no head in %d frames" % (" ".join(extra), len(frames)))
+    return heads[0][2]
+
+
+def case_target_set(inputs):
+    """--set target.0.units=m changes the --target target's units: an osceleton
+    target sends OSCeleton's normalised units by default, and normalised
+    z = Z[mm] x 7.8125 / 10000 = Z[m] x 0.78125 (docs/osc.md)."""
+    e2e.require_python_osc()
+    metres = head_z(inputs, ["--set", "target.0.units=m"])
+    normalised = head_z(inputs, [])
+    if not 1.0 < metres < 9.0 or abs(normalised - metres * 0.78125) > 1e-4:
+        e2e.fail("head z: %.6f with units=m, %.6f by default (expected %.6f, normalised)" %
+                 (metres, normalised, metres * 0.78125))
+
+
+class Folder:
+    """A temp folder only (check_config needs no database or recording)."""
+
+    def __init__(self):
+        self.dir = tempfile.mkdtemp(prefix="depthcapd-config-e2e-")
+
+    def cleanup(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set}
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
+        print("usage: config_e2e_test.py " + "|".join(CASES))
+        return 2
+    if e2e.UNDER_EMULATOR:
+        print("SKIPPED: these start depthcapd directly, not through the emulator; they run natively")
+        return 77
+    if sys.argv[1] == "target_set":
+        try:
+            e2e.require_python_osc()  # before making inputs: it may re-run this script
+        except e2e.Skip as e:
+            print("SKIPPED: %s" % e)
+            return 77
+    inputs = e2e.Inputs() if sys.argv[1] != "check_config" else Folder()
+    try:
+        CASES[sys.argv[1]](inputs)
+    except e2e.Skip as e:
+        print("SKIPPED: %s" % e)
+        return 77
+    except AssertionError as e:
+        print("FAILED: %s" % e)
+        return 1
+    finally:
+        inputs.cleanup()
+    print("passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

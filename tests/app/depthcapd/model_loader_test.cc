@@ -1,0 +1,90 @@
+// DatabaseModelLoader on real SQLite files: it loads what `depthcap db verify`
+// accepts and refuses an identity that the content does not give (a zeroed one in
+// meta, or a motion's UUID changed after the identity was written), so the daemon
+// never publishes an identity other than the one its motions have.
+#include <catch2/catch.hpp>
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <optional>
+#include <thread>
+
+#include "app/depthcapd/model_loader.h"
+#include "lib/store/load.h"
+#include "lib/store/maintain.h"
+#include "lib/store/write.h"
+#include "tests/support/mat_writer.h"
+#include "tests/support/motions.h"
+
+using namespace depthcap;
+using namespace depthcap::daemon;
+
+namespace {
+
+std::string TwoMotionDatabase() {
+  const std::string path = testing::MakeTempDir() + "/motions.db";
+  auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
+  REQUIRE(editor.ok());
+  REQUIRE((*editor)->PutMotion(testing::MakeMotion("a", 6, 1)).ok());
+  REQUIRE((*editor)->PutMotion(testing::MakeMotion("b", 6, 2)).ok());
+  REQUIRE((*editor)->Commit().ok());
+  return path;
+}
+
+void ExecSql(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+}
+
+std::string ComputedIdentity(const std::string& path) {
+  Result<MotionDatabase> db = LoadMotionDatabase(path);
+  REQUIRE(db.ok());
+  return DatabaseIdentity(db->params, db->motions);
+}
+
+}  // namespace
+
+TEST_CASE("the daemon's loader publishes the identity its motions give", "[daemon][loader]") {
+  const std::string path = TwoMotionDatabase();
+  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
+  REQUIRE(model.ok());
+  CHECK((*model)->identity() == ComputedIdentity(path));
+  CHECK((*model)->database().motions.size() == 2);
+}
+
+TEST_CASE("the daemon's loader refuses a zeroed identity, as verify does", "[daemon][loader]") {
+  const std::string path = TwoMotionDatabase();
+  const std::string computed = ComputedIdentity(path);
+  ExecSql(path, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'");
+  REQUIRE_FALSE(VerifyDatabase(path)->problems.empty());
+  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
+  REQUIRE_FALSE(model.ok());
+  CHECK(model.status().code() == StatusCode::kCorruption);
+  CHECK_THAT(model.status().message(),
+             Catch::Contains(path) && Catch::Contains("identity 0000000000000000 in meta, content gives " + computed));
+}
+
+TEST_CASE("the daemon's loader refuses a motion UUID changed under the stored identity", "[daemon][loader]") {
+  const std::string path = TwoMotionDatabase();
+  const std::string stored = ComputedIdentity(path);
+  ExecSql(path, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1");
+  const std::string computed = ComputedIdentity(path);
+  REQUIRE(computed != stored);
+  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
+  REQUIRE_FALSE(model.ok());
+  CHECK_THAT(model.status().message(), Catch::Contains("identity " + stored + " in meta, content gives " + computed));
+  // A reload through the loader reports the failure (the service then keeps its model).
+  ModelLoader loader(DatabaseModelLoader(path, ModelOptions{}),
+                     DatabaseOnlyReload(DatabaseModelLoader(path, ModelOptions{})));
+  REQUIRE(loader.Begin());
+  std::optional<ReloadResult> done;
+  for (int guard = 0; !done && guard < 5000; ++guard) {
+    done = loader.Poll();
+    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  REQUIRE(done.has_value());
+  CHECK_FALSE(done->ok());
+}

@@ -1,0 +1,222 @@
+// Enrollment from the synthetic performer: a real render -> segment -> descriptor ->
+// skeleton pass into Motion records, checked against the renderer's exact truth.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lib/descriptor/projection.h"
+#include "lib/enroll/enroll.h"
+#include "lib/enroll/msr_source.h"
+#include "lib/enroll/performer_source.h"
+#include "lib/segment/segment.h"
+#include "tests/support/shared_data.h"
+
+using namespace depthcap;
+
+namespace {
+
+SyntheticRecording Punch(size_t frames) {
+  SyntheticRecording r;
+  r.motion = "punch";
+  r.frames = frames;
+  r.placement.z_mm = 3000;
+  return r;
+}
+
+// The truth of every frame, by reading a second, identical source.
+std::vector<Skeleton> Truths(const SyntheticRecording& r) {
+  std::vector<Skeleton> out;
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  DepthFrame frame;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 1000 && *(*source)->Next(&frame, &truth); ++guard) out.push_back(*truth);
+  return out;
+}
+
+// A source whose ground truth is lost (every joint at 0, confidence 0, as MSR
+// Action3D's files record a tracker that lost the person) on the frames in `lost`.
+class LosingTracker : public EnrollmentSource {
+ public:
+  LosingTracker(std::unique_ptr<EnrollmentSource> inner, std::vector<uint64_t> lost)
+      : inner_(std::move(inner)), lost_(std::move(lost)) {}
+  double fps() const override { return inner_->fps(); }
+  size_t frame_count() const override { return inner_->frame_count(); }
+  Result<bool> Next(DepthFrame* frame, std::optional<Skeleton>* truth) override {
+    Result<bool> more = inner_->Next(frame, truth);
+    if (more.ok() && *more && std::count(lost_.begin(), lost_.end(), frame->frame_number) > 0) *truth = Skeleton{};
+    return more;
+  }
+
+ private:
+  std::unique_ptr<EnrollmentSource> inner_;
+  std::vector<uint64_t> lost_;
+};
+
+float Distance(const Point3& a, const Point3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+}  // namespace
+
+TEST_CASE("Synthetic sources refuse bad recordings", "[enroll]") {
+  SyntheticRecording r = Punch(3);
+  r.motion = "moonwalk";
+  CHECK(OpenSyntheticSource(r).status().code() == StatusCode::kNotFound);
+  r = Punch(3);
+  r.fps = 0;
+  CHECK(OpenSyntheticSource(r).status().code() == StatusCode::kInvalidArgument);
+  r = Punch(3);
+  r.body.height_mm = 300;
+  CHECK(OpenSyntheticSource(r).status().code() == StatusCode::kInvalidArgument);
+  CHECK(SyntheticLabel(Punch(3)).name == "punch-h1750-s1");
+}
+
+TEST_CASE("Enrolling a synthetic motion with its ground truth", "[enroll]") {
+  const SyntheticRecording r = Punch(12);
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  CHECK((*source)->frame_count() == 12);
+  EnrollStats stats;
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{}, &stats);
+  REQUIRE(m.ok());
+  CHECK(stats.frames_read == 12);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline + stats.no_truth == 12);
+  CHECK(stats.no_truth == 0);
+  REQUIRE(m->frames.size() >= 8);
+  const std::vector<Skeleton> truths = Truths(r);
+  for (const MotionFrame& f : m->frames) {
+    CHECK(f.descriptor.values.size() == 16);
+    REQUIRE(f.frame_index < truths.size());
+    const Skeleton& t = truths[f.frame_index];
+    for (size_t j = 0; j < kJointCount; ++j) CHECK(f.skeleton.joints[j].position.x == t.joints[j].position.x);
+    CHECK(f.stats.pixel_count > 1000);
+    CHECK(std::abs(f.stats.median_depth_mm - 3000.0) < 400.0);
+  }
+  // The same recording enrolls to the same content, bit for bit.
+  auto again = OpenSyntheticSource(r);
+  Result<Motion> m2 = EnrollMotion(**again, SyntheticLabel(r), EnrollOptions{});
+  REQUIRE(m2.ok());
+  CHECK(m2->content_hash == m->content_hash);
+}
+
+TEST_CASE("Enrolling with the morphological skeleton", "[enroll]") {
+  const SyntheticRecording r = Punch(8);
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  EnrollOptions options;
+  options.skeleton = SkeletonSource::kMorphological;
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
+  REQUIRE(m.ok());
+  REQUIRE_FALSE(m->frames.empty());
+  const std::vector<Skeleton> truths = Truths(r);
+  std::vector<float> head_errors;
+  bool differs = false;
+  for (const MotionFrame& f : m->frames) {
+    const Skeleton& t = truths[f.frame_index];
+    head_errors.push_back(Distance(f.skeleton[Joint::kHead].position, t[Joint::kHead].position));
+    differs = differs || f.skeleton[Joint::kRightHand].position.x != t[Joint::kRightHand].position.x;
+  }
+  std::sort(head_errors.begin(), head_errors.end());
+  const float median = head_errors[head_errors.size() / 2];
+  INFO("median head error " << median << " mm, worst " << head_errors.back() << " mm");
+  CHECK(differs);          // it is measured, not copied from the truth
+  CHECK(median < 150.0f);  // and on the typical frame it found the head (the worst frames
+                           // are segmentation failures, measured in tests/lib/segment)
+}
+
+TEST_CASE("Enrollment stores each frame's side and top projection descriptors", "[enroll]") {
+  const SyntheticRecording r = Punch(10);
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{});
+  REQUIRE(m.ok());
+  REQUIRE(m->frames.size() >= 8);
+  // The frames again, to compute what the projection must be: DescribeProjections on
+  // the segmented person with ProjectionParams{} and kProjectionDescriptor.
+  auto again = OpenSyntheticSource(r);
+  REQUIRE(again.ok());
+  std::vector<DepthFrame> frames;
+  DepthFrame frame;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 100 && *(*again)->Next(&frame, &truth); ++guard) frames.push_back(frame);
+  size_t with = 0;
+  for (const MotionFrame& f : m->frames) {
+    INFO("frame " << f.frame_index);
+    REQUIRE(f.frame_index < frames.size());
+    const Result<Segmentation> seg = SegmentPerson(frames[f.frame_index]);
+    REQUIRE(seg.ok());
+    const Result<Descriptor> want =
+        DescribeProjections(frames[f.frame_index], seg->mask, ProjectionParams{}, kProjectionDescriptor);
+    if (!want.ok()) {
+      CHECK(f.projection.empty());
+      continue;
+    }
+    REQUIRE(f.projection.size() == kProjectionValues);
+    CHECK(f.projection == want->values);
+    ++with;
+  }
+  CHECK(with == m->frames.size());  // a whole standing person at 3 m always projects
+  // The projections differ between frames of a punch (the arm moves toward the camera).
+  CHECK(m->frames.front().projection != m->frames.back().projection);
+  // And they are part of the content: the hash differs without them.
+  std::vector<MotionFrame> without = m->frames;
+  for (MotionFrame& f : without) f.projection.clear();
+  CHECK(ContentHash(without) != m->content_hash);
+}
+
+TEST_CASE("Frames whose ground truth the tracker lost are not enrolled", "[enroll]") {
+  const SyntheticRecording r = Punch(10);
+  auto inner = OpenSyntheticSource(r);
+  REQUIRE(inner.ok());
+  LosingTracker source(std::move(*inner), {3, 4, 7});
+  EnrollStats stats;
+  Result<Motion> m = EnrollMotion(source, SyntheticLabel(r), EnrollOptions{}, &stats);
+  REQUIRE(m.ok());
+  CHECK(stats.no_truth == 3);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline + stats.no_truth == 10);
+  for (const MotionFrame& f : m->frames) {
+    CHECK(f.frame_index != 3);
+    CHECK(f.frame_index != 4);
+    CHECK(f.frame_index != 7);
+    CHECK(HasEveryJoint(f.skeleton));
+  }
+  // A truth with one joint missing is not a pose either; a whole one is.
+  Skeleton one_missing;
+  for (JointState& j : one_missing.joints) j.confidence = 1.0f;
+  CHECK(HasEveryJoint(one_missing));
+  one_missing[Joint::kLeftFoot].confidence = 0;
+  CHECK_FALSE(HasEveryJoint(one_missing));
+  // The morphological skeleton does not need the truth: every frame with a person enrolls.
+  auto again = OpenSyntheticSource(r);
+  REQUIRE(again.ok());
+  LosingTracker morph_source(std::move(*again), {3, 4, 7});
+  EnrollOptions morph;
+  morph.skeleton = SkeletonSource::kMorphological;
+  EnrollStats morph_stats;
+  REQUIRE(EnrollMotion(morph_source, SyntheticLabel(r), morph, &morph_stats).ok());
+  CHECK(morph_stats.no_truth == 0);
+}
+
+TEST_CASE("A real MSR sequence whose tracker lost the bending person enrolls only its posed frames", "[enroll][data]") {
+  const std::string dir = depthcap::testing::SharedDataOrSkip("msr-action3d");
+  const std::string name = "a13_s06_e01";  // bend: the truth is every joint at 0 mid-bend
+  auto source = OpenMsrSource(dir + "/depth/" + name + "_sdepth.mat", dir + "/skeleton/" + name + "_skeleton3D.txt");
+  REQUIRE(source.ok());
+  Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(dir + "/skeleton/" + name + "_skeleton3D.txt");
+  REQUIRE(truth.ok());
+  size_t lost = 0;
+  for (const MsrSkeleton& s : *truth) lost += HasEveryJoint(MsrToSkeleton(s, Intrinsics::KinectV1(320, 240))) ? 0 : 1;
+  REQUIRE(lost > 0);
+  EnrollStats stats;
+  Result<Motion> m = EnrollMotion(**source, MsrLabel({13, 6, 1, "", ""}), EnrollOptions{}, &stats);
+  REQUIRE(m.ok());
+  CHECK(stats.no_truth > 0);
+  CHECK(stats.no_truth <= lost);
+  CHECK(m->frames.size() + stats.no_person + stats.no_outline + stats.no_truth == stats.frames_read);
+  for (const MotionFrame& f : m->frames) {
+    REQUIRE(f.frame_index < truth->size());
+    CHECK(HasEveryJoint(MsrToSkeleton((*truth)[f.frame_index], Intrinsics::KinectV1(320, 240))));
+  }
+}

@@ -1,0 +1,161 @@
+// The MATLAB v5 checks that libmatio does not make: a data element that does not
+// match the dimensions, and a corrupted or mis-sized zlib stream (crafted files, and a
+// real MSR file with one bit flipped, skipped where ../shared/data is absent).
+#include <zlib.h>
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "lib/io/file_bytes.h"
+#include "lib/io/mat_structure.h"
+#include "lib/io/msr_action3d.h"
+#include "lib/io/recording.h"
+#include "tests/support/mat_writer.h"
+#include "tests/support/shared_data.h"
+
+using namespace depthcap;
+using depthcap::testing::Compression;
+using depthcap::testing::CraftedVariable;
+using depthcap::testing::CraftMat;
+using depthcap::testing::MakeTempDir;
+using depthcap::testing::Uint16Bytes;
+using depthcap::testing::WriteBytes;
+
+namespace {
+
+constexpr size_t kPlane = 240 * 320;
+
+// A 240 x 320 x 1 uint16 depth variable holding `stored` values (500 MSR units each).
+CraftedVariable Uint16Depth(size_t stored) {
+  CraftedVariable var;
+  var.data_type = 4;  // miUINT16
+  var.data = Uint16Bytes(std::vector<uint16_t>(stored, 500));
+  return var;
+}
+
+Result<DepthSequence> ReadCrafted(const std::string& path, const std::vector<uint8_t>& bytes) {
+  REQUIRE(WriteBytes(path, bytes));
+  return ReadMsrDepth(path);
+}
+
+void RequireCorruption(const Result<DepthSequence>& seq, const std::string& path, const std::string& words) {
+  INFO(seq.status().ToString());
+  REQUIRE_FALSE(seq.ok());
+  CHECK(seq.status().code() == StatusCode::kCorruption);
+  CHECK(seq.status().message().find(path) == 0);
+  CHECK(seq.status().message().find(words) != std::string::npos);
+}
+
+// The declared size of the file's first element (bytes 132-135, little-endian).
+uint32_t ElementSize(const std::vector<uint8_t>& b) {
+  return static_cast<uint32_t>(b[132] | b[133] << 8 | b[134] << 16 | b[135] << 24);
+}
+void SetElementSize(std::vector<uint8_t>* b, uint32_t size) {
+  for (size_t i = 0; i < 4; ++i) (*b)[132 + i] = static_cast<uint8_t>(size >> (8 * i));
+}
+
+std::vector<uint8_t> FlipBit(std::vector<uint8_t> bytes, size_t at) {
+  bytes.at(at) ^= 0x10;
+  return bytes;
+}
+
+}  // namespace
+
+TEST_CASE("MAT check: crafted files of the right size read, plain and compressed", "[io]") {
+  const std::string path = MakeTempDir() + "/full.mat";
+  for (Compression c : {Compression::kNone, Compression::kStored, Compression::kDeflate}) {
+    Result<DepthSequence> seq = ReadCrafted(path, CraftMat(Uint16Depth(kPlane), c));
+    INFO(seq.status().ToString());
+    REQUIRE(seq.ok());
+    REQUIRE(seq->frames.size() == 1);
+    CHECK(seq->frames[0].at(319, 239) == std::lround(500 * 1000.0 / 194.0));
+  }
+}
+
+TEST_CASE("MAT check: a data element shorter than the dimensions is refused with the counts", "[io]") {
+  const std::string path = MakeTempDir() + "/short.mat";
+  for (Compression c : {Compression::kNone, Compression::kDeflate}) {
+    RequireCorruption(ReadCrafted(path, CraftMat(Uint16Depth(500), c)), path,
+                      "variable 'depth' is 240 x 320 x 1 (76800 values), but its real part holds 1000 bytes "
+                      "(500 uint16 values)");
+  }
+}
+
+TEST_CASE("MAT check: a data element longer than the dimensions is refused", "[io]") {
+  const std::string path = MakeTempDir() + "/long.mat";
+  for (Compression c : {Compression::kNone, Compression::kDeflate}) {
+    RequireCorruption(ReadCrafted(path, CraftMat(Uint16Depth(kPlane + 4), c)), path, "76804 uint16 values");
+  }
+}
+
+TEST_CASE("MAT check: a corrupted zlib stream is refused, not read as other pixels", "[io]") {
+  const std::string dir = MakeTempDir();
+  SECTION("a flipped bit in the stored values") {
+    // A stored (level 0) stream still inflates after the flip, to a different value:
+    // only the adler32 check tells. The values start after the file header (128),
+    // the element tag (8), the zlib header (2), the stored block's header (5) and the
+    // matrix's head (72: its tag, flags, dimensions, name and the data's tag).
+    const std::vector<uint8_t> good = CraftMat(Uint16Depth(kPlane), Compression::kStored);
+    const std::string path = dir + "/flipped.mat";
+    RequireCorruption(ReadCrafted(path, FlipBit(good, 128 + 8 + 2 + 5 + 72 + 1001)), path, "incorrect data check");
+  }
+  SECTION("a flipped bit in the adler32 of a file libmatio wrote") {
+    const std::string path = dir + "/adler.mat";
+    REQUIRE(depthcap::testing::WriteMat(path, "depth", 240, 320, 1, std::vector<double>(kPlane, 400.0)));
+    const std::vector<uint8_t> good = *ReadFileBytes(path);
+    REQUIRE(ReadMsrDepth(path).ok());
+    RequireCorruption(ReadCrafted(path, FlipBit(good, good.size() - 2)), path, "incorrect data check");
+  }
+}
+
+TEST_CASE("MAT check: a compressed element must inflate to exactly its matrix", "[io]") {
+  const std::string dir = MakeTempDir();
+  const std::vector<uint8_t> good = CraftMat(Uint16Depth(kPlane), Compression::kDeflate);
+  SECTION("the element ends before its zlib stream") {
+    std::vector<uint8_t> cut = good;
+    cut.resize(cut.size() - 3);
+    SetElementSize(&cut, ElementSize(good) - 3);
+    const std::string path = dir + "/cut.mat";
+    RequireCorruption(ReadCrafted(path, cut), path, "zlib stream is cut short");
+  }
+  SECTION("bytes after the end of the zlib stream") {
+    std::vector<uint8_t> longer = good;
+    longer.insert(longer.end(), {1, 2, 3});
+    SetElementSize(&longer, ElementSize(good) + 3);
+    const std::string path = dir + "/trailing.mat";
+    RequireCorruption(ReadCrafted(path, longer), path, "3 bytes follow the end of its zlib stream");
+  }
+}
+
+TEST_CASE("MAT check: a zlib stream that inflates to more than its matrix is refused", "[io]") {
+  // The plain file's matrix element, 8 bytes more, deflated into a compressed element.
+  const std::vector<uint8_t> plain = CraftMat(Uint16Depth(kPlane), Compression::kNone);
+  std::vector<uint8_t> matrix(plain.begin() + 128, plain.end());
+  matrix.resize(matrix.size() + 8, 0);
+  uLongf packed_size = compressBound(static_cast<uLong>(matrix.size()));
+  std::vector<uint8_t> packed(packed_size);
+  REQUIRE(compress2(packed.data(), &packed_size, matrix.data(), static_cast<uLong>(matrix.size()), 6) == Z_OK);
+  packed.resize(packed_size);
+  std::vector<uint8_t> file(136 + packed.size());
+  std::copy(plain.begin(), plain.begin() + 136, file.begin());
+  std::copy(packed.begin(), packed.end(), file.begin() + 136);
+  file[128] = 15;  // miCOMPRESSED
+  SetElementSize(&file, static_cast<uint32_t>(packed.size()));
+  const std::string path = MakeTempDir() + "/more.mat";
+  RequireCorruption(ReadCrafted(path, file), path,
+                    "inflates to " + std::to_string(matrix.size()) + " bytes, but its matrix tag declares " +
+                        std::to_string(matrix.size() - 8));
+}
+
+TEST_CASE("MAT check: a real MSR file with one bit flipped in its zlib stream is refused", "[io][data]") {
+  const std::string depth = depthcap::testing::SharedDataOrSkip("msr-action3d") + "/depth";
+  const std::string real = depth + "/a01_s01_e01_sdepth.mat";
+  Result<std::vector<uint8_t>> bytes = ReadFileBytes(real);
+  REQUIRE(bytes.ok());
+  REQUIRE(bytes->size() > 60001);
+  REQUIRE(CheckMatV5Structure(real, *bytes).ok());
+  const std::string path = MakeTempDir() + "/a01_s01_e01_sdepth.mat";
+  RequireCorruption(ReadCrafted(path, FlipBit(*bytes, 60000)), path, "incorrect data check");
+  CHECK(ReadRecording(path).status().message().find("incorrect data check") != std::string::npos);
+}

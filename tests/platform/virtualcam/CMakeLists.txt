@@ -1,0 +1,3 @@
+# The virtual camera's URIs (no OpenNI2; the driver itself is tested through OpenNI2
+# in tests/platform/openni).
+depthcap_test(virtualcam_uri_test SOURCES uri_test.cc DEPS depthcap_virtualcam)

@@ -1,3 +1,0 @@
-depthcap_test(skeleton_test
-  SOURCES stick_figure.cc morphological_skeleton_test.cc real_msr_test.cc
-  DEPS depthcap_skeleton depthcap_io)
