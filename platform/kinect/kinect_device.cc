@@ -4,38 +4,22 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
+#include <utility>
 
 #include "platform/kinect/freenect_library.h"
-#include "platform/onidriver/property_answer.h"
 
 namespace depthcap::kinect {
 namespace {
 
-using onidriver::AnswerProperty;
-
-constexpr OniVersion kDriverVersion{0, 1, 0, 0};
-constexpr int kHardwareVersion = 1;
 constexpr int kEventTimeoutUs = 100000;
 // libusb's "interrupted" (LIBUSB_ERROR_INTERRUPTED): the event wait was cut short,
 // not a device failure.
 constexpr int kInterrupted = -10;
 
-OniStatus AnswerString(const std::string& text, void* data, int* size) {
-  if (data == nullptr || size == nullptr || *size <= static_cast<int>(text.size())) return ONI_STATUS_BAD_PARAMETER;
-  std::memcpy(data, text.c_str(), text.size() + 1);
-  *size = static_cast<int>(text.size() + 1);
-  return ONI_STATUS_OK;
-}
-
 }  // namespace
 
-KinectDevice::KinectDevice(std::string serial) : serial_(std::move(serial)) {
-  mode_ = KinectDepthStream::VideoMode();
-  sensor_.sensorType = ONI_SENSOR_DEPTH;
-  sensor_.numSupportedVideoModes = 1;
-  sensor_.pSupportedVideoModes = &mode_;
-}
+KinectDevice::KinectDevice(std::string serial)
+    : DepthDevice(KinectDepthStream::VideoMode(), std::move(serial), "depthcap-kinect 0.1 (libfreenect)") {}
 
 Result<std::unique_ptr<KinectDevice>> KinectDevice::Open(int index, std::string serial) {
   std::unique_ptr<KinectDevice> d(new KinectDevice(std::move(serial)));
@@ -115,7 +99,7 @@ void KinectDevice::EventLoop() {
     lost_.store(true);
     delivering_.store(nullptr);
     std::fprintf(stderr, "depthcap kinect driver: %s (%s): libfreenect's event loop failed (%d): camera lost\n",
-                 uri_.c_str(), serial_.c_str(), result);
+                 uri_.c_str(), serial().c_str(), result);
     return;
   }
 }
@@ -127,12 +111,6 @@ void KinectDevice::OnDepth(freenect_device* dev, void* data, uint32_t timestamp)
     stream->Deliver(static_cast<const uint16_t*>(data), timestamp);
 }
 
-OniStatus KinectDevice::getSensorInfoList(OniSensorInfo** sensors, int* count) {
-  *sensors = &sensor_;
-  *count = 1;
-  return ONI_STATUS_OK;
-}
-
 oni::driver::StreamBase* KinectDevice::createStream(OniSensorType type) {
   if (type != ONI_SENSOR_DEPTH || stream_ != nullptr) return nullptr;
   stream_ = std::make_unique<KinectDepthStream>(*this, table_, FocalLengthPx(parameters_));
@@ -142,38 +120,6 @@ oni::driver::StreamBase* KinectDevice::createStream(OniSensorType type) {
 void KinectDevice::destroyStream(oni::driver::StreamBase* stream) {
   if (stream == nullptr || stream != stream_.get()) return;
   stream_.reset();
-}
-
-OniBool KinectDevice::isPropertySupported(int propertyId) {
-  switch (propertyId) {
-    case ONI_DEVICE_PROPERTY_SERIAL_NUMBER:
-    case ONI_DEVICE_PROPERTY_DRIVER_VERSION:
-    case ONI_DEVICE_PROPERTY_HARDWARE_VERSION:
-    case ONI_DEVICE_PROPERTY_FIRMWARE_VERSION:
-    case ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION: return TRUE;
-    default: return FALSE;
-  }
-}
-
-OniStatus KinectDevice::getProperty(int propertyId, void* data, int* size) {
-  switch (propertyId) {
-    case ONI_DEVICE_PROPERTY_SERIAL_NUMBER: return AnswerString(serial_, data, size);
-    case ONI_DEVICE_PROPERTY_DRIVER_VERSION: return AnswerProperty(kDriverVersion, data, size);
-    case ONI_DEVICE_PROPERTY_HARDWARE_VERSION: return AnswerProperty(kHardwareVersion, data, size);
-    case ONI_DEVICE_PROPERTY_FIRMWARE_VERSION: return AnswerString("depthcap-kinect 0.1 (libfreenect)", data, size);
-    case ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION: return AnswerProperty(ONI_IMAGE_REGISTRATION_OFF, data, size);
-    default: return ONI_STATUS_NOT_SUPPORTED;
-  }
-}
-
-OniStatus KinectDevice::setProperty(int propertyId, const void* data, int size) {
-  if (propertyId == ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION && data != nullptr &&
-      size == static_cast<int>(sizeof(OniImageRegistrationMode))) {
-    OniImageRegistrationMode mode;
-    std::memcpy(&mode, data, sizeof mode);
-    return mode == ONI_IMAGE_REGISTRATION_OFF ? ONI_STATUS_OK : ONI_STATUS_NOT_SUPPORTED;
-  }
-  return ONI_STATUS_NOT_SUPPORTED;
 }
 
 }  // namespace depthcap::kinect

@@ -12,8 +12,9 @@
 // times out), and the device cannot be started again: the application closes it
 // and opens the URI anew. Never an abort.
 //
-// Device properties: SERIAL_NUMBER, DRIVER_VERSION, HARDWARE_VERSION,
-// FIRMWARE_VERSION, IMAGE_REGISTRATION (OFF only), as the virtual camera's.
+// Device properties: platform/onidriver/depth_device.h's, as the virtual camera's
+// (SERIAL_NUMBER: the Kinect's serial, its URI where unknown; FIRMWARE_VERSION "depthcap-kinect 0.1
+// (libfreenect)").
 // Thread-safety: as OpenNI2 drives devices; one depth stream per device.
 #pragma once
 
@@ -29,23 +30,19 @@
 #include "lib/core/status.h"
 #include "platform/kinect/kinect_stream.h"
 #include "platform/kinect/raw_depth.h"
+#include "platform/onidriver/depth_device.h"
 
 namespace depthcap::kinect {
 
-class KinectDevice : public oni::driver::DeviceBase {
+class KinectDevice : public onidriver::DepthDevice {
  public:
   // Opens device `index`. NotFound when libfreenect cannot open it, IOError when
   // libfreenect does not start.
   static Result<std::unique_ptr<KinectDevice>> Open(int index, std::string serial);
   ~KinectDevice() override;
 
-  OniStatus getSensorInfoList(OniSensorInfo** sensors, int* count) override;
   oni::driver::StreamBase* createStream(OniSensorType type) override;
   void destroyStream(oni::driver::StreamBase* stream) override;
-
-  OniStatus getProperty(int propertyId, void* data, int* pDataSize) override;
-  OniStatus setProperty(int propertyId, const void* data, int dataSize) override;
-  OniBool isPropertySupported(int propertyId) override;
 
   const DepthParameters& parameters() const { return parameters_; }
 
@@ -59,14 +56,11 @@ class KinectDevice : public oni::driver::DeviceBase {
   void EventLoop();
   static void OnDepth(freenect_device* dev, void* data, uint32_t timestamp);
 
-  std::string serial_;
   std::string uri_;  // freenect://N
   freenect_context* context_ = nullptr;
   freenect_device* device_ = nullptr;
   DepthParameters parameters_ = DepthParameters::Nominal();
   RawToMmTable table_{};
-  OniVideoMode mode_{};
-  OniSensorInfo sensor_{};
   std::unique_ptr<KinectDepthStream> stream_;
   std::mutex mutex_;  // StartDepth / StopDepth
   std::atomic<KinectDepthStream*> delivering_{nullptr};

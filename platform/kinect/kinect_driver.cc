@@ -16,10 +16,10 @@
 // fail until a restart). Left listed, reopening it reaches deviceOpen, which opens
 // the Kinect anew or fails with the reason while it is unplugged.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -29,16 +29,13 @@
 #include "platform/kinect/freenect_library.h"
 #include "platform/kinect/kinect_device.h"
 #include "platform/kinect/uri.h"
-
-// ONI_EXPORT_DRIVER allocates the driver with these (XnLib is not shipped).
-#define XN_NEW(type, ...) new (std::nothrow) type(__VA_ARGS__)
-#define XN_DELETE(p) delete (p)
+#include "platform/onidriver/driver.h"
 
 namespace depthcap::kinect {
 namespace {
 
-constexpr int kMicrosoftVendorId = 0x045e;
-constexpr int kKinectCameraProductId = 0x02ae;
+constexpr uint16_t kMicrosoftVendorId = 0x045e;
+constexpr uint16_t kKinectCameraProductId = 0x02ae;
 
 // What libfreenect sees now: a serial per device (empty where unknown), or why not.
 Result<std::vector<std::string>> CountDevices() {
@@ -64,25 +61,9 @@ Result<std::vector<std::string>> CountDevices() {
   return serials;
 }
 
-class KinectDriver : public oni::driver::DriverBase {
+class KinectDriver : public onidriver::Driver {
  public:
-  explicit KinectDriver(OniDriverServices* services) : DriverBase(services) {}
-
-  OniStatus initialize(oni::driver::DeviceConnectedCallback connected,
-                       oni::driver::DeviceDisconnectedCallback disconnected,
-                       oni::driver::DeviceStateChangedCallback state_changed, void* cookie) override {
-    const OniStatus status = DriverBase::initialize(connected, disconnected, state_changed, cookie);
-    if (status != ONI_STATUS_OK) return status;
-    Result<std::vector<std::string>> devices = CountDevices();
-    if (!devices.ok()) {
-      if (FreenectLibrary::Get().fakenect())
-        std::fprintf(stderr, "depthcap kinect driver: %s\n", devices.status().message().c_str());
-      return ONI_STATUS_OK;  // no Kinect: the driver stays, with no devices
-    }
-    serials_ = *devices;
-    for (size_t i = 0; i < serials_.size(); ++i) Announce(static_cast<int>(i));
-    return ONI_STATUS_OK;
-  }
+  using Driver::Driver;
 
   OniStatus tryDevice(const char* uri) override {
     if (uri == nullptr || !IsKinectUri(uri)) return ONI_STATUS_ERROR;
@@ -101,46 +82,35 @@ class KinectDriver : public oni::driver::DriverBase {
   oni::driver::DeviceBase* deviceOpen(const char* uri, const char* /*mode*/) override {
     const std::string text(uri == nullptr ? "" : uri);
     Result<int> index = ParseKinectUri(text);
-    if (!index.ok()) return FailOpen(index.status());
+    if (!index.ok()) return FailOpen(index.status().message());
     if (FreenectLibrary::Get().fakenect()) {
       Result<std::string> dump = FakenectDumpFromEnvironment();  // it may have gone since initialize
-      if (!dump.ok()) return FailOpen(dump.status().WithContext(text));
+      if (!dump.ok()) return FailOpen(dump.status().WithContext(text).message());
     }
     const std::string serial = *index < static_cast<int>(serials_.size()) ? serials_[static_cast<size_t>(*index)] : "";
     Result<std::unique_ptr<KinectDevice>> device = KinectDevice::Open(*index, serial.empty() ? text : serial);
-    if (!device.ok()) return FailOpen(device.status());
+    if (!device.ok()) return FailOpen(device.status().message());
     return device->release();
   }
-
-  void deviceClose(oni::driver::DeviceBase* device) override { delete device; }
 
   void shutdown() override { serials_.clear(); }
 
  private:
-  OniStatus Fail(const std::string& message) {
-    getServices().errorLoggerAppend("%s", message.c_str());
-    return ONI_STATUS_ERROR;
-  }
-
-  oni::driver::DeviceBase* FailOpen(const Status& status) {
-    Fail(status.message());
-    return nullptr;
-  }
-
-  OniDeviceInfo Info(int index) const {
-    OniDeviceInfo info{};
-    std::snprintf(info.uri, sizeof info.uri, "%s", KinectUri(index).c_str());
-    std::snprintf(info.vendor, sizeof info.vendor, "%s", "Microsoft");
-    std::snprintf(info.name, sizeof info.name, "%s",
-                  FreenectLibrary::Get().fakenect() ? "Kinect v1 (fakenect replay)" : "Kinect v1 (libfreenect)");
-    info.usbVendorId = kMicrosoftVendorId;
-    info.usbProductId = kKinectCameraProductId;
-    return info;
+  void AnnounceAtStart() override {
+    Result<std::vector<std::string>> devices = CountDevices();
+    if (!devices.ok()) {
+      if (FreenectLibrary::Get().fakenect())
+        std::fprintf(stderr, "depthcap kinect driver: %s\n", devices.status().message().c_str());
+      return;  // no Kinect: the driver stays, with no devices
+    }
+    serials_ = *devices;
+    for (size_t i = 0; i < serials_.size(); ++i) Announce(static_cast<int>(i));
   }
 
   void Announce(int index) {
-    const OniDeviceInfo info = Info(index);
-    deviceConnected(&info);
+    Driver::Announce(KinectUri(index), "Microsoft",
+                     FreenectLibrary::Get().fakenect() ? "Kinect v1 (fakenect replay)" : "Kinect v1 (libfreenect)",
+                     kMicrosoftVendorId, kKinectCameraProductId);
   }
 
   std::vector<std::string> serials_;

@@ -6,10 +6,9 @@
 // microseconds (0, 33333, 66667, ...); frameIndex counts delivered frames from 1.
 //
 // Properties (those openni::Recorder records and the OniFile player needs, and what
-// platform/openni's frame source reads): VIDEO_MODE (get; set only to the one mode),
-// CROPPING (reported disabled; enabling refused), STRIDE, HORIZONTAL_FOV /
-// VERTICAL_FOV (radians, from the device's focal length), MAX_VALUE / MIN_VALUE (mm),
-// MIRRORING (get/set: flips columns). No NUMBER_OF_FRAMES: a camera is live.
+// platform/openni's frame source reads): platform/onidriver/depth_stream.h's, the
+// fields of view from the device's focal length, MAX_VALUE kMaxDepthMm, MIRRORING
+// flipping columns. No NUMBER_OF_FRAMES: a camera is live.
 //
 // Thread-safety: OpenNI2 calls properties and start/stop from its threads; Deliver()
 // runs on the device's event thread between start() and stop().
@@ -21,23 +20,19 @@
 #include <Driver/OniDriverAPI.h>
 
 #include "platform/kinect/raw_depth.h"
+#include "platform/onidriver/depth_stream.h"
 
 namespace depthcap::kinect {
 
 class KinectDevice;
 
-class KinectDepthStream : public oni::driver::StreamBase {
+class KinectDepthStream : public onidriver::FixedModeDepthStream {
  public:
   KinectDepthStream(KinectDevice& device, const RawToMmTable& table, double focal_px);
   ~KinectDepthStream() override;
 
   OniStatus start() override;
   void stop() override;
-
-  OniStatus getProperty(int propertyId, void* data, int* pDataSize) override;
-  OniStatus setProperty(int propertyId, const void* data, int dataSize) override;
-  OniBool isPropertySupported(int propertyId) override;
-  int getRequiredFrameSize() override;
 
   static OniVideoMode VideoMode();
 
@@ -49,8 +44,6 @@ class KinectDepthStream : public oni::driver::StreamBase {
 
   KinectDevice& device_;
   const RawToMmTable& table_;
-  const double focal_px_;
-  std::atomic<bool> mirrored_{false};
   std::atomic<bool> started_{false};
   // Event thread only (reset by start() before the thread runs).
   uint64_t frames_ = 0;

@@ -1,9 +1,11 @@
 // Answering OpenNI2 property queries from the driver side (shared by the project's
-// OpenNI2 drivers: the virtual camera and the Kinect v1).
+// OpenNI2 drivers: the virtual camera and the Kinect v1; depth_stream.h and
+// depth_device.h answer with these).
 #pragma once
 
 #include <atomic>
 #include <cstring>
+#include <string>
 
 #include <OniCProperties.h>
 #include <OniCTypes.h>
@@ -17,6 +19,15 @@ OniStatus AnswerProperty(const T& value, void* data, int* size) {
   if (data == nullptr || size == nullptr || *size < static_cast<int>(sizeof(T))) return ONI_STATUS_BAD_PARAMETER;
   std::memcpy(data, &value, sizeof(T));
   *size = static_cast<int>(sizeof(T));
+  return ONI_STATUS_OK;
+}
+
+// Copies `text` and its terminating NUL into an OpenNI2 property buffer larger than
+// the text and sets *size to the bytes written.
+inline OniStatus AnswerString(const std::string& text, void* data, int* size) {
+  if (data == nullptr || size == nullptr || *size <= static_cast<int>(text.size())) return ONI_STATUS_BAD_PARAMETER;
+  std::memcpy(data, text.c_str(), text.size() + 1);
+  *size = static_cast<int>(text.size() + 1);
   return ONI_STATUS_OK;
 }
 

@@ -1,8 +1,8 @@
 // A virtual camera device: one depth sensor playing a FrameProvider.
 //
-// Device properties: SERIAL_NUMBER (string, the URI's hash), DRIVER_VERSION
-// (OniVersion), HARDWARE_VERSION (int), FIRMWARE_VERSION (string), IMAGE_REGISTRATION
-// (OFF only). No playback properties, so OpenNI2 treats it as a live camera.
+// Device properties: platform/onidriver/depth_device.h's (SERIAL_NUMBER "virtual-"
+// and a hash of the URI, FIRMWARE_VERSION "depthcap-virtual 0.1"); no playback
+// properties, so OpenNI2 treats it as a live camera.
 // Owns its provider and its streams. Thread-safety: as OpenNI2 drives devices.
 #pragma once
 
@@ -12,30 +12,23 @@
 
 #include <Driver/OniDriverAPI.h>
 
+#include "platform/onidriver/depth_device.h"
 #include "platform/virtualcam/frame_provider.h"
 #include "platform/virtualcam/virtual_stream.h"
 
 namespace depthcap::virtualcam {
 
-class VirtualDevice : public oni::driver::DeviceBase {
+class VirtualDevice : public onidriver::DepthDevice {
  public:
-  VirtualDevice(std::string uri, std::unique_ptr<FrameProvider> provider, bool loop);
+  VirtualDevice(const std::string& uri, std::unique_ptr<FrameProvider> provider, bool loop);
   ~VirtualDevice() override;
 
-  OniStatus getSensorInfoList(OniSensorInfo** sensors, int* count) override;
   oni::driver::StreamBase* createStream(OniSensorType type) override;
   void destroyStream(oni::driver::StreamBase* stream) override;
 
-  OniStatus getProperty(int propertyId, void* data, int* pDataSize) override;
-  OniStatus setProperty(int propertyId, const void* data, int dataSize) override;
-  OniBool isPropertySupported(int propertyId) override;
-
  private:
-  std::string uri_;
   std::unique_ptr<FrameProvider> provider_;
   bool loop_;
-  OniVideoMode mode_{};
-  OniSensorInfo sensor_{};
   std::vector<std::unique_ptr<VirtualDepthStream>> streams_;
 };
 

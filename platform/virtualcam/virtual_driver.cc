@@ -5,7 +5,6 @@
 // through tryDevice, which OpenNI2 calls for a URI it does not know: the source is
 // opened there (so a missing file fails openDevice with the reason in
 // OpenNI::getExtendedError()) and kept for the deviceOpen that follows.
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -14,29 +13,17 @@
 
 #include <Driver/OniDriverAPI.h>
 
+#include "platform/onidriver/driver.h"
 #include "platform/virtualcam/frame_provider.h"
 #include "platform/virtualcam/uri.h"
 #include "platform/virtualcam/virtual_device.h"
 
-// ONI_EXPORT_DRIVER allocates the driver with these (XnLib is not shipped).
-#define XN_NEW(type, ...) new (std::nothrow) type(__VA_ARGS__)
-#define XN_DELETE(p) delete (p)
-
 namespace depthcap::virtualcam {
 namespace {
 
-class VirtualDriver : public oni::driver::DriverBase {
+class VirtualDriver : public onidriver::Driver {
  public:
-  explicit VirtualDriver(OniDriverServices* services) : DriverBase(services) {}
-
-  OniStatus initialize(oni::driver::DeviceConnectedCallback connected,
-                       oni::driver::DeviceDisconnectedCallback disconnected,
-                       oni::driver::DeviceStateChangedCallback state_changed, void* cookie) override {
-    const OniStatus status = DriverBase::initialize(connected, disconnected, state_changed, cookie);
-    if (status != ONI_STATUS_OK) return status;
-    Announce(kDefaultUri, "synthetic performer");
-    return ONI_STATUS_OK;
-  }
+  using Driver::Driver;
 
   OniStatus tryDevice(const char* uri) override {
     if (uri == nullptr || !IsVirtualCameraUri(uri)) return ONI_STATUS_ERROR;
@@ -66,16 +53,11 @@ class VirtualDriver : public oni::driver::DriverBase {
     }
     if (opened.provider == nullptr) {
       Result<Opened> fresh = Open(text);
-      if (!fresh.ok()) {
-        Fail(fresh.status().ToString());
-        return nullptr;
-      }
+      if (!fresh.ok()) return FailOpen(fresh.status().ToString());
       opened = std::move(*fresh);
     }
     return new (std::nothrow) VirtualDevice(text, std::move(opened.provider), opened.loop);
   }
-
-  void deviceClose(oni::driver::DeviceBase* device) override { delete device; }
 
   void shutdown() override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -96,17 +78,10 @@ class VirtualDriver : public oni::driver::DriverBase {
     return Opened{std::move(*provider), spec->loop};
   }
 
-  OniStatus Fail(const std::string& message) {
-    getServices().errorLoggerAppend("%s", message.c_str());
-    return ONI_STATUS_ERROR;
-  }
+  void AnnounceAtStart() override { Announce(kDefaultUri, "synthetic performer"); }
 
   void Announce(const std::string& uri, const std::string& name) {
-    OniDeviceInfo info{};
-    std::snprintf(info.uri, sizeof info.uri, "%s", uri.c_str());
-    std::snprintf(info.vendor, sizeof info.vendor, "%s", "depthcap");
-    std::snprintf(info.name, sizeof info.name, "virtual camera (%s)", name.c_str());
-    deviceConnected(&info);
+    Driver::Announce(uri, "depthcap", "virtual camera (" + name + ")");
   }
 
   std::mutex mutex_;

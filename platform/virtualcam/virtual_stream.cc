@@ -2,40 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "platform/onidriver/property_answer.h"
 
 namespace depthcap::virtualcam {
-
-using onidriver::AnswerProperty;
-
 namespace {
 
 constexpr int kMaxDepthMm = 10000;
 
-float FieldOfView(int pixels, double focal_px) {
-  return static_cast<float>(2.0 * std::atan(0.5 * static_cast<double>(pixels) / focal_px));
+onidriver::DepthStreamShape ShapeOf(const FrameProvider& provider) {
+  return {provider.width(),         provider.height(),        static_cast<int>(std::lround(provider.fps())),
+          provider.intrinsics().fx, provider.intrinsics().fy, kMaxDepthMm};
 }
 
 }  // namespace
 
-VirtualDepthStream::VirtualDepthStream(const FrameProvider& provider, bool loop) : provider_(provider), loop_(loop) {}
+VirtualDepthStream::VirtualDepthStream(const FrameProvider& provider, bool loop)
+    : FixedModeDepthStream(ShapeOf(provider)), provider_(provider), loop_(loop) {}
 
 VirtualDepthStream::~VirtualDepthStream() { stop(); }
-
-OniVideoMode VirtualDepthStream::videoMode() const {
-  OniVideoMode mode{};
-  mode.pixelFormat = ONI_PIXEL_FORMAT_DEPTH_1_MM;
-  mode.resolutionX = provider_.width();
-  mode.resolutionY = provider_.height();
-  mode.fps = static_cast<int>(std::lround(provider_.fps()));
-  return mode;
-}
-
-int VirtualDepthStream::getRequiredFrameSize() {
-  return provider_.width() * provider_.height() * static_cast<int>(sizeof(OniDepthPixel));
-}
 
 OniStatus VirtualDepthStream::start() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -80,65 +65,24 @@ void VirtualDepthStream::SendFrame(uint64_t k) {
   for (int v = 0; v < h; ++v) {
     const uint16_t* row = source.depth_mm.data() + static_cast<size_t>(v) * static_cast<size_t>(w);
     OniDepthPixel* dst = out + static_cast<size_t>(v) * static_cast<size_t>(w);
-    if (mirrored_.load()) {
+    if (mirrored()) {
       std::reverse_copy(row, row + w, dst);
     } else {
       std::copy(row, row + w, dst);
     }
   }
-  frame->dataSize = getRequiredFrameSize();
-  frame->sensorType = ONI_SENSOR_DEPTH;
-  frame->timestamp = static_cast<uint64_t>(std::llround(static_cast<double>(k) * 1e6 / provider_.fps()));
-  frame->frameIndex = static_cast<int>(k + 1);
-  frame->width = w;
-  frame->height = h;
-  frame->videoMode = videoMode();
-  frame->croppingEnabled = FALSE;
-  frame->cropOriginX = 0;
-  frame->cropOriginY = 0;
-  frame->stride = w * static_cast<int>(sizeof(OniDepthPixel));
-  raiseNewFrame(frame);
-  getServices().releaseFrame(frame);
+  PublishFrame(frame, static_cast<uint64_t>(std::llround(static_cast<double>(k) * 1e6 / provider_.fps())),
+               static_cast<int>(k + 1));
 }
 
 OniBool VirtualDepthStream::isPropertySupported(int propertyId) {
-  switch (propertyId) {
-    case ONI_STREAM_PROPERTY_VIDEO_MODE:
-    case ONI_STREAM_PROPERTY_CROPPING:
-    case ONI_STREAM_PROPERTY_STRIDE:
-    case ONI_STREAM_PROPERTY_HORIZONTAL_FOV:
-    case ONI_STREAM_PROPERTY_VERTICAL_FOV:
-    case ONI_STREAM_PROPERTY_MAX_VALUE:
-    case ONI_STREAM_PROPERTY_MIN_VALUE:
-    case ONI_STREAM_PROPERTY_MIRRORING:
-    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES: return TRUE;
-    default: return FALSE;
-  }
+  return propertyId == ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES || FixedModeDepthStream::isPropertySupported(propertyId);
 }
 
 OniStatus VirtualDepthStream::getProperty(int propertyId, void* data, int* size) {
-  switch (propertyId) {
-    case ONI_STREAM_PROPERTY_VIDEO_MODE: return AnswerProperty(videoMode(), data, size);
-    case ONI_STREAM_PROPERTY_CROPPING:
-      return AnswerProperty(OniCropping{FALSE, 0, 0, provider_.width(), provider_.height()}, data, size);
-    case ONI_STREAM_PROPERTY_STRIDE:
-      return AnswerProperty(provider_.width() * static_cast<int>(sizeof(OniDepthPixel)), data, size);
-    case ONI_STREAM_PROPERTY_HORIZONTAL_FOV:
-      return AnswerProperty(FieldOfView(provider_.width(), provider_.intrinsics().fx), data, size);
-    case ONI_STREAM_PROPERTY_VERTICAL_FOV:
-      return AnswerProperty(FieldOfView(provider_.height(), provider_.intrinsics().fy), data, size);
-    case ONI_STREAM_PROPERTY_MAX_VALUE: return AnswerProperty(kMaxDepthMm, data, size);
-    case ONI_STREAM_PROPERTY_MIN_VALUE: return AnswerProperty(0, data, size);
-    case ONI_STREAM_PROPERTY_MIRRORING: return AnswerProperty(OniBool{mirrored_.load() ? TRUE : FALSE}, data, size);
-    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:
-      return AnswerProperty(loop_ ? 0 : static_cast<int>(provider_.frame_count()), data, size);
-    default: return ONI_STATUS_NOT_SUPPORTED;
-  }
-}
-
-OniStatus VirtualDepthStream::setProperty(int propertyId, const void* data, int size) {
-  return onidriver::SetFixedModeProperty(propertyId, data, size, videoMode(), isPropertySupported(propertyId),
-                                         &mirrored_);
+  if (propertyId == ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES)
+    return onidriver::AnswerProperty(loop_ ? 0 : static_cast<int>(provider_.frame_count()), data, size);
+  return FixedModeDepthStream::getProperty(propertyId, data, size);
 }
 
 }  // namespace depthcap::virtualcam

@@ -7,10 +7,9 @@
 // after the last one. If rendering is slower than the rate, frames come late but
 // none is skipped and timestamps stay on the nominal grid.
 //
-// Properties: VIDEO_MODE (get; set only to the one mode listed), CROPPING (reported
-// disabled; enabling is refused), STRIDE, HORIZONTAL_FOV / VERTICAL_FOV (radians, from
-// the intrinsics), MAX_VALUE / MIN_VALUE (mm), MIRRORING (get/set: flips columns),
-// NUMBER_OF_FRAMES (frames in one pass; 0 when looping, i.e. endless).
+// Properties: platform/onidriver/depth_stream.h's (the provider's size, rate and
+// intrinsics; MAX_VALUE 10000 mm; MIRRORING flips columns), and NUMBER_OF_FRAMES
+// (frames in one pass; 0 when looping, i.e. endless).
 //
 // Thread-safety: OpenNI2 calls properties and start/stop from its threads; the
 // delivery thread reads the mirroring flag atomically. The provider must outlive the
@@ -24,11 +23,12 @@
 
 #include <Driver/OniDriverAPI.h>
 
+#include "platform/onidriver/depth_stream.h"
 #include "platform/virtualcam/frame_provider.h"
 
 namespace depthcap::virtualcam {
 
-class VirtualDepthStream : public oni::driver::StreamBase {
+class VirtualDepthStream : public onidriver::FixedModeDepthStream {
  public:
   VirtualDepthStream(const FrameProvider& provider, bool loop);
   ~VirtualDepthStream() override;
@@ -37,11 +37,7 @@ class VirtualDepthStream : public oni::driver::StreamBase {
   void stop() override;
 
   OniStatus getProperty(int propertyId, void* data, int* pDataSize) override;
-  OniStatus setProperty(int propertyId, const void* data, int dataSize) override;
   OniBool isPropertySupported(int propertyId) override;
-  int getRequiredFrameSize() override;
-
-  OniVideoMode videoMode() const;
 
  private:
   void Deliver();
@@ -50,7 +46,6 @@ class VirtualDepthStream : public oni::driver::StreamBase {
 
   const FrameProvider& provider_;
   const bool loop_;
-  std::atomic<bool> mirrored_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
