@@ -8,4 +8,25 @@
 # folder's tests use live there; helpers of several folders (or of bench/, fuzz/) in
 # tests/support, which tests nothing. tests/package: scripts tools/package-tests runs
 # inside installed systems (not ctest tests).
+
+# The end-to-end scripts run on this machine's Python (each folder leaves them out
+# without one). depthcap_test_command(VAR target): the command line that starts
+# `target` for them, through the emulator in a cross build. DEPTHCAP_E2E_ENV: the
+# environment of the scripts that start depthcapd and depthcap directly, which skip
+# under the emulator (DEPTHCAP_UNDER_EMULATOR=1).
+find_package(Python3 COMPONENTS Interpreter)
+function(depthcap_test_command var target)
+  set(command "$<TARGET_FILE:${target}>")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+    set(command "${emulator} ${command}")
+  endif()
+  set(${var} "${command}" PARENT_SCOPE)
+endfunction()
+set(DEPTHCAP_E2E_ENV "DEPTHCAPD=$<TARGET_FILE:depthcapd>" "DEPTHCAP=$<TARGET_FILE:depthcap>"
+    "DEPTHCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(APPEND DEPTHCAP_E2E_ENV "DEPTHCAP_UNDER_EMULATOR=1")
+endif()
+
 depthcap_add_module_folders()

@@ -2,7 +2,6 @@
 #
 # tools/check-includes: the folder rules (README.md) on this tree, and on generated
 # trees with one wrong include each, which it must refuse naming the file and line.
-find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
@@ -20,11 +19,7 @@ endforeach()
 
 # tools/dtw-compare's data writer and reader agree, and depthcap bench --dtw reads the
 # same file and matches a plain Python eq. 8 (no dtaidistance needed).
-set(depthcap_cmd "$<TARGET_FILE:depthcap>")
-if(CMAKE_CROSSCOMPILING_EMULATOR)
-  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
-  set(depthcap_cmd "${emulator} $<TARGET_FILE:depthcap>")
-endif()
+depthcap_test_command(depthcap_cmd depthcap)
 add_test(NAME dtw_compare_self_test
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/dtw-compare --self-test --depthcap "${depthcap_cmd}")
 set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test: 28 pairs agree")

@@ -31,15 +31,9 @@ set_tests_properties(cli_eval_skeleton_synthetic_bad_motion PROPERTIES
 
 # Every command and db subcommand answers --help (the registry's or its own), and so
 # does depthcapd.
-find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  set(depthcap_cmd "$<TARGET_FILE:depthcap>")
-  set(depthcapd_cmd "$<TARGET_FILE:depthcapd>")
-  if(CMAKE_CROSSCOMPILING_EMULATOR)
-    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
-    set(depthcap_cmd "${emulator} $<TARGET_FILE:depthcap>")
-    set(depthcapd_cmd "${emulator} $<TARGET_FILE:depthcapd>")
-  endif()
+  depthcap_test_command(depthcap_cmd depthcap)
+  depthcap_test_command(depthcapd_cmd depthcapd)
   add_test(NAME cli_help_on_every_command COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_help_test.py)
   set_tests_properties(cli_help_on_every_command PROPERTIES TIMEOUT 600
     ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAPD=${depthcapd_cmd}")

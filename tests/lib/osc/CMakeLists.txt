@@ -11,15 +11,10 @@ target_link_libraries(osc_fixture_sender PRIVATE depthcap_osc depthcap_net)
 # End to end through receivers we did not write, and through tools/depthcap-watch. The
 # sender runs under the emulator in a cross build; Python and oscdump run natively.
 # 77 = skipped (oscdump, python-osc or Pure Data missing; the output says which and why).
-find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
-set(osc_sender_cmd "$<TARGET_FILE:osc_fixture_sender>")
-if(CMAKE_CROSSCOMPILING_EMULATOR)
-  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
-  set(osc_sender_cmd "${emulator} $<TARGET_FILE:osc_fixture_sender>")
-endif()
+depthcap_test_command(osc_sender_cmd osc_fixture_sender)
 # The test virtualenv tools/deps makes (python-osc).
 set(DEPTHCAP_TEST_PYTHON "${PROJECT_SOURCE_DIR}/.venv-test/bin/python" CACHE FILEPATH
     "Python with the test-only packages (tools/deps makes .venv-test)")

@@ -23,13 +23,8 @@ catch_discover_tests(kinect_driver_test
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "${fakenect_env}"
   DISCOVERY_TIMEOUT 120)
 
-find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  set(e2e_env "DEPTHCAPD=$<TARGET_FILE:depthcapd>;DEPTHCAP=$<TARGET_FILE:depthcap>;DEPTHCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-      "DEPTHCAP_FAKENECT_DIR=${DEPTHCAP_FAKENECT_DIR}")
-  if(CMAKE_CROSSCOMPILING_EMULATOR)
-    list(APPEND e2e_env "DEPTHCAP_UNDER_EMULATOR=1")
-  endif()
+  set(e2e_env ${DEPTHCAP_E2E_ENV} "DEPTHCAP_FAKENECT_DIR=${DEPTHCAP_FAKENECT_DIR}")
   foreach(case devices record daemon missing_dump)
     add_test(NAME kinect_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kinect_e2e_test.py ${case})
