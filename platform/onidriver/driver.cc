@@ -23,8 +23,8 @@ oni::driver::DeviceBase* Driver::FailOpen(const std::string& message) {
   return nullptr;
 }
 
-void Driver::Announce(const std::string& uri, const std::string& vendor, const std::string& name, uint16_t usb_vendor_id,
-                      uint16_t usb_product_id) {
+void Driver::Announce(const std::string& uri, const std::string& vendor, const std::string& name,
+                      uint16_t usb_vendor_id, uint16_t usb_product_id) {
   OniDeviceInfo info{};
   std::snprintf(info.uri, sizeof info.uri, "%s", uri.c_str());
   std::snprintf(info.vendor, sizeof info.vendor, "%s", vendor.c_str());
