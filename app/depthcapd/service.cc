@@ -28,8 +28,8 @@ bool DatabaseAbsent(const Status& load, const std::string& path) {
 struct Service::Loop {
   std::unique_ptr<LivePipeline> pipeline;
   std::shared_ptr<const MatchingModel> model;
-  bool ready = false;
   CaptureStatus camera;
+  bool told_waiting = false;  // the camera's absence at start has been logged
   Clock::time_point start = Clock::now(), last_frame, last_ping, last_heartbeat, last_status_line, last_attempt;
   bool any_frame = false;
   uint64_t attempts_seen = 0;  // the capture's open attempts at last_attempt
@@ -75,8 +75,7 @@ bool Service::Start(Loop* loop) {
         "no motion database at " + settings_.config.database_path + ": live skeleton only until a reload finds one";
     deps_.log(LogPriority::kWarning, loop->note + " (" + model.status().message() + ")");
     loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, nullptr);
-    deps_.manager->Status("waiting for the camera " + settings_.config.camera_uri + "; " + loop->note);
-    capture_->Start();
+    Ready(loop);
     return true;
   }
   if (!model.ok()) {
@@ -93,9 +92,19 @@ bool Service::Start(Loop* loop) {
   if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
     deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
   }
-  deps_.manager->Status("waiting for the camera " + settings_.config.camera_uri);
-  capture_->Start();
+  Ready(loop);
   return true;
+}
+
+void Service::Ready(Loop* loop) {
+  // Config, database (or its absence) and targets are up: the service is running,
+  // whether or not the camera is there yet (STATUS= says which). The first open
+  // attempt counts as one for the watchdog.
+  loop->last_attempt = Clock::now();
+  deps_.manager->Status(StatusLine(*loop));
+  loop->last_status_line = Clock::now();
+  deps_.manager->Ready();
+  capture_->Start();
 }
 
 bool Service::Done() const { return stop_ || (settings_.max_frames > 0 && figures_.frames >= settings_.max_frames); }
@@ -162,17 +171,22 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
     case CameraState::kStreaming:
       deps_.log(LogPriority::kNotice,
                 (before == CameraState::kReconnecting ? "camera back: " : "camera open: ") + s.detail);
-      if (!loop->ready) {
-        loop->ready = true;
-        deps_.manager->Ready();
-      }
       break;
     case CameraState::kReconnecting:
       deps_.log(LogPriority::kWarning, "camera lost: " + s.detail + "; reconnecting");
       CameraLost(loop);
       break;
     case CameraState::kStarting:
-      deps_.log(LogPriority::kWarning, "camera not available: " + s.detail + "; retrying");
+      // Once at full volume; a retry that fails differently only at info level.
+      if (!loop->told_waiting) {
+        char retry[160];
+        std::snprintf(retry, sizeof retry, "retrying after %g s, doubling up to %g s, and when a USB camera arrives",
+                      settings_.config.reconnect_min_s, settings_.config.reconnect_max_s);
+        deps_.log(LogPriority::kWarning, "waiting for camera " + CameraName() + ": " + s.detail + "; " + retry);
+        loop->told_waiting = true;
+      } else {
+        deps_.log(LogPriority::kInfo, "camera still not available: " + s.detail);
+      }
       break;
     case CameraState::kStopped: break;
   }
@@ -355,7 +369,17 @@ void Service::FeedWatchdog(Loop* loop) {
   loop->last_ping = now;
 }
 
+std::string Service::CameraName() const {
+  return settings_.config.camera_uri.empty() ? "(the first OpenNI2 device)" : "(" + settings_.config.camera_uri + ")";
+}
+
 std::string Service::StatusLine(const Loop& loop) const {
+  if (loop.camera.state == CameraState::kStarting) {
+    // Not opened yet: no frames, no user to speak of.
+    const std::string reason = loop.camera.detail.empty() ? "opening" : loop.camera.detail;
+    return "waiting for camera " + CameraName() + ": " + reason + "; database " +
+           (loop.model ? loop.model->identity() : "-") + (loop.note.empty() ? "" : "; ") + loop.note;
+  }
   char buf[512];
   const PipelineOutput& o = loop.last;
   std::string user = "no user";

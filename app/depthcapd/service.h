@@ -1,10 +1,14 @@
 // Service: the daemon's main loop, on the calling thread.
 //
 //   start:  load the database and build its model (failure: exit 1), write its
-//           identity, start the capture thread; READY=1 once the camera opened.
-//           No file at database.path (a fresh install) is not a failure: the live
-//           skeleton is streamed without matching, the log and STATUS= say so, no
-//           identity file is written, and a reload loads the database once it is there.
+//           identity, READY=1, start the capture thread. READY=1 does not wait for
+//           the camera: until it opens, STATUS= says "waiting for camera (URI):
+//           <why not>" and the capture thread retries with its back-off (logged
+//           once at warning level, later reasons at info); then STATUS= shows the
+//           frame rate. No file at database.path (a fresh install) is not a
+//           failure: the live skeleton is streamed without matching, the log and
+//           STATUS= say so, no identity file is written, and a reload loads the
+//           database once it is there.
 //   frames: mailbox -> LivePipeline -> every target (enter event, the user's frame,
 //           leave event); dropped frames are counted; capture-to-send latency kept.
 //           A failed send is counted (figures, and the heartbeat's send_errors) and
@@ -21,8 +25,9 @@
 //           every camera state change; the camera lost/back is also logged.
 //   watchdog: WATCHDOG=1, at a quarter of the period, while frames flow (a frame
 //           within the last half watchdog period) or while a lost camera is being
-//           retried (state starting/reconnecting and an open attempted within
-//           reconnect_max_s + camera_timeout + 5 s): an unplugged camera is a
+//           retried or awaited at start (state starting/reconnecting and an open
+//           attempted within reconnect_max_s + camera_timeout + 5 s; READY=1
+//           counts as the first attempt): an unplugged or absent camera is a
 //           reported outage, not a failure. A capture stuck inside a driver (no
 //           frames, no attempts) or a stuck main loop stops the pings: systemd
 //           restarts the service.
@@ -95,6 +100,7 @@ class Service {
  private:
   struct Loop;
   bool Start(Loop* loop);
+  void Ready(Loop* loop);
   void Step(Loop* loop);
   void HandleFrame(Loop* loop, CapturedFrame item);
   bool Done() const;  // stop asked or max_frames reached
@@ -112,6 +118,7 @@ class Service {
   void SendToTargets(const PipelineOutput& out);
   void SendStatus(Loop* loop, double uptime_s);
   std::string StatusLine(const Loop& loop) const;
+  std::string CameraName() const;  // "(URI)", or what an empty URI opens
 
   ServiceSettings settings_;
   PipelineOptions pipeline_options_;

@@ -15,8 +15,8 @@ if(Python3_Interpreter_FOUND)
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     set(e2e_env "${e2e_env};DEPTHCAP_UNDER_EMULATOR=1")
   endif()
-  foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_loss
-               leave target_options)
+  foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_later
+               camera_loss leave target_options)
     add_test(NAME daemon_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py ${case})
     set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE

@@ -513,7 +513,7 @@ def read_notifications(sock, until, limit_s=TIMEOUT):
 
 
 def case_notify(inputs):
-    """READY=1 after the camera opened, STATUS= lines, WATCHDOG=1 while frames flow and while a lost camera is retried."""
+    """READY=1, STATUS= lines, WATCHDOG=1 while frames flow and while a lost camera is retried."""
     sock, path = notify_socket(inputs.dir)
     oni = os.path.join(inputs.dir, "vanishing.oni")
     shutil.copy(inputs.oni, oni)
@@ -524,10 +524,11 @@ def case_notify(inputs):
         texts = [t for _, t in got]
         if not any("READY=1" in t for t in texts):
             fail("no READY=1: %s" % texts)
-        if "camera open" not in d.text():
-            fail("READY=1 came before the camera opened:\n" + d.text())
-        if not any(t.startswith("STATUS=waiting for the camera") for t in texts):
+        if not any(t.startswith("STATUS=waiting for camera (%s)" % oni) for t in texts):
             fail("no STATUS= before READY: %s" % texts)
+        got = read_notifications(sock, lambda g: any(t.startswith("STATUS=camera streaming") for _, t in g))
+        if not any(t.startswith("STATUS=camera streaming") for _, t in got) or "camera open" not in d.text():
+            fail("the camera did not open:\n" + d.text())
         os.remove(oni)  # the recording plays to its end (3 s); then it cannot be reopened
         got = read_notifications(sock, lambda g: any("reconnecting" in t for _, t in g))
         texts = [t for _, t in got]
@@ -550,6 +551,58 @@ def case_notify(inputs):
         rc, _ = d.wait(timeout=15)
         if rc != 0:
             fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
+def case_camera_later(inputs):
+    """A camera that is not there at start (an .oni made only later): READY=1 all the
+    same, STATUS= says what it waits for and why, the wait is logged once and the
+    watchdog fed; once the file appears, frames flow and STATUS= shows their rate."""
+    require_python_osc()
+    sock, path = notify_socket(inputs.dir)
+    later = os.path.join(inputs.dir, "later.oni")
+    receiver = RawReceiver()
+    env = {"NOTIFY_SOCKET": path, "WATCHDOG_USEC": "1000000"}
+    d = Daemon(inputs, ["--camera", later, "--set", "camera.repeat=true", "--set", "camera.reconnect_min_s=0.1",
+                        "--set", "camera.reconnect_max_s=0.4", "--target", "depthcap@127.0.0.1:%d" % receiver.port],
+               env=env)
+    try:
+        waiting = "STATUS=waiting for camera (%s): " % later
+        got = read_notifications(sock, lambda g: sum(t.startswith(waiting) for _, t in g) >= 3)
+        texts = [t for _, t in got]
+        if not any("READY=1" in t for t in texts):
+            fail("no READY=1 without a camera: %s" % texts)
+        said = [t for t in texts if t.startswith(waiting)]
+        if len(said) < 3 or not any("opening" not in t for t in said):
+            fail("STATUS= does not say why the camera is awaited: %s" % texts)
+        first = next(i for i, t in enumerate(texts) if t.startswith(waiting))
+        if not any("WATCHDOG=1" in t for t in texts[first + 1:]):
+            fail("no WATCHDOG=1 while the camera was awaited: %s" % texts)
+        if d.text().count("waiting for camera") != 1:
+            fail("the wait is not logged exactly once:\n" + d.text())
+        if any(m[0] == "/depthcap/user/1/frame" for m in flat_messages(receiver.drain(quiet_s=0.1, limit_s=0.5))):
+            fail("frames without a camera")
+        shutil.copy(inputs.oni, later + ".tmp")
+        os.replace(later + ".tmp", later)
+        streaming = re.compile(r"^STATUS=camera streaming: .*; ([0-9]+\.[0-9]) fps")
+        got = read_notifications(sock, lambda g: any(streaming.match(t) and float(streaming.match(t).group(1)) > 0
+                                                     for _, t in g))
+        rates = [streaming.match(t).group(1) for _, t in got if streaming.match(t)]
+        if not any(float(r) > 0 for r in rates):
+            fail("no STATUS= with a frame rate once the camera appeared: %s" % [t for _, t in got])
+        frames = [m for m in flat_messages(receiver.drain(quiet_s=0.3, limit_s=2)) if m[0] == "/depthcap/user/1/frame"]
+        if not frames:
+            fail("no frames at the receiver once the camera appeared")
+        if "camera open" not in d.text():
+            fail("the camera's opening is not logged:\n" + d.text())
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+        print("camera later: READY=1 and %d waiting STATUS= lines, then %d frames at %s fps" % (
+            len(said), len(frames), rates[-1]))
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
@@ -871,6 +924,7 @@ CASES = {
     "reload": (case_reload, True),
     "identity": (case_identity, True),
     "notify": (case_notify, True),
+    "camera_later": (case_camera_later, True),
     "camera_loss": (case_camera_loss, True),
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
@@ -882,7 +936,8 @@ def main():
         print("usage: e2e_test.py " + "|".join(CASES))
         return 2
     case, streams = CASES[sys.argv[1]]
-    if sys.argv[1] in ("python_osc", "config", "camera_loss", "leave", "target_options") and not UNDER_EMULATOR:
+    if sys.argv[1] in ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options") and \
+            not UNDER_EMULATOR:
         try:
             require_python_osc()  # before making inputs: it may re-run this script
         except Skip as e:

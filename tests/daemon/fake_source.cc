@@ -28,6 +28,10 @@ class FakeSource : public daemon::CaptureSource {
 
 daemon::SourceOpener FakeOpener(std::shared_ptr<FakeCamera> camera) {
   return [camera]() -> Result<std::unique_ptr<daemon::CaptureSource>> {
+    if (!camera->plugged) {
+      ++camera->opens;
+      return Status::NotFound("fake: no device");
+    }
     if (camera->opens++ >= camera->opens_allowed) {
       if (camera->stuck_open_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(camera->stuck_open_ms));
       return Status::NotFound("fake: no device");

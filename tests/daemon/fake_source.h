@@ -1,5 +1,6 @@
 // Frame sources for the daemon tests: a counted number of frames, then the end
-// (NotFound, as an .oni's end), optionally failing to open after a number of opens.
+// (NotFound, as an .oni's end), optionally failing to open after a number of opens
+// or while unplugged.
 #pragma once
 
 #include <atomic>
@@ -11,11 +12,12 @@
 namespace depthcap::testing {
 
 struct FakeCamera {
-  size_t frames_per_open = 5;   // then "end of stream"
-  size_t opens_allowed = 1000;  // later opens fail (NotFound)
-  int stuck_open_ms = 0;        // > 0: opens after the allowed ones hang this long first
-                                // (a driver stuck in open), then fail
-  DepthFrame frame;             // delivered every time, numbered 1, 2, ...
+  size_t frames_per_open = 5;       // then "end of stream"
+  size_t opens_allowed = 1000;      // later opens fail (NotFound)
+  int stuck_open_ms = 0;            // > 0: opens after the allowed ones hang this long first
+                                    // (a driver stuck in open), then fail
+  std::atomic<bool> plugged{true};  // false: every open fails (NotFound), counted
+  DepthFrame frame;                 // delivered every time, numbered 1, 2, ...
   std::atomic<size_t> opens{0};
 };
 

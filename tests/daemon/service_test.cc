@@ -1,5 +1,5 @@
 // The service loop with a fake camera, fake targets and a recording service manager:
-// READY after the camera opened, frames in order, reload (success and failure), the
+// READY before the camera opened (and while it is absent), frames in order, reload (success and failure), the
 // watchdog only while frames flow, a clean stop.
 #include <catch2/catch.hpp>
 
@@ -176,7 +176,7 @@ size_t IndexOf(const std::vector<std::string>& list, const std::string& prefix, 
 
 }  // namespace
 
-TEST_CASE("READY after the camera opened, every frame sent in order, a stop after --frames", "[daemon][service]") {
+TEST_CASE("READY before the camera opened, every frame sent in order, a stop after --frames", "[daemon][service]") {
   Fixture fx;
   fx.camera->frames_per_open = 20;
   fx.settings.max_frames = 20;
@@ -185,9 +185,10 @@ TEST_CASE("READY after the camera opened, every frame sent in order, a stop afte
   CHECK(service->Run() == 0);
   const std::vector<std::string> e = fx.events.Copy();
   const size_t ready = IndexOf(e, "READY"), opened = IndexOf(e, "LOG camera open");
-  REQUIRE(ready < e.size());
-  CHECK(opened < ready);
-  CHECK(IndexOf(e, "STATUS=waiting for the camera") < ready);
+  REQUIRE(opened < e.size());
+  CHECK(ready < opened);
+  CHECK(fx.events.Count("READY") == 1);
+  CHECK(IndexOf(e, "STATUS=waiting for camera (") < ready);
   std::vector<uint64_t> frames;
   for (const std::string& s : e) {
     if (s.rfind("FRAME ", 0) == 0) frames.push_back(std::stoull(s.substr(6)));
@@ -209,6 +210,47 @@ TEST_CASE("READY after the camera opened, every frame sent in order, a stop afte
   CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-1");
   // Deterministic: status by frame count (every 30 frames at 30 fps): frame 0 only.
   CHECK(fx.events.Count("OSCSTATUS streaming identity-1") == 1);
+}
+
+TEST_CASE("no camera at start: READY, STATUS= says waiting, the watchdog fed, frames once it is plugged in",
+          "[daemon][service]") {
+  Fixture fx(200ms);
+  fx.camera->plugged = false;
+  fx.camera->frames_per_open = 100000000;
+  fx.settings.config.camera_uri = "fake://0";
+  fx.settings.config.reconnect_min_s = 0.02;
+  fx.settings.config.reconnect_max_s = 0.05;
+  auto service = fx.Make();
+  std::thread run([&] { service->Run(); });
+  // Waiting, across several failed opens and two 1 Hz status lines.
+  for (int guard = 0; (fx.camera->opens < 5 || fx.events.Count("STATUS=") < 3) && guard < 4000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const std::vector<std::string> waiting = fx.events.Copy();
+  fx.camera->plugged = true;
+  for (int guard = 0; fx.events.Count("FRAME") < 5 && guard < 4000; ++guard) std::this_thread::sleep_for(5ms);
+  service->RequestStop();
+  run.join();
+  INFO(Joined(waiting));
+  CHECK(fx.camera->opens >= 5);
+  CHECK(IndexOf(waiting, "READY") < waiting.size());
+  CHECK(IndexOf(waiting, "LOG camera open") == waiting.size());
+  CHECK(IndexOf(waiting, "STATUS=waiting for camera (fake://0): not found: fake: no device; database identity-1") <
+        waiting.size());
+  // Logged once, not at every retry.
+  size_t told = 0;
+  for (const std::string& e : waiting)
+    told += e.rfind("LOG waiting for camera (fake://0): not found: fake: no device", 0) == 0;
+  CHECK(told == 1);
+  // The watchdog is fed while the camera is awaited: pings between the later status lines.
+  const size_t first = IndexOf(waiting, "STATUS=waiting"), second = IndexOf(waiting, "STATUS=waiting", first + 1),
+               third = IndexOf(waiting, "STATUS=waiting", second + 1);
+  REQUIRE(third < waiting.size());
+  CHECK(IndexOf(waiting, "WATCHDOG", second) < third);
+  CHECK(fx.events.Count("READY") == 1);
+  CHECK(fx.events.Count("LOG camera open: fake camera") == 1);
+  CHECK(fx.events.Count("FRAME") >= 5);
+  CHECK(fx.events.Count("STATUS=camera streaming: fake camera") >= 1);
 }
 
 TEST_CASE("a database that fails at start: exit 1, never READY", "[daemon][service]") {
