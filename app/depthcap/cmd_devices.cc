@@ -1,5 +1,6 @@
 // depthcap devices: what OpenNI2 sees — the drivers it loads, the devices with their
-// names, vendors and URIs, and the virtual camera's URI forms.
+// names, vendors and URIs — and every URI form a camera can be named by (camera.uri,
+// depthcapd --camera, depthcap record), the virtual camera's in full.
 #include <cstdio>
 
 #include "app/depthcap/args.h"
@@ -9,6 +10,17 @@
 
 namespace depthcap::app {
 namespace {
+
+// The URI forms, as `depthcap devices` and its --help print them.
+constexpr const char* kUriForms =
+    "  \"\" (empty)            the first device OpenNI2 lists (below)\n"
+    "  freenect://N          Kinect v1 number N, from 0 (driver libDepthcapKinect.so.0,\n"
+    "                        package depthcap-kinect; docs/kinect-v1.md)\n"
+    "  VID/PID@BUS/ADDR      an Asus Xtion or PrimeSense camera (OpenNI2's own PS1080\n"
+    "                        driver), as listed under devices\n"
+    "  FILE.oni              an OpenNI2 recording, by path\n"
+    "  depthcap-virtual://   the virtual camera (package depthcap-virtualcam; its forms\n"
+    "                        are listed at the end)\n";
 
 void PrintDrivers() {
   std::printf("OpenNI2 library: %s\n", OpenNiLibraryDir().c_str());
@@ -31,7 +43,10 @@ void PrintDevices() {
 int RunDevices(const std::vector<std::string>& args) {
   ArgParser p("devices", args);
   if (p.HelpRequested()) {
-    std::printf("usage: depthcap devices\n\nLists OpenNI2's drivers and devices, and the virtual camera's URIs.\n");
+    std::printf(
+        "usage: depthcap devices\n\nLists OpenNI2's drivers and devices, then the URI forms a camera is named\n"
+        "by (camera.uri in depthcap.toml, depthcapd --camera, depthcap record URI):\n%s",
+        kUriForms);
     return 0;
   }
   if (!p.Finish(0, 0)) return 2;
@@ -42,7 +57,8 @@ int RunDevices(const std::vector<std::string>& args) {
   }
   PrintDrivers();
   PrintDevices();
-  std::printf("virtual camera URIs (also .oni files by path):\n");
+  std::printf("URI forms:\n%s", kUriForms);
+  std::printf("virtual camera URIs:\n");
   std::printf("%s", virtualcam::VirtualCameraUriHelp());
   return 0;
 }

@@ -51,3 +51,8 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/dtw-compare --self-test --depthcap "${depthcap_cmd}")
   set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test: 28 pairs agree")
 endif()
+
+# depthcap devices --help names every URI form a camera can be given by (docs/kinect-v1.md).
+add_test(NAME cli_devices_help_names_the_uri_forms COMMAND depthcap devices --help)
+set_tests_properties(cli_devices_help_names_the_uri_forms PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"\" \\(empty\\) .*\n  freenect://N .*\n.*\n  VID/PID@BUS/ADDR .*\n.*\n  FILE\\.oni .*\n  depthcap-virtual:// ")
