@@ -5,7 +5,11 @@
 #   depthcapd reaches active (running) by itself, as user depthcap, STATUS= shows a
 #   frame rate and that there is no database; depthcap-sync push to
 #   /var/lib/depthcap/ + systemctl reload loads a database (the identity file
-#   names it), a second push + reload swaps it; systemctl stop is clean.
+#   names it), a second push + reload swaps it; systemctl stop is clean. Then with
+#   camera.uri naming a camera that is not there (freenect://0, no Kinect): the
+#   service is active (running) all the same, STATUS= says it waits for the camera,
+#   the log says so once, and it is neither restarted nor killed by the watchdog
+#   (WatchdogSec=10) for 15 s; systemctl stop is clean again.
 # Writes its lines to the console and /var/log/depthcap-boot-check.txt; the last
 # line is "boot-check: PASS" or "boot-check: FAIL: why".
 set -u
@@ -70,4 +74,26 @@ state=$(prop ActiveState) res=$(prop Result) code=$(prop ExecMainStatus)
 [ "$state" = inactive ] && [ "$res" = success ] && [ "$code" = 0 ] ||
     fail "after stop: ActiveState=$state Result=$res ExecMainStatus=$code"
 say "ok: systemctl stop: inactive, Result=success, exit status 0"
+
+# No camera: a fresh appliance whose Kinect is not plugged in.
+config=/etc/depthcap/depthcap.toml
+sed -i 's|^uri = .*|uri = "freenect://0"|' "$config" && grep -q '^uri = "freenect://0"$' "$config" ||
+    fail "cannot set camera.uri in $config"
+since=$(date '+%Y-%m-%d %H:%M:%S')
+systemctl start depthcapd || fail "systemctl start depthcapd without a camera"
+waiting() { prop StatusText | grep -q '^waiting for camera (freenect://0): '; }
+wait_for 30 "STATUS= waiting for camera (freenect://0)" waiting
+[ "$(systemctl is-active depthcapd)" = active ] || fail "without a camera: is-active says $(systemctl is-active depthcapd)"
+is_running || fail "without a camera: not active (running)"
+pid=$(prop MainPID) restarts=$(prop NRestarts)
+sleep 15
+[ "$(prop MainPID)" = "$pid" ] && [ "$(prop NRestarts)" = "$restarts" ] && is_running ||
+    fail "without a camera the service was restarted (MainPID $pid -> $(prop MainPID), NRestarts $restarts -> $(prop NRestarts))"
+told=$(journalctl -u depthcapd --since "$since" --no-pager | grep -c 'waiting for camera (freenect://0)')
+[ "$told" = 1 ] || fail "the wait for the camera is logged $told times, not once"
+say "ok: no camera: is-active active, running for 15 s without a restart, STATUS=$(prop StatusText)"
+systemctl stop depthcapd || fail "systemctl stop depthcapd (no camera)"
+[ "$(prop Result)" = success ] && [ "$(prop ExecMainStatus)" = 0 ] ||
+    fail "after stop without a camera: Result=$(prop Result) ExecMainStatus=$(prop ExecMainStatus)"
+say "ok: systemctl stop without a camera: Result=success, exit status 0"
 say "boot-check: PASS"
