@@ -135,10 +135,12 @@ class RawReceiver:
         self.port = self.sock.getsockname()[1]
         self.datagrams = []
 
-    def drain(self, quiet_s=0.5, limit_s=TIMEOUT):
-        """Reads until nothing came for quiet_s (or limit_s passed)."""
+    def drain(self, quiet_s=0.5, limit_s=TIMEOUT, first_s=0):
+        """Reads until nothing came for quiet_s (or limit_s passed). first_s: the quiet
+        time starts only with this call's first datagram, if it comes within first_s
+        (a daemon that starts, or goes on, slowly on a loaded machine)."""
         end = time.monotonic() + limit_s
-        last = time.monotonic()
+        last = time.monotonic() + first_s
         while time.monotonic() < end and time.monotonic() - last < quiet_s:
             try:
                 self.datagrams.append(self.sock.recv(65536))
@@ -370,7 +372,7 @@ def case_replay(inputs):
             args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
         d = Daemon(inputs, args)
         for r in receivers.values():
-            r.drain(quiet_s=1.0)
+            r.drain(quiet_s=1.0, first_s=TIMEOUT)
         rc, _ = d.wait()
         if rc != 0:
             fail("depthcapd exit %d" % rc)
@@ -482,7 +484,7 @@ def case_identity(inputs):
         if d.text().count("in meta, content gives") != 2:
             fail("the refusals do not name the identity mismatch:\n" + d.text())
         before = len(receiver.drain(quiet_s=0.1, limit_s=1))
-        if len(receiver.drain(quiet_s=0.1, limit_s=1)) <= before:
+        if len(receiver.drain(quiet_s=0.1, limit_s=6, first_s=5)) <= before:
             fail("the stream stopped after the refused reloads")
         d.signal(signal.SIGTERM)
         rc, _ = d.wait(timeout=15)
@@ -763,8 +765,9 @@ def case_config(inputs):
                           "port2": patch.port})
     d = Daemon(inputs, ["--config", path, "--set", "target.studio.port=%d" % studio.port, "--deterministic",
                         "--frames", str(FRAMES), "--stats"], shortcuts=False)
-    for r in (studio, patch, unused):
-        r.drain(quiet_s=1.0)
+    for r in (studio, patch):
+        r.drain(quiet_s=1.0, first_s=TIMEOUT)
+    unused.drain(quiet_s=1.0)
     rc, out = d.wait()
     if rc != 0:
         fail("depthcapd exit %d:\n%s" % (rc, d.text()))
