@@ -22,8 +22,8 @@ if(Python3_Interpreter_FOUND)
       FIXTURES_SETUP daemon_e2e_inputs ENVIRONMENT "${DEPTHCAP_E2E_ENV}")
     set(e2e_fixture FIXTURES_REQUIRED daemon_e2e_inputs)
   endif()
-  foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_loss
-               leave target_options)
+  foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_later
+               camera_loss leave target_options)
     add_test(NAME daemon_e2e_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py ${case})
     set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2

@@ -159,10 +159,12 @@ class RawReceiver:
         self.port = self.sock.getsockname()[1]
         self.datagrams = []
 
-    def drain(self, quiet_s=0.5, limit_s=TIMEOUT):
-        """Reads until nothing came for quiet_s (or limit_s passed)."""
+    def drain(self, quiet_s=0.5, limit_s=TIMEOUT, first_s=0):
+        """Reads until nothing came for quiet_s (or limit_s passed). first_s: the quiet
+        time starts only with this call's first datagram, if it comes within first_s
+        (a daemon that starts, or goes on, slowly on a loaded machine)."""
         end = time.monotonic() + limit_s
-        last = time.monotonic()
+        last = time.monotonic() + first_s
         while time.monotonic() < end and time.monotonic() - last < quiet_s:
             try:
                 self.datagrams.append(self.sock.recv(65536))
@@ -394,7 +396,7 @@ def case_replay(inputs):
             args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
         d = Daemon(inputs, args)
         for r in receivers.values():
-            r.drain(quiet_s=1.0)
+            r.drain(quiet_s=1.0, first_s=TIMEOUT)
         rc, _ = d.wait()
         if rc != 0:
             fail("depthcapd exit %d" % rc)
@@ -506,7 +508,7 @@ def case_identity(inputs):
         if d.text().count("in meta, content gives") != 2:
             fail("the refusals do not name the identity mismatch:\n" + d.text())
         before = len(receiver.drain(quiet_s=0.1, limit_s=1))
-        if len(receiver.drain(quiet_s=0.1, limit_s=1)) <= before:
+        if len(receiver.drain(quiet_s=0.1, limit_s=6, first_s=5)) <= before:
             fail("the stream stopped after the refused reloads")
         d.signal(signal.SIGTERM)
         rc, _ = d.wait(timeout=15)
@@ -537,7 +539,7 @@ def read_notifications(sock, until, limit_s=TIMEOUT):
 
 
 def case_notify(inputs):
-    """READY=1 after the camera opened, STATUS= lines, WATCHDOG=1 while frames flow and while a lost camera is retried."""
+    """READY=1, STATUS= lines, WATCHDOG=1 while frames flow and while a lost camera is retried."""
     sock, path = notify_socket(inputs.dir)
     oni = os.path.join(inputs.dir, "vanishing.oni")
     shutil.copy(inputs.oni, oni)
@@ -548,10 +550,11 @@ def case_notify(inputs):
         texts = [t for _, t in got]
         if not any("READY=1" in t for t in texts):
             fail("no READY=1: %s" % texts)
-        if "camera open" not in d.text():
-            fail("READY=1 came before the camera opened:\n" + d.text())
-        if not any(t.startswith("STATUS=waiting for the camera") for t in texts):
+        if not any(t.startswith("STATUS=waiting for camera (%s)" % oni) for t in texts):
             fail("no STATUS= before READY: %s" % texts)
+        got = read_notifications(sock, lambda g: any(t.startswith("STATUS=camera streaming") for _, t in g))
+        if not any(t.startswith("STATUS=camera streaming") for _, t in got) or "camera open" not in d.text():
+            fail("the camera did not open:\n" + d.text())
         os.remove(oni)  # the recording plays to its end (3 s); then it cannot be reopened
         got = read_notifications(sock, lambda g: any("reconnecting" in t for _, t in g))
         texts = [t for _, t in got]
@@ -574,6 +577,58 @@ def case_notify(inputs):
         rc, _ = d.wait(timeout=15)
         if rc != 0:
             fail("SIGTERM: exit %d" % rc)
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
+def case_camera_later(inputs):
+    """A camera that is not there at start (an .oni made only later): READY=1 all the
+    same, STATUS= says what it waits for and why, the wait is logged once and the
+    watchdog fed; once the file appears, frames flow and STATUS= shows their rate."""
+    require_python_osc()
+    sock, path = notify_socket(inputs.dir)
+    later = os.path.join(inputs.dir, "later.oni")
+    receiver = RawReceiver()
+    env = {"NOTIFY_SOCKET": path, "WATCHDOG_USEC": "1000000"}
+    d = Daemon(inputs, ["--camera", later, "--set", "camera.repeat=true", "--set", "camera.reconnect_min_s=0.1",
+                        "--set", "camera.reconnect_max_s=0.4", "--target", "depthcap@127.0.0.1:%d" % receiver.port],
+               env=env)
+    try:
+        waiting = "STATUS=waiting for camera (%s): " % later
+        got = read_notifications(sock, lambda g: sum(t.startswith(waiting) for _, t in g) >= 3)
+        texts = [t for _, t in got]
+        if not any("READY=1" in t for t in texts):
+            fail("no READY=1 without a camera: %s" % texts)
+        said = [t for t in texts if t.startswith(waiting)]
+        if len(said) < 3 or not any("opening" not in t for t in said):
+            fail("STATUS= does not say why the camera is awaited: %s" % texts)
+        first = next(i for i, t in enumerate(texts) if t.startswith(waiting))
+        if not any("WATCHDOG=1" in t for t in texts[first + 1:]):
+            fail("no WATCHDOG=1 while the camera was awaited: %s" % texts)
+        if d.text().count("waiting for camera") != 1:
+            fail("the wait is not logged exactly once:\n" + d.text())
+        if any(m[0] == "/depthcap/user/1/frame" for m in flat_messages(receiver.drain(quiet_s=0.1, limit_s=0.5))):
+            fail("frames without a camera")
+        shutil.copy(inputs.oni, later + ".tmp")
+        os.replace(later + ".tmp", later)
+        streaming = re.compile(r"^STATUS=camera streaming: .*; ([0-9]+\.[0-9]) fps")
+        got = read_notifications(sock, lambda g: any(streaming.match(t) and float(streaming.match(t).group(1)) > 0
+                                                     for _, t in g))
+        rates = [streaming.match(t).group(1) for _, t in got if streaming.match(t)]
+        if not any(float(r) > 0 for r in rates):
+            fail("no STATUS= with a frame rate once the camera appeared: %s" % [t for _, t in got])
+        frames = [m for m in flat_messages(receiver.drain(quiet_s=0.3, limit_s=2)) if m[0] == "/depthcap/user/1/frame"]
+        if not frames:
+            fail("no frames at the receiver once the camera appeared")
+        if "camera open" not in d.text():
+            fail("the camera's opening is not logged:\n" + d.text())
+        d.signal(signal.SIGTERM)
+        rc, _ = d.wait(timeout=15)
+        if rc != 0:
+            fail("SIGTERM: exit %d" % rc)
+        print("camera later: READY=1 and %d waiting STATUS= lines, then %d frames at %s fps" % (
+            len(said), len(frames), rates[-1]))
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
@@ -734,8 +789,9 @@ def case_config(inputs):
                           "port2": patch.port})
     d = Daemon(inputs, ["--config", path, "--set", "target.studio.port=%d" % studio.port, "--deterministic",
                         "--frames", str(FRAMES), "--stats"], shortcuts=False)
-    for r in (studio, patch, unused):
-        r.drain(quiet_s=1.0)
+    for r in (studio, patch):
+        r.drain(quiet_s=1.0, first_s=TIMEOUT)
+    unused.drain(quiet_s=1.0)
     rc, out = d.wait()
     if rc != 0:
         fail("depthcapd exit %d:\n%s" % (rc, d.text()))
@@ -895,6 +951,7 @@ CASES = {
     "reload": (case_reload, True),
     "identity": (case_identity, True),
     "notify": (case_notify, True),
+    "camera_later": (case_camera_later, True),
     "camera_loss": (case_camera_loss, True),
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
@@ -914,7 +971,8 @@ def main():
         print("usage: e2e_test.py --inputs DIR | " + "|".join(CASES))
         return 2
     case, streams = CASES[sys.argv[1]]
-    if sys.argv[1] in ("python_osc", "config", "camera_loss", "leave", "target_options") and not UNDER_EMULATOR:
+    if sys.argv[1] in ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options") and \
+            not UNDER_EMULATOR:
         try:
             require_python_osc()  # before making inputs: it may re-run this script
         except Skip as e:
