@@ -10,9 +10,20 @@
 namespace depthcap::fuzz {
 namespace {
 
-std::string MakeFolder() {
+// $TMPDIR when set, else /dev/shm (memory) when there is one, else /tmp. Memory
+// matters: a file system on disk such as ext4 flushes a file that is truncated and
+// rewritten when it is closed, and that made every run of a file-reading target wait
+// for the disk.
+std::string Parent() {
   const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/depthcap-fuzz-XXXXXX";
+  if (tmp != nullptr && *tmp != '\0') return tmp;
+  std::error_code ec;
+  if (std::filesystem::is_directory("/dev/shm", ec) && ::access("/dev/shm", W_OK) == 0) return "/dev/shm";
+  return "/tmp";
+}
+
+std::string MakeFolder() {
+  std::string pattern = Parent() + "/depthcap-fuzz-XXXXXX";
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
   if (mkdtemp(buffer.data()) == nullptr) {
@@ -47,36 +58,6 @@ std::string WriteInputFile(const std::string& name, const uint8_t* data, size_t 
     std::abort();
   }
   return path;
-}
-
-bool IsUtf8(std::string_view text) {
-  size_t i = 0;
-  while (i < text.size()) {
-    const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-    const unsigned char c = byte(i);
-    size_t length = 0;
-    uint32_t code = 0, least = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if ((c & 0xe0) == 0xc0) {
-      length = 2, code = c & 0x1fu, least = 0x80;
-    } else if ((c & 0xf0) == 0xe0) {
-      length = 3, code = c & 0x0fu, least = 0x800;
-    } else if ((c & 0xf8) == 0xf0) {
-      length = 4, code = c & 0x07u, least = 0x10000;
-    } else {
-      return false;
-    }
-    if (text.size() - i < length) return false;
-    for (size_t k = 1; k < length; ++k) {
-      if ((byte(i + k) & 0xc0) != 0x80) return false;
-      code = code << 6 | (byte(i + k) & 0x3fu);
-    }
-    if (code < least || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return false;
-    i += length;
-  }
-  return true;
 }
 
 void PropertyFailed(const char* what, const std::string& detail) {

@@ -1,8 +1,9 @@
 // What every fuzz target shares: its input as a file, for readers that take a path,
 // and a check that stops the run (a crash libFuzzer records) when a property fails.
 //
-// Each process gets one private folder under $TMPDIR (or /tmp), removed at exit; the
-// input file in it is rewritten on every run.
+// Each process gets one private folder under $TMPDIR (when set), else /dev/shm (when
+// there is one), else /tmp, removed at exit; the input file in it is rewritten on
+// every run.
 #pragma once
 
 #include <cstddef>
@@ -22,10 +23,6 @@ std::string WriteInputFile(const std::string& name, const uint8_t* data, size_t 
 inline std::string_view AsText(const uint8_t* data, size_t size) {
   return std::string_view(reinterpret_cast<const char*>(data), size);
 }
-
-// True when `text` is well-formed UTF-8 (no overlong forms, surrogates or code points
-// past U+10FFFF).
-bool IsUtf8(std::string_view text);
 
 // Prints `what` and aborts: a property of the reader did not hold.
 [[noreturn]] void PropertyFailed(const char* what, const std::string& detail);
