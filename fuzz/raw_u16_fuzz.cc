@@ -1,6 +1,11 @@
 // Fuzz target: raw .u16 frames: the input as one file, as a folder holding it (both
 // through ReadRecording), and through ReadRawU16 at a size its length fits (width
 // from the first byte). Property: success means a frame of the asked size.
+//
+// Inputs are small (-max_len in fuzz/targets): ReadRecording takes a file only at the
+// Kinect sizes (320x240 or 640x480, 150 or 600 KiB), which it reads with ReadRawU16,
+// the same code this target runs on small frames at many sizes. A whole frame per run
+// made the target about 100 times slower for no code the small ones miss.
 #include <filesystem>
 
 #include "fuzz/fuzz_input.h"

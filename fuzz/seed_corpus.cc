@@ -2,7 +2,7 @@
 // every seed made by the project's own code (nothing copied from data sets):
 //   mat             crafted .mat files (tests/io/mat_writer.h) of a rendered frame
 //   msr_skeleton    skeleton3D.txt of the performer's exact joints
-//   raw_u16         a rendered performer frame, 320x240
+//   raw_u16         a 32x24 crop of a rendered performer frame (fuzz/raw_u16_fuzz.cc)
 //   bvh             a BVH clip built from the performer's joints
 //   config          the example configuration and printed ones
 //   config_override KEY=VALUE lines from a printed configuration
@@ -22,6 +22,7 @@
 #include "lib/descriptor/descriptor.h"
 #include "lib/io/file_bytes.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/io/raw_u16.h"
 #include "lib/io/recording.h"
 #include "lib/performer/bvh.h"
 #include "lib/performer/motion.h"
@@ -118,12 +119,21 @@ std::string MsrSkeletonText(const std::vector<PerformerFrame>& frames) {
   return text.str();
 }
 
-std::string RawFrame(const DepthFrame& frame) {
+// A kRawSeedWidth x kRawSeedHeight crop of `frame` around its centre, as raw .u16
+// bytes; the first sample's low byte is set so that raw_u16_fuzz reads the input as
+// kRawSeedWidth wide (width = 1 + first byte % 64). Small, so that a run is quick.
+constexpr int kRawSeedWidth = 32, kRawSeedHeight = 24;
+std::string RawCrop(const DepthFrame& frame) {
   std::string bytes;
-  for (uint16_t d : frame.depth_mm) {
-    bytes.push_back(static_cast<char>(d & 0xff));
-    bytes.push_back(static_cast<char>(d >> 8));
+  const int left = (frame.width - kRawSeedWidth) / 2, top = (frame.height - kRawSeedHeight) / 2;
+  for (int r = top; r < top + kRawSeedHeight; ++r) {
+    for (int c = left; c < left + kRawSeedWidth; ++c) {
+      const uint16_t d = frame.at(c, r);
+      bytes.push_back(static_cast<char>(d & 0xff));
+      bytes.push_back(static_cast<char>(d >> 8));
+    }
   }
+  bytes[0] = static_cast<char>((static_cast<unsigned char>(bytes[0]) & 0xc0) | (kRawSeedWidth - 1));
   return bytes;
 }
 
@@ -264,7 +274,9 @@ int Main(int argc, char** argv) {
 
   WriteSeed(out, "msr_skeleton", "performer_skeleton3D.txt", MsrSkeletonText(frames));
   Expect(ReadMsrSkeletons((out / "msr_skeleton/performer_skeleton3D.txt").string()).ok(), "skeleton seed refused");
-  WriteSeed(out, "raw_u16", "performer_320x240.u16", RawFrame(frames[0].frame));
+  WriteSeed(out, "raw_u16", "performer_32x24.u16", RawCrop(frames[0].frame));
+  Expect(ReadRawU16((out / "raw_u16/performer_32x24.u16").string(), kRawSeedWidth, kRawSeedHeight).ok(),
+         "raw seed refused");
 
   const std::string bvh = BvhText(frames[0].truth);
   WriteSeed(out, "bvh", "performer.bvh", bvh);
