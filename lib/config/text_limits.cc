@@ -316,6 +316,16 @@ ConfigDiagnostic AtOffset(std::string_view text, const std::string& file_name, c
 
 }  // namespace
 
+std::optional<size_t> FirstInvalidUtf8(std::string_view text) {
+  for (size_t i = 0; i < text.size();) {
+    char32_t cp = 0;
+    const size_t length = Utf8Sequence(text, i, &cp);
+    if (length == 0) return i;
+    i += length;
+  }
+  return std::nullopt;
+}
+
 std::optional<ConfigDiagnostic> CheckTextLimits(std::string_view text, const std::string& file_name) {
   if (text.size() > kMaxConfigBytes) {
     return ConfigDiagnostic{file_name, 0, 0,

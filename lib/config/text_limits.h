@@ -4,7 +4,7 @@
 // has undefined behaviour on some non-ASCII characters outside strings. A daemon
 // config needs none of these, so a file that goes beyond them is refused unparsed.
 //
-// Internal to lib/config (parse.cc); the limits are documented in docs/service.md.
+// Internal to lib/config (parse.cc, override.cc); the limits are documented in docs/service.md.
 // Thread-safety: pure functions.
 #pragma once
 
@@ -30,6 +30,10 @@ inline constexpr size_t kMaxEntries = 2048;           // key/value pairs + table
 // and non-ASCII characters outside quoted strings and comments (bare keys are ASCII:
 // A-Z a-z 0-9 _ -). A UTF-8 byte order mark at the start is allowed.
 std::optional<ConfigDiagnostic> CheckTextLimits(std::string_view text, const std::string& file_name);
+
+// The byte offset of the first byte in `text` that does not start a valid UTF-8
+// sequence (as CheckTextLimits judges it), or nullopt when all of `text` is valid.
+std::optional<size_t> FirstInvalidUtf8(std::string_view text);
 
 // The text of `path`, reading at most kMaxConfigBytes + 1 bytes (so a huge file or
 // a device is not read whole). NotFound when it does not exist, IOError when it

@@ -81,3 +81,22 @@ TEST_CASE("A bad override is refused with its reason and changes nothing", "[con
   CHECK(c.targets[0].port == before.targets[0].port);
   CHECK(c.targets[0].joints.empty());
 }
+
+TEST_CASE("An override whose value is not UTF-8 is refused, as a file's would be", "[config]") {
+  // The printed config must parse again; a raw 0xFF in a string would not.
+  DaemonConfig c;
+  const DaemonConfig before = c;
+  for (const char* assignment :
+       {"camera.uri=\xff", "target.0.host=h\xc3", "log.level=\xed\xa0\x80", "target.0.name=\xc0\xaf"}) {
+    const Status s = ApplyOverride(&c, assignment);
+    INFO(s.message());
+    CHECK(s.code() == StatusCode::kInvalidArgument);
+    CHECK(s.message().find("not valid UTF-8") != std::string::npos);
+  }
+  CHECK(c == before);
+  // Valid UTF-8 still passes, and prints to TOML that parses back equal.
+  REQUIRE(ApplyOverride(&c, "target.0.name=caf\xc3\xa9").ok());
+  const Result<DaemonConfig> again = ParseDaemonConfig(DaemonConfigToToml(c), "printed.toml", nullptr);
+  REQUIRE(again.ok());
+  CHECK(*again == c);
+}
