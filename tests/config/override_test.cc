@@ -95,7 +95,7 @@ TEST_CASE("An override whose value is not UTF-8 is refused, as a file's would be
   }
   CHECK(c == before);
   // Valid UTF-8 still passes, and prints to TOML that parses back equal.
-  REQUIRE(ApplyOverride(&c, "target.0.name=caf\xc3\xa9").ok());
+  REQUIRE(ApplyOverride(&c, "camera.uri=/data/caf\xc3\xa9.oni").ok());
   const Result<DaemonConfig> again = ParseDaemonConfig(DaemonConfigToToml(c), "printed.toml", nullptr);
   REQUIRE(again.ok());
   CHECK(*again == c);
