@@ -1,6 +1,11 @@
 // depthcap record URI OUT.oni (--frames N | --seconds S): a real .oni through
-// openni::Recorder, checked by playing it back.
+// openni::Recorder, checked by playing it back. SIGINT and SIGTERM stop a recording:
+// the temporary file is removed, an existing OUT.oni stays as it was, exit 128 + signal.
+#include <signal.h>
+
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "app/depthcap/args.h"
@@ -11,6 +16,33 @@
 namespace depthcap::app {
 namespace {
 
+volatile std::sig_atomic_t g_stop_signal = 0;  // the signal that asked to stop, or 0
+
+void OnStopSignal(int signal_number) { g_stop_signal = signal_number; }
+
+// Catches SIGINT and SIGTERM while it lives (the recording polls the flag); restores
+// the previous handlers when destroyed.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction action {};
+    action.sa_handler = OnStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
 void PrintUsage() {
   std::printf(
       "usage: depthcap record URI OUT.oni (--frames N | --seconds S) [--timeout-ms MS]\n\n"
@@ -18,7 +50,9 @@ void PrintUsage() {
       "or a virtual camera (depthcap-virtual://...). The file is played back afterwards\n"
       "and the command fails if it lacks any frame the camera delivered. OUT.oni is\n"
       "replaced only by a complete recording: after a failure an existing OUT.oni is\n"
-      "unchanged. OUT.oni must not be a directory.\n");
+      "unchanged. OUT.oni must not be a directory. Ctrl-C (SIGINT) or SIGTERM stops the\n"
+      "recording: nothing is written, an existing OUT.oni is left as it was, and the\n"
+      "exit status is 130 (SIGINT) or 143 (SIGTERM).\n");
 }
 
 int RunRecord(const std::vector<std::string>& args) {
@@ -37,11 +71,21 @@ int RunRecord(const std::vector<std::string>& args) {
   request.uri = pos[0];
   request.output_path = pos[1];
   std::unique_ptr<Progress> bar;  // made at the first frame, when the total is known
+  const StopSignals stop_signals;
+  g_stop_signal = 0;
+  request.stop_requested = [] { return g_stop_signal != 0; };
   Result<RecordReport> report = RecordOni(request, [&](int done, int total) {
     if (!bar) bar = std::make_unique<Progress>("record", static_cast<size_t>(total));
     bar->Update(static_cast<size_t>(done), "frames");
   });
   if (bar) bar->Finish();
+  if (!report.ok() && g_stop_signal != 0) {
+    std::error_code ec;
+    const bool kept = std::filesystem::exists(request.output_path, ec);
+    std::fprintf(stderr, "depthcap record: interrupted (%s); %s %s\n", g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM",
+                 request.output_path.c_str(), kept ? "left as it was" : "not written");
+    return 128 + g_stop_signal;
+  }
   if (!report.ok()) {
     std::fprintf(stderr, "depthcap record: %s\n", report.status().ToString().c_str());
     if (report.status().code() != StatusCode::kInvalidArgument) {

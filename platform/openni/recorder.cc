@@ -104,6 +104,8 @@ Result<int> CountFramesInFile(const std::string& path, int timeout_ms) {
   return count;
 }
 
+Status Interrupted(const RecordRequest& r) { return Status::IOError(r.output_path + ": recording interrupted"); }
+
 int TargetFrames(const RecordRequest& r, double fps) {
   if (r.frames > 0) return r.frames;
   return std::max(1, static_cast<int>(std::lround(r.seconds * fps)));
@@ -125,6 +127,10 @@ Status RunRecorder(const RecordRequest& r, const std::string& file, OpenNiFrameS
   auto give_up = deadline();
   int seen = 0;
   while (status.ok() && counter.count() < report.frames_requested) {
+    if (r.stop_requested && r.stop_requested()) {
+      status = Interrupted(r);
+      break;
+    }
     if (counter.count() > seen) seen = counter.count(), give_up = deadline();
     if (Clock::now() > give_up)
       status = Status::IOError(r.uri + ": no frame within " + std::to_string(r.timeout_ms) + " ms");
@@ -173,6 +179,7 @@ Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(
     return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) +
                               " frames, the camera delivered " + std::to_string(report.frames_delivered));
   }
+  if (r.stop_requested && r.stop_requested()) return Interrupted(r);
   DEPTHCAP_RETURN_IF_ERROR(output->Commit());
   return report;
 }

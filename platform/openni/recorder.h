@@ -11,7 +11,8 @@
 // The recording is written to "<output_path>.tmp-<pid>.oni" beside the output and
 // renamed over output_path only after that playback check passed: a failed recording
 // (a source that stops, a full disk, missing frames) leaves an existing output file
-// byte for byte as it was, and no temporary file behind.
+// byte for byte as it was, and no temporary file behind. So does a recording stopped
+// by RecordRequest::stop_requested (the command's SIGINT/SIGTERM).
 // Thread-safety: one call at a time per output file.
 #pragma once
 
@@ -29,6 +30,10 @@ struct RecordRequest {
   int frames = 0;           // stop after this many frames, or
   double seconds = 0;       // after this many seconds at the stream's rate
   int timeout_ms = 3000;    // longest wait for one frame
+  // Polled while recording and once more before the file replaces the output (may be
+  // empty); true stops the recording, and nothing is written. Called on the calling
+  // thread; it must be cheap (a flag a signal handler sets).
+  std::function<bool()> stop_requested;
 };
 
 struct RecordReport {
@@ -43,7 +48,7 @@ struct RecordReport {
 // `progress(done, total)` is called from the calling thread as frames arrive (may be
 // empty). Errors: InvalidArgument when output_path is a directory; the source's (see
 // frame_source.h); IOError if the file cannot be written; Corruption naming the counts
-// when the file lacks frames.
+// when the file lacks frames; IOError "...: recording interrupted" after stop_requested.
 Result<RecordReport> RecordOni(const RecordRequest& request,
                                const std::function<void(int done, int total)>& progress = {});
 

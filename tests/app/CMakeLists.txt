@@ -51,3 +51,19 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/dtw-compare --self-test --depthcap "${depthcap_cmd}")
   set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test: 28 pairs agree")
 endif()
+
+# depthcap record stopped by SIGINT or SIGTERM mid-recording (the virtual camera): no
+# temporary file left, an existing output untouched, exit 128 + signal. One at a time
+# (OpenNI2, see cmake/Targets.cmake); 77 = skipped, with the reason.
+if(Python3_Interpreter_FOUND)
+  set(record_interrupt_env "DEPTHCAP=$<TARGET_FILE:depthcap>")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(record_interrupt_env "${record_interrupt_env};DEPTHCAP_UNDER_EMULATOR=1")
+  endif()
+  foreach(case sigint_keep sigterm_new)
+    add_test(NAME record_interrupt_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/record_interrupt_test.py ${case})
+    set_tests_properties(record_interrupt_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
+      ENVIRONMENT "${record_interrupt_env}")
+  endforeach()
+endif()
