@@ -97,10 +97,11 @@ class StructureScan {
         NewLine();
       } else if (c == ' ' || c == '\t' || c == '\r') {
         in_bare_part_ = false;
+        in_bare_value_ = false;
         ++i_;
       } else if (c == '#') {
         while (i_ < text_.size() && text_[i_] != '\n') ++i_;
-      } else if (c == '"' || c == '\'') {
+      } else if ((c == '"' || c == '\'') && !MidToken()) {
         String(c);
       } else if (context_ == Context::kKey) {
         KeyChar(c);
@@ -116,6 +117,13 @@ class StructureScan {
 
   void Fail(size_t offset, std::string message) {
     if (!found_) found_ = Found{offset, std::move(message)};
+  }
+
+  // A quote right after a bare key's or a bare value's character ("0\"...", "a'b")
+  // starts no string: toml++ reads on to the next terminator as part of the bare
+  // token, so what follows is outside a string, non-ASCII characters included.
+  bool MidToken() const {
+    return (context_ == Context::kKey && in_bare_part_) || (context_ == Context::kValue && in_bare_value_);
   }
 
   // The nesting of the innermost open array or inline table; at the top level, that
@@ -153,6 +161,7 @@ class StructureScan {
 
   void NewLine() {
     ++i_;
+    in_bare_value_ = false;
     if (!containers_.empty()) return;
     in_header_ = false;
     StartKey();
@@ -188,6 +197,7 @@ class StructureScan {
       CountEntry();
       value_key_parts_ = key_parts_;
       context_ = Context::kValue;
+      in_bare_value_ = false;
       ++i_;
     } else if (static_cast<unsigned char>(c) >= 0x80) {
       Fail(i_, "a bare key holds the non-ASCII character " + CodePointAt(i_) +
@@ -211,6 +221,7 @@ class StructureScan {
   }
 
   void ValueChar(char c) {
+    in_bare_value_ = false;
     if (c == '[' || c == '{') {
       const size_t depth = Depth() + value_key_parts_ + 1;
       if (depth > kMaxNesting) {
@@ -243,6 +254,7 @@ class StructureScan {
       Fail(i_, "the non-ASCII character " + CodePointAt(i_) +
                    " is outside a quoted string (only strings and comments may hold one)");
     } else {
+      in_bare_value_ = context_ == Context::kValue;
       ++i_;
     }
   }
@@ -294,8 +306,9 @@ class StructureScan {
   std::vector<char> kinds_;         // '[' or '{', parallel to containers_
   bool in_header_ = false;
   bool in_bare_part_ = false;
-  size_t header_parts_ = 0;  // the last [table] header's dotted parts
-  size_t key_parts_ = 0;     // of the key being read
+  bool in_bare_value_ = false;  // the last character was part of a bare value (1, true, 1979-05-27)
+  size_t header_parts_ = 0;     // the last [table] header's dotted parts
+  size_t key_parts_ = 0;        // of the key being read
   size_t key_bytes_ = 0;
   size_t value_key_parts_ = 0;  // the parts of the key whose value is being read
   size_t entries_ = 0;

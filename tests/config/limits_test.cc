@@ -121,6 +121,14 @@ TEST_CASE("Non-ASCII outside strings is refused before the parser", "[config][li
   CheckRefused("x = 1\n[[target]]\nport = 9000\xC2\xA0\n", 3, {"U+00A0"});
 }
 
+TEST_CASE("A quote inside a bare value or key does not start a string", "[config][limits]") {
+  // Found by fuzzing: toml++ reads "0\"..." as one bare value up to a terminator and
+  // reaches its unreachable point on the U+0498 (is_non_ascii_horizontal_whitespace).
+  CheckRefused("[camera]\nuri =0\"depth\xD2\x98x\n", 2, {"U+0498 is outside a quoted string"});
+  CheckRefused("x = true'\xC3\x80'\n", 1, {"U+00C0 is outside a quoted string"});
+  CheckRefused("a\"\xC3\x80\" = 1\n", 1, {"U+00C0"});
+}
+
 TEST_CASE("Non-ASCII in strings, quoted keys and comments is parsed as before", "[config][limits]") {
   const Parsed p = Parse(
       "\xEF\xBB\xBF# Kinect im Flur, Gerät 2 — ünïcödé 😀\n"
