@@ -1,9 +1,9 @@
 // depthcap record URI OUT.oni (--frames N | --seconds S): a real .oni through
 // openni::Recorder, checked by playing it back. SIGINT and SIGTERM stop a recording:
 // the temporary file is removed, an existing OUT.oni stays as it was, exit 128 + signal.
+#include <pthread.h>
 #include <signal.h>
 
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,31 +16,36 @@
 namespace depthcap::app {
 namespace {
 
-volatile std::sig_atomic_t g_stop_signal = 0;  // the signal that asked to stop, or 0
-
-void OnStopSignal(int signal_number) { g_stop_signal = signal_number; }
-
-// Catches SIGINT and SIGTERM while it lives (the recording polls the flag); restores
-// the previous handlers when destroyed.
+// SIGINT and SIGTERM are blocked in every thread while a recording runs (OpenNI2's
+// threads, started later, inherit the mask), so no system call anywhere is
+// interrupted by them; the recording polls for a pending one instead.
 class StopSignals {
  public:
   StopSignals() {
-    struct sigaction action {};
-    action.sa_handler = OnStopSignal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
+    sigemptyset(&set_);
+    sigaddset(&set_, SIGINT);
+    sigaddset(&set_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set_, &old_mask_);
   }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
+  ~StopSignals() { pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr); }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
 
+  // True once SIGINT or SIGTERM was sent to the process (taken from its pending set).
+  bool Requested() {
+    if (signal_ == 0) {
+      const timespec now{0, 0};
+      const int taken = sigtimedwait(&set_, nullptr, &now);
+      if (taken > 0) signal_ = taken;
+    }
+    return signal_ != 0;
+  }
+  int signal() const { return signal_; }
+
  private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
+  sigset_t set_{};
+  sigset_t old_mask_{};
+  int signal_ = 0;
 };
 
 void PrintUsage() {
@@ -71,20 +76,20 @@ int RunRecord(const std::vector<std::string>& args) {
   request.uri = pos[0];
   request.output_path = pos[1];
   std::unique_ptr<Progress> bar;  // made at the first frame, when the total is known
-  const StopSignals stop_signals;
-  g_stop_signal = 0;
-  request.stop_requested = [] { return g_stop_signal != 0; };
+  StopSignals stop_signals;
+  request.stop_requested = [&] { return stop_signals.Requested(); };
   Result<RecordReport> report = RecordOni(request, [&](int done, int total) {
     if (!bar) bar = std::make_unique<Progress>("record", static_cast<size_t>(total));
     bar->Update(static_cast<size_t>(done), "frames");
   });
   if (bar) bar->Finish();
-  if (!report.ok() && g_stop_signal != 0) {
+  if (!report.ok() && stop_signals.signal() != 0) {
     std::error_code ec;
     const bool kept = std::filesystem::exists(request.output_path, ec);
-    std::fprintf(stderr, "depthcap record: interrupted (%s); %s %s\n", g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM",
-                 request.output_path.c_str(), kept ? "left as it was" : "not written");
-    return 128 + g_stop_signal;
+    std::fprintf(stderr, "depthcap record: interrupted (%s); %s %s\n",
+                 stop_signals.signal() == SIGINT ? "SIGINT" : "SIGTERM", request.output_path.c_str(),
+                 kept ? "left as it was" : "not written");
+    return 128 + stop_signals.signal();
   }
   if (!report.ok()) {
     std::fprintf(stderr, "depthcap record: %s\n", report.status().ToString().c_str());

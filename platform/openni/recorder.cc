@@ -126,9 +126,11 @@ Status RunRecorder(const RecordRequest& r, const std::string& file, OpenNiFrameS
   const auto deadline = [&] { return Clock::now() + std::chrono::milliseconds(r.timeout_ms); };
   auto give_up = deadline();
   int seen = 0;
+  bool interrupted = false;
   while (status.ok() && counter.count() < report.frames_requested) {
     if (r.stop_requested && r.stop_requested()) {
       status = Interrupted(r);
+      interrupted = true;
       break;
     }
     if (counter.count() > seen) seen = counter.count(), give_up = deadline();
@@ -137,9 +139,17 @@ Status RunRecorder(const RecordRequest& r, const std::string& file, OpenNiFrameS
     if (progress) progress(seen, report.frames_requested);
     std::this_thread::sleep_for(kPoll);
   }
-  source.Stop();  // no frame after this one: all delivered frames are in the Recorder's queue
-  WaitUntilSettled(counter);
-  source.stream().removeNewFrameListener(&counter);
+  if (interrupted) {
+    // Nothing is kept, so nothing needs counting: the listener goes first, while
+    // frames still come. (Stopped between two frames, a listener blocked in readFrame
+    // waits for a frame that never comes, holding what removeNewFrameListener needs.)
+    source.stream().removeNewFrameListener(&counter);
+    source.Stop();
+  } else {
+    source.Stop();  // no frame after this one: all delivered frames are in the Recorder's queue
+    WaitUntilSettled(counter);
+    source.stream().removeNewFrameListener(&counter);
+  }
   report.frames_delivered = counter.count();
   recorder.stop();
   recorder.destroy();  // writes what is queued, then closes the file
