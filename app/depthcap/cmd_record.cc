@@ -1,6 +1,11 @@
 // depthcap record URI OUT.oni (--frames N | --seconds S): a real .oni through
-// openni::Recorder, checked by playing it back.
+// openni::Recorder, checked by playing it back. SIGINT and SIGTERM stop a recording:
+// the temporary file is removed, an existing OUT.oni stays as it was, exit 128 + signal.
+#include <pthread.h>
+#include <signal.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "app/depthcap/args.h"
@@ -11,6 +16,38 @@
 namespace depthcap::app {
 namespace {
 
+// SIGINT and SIGTERM are blocked in every thread while a recording runs (OpenNI2's
+// threads, started later, inherit the mask), so no system call anywhere is
+// interrupted by them; the recording polls for a pending one instead.
+class StopSignals {
+ public:
+  StopSignals() {
+    sigemptyset(&set_);
+    sigaddset(&set_, SIGINT);
+    sigaddset(&set_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set_, &old_mask_);
+  }
+  ~StopSignals() { pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr); }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+  // True once SIGINT or SIGTERM was sent to the process (taken from its pending set).
+  bool Requested() {
+    if (signal_ == 0) {
+      const timespec now{0, 0};
+      const int taken = sigtimedwait(&set_, nullptr, &now);
+      if (taken > 0) signal_ = taken;
+    }
+    return signal_ != 0;
+  }
+  int signal() const { return signal_; }
+
+ private:
+  sigset_t set_{};
+  sigset_t old_mask_{};
+  int signal_ = 0;
+};
+
 void PrintUsage() {
   std::printf(
       "usage: depthcap record URI OUT.oni (--frames N | --seconds S) [--timeout-ms MS]\n\n"
@@ -18,7 +55,9 @@ void PrintUsage() {
       "or a virtual camera (depthcap-virtual://...). The file is played back afterwards\n"
       "and the command fails if it lacks any frame the camera delivered. OUT.oni is\n"
       "replaced only by a complete recording: after a failure an existing OUT.oni is\n"
-      "unchanged. OUT.oni must not be a directory.\n");
+      "unchanged. OUT.oni must not be a directory. Ctrl-C (SIGINT) or SIGTERM stops the\n"
+      "recording: nothing is written, an existing OUT.oni is left as it was, and the\n"
+      "exit status is 130 (SIGINT) or 143 (SIGTERM).\n");
 }
 
 int RunRecord(const std::vector<std::string>& args) {
@@ -37,11 +76,21 @@ int RunRecord(const std::vector<std::string>& args) {
   request.uri = pos[0];
   request.output_path = pos[1];
   std::unique_ptr<Progress> bar;  // made at the first frame, when the total is known
+  StopSignals stop_signals;
+  request.stop_requested = [&] { return stop_signals.Requested(); };
   Result<RecordReport> report = RecordOni(request, [&](int done, int total) {
     if (!bar) bar = std::make_unique<Progress>("record", static_cast<size_t>(total));
     bar->Update(static_cast<size_t>(done), "frames");
   });
   if (bar) bar->Finish();
+  if (!report.ok() && stop_signals.signal() != 0) {
+    std::error_code ec;
+    const bool kept = std::filesystem::exists(request.output_path, ec);
+    std::fprintf(stderr, "depthcap record: interrupted (%s); %s %s\n",
+                 stop_signals.signal() == SIGINT ? "SIGINT" : "SIGTERM", request.output_path.c_str(),
+                 kept ? "left as it was" : "not written");
+    return 128 + stop_signals.signal();
+  }
   if (!report.ok()) {
     std::fprintf(stderr, "depthcap record: %s\n", report.status().ToString().c_str());
     if (report.status().code() != StatusCode::kInvalidArgument) {

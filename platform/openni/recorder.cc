@@ -104,6 +104,8 @@ Result<int> CountFramesInFile(const std::string& path, int timeout_ms) {
   return count;
 }
 
+Status Interrupted(const RecordRequest& r) { return Status::IOError(r.output_path + ": recording interrupted"); }
+
 int TargetFrames(const RecordRequest& r, double fps) {
   if (r.frames > 0) return r.frames;
   return std::max(1, static_cast<int>(std::lround(r.seconds * fps)));
@@ -124,16 +126,30 @@ Status RunRecorder(const RecordRequest& r, const std::string& file, OpenNiFrameS
   const auto deadline = [&] { return Clock::now() + std::chrono::milliseconds(r.timeout_ms); };
   auto give_up = deadline();
   int seen = 0;
+  bool interrupted = false;
   while (status.ok() && counter.count() < report.frames_requested) {
+    if (r.stop_requested && r.stop_requested()) {
+      status = Interrupted(r);
+      interrupted = true;
+      break;
+    }
     if (counter.count() > seen) seen = counter.count(), give_up = deadline();
     if (Clock::now() > give_up)
       status = Status::IOError(r.uri + ": no frame within " + std::to_string(r.timeout_ms) + " ms");
     if (progress) progress(seen, report.frames_requested);
     std::this_thread::sleep_for(kPoll);
   }
-  source.Stop();  // no frame after this one: all delivered frames are in the Recorder's queue
-  WaitUntilSettled(counter);
-  source.stream().removeNewFrameListener(&counter);
+  if (interrupted) {
+    // Nothing is kept, so nothing needs counting: the listener goes first, while
+    // frames still come. (Stopped between two frames, a listener blocked in readFrame
+    // waits for a frame that never comes, holding what removeNewFrameListener needs.)
+    source.stream().removeNewFrameListener(&counter);
+    source.Stop();
+  } else {
+    source.Stop();  // no frame after this one: all delivered frames are in the Recorder's queue
+    WaitUntilSettled(counter);
+    source.stream().removeNewFrameListener(&counter);
+  }
   report.frames_delivered = counter.count();
   recorder.stop();
   recorder.destroy();  // writes what is queued, then closes the file
@@ -173,6 +189,7 @@ Result<RecordReport> RecordOni(const RecordRequest& r, const std::function<void(
     return Status::Corruption(r.output_path + ": holds " + std::to_string(report.frames_in_file) +
                               " frames, the camera delivered " + std::to_string(report.frames_delivered));
   }
+  if (r.stop_requested && r.stop_requested()) return Interrupted(r);
   DEPTHCAP_RETURN_IF_ERROR(output->Commit());
   return report;
 }

@@ -52,3 +52,15 @@ add_subdirectory(eval)
 add_test(NAME cli_devices_help_names_the_uri_forms COMMAND depthcap devices --help)
 set_tests_properties(cli_devices_help_names_the_uri_forms PROPERTIES
   PASS_REGULAR_EXPRESSION "\"\" \\(empty\\) .*\n  freenect://N .*\n.*\n  VID/PID@BUS/ADDR .*\n.*\n  FILE\\.oni .*\n  depthcap-virtual:// ")
+
+# depthcap record stopped by SIGINT or SIGTERM mid-recording (the virtual camera): no
+# temporary file left, an existing output untouched, exit 128 + signal. One OpenNI2
+# process at a time (the lock openni2, cmake/Targets.cmake); 77 = skipped, with the reason.
+if(Python3_Interpreter_FOUND)
+  foreach(case sigint_keep sigterm_new)
+    add_test(NAME record_interrupt_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/record_interrupt_test.py ${case})
+    set_tests_properties(record_interrupt_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
+      ENVIRONMENT "${DEPTHCAP_E2E_ENV}")
+  endforeach()
+endif()
