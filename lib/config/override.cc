@@ -1,7 +1,6 @@
 // Command-line overrides "section.key=value" through the key tables of config_keys.h.
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cstdlib>
 
 #include "lib/config/config_keys.h"
@@ -116,11 +115,8 @@ Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
   const std::string context =
       "override '" + std::string(assignment.substr(0, kShown)) + (assignment.size() > kShown ? "...'" : "'");
   // As in a file: the printed config must be UTF-8 text to parse again.
-  if (const std::optional<size_t> bad = config_internal::FirstInvalidUtf8(assignment)) {
-    char byte[8];
-    std::snprintf(byte, sizeof(byte), "0x%02X", static_cast<unsigned char>(assignment[*bad]));
-    return Status::InvalidArgument(context + ": is not valid UTF-8 (byte " + byte + " at column " +
-                                   std::to_string(*bad + 1) + "): an override must be UTF-8 text");
+  if (const std::optional<std::string> problem = config_internal::FirstUtf8Problem(assignment)) {
+    return Status::InvalidArgument(context + ": " + *problem + ": an override must be UTF-8 text");
   }
   const size_t equals = assignment.find('=');
   if (equals == std::string_view::npos) {

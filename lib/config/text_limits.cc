@@ -24,6 +24,12 @@ std::string Hex(unsigned value, int digits) {
   return buffer;
 }
 
+// "is not valid UTF-8 (byte 0xXX at column N)", the problem both a file and an
+// override are refused with.
+std::string NotUtf8(unsigned char byte, size_t column) {
+  return "is not valid UTF-8 (byte 0x" + Hex(byte, 2) + " at column " + std::to_string(column) + ")";
+}
+
 // The length of the valid UTF-8 sequence at text[i] (1..4) and its code point, or 0
 // when the bytes there are not one (a stray continuation byte, a truncated sequence,
 // an overlong form, a surrogate, a code point above U+10FFFF).
@@ -71,8 +77,8 @@ std::optional<Found> CheckEncodingAndLines(std::string_view text, size_t start) 
     char32_t cp = 0;
     const size_t length = Utf8Sequence(text, i, &cp);
     if (length == 0) {
-      return Found{i, "is not valid UTF-8 (byte 0x" + Hex(static_cast<unsigned char>(text[i]), 2) + " at column " +
-                          std::to_string(i - line_start + 1) + "): a config must be UTF-8 text"};
+      return Found{i,
+                   NotUtf8(static_cast<unsigned char>(text[i]), i - line_start + 1) + ": a config must be UTF-8 text"};
     }
     i += length;
   }
@@ -329,11 +335,11 @@ ConfigDiagnostic AtOffset(std::string_view text, const std::string& file_name, c
 
 }  // namespace
 
-std::optional<size_t> FirstInvalidUtf8(std::string_view text) {
+std::optional<std::string> FirstUtf8Problem(std::string_view text) {
   for (size_t i = 0; i < text.size();) {
     char32_t cp = 0;
     const size_t length = Utf8Sequence(text, i, &cp);
-    if (length == 0) return i;
+    if (length == 0) return NotUtf8(static_cast<unsigned char>(text[i]), i + 1);
     i += length;
   }
   return std::nullopt;

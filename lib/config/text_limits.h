@@ -31,9 +31,11 @@ inline constexpr size_t kMaxEntries = 2048;           // key/value pairs + table
 // A-Z a-z 0-9 _ -). A UTF-8 byte order mark at the start is allowed.
 std::optional<ConfigDiagnostic> CheckTextLimits(std::string_view text, const std::string& file_name);
 
-// The byte offset of the first byte in `text` that does not start a valid UTF-8
-// sequence (as CheckTextLimits judges it), or nullopt when all of `text` is valid.
-std::optional<size_t> FirstInvalidUtf8(std::string_view text);
+// The first byte of `text` that does not start a valid UTF-8 sequence (as
+// CheckTextLimits judges it), said as CheckTextLimits says it: "is not valid UTF-8
+// (byte 0xXX at column N)", N counted from 1 over all of `text`; nullopt when all of
+// `text` is valid.
+std::optional<std::string> FirstUtf8Problem(std::string_view text);
 
 // The text of `path`, reading at most kMaxConfigBytes + 1 bytes (so a huge file or
 // a device is not read whole). NotFound when it does not exist, IOError when it

@@ -25,23 +25,6 @@ int ValidEnd(const RawToMmTable& table) {
   return end;
 }
 
-}  // namespace
-
-RawToMmTable MakeRawToMmTable(const DepthParameters& p) {
-  RawToMmTable table{};
-  bool past_far_end = false;
-  for (int raw = 0; raw < kRawNoReading; ++raw) {
-    const double mm = RawToMm(raw, p);
-    const bool valid = !past_far_end && mm >= 1.0 && mm < kMaxDepthMm;
-    if (!valid && raw > 0 && table[static_cast<size_t>(raw - 1)] != 0) past_far_end = true;
-    table[static_cast<size_t>(raw)] = valid ? static_cast<uint16_t>(mm) : 0;
-  }
-  table[kRawNoReading] = 0;
-  return table;
-}
-
-namespace {
-
 // MmToRaw over the table's first `end` entries (ValidEnd).
 uint16_t RawWithin(const RawToMmTable& table, int end, uint16_t mm) {
   if (mm == 0 || end == 0) return kRawNoReading;
@@ -69,6 +52,19 @@ uint16_t ErrorWithin(const RawToMmTable& table, int end, uint16_t mm) {
 }
 
 }  // namespace
+
+RawToMmTable MakeRawToMmTable(const DepthParameters& p) {
+  RawToMmTable table{};
+  bool past_far_end = false;
+  for (int raw = 0; raw < kRawNoReading; ++raw) {
+    const double mm = RawToMm(raw, p);
+    const bool valid = !past_far_end && mm >= 1.0 && mm < kMaxDepthMm;
+    if (!valid && raw > 0 && table[static_cast<size_t>(raw - 1)] != 0) past_far_end = true;
+    table[static_cast<size_t>(raw)] = valid ? static_cast<uint16_t>(mm) : 0;
+  }
+  table[kRawNoReading] = 0;
+  return table;
+}
 
 uint16_t MmToRaw(const RawToMmTable& table, uint16_t mm) { return RawWithin(table, ValidEnd(table), mm); }
 
