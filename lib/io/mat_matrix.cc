@@ -10,6 +10,11 @@ namespace {
 constexpr uint32_t kMiInt8 = 1;
 constexpr uint32_t kMiInt32 = 5;
 constexpr uint32_t kMiUint32 = 6;
+constexpr uint32_t kCellClass = 1;
+constexpr uint32_t kStructClass = 2;
+constexpr uint32_t kObjectClass = 3;
+constexpr uint32_t kCharClass = 4;
+constexpr uint32_t kSparseClass = 5;
 constexpr uint32_t kFirstNumericClass = 6;  // mxDOUBLE_CLASS
 constexpr uint32_t kLastNumericClass = 15;  // mxUINT64_CLASS
 constexpr uint32_t kComplexFlag = 0x0800;
@@ -66,6 +71,7 @@ class MatrixWalker {
       : where_(where), in_(in), swap_(swap), size_(size) {}
 
   uint64_t used() const { return used_; }
+  uint64_t left() const { return size_ - used_; }  // bytes of the matrix not read yet
 
   Status Error(const std::string& what) const { return Status::Corruption(where_ + ": " + what); }
 
@@ -185,6 +191,69 @@ Status CheckNumericPart(MatrixWalker* walk, const char* part, const std::string&
   return walk->SkipData(tag, part);
 }
 
+// What a reader allocates from a non-numeric matrix's dimensions before it reads the
+// content (libmatio: a pointer per cell, per field of every struct element, the
+// characters, a sparse matrix's column index) must be backed by that content, so a
+// file cannot ask for memory far beyond its own size: every cell and every field of a
+// struct element is an element of 8 bytes or more, every character a byte or more, a
+// sparse matrix's column index holds columns + 1 int32 values.
+Status CountError(const MatrixWalker& walk, const std::string& variable, const Dimensions& dims, uint64_t units,
+                  const char* unit, const char* each) {
+  return walk.Error("variable '" + variable + "' is " + dims.ToString() + " (" + std::to_string(units) + " " + unit +
+                    "), but its matrix has " + std::to_string(walk.left()) + " bytes left for them (" + each +
+                    " each)");
+}
+
+// A struct's (or object's) field count: the field name length, then the names.
+Status ReadFieldCount(MatrixWalker* walk, bool swap, bool object, uint64_t* fields) {
+  Tag tag;
+  if (object) {
+    DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the class name", &tag));
+    DEPTHCAP_RETURN_IF_ERROR(walk->SkipData(tag, "the class name"));
+  }
+  DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the field name length", &tag));
+  if (tag.type != kMiInt32 || tag.bytes != 4) return walk->Error("the field name length is not one int32 value");
+  std::vector<uint8_t> raw;
+  DEPTHCAP_RETURN_IF_ERROR(walk->ReadData(tag, "the field name length", 4, &raw));
+  const int32_t length = static_cast<int32_t>(ReadWord(raw.data(), swap));
+  if (length <= 0) return walk->Error("the field name length is " + std::to_string(length));
+  DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the field names", &tag));
+  if (tag.type != kMiInt8 || tag.bytes % static_cast<uint32_t>(length) != 0) {
+    return walk->Error("the field names are not int8 names of " + std::to_string(length) + " bytes each");
+  }
+  *fields = tag.bytes / static_cast<uint32_t>(length);
+  return walk->SkipData(tag, "the field names");
+}
+
+Status CheckNonNumericCount(MatrixWalker* walk, bool swap, uint32_t array_class, const std::string& variable,
+                            const Dimensions& dims) {
+  switch (array_class) {
+    case kCellClass:
+      if (dims.count > walk->left() / 8) return CountError(*walk, variable, dims, dims.count, "cells", "8 or more");
+      return Status::Ok();
+    case kStructClass:
+    case kObjectClass: {
+      uint64_t fields = 0;
+      DEPTHCAP_RETURN_IF_ERROR(ReadFieldCount(walk, swap, array_class == kObjectClass, &fields));
+      if (fields != 0 && dims.count > walk->left() / 8 / fields) {
+        return CountError(*walk, variable, dims, dims.count * fields, "fields in all", "8 or more");
+      }
+      return Status::Ok();
+    }
+    case kCharClass:
+      if (dims.count > walk->left()) return CountError(*walk, variable, dims, dims.count, "characters", "1 or more");
+      return Status::Ok();
+    case kSparseClass: {
+      const uint64_t columns = dims.sizes.size() > 1 ? dims.sizes[1] : 0;
+      if (columns + 1 > walk->left() / 4) {
+        return CountError(*walk, variable, dims, columns + 1, "column index values", "4");
+      }
+      return Status::Ok();
+    }
+    default: return Status::Ok();
+  }
+}
+
 }  // namespace
 
 bool MemoryStream::Read(uint8_t* out, size_t n) {
@@ -236,6 +305,8 @@ Status CheckMatrixContent(const std::string& where, ByteStream* in, bool swap, u
   if (array_class >= kFirstNumericClass && array_class <= kLastNumericClass) {
     DEPTHCAP_RETURN_IF_ERROR(CheckNumericPart(&walk, "real part", name, dims));
     if (complex) DEPTHCAP_RETURN_IF_ERROR(CheckNumericPart(&walk, "imaginary part", name, dims));
+  } else {
+    DEPTHCAP_RETURN_IF_ERROR(CheckNonNumericCount(&walk, swap, array_class, name, dims));
   }
   *used = walk.used();
   return Status::Ok();

@@ -7,7 +7,10 @@
 // name, and for numeric classes the real (and imaginary) part: a numeric data type
 // whose byte count is exactly the product of the dimensions times its element size.
 // Every sub-element must lie inside the matrix's declared size. Other classes (cell,
-// struct, char, sparse, object) are checked up to their name only.
+// struct, object, char, sparse) are checked up to what their dimensions make a reader
+// allocate: their content must have room for it (8 bytes or more per cell and per field
+// of every struct element, a byte per character, 4 per entry of a sparse matrix's
+// column index), so a small file cannot ask for gigabytes.
 #pragma once
 
 #include <cstdint>

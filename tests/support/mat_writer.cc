@@ -31,6 +31,64 @@ bool WriteMat(const std::string& path, const std::string& name, size_t rows, siz
 
 namespace {
 
+// Writes `var` (owned: freed here); false when it is null or the write fails.
+bool WriteOwned(mat_t* mat, matvar_t* var, matio_compression compression = MAT_COMPRESSION_ZLIB) {
+  const bool ok = var != nullptr && Mat_VarWrite(mat, var, compression) == 0;
+  if (var != nullptr) Mat_VarFree(var);
+  return ok;
+}
+
+matvar_t* Scalar(const char* name, double value) {
+  size_t dims[2] = {1, 1};
+  return Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, &value, 0);
+}
+
+}  // namespace
+
+bool WriteMatWithExtras(const std::string& path, double depth) {
+  mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
+  if (mat == nullptr) return false;
+  bool ok = true;
+  char text[] = "recorded by a test";
+  size_t text_dims[2] = {1, sizeof text - 1};
+  // Plain: libmatio 1.5.23's compressed char element declares 16 bytes more than its
+  // stream holds (sized as if each character took 2 bytes), a cut the check refuses.
+  ok &= WriteOwned(mat, Mat_VarCreate("note", MAT_C_CHAR, MAT_T_UINT8, 2, text_dims, text, 0), MAT_COMPRESSION_NONE);
+  size_t cell_dims[2] = {1, 2};
+  matvar_t* cell = Mat_VarCreate("pair", MAT_C_CELL, MAT_T_CELL, 2, cell_dims, nullptr, 0);
+  if (cell != nullptr) {
+    Mat_VarSetCell(cell, 0, Scalar("", 1.0));
+    Mat_VarSetCell(cell, 1, Scalar("", 2.0));
+  }
+  ok &= WriteOwned(mat, cell);
+  const char* fields[2] = {"subject", "take"};
+  size_t struct_dims[2] = {1, 3};
+  matvar_t* info = Mat_VarCreateStruct("info", 2, struct_dims, fields, 2);
+  if (info != nullptr) {
+    for (size_t i = 0; i < 3; ++i) {
+      Mat_VarSetStructFieldByName(info, "subject", i, Scalar("subject", static_cast<double>(i)));
+      Mat_VarSetStructFieldByName(info, "take", i, Scalar("take", 1.0));
+    }
+  }
+  ok &= WriteOwned(mat, info);
+  // A 4 x 5 sparse matrix with two entries: (1, 0) = 3 and (2, 4) = 7.
+  mat_uint32_t ir[2] = {1, 2};
+  mat_uint32_t jc[6] = {0, 1, 1, 1, 1, 2};
+  double values[2] = {3.0, 7.0};
+  mat_sparse_t sparse{};
+  sparse.nzmax = 2, sparse.ir = ir, sparse.nir = 2, sparse.jc = jc, sparse.njc = 6;
+  sparse.ndata = 2, sparse.data = values;
+  size_t sparse_dims[2] = {4, 5};
+  ok &= WriteOwned(mat, Mat_VarCreate("mask", MAT_C_SPARSE, MAT_T_DOUBLE, 2, sparse_dims, &sparse, 0));
+  std::vector<double> plane(240 * 320, depth);
+  size_t depth_dims[3] = {240, 320, 1};
+  ok &= WriteOwned(mat, Mat_VarCreate("depth", MAT_C_DOUBLE, MAT_T_DOUBLE, 3, depth_dims, plane.data(), 0));
+  Mat_Close(mat);
+  return ok;
+}
+
+namespace {
+
 void Put32(std::vector<uint8_t>* out, uint32_t v) {
   for (int i = 0; i < 4; ++i) out->push_back(static_cast<uint8_t>(v >> (8 * i)));
 }
@@ -41,10 +99,8 @@ void PadTo8(std::vector<uint8_t>* out) {
 
 // One sub-element: tag, data, padding (never the small form).
 void PutElement(std::vector<uint8_t>* out, uint32_t type, const std::vector<uint8_t>& data) {
-  Put32(out, type);
-  Put32(out, static_cast<uint32_t>(data.size()));
-  out->insert(out->end(), data.begin(), data.end());
-  PadTo8(out);
+  const std::vector<uint8_t> element = SubElement(type, data);
+  out->insert(out->end(), element.begin(), element.end());
 }
 
 std::vector<uint8_t> MatrixElement(const CraftedVariable& var) {
@@ -57,7 +113,11 @@ std::vector<uint8_t> MatrixElement(const CraftedVariable& var) {
   for (int32_t d : var.dims) Put32(&dims, static_cast<uint32_t>(d));
   PutElement(&content, 5, dims);                                                    // miINT32
   PutElement(&content, 1, std::vector<uint8_t>(var.name.begin(), var.name.end()));  // miINT8
-  PutElement(&content, var.data_type, var.data);
+  if (var.body) {
+    content.insert(content.end(), var.body->begin(), var.body->end());
+  } else {
+    PutElement(&content, var.data_type, var.data);
+  }
   std::vector<uint8_t> element;
   Put32(&element, 14);  // miMATRIX
   Put32(&element, static_cast<uint32_t>(content.size()));
@@ -66,6 +126,15 @@ std::vector<uint8_t> MatrixElement(const CraftedVariable& var) {
 }
 
 }  // namespace
+
+std::vector<uint8_t> SubElement(uint32_t type, const std::vector<uint8_t>& data) {
+  std::vector<uint8_t> out;
+  Put32(&out, type);
+  Put32(&out, static_cast<uint32_t>(data.size()));
+  out.insert(out.end(), data.begin(), data.end());
+  PadTo8(&out);
+  return out;
+}
 
 std::vector<uint8_t> CraftMat(const CraftedVariable& var, Compression compression) {
   std::vector<uint8_t> out(128, ' ');

@@ -1,6 +1,7 @@
 // The MATLAB v5 checks that libmatio does not make: a data element that does not
-// match the dimensions, and a corrupted or mis-sized zlib stream (crafted files, and a
-// real MSR file with one bit flipped, skipped where ../shared/data is absent).
+// match the dimensions, a non-numeric variable whose dimensions its content cannot
+// back, and a corrupted or mis-sized zlib stream (crafted files, and a real MSR file
+// with one bit flipped, skipped where ../shared/data is absent).
 #include <zlib.h>
 #include <catch2/catch.hpp>
 
@@ -19,6 +20,7 @@ using depthcap::testing::Compression;
 using depthcap::testing::CraftedVariable;
 using depthcap::testing::CraftMat;
 using depthcap::testing::MakeTempDir;
+using depthcap::testing::SubElement;
 using depthcap::testing::Uint16Bytes;
 using depthcap::testing::WriteBytes;
 
@@ -146,6 +148,83 @@ TEST_CASE("MAT check: a zlib stream that inflates to more than its matrix is ref
   RequireCorruption(ReadCrafted(path, file), path,
                     "inflates to " + std::to_string(matrix.size()) + " bytes, but its matrix tag declares " +
                         std::to_string(matrix.size() - 8));
+}
+
+namespace {
+
+// A variable of a non-numeric class: `dims`, then `body` after its name.
+CraftedVariable NonNumeric(uint32_t array_class, std::vector<int32_t> dims, std::vector<uint8_t> body) {
+  CraftedVariable var;
+  var.array_class = array_class;
+  var.dims = std::move(dims);
+  var.body = std::move(body);
+  return var;
+}
+
+std::vector<uint8_t> Concat(std::vector<uint8_t> a, const std::vector<uint8_t>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// A struct's field name length (one int32) and its names, `length` bytes each.
+std::vector<uint8_t> FieldNames(int32_t length, const std::string& names) {
+  std::vector<uint8_t> len(4);
+  for (size_t i = 0; i < 4; ++i) len[i] = static_cast<uint8_t>(static_cast<uint32_t>(length) >> (8 * i));
+  return Concat(SubElement(5, len), SubElement(1, std::vector<uint8_t>(names.begin(), names.end())));
+}
+
+}  // namespace
+
+TEST_CASE("MAT check: a non-numeric variable's dimensions must fit its content", "[io]") {
+  // Each declares 65536 x 65536 of something in a file of a few hundred bytes: a
+  // reader that believed the dimensions would ask for gigabytes (a pointer per cell,
+  // per field, a byte per character) before reading any content.
+  const std::string path = MakeTempDir() + "/huge.mat";
+  const std::vector<int32_t> huge = {65536, 65536};
+  const std::vector<uint8_t> one_cell = SubElement(14, {});  // an empty matrix element
+  const std::string subject("subject\0", 8);                 // one field name of 8 bytes
+  struct Case {
+    const char* what;
+    CraftedVariable var;
+    std::string words;
+  };
+  const std::vector<Case> cases = {
+      {"cells", NonNumeric(1, huge, one_cell), "(4294967296 cells), but its matrix has 8 bytes left for them"},
+      {"struct", NonNumeric(2, huge, FieldNames(8, subject)), "(4294967296 fields in all)"},
+      {"object", NonNumeric(3, huge, Concat(SubElement(1, {'c'}), FieldNames(8, subject))),
+       "(4294967296 fields in all)"},
+      {"char", NonNumeric(4, huge, SubElement(16, {'a', 'b'})), "(4294967296 characters)"},
+      {"sparse", NonNumeric(5, {4, 1 << 30}, SubElement(5, {0, 0, 0, 0})), "(1073741825 column index values)"},
+  };
+  for (const Case& c : cases) {
+    for (Compression compression : {Compression::kNone, Compression::kDeflate}) {
+      INFO(c.what << (compression == Compression::kNone ? ", plain" : ", compressed"));
+      RequireCorruption(ReadCrafted(path, CraftMat(c.var, compression)), path, c.words);
+    }
+  }
+}
+
+TEST_CASE("MAT check: a struct whose field names do not divide by their length is refused", "[io]") {
+  const std::string path = MakeTempDir() + "/fields.mat";
+  RequireCorruption(ReadCrafted(path, CraftMat(NonNumeric(2, {1, 1}, FieldNames(8, "abc")), Compression::kNone)), path,
+                    "the field names are not int8 names of 8 bytes each");
+  RequireCorruption(ReadCrafted(path, CraftMat(NonNumeric(2, {1, 1}, FieldNames(0, "")), Compression::kNone)), path,
+                    "the field name length is 0");
+}
+
+TEST_CASE("MAT check: chars, cells, structs and sparse matrices libmatio writes pass beside the depth", "[io]") {
+  const std::string path = MakeTempDir() + "/extras.mat";
+  REQUIRE(depthcap::testing::WriteMatWithExtras(path, 400.0));
+  const Result<std::vector<uint8_t>> bytes = ReadFileBytes(path);
+  REQUIRE(bytes.ok());
+  const Status check = CheckMatV5Structure(path, *bytes);
+  INFO(check.ToString());
+  CHECK(check.ok());
+  const Result<DepthSequence> seq = ReadMsrDepth(path);
+  INFO(seq.status().ToString());
+  REQUIRE(seq.ok());
+  REQUIRE(seq->frames.size() == 1);
+  CHECK(seq->frames[0].at(0, 0) == std::lround(400 * 1000.0 / 194.0));
 }
 
 TEST_CASE("MAT check: a real MSR file with one bit flipped in its zlib stream is refused", "[io][data]") {
