@@ -4,88 +4,15 @@
 
 #include "lib/pose/refine.h"
 #include "lib/pose/silhouette.h"
+#include "tests/support/posed_person.h"
 
 using namespace depthcap;
 
 namespace {
 
-const Intrinsics kK = Intrinsics::KinectV1(320, 240);
+using namespace depthcap::testing;
 
-void Set(Skeleton* s, Joint j, float x, float y, float z = 3000) {
-  (*s)[j].position = {x, y, z}, (*s)[j].confidence = 1;
-}
-
-// A person standing 3 m away, facing the camera, arms hanging (mm; right is +X).
-Skeleton Standing() {
-  Skeleton s;
-  Set(&s, Joint::kHead, 0, 420), Set(&s, Joint::kNeck, 0, 250), Set(&s, Joint::kTorso, 0, 0);
-  Set(&s, Joint::kLeftShoulder, -170, 220), Set(&s, Joint::kLeftElbow, -190, -20),
-      Set(&s, Joint::kLeftHand, -200, -250);
-  Set(&s, Joint::kRightShoulder, 170, 220), Set(&s, Joint::kRightElbow, 190, -20),
-      Set(&s, Joint::kRightHand, 200, -250);
-  Set(&s, Joint::kLeftHip, -100, -200), Set(&s, Joint::kLeftKnee, -110, -620), Set(&s, Joint::kLeftFoot, -110, -1000);
-  Set(&s, Joint::kRightHip, 100, -200), Set(&s, Joint::kRightKnee, 110, -620), Set(&s, Joint::kRightFoot, 110, -1000);
-  return s;
-}
-
-// The same person with the left arm raised above the head.
-Skeleton LeftArmRaised() {
-  Skeleton s = Standing();
-  Set(&s, Joint::kLeftElbow, -200, 480), Set(&s, Joint::kLeftHand, -210, 740);
-  return s;
-}
-
-float SegmentDistance(float pu, float pv, Point2 a, Point2 b) {
-  const float bx = b.u - a.u, by = b.v - a.v;
-  const float len2 = bx * bx + by * by;
-  const float t = len2 > 0 ? std::fmax(0.0f, std::fmin(1.0f, ((pu - a.u) * bx + (pv - a.v) * by) / len2)) : 0.0f;
-  return std::hypot(pu - a.u - t * bx, pv - a.v - t * by);
-}
-
-// The frame and mask a camera would see of `s`: every limb a tube 60 mm in radius
-// whose near surface lies 50 mm in front of its joints, the trunk filled between the
-// shoulders and hips.
-struct Scene {
-  DepthFrame frame{320, 240, kK};
-  Mask mask{320, 240};
-};
-Scene Render(const Skeleton& s) {
-  Scene scene;
-  const std::pair<Joint, Joint> limbs[] = {{Joint::kHead, Joint::kNeck},
-                                           {Joint::kNeck, Joint::kTorso},
-                                           {Joint::kLeftShoulder, Joint::kLeftElbow},
-                                           {Joint::kLeftElbow, Joint::kLeftHand},
-                                           {Joint::kRightShoulder, Joint::kRightElbow},
-                                           {Joint::kRightElbow, Joint::kRightHand},
-                                           {Joint::kLeftHip, Joint::kLeftKnee},
-                                           {Joint::kLeftKnee, Joint::kLeftFoot},
-                                           {Joint::kRightHip, Joint::kRightKnee},
-                                           {Joint::kRightKnee, Joint::kRightFoot}};
-  const float radius_px = 60.0f * static_cast<float>(kK.fx) / 3000.0f;
-  const Point2 ls = Project(kK, s[Joint::kLeftShoulder].position), rh = Project(kK, s[Joint::kRightHip].position);
-  for (int v = 0; v < 240; ++v) {
-    for (int u = 0; u < 320; ++u) {
-      const float fu = static_cast<float>(u), fv = static_cast<float>(v);
-      bool on = fu >= ls.u && fu <= rh.u && fv >= ls.v && fv <= rh.v;  // the trunk
-      float z = 2950;
-      for (const auto& [a, b] : limbs) {
-        const Point3 &pa = s[a].position, &pb = s[b].position;
-        if (SegmentDistance(fu, fv, Project(kK, pa), Project(kK, pb)) <= radius_px) {
-          on = true, z = std::fmin(z, std::fmin(pa.z, pb.z) - 50.0f);
-        }
-      }
-      if (!on) continue;
-      scene.mask.at(u, v) = 1;
-      scene.frame.at(u, v) = static_cast<uint16_t>(z);
-    }
-  }
-  return scene;
-}
-
-PersonView ViewOf(const Skeleton& s) {
-  const Scene scene = Render(s);
-  return ViewPerson(scene.frame, scene.mask, 2);
-}
+const Intrinsics kK = kPersonK;
 
 }  // namespace
 
@@ -160,7 +87,7 @@ TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "
   // raises both arms, the other neither: each is right about one arm.
   const PersonView view = ViewOf(LeftArmRaised());
   Skeleton both = LeftArmRaised();
-  Set(&both, Joint::kRightElbow, 200, 480), Set(&both, Joint::kRightHand, 210, 740);
+  SetJoint(&both, Joint::kRightElbow, 200, 480), SetJoint(&both, Joint::kRightHand, 210, 740);
   const std::vector<Skeleton> pool{both, Standing()};
   const std::vector<JointWeights> w = SilhouetteWeights(FitsOf(pool, view), 25.0f, true);
   const size_t left = static_cast<size_t>(Joint::kLeftHand), right = static_cast<size_t>(Joint::kRightHand);
