@@ -120,7 +120,7 @@ PoseCandidates PoolCandidates(const std::vector<Skeleton>& top, const std::vecto
   if (!recipe.silhouette || c.skeletons.size() < 2) return c;
   const std::vector<SilhouetteFit> fits = CandidateFits(silhouette, top, nt, nearest, nn, recipe.silhouette->params, k);
   if (fits.size() != c.skeletons.size()) return c;
-  c.Weigh(SilhouetteWeights(fits, recipe.silhouette->tau_mm, false));
+  c.Weigh(SilhouetteWeights(fits, recipe.silhouette->tau_mm));
   return c;
 }
 

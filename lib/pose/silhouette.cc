@@ -98,57 +98,6 @@ uint16_t DepthAt(const PersonView& view, const Point2& px) {
   return view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
 }
 
-// One point's cost: outside the silhouette, or in front of the surface seen there.
-float PointCost(const PersonView& view, const Intrinsics& k, const Point3& p, const SilhouetteParams& params) {
-  if (!(p.z > 0)) return params.cap_mm;  // behind the camera, or not a number
-  const Point2 px = Project(k, p);
-  const float outside = OutsideCells(view, px);
-  float cost = 0;
-  if (outside > 0) {
-    cost = outside * static_cast<float>(view.step) * p.z / static_cast<float>(k.fx);
-  } else {
-    const float surface = DepthAt(view, px);
-    cost = std::max(0.0f, surface - params.front_tolerance_mm - p.z);
-  }
-  return std::min(cost, params.cap_mm);
-}
-
-// The points' costs: their mean (SilhouetteFit::points) and each part's mean
-// (without the cover term) in `part`.
-float PointCosts(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params,
-                 std::array<float, kBodyPartCount>* part) {
-  std::array<double, kBodyPartCount> sum{};
-  std::array<int, kBodyPartCount> n{};
-  auto add = [&](BodyPart b, const Point3& p) {
-    const size_t i = static_cast<size_t>(b);
-    sum[i] += PointCost(view, k, p, params), ++n[i];
-  };
-  auto lower_leg = [](Joint j) { return j == Joint::kLeftFoot || j == Joint::kRightFoot; };
-  for (size_t j = 0; j < kJointCount; ++j) {
-    const Joint joint = static_cast<Joint>(j);
-    if (joint == Joint::kTorso || (!params.lower_legs && lower_leg(joint))) continue;
-    add(PartOf(joint), s.joints[j].position);
-  }
-  const int samples = std::max(0, params.bone_samples);
-  for (const Bone& b : kBones) {
-    if (!params.lower_legs && lower_leg(b.second)) continue;
-    const Point3 &a = At(s, b.first), &c = At(s, b.second);
-    // A bone belongs to the part of its outer joint (a shoulder-to-elbow bone to the arm).
-    const BodyPart part_of_bone = PartOf(b.second) == BodyPart::kTrunk ? PartOf(b.first) : PartOf(b.second);
-    for (int i = 1; i <= samples; ++i) {
-      const float t = static_cast<float>(i) / static_cast<float>(samples + 1);
-      add(part_of_bone, {a.x + t * (c.x - a.x), a.y + t * (c.y - a.y), a.z + t * (c.z - a.z)});
-    }
-  }
-  double all = 0;
-  int count = 0;
-  for (size_t i = 0; i < kBodyPartCount; ++i) {
-    (*part)[i] = n[i] ? static_cast<float>(sum[i] / n[i]) : 0.0f;
-    all += sum[i], count += n[i];
-  }
-  return count ? static_cast<float>(all / count) : 0.0f;
-}
-
 // The mean, over the person's cells, of their distance beyond the cover radius from
 // the nearest projected bone.
 float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
@@ -235,42 +184,62 @@ PersonCells CellsOf(const PersonView& view) {
   return c;
 }
 
-BodyPart PartOf(Joint j) {
-  switch (j) {
-    case Joint::kLeftElbow:
-    case Joint::kLeftHand: return BodyPart::kLeftArm;
-    case Joint::kRightElbow:
-    case Joint::kRightHand: return BodyPart::kRightArm;
-    case Joint::kLeftKnee:
-    case Joint::kLeftFoot: return BodyPart::kLeftLeg;
-    case Joint::kRightKnee:
-    case Joint::kRightFoot: return BodyPart::kRightLeg;
-    default: return BodyPart::kTrunk;
+std::vector<SilhouettePoint> SilhouettePoints(const Skeleton& s, const SilhouetteParams& params) {
+  auto lower_leg = [](Joint j) { return j == Joint::kLeftFoot || j == Joint::kRightFoot; };
+  const int samples = std::max(0, params.bone_samples);
+  std::vector<SilhouettePoint> points;
+  points.reserve(kJointCount + kBones.size() * static_cast<size_t>(samples));
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Joint joint = static_cast<Joint>(j);
+    if (joint == Joint::kTorso || (!params.lower_legs && lower_leg(joint))) continue;
+    points.push_back({s.joints[j].position, joint, joint});
   }
+  for (const Bone& b : kBones) {
+    if (!params.lower_legs && lower_leg(b.second)) continue;
+    const Point3 &a = At(s, b.first), &c = At(s, b.second);
+    for (int i = 1; i <= samples; ++i) {
+      const float t = static_cast<float>(i) / static_cast<float>(samples + 1);
+      points.push_back({{a.x + t * (c.x - a.x), a.y + t * (c.y - a.y), a.z + t * (c.z - a.z)}, b.first, b.second});
+    }
+  }
+  return points;
+}
+
+float SilhouettePointCost(const Point3& p, const PersonView& view, const Intrinsics& k,
+                          const SilhouetteParams& params) {
+  if (!(p.z > 0)) return params.cap_mm;  // behind the camera, or not a number
+  const Point2 px = Project(k, p);
+  const float outside = OutsideCells(view, px);
+  float cost = 0;
+  if (outside > 0) {
+    cost = outside * static_cast<float>(view.step) * p.z / static_cast<float>(k.fx);
+  } else {
+    const float surface = DepthAt(view, px);
+    cost = std::max(0.0f, surface - params.front_tolerance_mm - p.z);
+  }
+  return std::min(cost, params.cap_mm);
 }
 
 SilhouetteFit FitSilhouette(const Skeleton& s, const PersonView& view, const Intrinsics& k,
                             const SilhouetteParams& params) {
   SilhouetteFit fit;
   if (view.empty() || k.fx <= 0) return fit;
-  fit.points = PointCosts(s, view, k, params, &fit.part);
+  const std::vector<SilhouettePoint> points = SilhouettePoints(s, params);
+  double sum = 0;
+  for (const SilhouettePoint& p : points) sum += SilhouettePointCost(p.position, view, k, params);
+  fit.points = points.empty() ? 0.0f : static_cast<float>(sum / static_cast<double>(points.size()));
   fit.cover = MeanCoverCost(s, view, k, params);
-  for (float& c : fit.part) c += fit.cover;
   return fit;
 }
 
-std::vector<JointWeights> SilhouetteWeights(const std::vector<SilhouetteFit>& fits, float tau_mm, bool per_part) {
+std::vector<JointWeights> SilhouetteWeights(const std::vector<SilhouetteFit>& fits, float tau_mm) {
   JointWeights ones{};
   ones.fill(1.0f);
   std::vector<JointWeights> w(fits.size(), ones);
   if (tau_mm <= 0 || fits.empty()) return w;
-  for (size_t j = 0; j < kJointCount; ++j) {
-    const size_t part = static_cast<size_t>(PartOf(static_cast<Joint>(j)));
-    auto cost = [&](const SilhouetteFit& f) { return per_part ? f.part[part] : f.total(); };
-    float best = cost(fits[0]);
-    for (const SilhouetteFit& f : fits) best = std::min(best, cost(f));
-    for (size_t i = 0; i < fits.size(); ++i) w[i][j] = std::exp(-(cost(fits[i]) - best) / tau_mm);
-  }
+  float best = fits[0].total();
+  for (const SilhouetteFit& f : fits) best = std::min(best, f.total());
+  for (size_t i = 0; i < fits.size(); ++i) w[i].fill(std::exp(-(fits[i].total() - best) / tau_mm));
   return w;
 }
 

@@ -19,9 +19,6 @@
 //     lies from the nearest projected bone beyond cover_radius_mm (mm at the cell's
 //     depth; a raised arm the pose does not raise), capped at cap_mm.
 // Points behind the surface cost nothing (the body hides them).
-// Per body part (SilhouetteFit::part), the same with only that part's points: the
-// limbs' costs apart, so each part of the pose can follow the candidates whose
-// that part agrees (the silhouette term is the whole person's, added to each).
 //
 // Thread-safety: pure functions.
 #pragma once
@@ -81,16 +78,9 @@ struct SilhouetteParams {
   bool lower_legs = true;
 };
 
-enum class BodyPart : int { kTrunk = 0, kLeftArm, kRightArm, kLeftLeg, kRightLeg };
-inline constexpr size_t kBodyPartCount = 5;
-// Head, neck, torso, shoulders and hips: the trunk; elbows and hands: the arms; knees
-// and feet: the legs.
-BodyPart PartOf(Joint j);
-
 struct SilhouetteFit {
-  float points = 0;                          // mm, the mean point cost
-  float cover = 0;                           // mm, the mean cost of the person's cells
-  std::array<float, kBodyPartCount> part{};  // mm, per part: its points' mean + cover
+  float points = 0;  // mm, the mean point cost
+  float cover = 0;   // mm, the mean cost of the person's cells
   float total() const { return points + cover; }
 };
 
@@ -102,10 +92,25 @@ inline float SilhouetteCost(const Skeleton& s, const PersonView& view, const Int
   return FitSilhouette(s, view, k, params).total();
 }
 
-// Per candidate of `fits` and per joint: exp(-(cost - lowest cost) / tau_mm), the
-// cost being the candidate's total, or with per_part the total of the joint's part,
-// so the best-agreeing candidate weighs 1. tau_mm <= 0: all 1.
+// One of the points FitSilhouette's point term is the mean over: a joint (from == to)
+// or a sample inside the bone from -> to.
+struct SilhouettePoint {
+  Point3 position;  // mm, camera frame
+  Joint from = Joint::kTorso, to = Joint::kTorso;
+};
+// The points of `s` with `params`: the joints but the torso, in joint order, then
+// params.bone_samples points evenly inside each bone, from its first joint on; the
+// feet and the knee-to-foot bones only with params.lower_legs.
+std::vector<SilhouettePoint> SilhouettePoints(const Skeleton& s, const SilhouetteParams& params);
+// One point's cost, mm (FitSilhouette's point term is their mean): how far outside the
+// person of the (non-empty) view it projects, else how far in front of the surface
+// seen there beyond params.front_tolerance_mm; at most params.cap_mm, which is also
+// the cost of a point behind the camera. REQUIRES: k.fx > 0.
+float SilhouettePointCost(const Point3& p, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params);
+
+// Per candidate of `fits` and per joint: exp(-(total - lowest total) / tau_mm), so the
+// best-agreeing candidate weighs 1 in every joint. tau_mm <= 0: all 1.
 using JointWeights = std::array<float, kJointCount>;
-std::vector<JointWeights> SilhouetteWeights(const std::vector<SilhouetteFit>& fits, float tau_mm, bool per_part);
+std::vector<JointWeights> SilhouetteWeights(const std::vector<SilhouetteFit>& fits, float tau_mm);
 
 }  // namespace depthcap

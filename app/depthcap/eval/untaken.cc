@@ -93,4 +93,47 @@ float PoseSpread(const std::vector<Skeleton>& skeletons) {
   return static_cast<float>(total / static_cast<double>(n * (kJointCount - 1)));
 }
 
+BodyPart PartOf(Joint j) {
+  switch (j) {
+    case Joint::kLeftElbow:
+    case Joint::kLeftHand: return BodyPart::kLeftArm;
+    case Joint::kRightElbow:
+    case Joint::kRightHand: return BodyPart::kRightArm;
+    case Joint::kLeftKnee:
+    case Joint::kLeftFoot: return BodyPart::kLeftLeg;
+    case Joint::kRightKnee:
+    case Joint::kRightFoot: return BodyPart::kRightLeg;
+    default: return BodyPart::kTrunk;
+  }
+}
+
+PartCosts PartSilhouetteCosts(const Skeleton& s, const SilhouetteFit& fit, const PersonView& view, const Intrinsics& k,
+                              const SilhouetteParams& params) {
+  PartCosts out{};
+  if (view.empty() || k.fx <= 0) return out;
+  std::array<double, kBodyPartCount> sum{};
+  std::array<int, kBodyPartCount> n{};
+  for (const SilhouettePoint& p : SilhouettePoints(s, params)) {
+    const BodyPart outer = PartOf(p.to);
+    const size_t i = static_cast<size_t>(outer == BodyPart::kTrunk ? PartOf(p.from) : outer);
+    sum[i] += SilhouettePointCost(p.position, view, k, params), ++n[i];
+  }
+  for (size_t i = 0; i < kBodyPartCount; ++i) out[i] = (n[i] ? static_cast<float>(sum[i] / n[i]) : 0.0f) + fit.cover;
+  return out;
+}
+
+std::vector<JointWeights> PartSilhouetteWeights(const std::vector<PartCosts>& costs, float tau_mm) {
+  JointWeights ones{};
+  ones.fill(1.0f);
+  std::vector<JointWeights> w(costs.size(), ones);
+  if (tau_mm <= 0 || costs.empty()) return w;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const size_t part = static_cast<size_t>(PartOf(static_cast<Joint>(j)));
+    float best = costs[0][part];
+    for (const PartCosts& c : costs) best = std::min(best, c[part]);
+    for (size_t i = 0; i < costs.size(); ++i) w[i][j] = std::exp(-(costs[i][part] - best) / tau_mm);
+  }
+  return w;
+}
+
 }  // namespace depthcap::app

@@ -6,10 +6,12 @@
 // Thread-safety: pure functions.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "lib/core/depth_frame.h"
 #include "lib/core/skeleton.h"
+#include "lib/pose/silhouette.h"
 
 namespace depthcap::app {
 
@@ -58,5 +60,28 @@ struct PoseCalibration {
   }
 };
 Skeleton CalibrateRootRelative(const Skeleton& s, const PoseCalibration& c, const Intrinsics& k);
+
+// The silhouette weights per body part: each part of the pose follows the candidates
+// whose that part agrees with the live silhouette, rather than every joint the
+// candidates that agree as a whole (SilhouetteWeights, silhouette.h).
+enum class BodyPart : int { kTrunk = 0, kLeftArm, kRightArm, kLeftLeg, kRightLeg };
+inline constexpr size_t kBodyPartCount = 5;
+// Head, neck, torso, shoulders and hips: the trunk; elbows and hands: the arms; knees
+// and feet: the legs.
+BodyPart PartOf(Joint j);
+
+// A candidate's silhouette cost per part, mm: the mean SilhouettePointCost of the
+// part's SilhouettePoints (a joint's point belongs to the joint's part, a bone's
+// samples to the part of its outer joint: a shoulder-to-elbow bone to the arm; 0 for
+// a part without points) plus fit.cover, the whole person's term (fit: a
+// FitSilhouette with this view and params). All 0 for an empty view or k.fx <= 0.
+using PartCosts = std::array<float, kBodyPartCount>;
+PartCosts PartSilhouetteCosts(const Skeleton& s, const SilhouetteFit& fit, const PersonView& view, const Intrinsics& k,
+                              const SilhouetteParams& params);
+
+// Per candidate of `costs` and per joint: exp(-(cost - lowest cost) / tau_mm), the
+// cost being the candidate's cost of the joint's part, so in each part the
+// best-agreeing candidate weighs 1. tau_mm <= 0: all 1.
+std::vector<JointWeights> PartSilhouetteWeights(const std::vector<PartCosts>& costs, float tau_mm);
 
 }  // namespace depthcap::app

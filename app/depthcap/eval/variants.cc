@@ -28,6 +28,29 @@ PoseRecipe PoolRecipe(const std::vector<Skeleton>& top, const std::vector<Skelet
   return r;
 }
 
+// Per candidate the recipe pools from `top` and `near`, its PartSilhouetteCosts beside
+// the fit PoolCandidates would weigh it by (CandidateFits): the frame's fits computed
+// beforehand are of its own candidates (f.top, f.near, even when `top` and `near` are
+// their live skeletons) with the params AddSilhouetteFits was given (the ablation
+// passes the same ones: PoseAblation), else they are of `top` and `near`, computed
+// from the view. Empty without fits.
+std::vector<PartCosts> CandidatePartCosts(const std::vector<Skeleton>& top, const std::vector<Skeleton>& near,
+                                          const StreamedFrame& f, const PoseRecipe& r, const SilhouetteParams& params) {
+  const size_t nt = std::min(r.top_motions, top.size()), nn = std::min(r.nearest_frames, near.size());
+  const std::vector<SilhouetteFit> fits =
+      CandidateFits(EvidenceOf(f), top, r.top_motions, near, r.nearest_frames, params, kEvalK);
+  std::vector<PartCosts> costs;
+  if (fits.size() != nt + nn) return costs;
+  const bool before = f.top_fit.size() >= nt && f.near_fit.size() >= nn;  // as CandidateFits decides
+  const std::vector<Skeleton>& of_top = before ? f.top : top;
+  const std::vector<Skeleton>& of_near = before ? f.near : near;
+  for (size_t i = 0; i < fits.size(); ++i) {
+    const Skeleton& s = i < nt ? of_top[i] : of_near[i - nt];
+    costs.push_back(PartSilhouetteCosts(s, fits[i], f.frame->view, kEvalK, params));
+  }
+  return costs;
+}
+
 // The variant's average of `top` and `near` (the frame's candidates, or their live
 // skeletons of enrollment), weighted by the frame's distances and silhouette fits.
 Skeleton Average(const std::vector<Skeleton>& top, const std::vector<Skeleton>& near, const StreamedFrame& f,
@@ -36,9 +59,8 @@ Skeleton Average(const std::vector<Skeleton>& top, const std::vector<Skeleton>& 
   if (v.per_part) r.silhouette.reset();  // weighed per part below
   PoseCandidates c = PoolCandidates(top, near, r, kEvalK, &f.near_dist, EvidenceOf(f));
   if (v.per_part && v.silhouette && c.skeletons.size() > 1) {
-    const std::vector<SilhouetteFit> fits =
-        CandidateFits(EvidenceOf(f), top, r.top_motions, near, r.nearest_frames, v.silhouette_params, kEvalK);
-    if (fits.size() == c.skeletons.size()) c.Weigh(SilhouetteWeights(fits, *v.silhouette, true));
+    const std::vector<PartCosts> costs = CandidatePartCosts(top, near, f, r, v.silhouette_params);
+    if (costs.size() == c.skeletons.size()) c.Weigh(PartSilhouetteWeights(costs, *v.silhouette));
   }
   Skeleton out = c.skeletons.size() > 1 && v.keep < 1.0f ? RobustAverageSkeletons(c.skeletons, v.keep, kEvalK)
                                                          : AverageCandidates(c, kEvalK);

@@ -33,7 +33,7 @@ struct PoseVariant {
   std::optional<float> widen{};       // PoseSpread (mm) above which the pool is the top-8 motions and 32 nearest frames
   std::optional<float> smooth_ext{};  // PoseSmoother alpha for hands and feet (else smooth)
   std::optional<PoseCalibration> calibration{};  // applied to the average, before the fusion
-  bool per_part = false;                         // silhouette weights per body part (SilhouetteWeights' per_part)
+  bool per_part = false;                         // silhouette weights per body part (PartSilhouetteWeights)
   bool differential = false;                     // fuse with DifferentialLive instead of the live skeleton
 
   // True when the variant is a PoseRecipe alone (no step of the untaken ones).

@@ -55,14 +55,14 @@ std::vector<SilhouetteFit> FitsOf(const std::vector<Skeleton>& pool, const Perso
 TEST_CASE("silhouette weights favour the agreeing candidate", "[pose][silhouette]") {
   const PersonView view = ViewOf(LeftArmRaised());
   const std::vector<Skeleton> pool{Standing(), LeftArmRaised()};
-  const std::vector<JointWeights> w = SilhouetteWeights(FitsOf(pool, view), 25.0f, false);
+  const std::vector<JointWeights> w = SilhouetteWeights(FitsOf(pool, view), 25.0f);
   REQUIRE(w.size() == 2);
   for (size_t j = 0; j < kJointCount; ++j) {
     CHECK(w[1][j] == Approx(1.0f));
     CHECK(w[0][j] < 0.9f);
     CHECK(w[0][j] > 0.0f);
   }
-  for (const JointWeights& c : SilhouetteWeights(FitsOf(pool, view), 0.0f, true)) {
+  for (const JointWeights& c : SilhouetteWeights(FitsOf(pool, view), 0.0f)) {
     for (float x : c) CHECK(x == 1.0f);
   }
   CHECK(FitSilhouette(Standing(), PersonView{}, kK).total() == 0.0f);
@@ -82,28 +82,35 @@ TEST_CASE("silhouette weights favour the agreeing candidate", "[pose][silhouette
   CHECK(RefinePose(pool, {}, nullptr, r, kK)[Joint::kLeftHand].position.y == Approx(plain));  // no view: unchanged
 }
 
-TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "[pose][silhouette]") {
-  // The camera sees the left arm raised and the right one hanging. One candidate
-  // raises both arms, the other neither: each is right about one arm.
-  const PersonView view = ViewOf(LeftArmRaised());
-  Skeleton both = LeftArmRaised();
-  SetJoint(&both, Joint::kRightElbow, 200, 480), SetJoint(&both, Joint::kRightHand, 210, 740);
-  const std::vector<Skeleton> pool{both, Standing()};
-  const std::vector<JointWeights> w = SilhouetteWeights(FitsOf(pool, view), 25.0f, true);
-  const size_t left = static_cast<size_t>(Joint::kLeftHand), right = static_cast<size_t>(Joint::kRightHand);
-  CHECK(w[0][left] == Approx(1.0f));
-  CHECK(w[1][left] < 0.5f);
-  CHECK(w[1][right] == Approx(1.0f));
-  CHECK(w[0][right] < 0.5f);
-  const Skeleton out = AverageSkeletonsPerJoint(pool, w, kK);
-  CHECK(out[Joint::kLeftHand].position.y > 400.0f);   // mostly raised
-  CHECK(out[Joint::kRightHand].position.y < 100.0f);  // mostly hanging
-  PoseRecipe r;                                       // RefinePose: one weight per candidate, both hands alike
-  r.top_motions = 2;
-  r.silhouette = SilhouetteWeighting{25.0f, {}};
-  const Skeleton whole = RefinePose(pool, {}, nullptr, r, kK, nullptr, {&view});
-  CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) <
-        1.0f);
+TEST_CASE("the point term is the mean cost of the skeleton's points", "[pose][silhouette]") {
+  const PersonView view = ViewOf(Standing());
+  SilhouetteParams p;
+  // The 14 joints but the torso, then 3 samples in each of the 16 bones.
+  const std::vector<SilhouettePoint> points = SilhouettePoints(LeftArmRaised(), p);
+  REQUIRE(points.size() == 14 + 16 * 3);
+  CHECK(points[0].from == Joint::kHead);
+  CHECK(points[0].to == Joint::kHead);
+  CHECK(points[0].position.y == LeftArmRaised()[Joint::kHead].position.y);
+  const SilhouettePoint& sample = points[14];  // the first of head to neck: 1/4 of the way
+  CHECK(sample.from == Joint::kHead);
+  CHECK(sample.to == Joint::kNeck);
+  CHECK(sample.position.y == Approx(420 - (420 - 250) / 4.0));
+  double sum = 0;
+  for (const SilhouettePoint& q : points) sum += SilhouettePointCost(q.position, view, kK, p);
+  const SilhouetteFit fit = FitSilhouette(LeftArmRaised(), view, kK, p);
+  CHECK(fit.points == Approx(sum / static_cast<double>(points.size())));
+  CHECK(fit.points > FitSilhouette(Standing(), view, kK, p).points + 10.0f);  // the raised arm's lie outside
+  // Without the lower legs: no feet, no knee-to-foot samples.
+  p.lower_legs = false;
+  const std::vector<SilhouettePoint> upper = SilhouettePoints(LeftArmRaised(), p);
+  CHECK(upper.size() == 12 + 14 * 3);
+  for (const SilhouettePoint& q : upper) {
+    CHECK(q.to != Joint::kLeftFoot);
+    CHECK(q.to != Joint::kRightFoot);
+  }
+  // A point far to the side, or behind the camera, costs the cap.
+  CHECK(SilhouettePointCost({2000, 0, 3000}, view, kK, p) == p.cap_mm);
+  CHECK(SilhouettePointCost({0, 0, -1}, view, kK, p) == p.cap_mm);
 }
 
 TEST_CASE("views have one cell per 1/160 of the frame's width", "[pose][silhouette]") {

@@ -2,8 +2,11 @@
 // pose variants (variants.h).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "app/depthcap/eval/untaken.h"
 #include "app/depthcap/eval/variants.h"
+#include "tests/support/posed_person.h"
 
 using namespace depthcap;
 using namespace depthcap::app;
@@ -134,4 +137,71 @@ TEST_CASE("the differential live skeleton adds the live skeleton's difference fr
   // the same skeletons everywhere: the average itself.
   const Skeleton same = DifferentialLive(average, candidates, candidates, k);
   for (size_t j = 0; j < kJointCount; ++j) CHECK(same.joints[j].position.x == Approx(average.joints[j].position.x));
+}
+
+TEST_CASE("per part, each limb follows the candidates whose that limb agrees", "[eval][untaken]") {
+  using namespace depthcap::testing;
+  CHECK(PartOf(Joint::kLeftShoulder) == BodyPart::kTrunk);
+  CHECK(PartOf(Joint::kLeftElbow) == BodyPart::kLeftArm);
+  CHECK(PartOf(Joint::kRightHand) == BodyPart::kRightArm);
+  CHECK(PartOf(Joint::kLeftHip) == BodyPart::kTrunk);
+  CHECK(PartOf(Joint::kRightFoot) == BodyPart::kRightLeg);
+  // The camera sees the left arm raised and the right one hanging. One candidate
+  // raises both arms, the other neither: each is right about one arm.
+  const PersonView view = ViewOf(LeftArmRaised());
+  Skeleton both = LeftArmRaised();
+  SetJoint(&both, Joint::kRightElbow, 200, 480), SetJoint(&both, Joint::kRightHand, 210, 740);
+  const std::vector<Skeleton> pool{both, Standing()};
+  std::vector<PartCosts> costs;
+  for (const Skeleton& s : pool) {
+    const SilhouetteFit fit = FitSilhouette(s, view, kPersonK);
+    costs.push_back(PartSilhouetteCosts(s, fit, view, kPersonK, {}));
+    CHECK(costs.back()[static_cast<size_t>(BodyPart::kTrunk)] >= fit.cover);  // the cover term in every part
+  }
+  const size_t left_arm = static_cast<size_t>(BodyPart::kLeftArm), right_arm = static_cast<size_t>(BodyPart::kRightArm);
+  CHECK(costs[0][left_arm] < costs[1][left_arm]);
+  CHECK(costs[1][right_arm] < costs[0][right_arm]);
+  const std::vector<JointWeights> w = PartSilhouetteWeights(costs, 25.0f);
+  REQUIRE(w.size() == 2);
+  const size_t left = static_cast<size_t>(Joint::kLeftHand), right = static_cast<size_t>(Joint::kRightHand);
+  CHECK(w[0][left] == Approx(1.0f));
+  CHECK(w[1][left] < 0.5f);
+  CHECK(w[1][right] == Approx(1.0f));
+  CHECK(w[0][right] < 0.5f);
+  const Skeleton out = AverageSkeletonsPerJoint(pool, w, kPersonK);
+  CHECK(out[Joint::kLeftHand].position.y > 400.0f);   // mostly raised
+  CHECK(out[Joint::kRightHand].position.y < 100.0f);  // mostly hanging
+  for (const JointWeights& c : PartSilhouetteWeights(costs, 0.0f)) {
+    for (float x : c) CHECK(x == 1.0f);
+  }
+  for (float c : PartSilhouetteCosts(both, FitSilhouette(both, view, kPersonK), PersonView{}, kPersonK, {}))
+    CHECK(c == 0.0f);
+  PoseRecipe r;  // RefinePose: one weight per candidate, both hands alike
+  r.top_motions = 2;
+  r.silhouette = SilhouetteWeighting{25.0f, {}};
+  const Skeleton whole = RefinePose(pool, {}, nullptr, r, kPersonK, nullptr, {&view});
+  CHECK(std::fabs((whole[Joint::kLeftHand].position.y - 740.0f) - (whole[Joint::kRightHand].position.y - 740.0f)) <
+        1.0f);
+
+  // As a variant: the same, with the fits computed from the frame's view or beforehand.
+  EvalFrame frame;
+  frame.view = view;
+  StreamedSequence seq;
+  seq.frames.push_back(FrameOf(pool, {}));
+  seq.frames[0].frame = &frame;
+  PoseVariant v;
+  v.top_k = 2, v.silhouette = 25.0f, v.per_part = true;
+  const Skeleton from_view = UnfusedPose(seq.frames[0], v);
+  CHECK(from_view[Joint::kLeftHand].position.y == Approx(out[Joint::kLeftHand].position.y));
+  CHECK(from_view[Joint::kRightHand].position.y == Approx(out[Joint::kRightHand].position.y));
+  std::vector<StreamedSequence> streams{seq};
+  AddSilhouetteFits(&streams, v.silhouette_params);
+  REQUIRE(streams[0].frames[0].top_fit.size() == 2);
+  const Skeleton fitted = UnfusedPose(streams[0].frames[0], v);
+  CHECK(fitted[Joint::kLeftHand].position.y == from_view[Joint::kLeftHand].position.y);
+  CHECK(fitted[Joint::kRightHand].position.y == from_view[Joint::kRightHand].position.y);
+  v.per_part = false;  // the whole candidates' weights: both hands alike
+  const Skeleton plain = UnfusedPose(seq.frames[0], v);
+  CHECK(std::fabs((plain[Joint::kLeftHand].position.y - 740.0f) - (plain[Joint::kRightHand].position.y - 740.0f)) <
+        1.0f);
 }
