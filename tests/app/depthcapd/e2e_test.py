@@ -146,6 +146,18 @@ class Daemon:
     def signal(self, sig):
         self.proc.send_signal(sig)
 
+    def stop_cleanly(self, what="SIGTERM", while_stopping=None):
+        """Sends SIGTERM, calls while_stopping() (if given) before waiting, and fails
+        ("<what>: exit N") unless the daemon exits with status 0 within 15 s; returns
+        its standard output."""
+        self.signal(signal.SIGTERM)
+        if while_stopping is not None:
+            while_stopping()
+        rc, out = self.wait(timeout=15)
+        if rc != 0:
+            fail("%s: exit %d" % (what, rc))
+        return out
+
 
 # Receivers ---------------------------------------------------------------------------
 
@@ -451,10 +463,7 @@ def case_reload(inputs):
         receiver.drain(quiet_s=0.1, limit_s=1)
         if len(receiver.datagrams) <= before:
             fail("the stream stopped after a failed reload")
-        d.signal(signal.SIGTERM)
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("SIGTERM: exit %d" % rc)
+        d.stop_cleanly()
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
@@ -510,10 +519,7 @@ def case_identity(inputs):
         before = len(receiver.drain(quiet_s=0.1, limit_s=1))
         if len(receiver.drain(quiet_s=0.1, limit_s=6, first_s=5)) <= before:
             fail("the stream stopped after the refused reloads")
-        d.signal(signal.SIGTERM)
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("SIGTERM: exit %d" % rc)
+        d.stop_cleanly()
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
@@ -570,13 +576,12 @@ def case_notify(inputs):
             fail("no WATCHDOG=1 while the lost camera was retried: %s" % texts)
         if not any("reconnecting" in t for t in texts if t.startswith("STATUS=")):
             fail("STATUS= does not say the camera is reconnecting: %s" % texts)
-        d.signal(signal.SIGTERM)
-        stop = read_notifications(sock, lambda g: any("STOPPING=1" in t for _, t in g), limit_s=15)
-        if not any("STOPPING=1" in t for _, t in stop):
-            fail("no STOPPING=1 after SIGTERM")
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("SIGTERM: exit %d" % rc)
+
+        def stopping():  # STOPPING=1 comes between the SIGTERM and the exit
+            stop = read_notifications(sock, lambda g: any("STOPPING=1" in t for _, t in g), limit_s=15)
+            if not any("STOPPING=1" in t for _, t in stop):
+                fail("no STOPPING=1 after SIGTERM")
+        d.stop_cleanly(while_stopping=stopping)
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
@@ -623,10 +628,7 @@ def case_camera_later(inputs):
             fail("no frames at the receiver once the camera appeared")
         if "camera open" not in d.text():
             fail("the camera's opening is not logged:\n" + d.text())
-        d.signal(signal.SIGTERM)
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("SIGTERM: exit %d" % rc)
+        d.stop_cleanly()
         print("camera later: READY=1 and %d waiting STATUS= lines, then %d frames at %s fps" % (
             len(said), len(frames), rates[-1]))
     finally:
@@ -663,10 +665,7 @@ def case_camera_loss(inputs):
         if "camera lost" not in d.text():
             fail("the loss is not logged")
         receiver.drain(quiet_s=1.0, limit_s=1.5)  # frames after the camera came back
-        d.signal(signal.SIGTERM)
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("exit %d" % rc)
+        d.stop_cleanly("SIGTERM after the camera came back")
         receiver.drain(quiet_s=0.3, limit_s=3)
         messages = flat_messages(receiver.datagrams)
         lost = next((i for i, (a, args) in enumerate(messages) if a == "/depthcap/status" and "reconnecting" in args),
@@ -721,10 +720,7 @@ def case_leave(inputs):
     d = Daemon(inputs, ["--camera", URI, "--target", "depthcap@127.0.0.1:%d" % dump.port])
     try:
         wait_for(lambda: sum("/depthcap/user/1/frame" in line for line in dump.lines) >= 5, "frames at oscdump")
-        d.signal(signal.SIGTERM)
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("SIGTERM: exit %d" % rc)
+        d.stop_cleanly()
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
@@ -838,10 +834,7 @@ def case_config_reload(inputs):
         before = len(receiver.drain(quiet_s=0.1, limit_s=0.5))
         if len(receiver.drain(quiet_s=0.1, limit_s=1)) <= before:
             fail("the stream stopped after a refused config")
-        d.signal(signal.SIGTERM)
-        rc, _ = d.wait(timeout=15)
-        if rc != 0:
-            fail("SIGTERM: exit %d" % rc)
+        d.stop_cleanly()
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
