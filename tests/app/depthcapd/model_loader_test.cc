@@ -4,8 +4,6 @@
 // never publishes an identity other than the one its motions have.
 #include <catch2/catch.hpp>
 
-#include <sqlite3.h>
-
 #include <chrono>
 #include <optional>
 #include <thread>
@@ -15,6 +13,7 @@
 #include "lib/store/maintain.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
+#include "tests/support/motion_db.h"
 #include "tests/support/motions.h"
 
 using namespace depthcap;
@@ -23,20 +22,8 @@ using namespace depthcap::daemon;
 namespace {
 
 std::string TwoMotionDatabase() {
-  const std::string path = testing::MakeTempDir() + "/motions.db";
-  auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
-  REQUIRE(editor.ok());
-  REQUIRE((*editor)->PutMotion(testing::MakeMotion("a", 6, 1)).ok());
-  REQUIRE((*editor)->PutMotion(testing::MakeMotion("b", 6, 2)).ok());
-  REQUIRE((*editor)->Commit().ok());
-  return path;
-}
-
-void ExecSql(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
-  sqlite3_close(db);
+  return testing::WriteDatabase(testing::MakeTempDir() + "/motions.db",
+                                {testing::MakeMotion("a", 6, 1), testing::MakeMotion("b", 6, 2)});
 }
 
 std::string ComputedIdentity(const std::string& path) {
@@ -58,7 +45,7 @@ TEST_CASE("the daemon's loader publishes the identity its motions give", "[daemo
 TEST_CASE("the daemon's loader refuses a zeroed identity, as verify does", "[daemon][loader]") {
   const std::string path = TwoMotionDatabase();
   const std::string computed = ComputedIdentity(path);
-  ExecSql(path, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'");
+  testing::ExecSql(path, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'");
   REQUIRE_FALSE(VerifyDatabase(path)->problems.empty());
   ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
   REQUIRE_FALSE(model.ok());
@@ -70,7 +57,7 @@ TEST_CASE("the daemon's loader refuses a zeroed identity, as verify does", "[dae
 TEST_CASE("the daemon's loader refuses a motion UUID changed under the stored identity", "[daemon][loader]") {
   const std::string path = TwoMotionDatabase();
   const std::string stored = ComputedIdentity(path);
-  ExecSql(path, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1");
+  testing::ExecSql(path, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1");
   const std::string computed = ComputedIdentity(path);
   REQUIRE(computed != stored);
   ModelResult model = DatabaseModelLoader(path, ModelOptions{})();

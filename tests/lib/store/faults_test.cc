@@ -12,29 +12,18 @@
 #include "lib/store/schema.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
+#include "tests/support/motion_db.h"
 #include "tests/support/motions.h"
 
 namespace depthcap {
 namespace {
 
-std::string DatabaseWithFrames(int motions) {
-  const std::string path = testing::MakeTempDir() + "/motions.db";
-  auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
-  REQUIRE(editor.ok());
-  for (int i = 0; i < motions; ++i)
-    REQUIRE((*editor)->PutMotion(testing::MakeMotion("m" + std::to_string(i), 40, i)).ok());
-  REQUIRE((*editor)->Commit().ok());
-  return path;
-}
+using testing::ExecSql;
 
-// Runs `sql` on the file through a connection of its own (what another program, or
-// damage, would do); with changes >= 0 it must change exactly that many rows.
-void ExecSql(const std::string& path, const std::string& sql, int changes = -1) {
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
-  if (changes >= 0) REQUIRE(sqlite3_changes(db) == changes);
-  sqlite3_close(db);
+std::string DatabaseWithFrames(int motions) {
+  std::vector<Motion> generated;
+  for (int i = 0; i < motions; ++i) generated.push_back(testing::MakeMotion("m" + std::to_string(i), 40, i));
+  return testing::WriteDatabase(testing::MakeTempDir() + "/motions.db", generated);
 }
 
 void ExpectFailure(const std::string& path, StatusCode code) {

@@ -4,8 +4,6 @@
 // byte for byte as it was. And import counts a motion given twice once.
 #include <catch2/catch.hpp>
 
-#include <sqlite3.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -16,40 +14,19 @@
 #include "lib/store/maintain.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
+#include "tests/support/motion_db.h"
 #include "tests/support/motions.h"
 
 namespace depthcap {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ExecSql;
 using testing::MakeMotion;
+using testing::QueryInt;
 
 std::string Build(const std::string& dir, const std::string& name, const std::vector<Motion>& motions) {
-  const std::string path = dir + "/" + name;
-  auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
-  REQUIRE(editor.ok());
-  for (const Motion& m : motions) REQUIRE((*editor)->PutMotion(m).ok());
-  REQUIRE((*editor)->Commit().ok());
-  return path;
-}
-
-void ExecSql(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
-  sqlite3_close(db);
-}
-
-int64_t QueryInt(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
-  sqlite3_stmt* stmt = nullptr;
-  REQUIRE(sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK);
-  REQUIRE(sqlite3_step(stmt) == SQLITE_ROW);
-  const int64_t value = sqlite3_column_int64(stmt, 0);
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  return value;
+  return testing::WriteDatabase(dir + "/" + name, motions);
 }
 
 // Zeroes the page-type byte of the page in the middle of the file: a B-tree page of

@@ -10,6 +10,7 @@
 #include "lib/store/text_format.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
+#include "tests/support/motion_db.h"
 #include "tests/support/motions.h"
 
 namespace depthcap {
@@ -18,12 +19,7 @@ namespace {
 using testing::MakeMotion;
 
 std::string Build(const std::string& dir, const std::string& name, const std::vector<Motion>& motions) {
-  const std::string path = dir + "/" + name;
-  auto editor = DatabaseEditor::BeginNew(path, DescriptorParams{});
-  REQUIRE(editor.ok());
-  for (const Motion& m : motions) REQUIRE((*editor)->PutMotion(m).ok());
-  REQUIRE((*editor)->Commit().ok());
-  return path;
+  return testing::WriteDatabase(dir + "/" + name, motions);
 }
 
 TEST_CASE("merge: union by UUID, the newer revision wins, idempotent", "[store][merge]") {

@@ -10,6 +10,7 @@
 #include "lib/store/schema.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
+#include "tests/support/motion_db.h"
 #include "tests/support/motions.h"
 
 namespace depthcap {
@@ -18,12 +19,7 @@ namespace {
 using testing::MakeMotion;
 
 std::string NewDatabase(const std::vector<Motion>& motions, const DescriptorParams& params = {}) {
-  const std::string path = testing::MakeTempDir() + "/motions.db";
-  auto editor = DatabaseEditor::BeginNew(path, params);
-  REQUIRE(editor.ok());
-  for (const Motion& m : motions) REQUIRE((*editor)->PutMotion(m).ok());
-  REQUIRE((*editor)->Commit().ok());
-  return path;
+  return testing::WriteDatabase(testing::MakeTempDir() + "/motions.db", motions, params);
 }
 
 TEST_CASE("a database round-trips motions, frames, skeletons and statistics", "[store]") {
