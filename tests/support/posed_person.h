@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 #include "lib/core/depth_frame.h"
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
 #include "lib/pose/silhouette.h"
+#include "tests/support/limbs.h"
 
 namespace depthcap::testing {
 
@@ -61,16 +63,8 @@ struct Scene {
 };
 inline Scene Render(const Skeleton& s) {
   Scene scene;
-  const std::pair<Joint, Joint> limbs[] = {{Joint::kHead, Joint::kNeck},
-                                           {Joint::kNeck, Joint::kTorso},
-                                           {Joint::kLeftShoulder, Joint::kLeftElbow},
-                                           {Joint::kLeftElbow, Joint::kLeftHand},
-                                           {Joint::kRightShoulder, Joint::kRightElbow},
-                                           {Joint::kRightElbow, Joint::kRightHand},
-                                           {Joint::kLeftHip, Joint::kLeftKnee},
-                                           {Joint::kLeftKnee, Joint::kLeftFoot},
-                                           {Joint::kRightHip, Joint::kRightKnee},
-                                           {Joint::kRightKnee, Joint::kRightFoot}};
+  std::vector<std::pair<Joint, Joint>> limbs = {{Joint::kHead, Joint::kNeck}, {Joint::kNeck, Joint::kTorso}};
+  limbs.insert(limbs.end(), kLimbs.begin(), kLimbs.end());
   const float radius_px = 60.0f * static_cast<float>(kPersonK.fx) / 3000.0f;
   const Point2 ls = Project(kPersonK, s[Joint::kLeftShoulder].position),
                rh = Project(kPersonK, s[Joint::kRightHip].position);

@@ -2,25 +2,24 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "lib/performer/motion.h"
 #include "lib/performer/vec3.h"
+#include "tests/support/limbs.h"
 
 namespace depthcap {
 namespace {
 
-constexpr std::pair<Joint, Joint> kBones[] = {{Joint::kNeck, Joint::kHead},
-                                              {Joint::kLeftShoulder, Joint::kLeftElbow},
-                                              {Joint::kLeftElbow, Joint::kLeftHand},
-                                              {Joint::kRightShoulder, Joint::kRightElbow},
-                                              {Joint::kRightElbow, Joint::kRightHand},
-                                              {Joint::kLeftHip, Joint::kLeftKnee},
-                                              {Joint::kLeftKnee, Joint::kLeftFoot},
-                                              {Joint::kRightHip, Joint::kRightKnee},
-                                              {Joint::kRightKnee, Joint::kRightFoot},
-                                              {Joint::kLeftShoulder, Joint::kRightShoulder},
-                                              {Joint::kLeftHip, Joint::kRightHip},
-                                              {Joint::kTorso, Joint::kNeck}};
+// The rigid segments: the limbs, the neck, the shoulder and hip lines and the spine.
+std::vector<std::pair<Joint, Joint>> Bones() {
+  std::vector<std::pair<Joint, Joint>> bones(testing::kLimbs.begin(), testing::kLimbs.end());
+  bones.insert(bones.end(), {{Joint::kNeck, Joint::kHead},
+                             {Joint::kLeftShoulder, Joint::kRightShoulder},
+                             {Joint::kLeftHip, Joint::kRightHip},
+                             {Joint::kTorso, Joint::kNeck}});
+  return bones;
+}
 
 double Bone(const Pose& p, std::pair<Joint, Joint> b) { return Length(ToVec3(p[b.first]) - ToVec3(p[b.second])); }
 
@@ -45,12 +44,13 @@ TEST_CASE("there are at least 8 procedural motions and unknown names fail", "[pe
 }
 
 TEST_CASE("bone lengths stay constant over every motion", "[performer][motion]") {
+  const std::vector<std::pair<Joint, Joint>> bones = Bones();
   for (const std::string& n : MotionNames()) {
     const MotionClip m = *ProceduralMotion(n);
     const Pose first = SampleMotion(m, 0);
     for (double t = 0; t < m.duration_s; t += 1.0 / 30) {
       const Pose p = SampleMotion(m, t);
-      for (const auto& b : kBones) CHECK(Bone(p, b) == Approx(Bone(first, b)).margin(0.05));
+      for (const auto& b : bones) CHECK(Bone(p, b) == Approx(Bone(first, b)).margin(0.05));
     }
   }
 }
