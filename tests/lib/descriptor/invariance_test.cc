@@ -27,6 +27,17 @@ Mask RotateQuarterTurn(const Mask& m) {  // 90 degrees, exact: (u, v) -> (h-1-v,
   return out;
 }
 
+// The largest MaxDifference between a variant's descriptor and the reference's, over
+// every variant and every one of kAllParams.
+double WorstDifference(const Mask& reference, const std::vector<Mask>& variants) {
+  double worst = 0;
+  for (const DescriptorParams& p : kAllParams) {
+    const Descriptor described = Describe(reference, p);
+    for (const Mask& v : variants) worst = std::max(worst, MaxDifference(Describe(v, p), described));
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("Translation by whole pixels leaves the descriptor bit-identical", "[descriptor][invariance]") {
@@ -61,14 +72,9 @@ TEST_CASE("The start point does not matter (cyclic shifts of the points)", "[des
 
 TEST_CASE("An exact quarter-turn rotation changes the descriptor by rounding only", "[descriptor][invariance]") {
   const Mask upright = testing::IntegerPersonMask(200, 160, 1, 3, 2);
-  double worst = 0;
-  for (const DescriptorParams& p : kAllParams) {
-    Mask turned = upright;
-    for (int q = 1; q <= 3; ++q) {
-      turned = RotateQuarterTurn(turned);
-      worst = std::max(worst, MaxDifference(Describe(turned, p), Describe(upright, p)));
-    }
-  }
+  std::vector<Mask> turned = {RotateQuarterTurn(upright)};
+  for (int q = 2; q <= 3; ++q) turned.push_back(RotateQuarterTurn(turned.back()));
+  const double worst = WorstDifference(upright, turned);
   std::printf("quarter-turn invariance: max |dFD| = %.3g (%.1f LSB)\n", worst, worst * 32768);
   // same pixel chain from another start pixel: resampling phase shifts by < 1 sample
   CHECK(worst <= 0.01);
@@ -77,14 +83,10 @@ TEST_CASE("An exact quarter-turn rotation changes the descriptor by rounding onl
 TEST_CASE("Rotation by any angle changes the descriptor by rasterisation only", "[descriptor][invariance]") {
   const auto shape = testing::IrregularPolygon();
   const Mask upright = testing::RasterisePolygon(240, 240, shape, 0, 2.5, 120, 120);
-  double worst = 0;
-  for (const DescriptorParams& p : kAllParams) {
-    const Descriptor reference = Describe(upright, p);
-    for (int degrees = 10; degrees < 360; degrees += 25) {
-      const Mask turned = testing::RasterisePolygon(240, 240, shape, degrees, 2.5, 120, 120);
-      worst = std::max(worst, MaxDifference(Describe(turned, p), reference));
-    }
-  }
+  std::vector<Mask> turned;
+  for (int degrees = 10; degrees < 360; degrees += 25)
+    turned.push_back(testing::RasterisePolygon(240, 240, shape, degrees, 2.5, 120, 120));
+  const double worst = WorstDifference(upright, turned);
   std::printf("rotation invariance (radius ~100 px): max |dFD| = %.3g\n", worst);
   // Measured 0.0195, the same for every M and K: the 8-connected pixel chain's length
   // depends on each edge's angle (a staircase is longer than its line), so arc-length
@@ -100,14 +102,10 @@ TEST_CASE("Rotation by any angle changes the descriptor by rasterisation only", 
 TEST_CASE("Scale changes the descriptor by rasterisation only", "[descriptor][invariance]") {
   const auto shape = testing::IrregularPolygon();
   const Mask big = testing::RasterisePolygon(360, 360, shape, 20, 4.0, 180, 180);
-  double worst = 0;
-  for (const DescriptorParams& p : kAllParams) {
-    const Descriptor reference = Describe(big, p);
-    for (double scale : {1.5, 2.0, 3.0}) {
-      const Mask small = testing::RasterisePolygon(360, 360, shape, 20, scale, 180, 180);
-      worst = std::max(worst, MaxDifference(Describe(small, p), reference));
-    }
-  }
+  std::vector<Mask> smaller;
+  for (double scale : {1.5, 2.0, 3.0})
+    smaller.push_back(testing::RasterisePolygon(360, 360, shape, 20, scale, 180, 180));
+  const double worst = WorstDifference(big, smaller);
   std::printf("scale invariance (radius 60..160 px): max |dFD| = %.3g\n", worst);
   CHECK(worst <= 0.01);  // measured 0.0031
 }
