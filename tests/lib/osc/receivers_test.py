@@ -200,6 +200,16 @@ def udp_bound(port):
     return False
 
 
+def stop(proc):
+    """Terminates `proc` and waits for it; killed if it has not exited within 5 s."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=5)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait(timeout=5)
+
+
 def wait_bound(port, proc, what):
     deadline = time.monotonic() + WAIT_S
     while time.monotonic() < deadline:
@@ -273,12 +283,7 @@ def case_oscdump(profile):
         if not done:
             fail("oscdump printed %d lines, never the final %s within %d s" % (len(lines), LAST[profile], WAIT_S))
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=5)
+        stop(proc)
     compare(profile, [parse_oscdump_line(line) for line in lines])
 
 
@@ -375,12 +380,7 @@ def case_pd():
         run_sender("depthcap", port)
         lines = read_lines_until(proc.stderr, lambda line: line.startswith("leave:"), "pd")
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=5)
+        stop(proc)
         shutil.rmtree(folder, ignore_errors=True)
     printed = {}
     for line in lines:
