@@ -382,18 +382,26 @@ def case_oscdump(inputs):
     check_profiles({p: frame_bundles(p, Oscdump.bundles(d.stop())) for p, d in dumps.items()}, sent)
 
 
-def case_python_osc(inputs):
-    require_python_osc()
+def deterministic_run(inputs, extra_args=(), first_s=0):
+    """depthcapd --deterministic on the recording for FRAMES frames, to a RawReceiver per
+    profile, each drained until 1 s passes quiet (waiting first_s for the first
+    datagram); fails unless it exits 0. Returns (the receivers by profile, its stdout)."""
     receivers = {p: RawReceiver() for p in PROFILES}
-    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES), "--stats"]
+    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)] + list(extra_args)
     for p, r in receivers.items():
         args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
     d = Daemon(inputs, args)
     for r in receivers.values():
-        r.drain(quiet_s=1.0)
+        r.drain(quiet_s=1.0, first_s=first_s)
     rc, out = d.wait()
     if rc != 0:
         fail("depthcapd exit %d" % rc)
+    return receivers, out
+
+
+def case_python_osc(inputs):
+    require_python_osc()
+    receivers, out = deterministic_run(inputs, ["--stats"])
     _, sent, _ = sent_frames(out)
     check_profiles({p: frame_bundles(p, python_osc_messages(r.datagrams)) for p, r in receivers.items()}, sent)
 
@@ -402,16 +410,7 @@ def case_replay(inputs):
     """The same recording twice: the same datagrams, byte for byte, in every profile."""
     runs = []
     for _ in range(2):
-        receivers = {p: RawReceiver() for p in PROFILES}
-        args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)]
-        for p, r in receivers.items():
-            args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
-        d = Daemon(inputs, args)
-        for r in receivers.values():
-            r.drain(quiet_s=1.0, first_s=TIMEOUT)
-        rc, _ = d.wait()
-        if rc != 0:
-            fail("depthcapd exit %d" % rc)
+        receivers, _ = deterministic_run(inputs, first_s=TIMEOUT)
         runs.append({p: r.datagrams for p, r in receivers.items()})
     for p in PROFILES:
         a, b = runs[0][p], runs[1][p]
@@ -693,16 +692,7 @@ def case_leave(inputs):
     """The end of --frames and SIGTERM: every profile's leave reaches the receivers, so
     none keeps a frozen skeleton (TouchDesigner's /p1/present goes to 0)."""
     require_python_osc()
-    receivers = {p: RawReceiver() for p in PROFILES}
-    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)]
-    for p, r in receivers.items():
-        args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
-    d = Daemon(inputs, args)
-    for r in receivers.values():
-        r.drain(quiet_s=1.0)
-    rc, _ = d.wait()
-    if rc != 0:
-        fail("depthcapd exit %d" % rc)
+    receivers, _ = deterministic_run(inputs)
     last = {"depthcap": ("/depthcap/user/leave", [1]), "osceleton": ("/lost_user", [1]),
             "touchdesigner": ("/p1/present", [0.0])}
     for p, r in receivers.items():
@@ -730,7 +720,8 @@ def case_leave(inputs):
     print("leave: every profile after --frames, and the depthcap profile at oscdump after SIGTERM")
 
 
-CONFIG = """# written by tests/app/depthcapd/e2e_test.py
+# The camera and database of the config files the cases write; each adds its targets.
+CONFIG_HEAD = """# written by tests/app/depthcapd/e2e_test.py
 [camera]
 uri = "%(oni)s"
 realtime = false
@@ -738,7 +729,9 @@ realtime = false
 [database]
 path = "%(db)s"
 runtime_dir = "%(run)s"
+"""
 
+CONFIG = CONFIG_HEAD + """
 [[target]]
 name = "studio"
 profile = "depthcap"
@@ -840,15 +833,7 @@ def case_config_reload(inputs):
             d.proc.kill()
 
 
-OPTIONS_CONFIG = """# written by tests/app/depthcapd/e2e_test.py
-[camera]
-uri = "%(oni)s"
-realtime = false
-
-[database]
-path = "%(db)s"
-runtime_dir = "%(run)s"
-
+OPTIONS_CONFIG = CONFIG_HEAD + """
 [output]
 heartbeat_hz = 10
 
