@@ -16,8 +16,10 @@ import sqlite3
 import struct
 import subprocess
 import sys
-import tempfile
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import case_script  # noqa: E402
 
 DEPTHCAP = os.environ["DEPTHCAP"]
 SYNC = os.environ["SYNC"]
@@ -293,23 +295,5 @@ def case_ssh(work):
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
-def main():
-    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: sync_test.py " + "|".join(sorted(CASES)))
-        return 2
-    work = tempfile.mkdtemp(prefix="depthcap-sync-test-")
-    try:
-        result = CASES[sys.argv[1]](work)
-        if result == 77:
-            return 77
-        print("PASS " + sys.argv[1])
-        return 0
-    except AssertionError as e:
-        print("FAIL %s: %s" % (sys.argv[1], e))
-        return 1
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(case_script.run_in_temp_dir(CASES, "depthcap-sync-test-"))

@@ -15,7 +15,9 @@ import shutil
 import sqlite3
 import subprocess
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+import case_script  # noqa: E402
 
 DEPTHCAP = shlex.split(os.environ["DEPTHCAP"])
 REFUSAL = "damaged database, not changed"
@@ -36,15 +38,6 @@ def sha256(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def sql(path, statement):
-    con = sqlite3.connect(path)
-    try:
-        con.execute(statement)
-        con.commit()
-    finally:
-        con.close()
-
-
 def damage_btree(path):
     """Zeroes the page-type byte of the middle page (a frames B-tree page)."""
     con = sqlite3.connect("file:%s?mode=ro" % path, uri=True)
@@ -59,9 +52,9 @@ def damage_btree(path):
 
 DAMAGES = {
     "btree": damage_btree,
-    "content_hash": lambda p: sql(p, "UPDATE frames SET pixel_count = 7 WHERE frame_index = 3"),
-    "zero_identity": lambda p: sql(p, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'"),
-    "uuid": lambda p: sql(p, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1"),
+    "content_hash": lambda p: case_script.apply_sql(p, "UPDATE frames SET pixel_count = 7 WHERE frame_index = 3"),
+    "zero_identity": lambda p: case_script.apply_sql(p, "UPDATE meta SET value = '0000000000000000' WHERE key = 'identity'"),
+    "uuid": lambda p: case_script.apply_sql(p, "UPDATE motions SET uuid = '00000000-0000-4000-8000-000000000000' WHERE id = 1"),
 }
 
 
@@ -134,21 +127,5 @@ def case_import_duplicates(work):
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
-def main():
-    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: db_cli_test.py " + "|".join(sorted(CASES)))
-        return 2
-    work = tempfile.mkdtemp(prefix="depthcap-db-cli-")
-    try:
-        CASES[sys.argv[1]](work)
-        print("PASS " + sys.argv[1])
-        return 0
-    except AssertionError as e:
-        print("FAIL %s: %s" % (sys.argv[1], e))
-        return 1
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(case_script.run_in_temp_dir(CASES, "depthcap-db-cli-"))

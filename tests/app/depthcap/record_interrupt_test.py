@@ -12,12 +12,13 @@ Environment: DEPTHCAP (the executable); DEPTHCAP_UNDER_EMULATOR=1 in a cross bui
 Every wait is bounded (TIMEOUT seconds).
 """
 import os
-import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+import case_script  # noqa: E402
 
 DEPTHCAP = os.environ["DEPTHCAP"]
 UNDER_EMULATOR = os.environ.get("DEPTHCAP_UNDER_EMULATOR") == "1"
@@ -104,22 +105,10 @@ CASES = {"sigint_keep": case_sigint_keep, "sigterm_new": case_sigterm_new}
 
 
 def main():
-    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: record_interrupt_test.py %s" % " | ".join(CASES))
-        return 2
+    skip_all = None
     if UNDER_EMULATOR:
-        print("SKIPPED: the signal must reach depthcap itself, not the emulator in front of it; runs natively")
-        return 77
-    folder = tempfile.mkdtemp(prefix="depthcap-record-interrupt-")
-    try:
-        CASES[sys.argv[1]](folder)
-    except AssertionError as e:
-        print("FAILED: %s" % e)
-        return 1
-    finally:
-        shutil.rmtree(folder, ignore_errors=True)
-    print("passed")
-    return 0
+        skip_all = "the signal must reach depthcap itself, not the emulator in front of it; runs natively"
+    return case_script.run_in_temp_dir(CASES, "depthcap-record-interrupt-", skip_all)
 
 
 if __name__ == "__main__":

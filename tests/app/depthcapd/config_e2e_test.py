@@ -16,6 +16,9 @@ import tempfile
 
 import e2e_test as e2e  # beside this file
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+import case_script  # noqa: E402
+
 
 def hostile_files(dir):
     """{name: (bytes, fragment the refusal must hold)}."""
@@ -128,32 +131,23 @@ class Folder:
 CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set}
 
 
+def case_inputs(name):
+    """What case `name` runs on: a folder of its own for check_config, else the shared
+    inputs; python-osc made sure of first for target_set (that may re-run this script,
+    so before any input is made)."""
+    if name == "target_set":
+        e2e.require_python_osc()
+    return e2e.Inputs() if name != "check_config" else Folder()
+
+
 def main():
-    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: config_e2e_test.py " + "|".join(CASES))
+    name = case_script.chosen_case(CASES)
+    if name is None:
         return 2
     if e2e.UNDER_EMULATOR:
         print("SKIPPED: these start depthcapd directly, not through the emulator; they run natively")
         return 77
-    if sys.argv[1] == "target_set":
-        try:
-            e2e.require_python_osc()  # before making inputs: it may re-run this script
-        except e2e.Skip as e:
-            print("SKIPPED: %s" % e)
-            return 77
-    inputs = e2e.Inputs() if sys.argv[1] != "check_config" else Folder()
-    try:
-        CASES[sys.argv[1]](inputs)
-    except e2e.Skip as e:
-        print("SKIPPED: %s" % e)
-        return 77
-    except AssertionError as e:
-        print("FAILED: %s" % e)
-        return 1
-    finally:
-        inputs.cleanup()
-    print("passed")
-    return 0
+    return case_script.run_case(CASES[name], lambda: case_inputs(name))
 
 
 if __name__ == "__main__":

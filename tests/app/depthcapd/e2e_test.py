@@ -17,12 +17,14 @@ import re
 import shutil
 import signal
 import socket
-import sqlite3
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from case_script import Skip, apply_sql, run_case  # noqa: E402
 
 DEPTHCAPD = os.environ["DEPTHCAPD"]
 DEPTHCAP = os.environ["DEPTHCAP"]
@@ -36,10 +38,6 @@ JOINTS = ["head", "neck", "torso", "l_shoulder", "l_elbow", "l_hand", "r_shoulde
           "l_hip", "l_knee", "l_foot", "r_hip", "r_knee", "r_foot"]
 PROFILES = ["depthcap", "osceleton", "touchdesigner"]
 TIMEOUT = 60  # seconds: the longest any one wait may take
-
-
-class Skip(Exception):
-    pass
 
 
 def fail(msg):
@@ -471,12 +469,7 @@ def case_reload(inputs):
 def with_sql(source, path, statement):
     """A copy of `source` at `path` with one SQL statement applied (no depthcap write)."""
     shutil.copy(source, path)
-    con = sqlite3.connect(path)
-    try:
-        con.execute(statement)
-        con.commit()
-    finally:
-        con.close()
+    apply_sql(path, statement)
     return path
 
 
@@ -934,6 +927,16 @@ CASES = {
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
 }
+NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options")
+
+
+def case_inputs(name, streams):
+    """What case `name` runs on: python-osc made sure of first where it needs it (that
+    may re-run this script, so before any input is made), then the inputs if the case
+    takes streams (None if not)."""
+    if name in NEEDS_PYTHON_OSC:
+        require_python_osc()
+    return Inputs() if streams else None
 
 
 def main():
@@ -948,32 +951,12 @@ def main():
     if len(sys.argv) != 2 or sys.argv[1] not in CASES:
         print("usage: e2e_test.py --inputs DIR | " + "|".join(CASES))
         return 2
-    case, streams = CASES[sys.argv[1]]
-    if sys.argv[1] in ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options") and \
-            not UNDER_EMULATOR:
-        try:
-            require_python_osc()  # before making inputs: it may re-run this script
-        except Skip as e:
-            print("SKIPPED: %s" % e)
-            return 77
     if UNDER_EMULATOR:
         print("SKIPPED: the daemon's end-to-end tests start depthcapd and depthcap directly, not through "
               "the emulator; they run natively")
         return 77
-    inputs = Inputs() if streams else None
-    try:
-        case(inputs)
-    except Skip as e:
-        print("SKIPPED: %s" % e)
-        return 77
-    except AssertionError as e:
-        print("FAILED: %s" % e)
-        return 1
-    finally:
-        if inputs:
-            inputs.cleanup()
-    print("passed")
-    return 0
+    case, streams = CASES[sys.argv[1]]
+    return run_case(case, lambda: case_inputs(sys.argv[1], streams))
 
 
 if __name__ == "__main__":

@@ -19,6 +19,8 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "app", "depthcapd"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+import case_script  # noqa: E402
 import e2e_test as e2e  # noqa: E402
 
 DEPTHCAP = os.environ["DEPTHCAP"]
@@ -49,7 +51,7 @@ def run(argv, env=None, expect=0):
 class Workspace:
     def __init__(self):
         if not os.path.isdir(FAKENECT_DIR):
-            raise e2e.Skip("no fakenect in %s (libfreenect0.5)" % FAKENECT_DIR)
+            raise case_script.Skip("no fakenect in %s (libfreenect0.5)" % FAKENECT_DIR)
         self.dir = tempfile.mkdtemp(prefix="depthcap-kinect-e2e-")
 
     def dump(self, name, frames, fps=30, motion="squat"):
@@ -186,30 +188,22 @@ def case_missing_dump(ws):
 CASES = {"devices": case_devices, "record": case_record, "daemon": case_daemon, "missing_dump": case_missing_dump}
 
 
+def workspace_for(name):
+    """The workspace case `name` runs in; python-osc made sure of first for the daemon
+    case (that may re-run this script, so before any input is made)."""
+    if name == "daemon":
+        e2e.require_python_osc()
+    return Workspace()
+
+
 def main():
-    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: kinect_e2e_test.py " + "|".join(CASES))
+    name = case_script.chosen_case(CASES)
+    if name is None:
         return 2
     if os.environ.get("DEPTHCAP_UNDER_EMULATOR") == "1":
         print("SKIPPED: the Kinect end-to-end tests start depthcap and depthcapd directly; they run natively")
         return 77
-    ws = None
-    try:
-        if sys.argv[1] == "daemon":
-            e2e.require_python_osc()  # before making inputs: it may re-run this script
-        ws = Workspace()
-        CASES[sys.argv[1]](ws)
-    except e2e.Skip as e:
-        print("SKIPPED: %s" % e)
-        return 77
-    except AssertionError as e:
-        print("FAILED: %s" % e)
-        return 1
-    finally:
-        if ws:
-            ws.cleanup()
-    print("passed")
-    return 0
+    return case_script.run_case(CASES[name], lambda: workspace_for(name))
 
 
 if __name__ == "__main__":
