@@ -28,5 +28,21 @@ set(DEPTHCAP_E2E_ENV "DEPTHCAPD=$<TARGET_FILE:depthcapd>" "DEPTHCAP=$<TARGET_FIL
 if(CMAKE_CROSSCOMPILING_EMULATOR)
   list(APPEND DEPTHCAP_E2E_ENV "DEPTHCAP_UNDER_EMULATOR=1")
 endif()
+# depthcap_e2e_cases(PREFIX SCRIPT CASES a b ... [ENVIRONMENT VAR=value ...]
+# [PROPERTIES ...]): for each case a test PREFIX_<case> that runs SCRIPT (in the calling
+# folder) with the case's name, for the scripts that start depthcapd or depthcap: 77 =
+# skipped, at most 300 s, one OpenNI2 process at a time (the lock openni2,
+# cmake/Targets.cmake). ENVIRONMENT: DEPTHCAP_E2E_ENV unless given.
+function(depthcap_e2e_cases prefix script)
+  cmake_parse_arguments(ARG "" "" "CASES;ENVIRONMENT;PROPERTIES" ${ARGN})
+  if(NOT ARG_ENVIRONMENT)
+    set(ARG_ENVIRONMENT ${DEPTHCAP_E2E_ENV})
+  endif()
+  foreach(case ${ARG_CASES})
+    add_test(NAME ${prefix}_${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${case})
+    set_tests_properties(${prefix}_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
+      ${ARG_PROPERTIES} ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endforeach()
+endfunction()
 
 depthcap_add_module_folders()

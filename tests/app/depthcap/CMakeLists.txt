@@ -57,10 +57,5 @@ set_tests_properties(cli_devices_help_names_the_uri_forms PROPERTIES
 # temporary file left, an existing output untouched, exit 128 + signal. One OpenNI2
 # process at a time (the lock openni2, cmake/Targets.cmake); 77 = skipped, with the reason.
 if(Python3_Interpreter_FOUND)
-  foreach(case sigint_keep sigterm_new)
-    add_test(NAME record_interrupt_${case}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/record_interrupt_test.py ${case})
-    set_tests_properties(record_interrupt_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
-      ENVIRONMENT "${DEPTHCAP_E2E_ENV}")
-  endforeach()
+  depthcap_e2e_cases(record_interrupt record_interrupt_test.py CASES sigint_keep sigterm_new)
 endif()

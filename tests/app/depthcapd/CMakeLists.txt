@@ -22,20 +22,12 @@ if(Python3_Interpreter_FOUND)
       FIXTURES_SETUP daemon_e2e_inputs ENVIRONMENT "${DEPTHCAP_E2E_ENV}")
     set(e2e_fixture FIXTURES_REQUIRED daemon_e2e_inputs)
   endif()
-  foreach(case help check_config config config_reload oscdump python_osc replay reload identity notify camera_later
-               camera_loss leave target_options)
-    add_test(NAME daemon_e2e_${case}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.py ${case})
-    set_tests_properties(daemon_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
-      ${e2e_fixture} ENVIRONMENT "${DEPTHCAP_E2E_ENV};DEPTHCAP_E2E_INPUTS=${e2e_inputs}")
-  endforeach()
+  depthcap_e2e_cases(daemon_e2e e2e_test.py
+    CASES help check_config config config_reload oscdump python_osc replay reload identity notify camera_later
+          camera_loss leave target_options
+    PROPERTIES ${e2e_fixture} ENVIRONMENT ${DEPTHCAP_E2E_ENV} "DEPTHCAP_E2E_INPUTS=${e2e_inputs}")
 
   # depthcapd with hostile config files (--check-config, start-up, SIGHUP) and --set
   # on a --target, end to end (config_e2e_test.py, with e2e_test.py's helpers).
-  foreach(case check_config reload target_set)
-    add_test(NAME config_e2e_${case}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/config_e2e_test.py ${case})
-    set_tests_properties(config_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
-      ENVIRONMENT "${DEPTHCAP_E2E_ENV}")
-  endforeach()
+  depthcap_e2e_cases(config_e2e config_e2e_test.py CASES check_config reload target_set)
 endif()

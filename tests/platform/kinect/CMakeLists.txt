@@ -25,10 +25,5 @@ catch_discover_tests(kinect_driver_test
 
 if(Python3_Interpreter_FOUND)
   set(e2e_env ${DEPTHCAP_E2E_ENV} "DEPTHCAP_FAKENECT_DIR=${DEPTHCAP_FAKENECT_DIR}")
-  foreach(case devices record daemon missing_dump)
-    add_test(NAME kinect_e2e_${case}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kinect_e2e_test.py ${case})
-    set_tests_properties(kinect_e2e_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK openni2
-      ENVIRONMENT "${e2e_env}")
-  endforeach()
+  depthcap_e2e_cases(kinect_e2e kinect_e2e_test.py CASES devices record daemon missing_dump ENVIRONMENT ${e2e_env})
 endif()
