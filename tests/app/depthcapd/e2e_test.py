@@ -17,12 +17,14 @@ import re
 import shutil
 import signal
 import socket
-import sqlite3
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from case_script import Skip, apply_sql, run_case  # noqa: E402
 
 DEPTHCAPD = os.environ["DEPTHCAPD"]
 DEPTHCAP = os.environ["DEPTHCAP"]
@@ -36,10 +38,6 @@ JOINTS = ["head", "neck", "torso", "l_shoulder", "l_elbow", "l_hand", "r_shoulde
           "l_hip", "l_knee", "l_foot", "r_hip", "r_knee", "r_foot"]
 PROFILES = ["depthcap", "osceleton", "touchdesigner"]
 TIMEOUT = 60  # seconds: the longest any one wait may take
-
-
-class Skip(Exception):
-    pass
 
 
 def fail(msg):
@@ -382,18 +380,26 @@ def case_oscdump(inputs):
     check_profiles({p: frame_bundles(p, Oscdump.bundles(d.stop())) for p, d in dumps.items()}, sent)
 
 
-def case_python_osc(inputs):
-    require_python_osc()
+def deterministic_run(inputs, extra_args=(), first_s=0):
+    """depthcapd --deterministic on the recording for FRAMES frames, to a RawReceiver per
+    profile, each drained until 1 s passes quiet (waiting first_s for the first
+    datagram); fails unless it exits 0. Returns (the receivers by profile, its stdout)."""
     receivers = {p: RawReceiver() for p in PROFILES}
-    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES), "--stats"]
+    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)] + list(extra_args)
     for p, r in receivers.items():
         args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
     d = Daemon(inputs, args)
     for r in receivers.values():
-        r.drain(quiet_s=1.0)
+        r.drain(quiet_s=1.0, first_s=first_s)
     rc, out = d.wait()
     if rc != 0:
         fail("depthcapd exit %d" % rc)
+    return receivers, out
+
+
+def case_python_osc(inputs):
+    require_python_osc()
+    receivers, out = deterministic_run(inputs, ["--stats"])
     _, sent, _ = sent_frames(out)
     check_profiles({p: frame_bundles(p, python_osc_messages(r.datagrams)) for p, r in receivers.items()}, sent)
 
@@ -402,16 +408,7 @@ def case_replay(inputs):
     """The same recording twice: the same datagrams, byte for byte, in every profile."""
     runs = []
     for _ in range(2):
-        receivers = {p: RawReceiver() for p in PROFILES}
-        args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)]
-        for p, r in receivers.items():
-            args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
-        d = Daemon(inputs, args)
-        for r in receivers.values():
-            r.drain(quiet_s=1.0, first_s=TIMEOUT)
-        rc, _ = d.wait()
-        if rc != 0:
-            fail("depthcapd exit %d" % rc)
+        receivers, _ = deterministic_run(inputs, first_s=TIMEOUT)
         runs.append({p: r.datagrams for p, r in receivers.items()})
     for p in PROFILES:
         a, b = runs[0][p], runs[1][p]
@@ -472,12 +469,7 @@ def case_reload(inputs):
 def with_sql(source, path, statement):
     """A copy of `source` at `path` with one SQL statement applied (no depthcap write)."""
     shutil.copy(source, path)
-    con = sqlite3.connect(path)
-    try:
-        con.execute(statement)
-        con.commit()
-    finally:
-        con.close()
+    apply_sql(path, statement)
     return path
 
 
@@ -693,16 +685,7 @@ def case_leave(inputs):
     """The end of --frames and SIGTERM: every profile's leave reaches the receivers, so
     none keeps a frozen skeleton (TouchDesigner's /p1/present goes to 0)."""
     require_python_osc()
-    receivers = {p: RawReceiver() for p in PROFILES}
-    args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES)]
-    for p, r in receivers.items():
-        args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
-    d = Daemon(inputs, args)
-    for r in receivers.values():
-        r.drain(quiet_s=1.0)
-    rc, _ = d.wait()
-    if rc != 0:
-        fail("depthcapd exit %d" % rc)
+    receivers, _ = deterministic_run(inputs)
     last = {"depthcap": ("/depthcap/user/leave", [1]), "osceleton": ("/lost_user", [1]),
             "touchdesigner": ("/p1/present", [0.0])}
     for p, r in receivers.items():
@@ -730,7 +713,8 @@ def case_leave(inputs):
     print("leave: every profile after --frames, and the depthcap profile at oscdump after SIGTERM")
 
 
-CONFIG = """# written by tests/app/depthcapd/e2e_test.py
+# The camera and database of the config files the cases write; each adds its targets.
+CONFIG_HEAD = """# written by tests/app/depthcapd/e2e_test.py
 [camera]
 uri = "%(oni)s"
 realtime = false
@@ -738,7 +722,9 @@ realtime = false
 [database]
 path = "%(db)s"
 runtime_dir = "%(run)s"
+"""
 
+CONFIG = CONFIG_HEAD + """
 [[target]]
 name = "studio"
 profile = "depthcap"
@@ -840,15 +826,7 @@ def case_config_reload(inputs):
             d.proc.kill()
 
 
-OPTIONS_CONFIG = """# written by tests/app/depthcapd/e2e_test.py
-[camera]
-uri = "%(oni)s"
-realtime = false
-
-[database]
-path = "%(db)s"
-runtime_dir = "%(run)s"
-
+OPTIONS_CONFIG = CONFIG_HEAD + """
 [output]
 heartbeat_hz = 10
 
@@ -949,6 +927,16 @@ CASES = {
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
 }
+NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options")
+
+
+def case_inputs(name, streams):
+    """What case `name` runs on: python-osc made sure of first where it needs it (that
+    may re-run this script, so before any input is made), then the inputs if the case
+    takes streams (None if not)."""
+    if name in NEEDS_PYTHON_OSC:
+        require_python_osc()
+    return Inputs() if streams else None
 
 
 def main():
@@ -963,32 +951,12 @@ def main():
     if len(sys.argv) != 2 or sys.argv[1] not in CASES:
         print("usage: e2e_test.py --inputs DIR | " + "|".join(CASES))
         return 2
-    case, streams = CASES[sys.argv[1]]
-    if sys.argv[1] in ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options") and \
-            not UNDER_EMULATOR:
-        try:
-            require_python_osc()  # before making inputs: it may re-run this script
-        except Skip as e:
-            print("SKIPPED: %s" % e)
-            return 77
     if UNDER_EMULATOR:
         print("SKIPPED: the daemon's end-to-end tests start depthcapd and depthcap directly, not through "
               "the emulator; they run natively")
         return 77
-    inputs = Inputs() if streams else None
-    try:
-        case(inputs)
-    except Skip as e:
-        print("SKIPPED: %s" % e)
-        return 77
-    except AssertionError as e:
-        print("FAILED: %s" % e)
-        return 1
-    finally:
-        if inputs:
-            inputs.cleanup()
-    print("passed")
-    return 0
+    case, streams = CASES[sys.argv[1]]
+    return run_case(case, lambda: case_inputs(sys.argv[1], streams))
 
 
 if __name__ == "__main__":
