@@ -31,7 +31,7 @@ std::optional<std::string> WhyWeightsCannotDiffer(const PoseVariant& chosen, Wei
 
 namespace {
 
-// The robust per-joint average (RefinePose's keep_share) of the mean `plain` (its
+// The robust per-joint average (RobustAverageSkeletons, untaken.h) of the mean `plain` (its
 // pool of top motions and nearest frames) and of wider pools (16 nearest frames and
 // the top-8 motions; 32 and 8), keeping 3/4, 1/2 or 1/4 of the candidates per joint.
 // Added to `rows` through `add`; returns the best by BetterForP (`plain` unless one
@@ -64,7 +64,7 @@ PoseVariant RobustAverageRows(const PoseVariant& plain, std::vector<VariantRow>*
   return best;
 }
 
-// Unsure frames averaged wider (PoseRecipe::widen_above_mm; wide pool: the top-8
+// Unsure frames averaged wider (PoseVariant::widen; wide pool: the top-8
 // motions and 32 nearest frames): thresholds at the 50th, 70th, 85th and 95th
 // percentile of the pool's PoseSpread over the train LOSO frames. Returns the best by
 // BetterForP (`plain` unless one beats it), like RobustAverageRows.
