@@ -1,0 +1,138 @@
+#include "lib/forest/estimate.h"
+
+#include <cmath>
+#include <vector>
+
+namespace depthcap::forest {
+namespace {
+
+// floor(a / b + 1/2) for b > 0 (the project's rounding: ties toward +infinity).
+int64_t RoundDiv(int64_t a, int64_t b) {
+  const int64_t n = 2 * a + b, d = 2 * b;
+  return n >= 0 ? n / d : -((-n + d - 1) / d);
+}
+
+struct WeightedVote {
+  IntPoint3 p;
+  uint32_t w = 0;
+};
+
+int64_t Dist2(const IntPoint3& a, const IntPoint3& b) {
+  const int64_t dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// The weighted mean of the votes within `radius` of `at` (all when radius is 0);
+// false when no vote is that near.
+bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int32_t radius, IntPoint3* out) {
+  const int64_t r2 = int64_t{radius} * radius;
+  int64_t sx = 0, sy = 0, sz = 0, sw = 0;
+  for (const WeightedVote& v : votes) {
+    if (radius > 0 && Dist2(v.p, at) > r2) continue;
+    sx += int64_t{v.p.x} * v.w, sy += int64_t{v.p.y} * v.w, sz += int64_t{v.p.z} * v.w;
+    sw += v.w;
+  }
+  if (sw == 0) return false;
+  *out = {static_cast<int32_t>(RoundDiv(sx, sw)), static_cast<int32_t>(RoundDiv(sy, sw)),
+          static_cast<int32_t>(RoundDiv(sz, sw))};
+  return true;
+}
+
+// The joint's position: mean shift with shrinking flat windows from the mean.
+bool MeanShift(const std::vector<WeightedVote>& votes, const EstimatorOptions& o, IntPoint3* out) {
+  IntPoint3 at;
+  if (!WindowMean(votes, at, 0, &at)) return false;
+  for (int32_t r : o.windows_mm) {
+    if (r <= 0) break;
+    IntPoint3 next;
+    if (!WindowMean(votes, at, r, &next)) break;
+    at = next;
+  }
+  *out = at;
+  return true;
+}
+
+JointState ToJoint(const IntPoint3& p, const Intrinsics& k, float confidence) {
+  JointState j;
+  j.position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+  if (p.z > 0) j.pixel = Project(k, j.position);
+  j.confidence = confidence;
+  return j;
+}
+
+}  // namespace
+
+FixedCamera::FixedCamera(const Intrinsics& k)
+    : cx_q8(std::llround(k.cx * 256.0)),
+      cy_q8(std::llround(k.cy * 256.0)),
+      inv_fx_q24(std::llround(16777216.0 / k.fx)),
+      inv_fy_q24(std::llround(16777216.0 / k.fy)) {}
+
+IntPoint3 FixedCamera::Lift(int u, int v, int32_t z_mm) const {
+  constexpr int64_t kHalf = int64_t{1} << 31;
+  const int64_t x = ((int64_t{u} * 256 - cx_q8) * z_mm * inv_fx_q24 + kHalf) >> 32;
+  const int64_t y = ((cy_q8 - int64_t{v} * 256) * z_mm * inv_fy_q24 + kHalf) >> 32;
+  return {static_cast<int32_t>(x), static_cast<int32_t>(y), z_mm};
+}
+
+int VoteStride(long pixels, int target) {
+  if (target < 1) target = 1;
+  int s = 1;
+  while (pixels > static_cast<long>(target) * s * s) ++s;
+  return s;
+}
+
+Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
+                                  const EstimatorOptions& options, EstimateStats* stats) {
+  if (mask.width != frame.width || mask.height != frame.height)
+    return Status::InvalidArgument("forest estimator: the mask's size differs from the frame's");
+  const DepthPatch patch(frame, mask);
+  if (patch.empty()) return Status::NotFound("forest estimator: no person pixel with a depth");
+  long person = 0;
+  for (int y = 0; y < patch.height(); ++y)
+    for (int x = 0; x < patch.width(); ++x) person += patch.At(x, y) != 0;
+  const int stride = VoteStride(person, options.target_pixels);
+  const FixedCamera cam(frame.intrinsics);
+  const int64_t r2 = int64_t{options.vote_radius_mm} * options.vote_radius_mm;
+  std::array<std::vector<WeightedVote>, kJointCount> votes;
+  int64_t mx = 0, my = 0, mz = 0;
+  int pixels = 0;
+  long kept = 0;
+  const int u_begin = (patch.x0() + stride - 1) / stride * stride,
+            v_begin = (patch.y0() + stride - 1) / stride * stride;
+  for (int v = v_begin; v < patch.y0() + patch.height(); v += stride) {
+    for (int u = u_begin; u < patch.x0() + patch.width(); u += stride) {
+      const uint16_t d = patch.At(u - patch.x0(), v - patch.y0());
+      if (d == 0) continue;
+      const IntPoint3 p = cam.Lift(u, v, d);
+      mx += p.x, my += p.y, mz += p.z;
+      ++pixels;
+      const int32_t reciprocal = DepthReciprocal(d);
+      for (const Tree& tree : forest.trees) {
+        const uint32_t leaf = forest.Leaf(tree, patch, u, v, reciprocal);
+        for (size_t j = 0; j < kJointCount; ++j) {
+          const Vote* slot = forest.Votes(tree, leaf, j);
+          for (uint32_t m = 0; m < forest.modes; ++m) {
+            const Vote& o = slot[m];
+            if (o.weight == 0) continue;
+            if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2) continue;
+            votes[j].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
+            ++kept;
+          }
+        }
+      }
+    }
+  }
+  const IntPoint3 mean{static_cast<int32_t>(RoundDiv(mx, pixels)), static_cast<int32_t>(RoundDiv(my, pixels)),
+                       static_cast<int32_t>(RoundDiv(mz, pixels))};
+  Skeleton s;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    IntPoint3 at;
+    const bool found = MeanShift(votes[j], options, &at);
+    s.joints[j] = ToJoint(found ? at : mean, frame.intrinsics, found ? 1.0f : 0.0f);
+  }
+  if (stats != nullptr) *stats = {stride, pixels, kept};
+  return s;
+}
+
+}  // namespace depthcap::forest

@@ -1,0 +1,64 @@
+// The per-pixel joint estimator's inference: a frame's person pixels on a stride, each
+// walked down every tree, their leaves' votes (pixel's 3D point + offset) gathered per
+// joint, and each joint placed by an integer mean shift over its votes. All integer
+// and fixed point: the same skeleton on every machine.
+//
+// Thread-safety: pure functions (a Forest is read only).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "lib/core/depth_frame.h"
+#include "lib/core/mask.h"
+#include "lib/core/skeleton.h"
+#include "lib/core/status.h"
+#include "lib/forest/forest.h"
+#include "lib/forest/patch.h"
+
+namespace depthcap::forest {
+
+// A 3D point in whole mm.
+struct IntPoint3 {
+  int32_t x = 0, y = 0, z = 0;
+  friend bool operator==(const IntPoint3&, const IntPoint3&) = default;
+};
+
+// The intrinsics in fixed point: principal point Q8 pixels, 1/f Q24 per pixel.
+struct FixedCamera {
+  int64_t cx_q8 = 0, cy_q8 = 0;
+  int64_t inv_fx_q24 = 0, inv_fy_q24 = 0;
+
+  // REQUIRES: k.fx, k.fy > 0.
+  explicit FixedCamera(const Intrinsics& k);
+  // The 3D point of pixel (u, v) at depth z_mm, rounded to mm (depth_frame.h's
+  // X = (u - cx) Z / fx, Y = (cy - v) Z / fy).
+  IntPoint3 Lift(int u, int v, int32_t z_mm) const;
+};
+
+struct EstimatorOptions {
+  int target_pixels = 400;   // about this many person pixels vote (the stride follows)
+  int vote_radius_mm = 300;  // longer votes are dropped (Girshick et al.'s lambda)
+  // The mean shift's flat windows, radius mm, one per iteration after the start at
+  // the weighted mean of a joint's votes; 0 ends the list.
+  std::array<int32_t, 8> windows_mm{300, 200, 150, 120, 100, 100, 0, 0};
+};
+
+// What the estimator did on one frame, for benchmarks and tests.
+struct EstimateStats {
+  int stride = 0;
+  int pixels = 0;  // pixels that voted
+  long votes = 0;  // votes kept, all joints
+};
+
+// The skeleton of the person in `frame` (mask = 1). Joints without a vote get the
+// person's mean point and confidence 0; the others confidence 1. NotFound when the
+// mask holds no pixel with depth; InvalidArgument when the mask's size differs.
+Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
+                                  const EstimatorOptions& options = {}, EstimateStats* stats = nullptr);
+
+// The stride for `pixels` person pixels: the smallest s >= 1 with pixels / s^2 <=
+// target (pixels on the image grid u % s == 0, v % s == 0 vote).
+int VoteStride(long pixels, int target);
+
+}  // namespace depthcap::forest

@@ -1,0 +1,40 @@
+// The forest's byte format, version 1, every integer little-endian:
+//
+//   "DCFOREST"             8 bytes, the magic
+//   u32 version            1
+//   u32 joints             15 (kJointCount)
+//   u32 modes              vote slots per joint per leaf, 1..4
+//   u32 trees              1..64
+//   per tree:
+//     u32 nodes, u32 leaves     nodes <= 2^24; leaves = nodes + 1
+//     nodes x (i32 ux, uy, vx, vy, threshold, left, right)
+//     leaves x joints x modes x (i16 dx, dy, dz, u16 weight)
+//   u64 check              FNV-1a 64 of every byte before it
+//
+// A child >= 0 is a node index greater than its parent's, < 0 the leaf ~child; so a
+// tree that loads is a tree (every walk ends at a leaf in at most `nodes` steps).
+//
+// Thread-safety: pure functions.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lib/core/status.h"
+#include "lib/forest/forest.h"
+
+namespace depthcap::forest {
+
+inline constexpr uint32_t kModelVersion = 1;
+
+std::vector<uint8_t> SerializeForest(const Forest& forest);
+
+// The forest in `bytes`; Corruption naming what is wrong (the magic, a truncated
+// tree, a child out of range, a vote weight, trailing bytes, the check), NotSupported
+// for another version or joint count. Never crashes on any input.
+Result<Forest> ParseForest(const std::vector<uint8_t>& bytes);
+
+// FNV-1a 64 of `n` bytes.
+uint64_t Fnv1a64(const uint8_t* data, size_t n);
+
+}  // namespace depthcap::forest

@@ -1,0 +1,53 @@
+// DepthPatch: the person's pixels of one depth frame, cropped to their bounding box,
+// as the forest's features read them. Every pixel outside the person (not in the
+// mask, no reading, outside the box or the image) reads as kBackgroundMm, so a patch
+// answers exactly as the whole masked frame would, at a fraction of the memory.
+//
+// Thread-safety: a value; const methods may run on several threads at once.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lib/core/depth_frame.h"
+#include "lib/core/mask.h"
+
+namespace depthcap::forest {
+
+// What a probe reads off the person: far behind anything a camera measures, so a
+// feature that leaves the body sees a large, constant step (Shotton et al. 2011).
+inline constexpr int32_t kBackgroundMm = 10000;
+
+class DepthPatch {
+ public:
+  DepthPatch() = default;
+  // The pixels of `frame` where `mask` is 1 and the depth is > 0. REQUIRES: the mask
+  // has the frame's size. An empty patch when there is no such pixel.
+  DepthPatch(const DepthFrame& frame, const Mask& mask);
+
+  bool empty() const { return w_ == 0; }
+  int x0() const { return x0_; }  // the box's first column and row in the frame
+  int y0() const { return y0_; }
+  int width() const { return w_; }
+  int height() const { return h_; }
+  size_t bytes() const { return depth_.size() * sizeof(uint16_t); }
+
+  // The person's depth at frame pixel (u, v), mm; kBackgroundMm off the person. Any
+  // int64 coordinates are allowed (a probe can land far outside the image).
+  int32_t Read(int64_t u, int64_t v) const {
+    const int64_t x = u - x0_, y = v - y0_;
+    if (x < 0 || y < 0 || x >= w_ || y >= h_) return kBackgroundMm;
+    const uint16_t d = depth_[static_cast<size_t>(y) * static_cast<size_t>(w_) + static_cast<size_t>(x)];
+    return d == 0 ? kBackgroundMm : d;
+  }
+  // The raw sample at patch pixel (x, y): 0 off the person. REQUIRES: inside the box.
+  uint16_t At(int x, int y) const {
+    return depth_[static_cast<size_t>(y) * static_cast<size_t>(w_) + static_cast<size_t>(x)];
+  }
+
+ private:
+  int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+  std::vector<uint16_t> depth_;  // row-major w_ * h_, 0 = not the person
+};
+
+}  // namespace depthcap::forest

@@ -1,0 +1,178 @@
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "lib/forest/estimate.h"
+#include "lib/forest/model_bytes.h"
+#include "lib/forest/rng.h"
+#include "lib/forest/train.h"
+#include "tests/lib/forest/synthetic_frames.h"
+
+namespace depthcap::forest {
+namespace {
+
+using testing::RenderFrames;
+using testing::SyntheticFrame;
+
+TrainingSet MakeSet(const std::vector<SyntheticFrame>& frames, int pixels, uint64_t seed) {
+  TrainingSet set;
+  for (size_t i = 0; i < frames.size(); ++i)
+    set.AddFrame(frames[i].frame, frames[i].mask, frames[i].truth, pixels, SubSeed(seed, i));
+  return set;
+}
+
+TrainOptions SmallOptions() {
+  TrainOptions o;
+  o.trees = 2;
+  o.max_depth = 8;
+  o.features = 24;
+  o.min_leaf = 10;
+  return o;
+}
+
+double Dist(const Point3& a, const Point3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+Point3 Rel(const Skeleton& s, size_t j) {
+  const Point3 p = s.joints[j].position, r = s[Joint::kTorso].position;
+  return {p.x - r.x, p.y - r.y, p.z - r.z};
+}
+
+// Mean over frames and the 14 non-root joints of the root-relative distance.
+double RootRelativeError(const std::vector<Skeleton>& ours, const std::vector<SyntheticFrame>& truth) {
+  double sum = 0;
+  long n = 0;
+  for (size_t f = 0; f < ours.size(); ++f) {
+    for (size_t j = 0; j < kJointCount; ++j) {
+      if (j == static_cast<size_t>(Joint::kTorso)) continue;
+      sum += Dist(Rel(ours[f], j), Rel(truth[f].truth, j));
+      ++n;
+    }
+  }
+  return n > 0 ? sum / static_cast<double>(n) : 0;
+}
+
+TEST_CASE("training is deterministic for a seed, whatever the thread count", "[forest][train]") {
+  const std::vector<SyntheticFrame> frames = RenderFrames(3, 0, 11);
+  const TrainingSet set = MakeSet(frames, 100, 3);
+  REQUIRE(set.size() == frames.size() * 100);
+  TrainOptions o = SmallOptions();
+  const Result<Forest> a = TrainForest(set, o);
+  o.threads = 2;
+  const Result<Forest> b = TrainForest(set, o);
+  o.seed = 2;
+  const Result<Forest> c = TrainForest(set, o);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  REQUIRE(c.ok());
+  CHECK(a->trees[0].nodes.size() > 10);
+  CHECK(SerializeForest(*a) == SerializeForest(*b));
+  CHECK(SerializeForest(*a) != SerializeForest(*c));
+  // The same frames added again with the same seeds: the same pixels.
+  const TrainingSet again = MakeSet(frames, 100, 3);
+  const Result<Forest> d = TrainForest(again, SmallOptions());
+  REQUIRE(d.ok());
+  CHECK(SerializeForest(*a) == SerializeForest(*d));
+}
+
+TEST_CASE("training refuses bad options and an empty set", "[forest][train]") {
+  const TrainingSet empty;
+  CHECK(TrainForest(empty, SmallOptions()).status().code() == StatusCode::kInvalidArgument);
+  TrainOptions o = SmallOptions();
+  o.modes = 5;
+  CHECK(CheckTrainOptions(o).message().find("modes") != std::string::npos);
+  o = SmallOptions();
+  o.trees = 0;
+  CHECK(CheckTrainOptions(o).message().find("trees") != std::string::npos);
+}
+
+TEST_CASE("a forest trained on synthetic frames beats the mean pose on unseen frames", "[forest][train][estimate]") {
+  const std::vector<SyntheticFrame> train = RenderFrames(8, 0, 21);
+  const std::vector<SyntheticFrame> test = RenderFrames(3, 0.5, 40);  // other phases, rooms, noise
+  const TrainingSet set = MakeSet(train, 100, 9);
+  TrainOptions o;
+  o.trees = 2;
+  o.max_depth = 12;
+  o.features = 40;
+  o.min_leaf = 8;
+  const Result<Forest> forest = TrainForest(set, o);
+  REQUIRE(forest.ok());
+  // The baseline: the training frames' mean root-relative pose, at the true torso.
+  std::array<Point3, kJointCount> mean{};
+  for (const SyntheticFrame& f : train) {
+    for (size_t j = 0; j < kJointCount; ++j) {
+      const Point3 r = Rel(f.truth, j);
+      mean[j].x += r.x / static_cast<float>(train.size());
+      mean[j].y += r.y / static_cast<float>(train.size());
+      mean[j].z += r.z / static_cast<float>(train.size());
+    }
+  }
+  std::vector<Skeleton> ours, baseline;
+  long found = 0;
+  for (const SyntheticFrame& f : test) {
+    const Result<Skeleton> s = EstimateSkeleton(*forest, f.frame, f.mask);
+    REQUIRE(s.ok());
+    for (const JointState& j : s->joints) found += j.confidence > 0;
+    ours.push_back(*s);
+    Skeleton b;
+    for (size_t j = 0; j < kJointCount; ++j) b.joints[j].position = mean[j];
+    baseline.push_back(b);
+  }
+  const double forest_mm = RootRelativeError(ours, test);
+  const double baseline_mm = RootRelativeError(baseline, test);
+  INFO("forest " << forest_mm << " mm, mean pose " << baseline_mm << " mm");
+  CHECK(found > static_cast<long>(test.size() * kJointCount * 9 / 10));
+  CHECK(forest_mm < 0.5 * baseline_mm);
+  // The same forest through its bytes: the same skeletons, bit for bit.
+  const Result<Forest> loaded = ParseForest(SerializeForest(*forest));
+  REQUIRE(loaded.ok());
+  for (size_t i = 0; i < test.size(); ++i) {
+    const Result<Skeleton> s = EstimateSkeleton(*loaded, test[i].frame, test[i].mask);
+    REQUIRE(s.ok());
+    for (size_t j = 0; j < kJointCount; ++j) {
+      CHECK(s->joints[j].position.x == ours[i].joints[j].position.x);
+      CHECK(s->joints[j].position.y == ours[i].joints[j].position.y);
+      CHECK(s->joints[j].position.z == ours[i].joints[j].position.z);
+    }
+  }
+}
+
+TEST_CASE("the estimator refuses an empty mask and a mask of another size", "[forest][estimate]") {
+  Forest f;
+  f.trees.resize(1);
+  f.trees[0].leaf_count = 1;
+  f.trees[0].votes.resize(kJointCount * f.modes);
+  DepthFrame frame(32, 24, Intrinsics::KinectV1(32, 24));
+  CHECK(EstimateSkeleton(f, frame, Mask(32, 24)).status().code() == StatusCode::kNotFound);
+  CHECK(EstimateSkeleton(f, frame, Mask(16, 24)).status().code() == StatusCode::kInvalidArgument);
+}
+
+TEST_CASE("the fixed-point camera lifts pixels as the float pinhole does, to a mm", "[forest][estimate]") {
+  const Intrinsics k = Intrinsics::KinectV1(320, 240);
+  const FixedCamera cam(k);
+  for (int v = 0; v < 240; v += 17) {
+    for (int u = 0; u < 320; u += 13) {
+      for (int32_t z : {500, 2871, 7999}) {
+        const Point3 f = Unproject(k, static_cast<float>(u), static_cast<float>(v), static_cast<float>(z));
+        const IntPoint3 p = cam.Lift(u, v, z);
+        CHECK(std::abs(static_cast<double>(p.x) - f.x) <= 1.0);
+        CHECK(std::abs(static_cast<double>(p.y) - f.y) <= 1.0);
+        CHECK(p.z == z);
+      }
+    }
+  }
+}
+
+TEST_CASE("the vote stride keeps about the target pixel count", "[forest][estimate]") {
+  CHECK(VoteStride(100, 400) == 1);
+  CHECK(VoteStride(400, 400) == 1);
+  CHECK(VoteStride(401, 400) == 2);
+  CHECK(VoteStride(3600, 400) == 3);
+  CHECK(VoteStride(3601, 400) == 4);
+}
+
+}  // namespace
+}  // namespace depthcap::forest
