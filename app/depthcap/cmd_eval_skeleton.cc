@@ -6,6 +6,10 @@
 //                  generated rooms as a Kinect v1 sees them (lib/synth), against the
 //                  renderer's exact joints; also per motion, with the frames where no
 //                  person was found. Deterministic for a seed.
+//   --model MODEL  with --data: the learned estimator (lib/forest, `depthcap
+//                  train-pose`) beside the morphological skeleton on the same frames,
+//                  root-relative as `depthcap eval` scores (app/depthcap/eval/tally.h:
+//                  root = torso, p = frames within 150 mm), per joint and per subject.
 // Errors are 3D distances in mm (camera frame), pixel distances in the 320x240 image.
 #include <algorithm>
 #include <array>
@@ -18,8 +22,12 @@
 
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
+#include "app/depthcap/eval/tally.h"
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
+#include "lib/forest/estimate.h"
+#include "lib/forest/model_bytes.h"
+#include "lib/io/file_bytes.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/performer/motion.h"
 #include "lib/performer/render.h"
@@ -234,14 +242,143 @@ int RunSynthetic(const SyntheticArgs& a, const SkeletonOptions& options) {
   return total.frames - total.failed > 0 ? 0 : 1;
 }
 
+// The learned estimator against the morphological skeleton, per subject.
+struct ForestTally {
+  PoseTally forest;       // every frame with a person and a full truth
+  PoseTally morph;        // of those, where the morphological skeleton succeeded
+  PoseTally forest_same;  // the estimator on the morphological skeleton's frames
+  long morph_failed = 0;
+  long no_person = 0;
+  long votes = 0, pixels = 0;
+};
+
+void ScoreForestFrame(const forest::Forest& model, const DepthFrame& frame, const Skeleton& truth,
+                      const SkeletonOptions& options, ForestTally* t) {
+  if (!HasEveryJoint(truth)) return;
+  const Result<Segmentation> person = SegmentPerson(frame);
+  if (!person.ok()) {
+    ++t->no_person;
+    return;
+  }
+  forest::EstimateStats stats;
+  const Result<Skeleton> ours = forest::EstimateSkeleton(model, frame, person->mask, {}, &stats);
+  if (!ours.ok()) {
+    ++t->no_person;
+    return;
+  }
+  t->votes += stats.votes, t->pixels += stats.pixels;
+  t->forest.Add(*ours, truth);
+  const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask, options);
+  if (!morph.ok()) {
+    ++t->morph_failed;
+    return;
+  }
+  t->morph.Add(*morph, truth);
+  t->forest_same.Add(*ours, truth);
+}
+
+double GroupMean(const PoseTally& t, std::initializer_list<Joint> joints) {
+  double sum = 0;
+  long count = 0;
+  for (Joint j : joints) sum += t.joint_sum[static_cast<size_t>(j)], count += t.joint_count[static_cast<size_t>(j)];
+  return count > 0 ? sum / static_cast<double>(count) : 0;
+}
+
+void PrintForestRow(const char* name, const PoseTally& t) {
+  std::printf("%-26s %6ld %8.1f %6.1f %8.1f %8.1f %8.1f\n", name, t.frames, t.mpjpe_root(), t.p(),
+              GroupMean(t, {Joint::kLeftHand, Joint::kRightHand}), GroupMean(t, {Joint::kLeftFoot, Joint::kRightFoot}),
+              t.mpjpe_abs());
+}
+
+void PrintForestReport(const std::vector<std::pair<int, ForestTally>>& subjects) {
+  ForestTally all;
+  for (const auto& [subject, t] : subjects) {
+    all.forest.Merge(t.forest), all.morph.Merge(t.morph), all.forest_same.Merge(t.forest_same);
+    all.morph_failed += t.morph_failed, all.no_person += t.no_person, all.votes += t.votes, all.pixels += t.pixels;
+  }
+  std::printf("root-relative joint error, mm (root = torso; p = frames with mean <= 150 mm)\n\n");
+  std::printf("%-11s %9s %9s\n", "joint", "forest", "morph");
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == static_cast<size_t>(Joint::kTorso)) continue;
+    const auto mean = [j](const PoseTally& t) {
+      return t.joint_count[j] > 0 ? t.joint_sum[j] / static_cast<double>(t.joint_count[j]) : 0.0;
+    };
+    std::printf("%-11s %9.1f %9.1f\n", std::string(JointName(static_cast<Joint>(j))).c_str(), mean(all.forest),
+                mean(all.morph));
+  }
+  std::printf("\n%-26s %6s %8s %6s %8s %8s %8s\n", "estimator", "frames", "root_mm", "p_%", "hands_mm", "feet_mm",
+              "abs_mm");
+  for (const auto& [subject, t] : subjects) {
+    std::printf("s%02d\n", subject);
+    PrintForestRow("  forest", t.forest);
+    PrintForestRow("  forest, morph's frames", t.forest_same);
+    PrintForestRow("  morphological", t.morph);
+  }
+  std::printf("all\n");
+  PrintForestRow("  forest", all.forest);
+  PrintForestRow("  forest, morph's frames", all.forest_same);
+  PrintForestRow("  morphological", all.morph);
+  std::printf(
+      "no person on %ld frames; morphological skeleton failed on %ld; forest: %.0f pixels and %.0f votes "
+      "per frame\n",
+      all.no_person, all.morph_failed,
+      all.forest.frames > 0 ? static_cast<double>(all.pixels) / static_cast<double>(all.forest.frames) : 0.0,
+      all.forest.frames > 0 ? static_cast<double>(all.votes) / static_cast<double>(all.forest.frames) : 0.0);
+}
+
+int RunForestEval(const std::string& model_path, const std::vector<MsrSequence>& chosen, long step,
+                  const SkeletonOptions& options) {
+  Result<std::vector<uint8_t>> bytes = ReadFileBytes(model_path);
+  Result<forest::Forest> model = bytes.ok() ? forest::ParseForest(*bytes) : Result<forest::Forest>(bytes.status());
+  if (!model.ok()) {
+    std::fprintf(stderr, "depthcap eval-skeleton: %s\n", model.status().WithContext(model_path).ToString().c_str());
+    return 1;
+  }
+  std::vector<std::pair<int, ForestTally>> subjects;
+  Progress progress("eval-skeleton", chosen.size());
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    progress.Update(i, chosen[i].name());
+    if (subjects.empty() || subjects.back().first != chosen[i].subject) {
+      auto it =
+          std::find_if(subjects.begin(), subjects.end(), [&](const auto& s) { return s.first == chosen[i].subject; });
+      if (it == subjects.end()) {
+        subjects.push_back({chosen[i].subject, {}});
+      } else {
+        std::rotate(it, it + 1, subjects.end());  // the subject's tally last
+      }
+    }
+    Result<DepthSequence> depth = ReadMsrDepth(chosen[i].depth_path);
+    Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(chosen[i].skeleton_path);
+    for (const Status& s : {depth.status(), truth.status()}) {
+      if (!s.ok()) std::fprintf(stderr, "depthcap eval-skeleton: %s\n", s.ToString().c_str());
+    }
+    if (!depth.ok() || !truth.ok()) continue;
+    const size_t frames = std::min(depth->frames.size(), truth->size());
+    for (size_t f = 0; f < frames; f += static_cast<size_t>(step)) {
+      const DepthFrame& frame = depth->frames[f];
+      ScoreForestFrame(*model, frame, MsrToSkeleton((*truth)[f], frame.intrinsics), options, &subjects.back().second);
+    }
+  }
+  progress.Finish();
+  std::sort(subjects.begin(), subjects.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  PrintForestReport(subjects);
+  long scored = 0;
+  for (const auto& s : subjects) scored += s.second.forest.frames;
+  return scored > 0 ? 0 : 1;
+}
+
 int RunEvalSkeleton(const std::vector<std::string>& args) {
   ArgParser p("eval-skeleton", args);
   if (p.HelpRequested()) {
     std::printf(
         "usage: depthcap eval-skeleton --data DIR [--subjects 1,2,...] [--limit N] [--depth-offset MM]\n"
+        "       depthcap eval-skeleton --data DIR --model MODEL [--subjects 2,4,6,8] [--frame-step N] [--limit N]\n"
         "       depthcap eval-skeleton --synthetic [--seed S] [--frames N] [--motions a,b] [--height-mm H]\n"
         "                              [--girth G] [--distance-mm D] [--depth-offset MM]\n"
         "  --data DIR       MSR Action3D folder: against its skeleton3D.txt\n"
+        "  --model MODEL    the learned estimator (depthcap train-pose) beside the morphological skeleton,\n"
+        "                   root-relative per joint and subject (default subjects 2,4,6,8)\n"
+        "  --frame-step N   with --model: every N-th frame (default 1)\n"
         "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
         "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
         "  --frames N       frames per motion, over one loop (default 30)\n"
@@ -255,6 +392,8 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   const std::string data = p.Option("--data", "");
   const std::string subjects_text = p.Option("--subjects", "");
   const long limit = p.IntOption("--limit", 0);
+  const std::string model = p.Option("--model", "");
+  const long frame_step = p.IntOption("--frame-step", 1);
   SkeletonOptions options;
   options.joint_depth_offset_mm = static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
   std::set<int> subjects;
@@ -271,7 +410,8 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
       if (name.empty()) p.Error("--motions: an empty name");
       a.motions.insert(name);
     }
-    if (!data.empty() || !subjects.empty() || limit != 0) p.Error("--synthetic takes no --data, --subjects or --limit");
+    if (!data.empty() || !subjects.empty() || limit != 0 || !model.empty())
+      p.Error("--synthetic takes no --data, --subjects, --limit or --model");
     if (a.frames < 1) p.Error("--frames must be at least 1");
     if (a.height_mm != 0 && !(a.height_mm >= 500 && a.height_mm <= 2500)) p.Error("--height-mm must be 500..2500");
     if (a.girth != 0 && !(a.girth >= 0.5 && a.girth <= 2)) p.Error("--girth must be 0.5..2");
@@ -280,6 +420,9 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
     return RunSynthetic(a, options);
   }
   if (data.empty()) p.Error("--data DIR (or --synthetic) is required");
+  if (frame_step < 1 || frame_step > 1000) p.Error("--frame-step must be 1..1000");
+  if (model.empty() && frame_step != 1) p.Error("--frame-step needs --model");
+  if (!model.empty() && subjects.empty()) subjects = {2, 4, 6, 8};
   if (!p.Finish(0, 0)) return 2;
   Result<std::vector<MsrSequence>> listed = ListMsrSequences(data, subjects);
   if (!listed.ok()) {
@@ -288,6 +431,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   }
   std::vector<MsrSequence> chosen = std::move(*listed);
   if (limit > 0 && chosen.size() > static_cast<size_t>(limit)) chosen.resize(static_cast<size_t>(limit));
+  if (!model.empty()) return RunForestEval(model, chosen, frame_step, options);
   Tally tally;
   Progress progress("eval-skeleton", chosen.size());
   for (size_t i = 0; i < chosen.size(); ++i) {
@@ -299,11 +443,13 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   return tally.frames > 0 ? 0 : 1;
 }
 
-const CommandRegistration kEvalSkeleton{
-    "eval-skeleton",
-    "(--data DIR [--subjects 1,2,...] [--limit N] | --synthetic [--seed S] [--frames N]) [--depth-offset MM]",
-    "morphological skeleton vs ground truth (MSR Action3D, or synthetic with exact joints): per-joint error in mm",
-    RunEvalSkeleton, Help::kOwn};
+const CommandRegistration kEvalSkeleton{"eval-skeleton",
+                                        "(--data DIR [--subjects 1,2,...] [--limit N] [--model MODEL [--frame-step N]] "
+                                        "| --synthetic [--seed S] [--frames N])"
+                                        " [--depth-offset MM]",
+                                        "morphological skeleton (and a learned model) vs ground truth (MSR Action3D, "
+                                        "or synthetic with exact joints): per-joint error in mm",
+                                        RunEvalSkeleton, Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app

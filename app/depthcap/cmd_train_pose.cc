@@ -1,0 +1,164 @@
+// depthcap train-pose: trains the per-pixel joint estimator (lib/forest) on MSR
+// Action3D recordings with their skeletons and writes the model file.
+//
+//   --data DIR         the MSR Action3D folder (depth/ and skeleton/)
+//   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
+//   --frame-step N     every N-th frame of each sequence (default 3)
+//   --pixels N         random person pixels per frame (default 300)
+//   --seed, --trees, --depth, --features, --thresholds, --min-leaf, --modes,
+//   --threads          TrainOptions (lib/forest/train.h); the model does not depend
+//                      on --threads
+//   --out MODEL        the model file (lib/forest/model_bytes.h's format)
+//
+// The person's pixels are SegmentPerson's mask, as at inference; frames whose truth
+// lacks a joint, or where no person is found, are skipped.
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/depthcap/args.h"
+#include "app/depthcap/command.h"
+#include "lib/forest/model_bytes.h"
+#include "lib/forest/rng.h"
+#include "lib/forest/train.h"
+#include "lib/io/msr_action3d.h"
+#include "lib/segment/segment.h"
+#include "platform/term/progress.h"
+
+namespace depthcap::app {
+namespace {
+
+struct LoadCounts {
+  size_t sequences = 0, frames = 0, skipped = 0;
+};
+
+// Adds every `step`-th frame of the sequences to `set`; false (reported) on a read error.
+bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, uint64_t seed, forest::TrainingSet* set,
+                LoadCounts* counts) {
+  Progress progress("train-pose: frames", seqs.size());
+  uint64_t frame_id = 0;
+  for (size_t s = 0; s < seqs.size(); ++s) {
+    progress.Update(s, seqs[s].name());
+    Result<DepthSequence> depth = ReadMsrDepth(seqs[s].depth_path);
+    Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(seqs[s].skeleton_path);
+    for (const Status& st : {depth.status(), truth.status()}) {
+      if (!st.ok()) std::fprintf(stderr, "depthcap train-pose: %s\n", st.ToString().c_str());
+    }
+    if (!depth.ok() || !truth.ok()) return false;
+    const size_t frames = std::min(depth->frames.size(), truth->size());
+    for (size_t i = 0; i < frames; i += static_cast<size_t>(step)) {
+      const DepthFrame& frame = depth->frames[i];
+      const Skeleton gt = MsrToSkeleton((*truth)[i], frame.intrinsics);
+      const Result<Segmentation> person =
+          HasEveryJoint(gt) ? SegmentPerson(frame) : Result<Segmentation>(Status::NotFound("no truth"));
+      if (!person.ok() || set->AddFrame(frame, person->mask, gt, pixels, forest::SubSeed(seed, frame_id)) == 0) {
+        ++counts->skipped;
+      } else {
+        ++counts->frames;
+      }
+      ++frame_id;
+    }
+    ++counts->sequences;
+  }
+  progress.Finish();
+  return true;
+}
+
+Status WriteBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) return Status::IOError(path + ": cannot create the file");
+  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed) return Status::IOError(path + ": write failed");
+  return Status::Ok();
+}
+
+void PrintHelp() {
+  std::printf(
+      "usage: depthcap train-pose --data DIR [--subjects 1,3,5,7] [--frame-step N] [--pixels N] [--seed N]\n"
+      "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
+      "                           [--modes N] [--threads N] --out MODEL\n"
+      "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
+      "  --subjects LIST   training subjects (default 1,3,5,7)\n"
+      "  --frame-step N    every N-th frame of a sequence (default 3)\n"
+      "  --pixels N        random person pixels per frame (default 300)\n"
+      "  --seed N          the training's seed (default 1); same seed, same model bytes\n"
+      "  --trees N         trees (default 5)\n"
+      "  --depth N         maximum tree depth (default 20)\n"
+      "  --features N      candidate features per node (default 300)\n"
+      "  --thresholds N    candidate thresholds per feature (default 5)\n"
+      "  --min-leaf N      pixels a leaf needs at least (default 20)\n"
+      "  --modes N         votes per joint per leaf, 1..4 (default 2)\n"
+      "  --threads N       trees trained at once (default 1; the model does not depend on it)\n"
+      "  --out MODEL       the model file to write\n");
+}
+
+int RunTrainPose(const std::vector<std::string>& args) {
+  ArgParser p("train-pose", args);
+  if (p.HelpRequested()) {
+    PrintHelp();
+    return 0;
+  }
+  const std::string data = p.Option("--data", "");
+  const std::string out = p.Option("--out", "");
+  std::set<int> subjects;
+  if (!ParseNumberList(p.Option("--subjects", "1,3,5,7"), 1, 99, &subjects))
+    p.Error("--subjects: expected numbers like 1,3,5,7");
+  const long step = p.IntOption("--frame-step", 3);
+  const long pixels = p.IntOption("--pixels", 300);
+  forest::TrainOptions o;
+  o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1));
+  o.trees = static_cast<int>(p.IntOption("--trees", o.trees));
+  o.max_depth = static_cast<int>(p.IntOption("--depth", o.max_depth));
+  o.features = static_cast<int>(p.IntOption("--features", o.features));
+  o.thresholds = static_cast<int>(p.IntOption("--thresholds", o.thresholds));
+  o.min_leaf = static_cast<int>(p.IntOption("--min-leaf", o.min_leaf));
+  o.modes = static_cast<int>(p.IntOption("--modes", o.modes));
+  o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
+  if (data.empty()) p.Error("--data DIR is required");
+  if (out.empty()) p.Error("--out MODEL is required");
+  if (step < 1 || step > 1000) p.Error("--frame-step must be 1..1000");
+  if (pixels < 1 || pixels > 100000) p.Error("--pixels must be 1..100000");
+  const Status options_ok = forest::CheckTrainOptions(o);
+  if (!options_ok.ok()) p.Error(options_ok.message());
+  if (!p.Finish(0, 0)) return 2;
+  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(data, subjects);
+  if (!seqs.ok()) {
+    std::fprintf(stderr, "depthcap train-pose: %s\n", seqs.status().ToString().c_str());
+    return 1;
+  }
+  forest::TrainingSet set;
+  LoadCounts counts;
+  if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), forest::SubSeed(o.seed, 1u << 20), &set,
+                  &counts))
+    return 1;
+  std::printf("train-pose: %zu sequences, %zu frames (%zu skipped), %zu pixels, %.1f MB of training data\n",
+              counts.sequences, counts.frames, counts.skipped, set.size(), static_cast<double>(set.bytes()) / 1e6);
+  Progress progress("train-pose: trees", 1000);
+  const Result<forest::Forest> model = forest::TrainForest(
+      set, o, [&](size_t done, size_t total) { progress.Update(total > 0 ? done * 1000 / total : 0); });
+  progress.Finish();
+  if (!model.ok()) {
+    std::fprintf(stderr, "depthcap train-pose: %s\n", model.status().ToString().c_str());
+    return 1;
+  }
+  const std::vector<uint8_t> bytes = forest::SerializeForest(*model);
+  const Status wrote = WriteBytes(out, bytes);
+  if (!wrote.ok()) {
+    std::fprintf(stderr, "depthcap train-pose: %s\n", wrote.ToString().c_str());
+    return 1;
+  }
+  size_t nodes = 0;
+  for (const forest::Tree& t : model->trees) nodes += t.nodes.size();
+  std::printf("train-pose: %zu trees, %zu split nodes, %zu leaves, %zu bytes -> %s\n", model->trees.size(), nodes,
+              nodes + model->trees.size(), bytes.size(), out.c_str());
+  return 0;
+}
+
+const CommandRegistration kTrainPose{
+    "train-pose", "--data DIR [--subjects 1,3,5,7] [--seed N] [--trees N --depth N ...] --out MODEL",
+    "train the per-pixel joint estimator (a regression forest) on MSR Action3D skeletons", RunTrainPose, Help::kOwn};
+
+}  // namespace
+}  // namespace depthcap::app
