@@ -1,6 +1,7 @@
 #include "lib/forest/estimate.h"
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace depthcap::forest {
@@ -38,10 +39,48 @@ bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int
   return true;
 }
 
-// The joint's position: mean shift with shrinking flat windows from the mean.
+int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The weighted mean of the votes in the cube cell (edge `cell` mm) holding the most
+// vote weight; the first such cell in vote order on a tie. REQUIRES: votes not empty.
+IntPoint3 DensestCell(const std::vector<WeightedVote>& votes, int32_t cell) {
+  struct Slot {
+    uint64_t key = 0;  // 0 = empty; else the cell's packed coordinates + 1
+    int64_t w = 0, sx = 0, sy = 0, sz = 0;
+    size_t first = 0;  // the first vote in it
+  };
+  size_t size = 64;
+  while (size < 2 * votes.size()) size *= 2;
+  std::vector<Slot> table(size);
+  size_t best = SIZE_MAX;
+  for (size_t i = 0; i < votes.size(); ++i) {
+    const WeightedVote& v = votes[i];
+    const uint64_t cx = static_cast<uint64_t>(FloorDiv(v.p.x, cell) + (1 << 20)) & 0x1FFFFF;
+    const uint64_t cy = static_cast<uint64_t>(FloorDiv(v.p.y, cell) + (1 << 20)) & 0x1FFFFF;
+    const uint64_t cz = static_cast<uint64_t>(FloorDiv(v.p.z, cell) + (1 << 20)) & 0x1FFFFF;
+    const uint64_t key = (cx << 42 | cy << 21 | cz) + 1;
+    size_t h = static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & (size - 1);
+    while (table[h].key != 0 && table[h].key != key) h = (h + 1) & (size - 1);
+    Slot& s = table[h];
+    if (s.key == 0) s.key = key, s.first = i;
+    s.w += v.w, s.sx += int64_t{v.p.x} * v.w, s.sy += int64_t{v.p.y} * v.w, s.sz += int64_t{v.p.z} * v.w;
+    if (best == SIZE_MAX || s.w > table[best].w || (s.w == table[best].w && s.first < table[best].first)) best = h;
+  }
+  const Slot& s = table[best];
+  return {static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
+          static_cast<int32_t>(RoundDiv(s.sz, s.w))};
+}
+
+// The joint's position: mean shift with shrinking flat windows from the start
+// (the densest cell's mean, or the weighted mean of all votes).
 bool MeanShift(const std::vector<WeightedVote>& votes, const EstimatorOptions& o, IntPoint3* out) {
   IntPoint3 at;
-  if (!WindowMean(votes, at, 0, &at)) return false;
+  if (votes.empty()) return false;
+  if (o.seed_cell_mm > 0) {
+    at = DensestCell(votes, o.seed_cell_mm);
+  } else if (!WindowMean(votes, at, 0, &at)) {
+    return false;
+  }
   for (int32_t r : o.windows_mm) {
     if (r <= 0) break;
     IntPoint3 next;
@@ -88,10 +127,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     return Status::InvalidArgument("forest estimator: the mask's size differs from the frame's");
   const DepthPatch patch(frame, mask);
   if (patch.empty()) return Status::NotFound("forest estimator: no person pixel with a depth");
-  long person = 0;
-  for (int y = 0; y < patch.height(); ++y)
-    for (int x = 0; x < patch.width(); ++x) person += patch.At(x, y) != 0;
-  const int stride = VoteStride(person, options.target_pixels);
+  const int stride = VoteStride(patch.person_pixels(), options.target_pixels);
   const FixedCamera cam(frame.intrinsics);
   const int64_t r2 = int64_t{options.vote_radius_mm} * options.vote_radius_mm;
   std::array<std::vector<WeightedVote>, kJointCount> votes;
@@ -123,6 +159,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
       }
     }
   }
+  if (pixels == 0) return Status::NotFound("forest estimator: no person pixel on the vote stride");
   const IntPoint3 mean{static_cast<int32_t>(RoundDiv(mx, pixels)), static_cast<int32_t>(RoundDiv(my, pixels)),
                        static_cast<int32_t>(RoundDiv(mz, pixels))};
   Skeleton s;

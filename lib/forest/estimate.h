@@ -39,8 +39,12 @@ struct FixedCamera {
 struct EstimatorOptions {
   int target_pixels = 400;   // about this many person pixels vote (the stride follows)
   int vote_radius_mm = 300;  // longer votes are dropped (Girshick et al.'s lambda)
-  // The mean shift's flat windows, radius mm, one per iteration after the start at
-  // the weighted mean of a joint's votes; 0 ends the list.
+  // Where a joint's mean shift starts: the weighted mean of the votes in the cube
+  // cell of this edge (mm, a grid from the camera's origin) holding the most vote
+  // weight; 0: the weighted mean of all its votes.
+  int32_t seed_cell_mm = 0;
+  // The mean shift's flat windows, radius mm, one per iteration after the start;
+  // 0 ends the list.
   std::array<int32_t, 8> windows_mm{300, 200, 150, 120, 100, 100, 0, 0};
 };
 

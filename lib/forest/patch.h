@@ -21,8 +21,9 @@ inline constexpr int32_t kBackgroundMm = 10000;
 class DepthPatch {
  public:
   DepthPatch() = default;
-  // The pixels of `frame` where `mask` is 1 and the depth is > 0. REQUIRES: the mask
-  // has the frame's size. An empty patch when there is no such pixel.
+  // The pixels of `frame` where `mask` is 1 and the depth is > 0, in the mask's
+  // bounding box. REQUIRES: the mask has the frame's size. An empty patch when there
+  // is no such pixel.
   DepthPatch(const DepthFrame& frame, const Mask& mask);
 
   bool empty() const { return w_ == 0; }
@@ -31,6 +32,7 @@ class DepthPatch {
   int width() const { return w_; }
   int height() const { return h_; }
   size_t bytes() const { return depth_.size() * sizeof(uint16_t); }
+  long person_pixels() const { return person_; }  // pixels with a depth
 
   // The person's depth at frame pixel (u, v), mm; kBackgroundMm off the person. Any
   // int64 coordinates are allowed (a probe can land far outside the image).
@@ -47,6 +49,7 @@ class DepthPatch {
 
  private:
   int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+  long person_ = 0;
   std::vector<uint16_t> depth_;  // row-major w_ * h_, 0 = not the person
 };
 

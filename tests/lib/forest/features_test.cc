@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -99,6 +100,36 @@ TEST_CASE("the patch reads the background off the person and outside the image",
   CHECK(patch.Read(12, 1LL << 40) == kBackgroundMm);
   CHECK(patch.Read(12, 7) == c.frame.at(12, 7));
   CHECK(DepthPatch(c.frame, Mask(48, 36)).empty());
+}
+
+TEST_CASE("the patch's box is the mask's, wherever its pixels lie in the row", "[forest][features]") {
+  Rng rng(9);
+  for (int k = 0; k < 300; ++k) {
+    const int w = static_cast<int>(rng.Between(1, 70)), h = static_cast<int>(rng.Between(1, 9));
+    DepthFrame frame(w, h, Intrinsics::KinectV1(w, h));
+    Mask mask(w, h);
+    int min_u = w, max_u = -1, min_v = h, max_v = -1;
+    const int n = static_cast<int>(rng.Between(0, 4));
+    for (int i = 0; i < n; ++i) {
+      const int u = static_cast<int>(rng.Below(static_cast<uint64_t>(w))),
+                v = static_cast<int>(rng.Below(static_cast<uint64_t>(h)));
+      mask.at(u, v) = 1;
+      frame.at(u, v) = static_cast<uint16_t>(1000 + i);
+      min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
+    }
+    const DepthPatch p(frame, mask);
+    INFO(w << "x" << h << ", " << n << " pixels");
+    REQUIRE(p.empty() == (n == 0));
+    if (n == 0) continue;
+    CHECK(p.x0() == min_u);
+    CHECK(p.y0() == min_v);
+    CHECK(p.width() == max_u - min_u + 1);
+    CHECK(p.height() == max_v - min_v + 1);
+  }
+  DepthFrame frame(16, 4, Intrinsics::KinectV1(16, 4));
+  Mask mask(16, 4);
+  mask.at(3, 2) = 1;  // set, but no reading there
+  CHECK(DepthPatch(frame, mask).empty());
 }
 
 TEST_CASE("the generator gives the published splitmix64 numbers and bounded draws", "[forest][rng]") {
