@@ -252,8 +252,8 @@ struct ForestTally {
   long votes = 0, pixels = 0;
 };
 
-void ScoreForestFrame(const forest::Forest& model, const DepthFrame& frame, const Skeleton& truth,
-                      const SkeletonOptions& options, ForestTally* t) {
+void ScoreForestFrame(const forest::Forest& model, const forest::EstimatorOptions& estimator, const DepthFrame& frame,
+                      const Skeleton& truth, const SkeletonOptions* options, ForestTally* t) {
   if (!HasEveryJoint(truth)) return;
   const Result<Segmentation> person = SegmentPerson(frame);
   if (!person.ok()) {
@@ -261,14 +261,15 @@ void ScoreForestFrame(const forest::Forest& model, const DepthFrame& frame, cons
     return;
   }
   forest::EstimateStats stats;
-  const Result<Skeleton> ours = forest::EstimateSkeleton(model, frame, person->mask, {}, &stats);
+  const Result<Skeleton> ours = forest::EstimateSkeleton(model, frame, person->mask, estimator, &stats);
   if (!ours.ok()) {
     ++t->no_person;
     return;
   }
   t->votes += stats.votes, t->pixels += stats.pixels;
   t->forest.Add(*ours, truth);
-  const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask, options);
+  if (options == nullptr) return;
+  const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask, *options);
   if (!morph.ok()) {
     ++t->morph_failed;
     return;
@@ -326,8 +327,8 @@ void PrintForestReport(const std::vector<std::pair<int, ForestTally>>& subjects)
       all.forest.frames > 0 ? static_cast<double>(all.votes) / static_cast<double>(all.forest.frames) : 0.0);
 }
 
-int RunForestEval(const std::string& model_path, const std::vector<MsrSequence>& chosen, long step,
-                  const SkeletonOptions& options) {
+int RunForestEval(const std::string& model_path, const forest::EstimatorOptions& estimator,
+                  const std::vector<MsrSequence>& chosen, long step, const SkeletonOptions* options) {
   Result<std::vector<uint8_t>> bytes = ReadFileBytes(model_path);
   Result<forest::Forest> model = bytes.ok() ? forest::ParseForest(*bytes) : Result<forest::Forest>(bytes.status());
   if (!model.ok()) {
@@ -356,7 +357,8 @@ int RunForestEval(const std::string& model_path, const std::vector<MsrSequence>&
     const size_t frames = std::min(depth->frames.size(), truth->size());
     for (size_t f = 0; f < frames; f += static_cast<size_t>(step)) {
       const DepthFrame& frame = depth->frames[f];
-      ScoreForestFrame(*model, frame, MsrToSkeleton((*truth)[f], frame.intrinsics), options, &subjects.back().second);
+      ScoreForestFrame(*model, estimator, frame, MsrToSkeleton((*truth)[f], frame.intrinsics), options,
+                       &subjects.back().second);
     }
   }
   progress.Finish();
@@ -379,6 +381,10 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "  --model MODEL    the learned estimator (depthcap train-pose) beside the morphological skeleton,\n"
         "                   root-relative per joint and subject (default subjects 2,4,6,8)\n"
         "  --frame-step N   with --model: every N-th frame (default 1)\n"
+        "  --forest-only    with --model: skip the morphological skeleton (quicker)\n"
+        "  --vote-pixels N  with --model: about N person pixels vote (default 400)\n"
+        "  --vote-radius MM with --model: longer votes are dropped (default 300)\n"
+        "  --seed-cell MM   with --model: mean shift starts in the densest cell of this edge (0: at the mean)\n"
         "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
         "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
         "  --frames N       frames per motion, over one loop (default 30)\n"
@@ -394,6 +400,15 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   const long limit = p.IntOption("--limit", 0);
   const std::string model = p.Option("--model", "");
   const long frame_step = p.IntOption("--frame-step", 1);
+  const bool forest_only = p.Flag("--forest-only");
+  if (forest_only && model.empty()) p.Error("--forest-only needs --model");
+  forest::EstimatorOptions estimator;
+  estimator.target_pixels = static_cast<int>(p.IntOption("--vote-pixels", estimator.target_pixels));
+  estimator.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", estimator.vote_radius_mm));
+  estimator.seed_cell_mm = static_cast<int32_t>(p.IntOption("--seed-cell", estimator.seed_cell_mm));
+  if (estimator.target_pixels < 1 || estimator.target_pixels > 100000) p.Error("--vote-pixels must be 1..100000");
+  if (estimator.vote_radius_mm < 1 || estimator.vote_radius_mm > 30000) p.Error("--vote-radius must be 1..30000");
+  if (estimator.seed_cell_mm < 0 || estimator.seed_cell_mm > 10000) p.Error("--seed-cell must be 0..10000");
   SkeletonOptions options;
   options.joint_depth_offset_mm = static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
   std::set<int> subjects;
@@ -431,7 +446,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   }
   std::vector<MsrSequence> chosen = std::move(*listed);
   if (limit > 0 && chosen.size() > static_cast<size_t>(limit)) chosen.resize(static_cast<size_t>(limit));
-  if (!model.empty()) return RunForestEval(model, chosen, frame_step, options);
+  if (!model.empty()) return RunForestEval(model, estimator, chosen, frame_step, forest_only ? nullptr : &options);
   Tally tally;
   Progress progress("eval-skeleton", chosen.size());
   for (size_t i = 0; i < chosen.size(); ++i) {
