@@ -153,8 +153,10 @@ int RunTrainPose(const std::vector<std::string>& args) {
   }
   size_t nodes = 0;
   for (const forest::Tree& t : model->trees) nodes += t.nodes.size();
-  std::printf("train-pose: %zu trees, %zu split nodes, %zu leaves, %zu bytes -> %s\n", model->trees.size(), nodes,
-              nodes + model->trees.size(), bytes.size(), out.c_str());
+  size_t votes = 0;
+  for (const forest::Tree& t : model->trees) votes += t.votes.size();
+  std::printf("train-pose: %zu trees, %zu split nodes, %zu leaves, %zu votes, %zu bytes -> %s\n", model->trees.size(),
+              nodes, nodes + model->trees.size(), votes, bytes.size(), out.c_str());
   return 0;
 }
 

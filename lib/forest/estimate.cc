@@ -146,15 +146,13 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
       const int32_t reciprocal = DepthReciprocal(d);
       for (const Tree& tree : forest.trees) {
         const uint32_t leaf = forest.Leaf(tree, patch, u, v, reciprocal);
-        for (size_t j = 0; j < kJointCount; ++j) {
-          const Vote* slot = forest.Votes(tree, leaf, j);
-          for (uint32_t m = 0; m < forest.modes; ++m) {
-            const Vote& o = slot[m];
-            if (o.weight == 0) continue;
-            if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2) continue;
-            votes[j].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
-            ++kept;
-          }
+        const Vote* vote = tree.votes.data() + tree.leaf_begin[leaf];
+        const Vote* end = tree.votes.data() + tree.leaf_begin[leaf + 1];
+        for (; vote < end; ++vote) {
+          const Vote& o = *vote;
+          if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2) continue;
+          votes[o.joint].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
+          ++kept;
         }
       }
     }

@@ -3,12 +3,13 @@
 //   "DCFOREST"             8 bytes, the magic
 //   u32 version            1
 //   u32 joints             15 (kJointCount)
-//   u32 modes              vote slots per joint per leaf, 1..4
 //   u32 trees              1..64
 //   per tree:
-//     u32 nodes, u32 leaves     nodes <= 2^24; leaves = nodes + 1
+//     u32 nodes, leaves, votes  nodes <= 2^24; leaves = nodes + 1; votes <= leaves * 60
 //     nodes x (i32 ux, uy, vx, vy, threshold, left, right)
-//     leaves x joints x modes x (i16 dx, dy, dz, u16 weight)
+//     leaves x u8             the leaf's vote count, <= 60; they sum to `votes`
+//     votes x (i16 dx, dy, dz, u8 joint, u8 weight)   leaf by leaf; within a leaf by
+//                             joint (< 15); weight >= 1
 //   u64 check              FNV-1a 64 of every byte before it
 //
 // A child >= 0 is a node index greater than its parent's, < 0 the leaf ~child; so a
@@ -30,7 +31,7 @@ inline constexpr uint32_t kModelVersion = 1;
 std::vector<uint8_t> SerializeForest(const Forest& forest);
 
 // The forest in `bytes`; Corruption naming what is wrong (the magic, a truncated
-// tree, a child out of range, a vote weight, trailing bytes, the check), NotSupported
+// tree, a child out of range, a vote's joint or weight, trailing bytes, the check), NotSupported
 // for another version or joint count. Never crashes on any input.
 Result<Forest> ParseForest(const std::vector<uint8_t>& bytes);
 

@@ -189,7 +189,7 @@ class TreeBuilder {
 
   // Votes of one joint from the leaf's offsets within the vote radius: mean shift
   // from their mean, then again from what is left, up to `modes` times.
-  void JointVotes(size_t begin, size_t end, size_t j, Vote* slots) {
+  void JointVotes(size_t begin, size_t end, size_t j) {
     pts_.clear();
     const int64_t r2 = int64_t{o_.vote_radius_mm} * o_.vote_radius_mm;
     for (size_t i = begin; i < end; ++i) {
@@ -217,8 +217,8 @@ class TreeBuilder {
           rest_.push_back(p);
       }
       if (members == 0) break;
-      slots[k] = {ClampMm(at.x), ClampMm(at.y), ClampMm(at.z),
-                  static_cast<uint16_t>(std::max<int64_t>(1, RoundDiv(members << kWeightBits, n)))};
+      tree_.votes.push_back({ClampMm(at.x), ClampMm(at.y), ClampMm(at.z), static_cast<uint8_t>(j),
+                             static_cast<uint8_t>(std::max<int64_t>(1, RoundDiv(members * kWeightScale, n)))});
       pts_.swap(rest_);
     }
   }
@@ -238,10 +238,9 @@ class TreeBuilder {
   }
 
   int32_t MakeLeaf(size_t begin, size_t end) {
-    const uint32_t leaf = tree_.leaf_count++;
-    const size_t modes = static_cast<size_t>(o_.modes);
-    tree_.votes.resize(static_cast<size_t>(tree_.leaf_count) * kJointCount * modes);
-    for (size_t j = 0; j < kJointCount; ++j) JointVotes(begin, end, j, &tree_.votes[(leaf * kJointCount + j) * modes]);
+    const uint32_t leaf = tree_.leaf_count();
+    for (size_t j = 0; j < kJointCount; ++j) JointVotes(begin, end, j);
+    tree_.leaf_begin.push_back(static_cast<uint32_t>(tree_.votes.size()));
     progress_->Add(end - begin);
     return ~static_cast<int32_t>(leaf);
   }
@@ -323,7 +322,6 @@ Result<Forest> TrainForest(const TrainingSet& set, const TrainOptions& options, 
   DEPTHCAP_RETURN_IF_ERROR(CheckTrainOptions(options));
   if (set.size() == 0) return Status::InvalidArgument("forest training: no training pixels");
   Forest forest;
-  forest.modes = static_cast<uint32_t>(options.modes);
   forest.trees.resize(static_cast<size_t>(options.trees));
   ProgressShare share;
   share.report = &progress;

@@ -11,7 +11,7 @@
 namespace depthcap::forest {
 namespace {
 
-// A small trained forest (2 trees, 2 modes) and its bytes.
+// A small trained forest (2 trees, depth 3).
 const Forest& SmallForest() {
   static const Forest forest = [] {
     const std::vector<testing::SyntheticFrame> frames = testing::RenderFrames(2, 0, 5);
@@ -49,10 +49,9 @@ TEST_CASE("a forest survives its byte format unchanged", "[forest][model]") {
   CHECK(bytes[8] == 1);  // version, little-endian
   const Result<Forest> back = ParseForest(bytes);
   REQUIRE(back.ok());
-  CHECK(back->modes == f.modes);
   REQUIRE(back->trees.size() == f.trees.size());
   for (size_t k = 0; k < f.trees.size(); ++k) {
-    CHECK(back->trees[k].leaf_count == f.trees[k].leaf_count);
+    CHECK(back->trees[k].leaf_begin == f.trees[k].leaf_begin);
     CHECK(back->trees[k].votes == f.trees[k].votes);
     REQUIRE(back->trees[k].nodes.size() == f.trees[k].nodes.size());
     for (size_t i = 0; i < f.trees[k].nodes.size(); ++i) {
@@ -97,12 +96,15 @@ TEST_CASE("the loader names what is wrong", "[forest][model]") {
   Reseal(&b);
   CHECK(ErrorOf(b).find("20 joints") != std::string::npos);
   b = bytes;
-  PutU32(&b, 20, 0);
+  PutU32(&b, 16, 0);
   Reseal(&b);
   CHECK(ErrorOf(b).find("0 trees") != std::string::npos);
-  // Tree 0's header sits at 24: nodes, leaves; then its first node (7 x i32).
+  // Tree 0's header sits at 20: nodes, leaves, votes; then its nodes (7 x i32 each),
+  // one count byte per leaf, the votes (8 bytes each).
+  const Tree& t0 = SmallForest().trees[0];
+  const size_t counts = 32 + t0.nodes.size() * 28, first_vote = counts + t0.leaf_count();
   b = bytes;
-  PutU32(&b, 28, 3);
+  PutU32(&b, 24, 3);
   Reseal(&b);
   CHECK(ErrorOf(b).find("tree 0: 3 leaves") != std::string::npos);
   b = bytes;
@@ -110,10 +112,18 @@ TEST_CASE("the loader names what is wrong", "[forest][model]") {
   Reseal(&b);
   CHECK(ErrorOf(b).find("tree 0: node 0 has child 0 out of range") != std::string::npos);
   b = bytes;
-  const size_t first_vote = 32 + SmallForest().trees[0].nodes.size() * 28;
-  PutU32(&b, first_vote + 4, 0x7000u << 16);  // dz 0, weight 0x7000 > 4096
+  b[counts] = static_cast<uint8_t>(b[counts] + 1);  // leaf 0 claims a vote more
   Reseal(&b);
-  CHECK(ErrorOf(b).find("weight 28672") != std::string::npos);
+  CHECK(ErrorOf(b).find("the leaves count") != std::string::npos);
+  REQUIRE(t0.votes.size() > 0);
+  b = bytes;
+  b[first_vote + 6] = 15;  // joint 15
+  Reseal(&b);
+  CHECK(ErrorOf(b).find("has joint 15") != std::string::npos);
+  b = bytes;
+  b[first_vote + 7] = 0;  // weight 0
+  Reseal(&b);
+  CHECK(ErrorOf(b).find("weight 0") != std::string::npos);
   b = bytes;
   b[b.size() - 1] ^= 0x80;
   CHECK(ErrorOf(b).find("check value") != std::string::npos);

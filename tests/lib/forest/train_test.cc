@@ -143,8 +143,7 @@ TEST_CASE("a forest trained on synthetic frames beats the mean pose on unseen fr
 TEST_CASE("the estimator refuses an empty mask and a mask of another size", "[forest][estimate]") {
   Forest f;
   f.trees.resize(1);
-  f.trees[0].leaf_count = 1;
-  f.trees[0].votes.resize(kJointCount * f.modes);
+  f.trees[0].leaf_begin = {0, 0};  // one leaf, no vote
   DepthFrame frame(32, 24, Intrinsics::KinectV1(32, 24));
   CHECK(EstimateSkeleton(f, frame, Mask(32, 24)).status().code() == StatusCode::kNotFound);
   CHECK(EstimateSkeleton(f, frame, Mask(16, 24)).status().code() == StatusCode::kInvalidArgument);
