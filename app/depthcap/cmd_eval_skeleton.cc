@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <string>
@@ -385,6 +386,8 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "  --vote-pixels N  with --model: about N person pixels vote (default 400)\n"
         "  --vote-radius MM with --model: longer votes are dropped (default 300)\n"
         "  --seed-cell MM   with --model: mean shift starts in the densest cell of this edge (0: at the mean)\n"
+        "  --windows R,R,.. with --model: the mean shift's window radii, mm (default 300,200,150,120,100,100)\n"
+        "  --gather-cell MM with --model: votes gathered into cells of this edge before the mean shift (0: off)\n"
         "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
         "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
         "  --frames N       frames per motion, over one loop (default 30)\n"
@@ -406,6 +409,22 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   estimator.target_pixels = static_cast<int>(p.IntOption("--vote-pixels", estimator.target_pixels));
   estimator.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", estimator.vote_radius_mm));
   estimator.seed_cell_mm = static_cast<int32_t>(p.IntOption("--seed-cell", estimator.seed_cell_mm));
+  estimator.gather_cell_mm = static_cast<int32_t>(p.IntOption("--gather-cell", estimator.gather_cell_mm));
+  const std::string windows_text = p.Option("--windows", "");
+  if (!windows_text.empty()) {
+    std::stringstream list(windows_text);
+    size_t n = 0;
+    estimator.windows_mm.fill(0);
+    for (std::string w; std::getline(list, w, ',');) {
+      const long r = std::atol(w.c_str());
+      if (r < 1 || r > 5000 || n == estimator.windows_mm.size()) {
+        p.Error("--windows: up to 8 radii of 1..5000 mm, like 300,150,100");
+        break;
+      }
+      estimator.windows_mm[n++] = static_cast<int32_t>(r);
+    }
+  }
+  if (estimator.gather_cell_mm < 0 || estimator.gather_cell_mm > 1000) p.Error("--gather-cell must be 0..1000");
   if (estimator.target_pixels < 1 || estimator.target_pixels > 100000) p.Error("--vote-pixels must be 1..100000");
   if (estimator.vote_radius_mm < 1 || estimator.vote_radius_mm > 30000) p.Error("--vote-radius must be 1..30000");
   if (estimator.seed_cell_mm < 0 || estimator.seed_cell_mm > 10000) p.Error("--seed-cell must be 0..10000");

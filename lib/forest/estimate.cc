@@ -41,20 +41,21 @@ bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int
 
 int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-// The weighted mean of the votes in the cube cell (edge `cell` mm) holding the most
-// vote weight; the first such cell in vote order on a tie. REQUIRES: votes not empty.
-IntPoint3 DensestCell(const std::vector<WeightedVote>& votes, int32_t cell) {
+// The votes gathered per cube cell of edge `cell` mm (a grid from the camera's
+// origin): each cell's weighted mean and total weight, in the order of their first
+// vote; *densest = the index of the cell with the most weight (the first on a tie).
+// REQUIRES: votes not empty.
+std::vector<WeightedVote> Cells(const std::vector<WeightedVote>& votes, int32_t cell, size_t* densest) {
   struct Slot {
     uint64_t key = 0;  // 0 = empty; else the cell's packed coordinates + 1
     int64_t w = 0, sx = 0, sy = 0, sz = 0;
-    size_t first = 0;  // the first vote in it
+    uint32_t order = 0;  // the cell's index in the result
   };
   size_t size = 64;
   while (size < 2 * votes.size()) size *= 2;
   std::vector<Slot> table(size);
-  size_t best = SIZE_MAX;
-  for (size_t i = 0; i < votes.size(); ++i) {
-    const WeightedVote& v = votes[i];
+  std::vector<uint32_t> slot_of;  // result index -> table slot
+  for (const WeightedVote& v : votes) {
     const uint64_t cx = static_cast<uint64_t>(FloorDiv(v.p.x, cell) + (1 << 20)) & 0x1FFFFF;
     const uint64_t cy = static_cast<uint64_t>(FloorDiv(v.p.y, cell) + (1 << 20)) & 0x1FFFFF;
     const uint64_t cz = static_cast<uint64_t>(FloorDiv(v.p.z, cell) + (1 << 20)) & 0x1FFFFF;
@@ -62,22 +63,36 @@ IntPoint3 DensestCell(const std::vector<WeightedVote>& votes, int32_t cell) {
     size_t h = static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & (size - 1);
     while (table[h].key != 0 && table[h].key != key) h = (h + 1) & (size - 1);
     Slot& s = table[h];
-    if (s.key == 0) s.key = key, s.first = i;
+    if (s.key == 0) {
+      s.key = key, s.order = static_cast<uint32_t>(slot_of.size());
+      slot_of.push_back(static_cast<uint32_t>(h));
+    }
     s.w += v.w, s.sx += int64_t{v.p.x} * v.w, s.sy += int64_t{v.p.y} * v.w, s.sz += int64_t{v.p.z} * v.w;
-    if (best == SIZE_MAX || s.w > table[best].w || (s.w == table[best].w && s.first < table[best].first)) best = h;
   }
-  const Slot& s = table[best];
-  return {static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
-          static_cast<int32_t>(RoundDiv(s.sz, s.w))};
+  std::vector<WeightedVote> out(slot_of.size());
+  *densest = 0;
+  for (size_t i = 0; i < slot_of.size(); ++i) {
+    const Slot& s = table[slot_of[i]];
+    out[i] = {{static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
+               static_cast<int32_t>(RoundDiv(s.sz, s.w))},
+              static_cast<uint32_t>(s.w)};
+    if (out[i].w > out[*densest].w) *densest = i;
+  }
+  return out;
 }
 
-// The joint's position: mean shift with shrinking flat windows from the start
-// (the densest cell's mean, or the weighted mean of all votes).
-bool MeanShift(const std::vector<WeightedVote>& votes, const EstimatorOptions& o, IntPoint3* out) {
+// The joint's position: mean shift with shrinking flat windows over its votes
+// (gathered into small cells first, when asked), from the start (the densest seed
+// cell's mean, or the weighted mean of all votes).
+bool MeanShift(const std::vector<WeightedVote>& raw, const EstimatorOptions& o, IntPoint3* out) {
+  if (raw.empty()) return false;
+  size_t densest = 0;
+  const std::vector<WeightedVote> gathered =
+      o.gather_cell_mm > 0 ? Cells(raw, o.gather_cell_mm, &densest) : std::vector<WeightedVote>{};
+  const std::vector<WeightedVote>& votes = o.gather_cell_mm > 0 ? gathered : raw;
   IntPoint3 at;
-  if (votes.empty()) return false;
   if (o.seed_cell_mm > 0) {
-    at = DensestCell(votes, o.seed_cell_mm);
+    at = Cells(votes, o.seed_cell_mm, &densest)[densest].p;
   } else if (!WindowMean(votes, at, 0, &at)) {
     return false;
   }

@@ -43,6 +43,10 @@ struct EstimatorOptions {
   // cell of this edge (mm, a grid from the camera's origin) holding the most vote
   // weight; 0: the weighted mean of all its votes.
   int32_t seed_cell_mm = 0;
+  // Votes are first gathered into cube cells of this edge (mm), each cell one vote at
+  // its weighted mean with their total weight, so the mean shift visits cells, not
+  // votes; 0: every vote.
+  int32_t gather_cell_mm = 0;
   // The mean shift's flat windows, radius mm, one per iteration after the start;
   // 0 ends the list.
   std::array<int32_t, 8> windows_mm{300, 200, 150, 120, 100, 100, 0, 0};
