@@ -78,7 +78,7 @@ void PrintHelp() {
   std::printf(
       "usage: depthcap train-pose --data DIR [--subjects 1,3,5,7] [--frame-step N] [--pixels N] [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
-      "                           [--modes N] [--vote-radius MM] [--objective-radius MM] [--threads N] --out MODEL\n"
+      "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
       "  --frame-step N    every N-th frame of a sequence (default 3)\n"
@@ -91,7 +91,6 @@ void PrintHelp() {
       "  --min-leaf N      pixels a leaf needs at least (default 20)\n"
       "  --modes N         votes per joint per leaf, 1..4 (default 2)\n"
       "  --vote-radius MM  leaves vote with the offsets this short (default 300)\n"
-      "  --objective-radius MM  the split objective counts only offsets this short (default 0: all)\n"
       "  --threads N       trees trained at once (default 1; the model does not depend on it)\n"
       "  --out MODEL       the model file to write\n");
 }
@@ -118,7 +117,6 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.min_leaf = static_cast<int>(p.IntOption("--min-leaf", o.min_leaf));
   o.modes = static_cast<int>(p.IntOption("--modes", o.modes));
   o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
-  o.objective_radius_mm = static_cast<int>(p.IntOption("--objective-radius", o.objective_radius_mm));
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
   if (data.empty()) p.Error("--data DIR is required");
   if (out.empty()) p.Error("--out MODEL is required");

@@ -103,15 +103,12 @@ class TreeBuilder {
     return out;
   }
 
-  static constexpr size_t kRow = kOffsetDims + kJointCount;
-
-  // Sum over joints of |S_j|^2 / n_j (the part of the sum of squared deviations a
-  // split changes), for the row sums `a`, or `a` minus `b` when b is given.
-  static double Score(const int64_t* a, const int64_t* b) {
+  // Sum over joints of |S_j|^2 / n (the part of the sum of squared deviations a
+  // split changes) for the offset sums `a`, or `a` minus `b` when b is given, of n
+  // pixels.
+  static double Score(const int64_t* a, const int64_t* b, size_t n) {
     double score = 0;
     for (size_t j = 0; j < kJointCount; ++j) {
-      const int64_t n = a[kOffsetDims + j] - (b != nullptr ? b[kOffsetDims + j] : 0);
-      if (n <= 0) continue;
       double s2 = 0;
       for (size_t d = 3 * j; d < 3 * j + 3; ++d) {
         const double v = static_cast<double>(a[d] - (b != nullptr ? b[d] : 0));
@@ -127,21 +124,12 @@ class TreeBuilder {
     const size_t m = std::min(n, static_cast<size_t>(o_.split_sample_cap));
     sub_.resize(m);
     for (size_t i = 0; i < m; ++i) sub_[i] = n > m ? order_[begin + rng_.Below(n)] : order_[begin + i];
-    // The subset's rows, contiguous: the 45 offsets (zero where a joint is beyond the
-    // objective radius) and 15 counts (1 where it is within), and their total.
-    row_.resize(m * kRow);
-    std::array<int64_t, kRow> total{};
-    const int64_t or2 = int64_t{o_.objective_radius_mm} * o_.objective_radius_mm;
+    // The subset's offsets, contiguous, and their total.
+    row_.resize(m * kOffsetDims);
+    std::array<int64_t, kOffsetDims> total{};
     for (size_t i = 0; i < m; ++i) {
       const int16_t* o = set_.offsets(sub_[i]);
-      int32_t* row = row_.data() + i * kRow;
-      for (size_t j = 0; j < kJointCount; ++j) {
-        const int64_t x = o[3 * j], y = o[3 * j + 1], z = o[3 * j + 2];
-        const bool near = or2 == 0 || x * x + y * y + z * z <= or2;
-        for (size_t d = 0; d < 3; ++d) row[3 * j + d] = near ? o[3 * j + d] : 0;
-        row[kOffsetDims + j] = near ? 1 : 0;
-      }
-      for (size_t d = 0; d < kRow; ++d) total[d] += row[d];
+      for (size_t d = 0; d < kOffsetDims; ++d) row_[i * kOffsetDims + d] = o[d], total[d] += o[d];
     }
     const size_t nf = static_cast<size_t>(o_.features), nt = static_cast<size_t>(o_.thresholds);
     features_.resize(nf);
@@ -155,9 +143,9 @@ class TreeBuilder {
     const size_t min_side = std::max<size_t>(1, static_cast<size_t>(o_.min_leaf) * m / n);
     Split best;
     thresholds_.resize(nt);
-    bins_.resize((nt + 1) * kRow);
+    bins_.resize((nt + 1) * kOffsetDims);
     counts_.resize(nt + 1);
-    const double base = Score(total.data(), nullptr);
+    const double base = Score(total.data(), nullptr, m);
     for (size_t f = 0; f < nf; ++f) {
       const int32_t* val = values_.data() + f * m;
       for (size_t t = 0; t < nt; ++t) thresholds_[t] = val[rng_.Below(m)];
@@ -167,20 +155,20 @@ class TreeBuilder {
       for (size_t i = 0; i < m; ++i) {
         size_t b = 0;  // thresholds <= the value: the sample is left of thresholds b..
         while (b < nt && thresholds_[b] <= val[i]) ++b;
-        int32_t* bin = bins_.data() + b * kRow;
-        const int32_t* row = row_.data() + i * kRow;
-        for (size_t d = 0; d < kRow; ++d) bin[d] += row[d];
+        int32_t* bin = bins_.data() + b * kOffsetDims;
+        const int32_t* row = row_.data() + i * kOffsetDims;
+        for (size_t d = 0; d < kOffsetDims; ++d) bin[d] += row[d];
         ++counts_[b];
       }
-      std::array<int64_t, kRow> left{};
+      std::array<int64_t, kOffsetDims> left{};
       size_t n_left = 0;
       for (size_t t = 0; t < nt; ++t) {
-        const int32_t* bin = bins_.data() + t * kRow;
-        for (size_t d = 0; d < kRow; ++d) left[d] += bin[d];
+        const int32_t* bin = bins_.data() + t * kOffsetDims;
+        for (size_t d = 0; d < kOffsetDims; ++d) left[d] += bin[d];
         n_left += counts_[t];
         if (t + 1 < nt && thresholds_[t + 1] == thresholds_[t]) continue;
         if (n_left < min_side || m - n_left < min_side) continue;
-        const double gain = Score(left.data(), nullptr) + Score(total.data(), left.data()) - base;
+        const double gain = Score(left.data(), nullptr, n_left) + Score(total.data(), left.data(), m - n_left) - base;
         if (gain > best.gain) best = {features_[f], thresholds_[t], gain};
       }
     }
@@ -270,7 +258,6 @@ Status CheckTrainOptions(const TrainOptions& o) {
   if (o.max_offset < 0 || o.max_offset > 10000000) return bad("max offset must be 0..10000000 pixel*mm");
   if (o.modes < 1 || o.modes > static_cast<int>(kMaxModes)) return bad("modes must be 1..4");
   if (o.vote_radius_mm < 1 || o.vote_radius_mm > 30000) return bad("vote radius must be 1..30000 mm");
-  if (o.objective_radius_mm < 0 || o.objective_radius_mm > 30000) return bad("objective radius must be 0..30000 mm");
   if (o.threads < 1 || o.threads > 256) return bad("threads must be 1..256");
   return Status::Ok();
 }

@@ -38,9 +38,6 @@ struct TrainOptions {
   int32_t max_offset = 200000;  // |probe offset| per axis, pixel * mm (~700 mm at f = 285)
   int modes = 2;                // vote slots per joint per leaf (1..kMaxModes)
   int vote_radius_mm = 300;     // only offsets this short make a leaf's votes
-  // The split objective counts, per joint, only the offsets this short (0: all), as
-  // Girshick et al. do: a split is judged by the votes it can make.
-  int objective_radius_mm = 0;
   // The leaf mean shift's windows, mm, after the start at the mean (0 ends the list).
   std::array<int32_t, 8> leaf_windows_mm{300, 200, 150, 120, 100, 100, 0, 0};
   uint64_t seed = 1;
