@@ -383,11 +383,12 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "                   root-relative per joint and subject (default subjects 2,4,6,8)\n"
         "  --frame-step N   with --model: every N-th frame (default 1)\n"
         "  --forest-only    with --model: skip the morphological skeleton (quicker)\n"
-        "  --vote-pixels N  with --model: about N person pixels vote (default 400)\n"
+        "  --vote-pixels N  with --model: about N person pixels vote (default 250)\n"
         "  --vote-radius MM with --model: longer votes are dropped (default 300)\n"
-        "  --seed-cell MM   with --model: mean shift starts in the densest cell of this edge (0: at the mean)\n"
-        "  --windows R,R,.. with --model: the mean shift's window radii, mm (default 300,200,150,120,100,100)\n"
-        "  --gather-cell MM with --model: votes gathered into cells of this edge before the mean shift (0: off)\n"
+        "  --seed-cell-bits B   with --model: mean shift starts in the densest cell of edge 2^B mm (default 7;\n"
+        "                   0: at the mean of the votes)\n"
+        "  --windows R,R,.. with --model: the mean shift's window radii, mm (default 300,150,100)\n"
+        "  --gather-cell-bits B with --model: votes gathered into cells of edge 2^B mm first (default 5; 0: off)\n"
         "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
         "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
         "  --frames N       frames per motion, over one loop (default 30)\n"
@@ -408,8 +409,8 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   forest::EstimatorOptions estimator;
   estimator.target_pixels = static_cast<int>(p.IntOption("--vote-pixels", estimator.target_pixels));
   estimator.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", estimator.vote_radius_mm));
-  estimator.seed_cell_mm = static_cast<int32_t>(p.IntOption("--seed-cell", estimator.seed_cell_mm));
-  estimator.gather_cell_mm = static_cast<int32_t>(p.IntOption("--gather-cell", estimator.gather_cell_mm));
+  estimator.seed_cell_bits = static_cast<int>(p.IntOption("--seed-cell-bits", estimator.seed_cell_bits));
+  estimator.gather_cell_bits = static_cast<int>(p.IntOption("--gather-cell-bits", estimator.gather_cell_bits));
   const std::string windows_text = p.Option("--windows", "");
   if (!windows_text.empty()) {
     std::stringstream list(windows_text);
@@ -424,10 +425,10 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
       estimator.windows_mm[n++] = static_cast<int32_t>(r);
     }
   }
-  if (estimator.gather_cell_mm < 0 || estimator.gather_cell_mm > 1000) p.Error("--gather-cell must be 0..1000");
+  if (estimator.gather_cell_bits < 0 || estimator.gather_cell_bits > 10) p.Error("--gather-cell-bits must be 0..10");
   if (estimator.target_pixels < 1 || estimator.target_pixels > 100000) p.Error("--vote-pixels must be 1..100000");
   if (estimator.vote_radius_mm < 1 || estimator.vote_radius_mm > 30000) p.Error("--vote-radius must be 1..30000");
-  if (estimator.seed_cell_mm < 0 || estimator.seed_cell_mm > 10000) p.Error("--seed-cell must be 0..10000");
+  if (estimator.seed_cell_bits < 0 || estimator.seed_cell_bits > 12) p.Error("--seed-cell-bits must be 0..12");
   SkeletonOptions options;
   options.joint_depth_offset_mm = static_cast<float>(p.DoubleOption("--depth-offset", options.joint_depth_offset_mm));
   std::set<int> subjects;

@@ -39,60 +39,66 @@ bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int
   return true;
 }
 
-int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+// A hash grid of cube cells, reused across joints and frames' calls: only the
+// slots a gathering used are cleared after it.
+class CellGrid {
+ public:
+  // The votes gathered per cube cell of edge 2^cell_bits mm (a grid from the camera's
+  // origin) into *out: each cell's weighted mean and total weight, in the order of
+  // their first vote; returns the index of the cell with the most weight (the first
+  // on a tie). REQUIRES: votes not empty.
+  size_t Gather(const std::vector<WeightedVote>& votes, int cell_bits, std::vector<WeightedVote>* out) {
+    size_t size = table_.size() < 64 ? 64 : table_.size();
+    while (size < 2 * votes.size()) size *= 2;
+    if (size != table_.size()) table_.assign(size, Slot{});
+    used_.clear();
+    for (const WeightedVote& v : votes) {
+      const uint64_t cx = static_cast<uint64_t>((v.p.x >> cell_bits) + (1 << 20)) & 0x1FFFFF;
+      const uint64_t cy = static_cast<uint64_t>((v.p.y >> cell_bits) + (1 << 20)) & 0x1FFFFF;
+      const uint64_t cz = static_cast<uint64_t>((v.p.z >> cell_bits) + (1 << 20)) & 0x1FFFFF;
+      const uint64_t key = (cx << 42 | cy << 21 | cz) + 1;
+      size_t h = static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & (size - 1);
+      while (table_[h].key != 0 && table_[h].key != key) h = (h + 1) & (size - 1);
+      Slot& s = table_[h];
+      if (s.key == 0) {
+        s.key = key;
+        used_.push_back(static_cast<uint32_t>(h));
+      }
+      s.w += v.w, s.sx += int64_t{v.p.x} * v.w, s.sy += int64_t{v.p.y} * v.w, s.sz += int64_t{v.p.z} * v.w;
+    }
+    out->resize(used_.size());
+    size_t densest = 0;
+    for (size_t i = 0; i < used_.size(); ++i) {
+      Slot& s = table_[used_[i]];
+      (*out)[i] = {{static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
+                    static_cast<int32_t>(RoundDiv(s.sz, s.w))},
+                   static_cast<uint32_t>(s.w)};
+      if ((*out)[i].w > (*out)[densest].w) densest = i;
+      s = Slot{};
+    }
+    return densest;
+  }
 
-// The votes gathered per cube cell of edge `cell` mm (a grid from the camera's
-// origin): each cell's weighted mean and total weight, in the order of their first
-// vote; *densest = the index of the cell with the most weight (the first on a tie).
-// REQUIRES: votes not empty.
-std::vector<WeightedVote> Cells(const std::vector<WeightedVote>& votes, int32_t cell, size_t* densest) {
+ private:
   struct Slot {
     uint64_t key = 0;  // 0 = empty; else the cell's packed coordinates + 1
     int64_t w = 0, sx = 0, sy = 0, sz = 0;
-    uint32_t order = 0;  // the cell's index in the result
   };
-  size_t size = 64;
-  while (size < 2 * votes.size()) size *= 2;
-  std::vector<Slot> table(size);
-  std::vector<uint32_t> slot_of;  // result index -> table slot
-  for (const WeightedVote& v : votes) {
-    const uint64_t cx = static_cast<uint64_t>(FloorDiv(v.p.x, cell) + (1 << 20)) & 0x1FFFFF;
-    const uint64_t cy = static_cast<uint64_t>(FloorDiv(v.p.y, cell) + (1 << 20)) & 0x1FFFFF;
-    const uint64_t cz = static_cast<uint64_t>(FloorDiv(v.p.z, cell) + (1 << 20)) & 0x1FFFFF;
-    const uint64_t key = (cx << 42 | cy << 21 | cz) + 1;
-    size_t h = static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & (size - 1);
-    while (table[h].key != 0 && table[h].key != key) h = (h + 1) & (size - 1);
-    Slot& s = table[h];
-    if (s.key == 0) {
-      s.key = key, s.order = static_cast<uint32_t>(slot_of.size());
-      slot_of.push_back(static_cast<uint32_t>(h));
-    }
-    s.w += v.w, s.sx += int64_t{v.p.x} * v.w, s.sy += int64_t{v.p.y} * v.w, s.sz += int64_t{v.p.z} * v.w;
-  }
-  std::vector<WeightedVote> out(slot_of.size());
-  *densest = 0;
-  for (size_t i = 0; i < slot_of.size(); ++i) {
-    const Slot& s = table[slot_of[i]];
-    out[i] = {{static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
-               static_cast<int32_t>(RoundDiv(s.sz, s.w))},
-              static_cast<uint32_t>(s.w)};
-    if (out[i].w > out[*densest].w) *densest = i;
-  }
-  return out;
-}
+  std::vector<Slot> table_;
+  std::vector<uint32_t> used_;  // slots in the order of their first vote
+};
 
 // The joint's position: mean shift with shrinking flat windows over its votes
 // (gathered into small cells first, when asked), from the start (the densest seed
 // cell's mean, or the weighted mean of all votes).
-bool MeanShift(const std::vector<WeightedVote>& raw, const EstimatorOptions& o, IntPoint3* out) {
+bool MeanShift(const std::vector<WeightedVote>& raw, const EstimatorOptions& o, CellGrid* grid,
+               std::vector<WeightedVote>* gathered, std::vector<WeightedVote>* seeds, IntPoint3* out) {
   if (raw.empty()) return false;
-  size_t densest = 0;
-  const std::vector<WeightedVote> gathered =
-      o.gather_cell_mm > 0 ? Cells(raw, o.gather_cell_mm, &densest) : std::vector<WeightedVote>{};
-  const std::vector<WeightedVote>& votes = o.gather_cell_mm > 0 ? gathered : raw;
+  if (o.gather_cell_bits > 0) grid->Gather(raw, o.gather_cell_bits, gathered);
+  const std::vector<WeightedVote>& votes = o.gather_cell_bits > 0 ? *gathered : raw;
   IntPoint3 at;
-  if (o.seed_cell_mm > 0) {
-    at = Cells(votes, o.seed_cell_mm, &densest)[densest].p;
+  if (o.seed_cell_bits > 0) {
+    at = (*seeds)[grid->Gather(votes, o.seed_cell_bits, seeds)].p;
   } else if (!WindowMean(votes, at, 0, &at)) {
     return false;
   }
@@ -146,6 +152,8 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
   const FixedCamera cam(frame.intrinsics);
   const int64_t r2 = int64_t{options.vote_radius_mm} * options.vote_radius_mm;
   std::array<std::vector<WeightedVote>, kJointCount> votes;
+  const size_t expected = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1) * forest.trees.size();
+  for (std::vector<WeightedVote>& v : votes) v.reserve(expected);
   int64_t mx = 0, my = 0, mz = 0;
   int pixels = 0;
   long kept = 0;
@@ -176,9 +184,11 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
   const IntPoint3 mean{static_cast<int32_t>(RoundDiv(mx, pixels)), static_cast<int32_t>(RoundDiv(my, pixels)),
                        static_cast<int32_t>(RoundDiv(mz, pixels))};
   Skeleton s;
+  CellGrid grid;
+  std::vector<WeightedVote> gathered, seeds;
   for (size_t j = 0; j < kJointCount; ++j) {
     IntPoint3 at;
-    const bool found = MeanShift(votes[j], options, &at);
+    const bool found = MeanShift(votes[j], options, &grid, &gathered, &seeds, &at);
     s.joints[j] = ToJoint(found ? at : mean, frame.intrinsics, found ? 1.0f : 0.0f);
   }
   if (stats != nullptr) *stats = {stride, pixels, kept};

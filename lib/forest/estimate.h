@@ -37,19 +37,19 @@ struct FixedCamera {
 };
 
 struct EstimatorOptions {
-  int target_pixels = 400;   // about this many person pixels vote (the stride follows)
+  int target_pixels = 250;   // about this many person pixels vote (the stride follows)
   int vote_radius_mm = 300;  // longer votes are dropped (Girshick et al.'s lambda)
   // Where a joint's mean shift starts: the weighted mean of the votes in the cube
-  // cell of this edge (mm, a grid from the camera's origin) holding the most vote
-  // weight; 0: the weighted mean of all its votes.
-  int32_t seed_cell_mm = 0;
-  // Votes are first gathered into cube cells of this edge (mm), each cell one vote at
-  // its weighted mean with their total weight, so the mean shift visits cells, not
-  // votes; 0: every vote.
-  int32_t gather_cell_mm = 0;
+  // cell of edge 2^seed_cell_bits mm (a grid from the camera's origin) holding the
+  // most vote weight; 0: the weighted mean of all its votes.
+  int seed_cell_bits = 7;  // 128 mm
+  // Votes are first gathered into cube cells of edge 2^gather_cell_bits mm, each cell
+  // one vote at its weighted mean with their total weight, so the mean shift visits
+  // cells, not votes; 0: every vote.
+  int gather_cell_bits = 5;  // 32 mm
   // The mean shift's flat windows, radius mm, one per iteration after the start;
   // 0 ends the list.
-  std::array<int32_t, 8> windows_mm{300, 200, 150, 120, 100, 100, 0, 0};
+  std::array<int32_t, 8> windows_mm{300, 150, 100, 0, 0, 0, 0, 0};
 };
 
 // What the estimator did on one frame, for benchmarks and tests.
