@@ -37,8 +37,9 @@ class DepthPatch {
   // The person's depth at frame pixel (u, v), mm; kBackgroundMm off the person. Any
   // int64 coordinates are allowed (a probe can land far outside the image).
   int32_t Read(int64_t u, int64_t v) const {
-    const int64_t x = u - x0_, y = v - y0_;
-    if (x < 0 || y < 0 || x >= w_ || y >= h_) return kBackgroundMm;
+    // Unsigned: a negative difference wraps above the box, one compare per axis.
+    const uint64_t x = static_cast<uint64_t>(u - x0_), y = static_cast<uint64_t>(v - y0_);
+    if (x >= static_cast<uint64_t>(w_) || y >= static_cast<uint64_t>(h_)) return kBackgroundMm;
     const uint16_t d = depth_[static_cast<size_t>(y) * static_cast<size_t>(w_) + static_cast<size_t>(x)];
     return d == 0 ? kBackgroundMm : d;
   }
