@@ -42,14 +42,14 @@ struct EstimatorOptions {
   // Where a joint's mean shift starts: the weighted mean of the votes in the cube
   // cell of edge 2^seed_cell_bits mm (a grid from the camera's origin) holding the
   // most vote weight; 0: the weighted mean of all its votes.
-  int seed_cell_bits = 7;  // 128 mm
+  int seed_cell_bits = 9;  // 512 mm
   // Votes are first gathered into cube cells of edge 2^gather_cell_bits mm, each cell
   // one vote at its weighted mean with their total weight, so the mean shift visits
   // cells, not votes; 0: every vote.
   int gather_cell_bits = 5;  // 32 mm
   // The mean shift's flat windows, radius mm, one per iteration after the start;
   // 0 ends the list.
-  std::array<int32_t, 8> windows_mm{300, 150, 100, 0, 0, 0, 0, 0};
+  std::array<int32_t, 8> windows_mm{400, 200, 100, 0, 0, 0, 0, 0};
 };
 
 // What the estimator did on one frame, for benchmarks and tests.
