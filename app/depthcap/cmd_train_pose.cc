@@ -6,6 +6,7 @@
 //   --frame-step N     every N-th frame of each sequence (default 3)
 //   --pixels N         random person pixels per frame (default 300)
 //   --seed, --trees, --depth, --features, --thresholds, --min-leaf, --modes,
+//   --vote-radius,
 //   --threads          TrainOptions (lib/forest/train.h); the model does not depend
 //                      on --threads
 //   --out MODEL        the model file (lib/forest/model_bytes.h's format)

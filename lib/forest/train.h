@@ -36,7 +36,7 @@ struct TrainOptions {
   int min_leaf = 20;            // a node with fewer than 2 * min_leaf pixels is a leaf
   int split_sample_cap = 1000;  // a larger node chooses its split on this many of its pixels
   int32_t max_offset = 200000;  // |probe offset| per axis, pixel * mm (~700 mm at f = 285)
-  int modes = 2;                // vote slots per joint per leaf (1..kMaxModes)
+  int modes = 2;                // at most this many votes per joint per leaf (1..kMaxModes)
   int vote_radius_mm = 300;     // only offsets this short make a leaf's votes
   // The leaf mean shift's windows, mm, after the start at the mean (0 ends the list).
   std::array<int32_t, 8> leaf_windows_mm{300, 200, 150, 120, 100, 100, 0, 0};
