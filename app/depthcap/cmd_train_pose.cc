@@ -3,7 +3,7 @@
 //
 //   --data DIR         the MSR Action3D folder (depth/ and skeleton/)
 //   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
-//   --frame-step N     every N-th frame of each sequence (default 3)
+//   --frame-step N     every N-th frame of each sequence (default 2)
 //   --pixels N         random person pixels per frame (default 300)
 //   --seed, --trees, --depth, --features, --thresholds, --min-leaf, --modes,
 //   --vote-radius,
@@ -82,7 +82,7 @@ void PrintHelp() {
       "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
-      "  --frame-step N    every N-th frame of a sequence (default 3)\n"
+      "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
       "  --seed N          the training's seed (default 1); same seed, same model bytes\n"
       "  --trees N         trees (default 5)\n"
@@ -107,7 +107,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   std::set<int> subjects;
   if (!ParseNumberList(p.Option("--subjects", "1,3,5,7"), 1, 99, &subjects))
     p.Error("--subjects: expected numbers like 1,3,5,7");
-  const long step = p.IntOption("--frame-step", 3);
+  const long step = p.IntOption("--frame-step", 2);
   const long pixels = p.IntOption("--pixels", 300);
   forest::TrainOptions o;
   o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1));
