@@ -1,0 +1,198 @@
+#include "lib/forest/estimate.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace depthcap::forest {
+namespace {
+
+// floor(a / b + 1/2) for b > 0 (the project's rounding: ties toward +infinity).
+int64_t RoundDiv(int64_t a, int64_t b) {
+  const int64_t n = 2 * a + b, d = 2 * b;
+  return n >= 0 ? n / d : -((-n + d - 1) / d);
+}
+
+struct WeightedVote {
+  IntPoint3 p;
+  uint32_t w = 0;
+};
+
+int64_t Dist2(const IntPoint3& a, const IntPoint3& b) {
+  const int64_t dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// The weighted mean of the votes within `radius` of `at` (all when radius is 0);
+// false when no vote is that near.
+bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int32_t radius, IntPoint3* out) {
+  const int64_t r2 = int64_t{radius} * radius;
+  int64_t sx = 0, sy = 0, sz = 0, sw = 0;
+  for (const WeightedVote& v : votes) {
+    if (radius > 0 && Dist2(v.p, at) > r2) continue;
+    sx += int64_t{v.p.x} * v.w, sy += int64_t{v.p.y} * v.w, sz += int64_t{v.p.z} * v.w;
+    sw += v.w;
+  }
+  if (sw == 0) return false;
+  *out = {static_cast<int32_t>(RoundDiv(sx, sw)), static_cast<int32_t>(RoundDiv(sy, sw)),
+          static_cast<int32_t>(RoundDiv(sz, sw))};
+  return true;
+}
+
+// A hash grid of cube cells, reused across joints and frames' calls: only the
+// slots a gathering used are cleared after it.
+class CellGrid {
+ public:
+  // The votes gathered per cube cell of edge 2^cell_bits mm (a grid from the camera's
+  // origin) into *out: each cell's weighted mean and total weight, in the order of
+  // their first vote; returns the index of the cell with the most weight (the first
+  // on a tie). REQUIRES: votes not empty.
+  size_t Gather(const std::vector<WeightedVote>& votes, int cell_bits, std::vector<WeightedVote>* out) {
+    size_t size = table_.size() < 64 ? 64 : table_.size();
+    while (size < 2 * votes.size()) size *= 2;
+    if (size != table_.size()) table_.assign(size, Slot{});
+    used_.clear();
+    for (const WeightedVote& v : votes) {
+      const uint64_t cx = static_cast<uint64_t>((v.p.x >> cell_bits) + (1 << 20)) & 0x1FFFFF;
+      const uint64_t cy = static_cast<uint64_t>((v.p.y >> cell_bits) + (1 << 20)) & 0x1FFFFF;
+      const uint64_t cz = static_cast<uint64_t>((v.p.z >> cell_bits) + (1 << 20)) & 0x1FFFFF;
+      const uint64_t key = (cx << 42 | cy << 21 | cz) + 1;
+      size_t h = static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & (size - 1);
+      while (table_[h].key != 0 && table_[h].key != key) h = (h + 1) & (size - 1);
+      Slot& s = table_[h];
+      if (s.key == 0) {
+        s.key = key;
+        used_.push_back(static_cast<uint32_t>(h));
+      }
+      s.w += v.w, s.sx += int64_t{v.p.x} * v.w, s.sy += int64_t{v.p.y} * v.w, s.sz += int64_t{v.p.z} * v.w;
+    }
+    out->resize(used_.size());
+    size_t densest = 0;
+    for (size_t i = 0; i < used_.size(); ++i) {
+      Slot& s = table_[used_[i]];
+      (*out)[i] = {{static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
+                    static_cast<int32_t>(RoundDiv(s.sz, s.w))},
+                   static_cast<uint32_t>(s.w)};
+      if ((*out)[i].w > (*out)[densest].w) densest = i;
+      s = Slot{};
+    }
+    return densest;
+  }
+
+ private:
+  struct Slot {
+    uint64_t key = 0;  // 0 = empty; else the cell's packed coordinates + 1
+    int64_t w = 0, sx = 0, sy = 0, sz = 0;
+  };
+  std::vector<Slot> table_;
+  std::vector<uint32_t> used_;  // slots in the order of their first vote
+};
+
+// The joint's position: mean shift with shrinking flat windows over its votes
+// (gathered into small cells first, when asked), from the start (the densest seed
+// cell's mean, or the weighted mean of all votes).
+bool MeanShift(const std::vector<WeightedVote>& raw, const EstimatorOptions& o, CellGrid* grid,
+               std::vector<WeightedVote>* gathered, std::vector<WeightedVote>* seeds, IntPoint3* out) {
+  if (raw.empty()) return false;
+  if (o.gather_cell_bits > 0) grid->Gather(raw, o.gather_cell_bits, gathered);
+  const std::vector<WeightedVote>& votes = o.gather_cell_bits > 0 ? *gathered : raw;
+  IntPoint3 at;
+  if (o.seed_cell_bits > 0) {
+    at = (*seeds)[grid->Gather(votes, o.seed_cell_bits, seeds)].p;
+  } else if (!WindowMean(votes, at, 0, &at)) {
+    return false;
+  }
+  for (int32_t r : o.windows_mm) {
+    if (r <= 0) break;
+    IntPoint3 next;
+    if (!WindowMean(votes, at, r, &next)) break;
+    at = next;
+  }
+  *out = at;
+  return true;
+}
+
+JointState ToJoint(const IntPoint3& p, const Intrinsics& k, float confidence) {
+  JointState j;
+  j.position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+  if (p.z > 0) j.pixel = Project(k, j.position);
+  j.confidence = confidence;
+  return j;
+}
+
+}  // namespace
+
+FixedCamera::FixedCamera(const Intrinsics& k)
+    : cx_q8(std::llround(k.cx * 256.0)),
+      cy_q8(std::llround(k.cy * 256.0)),
+      inv_fx_q24(std::llround(16777216.0 / k.fx)),
+      inv_fy_q24(std::llround(16777216.0 / k.fy)) {}
+
+IntPoint3 FixedCamera::Lift(int u, int v, int32_t z_mm) const {
+  constexpr int64_t kHalf = int64_t{1} << 31;
+  const int64_t x = ((int64_t{u} * 256 - cx_q8) * z_mm * inv_fx_q24 + kHalf) >> 32;
+  const int64_t y = ((cy_q8 - int64_t{v} * 256) * z_mm * inv_fy_q24 + kHalf) >> 32;
+  return {static_cast<int32_t>(x), static_cast<int32_t>(y), z_mm};
+}
+
+int VoteStride(long pixels, int target) {
+  if (target < 1) target = 1;
+  int s = 1;
+  while (pixels > static_cast<long>(target) * s * s) ++s;
+  return s;
+}
+
+Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
+                                  const EstimatorOptions& options, EstimateStats* stats) {
+  if (mask.width != frame.width || mask.height != frame.height)
+    return Status::InvalidArgument("forest estimator: the mask's size differs from the frame's");
+  const DepthPatch patch(frame, mask);
+  if (patch.empty()) return Status::NotFound("forest estimator: no person pixel with a depth");
+  const int stride = VoteStride(patch.person_pixels(), options.target_pixels);
+  const FixedCamera cam(frame.intrinsics);
+  const int64_t r2 = int64_t{options.vote_radius_mm} * options.vote_radius_mm;
+  std::array<std::vector<WeightedVote>, kJointCount> votes;
+  const size_t expected = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1) * forest.trees.size();
+  for (std::vector<WeightedVote>& v : votes) v.reserve(expected);
+  int64_t mx = 0, my = 0, mz = 0;
+  int pixels = 0;
+  long kept = 0;
+  const int u_begin = (patch.x0() + stride - 1) / stride * stride,
+            v_begin = (patch.y0() + stride - 1) / stride * stride;
+  for (int v = v_begin; v < patch.y0() + patch.height(); v += stride) {
+    for (int u = u_begin; u < patch.x0() + patch.width(); u += stride) {
+      const uint16_t d = patch.At(u - patch.x0(), v - patch.y0());
+      if (d == 0) continue;
+      const IntPoint3 p = cam.Lift(u, v, d);
+      mx += p.x, my += p.y, mz += p.z;
+      ++pixels;
+      const int32_t reciprocal = DepthReciprocal(d);
+      for (const Tree& tree : forest.trees) {
+        const uint32_t leaf = forest.Leaf(tree, patch, u, v, reciprocal);
+        const Vote* vote = tree.votes.data() + tree.leaf_begin[leaf];
+        const Vote* end = tree.votes.data() + tree.leaf_begin[leaf + 1];
+        for (; vote < end; ++vote) {
+          const Vote& o = *vote;
+          if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2) continue;
+          votes[o.joint].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
+          ++kept;
+        }
+      }
+    }
+  }
+  if (pixels == 0) return Status::NotFound("forest estimator: no person pixel on the vote stride");
+  const IntPoint3 mean{static_cast<int32_t>(RoundDiv(mx, pixels)), static_cast<int32_t>(RoundDiv(my, pixels)),
+                       static_cast<int32_t>(RoundDiv(mz, pixels))};
+  Skeleton s;
+  CellGrid grid;
+  std::vector<WeightedVote> gathered, seeds;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    IntPoint3 at;
+    const bool found = MeanShift(votes[j], options, &grid, &gathered, &seeds, &at);
+    s.joints[j] = ToJoint(found ? at : mean, frame.intrinsics, found ? 1.0f : 0.0f);
+  }
+  if (stats != nullptr) *stats = {stride, pixels, kept};
+  return s;
+}
+
+}  // namespace depthcap::forest
