@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Every depthcap command and subcommand, and depthcapd, answer --help and -h: exit
 status 0, a "usage: depthcap NAME" line on stdout, nothing on stderr, and no work done
-(the command list comes from `depthcap help --commands`, i.e. the registry itself).
+(the command list comes from `depthcap help --commands`, i.e. the registry itself);
+and the man pages in docs/man describe every depthcap command and every depthcapd
+option (the packages' autopkgtest checks the same on the installed pages).
 
   cli_help_test.py      (exit 0 pass, 1 fail)
 
@@ -35,6 +37,31 @@ def check_help(argv, usage):
     return None
 
 
+MAN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "docs", "man")
+
+
+def man_text(page):
+    """The man page's source with roff's escaped hyphens as plain ones."""
+    with open(os.path.join(MAN, page)) as f:
+        return f.read().replace("\\-", "-")
+
+
+def man_problems(names):
+    """What docs/man/depthcap.1 and depthcapd.8 leave out of the commands and options."""
+    problems = []
+    page = man_text("depthcap.1")
+    for name in names:
+        if " " not in name and ".B " + name + "\n" not in page and ".BI \"" + name + " " not in page:
+            problems.append("docs/man/depthcap.1 describes no command '%s' (.B %s)" % (name, name))
+    rc, out, _ = run(DEPTHCAPD + ["--help"])
+    page = man_text("depthcapd.8")
+    for word in sorted(set(w.strip(".,;:()[]") for w in out.split() if w.startswith("--"))):
+        option = word.split("=")[0]
+        if option not in page:
+            problems.append("docs/man/depthcapd.8 does not describe %s" % option)
+    return problems
+
+
 def main():
     rc, out, err = run(DEPTHCAP + ["help", "--commands"])
     names = [line.strip() for line in out.splitlines() if line.strip()]
@@ -55,11 +82,12 @@ def main():
         problem = check_help(DEPTHCAPD + [flag], "usage: depthcapd")
         if problem:
             problems.append(problem)
+    problems += man_problems(names)
     for p in problems:
         print("FAIL: " + p)
     if problems:
         return 1
-    print("ok: --help and -h on %d commands and subcommands, and depthcapd" % len(names))
+    print("ok: --help and -h on %d commands and subcommands, and depthcapd; the man pages describe them" % len(names))
     return 0
 
 
