@@ -4,14 +4,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "lib/fixed/fixed.h"
+
 namespace depthcap::forest {
 namespace {
 
-// floor(a / b + 1/2) for b > 0 (the project's rounding: ties toward +infinity).
-int64_t RoundDiv(int64_t a, int64_t b) {
-  const int64_t n = 2 * a + b, d = 2 * b;
-  return n >= 0 ? n / d : -((-n + d - 1) / d);
-}
+using fixed::RoundingDivide;
+using fixed::RoundingShiftRight;
 
 struct WeightedVote {
   IntPoint3 p;
@@ -34,8 +33,8 @@ bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int
     sw += v.w;
   }
   if (sw == 0) return false;
-  *out = {static_cast<int32_t>(RoundDiv(sx, sw)), static_cast<int32_t>(RoundDiv(sy, sw)),
-          static_cast<int32_t>(RoundDiv(sz, sw))};
+  *out = {static_cast<int32_t>(RoundingDivide(sx, sw)), static_cast<int32_t>(RoundingDivide(sy, sw)),
+          static_cast<int32_t>(RoundingDivide(sz, sw))};
   return true;
 }
 
@@ -70,8 +69,8 @@ class CellGrid {
     size_t densest = 0;
     for (size_t i = 0; i < used_.size(); ++i) {
       Slot& s = table_[used_[i]];
-      (*out)[i] = {{static_cast<int32_t>(RoundDiv(s.sx, s.w)), static_cast<int32_t>(RoundDiv(s.sy, s.w)),
-                    static_cast<int32_t>(RoundDiv(s.sz, s.w))},
+      (*out)[i] = {{static_cast<int32_t>(RoundingDivide(s.sx, s.w)), static_cast<int32_t>(RoundingDivide(s.sy, s.w)),
+                    static_cast<int32_t>(RoundingDivide(s.sz, s.w))},
                    static_cast<uint32_t>(s.w)};
       if ((*out)[i].w > (*out)[densest].w) densest = i;
       s = Slot{};
@@ -129,9 +128,8 @@ FixedCamera::FixedCamera(const Intrinsics& k)
       inv_fy_q24(std::llround(16777216.0 / k.fy)) {}
 
 IntPoint3 FixedCamera::Lift(int u, int v, int32_t z_mm) const {
-  constexpr int64_t kHalf = int64_t{1} << 31;
-  const int64_t x = ((int64_t{u} * 256 - cx_q8) * z_mm * inv_fx_q24 + kHalf) >> 32;
-  const int64_t y = ((cy_q8 - int64_t{v} * 256) * z_mm * inv_fy_q24 + kHalf) >> 32;
+  const int64_t x = RoundingShiftRight((int64_t{u} * 256 - cx_q8) * z_mm * inv_fx_q24, 32);
+  const int64_t y = RoundingShiftRight((cy_q8 - int64_t{v} * 256) * z_mm * inv_fy_q24, 32);
   return {static_cast<int32_t>(x), static_cast<int32_t>(y), z_mm};
 }
 
@@ -181,8 +179,9 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     }
   }
   if (pixels == 0) return Status::NotFound("forest estimator: no person pixel on the vote stride");
-  const IntPoint3 mean{static_cast<int32_t>(RoundDiv(mx, pixels)), static_cast<int32_t>(RoundDiv(my, pixels)),
-                       static_cast<int32_t>(RoundDiv(mz, pixels))};
+  const IntPoint3 mean{static_cast<int32_t>(RoundingDivide(mx, pixels)),
+                       static_cast<int32_t>(RoundingDivide(my, pixels)),
+                       static_cast<int32_t>(RoundingDivide(mz, pixels))};
   Skeleton s;
   CellGrid grid;
   std::vector<WeightedVote> gathered, seeds;

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 
+#include "lib/fixed/fixed.h"
 #include "lib/forest/patch.h"
 
 namespace depthcap::forest {
@@ -31,7 +32,7 @@ inline int32_t DepthReciprocal(int32_t depth_mm) { return (int32_t{1} << kRecipr
 // An offset in pixel * mm divided by the depth whose reciprocal is `reciprocal`:
 // floor((offset * reciprocal + 2^23) / 2^24), whole pixels.
 inline int64_t ProbeOffset(int32_t offset, int32_t reciprocal) {
-  return (int64_t{offset} * reciprocal + (int64_t{1} << (kReciprocalBits - 1))) >> kReciprocalBits;
+  return fixed::RoundingShiftRight(int64_t{offset} * reciprocal, kReciprocalBits);
 }
 
 // f at frame pixel (u, v), whose depth has the reciprocal `reciprocal`.

@@ -7,16 +7,14 @@
 #include <string>
 #include <thread>
 
+#include "lib/fixed/fixed.h"
 #include "lib/forest/estimate.h"
 #include "lib/forest/rng.h"
 
 namespace depthcap::forest {
 namespace {
 
-int64_t RoundDiv(int64_t a, int64_t b) {  // floor(a / b + 1/2), b > 0
-  const int64_t n = 2 * a + b, d = 2 * b;
-  return n >= 0 ? n / d : -((-n + d - 1) / d);
-}
+using fixed::RoundingDivide;
 
 int16_t ClampMm(int64_t v) { return static_cast<int16_t>(std::clamp<int64_t>(v, -32767, 32767)); }
 
@@ -206,7 +204,7 @@ class TreeBuilder {
       }
       if (members == 0) break;
       tree_.votes.push_back({ClampMm(at.x), ClampMm(at.y), ClampMm(at.z), static_cast<uint8_t>(j),
-                             static_cast<uint8_t>(std::max<int64_t>(1, RoundDiv(members * kWeightScale, n)))});
+                             static_cast<uint8_t>(std::max<int64_t>(1, RoundingDivide(members * kWeightScale, n)))});
       pts_.swap(rest_);
     }
   }
@@ -221,8 +219,8 @@ class TreeBuilder {
       sx += p.x, sy += p.y, sz += p.z, ++c;
     }
     if (c == 0) return at;
-    return {static_cast<int32_t>(RoundDiv(sx, c)), static_cast<int32_t>(RoundDiv(sy, c)),
-            static_cast<int32_t>(RoundDiv(sz, c))};
+    return {static_cast<int32_t>(RoundingDivide(sx, c)), static_cast<int32_t>(RoundingDivide(sy, c)),
+            static_cast<int32_t>(RoundingDivide(sz, c))};
   }
 
   int32_t MakeLeaf(size_t begin, size_t end) {
