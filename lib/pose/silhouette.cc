@@ -98,6 +98,27 @@ uint16_t DepthAt(const PersonView& view, const Point2& px) {
   return view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
 }
 
+// Calls visit(point) for each of SilhouettePoints(s, params), in that order, without
+// holding them (FitSilhouette runs per candidate per frame).
+template <typename Visit>
+void ForEachSilhouettePoint(const Skeleton& s, const SilhouetteParams& params, Visit&& visit) {
+  auto lower_leg = [](Joint j) { return j == Joint::kLeftFoot || j == Joint::kRightFoot; };
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Joint joint = static_cast<Joint>(j);
+    if (joint == Joint::kTorso || (!params.lower_legs && lower_leg(joint))) continue;
+    visit(SilhouettePoint{s.joints[j].position, joint, joint});
+  }
+  const int samples = std::max(0, params.bone_samples);
+  for (const Bone& b : kBones) {
+    if (!params.lower_legs && lower_leg(b.second)) continue;
+    const Point3 &a = At(s, b.first), &c = At(s, b.second);
+    for (int i = 1; i <= samples; ++i) {
+      const float t = static_cast<float>(i) / static_cast<float>(samples + 1);
+      visit(SilhouettePoint{{a.x + t * (c.x - a.x), a.y + t * (c.y - a.y), a.z + t * (c.z - a.z)}, b.first, b.second});
+    }
+  }
+}
+
 // The mean, over the person's cells, of their distance beyond the cover radius from
 // the nearest projected bone.
 float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
@@ -185,23 +206,9 @@ PersonCells CellsOf(const PersonView& view) {
 }
 
 std::vector<SilhouettePoint> SilhouettePoints(const Skeleton& s, const SilhouetteParams& params) {
-  auto lower_leg = [](Joint j) { return j == Joint::kLeftFoot || j == Joint::kRightFoot; };
-  const int samples = std::max(0, params.bone_samples);
   std::vector<SilhouettePoint> points;
-  points.reserve(kJointCount + kBones.size() * static_cast<size_t>(samples));
-  for (size_t j = 0; j < kJointCount; ++j) {
-    const Joint joint = static_cast<Joint>(j);
-    if (joint == Joint::kTorso || (!params.lower_legs && lower_leg(joint))) continue;
-    points.push_back({s.joints[j].position, joint, joint});
-  }
-  for (const Bone& b : kBones) {
-    if (!params.lower_legs && lower_leg(b.second)) continue;
-    const Point3 &a = At(s, b.first), &c = At(s, b.second);
-    for (int i = 1; i <= samples; ++i) {
-      const float t = static_cast<float>(i) / static_cast<float>(samples + 1);
-      points.push_back({{a.x + t * (c.x - a.x), a.y + t * (c.y - a.y), a.z + t * (c.z - a.z)}, b.first, b.second});
-    }
-  }
+  points.reserve(kJointCount + kBones.size() * static_cast<size_t>(std::max(0, params.bone_samples)));
+  ForEachSilhouettePoint(s, params, [&](const SilhouettePoint& p) { points.push_back(p); });
   return points;
 }
 
@@ -224,10 +231,13 @@ SilhouetteFit FitSilhouette(const Skeleton& s, const PersonView& view, const Int
                             const SilhouetteParams& params) {
   SilhouetteFit fit;
   if (view.empty() || k.fx <= 0) return fit;
-  const std::vector<SilhouettePoint> points = SilhouettePoints(s, params);
   double sum = 0;
-  for (const SilhouettePoint& p : points) sum += SilhouettePointCost(p.position, view, k, params);
-  fit.points = points.empty() ? 0.0f : static_cast<float>(sum / static_cast<double>(points.size()));
+  size_t count = 0;
+  ForEachSilhouettePoint(s, params, [&](const SilhouettePoint& p) {
+    sum += SilhouettePointCost(p.position, view, k, params);
+    ++count;
+  });
+  fit.points = count == 0 ? 0.0f : static_cast<float>(sum / static_cast<double>(count));
   fit.cover = MeanCoverCost(s, view, k, params);
   return fit;
 }
