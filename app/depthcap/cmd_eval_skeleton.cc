@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,6 +25,7 @@
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
 #include "app/depthcap/eval/tally.h"
+#include "app/depthcap/msr_frames.h"
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
 #include "lib/forest/estimate.h"
@@ -106,20 +108,9 @@ void ScoreFrame(const DepthFrame& frame, const Skeleton& truth, const SkeletonOp
 
 // Adds one sequence; false (reported) when it cannot be read.
 bool EvaluateSequence(const MsrSequence& seq, const SkeletonOptions& options, Tally* t) {
-  Result<DepthSequence> depth = ReadMsrDepth(seq.depth_path);
-  Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(seq.skeleton_path);
-  for (const Status& s : {depth.status(), truth.status()}) {
-    if (!s.ok()) std::fprintf(stderr, "depthcap eval-skeleton: %s\n", s.ToString().c_str());
-  }
-  if (!depth.ok() || !truth.ok()) return false;
-  const size_t frames = std::min(depth->frames.size(), truth->size());
-  for (size_t i = 0; i < frames; ++i) {
-    const DepthFrame& frame = depth->frames[i];
-    const Skeleton gt = MsrToSkeleton((*truth)[i], frame.intrinsics);
-    if (!HasTruth(gt)) continue;
-    ScoreFrame(frame, gt, options, t);
-  }
-  return true;
+  return ForEachMsrFrame("eval-skeleton", seq, 1, [&](const DepthFrame& frame, const Skeleton& gt) {
+    if (HasTruth(gt)) ScoreFrame(frame, gt, options, t);
+  });
 }
 
 void PrintTable(const Tally& t) {
@@ -292,7 +283,7 @@ void PrintForestRow(const char* name, const PoseTally& t) {
               t.mpjpe_abs());
 }
 
-void PrintForestReport(const std::vector<std::pair<int, ForestTally>>& subjects) {
+void PrintForestReport(const std::map<int, ForestTally>& subjects) {
   ForestTally all;
   for (const auto& [subject, t] : subjects) {
     all.forest.Merge(t.forest), all.morph.Merge(t.morph), all.forest_same.Merge(t.forest_same);
@@ -336,34 +327,17 @@ int RunForestEval(const std::string& model_path, const forest::EstimatorOptions&
     std::fprintf(stderr, "depthcap eval-skeleton: %s\n", model.status().WithContext(model_path).ToString().c_str());
     return 1;
   }
-  std::vector<std::pair<int, ForestTally>> subjects;
+  std::map<int, ForestTally> subjects;  // by subject, in order
   Progress progress("eval-skeleton", chosen.size());
   for (size_t i = 0; i < chosen.size(); ++i) {
     progress.Update(i, chosen[i].name());
-    if (subjects.empty() || subjects.back().first != chosen[i].subject) {
-      auto it =
-          std::find_if(subjects.begin(), subjects.end(), [&](const auto& s) { return s.first == chosen[i].subject; });
-      if (it == subjects.end()) {
-        subjects.push_back({chosen[i].subject, {}});
-      } else {
-        std::rotate(it, it + 1, subjects.end());  // the subject's tally last
-      }
-    }
-    Result<DepthSequence> depth = ReadMsrDepth(chosen[i].depth_path);
-    Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(chosen[i].skeleton_path);
-    for (const Status& s : {depth.status(), truth.status()}) {
-      if (!s.ok()) std::fprintf(stderr, "depthcap eval-skeleton: %s\n", s.ToString().c_str());
-    }
-    if (!depth.ok() || !truth.ok()) continue;
-    const size_t frames = std::min(depth->frames.size(), truth->size());
-    for (size_t f = 0; f < frames; f += static_cast<size_t>(step)) {
-      const DepthFrame& frame = depth->frames[f];
-      ScoreForestFrame(*model, estimator, frame, MsrToSkeleton((*truth)[f], frame.intrinsics), options,
-                       &subjects.back().second);
-    }
+    ForestTally* tally = &subjects[chosen[i].subject];
+    ForEachMsrFrame("eval-skeleton", chosen[i], static_cast<size_t>(step),
+                    [&](const DepthFrame& frame, const Skeleton& truth) {
+                      ScoreForestFrame(*model, estimator, frame, truth, options, tally);
+                    });
   }
   progress.Finish();
-  std::sort(subjects.begin(), subjects.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   PrintForestReport(subjects);
   long scored = 0;
   for (const auto& s : subjects) scored += s.second.forest.frames;

@@ -20,11 +20,13 @@
 
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
+#include "app/depthcap/msr_frames.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/forest/rng.h"
 #include "lib/forest/train.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/segment/segment.h"
+#include "platform/fs/atomic_file.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
@@ -41,38 +43,22 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, uint
   uint64_t frame_id = 0;
   for (size_t s = 0; s < seqs.size(); ++s) {
     progress.Update(s, seqs[s].name());
-    Result<DepthSequence> depth = ReadMsrDepth(seqs[s].depth_path);
-    Result<std::vector<MsrSkeleton>> truth = ReadMsrSkeletons(seqs[s].skeleton_path);
-    for (const Status& st : {depth.status(), truth.status()}) {
-      if (!st.ok()) std::fprintf(stderr, "depthcap train-pose: %s\n", st.ToString().c_str());
-    }
-    if (!depth.ok() || !truth.ok()) return false;
-    const size_t frames = std::min(depth->frames.size(), truth->size());
-    for (size_t i = 0; i < frames; i += static_cast<size_t>(step)) {
-      const DepthFrame& frame = depth->frames[i];
-      const Skeleton gt = MsrToSkeleton((*truth)[i], frame.intrinsics);
-      const Result<Segmentation> person =
-          HasEveryJoint(gt) ? SegmentPerson(frame) : Result<Segmentation>(Status::NotFound("no truth"));
-      if (!person.ok() || set->AddFrame(frame, person->mask, gt, pixels, forest::SubSeed(seed, frame_id)) == 0) {
-        ++counts->skipped;
-      } else {
-        ++counts->frames;
-      }
-      ++frame_id;
-    }
+    const bool read = ForEachMsrFrame(
+        "train-pose", seqs[s], static_cast<size_t>(step), [&](const DepthFrame& frame, const Skeleton& gt) {
+          const Result<Segmentation> person =
+              HasEveryJoint(gt) ? SegmentPerson(frame) : Result<Segmentation>(Status::NotFound("no truth"));
+          if (!person.ok() || set->AddFrame(frame, person->mask, gt, pixels, forest::SubSeed(seed, frame_id)) == 0) {
+            ++counts->skipped;
+          } else {
+            ++counts->frames;
+          }
+          ++frame_id;
+        });
+    if (!read) return false;
     ++counts->sequences;
   }
   progress.Finish();
   return true;
-}
-
-Status WriteBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) return Status::IOError(path + ": cannot create the file");
-  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!wrote || !closed) return Status::IOError(path + ": write failed");
-  return Status::Ok();
 }
 
 void PrintHelp() {
@@ -147,7 +133,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
     return 1;
   }
   const std::vector<uint8_t> bytes = forest::SerializeForest(*model);
-  const Status wrote = WriteBytes(out, bytes);
+  const Status wrote = WriteFileAtomically(out, bytes);
   if (!wrote.ok()) {
     std::fprintf(stderr, "depthcap train-pose: %s\n", wrote.ToString().c_str());
     return 1;
