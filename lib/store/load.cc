@@ -3,8 +3,10 @@
 #include <cstdlib>
 #include <map>
 
+#include "lib/forest/model_bytes.h"
 #include "lib/store/codec.h"
 #include "lib/store/schema.h"
+#include "lib/store/sha256.h"
 
 namespace depthcap {
 namespace {
@@ -76,6 +78,31 @@ Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_o
   }
 }
 
+// The joint_model row, when there is one: its format, its SHA-256 (when asked) and its
+// bytes parsed into the forest (which checks their own check value).
+Status ReadJointModel(SqliteConnection& db, const std::string& path, bool verify_sha, StoredJointModel* out) {
+  Result<SqliteStatement> q = db.Prepare("SELECT format, sha256, bytes FROM joint_model WHERE id = 1");
+  if (!q.ok()) return q.status();
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return Status::Ok();
+  const std::string format = q->ColumnText(0), stored_sha = q->ColumnText(1);
+  const std::vector<uint8_t> bytes = q->ColumnBlob(2);
+  if (format != JointModelFormat()) {
+    return Status::NotSupported(path + ": joint model of format '" + format + "' (this depthcap reads " +
+                                JointModelFormat() + "): update depthcap or set the model again");
+  }
+  if (verify_sha && JointModelSha256(bytes) != stored_sha) {
+    return Status::Corruption(path + ": joint model: content hash mismatch");
+  }
+  Result<forest::Forest> parsed = forest::ParseForest(bytes);
+  if (!parsed.ok()) return Status::Corruption(path + ": joint model: " + parsed.status().message());
+  out->forest = std::make_shared<const forest::Forest>(std::move(*parsed));
+  out->sha256 = stored_sha;
+  out->bytes = bytes.size();
+  return Status::Ok();
+}
+
 Status CheckMotions(const MotionDatabase& db, const std::vector<size_t>& declared, const LoadOptions& options) {
   for (size_t i = 0; i < db.motions.size(); ++i) {
     const Motion& m = db.motions[i];
@@ -126,14 +153,23 @@ Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, i
     declared.push_back(static_cast<size_t>(ids->ColumnInt(1)));
   }
   DEPTHCAP_RETURN_IF_ERROR(ReadFrames(db, index_of_id, &out));
+  DEPTHCAP_RETURN_IF_ERROR(ReadJointModel(db, path, options.verify_joint_model, &out.joint_model));
   DEPTHCAP_RETURN_IF_ERROR(CheckMotions(out, declared, options));
   return out;
 }
 
 }  // namespace
 
+std::string JointModelFormat() { return "DCFOREST " + std::to_string(forest::kModelVersion); }
+
+std::string JointModelSha256(const std::vector<uint8_t>& bytes) {
+  Sha256 hash;
+  hash.Update(bytes.data(), bytes.size());
+  return hash.FinishHex();
+}
+
 std::string IdentityProblem(const MotionDatabase& db) {
-  const std::string computed = DatabaseIdentity(db.params, db.motions);
+  const std::string computed = DatabaseIdentity(db.params, db.motions, db.joint_model.sha256);
   if (computed == db.identity) return "";
   return "identity " + (db.identity.empty() ? std::string("(none)") : db.identity) + " in meta, content gives " +
          computed;

@@ -7,13 +7,17 @@
 //   Busy         another program holds an exclusive lock (waits ~250 ms first)
 //   Corruption   not an SQLite file, truncated, quick_check fails, a bad BLOB, a frame
 //                count or (with verify_hashes) a content hash that does not match, or
-//                (with verify_identity) an identity in meta other than the motions give
-//   NotSupported a schema version newer than kSchemaVersion
+//                (with verify_identity) an identity in meta other than the motions give;
+//                a joint model whose bytes do not parse (its check value included) or
+//                (with verify_joint_model) do not match its SHA-256
+//   NotSupported a schema version newer than kSchemaVersion, a joint model of another
+//                format
 //   InvalidArgument  descriptor parameters other than `expected`
 // Thread-safety: reentrant; each call uses its own connection.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lib/core/status.h"
 #include "lib/descriptor/descriptor.h"
@@ -27,6 +31,10 @@ struct LoadOptions {
   bool verify_hashes = false;                  // recompute every motion's content hash
   bool quick_check = true;                     // PRAGMA quick_check before reading
   bool verify_identity = false;                // recompute the identity (IdentityProblem)
+  // Recompute the joint model's SHA-256 (16 MB: about 10^9 instructions, so not
+  // implied by verify_hashes, which the daemon's load uses); without it the model's
+  // own check value (lib/forest's FNV-1a 64 over its bytes) still catches damage.
+  bool verify_joint_model = false;
 };
 
 Result<MotionDatabase> LoadMotionDatabase(const std::string& path, const LoadOptions& options = {});
@@ -38,8 +46,13 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db);
 // The motions (without frames) of an open, current-schema database.
 Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db);
 
+// The joint_model table's format for the models this depthcap reads and writes
+// ("DCFOREST 1": lib/forest's magic and kModelVersion), and the hash it stores.
+std::string JointModelFormat();
+std::string JointModelSha256(const std::vector<uint8_t>& bytes);
+
 // "identity <stored> in meta, content gives <computed>" when db.identity is not
-// DatabaseIdentity(db.params, db.motions); "" when they agree. The identity covers
+// DatabaseIdentity(db.params, db.motions, db.joint_model.sha256); "" when they agree. The identity covers
 // each motion's stored content_hash: check those (verify_hashes) for the whole content.
 std::string IdentityProblem(const MotionDatabase& db);
 

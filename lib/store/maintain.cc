@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 
+#include "lib/forest/model_bytes.h"
 #include "lib/store/load.h"
 #include "lib/store/schema.h"
 #include "lib/store/sqlite.h"
@@ -57,10 +58,26 @@ std::vector<const Motion*> OnePerUuid(const std::vector<Motion>& motions, size_t
   return out;
 }
 
+// A joint model's name in messages.
+std::string ModelName(const std::string& sha256) {
+  return sha256.empty() ? std::string("none (the morphological skeleton)") : sha256.substr(0, 16);
+}
+
+// A new destination takes the model; an existing one must already have it.
+Status MatchJointModel(DatabaseEditor& editor, bool exists, const StoredJointModel& model) {
+  if (!exists) return model.present() ? editor.SetJointModel(forest::SerializeForest(*model.forest)) : Status::Ok();
+  Result<StoredJointModel> held = editor.JointModel();
+  if (!held.ok()) return held.status();
+  if (held->sha256 == model.sha256) return Status::Ok();
+  return Status::InvalidArgument(editor.path() + ": its motions were enrolled with joint model " +
+                                 ModelName(held->sha256) + ", the motions to add with " + ModelName(model.sha256) +
+                                 ": their live skeletons do not compare; enroll them again into one database");
+}
+
 }  // namespace
 
 Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams& params,
-                                 const std::vector<Motion>& motions) {
+                                 const std::vector<Motion>& motions, const StoredJointModel& joint_model) {
   std::error_code ec;
   const bool exists = std::filesystem::exists(dst, ec);
   Result<std::unique_ptr<DatabaseEditor>> editor =
@@ -70,6 +87,7 @@ Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams&
     return Status::InvalidArgument(dst + ": holds descriptors " + DescriptorParamsId((*editor)->params()) +
                                    ", the motions to add have " + DescriptorParamsId(params));
   }
+  DEPTHCAP_RETURN_IF_ERROR(MatchJointModel(**editor, exists, joint_model));
   Result<std::vector<Motion>> existing = (*editor)->Motions();
   if (!existing.ok()) return existing.status();
   std::map<std::string, const Motion*> by_uuid;
@@ -96,9 +114,10 @@ Result<MergeReport> MergeDatabases(const std::string& dst, const std::string& sr
   if (std::filesystem::equivalent(dst, src, ec)) return Status::InvalidArgument(src + ": is the destination itself");
   LoadOptions options;
   options.verify_hashes = true;
+  options.verify_joint_model = true;
   Result<MotionDatabase> source = LoadMotionDatabase(src, options);
   if (!source.ok()) return source.status();
-  return MergeMotions(dst, source->params, source->motions);
+  return MergeMotions(dst, source->params, source->motions, source->joint_model);
 }
 
 }  // namespace depthcap

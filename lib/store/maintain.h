@@ -28,13 +28,16 @@ struct MergeReport {
 // The union of `dst` and `src` by UUID, written to `dst`; a motion in both takes the
 // higher revision. Idempotent: merging the same source again changes nothing (the
 // file is not rewritten when nothing changes). InvalidArgument when the descriptor
-// parameters differ.
+// parameters or the joint models (motion.h: StoredJointModel) differ.
 Result<MergeReport> MergeDatabases(const std::string& dst, const std::string& src);
 
-// Adds `motions` to `dst` with the merge rule above, creating `dst` with `params` when
-// it does not exist. A UUID that occurs more than once in `motions` counts once in
-// added/replaced/unchanged and the others in duplicates. Used by merge and import.
+// Adds `motions`, enrolled with `joint_model` (not present: the morphological
+// skeleton), to `dst` with the merge rule above, creating `dst` with `params` and that
+// model when it does not exist. A UUID that occurs more than once in `motions` counts
+// once in added/replaced/unchanged and the others in duplicates. InvalidArgument when
+// `dst` holds other descriptor parameters or another joint model (its motions' live
+// skeletons would not compare with theirs). Used by merge and import.
 Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams& params,
-                                 const std::vector<Motion>& motions);
+                                 const std::vector<Motion>& motions, const StoredJointModel& joint_model = {});
 
 }  // namespace depthcap

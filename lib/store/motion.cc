@@ -58,7 +58,8 @@ std::string ContentHash(const std::vector<MotionFrame>& frames) {
   return hash.FinishHex();
 }
 
-std::string DatabaseIdentity(const DescriptorParams& params, const std::vector<Motion>& motions) {
+std::string DatabaseIdentity(const DescriptorParams& params, const std::vector<Motion>& motions,
+                             const std::string& joint_model_sha256) {
   std::vector<std::string> lines;
   lines.reserve(motions.size());
   for (const Motion& m : motions) {
@@ -68,6 +69,7 @@ std::string DatabaseIdentity(const DescriptorParams& params, const std::vector<M
   Sha256 hash;
   hash.Update(DescriptorParamsId(params) + "\n");
   for (const std::string& line : lines) hash.Update(line);
+  if (!joint_model_sha256.empty()) hash.Update("joint_model " + joint_model_sha256 + "\n");
   return hash.FinishHex().substr(0, 16);
 }
 

@@ -8,11 +8,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "lib/core/skeleton.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/forest/forest.h"
 
 namespace depthcap {
 
@@ -58,12 +60,24 @@ struct Motion {
   std::vector<MotionFrame> frames;
 };
 
+// The learned joint estimator stored with a database (schema 5, lib/forest). When a
+// database has one, every frame's live skeleton (MotionFrame::live) was made by it at
+// enrollment and the daemon's live skeleton is its estimate too, so the matcher
+// compares like with like; without one, both are the morphological skeleton.
+struct StoredJointModel {
+  std::shared_ptr<const forest::Forest> forest;  // null: the database has none
+  std::string sha256;                            // of its stored bytes, 64 hex; "" when none
+  size_t bytes = 0;                              // their size
+  bool present() const { return forest != nullptr; }
+};
+
 struct MotionDatabase {
   std::string path;        // the file it was loaded from
   int schema_version = 0;  // PRAGMA user_version of the file
   DescriptorParams params;
   std::string identity;  // DatabaseIdentity() as stored in meta
   std::vector<Motion> motions;
+  StoredJointModel joint_model;
 
   size_t frame_count() const;
 };
@@ -76,10 +90,13 @@ struct MotionDatabase {
 // frames without one hash as in schema 3. Equal for equal content on every machine.
 std::string ContentHash(const std::vector<MotionFrame>& frames);
 
-// 16 hex digits: SHA-256 over the params id and the sorted (uuid, revision,
-// content_hash) of every motion. Two files with the same motions have the same
-// identity, so a technician can compare appliances by it.
-std::string DatabaseIdentity(const DescriptorParams& params, const std::vector<Motion>& motions);
+// 16 hex digits: SHA-256 over the params id, the sorted (uuid, revision,
+// content_hash) of every motion and (only when there is one, so files without a model
+// keep the identity of schema 4) the joint model's SHA-256. Two files with the same
+// motions and model have the same identity, so a technician can compare appliances by
+// it.
+std::string DatabaseIdentity(const DescriptorParams& params, const std::vector<Motion>& motions,
+                             const std::string& joint_model_sha256 = "");
 
 // A new random (version 4) UUID.
 std::string NewUuid();

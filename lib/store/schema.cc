@@ -17,6 +17,9 @@ const char* const kMigrations[] = {
     "ALTER TABLE frames ADD COLUMN live_skeleton BLOB;",
     // 3 -> 4
     "ALTER TABLE frames ADD COLUMN projection BLOB;",
+    // 4 -> 5 (the table of schema.sql)
+    "CREATE TABLE joint_model (id INTEGER PRIMARY KEY CHECK (id = 1), format TEXT NOT NULL, "
+    "sha256 TEXT NOT NULL, bytes BLOB NOT NULL);",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion - 1, "one migration per version step");
 

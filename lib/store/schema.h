@@ -9,6 +9,7 @@
 //   2  motions gain source and revision (merge: the newer revision wins)
 //   3  frames gain live_skeleton (the morphological skeleton at enrollment, or NULL)
 //   4  frames gain projection (side/top projection descriptors at enrollment, or NULL)
+//   5  joint_model (the learned joint estimator the live skeletons are made with)
 #pragma once
 
 #include "lib/core/status.h"
@@ -17,7 +18,7 @@
 
 namespace depthcap {
 
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
 
 // The text of schema.sql (the newest schema).
 const char* SchemaSql();

@@ -1,4 +1,4 @@
--- The motion database, schema version 4 (PRAGMA user_version = 4).
+-- The motion database, schema version 5 (PRAGMA user_version = 5).
 -- This file is the schema of a new database; lib/store/migrations.cc takes older files
 -- forward one version at a time. docs/database.md describes every column.
 
@@ -38,9 +38,19 @@ CREATE TABLE frames (
   centroid_x_mm   REAL NOT NULL,
   centroid_y_mm   REAL NOT NULL,
   centroid_z_mm   REAL NOT NULL,
-  live_skeleton   BLOB,                       -- NULL or as skeleton: the live morphological skeleton
+  live_skeleton   BLOB,                       -- NULL or as skeleton: the live skeleton (joint_model's, else morphological)
   projection      BLOB,                       -- NULL or 32 x uint16 LE, UQ1.15: side then top projection descriptors
   PRIMARY KEY (motion_id, frame_index)
 ) WITHOUT ROWID;
 
-PRAGMA user_version = 4;
+-- The learned joint estimator (lib/forest's "DCFOREST" bytes), at most one row: when
+-- present, every frame's live_skeleton was made by it and the daemon's live skeleton
+-- is its estimate; absent, both are the morphological skeleton.
+CREATE TABLE joint_model (
+  id     INTEGER PRIMARY KEY CHECK (id = 1),
+  format TEXT NOT NULL,                       -- "DCFOREST 1": magic and version of bytes
+  sha256 TEXT NOT NULL,                       -- SHA-256 (hex) of bytes
+  bytes  BLOB NOT NULL
+);
+
+PRAGMA user_version = 5;

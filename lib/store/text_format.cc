@@ -1,10 +1,14 @@
 #include "lib/store/text_format.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <sstream>
 
 #include "lib/descriptor/projection.h"
+#include "lib/forest/model_bytes.h"
+#include "lib/store/load.h"
 
 namespace depthcap {
 namespace {
@@ -41,6 +45,47 @@ void AppendFrame(std::string* out, const MotionFrame& f) {
     for (uint16_t v : f.projection) *out += " " + std::to_string(v);
   }
   *out += "\n";
+}
+
+constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+// RFC 4648 base64 with '=' padding.
+std::string Base64(const std::vector<uint8_t>& bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    uint32_t v = uint32_t{bytes[i]} << 16;
+    if (n > 1) v |= uint32_t{bytes[i + 1]} << 8;
+    if (n > 2) v |= bytes[i + 2];
+    for (size_t k = 0; k < 4; ++k) out += k <= n ? kBase64[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+// false on a length not a multiple of 4, a character outside the alphabet or
+// padding anywhere but at the end.
+bool FromBase64(const std::string& text, std::vector<uint8_t>* out) {
+  if (text.size() % 4 != 0) return false;
+  int value_of[256];
+  std::fill(std::begin(value_of), std::end(value_of), -1);
+  for (int i = 0; i < 64; ++i) value_of[static_cast<uint8_t>(kBase64[i])] = i;
+  out->clear();
+  out->reserve(text.size() / 4 * 3);
+  for (size_t i = 0; i < text.size(); i += 4) {
+    const bool last = i + 4 == text.size();
+    const size_t pad = last ? (text[i + 3] == '=') + (text[i + 2] == '=' && text[i + 3] == '=') : 0;
+    uint32_t v = 0;
+    for (size_t k = 0; k < 4; ++k) {
+      const int d = k < 4 - pad ? value_of[static_cast<uint8_t>(text[i + k])] : 0;
+      if (d < 0) return false;
+      v = (v << 6) | static_cast<uint32_t>(d);
+    }
+    out->push_back(static_cast<uint8_t>(v >> 16));
+    if (pad < 2) out->push_back(static_cast<uint8_t>(v >> 8));
+    if (pad < 1) out->push_back(static_cast<uint8_t>(v));
+  }
+  return true;
 }
 
 // Reads whitespace-separated fields of one line; any failure marks the reader bad.
@@ -151,6 +196,19 @@ struct Parser {
     if (ContentHash(m.frames) != m.content_hash) return Error(line, m.name + ": content hash mismatch");
     return Status::Ok();
   }
+  Status JointModelLine(size_t n, Fields& f) {
+    if (!out.motions.empty() || out.joint_model.present()) return Error(n, "a joint-model line after the motions");
+    const std::string sha = f.Word(), text = f.Word();
+    std::vector<uint8_t> bytes;
+    if (!f.Done() || !FromBase64(text, &bytes)) return Error(n, "bad joint-model line");
+    if (JointModelSha256(bytes) != sha) return Error(n, "joint model: content hash mismatch");
+    Result<forest::Forest> parsed = forest::ParseForest(bytes);
+    if (!parsed.ok()) return Error(n, "joint model: " + parsed.status().message());
+    out.joint_model.forest = std::make_shared<const forest::Forest>(std::move(*parsed));
+    out.joint_model.sha256 = sha;
+    out.joint_model.bytes = bytes.size();
+    return Status::Ok();
+  }
   Status Line(size_t n, const std::string& line) {
     if (ended) return Error(n, "text after the end line");
     Fields f(line);
@@ -166,6 +224,7 @@ struct Parser {
       if (!f.Done() || id != DescriptorParamsId(out.params)) return Error(n, "bad params line");
       return Status::Ok();
     }
+    if (kind == "joint-model") return JointModelLine(n, f);
     if (kind == "motion") {
       DEPTHCAP_RETURN_IF_ERROR(CloseMotion(n));
       out.motions.emplace_back();
@@ -219,10 +278,14 @@ std::string PercentDecode(const std::string& text) {
   return out;
 }
 
-std::string ExportText(const DescriptorParams& params, const std::vector<Motion>& motions) {
+std::string ExportText(const DescriptorParams& params, const std::vector<Motion>& motions,
+                       const StoredJointModel& joint_model) {
   std::string out = "depthcap-motions 1\n";
   out += "params " + DescriptorParamsId(params) + " " + std::to_string(params.sample_count) + " " +
          std::to_string(params.coefficients) + " " + (params.both_signs ? "1" : "0") + "\n";
+  if (joint_model.present()) {
+    out += "joint-model " + joint_model.sha256 + " " + Base64(forest::SerializeForest(*joint_model.forest)) + "\n";
+  }
   for (const Motion& m : motions) {
     out += "motion " + m.uuid + " " + std::to_string(m.revision);
     AppendFloat(&out, m.fps);

@@ -3,6 +3,7 @@
 //
 //   depthcap-motions 1
 //   params <DescriptorParamsId> <M> <K> <both_signs 0|1>
+//   [joint-model <sha256 hex> <the model's bytes, base64 (RFC 4648)>]
 //   motion <uuid> <revision> <fps> <frames> <created_at> <content_hash> <name> <action> <source>
 //   frame <index> <K descriptor values> <15 x (x y z u v confidence)> <pixel_count>
 //         <min_u> <min_v> <max_u> <max_v> <centroid_u> <centroid_v> <median_depth_mm>
@@ -23,11 +24,15 @@
 
 namespace depthcap {
 
-std::string ExportText(const DescriptorParams& params, const std::vector<Motion>& motions);
+// The joint model's line only when it is present (its bytes are SerializeForest() of
+// the loaded forest, the stored bytes again: model_bytes.h round-trips).
+std::string ExportText(const DescriptorParams& params, const std::vector<Motion>& motions,
+                       const StoredJointModel& joint_model = {});
 
 struct ImportedMotions {
   DescriptorParams params;
   std::vector<Motion> motions;
+  StoredJointModel joint_model;  // checked against its hash and parsed
 };
 
 // Parses ExportText() output; Corruption naming `source` and the line number on any

@@ -48,6 +48,7 @@ Result<VerifyReport> VerifyDatabase(const std::string& path) {
   }
   LoadOptions options;
   options.quick_check = false;
+  options.verify_joint_model = true;
   Result<MotionDatabase> loaded = LoadMotionDatabase(path, options);
   if (!loaded.ok()) {
     if (loaded.status().code() == StatusCode::kBusy) return loaded.status();

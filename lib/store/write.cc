@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "lib/forest/model_bytes.h"
 #include "lib/store/codec.h"
 #include "lib/store/load.h"
 #include "lib/store/schema.h"
@@ -33,12 +34,22 @@ Status SyncFile(const std::string& path) {
   return Status::Ok();
 }
 
+Result<std::string> StoredJointModelSha(SqliteConnection& db) {
+  Result<SqliteStatement> q = db.Prepare("SELECT sha256 FROM joint_model WHERE id = 1");
+  if (!q.ok()) return q.status();
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  return *row ? q->ColumnText(0) : std::string();
+}
+
 Status UpdateIdentity(SqliteConnection& db, const DescriptorParams& params) {
   Result<std::vector<Motion>> motions = ReadMotionHeaders(db);
   if (!motions.ok()) return motions.status();
+  Result<std::string> model_sha = StoredJointModelSha(db);
+  if (!model_sha.ok()) return model_sha.status();
   Result<SqliteStatement> put = db.Prepare("INSERT OR REPLACE INTO meta(key, value) VALUES('identity', ?)");
   if (!put.ok()) return put.status();
-  put->BindText(1, DatabaseIdentity(params, *motions));
+  put->BindText(1, DatabaseIdentity(params, *motions, *model_sha));
   return put->Run("cannot write the identity");
 }
 
@@ -181,6 +192,45 @@ Status DatabaseEditor::RemoveMotion(const std::string& uuid) {
   if (!changed.ok()) return changed.status();
   if (*changed == 0) return Status::NotFound(path_ + ": no motion " + uuid);
   return Status::Ok();
+}
+
+Status DatabaseEditor::SetJointModel(const std::vector<uint8_t>& bytes) {
+  Result<forest::Forest> parsed = forest::ParseForest(bytes);
+  if (!parsed.ok()) return Status::InvalidArgument(path_ + ": not a joint model: " + parsed.status().message());
+  const std::string sha = JointModelSha256(bytes);
+  Result<std::string> current = StoredJointModelSha(*db_);
+  if (!current.ok()) return current.status();
+  if (*current == sha) return Status::Ok();
+  Result<int64_t> motions = db_->QueryInt("SELECT count(*) FROM motions");
+  if (!motions.ok()) return motions.status();
+  if (*motions > 0) {
+    return Status::InvalidArgument(path_ + ": holds " + std::to_string(*motions) +
+                                   " motions enrolled without this joint model; create a new database with "
+                                   "the model (db create --joint-model) and enroll the motions into it");
+  }
+  Result<SqliteStatement> put =
+      db_->Prepare("INSERT OR REPLACE INTO joint_model(id, format, sha256, bytes) VALUES(1, ?, ?, ?)");
+  if (!put.ok()) return put.status();
+  put->BindText(1, JointModelFormat());
+  put->BindText(2, sha);
+  put->BindBlob(3, bytes);
+  return put->Run("cannot store the joint model");
+}
+
+Result<StoredJointModel> DatabaseEditor::JointModel() {
+  Result<SqliteStatement> q = db_->Prepare("SELECT bytes, sha256 FROM joint_model WHERE id = 1");
+  if (!q.ok()) return q.status();
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  StoredJointModel out;
+  if (!*row) return out;
+  const std::vector<uint8_t> bytes = q->ColumnBlob(0);
+  Result<forest::Forest> parsed = forest::ParseForest(bytes);
+  if (!parsed.ok()) return Status::Corruption(path_ + ": joint model: " + parsed.status().message());
+  out.forest = std::make_shared<const forest::Forest>(std::move(*parsed));
+  out.sha256 = q->ColumnText(1);
+  out.bytes = bytes.size();
+  return out;
 }
 
 Status DatabaseEditor::Commit() {

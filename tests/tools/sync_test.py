@@ -171,7 +171,8 @@ def case_newer_schema(work):
     new, old, _, id_old = setup(work)
     env = fake_tool(work, "old-depthcap", 'if [ "$1 $2" = "db schema-version" ]; then echo 1; exit 0; fi\nexec %s "$@"\n' % DEPTHCAP)
     r = sh([sys.executable, SYNC, "push", new, old, "--remote-depthcap", "old-depthcap"], env=dict(os.environ, DEPTHCAP=DEPTHCAP, **env))
-    expect_fail(r, ["schema 4 is newer", "supports (1)"])
+    current = sh([DEPTHCAP, "db", "schema-version"]).stdout.strip()
+    expect_fail(r, ["schema %s is newer" % current, "supports (1)"])
     assert identity(old) == id_old
 
 

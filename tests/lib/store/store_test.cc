@@ -131,7 +131,7 @@ TEST_CASE("a version-1 file is loaded through the migration, and migrated on edi
   CHECK(after->identity == DatabaseIdentity(after->params, after->motions));
 }
 
-// Version 2 as it was shipped: frames without live_skeleton.
+// Version 2 as it was shipped: frames without live_skeleton, no joint_model table.
 void WriteVersion2(const std::string& path, const Motion& m) {
   const std::string file = NewDatabase({m});
   sqlite3* db = nullptr;
@@ -139,7 +139,7 @@ void WriteVersion2(const std::string& path, const Motion& m) {
   const std::string sql =
       "CREATE TABLE f2 AS SELECT motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u,"
       " max_v, centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm FROM frames;"
-      "DROP TABLE frames; ALTER TABLE f2 RENAME TO frames; PRAGMA user_version = 2;";
+      "DROP TABLE frames; ALTER TABLE f2 RENAME TO frames; DROP TABLE joint_model; PRAGMA user_version = 2;";
   REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
   sqlite3_close(db);
   std::filesystem::rename(file, path);
@@ -192,7 +192,7 @@ TEST_CASE("a version-2 file migrates to the current schema: frames without a liv
   REQUIRE((*editor)->Commit().ok());
   Result<MotionDatabase> after = LoadMotionDatabase(path, {nullptr, true, true});
   REQUIRE(after.ok());
-  CHECK(after->schema_version == 4);
+  CHECK(after->schema_version == kSchemaVersion);
   REQUIRE(after->motions.size() == 2);
   CHECK_FALSE(after->motions[0].frames[0].has_live);
   CHECK(after->motions[1].frames[1].has_live);
@@ -210,12 +210,13 @@ int FileUserVersion(const std::string& path) {
   return version;
 }
 
-// Version 3 as it was shipped: frames with live_skeleton, without projection.
+// Version 3 as it was shipped: frames with live_skeleton, without projection, no
+// joint_model table.
 void WriteVersion3(const std::string& path, const Motion& m) {
   const std::string file = NewDatabase({m});
   sqlite3* db = nullptr;
   REQUIRE(sqlite3_open(file.c_str(), &db) == SQLITE_OK);
-  const char* sql = "ALTER TABLE frames DROP COLUMN projection; PRAGMA user_version = 3;";
+  const char* sql = "ALTER TABLE frames DROP COLUMN projection; DROP TABLE joint_model; PRAGMA user_version = 3;";
   REQUIRE(sqlite3_exec(db, sql, nullptr, nullptr, nullptr) == SQLITE_OK);
   sqlite3_close(db);
   std::filesystem::rename(file, path);
@@ -233,7 +234,7 @@ Motion WithProjection(Motion m, size_t every = 1) {
   return m;
 }
 
-TEST_CASE("a version-3 file migrates to 4: frames without a projection, hashes and identity unchanged",
+TEST_CASE("a version-3 file migrates to the current schema: no projections, hashes and identity unchanged",
           "[store][migration]") {
   const std::string path = testing::MakeTempDir() + "/v3.db";
   const Motion m = WithLive(MakeMotion("v3_motion", 4, 8));
@@ -254,10 +255,10 @@ TEST_CASE("a version-3 file migrates to 4: frames without a projection, hashes a
   REQUIRE(editor.ok());
   REQUIRE((*editor)->PutMotion(WithProjection(MakeMotion("v4_motion", 3, 9))).ok());
   REQUIRE((*editor)->Commit().ok());
-  CHECK(FileUserVersion(path) == 4);
+  CHECK(FileUserVersion(path) == kSchemaVersion);
   Result<MotionDatabase> after = LoadMotionDatabase(path, {nullptr, true, true});
   REQUIRE(after.ok());
-  CHECK(after->schema_version == 4);
+  CHECK(after->schema_version == kSchemaVersion);
   REQUIRE(after->motions.size() == 2);
   CHECK(after->motions[0].content_hash == m.content_hash);
   CHECK(after->motions[0].frames[0].projection.empty());
