@@ -99,6 +99,7 @@ Status ParseTree(Reader* r, size_t k, Tree* tree) {
     }
   }
   tree->leaf_begin.assign(1, 0);
+  tree->leaf_begin.reserve(size_t{leaves} + 1);
   for (uint32_t l = 0; l < leaves; ++l) {
     uint8_t count = 0;
     r->U8(&count);
@@ -114,10 +115,12 @@ Status ParseTree(Reader* r, size_t k, Tree* tree) {
     for (uint32_t i = tree->leaf_begin[l]; i < tree->leaf_begin[l + 1]; ++i) {
       Vote& v = tree->votes[i];
       r->I16(&v.dx), r->I16(&v.dy), r->I16(&v.dz), r->U8(&v.joint), r->U8(&v.weight);
-      const std::string what = name + ": vote " + std::to_string(i);
-      if (v.joint >= kJointCount) return Bad(what + " has joint " + std::to_string(v.joint) + " (at most 14)");
-      if (v.weight == 0) return Bad(what + " has weight 0");
-      if (i > tree->leaf_begin[l] && v.joint < tree->votes[i - 1].joint) return Bad(what + ": joints out of order");
+      // The message only for a bad vote: building it for every vote cost as much as
+      // the parse itself.
+      auto what = [&] { return name + ": vote " + std::to_string(i); };
+      if (v.joint >= kJointCount) return Bad(what() + " has joint " + std::to_string(v.joint) + " (at most 14)");
+      if (v.weight == 0) return Bad(what() + " has weight 0");
+      if (i > tree->leaf_begin[l] && v.joint < tree->votes[i - 1].joint) return Bad(what() + ": joints out of order");
     }
   }
   return Status::Ok();
