@@ -11,6 +11,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Which live skeleton a database gives the pipeline, for the log.
+std::string LiveSkeletonName(const MotionDatabase& db) {
+  return db.joint_model.present() ? "joint model " + db.joint_model.sha256.substr(0, 16) : "morphological";
+}
+
 int64_t Micros(Clock::duration d) { return std::chrono::duration_cast<std::chrono::microseconds>(d).count(); }
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -88,7 +93,8 @@ bool Service::Start(Loop* loop) {
   const MotionDatabase& db = loop->model->database();
   deps_.log(LogPriority::kNotice, "database " + settings_.config.database_path + ": identity " + db.identity + ", " +
                                       std::to_string(db.motions.size()) + " motions, " +
-                                      std::to_string(db.frame_count()) + " frames");
+                                      std::to_string(db.frame_count()) + " frames, live skeleton " +
+                                      LiveSkeletonName(db));
   if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
     deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
   }
@@ -229,7 +235,8 @@ void Service::HandleReload(Loop* loop) {
     const MotionDatabase& db = loop->model->database();
     loop->note = "reloaded " + db.identity;
     deps_.log(LogPriority::kNotice, "database reloaded: " + db.path + ", identity " + db.identity + ", " +
-                                        std::to_string(db.motions.size()) + " motions");
+                                        std::to_string(db.motions.size()) + " motions, live skeleton " +
+                                        LiveSkeletonName(db));
     if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
       deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
     }

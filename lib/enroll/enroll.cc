@@ -1,6 +1,7 @@
 #include "lib/enroll/enroll.h"
 
 #include "lib/descriptor/projection.h"
+#include "lib/forest/estimate.h"
 #include "lib/match/features.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
@@ -8,11 +9,19 @@
 namespace depthcap {
 namespace {
 
-// The frame's skeleton: the source's ground truth, or the morphological skeleton of
-// the segmented person.
+// The live skeleton of the segmented person: the joint model's when there is one.
+Result<Skeleton> LiveSkeleton(const DepthFrame& frame, const Mask& person, const forest::Forest* joint_model) {
+  return joint_model != nullptr ? forest::EstimateSkeleton(*joint_model, frame, person)
+                                : MorphologicalSkeleton(frame, person);
+}
+
+// The frame's skeleton: the source's ground truth, or a skeleton of the segmented
+// person.
 Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const Mask& person, const std::optional<Skeleton>& truth,
-                               SkeletonSource source) {
+                               const EnrollOptions& options) {
+  const SkeletonSource source = options.skeleton;
   if (source == SkeletonSource::kMorphological) return MorphologicalSkeleton(frame, person);
+  if (source == SkeletonSource::kEstimated) return LiveSkeleton(frame, person, options.joint_model);
   if (!truth.has_value()) {
     return Status::InvalidArgument("frame " + std::to_string(frame.frame_number) +
                                    " has no ground-truth skeleton (this source needs --skeleton morph)");
@@ -25,6 +34,10 @@ Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const Mask& person, cons
 Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
                             EnrollStats* stats) {
   DEPTHCAP_RETURN_IF_ERROR(ValidateDescriptorParams(options.params));
+  if (options.skeleton == SkeletonSource::kEstimated && options.joint_model == nullptr) {
+    return Status::InvalidArgument(
+        label.name + ": --skeleton estimated needs a database with a joint model (db create --joint-model)");
+  }
   EnrollStats local;
   EnrollStats& st = stats != nullptr ? *stats : local;
   Motion m;
@@ -48,8 +61,8 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
       ++st.no_person;
       continue;
     }
-    Result<Skeleton> skeleton = FrameSkeleton(frame, seg->mask, truth, options.skeleton);
-    if (!skeleton.ok() && options.skeleton == SkeletonSource::kMorphological) {
+    Result<Skeleton> skeleton = FrameSkeleton(frame, seg->mask, truth, options);
+    if (!skeleton.ok() && options.skeleton != SkeletonSource::kGroundTruth) {
       ++st.no_person;  // no skeleton in this person's outline: the frame is not enrolled
       continue;
     }
@@ -69,8 +82,9 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
     f.skeleton = *skeleton;
     f.stats = ToStoredStats(seg->stats);
     // The live skeleton the matcher's features of this frame are built from (features.h).
-    Result<Skeleton> live =
-        options.skeleton == SkeletonSource::kMorphological ? skeleton : MorphologicalSkeleton(frame, seg->mask);
+    const bool pose_is_live = options.skeleton == (options.joint_model != nullptr ? SkeletonSource::kEstimated
+                                                                                  : SkeletonSource::kMorphological);
+    Result<Skeleton> live = pose_is_live ? skeleton : LiveSkeleton(frame, seg->mask, options.joint_model);
     f.has_live = live.ok();
     if (live.ok()) f.live = *live;
     // The side and top projection descriptors, as the live pipeline computes them;

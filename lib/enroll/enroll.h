@@ -4,12 +4,14 @@
 // with the ground-truth skeleton when the source has one (MSR Action3D does; an
 // OpenNI2 .oni file or a live camera will not). Per frame: SegmentPerson (lib/segment)
 // gives the mask and the person statistics, DescribeMask the descriptor; the skeleton
-// is the ground truth (SkeletonSource::kGroundTruth) or the morphological skeleton
-// (kMorphological, from the segmented mask); the live morphological skeleton and the
+// is the ground truth (SkeletonSource::kGroundTruth), the morphological skeleton
+// (kMorphological, from the segmented mask) or the joint model's estimate
+// (kEstimated); the live skeleton (the joint model's estimate when the options give
+// one, as the daemon's live skeleton is then; else the morphological one) and the
 // side/top projection descriptors (DescribeProjections with ProjectionParams{} and
 // kProjectionDescriptor, lib/descriptor/projection.h) are stored beside them when
 // they can be computed (MotionFrame::live, ::projection). Frames with no person, no usable
-// outline, (kMorphological) no skeleton or (kGroundTruth) a ground truth that lacks
+// outline, (kMorphological, kEstimated) no skeleton or (kGroundTruth) a ground truth that lacks
 // joints (HasEveryJoint, skeleton.h: the tracker lost the person) are skipped
 // (EnrollStats counts them); their frame numbers leave gaps.
 //
@@ -25,6 +27,7 @@
 #include "lib/core/skeleton.h"
 #include "lib/core/status.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/forest/forest.h"
 #include "lib/store/motion.h"
 
 namespace depthcap {
@@ -38,11 +41,14 @@ class EnrollmentSource {
   virtual Result<bool> Next(DepthFrame* frame, std::optional<Skeleton>* truth) = 0;
 };
 
-enum class SkeletonSource { kGroundTruth, kMorphological };
+enum class SkeletonSource { kGroundTruth, kMorphological, kEstimated };
 
 struct EnrollOptions {
   DescriptorParams params;
   SkeletonSource skeleton = SkeletonSource::kGroundTruth;
+  // The database's joint model (lib/store: StoredJointModel), or null: the live
+  // skeleton is then the morphological one. kEstimated needs one.
+  const forest::Forest* joint_model = nullptr;
   // Called after each frame with (frames done, frames total or 0).
   std::function<void(size_t, size_t)> on_frame;
 };
@@ -64,7 +70,8 @@ struct MotionLabel {
 };
 
 // Reads the whole source into a Motion (content hash set, created_at now).
-// InvalidArgument when kGroundTruth is asked of a frame without one; NotFound when no
+// InvalidArgument when kGroundTruth is asked of a frame without one or kEstimated
+// without a joint model; NotFound when no
 // frame had a person; errors of the source as is.
 Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, const EnrollOptions& options,
                             EnrollStats* stats = nullptr);

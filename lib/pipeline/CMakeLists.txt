@@ -4,4 +4,4 @@
 depthcap_library(depthcap_pipeline
   SOURCES feature_names.cc matching_model.cc presence.cc live_pipeline.cc
   DEPS depthcap_core depthcap_segment depthcap_descriptor depthcap_skeleton depthcap_match depthcap_pose
-       depthcap_store)
+       depthcap_store depthcap_forest)

@@ -6,6 +6,7 @@
 
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
+#include "lib/forest/estimate.h"
 #include "lib/match/features.h"
 
 namespace depthcap {
@@ -56,7 +57,9 @@ bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
   if (!d.ok()) return false;
   seen->descriptor = std::move(*d);
   seen->stats = ToStoredStats(person->stats);
-  Result<Skeleton> live = MorphologicalSkeleton(frame, person->mask, options_.skeleton);
+  const forest::Forest* joint_model = model_ ? model_->joint_model() : nullptr;
+  Result<Skeleton> live = joint_model != nullptr ? forest::EstimateSkeleton(*joint_model, frame, person->mask)
+                                                 : MorphologicalSkeleton(frame, person->mask, options_.skeleton);
   seen->has_live = live.ok();
   if (live.ok()) seen->live = *live;
   // The projection descriptors, only when the model's features use them; made as

@@ -1,8 +1,10 @@
 // LivePipeline: one depth frame in, the person in it out: their 15 joints (mm), the
 // recognised motion, and whether a user entered or left.
 //
-// Per frame: SegmentPerson -> DescribeMask (with the model's DescriptorParams) ->
-// MorphologicalSkeleton -> DescribeProjections (ProjectionParams{},
+// Per frame: SegmentPerson -> DescribeMask (with the model's DescriptorParams) -> the
+// live skeleton (forest::EstimateSkeleton with the model's joint model when it has
+// one, else MorphologicalSkeleton, as the database's frames got theirs) ->
+// DescribeProjections (ProjectionParams{},
 // kProjectionDescriptor; only when the model's FeatureSpec has projection_weight > 0)
 // -> FrameFeatures (the model's FeatureSpec, with the live
 // frame's focal length) -> StreamingMatcher (window, shortlist, no-match threshold)
@@ -14,12 +16,13 @@
 // and the descriptor succeed; PresenceFilter turns that into enter/leave events.
 //
 // Output skeleton: the retargeted, fused match when there is one, else the live
-// morphological skeleton; while a present user is missed for a few frames (before
+// skeleton; while a present user is missed for a few frames (before
 // the leave hysteresis ends) the last skeleton and match are repeated (`held`).
 //
 // Model swap: SetModel() takes effect at the next Process(); the matcher's window is
 // reset (a window of another database's features means nothing), the user stays.
-// A null or empty model: joints from the live skeleton only, never a match.
+// A null or empty model: joints from the live skeleton only, never a match (a null
+// model: the morphological skeleton).
 //
 // Deterministic: the same frames and model give the same outputs, bit for bit.
 // Thread-safety: one thread per LivePipeline (the model may be shared, see

@@ -5,7 +5,7 @@
 // Immutable once built and handed out as shared_ptr<const MatchingModel>: a reload
 // builds a new model off the frame path and swaps the pointer between two frames;
 // frames in flight keep the old one alive. An empty database gives a model that never
-// matches.
+// matches (its joint model, when it has one, still makes the live skeleton).
 //
 // Thread-safety: every accessor is const and safe from any thread, except that
 // FrameIndex::Knn keeps search state (frame_index.h): only one thread at a time may
@@ -40,6 +40,9 @@ class MatchingModel {
   const FrameIndex& index() const { return index_; }
   const ModelOptions& options() const { return options_; }
   const std::string& identity() const { return database_.identity; }
+  // The database's learned joint estimator (lib/forest), or null: the live skeleton is
+  // then the morphological one (the database's live skeletons were made the same way).
+  const forest::Forest* joint_model() const { return database_.joint_model.forest.get(); }
   bool empty() const { return features_.frame_count() == 0; }
 
   // Frame `frame` of motion `motion` (indices of the FeatureDatabase = of the

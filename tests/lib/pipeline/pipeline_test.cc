@@ -12,7 +12,10 @@
 #include "lib/descriptor/projection.h"
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/performer_source.h"
+#include "lib/forest/estimate.h"
 #include "lib/pipeline/live_pipeline.h"
+#include "lib/segment/segment.h"
+#include "tests/support/joint_model.h"
 
 using namespace depthcap;
 
@@ -223,4 +226,69 @@ TEST_CASE("with projection terms the live frames' projections are computed and m
   CHECK(squats >= matched[0] * 7 / 10);
   CHECK(best[0] == 0.0f);
   if (matched[1] > 0) CHECK(best[1] > 0.0f);
+}
+
+namespace {
+
+// Database() enrolled again with `joint_model`: the live skeletons are its estimates.
+MotionDatabase DatabaseWithJointModel(const forest::Forest& joint_model) {
+  MotionDatabase out;
+  EnrollOptions options;
+  options.joint_model = &joint_model;
+  for (const char* name : {"high_wave", "squat", "punch"}) {
+    const SyntheticRecording r = Recording(name, 1);
+    auto source = OpenSyntheticSource(r);
+    REQUIRE(source.ok());
+    Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
+    REQUIRE(m.ok());
+    out.motions.push_back(std::move(*m));
+  }
+  out.joint_model.forest = std::make_shared<const forest::Forest>(joint_model);
+  out.joint_model.sha256 = "test";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a database's joint model makes the live skeleton, where the morphological one did", "[pipeline]") {
+  const forest::Forest& joint_model = testing::SmallJointModel();
+  MotionDatabase empty;
+  empty.joint_model.forest = std::make_shared<const forest::Forest>(joint_model);
+  LivePipeline with(PipelineOptions{}, MatchingModel::Build(std::move(empty), Options()));
+  LivePipeline without(PipelineOptions{}, nullptr);
+  const std::vector<LiveFrame> frames = Live("punch", 3);
+  size_t compared = 0, differ = 0;
+  for (size_t i = 0; i < 8; ++i) {
+    const PipelineOutput a = with.Process(frames[i].frame), b = without.Process(frames[i].frame);
+    if (!a.has_skeleton || a.held) continue;
+    const Result<Segmentation> person = SegmentPerson(frames[i].frame);
+    REQUIRE(person.ok());
+    const Result<Skeleton> want = forest::EstimateSkeleton(joint_model, frames[i].frame, person->mask);
+    REQUIRE(want.ok());
+    for (size_t j = 0; j < kJointCount; ++j) CHECK(a.skeleton.joints[j].position.x == want->joints[j].position.x);
+    differ += b.has_skeleton && MeanJointError(a.skeleton, b.skeleton) > 1.0f;
+    ++compared;
+  }
+  CHECK(compared >= 6);
+  CHECK(differ == compared);
+}
+
+TEST_CASE("with a joint model in the database and live, the pipeline still recognises the motion", "[pipeline]") {
+  const auto model = MatchingModel::Build(DatabaseWithJointModel(testing::SmallJointModel()), Options());
+  LivePipeline pipeline(PipelineOptions{}, model);
+  std::map<std::string, int> actions;
+  std::vector<float> errors;
+  const std::vector<LiveFrame> frames = Live("squat", 7);
+  for (const LiveFrame& f : frames) {
+    const PipelineOutput out = pipeline.Process(f.frame);
+    if (!out.matched) continue;
+    ++actions[out.action];
+    errors.push_back(MeanJointError(out.skeleton, f.truth));
+  }
+  REQUIRE(errors.size() >= frames.size() / 2);
+  INFO("matched frames: squat " << actions["squat"] << " of " << errors.size());
+  CHECK(actions["squat"] >= static_cast<int>(errors.size()) * 7 / 10);
+  std::sort(errors.begin(), errors.end());
+  INFO("mean joint error per frame: median " << errors[errors.size() / 2] << " mm");
+  CHECK(errors[errors.size() / 2] < 120.0f);
 }
