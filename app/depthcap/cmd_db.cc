@@ -39,13 +39,28 @@ int Create(const std::vector<std::string>& args) {
   params.sample_count = static_cast<int>(p.IntOption("--m", params.sample_count));
   params.coefficients = static_cast<int>(p.IntOption("--k", params.coefficients));
   params.both_signs = p.Flag("--both-signs");
+  const std::string model_path = p.Option("--joint-model", "");
   const std::vector<std::string> pos = p.Positionals();
   if (!p.Finish(1, 1)) return 2;
-  const Status s = CreateMotionDatabase(pos[0], params);
-  if (!s.ok()) return ReportDbFailure("create", s);
-  std::printf("%s: created (schema %d, descriptor %s)\n", pos[0].c_str(), kSchemaVersion,
-              DescriptorParamsId(params).c_str());
+  Result<std::unique_ptr<DatabaseEditor>> editor = DatabaseEditor::BeginNew(pos[0], params);
+  if (!editor.ok()) return ReportDbFailure("create", editor.status());
+  if (!model_path.empty()) {
+    Result<std::vector<uint8_t>> bytes = ReadFileBytes(model_path);
+    if (!bytes.ok()) return ReportDbFailure("create", bytes.status());
+    if (Status s = (*editor)->SetJointModel(*bytes); !s.ok())
+      return ReportDbFailure("create", s.WithContext(model_path));
+  }
+  if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("create", s);
+  std::printf("%s: created (schema %d, descriptor %s, live skeleton: %s)\n", pos[0].c_str(), kSchemaVersion,
+              DescriptorParamsId(params).c_str(), model_path.empty() ? "morphological" : "joint model");
   return 0;
+}
+
+// "none (...)" or the model's hash prefix, size and trees.
+std::string DescribeJointModel(const StoredJointModel& m) {
+  if (!m.present()) return "none (live skeleton: morphological)";
+  return m.sha256.substr(0, 16) + " (" + std::to_string(m.bytes) + " bytes, " + std::to_string(m.forest->trees.size()) +
+         " trees)";
 }
 
 int Info(const std::vector<std::string>& args) {
@@ -55,9 +70,9 @@ int Info(const std::vector<std::string>& args) {
   if (!db.ok()) return ReportDbFailure("info", db.status());
   std::printf(
       "file: %s\nschema_version: %d\nsupported_schema_version: %d\ndescriptor: %s\nidentity: %s\n"
-      "motions: %zu\nframes: %zu\nsize_bytes: %lld\n",
+      "joint_model: %s\nmotions: %zu\nframes: %zu\nsize_bytes: %lld\n",
       pos[0].c_str(), db->schema_version, kSchemaVersion, DescriptorParamsId(db->params).c_str(), db->identity.c_str(),
-      db->motions.size(), db->frame_count(), FileSize(pos[0]));
+      DescribeJointModel(db->joint_model).c_str(), db->motions.size(), db->frame_count(), FileSize(pos[0]));
   return 0;
 }
 
@@ -143,9 +158,10 @@ int Export(const std::vector<std::string>& args) {
   if (!Positionals("export", args, 2, &pos)) return 2;
   LoadOptions options;
   options.verify_hashes = true;
+  options.verify_joint_model = true;
   Result<MotionDatabase> db = LoadMotionDatabase(pos[0], options);
   if (!db.ok()) return ReportDbFailure("export", db.status());
-  const std::string text = ExportText(db->params, db->motions);
+  const std::string text = ExportText(db->params, db->motions, db->joint_model);
   if (Status s = WriteFileAtomically(pos[1], std::vector<uint8_t>(text.begin(), text.end())); !s.ok()) {
     return ReportDbFailure("export", s);
   }
@@ -160,7 +176,7 @@ int Import(const std::vector<std::string>& args) {
   if (!bytes.ok()) return ReportDbFailure("import", bytes.status());
   Result<ImportedMotions> parsed = ParseExportText(std::string(bytes->begin(), bytes->end()), pos[1]);
   if (!parsed.ok()) return ReportDbFailure("import", parsed.status());
-  Result<MergeReport> r = MergeMotions(pos[0], parsed->params, parsed->motions);
+  Result<MergeReport> r = MergeMotions(pos[0], parsed->params, parsed->motions, parsed->joint_model);
   if (!r.ok()) return ReportDbFailure("import", r.status());
   PrintMerge(pos[0], *r);
   return 0;
@@ -186,12 +202,13 @@ const CommandRegistration kDb{
     "db",
     "build, check and maintain motion databases",
     {
-        {"create", "DB [--m 128] [--k 16] [--both-signs]", "a new, empty database", Create},
+        {"create", "DB [--m 128] [--k 16] [--both-signs] [--joint-model FILE]",
+         "a new, empty database (with the learned joint estimator of depthcap train-pose)", Create},
         {"enroll",
-         "DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph]\n"
+         "DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph|estimated]\n"
          "DB --mat FILE --skeleton-file FILE [--name N] [--action A]\n"
-         "DB --synthetic all|MOTION,... [--heights 1600,1750,...] [--seed S] [--skeleton truth|morph]\n"
-         "DB (--oni FILE | --uri URI) --skeleton morph [--frames N] [--name N] [--action A]",
+         "DB --synthetic all|MOTION,... [--heights 1600,1750,...] [--seed S] [--skeleton truth|morph|estimated]\n"
+         "DB (--oni FILE | --uri URI) --skeleton morph|estimated [--frames N] [--name N] [--action A]",
          "add the motions of recordings (docs/database.md)", RunDbEnroll},
         {"info", "DB", "schema, descriptor, identity, counts and size", Info},
         {"list", "DB", "every motion: uuid, revision, frames, name, action", List},

@@ -1,7 +1,8 @@
 // depthcap db enroll: recordings -> motions of a database. Sources: an MSR Action3D
 // folder (--msr), one .mat depth file with its skeleton file, the synthetic
 // performer's built-in motions (--synthetic), or any OpenNI2 source: an .oni file,
-// the virtual camera or a camera (--oni / --uri, skeletons by --skeleton morph). Everything goes into
+// the virtual camera or a camera (--oni / --uri, skeletons by --skeleton estimated, the
+// database's joint model, or morph). Everything goes into
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
 #include <chrono>
@@ -100,9 +101,12 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   if (!editor.ok()) return ReportDbFailure("enroll", editor.status());
   Result<std::vector<Motion>> existing = (*editor)->Motions();
   if (!existing.ok()) return ReportDbFailure("enroll", existing.status());
+  Result<StoredJointModel> joint_model = (*editor)->JointModel();
+  if (!joint_model.ok()) return ReportDbFailure("enroll", joint_model.status());
   EnrollOptions options;
   options.params = (*editor)->params();
   options.skeleton = skeleton;
+  options.joint_model = joint_model->forest.get();
   Progress progress("enroll", items.size());
   EnrollStats total;
   size_t frames = 0;
@@ -155,20 +159,24 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   std::set<int> subjects;
   if (!subjects_text.empty() && !ParseNumberList(subjects_text, 1, 99, &subjects))
     p.Error("--subjects takes a list like 1,3,5,7");
-  if (skeleton_text != "truth" && skeleton_text != "morph") p.Error("--skeleton is truth or morph");
+  if (skeleton_text != "truth" && skeleton_text != "morph" && skeleton_text != "estimated")
+    p.Error("--skeleton is truth, morph or estimated");
   const std::string uri = oni.empty() ? uri_option : oni;
   const bool openni_source = !uri.empty();
   if (int(!msr.empty()) + int(!mat.empty()) + int(!synthetic.empty()) + int(!oni.empty()) + int(!uri_option.empty()) !=
       1) {
     p.Error("give one of --msr DIR, --mat FILE --skeleton-file FILE, --synthetic MOTIONS, --oni FILE or --uri URI");
   }
-  if (openni_source && skeleton_text != "morph") {
-    p.Error("an OpenNI2 source has no ground-truth skeleton: add --skeleton morph");
+  if (openni_source && skeleton_text == "truth") {
+    p.Error(
+        "an OpenNI2 source has no ground-truth skeleton: add --skeleton estimated (a database with a joint "
+        "model) or --skeleton morph");
   }
   if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
   if (!p.Finish(1, 1)) return 2;
-  const SkeletonSource skeleton =
-      skeleton_text == "morph" ? SkeletonSource::kMorphological : SkeletonSource::kGroundTruth;
+  const SkeletonSource skeleton = skeleton_text == "morph"       ? SkeletonSource::kMorphological
+                                  : skeleton_text == "estimated" ? SkeletonSource::kEstimated
+                                                                 : SkeletonSource::kGroundTruth;
   std::vector<EnrollItem> items;
   if (openni_source) {
     const int limit = static_cast<int>(max_frames);

@@ -38,8 +38,9 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(cli_help_on_every_command PROPERTIES TIMEOUT 600
     ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAPD=${depthcapd_cmd}")
 
-  # The write commands of `depthcap db` on damaged and duplicated input, end to end.
-  foreach(case damaged_writes import_duplicates)
+  # The write commands of `depthcap db` on damaged and duplicated input, and with a
+  # joint model, end to end.
+  foreach(case damaged_writes import_duplicates joint_model)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
     set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")

@@ -13,6 +13,7 @@ import re
 import shlex
 import shutil
 import sqlite3
+import struct
 import subprocess
 import sys
 
@@ -122,6 +123,72 @@ def case_import_duplicates(work):
     assert "motions: 2" in ok("info", target).stdout
     r = ok("import", target, twice)  # again: nothing new
     assert re.search(r": 0 added, 0 replaced by a newer revision, 2 unchanged, 1 duplicate", r.stdout), r.stdout
+
+
+def tiny_joint_model(dx):
+    """A joint model written here from its documented format (lib/forest/model_bytes.h),
+    not by depthcap: one tree that is one leaf, one vote per joint, dx mm to the right."""
+    body = b"DCFOREST" + struct.pack("<III", 1, 15, 1) + struct.pack("<III", 0, 1, 15) + bytes([15])
+    body += b"".join(struct.pack("<hhhBB", dx, 0, 0, joint, 255) for joint in range(15))
+    h = 0xCBF29CE484222325
+    for byte in body:
+        h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return body + struct.pack("<Q", h)
+
+
+def fails(words, *args):
+    r = db(*args)
+    assert r.returncode == 1, "db %s: exit %d, expected 1: %s" % (" ".join(args), r.returncode, r.stdout)
+    for w in words:
+        assert w in r.stderr, "'%s' not in: %s" % (w, r.stderr)
+
+
+def identity_of(path):
+    return re.search(r"^identity: (\w+)$", ok("info", path).stdout, re.M).group(1)
+
+
+def case_joint_model(work):
+    """create --joint-model, enroll --skeleton estimated, merge/import/verify with a model."""
+    model = os.path.join(work, "tiny.model")
+    with open(model, "wb") as f:
+        f.write(tiny_joint_model(40))
+    with open(model, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()
+    with_model = os.path.join(work, "model.db")
+    ok("create", with_model, "--joint-model", model)
+    info = ok("info", with_model).stdout
+    assert "joint_model: %s (%d bytes, 1 trees)" % (digest[:16], os.path.getsize(model)) in info, info
+    ok("enroll", with_model, "--synthetic", "squat", "--skeleton", "estimated")
+    con = sqlite3.connect(with_model)
+    rows = con.execute("SELECT skeleton = live_skeleton, live_skeleton IS NOT NULL FROM frames").fetchall()
+    con.close()
+    assert len(rows) > 10 and all(same and live for same, live in rows), rows[:3]
+    ok("verify", with_model)
+    # Refusals, each naming what is wrong, nothing written.
+    plain = os.path.join(work, "plain.db")
+    ok("enroll", plain, "--synthetic", "squat")
+    fails(["needs a database with a joint model"], "enroll", plain, "--synthetic", "punch", "--skeleton", "estimated")
+    before = sha256(plain)
+    fails([plain, "do not compare"], "merge", plain, with_model)
+    assert sha256(plain) == before
+    junk = os.path.join(work, "junk.model")
+    with open(junk, "wb") as f:
+        f.write(b"not a model")
+    fails([junk, "not a joint model"], "create", os.path.join(work, "junk.db"), "--joint-model", junk)
+    assert not os.path.exists(os.path.join(work, "junk.db"))
+    # Export and import carry the model: the same identity.
+    text = os.path.join(work, "model.txt")
+    ok("export", with_model, text)
+    with open(text) as f:
+        assert f.read().splitlines()[2].startswith("joint-model " + digest + " ")
+    copy = os.path.join(work, "copy.db")
+    ok("import", copy, text)
+    assert identity_of(copy) == identity_of(with_model)
+    # A damaged model: verify names it and a write refuses the file.
+    case_script.apply_sql(copy, "UPDATE joint_model SET bytes = CAST(substr(bytes, 1, 40) || X'00' || substr(bytes, 42) AS BLOB)")
+    r = db("verify", copy)
+    assert r.returncode != 0 and "joint model" in r.stdout + r.stderr, r.stdout + r.stderr
+    fails([REFUSAL], "enroll", copy, "--synthetic", "punch")
 
 
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
