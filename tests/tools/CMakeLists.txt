@@ -42,3 +42,13 @@ if(NOT CMAKE_CROSSCOMPILING)
                    --minutes 0.4 --step 3)
   set_tests_properties(soak_short PROPERTIES TIMEOUT 300 RESOURCE_LOCK openni2)
 endif()
+
+# tools/frame-cost: depthcapd under callgrind on the virtual camera, with and without
+# a joint model (77 = skipped: no valgrind). Native only: valgrind does not run the
+# arm64 build under qemu.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME frame_cost_live_skeletons
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_cost_test.py live_skeletons)
+  set_tests_properties(frame_cost_live_skeletons PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK openni2
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAPD=$<TARGET_FILE:depthcapd>;FRAME_COST=${PROJECT_SOURCE_DIR}/tools/frame-cost")
+endif()

@@ -13,12 +13,12 @@ import re
 import shlex
 import shutil
 import sqlite3
-import struct
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
 import case_script  # noqa: E402
+from joint_model_file import tiny_joint_model  # noqa: E402
 
 DEPTHCAP = shlex.split(os.environ["DEPTHCAP"])
 REFUSAL = "damaged database, not changed"
@@ -123,17 +123,6 @@ def case_import_duplicates(work):
     assert "motions: 2" in ok("info", target).stdout
     r = ok("import", target, twice)  # again: nothing new
     assert re.search(r": 0 added, 0 replaced by a newer revision, 2 unchanged, 1 duplicate", r.stdout), r.stdout
-
-
-def tiny_joint_model(dx):
-    """A joint model written here from its documented format (lib/forest/model_bytes.h),
-    not by depthcap: one tree that is one leaf, one vote per joint, dx mm to the right."""
-    body = b"DCFOREST" + struct.pack("<III", 1, 15, 1) + struct.pack("<III", 0, 1, 15) + bytes([15])
-    body += b"".join(struct.pack("<hhhBB", dx, 0, 0, joint, 255) for joint in range(15))
-    h = 0xCBF29CE484222325
-    for byte in body:
-        h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
-    return body + struct.pack("<Q", h)
 
 
 def fails(words, *args):
