@@ -1,9 +1,13 @@
 // depthcap eval: the whole matching pipeline on MSR Action3D, cross-subject
 // (app/depthcap/eval/run.h): the flags, the sequences, the report. Writes
-// OUTDIR/report.md and PNG plots; docs/accuracy.md explains the tables.
+// OUTDIR/report.md and PNG plots; docs/accuracy.md explains the tables. With
+// --joint-model FILE (depthcap train-pose) the live skeleton everywhere (the live
+// frames' and the database frames' features, the fusion, the row alone) is the
+// learned estimator's, as in a database created with that model.
 #include <algorithm>
 #include <cstdio>
 #include <iterator>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,7 +17,10 @@
 #include "app/depthcap/eval/load.h"
 #include "app/depthcap/eval/report.h"
 #include "app/depthcap/eval/run.h"
+#include "lib/forest/model_bytes.h"
+#include "lib/io/file_bytes.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/store/load.h"
 
 namespace depthcap::app {
 namespace {
@@ -90,6 +97,7 @@ int RunEval(const std::vector<std::string>& args) {
   ParseMatching(&p, &o.config);
   const long limit = p.IntOption("--limit", 0);
   const std::string cache = p.Option("--cache", "");
+  const std::string joint_model_path = p.Option("--joint-model", "");
   o.quick = p.Flag("--quick");
   if (data.empty() || report.empty()) p.Error("--data DIR and --report OUTDIR are required");
   if (o.train_subjects.empty() || o.test_subjects.empty())
@@ -100,7 +108,20 @@ int RunEval(const std::vector<std::string>& args) {
     std::fprintf(stderr, "depthcap eval: %s\n", seqs.status().ToString().c_str());
     return 1;
   }
-  const EvalResults results = Evaluate(o, LoadOrCache(*seqs, cache));
+  std::optional<forest::Forest> joint_model;
+  std::string live_key = "morphological";
+  if (!joint_model_path.empty()) {
+    Result<std::vector<uint8_t>> bytes = ReadFileBytes(joint_model_path);
+    Result<forest::Forest> parsed = bytes.ok() ? forest::ParseForest(*bytes) : Result<forest::Forest>(bytes.status());
+    if (!parsed.ok()) {
+      std::fprintf(stderr, "depthcap eval: %s: %s\n", joint_model_path.c_str(), parsed.status().ToString().c_str());
+      return 1;
+    }
+    joint_model = std::move(*parsed);
+    live_key = JointModelSha256(*bytes);
+    o.live_skeleton = "joint model " + live_key.substr(0, 16);
+  }
+  const EvalResults results = Evaluate(o, LoadOrCache(*seqs, joint_model ? &*joint_model : nullptr, live_key, cache));
   const std::string md = FormatReport(results);
   const Status written = WriteReport(report, results, md);
   if (!written.ok()) std::fprintf(stderr, "depthcap eval: %s\n", written.ToString().c_str());
@@ -117,7 +138,7 @@ const CommandRegistration kEval{
     "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
     "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
     "[--silhouette-front MM] [--silhouette-cover MM] [--silhouette-cap MM] [--silhouette-feet 0|1] "
-    "[--limit N] [--cache FILE] [--quick]",
+    "[--joint-model FILE] [--limit N] [--cache FILE] [--quick]",
     "action recognition and joint error of the matcher on MSR Action3D", RunEval};
 
 }  // namespace

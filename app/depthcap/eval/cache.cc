@@ -18,7 +18,8 @@ constexpr char kMagic[] = "depthcap-eval-cache";
 // 4: the projection descriptors with M 128, K 16 each.
 // 5: the person's view (EvalFrame::view) for the silhouette weights.
 // 6: lib/skeleton's hands in front of the body (forward_hand.h).
-constexpr uint32_t kVersion = 6;
+// 7: the live skeleton's key after the version (the joint model's or morphological).
+constexpr uint32_t kVersion = 7;
 
 class Writer {
  public:
@@ -74,8 +75,8 @@ void PutFrame(const EvalFrame& f, Writer* w) {
   w->Values(f.fd_proj);
   w->Pod(f.stats);
   w->Pod(f.truth);
-  w->Pod(f.morph);
-  w->Pod(static_cast<uint8_t>(f.has_morph));
+  w->Pod(f.live);
+  w->Pod(static_cast<uint8_t>(f.has_live));
   const PersonCells c = CellsOf(f.view);
   w->Pod(static_cast<int32_t>(c.origin_u)), w->Pod(static_cast<int32_t>(c.origin_v));
   w->Pod(static_cast<int32_t>(c.width)), w->Pod(static_cast<int32_t>(c.height));
@@ -85,8 +86,8 @@ void PutFrame(const EvalFrame& f, Writer* w) {
 bool GetFrame(Reader* r, EvalFrame* f) {
   uint8_t has = 0;
   const bool ok = r->Values(&f->fd_paper) && r->Values(&f->fd_both) && r->Values(&f->fd_proj) && r->Pod(&f->stats) &&
-                  r->Pod(&f->truth) && r->Pod(&f->morph) && r->Pod(&has);
-  f->has_morph = has != 0;
+                  r->Pod(&f->truth) && r->Pod(&f->live) && r->Pod(&has);
+  f->has_live = has != 0;
   int32_t u = 0, v = 0, width = 0, height = 0;
   std::vector<uint16_t> cells;
   if (!ok || !r->Pod(&u) || !r->Pod(&v) || !r->Pod(&width) || !r->Pod(&height) || !r->Values(&cells)) return false;
@@ -96,10 +97,11 @@ bool GetFrame(Reader* r, EvalFrame* f) {
 
 }  // namespace
 
-Status SaveEvalCache(const std::string& path, const std::vector<EvalSequence>& seqs) {
+Status SaveEvalCache(const std::string& path, const std::vector<EvalSequence>& seqs, const std::string& live_key) {
   Writer w;
   w.Text(kMagic);
   w.Pod(kVersion);
+  w.Text(live_key);
   w.Pod(static_cast<uint32_t>(seqs.size()));
   for (const EvalSequence& s : seqs) {
     w.Text(s.seq.name());
@@ -110,15 +112,21 @@ Status SaveEvalCache(const std::string& path, const std::vector<EvalSequence>& s
   return WriteFileAtomically(path, w.bytes);
 }
 
-Result<std::vector<EvalSequence>> LoadEvalCache(const std::string& path, const std::vector<MsrSequence>& wanted) {
+Result<std::vector<EvalSequence>> LoadEvalCache(const std::string& path, const std::vector<MsrSequence>& wanted,
+                                                const std::string& live_key) {
   Result<std::vector<uint8_t>> bytes = ReadFileBytes(path);
   if (!bytes.ok()) return Status::NotFound(path + ": no eval cache");
   Reader r(*bytes);
   std::string magic;
   uint32_t version = 0, count = 0;
-  if (!r.Text(&magic) || magic != kMagic || !r.Pod(&version) || version != kVersion || !r.Pod(&count)) {
+  if (!r.Text(&magic) || magic != kMagic || !r.Pod(&version) || version != kVersion) {
     return Status::InvalidArgument(path + ": not an eval cache of format " + std::to_string(kVersion));
   }
+  std::string key;
+  if (!r.Text(&key)) return Status::Corruption(path + ": truncated");
+  if (key != live_key)
+    return Status::InvalidArgument(path + ": cached with live skeleton " + key + ", not " + live_key);
+  if (!r.Pod(&count)) return Status::Corruption(path + ": truncated");
   if (count != wanted.size()) return Status::InvalidArgument(path + ": cached for other sequences");
   std::vector<EvalSequence> out(count);
   for (uint32_t i = 0; i < count; ++i) {

@@ -20,8 +20,8 @@ struct EvalFrame {
                                    // kProjectionDescriptor each), empty when not found
   StoredPersonStats stats;
   Skeleton truth;  // ground truth, mm
-  Skeleton morph;  // the live morphological skeleton
-  bool has_morph = false;
+  Skeleton live;   // the live skeleton (the joint model's, else the morphological one)
+  bool has_live = false;
   PersonView view;  // the person at 1/kEvalViewStep resolution (silhouette.h)
 };
 

@@ -80,8 +80,8 @@ std::array<Point3, kJointCount> LiveBias(const std::vector<StreamedSequence>& st
   std::array<double, kJointCount> count{};
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      if (!f.frame->has_morph || !HasEveryJoint(f.frame->truth)) continue;
-      const Skeleton& l = f.frame->morph;
+      if (!f.frame->has_live || !HasEveryJoint(f.frame->truth)) continue;
+      const Skeleton& l = f.frame->live;
       const Skeleton& t = f.frame->truth;
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot || l.joints[j].confidence <= 0) continue;
@@ -110,7 +110,7 @@ JointFusion LearnFusion(const std::vector<StreamedSequence>& all, const PoseVari
   std::array<std::array<std::vector<FusionUse>, 2>, kJointCount> uses;
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      if (!f.frame->has_morph || !HasEveryJoint(f.frame->truth)) continue;
+      if (!f.frame->has_live || !HasEveryJoint(f.frame->truth)) continue;
       const Skeleton r = UnfusedPose(f, variant);  // its calibration applied
       const Skeleton l = FusionLive(f, variant, r);
       const Skeleton& t = f.frame->truth;
@@ -172,9 +172,9 @@ JointFusion LearnFusionForP(const std::vector<StreamedSequence>& all, const Pose
       double frame_sum = 0;
       for (size_t j = 0; j < kJointCount; ++j) {
         if (j == kRoot) continue;
-        const float conf = fr.frame->has_morph ? fr.frame->morph.joints[j].confidence : 0.0f;
+        const float conf = fr.frame->has_live ? fr.frame->live.joints[j].confidence : 0.0f;
         // Without a live joint, the live skeleton is the retrieved one: no difference.
-        const FusionUse fused = conf > 0 ? UseOf(r, fr.frame->morph, t, j, f.live_bias[j]) : UseOf(r, r, t, j, {});
+        const FusionUse fused = conf > 0 ? UseOf(r, fr.frame->live, t, j, f.live_bias[j]) : UseOf(r, r, t, j, {});
         if (conf <= 0 || fused.gap > f.max_gap_mm) {
           frame_sum += Distance(fused.base, fused.want);
           continue;

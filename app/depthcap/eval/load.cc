@@ -9,6 +9,7 @@
 #include "app/depthcap/eval/cache.h"
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
+#include "lib/forest/estimate.h"
 #include "lib/match/features.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
@@ -16,7 +17,7 @@
 
 namespace depthcap::app {
 
-Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
+Status LoadSequence(const MsrSequence& seq, const forest::Forest* joint_model, EvalSequence* out) {
   out->seq = seq;
   Result<DepthSequence> depth = ReadMsrDepth(seq.depth_path);
   if (!depth.ok()) return depth.status();
@@ -38,9 +39,10 @@ Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
     if (proj.ok()) f.fd_proj = proj->values;
     f.stats = ToStoredStats(person->stats);
     f.truth = MsrToSkeleton((*truth)[i], frame.intrinsics);
-    const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask);
-    f.has_morph = morph.ok();
-    if (morph.ok()) f.morph = *morph;
+    const Result<Skeleton> live = joint_model != nullptr ? forest::EstimateSkeleton(*joint_model, frame, person->mask)
+                                                         : MorphologicalSkeleton(frame, person->mask);
+    f.has_live = live.ok();
+    if (live.ok()) f.live = *live;
     f.view = ViewPerson(frame, person->mask, kEvalViewStep);
     out->frames.push_back(std::move(f));
   }
@@ -50,13 +52,13 @@ Status LoadSequence(const MsrSequence& seq, EvalSequence* out) {
 namespace {
 
 // Reads and describes every sequence, two at a time, with progress on a terminal.
-std::vector<EvalSequence> LoadAll(const std::vector<MsrSequence>& seqs) {
+std::vector<EvalSequence> LoadAll(const std::vector<MsrSequence>& seqs, const forest::Forest* joint_model) {
   std::vector<EvalSequence> out(seqs.size());
   std::atomic<size_t> next{0};
   Progress progress("eval: reading", seqs.size());
   auto worker = [&]() {
     for (size_t i = next++; i < seqs.size(); i = next++) {
-      const Status s = LoadSequence(seqs[i], &out[i]);
+      const Status s = LoadSequence(seqs[i], joint_model, &out[i]);
       if (!s.ok()) std::fprintf(stderr, "depthcap eval: %s\n", s.ToString().c_str());
     }
   };
@@ -72,15 +74,16 @@ std::vector<EvalSequence> LoadAll(const std::vector<MsrSequence>& seqs) {
 
 }  // namespace
 
-std::vector<EvalSequence> LoadOrCache(const std::vector<MsrSequence>& seqs, const std::string& cache) {
+std::vector<EvalSequence> LoadOrCache(const std::vector<MsrSequence>& seqs, const forest::Forest* joint_model,
+                                      const std::string& live_key, const std::string& cache) {
   if (!cache.empty()) {
-    Result<std::vector<EvalSequence>> cached = LoadEvalCache(cache, seqs);
+    Result<std::vector<EvalSequence>> cached = LoadEvalCache(cache, seqs, live_key);
     if (cached.ok()) return std::move(*cached);
     std::fprintf(stderr, "depthcap eval: %s; computing\n", cached.status().ToString().c_str());
   }
-  std::vector<EvalSequence> loaded = LoadAll(seqs);
+  std::vector<EvalSequence> loaded = LoadAll(seqs, joint_model);
   if (!cache.empty()) {
-    const Status s = SaveEvalCache(cache, loaded);
+    const Status s = SaveEvalCache(cache, loaded, live_key);
     if (!s.ok()) std::fprintf(stderr, "depthcap eval: %s\n", s.ToString().c_str());
   }
   return loaded;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 #include <set>
+#include <string>
 
 #include "lib/match/features.h"
 #include "lib/match/matcher.h"
@@ -33,6 +34,9 @@ struct EvalOptions {
   EvalConfig config;
   // Only the chosen features' row, no plain-DTW baseline, no shortlist table.
   bool quick = false;
+  // Which skeleton EvalFrame::live is, for the report: "morphological" or "joint model
+  // <hash prefix>" (load.h: the --joint-model file).
+  std::string live_skeleton = "morphological";
 };
 
 // The eval's defaults for the matcher (chosen on the train subjects; docs/accuracy.md):

@@ -73,8 +73,9 @@ std::string Header(const EvalResults& r) {
           cfg.mp.shortlist.ranking == ShortlistRanking::kVotes ? "votes" : "bound",
           cfg.action_sp.max_motions == 0 ? "bound-ordered exact DTW search over every motion (NearestByBound)"
                                          : "FLANN shortlist + pruned DTW",
-          cfg.db_live_skeleton ? "live morphological skeleton of enrollment (schema 3: MotionFrame::live)"
-                               : "stored output (ground truth)",
+          (cfg.db_live_skeleton ? "live " + r.options.live_skeleton + " skeleton of enrollment (MotionFrame::live)"
+                                : std::string("stored output (ground truth)"))
+              .c_str(),
           cfg.spec.weight, cfg.spec.body_weight);
   return md;
 }
@@ -148,10 +149,10 @@ std::string Baselines(const EvalResults& r) {
   PoseRow(&md, "the same with the daemon's LearnedPoseRecipe() constants", Fmt("%.1f", r.action_accuracy()), r.shipped);
   if (!r.options.quick)
     PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", r.main().actions.acc_full()), r.plain_dtw);
-  PoseRow(
-      &md,
-      Fmt("live morphological skeleton alone (failed on %.0f frames, not scored)", static_cast<double>(r.morph_failed)),
-      "-", r.morph);
+  PoseRow(&md,
+          "live " + r.options.live_skeleton +
+              Fmt(" skeleton alone (failed on %.0f frames, not scored)", static_cast<double>(r.live_failed)),
+          "-", r.live);
   if (!r.options.quick) {
     const double frames = static_cast<double>(r.stream_frames);
     Appendf(&md,
@@ -205,7 +206,7 @@ std::string PerActionAndJoint(const EvalResults& r) {
       return t.joint_count[j] ? t.joint_sum[j] / static_cast<double>(t.joint_count[j]) : 0.0;
     };
     Appendf(&md, "| %s | %.1f | %.1f | %.1f | %.1f |\n", std::string(JointName(static_cast<Joint>(j))).c_str(),
-            mean(r.chosen().test), mean(r.plain_dtw), mean(r.morph), mean(r.pose.rows[0].test));
+            mean(r.chosen().test), mean(r.plain_dtw), mean(r.live), mean(r.pose.rows[0].test));
   }
   md +=
       "\nPlots: confusion.png (rows: true action 1-20, columns: predicted, 0 = none; darker = larger share), "
@@ -217,7 +218,7 @@ std::string PerActionAndJoint(const EvalResults& r) {
 
 // The report's curves and bars: ours, plain DTW, the live skeleton, retrieval only.
 std::vector<const PoseTally*> Plotted(const EvalResults& r) {
-  return {&r.chosen().test, &r.plain_dtw, &r.morph, &r.pose.rows[0].test};
+  return {&r.chosen().test, &r.plain_dtw, &r.live, &r.pose.rows[0].test};
 }
 
 }  // namespace

@@ -127,7 +127,7 @@ std::vector<SubjectRow> SubjectRows(const EvalOptions& o, const MatchSetup& setu
       if (q->seq.subject != subject) continue;
       queries.push_back(q);
       for (const EvalFrame& f : q->frames) {
-        if (f.has_morph) row.alone.Add(f.morph, f.truth);
+        if (f.has_live) row.alone.Add(f.live, f.truth);
       }
     }
     row.floor = RetrievalFloor(setup, queries, 4);
@@ -145,12 +145,12 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   r.options = o;
   std::vector<const EvalSequence*> train, test;
   Split(o, sequences, &train, &test, &r);
-  for (const EvalSequence* s : test) {  // the live morphological skeleton alone (baseline 1)
+  for (const EvalSequence* s : test) {  // the live skeleton alone (baseline 1)
     for (const EvalFrame& f : s->frames) {
-      if (f.has_morph)
-        r.morph.Add(f.morph, f.truth);
+      if (f.has_live)
+        r.live.Add(f.live, f.truth);
       else
-        ++r.morph_failed;
+        ++r.live_failed;
     }
   }
   r.runs = FeatureRuns(o, train, test);

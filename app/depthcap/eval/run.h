@@ -17,7 +17,7 @@ namespace depthcap::app {
 struct SubjectRow {
   int subject = 0;
   PoseTally chosen;  // the chosen pose
-  PoseTally alone;   // the live morphological skeleton alone
+  PoseTally alone;   // the live skeleton alone
   Floor floor;       // the retrieval floor, every 4th frame
   PoseTally either;  // the truth's knees and feet read either way round
 };
@@ -39,11 +39,11 @@ struct EvalResults {
   std::vector<SubjectRow> subjects;
   PoseTally either_all;  // the chosen pose, the legs either way round, all subjects
   std::vector<ActionRuleRow> rules;
-  size_t rule = 0;        // the chosen rule (best train LOSO accuracy)
-  PoseTally shipped;      // LearnedPoseRecipe() on the chosen features' streams
-  PoseTally plain_dtw;    // the chosen pose over plain DTW (not with quick)
-  PoseTally morph;        // the live morphological skeleton alone
-  long morph_failed = 0;  // test frames where it failed
+  size_t rule = 0;       // the chosen rule (best train LOSO accuracy)
+  PoseTally shipped;     // LearnedPoseRecipe() on the chosen features' streams
+  PoseTally plain_dtw;   // the chosen pose over plain DTW (not with quick)
+  PoseTally live;        // the live skeleton alone
+  long live_failed = 0;  // test frames where it failed
   // The streaming matcher: frames compared with plain DTW, same best motion, same action.
   long stream_frames = 0, stream_same = 0, stream_same_action = 0;
   std::vector<ShortlistRow> shortlists;  // not with quick

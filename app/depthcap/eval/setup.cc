@@ -13,7 +13,7 @@ namespace {
 // A database frame's live skeleton of enrollment placed like its output skeleton
 // (confidences 0 when it has none).
 Skeleton EnrolledLive(const EvalFrame& db, const PersonAnchor& from, const PersonAnchor& to) {
-  if (db.has_morph) return Retarget(db.morph, from, to, kEvalK);
+  if (db.has_live) return Retarget(db.live, from, to, kEvalK);
   Skeleton none;
   for (JointState& j : none.joints) j.confidence = 0;
   return none;
@@ -39,7 +39,7 @@ void AddSilhouetteFits(std::vector<StreamedSequence>* streams, const SilhouetteP
 
 std::vector<uint16_t> LiveFeatures(const EvalFrame& f, const FeatureSpec& spec) {
   const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f.fd_paper : &f.fd_both;
-  return FrameFeatures({fd, f.stats, f.has_morph ? &f.morph : nullptr, &f.fd_proj}, spec);
+  return FrameFeatures({fd, f.stats, f.has_live ? &f.live : nullptr, &f.fd_proj}, spec);
 }
 
 namespace {
@@ -65,7 +65,7 @@ FeatureDatabase DatabaseOf(const std::vector<const EvalSequence*>& train, const 
     std::vector<uint16_t> values;
     for (const EvalFrame* f : frames) {
       const std::vector<uint16_t>* fd = spec.set == FeatureSet::kPaper ? &f->fd_paper : &f->fd_both;
-      const Skeleton* sk = db_live_skeleton ? (f->has_morph ? &f->morph : nullptr) : &f->truth;
+      const Skeleton* sk = db_live_skeleton ? (f->has_live ? &f->live : nullptr) : &f->truth;
       const std::vector<uint16_t> v = FrameFeatures({fd, f->stats, sk, &f->fd_proj}, spec);
       values.insert(values.end(), v.begin(), v.end());
     }

@@ -121,12 +121,12 @@ const std::vector<StreamedSequence>& StreamsOf(const std::vector<StreamedSequenc
 Skeleton UnfusedPose(const StreamedFrame& f, const PoseVariant& v) { return Average(f.top, f.near, f, v); }
 
 Skeleton FusionLive(const StreamedFrame& f, const PoseVariant& v, const Skeleton& unfused) {
-  return v.differential ? DifferentialLive(unfused, f.frame->morph, CandidatesLive(f, v), kEvalK) : f.frame->morph;
+  return v.differential ? DifferentialLive(unfused, f.frame->live, CandidatesLive(f, v), kEvalK) : f.frame->live;
 }
 
 Skeleton VariantPose(const StreamedFrame& f, const PoseVariant& v, const JointFusion& fusion) {
   const PoseRecipe recipe = RecipeOf(v, fusion);
-  const Skeleton* live = f.frame->has_morph ? &f.frame->morph : nullptr;
+  const Skeleton* live = f.frame->has_live ? &f.frame->live : nullptr;
   if (v.IsRecipe()) return RefinePose(f.top, f.near, live, recipe, kEvalK, &f.near_dist, EvidenceOf(f));
   const Skeleton average = UnfusedPose(f, v);
   if (!recipe.fuse || live == nullptr) return average;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/depthcap/eval/ablation.h"
+#include "app/depthcap/eval/cache.h"
 #include "app/depthcap/eval/load.h"
 #include "app/depthcap/eval/report.h"
 #include "app/depthcap/eval/run.h"
@@ -133,7 +134,7 @@ TEST_CASE("a quick eval on a small dataset reports its rows and the recipe it ch
   REQUIRE(seqs.ok());
   REQUIRE(seqs->size() == 9);
   const std::string cache = testing::MakeTempDir() + "/cache.bin";
-  const std::vector<EvalSequence> loaded = LoadOrCache(*seqs, cache);
+  const std::vector<EvalSequence> loaded = LoadOrCache(*seqs, nullptr, "morphological", cache);
   for (const EvalSequence& s : loaded) {
     CHECK(s.frames_read == kFrames);
     CHECK(s.frames.size() >= kFrames / 2);  // the person is found in most frames
@@ -191,7 +192,9 @@ TEST_CASE("a quick eval on a small dataset reports its rows and the recipe it ch
                                             "pck@100: [0-9.]+%\n")));
 
   // The cache gives the same report; the files are written.
-  CHECK(FormatReport(Evaluate(o, LoadOrCache(*seqs, cache))) == md);
+  CHECK(FormatReport(Evaluate(o, LoadOrCache(*seqs, nullptr, "morphological", cache))) == md);
+  // Not for another live skeleton (a joint model's hash): that cache is not used.
+  CHECK(LoadEvalCache(cache, *seqs, "0123abcd").status().code() == StatusCode::kInvalidArgument);
   const std::string out = testing::MakeTempDir() + "/report";
   REQUIRE(WriteReport(out, r, md).ok());
   std::ifstream written(out + "/report.md");
@@ -210,7 +213,7 @@ TEST_CASE("a sequence that cannot be read is named", "[eval]") {
   const Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir, {1});
   REQUIRE(seqs.ok());
   EvalSequence s;
-  const Status status = LoadSequence((*seqs)[0], &s);
+  const Status status = LoadSequence((*seqs)[0], nullptr, &s);
   REQUIRE_FALSE(status.ok());
   CHECK(status.message().find(dir + "/depth/a01_s01_e01_sdepth.mat") != std::string::npos);
   CHECK(s.frames.empty());
