@@ -3,10 +3,15 @@
 // OUTDIR/report.md and PNG plots; docs/accuracy.md explains the tables. With
 // --joint-model FILE (depthcap train-pose) the live skeleton everywhere (the live
 // frames' and the database frames' features, the fusion, the row alone) is the
-// learned estimator's, as in a database created with that model.
+// learned estimator's, as in a database created with that model; --cross-fit-models
+// PATTERN (e.g. without-s%d.model) gives each train subject's frames the live skeleton
+// of a model trained without that subject, so that the database and the choices made
+// on the train subjects see the estimator as it sees a new person (as on an appliance
+// whose model never saw the people it enrolled).
 #include <algorithm>
 #include <cstdio>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -68,6 +73,20 @@ void ParseMatching(ArgParser* p, EvalConfig* cfg) {
   sil.lower_legs = p->IntOption("--silhouette-feet", sil.lower_legs ? 1 : 0) != 0;
 }
 
+// A joint model file (depthcap train-pose) and its SHA-256 (the eval cache's key).
+struct JointModelFile {
+  forest::Forest forest;
+  std::string sha256;
+};
+
+Result<JointModelFile> ReadJointModelFile(const std::string& path) {
+  Result<std::vector<uint8_t>> bytes = ReadFileBytes(path);
+  if (!bytes.ok()) return bytes.status();
+  Result<forest::Forest> parsed = forest::ParseForest(*bytes);
+  if (!parsed.ok()) return parsed.status().WithContext(path);
+  return JointModelFile{std::move(*parsed), JointModelSha256(*bytes)};
+}
+
 // The dataset's sequences of both sides; with limit > 0 every n-th of them, so both
 // sides keep sequences.
 Result<std::vector<MsrSequence>> ChosenSequences(const std::string& data, const EvalOptions& o, long limit) {
@@ -98,30 +117,51 @@ int RunEval(const std::vector<std::string>& args) {
   const long limit = p.IntOption("--limit", 0);
   const std::string cache = p.Option("--cache", "");
   const std::string joint_model_path = p.Option("--joint-model", "");
+  const std::string cross_fit_pattern = p.Option("--cross-fit-models", "");
   o.quick = p.Flag("--quick");
   if (data.empty() || report.empty()) p.Error("--data DIR and --report OUTDIR are required");
   if (o.train_subjects.empty() || o.test_subjects.empty())
     p.Error("--train-subjects and --test-subjects need a subject each at least");
+  if (!cross_fit_pattern.empty() && (joint_model_path.empty() || cross_fit_pattern.find("%d") == std::string::npos))
+    p.Error("--cross-fit-models PATTERN needs --joint-model and a %d in PATTERN for the subject left out");
   if (!p.Finish(0, 0)) return 2;
   const Result<std::vector<MsrSequence>> seqs = ChosenSequences(data, o, limit);
   if (!seqs.ok()) {
     std::fprintf(stderr, "depthcap eval: %s\n", seqs.status().ToString().c_str());
     return 1;
   }
-  std::optional<forest::Forest> joint_model;
-  std::string live_key = "morphological";
+  std::optional<JointModelFile> joint_model;
+  std::map<int, JointModelFile> without;  // --cross-fit-models: per train subject
   if (!joint_model_path.empty()) {
-    Result<std::vector<uint8_t>> bytes = ReadFileBytes(joint_model_path);
-    Result<forest::Forest> parsed = bytes.ok() ? forest::ParseForest(*bytes) : Result<forest::Forest>(bytes.status());
-    if (!parsed.ok()) {
-      std::fprintf(stderr, "depthcap eval: %s: %s\n", joint_model_path.c_str(), parsed.status().ToString().c_str());
+    Result<JointModelFile> model = ReadJointModelFile(joint_model_path);
+    if (!model.ok()) {
+      std::fprintf(stderr, "depthcap eval: %s\n", model.status().ToString().c_str());
       return 1;
     }
-    joint_model = std::move(*parsed);
-    live_key = JointModelSha256(*bytes);
-    o.live_skeleton = "joint model " + live_key.substr(0, 16);
+    joint_model = std::move(*model);
+    o.live_skeleton = "joint model " + joint_model->sha256.substr(0, 16);
   }
-  const EvalResults results = Evaluate(o, LoadOrCache(*seqs, joint_model ? &*joint_model : nullptr, live_key, cache));
+  for (int subject : cross_fit_pattern.empty() ? std::set<int>{} : o.train_subjects) {
+    std::string path = cross_fit_pattern;
+    path.replace(path.find("%d"), 2, std::to_string(subject));
+    Result<JointModelFile> model = ReadJointModelFile(path);
+    if (!model.ok()) {
+      std::fprintf(stderr, "depthcap eval: %s\n", model.status().ToString().c_str());
+      return 1;
+    }
+    without.emplace(subject, std::move(*model));
+    o.cross_fit = cross_fit_pattern;
+  }
+  std::vector<EvalSequence> sequences;
+  if (without.empty()) {
+    sequences = LoadOrCache(*seqs, joint_model ? &joint_model->forest : nullptr,
+                            joint_model ? joint_model->sha256 : "morphological", cache);
+  } else {
+    std::map<int, LiveModel> models;
+    for (const auto& [subject, m] : without) models[subject] = {&m.forest, m.sha256};
+    sequences = LoadCrossFitted(*seqs, {&joint_model->forest, joint_model->sha256}, models, cache);
+  }
+  const EvalResults results = Evaluate(o, sequences);
   const std::string md = FormatReport(results);
   const Status written = WriteReport(report, results, md);
   if (!written.ok()) std::fprintf(stderr, "depthcap eval: %s\n", written.ToString().c_str());
@@ -138,7 +178,7 @@ const CommandRegistration kEval{
     "[--window N] [--shortlist N] [--neighbours K] [--ranking votes|bound] "
     "[--action-shortlist N (0: exact search)] [--db-skeleton live|stored] [--scale frame|steady] "
     "[--silhouette-front MM] [--silhouette-cover MM] [--silhouette-cap MM] [--silhouette-feet 0|1] "
-    "[--joint-model FILE] [--limit N] [--cache FILE] [--quick]",
+    "[--joint-model FILE [--cross-fit-models PATTERN]] [--limit N] [--cache FILE] [--quick]",
     "action recognition and joint error of the matcher on MSR Action3D", RunEval};
 
 }  // namespace

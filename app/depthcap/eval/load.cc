@@ -89,4 +89,28 @@ std::vector<EvalSequence> LoadOrCache(const std::vector<MsrSequence>& seqs, cons
   return loaded;
 }
 
+std::vector<EvalSequence> LoadCrossFitted(const std::vector<MsrSequence>& seqs, const LiveModel& model,
+                                          const std::map<int, LiveModel>& without, const std::string& cache) {
+  std::map<std::string, EvalSequence> by_name;
+  auto load = [&](const std::vector<MsrSequence>& group, const LiveModel& m, const std::string& suffix) {
+    for (EvalSequence& s : LoadOrCache(group, m.forest, m.key, cache.empty() ? "" : cache + suffix)) {
+      by_name[s.seq.name()] = std::move(s);
+    }
+  };
+  std::vector<MsrSequence> others;
+  for (const MsrSequence& s : seqs)
+    if (!without.count(s.subject)) others.push_back(s);
+  load(others, model, ".others");
+  for (const auto& [subject, m] : without) {
+    std::vector<MsrSequence> mine;
+    for (const MsrSequence& s : seqs)
+      if (s.subject == subject) mine.push_back(s);
+    load(mine, m, ".without-s" + std::to_string(subject));
+  }
+  std::vector<EvalSequence> out;
+  out.reserve(seqs.size());
+  for (const MsrSequence& s : seqs) out.push_back(std::move(by_name[s.name()]));
+  return out;
+}
+
 }  // namespace depthcap::app

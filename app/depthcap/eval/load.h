@@ -2,6 +2,7 @@
 // described and skeletonised frame by frame (as enrollment does), or taken from a
 // cache file of that work (cache.h).
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,19 @@ Status LoadSequence(const MsrSequence& seq, const forest::Forest* joint_model, E
 // A sequence that cannot be read is reported on stderr and left without frames.
 std::vector<EvalSequence> LoadOrCache(const std::vector<MsrSequence>& seqs, const forest::Forest* joint_model,
                                       const std::string& live_key, const std::string& cache);
+
+// A joint model and its key for the cache (its SHA-256).
+struct LiveModel {
+  const forest::Forest* forest = nullptr;
+  std::string key;
+};
+
+// Every sequence of `seqs`, in their order, so that no frame's live skeleton comes
+// from a model that saw its person: a subject with a model in `without` (trained
+// without that subject) gets that model's, every other subject `model`'s. Each group
+// is loaded as LoadOrCache does, with the cache `cache` + ".without-sN" per such
+// subject and `cache` + ".others" for the rest (none when `cache` is empty).
+std::vector<EvalSequence> LoadCrossFitted(const std::vector<MsrSequence>& seqs, const LiveModel& model,
+                                          const std::map<int, LiveModel>& without, const std::string& cache);
 
 }  // namespace depthcap::app

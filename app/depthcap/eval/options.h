@@ -37,6 +37,10 @@ struct EvalOptions {
   // Which skeleton EvalFrame::live is, for the report: "morphological" or "joint model
   // <hash prefix>" (load.h: the --joint-model file).
   std::string live_skeleton = "morphological";
+  // For the report: "" when every frame's live skeleton is `live_skeleton`'s; else the
+  // file pattern of the models the train subjects' frames got theirs from, each
+  // trained without its subject (load.h: LoadCrossFitted).
+  std::string cross_fit;
 };
 
 // The eval's defaults for the matcher (chosen on the train subjects; docs/accuracy.md):

@@ -66,7 +66,7 @@ std::string Header(const EvalResults& r) {
           "Non-descriptor feature weight %.2f (knees/feet/head x %.2f).\n"
           "Everything chosen (top-k, fusion weights, smoothing, the action rule) is chosen on the train subjects "
           "only, by leaving one train subject out (database: the other three); the test subjects are never used "
-          "for a choice.\n\n",
+          "for a choice.%s\n\n",
           SubjectList(r.options.train_subjects).c_str(), r.train_sequences,
           SubjectList(r.options.test_subjects).c_str(), r.test_sequences, r.frames_kept, r.frames_read, r.test_kept,
           r.test_read, r.lost, r.test_lost, cfg.mp.window, cfg.mp.shortlist.max_motions, cfg.mp.shortlist.neighbours,
@@ -76,7 +76,13 @@ std::string Header(const EvalResults& r) {
           (cfg.db_live_skeleton ? "live " + r.options.live_skeleton + " skeleton of enrollment (MotionFrame::live)"
                                 : std::string("stored output (ground truth)"))
               .c_str(),
-          cfg.spec.weight, cfg.spec.body_weight);
+          cfg.spec.weight, cfg.spec.body_weight,
+          r.options.cross_fit.empty()
+              ? ""
+              : (" The train subjects' live skeletons (database frames and leave-one-out queries alike) come "
+                 "from joint models trained without their subject (" +
+                 r.options.cross_fit + "): no frame's live skeleton comes from a model that saw its person.")
+                    .c_str());
   return md;
 }
 

@@ -1,1 +1,1 @@
-depthcap_test(eval_test SOURCES untaken_test.cc run_test.cc DEPS depthcap_eval depthcap_test_io)
+depthcap_test(eval_test SOURCES untaken_test.cc run_test.cc DEPS depthcap_eval depthcap_forest depthcap_performer depthcap_test_io)

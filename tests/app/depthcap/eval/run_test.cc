@@ -21,6 +21,7 @@
 #include "lib/io/msr_action3d.h"
 #include "lib/performer/motion.h"
 #include "lib/performer/render.h"
+#include "tests/support/joint_model.h"
 #include "tests/support/mat_writer.h"
 
 using namespace depthcap;
@@ -217,6 +218,44 @@ TEST_CASE("a sequence that cannot be read is named", "[eval]") {
   REQUIRE_FALSE(status.ok());
   CHECK(status.message().find(dir + "/depth/a01_s01_e01_sdepth.mat") != std::string::npos);
   CHECK(s.frames.empty());
+}
+
+// Two positions of the same joints, equal to the last bit.
+bool SameSkeleton(const Skeleton& a, const Skeleton& b) {
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Point3 p = a.joints[j].position, q = b.joints[j].position;
+    if (!(p.x == q.x && p.y == q.y && p.z == q.z)) return false;
+  }
+  return true;
+}
+
+TEST_CASE("cross-fitted loading: a subject's frames from the model trained without it", "[eval]") {
+  const Result<std::vector<MsrSequence>> seqs = ListMsrSequences(Dataset(), {1, 2});
+  REQUIRE(seqs.ok());
+  REQUIRE(seqs->size() == 6);
+  // Two different models: the one for everyone, and the one "without subject 1".
+  const forest::Forest& everyone = testing::SmallJointModel();
+  forest::Forest one_leaf;
+  one_leaf.trees.emplace_back();
+  one_leaf.trees[0].leaf_begin = {0, static_cast<uint32_t>(kJointCount)};
+  for (size_t j = 0; j < kJointCount; ++j) one_leaf.trees[0].votes.push_back({0, 300, 0, static_cast<uint8_t>(j), 255});
+  const std::vector<EvalSequence> loaded =
+      LoadCrossFitted(*seqs, {&everyone, "everyone"}, {{1, {&one_leaf, "without-1"}}}, "");
+  REQUIRE(loaded.size() == seqs->size());
+  for (size_t i = 0; i < loaded.size(); ++i) {
+    INFO((*seqs)[i].name());
+    CHECK(loaded[i].seq.name() == (*seqs)[i].name());  // the listing's order
+    EvalSequence alone;
+    REQUIRE(LoadSequence((*seqs)[i], (*seqs)[i].subject == 1 ? &one_leaf : &everyone, &alone).ok());
+    REQUIRE(alone.frames.size() == loaded[i].frames.size());
+    REQUIRE_FALSE(alone.frames.empty());
+    CHECK(SameSkeleton(alone.frames[0].live, loaded[i].frames[0].live));
+    CHECK(SameSkeleton(alone.frames.back().live, loaded[i].frames.back().live));
+  }
+  // And the two models do differ on the same frame.
+  EvalSequence other;
+  REQUIRE(LoadSequence((*seqs)[0], &everyone, &other).ok());
+  CHECK_FALSE(SameSkeleton(other.frames[0].live, loaded[0].frames[0].live));
 }
 
 TEST_CASE("weighting rows that cannot change the chosen mean are named", "[eval]") {
