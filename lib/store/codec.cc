@@ -64,14 +64,16 @@ bool DecodeProjection(const std::vector<uint8_t>& bytes, std::vector<uint16_t>* 
   return true;
 }
 
+void AppendSkeleton(std::vector<uint8_t>* out, const Skeleton& s) {
+  for (const JointState& j : s.joints) {
+    for (float v : {j.position.x, j.position.y, j.position.z, j.pixel.u, j.pixel.v, j.confidence}) AppendFloat(out, v);
+  }
+}
+
 std::vector<uint8_t> EncodeSkeleton(const Skeleton& s) {
   std::vector<uint8_t> out;
   out.reserve(kSkeletonBlobBytes);
-  for (const JointState& j : s.joints) {
-    for (float v : {j.position.x, j.position.y, j.position.z, j.pixel.u, j.pixel.v, j.confidence}) {
-      AppendFloat(&out, v);
-    }
-  }
+  AppendSkeleton(&out, s);
   return out;
 }
 

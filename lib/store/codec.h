@@ -21,6 +21,8 @@ bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out);
 
 // 15 joints x (x, y, z mm, u, v px, confidence) float32 LE.
 std::vector<uint8_t> EncodeSkeleton(const Skeleton& s);
+// The same bytes appended to *out.
+void AppendSkeleton(std::vector<uint8_t>* out, const Skeleton& s);
 // false unless bytes.size() == kSkeletonBlobBytes.
 bool DecodeSkeleton(const std::vector<uint8_t>& bytes, Skeleton* out);
 

@@ -10,17 +10,29 @@
 namespace depthcap {
 namespace {
 
-std::vector<uint8_t> EncodeStats(const StoredPersonStats& s) {
-  std::vector<uint8_t> out;
-  AppendU32(&out, s.pixel_count);
-  for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) AppendU32(&out, static_cast<uint32_t>(v));
-  AppendFloat(&out, s.centroid_px.u);
-  AppendFloat(&out, s.centroid_px.v);
-  AppendU16(&out, s.median_depth_mm);
-  AppendFloat(&out, s.centroid_mm.x);
-  AppendFloat(&out, s.centroid_mm.y);
-  AppendFloat(&out, s.centroid_mm.z);
-  return out;
+// Appends one frame's canonical bytes (docs/database.md, ContentHash) to *out.
+void AppendFrame(std::vector<uint8_t>* out, const MotionFrame& f) {
+  AppendU32(out, f.frame_index);
+  AppendU32(out, static_cast<uint32_t>(f.descriptor.values.size()));
+  for (uint16_t v : f.descriptor.values) AppendU16(out, v);
+  AppendSkeleton(out, f.skeleton);
+  const StoredPersonStats& s = f.stats;
+  AppendU32(out, s.pixel_count);
+  for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) AppendU32(out, static_cast<uint32_t>(v));
+  AppendFloat(out, s.centroid_px.u);
+  AppendFloat(out, s.centroid_px.v);
+  AppendU16(out, s.median_depth_mm);
+  AppendFloat(out, s.centroid_mm.x);
+  AppendFloat(out, s.centroid_mm.y);
+  AppendFloat(out, s.centroid_mm.z);
+  if (f.has_live) {
+    out->insert(out->end(), {'L', 'I', 'V', 'E'});
+    AppendSkeleton(out, f.live);
+  }
+  if (!f.projection.empty()) {
+    out->insert(out->end(), {'P', 'R', 'O', 'J'});
+    for (uint16_t v : f.projection) AppendU16(out, v);
+  }
 }
 
 }  // namespace
@@ -33,26 +45,11 @@ size_t MotionDatabase::frame_count() const {
 
 std::string ContentHash(const std::vector<MotionFrame>& frames) {
   Sha256 hash;
+  std::vector<uint8_t> bytes;  // one frame's, the buffer reused
+  bytes.reserve(1024);
   for (const MotionFrame& f : frames) {
-    std::vector<uint8_t> bytes;
-    AppendU32(&bytes, f.frame_index);
-    AppendU32(&bytes, static_cast<uint32_t>(f.descriptor.values.size()));
-    const std::vector<uint8_t> descriptor = EncodeDescriptor(f.descriptor);
-    const std::vector<uint8_t> skeleton = EncodeSkeleton(f.skeleton);
-    const std::vector<uint8_t> stats = EncodeStats(f.stats);
-    bytes.insert(bytes.end(), descriptor.begin(), descriptor.end());
-    bytes.insert(bytes.end(), skeleton.begin(), skeleton.end());
-    bytes.insert(bytes.end(), stats.begin(), stats.end());
-    if (f.has_live) {
-      const std::vector<uint8_t> live = EncodeSkeleton(f.live);
-      bytes.insert(bytes.end(), {'L', 'I', 'V', 'E'});
-      bytes.insert(bytes.end(), live.begin(), live.end());
-    }
-    if (!f.projection.empty()) {
-      const std::vector<uint8_t> projection = EncodeProjection(f.projection);
-      bytes.insert(bytes.end(), {'P', 'R', 'O', 'J'});
-      bytes.insert(bytes.end(), projection.begin(), projection.end());
-    }
+    bytes.clear();
+    AppendFrame(&bytes, f);
     hash.Update(bytes.data(), bytes.size());
   }
   return hash.FinishHex();

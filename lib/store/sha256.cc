@@ -27,41 +27,61 @@ uint32_t LoadBigEndian(const uint8_t* p) {
 Sha256::Sha256()
     : state_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
 
+namespace {
+
+// One round of FIPS 180-4 6.2.2 step 3 on the working variables, named as the caller
+// rotates them (so no round moves eight values): d and h are the ones it changes.
+inline void Round(uint32_t a, uint32_t b, uint32_t c, uint32_t& d, uint32_t e, uint32_t f, uint32_t g, uint32_t& h,
+                  uint32_t k_plus_w) {
+  const uint32_t t1 =
+      h + (RotateRight(e, 6) ^ RotateRight(e, 11) ^ RotateRight(e, 25)) + ((e & f) ^ (~e & g)) + k_plus_w;
+  const uint32_t t2 = (RotateRight(a, 2) ^ RotateRight(a, 13) ^ RotateRight(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+  d += t1;
+  h = t1 + t2;
+}
+
+}  // namespace
+
 void Sha256::Compress(const uint8_t* block) {
-  std::array<uint32_t, 64> w{};
+  std::array<uint32_t, 64> w;
   for (size_t i = 0; i < 16; ++i) w[i] = LoadBigEndian(block + 4 * i);
   for (size_t i = 16; i < 64; ++i) {
     const uint32_t s0 = RotateRight(w[i - 15], 7) ^ RotateRight(w[i - 15], 18) ^ (w[i - 15] >> 3);
     const uint32_t s1 = RotateRight(w[i - 2], 17) ^ RotateRight(w[i - 2], 19) ^ (w[i - 2] >> 10);
     w[i] = w[i - 16] + s0 + w[i - 7] + s1;
   }
-  std::array<uint32_t, 8> v = state_;
-  for (size_t i = 0; i < 64; ++i) {
-    const uint32_t s1 = RotateRight(v[4], 6) ^ RotateRight(v[4], 11) ^ RotateRight(v[4], 25);
-    const uint32_t choice = (v[4] & v[5]) ^ (~v[4] & v[6]);
-    const uint32_t t1 = v[7] + s1 + choice + kRoundConstants[i] + w[i];
-    const uint32_t s0 = RotateRight(v[0], 2) ^ RotateRight(v[0], 13) ^ RotateRight(v[0], 22);
-    const uint32_t majority = (v[0] & v[1]) ^ (v[0] & v[2]) ^ (v[1] & v[2]);
-    const uint32_t t2 = s0 + majority;
-    v = {t1 + t2, v[0], v[1], v[2], v[3] + t1, v[4], v[5], v[6]};
+  uint32_t a = state_[0], b = state_[1], c = state_[2], d = state_[3];
+  uint32_t e = state_[4], f = state_[5], g = state_[6], h = state_[7];
+  for (size_t i = 0; i < 64; i += 8) {
+    Round(a, b, c, d, e, f, g, h, kRoundConstants[i] + w[i]);
+    Round(h, a, b, c, d, e, f, g, kRoundConstants[i + 1] + w[i + 1]);
+    Round(g, h, a, b, c, d, e, f, kRoundConstants[i + 2] + w[i + 2]);
+    Round(f, g, h, a, b, c, d, e, kRoundConstants[i + 3] + w[i + 3]);
+    Round(e, f, g, h, a, b, c, d, kRoundConstants[i + 4] + w[i + 4]);
+    Round(d, e, f, g, h, a, b, c, kRoundConstants[i + 5] + w[i + 5]);
+    Round(c, d, e, f, g, h, a, b, kRoundConstants[i + 6] + w[i + 6]);
+    Round(b, c, d, e, f, g, h, a, kRoundConstants[i + 7] + w[i + 7]);
   }
-  for (size_t i = 0; i < 8; ++i) state_[i] += v[i];
+  state_[0] += a, state_[1] += b, state_[2] += c, state_[3] += d;
+  state_[4] += e, state_[5] += f, state_[6] += g, state_[7] += h;
 }
 
 void Sha256::Update(const void* data, size_t size) {
   const auto* bytes = static_cast<const uint8_t*>(data);
   total_bytes_ += size;
-  while (size > 0) {
+  if (block_used_ > 0) {  // complete the buffered block first
     const size_t take = std::min(size, block_.size() - block_used_);
     std::memcpy(block_.data() + block_used_, bytes, take);
     block_used_ += take;
     bytes += take;
     size -= take;
-    if (block_used_ == block_.size()) {
-      Compress(block_.data());
-      block_used_ = 0;
-    }
+    if (block_used_ < block_.size()) return;
+    Compress(block_.data());
+    block_used_ = 0;
   }
+  for (; size >= block_.size(); bytes += block_.size(), size -= block_.size()) Compress(bytes);
+  std::memcpy(block_.data(), bytes, size);
+  block_used_ = size;
 }
 
 std::array<uint8_t, 32> Sha256::Finish() {

@@ -22,10 +22,18 @@ TEST_CASE("SHA-256 matches the FIPS 180-4 examples", "[store][sha256]") {
 }
 
 TEST_CASE("SHA-256 gives the same digest however the input is split", "[store][sha256]") {
-  const std::string text(200, 'x');
-  Sha256 h;
-  for (size_t i = 0; i < text.size(); i += 7) h.Update(text.substr(i, 7));
-  CHECK(h.FinishHex() == Hash(text));
+  // 1000 bytes that differ from their neighbours, so a byte out of place shows; the
+  // digest is Python's hashlib.sha256(bytes((i * 31 + 7) % 256 for i in range(1000))).
+  std::string text(1000, '\0');
+  for (size_t i = 0; i < text.size(); ++i) text[i] = static_cast<char>((i * 31 + 7) % 256);
+  const std::string digest = "5097e7d587352f5097062ae679f37bda5802d9f875aba14c8cb4d1a188ada179";
+  CHECK(Hash(text) == digest);
+  for (size_t piece : {1, 7, 63, 64, 65, 130, 999}) {
+    INFO("pieces of " << piece << " bytes");
+    Sha256 h;
+    for (size_t i = 0; i < text.size(); i += piece) h.Update(text.substr(i, piece));
+    CHECK(h.FinishHex() == digest);
+  }
 }
 
 }  // namespace
