@@ -50,5 +50,5 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME frame_cost_live_skeletons
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_cost_test.py live_skeletons)
   set_tests_properties(frame_cost_live_skeletons PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK openni2
-    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAPD=$<TARGET_FILE:depthcapd>;FRAME_COST=${PROJECT_SOURCE_DIR}/tools/frame-cost")
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};BUILD=${PROJECT_BINARY_DIR};FRAME_COST=${PROJECT_SOURCE_DIR}/tools/frame-cost")
 endif()

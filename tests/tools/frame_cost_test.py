@@ -3,11 +3,11 @@
 
   frame_cost_test.py CASE     (exit 0 pass, 1 fail, 77 skipped: no valgrind)
 
-Needs DEPTHCAP and DEPTHCAPD (the build's executables) and FRAME_COST (the script).
+Needs DEPTHCAP (the depthcap command), BUILD (the build tree whose depthcap and
+depthcapd the script runs) and FRAME_COST (the script).
 A database of the synthetic squat, without and with a joint model (written from its
 byte format, tests/support/joint_model_file.py): the table names the live skeleton
-that ran, its stages are nested as the data path nests them, and two runs give the
-same figures on the pipeline thread.
+that ran, its stages are nested as the data path nests them, and two runs agree.
 """
 import os
 import re
@@ -32,7 +32,7 @@ def run(argv):
 
 def frame_cost(database):
     out = run([sys.executable, os.environ["FRAME_COST"], "--database", database, "--camera", CAMERA, "--frames",
-               "2,4", "--depthcapd", os.environ["DEPTHCAPD"]])
+               "2,4", "--build", os.environ["BUILD"]])
     rows = {}
     for line in out.splitlines():
         m = re.match(r"^(\s*\S.*?)\s{2,}([\d,]+)(\s+[\d.]+%)?$", line)
@@ -49,7 +49,8 @@ def check_nesting(rows):
     assert rows["segment"] > 0 and rows["outline descriptors"] > 0 and rows["pose"] > 0, rows
     assert rows["outline descriptors"] < rows["projections"] + rows["segment"], rows
     assert sum(rows[k] for k in inner) <= rows["pipeline"] <= rows["frame on the pipeline thread"], rows
-    assert rows["daemon per frame"] == rows["frame on the pipeline thread"] + rows["capture hand-over"], rows
+    # Each row is rounded to an instruction on its own.
+    assert abs(rows["daemon per frame"] - rows["frame on the pipeline thread"] - rows["capture hand-over"]) <= 1, rows
 
 
 def case_live_skeletons(work):
@@ -59,12 +60,13 @@ def case_live_skeletons(work):
     out, rows = frame_cost(plain)
     check_nesting(rows)
     assert rows["skeleton: morphological"] > 0 and rows["skeleton: joint model"] == 0, out
-    # Again: the pipeline thread's figures exactly; the capture thread waits on the
-    # driver, so its hand-over varies a little.
+    # Again, on a new recording of the same frames: within 0.1% (the allocator's paths
+    # differ by a few instructions between runs of threads; the capture thread waits
+    # on the file's player).
     again_out, again = frame_cost(plain)
-    for label in ("frame on the pipeline thread", "pipeline", "segment", "skeleton: morphological", "pose"):
-        assert again[label] == rows[label], "two runs differ:\n%s\n%s" % (out, again_out)
-    assert abs(again["capture hand-over"] - rows["capture hand-over"]) <= rows["capture hand-over"] // 100, again_out
+    for label in ("capture hand-over", "frame on the pipeline thread", "pipeline", "segment",
+                  "skeleton: morphological", "pose"):
+        assert abs(again[label] - rows[label]) <= rows[label] // 1000, "two runs differ:\n%s\n%s" % (out, again_out)
     model = os.path.join(work, "tiny.model")
     with open(model, "wb") as f:
         f.write(tiny_joint_model(30))
