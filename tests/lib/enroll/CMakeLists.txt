@@ -1,1 +1,1 @@
-depthcap_test(enroll_test SOURCES enroll_test.cc joint_model_test.cc DEPS depthcap_enroll depthcap_forest)
+depthcap_test(enroll_test SOURCES enroll_test.cc DEPS depthcap_enroll depthcap_forest)

@@ -9,7 +9,10 @@
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
+#include "lib/forest/estimate.h"
 #include "lib/segment/segment.h"
+#include "lib/skeleton/morphological_skeleton.h"
+#include "tests/support/joint_model.h"
 #include "tests/support/shared_data.h"
 
 using namespace depthcap;
@@ -33,6 +36,26 @@ std::vector<Skeleton> Truths(const SyntheticRecording& r) {
   std::optional<Skeleton> truth;
   for (size_t guard = 0; guard < 1000 && *(*source)->Next(&frame, &truth); ++guard) out.push_back(*truth);
   return out;
+}
+
+// The depth frames of a recording, by reading a second, identical source.
+std::vector<DepthFrame> Frames(const SyntheticRecording& r) {
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  std::vector<DepthFrame> out;
+  DepthFrame frame;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 1000 && *(*source)->Next(&frame, &truth); ++guard) out.push_back(frame);
+  return out;
+}
+
+// Two skeletons with the same joint positions, to the last bit.
+bool SamePositions(const Skeleton& a, const Skeleton& b) {
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Point3 p = a.joints[j].position, q = b.joints[j].position;
+    if (!(p.x == q.x && p.y == q.y && p.z == q.z)) return false;
+  }
+  return true;
 }
 
 // A source whose ground truth is lost (every joint at 0, confidence 0, as MSR
@@ -135,12 +158,7 @@ TEST_CASE("Enrollment stores each frame's side and top projection descriptors", 
   REQUIRE(m->frames.size() >= 8);
   // The frames again, to compute what the projection must be: DescribeProjections on
   // the segmented person with ProjectionParams{} and kProjectionDescriptor.
-  auto again = OpenSyntheticSource(r);
-  REQUIRE(again.ok());
-  std::vector<DepthFrame> frames;
-  DepthFrame frame;
-  std::optional<Skeleton> truth;
-  for (size_t guard = 0; guard < 100 && *(*again)->Next(&frame, &truth); ++guard) frames.push_back(frame);
+  const std::vector<DepthFrame> frames = Frames(r);
   size_t with = 0;
   for (const MotionFrame& f : m->frames) {
     INFO("frame " << f.frame_index);
@@ -219,4 +237,53 @@ TEST_CASE("A real MSR sequence whose tracker lost the bending person enrolls onl
     REQUIRE(f.frame_index < truth->size());
     CHECK(HasEveryJoint(MsrToSkeleton((*truth)[f.frame_index], Intrinsics::KinectV1(320, 240))));
   }
+}
+
+// With a database's joint model (lib/forest): the live skeleton each frame stores is
+// the estimator's, as the daemon's live skeleton is then.
+TEST_CASE("with a joint model, each frame's live skeleton is the estimator's", "[enroll][joint_model]") {
+  const SyntheticRecording r = Punch(8);
+  const forest::Forest& model = testing::SmallJointModel();
+  EnrollOptions options;
+  options.joint_model = &model;
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
+  REQUIRE(m.ok());
+  REQUIRE(m->frames.size() >= 6);
+  const std::vector<DepthFrame> frames = Frames(r);
+  size_t unlike_morph = 0;
+  for (const MotionFrame& f : m->frames) {
+    INFO("frame " << f.frame_index);
+    REQUIRE(f.has_live);
+    const Result<Segmentation> seg = SegmentPerson(frames[f.frame_index]);
+    REQUIRE(seg.ok());
+    const Result<Skeleton> want = forest::EstimateSkeleton(model, frames[f.frame_index], seg->mask);
+    REQUIRE(want.ok());
+    CHECK(SamePositions(f.live, *want));
+    const Result<Skeleton> morph = MorphologicalSkeleton(frames[f.frame_index], seg->mask);
+    unlike_morph += !morph.ok() || !SamePositions(f.live, *morph);
+  }
+  CHECK(unlike_morph == m->frames.size());
+  // The pose stays the ground truth (the default source).
+  CHECK_FALSE(SamePositions(m->frames[0].skeleton, m->frames[0].live));
+}
+
+TEST_CASE("enrolling with the estimated skeleton stores it as the pose, and needs a model", "[enroll][joint_model]") {
+  const SyntheticRecording r = Punch(5);
+  EnrollOptions options;
+  options.skeleton = SkeletonSource::kEstimated;
+  auto source = OpenSyntheticSource(r);
+  REQUIRE(source.ok());
+  Result<Motion> refused = EnrollMotion(**source, SyntheticLabel(r), options);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.status().code() == StatusCode::kInvalidArgument);
+  CHECK_THAT(refused.status().message(), Catch::Contains("needs a database with a joint model"));
+  options.joint_model = &testing::SmallJointModel();
+  auto again = OpenSyntheticSource(r);
+  REQUIRE(again.ok());
+  Result<Motion> m = EnrollMotion(**again, SyntheticLabel(r), options);
+  REQUIRE(m.ok());
+  REQUIRE_FALSE(m->frames.empty());
+  for (const MotionFrame& f : m->frames) CHECK(SamePositions(f.skeleton, f.live));
 }
