@@ -181,23 +181,21 @@ bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, int pe
   return added;
 }
 
-uint16_t MedianDepth(const DepthFrame& frame, const Mask& mask) {
-  std::vector<uint32_t> h = DepthHistogram(frame, &mask);
-  uint64_t total = 0;
-  for (size_t i = 1; i < h.size(); ++i) total += h[i];
-  uint64_t seen = 0;
-  for (size_t i = 1; i < h.size(); ++i) {
-    seen += h[i];
-    if (2 * seen >= total) return static_cast<uint16_t>(i);
-  }
-  return 0;
+// The lower median of `depths` (the smallest depth that at least half of them do not
+// exceed); 0 for none. Reorders `depths`.
+uint16_t LowerMedian(std::vector<uint16_t>* depths) {
+  if (depths->empty()) return 0;
+  const auto at = depths->begin() + static_cast<long>((depths->size() - 1) / 2);
+  std::nth_element(depths->begin(), at, depths->end());
+  return *at;
 }
 
 PersonStats ComputeStats(const DepthFrame& frame, const Mask& mask, const Region& r) {
   PersonStats s;
   s.min_u = r.min_u, s.min_v = r.min_v, s.max_u = r.max_u, s.max_v = r.max_v;
   double su = 0, sv = 0, sx = 0, sy = 0, sz = 0;
-  size_t with_depth = 0;
+  std::vector<uint16_t> depths;  // the person's, for the median (the mask is 0 outside r)
+  depths.reserve(static_cast<size_t>(r.pixel_count));
   for (int v = r.min_v; v <= r.max_v; ++v) {
     for (int u = r.min_u; u <= r.max_u; ++u) {
       if (!mask.at(u, v)) continue;
@@ -207,14 +205,15 @@ PersonStats ComputeStats(const DepthFrame& frame, const Mask& mask, const Region
       if (z == 0) continue;
       const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
       sx += p.x, sy += p.y, sz += p.z;
-      ++with_depth;
+      depths.push_back(z);
     }
   }
+  const size_t with_depth = depths.size();
   const double n = static_cast<double>(s.pixel_count);
   s.centroid_px = {static_cast<float>(su / n), static_cast<float>(sv / n)};
   const double nd = static_cast<double>(std::max<size_t>(with_depth, 1));
   s.centroid_mm = {static_cast<float>(sx / nd), static_cast<float>(sy / nd), static_cast<float>(sz / nd)};
-  s.median_depth_mm = MedianDepth(frame, mask);
+  s.median_depth_mm = LowerMedian(&depths);
   return s;
 }
 
