@@ -220,12 +220,17 @@ PersonStats ComputeStats(const DepthFrame& frame, const Mask& mask, const Region
 }  // namespace
 
 std::vector<uint32_t> DepthHistogram(const DepthFrame& frame, const Mask* keep) {
+  // One pass into every possible bin, then cut after the deepest depth seen.
+  std::vector<uint32_t> h(size_t{1} << 16, 0);
   uint16_t deepest = 0;
-  for (size_t i = 0; i < frame.depth_mm.size(); ++i)
-    if (!keep || keep->data[i]) deepest = std::max(deepest, frame.depth_mm[i]);
-  std::vector<uint32_t> h(static_cast<size_t>(deepest) + 1, 0);
-  for (size_t i = 0; i < frame.depth_mm.size(); ++i)
-    if (!keep || keep->data[i]) ++h[frame.depth_mm[i]];
+  const size_t n = frame.depth_mm.size();
+  for (size_t i = 0; i < n; ++i) {
+    const uint16_t z = frame.depth_mm[i];
+    if (keep != nullptr && !keep->data[i]) continue;
+    ++h[z];
+    deepest = std::max(deepest, z);
+  }
+  h.resize(static_cast<size_t>(deepest) + 1);
   h[0] = 0;
   return h;
 }
