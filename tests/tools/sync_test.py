@@ -20,6 +20,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 import case_script  # noqa: E402
+from joint_model_file import tiny_joint_model  # noqa: E402
 
 DEPTHCAP = os.environ["DEPTHCAP"]
 SYNC = os.environ["SYNC"]
@@ -291,6 +292,31 @@ def case_ssh(work):
             proc.wait(timeout=5)
         except subprocess.TimeoutExpired:
             proc.kill()
+
+
+def case_joint_model(work):
+    """A database with a joint model arrives whole: the model's row, its hash, the identity."""
+    model = os.path.join(work, "tiny.model")
+    with open(model, "wb") as f:
+        f.write(tiny_joint_model(25))
+    new = os.path.join(work, "learned.db")
+    depthcap = shlex.split(DEPTHCAP)
+    for argv in (["db", "create", new, "--joint-model", model], ["db", "enroll", new, "--synthetic", "squat"]):
+        r = sh(depthcap + argv)
+        assert r.returncode == 0, r.stderr
+    old = os.path.join(work, "target", "motions.db")
+    os.makedirs(os.path.dirname(old))
+    make_db(old, 2, 7)
+    r = sync("push", new, old)
+    assert r.returncode == 0, r.stderr
+    assert identity(old) == identity(new)
+    con = sqlite3.connect("file:%s?mode=ro" % old, uri=True)
+    sha, blob = con.execute("SELECT sha256, bytes FROM joint_model").fetchone()
+    con.close()
+    with open(model, "rb") as f:
+        assert bytes(blob) == f.read() and sha == hashlib.sha256(bytes(blob)).hexdigest()
+    r = sh(depthcap + ["db", "verify", old])
+    assert r.returncode == 0, r.stdout + r.stderr
 
 
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
