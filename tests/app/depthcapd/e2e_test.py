@@ -25,6 +25,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
 from case_script import Skip, apply_sql, run_case  # noqa: E402
+from joint_model_file import tiny_joint_model  # noqa: E402
 
 DEPTHCAPD = os.environ["DEPTHCAPD"]
 DEPTHCAP = os.environ["DEPTHCAP"]
@@ -378,6 +379,38 @@ def case_oscdump(inputs):
     if frames != FRAMES or dropped != 0:
         fail("deterministic run: %d frames, %d dropped" % (frames, dropped))
     check_profiles({p: frame_bundles(p, Oscdump.bundles(d.stop())) for p, d in dumps.items()}, sent)
+
+
+def case_joint_model(inputs):
+    """A database with a joint model: the daemon says so, streams every frame's joints
+    to oscdump in each profile, and its skeletons differ from the morphological run's."""
+    model = os.path.join(inputs.dir, "tiny.model")
+    with open(model, "wb") as f:
+        f.write(tiny_joint_model(30))
+    learned = os.path.join(inputs.dir, "learned.db")
+    run([DEPTHCAP, "db", "create", learned, "--joint-model", model])
+    run([DEPTHCAP, "db", "enroll", learned, "--synthetic", "squat,high_wave"])
+    streams = []
+    for db in (learned, inputs.db1):
+        dumps = {p: Oscdump() for p in PROFILES}
+        args = ["--camera", inputs.oni, "--deterministic", "--frames", str(FRAMES), "--stats", "--database", db]
+        for p, d in dumps.items():
+            args += ["--target", "%s@127.0.0.1:%d" % (p, d.port)]
+        daemon = Daemon(inputs, args)
+        rc, out = daemon.wait()
+        if rc != 0:
+            fail("depthcapd exit %d" % rc)
+        said = "live skeleton joint model" if db == learned else "live skeleton morphological"
+        with open(daemon.log_path) as f:
+            log = f.read()
+        if said not in log:
+            fail("the log does not say '%s':\n%s" % (said, log))
+        _, sent, _ = sent_frames(out)
+        frames = {p: frame_bundles(p, Oscdump.bundles(d.stop())) for p, d in dumps.items()}
+        check_profiles(frames, sent)
+        streams.append(frames["depthcap"])
+    if [joints for _, joints in streams[0]] == [joints for _, joints in streams[1]]:
+        fail("the joint model's run sent the morphological run's skeletons")
 
 
 def deterministic_run(inputs, extra_args=(), first_s=0):
@@ -926,6 +959,7 @@ CASES = {
     "camera_loss": (case_camera_loss, True),
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
+    "joint_model": (case_joint_model, True),
 }
 NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options")
 
