@@ -67,12 +67,21 @@ std::vector<uint8_t> Chamfer(const std::vector<uint16_t>& depth, int w, int h) {
   return out;
 }
 
-// Squared distance from point p to the segment a-b, all in pixels.
-float SegmentDistance2(const Point2& p, const Point2& a, const Point2& b) {
-  const float bx = b.u - a.u, by = b.v - a.v, px = p.u - a.u, py = p.v - a.v;
-  const float len2 = bx * bx + by * by;
-  const float t = len2 > 0 ? std::clamp((px * bx + py * by) / len2, 0.0f, 1.0f) : 0.0f;
-  const float dx = px - t * bx, dy = py - t * by;
+// A segment a-b in pixels with what every distance to it needs: b - a and its
+// squared length.
+struct PixelSegment {
+  Point2 a;
+  float bx = 0, by = 0, len2 = 0;
+  PixelSegment() = default;
+  PixelSegment(const Point2& from, const Point2& to)
+      : a(from), bx(to.u - from.u), by(to.v - from.v), len2(bx * bx + by * by) {}
+};
+
+// Squared distance from point p to the segment, in pixels.
+float SegmentDistance2(const Point2& p, const PixelSegment& s) {
+  const float px = p.u - s.a.u, py = p.v - s.a.v;
+  const float t = s.len2 > 0 ? std::clamp((px * s.bx + py * s.by) / s.len2, 0.0f, 1.0f) : 0.0f;
+  const float dx = px - t * s.bx, dy = py - t * s.by;
   return dx * dx + dy * dy;
 }
 
@@ -122,11 +131,11 @@ void ForEachSilhouettePoint(const Skeleton& s, const SilhouetteParams& params, V
 // The mean, over the person's cells, of their distance beyond the cover radius from
 // the nearest projected bone.
 float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
-  std::array<std::pair<Point2, Point2>, kBones.size()> bones{};
+  std::array<PixelSegment, kBones.size()> bones{};  // b - a and its length once, not per cell
   size_t nb = 0;
   for (const Bone& b : kBones) {
     const Point3 &a = At(s, b.first), &c = At(s, b.second);
-    if (a.z > 0 && c.z > 0) bones[nb++] = {Project(k, a), Project(k, c)};
+    if (a.z > 0 && c.z > 0) bones[nb++] = PixelSegment(Project(k, a), Project(k, c));
   }
   if (nb == 0) return params.cap_mm;
   double sum = 0;
@@ -140,8 +149,7 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
       const Point2 p{static_cast<float>((view.origin_u + cu) * view.step),
                      static_cast<float>((view.origin_v + cv) * view.step)};
       float nearest2 = 1e18f;
-      for (size_t i = 0; i < nb; ++i)
-        nearest2 = std::min(nearest2, SegmentDistance2(p, bones[i].first, bones[i].second));
+      for (size_t i = 0; i < nb; ++i) nearest2 = std::min(nearest2, SegmentDistance2(p, bones[i]));
       const float mm = std::sqrt(nearest2) * static_cast<float>(z) / static_cast<float>(k.fx);
       sum += std::min(params.cap_mm, std::max(0.0f, mm - params.cover_radius_mm)), ++n;
     }
