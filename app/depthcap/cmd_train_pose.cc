@@ -5,6 +5,7 @@
 //   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
 //   --frame-step N     every N-th frame of each sequence (default 2)
 //   --pixels N         random person pixels per frame (default 300)
+//   --mirror 0|1       also each frame mirrored, left and right swapped (MirrorFrame)
 //   --seed, --trees, --depth, --features, --thresholds, --min-leaf, --modes,
 //   --vote-radius,
 //   --threads          TrainOptions (lib/forest/train.h); the model does not depend
@@ -33,12 +34,12 @@ namespace depthcap::app {
 namespace {
 
 struct LoadCounts {
-  size_t sequences = 0, frames = 0, skipped = 0;
+  size_t sequences = 0, frames = 0, skipped = 0, mirrored = 0;
 };
 
 // Adds every `step`-th frame of the sequences to `set`; false (reported) on a read error.
-bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, uint64_t seed, forest::TrainingSet* set,
-                LoadCounts* counts) {
+bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool mirror, uint64_t seed,
+                forest::TrainingSet* set, LoadCounts* counts) {
   Progress progress("train-pose: frames", seqs.size());
   uint64_t frame_id = 0;
   for (size_t s = 0; s < seqs.size(); ++s) {
@@ -51,6 +52,11 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, uint
             ++counts->skipped;
           } else {
             ++counts->frames;
+            if (mirror) {
+              const forest::MirroredFrame m = forest::MirrorFrame(frame, person->mask, gt);
+              const uint64_t mirror_seed = forest::SubSeed(seed, frame_id | uint64_t{1} << 40);
+              if (set->AddFrame(m.frame, m.mask, m.truth, pixels, mirror_seed) > 0) ++counts->mirrored;
+            }
           }
           ++frame_id;
         });
@@ -63,13 +69,15 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, uint
 
 void PrintHelp() {
   std::printf(
-      "usage: depthcap train-pose --data DIR [--subjects 1,3,5,7] [--frame-step N] [--pixels N] [--seed N]\n"
+      "usage: depthcap train-pose --data DIR [--subjects 1,3,5,7] [--frame-step N] [--pixels N] [--mirror 0|1]\n"
+      "                           [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
       "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
       "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
+      "  --mirror 0|1      also train on each frame mirrored, left and right swapped (default 0)\n"
       "  --seed N          the training's seed (default 1); same seed, same model bytes\n"
       "  --trees N         trees (default 5)\n"
       "  --depth N         maximum tree depth (default 20)\n"
@@ -95,6 +103,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
     p.Error("--subjects: expected numbers like 1,3,5,7");
   const long step = p.IntOption("--frame-step", 2);
   const long pixels = p.IntOption("--pixels", 300);
+  const long mirror = p.IntOption("--mirror", 0);
   forest::TrainOptions o;
   o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1));
   o.trees = static_cast<int>(p.IntOption("--trees", o.trees));
@@ -109,6 +118,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   if (out.empty()) p.Error("--out MODEL is required");
   if (step < 1 || step > 1000) p.Error("--frame-step must be 1..1000");
   if (pixels < 1 || pixels > 100000) p.Error("--pixels must be 1..100000");
+  if (mirror != 0 && mirror != 1) p.Error("--mirror must be 0 or 1");
   const Status options_ok = forest::CheckTrainOptions(o);
   if (!options_ok.ok()) p.Error(options_ok.message());
   if (!p.Finish(0, 0)) return 2;
@@ -119,11 +129,13 @@ int RunTrainPose(const std::vector<std::string>& args) {
   }
   forest::TrainingSet set;
   LoadCounts counts;
-  if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), forest::SubSeed(o.seed, 1u << 20), &set,
-                  &counts))
+  if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), mirror == 1,
+                  forest::SubSeed(o.seed, 1u << 20), &set, &counts))
     return 1;
-  std::printf("train-pose: %zu sequences, %zu frames (%zu skipped), %zu pixels, %.1f MB of training data\n",
-              counts.sequences, counts.frames, counts.skipped, set.size(), static_cast<double>(set.bytes()) / 1e6);
+  std::printf(
+      "train-pose: %zu sequences, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
+      counts.sequences, counts.frames, counts.skipped, counts.mirrored, set.size(),
+      static_cast<double>(set.bytes()) / 1e6);
   Progress progress("train-pose: trees", 1000);
   const Result<forest::Forest> model = forest::TrainForest(
       set, o, [&](size_t done, size_t total) { progress.Update(total > 0 ? done * 1000 / total : 0); });

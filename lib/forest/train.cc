@@ -297,6 +297,38 @@ size_t TrainingSet::AddFrame(const DepthFrame& frame, const Mask& mask, const Sk
   return take;
 }
 
+Joint MirrorJoint(Joint j) {
+  const int i = static_cast<int>(j);
+  const int left_arm = static_cast<int>(Joint::kLeftShoulder), right_arm = static_cast<int>(Joint::kRightShoulder);
+  const int left_leg = static_cast<int>(Joint::kLeftHip), right_leg = static_cast<int>(Joint::kRightHip);
+  if (i >= left_arm && i < right_arm) return static_cast<Joint>(i - left_arm + right_arm);
+  if (i >= right_arm && i < left_leg) return static_cast<Joint>(i - right_arm + left_arm);
+  if (i >= left_leg && i < right_leg) return static_cast<Joint>(i - left_leg + right_leg);
+  if (i >= right_leg) return static_cast<Joint>(i - right_leg + left_leg);
+  return j;
+}
+
+MirroredFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth) {
+  MirroredFrame m;
+  m.frame = frame;
+  m.mask = mask;
+  const int w = frame.width;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < w; ++u) {
+      m.frame.at(u, v) = frame.at(w - 1 - u, v);
+      m.mask.at(u, v) = mask.at(w - 1 - u, v);
+    }
+  }
+  m.frame.intrinsics.cx = static_cast<double>(w - 1) - frame.intrinsics.cx;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    JointState s = truth.joints[j];
+    s.position.x = -s.position.x;
+    s.pixel.u = static_cast<float>(w - 1) - s.pixel.u;
+    m.truth[MirrorJoint(static_cast<Joint>(j))] = s;
+  }
+  return m;
+}
+
 size_t TrainingSet::bytes() const {
   size_t b = samples_.size() * sizeof(Sample) + offsets_.size() * sizeof(int16_t);
   for (const DepthPatch& p : patches_) b += p.bytes() + sizeof(DepthPatch);

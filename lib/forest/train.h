@@ -76,6 +76,22 @@ class TrainingSet {
   std::vector<int16_t> offsets_;  // kOffsetDims per sample: joint j's x, y, z at 3j..3j+2
 };
 
+// A frame as a mirror shows it, for training on both sides of the body: the columns
+// flipped (u -> width - 1 - u) in the depth and the mask, the principal point moved
+// to width - 1 - cx so that each pixel's 3D point is the original's with X negated,
+// and the truth's X negated with left and right swapped (the mirrored person's left
+// hand is the original's right). Mirroring twice gives the original back.
+struct MirroredFrame {
+  DepthFrame frame;
+  Mask mask;
+  Skeleton truth;
+};
+// REQUIRES: the mask has the frame's size.
+MirroredFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth);
+
+// The joint a mirror shows in place of `j`: left and right swapped, the others kept.
+Joint MirrorJoint(Joint j);
+
 // Called with the pixels placed in leaves so far (all trees) and the total (trees *
 // set size); from one thread at a time.
 using TrainProgress = std::function<void(size_t done, size_t total)>;

@@ -140,6 +140,59 @@ TEST_CASE("a forest trained on synthetic frames beats the mean pose on unseen fr
   }
 }
 
+TEST_CASE("a mirrored frame swaps the sides and negates X, and mirrors back", "[forest][train]") {
+  CHECK(MirrorJoint(Joint::kHead) == Joint::kHead);
+  CHECK(MirrorJoint(Joint::kTorso) == Joint::kTorso);
+  CHECK(MirrorJoint(Joint::kLeftHand) == Joint::kRightHand);
+  CHECK(MirrorJoint(Joint::kRightShoulder) == Joint::kLeftShoulder);
+  CHECK(MirrorJoint(Joint::kLeftKnee) == Joint::kRightKnee);
+  CHECK(MirrorJoint(Joint::kRightFoot) == Joint::kLeftFoot);
+  const std::vector<SyntheticFrame> frames = RenderFrames(1, 0.3, 5);
+  REQUIRE(!frames.empty());
+  const SyntheticFrame& f = frames[0];
+  const MirroredFrame m = MirrorFrame(f.frame, f.mask, f.truth);
+  const int w = f.frame.width;
+  CHECK(m.frame.at(0, 100) == f.frame.at(w - 1, 100));
+  CHECK(m.mask.count() == f.mask.count());
+  CHECK(m.frame.intrinsics.cx == static_cast<double>(w - 1) - f.frame.intrinsics.cx);
+  // Every pixel's 3D point is the original's with X negated.
+  const FixedCamera a(f.frame.intrinsics), b(m.frame.intrinsics);
+  for (int u = 0; u < w; u += 37) {
+    const IntPoint3 p = a.Lift(u, 50, 2500), q = b.Lift(w - 1 - u, 50, 2500);
+    CHECK(std::abs(p.x + q.x) <= 1);
+    CHECK(p.y == q.y);
+  }
+  // The mirrored left hand is the original right hand, X negated, on the mirrored pixel.
+  const JointState& ml = m.truth[Joint::kLeftHand];
+  const JointState& r = f.truth[Joint::kRightHand];
+  CHECK(ml.position.x == -r.position.x);
+  CHECK(ml.position.y == r.position.y);
+  CHECK(std::abs(Project(m.frame.intrinsics, ml.position).u -
+                 (static_cast<float>(w - 1) - Project(f.frame.intrinsics, r.position).u)) < 0.01f);
+  // Twice: the original.
+  const MirroredFrame back = MirrorFrame(m.frame, m.mask, m.truth);
+  CHECK(back.frame.depth_mm == f.frame.depth_mm);
+  CHECK(back.mask.data == f.mask.data);
+  CHECK(back.frame.intrinsics.cx == f.frame.intrinsics.cx);
+  for (size_t j = 0; j < kJointCount; ++j) CHECK(back.truth.joints[j].position.x == f.truth.joints[j].position.x);
+  // Its training pixels' offsets are the original's with X negated and sides swapped.
+  TrainingSet one, other;
+  REQUIRE(one.AddFrame(f.frame, f.mask, f.truth, 1000000, 7) > 0);
+  REQUIRE(other.AddFrame(m.frame, m.mask, m.truth, 1000000, 7) == one.size());
+  const TrainingSet::Sample& s0 = one.sample(0);
+  bool matched = false;
+  for (size_t i = 0; i < other.size() && !matched; ++i) {
+    const TrainingSet::Sample& s1 = other.sample(i);
+    if (s1.u != w - 1 - s0.u || s1.v != s0.v) continue;
+    matched = true;
+    const size_t lh = static_cast<size_t>(Joint::kLeftHand), rh = static_cast<size_t>(Joint::kRightHand);
+    CHECK(std::abs(other.offsets(i)[3 * lh] + one.offsets(0)[3 * rh]) <= 2);
+    CHECK(std::abs(other.offsets(i)[3 * lh + 1] - one.offsets(0)[3 * rh + 1]) <= 1);
+    CHECK(other.offsets(i)[3 * lh + 2] == one.offsets(0)[3 * rh + 2]);
+  }
+  CHECK(matched);
+}
+
 TEST_CASE("the estimator refuses an empty mask and a mask of another size", "[forest][estimate]") {
   Forest f;
   f.trees.resize(1);
