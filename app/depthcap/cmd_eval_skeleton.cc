@@ -344,6 +344,38 @@ int RunForestEval(const std::string& model_path, const forest::EstimatorOptions&
   return scored > 0 ? 0 : 1;
 }
 
+// Parses "JOINT=MM,..." into `out` (by Joint): JOINT an OSCeleton name or a pair
+// ("hands", "elbows", "feet", "knees", "shoulders", "hips": both sides); false on a
+// bad entry or a value outside min..max.
+bool ParseJointValues(const std::string& text, int32_t min, int32_t max, std::array<int32_t, kJointCount>* out) {
+  static const std::map<std::string, std::pair<Joint, Joint>> kPairs = {
+      {"hands", {Joint::kLeftHand, Joint::kRightHand}},
+      {"elbows", {Joint::kLeftElbow, Joint::kRightElbow}},
+      {"feet", {Joint::kLeftFoot, Joint::kRightFoot}},
+      {"knees", {Joint::kLeftKnee, Joint::kRightKnee}},
+      {"shoulders", {Joint::kLeftShoulder, Joint::kRightShoulder}},
+      {"hips", {Joint::kLeftHip, Joint::kRightHip}}};
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) return false;
+    const std::string name = item.substr(0, eq);
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str() + eq + 1, &end, 10);
+    if (end == item.c_str() + eq + 1 || *end != '\0' || v < min || v > max) return false;
+    Joint j;
+    if (const auto pair = kPairs.find(name); pair != kPairs.end()) {
+      (*out)[static_cast<size_t>(pair->second.first)] = static_cast<int32_t>(v);
+      (*out)[static_cast<size_t>(pair->second.second)] = static_cast<int32_t>(v);
+    } else if (JointFromName(name, &j)) {
+      (*out)[static_cast<size_t>(j)] = static_cast<int32_t>(v);
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
 int RunEvalSkeleton(const std::vector<std::string>& args) {
   ArgParser p("eval-skeleton", args);
   if (p.HelpRequested()) {
@@ -358,9 +390,16 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "  --frame-step N   with --model: every N-th frame (default 1)\n"
         "  --forest-only    with --model: skip the morphological skeleton (quicker)\n"
         "  --vote-pixels N  with --model: about N person pixels vote (default 250)\n"
-        "  --vote-radius MM with --model: longer votes are dropped (default 300)\n"
+        "  --vote-radius MM with --model: longer votes are dropped (default 200)\n"
         "  --seed-cell-bits B   with --model: mean shift starts in the densest cell of edge 2^B mm (default 9;\n"
         "                   0: at the mean of the votes)\n"
+        "  --joint-vote-radius J=MM,..  with --model: per-joint vote radii, 0: --vote-radius (J: l_hand, ...,\n"
+        "                   or hands, feet, elbows, knees, shoulders, hips: both sides; default\n"
+        "                   torso=250,elbows=150,hands=150,feet=300)\n"
+        "  --candidates N   with --model: mean-shift modes per bounded joint, from the N heaviest seed cells\n"
+        "                   (1..8, default 3)\n"
+        "  --max-bone J=MM,..  with --model: a joint's longest distance from its parent joint, 0: none\n"
+        "                   (default elbows=320,hands=420,knees=640,feet=540)\n"
         "  --windows R,R,.. with --model: the mean shift's window radii, mm (default 400,200,100)\n"
         "  --gather-cell-bits B with --model: votes gathered into cells of edge 2^B mm first (default 5; 0: off)\n"
         "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
@@ -399,6 +438,12 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
       estimator.windows_mm[n++] = static_cast<int32_t>(r);
     }
   }
+  if (!ParseJointValues(p.Option("--joint-vote-radius", ""), 0, 30000, &estimator.joint_vote_radius_mm))
+    p.Error("--joint-vote-radius: expected JOINT=MM,... (an OSCeleton name or hands, elbows, feet, knees, ...)");
+  if (!ParseJointValues(p.Option("--max-bone", ""), 0, 5000, &estimator.max_bone_mm))
+    p.Error("--max-bone: expected JOINT=MM,... (an OSCeleton name or hands, elbows, feet, knees, ...)");
+  estimator.candidates = static_cast<int>(p.IntOption("--candidates", estimator.candidates));
+  if (estimator.candidates < 1 || estimator.candidates > forest::kMaxCandidates) p.Error("--candidates must be 1..8");
   if (estimator.gather_cell_bits < 0 || estimator.gather_cell_bits > 10) p.Error("--gather-cell-bits must be 0..10");
   if (estimator.target_pixels < 1 || estimator.target_pixels > 100000) p.Error("--vote-pixels must be 1..100000");
   if (estimator.vote_radius_mm < 1 || estimator.vote_radius_mm > 30000) p.Error("--vote-radius must be 1..30000");

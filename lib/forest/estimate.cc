@@ -1,5 +1,6 @@
 #include "lib/forest/estimate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -22,9 +23,10 @@ int64_t Dist2(const IntPoint3& a, const IntPoint3& b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-// The weighted mean of the votes within `radius` of `at` (all when radius is 0);
-// false when no vote is that near.
-bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int32_t radius, IntPoint3* out) {
+// The weighted mean of the votes within `radius` of `at` (all when radius is 0) and
+// their total weight; false when no vote is that near.
+bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int32_t radius, IntPoint3* out,
+                int64_t* weight) {
   const int64_t r2 = int64_t{radius} * radius;
   int64_t sx = 0, sy = 0, sz = 0, sw = 0;
   for (const WeightedVote& v : votes) {
@@ -35,6 +37,7 @@ bool WindowMean(const std::vector<WeightedVote>& votes, const IntPoint3& at, int
   if (sw == 0) return false;
   *out = {static_cast<int32_t>(RoundingDivide(sx, sw)), static_cast<int32_t>(RoundingDivide(sy, sw)),
           static_cast<int32_t>(RoundingDivide(sz, sw))};
+  *weight = sw;
   return true;
 }
 
@@ -87,28 +90,85 @@ class CellGrid {
   std::vector<uint32_t> used_;  // slots in the order of their first vote
 };
 
-// The joint's position: mean shift with shrinking flat windows over its votes
-// (gathered into small cells first, when asked), from the start (the densest seed
-// cell's mean, or the weighted mean of all votes).
-bool MeanShift(const std::vector<WeightedVote>& raw, const EstimatorOptions& o, CellGrid* grid,
-               std::vector<WeightedVote>* gathered, std::vector<WeightedVote>* seeds, IntPoint3* out) {
-  if (raw.empty()) return false;
+// A mean-shift mode and the vote weight within its last window.
+struct Mode {
+  IntPoint3 p;
+  int64_t support = 0;
+};
+
+// The indices of the `n` cells of most weight, most first (the earlier on a tie).
+int TopCells(const std::vector<WeightedVote>& cells, int n, std::array<size_t, kMaxCandidates>* out) {
+  int k = 0;
+  for (; k < n && k < static_cast<int>(cells.size()); ++k) {
+    size_t best = cells.size();
+    for (size_t i = 0; i < cells.size(); ++i) {
+      bool taken = false;
+      for (int t = 0; t < k; ++t) taken = taken || (*out)[static_cast<size_t>(t)] == i;
+      if (!taken && (best == cells.size() || cells[i].w > cells[best].w)) best = i;
+    }
+    (*out)[static_cast<size_t>(k)] = best;
+  }
+  return k;
+}
+
+// The joint's modes: mean shift with shrinking flat windows over its votes (gathered
+// into small cells first, when asked), from each start (the seed cells of most weight,
+// or the weighted mean of all votes; `candidates` of them). Returns how many modes
+// were written.
+int Modes(const std::vector<WeightedVote>& raw, const EstimatorOptions& o, int candidates, CellGrid* grid,
+          std::vector<WeightedVote>* gathered, std::vector<WeightedVote>* seeds,
+          std::array<Mode, kMaxCandidates>* out) {
+  if (raw.empty()) return 0;
   if (o.gather_cell_bits > 0) grid->Gather(raw, o.gather_cell_bits, gathered);
   const std::vector<WeightedVote>& votes = o.gather_cell_bits > 0 ? *gathered : raw;
-  IntPoint3 at;
+  std::array<Mode, kMaxCandidates> starts;
+  int n = 1;
   if (o.seed_cell_bits > 0) {
-    at = (*seeds)[grid->Gather(votes, o.seed_cell_bits, seeds)].p;
-  } else if (!WindowMean(votes, at, 0, &at)) {
-    return false;
+    const size_t densest = grid->Gather(votes, o.seed_cell_bits, seeds);
+    std::array<size_t, kMaxCandidates> top{densest};
+    const int want = std::clamp(candidates, 1, kMaxCandidates);
+    n = want == 1 ? 1 : TopCells(*seeds, want, &top);
+    for (int k = 0; k < n; ++k)
+      starts[static_cast<size_t>(k)] = {(*seeds)[top[static_cast<size_t>(k)]].p,
+                                        (*seeds)[top[static_cast<size_t>(k)]].w};
+  } else if (!WindowMean(votes, IntPoint3{}, 0, &starts[0].p, &starts[0].support)) {
+    return 0;
   }
-  for (int32_t r : o.windows_mm) {
-    if (r <= 0) break;
-    IntPoint3 next;
-    if (!WindowMean(votes, at, r, &next)) break;
-    at = next;
+  for (int k = 0; k < n; ++k) {
+    Mode m = starts[static_cast<size_t>(k)];
+    for (int32_t r : o.windows_mm) {
+      if (r <= 0) break;
+      Mode next;
+      if (!WindowMean(votes, m.p, r, &next.p, &next.support)) break;
+      m = next;
+    }
+    (*out)[static_cast<size_t>(k)] = m;
   }
-  *out = at;
-  return true;
+  return n;
+}
+
+// The mode of most support (the first on a tie) among those within `bound` mm of
+// `parent` (all when there is no parent); when none is that near, the best-supported
+// one pulled along the line from the parent to `bound`.
+IntPoint3 ChooseMode(const std::array<Mode, kMaxCandidates>& modes, int n, const IntPoint3* parent, int32_t bound) {
+  const int64_t b2 = int64_t{bound} * bound;
+  int best = 0, best_near = -1;
+  for (int k = 0; k < n; ++k) {
+    const Mode& m = modes[static_cast<size_t>(k)];
+    if (m.support > modes[static_cast<size_t>(best)].support) best = k;
+    if (parent != nullptr && Dist2(m.p, *parent) <= b2 &&
+        (best_near < 0 || m.support > modes[static_cast<size_t>(best_near)].support))
+      best_near = k;
+  }
+  if (parent == nullptr) return modes[static_cast<size_t>(best)].p;
+  if (best_near >= 0) return modes[static_cast<size_t>(best_near)].p;
+  const IntPoint3 p = modes[static_cast<size_t>(best)].p;
+  const int64_t d = static_cast<int64_t>(fixed::IntegerSqrt(static_cast<uint64_t>(Dist2(p, *parent))));
+  if (d <= bound) return p;  // the square root rounds down: already at the bound
+  const auto pull = [&](int32_t from, int32_t to) {
+    return static_cast<int32_t>(from + RoundingDivide(int64_t{to - from} * bound, d));
+  };
+  return {pull(parent->x, p.x), pull(parent->y, p.y), pull(parent->z, p.z)};
 }
 
 JointState ToJoint(const IntPoint3& p, const Intrinsics& k, float confidence) {
@@ -133,6 +193,27 @@ IntPoint3 FixedCamera::Lift(int u, int v, int32_t z_mm) const {
   return {static_cast<int32_t>(x), static_cast<int32_t>(y), z_mm};
 }
 
+Joint BoneParent(Joint j) {
+  switch (j) {
+    case Joint::kHead: return Joint::kHead;
+    case Joint::kNeck: return Joint::kNeck;
+    case Joint::kTorso: return Joint::kTorso;
+    case Joint::kLeftShoulder: return Joint::kNeck;
+    case Joint::kLeftElbow: return Joint::kLeftShoulder;
+    case Joint::kLeftHand: return Joint::kLeftElbow;
+    case Joint::kRightShoulder: return Joint::kNeck;
+    case Joint::kRightElbow: return Joint::kRightShoulder;
+    case Joint::kRightHand: return Joint::kRightElbow;
+    case Joint::kLeftHip: return Joint::kTorso;
+    case Joint::kLeftKnee: return Joint::kLeftHip;
+    case Joint::kLeftFoot: return Joint::kLeftKnee;
+    case Joint::kRightHip: return Joint::kTorso;
+    case Joint::kRightKnee: return Joint::kRightHip;
+    case Joint::kRightFoot: return Joint::kRightKnee;
+  }
+  return j;
+}
+
 int VoteStride(long pixels, int target) {
   if (target < 1) target = 1;
   int s = 1;
@@ -148,7 +229,11 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
   if (patch.empty()) return Status::NotFound("forest estimator: no person pixel with a depth");
   const int stride = VoteStride(patch.person_pixels(), options.target_pixels);
   const FixedCamera cam(frame.intrinsics);
-  const int64_t r2 = int64_t{options.vote_radius_mm} * options.vote_radius_mm;
+  std::array<int64_t, kJointCount> r2;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const int64_t r = options.joint_vote_radius_mm[j] > 0 ? options.joint_vote_radius_mm[j] : options.vote_radius_mm;
+    r2[j] = r * r;
+  }
   std::array<std::vector<WeightedVote>, kJointCount> votes;
   const size_t expected = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1) * forest.trees.size();
   for (std::vector<WeightedVote>& v : votes) v.reserve(expected);
@@ -171,7 +256,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
         const Vote* end = tree.votes.data() + tree.leaf_begin[leaf + 1];
         for (; vote < end; ++vote) {
           const Vote& o = *vote;
-          if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2) continue;
+          if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2[o.joint]) continue;
           votes[o.joint].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
           ++kept;
         }
@@ -185,10 +270,16 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
   Skeleton s;
   CellGrid grid;
   std::vector<WeightedVote> gathered, seeds;
+  std::array<IntPoint3, kJointCount> placed;
+  std::array<bool, kJointCount> found{};
+  std::array<Mode, kMaxCandidates> modes;
   for (size_t j = 0; j < kJointCount; ++j) {
-    IntPoint3 at;
-    const bool found = MeanShift(votes[j], options, &grid, &gathered, &seeds, &at);
-    s.joints[j] = ToJoint(found ? at : mean, frame.intrinsics, found ? 1.0f : 0.0f);
+    const size_t parent = static_cast<size_t>(BoneParent(static_cast<Joint>(j)));
+    const bool bounded = parent != j && found[parent] && options.max_bone_mm[j] > 0;
+    const int n = Modes(votes[j], options, bounded ? options.candidates : 1, &grid, &gathered, &seeds, &modes);
+    found[j] = n > 0;
+    if (found[j]) placed[j] = ChooseMode(modes, n, bounded ? &placed[parent] : nullptr, options.max_bone_mm[j]);
+    s.joints[j] = ToJoint(found[j] ? placed[j] : mean, frame.intrinsics, found[j] ? 1.0f : 0.0f);
   }
   if (stats != nullptr) *stats = {stride, pixels, kept};
   return s;

@@ -36,9 +36,21 @@ struct FixedCamera {
   IntPoint3 Lift(int u, int v, int32_t z_mm) const;
 };
 
+// Per-joint defaults, by Joint: head, neck, torso, left shoulder, elbow, hand, right
+// shoulder, elbow, hand, left hip, knee, foot, right hip, knee, foot (docs/forest.md
+// has the sweeps that chose them).
+inline constexpr std::array<int32_t, kJointCount> kDefaultJointVoteRadiusMm{0,   0, 250, 0,   150, 150, 0,  150,
+                                                                            150, 0, 0,   300, 0,   0,   300};
+inline constexpr std::array<int32_t, kJointCount> kDefaultMaxBoneMm{0,   0, 0,   0,   320, 420, 0,  320,
+                                                                    420, 0, 640, 540, 0,   640, 540};
+
 struct EstimatorOptions {
   int target_pixels = 250;   // about this many person pixels vote (the stride follows)
-  int vote_radius_mm = 300;  // longer votes are dropped (Girshick et al.'s lambda)
+  int vote_radius_mm = 200;  // longer votes are dropped (Girshick et al.'s lambda)
+  // Per joint (by Joint), the radius replacing vote_radius_mm for that joint's votes;
+  // 0: vote_radius_mm. The hands and elbows vote only from near, the torso and the
+  // feet from farther.
+  std::array<int32_t, kJointCount> joint_vote_radius_mm = kDefaultJointVoteRadiusMm;
   // Where a joint's mean shift starts: the weighted mean of the votes in the cube
   // cell of edge 2^seed_cell_bits mm (a grid from the camera's origin) holding the
   // most vote weight; 0: the weighted mean of all its votes.
@@ -50,7 +62,25 @@ struct EstimatorOptions {
   // The mean shift's flat windows, radius mm, one per iteration after the start;
   // 0 ends the list.
   std::array<int32_t, 8> windows_mm{400, 200, 100, 0, 0, 0, 0, 0};
+  // A joint with a bone bound (max_bone_mm) whose parent (BoneParent) was placed: the
+  // mean shift runs from the `candidates` seed cells of most weight (1..kMaxCandidates),
+  // each ending at a mode with its support (the vote weight within the last window),
+  // and the joint takes the best-supported mode within the bound of its parent; when
+  // none is, the best-supported mode pulled along the bone to the bound. Other joints:
+  // one mean shift, from the heaviest seed cell.
+  int candidates = 3;
+  // Per joint (by Joint), the longest distance from its BoneParent, mm; 0: no bound.
+  // By default the elbows, hands, knees and feet (about the 99th percentile of the
+  // training subjects' bones, MSR Action3D's skeletons).
+  std::array<int32_t, kJointCount> max_bone_mm = kDefaultMaxBoneMm;
 };
+
+inline constexpr int kMaxCandidates = 8;
+
+// The joint a bone bound measures from: elbow -> shoulder, hand -> elbow, knee -> hip,
+// foot -> knee, shoulders -> neck, hips -> torso; the head, the neck and the torso are
+// their own (no bound). Always a joint of lower index, so joints placed in order have it.
+Joint BoneParent(Joint j);
 
 // What the estimator did on one frame, for benchmarks and tests.
 struct EstimateStats {

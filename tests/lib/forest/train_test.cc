@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <ostream>
 #include <vector>
 
 #include "lib/forest/estimate.h"
@@ -11,6 +12,13 @@
 #include "tests/lib/forest/synthetic_frames.h"
 
 namespace depthcap::forest {
+
+// For Catch's messages.
+std::ostream& operator<<(std::ostream& out, const IntPoint3& p);
+std::ostream& operator<<(std::ostream& out, const IntPoint3& p) {
+  return out << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+}
+
 namespace {
 
 using testing::RenderFrames;
@@ -216,6 +224,94 @@ TEST_CASE("the fixed-point camera lifts pixels as the float pinhole does, to a m
       }
     }
   }
+}
+
+// A one-leaf forest holding `votes`, and a frame whose only person pixel is (16, 12)
+// at 2000 mm: each joint's votes are that pixel's 3D point plus the leaf's offsets.
+struct OnePixel {
+  Forest forest;
+  DepthFrame frame{32, 24, Intrinsics::KinectV1(32, 24)};
+  Mask mask{32, 24};
+  IntPoint3 p;
+
+  explicit OnePixel(std::vector<Vote> votes) {
+    forest.trees.resize(1);
+    forest.trees[0].votes = std::move(votes);
+    forest.trees[0].leaf_begin = {0, static_cast<uint32_t>(forest.trees[0].votes.size())};
+    frame.at(16, 12) = 2000;
+    mask.at(16, 12) = 1;
+    p = FixedCamera(frame.intrinsics).Lift(16, 12, 2000);
+  }
+  // Where `j` lands, offset from the pixel's point; confidence in *c.
+  IntPoint3 At(const EstimatorOptions& o, Joint j, float* c = nullptr) const {
+    const Result<Skeleton> s = EstimateSkeleton(forest, frame, mask, o);
+    REQUIRE(s.ok());
+    const JointState& js = (*s)[j];
+    if (c != nullptr) *c = js.confidence;
+    return {static_cast<int32_t>(js.position.x) - p.x, static_cast<int32_t>(js.position.y) - p.y,
+            static_cast<int32_t>(js.position.z) - p.z};
+  }
+};
+
+// One radius for every joint, no bone bound, one mean shift per joint.
+EstimatorOptions Plain() {
+  EstimatorOptions o;
+  o.vote_radius_mm = 300;
+  o.joint_vote_radius_mm.fill(0);
+  o.max_bone_mm.fill(0);
+  o.candidates = 1;
+  return o;
+}
+
+uint8_t J(Joint j) { return static_cast<uint8_t>(j); }
+
+TEST_CASE("a joint's own vote radius drops its longer votes only", "[forest][estimate]") {
+  const OnePixel one({{0, 0, 120, J(Joint::kHead), 200}, {0, 0, 250, J(Joint::kLeftHand), 200}});
+  EstimatorOptions o = Plain();
+  float c = 0;
+  CHECK(one.At(o, Joint::kLeftHand, &c) == IntPoint3{0, 0, 250});
+  CHECK(c == 1.0f);
+  o.joint_vote_radius_mm[static_cast<size_t>(Joint::kLeftHand)] = 200;
+  one.At(o, Joint::kLeftHand, &c);
+  CHECK(c == 0.0f);  // no vote left: not found
+  CHECK(one.At(o, Joint::kHead, &c) == IntPoint3{0, 0, 120});
+  CHECK(c == 1.0f);
+  o.vote_radius_mm = 100;  // the head's radius is the general one
+  one.At(o, Joint::kHead, &c);
+  CHECK(c == 0.0f);
+}
+
+TEST_CASE("a bone bound picks the mode near the parent, else pulls the best to it", "[forest][estimate]") {
+  // The left elbow at the pixel; the left hand's heavier mode 1000 mm below it, a
+  // lighter one 300 mm above.
+  const OnePixel one({{0, 0, 0, J(Joint::kLeftElbow), 200},
+                      {0, -1000, 0, J(Joint::kLeftHand), 200},
+                      {0, 300, 0, J(Joint::kLeftHand), 100}});
+  const size_t hand = static_cast<size_t>(Joint::kLeftHand);
+  EstimatorOptions o = Plain();
+  o.vote_radius_mm = 2000;  // the offsets are longer than the default's
+  CHECK(one.At(o, Joint::kLeftElbow) == IntPoint3{0, 0, 0});
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});  // the heaviest seed cell
+  o.candidates = 2;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});  // no bound: the best supported
+  o.max_bone_mm[hand] = 420;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, 300, 0});  // the mode within the bound
+  o.candidates = 1;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -420, 0});  // the only mode, pulled in
+  o.candidates = 2;
+  o.max_bone_mm[hand] = 200;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -200, 0});  // none within: the best, pulled
+  // A bound on a joint whose parent has no vote does nothing.
+  const OnePixel no_elbow({{0, -1000, 0, J(Joint::kLeftHand), 200}, {0, 300, 0, J(Joint::kLeftHand), 100}});
+  o.max_bone_mm[hand] = 420;
+  CHECK(no_elbow.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});
+}
+
+TEST_CASE("every joint's bone parent comes before it", "[forest][estimate]") {
+  for (size_t j = 0; j < kJointCount; ++j) CHECK(static_cast<size_t>(BoneParent(static_cast<Joint>(j))) <= j);
+  CHECK(BoneParent(Joint::kRightHand) == Joint::kRightElbow);
+  CHECK(BoneParent(Joint::kLeftFoot) == Joint::kLeftKnee);
+  CHECK(BoneParent(Joint::kTorso) == Joint::kTorso);
 }
 
 TEST_CASE("the vote stride keeps about the target pixel count", "[forest][estimate]") {
