@@ -5,7 +5,8 @@
 //   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
 //   --frame-step N     every N-th frame of each sequence (default 2)
 //   --pixels N         random person pixels per frame (default 300)
-//   --mirror 0|1       also each frame mirrored, left and right swapped (MirrorFrame)
+//   --mirror 0|1       also each frame mirrored, left and right swapped (MirrorFrame;
+//                      default 1)
 //   --seed, --trees, --depth, --features, --thresholds, --min-leaf, --modes,
 //   --vote-radius,
 //   --threads          TrainOptions (lib/forest/train.h); the model does not depend
@@ -77,7 +78,7 @@ void PrintHelp() {
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
       "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
-      "  --mirror 0|1      also train on each frame mirrored, left and right swapped (default 0)\n"
+      "  --mirror 0|1      also train on each frame mirrored, left and right swapped (default 1)\n"
       "  --seed N          the training's seed (default 1); same seed, same model bytes\n"
       "  --trees N         trees (default 5)\n"
       "  --depth N         maximum tree depth (default 20)\n"
@@ -103,7 +104,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
     p.Error("--subjects: expected numbers like 1,3,5,7");
   const long step = p.IntOption("--frame-step", 2);
   const long pixels = p.IntOption("--pixels", 300);
-  const long mirror = p.IntOption("--mirror", 0);
+  const long mirror = p.IntOption("--mirror", 1);
   forest::TrainOptions o;
   o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1));
   o.trees = static_cast<int>(p.IntOption("--trees", o.trees));
