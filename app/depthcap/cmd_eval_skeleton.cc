@@ -395,7 +395,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "                   0: at the mean of the votes)\n"
         "  --joint-vote-radius J=MM,..  with --model: per-joint vote radii, 0: --vote-radius (J: l_hand, ...,\n"
         "                   or hands, feet, elbows, knees, shoulders, hips: both sides; default\n"
-        "                   torso=250,elbows=150,hands=150,feet=300)\n"
+        "                   torso=250,elbows=150,hands=150,knees=250,feet=300)\n"
         "  --candidates N   with --model: mean-shift modes per bounded joint, from the N heaviest seed cells\n"
         "                   (1..8, default 3)\n"
         "  --max-bone J=MM,..  with --model: a joint's longest distance from its parent joint, 0: none\n"

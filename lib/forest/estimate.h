@@ -40,7 +40,7 @@ struct FixedCamera {
 // shoulder, elbow, hand, left hip, knee, foot, right hip, knee, foot (docs/forest.md
 // has the sweeps that chose them).
 inline constexpr std::array<int32_t, kJointCount> kDefaultJointVoteRadiusMm{0,   0, 250, 0,   150, 150, 0,  150,
-                                                                            150, 0, 0,   300, 0,   0,   300};
+                                                                            150, 0, 250, 300, 0,   250, 300};
 inline constexpr std::array<int32_t, kJointCount> kDefaultMaxBoneMm{0,   0, 0,   0,   320, 420, 0,  320,
                                                                     420, 0, 640, 540, 0,   640, 540};
 
@@ -48,8 +48,8 @@ struct EstimatorOptions {
   int target_pixels = 250;   // about this many person pixels vote (the stride follows)
   int vote_radius_mm = 200;  // longer votes are dropped (Girshick et al.'s lambda)
   // Per joint (by Joint), the radius replacing vote_radius_mm for that joint's votes;
-  // 0: vote_radius_mm. The hands and elbows vote only from near, the torso and the
-  // feet from farther.
+  // 0: vote_radius_mm. The hands and elbows vote only from near, the torso, knees
+  // and feet from farther.
   std::array<int32_t, kJointCount> joint_vote_radius_mm = kDefaultJointVoteRadiusMm;
   // Where a joint's mean shift starts: the weighted mean of the votes in the cube
   // cell of edge 2^seed_cell_bits mm (a grid from the camera's origin) holding the
