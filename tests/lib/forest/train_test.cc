@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <ostream>
 #include <vector>
 
 #include "lib/forest/estimate.h"
@@ -11,6 +12,13 @@
 #include "tests/lib/forest/synthetic_frames.h"
 
 namespace depthcap::forest {
+
+// For Catch's messages.
+std::ostream& operator<<(std::ostream& out, const IntPoint3& p);
+std::ostream& operator<<(std::ostream& out, const IntPoint3& p) {
+  return out << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+}
+
 namespace {
 
 using testing::RenderFrames;
@@ -140,6 +148,59 @@ TEST_CASE("a forest trained on synthetic frames beats the mean pose on unseen fr
   }
 }
 
+TEST_CASE("a mirrored frame swaps the sides and negates X, and mirrors back", "[forest][train]") {
+  CHECK(MirrorJoint(Joint::kHead) == Joint::kHead);
+  CHECK(MirrorJoint(Joint::kTorso) == Joint::kTorso);
+  CHECK(MirrorJoint(Joint::kLeftHand) == Joint::kRightHand);
+  CHECK(MirrorJoint(Joint::kRightShoulder) == Joint::kLeftShoulder);
+  CHECK(MirrorJoint(Joint::kLeftKnee) == Joint::kRightKnee);
+  CHECK(MirrorJoint(Joint::kRightFoot) == Joint::kLeftFoot);
+  const std::vector<SyntheticFrame> frames = RenderFrames(1, 0.3, 5);
+  REQUIRE(!frames.empty());
+  const SyntheticFrame& f = frames[0];
+  const MirroredFrame m = MirrorFrame(f.frame, f.mask, f.truth);
+  const int w = f.frame.width;
+  CHECK(m.frame.at(0, 100) == f.frame.at(w - 1, 100));
+  CHECK(m.mask.count() == f.mask.count());
+  CHECK(m.frame.intrinsics.cx == static_cast<double>(w - 1) - f.frame.intrinsics.cx);
+  // Every pixel's 3D point is the original's with X negated.
+  const FixedCamera a(f.frame.intrinsics), b(m.frame.intrinsics);
+  for (int u = 0; u < w; u += 37) {
+    const IntPoint3 p = a.Lift(u, 50, 2500), q = b.Lift(w - 1 - u, 50, 2500);
+    CHECK(std::abs(p.x + q.x) <= 1);
+    CHECK(p.y == q.y);
+  }
+  // The mirrored left hand is the original right hand, X negated, on the mirrored pixel.
+  const JointState& ml = m.truth[Joint::kLeftHand];
+  const JointState& r = f.truth[Joint::kRightHand];
+  CHECK(ml.position.x == -r.position.x);
+  CHECK(ml.position.y == r.position.y);
+  CHECK(std::abs(Project(m.frame.intrinsics, ml.position).u -
+                 (static_cast<float>(w - 1) - Project(f.frame.intrinsics, r.position).u)) < 0.01f);
+  // Twice: the original.
+  const MirroredFrame back = MirrorFrame(m.frame, m.mask, m.truth);
+  CHECK(back.frame.depth_mm == f.frame.depth_mm);
+  CHECK(back.mask.data == f.mask.data);
+  CHECK(back.frame.intrinsics.cx == f.frame.intrinsics.cx);
+  for (size_t j = 0; j < kJointCount; ++j) CHECK(back.truth.joints[j].position.x == f.truth.joints[j].position.x);
+  // Its training pixels' offsets are the original's with X negated and sides swapped.
+  TrainingSet one, other;
+  REQUIRE(one.AddFrame(f.frame, f.mask, f.truth, 1000000, 7) > 0);
+  REQUIRE(other.AddFrame(m.frame, m.mask, m.truth, 1000000, 7) == one.size());
+  const TrainingSet::Sample& s0 = one.sample(0);
+  bool matched = false;
+  for (size_t i = 0; i < other.size() && !matched; ++i) {
+    const TrainingSet::Sample& s1 = other.sample(i);
+    if (s1.u != w - 1 - s0.u || s1.v != s0.v) continue;
+    matched = true;
+    const size_t lh = static_cast<size_t>(Joint::kLeftHand), rh = static_cast<size_t>(Joint::kRightHand);
+    CHECK(std::abs(other.offsets(i)[3 * lh] + one.offsets(0)[3 * rh]) <= 2);
+    CHECK(std::abs(other.offsets(i)[3 * lh + 1] - one.offsets(0)[3 * rh + 1]) <= 1);
+    CHECK(other.offsets(i)[3 * lh + 2] == one.offsets(0)[3 * rh + 2]);
+  }
+  CHECK(matched);
+}
+
 TEST_CASE("the estimator refuses an empty mask and a mask of another size", "[forest][estimate]") {
   Forest f;
   f.trees.resize(1);
@@ -163,6 +224,94 @@ TEST_CASE("the fixed-point camera lifts pixels as the float pinhole does, to a m
       }
     }
   }
+}
+
+// A one-leaf forest holding `votes`, and a frame whose only person pixel is (16, 12)
+// at 2000 mm: each joint's votes are that pixel's 3D point plus the leaf's offsets.
+struct OnePixel {
+  Forest forest;
+  DepthFrame frame{32, 24, Intrinsics::KinectV1(32, 24)};
+  Mask mask{32, 24};
+  IntPoint3 p;
+
+  explicit OnePixel(std::vector<Vote> votes) {
+    forest.trees.resize(1);
+    forest.trees[0].votes = std::move(votes);
+    forest.trees[0].leaf_begin = {0, static_cast<uint32_t>(forest.trees[0].votes.size())};
+    frame.at(16, 12) = 2000;
+    mask.at(16, 12) = 1;
+    p = FixedCamera(frame.intrinsics).Lift(16, 12, 2000);
+  }
+  // Where `j` lands, offset from the pixel's point; confidence in *c.
+  IntPoint3 At(const EstimatorOptions& o, Joint j, float* c = nullptr) const {
+    const Result<Skeleton> s = EstimateSkeleton(forest, frame, mask, o);
+    REQUIRE(s.ok());
+    const JointState& js = (*s)[j];
+    if (c != nullptr) *c = js.confidence;
+    return {static_cast<int32_t>(js.position.x) - p.x, static_cast<int32_t>(js.position.y) - p.y,
+            static_cast<int32_t>(js.position.z) - p.z};
+  }
+};
+
+// One radius for every joint, no bone bound, one mean shift per joint.
+EstimatorOptions Plain() {
+  EstimatorOptions o;
+  o.vote_radius_mm = 300;
+  o.joint_vote_radius_mm.fill(0);
+  o.max_bone_mm.fill(0);
+  o.candidates = 1;
+  return o;
+}
+
+uint8_t J(Joint j) { return static_cast<uint8_t>(j); }
+
+TEST_CASE("a joint's own vote radius drops its longer votes only", "[forest][estimate]") {
+  const OnePixel one({{0, 0, 120, J(Joint::kHead), 200}, {0, 0, 250, J(Joint::kLeftHand), 200}});
+  EstimatorOptions o = Plain();
+  float c = 0;
+  CHECK(one.At(o, Joint::kLeftHand, &c) == IntPoint3{0, 0, 250});
+  CHECK(c == 1.0f);
+  o.joint_vote_radius_mm[static_cast<size_t>(Joint::kLeftHand)] = 200;
+  one.At(o, Joint::kLeftHand, &c);
+  CHECK(c == 0.0f);  // no vote left: not found
+  CHECK(one.At(o, Joint::kHead, &c) == IntPoint3{0, 0, 120});
+  CHECK(c == 1.0f);
+  o.vote_radius_mm = 100;  // the head's radius is the general one
+  one.At(o, Joint::kHead, &c);
+  CHECK(c == 0.0f);
+}
+
+TEST_CASE("a bone bound picks the mode near the parent, else pulls the best to it", "[forest][estimate]") {
+  // The left elbow at the pixel; the left hand's heavier mode 1000 mm below it, a
+  // lighter one 300 mm above.
+  const OnePixel one({{0, 0, 0, J(Joint::kLeftElbow), 200},
+                      {0, -1000, 0, J(Joint::kLeftHand), 200},
+                      {0, 300, 0, J(Joint::kLeftHand), 100}});
+  const size_t hand = static_cast<size_t>(Joint::kLeftHand);
+  EstimatorOptions o = Plain();
+  o.vote_radius_mm = 2000;  // the offsets are longer than the default's
+  CHECK(one.At(o, Joint::kLeftElbow) == IntPoint3{0, 0, 0});
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});  // the heaviest seed cell
+  o.candidates = 2;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});  // no bound: the best supported
+  o.max_bone_mm[hand] = 420;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, 300, 0});  // the mode within the bound
+  o.candidates = 1;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -420, 0});  // the only mode, pulled in
+  o.candidates = 2;
+  o.max_bone_mm[hand] = 200;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -200, 0});  // none within: the best, pulled
+  // A bound on a joint whose parent has no vote does nothing.
+  const OnePixel no_elbow({{0, -1000, 0, J(Joint::kLeftHand), 200}, {0, 300, 0, J(Joint::kLeftHand), 100}});
+  o.max_bone_mm[hand] = 420;
+  CHECK(no_elbow.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});
+}
+
+TEST_CASE("every joint's bone parent comes before it", "[forest][estimate]") {
+  for (size_t j = 0; j < kJointCount; ++j) CHECK(static_cast<size_t>(BoneParent(static_cast<Joint>(j))) <= j);
+  CHECK(BoneParent(Joint::kRightHand) == Joint::kRightElbow);
+  CHECK(BoneParent(Joint::kLeftFoot) == Joint::kLeftKnee);
+  CHECK(BoneParent(Joint::kTorso) == Joint::kTorso);
 }
 
 TEST_CASE("the vote stride keeps about the target pixel count", "[forest][estimate]") {
