@@ -1,7 +1,10 @@
 // depthcap train-pose: trains the per-pixel joint estimator (lib/forest) on MSR
-// Action3D recordings with their skeletons and writes the model file.
+// Action3D recordings with their skeletons, or on the synthetic performer with its
+// exact joints, and writes the model file.
 //
 //   --data DIR         the MSR Action3D folder (depth/ and skeleton/)
+//   --synthetic        instead: the synthetic performer (synthetic_frames.h), what a
+//                      product may ship; --phases N frames per motion and height
 //   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
 //   --frame-step N     every N-th frame of each sequence (default 2)
 //   --pixels N         random person pixels per frame (default 300)
@@ -23,10 +26,12 @@
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
 #include "app/depthcap/msr_frames.h"
+#include "app/depthcap/synthetic_frames.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/forest/rng.h"
 #include "lib/forest/train.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/performer/motion.h"
 #include "lib/segment/segment.h"
 #include "platform/fs/atomic_file.h"
 #include "platform/term/progress.h"
@@ -37,6 +42,33 @@ namespace {
 struct LoadCounts {
   size_t sequences = 0, frames = 0, skipped = 0, mirrored = 0;
 };
+
+// Adds a frame (and, with `mirror`, its mirror image) to `set`, counted in *counts.
+void AddFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth, int pixels, bool mirror, uint64_t seed,
+              uint64_t frame_id, forest::TrainingSet* set, LoadCounts* counts) {
+  if (set->AddFrame(frame, mask, truth, pixels, forest::SubSeed(seed, frame_id)) == 0) {
+    ++counts->skipped;
+    return;
+  }
+  ++counts->frames;
+  if (!mirror) return;
+  const forest::MirroredFrame m = forest::MirrorFrame(frame, mask, truth);
+  if (set->AddFrame(m.frame, m.mask, m.truth, pixels, forest::SubSeed(seed, frame_id | uint64_t{1} << 40)) > 0)
+    ++counts->mirrored;
+}
+
+// The synthetic performer's training frames (synthetic_frames.h) into `set`.
+void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, int pixels, bool mirror, uint64_t seed,
+                         forest::TrainingSet* set, LoadCounts* counts) {
+  const size_t total = MotionNames().size() * synthetic.heights_mm.size() * static_cast<size_t>(synthetic.phases);
+  Progress progress("train-pose: synthetic frames", total);
+  uint64_t frame_id = 0;
+  ForEachSyntheticTrainingFrame(synthetic, [&](const DepthFrame& frame, const Mask& mask, const Skeleton& truth) {
+    progress.Update(static_cast<size_t>(frame_id));
+    AddFrame(frame, mask, truth, pixels, mirror, seed, frame_id++, set, counts);
+  });
+  progress.Finish();
+}
 
 // Adds every `step`-th frame of the sequences to `set`; false (reported) on a read error.
 bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool mirror, uint64_t seed,
@@ -49,15 +81,10 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool
         "train-pose", seqs[s], static_cast<size_t>(step), [&](const DepthFrame& frame, const Skeleton& gt) {
           const Result<Segmentation> person =
               HasEveryJoint(gt) ? SegmentPerson(frame) : Result<Segmentation>(Status::NotFound("no truth"));
-          if (!person.ok() || set->AddFrame(frame, person->mask, gt, pixels, forest::SubSeed(seed, frame_id)) == 0) {
-            ++counts->skipped;
+          if (person.ok()) {
+            AddFrame(frame, person->mask, gt, pixels, mirror, seed, frame_id, set, counts);
           } else {
-            ++counts->frames;
-            if (mirror) {
-              const forest::MirroredFrame m = forest::MirrorFrame(frame, person->mask, gt);
-              const uint64_t mirror_seed = forest::SubSeed(seed, frame_id | uint64_t{1} << 40);
-              if (set->AddFrame(m.frame, m.mask, m.truth, pixels, mirror_seed) > 0) ++counts->mirrored;
-            }
+            ++counts->skipped;
           }
           ++frame_id;
         });
@@ -70,11 +97,13 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool
 
 void PrintHelp() {
   std::printf(
-      "usage: depthcap train-pose --data DIR [--subjects 1,3,5,7] [--frame-step N] [--pixels N] [--mirror 0|1]\n"
-      "                           [--seed N]\n"
+      "usage: depthcap train-pose (--data DIR [--subjects 1,3,5,7] [--frame-step N] | --synthetic [--phases N])\n"
+      "                           [--pixels N] [--mirror 0|1] [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
       "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
+      "  --synthetic       the synthetic performer instead: every built-in motion, 4 heights, in generated rooms\n"
+      "  --phases N        with --synthetic: frames per motion and height (default 40)\n"
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
       "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
@@ -98,6 +127,9 @@ int RunTrainPose(const std::vector<std::string>& args) {
     return 0;
   }
   const std::string data = p.Option("--data", "");
+  const bool synthetic = p.Flag("--synthetic");
+  SyntheticTrainingOptions synthetic_options;
+  synthetic_options.phases = static_cast<int>(p.IntOption("--phases", synthetic_options.phases));
   const std::string out = p.Option("--out", "");
   std::set<int> subjects;
   if (!ParseNumberList(p.Option("--subjects", "1,3,5,7"), 1, 99, &subjects))
@@ -115,7 +147,8 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.modes = static_cast<int>(p.IntOption("--modes", o.modes));
   o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
-  if (data.empty()) p.Error("--data DIR is required");
+  if (data.empty() == !synthetic) p.Error("give one of --data DIR (MSR Action3D) or --synthetic");
+  if (synthetic_options.phases < 1 || synthetic_options.phases > 10000) p.Error("--phases must be 1..10000");
   if (out.empty()) p.Error("--out MODEL is required");
   if (step < 1 || step > 1000) p.Error("--frame-step must be 1..1000");
   if (pixels < 1 || pixels > 100000) p.Error("--pixels must be 1..100000");
@@ -123,16 +156,21 @@ int RunTrainPose(const std::vector<std::string>& args) {
   const Status options_ok = forest::CheckTrainOptions(o);
   if (!options_ok.ok()) p.Error(options_ok.message());
   if (!p.Finish(0, 0)) return 2;
-  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(data, subjects);
-  if (!seqs.ok()) {
-    std::fprintf(stderr, "depthcap train-pose: %s\n", seqs.status().ToString().c_str());
-    return 1;
-  }
   forest::TrainingSet set;
   LoadCounts counts;
-  if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), mirror == 1,
-                  forest::SubSeed(o.seed, 1u << 20), &set, &counts))
-    return 1;
+  const uint64_t frames_seed = forest::SubSeed(o.seed, 1u << 20);
+  if (synthetic) {
+    synthetic_options.seed = static_cast<uint32_t>(o.seed);
+    LoadSyntheticFrames(synthetic_options, static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts);
+  } else {
+    Result<std::vector<MsrSequence>> seqs = ListMsrSequences(data, subjects);
+    if (!seqs.ok()) {
+      std::fprintf(stderr, "depthcap train-pose: %s\n", seqs.status().ToString().c_str());
+      return 1;
+    }
+    if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts))
+      return 1;
+  }
   std::printf(
       "train-pose: %zu sequences, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
       counts.sequences, counts.frames, counts.skipped, counts.mirrored, set.size(),
@@ -161,7 +199,8 @@ int RunTrainPose(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kTrainPose{
-    "train-pose", "--data DIR [--subjects 1,3,5,7] [--seed N] [--trees N --depth N ...] --out MODEL",
+    "train-pose",
+    "--data DIR [--subjects 1,3,5,7] | --synthetic [--phases N]  [--seed N] [--trees N --depth N ...] --out MODEL",
     "train the per-pixel joint estimator (a regression forest) on MSR Action3D skeletons", RunTrainPose, Help::kOwn};
 
 }  // namespace

@@ -19,7 +19,9 @@ constexpr char kMagic[] = "depthcap-eval-cache";
 // 5: the person's view (EvalFrame::view) for the silhouette weights.
 // 6: lib/skeleton's hands in front of the body (forward_hand.h).
 // 7: the live skeleton's key after the version (the joint model's or morphological).
-constexpr uint32_t kVersion = 7;
+// 8: lib/forest's per-joint vote radii and bone-bounded candidates (the same model
+//    gives other skeletons: the key, the model's hash, does not see that).
+constexpr uint32_t kVersion = 8;
 
 class Writer {
  public:

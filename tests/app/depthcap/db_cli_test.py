@@ -180,6 +180,22 @@ def case_joint_model(work):
     fails([REFUSAL], "enroll", copy, "--synthetic", "punch")
 
 
+def case_synthetic_joint_model(work):
+    """train-pose --synthetic (no recording of a person needed) makes a model a new
+    database takes, and that enrolls with its estimate."""
+    model = os.path.join(work, "synthetic.model")
+    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--phases", "1", "--trees", "1", "--depth", "6",
+                                   "--features", "10", "--pixels", "60", "--out", model],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"train-pose: 1 trees, \d+ split nodes", r.stdout), r.stdout
+    learned = os.path.join(work, "learned.db")
+    ok("create", learned, "--joint-model", model)
+    ok("enroll", learned, "--synthetic", "punch", "--skeleton", "estimated")
+    ok("verify", learned)
+    assert "joint_model: " + sha256(model)[:16] in ok("info", learned).stdout
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 

@@ -1,0 +1,33 @@
+// Training frames of the synthetic performer with their exact joints, for the joint
+// model a product may ship (depthcap train-pose --synthetic): no recording of a real
+// person is needed, only lib/performer's built-in motions in lib/synth's rooms.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "lib/core/depth_frame.h"
+#include "lib/core/mask.h"
+#include "lib/core/skeleton.h"
+
+namespace depthcap::app {
+
+struct SyntheticTrainingOptions {
+  std::vector<double> heights_mm{1500, 1650, 1750, 1850};  // performers, floor to head top
+  int phases = 40;                                         // frames per motion loop and height
+  uint32_t seed = 1;                                       // rooms, placements, facing, sensor noise
+};
+
+// For every built-in motion, height and phase i of `phases` (t = duration * (i + 0.5)
+// / phases): the performer at a random place (x -600..600 mm, z 2200..3600 mm, facing
+// -30..30 degrees) in a random room, 320x240 with the Kinect v1 sensor model; the
+// person's mask is SegmentPerson's, as at inference, and a frame where it finds no
+// person is skipped. Calls visit(frame, mask, truth); returns the frames visited.
+// Deterministic for the options (lib/forest's generator, no std:: distributions).
+size_t ForEachSyntheticTrainingFrame(
+    const SyntheticTrainingOptions& options,
+    const std::function<void(const DepthFrame& frame, const Mask& mask, const Skeleton& truth)>& visit);
+
+}  // namespace depthcap::app
