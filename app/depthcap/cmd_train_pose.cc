@@ -171,10 +171,10 @@ int RunTrainPose(const std::vector<std::string>& args) {
     if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts))
       return 1;
   }
-  std::printf(
-      "train-pose: %zu sequences, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
-      counts.sequences, counts.frames, counts.skipped, counts.mirrored, set.size(),
-      static_cast<double>(set.bytes()) / 1e6);
+  const std::string from = synthetic ? "the synthetic performer" : std::to_string(counts.sequences) + " sequences";
+  std::printf("train-pose: %s, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
+              from.c_str(), counts.frames, counts.skipped, counts.mirrored, set.size(),
+              static_cast<double>(set.bytes()) / 1e6);
   Progress progress("train-pose: trees", 1000);
   const Result<forest::Forest> model = forest::TrainForest(
       set, o, [&](size_t done, size_t total) { progress.Update(total > 0 ? done * 1000 / total : 0); });
