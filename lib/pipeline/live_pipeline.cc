@@ -47,7 +47,13 @@ void LivePipeline::ApplyPendingModel() {
   if (model_ && !model_->empty()) {
     matcher_ = std::make_unique<StreamingMatcher>(&model_->features(), &model_->index(), options_.matcher);
   }
+  const bool learned = model_ && model_->joint_model() != nullptr;
+  if (learned == learned_live_) return;
+  learned_live_ = learned;
+  smoother_ = PoseSmoother(Recipe());  // the other live skeleton's recipe smooths from the next pose
 }
+
+const PoseRecipe& LivePipeline::Recipe() const { return learned_live_ ? options_.joint_model_pose : options_.pose; }
 
 bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
   Result<Segmentation> person = SegmentPerson(frame, options_.segment);
@@ -119,7 +125,7 @@ void LivePipeline::ResetMatch() {
 // The matched frames' skeletons (the best motions', the nearest frames') placed onto
 // the live person, refined with the live skeleton, smoothed.
 Skeleton LivePipeline::Pose(const DepthFrame& frame, const Seen& seen, double db_fy, double live_fy) {
-  const PoseRecipe& recipe = options_.pose;
+  const PoseRecipe& recipe = Recipe();
   const PersonAnchor live = AnchorOf(seen.stats, live_fy);
   auto placed = [&](uint32_t motion, uint32_t index) {
     const MotionFrame& m = model_->frame(motion, index);

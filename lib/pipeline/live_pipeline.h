@@ -11,7 +11,8 @@
 // -> the skeletons of the best motions' aligned frames and of the nearest database
 // frames, each Retarget-ed onto the live person, combined and fused with the live
 // skeleton by RefinePose (lib/pose/refine.h; PoseRecipe, by default the learned one;
-// with the person's silhouette and depth when the recipe weighs candidates by them)
+// with the person's silhouette and depth when the recipe weighs candidates by them;
+// JointModelPoseRecipe when the model has a joint model)
 // and smoothed over time (PoseSmoother, reset when the user leaves). A person is "seen" in a frame when segmentation
 // and the descriptor succeed; PresenceFilter turns that into enter/leave events.
 //
@@ -51,8 +52,9 @@ struct PipelineOptions {
   SkeletonOptions skeleton;
   MatcherParams matcher;  // window, shortlist, max_cost_per_frame
   RetargetParams retarget;
-  PoseRecipe pose = LearnedPoseRecipe();
-  int enter_frames = 2;  // presence hysteresis, frames
+  PoseRecipe pose = LearnedPoseRecipe();                 // with the morphological live skeleton
+  PoseRecipe joint_model_pose = JointModelPoseRecipe();  // with a database's joint model
+  int enter_frames = 2;                                  // presence hysteresis, frames
   int leave_frames = 5;
 };
 
@@ -88,6 +90,8 @@ class LivePipeline {
   void Match(const DepthFrame& frame, const Seen& seen, PipelineOutput* out);
   Skeleton Pose(const DepthFrame& frame, const Seen& seen, double db_fy, double live_fy);
   void ApplyPendingModel();
+  // The pose recipe for the model's live skeleton (PipelineOptions).
+  const PoseRecipe& Recipe() const;
   void ResetMatch();
   static void Hold(const PipelineOutput& last, PipelineOutput* out);
 
@@ -98,6 +102,7 @@ class LivePipeline {
   size_t window_frames_ = 0;  // live frames in the matcher's window
   PresenceFilter presence_;
   PoseSmoother smoother_;
+  bool learned_live_ = false;  // the model has a joint model: the live skeleton is its estimate
   bool has_last_ = false;
   PipelineOutput last_;  // the last frame with a skeleton
 };

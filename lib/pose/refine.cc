@@ -239,4 +239,33 @@ PoseRecipe LearnedPoseRecipe() {
   return r;
 }
 
+PoseRecipe JointModelPoseRecipe() {
+  PoseRecipe r;
+  r.top_motions = 8;
+  r.nearest_frames = 8;
+  r.nearness_power = 2.0f;
+  r.fuse = true;
+  r.fusion.max_gap_mm = 250;
+  // The estimator gives every joint it places confidence 1: only `measured` weighs;
+  // the learned live bias came out 0 (the offset row was not taken).
+  r.fusion.measured = {{{1.0f, 0.9f, 0.9f},
+                        {0.4f, 0.7f, 0.5f},
+                        {0.9f, 0.8f, 1.0f},
+                        {0.9f, 0.5f, 0.8f},
+                        {1.0f, 0.8f, 1.0f},
+                        {0.6f, 0.8f, 0.8f},
+                        {0.8f, 0.3f, 0.5f},
+                        {0.8f, 0.4f, 0.7f},
+                        {0.6f, 0.5f, 0.7f},
+                        {1.0f, 0.3f, 0.3f},
+                        {1.0f, 0.2f, 1.0f},
+                        {0.7f, 0.0f, 1.0f},
+                        {1.0f, 0.1f, 0.4f},
+                        {1.0f, 0.1f, 1.0f},
+                        {0.5f, 0.0f, 1.0f}}};
+  r.smooth_alpha = 0.7f;
+  r.silhouette = SilhouetteWeighting{25.0f, {}};
+  return r;
+}
+
 }  // namespace depthcap

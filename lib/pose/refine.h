@@ -142,6 +142,12 @@ Skeleton RefinePose(const std::vector<Skeleton>& top, const std::vector<Skeleton
 // person's view.
 PoseRecipe LearnedPoseRecipe();
 
+// The same choice with the learned joint estimator as the live skeleton (a database
+// with a joint model; `depthcap eval --joint-model ... --cross-fit-models ...`,
+// docs/accuracy.md "The learned live skeleton"): the daemon's recipe for such a
+// database.
+PoseRecipe JointModelPoseRecipe();
+
 // Exponential smoothing of a skeleton stream: out = a * new + (1 - a) * previous
 // out, per joint with the joint's alpha (the first frame, and the first after Reset,
 // pass unchanged). Alphas are clamped to (0, 1]; when every alpha is >= 1 frames pass

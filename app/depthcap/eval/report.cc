@@ -152,7 +152,11 @@ std::string Baselines(const EvalResults& r) {
         ", pose: the chosen variant)\n\n| method | action acc. | MPJPE abs mm | MPJPE root mm | PCK@100 % | p % "
         "|\n|---|---|---|---|---|---|\n";
   PoseRow(&md, "shortlist + pruned DTW (ours)", Fmt("%.1f", r.action_accuracy()), r.chosen().test);
-  PoseRow(&md, "the same with the daemon's LearnedPoseRecipe() constants", Fmt("%.1f", r.action_accuracy()), r.shipped);
+  PoseRow(&md,
+          std::string("the same with the daemon's ") +
+              (r.options.live_skeleton == "morphological" ? "LearnedPoseRecipe()" : "JointModelPoseRecipe()") +
+              " constants",
+          Fmt("%.1f", r.action_accuracy()), r.shipped);
   if (!r.options.quick)
     PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", r.main().actions.acc_full()), r.plain_dtw);
   PoseRow(&md,

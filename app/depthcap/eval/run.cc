@@ -171,8 +171,8 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   r.pose = PoseAblation(loso, r.main().streams, cfg.silhouette);
   const VariantRow& fin = r.chosen();
   if (!o.quick) r.plain_dtw = ScoreVariant(plain_dtw, fin.v, r.pose.fusion);
-  // The recipe the daemon ships (LearnedPoseRecipe: the constants, rounded) on the same streams.
-  const PoseRecipe shipped = LearnedPoseRecipe();
+  // The recipe the daemon ships for this live skeleton (the constants, rounded) on the same streams.
+  const PoseRecipe shipped = o.live_skeleton == "morphological" ? LearnedPoseRecipe() : JointModelPoseRecipe();
   r.shipped = ScoreVariant(r.main().streams, VariantOf(shipped, "shipped"), shipped.fusion);
   ActionRules(cfg, loso_actions, test_actions, &r);
   if (!o.quick) r.shortlists = ShortlistAblation(train, test, cfg);

@@ -40,7 +40,7 @@ struct EvalResults {
   PoseTally either_all;  // the chosen pose, the legs either way round, all subjects
   std::vector<ActionRuleRow> rules;
   size_t rule = 0;       // the chosen rule (best train LOSO accuracy)
-  PoseTally shipped;     // LearnedPoseRecipe() on the chosen features' streams
+  PoseTally shipped;     // the daemon's recipe for this live skeleton on the chosen features' streams
   PoseTally plain_dtw;   // the chosen pose over plain DTW (not with quick)
   PoseTally live;        // the live skeleton alone
   long live_failed = 0;  // test frames where it failed

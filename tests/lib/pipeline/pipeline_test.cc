@@ -292,3 +292,28 @@ TEST_CASE("with a joint model in the database and live, the pipeline still recog
   INFO("mean joint error per frame: median " << errors[errors.size() / 2] << " mm");
   CHECK(errors[errors.size() / 2] < 120.0f);
 }
+
+TEST_CASE("the joint model's pose recipe is used exactly when the database has a joint model", "[pipeline]") {
+  const auto learned = MatchingModel::Build(DatabaseWithJointModel(testing::SmallJointModel()), Options());
+  const auto plain = MatchingModel::Build(Database(), Options());
+  PipelineOptions same, other;
+  same.joint_model_pose = same.pose;
+  other.joint_model_pose = same.pose;
+  other.joint_model_pose.top_motions = 1;  // another recipe: retrieval of the best motion alone
+  other.joint_model_pose.nearest_frames = 0;
+  other.joint_model_pose.fuse = false;
+  const std::vector<LiveFrame> frames = Live("squat", 7);
+  for (const auto& model : {learned, plain}) {
+    LivePipeline a(same, model), b(other, model);
+    size_t matched = 0, differ = 0;
+    for (const LiveFrame& f : frames) {
+      const PipelineOutput x = a.Process(f.frame), y = b.Process(f.frame);
+      if (!x.matched || !y.matched) continue;
+      ++matched;
+      differ += MeanJointError(x.skeleton, y.skeleton) > 0.5f;
+    }
+    REQUIRE(matched >= frames.size() / 2);
+    INFO((model == learned ? "joint model: " : "morphological: ") << differ << " of " << matched << " differ");
+    CHECK((differ > 0) == (model == learned));
+  }
+}
