@@ -44,6 +44,12 @@ inline constexpr std::array<int32_t, kJointCount> kDefaultJointVoteRadiusMm{0,  
 inline constexpr std::array<int32_t, kJointCount> kDefaultMaxBoneMm{0,   0, 0,   0,   320, 420, 0,  320,
                                                                     420, 0, 640, 540, 0,   640, 540};
 
+// Raised whenever EstimateSkeleton gives other skeletons for the same model and
+// frame (its defaults or its arithmetic): a database stores it with its model
+// (lib/store), since its frames' live skeletons were made by this inference.
+// 1: one mean shift per joint; 2: per-joint vote radii and bone-bounded candidates.
+inline constexpr int kInferenceVersion = 2;
+
 struct EstimatorOptions {
   int target_pixels = 250;   // about this many person pixels vote (the stride follows)
   int vote_radius_mm = 200;  // longer votes are dropped (Girshick et al.'s lambda)

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "lib/forest/estimate.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/store/codec.h"
 #include "lib/store/schema.h"
@@ -89,8 +90,10 @@ Status ReadJointModel(SqliteConnection& db, const std::string& path, bool verify
   const std::string format = q->ColumnText(0), stored_sha = q->ColumnText(1);
   const std::vector<uint8_t> bytes = q->ColumnBlob(2);
   if (format != JointModelFormat()) {
-    return Status::NotSupported(path + ": joint model of format '" + format + "' (this depthcap reads " +
-                                JointModelFormat() + "): update depthcap or set the model again");
+    return Status::NotSupported(path + ": joint model of format '" + format + "', this depthcap runs '" +
+                                JointModelFormat() +
+                                "': its frames' live skeletons were made otherwise; enroll the motions again into a "
+                                "new database created with the model (db create --joint-model)");
   }
   if (verify_sha && JointModelSha256(bytes) != stored_sha) {
     return Status::Corruption(path + ": joint model: content hash mismatch");
@@ -160,7 +163,10 @@ Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, i
 
 }  // namespace
 
-std::string JointModelFormat() { return "DCFOREST " + std::to_string(forest::kModelVersion); }
+std::string JointModelFormat() {
+  return "DCFOREST " + std::to_string(forest::kModelVersion) + " inference " +
+         std::to_string(forest::kInferenceVersion);
+}
 
 std::string JointModelSha256(const std::vector<uint8_t>& bytes) {
   Sha256 hash;
