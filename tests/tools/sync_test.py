@@ -172,7 +172,7 @@ def case_newer_schema(work):
     new, old, _, id_old = setup(work)
     env = fake_tool(work, "old-depthcap", 'if [ "$1 $2" = "db schema-version" ]; then echo 1; exit 0; fi\nexec %s "$@"\n' % DEPTHCAP)
     r = sh([sys.executable, SYNC, "push", new, old, "--remote-depthcap", "old-depthcap"], env=dict(os.environ, DEPTHCAP=DEPTHCAP, **env))
-    current = sh([DEPTHCAP, "db", "schema-version"]).stdout.strip()
+    current = sh(shlex.split(DEPTHCAP) + ["db", "schema-version"]).stdout.strip()
     expect_fail(r, ["schema %s is newer" % current, "supports (1)"])
     assert identity(old) == id_old
 
