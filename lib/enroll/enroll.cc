@@ -1,19 +1,13 @@
 #include "lib/enroll/enroll.h"
 
 #include "lib/descriptor/projection.h"
-#include "lib/forest/estimate.h"
 #include "lib/match/features.h"
 #include "lib/segment/segment.h"
+#include "lib/skeleton/live_skeleton.h"
 #include "lib/skeleton/morphological_skeleton.h"
 
 namespace depthcap {
 namespace {
-
-// The live skeleton of the segmented person: the joint model's when there is one.
-Result<Skeleton> LiveSkeleton(const DepthFrame& frame, const Mask& person, const forest::Forest* joint_model) {
-  return joint_model != nullptr ? forest::EstimateSkeleton(*joint_model, frame, person)
-                                : MorphologicalSkeleton(frame, person);
-}
 
 // The frame's skeleton: the source's ground truth, or a skeleton of the segmented
 // person.

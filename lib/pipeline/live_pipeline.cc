@@ -6,8 +6,8 @@
 
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
-#include "lib/forest/estimate.h"
 #include "lib/match/features.h"
+#include "lib/skeleton/live_skeleton.h"
 
 namespace depthcap {
 
@@ -39,6 +39,7 @@ void LivePipeline::SetModel(std::shared_ptr<const MatchingModel> model) {
 
 void LivePipeline::ApplyPendingModel() {
   if (!has_pending_) return;
+  const PoseRecipe* old_recipe = &Recipe();
   matcher_.reset();  // it points into the old model: gone before the model may go
   window_frames_ = 0;
   model_ = std::move(pending_);
@@ -47,13 +48,13 @@ void LivePipeline::ApplyPendingModel() {
   if (model_ && !model_->empty()) {
     matcher_ = std::make_unique<StreamingMatcher>(&model_->features(), &model_->index(), options_.matcher);
   }
-  const bool learned = model_ && model_->joint_model() != nullptr;
-  if (learned == learned_live_) return;
-  learned_live_ = learned;
-  smoother_ = PoseSmoother(Recipe());  // the other live skeleton's recipe smooths from the next pose
+  // The other live skeleton's recipe smooths from the next pose.
+  if (&Recipe() != old_recipe) smoother_ = PoseSmoother(Recipe());
 }
 
-const PoseRecipe& LivePipeline::Recipe() const { return learned_live_ ? options_.joint_model_pose : options_.pose; }
+const PoseRecipe& LivePipeline::Recipe() const {
+  return model_ && model_->joint_model() != nullptr ? options_.joint_model_pose : options_.pose;
+}
 
 bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
   Result<Segmentation> person = SegmentPerson(frame, options_.segment);
@@ -63,9 +64,8 @@ bool LivePipeline::Observe(const DepthFrame& frame, Seen* seen) const {
   if (!d.ok()) return false;
   seen->descriptor = std::move(*d);
   seen->stats = ToStoredStats(person->stats);
-  const forest::Forest* joint_model = model_ ? model_->joint_model() : nullptr;
-  Result<Skeleton> live = joint_model != nullptr ? forest::EstimateSkeleton(*joint_model, frame, person->mask)
-                                                 : MorphologicalSkeleton(frame, person->mask, options_.skeleton);
+  Result<Skeleton> live =
+      LiveSkeleton(frame, person->mask, model_ ? model_->joint_model() : nullptr, options_.skeleton);
   seen->has_live = live.ok();
   if (live.ok()) seen->live = *live;
   // The projection descriptors, only when the model's features use them; made as

@@ -102,7 +102,6 @@ class LivePipeline {
   size_t window_frames_ = 0;  // live frames in the matcher's window
   PresenceFilter presence_;
   PoseSmoother smoother_;
-  bool learned_live_ = false;  // the model has a joint model: the live skeleton is its estimate
   bool has_last_ = false;
   PipelineOutput last_;  // the last frame with a skeleton
 };

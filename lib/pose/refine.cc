@@ -246,8 +246,8 @@ PoseRecipe JointModelPoseRecipe() {
   r.nearness_power = 2.0f;
   r.fuse = true;
   r.fusion.max_gap_mm = 250;
-  // The estimator gives every joint it places confidence 1: only `measured` weighs;
-  // the learned live bias came out 0 (the offset row was not taken).
+  // The estimator gives every joint it places confidence 1: only `measured` weighs,
+  // and the live skeleton is fused without a bias (`inferred`, `live_bias` stay 0).
   r.fusion.measured = {{{1.0f, 0.9f, 0.9f},
                         {0.4f, 0.7f, 0.5f},
                         {0.9f, 0.8f, 1.0f},

@@ -9,10 +9,9 @@
 #include "app/depthcap/eval/cache.h"
 #include "lib/descriptor/descriptor.h"
 #include "lib/descriptor/projection.h"
-#include "lib/forest/estimate.h"
 #include "lib/match/features.h"
 #include "lib/segment/segment.h"
-#include "lib/skeleton/morphological_skeleton.h"
+#include "lib/skeleton/live_skeleton.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
@@ -39,8 +38,7 @@ Status LoadSequence(const MsrSequence& seq, const forest::Forest* joint_model, E
     if (proj.ok()) f.fd_proj = proj->values;
     f.stats = ToStoredStats(person->stats);
     f.truth = MsrToSkeleton((*truth)[i], frame.intrinsics);
-    const Result<Skeleton> live = joint_model != nullptr ? forest::EstimateSkeleton(*joint_model, frame, person->mask)
-                                                         : MorphologicalSkeleton(frame, person->mask);
+    const Result<Skeleton> live = LiveSkeleton(frame, person->mask, joint_model);
     f.has_live = live.ok();
     if (live.ok()) f.live = *live;
     f.view = ViewPerson(frame, person->mask, kEvalViewStep);

@@ -1,0 +1,13 @@
+#include "lib/skeleton/live_skeleton.h"
+
+#include "lib/forest/estimate.h"
+
+namespace depthcap {
+
+Result<Skeleton> LiveSkeleton(const DepthFrame& frame, const Mask& mask, const forest::Forest* joint_model,
+                              const SkeletonOptions& options) {
+  if (joint_model != nullptr) return forest::EstimateSkeleton(*joint_model, frame, mask);
+  return MorphologicalSkeleton(frame, mask, options);
+}
+
+}  // namespace depthcap
