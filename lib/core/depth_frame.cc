@@ -15,19 +15,4 @@ Intrinsics Intrinsics::KinectV1(int width, int height) {
   return k;
 }
 
-Point2 Project(const Intrinsics& k, const Point3& p) {
-  Point2 q;
-  q.u = static_cast<float>(k.cx + k.fx * p.x / p.z);
-  q.v = static_cast<float>(k.cy - k.fy * p.y / p.z);
-  return q;
-}
-
-Point3 Unproject(const Intrinsics& k, float u, float v, float z_mm) {
-  Point3 p;
-  p.x = static_cast<float>((u - k.cx) * z_mm / k.fx);
-  p.y = static_cast<float>((k.cy - v) * z_mm / k.fy);
-  p.z = z_mm;
-  return p;
-}
-
 }  // namespace depthcap

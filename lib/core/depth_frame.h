@@ -38,10 +38,23 @@ struct Point2 {
   float v = 0;  // pixels
 };
 
-// Projects a 3D point (mm, Z > 0) to the image; REQUIRES: p.z > 0.
-Point2 Project(const Intrinsics& k, const Point3& p);
+// Projects a 3D point (mm, Z > 0) to the image; REQUIRES: p.z > 0. Inline: the
+// pipeline calls these per pixel.
+inline Point2 Project(const Intrinsics& k, const Point3& p) {
+  Point2 q;
+  q.u = static_cast<float>(k.cx + k.fx * p.x / p.z);
+  q.v = static_cast<float>(k.cy - k.fy * p.y / p.z);
+  return q;
+}
+
 // Lifts pixel (u, v) at depth z_mm to a 3D point in mm.
-Point3 Unproject(const Intrinsics& k, float u, float v, float z_mm);
+inline Point3 Unproject(const Intrinsics& k, float u, float v, float z_mm) {
+  Point3 p;
+  p.x = static_cast<float>((u - k.cx) * z_mm / k.fx);
+  p.y = static_cast<float>((k.cy - v) * z_mm / k.fy);
+  p.z = z_mm;
+  return p;
+}
 
 struct DepthFrame {
   int width = 0;

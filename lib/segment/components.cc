@@ -1,8 +1,8 @@
 #include "lib/segment/components.h"
 
 #include <algorithm>
-
-#include <opencv2/imgproc.hpp>
+#include <bit>
+#include <cstring>
 
 namespace depthcap {
 namespace {
@@ -36,14 +36,35 @@ class DisjointSets {
   std::vector<int32_t> parent_;
 };
 
-// The largest depth step (mm) still continuous, by depth in 16 mm bins.
-std::vector<uint16_t> StepTable(const DepthContinuity& c) {
-  std::vector<uint16_t> t(4096);
+// The largest depth step (mm) still continuous, by depth in 16 mm bins; made once per
+// thread for the continuity last asked for (frames come with the same one).
+const std::vector<uint16_t>& StepTable(const DepthContinuity& c) {
+  thread_local DepthContinuity made{-1, -1};
+  thread_local std::vector<uint16_t> t(4096);
+  if (made.base_mm == c.base_mm && made.per_m2_mm == c.per_m2_mm) return t;
   for (size_t i = 0; i < t.size(); ++i) {
     const double z = static_cast<double>(i * 16 + 15) * 0.001;
     t[i] = static_cast<uint16_t>(std::min(65535.0, c.base_mm + c.per_m2_mm * z * z));
   }
+  made = c;
   return t;
+}
+
+// The first u in [u, end) with row[u] != 0, or end; eight bytes at a time over the
+// empty stretches (most of a frame is not a candidate).
+int NextSet(const uint8_t* row, int u, int end) {
+  while (u + 8 <= end) {
+    uint64_t word;
+    std::memcpy(&word, row + u, sizeof word);
+    if (word == 0) {
+      u += 8;
+      continue;
+    }
+    if constexpr (std::endian::native == std::endian::little) return u + std::countr_zero(word) / 8;
+    break;
+  }
+  while (u < end && row[u] == 0) ++u;
+  return u;
 }
 
 }  // namespace
@@ -51,18 +72,19 @@ std::vector<uint16_t> StepTable(const DepthContinuity& c) {
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity) {
   const int w = frame.width, h = frame.height;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-  const std::vector<uint16_t> steps = StepTable(continuity);
+  const std::vector<uint16_t>& steps = StepTable(continuity);
   const uint16_t* d = frame.depth_mm.data();
   const uint8_t* m = candidate.data.data();
   RegionLabels out;
   out.label.assign(n, -1);
   int32_t* label = out.label.data();
   DisjointSets sets;
+  std::vector<Region> provisional;  // each provisional label's pixels' statistics
   // First pass: provisional labels from the already visited neighbours W, NW, N, NE.
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const size_t i = static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u);
-      if (!m[i]) continue;
+    const size_t row = static_cast<size_t>(v) * static_cast<size_t>(w);
+    for (int u = NextSet(m + row, 0, w); u < w; u = NextSet(m + row, u + 1, w)) {
+      const size_t i = row + static_cast<size_t>(u);
       const uint16_t z = d[i];
       int32_t l = -1;
       auto join = [&](size_t j) {
@@ -79,28 +101,38 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
         join(up);
         if (u + 1 < w) join(up + 1);
       }
-      label[i] = l < 0 ? sets.Add() : l;
+      if (l < 0) {
+        l = sets.Add();
+        provisional.push_back(Region{0, u, v, u, v, 0});
+      }
+      label[i] = l;
+      Region& p = provisional[static_cast<size_t>(l)];
+      ++p.pixel_count, p.depth_sum_mm += z;
+      p.min_u = std::min(p.min_u, u), p.max_u = std::max(p.max_u, u), p.max_v = v;
     }
   }
-  // Second pass: final labels numbered in scan order, and the regions' statistics.
-  std::vector<int32_t> region_of(sets.size(), -1);
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const size_t i = static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u);
-      if (label[i] < 0) continue;
-      const size_t root = static_cast<size_t>(sets.Find(label[i]));
-      if (region_of[root] < 0) {
-        region_of[root] = static_cast<int32_t>(out.regions.size());
-        out.regions.push_back(Region{0, u, v, u, v, 0});
-      }
-      const int32_t r = region_of[root];
-      label[i] = r;
-      Region& reg = out.regions[static_cast<size_t>(r)];
-      ++reg.pixel_count;
-      reg.min_u = std::min(reg.min_u, u), reg.max_u = std::max(reg.max_u, u);
-      reg.min_v = std::min(reg.min_v, v), reg.max_v = std::max(reg.max_v, v);
-      reg.depth_sum_mm += d[i];
+  // Each set's root is its smallest label, made at its first pixel in scan order: the
+  // regions are numbered in that order, their statistics merged from their labels'.
+  std::vector<int32_t> region_of(sets.size());
+  for (size_t p = 0; p < sets.size(); ++p) {
+    const size_t root = static_cast<size_t>(sets.Find(static_cast<int32_t>(p)));
+    const Region& from = provisional[p];
+    if (root == p) {
+      region_of[p] = static_cast<int32_t>(out.regions.size());
+      out.regions.push_back(from);
+      continue;
     }
+    region_of[p] = region_of[root];
+    Region& r = out.regions[static_cast<size_t>(region_of[p])];
+    r.pixel_count += from.pixel_count, r.depth_sum_mm += from.depth_sum_mm;  // integers: exact in any order
+    r.min_u = std::min(r.min_u, from.min_u), r.max_u = std::max(r.max_u, from.max_u);
+    r.min_v = std::min(r.min_v, from.min_v), r.max_v = std::max(r.max_v, from.max_v);
+  }
+  // Second pass: every candidate's final label.
+  for (int v = 0; v < h; ++v) {
+    const size_t row = static_cast<size_t>(v) * static_cast<size_t>(w);
+    for (int u = NextSet(m + row, 0, w); u < w; u = NextSet(m + row, u + 1, w))
+      label[row + static_cast<size_t>(u)] = region_of[static_cast<size_t>(label[row + static_cast<size_t>(u)])];
   }
   return out;
 }
@@ -108,27 +140,56 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
 size_t FillSmallHoles(Mask& mask, int min_u, int min_v, int max_u, int max_v, size_t max_hole_px) {
   const int w = max_u - min_u + 1, h = max_v - min_v + 1;
   if (w < 3 || h < 3 || max_hole_px == 0) return 0;
-  cv::Mat background(h, w, CV_8U);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) background.at<uint8_t>(v, u) = mask.at(min_u + u, min_v + v) ? 0 : 1;
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(background, labels, stats, centroids, 4, CV_32S);
-  std::vector<bool> fill(static_cast<size_t>(count), false);
-  for (int c = 1; c < count; ++c) {
-    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
-    const int cw = stats.at<int>(c, cv::CC_STAT_WIDTH), ch = stats.at<int>(c, cv::CC_STAT_HEIGHT);
-    const bool touches = x == 0 || y == 0 || x + cw == w || y + ch == h;
-    const size_t area = static_cast<size_t>(stats.at<int>(c, cv::CC_STAT_AREA));
-    fill[static_cast<size_t>(c)] = !touches && area <= max_hole_px;
+  // The box's unset pixels (kUnseen), then those reached from its border (kOutside);
+  // what stays kUnseen are the holes, each filled when small enough.
+  constexpr uint8_t kSet = 0, kUnseen = 1, kOutside = 2, kHole = 3;
+  const size_t bw = static_cast<size_t>(w);
+  std::vector<uint8_t> state(bw * static_cast<size_t>(h));
+  for (int v = 0; v < h; ++v) {
+    const uint8_t* row =
+        &mask.data[static_cast<size_t>(min_v + v) * static_cast<size_t>(mask.width) + static_cast<size_t>(min_u)];
+    uint8_t* out = &state[static_cast<size_t>(v) * bw];
+    for (int u = 0; u < w; ++u) out[u] = row[u] ? kSet : kUnseen;
+  }
+  const uint32_t bw32 = static_cast<uint32_t>(bw), size = static_cast<uint32_t>(state.size());
+  // Every pixel is pushed at most once per flood: the stack never holds more than the box.
+  std::vector<uint32_t> stack(size), members;
+  // Marks the 4-connected kUnseen pixels reachable from `seed` (kUnseen) as `as`,
+  // appending them to `reached` when it is not null.
+  auto flood = [&](uint32_t seed, uint8_t as, std::vector<uint32_t>* reached) {
+    uint32_t* const bottom = stack.data();
+    uint32_t* top = bottom;
+    state[seed] = as;
+    *top++ = seed;
+    while (top != bottom) {
+      const uint32_t i = *--top;
+      if (reached) reached->push_back(i);
+      const uint32_t u = i % bw32;
+      const uint32_t next[4] = {u > 0 ? i - 1 : i, u + 1 < bw32 ? i + 1 : i, i >= bw32 ? i - bw32 : i,
+                                i + bw32 < size ? i + bw32 : i};
+      for (const uint32_t j : next) {
+        if (state[j] != kUnseen) continue;  // the pixel itself (no neighbour there) is marked
+        state[j] = as;
+        *top++ = j;
+      }
+    }
+  };
+  for (uint32_t u = 0; u < bw32; ++u) {
+    if (state[u] == kUnseen) flood(u, kOutside, nullptr);
+    if (state[size - bw32 + u] == kUnseen) flood(size - bw32 + u, kOutside, nullptr);
+  }
+  for (uint32_t v = 1; v + 1 < static_cast<uint32_t>(h); ++v) {
+    if (state[v * bw32] == kUnseen) flood(v * bw32, kOutside, nullptr);
+    if (state[v * bw32 + bw32 - 1] == kUnseen) flood(v * bw32 + bw32 - 1, kOutside, nullptr);
   }
   size_t filled = 0;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const int c = labels.at<int>(v, u);
-      if (c <= 0 || !fill[static_cast<size_t>(c)]) continue;
-      mask.at(min_u + u, min_v + v) = 1;
-      ++filled;
-    }
+  for (uint32_t i = 0; i < size; ++i) {
+    if (state[i] != kUnseen) continue;
+    members.clear();
+    flood(i, kHole, &members);
+    if (members.size() > max_hole_px) continue;
+    for (const uint32_t j : members) mask.at(min_u + static_cast<int>(j % bw), min_v + static_cast<int>(j / bw)) = 1;
+    filled += members.size();
   }
   return filled;
 }

@@ -10,13 +10,23 @@
 namespace depthcap {
 namespace {
 
-// Non-zero pixels that are neither floor nor beyond the far plane.
-Mask Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
-  Mask m(frame.width, frame.height);
+// Non-zero pixels that are neither floor nor beyond the far plane, and their 1 mm
+// depth histogram (as DepthHistogram(frame, &mask) gives it), in one pass.
+struct CandidatePixels {
+  Mask mask;
+  std::vector<uint32_t> histogram;
+};
+
+CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
+  CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(size_t{1} << 16, 0)};
+  uint16_t deepest = 0;
+  const uint16_t far = o.far_plane_mm > 0 ? o.far_plane_mm : uint16_t{65535};
   for (int v = 0; v < frame.height; ++v) {
+    const uint16_t* row = &frame.depth_mm[frame.index(0, v)];
+    uint8_t* out = &c.mask.data[c.mask.index(0, v)];
     for (int u = 0; u < frame.width; ++u) {
-      const uint16_t z = frame.at(u, v);
-      if (z == 0 || (o.far_plane_mm > 0 && z > o.far_plane_mm)) continue;
+      const uint16_t z = row[u];
+      if (z == 0 || z > far) continue;
       if (floor.valid) {
         const float zm = static_cast<float>(z) * 0.001f;
         const float tol =
@@ -24,10 +34,13 @@ Mask Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorP
         const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
         if (floor.HeightMm(p) < tol) continue;
       }
-      m.at(u, v) = 1;
+      out[u] = 1;
+      ++c.histogram[z];
+      deepest = std::max(deepest, z);
     }
   }
-  return m;
+  c.histogram.resize(static_cast<size_t>(deepest) + 1);
+  return c;
 }
 
 bool SplitSeparatesBackground(const DepthSplit& s, const SegmenterOptions& o) {
@@ -253,8 +266,9 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
   Segmentation seg;
   if (o.remove_floor) seg.floor = o.known_floor.valid ? o.known_floor : FindFloorPlane(frame, o.tuning.floor_search);
   seg.floor_removed = seg.floor.valid;
-  Mask candidates = Candidates(frame, o, seg.floor);
-  const std::vector<uint32_t> hist = DepthHistogram(frame, &candidates);
+  const CandidatePixels found = Candidates(frame, o, seg.floor);
+  const Mask& candidates = found.mask;
+  const std::vector<uint32_t>& hist = found.histogram;
   seg.threshold_mm = IterativeThreshold(hist, o.tuning.threshold_tolerance_mm);
   seg.split = AnalyzeSplit(hist, seg.threshold_mm, o.tuning.valley_half_width_mm);
   seg.background_split = SplitSeparatesBackground(seg.split, o);
@@ -282,15 +296,20 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
   for (int round = 0; round < o.tuning.satellite_rounds && AddNearContacts(frame, labels, person, o, &keep); ++round) {
   }
   seg.mask = Mask(frame.width, frame.height);
+  // The kept regions' pixels lie in the union of their bounding boxes, which is the
+  // bounding box of those pixels.
   Region r = labels.regions[static_cast<size_t>(person)];
-  for (size_t i = 0; i < labels.label.size(); ++i) {
-    const int32_t l = labels.label[i];
-    if (l < 0 || !keep[static_cast<size_t>(l)]) continue;
-    seg.mask.data[i] = 1;
-    const int u = static_cast<int>(i % static_cast<size_t>(frame.width)),
-              v = static_cast<int>(i / static_cast<size_t>(frame.width));
-    r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
-    r.min_v = std::min(r.min_v, v), r.max_v = std::max(r.max_v, v);
+  for (size_t k = 0; k < keep.size(); ++k) {
+    if (!keep[k]) continue;
+    const Region& kept = labels.regions[k];
+    r.min_u = std::min(r.min_u, kept.min_u), r.max_u = std::max(r.max_u, kept.max_u);
+    r.min_v = std::min(r.min_v, kept.min_v), r.max_v = std::max(r.max_v, kept.max_v);
+  }
+  for (int v = r.min_v; v <= r.max_v; ++v) {
+    for (int u = r.min_u; u <= r.max_u; ++u) {
+      const int32_t l = labels.label[frame.index(u, v)];
+      if (l >= 0 && keep[static_cast<size_t>(l)]) seg.mask.at(u, v) = 1;
+    }
   }
   const size_t max_hole = static_cast<size_t>(o.tuning.max_hole_fraction * static_cast<double>(seg.mask.data.size()));
   FillSmallHoles(seg.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);
