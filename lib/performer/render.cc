@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "lib/performer/shapes.h"
 #include "lib/performer/vec3.h"
@@ -109,17 +110,18 @@ Pose BodyToCamera(const Pose& pose, const Placement& where, const RoomSpec& room
 
 namespace {
 
-// Z-buffers one solid into `nearest` (camera-frame depth, mm; +inf = empty).
+// Z-buffers one solid of person `id` into `nearest` (camera-frame depth, mm; +inf =
+// empty) and `owner` (the id of the person nearest so far).
 template <typename Solid>
-void CastSolid(const Solid& s, const Intrinsics& k, int width, int height, const std::vector<double>& rx,
-               const std::vector<double>& ry, std::vector<double>& nearest) {
+void CastSolid(const Solid& s, uint8_t id, const Intrinsics& k, int width, int height, const std::vector<double>& rx,
+               const std::vector<double>& ry, std::vector<double>& nearest, std::vector<uint8_t>& owner) {
   const PixelRect rect = SolidRect(k, width, height, s);
   const Vec3 origin{0, 0, 0};
   for (int v = rect.v0; v <= rect.v1; ++v) {
     for (int u = rect.u0; u <= rect.u1; ++u) {
       const double t = RayHit(s, origin, {rx[static_cast<size_t>(u)], ry[static_cast<size_t>(v)], 1.0});
-      double& z = nearest[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u)];
-      if (t > kNear && t < z) z = t;
+      const size_t i = static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u);
+      if (t > kNear && t < nearest[i]) nearest[i] = t, owner[i] = id;
     }
   }
 }
@@ -138,26 +140,46 @@ Skeleton TruthSkeleton(const Pose& camera_pose, const Intrinsics& k) {
 
 PerformerFrame PerformerRenderer::Render(const BodyShape& shape, const Pose& pose, const Placement& where,
                                          uint32_t seed, bool apply_sensor) const {
-  const Pose cam = BodyToCamera(pose, where, room_);
-  const Frames axes = BodyAxes(where, room_);
-  const BodySolids solids = SolidsOf(shape, cam, axes.up, axes.forward);
-  std::vector<double> nearest(ideal_room_.depth_mm.size(), std::numeric_limits<double>::infinity());
-  for (const Capsule& c : solids.capsules) CastSolid(c, k_, width_, height_, ray_x_, ray_y_, nearest);
-  for (const Ellipsoid& e : solids.ellipsoids) CastSolid(e, k_, width_, height_, ray_x_, ray_y_, nearest);
-
+  MultiPerformerFrame m = RenderPeople({PerformerInstance{shape, pose, where}}, seed, apply_sensor);
   PerformerFrame out;
+  out.frame = std::move(m.frame);
+  out.truth = m.truth.front();
+  out.mask = std::move(m.visible.front());
+  return out;
+}
+
+MultiPerformerFrame PerformerRenderer::RenderPeople(const std::vector<PerformerInstance>& people, uint32_t seed,
+                                                    bool apply_sensor) const {
+  assert(people.size() <= kMaxPerformers);
+  const size_t pixels = ideal_room_.depth_mm.size();
+  std::vector<double> nearest(pixels, std::numeric_limits<double>::infinity());
+  std::vector<uint8_t> owner(pixels, 0);
+  MultiPerformerFrame out;
+  for (size_t p = 0; p < people.size(); ++p) {
+    const PerformerInstance& person = people[p];
+    const Pose cam = BodyToCamera(person.pose, person.where, room_);
+    const Frames axes = BodyAxes(person.where, room_);
+    const BodySolids solids = SolidsOf(person.shape, cam, axes.up, axes.forward);
+    const uint8_t id = static_cast<uint8_t>(p + 1);
+    for (const Capsule& c : solids.capsules) CastSolid(c, id, k_, width_, height_, ray_x_, ray_y_, nearest, owner);
+    for (const Ellipsoid& e : solids.ellipsoids)
+      CastSolid(e, id, k_, width_, height_, ray_x_, ray_y_, nearest, owner);
+    out.truth.push_back(TruthSkeleton(cam, k_));
+    out.visible.emplace_back(width_, height_);
+  }
+
   out.frame = ideal_room_;
-  out.mask = Mask(width_, height_);
-  for (size_t i = 0; i < nearest.size(); ++i) {
+  out.person_index.assign(pixels, 0);
+  for (size_t i = 0; i < pixels; ++i) {
     if (!(nearest[i] < 65535.0)) continue;
     const uint16_t z = static_cast<uint16_t>(std::lround(nearest[i]));
     uint16_t& room_z = out.frame.depth_mm[i];
     if (z == 0 || (room_z != 0 && room_z <= z)) continue;
     room_z = z;
-    out.mask.data[i] = 1;
+    out.person_index[i] = owner[i];
+    out.visible[owner[i] - 1u].data[i] = 1;
   }
   if (apply_sensor) ApplySensorModel(out.frame, room_.sensor, seed, nullptr);
-  out.truth = TruthSkeleton(cam, k_);
   return out;
 }
 
