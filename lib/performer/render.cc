@@ -162,8 +162,7 @@ MultiPerformerFrame PerformerRenderer::RenderPeople(const std::vector<PerformerI
     const BodySolids solids = SolidsOf(person.shape, cam, axes.up, axes.forward);
     const uint8_t id = static_cast<uint8_t>(p + 1);
     for (const Capsule& c : solids.capsules) CastSolid(c, id, k_, width_, height_, ray_x_, ray_y_, nearest, owner);
-    for (const Ellipsoid& e : solids.ellipsoids)
-      CastSolid(e, id, k_, width_, height_, ray_x_, ray_y_, nearest, owner);
+    for (const Ellipsoid& e : solids.ellipsoids) CastSolid(e, id, k_, width_, height_, ray_x_, ray_y_, nearest, owner);
     out.truth.push_back(TruthSkeleton(cam, k_));
     out.visible.emplace_back(width_, height_);
   }
