@@ -138,19 +138,24 @@ std::string DefaultSceneLayout(int people) {
   return people == 2 ? "crossing" : "mixed";
 }
 
-Result<Scene> MakeScene(const SceneOptions& o, MotionClip first) {
-  if (o.people < 1 || o.people > kMaxScenePeople)
+Status CheckSceneLayout(int people, const std::string& layout) {
+  if (people < 1 || people > kMaxScenePeople)
     return Status::InvalidArgument("a scene has 1 to " + std::to_string(kMaxScenePeople) + " people, not " +
-                                   std::to_string(o.people));
+                                   std::to_string(people));
+  const std::string name = layout.empty() ? DefaultSceneLayout(people) : layout;
+  const std::vector<std::string>& names = SceneLayoutNames();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    return Status::InvalidArgument("unknown scene '" + name + "' (expected side-by-side, crossing, passing or mixed)");
+  if (people < MinimumPeople(name))
+    return Status::InvalidArgument("scene '" + name + "' needs at least " + std::to_string(MinimumPeople(name)) +
+                                   " people");
+  return Status::Ok();
+}
+
+Result<Scene> MakeScene(const SceneOptions& o, MotionClip first) {
+  DEPTHCAP_RETURN_IF_ERROR(CheckSceneLayout(o.people, o.layout));
   Scene scene;
   scene.layout = o.layout.empty() ? DefaultSceneLayout(o.people) : o.layout;
-  const std::vector<std::string>& names = SceneLayoutNames();
-  if (std::find(names.begin(), names.end(), scene.layout) == names.end())
-    return Status::InvalidArgument("unknown scene '" + scene.layout +
-                                   "' (expected side-by-side, crossing, passing or mixed)");
-  if (o.people < MinimumPeople(scene.layout))
-    return Status::InvalidArgument("scene '" + scene.layout + "' needs at least " +
-                                   std::to_string(MinimumPeople(scene.layout)) + " people");
   if (!(first.duration_s > 0)) return Status::InvalidArgument("motion '" + first.name + "' has no duration");
 
   scene.loop_s = o.people == 1 ? first.duration_s : std::max(kSceneWalkLoopS, first.duration_s);

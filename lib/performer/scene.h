@@ -69,12 +69,15 @@ const std::vector<std::string>& SceneLayoutNames();
 // side-by-side for 1 person, crossing for 2, mixed for 3 and 4.
 std::string DefaultSceneLayout(int people);
 
+// Ok when `layout` ("" = the default) is a layout for `people` (1..kMaxScenePeople)
+// people; otherwise InvalidArgument saying why (crossing and passing need 2, mixed 3).
+Status CheckSceneLayout(int people, const std::string& layout);
+
 // The scene of `options` whose person 0 is `first` (its motion and body as given);
 // the others get procedural motions and heights (1550..1900 mm) drawn from the seed.
 // One person: standing still at (0, distance_mm), the motion from its start at rate 1
-// (what PerformerRenderer::Render has always been given). InvalidArgument for a count
-// outside 1..4, an unknown layout, a layout needing more people (crossing and passing
-// 2, mixed 3), or a motion of no duration.
+// (what PerformerRenderer::Render has always been given). InvalidArgument from
+// CheckSceneLayout, or for a motion of no duration.
 Result<Scene> MakeScene(const SceneOptions& options, MotionClip first);
 
 // Everyone's shape, pose and placement at scene time t_s (any real: the scene loops).

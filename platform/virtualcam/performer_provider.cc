@@ -1,10 +1,15 @@
-// The synthetic performer (procedural or BVH motions) as a FrameProvider.
+// The synthetic performer (procedural or BVH motions), alone or in a scene of
+// several people (lib/performer/scene.h), as a FrameProvider.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "lib/performer/bvh_motion.h"
 #include "lib/performer/render.h"
+#include "lib/performer/scene.h"
 #include "platform/virtualcam/providers.h"
 
 namespace depthcap::virtualcam {
@@ -14,15 +19,14 @@ constexpr double kPerformerFps = 30.0;
 
 class PerformerProvider : public FrameProvider {
  public:
-  PerformerProvider(MotionClip motion, const VirtualCameraSpec& spec, std::string description)
-      : motion_(std::move(motion)),
-        renderer_(RandomRoom(spec.seed, 0, spec.distance_mm), spec.width, spec.height),
+  PerformerProvider(Scene scene, const VirtualCameraSpec& spec, std::string description)
+      : scene_(std::move(scene)),
+        renderer_(SceneRoom(scene_, spec.seed), spec.width, spec.height),
         width_(spec.width),
         height_(spec.height),
-        placement_{0, spec.distance_mm, 0},
         seed_(spec.seed),
         fps_(spec.fps > 0 ? spec.fps : kPerformerFps),
-        count_(static_cast<size_t>(std::max(1.0, std::round(motion_.duration_s * fps_)))),
+        count_(static_cast<size_t>(std::max(1.0, std::round(scene_.loop_s * fps_)))),
         description_(std::move(description)) {}
   int width() const override { return width_; }
   int height() const override { return height_; }
@@ -31,15 +35,14 @@ class PerformerProvider : public FrameProvider {
   const Intrinsics& intrinsics() const override { return renderer_.intrinsics(); }
   std::string description() const override { return description_; }
   DepthFrame Frame(size_t i) const override {
-    const Pose pose = SampleMotion(motion_, static_cast<double>(i) / fps_);
-    return renderer_.Render(motion_.body, pose, placement_, FrameSeed(seed_, i)).frame;
+    const std::vector<PerformerInstance> people = SceneAt(scene_, static_cast<double>(i) / fps_);
+    return renderer_.RenderPeople(people, FrameSeed(seed_, i)).frame;
   }
 
  private:
-  MotionClip motion_;
+  Scene scene_;
   PerformerRenderer renderer_;
   int width_, height_;
-  Placement placement_;
   uint32_t seed_;
   double fps_;
   size_t count_;
@@ -66,10 +69,18 @@ Result<std::unique_ptr<FrameProvider>> OpenPerformerProvider(const VirtualCamera
   Result<MotionClip> motion = MotionFor(spec);
   if (!motion.ok()) return motion.status();
   if (motion->duration_s <= 0) return Status::InvalidArgument("motion '" + motion->name + "' has no duration");
-  const std::string name = spec.kind == SourceKind::kSynthetic
-                               ? "synthetic " + spec.motion
-                               : "bvh " + std::filesystem::path(spec.path).filename().string();
-  return std::unique_ptr<FrameProvider>(new PerformerProvider(std::move(*motion), spec, name));
+  SceneOptions options;
+  options.people = spec.people;
+  options.layout = spec.scene;
+  options.distance_mm = spec.distance_mm;
+  options.seed = spec.seed;
+  Result<Scene> scene = MakeScene(options, std::move(*motion));
+  if (!scene.ok()) return scene.status();
+  std::string name = spec.kind == SourceKind::kSynthetic
+                         ? "synthetic " + spec.motion
+                         : "bvh " + std::filesystem::path(spec.path).filename().string();
+  if (spec.people > 1) name += ", " + std::to_string(spec.people) + " people " + scene->layout;
+  return std::unique_ptr<FrameProvider>(new PerformerProvider(std::move(*scene), spec, name));
 }
 
 Result<std::unique_ptr<FrameProvider>> OpenFrameProvider(const VirtualCameraSpec& spec) {

@@ -1,8 +1,11 @@
 #include "platform/virtualcam/uri.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <set>
+
+#include "lib/performer/scene.h"
 
 namespace depthcap::virtualcam {
 namespace {
@@ -85,7 +88,8 @@ Result<SourceKind> KindFromName(const std::string& name) {
 
 std::set<std::string> AllowedKeys(SourceKind kind) {
   switch (kind) {
-    case SourceKind::kSynthetic: return {"motion", "height", "seed", "distance", "res", "fps", "loop"};
+    case SourceKind::kSynthetic:
+      return {"motion", "height", "seed", "distance", "res", "fps", "loop", "people", "scene"};
     case SourceKind::kBvh: return {"file", "height", "seed", "distance", "res", "fps", "loop"};
     case SourceKind::kMsr: return {"file", "fps", "loop"};
     case SourceKind::kRaw: return {"dir", "fps", "loop"};
@@ -103,6 +107,22 @@ Status CheckKeys(const Query& q, SourceKind kind) {
     }
   }
   return Status::Ok();
+}
+
+// people= and scene= (synthetic).
+Status ParseScene(const Query& q, VirtualCameraSpec& spec) {
+  Result<double> people = Number(q, "people", 1, 1, kMaxScenePeople);
+  DEPTHCAP_RETURN_IF_ERROR(people.status());
+  if (*people != std::floor(*people))
+    return Status::InvalidArgument("people=" + q.at("people") + ": expected a whole number of people");
+  spec.people = static_cast<int>(*people);
+  if (const auto it = q.find("scene"); it != q.end()) {
+    if (it->second.empty()) return Status::InvalidArgument("scene=: expected a scene name");
+    spec.scene = it->second;
+  }
+  const Status layout = CheckSceneLayout(spec.people, spec.scene);
+  if (!layout.ok() && q.count("scene") != 0) return layout.WithContext("scene=" + spec.scene);
+  return layout;
 }
 
 Status FillSpec(const Query& q, VirtualCameraSpec& spec) {
@@ -131,6 +151,7 @@ Status FillSpec(const Query& q, VirtualCameraSpec& spec) {
   spec.distance_mm = *distance;
   spec.fps = *fps;
   spec.loop = *loop == 1;
+  if (spec.kind == SourceKind::kSynthetic) DEPTHCAP_RETURN_IF_ERROR(ParseScene(q, spec));
   return ParseResolution(q, spec);
 }
 
@@ -154,7 +175,8 @@ Result<VirtualCameraSpec> ParseVirtualCameraUri(const std::string& uri) {
 }
 
 const char* VirtualCameraUriHelp() {
-  return "depthcap-virtual://synthetic[?motion=high-wave&height=1750&seed=1&distance=2500&res=320x240]\n"
+  return "depthcap-virtual://synthetic[?motion=high-wave&height=1750&seed=1&distance=2500&res=320x240"
+         "&people=1..4&scene=side-by-side|crossing|passing|mixed]\n"
          "depthcap-virtual://bvh?file=PATH.bvh[&height=MM&seed=N&distance=MM&res=WxH]\n"
          "depthcap-virtual://msr?file=PATH_sdepth.mat\n"
          "depthcap-virtual://raw?dir=FOLDER_OF_U16_FRAMES\n"

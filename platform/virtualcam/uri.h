@@ -1,11 +1,15 @@
 // The virtual camera's URIs: what a depthcap-virtual:// device plays.
 //
-//   depthcap-virtual://synthetic[?motion=high-wave&height=1750&seed=1&distance=2500&res=320x240]
+//   depthcap-virtual://synthetic[?motion=high-wave&height=1750&seed=1&distance=2500&res=320x240
+//                                 &people=1&scene=side-by-side]
 //   depthcap-virtual://bvh?file=PATH.bvh[&height=MM&seed=N&distance=MM&res=WxH]
 //   depthcap-virtual://msr?file=PATH.mat
 //   depthcap-virtual://raw?dir=PATH         (a folder of 640x480 .u16 frames)
 // Every kind also takes loop=0|1 (default 1: play forever; 0: end after the last
 // frame) and fps=N (default: the recording's rate; synthetic and bvh: 30).
+// synthetic also takes people=1..4 (default 1: the one performer alone) and
+// scene=side-by-side|crossing|passing|mixed (lib/performer/scene.h; default by the
+// count: side-by-side, crossing, mixed, mixed); motion and height are person 0's.
 // Values are percent-decoded (%26 for '&' in a path). See docs/virtual-camera.md.
 //
 // Thread-safety: values and pure functions.
@@ -35,13 +39,16 @@ struct VirtualCameraSpec {
   int height = 240;
   double fps = 0;  // 0 = the source's own rate
   bool loop = true;
+  int people = 1;     // synthetic: performers in the scene, 1..4
+  std::string scene;  // synthetic: a lib/performer scene layout; "" = the count's default
 };
 
 // True when `uri` starts with the virtual camera's scheme (it may still be invalid).
 bool IsVirtualCameraUri(const std::string& uri);
 
 // Parses a URI of the forms above. InvalidArgument naming the URI and the offending
-// part for an unknown kind or key, a bad number, a missing file= / dir=.
+// part for an unknown kind or key, a bad number, a missing file= / dir=, a people
+// count outside 1..4 or a scene that is unknown or needs more people.
 Result<VirtualCameraSpec> ParseVirtualCameraUri(const std::string& uri);
 
 // The URI forms, one per line, for `depthcap devices` and error messages.

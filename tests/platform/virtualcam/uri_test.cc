@@ -53,5 +53,39 @@ TEST_CASE("bad URIs are rejected with the offending part named") {
   CHECK_THAT(error("depthcap-virtual://synthetic?seed"), Catch::Contains("not key=value"));
 }
 
+TEST_CASE("people= and scene= choose a scene of several performers") {
+  Result<VirtualCameraSpec> plain = ParseVirtualCameraUri(kDefaultUri);
+  REQUIRE(plain.ok());
+  CHECK(plain->people == 1);
+  CHECK(plain->scene.empty());
+  Result<VirtualCameraSpec> s = ParseVirtualCameraUri("depthcap-virtual://synthetic?people=3&scene=passing");
+  REQUIRE(s.ok());
+  CHECK(s->people == 3);
+  CHECK(s->scene == "passing");
+  Result<VirtualCameraSpec> four = ParseVirtualCameraUri("depthcap-virtual://synthetic?people=4");
+  REQUIRE(four.ok());
+  CHECK(four->people == 4);
+  CHECK(four->scene.empty());  // the default for four: mixed
+}
+
+TEST_CASE("bad people= and scene= values are refused naming the URI and the key") {
+  const auto error = [](const std::string& uri) {
+    Result<VirtualCameraSpec> s = ParseVirtualCameraUri(uri);
+    REQUIRE_FALSE(s.ok());
+    CHECK(s.status().code() == StatusCode::kInvalidArgument);
+    CHECK_THAT(s.status().message(), Catch::Contains(uri));
+    return s.status().message();
+  };
+  CHECK_THAT(error("depthcap-virtual://synthetic?people=0"), Catch::Contains("people=0"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?people=5"), Catch::Contains("people=5"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?people=2.5"), Catch::Contains("whole number"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?people=two"), Catch::Contains("people=two"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?people=2&scene=queue"), Catch::Contains("scene=queue"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?scene=crossing"), Catch::Contains("at least 2"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?people=2&scene=mixed"), Catch::Contains("at least 3"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?scene="), Catch::Contains("scene name"));
+  CHECK_THAT(error("depthcap-virtual://bvh?file=x.bvh&people=2"), Catch::Contains("unknown option 'people'"));
+}
+
 }  // namespace
 }  // namespace depthcap::virtualcam
