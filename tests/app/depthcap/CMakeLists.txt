@@ -60,3 +60,11 @@ set_tests_properties(cli_devices_help_names_the_uri_forms PROPERTIES
 if(Python3_Interpreter_FOUND)
   depthcap_e2e_cases(record_interrupt record_interrupt_test.py CASES sigint_keep sigterm_new)
 endif()
+
+# depthcap render --people N: every person's exact joints in DIR/truth.csv, person 0's
+# in DIR/skeleton.txt as before, and the bad counts and scenes refused.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_render_truth_of_several_people
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/render_truth_test.py)
+  set_tests_properties(cli_render_truth_of_several_people PROPERTIES TIMEOUT 120 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")
+endif()
