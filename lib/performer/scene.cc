@@ -42,12 +42,16 @@ PersonPath Walk(double from_slope, double to_slope, double behind_mm, double dis
   return p;
 }
 
-// side-by-side: slots across the image, left to right, at staggered depths.
+// side-by-side: spots across the image at staggered depths, person 0 the nearest,
+// the outer ones further back so that they stay in view.
 PersonPath SideBySide(int index, int count, double distance_mm) {
-  static constexpr double kBehind[kMaxScenePeople] = {0, 700, 350, 1050};
-  const double spacing = count == 4 ? 0.28 : 0.34;
-  const double slope = (index - (count - 1) / 2.0) * spacing;
-  return Still({slope, kBehind[index]}, distance_mm);
+  static constexpr Spot kSpots[kMaxScenePeople][kMaxScenePeople] = {
+      {{0, 0}},
+      {{-0.17, 0}, {0.17, 600}},
+      {{0, 0}, {-0.34, 700}, {0.34, 350}},
+      {{-0.13, 0}, {0.13, 700}, {-0.40, 1050}, {0.40, 350}},
+  };
+  return Still(kSpots[count - 1][index], distance_mm);
 }
 
 // The ones who stand aside in crossing, passing and mixed: at the image's edges,
