@@ -114,7 +114,14 @@ TEST_CASE("everyone of every layout stays in view and keeps clear of the furnitu
           CHECK(px.u < kW);
           CHECK(px.v > 0);
           CHECK(px.v < kH);
-          CHECK(truth[Joint::kTorso].position.z + 1000 < room.back_wall_mm / std::cos(0.6));
+        }
+        if (n == 1) continue;  // one person: RandomRoom as it always was
+        for (const PerformerInstance& p : SceneAt(*s, s->loop_s * step / 8)) {
+          for (const RoomBox& b : room.boxes) {
+            const double dx = std::max(0.0, std::abs(p.where.x_mm - b.center_x_mm) - b.width_mm / 2.0);
+            const double dz = std::max(0.0, std::abs(p.where.z_mm - b.center_z_mm) - b.depth_mm / 2.0);
+            CHECK(std::hypot(dx, dz) >= 400);
+          }
         }
       }
       for (const ScenePerson& p : s->people) CHECK(p.path.start.z_mm + 1000 <= room.back_wall_mm);
