@@ -1,0 +1,3 @@
+depthcap_test(track_test
+  SOURCES assignment_test.cc
+  DEPS depthcap_track)
