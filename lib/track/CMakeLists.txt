@@ -2,5 +2,5 @@
 # enter/leave events out (gated optimal assignment with a constant-velocity
 # prediction), and the id-switch count of a tracker against exact truth.
 depthcap_library(depthcap_track
-  SOURCES assignment.cc
+  SOURCES assignment.cc tracker.cc id_switches.cc
   DEPS depthcap_core)

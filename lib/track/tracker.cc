@@ -1,0 +1,205 @@
+#include "lib/track/tracker.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "lib/track/assignment.h"
+
+namespace depthcap {
+namespace {
+
+static_assert(kMaxTrackedUsers <= static_cast<int>(kMaxAssignSize), "a track is a row of the assignment");
+
+// Share of a newly measured velocity taken into the estimate (the rest is the old
+// one): halves a one-frame jump of a centroid, follows a steady walk exactly.
+constexpr float kVelocityGain = 0.5f;
+
+Point3 Add(const Point3& a, const Point3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Point3 Sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Point3 Scale(const Point3& a, float s) { return {a.x * s, a.y * s, a.z * s}; }
+
+double Distance(const Point3& a, const Point3& b) {
+  const double dx = static_cast<double>(a.x) - b.x, dy = static_cast<double>(a.y) - b.y,
+               dz = static_cast<double>(a.z) - b.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// The position the tracker follows: centroid x and y, median depth.
+Point3 PositionOf(const Detection& d) {
+  return {d.centroid_mm.x, d.centroid_mm.y, static_cast<float>(d.median_depth_mm)};
+}
+
+bool Nearer(const Detection& a, size_t ia, const Detection& b, size_t ib) {
+  return a.median_depth_mm != b.median_depth_mm ? a.median_depth_mm < b.median_depth_mm : ia < ib;
+}
+
+Status CheckDetections(std::span<const Detection> detections) {
+  for (size_t i = 0; i < detections.size(); ++i) {
+    const Point3& c = detections[i].centroid_mm;
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
+      return Status::InvalidArgument("tracker: detection " + std::to_string(i) + ": centroid is not finite");
+    }
+    if (detections[i].median_depth_mm == 0) {
+      return Status::InvalidArgument("tracker: detection " + std::to_string(i) + ": median depth 0 mm (no reading)");
+    }
+  }
+  return Status::Ok();
+}
+
+Status RangeError(const char* name, const std::string& value, const char* allowed) {
+  return Status::InvalidArgument(std::string("tracker option ") + name + " = " + value + ": must be " + allowed);
+}
+
+}  // namespace
+
+Status ValidateTrackerOptions(const TrackerOptions& o) {
+  if (o.max_users < 1 || o.max_users > kMaxTrackedUsers) {
+    return RangeError("max_users", std::to_string(o.max_users), "1 to 6");
+  }
+  if (o.enter_frames < 1) return RangeError("enter_frames", std::to_string(o.enter_frames), "at least 1");
+  if (o.leave_frames < 1) return RangeError("leave_frames", std::to_string(o.leave_frames), "at least 1");
+  if (!std::isfinite(o.gate_mm) || o.gate_mm <= 0) {
+    return RangeError("gate_mm", std::to_string(o.gate_mm), "a finite distance above 0 mm");
+  }
+  return Status::Ok();
+}
+
+// The nearest detections that take part this frame (indices, nearest first).
+struct MultiTracker::Kept {
+  std::array<size_t, kMaxTrackedUsers> index{};
+  size_t count = 0;
+};
+
+MultiTracker::MultiTracker(const TrackerOptions& options) : options_(options) {
+  tracks_.reserve(static_cast<size_t>(options.max_users));
+}
+
+Result<MultiTracker> MultiTracker::Create(const TrackerOptions& options) {
+  DEPTHCAP_RETURN_IF_ERROR(ValidateTrackerOptions(options));
+  return MultiTracker(options);
+}
+
+// The `limit` nearest detections by median depth, ties by index, nearest first.
+MultiTracker::Kept MultiTracker::Nearest(std::span<const Detection> detections, size_t limit) {
+  Kept k;
+  for (size_t i = 0; i < detections.size(); ++i) {
+    size_t at = k.count;
+    while (at > 0 && Nearer(detections[i], i, detections[k.index[at - 1]], k.index[at - 1])) --at;
+    if (at >= limit) continue;
+    const size_t last = std::min(k.count, limit - 1);
+    for (size_t j = last; j > at; --j) k.index[j] = k.index[j - 1];
+    k.index[at] = i;
+    k.count = std::min(k.count + 1, limit);
+  }
+  return k;
+}
+
+Point3 MultiTracker::Predict(const Track& t) {
+  return Add(t.position, Scale(t.velocity, static_cast<float>(t.unseen + 1)));
+}
+
+void MultiTracker::Match(Track& t, const Point3& seen) {
+  const Point3 measured = Scale(Sub(seen, t.position), 1.0f / static_cast<float>(t.unseen + 1));
+  t.velocity = t.has_velocity ? Add(t.velocity, Scale(Sub(measured, t.velocity), kVelocityGain)) : measured;
+  t.has_velocity = true;
+  t.position = seen;
+  t.unseen = 0;
+  ++t.seen_run;
+}
+
+bool MultiTracker::Miss(Track& t, TrackerFrame& out) {
+  t.detection = -1;
+  t.seen_run = 0;
+  ++t.unseen;
+  if (t.id == 0) return false;  // tentative: seen frames must be consecutive
+  if (t.unseen < options_.leave_frames) return true;
+  out.events.push_back({TrackEventKind::kLeft, t.id});
+  return false;
+}
+
+void MultiTracker::Announce(Track& t, TrackerFrame& out) {
+  t.id = ++last_id_;
+  out.events.push_back({TrackEventKind::kEntered, t.id});
+}
+
+std::array<int, kMaxTrackedUsers> MultiTracker::Associate(std::span<const Detection> detections,
+                                                          const Kept& kept) const {
+  CostMatrix m;
+  m.rows = tracks_.size();
+  m.cols = kept.count;
+  for (size_t r = 0; r < m.rows; ++r) {
+    const Point3 predicted = Predict(tracks_[r]);
+    for (size_t c = 0; c < m.cols; ++c) m.at(r, c) = Distance(predicted, PositionOf(detections[kept.index[c]]));
+  }
+  return AssignGated(m, options_.gate_mm);
+}
+
+void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out) {
+  const std::array<int, kMaxTrackedUsers> pairs = Associate(detections, kept);
+  std::array<bool, kMaxTrackedUsers> taken{};
+  size_t alive = 0;  // tracks_[0, alive) are kept, in their order
+  for (size_t r = 0; r < tracks_.size(); ++r) {
+    Track& t = tracks_[r];
+    if (pairs[r] != kUnassigned) {
+      const size_t c = static_cast<size_t>(pairs[r]);
+      taken[c] = true;
+      t.detection = static_cast<int>(kept.index[c]);
+      Match(t, PositionOf(detections[kept.index[c]]));
+    } else if (!Miss(t, out)) {
+      continue;
+    }
+    tracks_[alive++] = t;
+  }
+  tracks_.resize(alive);
+  for (size_t c = 0; c < kept.count; ++c) {
+    if (!taken[c]) StartTrack(detections, kept.index[c], out);
+  }
+}
+
+void MultiTracker::StartTrack(std::span<const Detection> detections, size_t index, TrackerFrame& out) {
+  if (tracks_.size() >= static_cast<size_t>(options_.max_users)) {
+    ++out.dropped;
+    return;
+  }
+  Track t;
+  t.position = PositionOf(detections[index]);
+  t.detection = static_cast<int>(index);
+  t.seen_run = 1;
+  tracks_.push_back(t);
+}
+
+void MultiTracker::Report(TrackerFrame& out) const {
+  for (const Track& t : tracks_) {
+    if (t.id == 0) continue;
+    TrackedUser u;
+    u.id = t.id;
+    if (t.detection >= 0) u.matched = static_cast<size_t>(t.detection);
+    u.position_mm = t.unseen == 0 ? t.position : Add(t.position, Scale(t.velocity, static_cast<float>(t.unseen)));
+    u.velocity_mm = t.velocity;
+    u.frames_unseen = t.unseen;
+    out.users.push_back(u);
+  }
+  std::sort(out.users.begin(), out.users.end(), [](const TrackedUser& a, const TrackedUser& b) { return a.id < b.id; });
+  std::stable_sort(out.events.begin(), out.events.end(), [](const TrackEvent& a, const TrackEvent& b) {
+    if (a.kind != b.kind) return a.kind == TrackEventKind::kLeft;
+    return a.user_id < b.user_id;
+  });
+}
+
+Result<TrackerFrame> MultiTracker::Update(std::span<const Detection> detections) {
+  DEPTHCAP_RETURN_IF_ERROR(CheckDetections(detections));
+  TrackerFrame out;
+  const Kept kept = Nearest(detections, static_cast<size_t>(options_.max_users));
+  out.dropped = detections.size() - kept.count;
+  Step(detections, kept, out);
+  for (Track& t : tracks_) {
+    if (t.id == 0 && t.seen_run >= options_.enter_frames) Announce(t, out);
+  }
+  Report(out);
+  dropped_total_ += out.dropped;
+  return out;
+}
+
+}  // namespace depthcap

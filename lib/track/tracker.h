@@ -1,0 +1,147 @@
+// MultiTracker: several people at once. Per frame, the person detections of
+// segmentation in; per tracked user a stable id, the detection it matched, and
+// enter/leave events out.
+//
+// Ids: users are numbered 1, 2, 3, ... in the order they are announced; an id is never
+// used again while the tracker lives (as OSCeleton does: a person who leaves and comes
+// back is a new user with a new id). Detections that have not yet been announced
+// (tentative) have no id.
+//
+// Hysteresis (PresenceFilter's rule, lib/pipeline/presence.h, for each person): a new
+// person is announced (kEntered) on the enter_frames-th consecutive frame it is seen;
+// a tentative person missed once before that is forgotten. An announced user is lost
+// (kLeft) on the leave_frames-th consecutive frame it is not seen; while fewer frames
+// are missed it stays a user (with no detection). The defaults are LiveOptions'
+// (lib/pipeline/live_pipeline.h): enter 2, leave 5, so one missed frame loses no one.
+//
+// Association, each frame:
+//   1. Capacity: at most max_users detections take part, the nearest ones (smallest
+//      median depth; ties by input order); the others are dropped.
+//   2. Each track (tentative or user) predicts where it is now with a constant
+//      velocity: its last seen position plus its velocity (mm per frame) times the
+//      frames since it was seen, so a person hidden for a few frames (one walking
+//      behind another) is looked for where it has walked to.
+//   3. Tracks and detections are paired by AssignGated (assignment.h): distance in mm
+//      between the prediction and the detection's position, pairs farther than
+//      gate_mm never; the most pairs, then the smallest total distance.
+//   4. Unpaired detections start tentative tracks, nearest first, while there are
+//      fewer than max_users tracks; the rest are dropped too.
+// A detection's position is (centroid x, centroid y, median depth), mm, camera frame:
+// the median depth is steadier than the centroid's z when part of a person is hidden.
+// Velocities assume a steady frame rate (per frame, not per microsecond).
+//
+// Deterministic: the same detections give the same output on every machine.
+// Cost: O(max_users^3) per frame, no allocation besides the output's vectors.
+// Thread-safety: a plain value; one thread.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "lib/core/depth_frame.h"
+#include "lib/core/status.h"
+
+namespace depthcap {
+
+inline constexpr int kMaxTrackedUsers = 6;
+
+// Bounds of a person's pixels, inclusive, pixels.
+struct PixelBox {
+  int min_u = 0, min_v = 0, max_u = 0, max_v = 0;
+};
+
+// One person found by segmentation in one frame (PersonStats' fields,
+// lib/segment/segment.h). The tracker uses centroid_mm.x, .y and median_depth_mm;
+// the box and pixel count are carried for the caller.
+struct Detection {
+  Point3 centroid_mm;            // mean 3D point of the person's pixels, mm, camera frame
+  uint16_t median_depth_mm = 0;  // over the person's pixels with a reading; > 0
+  PixelBox box;
+  size_t pixel_count = 0;
+};
+
+struct TrackerOptions {
+  int max_users = 4;       // 1..kMaxTrackedUsers; tracks (tentative or users) at once
+  int enter_frames = 2;    // >= 1: consecutive frames seen before a user is announced
+  int leave_frames = 5;    // >= 1: consecutive frames unseen before a user is lost
+  double gate_mm = 500.0;  // > 0, finite: farthest a detection may lie from a prediction
+};
+
+// OK, or InvalidArgument naming the option, its value and the allowed range.
+Status ValidateTrackerOptions(const TrackerOptions& options);
+
+// An announced user in one frame.
+struct TrackedUser {
+  int id = 0;                     // >= 1
+  std::optional<size_t> matched;  // index into this frame's detections; none when missed
+  Point3 position_mm;             // the matched detection's position, else the prediction
+  Point3 velocity_mm;             // per frame
+  int frames_unseen = 0;          // 0 when matched; then 1 .. leave_frames - 1
+};
+
+enum class TrackEventKind { kEntered, kLeft };
+
+struct TrackEvent {
+  TrackEventKind kind = TrackEventKind::kEntered;
+  int user_id = 0;
+};
+
+struct TrackerFrame {
+  std::vector<TrackedUser> users;  // the announced users still present, by id
+  std::vector<TrackEvent> events;  // this frame's: kLeft first, then kEntered, each by id
+  size_t dropped = 0;              // detections left out for capacity this frame
+};
+
+class MultiTracker {
+ public:
+  // InvalidArgument when the options are refused (ValidateTrackerOptions).
+  static Result<MultiTracker> Create(const TrackerOptions& options);
+
+  // Feeds one frame's detections (any number, any order). InvalidArgument, with the
+  // tracker unchanged, when a detection has a non-finite centroid or a median depth
+  // of 0; the message names the detection's index.
+  Result<TrackerFrame> Update(std::span<const Detection> detections);
+
+  // Forgets every track; ids keep counting up (they are never reused).
+  void Reset() { tracks_.clear(); }
+
+  const TrackerOptions& options() const { return options_; }
+  // Detections dropped for capacity since creation (for the heartbeat).
+  uint64_t dropped_total() const { return dropped_total_; }
+  // Users announced since creation; the next user's id is this plus one.
+  int users_announced() const { return last_id_; }
+
+ private:
+  struct Track {
+    int id = 0;       // 0 while tentative
+    Point3 position;  // where last seen
+    Point3 velocity;  // mm per frame
+    bool has_velocity = false;
+    int seen_run = 0;    // consecutive frames seen
+    int unseen = 0;      // consecutive frames not seen
+    int detection = -1;  // this frame's detection, -1 = none
+  };
+  struct Kept;  // the detections taking part this frame
+
+  explicit MultiTracker(const TrackerOptions& options);
+  static Kept Nearest(std::span<const Detection> detections, size_t limit);
+  static Point3 Predict(const Track& t);
+  std::array<int, kMaxTrackedUsers> Associate(std::span<const Detection> detections, const Kept& kept) const;
+  void Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out);
+  void StartTrack(std::span<const Detection> detections, size_t index, TrackerFrame& out);
+  static void Match(Track& t, const Point3& seen);
+  bool Miss(Track& t, TrackerFrame& out);  // false: the track is gone
+  void Announce(Track& t, TrackerFrame& out);
+  void Report(TrackerFrame& out) const;
+
+  TrackerOptions options_;
+  std::vector<Track> tracks_;  // in the order they were started
+  uint64_t dropped_total_ = 0;
+  int last_id_ = 0;
+};
+
+}  // namespace depthcap

@@ -1,0 +1,240 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "lib/track/tracker.h"
+#include "tests/lib/track/track_scene.h"
+
+using namespace depthcap;
+using namespace depthcap::test;
+
+namespace {
+
+MultiTracker Make(const TrackerOptions& options = {}) {
+  Result<MultiTracker> t = MultiTracker::Create(options);
+  REQUIRE(t.ok());
+  return std::move(*t);
+}
+
+Path Still(Point3 p) { return Line(p, {0, 0, 0}); }
+
+// Every event of a played scene as (frame, kind, id).
+struct Seen {
+  int frame;
+  TrackEventKind kind;
+  int id;
+  bool operator==(const Seen&) const = default;
+};
+
+std::vector<Seen> Events(const Played& p) {
+  std::vector<Seen> all;
+  for (size_t f = 0; f < p.out.size(); ++f) {
+    for (const TrackEvent& e : p.out[f].events) all.push_back({static_cast<int>(f), e.kind, e.user_id});
+  }
+  return all;
+}
+
+constexpr TrackEventKind kIn = TrackEventKind::kEntered;
+constexpr TrackEventKind kOut = TrackEventKind::kLeft;
+
+}  // namespace
+
+TEST_CASE("tracker options out of range are refused, naming the option", "[track]") {
+  CHECK(ValidateTrackerOptions({}).ok());
+  const TrackerOptions defaults;
+  CHECK(defaults.max_users == 4);
+  CHECK(defaults.enter_frames == 2);
+  CHECK(defaults.leave_frames == 5);
+  struct Case {
+    TrackerOptions options;
+    std::string names;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Case> cases = {
+      {{.max_users = 0}, "max_users = 0"},
+      {{.max_users = 7}, "max_users = 7: must be 1 to 6"},
+      {{.enter_frames = 0}, "enter_frames = 0"},
+      {{.leave_frames = -1}, "leave_frames = -1"},
+      {{.gate_mm = 0}, "gate_mm"},
+      {{.gate_mm = nan}, "gate_mm"},
+      {{.gate_mm = -5}, "gate_mm"},
+  };
+  for (const Case& c : cases) {
+    const Result<MultiTracker> t = MultiTracker::Create(c.options);
+    REQUIRE_FALSE(t.ok());
+    CHECK(t.status().code() == StatusCode::kInvalidArgument);
+    CHECK_THAT(t.status().message(), Catch::Contains(c.names));
+  }
+  CHECK(MultiTracker::Create({.max_users = 6}).ok());
+  CHECK(MultiTracker::Create({.max_users = 1, .enter_frames = 1, .leave_frames = 1}).ok());
+}
+
+TEST_CASE("a bad detection is refused and the tracker is unchanged", "[track]") {
+  MultiTracker t = Make();
+  const Detection good = DetectionAt({0, 0, 2500});
+  REQUIRE(t.Update(std::vector<Detection>{good}).ok());
+  Detection nan = good;
+  nan.centroid_mm.x = std::numeric_limits<float>::quiet_NaN();
+  const Result<TrackerFrame> bad = t.Update(std::vector<Detection>{good, nan});
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.status().message(), Catch::Contains("detection 1"));
+  Detection no_depth = good;
+  no_depth.median_depth_mm = 0;
+  CHECK_FALSE(t.Update(std::vector<Detection>{no_depth}).ok());
+  // The refused frames did not count as misses: the second good frame announces.
+  const Result<TrackerFrame> next = t.Update(std::vector<Detection>{good});
+  REQUIRE(next.ok());
+  REQUIRE(next->events.size() == 1);
+  CHECK(next->events[0].kind == kIn);
+}
+
+TEST_CASE("enter and leave hysteresis fire on the exact frames", "[track]") {
+  MultiTracker t = Make({.enter_frames = 3, .leave_frames = 4});
+  // Seen 0..9, unseen 10..20; then a tentative person seen 21, 22, missed 23, seen 24..27.
+  const Path path = [](int f) -> std::optional<Point3> {
+    if (f <= 9 || (f >= 21 && f <= 22) || f >= 24) return Point3{0, 0, 2500};
+    return std::nullopt;
+  };
+  const Played p = Play(t, {path}, 28);
+  const std::vector<Seen> want = {{2, kIn, 1}, {13, kOut, 1}, {26, kIn, 2}};
+  CHECK(Events(p) == want);
+  for (int f = 0; f < 28; ++f) {
+    INFO("frame " << f);
+    const std::vector<TrackedUser>& users = p.out[static_cast<size_t>(f)].users;
+    const bool present = (f >= 2 && f <= 12) || f >= 26;
+    REQUIRE(users.size() == (present ? 1u : 0u));
+    if (!present) continue;
+    const int unseen = f >= 10 && f <= 12 ? f - 9 : 0;
+    CHECK(users[0].frames_unseen == unseen);
+    CHECK(users[0].matched.has_value() == (unseen == 0));
+  }
+}
+
+TEST_CASE("one missed frame loses no user", "[track]") {
+  MultiTracker t = Make();
+  const Played p = Play(t, {Hidden(Line({-600, 0, 2400}, {30, 0, 5}), 20, 20)}, 41);
+  const std::vector<Seen> want = {{1, kIn, 1}};
+  CHECK(Events(p) == want);
+  REQUIRE(p.out[20].users.size() == 1);
+  CHECK_FALSE(p.out[20].users[0].matched.has_value());
+  CHECK(p.out[20].users[0].position_mm.x == Approx(0));  // predicted: -600 + 30 * 20
+  CHECK(UserOf(p, 21, 0) == 1);
+  CHECK(p.ids.switches() == 0);
+}
+
+TEST_CASE("two people side by side for 100 frames keep their ids", "[track]") {
+  MultiTracker t = Make();
+  const auto sway = [](float side) -> Path {
+    return [side](int f) -> std::optional<Point3> {
+      const float s = std::sin(0.3f * static_cast<float>(f));
+      return Point3{side * 400 + 40 * s, 20 * s, 2500 + 60 * s * side};
+    };
+  };
+  const Played p = Play(t, {sway(-1), sway(1)}, 100);
+  CHECK(p.ids.switches() == 0);
+  CHECK(p.ids.covered() == 2 * 99);  // all but the first frame, before the announcement
+  CHECK(p.ids.missed() == 2);
+  CHECK(t.users_announced() == 2);
+  CHECK(UserOf(p, 99, 0) != UserOf(p, 99, 1));
+}
+
+TEST_CASE("two people crossing keep their ids", "[track]") {
+  SECTION("walking past each other, both seen") {
+    MultiTracker t = Make();
+    const Played p = Play(t, {Line({-1500, 0, 2000}, {100, 0, 0}), Line({1500, 0, 2200}, {-100, 0, 0})}, 31);
+    CHECK(p.ids.switches() == 0);
+    CHECK(UserOf(p, 1, 0) == UserOf(p, 30, 0));
+    CHECK(UserOf(p, 1, 1) == UserOf(p, 30, 1));
+    CHECK(t.users_announced() == 2);
+  }
+  SECTION("the farther one hidden behind the nearer for 3 frames") {
+    // 150 mm a frame each: back in view, the hidden one is 600 mm from where it was
+    // last seen, beyond the gate; only the prediction finds it.
+    MultiTracker t = Make();
+    const Path near = Line({-2250, 0, 2000}, {150, 0, 0});
+    const Path far = Hidden(Line({2250, 0, 2200}, {-150, 0, 0}), 14, 16);
+    const Played p = Play(t, {near, far}, 31);
+    CHECK(p.ids.switches() == 0);
+    CHECK(UserOf(p, 30, 0) == UserOf(p, 1, 0));
+    CHECK(UserOf(p, 30, 1) == UserOf(p, 1, 1));
+    CHECK(UserOf(p, 17, 1) == UserOf(p, 13, 1));
+    for (int f = 14; f <= 16; ++f) {
+      const std::vector<TrackedUser>& users = p.out[static_cast<size_t>(f)].users;
+      REQUIRE(users.size() == 2);
+      const TrackedUser& hidden = users[0].id == UserOf(p, 13, 1) ? users[0] : users[1];
+      CHECK_FALSE(hidden.matched.has_value());
+      CHECK(hidden.frames_unseen == f - 13);
+    }
+    CHECK(t.users_announced() == 2);
+    for (const Seen& e : Events(p)) CHECK(e.kind == kIn);
+  }
+}
+
+TEST_CASE("a person who leaves and comes back gets a new id", "[track]") {
+  MultiTracker t = Make();
+  const Played p = Play(t, {Hidden(Still({200, -100, 2600}), 20, 29)}, 40);
+  const std::vector<Seen> want = {{1, kIn, 1}, {24, kOut, 1}, {31, kIn, 2}};
+  CHECK(Events(p) == want);
+  CHECK(UserOf(p, 39, 0) == 2);
+  CHECK(p.ids.switches() == 1);  // the counter's rule: a new id under the same person
+}
+
+TEST_CASE("seven people with max_users 4: the four nearest are kept, the rest counted", "[track]") {
+  const std::vector<float> depth = {3400, 2000, 3000, 2600, 3800, 2200, 4200};
+  const std::set<int> nearest = {1, 5, 3, 2};
+  std::vector<Path> people;
+  for (size_t i = 0; i < depth.size(); ++i)
+    people.push_back(Still({600.0f * static_cast<float>(i) - 1800, 0, depth[i]}));
+
+  SECTION("all seen") {
+    MultiTracker t = Make({.max_users = 4});
+    const Played p = Play(t, people, 10);
+    for (int f = 1; f < 10; ++f) {
+      const SceneFrame& s = p.scene[static_cast<size_t>(f)];
+      const TrackerFrame& out = p.out[static_cast<size_t>(f)];
+      REQUIRE(out.users.size() == 4);
+      std::set<int> kept;
+      for (const TrackedUser& u : out.users) kept.insert(s.truth[*u.matched]);
+      CHECK(kept == nearest);
+      CHECK(out.dropped == 3);
+    }
+    CHECK(t.dropped_total() == 30);
+    CHECK(p.ids.switches() == 0);
+  }
+  SECTION("a hidden user keeps its place; the fifth nearest is dropped") {
+    people[1] = Hidden(people[1], 5, 6);
+    MultiTracker t = Make({.max_users = 4});
+    const Played p = Play(t, people, 10);
+    CHECK(p.out[5].dropped == 3);  // 2 farther than the 4 nearest, 1 for want of a place
+    CHECK(p.out[5].users.size() == 4);
+    CHECK(UserOf(p, 7, 1) == UserOf(p, 4, 1));
+    CHECK(t.users_announced() == 4);
+    CHECK(t.dropped_total() == 3 * 10);
+  }
+}
+
+TEST_CASE("the order of the detections does not change who is who", "[track]") {
+  const std::vector<Path> people = {Line({-1500, 0, 2000}, {100, 0, 0}), Line({1500, 0, 2200}, {-100, 0, 0}),
+                                    Line({0, 0, 3000}, {0, 0, -40})};
+  MultiTracker a = Make(), b = Make();
+  const Played pa = Play(a, people, 31), pb = Play(b, people, 31, true);
+  for (int f = 0; f < 31; ++f) {
+    for (int person = 0; person < 3; ++person) CHECK(UserOf(pa, f, person) == UserOf(pb, f, person));
+  }
+  CHECK(pa.ids.switches() == 0);
+}
+
+TEST_CASE("ids keep counting after Reset", "[track]") {
+  MultiTracker t = Make({.enter_frames = 1});
+  const std::vector<Detection> one = {DetectionAt({0, 0, 2000})};
+  REQUIRE(t.Update(one)->users.at(0).id == 1);
+  t.Reset();
+  const Result<TrackerFrame> again = t.Update(one);
+  REQUIRE(again.ok());
+  REQUIRE(again->users.size() == 1);
+  CHECK(again->users[0].id == 2);
+}
