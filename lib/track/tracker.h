@@ -106,7 +106,8 @@ class MultiTracker {
   // of 0; the message names the detection's index.
   Result<TrackerFrame> Update(std::span<const Detection> detections);
 
-  // Forgets every track; ids keep counting up (they are never reused).
+  // Forgets every track and user, announcing no kLeft; ids keep counting up (they are
+  // never reused).
   void Reset() { tracks_.clear(); }
 
   const TrackerOptions& options() const { return options_; }
