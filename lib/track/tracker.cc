@@ -31,6 +31,45 @@ Point3 PositionOf(const Detection& d) {
   return {d.centroid_mm.x, d.centroid_mm.y, static_cast<float>(d.median_depth_mm)};
 }
 
+// A cut detection: a nearer one (by kFrontGapMm) shares its rows and touches or
+// overlaps its columns, within the shadow band a depth camera leaves beside a nearer
+// object. The band is f * b * (1/z_front - 1/z) px for a baseline b (Kinect: 75 mm)
+// and a person's box about f * 1700 mm / z px high, so kTouchShare of the height
+// covers it while the one in front is at least half as far as the one behind.
+constexpr int kFrontGapMm = 150;
+constexpr int kTouchPx = 2;
+constexpr double kTouchShare = 0.05;
+
+bool InFront(const Detection& front, const Detection& d) {
+  if (front.median_depth_mm + kFrontGapMm > d.median_depth_mm) return false;
+  const PixelBox &a = front.box, &b = d.box;
+  if (a.max_v < b.min_v || b.max_v < a.min_v) return false;
+  const int gap = std::max(a.min_u - b.max_u, b.min_u - a.max_u);  // < 0: overlap
+  return gap <= kTouchPx + static_cast<int>(kTouchShare * (b.max_v - b.min_v + 1));
+}
+
+bool IsCut(std::span<const Detection> detections, size_t i) {
+  for (size_t j = 0; j < detections.size(); ++j) {
+    if (j != i && InFront(detections[j], detections[i])) return true;
+  }
+  return false;
+}
+
+// Whether a track predicted at `p` is hidden behind a detection at least kFrontGapMm
+// nearer: the line of sight to p passes within kHideReachMm of that detection's
+// centroid, at its depth (half a person's width each, and the shadow band).
+constexpr double kHideReachMm = 450;
+
+bool BehindSomeone(std::span<const Detection> detections, const Point3& p) {
+  if (!(p.z > 0)) return false;
+  for (const Detection& d : detections) {
+    const double z = d.median_depth_mm;
+    if (z + kFrontGapMm > p.z) continue;
+    if (std::fabs(p.x * z / p.z - d.centroid_mm.x) <= kHideReachMm) return true;
+  }
+  return false;
+}
+
 bool Nearer(const Detection& a, size_t ia, const Detection& b, size_t ib) {
   return a.median_depth_mm != b.median_depth_mm ? a.median_depth_mm < b.median_depth_mm : ia < ib;
 }
@@ -43,6 +82,10 @@ Status CheckDetections(std::span<const Detection> detections) {
     }
     if (detections[i].median_depth_mm == 0) {
       return Status::InvalidArgument("tracker: detection " + std::to_string(i) + ": median depth 0 mm (no reading)");
+    }
+    const PixelBox& b = detections[i].box;
+    if (b.min_u > b.max_u || b.min_v > b.max_v) {
+      return Status::InvalidArgument("tracker: detection " + std::to_string(i) + ": box min exceeds max");
     }
   }
   return Status::Ok();
@@ -63,12 +106,17 @@ Status ValidateTrackerOptions(const TrackerOptions& o) {
   if (!std::isfinite(o.gate_mm) || o.gate_mm <= 0) {
     return RangeError("gate_mm", std::to_string(o.gate_mm), "a finite distance above 0 mm");
   }
+  if (o.hidden_leave_frames < o.leave_frames) {
+    return RangeError("hidden_leave_frames", std::to_string(o.hidden_leave_frames),
+                      ("at least leave_frames (" + std::to_string(o.leave_frames) + ")").c_str());
+  }
   return Status::Ok();
 }
 
 // The nearest detections that take part this frame (indices, nearest first).
 struct MultiTracker::Kept {
   std::array<size_t, kMaxTrackedUsers> index{};
+  std::array<bool, kMaxTrackedUsers> cut{};
   size_t count = 0;
 };
 
@@ -93,6 +141,7 @@ MultiTracker::Kept MultiTracker::Nearest(std::span<const Detection> detections, 
     k.index[at] = i;
     k.count = std::min(k.count + 1, limit);
   }
+  for (size_t c = 0; c < k.count; ++c) k.cut[c] = IsCut(detections, k.index[c]);
   return k;
 }
 
@@ -100,21 +149,31 @@ Point3 MultiTracker::Predict(const Track& t) {
   return Add(t.position, Scale(t.velocity, static_cast<float>(t.unseen + 1)));
 }
 
-void MultiTracker::Match(Track& t, const Point3& seen) {
-  const Point3 measured = Scale(Sub(seen, t.position), 1.0f / static_cast<float>(t.unseen + 1));
-  t.velocity = t.has_velocity ? Add(t.velocity, Scale(Sub(measured, t.velocity), kVelocityGain)) : measured;
-  t.has_velocity = true;
+void MultiTracker::Match(Track& t, const Point3& seen, bool cut) {
+  t.since_anchor += t.unseen + 1;
   t.position = seen;
   t.unseen = 0;
+  t.open_misses = 0;
   ++t.seen_run;
+  if (cut && t.anchor_whole) return;  // a cut centroid moves with the cut, not the person
+  if (t.has_anchor) {
+    const Point3 measured = Scale(Sub(seen, t.anchor), 1.0f / static_cast<float>(t.since_anchor));
+    t.velocity = t.has_velocity ? Add(t.velocity, Scale(Sub(measured, t.velocity), kVelocityGain)) : measured;
+    t.has_velocity = true;
+  }
+  t.anchor = seen;
+  t.has_anchor = true;
+  t.anchor_whole = !cut;
+  t.since_anchor = 0;
 }
 
-bool MultiTracker::Miss(Track& t, TrackerFrame& out) {
+bool MultiTracker::Miss(Track& t, bool behind, TrackerFrame& out) {
   t.detection = -1;
   t.seen_run = 0;
   ++t.unseen;
+  if (!behind) ++t.open_misses;
   if (t.id == 0) return false;  // tentative: seen frames must be consecutive
-  if (t.unseen < options_.leave_frames) return true;
+  if (t.open_misses < options_.leave_frames && t.unseen < options_.hidden_leave_frames) return true;
   out.events.push_back({TrackEventKind::kLeft, t.id});
   return false;
 }
@@ -146,25 +205,28 @@ void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept,
       const size_t c = static_cast<size_t>(pairs[r]);
       taken[c] = true;
       t.detection = static_cast<int>(kept.index[c]);
-      Match(t, PositionOf(detections[kept.index[c]]));
-    } else if (!Miss(t, out)) {
+      Match(t, PositionOf(detections[kept.index[c]]), kept.cut[c]);
+    } else if (!Miss(t, BehindSomeone(detections, Predict(t)), out)) {
       continue;
     }
     tracks_[alive++] = t;
   }
   tracks_.resize(alive);
   for (size_t c = 0; c < kept.count; ++c) {
-    if (!taken[c]) StartTrack(detections, kept.index[c], out);
+    if (!taken[c]) StartTrack(detections, kept.index[c], kept.cut[c], out);
   }
 }
 
-void MultiTracker::StartTrack(std::span<const Detection> detections, size_t index, TrackerFrame& out) {
+void MultiTracker::StartTrack(std::span<const Detection> detections, size_t index, bool cut, TrackerFrame& out) {
   if (tracks_.size() >= static_cast<size_t>(options_.max_users)) {
     ++out.dropped;
     return;
   }
   Track t;
   t.position = PositionOf(detections[index]);
+  t.anchor = t.position;
+  t.has_anchor = true;
+  t.anchor_whole = !cut;
   t.detection = static_cast<int>(index);
   t.seen_run = 1;
   tracks_.push_back(t);

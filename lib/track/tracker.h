@@ -10,9 +10,15 @@
 // Hysteresis (PresenceFilter's rule, lib/pipeline/presence.h, for each person): a new
 // person is announced (kEntered) on the enter_frames-th consecutive frame it is seen;
 // a tentative person missed once before that is forgotten. An announced user is lost
-// (kLeft) on the leave_frames-th consecutive frame it is not seen; while fewer frames
+// (kLeft) on the leave_frames-th frame it is not seen in the open; while fewer frames
 // are missed it stays a user (with no detection). The defaults are LiveOptions'
 // (lib/pipeline/live_pipeline.h): enter 2, leave 5, so one missed frame loses no one.
+// A miss is not in the open when the user's prediction lies behind a detection at
+// least 150 mm nearer (the line of sight to it passes within 450 mm of that
+// detection's centroid, at that detection's depth): in the tests' synthetic scenes,
+// people crossing at walking pace hide the one behind for about 5 frames; one
+// overtaking another behind them stays hidden longer.
+// Such a user is lost only after hidden_leave_frames frames unseen in all.
 //
 // Association, each frame:
 //   1. Capacity: at most max_users detections take part, the nearest ones (smallest
@@ -21,6 +27,14 @@
 //      velocity: its last seen position plus its velocity (mm per frame) times the
 //      frames since it was seen, so a person hidden for a few frames (one walking
 //      behind another) is looked for where it has walked to.
+//      A person partly hidden behind a nearer one is seen only beside it: the
+//      centroid then moves with the edge of the one in front, not with the person.
+//      Such a detection (cut: a detection at least 150 mm nearer overlaps its rows
+//      and its columns, or leaves a gap of at most 2 px + 5% of its box height, the
+//      depth camera's shadow band) moves the track but does not measure its
+//      velocity: the velocity is measured between anchor sightings, over the frames
+//      between them, and a cut sighting is an anchor only while the track has not
+//      been seen whole since it started.
 //   3. Tracks and detections are paired by AssignGated (assignment.h): distance in mm
 //      between the prediction and the detection's position, pairs farther than
 //      gate_mm never; the most pairs, then the smallest total distance.
@@ -31,7 +45,8 @@
 // Velocities assume a steady frame rate (per frame, not per microsecond).
 //
 // Deterministic: the same detections give the same output on every machine.
-// Cost: O(max_users^3) per frame, no allocation besides the output's vectors.
+// Cost: O(max_users^3 + max_users * detections) per frame, no allocation besides
+// the output's vectors.
 // Thread-safety: a plain value; one thread.
 #pragma once
 
@@ -55,12 +70,13 @@ struct PixelBox {
 };
 
 // One person found by segmentation in one frame (PersonStats' fields,
-// lib/segment/segment.h). The tracker uses centroid_mm.x, .y and median_depth_mm;
-// the box and pixel count are carried for the caller.
+// lib/segment/segment.h). The tracker uses centroid_mm.x, .y and median_depth_mm to
+// follow the person and the box to tell when it is partly hidden; the pixel count is
+// carried for the caller.
 struct Detection {
   Point3 centroid_mm;            // mean 3D point of the person's pixels, mm, camera frame
   uint16_t median_depth_mm = 0;  // over the person's pixels with a reading; > 0
-  PixelBox box;
+  PixelBox box;                  // min <= max
   size_t pixel_count = 0;
 };
 
@@ -69,6 +85,8 @@ struct TrackerOptions {
   int enter_frames = 2;    // >= 1: consecutive frames seen before a user is announced
   int leave_frames = 5;    // >= 1: consecutive frames unseen before a user is lost
   double gate_mm = 500.0;  // > 0, finite: farthest a detection may lie from a prediction
+  // >= leave_frames: frames unseen before a user hidden behind a nearer one is lost
+  int hidden_leave_frames = 30;
 };
 
 // OK, or InvalidArgument naming the option, its value and the allowed range.
@@ -80,7 +98,7 @@ struct TrackedUser {
   std::optional<size_t> matched;  // index into this frame's detections; none when missed
   Point3 position_mm;             // the matched detection's position, else the prediction
   Point3 velocity_mm;             // per frame
-  int frames_unseen = 0;          // 0 when matched; then 1 .. leave_frames - 1
+  int frames_unseen = 0;          // 0 when matched; then 1 .. hidden_leave_frames - 1
 };
 
 enum class TrackEventKind { kEntered, kLeft };
@@ -102,8 +120,8 @@ class MultiTracker {
   static Result<MultiTracker> Create(const TrackerOptions& options);
 
   // Feeds one frame's detections (any number, any order). InvalidArgument, with the
-  // tracker unchanged, when a detection has a non-finite centroid or a median depth
-  // of 0; the message names the detection's index.
+  // tracker unchanged, when a detection has a non-finite centroid, a median depth of
+  // 0 or a box whose min exceeds its max; the message names the detection's index.
   Result<TrackerFrame> Update(std::span<const Detection> detections);
 
   // Forgets every track and user, announcing no kLeft; ids keep counting up (they are
@@ -122,20 +140,25 @@ class MultiTracker {
     Point3 position;  // where last seen
     Point3 velocity;  // mm per frame
     bool has_velocity = false;
-    int seen_run = 0;    // consecutive frames seen
-    int unseen = 0;      // consecutive frames not seen
-    int detection = -1;  // this frame's detection, -1 = none
+    Point3 anchor;  // the sighting the velocity is measured from
+    bool has_anchor = false;
+    bool anchor_whole = false;  // the anchor was not cut
+    int since_anchor = 0;       // frames from the anchor to the last sighting
+    int open_misses = 0;        // of the `unseen` frames, those not hidden behind anyone
+    int seen_run = 0;           // consecutive frames seen
+    int unseen = 0;             // consecutive frames not seen
+    int detection = -1;         // this frame's detection, -1 = none
   };
-  struct Kept;  // the detections taking part this frame
+  struct Kept;  // the detections taking part this frame, and which are cut
 
   explicit MultiTracker(const TrackerOptions& options);
   static Kept Nearest(std::span<const Detection> detections, size_t limit);
   static Point3 Predict(const Track& t);
   std::array<int, kMaxTrackedUsers> Associate(std::span<const Detection> detections, const Kept& kept) const;
   void Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out);
-  void StartTrack(std::span<const Detection> detections, size_t index, TrackerFrame& out);
-  static void Match(Track& t, const Point3& seen);
-  bool Miss(Track& t, TrackerFrame& out);  // false: the track is gone
+  void StartTrack(std::span<const Detection> detections, size_t index, bool cut, TrackerFrame& out);
+  static void Match(Track& t, const Point3& seen, bool cut);
+  bool Miss(Track& t, bool behind, TrackerFrame& out);  // false: the track is gone
   void Announce(Track& t, TrackerFrame& out);
   void Report(TrackerFrame& out) const;
 

@@ -62,6 +62,7 @@ TEST_CASE("tracker options out of range are refused, naming the option", "[track
       {{.gate_mm = 0}, "gate_mm"},
       {{.gate_mm = nan}, "gate_mm"},
       {{.gate_mm = -5}, "gate_mm"},
+      {{.leave_frames = 10, .hidden_leave_frames = 9}, "hidden_leave_frames = 9: must be at least leave_frames (10)"},
   };
   for (const Case& c : cases) {
     const Result<MultiTracker> t = MultiTracker::Create(c.options);
@@ -221,7 +222,7 @@ TEST_CASE("the order of the detections does not change who is who", "[track]") {
   const std::vector<Path> people = {Line({-1500, 0, 2000}, {100, 0, 0}), Line({1500, 0, 2200}, {-100, 0, 0}),
                                     Line({0, 0, 3000}, {0, 0, -40})};
   MultiTracker a = Make(), b = Make();
-  const Played pa = Play(a, people, 31), pb = Play(b, people, 31, true);
+  const Played pa = Play(a, people, 31), pb = Play(b, people, 31, {.reverse = true});
   for (int f = 0; f < 31; ++f) {
     for (int person = 0; person < 3; ++person) CHECK(UserOf(pa, f, person) == UserOf(pb, f, person));
   }
@@ -237,4 +238,67 @@ TEST_CASE("ids keep counting after Reset", "[track]") {
   REQUIRE(again.ok());
   REQUIRE(again->users.size() == 1);
   CHECK(again->users[0].id == 2);
+}
+
+TEST_CASE("walking pace crossings with partial occlusion and jitter keep the ids", "[track]") {
+  // 50 mm a frame (1.5 m/s at 30 fps), 300 mm apart in depth, +-30 mm of jitter: the
+  // one behind is cut, its centroid held at the edge of the one in front, for about
+  // 10 frames and unseen for a few.
+  for (uint32_t seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const Path front = Jittered(Line({-1500, 0, 2200}, {50, 0, 0}), seed * 10, 30);
+    const Path back = Jittered(Line({1500, 50, 2500}, {-50, 0, 0}), seed * 10 + 5, 30);
+    MultiTracker t = Make();
+    const Played p = Play(t, {front, back}, 61, {.occlusion = true});
+    CHECK(FramesSeen(p, 1) < 61);  // the scene does hide the one behind
+    CHECK(p.ids.switches() == 0);
+    CHECK(t.users_announced() == 2);
+    CHECK(UserOf(p, 60, 1) == UserOf(p, 1, 1));
+  }
+}
+
+namespace {
+
+// Person i of n at depth 1800 + 350 i mm; even ones walk right, odd ones left, all at
+// 5 image columns a frame (32 to 62 mm a frame), those walking the same way 90
+// columns apart: each crosses every one walking the other way within 70 frames,
+// hidden for a few frames when behind.
+std::vector<Path> Crowd(int n) {
+  std::vector<Path> paths;
+  const Intrinsics& k = Camera();
+  for (int i = 0; i < n; ++i) {
+    const bool right = i % 2 == 0;
+    const double z = 1800 + 350 * i, rank = i / 2;
+    const double u0 = right ? 40 - 90 * rank : 280 + 90 * rank, du = right ? 5 : -5;
+    const Point3 start{static_cast<float>((u0 - k.cx) * z / k.fx), 0, static_cast<float>(z)};
+    const Path walk = Line(start, {static_cast<float>(du * z / k.fx), 0, 0});
+    paths.push_back(Jittered(walk, static_cast<uint32_t>(100 + i), 25));
+  }
+  return paths;
+}
+
+}  // namespace
+
+TEST_CASE("up to six people crossing, hiding each other, keep their ids", "[track]") {
+  for (int people = 2; people <= kMaxTrackedUsers; ++people) {
+    INFO(people << " people");
+    MultiTracker t = Make({.max_users = kMaxTrackedUsers});
+    const Played p = Play(t, Crowd(people), 70, {.occlusion = true});
+    CHECK(p.ids.switches() == 0);
+    CHECK(t.users_announced() == people);
+  }
+}
+
+TEST_CASE("a user hidden behind a nearer one is kept for hidden_leave_frames", "[track]") {
+  // Frames 10 on: B stands unseen behind A (in A's line of sight, 1 m farther);
+  // C, unseen as well, stands in the open.
+  const Path a = Still({0, 0, 2000});
+  const Path b = Hidden(Still({100, 0, 3000}), 10, 100);
+  const Path c = Hidden(Still({1500, 0, 3000}), 10, 100);
+  MultiTracker t = Make({.leave_frames = 5, .hidden_leave_frames = 30});
+  const Played p = Play(t, {a, b, c}, 45);
+  const std::vector<Seen> want = {{1, kIn, 1}, {1, kIn, 2}, {1, kIn, 3}, {14, kOut, 3}, {39, kOut, 2}};
+  CHECK(Events(p) == want);
+  REQUIRE(p.out[38].users.size() == 2);
+  CHECK(p.out[38].users[1].frames_unseen == 29);
 }
