@@ -39,10 +39,14 @@ Sequence Walkers(int people) {
     for (int k = 0; k < people; ++k) {
       const int i = (k + f) % people;
       Detection d;
-      d.centroid_mm = {static_cast<float>(1500.0 * std::sin(w * f + 1.3 * i)), 0.0f,
-                       static_cast<float>(2000 + 400 * i)};
-      d.median_depth_mm = static_cast<uint16_t>(2000 + 400 * i);
-      d.pixel_count = 8000;
+      const float x = static_cast<float>(1500.0 * std::sin(w * f + 1.3 * i)), z = static_cast<float>(2000 + 400 * i);
+      d.centroid_mm = {x, 0.0f, z};
+      d.median_depth_mm = static_cast<uint16_t>(z);
+      // A 500 x 1700 mm person seen by a 320x240 Kinect-like camera (f = 285 px).
+      const float px = 285.0f / z;
+      d.box = {static_cast<int>(160 + (x - 250) * px), static_cast<int>(121 - 850 * px),
+               static_cast<int>(160 + (x + 250) * px), static_cast<int>(121 + 850 * px)};
+      d.pixel_count = static_cast<size_t>(500 * 1700 * px * px);
       frame.push_back(d);
       truth.push_back(i);
     }
