@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -301,4 +302,64 @@ TEST_CASE("a user hidden behind a nearer one is kept for hidden_leave_frames", "
   CHECK(Events(p) == want);
   REQUIRE(p.out[38].users.size() == 2);
   CHECK(p.out[38].users[1].frames_unseen == 29);
+}
+
+TEST_CASE("the output keeps its invariants on random frames", "[track]") {
+  // 0 to 9 detections a frame anywhere in a 4 x 2 x 4 m volume, some frames
+  // repeating the last positions shifted a little, through every max_users.
+  for (int max_users = 1; max_users <= kMaxTrackedUsers; ++max_users) {
+    MultiTracker t = Make({.max_users = max_users, .enter_frames = 1 + max_users % 3, .leave_frames = 2});
+    std::set<int> entered, left;
+    int last_id = 0;
+    uint64_t dropped = 0;
+    std::vector<Detection> frame;
+    for (int f = 0; f < 400; ++f) {
+      INFO("max_users " << max_users << " frame " << f);
+      const uint32_t seed = static_cast<uint32_t>(max_users * 1000 + f);
+      if (Noise(seed, 0) > 0.2f) {  // a little motion of the same people
+        for (Detection& d : frame) d = DetectionAt({d.centroid_mm.x + 40 * Noise(seed, 1), 0, d.centroid_mm.z + 10});
+      } else {
+        frame.clear();
+        const int n = static_cast<int>(std::lround(4.5f + 4.5f * Noise(seed, 2)));
+        for (int i = 0; i < n; ++i) {
+          frame.push_back(
+              DetectionAt({2000 * Noise(seed, 3 + i), 1000 * Noise(seed, 20 + i), 3000 + 2000 * Noise(seed, 40 + i)}));
+        }
+      }
+      const Result<TrackerFrame> out = t.Update(frame);
+      REQUIRE(out.ok());
+      REQUIRE(out->users.size() <= static_cast<size_t>(max_users));
+      bool any_entered = false;
+      for (const TrackEvent& e : out->events) {
+        if (e.kind == TrackEventKind::kEntered) {
+          any_entered = true;
+          CHECK(e.user_id == last_id + 1);  // 1, 2, 3, ...: never reused
+          last_id = e.user_id;
+          entered.insert(e.user_id);
+        } else {
+          CHECK_FALSE(any_entered);  // kLeft first
+          CHECK(entered.count(e.user_id) == 1);
+          CHECK(left.insert(e.user_id).second);
+        }
+      }
+      std::set<size_t> matched;
+      for (size_t u = 0; u < out->users.size(); ++u) {
+        const TrackedUser& user = out->users[u];
+        if (u > 0) CHECK(out->users[u - 1].id < user.id);  // by id, each once
+        CHECK(entered.count(user.id) == 1);                // announced, now or before
+        CHECK(left.count(user.id) == 0);
+        CHECK(user.matched.has_value() == (user.frames_unseen == 0));
+        if (user.matched) {
+          CHECK(*user.matched < frame.size());
+          CHECK(matched.insert(*user.matched).second);  // one user per detection
+        }
+      }
+      const size_t nearest_kept = std::min(frame.size(), static_cast<size_t>(max_users));
+      CHECK(out->dropped >= frame.size() - nearest_kept);
+      dropped += out->dropped;
+      CHECK(t.dropped_total() == dropped);
+    }
+    CHECK(t.users_announced() == last_id);
+    CHECK(last_id > 1);
+  }
 }
