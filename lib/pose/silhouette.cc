@@ -128,28 +128,64 @@ void ForEachSilhouettePoint(const Skeleton& s, const SilhouetteParams& params, V
   }
 }
 
+// A projected bone and its bounding box, pixels.
+struct BoxedSegment {
+  PixelSegment segment;
+  float min_u = 0, max_u = 0, min_v = 0, max_v = 0;
+};
+
+// Lower bounds on SegmentDistance2 from a point's squared distance to a bone's box,
+// shrunk by a margin far beyond float rounding, so a bone they rule out could not
+// have been the nearest (the nearest distance comes out bit for bit as without them).
+float Below(float box_distance2) { return box_distance2 * (1.0f - 1e-3f) - 1e-3f; }
+
+// How far a row of cells lies above or below a bone's box: squared, pixels.
+struct RowBone {
+  float dv2 = 0;
+  size_t bone = 0;
+};
+
 // The mean, over the person's cells, of their distance beyond the cover radius from
-// the nearest projected bone.
+// the nearest projected bone. Per row of cells the bones are ordered by their
+// vertical distance, so a cell stops looking once that alone is farther than the
+// nearest bone found; the last cell's nearest bone goes first.
 float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics& k, const SilhouetteParams& params) {
-  std::array<PixelSegment, kBones.size()> bones{};  // b - a and its length once, not per cell
+  std::array<BoxedSegment, kBones.size()> bones{};  // b - a and its length once, not per cell
   size_t nb = 0;
   for (const Bone& b : kBones) {
     const Point3 &a = At(s, b.first), &c = At(s, b.second);
-    if (a.z > 0 && c.z > 0) bones[nb++] = PixelSegment(Project(k, a), Project(k, c));
+    if (!(a.z > 0 && c.z > 0)) continue;
+    const Point2 pa = Project(k, a), pc = Project(k, c);
+    bones[nb++] = {PixelSegment(pa, pc), std::min(pa.u, pc.u), std::max(pa.u, pc.u), std::min(pa.v, pc.v),
+                   std::max(pa.v, pc.v)};
   }
   if (nb == 0) return params.cap_mm;
   double sum = 0;
   long n = 0;
+  size_t last = 0;  // the previous cell's nearest bone
+  std::array<RowBone, kBones.size()> order{};
   const int stride = std::max(1, params.cover_stride);
   for (int cv = 0; cv < view.height; cv += stride) {
+    const float pv = static_cast<float>((view.origin_v + cv) * view.step);
+    for (size_t i = 0; i < nb; ++i) {
+      const float dv = std::max(0.0f, std::max(bones[i].min_v - pv, pv - bones[i].max_v));
+      order[i] = {dv * dv, i};
+    }
+    std::sort(order.begin(), order.begin() + static_cast<long>(nb),
+              [](const RowBone& x, const RowBone& y) { return x.dv2 < y.dv2; });
     for (int cu = 0; cu < view.width; cu += stride) {
       const uint16_t z =
           view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
       if (z == 0) continue;
-      const Point2 p{static_cast<float>((view.origin_u + cu) * view.step),
-                     static_cast<float>((view.origin_v + cv) * view.step)};
-      float nearest2 = 1e18f;
-      for (size_t i = 0; i < nb; ++i) nearest2 = std::min(nearest2, SegmentDistance2(p, bones[i]));
+      const Point2 p{static_cast<float>((view.origin_u + cu) * view.step), pv};
+      float nearest2 = std::min(1e18f, SegmentDistance2(p, bones[last].segment));
+      for (size_t j = 0; j < nb && !(Below(order[j].dv2) > nearest2); ++j) {
+        const size_t i = order[j].bone;
+        const float du = std::max(0.0f, std::max(bones[i].min_u - p.u, p.u - bones[i].max_u));
+        if (i == last || Below(du * du + order[j].dv2) > nearest2) continue;
+        const float d2 = SegmentDistance2(p, bones[i].segment);
+        if (d2 < nearest2) nearest2 = d2, last = i;
+      }
       const float mm = std::sqrt(nearest2) * static_cast<float>(z) / static_cast<float>(k.fx);
       sum += std::min(params.cap_mm, std::max(0.0f, mm - params.cover_radius_mm)), ++n;
     }

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lib/pose/refine.h"
@@ -111,6 +112,69 @@ TEST_CASE("the point term is the mean cost of the skeleton's points", "[pose][si
   // A point far to the side, or behind the camera, costs the cap.
   CHECK(SilhouettePointCost({2000, 0, 3000}, view, kK, p) == p.cap_mm);
   CHECK(SilhouettePointCost({0, 0, -1}, view, kK, p) == p.cap_mm);
+}
+
+// The cover term as its contract states it, every cell against every bone (the bones
+// from SilhouettePoints' samples: one run of samples per bone, in order).
+float BruteForceCover(const Skeleton& s, const PersonView& view, const SilhouetteParams& p) {
+  SilhouetteParams one = p;
+  one.bone_samples = 1, one.lower_legs = true;
+  std::vector<std::pair<Point2, Point2>> bones;
+  for (const SilhouettePoint& q : SilhouettePoints(s, one)) {
+    if (q.from == q.to) continue;  // a joint, not a bone's sample
+    const Point3 &a = s[q.from].position, &c = s[q.to].position;
+    if (a.z > 0 && c.z > 0) bones.emplace_back(Project(kK, a), Project(kK, c));
+  }
+  if (bones.empty()) return p.cap_mm;
+  double sum = 0;
+  long n = 0;
+  for (int cv = 0; cv < view.height; cv += p.cover_stride) {
+    for (int cu = 0; cu < view.width; cu += p.cover_stride) {
+      const uint16_t z = view.depth_mm[static_cast<size_t>(cv * view.width + cu)];
+      if (z == 0) continue;
+      const float pu = static_cast<float>((view.origin_u + cu) * view.step);
+      const float pv = static_cast<float>((view.origin_v + cv) * view.step);
+      float nearest2 = 1e18f;
+      for (const auto& [a, b] : bones) {
+        const float bx = b.u - a.u, by = b.v - a.v, len2 = bx * bx + by * by;
+        const float px = pu - a.u, py = pv - a.v;
+        const float t = len2 > 0 ? std::clamp((px * bx + py * by) / len2, 0.0f, 1.0f) : 0.0f;
+        const float dx = px - t * bx, dy = py - t * by;
+        nearest2 = std::min(nearest2, dx * dx + dy * dy);
+      }
+      const float mm = std::sqrt(nearest2) * static_cast<float>(z) / static_cast<float>(kK.fx);
+      sum += std::min(p.cap_mm, std::max(0.0f, mm - p.cover_radius_mm)), ++n;
+    }
+  }
+  return n ? static_cast<float>(sum / static_cast<double>(n)) : 0.0f;
+}
+
+TEST_CASE("the cover term equals every cell against every bone", "[pose][silhouette]") {
+  uint32_t state = 12345;
+  auto jitter = [&state](float range) {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    return (static_cast<float>(state % 20001) / 10000.0f - 1.0f) * range;
+  };
+  const PersonView views[2] = {ViewOf(Standing()), ViewOf(LeftArmRaised())};
+  float lowest = 1e9f, highest = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    Skeleton s = trial % 2 ? LeftArmRaised() : Standing();
+    for (size_t j = 0; j < kJointCount; ++j) {
+      Point3& q = s.joints[j].position;
+      q.x += jitter(trial < 60 ? 80.0f : 400.0f), q.y += jitter(trial < 60 ? 80.0f : 400.0f);
+      q.z += jitter(150.0f);
+    }
+    if (trial % 10 == 9) s[Joint::kLeftHand].position.z = -5.0f;  // a bone behind the camera is left out
+    SilhouetteParams p;
+    p.cover_stride = 1 + trial % 3;
+    p.cover_radius_mm = trial % 4 == 0 ? 0.0f : 100.0f;
+    const PersonView& view = views[trial % 3 == 0 ? 1 : 0];
+    INFO("trial " << trial);
+    const float cover = FitSilhouette(s, view, kK, p).cover;
+    CHECK(cover == BruteForceCover(s, view, p));
+    lowest = std::min(lowest, cover), highest = std::max(highest, cover);
+  }
+  CHECK(highest > lowest + 20.0f);  // poses near and far from the silhouette were compared
 }
 
 TEST_CASE("views have one cell per 1/160 of the frame's width", "[pose][silhouette]") {
