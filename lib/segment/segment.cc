@@ -3,235 +3,9 @@
 #include <algorithm>
 #include <string>
 
-#include <opencv2/imgproc.hpp>
-
-#include "lib/segment/planarity.h"
+#include "lib/segment/segment_steps.h"
 
 namespace depthcap {
-namespace {
-
-// Non-zero pixels that are neither floor nor beyond the far plane, and their 1 mm
-// depth histogram (as DepthHistogram(frame, &mask) gives it), in one pass.
-struct CandidatePixels {
-  Mask mask;
-  std::vector<uint32_t> histogram;
-};
-
-CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
-  CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(size_t{1} << 16, 0)};
-  uint16_t deepest = 0;
-  const uint16_t far = o.far_plane_mm > 0 ? o.far_plane_mm : uint16_t{65535};
-  for (int v = 0; v < frame.height; ++v) {
-    const uint16_t* row = &frame.depth_mm[frame.index(0, v)];
-    uint8_t* out = &c.mask.data[c.mask.index(0, v)];
-    for (int u = 0; u < frame.width; ++u) {
-      const uint16_t z = row[u];
-      if (z == 0 || z > far) continue;
-      if (floor.valid) {
-        const float zm = static_cast<float>(z) * 0.001f;
-        const float tol =
-            static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
-        const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
-        if (floor.HeightMm(p) < tol) continue;
-      }
-      out[u] = 1;
-      ++c.histogram[z];
-      deepest = std::max(deepest, z);
-    }
-  }
-  c.histogram.resize(static_cast<size_t>(deepest) + 1);
-  return c;
-}
-
-bool SplitSeparatesBackground(const DepthSplit& s, const SegmenterOptions& o) {
-  return s.near_count >= o.min_person_pixels && s.far_count > 0 &&
-         s.far_mean_mm - s.near_mean_mm >= o.tuning.min_class_separation_mm &&
-         s.valley_ratio <= o.tuning.max_valley_ratio;
-}
-
-void KeepNear(Mask& m, const DepthFrame& frame, uint16_t threshold_mm) {
-  for (size_t i = 0; i < m.data.size(); ++i)
-    if (frame.depth_mm[i] > threshold_mm) m.data[i] = 0;
-}
-
-double RegionHeightMm(const Region& r, const Intrinsics& k) {
-  return static_cast<double>(r.max_v - r.min_v + 1) * r.MeanDepthMm() / k.fy;
-}
-
-// Share of its bounding box a region covers (a person's limbs and head leave much
-// of it empty; the front of a box or cabinet does not).
-double BoxFill(const Region& r) {
-  const double area = static_cast<double>(r.max_u - r.min_u + 1) * static_cast<double>(r.max_v - r.min_v + 1);
-  return static_cast<double>(r.pixel_count) / area;
-}
-
-struct Pick {
-  int region = -1;         // index into the labels' regions; -1 = none
-  double plane_share = 0;  // its DominantPlaneShare (one plane)
-};
-
-// How much a region looks like furniture (about 0..1; lower = more like a person):
-// the largest of its box fill, its one-plane share and its two-plane share less
-// second_plane_allowance_. People leave much of their bounding box empty and no one
-// or two planes explain them; boxes, cabinets and doors (a front and a side or top
-// face, or two boxes side by side) fail at least one of these.
-double FurnitureLikeness(const Region& reg, const std::vector<double>& shares, const SegmenterOptions& o) {
-  double f = std::max(BoxFill(reg), shares[0]);
-  if (shares.size() > 1) f = std::max(f, shares[1] - o.tuning.second_plane_allowance);
-  return f;
-}
-
-// Whether region r passes the hard checks for a person; fills *score with its
-// FurnitureLikeness.
-bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const DepthFrame& frame,
-                const SegmenterOptions& o, Pick* pick, double* score) {
-  if (reg.pixel_count < o.min_person_pixels) return false;
-  if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
-  if (BoxFill(reg) > o.tuning.max_box_fill) return false;            // a rectangle: furniture
-  if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;  // wall to wall
-  const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
-                                                 reg.max_u, reg.max_v, reg.pixel_count, o.tuning.planarity);
-  if (shares[0] > o.tuning.max_plane_share && BoxFill(reg) >= o.tuning.flat_face_min_fill) return false;  // a flat face
-  *pick = {static_cast<int>(r), shares[0]};
-  *score = FurnitureLikeness(reg, shares, o);
-  return true;
-}
-
-// The least furniture-like person-like region; regions cut by the image's left or
-// right border (furniture often is, people rarely are) only when no other region
-// qualifies.
-Pick PickPerson(const RegionLabels& labels, const DepthFrame& frame, const SegmenterOptions& o) {
-  Pick best[2];  // [0] inside the image, [1] cut by a side border
-  double best_score[2] = {0, 0};
-  for (size_t r = 0; r < labels.regions.size(); ++r) {
-    const Region& reg = labels.regions[r];
-    const int tier = reg.min_u == 0 || reg.max_u == frame.width - 1 ? 1 : 0;
-    Pick pick;
-    double score = 0;
-    if (!PersonLike(reg, labels, r, frame, o, &pick, &score)) continue;
-    if (best[tier].region >= 0 && score >= best_score[tier]) continue;
-    best[tier] = pick;
-    best_score[tier] = score;
-  }
-  return best[0].region >= 0 ? best[0] : best[1];
-}
-
-// The person's region and the small regions cut off from it (a hand in front of the
-// chest behind its own shadow, a forearm split by dropouts): inside the person's
-// bounding box grown by satellite_margin_px, at most satellite_max_share of its
-// size, and at a depth from satellite_nearer_mm in front of to satellite_farther_mm
-// behind the person's mean depth.
-std::vector<bool> WithSatellites(const RegionLabels& labels, int person, const SegmenterOptions& o) {
-  std::vector<bool> keep(labels.regions.size(), false);
-  keep[static_cast<size_t>(person)] = true;
-  const Region& p = labels.regions[static_cast<size_t>(person)];
-  const double z = p.MeanDepthMm();
-  const int m = o.tuning.satellite_margin_px;
-  for (size_t r = 0; r < labels.regions.size(); ++r) {
-    const Region& s = labels.regions[r];
-    if (static_cast<int>(r) == person ||
-        static_cast<double>(s.pixel_count) > o.tuning.satellite_max_share * static_cast<double>(p.pixel_count))
-      continue;
-    if (s.min_u < p.min_u - m || s.max_u > p.max_u + m || s.min_v < p.min_v - m || s.max_v > p.max_v + m) continue;
-    const double sz = s.MeanDepthMm();
-    keep[r] = sz >= z - o.tuning.satellite_nearer_mm && sz <= z + o.tuning.satellite_farther_mm;
-  }
-  return keep;
-}
-
-// Where each region meets the kept regions: pixels with a kept pixel within the
-// gap radius, and the mean depth step (kept depth - own depth, mm; > 0 = in front).
-struct Contact {
-  size_t pixels = 0;
-  double step_sum_mm = 0;
-};
-
-// Adds the regions that touch the kept ones from in front (hands and forearms held
-// toward the camera, split off by their depth step or by a shadow or hole band up to
-// the gap radius wide): at most satellite_max_share of the person's size, at most
-// satellite_max_extent_mm across, and on average from 0 to satellite_nearer_mm
-// nearer than the nearest kept pixel within the gap radius. Furniture in front of a
-// person is larger or farther in front; walls and furniture behind are not in front.
-// Returns whether any region was added.
-bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, int person, const SegmenterOptions& o,
-                     std::vector<bool>* keep) {
-  const int gap = static_cast<int>(o.tuning.satellite_gap_fraction * frame.width + 0.5);
-  if (gap <= 0) return false;
-  const Region& p = labels.regions[static_cast<size_t>(person)];
-  const int u0 = std::max(0, p.min_u - gap), v0 = std::max(0, p.min_v - gap);
-  const int u1 = std::min(frame.width - 1, p.max_u + gap), v1 = std::min(frame.height - 1, p.max_v + gap);
-  // Nearest kept depth within the gap radius (a min filter; 65535 = none).
-  cv::Mat nearest(v1 - v0 + 1, u1 - u0 + 1, CV_16U);
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) {
-      const int32_t l = labels.label[frame.index(u, v)];
-      const bool kept = l >= 0 && (*keep)[static_cast<size_t>(l)];
-      nearest.at<uint16_t>(v - v0, u - u0) = kept && frame.at(u, v) ? frame.at(u, v) : uint16_t{65535};
-    }
-  cv::erode(nearest, nearest, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * gap + 1, 2 * gap + 1)));
-  std::vector<Contact> contact(labels.regions.size());
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) {
-      const int32_t l = labels.label[frame.index(u, v)];
-      const uint16_t near = nearest.at<uint16_t>(v - v0, u - u0);
-      if (l < 0 || (*keep)[static_cast<size_t>(l)] || near == 65535) continue;
-      Contact& c = contact[static_cast<size_t>(l)];
-      ++c.pixels;
-      c.step_sum_mm += static_cast<double>(near) - static_cast<double>(frame.at(u, v));
-    }
-  const double max_pixels = o.tuning.satellite_max_share * static_cast<double>(p.pixel_count);
-  bool added = false;
-  for (size_t r = 0; r < labels.regions.size(); ++r) {
-    const Region& s = labels.regions[r];
-    const Contact& c = contact[r];
-    if ((*keep)[r] || c.pixels == 0 || static_cast<double>(s.pixel_count) > max_pixels) continue;
-    const double extent_px = std::max(s.max_u - s.min_u + 1, s.max_v - s.min_v + 1);
-    if (extent_px * s.MeanDepthMm() / frame.intrinsics.fx > o.tuning.satellite_max_extent_mm) continue;
-    const double step = c.step_sum_mm / static_cast<double>(c.pixels);
-    (*keep)[r] = step > 0 && step <= o.tuning.satellite_nearer_mm;
-    added = added || (*keep)[r];
-  }
-  return added;
-}
-
-// The lower median of `depths` (the smallest depth that at least half of them do not
-// exceed); 0 for none. Reorders `depths`.
-uint16_t LowerMedian(std::vector<uint16_t>* depths) {
-  if (depths->empty()) return 0;
-  const auto at = depths->begin() + static_cast<long>((depths->size() - 1) / 2);
-  std::nth_element(depths->begin(), at, depths->end());
-  return *at;
-}
-
-PersonStats ComputeStats(const DepthFrame& frame, const Mask& mask, const Region& r) {
-  PersonStats s;
-  s.min_u = r.min_u, s.min_v = r.min_v, s.max_u = r.max_u, s.max_v = r.max_v;
-  double su = 0, sv = 0, sx = 0, sy = 0, sz = 0;
-  std::vector<uint16_t> depths;  // the person's, for the median (the mask is 0 outside r)
-  depths.reserve(static_cast<size_t>(r.pixel_count));
-  for (int v = r.min_v; v <= r.max_v; ++v) {
-    for (int u = r.min_u; u <= r.max_u; ++u) {
-      if (!mask.at(u, v)) continue;
-      ++s.pixel_count;
-      su += u, sv += v;
-      const uint16_t z = frame.at(u, v);
-      if (z == 0) continue;
-      const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
-      sx += p.x, sy += p.y, sz += p.z;
-      depths.push_back(z);
-    }
-  }
-  const size_t with_depth = depths.size();
-  const double n = static_cast<double>(s.pixel_count);
-  s.centroid_px = {static_cast<float>(su / n), static_cast<float>(sv / n)};
-  const double nd = static_cast<double>(std::max<size_t>(with_depth, 1));
-  s.centroid_mm = {static_cast<float>(sx / nd), static_cast<float>(sy / nd), static_cast<float>(sz / nd)};
-  s.median_depth_mm = LowerMedian(&depths);
-  return s;
-}
-
-}  // namespace
-
 std::vector<uint32_t> DepthHistogram(const DepthFrame& frame, const Mask* keep) {
   // One pass into every possible bin, then cut after the deepest depth seen.
   std::vector<uint32_t> h(size_t{1} << 16, 0);
@@ -259,31 +33,25 @@ Mask BareThresholdMask(const DepthFrame& frame) {
 }
 
 Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptions& o) {
-  if (frame.empty() || frame.depth_mm.size() != static_cast<size_t>(frame.width) * static_cast<size_t>(frame.height))
-    return Status::InvalidArgument("depth frame " + std::to_string(frame.frame_number) + ": " +
-                                   std::to_string(frame.width) + "x" + std::to_string(frame.height) + " with " +
-                                   std::to_string(frame.depth_mm.size()) + " samples");
+  using namespace segment_steps;
+  if (Status bad = CheckFrame(frame); !bad.ok()) return bad;
   Segmentation seg;
-  if (o.remove_floor) seg.floor = o.known_floor.valid ? o.known_floor : FindFloorPlane(frame, o.tuning.floor_search);
+  Prepared prep = Prepare(frame, o);
+  seg.floor = prep.floor;
   seg.floor_removed = seg.floor.valid;
-  const CandidatePixels found = Candidates(frame, o, seg.floor);
-  const Mask& candidates = found.mask;
-  const std::vector<uint32_t>& hist = found.histogram;
-  seg.threshold_mm = IterativeThreshold(hist, o.tuning.threshold_tolerance_mm);
-  seg.split = AnalyzeSplit(hist, seg.threshold_mm, o.tuning.valley_half_width_mm);
-  seg.background_split = SplitSeparatesBackground(seg.split, o);
+  seg.threshold_mm = prep.threshold_mm;
+  seg.split = prep.split;
+  seg.background_split = prep.background_split;
   RegionLabels labels;
   Pick pick;
   if (seg.background_split) {  // the near class first; furniture may be nearer still
-    Mask near = candidates;
-    KeepNear(near, frame, seg.threshold_mm);
-    labels = LabelDepthRegions(frame, near, o.tuning.continuity);
-    pick = PickPerson(labels, frame, o);
+    labels = LabelDepthRegions(frame, NearClass(prep.candidates, frame, seg.threshold_mm), o.tuning.continuity);
+    pick = PickPerson(PersonLikeRegions(labels, frame, o));
     seg.background_split = pick.region >= 0;
   }
   if (pick.region < 0) {
-    labels = LabelDepthRegions(frame, candidates, o.tuning.continuity);
-    pick = PickPerson(labels, frame, o);
+    labels = LabelDepthRegions(frame, prep.candidates, o.tuning.continuity);
+    pick = PickPerson(PersonLikeRegions(labels, frame, o));
   }
   const int person = pick.region;
   seg.plane_share = pick.plane_share;
@@ -291,29 +59,19 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
     return Status::NotFound("depth frame " + std::to_string(frame.frame_number) +
                             ": no person-sized region (at least " + std::to_string(o.min_person_pixels) +
                             " pixels and " + std::to_string(static_cast<int>(o.min_person_height_mm)) + " mm tall)");
-  std::vector<bool> keep = WithSatellites(labels, person, o);
+  std::vector<bool> keep(labels.regions.size(), false);
+  keep[static_cast<size_t>(person)] = true;
+  const Region& p = labels.regions[static_cast<size_t>(person)];
+  for (size_t r = 0; r < labels.regions.size(); ++r)
+    if (static_cast<int>(r) != person && IsSatellite(labels.regions[r], p, o)) keep[r] = true;
   // A hand may touch only a forearm piece that itself rejoins: a few rounds.
-  for (int round = 0; round < o.tuning.satellite_rounds && AddNearContacts(frame, labels, person, o, &keep); ++round) {
+  std::vector<bool> taken = keep;
+  for (int round = 0; round < o.tuning.satellite_rounds && AddNearContacts(frame, labels, p, o, &keep, &taken);
+       ++round) {
   }
-  seg.mask = Mask(frame.width, frame.height);
-  // The kept regions' pixels lie in the union of their bounding boxes, which is the
-  // bounding box of those pixels.
-  Region r = labels.regions[static_cast<size_t>(person)];
-  for (size_t k = 0; k < keep.size(); ++k) {
-    if (!keep[k]) continue;
-    const Region& kept = labels.regions[k];
-    r.min_u = std::min(r.min_u, kept.min_u), r.max_u = std::max(r.max_u, kept.max_u);
-    r.min_v = std::min(r.min_v, kept.min_v), r.max_v = std::max(r.max_v, kept.max_v);
-  }
-  for (int v = r.min_v; v <= r.max_v; ++v) {
-    for (int u = r.min_u; u <= r.max_u; ++u) {
-      const int32_t l = labels.label[frame.index(u, v)];
-      if (l >= 0 && keep[static_cast<size_t>(l)]) seg.mask.at(u, v) = 1;
-    }
-  }
-  const size_t max_hole = static_cast<size_t>(o.tuning.max_hole_fraction * static_cast<double>(seg.mask.data.size()));
-  FillSmallHoles(seg.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);
-  seg.stats = ComputeStats(frame, seg.mask, r);
+  Person found = MaskAndStats(frame, labels, person, keep, o);
+  seg.mask = std::move(found.mask);
+  seg.stats = found.stats;
   return seg;
 }
 
