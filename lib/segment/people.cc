@@ -1,0 +1,416 @@
+#include "lib/segment/people.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "lib/segment/components.h"
+#include "lib/segment/segment_steps.h"
+
+namespace depthcap {
+namespace {
+
+using segment_steps::Pick;
+
+double WidthMm(const Region& r, const Intrinsics& k) {
+  return static_cast<double>(r.max_u - r.min_u + 1) * r.MeanDepthMm() / k.fx;
+}
+
+double HeightMm(int rows, double depth_mm, const Intrinsics& k) { return static_cast<double>(rows) * depth_mm / k.fy; }
+
+// Region stats of label `index` over the box [u0, u1] x [v0, v1].
+Region RegionOf(const DepthFrame& frame, const RegionLabels& labels, int32_t index, int u0, int v0, int u1, int v1) {
+  Region r;
+  r.min_u = u1, r.max_u = u0, r.min_v = v1, r.max_v = v0;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      if (labels.label[frame.index(u, v)] != index) continue;
+      ++r.pixel_count;
+      r.depth_sum_mm += frame.at(u, v);
+      r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
+      r.min_v = std::min(r.min_v, v), r.max_v = std::max(r.max_v, v);
+    }
+  return r;
+}
+
+// Step 2 of people.h: the column after which region r is cut, or -1.
+int CutColumn(const DepthFrame& frame, const RegionLabels& labels, size_t r, const SegmenterOptions& o,
+              const PeopleTuning& t) {
+  const Region& reg = labels.regions[r];
+  if (reg.pixel_count < 2 * o.min_person_pixels || WidthMm(reg, frame.intrinsics) < t.split_min_width_mm) return -1;
+  const int w = reg.max_u - reg.min_u + 1;
+  std::vector<int> occ(static_cast<size_t>(w), 0), top(static_cast<size_t>(w), reg.max_v + 1),
+      bottom(static_cast<size_t>(w), reg.min_v - 1);
+  for (int v = reg.min_v; v <= reg.max_v; ++v)
+    for (int u = reg.min_u; u <= reg.max_u; ++u) {
+      if (labels.label[frame.index(u, v)] != static_cast<int32_t>(r)) continue;
+      const size_t c = static_cast<size_t>(u - reg.min_u);
+      ++occ[c];
+      top[c] = std::min(top[c], v), bottom[c] = std::max(bottom[c], v);
+    }
+  const int highest = *std::max_element(occ.begin(), occ.end());
+  // Prefix (from the left) and suffix maxima of occupancy, pixel sums and row spans.
+  std::vector<int> left_max(occ.size()), right_max(occ.size()), left_top(occ.size()), left_bottom(occ.size()),
+      right_top(occ.size()), right_bottom(occ.size());
+  std::vector<size_t> left_sum(occ.size());
+  for (size_t c = 0; c < occ.size(); ++c) {
+    const bool first = c == 0;
+    left_max[c] = std::max(first ? 0 : left_max[c - 1], occ[c]);
+    left_sum[c] = (first ? 0 : left_sum[c - 1]) + static_cast<size_t>(occ[c]);
+    left_top[c] = std::min(first ? top[c] : left_top[c - 1], top[c]);
+    left_bottom[c] = std::max(first ? bottom[c] : left_bottom[c - 1], bottom[c]);
+  }
+  for (size_t c = occ.size(); c-- > 0;) {
+    const bool last = c + 1 == occ.size();
+    right_max[c] = std::max(last ? 0 : right_max[c + 1], occ[c]);
+    right_top[c] = std::min(last ? top[c] : right_top[c + 1], top[c]);
+    right_bottom[c] = std::max(last ? bottom[c] : right_bottom[c + 1], bottom[c]);
+  }
+  const double z = reg.MeanDepthMm();
+  int best = -1;
+  double best_ratio = t.split_max_valley_share;
+  for (size_t c = 1; c + 1 < occ.size(); ++c) {
+    const int lower_peak = std::min(left_max[c - 1], right_max[c + 1]);
+    if (lower_peak < t.split_min_peak_share * highest) continue;
+    const double ratio = static_cast<double>(occ[c]) / lower_peak;
+    if (ratio > best_ratio) continue;
+    const size_t left = left_sum[c], right = reg.pixel_count - left;  // column c goes left
+    if (left < o.min_person_pixels || right < o.min_person_pixels) continue;
+    if (HeightMm(left_bottom[c] - left_top[c] + 1, z, frame.intrinsics) < o.min_person_height_mm ||
+        HeightMm(right_bottom[c + 1] - right_top[c + 1] + 1, z, frame.intrinsics) < o.min_person_height_mm)
+      continue;
+    best = reg.min_u + static_cast<int>(c);
+    best_ratio = ratio;
+  }
+  return best;
+}
+
+// Step 2: cuts region r after column c: the pixels right of c get a new region,
+// appended.
+void Cut(const DepthFrame& frame, RegionLabels* labels, size_t r, int c) {
+  const Region whole = labels->regions[r];
+  const int32_t added = static_cast<int32_t>(labels->regions.size());
+  for (int v = whole.min_v; v <= whole.max_v; ++v)
+    for (int u = c + 1; u <= whole.max_u; ++u) {
+      int32_t& l = labels->label[frame.index(u, v)];
+      if (l == static_cast<int32_t>(r)) l = added;
+    }
+  labels->regions[r] = RegionOf(frame, *labels, static_cast<int32_t>(r), whole.min_u, whole.min_v, c, whole.max_v);
+  labels->regions.push_back(RegionOf(frame, *labels, added, c + 1, whole.min_v, whole.max_u, whole.max_v));
+}
+
+// Undoes Cut(frame, labels, r, c) given the region as it was.
+void Uncut(const DepthFrame& frame, RegionLabels* labels, size_t r, const Region& whole) {
+  const int32_t added = static_cast<int32_t>(labels->regions.size() - 1);
+  for (int v = whole.min_v; v <= whole.max_v; ++v)
+    for (int u = whole.min_u; u <= whole.max_u; ++u) {
+      int32_t& l = labels->label[frame.index(u, v)];
+      if (l == added) l = static_cast<int32_t>(r);
+    }
+  labels->regions[r] = whole;
+  labels->regions.pop_back();
+}
+
+// One labelling (all candidates, or one of eq. (1)'s classes) with its people-like
+// regions and which regions came from a cut (step 2).
+struct Labelled {
+  RegionLabels labels;
+  std::vector<bool> cut;
+  std::vector<Pick> picks;
+};
+
+// Step 2 on every person-like region: cut where CutColumn says when both sides are
+// person-like too.
+void CutWideRegions(const DepthFrame& frame, const SegmenterOptions& o, const PeopleTuning& t, Labelled* l) {
+  l->cut.assign(l->labels.regions.size(), false);
+  std::vector<Pick> picks;
+  for (const Pick& p : l->picks) {
+    const size_t r = static_cast<size_t>(p.region);
+    const int c = CutColumn(frame, l->labels, r, o, t);
+    if (c < 0) {
+      picks.push_back(p);
+      continue;
+    }
+    const Region whole = l->labels.regions[r];
+    Cut(frame, &l->labels, r, c);
+    Pick left, right;
+    if (segment_steps::PersonLikeRegion(l->labels, r, frame, o, &left) &&
+        segment_steps::PersonLikeRegion(l->labels, l->labels.regions.size() - 1, frame, o, &right)) {
+      picks.push_back(left);
+      picks.push_back(right);
+      l->cut[r] = true;
+      l->cut.push_back(true);
+    } else {
+      Uncut(frame, &l->labels, r, whole);
+      picks.push_back(p);
+    }
+  }
+  l->picks = std::move(picks);
+}
+
+Labelled Label(const DepthFrame& frame, const Mask& candidates, const SegmenterOptions& o, const PeopleTuning& t) {
+  Labelled l;
+  l.labels = LabelDepthRegions(frame, candidates, o.tuning.continuity);
+  l.picks = segment_steps::PersonLikeRegions(l.labels, frame, o);
+  CutWideRegions(frame, o, t, &l);
+  return l;
+}
+
+// The near class's labelling with the far class's appended (region indices offset).
+void Append(Labelled* near, Labelled far) {
+  const int32_t offset = static_cast<int32_t>(near->labels.regions.size());
+  for (size_t i = 0; i < near->labels.label.size(); ++i)
+    if (far.labels.label[i] >= 0) near->labels.label[i] = far.labels.label[i] + offset;
+  near->labels.regions.insert(near->labels.regions.end(), far.labels.regions.begin(), far.labels.regions.end());
+  near->cut.insert(near->cut.end(), far.cut.begin(), far.cut.end());
+  for (Pick p : far.picks) {
+    p.region += offset;
+    near->picks.push_back(p);
+  }
+}
+
+Region Union(const Region& a, const Region& b) {
+  Region u = a;
+  u.pixel_count += b.pixel_count;
+  u.depth_sum_mm += b.depth_sum_mm;
+  u.min_u = std::min(a.min_u, b.min_u), u.max_u = std::max(a.max_u, b.max_u);
+  u.min_v = std::min(a.min_v, b.min_v), u.max_v = std::max(a.max_v, b.max_v);
+  return u;
+}
+
+// One person being assembled: its main region, the union of its regions, which
+// regions are its, and the eq. (1) class it belongs to.
+struct Group {
+  Pick main;
+  Region whole;
+  std::vector<bool> keep;
+  int pass = 0;
+};
+
+// Step 4: whether the box between a and b (a gap of columns over their common rows,
+// or of rows over their common columns) is mostly covered by another person (a region
+// of `other`, a person nearer than both by merge_occluder_step_mm) or by no depth,
+// with that person at least a third of it.
+bool HiddenBetween(const DepthFrame& frame, const RegionLabels& labels, const std::vector<bool>& other, const Region& a,
+                   const Region& b, const PeopleTuning& t) {
+  const int row0 = std::max(a.min_v, b.min_v), row1 = std::min(a.max_v, b.max_v);
+  const int col0 = std::max(a.min_u, b.min_u), col1 = std::min(a.max_u, b.max_u);
+  int u0, u1, v0, v1;
+  if (col0 > col1 && row1 - row0 + 1 >= std::min(a.max_v - a.min_v + 1, b.max_v - b.min_v + 1) / 2) {
+    u0 = col1 + 1, u1 = col0 - 1, v0 = row0, v1 = row1;  // side by side: the columns between
+  } else if (row0 > row1 && col1 - col0 + 1 >= std::min(a.max_u - a.min_u + 1, b.max_u - b.min_u + 1) / 2) {
+    u0 = col0, u1 = col1, v0 = row1 + 1, v1 = row0 - 1;  // one above the other: the rows between
+  } else {
+    return false;
+  }
+  const double limit = std::min(a.MeanDepthMm(), b.MeanDepthMm()) - t.merge_occluder_step_mm;
+  size_t hidden = 0, by_person = 0, all = 0;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const uint16_t z = frame.at(u, v);
+      const int32_t l = labels.label[frame.index(u, v)];
+      const bool person = l >= 0 && other[static_cast<size_t>(l)] && static_cast<double>(z) < limit;
+      ++all;
+      hidden += z == 0 || person;
+      by_person += person;
+    }
+  return all > 0 && static_cast<double>(hidden) >= t.merge_min_occluded * static_cast<double>(all) &&
+         3 * by_person >= all;
+}
+
+bool JoinsHidden(const DepthFrame& frame, const RegionLabels& labels, const std::vector<bool>& other,
+                 const Region& person, const Region& piece, const SegmenterOptions& o, const PeopleTuning& t) {
+  if (piece.pixel_count * 4 < o.min_person_pixels) return false;
+  if (std::abs(person.MeanDepthMm() - piece.MeanDepthMm()) > t.merge_max_depth_mm) return false;
+  if (WidthMm(Union(person, piece), frame.intrinsics) > t.merge_max_width_mm) return false;
+  return HiddenBetween(frame, labels, other, person, piece, t);
+}
+
+// A region's area in m^2 at its mean depth (pixels times the area one pixel covers).
+double AreaM2(const Region& r, const Intrinsics& k) {
+  const double z_m = r.MeanDepthMm() * 0.001;
+  return static_cast<double>(r.pixel_count) * z_m * z_m / (k.fx * k.fy);
+}
+
+// The share of region r's box width that its top eighth of rows spans (a head: about
+// a third; the top of a box or cabinet: all of it).
+double TopWidthShare(const DepthFrame& frame, const RegionLabels& labels, size_t r) {
+  const Region& reg = labels.regions[r];
+  const int rows = std::max(1, (reg.max_v - reg.min_v + 1) / 8);
+  int u0 = reg.max_u, u1 = reg.min_u;
+  for (int v = reg.min_v; v < reg.min_v + rows; ++v)
+    for (int u = reg.min_u; u <= reg.max_u; ++u)
+      if (labels.label[frame.index(u, v)] == static_cast<int32_t>(r)) u0 = std::min(u0, u), u1 = std::max(u1, u);
+  return u1 < u0 ? 0 : static_cast<double>(u1 - u0 + 1) / static_cast<double>(reg.max_u - reg.min_u + 1);
+}
+
+// Step 3's checks beyond SegmentPerson's; `primary` (SegmentPerson's choice) needs
+// only the area and side-border ones.
+bool LooksLikeAPerson(const DepthFrame& frame, const RegionLabels& labels, const Pick& p, bool primary,
+                      const PeopleTuning& t) {
+  const Region& reg = labels.regions[static_cast<size_t>(p.region)];
+  const Intrinsics& k = frame.intrinsics;
+  const double area = AreaM2(reg, k), height = HeightMm(reg.max_v - reg.min_v + 1, reg.MeanDepthMm(), k);
+  if (area < t.min_person_area_m2 || area > t.max_person_area_m2) return false;
+  if (!primary && (height < t.min_person_height_mm || p.score > t.max_furniture_likeness)) return false;
+  return !p.side_cut || TopWidthShare(frame, labels, static_cast<size_t>(p.region)) <= t.side_max_top_share;
+}
+
+// Step 3: the people among the person-like regions, largest first (SegmentPerson's
+// choice is that among those of `pass` 0).
+std::vector<Group> People(const DepthFrame& frame, const Labelled& l, const std::vector<int>& pass,
+                          const PeopleTuning& t) {
+  std::vector<Pick> first_class;
+  for (const Pick& p : l.picks)
+    if (pass[static_cast<size_t>(p.region)] == 0) first_class.push_back(p);
+  const Pick primary = segment_steps::PickPerson(first_class);
+  std::vector<Pick> chosen;
+  for (const Pick& p : l.picks)
+    if (LooksLikeAPerson(frame, l.labels, p, p.region == primary.region, t)) chosen.push_back(p);
+  const auto size = [&](const Pick& p) { return l.labels.regions[static_cast<size_t>(p.region)].pixel_count; };
+  std::stable_sort(chosen.begin(), chosen.end(), [&](const Pick& a, const Pick& b) { return size(a) > size(b); });
+  std::vector<Group> people;
+  for (const Pick& p : chosen) {
+    Group g{p, l.labels.regions[static_cast<size_t>(p.region)], std::vector<bool>(l.labels.regions.size(), false),
+            pass[static_cast<size_t>(p.region)]};
+    g.keep[static_cast<size_t>(p.region)] = true;
+    people.push_back(std::move(g));
+  }
+  return people;
+}
+
+double CentreDistanceMm(const Region& a, const Region& b, const Intrinsics& k) {
+  const double du = 0.5 * (a.min_u + a.max_u - b.min_u - b.max_u), dv = 0.5 * (a.min_v + a.max_v - b.min_v - b.max_v);
+  return std::hypot(du / k.fx, dv / k.fy) * a.MeanDepthMm();
+}
+
+// Steps 3 (leftover person-like satellites), 4 and 5: gives regions to people.
+void Assemble(const DepthFrame& frame, const RegionLabels& labels, const std::vector<int>& pass,
+              const SegmenterOptions& o, const PeopleTuning& t, std::vector<Group>* people) {
+  std::vector<bool> taken(labels.regions.size(), false);
+  std::vector<Group> kept;
+  for (Group& g : *people) {  // largest first
+    bool satellite = false;
+    for (const Group& k : kept)
+      satellite = satellite || (g.pass <= k.pass && segment_steps::IsSatellite(g.whole, k.whole, o));
+    if (satellite) continue;
+    taken[static_cast<size_t>(g.main.region)] = true;
+    kept.push_back(std::move(g));
+  }
+  // Pieces of people hidden in part by nearer ones.
+  for (Group& g : kept) {
+    std::vector<bool> other(labels.regions.size(), false);  // the other people's main regions
+    for (const Group& k : kept)
+      if (&k != &g) other[static_cast<size_t>(k.main.region)] = true;
+    for (size_t r = 0; r < labels.regions.size(); ++r) {
+      if (taken[r] || pass[r] > g.pass || !JoinsHidden(frame, labels, other, g.whole, labels.regions[r], o, t))
+        continue;
+      g.keep[r] = true;
+      taken[r] = true;
+      g.whole = Union(g.whole, labels.regions[r]);
+    }
+  }
+  // Satellites: to the nearest person they qualify for.
+  for (size_t r = 0; r < labels.regions.size(); ++r) {
+    if (taken[r]) continue;
+    Group* best = nullptr;
+    double best_mm = 0;
+    for (Group& g : kept) {
+      const Region& s = labels.regions[r];
+      if (pass[r] > g.pass || !segment_steps::IsSatellite(s, g.whole, o)) continue;
+      const double mm =
+          std::abs(s.MeanDepthMm() - g.whole.MeanDepthMm()) + CentreDistanceMm(s, g.whole, frame.intrinsics);
+      if (best == nullptr || mm < best_mm) best = &g, best_mm = mm;
+    }
+    if (best != nullptr) best->keep[r] = true;
+  }
+  for (const Group& g : kept)
+    for (size_t r = 0; r < labels.regions.size(); ++r)
+      if (g.keep[r]) taken[r] = true;
+  // Near contacts, nearest person first, a few rounds; only the person's own class.
+  std::stable_sort(kept.begin(), kept.end(),
+                   [](const Group& a, const Group& b) { return a.whole.MeanDepthMm() < b.whole.MeanDepthMm(); });
+  for (int round = 0; round < o.tuning.satellite_rounds; ++round) {
+    bool added = false;
+    for (Group& g : kept) {
+      std::vector<bool> blocked = taken;
+      for (size_t r = 0; r < labels.regions.size(); ++r) blocked[r] = blocked[r] || pass[r] > g.pass;
+      if (!segment_steps::AddNearContacts(frame, labels, g.whole, o, &g.keep, &blocked)) continue;
+      added = true;
+      for (size_t r = 0; r < labels.regions.size(); ++r) taken[r] = taken[r] || g.keep[r];
+    }
+    if (!added) break;
+  }
+  *people = std::move(kept);
+}
+
+}  // namespace
+
+Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const SegmenterOptions& o, int max_people,
+                                         const PeopleTuning& t) {
+  using namespace segment_steps;
+  if (Status bad = CheckFrame(frame); !bad.ok()) return bad;
+  if (max_people < 1 || max_people > kMaxSegmentPeople)
+    return Status::InvalidArgument("max_people " + std::to_string(max_people) + " is not 1.." +
+                                   std::to_string(kMaxSegmentPeople));
+  PeopleSegmentation out;
+  const Prepared prep = Prepare(frame, o);
+  out.floor = prep.floor;
+  out.floor_removed = prep.floor.valid;
+  out.threshold_mm = prep.threshold_mm;
+  out.split = prep.split;
+  Labelled l;
+  std::vector<int> pass;
+  if (prep.background_split) {
+    l = Label(frame, NearClass(prep.candidates, frame, prep.threshold_mm), o, t);
+    out.background_split = !l.picks.empty();
+    if (out.background_split) {
+      pass.assign(l.labels.regions.size(), 0);
+      Append(&l, Label(frame, FarClass(prep.candidates, frame, prep.threshold_mm), o, t));
+      pass.resize(l.labels.regions.size(), 1);
+    }
+  }
+  if (!out.background_split) {
+    l = Label(frame, prep.candidates, o, t);
+    pass.assign(l.labels.regions.size(), 0);
+  }
+  std::vector<Group> people = People(frame, l, pass, t);
+  Assemble(frame, l.labels, pass, o, t, &people);
+  for (const Group& g : people) {
+    Person p = MaskAndStats(frame, l.labels, g.main.region, g.keep, o);
+    out.people.push_back({std::move(p.mask), p.stats, g.main.plane_share, l.cut[static_cast<size_t>(g.main.region)]});
+  }
+  std::stable_sort(out.people.begin(), out.people.end(), [](const SegmentedPerson& a, const SegmentedPerson& b) {
+    if (a.stats.median_depth_mm != b.stats.median_depth_mm) return a.stats.median_depth_mm < b.stats.median_depth_mm;
+    return a.stats.min_u < b.stats.min_u;
+  });
+  if (out.people.size() > static_cast<size_t>(max_people)) {
+    out.dropped = out.people.size() - static_cast<size_t>(max_people);
+    out.people.resize(static_cast<size_t>(max_people));
+  }
+  return out;
+}
+
+PeopleMatch MatchPeople(const std::vector<Mask>& found, const std::vector<Mask>& truth, double min_iou) {
+  PeopleMatch m{std::vector<int>(found.size(), -1), std::vector<int>(truth.size(), -1),
+                std::vector<double>(truth.size(), 0)};
+  std::vector<double> iou(found.size() * truth.size());
+  for (size_t f = 0; f < found.size(); ++f)
+    for (size_t t = 0; t < truth.size(); ++t) iou[f * truth.size() + t] = MaskIoU(found[f], truth[t]);
+  for (;;) {
+    double best = -1;
+    size_t bf = 0, bt = 0;
+    for (size_t f = 0; f < found.size(); ++f)
+      for (size_t t = 0; t < truth.size(); ++t) {
+        const double x = iou[f * truth.size() + t];
+        if (m.truth_of_found[f] >= 0 || m.found_of_truth[t] >= 0 || x < min_iou || x <= best) continue;
+        best = x, bf = f, bt = t;
+      }
+    if (best < 0) return m;
+    m.truth_of_found[bf] = static_cast<int>(bt);
+    m.found_of_truth[bt] = static_cast<int>(bf);
+    m.iou_of_truth[bt] = best;
+  }
+}
+
+}  // namespace depthcap

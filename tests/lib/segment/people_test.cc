@@ -1,0 +1,191 @@
+// SegmentPeople on rendered scenes of several people, against the renderer's exact
+// per-person visible masks, and its single-person parity with SegmentPerson.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "lib/performer/body.h"
+#include "lib/performer/motion.h"
+#include "lib/performer/render.h"
+#include "lib/performer/scene.h"
+#include "lib/segment/people.h"
+#include "lib/segment/segment.h"
+#include "lib/synth/room.h"
+
+namespace depthcap {
+namespace {
+
+Scene MakeTestScene(int people, const std::string& layout, uint32_t seed) {
+  Result<MotionClip> first = ProceduralMotion(MotionNames()[seed % MotionNames().size()]);
+  REQUIRE(first.ok());
+  SceneOptions options;
+  options.people = people;
+  options.layout = layout;
+  options.seed = seed;
+  Result<Scene> scene = MakeScene(options, std::move(*first));
+  REQUIRE(scene.ok());
+  return std::move(*scene);
+}
+
+std::vector<Mask> Masks(const PeopleSegmentation& s) {
+  std::vector<Mask> m;
+  for (const SegmentedPerson& p : s.people) m.push_back(p.mask);
+  return m;
+}
+
+// Over 3 seeds x 4 frames of a side-by-side scene: people found (matched at IoU >= 0.3)
+// with IoU > 0.85 per true person, and false people per frame.
+struct SideBySide {
+  double good = 0;  // share of true people found with IoU > 0.85
+  double false_per_frame = 0;
+  bool ordered = true;  // median depths ascending in every frame
+};
+
+SideBySide MeasureSideBySide(int people) {
+  SideBySide r;
+  int good = 0, truth = 0, false_people = 0, frames = 0;
+  for (uint32_t seed = 1; seed <= 3; ++seed) {
+    const Scene scene = MakeTestScene(people, "side-by-side", seed);
+    const PerformerRenderer renderer(SceneRoom(scene, seed), 320, 240);
+    for (int i = 0; i < 4; ++i, ++frames) {
+      const MultiPerformerFrame f = renderer.RenderPeople(SceneAt(scene, scene.loop_s * (i + 0.5) / 4),
+                                                          FrameSeed(seed, static_cast<uint64_t>(i)));
+      const Result<PeopleSegmentation> s = SegmentPeople(f.frame);
+      REQUIRE(s.ok());
+      const PeopleMatch m = MatchPeople(Masks(*s), f.visible, 0.3);
+      for (double iou : m.iou_of_truth) good += iou > 0.85;
+      truth += people;
+      for (int t : m.truth_of_found) false_people += t < 0;
+      for (size_t k = 1; k < s->people.size(); ++k)
+        r.ordered = r.ordered && s->people[k - 1].stats.median_depth_mm <= s->people[k].stats.median_depth_mm;
+    }
+  }
+  r.good = static_cast<double>(good) / truth;
+  r.false_per_frame = static_cast<double>(false_people) / frames;
+  return r;
+}
+
+TEST_CASE("side by side, people are found with their own masks, nearest first", "[segment][people]") {
+  // Measured here: 2 people all found with IoU > 0.85 and no false people; 3: all,
+  // 0.08 false people per frame; 4: 81% found, 0.08 false per frame (people at the
+  // image's side, or split by a box, are missed; docs/multi-person.md).
+  const SideBySide two = MeasureSideBySide(2), three = MeasureSideBySide(3), four = MeasureSideBySide(4);
+  INFO("good share 2/3/4: " << two.good << " " << three.good << " " << four.good << "; false per frame "
+                            << two.false_per_frame << " " << three.false_per_frame << " " << four.false_per_frame);
+  CHECK(two.good == 1.0);
+  CHECK(two.false_per_frame == 0.0);
+  CHECK(three.good >= 0.85);
+  CHECK(three.false_per_frame <= 0.2);
+  CHECK(four.good >= 0.7);
+  CHECK(four.false_per_frame <= 0.25);
+  CHECK((two.ordered && three.ordered && four.ordered));
+}
+
+TEST_CASE("passing: the walker always, the one behind while half of them shows", "[segment][people]") {
+  const uint32_t seed = 3;
+  const Scene scene = MakeTestScene(2, "passing", seed);
+  const PerformerRenderer renderer(SceneRoom(scene, seed), 320, 240);
+  int hidden_frames = 0;
+  for (int i = 0; i < 12; ++i) {
+    const std::vector<PerformerInstance> people = SceneAt(scene, scene.loop_s * (i + 0.5) / 24);  // one way
+    const MultiPerformerFrame f = renderer.RenderPeople(people, FrameSeed(seed, static_cast<uint64_t>(i)));
+    const Result<PeopleSegmentation> s = SegmentPeople(f.frame);
+    REQUIRE(s.ok());
+    const PeopleMatch m = MatchPeople(Masks(*s), f.visible, 0.3);
+    INFO("frame " << i << ": " << s->people.size() << " found");
+    CHECK(m.iou_of_truth[1] > 0.8);  // the walker, in front
+    const size_t alone = renderer.RenderPeople({people[0]}, 0, false).visible[0].count();
+    if (2 * f.visible[0].count() >= alone) {
+      CHECK(m.iou_of_truth[0] > 0.6);
+    } else {
+      ++hidden_frames;
+    }
+    for (int t : m.truth_of_found) CHECK(t >= 0);  // no false people
+  }
+  CHECK(hidden_frames > 0);  // the walk does pass in front
+}
+
+TEST_CASE("nobody is found in empty and furnished rooms", "[segment][people]") {
+  for (uint32_t seed = 1; seed <= 12; ++seed) {
+    const PerformerRenderer renderer(RandomRoom(seed, 0, 2500), 320, 240);
+    const MultiPerformerFrame f = renderer.RenderPeople({}, seed);
+    const Result<PeopleSegmentation> s = SegmentPeople(f.frame);
+    REQUIRE(s.ok());
+    INFO("room seed " << seed);
+    CHECK(s->people.empty());
+  }
+}
+
+TEST_CASE("max_people keeps the nearest and counts the rest", "[segment][people]") {
+  const uint32_t seed = 1;
+  const Scene scene = MakeTestScene(4, "side-by-side", seed);
+  const PerformerRenderer renderer(SceneRoom(scene, seed), 320, 240);
+  const MultiPerformerFrame f = renderer.RenderPeople(SceneAt(scene, 0), FrameSeed(seed, 0));
+  const Result<PeopleSegmentation> all = SegmentPeople(f.frame);
+  REQUIRE(all.ok());
+  REQUIRE(all->people.size() == 4);
+  CHECK(all->dropped == 0);
+  for (int max = 1; max <= 3; ++max) {
+    const Result<PeopleSegmentation> some = SegmentPeople(f.frame, {}, max);
+    REQUIRE(some.ok());
+    REQUIRE(some->people.size() == static_cast<size_t>(max));
+    CHECK(some->dropped == static_cast<size_t>(4 - max));
+    for (int k = 0; k < max; ++k) CHECK(some->people[k].mask.data == all->people[k].mask.data);
+  }
+  CHECK(SegmentPeople(f.frame, {}, 0).status().code() == StatusCode::kInvalidArgument);
+  CHECK(SegmentPeople(f.frame, {}, kMaxSegmentPeople + 1).status().code() == StatusCode::kInvalidArgument);
+}
+
+TEST_CASE("two people shoulder to shoulder at one depth are cut apart", "[segment][people]") {
+  const RoomSpec room = RandomRoom(5, 0, 2500);
+  const PerformerRenderer renderer(room, 320, 240);
+  BodyShape shape;
+  const Pose rest = PoseFromAngles(shape, RestAngles());
+  const std::vector<PerformerInstance> people = {{shape, rest, {-260, 2500, 0}}, {shape, rest, {260, 2500, 0}}};
+  const MultiPerformerFrame f = renderer.RenderPeople(people, 11);
+  const Result<PeopleSegmentation> s = SegmentPeople(f.frame);
+  REQUIRE(s.ok());
+  REQUIRE(s->people.size() == 2);
+  const PeopleMatch m = MatchPeople(Masks(*s), f.visible, 0.3);
+  CHECK(m.iou_of_truth[0] > 0.8);
+  CHECK(m.iou_of_truth[1] > 0.8);
+  CHECK((s->people[0].cut && s->people[1].cut));
+}
+
+TEST_CASE("one person: the nearest is exactly SegmentPerson's", "[segment][people]") {
+  const Placement where;
+  const PerformerRenderer renderer(RandomRoom(2, where.x_mm, where.z_mm), 320, 240);
+  for (const std::string& name : MotionNames()) {
+    const Result<MotionClip> clip = ProceduralMotion(name);
+    REQUIRE(clip.ok());
+    for (int i = 0; i < 3; ++i) {
+      const PerformerFrame f = renderer.Render(clip->body, SampleMotion(*clip, clip->duration_s * i / 3), where,
+                                               21 + static_cast<uint32_t>(i));
+      const Result<Segmentation> one = SegmentPerson(f.frame);
+      const Result<PeopleSegmentation> all = SegmentPeople(f.frame);
+      REQUIRE(one.ok());
+      REQUIRE(all.ok());
+      INFO(name << " frame " << i);
+      REQUIRE(all->people.size() == 1);
+      CHECK(all->people[0].mask.data == one->mask.data);
+      CHECK(all->people[0].stats.pixel_count == one->stats.pixel_count);
+      CHECK(all->people[0].stats.median_depth_mm == one->stats.median_depth_mm);
+      CHECK(all->floor_removed == one->floor_removed);
+    }
+  }
+}
+
+TEST_CASE("bad frames are refused and an all-zero frame has nobody", "[segment][people]") {
+  CHECK(SegmentPeople(DepthFrame{}).status().code() == StatusCode::kInvalidArgument);
+  DepthFrame zero;
+  zero.width = 32, zero.height = 24;
+  zero.depth_mm.assign(32 * 24, 0);
+  zero.intrinsics = Intrinsics::KinectV1(32, 24);
+  const Result<PeopleSegmentation> s = SegmentPeople(zero);
+  REQUIRE(s.ok());
+  CHECK(s->people.empty());
+}
+
+}  // namespace
+}  // namespace depthcap
