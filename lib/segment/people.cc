@@ -256,6 +256,29 @@ bool LooksLikeAPerson(const DepthFrame& frame, const RegionLabels& labels, const
   return !p.side_cut || TopWidthShare(frame, labels, static_cast<size_t>(p.region)) <= t.side_max_top_share;
 }
 
+bool BoxesMeet(const Region& a, const Region& b) {
+  return a.min_u <= b.max_u && b.min_u <= a.max_u && a.min_v <= b.max_v && b.min_v <= a.max_v;
+}
+
+// Whether person `b` may hide part of person `a`: nearer by merge_occluder_step_mm,
+// their boxes meeting.
+bool Hides(const Region& b, const Region& a, const PeopleTuning& t) {
+  return b.MeanDepthMm() < a.MeanDepthMm() - t.merge_occluder_step_mm && BoxesMeet(a, b);
+}
+
+// Step 4, second rule: a piece (at least min_person_pixels / 4, at most the person's
+// size) whose box meets the partly hidden person's, from satellite_nearer_mm in front
+// of to merge_max_depth_mm behind its mean depth, together at most merge_max_width_mm
+// wide.
+bool JoinsOverlapping(const DepthFrame& frame, const Region& person, const Region& piece, const SegmenterOptions& o,
+                      const PeopleTuning& t) {
+  if (piece.pixel_count * 4 < o.min_person_pixels || piece.pixel_count > person.pixel_count) return false;
+  if (!BoxesMeet(person, piece)) return false;
+  const double dz = piece.MeanDepthMm() - person.MeanDepthMm();
+  if (dz < -o.tuning.satellite_nearer_mm || dz > t.merge_max_depth_mm) return false;
+  return WidthMm(Union(person, piece), frame.intrinsics) <= t.merge_max_width_mm;
+}
+
 // Step 3: the people among the person-like regions, largest first (SegmentPerson's
 // choice is that among those of `pass` 0).
 std::vector<Group> People(const DepthFrame& frame, const Labelled& l, const std::vector<int>& pass,
@@ -294,20 +317,45 @@ void Assemble(const DepthFrame& frame, const RegionLabels& labels, const std::ve
     for (const Group& k : kept)
       satellite = satellite || (g.pass <= k.pass && segment_steps::IsSatellite(g.whole, k.whole, o));
     if (satellite) continue;
-    taken[static_cast<size_t>(g.main.region)] = true;
     kept.push_back(std::move(g));
   }
+  // People found in two pieces behind a nearer one: the smaller joins the larger.
+  std::vector<bool> joined(kept.size(), false);
+  for (size_t a = 0; a < kept.size(); ++a) {
+    for (size_t b = a + 1; b < kept.size(); ++b) {
+      if (joined[a] || joined[b] || kept[b].pass > kept[a].pass || Hides(kept[b].whole, kept[a].whole, t)) continue;
+      bool hidden = false;
+      for (size_t c = 0; c < kept.size(); ++c)
+        hidden = hidden || (c != b && !joined[c] && Hides(kept[c].whole, kept[a].whole, t));
+      if (!hidden || !JoinsOverlapping(frame, kept[a].whole, kept[b].whole, o, t)) continue;
+      for (size_t r = 0; r < labels.regions.size(); ++r) kept[a].keep[r] = kept[a].keep[r] || kept[b].keep[r];
+      kept[a].whole = Union(kept[a].whole, kept[b].whole);
+      joined[b] = true;
+    }
+  }
+  std::vector<Group> people_left;
+  for (size_t a = 0; a < kept.size(); ++a)
+    if (!joined[a]) people_left.push_back(std::move(kept[a]));
+  kept = std::move(people_left);
+  for (const Group& g : kept)
+    for (size_t r = 0; r < labels.regions.size(); ++r)
+      if (g.keep[r]) taken[r] = true;
   // Pieces of people hidden in part by nearer ones.
   for (Group& g : kept) {
     std::vector<bool> other(labels.regions.size(), false);  // the other people's main regions
     for (const Group& k : kept)
       if (&k != &g) other[static_cast<size_t>(k.main.region)] = true;
+    bool hidden = false;  // by a nearer person whose box meets this one's
+    for (const Group& k : kept) hidden = hidden || (&k != &g && Hides(k.whole, g.whole, t));
     for (size_t r = 0; r < labels.regions.size(); ++r) {
-      if (taken[r] || pass[r] > g.pass || !JoinsHidden(frame, labels, other, g.whole, labels.regions[r], o, t))
+      if (taken[r] || pass[r] > g.pass) continue;
+      const Region& piece = labels.regions[r];
+      if (!JoinsHidden(frame, labels, other, g.whole, piece, o, t) &&
+          !(hidden && JoinsOverlapping(frame, g.whole, piece, o, t)))
         continue;
       g.keep[r] = true;
       taken[r] = true;
-      g.whole = Union(g.whole, labels.regions[r]);
+      g.whole = Union(g.whole, piece);
     }
   }
   // Satellites: to the nearest person they qualify for.

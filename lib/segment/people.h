@@ -26,15 +26,24 @@
 //      head, not the top of a box). A person-like region that would be a satellite
 //      of a larger one (inside its box, small, at its depth) is a satellite, not a
 //      person.
-//   4. A person partly hidden by a nearer one falls into pieces at the same depth
-//      with the nearer person between them: a piece (at least min_person_pixels /
-//      4) joins a person when the two are within merge_max_depth_mm in mean depth,
-//      together at most merge_max_width_mm wide, side by side overlapping in rows
-//      by half the smaller's height (or one above the other, in columns), and of
-//      the pixels between them (the columns between over the common rows, or the
-//      rows between over the common columns) at least merge_min_occluded have no
-//      depth or are another person's, nearer than both by merge_occluder_step_mm,
-//      and at least a third are that person's. With one person nothing joins.
+//   4. A person partly hidden by a nearer one falls into pieces with the nearer person
+//      between them or in front. A piece (at least min_person_pixels / 4) joins a
+//      person when
+//      - the two are within merge_max_depth_mm in mean depth, together at most
+//        merge_max_width_mm wide, side by side overlapping in rows by half the
+//        smaller's height (or one above the other, in columns), and of the pixels
+//        between them (the columns between over the common rows, or the rows between
+//        over the common columns) at least merge_min_occluded have no depth or are
+//        another person's, nearer than both by merge_occluder_step_mm, and at least
+//        a third are that person's; or
+//      - another person nearer by merge_occluder_step_mm has a box meeting the
+//        person's (the person is partly hidden), and the piece, at most the person's
+//        size, has a box meeting the person's, lies from satellite_nearer_mm in front
+//        of to merge_max_depth_mm behind the person's mean depth, and together they
+//        are at most merge_max_width_mm wide (an arm in front of a body cut by the
+//        nearer person). Two people found this way are joined the same way (the
+//        smaller into the larger; never a person into one it hides).
+//      With one person nothing joins.
 //   5. Satellites (step 4 of segment.h) go to the person they are nearest to (mean
 //      depth difference plus box-centre distance in mm) among those they qualify
 //      for; near contacts are added person by person, nearest first, a few rounds;
