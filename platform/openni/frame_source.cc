@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -121,11 +122,16 @@ Status OpenDevice(OpenNiFrameSource::Impl& s, const std::string& uri) {
 void CopyDepth(const openni::VideoFrameRef& ref, bool tenths_of_mm, DepthFrame& out) {
   const auto* base = static_cast<const uint8_t*>(ref.getData());
   const int stride = ref.getStrideInBytes();
+  const size_t row_bytes = static_cast<size_t>(out.width) * sizeof(uint16_t);
   for (int v = 0; v < out.height; ++v) {
-    const auto* row = reinterpret_cast<const uint16_t*>(base + static_cast<ptrdiff_t>(v) * stride);
-    for (int u = 0; u < out.width; ++u) {
-      out.at(u, v) = tenths_of_mm ? static_cast<uint16_t>((row[u] + 5) / 10) : row[u];
+    const uint8_t* row_start = base + static_cast<ptrdiff_t>(v) * stride;
+    uint16_t* dst = &out.depth_mm[out.index(0, v)];
+    if (!tenths_of_mm) {  // millimetres already: the row as it is
+      std::memcpy(dst, row_start, row_bytes);
+      continue;
     }
+    const auto* row = reinterpret_cast<const uint16_t*>(row_start);
+    for (int u = 0; u < out.width; ++u) dst[u] = static_cast<uint16_t>((row[u] + 5) / 10);
   }
 }
 
