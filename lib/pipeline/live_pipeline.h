@@ -1,7 +1,8 @@
 // LivePipeline: one depth frame in, the person in it out: their 15 joints (mm), the
 // recognised motion, and whether a user entered or left.
 //
-// Per frame: SegmentPerson -> DescribeMask (with the model's DescriptorParams) -> the
+// Per frame: SegmentPerson, then the person's UserPipeline (user_pipeline.h):
+// DescribeMask (with the model's DescriptorParams) -> the
 // live skeleton (forest::EstimateSkeleton with the model's joint model when it has
 // one, else MorphologicalSkeleton, as the database's frames got theirs) ->
 // DescribeProjections (ProjectionParams{},
@@ -30,49 +31,14 @@
 // matching_model.h).
 #pragma once
 
-#include <cstdint>
 #include <memory>
-#include <optional>
-#include <string>
 
 #include "lib/core/depth_frame.h"
-#include "lib/core/skeleton.h"
-#include "lib/match/matcher.h"
 #include "lib/pipeline/matching_model.h"
 #include "lib/pipeline/presence.h"
-#include "lib/pose/refine.h"
-#include "lib/pose/retarget.h"
-#include "lib/segment/segment.h"
-#include "lib/skeleton/morphological_skeleton.h"
+#include "lib/pipeline/user_pipeline.h"
 
 namespace depthcap {
-
-struct PipelineOptions {
-  SegmenterOptions segment;
-  SkeletonOptions skeleton;
-  MatcherParams matcher;  // window, shortlist, max_cost_per_frame
-  RetargetParams retarget;
-  PoseRecipe pose = LearnedPoseRecipe();                 // with the morphological live skeleton
-  PoseRecipe joint_model_pose = JointModelPoseRecipe();  // with a database's joint model
-  int enter_frames = 2;                                  // presence hysteresis, frames
-  int leave_frames = 5;
-};
-
-struct PipelineOutput {
-  uint64_t frame_number = 0;                      // the frame's, as the source numbered it
-  int64_t capture_time_us = 0;                    // the frame's capture time, us
-  bool person_seen = false;                       // segmented with an outline in this frame
-  bool user_present = false;                      // after the hysteresis: a user to report
-  PresenceChange change = PresenceChange::kNone;  // entered / left with this frame
-  bool has_skeleton = false;                      // `skeleton` is valid (always when user_present)
-  bool held = false;                              // skeleton and match repeated from an earlier frame
-  Skeleton skeleton;                              // mm, camera frame, with confidences
-  bool matched = false;
-  std::string motion_name, action;  // of the matched motion
-  float progress = 0;               // aligned frame / motion length, in [0, 1)
-  float match_cost = 0;             // RMS feature distance per window frame, UQ1.15 units / 32768
-  float match_confidence = 0;       // 0..1 (matcher.h)
-};
 
 class LivePipeline {
  public:
@@ -85,25 +51,13 @@ class LivePipeline {
   PipelineOutput Process(const DepthFrame& frame);
 
  private:
-  struct Seen;
-  bool Observe(const DepthFrame& frame, Seen* seen) const;
-  void Match(const DepthFrame& frame, const Seen& seen, PipelineOutput* out);
-  Skeleton Pose(const DepthFrame& frame, const Seen& seen, double db_fy, double live_fy);
   void ApplyPendingModel();
-  // The pose recipe for the model's live skeleton (PipelineOptions).
-  const PoseRecipe& Recipe() const;
-  void ResetMatch();
-  static void Hold(const PipelineOutput& last, PipelineOutput* out);
 
   PipelineOptions options_;
   std::shared_ptr<const MatchingModel> model_, pending_;
   bool has_pending_ = false;
-  std::unique_ptr<StreamingMatcher> matcher_;
-  size_t window_frames_ = 0;  // live frames in the matcher's window
   PresenceFilter presence_;
-  PoseSmoother smoother_;
-  bool has_last_ = false;
-  PipelineOutput last_;  // the last frame with a skeleton
+  UserPipeline user_;
 };
 
 }  // namespace depthcap
