@@ -1,0 +1,127 @@
+// MultiPipeline: one depth frame in, every user in it out, each with a stable id, its
+// own 15 joints, recognised motion and enter/leave events.
+//
+// Per frame:
+//   1. FindPeople (below): the people in the frame, nearest first, at most max_users.
+//   2. ObservePerson (user_pipeline.h) for each: a person is seen when its descriptor
+//      succeeds (as in LivePipeline).
+//   3. MultiTracker (lib/track/tracker.h) on the seen people: user ids, enter/leave
+//      with the hysteresis (PipelineOptions' enter_frames, leave_frames), capacity.
+//   4. Each user's own UserPipeline (matcher window, pose smoother, held output) gets
+//      its person's observation, or none while it is missed (the held output).
+//      A person not yet announced (the tracker's tentative track) is followed too, so
+//      that a user's first frames fill its matcher window and smoothing as they do in
+//      LivePipeline: each seen person that is no user continues the state of the
+//      nearest such person of the previous frame (centroid x, y and median depth, mm,
+//      within the tracker's gate, nearest pairs first) or starts a new one; the user
+//      the tracker announces takes that state over. (The tracker does not say which
+//      detections its tentative tracks matched; this pairing is the same as its own
+//      for people farther apart than the gate, and for a single person.)
+//   5. A user lost with this frame gets a last record (change kLeft, not present, no
+//      skeleton); its state goes.
+// With one person in view this gives LivePipeline's outputs bit for bit (the
+// tracker's hysteresis is PresenceFilter's rule for each person), as long as the
+// segmented person moves less than the tracker's gate (500 mm) between sightings.
+// Where segmentation jumps farther for a frame (to another region of the room), the
+// tracker takes the jump for someone else: the user is held (missed) and the jump
+// starts a tentative track, where LivePipeline matched the jump as the user.
+//
+// The people finder is the one seam for segmentation: FindPeople today returns
+// SegmentPerson's person (0 or 1). When lib/segment's SegmentPeople (every person,
+// nearest first, with a dropped count) is there, FindPeople's body becomes a call to
+// it; nothing else here changes.
+//
+// Model swap: SetModel() takes effect at the next Process(), for every user (each
+// user's matcher window is reset; the users stay).
+// Deterministic: the same frames and model give the same outputs, bit for bit.
+// Thread-safety: one thread per MultiPipeline (the model may be shared).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "lib/core/depth_frame.h"
+#include "lib/core/mask.h"
+#include "lib/pipeline/matching_model.h"
+#include "lib/pipeline/user_pipeline.h"
+#include "lib/segment/segment.h"
+#include "lib/track/tracker.h"
+
+namespace depthcap {
+
+// One person found in a frame.
+struct FoundPerson {
+  Mask mask;  // the frame's size; 1 = the person
+  PersonStats stats;
+};
+
+struct FoundPeople {
+  std::vector<FoundPerson> people;  // nearest first (smallest median depth), at most max_people
+  size_t dropped = 0;               // people found beyond max_people
+};
+
+// The people in `frame`, at most `max_people` (>= 1). Today: SegmentPerson's one
+// person, or none (the seam for SegmentPeople, see above).
+FoundPeople FindPeople(const DepthFrame& frame, const SegmenterOptions& options, int max_people);
+
+// One user in one frame. `frame.change` is kEntered on the user's first frame (the
+// tracker's announcement) and kLeft on the frame it is lost: then user_present is
+// false and there is no skeleton.
+struct UserOutput {
+  int user_id = 0;  // >= 1, never used twice while the MultiPipeline lives
+  PipelineOutput frame;
+};
+
+struct MultiOutput {
+  uint64_t frame_number = 0;    // the frame's
+  int64_t capture_time_us = 0;  // the frame's
+  // The users present in this frame and those lost with it, by id.
+  std::vector<UserOutput> users;
+  size_t people_seen = 0;  // people found and described in this frame
+  size_t dropped = 0;      // people left out in this frame: beyond max_users, or for the tracker's capacity
+
+  size_t present_users() const;
+};
+
+class MultiPipeline {
+ public:
+  // max_users: at most this many users at once, kept within 1..kMaxTrackedUsers;
+  // enter_frames and leave_frames below 1 count as 1.
+  MultiPipeline(const PipelineOptions& options, int max_users, std::shared_ptr<const MatchingModel> model);
+  ~MultiPipeline();
+
+  void SetModel(std::shared_ptr<const MatchingModel> model);
+  const std::shared_ptr<const MatchingModel>& model() const { return model_; }
+
+  MultiOutput Process(const DepthFrame& frame);
+
+  int max_users() const { return max_users_; }
+  // People left out since creation (the sum of every frame's `dropped`), for the heartbeat.
+  uint64_t dropped_total() const { return dropped_total_; }
+
+ private:
+  struct Candidate {  // a seen person that is no user (yet), and its state
+    Point3 position;
+    UserPipeline state;
+  };
+  void ApplyPendingModel();
+  std::vector<Detection> Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen, size_t* dropped);
+  // Which of last frame's candidates each of `open` (detection indices) continues: -1 = none.
+  std::vector<int> PairCandidates(const std::vector<Detection>& detections, const std::vector<size_t>& open) const;
+  void Follow(const DepthFrame& frame, const TrackerFrame& tracked, const std::vector<Detection>& detections,
+              const std::vector<PersonObservation>& seen, MultiOutput* out);
+
+  PipelineOptions options_;
+  int max_users_ = 1;
+  std::shared_ptr<const MatchingModel> model_, pending_;
+  bool has_pending_ = false;
+  MultiTracker tracker_;
+  std::map<int, UserPipeline> users_;  // by id: the announced users still present
+  std::vector<Candidate> candidates_;  // last frame's seen people that were no user
+  uint64_t dropped_total_ = 0;
+};
+
+}  // namespace depthcap

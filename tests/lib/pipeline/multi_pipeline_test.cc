@@ -1,0 +1,225 @@
+// The multi-user pipeline's bookkeeping on frames of one synthetic performer: user ids,
+// enter/leave events, the held output, and LivePipeline's outputs bit for bit.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+#include "lib/enroll/enroll.h"
+#include "lib/enroll/performer_source.h"
+#include "lib/pipeline/live_pipeline.h"
+#include "lib/pipeline/multi_pipeline.h"
+
+using namespace depthcap;
+
+namespace {
+
+SyntheticRecording Recording(const std::string& motion, uint32_t seed) {
+  SyntheticRecording r;
+  r.motion = motion;
+  r.placement.z_mm = 3000;
+  r.fps = 15;
+  r.seed = seed;
+  return r;
+}
+
+std::shared_ptr<const MatchingModel> Model() {
+  static const std::shared_ptr<const MatchingModel> model = [] {
+    MotionDatabase db;
+    for (const char* name : {"high_wave", "squat"}) {
+      const SyntheticRecording r = Recording(name, 1);
+      auto source = OpenSyntheticSource(r);
+      REQUIRE(source.ok());
+      Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), EnrollOptions{});
+      REQUIRE(m.ok());
+      db.motions.push_back(std::move(*m));
+    }
+    db.identity = DatabaseIdentity(db.params, db.motions);
+    ModelOptions o;
+    o.features.set = FeatureSet::kShape;
+    return MatchingModel::Build(std::move(db), o);
+  }();
+  return model;
+}
+
+std::vector<DepthFrame> Live(const std::string& motion, uint32_t seed) {
+  auto source = OpenSyntheticSource(Recording(motion, seed));
+  REQUIRE(source.ok());
+  std::vector<DepthFrame> out;
+  DepthFrame f;
+  std::optional<Skeleton> truth;
+  for (size_t guard = 0; guard < 500 && *(*source)->Next(&f, &truth); ++guard) out.push_back(f);
+  return out;
+}
+
+// `frames` with frames [from, from + gap) replaced by empty ones (the person gone),
+// frame numbers and times kept.
+std::vector<DepthFrame> WithGap(std::vector<DepthFrame> frames, size_t from, size_t gap) {
+  for (size_t i = from; i < from + gap && i < frames.size(); ++i) {
+    DepthFrame empty(frames[i].width, frames[i].height, frames[i].intrinsics);
+    empty.frame_number = frames[i].frame_number;
+    empty.capture_time_us = frames[i].capture_time_us;
+    frames[i] = std::move(empty);
+  }
+  return frames;
+}
+
+// The largest step of the segmented person between consecutive sightings (centroid x,
+// y and median depth, mm): where segmentation jumps farther than the tracker's gate
+// (500 mm) from one frame to the next (to another region of the room), the tracker
+// takes the jump for another person and LivePipeline does not.
+double LargestStep(const std::vector<DepthFrame>& frames) {
+  double largest = 0;
+  std::optional<Point3> last;
+  for (const DepthFrame& f : frames) {
+    const FoundPeople found = FindPeople(f, SegmenterOptions{}, 1);
+    if (found.people.empty()) continue;
+    const PersonStats& s = found.people[0].stats;
+    const Point3 p{s.centroid_mm.x, s.centroid_mm.y, static_cast<float>(s.median_depth_mm)};
+    if (last) {
+      largest = std::max(largest, std::hypot(double{p.x - last->x}, double{p.y - last->y}, double{p.z - last->z}));
+    }
+    last = p;
+  }
+  return largest;
+}
+
+bool SameBits(const Skeleton& a, const Skeleton& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Field by field, the skeleton bit for bit.
+void CheckSame(const PipelineOutput& a, const PipelineOutput& b) {
+  CHECK(a.frame_number == b.frame_number);
+  CHECK(a.capture_time_us == b.capture_time_us);
+  CHECK(a.person_seen == b.person_seen);
+  CHECK(a.user_present == b.user_present);
+  CHECK(a.change == b.change);
+  CHECK(a.has_skeleton == b.has_skeleton);
+  CHECK(a.held == b.held);
+  if (a.has_skeleton && b.has_skeleton) CHECK(SameBits(a.skeleton, b.skeleton));
+  CHECK(a.matched == b.matched);
+  CHECK(a.motion_name == b.motion_name);
+  CHECK(a.action == b.action);
+  CHECK(std::memcmp(&a.progress, &b.progress, sizeof(float)) == 0);
+  CHECK(std::memcmp(&a.match_cost, &b.match_cost, sizeof(float)) == 0);
+  CHECK(std::memcmp(&a.match_confidence, &b.match_confidence, sizeof(float)) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("multi pipeline: one person keeps user id 1, entering once", "[multi_pipeline]") {
+  MultiPipeline pipeline(PipelineOptions{}, 4, Model());
+  const std::vector<DepthFrame> frames = Live("squat", 7);
+  REQUIRE(frames.size() >= 20);
+  int entered = 0, matched = 0;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const MultiOutput out = pipeline.Process(frames[i]);
+    CHECK(out.frame_number == frames[i].frame_number);
+    CHECK(out.dropped == 0);
+    if (i == 0) {
+      CHECK(out.users.empty());  // seen once: not announced yet
+      CHECK(out.people_seen == 1);
+      continue;
+    }
+    REQUIRE(out.users.size() == 1);
+    const UserOutput& u = out.users[0];
+    CHECK(u.user_id == 1);
+    CHECK(u.frame.user_present);
+    CHECK(u.frame.has_skeleton);
+    CHECK(u.frame.change == (i == 1 ? PresenceChange::kEntered : PresenceChange::kNone));
+    entered += u.frame.change == PresenceChange::kEntered;
+    matched += u.frame.matched;
+  }
+  CHECK(entered == 1);
+  CHECK(matched > 0);
+  CHECK(pipeline.dropped_total() == 0);
+}
+
+TEST_CASE("multi pipeline: a person leaving and coming back is user 2", "[multi_pipeline]") {
+  PipelineOptions options;  // enter 2, leave 5
+  MultiPipeline pipeline(options, 4, Model());
+  const std::vector<DepthFrame> frames = WithGap(Live("high_wave", 5), 10, 8);
+  REQUIRE(frames.size() >= 24);
+  std::vector<std::pair<size_t, int>> entered, left;  // (frame index, user id)
+  for (size_t i = 0; i < 24; ++i) {
+    const MultiOutput out = pipeline.Process(frames[i]);
+    for (const UserOutput& u : out.users) {
+      if (u.frame.change == PresenceChange::kEntered) entered.emplace_back(i, u.user_id);
+      if (u.frame.change == PresenceChange::kLeft) {
+        left.emplace_back(i, u.user_id);
+        CHECK_FALSE(u.frame.user_present);
+        CHECK_FALSE(u.frame.has_skeleton);
+      }
+      if (i >= 10 && i < 14) {  // missed, not yet lost: the last pose and match, held
+        CHECK(u.user_id == 1);
+        CHECK(u.frame.held);
+        CHECK(u.frame.has_skeleton);
+        CHECK_FALSE(u.frame.person_seen);
+      }
+    }
+    CHECK(out.present_users() == ((i >= 1 && i < 14) || i >= 19 ? 1u : 0u));
+  }
+  CHECK(entered == std::vector<std::pair<size_t, int>>{{1, 1}, {19, 2}});
+  CHECK(left == std::vector<std::pair<size_t, int>>{{14, 1}});
+}
+
+TEST_CASE("multi pipeline: with one person, LivePipeline's outputs bit for bit", "[multi_pipeline]") {
+  const auto model = Model();
+  PipelineOptions options;
+  options.leave_frames = 3;
+  for (const auto& [motion, seed] : {std::pair{"squat", 11}, std::pair{"high_wave", 12}, std::pair{"punch", 13}}) {
+    INFO(motion << " seed " << seed);
+    // Leaves (3 frames gone), misses one frame (held), misses two more, re-enters.
+    std::vector<DepthFrame> frames = WithGap(WithGap(WithGap(Live(motion, seed), 12, 4), 22, 1), 28, 2);
+    REQUIRE(LargestStep(frames) < 400.0);  // one person, segmented as one all along
+    LivePipeline live(options, model);
+    MultiPipeline multi(options, 4, model);
+    int users = 0;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      INFO("frame " << i);
+      if (i == 25) {  // a model swap on the way: both reset the window
+        live.SetModel(model);
+        multi.SetModel(model);
+      }
+      const PipelineOutput a = live.Process(frames[i]);
+      const MultiOutput b = multi.Process(frames[i]);
+      CHECK(b.people_seen == (a.person_seen ? 1u : 0u));
+      if (!a.user_present && a.change != PresenceChange::kLeft) {
+        CHECK(b.users.empty());
+        continue;
+      }
+      REQUIRE(b.users.size() == 1);
+      CheckSame(a, b.users[0].frame);
+      users = std::max(users, b.users[0].user_id);
+    }
+    CHECK(users == 2);  // the re-entry after the first gap is a new user
+  }
+}
+
+TEST_CASE("multi pipeline: max_users is kept within 1..6", "[multi_pipeline]") {
+  CHECK(MultiPipeline(PipelineOptions{}, 0, nullptr).max_users() == 1);
+  CHECK(MultiPipeline(PipelineOptions{}, 4, nullptr).max_users() == 4);
+  CHECK(MultiPipeline(PipelineOptions{}, 9, nullptr).max_users() == kMaxTrackedUsers);
+}
+
+TEST_CASE("multi pipeline: frames without anyone give no user and no crash", "[multi_pipeline]") {
+  MultiPipeline pipeline(PipelineOptions{}, 2, nullptr);
+  for (const DepthFrame& f : {DepthFrame(), DepthFrame(320, 240, Intrinsics::KinectV1(320, 240))}) {
+    const MultiOutput out = pipeline.Process(f);
+    CHECK(out.users.empty());
+    CHECK(out.people_seen == 0);
+  }
+}
+
+TEST_CASE("multi pipeline: the people finder gives SegmentPerson's person, at most one", "[multi_pipeline]") {
+  const std::vector<DepthFrame> frames = Live("squat", 3);
+  const FoundPeople found = FindPeople(frames[0], SegmenterOptions{}, 4);
+  REQUIRE(found.people.size() == 1);
+  CHECK(found.dropped == 0);
+  const Result<Segmentation> one = SegmentPerson(frames[0]);
+  REQUIRE(one.ok());
+  CHECK(found.people[0].stats.pixel_count == one->stats.pixel_count);
+  CHECK(FindPeople(DepthFrame(), SegmenterOptions{}, 4).people.empty());
+}
