@@ -244,7 +244,7 @@ std::vector<SectionSpec> MakeSections() {
        {IntKey<C>("window", &C::window, 1, 64), IntKey<C>("shortlist", &C::shortlist, 0, 4096),
         NumberKey<C>("max_cost", &C::max_cost, 0, 1e18),
         EnumKey<C>("features", &C::features, {"paper", "both_signs", "shape", "skeleton", "body"}),
-        BoolKey<C>("right_handed", &C::right_handed)}},
+        BoolKey<C>("right_handed", &C::right_handed), IntKey<C>("max_users", &C::max_users, 1, 6)}},
       {"output", {NumberKey<C>("heartbeat_hz", &C::heartbeat_hz, 0, 10)}},
       {"log", {EnumKey<C>("level", &C::log_level, {"error", "warning", "notice", "info", "debug"})}},
   };

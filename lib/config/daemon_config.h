@@ -4,7 +4,7 @@
 // Keys (docs/service.md, and systemd/depthcap.toml, the commented example):
 //   [camera]    uri, realtime, repeat, timeout_ms, reconnect_min_s, reconnect_max_s
 //   [database]  path, runtime_dir
-//   [matching]  window, shortlist, max_cost, features
+//   [matching]  window, shortlist, max_cost, features, right_handed, max_users
 //   [output]    heartbeat_hz
 //   [[target]]  name, profile, host, port, multicast_ttl, multicast_interface, units,
 //               mirror, joints, heartbeat, max_datagram, bundles
@@ -70,6 +70,7 @@ struct DaemonConfig {
   double max_cost = 0;            // no-match threshold per window frame, >= 0 (0 = none)
   std::string features = "body";  // paper | both_signs | shape | skeleton | body
   bool right_handed = true;       // a single hand held in front of the body is the right one
+  int max_users = 4;              // people followed at once, 1..6 (lib/track's kMaxTrackedUsers)
   // [output]
   double heartbeat_hz = 1.0;  // status message rate, 0..10 (0 = off)
   std::vector<TargetConfig> targets = {DefaultTarget()};

@@ -56,6 +56,7 @@ TEST_CASE("An empty file gives the documented defaults", "[config]") {
   CHECK(c.max_cost == 0.0);
   CHECK(c.features == "body");
   CHECK(c.right_handed);
+  CHECK(c.max_users == 4);
   CHECK(c.heartbeat_hz == 1.0);
   CHECK(c.log_level == "info");
   REQUIRE(c.targets.size() == 1);
@@ -220,6 +221,30 @@ port = 65536
   const Parsed edges = Parse("[matching]\nwindow = 64\n[output]\nheartbeat_hz = 0\n[[target]]\nport = 65535\n");
   INFO(Dump(edges));
   CHECK(edges.config.ok());
+}
+
+TEST_CASE("matching.max_users: 1..6, refused outside with the key and the range", "[config]") {
+  for (int n : {1, 3, 6}) {
+    const Parsed p = Parse("[matching]\nmax_users = " + std::to_string(n) + "\n");
+    INFO(Dump(p));
+    REQUIRE(p.config.ok());
+    CHECK(p.config->max_users == n);
+  }
+  CHECK(HasDiagnostic(Parse("[matching]\nmax_users = 0\n"), 2, "matching.max_users must be between 1 and 6, not 0"));
+  CHECK(HasDiagnostic(Parse("[matching]\nmax_users = 7\n"), 2, "matching.max_users must be between 1 and 6, not 7"));
+  CHECK(HasDiagnostic(Parse("[matching]\nmax_users = \"two\"\n"), 2, "matching.max_users must be an integer"));
+  DaemonConfig c;
+  CHECK(ApplyOverride(&c, "matching.max_users=2").ok());
+  CHECK(c.max_users == 2);
+  const Status bad = ApplyOverride(&c, "matching.max_users=9");
+  CHECK_FALSE(bad.ok());
+  CHECK(bad.message().find("matching.max_users") != std::string::npos);
+  CHECK(c.max_users == 2);  // unchanged
+  // It goes through --print-config and back.
+  c.max_users = 5;
+  const Parsed back = Parse(DaemonConfigToToml(c));
+  REQUIRE(back.config.ok());
+  CHECK(back.config->max_users == 5);
 }
 
 TEST_CASE("Keys that depend on each other are checked together", "[config]") {
