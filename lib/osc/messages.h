@@ -60,6 +60,9 @@ struct StatusMessage {
   uint64_t dropped_frames = 0;    // frames the camera delivered that were not processed
   double uptime_s = 0;            // s
   uint64_t send_errors = 0;       // datagrams not sent since start (all targets), see docs/osc.md
+  // Added after send_errors, at the end, so receivers that read the first seven go on working:
+  uint64_t users = 0;               // users present in the last frame processed
+  uint64_t dropped_detections = 0;  // people left out since start (beyond max_users), see docs/osc.md
 };
 
 enum class Profile { kDepthcap, kOsceleton, kTouchDesigner };

@@ -44,7 +44,8 @@ std::vector<OscMessage> DepthcapEvent(int user_id, UserEvent e) {
 std::vector<OscMessage> DepthcapStatus(const StatusMessage& s) {
   return {{"/depthcap/status",
            {static_cast<float>(s.fps), FitString(s.camera_state), FitString(s.database_identity), Wrap31(s.frames),
-            Wrap31(s.dropped_frames), static_cast<float>(s.uptime_s), Wrap31(s.send_errors)}}};
+            Wrap31(s.dropped_frames), static_cast<float>(s.uptime_s), Wrap31(s.send_errors), Wrap31(s.users),
+            Wrap31(s.dropped_detections)}}};
 }
 
 }  // namespace depthcap::osc

@@ -47,7 +47,9 @@ std::vector<OscMessage> TouchDesignerStatus(const StatusMessage& s) {
           One("/depthcap/status/uptime", static_cast<float>(s.uptime_s)),
           One("/depthcap/status/camera", FitString(s.camera_state)),
           One("/depthcap/status/database", FitString(s.database_identity)),
-          One("/depthcap/status/send_errors", Wrap31(s.send_errors))};
+          One("/depthcap/status/send_errors", Wrap31(s.send_errors)),
+          One("/depthcap/status/users", Wrap31(s.users)),
+          One("/depthcap/status/dropped_detections", Wrap31(s.dropped_detections))};
 }
 
 }  // namespace depthcap::osc

@@ -372,15 +372,16 @@ TEST_CASE("osc: long strings are cut at a UTF-8 character boundary", "[osc]") {
   CHECK(m[0].String(2) == e_acute.substr(0, 126));
 }
 
-TEST_CASE("osc: heartbeat: /depthcap/status fssiifi, counters modulo 2^31, off when asked", "[osc]") {
-  const StatusMessage s{29.5, "streaming", "demo.db sha256:ab12", (uint64_t{1} << 31) + 5, 12, 61.25, 42};
+TEST_CASE("osc: heartbeat: /depthcap/status fssiifiii, counters modulo 2^31, off when asked", "[osc]") {
+  const StatusMessage s{29.5, "streaming", "demo.db sha256:ab12",   (uint64_t{1} << 31) + 5, 12, 61.25,
+                        42,   3,           (uint64_t{1} << 31) + 17};
   for (Profile p : {Profile::kDepthcap, Profile::kOsceleton}) {
     const std::vector<DecodedBundle> b = DecodeAll(Encoder(TargetFormat{p, Units::kMetres, false, {}}).EncodeStatus(s));
     REQUIRE(b.size() == 1);
     REQUIRE(b[0].messages.size() == 1);
     const DecodedMessage& m = b[0].messages[0];
     CHECK(m.address == "/depthcap/status");
-    CHECK(m.tags == "fssiifi");
+    CHECK(m.tags == "fssiifiii");
     CHECK(m.Float(0) == 29.5f);
     CHECK(m.String(1) == "streaming");
     CHECK(m.String(2) == "demo.db sha256:ab12");
@@ -388,6 +389,8 @@ TEST_CASE("osc: heartbeat: /depthcap/status fssiifi, counters modulo 2^31, off w
     CHECK(m.Int(4) == 12);
     CHECK(m.Float(5) == 61.25f);
     CHECK(m.Int(6) == 42);  // send errors
+    CHECK(m.Int(7) == 3);   // users present
+    CHECK(m.Int(8) == 17);  // dropped detections, modulo 2^31
   }
   const std::vector<DecodedBundle> td =
       DecodeAll(Encoder(TargetFormat{Profile::kTouchDesigner, Units::kMetres, false, {}}).EncodeStatus(s));
@@ -395,10 +398,12 @@ TEST_CASE("osc: heartbeat: /depthcap/status fssiifi, counters modulo 2^31, off w
   CHECK(Addresses(td[0].messages) ==
         std::vector<std::string>{"/depthcap/status/fps", "/depthcap/status/streaming", "/depthcap/status/frames",
                                  "/depthcap/status/dropped_frames", "/depthcap/status/uptime",
-                                 "/depthcap/status/camera", "/depthcap/status/database",
-                                 "/depthcap/status/send_errors"});
+                                 "/depthcap/status/camera", "/depthcap/status/database", "/depthcap/status/send_errors",
+                                 "/depthcap/status/users", "/depthcap/status/dropped_detections"});
   CHECK(td[0].messages[1].Float(0) == 1.0f);
   CHECK(td[0].messages[7].Int(0) == 42);
+  CHECK(td[0].messages[8].Int(0) == 3);
+  CHECK(td[0].messages[9].Int(0) == 17);
   TargetFormat quiet;
   quiet.heartbeat = false;
   CHECK(Encoder(quiet).EncodeStatus(s).empty());

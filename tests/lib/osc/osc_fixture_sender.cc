@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     send(encoder.EncodeFrame(osc::testing::FixtureFrame(k, n)));
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
   }
-  send(encoder.EncodeStatus({30.0, "streaming", "fixture.db", static_cast<uint64_t>(n), 0, 1.5}));
+  send(encoder.EncodeStatus({30.0, "streaming", "fixture.db", static_cast<uint64_t>(n), 0, 1.5, 0, 1, 0}));
   send(encoder.EncodeEvent(1, osc::UserEvent::kLeave));
   std::printf("osc_fixture_sender: %s profile, %d frames: %llu datagrams sent to 127.0.0.1:%ld, %d failed\n",
               osc::ProfileName(format.profile), n, static_cast<unsigned long long>(sender->counters().sent), port,

@@ -70,7 +70,8 @@ def expected(profile, n=FRAMES):
     """(frame or None, address, args) in the order sent, without the per-datagram headers."""
     units = UNITS[profile]
     out = []
-    status_depthcap = [(None, "/depthcap/status", [30.0, "streaming", "fixture.db", n, 0, 1.5, 0])]
+    # fps, camera, database, frames, dropped frames, uptime, send errors, users, dropped detections
+    status_depthcap = [(None, "/depthcap/status", [30.0, "streaming", "fixture.db", n, 0, 1.5, 0, 1, 0])]
     if profile == "depthcap":
         out.append((None, "/depthcap/user/enter", [1]))
         for k in range(n):
@@ -105,7 +106,8 @@ def expected(profile, n=FRAMES):
         out += [(None, "/depthcap/status/fps", [30.0]), (None, "/depthcap/status/streaming", [1.0]),
                 (None, "/depthcap/status/frames", [n]), (None, "/depthcap/status/dropped_frames", [0]),
                 (None, "/depthcap/status/uptime", [1.5]), (None, "/depthcap/status/camera", ["streaming"]),
-                (None, "/depthcap/status/database", ["fixture.db"]), (None, "/depthcap/status/send_errors", [0])]
+                (None, "/depthcap/status/database", ["fixture.db"]), (None, "/depthcap/status/send_errors", [0]),
+                (None, "/depthcap/status/users", [1]), (None, "/depthcap/status/dropped_detections", [0])]
         out.append((None, "/p1/present", [0.0]))
     return out
 
@@ -398,7 +400,7 @@ def case_pd():
             if len(values) != 4 or any(abs(float(a) - b) > 1e-5 + 1e-5 * abs(b) for a, b in zip(values, want)):
                 fail("frame %d %s: Pd printed %r, expected %r" % (k, joint, values, want))
     status = printed.get("status", [])
-    if status != [["30", "streaming", "fixture.db", str(FRAMES), "0", "1.5", "0"]]:
+    if status != [["30", "streaming", "fixture.db", str(FRAMES), "0", "1.5", "0", "1", "0"]]:
         fail("the heartbeat as Pd printed it: %r" % status)
     print("pd: head, r_hand and l_hand of all %d frames, enter, leave and the heartbeat arrived through "
           "the example patch" % FRAMES)
