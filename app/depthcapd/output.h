@@ -7,9 +7,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "lib/core/status.h"
-#include "lib/pipeline/live_pipeline.h"
+#include "lib/pipeline/multi_pipeline.h"
 
 namespace depthcap::daemon {
 
@@ -20,17 +21,18 @@ struct StatusReport {
   uint64_t frames = 0;            // processed since start
   uint64_t dropped_frames = 0;    // replaced in the mailbox unprocessed
   double uptime_s = 0;
-  uint64_t send_errors = 0;  // failed sends (any target) since start
+  uint64_t send_errors = 0;         // failed sends (any target) since start
+  uint64_t users = 0;               // users present in the last frame processed
+  uint64_t dropped_detections = 0;  // people left out since start (beyond matching.max_users)
 };
-
-inline constexpr int kUserId = 1;  // depthcap follows one person
 
 class OutputTarget {
  public:
   virtual ~OutputTarget() = default;
   virtual std::string name() const = 0;
-  // REQUIRES: frame.user_present && frame.has_skeleton.
-  virtual Status SendFrame(const PipelineOutput& frame) = 0;
+  // The users of one frame, by id. REQUIRES: not empty; every one user_present and
+  // has_skeleton.
+  virtual Status SendFrame(const std::vector<UserOutput>& users) = 0;
   virtual Status SendEvent(int user_id, PresenceChange change) = 0;
   // The leave event of every user this target announced and has not seen leave (a
   // stop, a lost camera, a target replaced by a reload); nothing when there is none.

@@ -31,7 +31,7 @@ bool DatabaseAbsent(const Status& load, const std::string& path) {
 }  // namespace
 
 struct Service::Loop {
-  std::unique_ptr<LivePipeline> pipeline;
+  std::unique_ptr<MultiPipeline> pipeline;
   std::shared_ptr<const MatchingModel> model;
   CaptureStatus camera;
   bool told_waiting = false;  // the camera's absence at start has been logged
@@ -42,7 +42,7 @@ struct Service::Loop {
   double fps = 0;  // measured over the last heartbeat period
   int64_t first_capture_us = -1, last_capture_us = 0;
   std::string note;  // the last reload's outcome, for STATUS=
-  PipelineOutput last;
+  MultiOutput last;
 };
 
 Service::Service(const ServiceSettings& settings, const PipelineOptions& pipeline, ServiceDeps deps)
@@ -79,7 +79,7 @@ bool Service::Start(Loop* loop) {
     loop->note =
         "no motion database at " + settings_.config.database_path + ": live skeleton only until a reload finds one";
     deps_.log(LogPriority::kWarning, loop->note + " (" + model.status().message() + ")");
-    loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, nullptr);
+    loop->pipeline = NewPipeline(nullptr);
     Ready(loop);
     return true;
   }
@@ -89,7 +89,7 @@ bool Service::Start(Loop* loop) {
     return false;
   }
   loop->model = *model;
-  loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, loop->model);
+  loop->pipeline = NewPipeline(loop->model);
   const MotionDatabase& db = loop->model->database();
   deps_.log(LogPriority::kNotice, "database " + settings_.config.database_path + ": identity " + db.identity + ", " +
                                       std::to_string(db.motions.size()) + " motions, " +
@@ -100,6 +100,10 @@ bool Service::Start(Loop* loop) {
   }
   Ready(loop);
   return true;
+}
+
+std::unique_ptr<MultiPipeline> Service::NewPipeline(std::shared_ptr<const MatchingModel> model) const {
+  return std::make_unique<MultiPipeline>(pipeline_options_, settings_.config.max_users, std::move(model));
 }
 
 void Service::Ready(Loop* loop) {
@@ -209,8 +213,8 @@ void Service::CameraLost(Loop* loop) {
   // The frames after the outage do not continue the ones before it: presence, the
   // matcher's window and the smoothing start again, so a user still there enters
   // anew (and receivers hear the enter event) once the camera is back.
-  loop->pipeline = std::make_unique<LivePipeline>(pipeline_options_, loop->model);
-  loop->last = PipelineOutput{};
+  loop->pipeline = NewPipeline(loop->model);
+  loop->last = MultiOutput{};
 }
 
 void Service::LeaveAll() {
@@ -265,7 +269,7 @@ std::string NeedRestart(const DaemonConfig& a, const DaemonConfig& b) {
        "camera");
   note(a.runtime_dir != b.runtime_dir, "database.runtime_dir");
   note(a.window != b.window || a.shortlist != b.shortlist || a.max_cost != b.max_cost ||
-           a.right_handed != b.right_handed,
+           a.right_handed != b.right_handed || a.max_users != b.max_users,
        "matching");
   return out;
 }
@@ -293,7 +297,7 @@ void Service::HandleFrame(Loop* loop, CapturedFrame item) {
   loop->last_frame = taken;
   if (loop->first_capture_us < 0) loop->first_capture_us = item.frame.capture_time_us;
   loop->last_capture_us = item.frame.capture_time_us;
-  PipelineOutput out = loop->pipeline->Process(item.frame);
+  MultiOutput out = loop->pipeline->Process(item.frame);
   const Clock::time_point processed = Clock::now();
   SendToTargets(out);
   const Clock::time_point sent = Clock::now();
@@ -305,16 +309,26 @@ void Service::HandleFrame(Loop* loop, CapturedFrame item) {
   if (settings_.deterministic) Heartbeat(loop, true);
 }
 
-void Service::SendToTargets(const PipelineOutput& out) {
-  const bool send_frame = out.user_present && out.has_skeleton;
+void Service::SendToTargets(const MultiOutput& out) {
+  std::vector<UserOutput> frame;  // the users to send, by id (out.users' order)
+  for (const UserOutput& u : out.users) {
+    if (u.frame.user_present && u.frame.has_skeleton) frame.push_back(u);
+  }
+  // Events of one kind, by id; the first failure stops this target's sends of the frame.
+  auto events = [&out](OutputTarget& t, PresenceChange change, Status* s) {
+    for (const UserOutput& u : out.users) {
+      if (s->ok() && u.frame.change == change) *s = t.SendEvent(u.user_id, change);
+    }
+  };
   for (const std::unique_ptr<OutputTarget>& t : deps_.targets) {
     Status s;
-    if (out.change == PresenceChange::kEntered) s = t->SendEvent(kUserId, PresenceChange::kEntered);
-    if (s.ok() && send_frame) s = t->SendFrame(out);
-    if (s.ok() && out.change == PresenceChange::kLeft) s = t->SendEvent(kUserId, PresenceChange::kLeft);
+    events(*t, PresenceChange::kEntered, &s);
+    if (s.ok() && !frame.empty()) s = t->SendFrame(frame);
+    events(*t, PresenceChange::kLeft, &s);
     CountSend(*t, s);
   }
-  figures_.sent_frames += send_frame;
+  figures_.sent_frames += !frame.empty();
+  figures_.dropped_detections += out.dropped;
 }
 
 void Service::Heartbeat(Loop* loop, bool by_frame) {
@@ -351,6 +365,8 @@ void Service::SendStatus(Loop* loop, double uptime_s) {
   r.dropped_frames = mailbox_.dropped();
   r.uptime_s = uptime_s;
   r.send_errors = figures_.send_errors;
+  r.users = loop->last.present_users();
+  r.dropped_detections = figures_.dropped_detections;
   for (const std::unique_ptr<OutputTarget>& t : deps_.targets) CountSend(*t, t->SendStatus(r));
 }
 
@@ -388,15 +404,26 @@ std::string Service::StatusLine(const Loop& loop) const {
            (loop.model ? loop.model->identity() : "-") + (loop.note.empty() ? "" : "; ") + loop.note;
   }
   char buf[512];
-  const PipelineOutput& o = loop.last;
-  std::string user = "no user";
-  if (o.user_present && o.matched) {
-    char m[160];
-    std::snprintf(m, sizeof m, "user: %s %.0f%% (confidence %.2f)", o.motion_name.c_str(), 100.0 * o.progress,
-                  static_cast<double>(o.match_confidence));
-    user = m;
-  } else if (o.user_present) {
-    user = "user: no motion matched";
+  std::string user;
+  for (const UserOutput& u : loop.last.users) {
+    if (!u.frame.user_present) continue;
+    user += user.empty() ? "" : ", ";
+    const PipelineOutput& o = u.frame;
+    if (o.matched) {
+      char m[160];
+      std::snprintf(m, sizeof m, "%s %.0f%% (confidence %.2f)", o.motion_name.c_str(), 100.0 * o.progress,
+                    static_cast<double>(o.match_confidence));
+      user += m;
+    } else {
+      user += "no motion matched";
+    }
+  }
+  // One user: "user: squat 40% (confidence 0.80)"; more: "3 users: squat 40% (...), ...".
+  const size_t users = loop.last.present_users();
+  if (users == 0) {
+    user = "no user";
+  } else {
+    user = (users == 1 ? std::string("user: ") : std::to_string(users) + " users: ") + user;
   }
   std::snprintf(buf, sizeof buf, "camera %s: %s; %.1f fps, %llu frames, %llu dropped; %s; database %s%s%s",
                 CameraStateName(loop.camera.state), loop.camera.detail.c_str(), loop.fps,

@@ -9,8 +9,11 @@
 //           failure: the live skeleton is streamed without matching, the log and
 //           STATUS= say so, no identity file is written, and a reload loads the
 //           database once it is there.
-//   frames: mailbox -> LivePipeline -> every target (enter event, the user's frame,
-//           leave event); dropped frames are counted; capture-to-send latency kept.
+//   frames: mailbox -> MultiPipeline (at most matching.max_users users) -> every
+//           target (the enter events, by id; one frame of every present user, by
+//           id; the leave events, by id: with one person what LivePipeline gave);
+//           dropped frames and dropped detections (people beyond max_users) are
+//           counted; capture-to-send latency kept.
 //           A failed send is counted (figures, and the heartbeat's send_errors) and
 //           logged: the first of a target at once, the rest summed up once a
 //           minute (send_errors.h).
@@ -60,7 +63,7 @@
 #include "app/depthcapd/output.h"
 #include "app/depthcapd/send_errors.h"
 #include "app/depthcapd/settings.h"
-#include "lib/pipeline/live_pipeline.h"
+#include "lib/pipeline/multi_pipeline.h"
 
 namespace depthcap::daemon {
 
@@ -74,9 +77,10 @@ struct ServiceDeps {
 };
 
 struct ServiceFigures {
-  uint64_t frames = 0;       // processed
-  uint64_t dropped = 0;      // replaced in the mailbox
-  uint64_t sent_frames = 0;  // frames with a user sent to the targets
+  uint64_t frames = 0;              // processed
+  uint64_t dropped = 0;             // replaced in the mailbox
+  uint64_t sent_frames = 0;         // frames with a user sent to the targets
+  uint64_t dropped_detections = 0;  // people left out (MultiOutput::dropped, summed)
   uint64_t send_errors = 0;
   uint64_t reloads = 0, reload_failures = 0;
   LatencyStats capture_to_send, mailbox_wait, pipeline;
@@ -115,7 +119,8 @@ class Service {
   void Heartbeat(Loop* loop, bool by_frame);
   void FeedWatchdog(Loop* loop);
   bool Retrying(Loop* loop, std::chrono::steady_clock::time_point now) const;  // a lost camera being retried
-  void SendToTargets(const PipelineOutput& out);
+  void SendToTargets(const MultiOutput& out);
+  std::unique_ptr<MultiPipeline> NewPipeline(std::shared_ptr<const MatchingModel> model) const;
   void SendStatus(Loop* loop, double uptime_s);
   std::string StatusLine(const Loop& loop) const;
   std::string CameraName() const;  // "(URI)", or what an empty URI opens

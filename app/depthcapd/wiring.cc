@@ -18,9 +18,9 @@
 namespace depthcap::daemon {
 namespace {
 
-osc::UserFrame UserOf(const PipelineOutput& f) {
+osc::UserFrame UserOf(int user_id, const PipelineOutput& f) {
   osc::UserFrame u;
-  u.user_id = kUserId;
+  u.user_id = user_id;
   u.skeleton = f.skeleton;
   u.matched = f.matched;
   u.motion_name = f.motion_name;
@@ -36,11 +36,11 @@ class OscTarget : public OutputTarget {
   OscTarget(std::string name, const osc::TargetFormat& format, UdpSender sender)
       : name_(std::move(name)), encoder_(format), sender_(std::move(sender)) {}
   std::string name() const override { return name_; }
-  Status SendFrame(const PipelineOutput& f) override {
+  Status SendFrame(const std::vector<UserOutput>& users) override {
     osc::FrameMessage m;
-    m.frame_number = f.frame_number;
-    m.capture_time_us = f.capture_time_us;
-    m.users.push_back(UserOf(f));
+    m.frame_number = users.front().frame.frame_number;
+    m.capture_time_us = users.front().frame.capture_time_us;
+    for (const UserOutput& u : users) m.users.push_back(UserOf(u.user_id, u.frame));
     return SendAll(encoder_.EncodeFrame(m));
   }
   Status SendEvent(int user_id, PresenceChange c) override {
@@ -57,6 +57,8 @@ class OscTarget : public OutputTarget {
     s.dropped_frames = r.dropped_frames;
     s.uptime_s = r.uptime_s;
     s.send_errors = r.send_errors;
+    s.users = r.users;
+    s.dropped_detections = r.dropped_detections;
     return SendAll(encoder_.EncodeStatus(s));
   }
 

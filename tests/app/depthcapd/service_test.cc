@@ -3,6 +3,7 @@
 // watchdog only while frames flow, a clean stop.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include "app/depthcapd/service.h"
 #include "lib/enroll/performer_source.h"
+#include "lib/pipeline/live_pipeline.h"
 #include "tests/app/depthcapd/fake_source.h"
 
 using namespace depthcap;
@@ -56,8 +58,10 @@ class RecordingTarget : public OutputTarget {
  public:
   explicit RecordingTarget(Events* e, std::string tag = "") : e_(e), tag_(std::move(tag)) {}
   std::string name() const override { return "recorder"; }
-  depthcap::Status SendFrame(const PipelineOutput& f) override {
-    e_->Add(tag_ + "FRAME " + std::to_string(f.frame_number));
+  depthcap::Status SendFrame(const std::vector<UserOutput>& users) override {
+    REQUIRE(users.size() == 1);  // one person in these tests' frames
+    CHECK(users[0].user_id >= 1);
+    e_->Add(tag_ + "FRAME " + std::to_string(users[0].frame.frame_number));
     announced_ = true;
     return depthcap::Status::Ok();
   }
@@ -83,11 +87,39 @@ class RecordingTarget : public OutputTarget {
   bool announced_ = false;
 };
 
+// Everything sent, in order: "ENTER id", "FRAME" (the users' outputs kept), "LEAVE id".
+class KeepingTarget : public OutputTarget {
+ public:
+  struct Sent {
+    std::string what;
+    std::vector<UserOutput> users;
+  };
+  explicit KeepingTarget(std::vector<Sent>* sent) : sent_(sent) {}
+  std::string name() const override { return "keeper"; }
+  depthcap::Status SendFrame(const std::vector<UserOutput>& users) override {
+    sent_->push_back({"FRAME", users});
+    return depthcap::Status::Ok();
+  }
+  depthcap::Status SendEvent(int id, PresenceChange c) override {
+    sent_->push_back({(c == PresenceChange::kEntered ? "ENTER " : "LEAVE ") + std::to_string(id), {}});
+    return depthcap::Status::Ok();
+  }
+  depthcap::Status SendLeaveAll() override { return depthcap::Status::Ok(); }
+  depthcap::Status SendStatus(const StatusReport& r) override {
+    sent_->push_back(
+        {"STATUS users " + std::to_string(r.users) + " dropped " + std::to_string(r.dropped_detections), {}});
+    return depthcap::Status::Ok();
+  }
+
+ private:
+  std::vector<Sent>* sent_;
+};
+
 // A receiver whose host refuses every datagram (as a closed port does).
 class RefusingTarget : public OutputTarget {
  public:
   std::string name() const override { return "refusing"; }
-  depthcap::Status SendFrame(const PipelineOutput&) override { return Refused(); }
+  depthcap::Status SendFrame(const std::vector<UserOutput>&) override { return Refused(); }
   depthcap::Status SendEvent(int, PresenceChange) override { return Refused(); }
   depthcap::Status SendLeaveAll() override { return depthcap::Status::Ok(); }
   depthcap::Status SendStatus(const StatusReport&) override { return Refused(); }
@@ -514,4 +546,60 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
   CHECK(IndexOf(e, "FRAME", first_new) == e.size());  // the old target got nothing after
   CHECK(fx.events.Count("LOG config: changes to matching apply at the next start") == 1);
   CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-config");
+}
+
+TEST_CASE("one person: the service sends what LivePipeline gives, as user 1", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 12;
+  fx.settings.max_frames = 12;
+  fx.settings.deterministic = true;
+  fx.settings.config.heartbeat_hz = 10;  // a status every 3 frames
+  std::vector<KeepingTarget::Sent> sent;
+  ServiceDeps deps;
+  deps.open_camera = testing::FakeOpener(fx.camera);
+  deps.load_model = CountingLoader(fx.loads, fx.fail);
+  deps.targets.push_back(std::make_unique<KeepingTarget>(&sent));
+  deps.manager = fx.manager.get();
+  deps.log = [](LogPriority, const std::string&) {};
+  Service service(fx.settings, PipelineOptions{}, std::move(deps));
+  REQUIRE(service.Run() == 0);
+  // The same frames through LivePipeline, as the service sent them before it followed
+  // several users: the enter event, every present frame, nothing else.
+  MotionDatabase db;
+  db.identity = "identity-1";
+  LivePipeline live(PipelineOptions{}, MatchingModel::Build(std::move(db), ModelOptions{}));
+  std::vector<std::string> want;
+  std::vector<PipelineOutput> want_frames;
+  for (uint64_t n = 1; n <= 12; ++n) {
+    DepthFrame f = fx.camera->frame;
+    f.frame_number = n;
+    f.capture_time_us = static_cast<int64_t>(n) * 33333;
+    const PipelineOutput out = live.Process(f);
+    if (out.change == PresenceChange::kEntered) want.push_back("ENTER 1");
+    if (out.user_present && out.has_skeleton) {
+      want.push_back("FRAME");
+      want_frames.push_back(out);
+    }
+    if ((n - 1) % 3 == 0) want.push_back(std::string("STATUS users ") + (out.user_present ? "1" : "0") + " dropped 0");
+  }
+  std::vector<std::string> got;
+  std::vector<PipelineOutput> got_frames;
+  for (const KeepingTarget::Sent& s : sent) {
+    got.push_back(s.what);
+    if (s.what != "FRAME") continue;
+    REQUIRE(s.users.size() == 1);
+    CHECK(s.users[0].user_id == 1);
+    got_frames.push_back(s.users[0].frame);
+  }
+  CHECK(Joined(got) == Joined(want));
+  REQUIRE(got_frames.size() == want_frames.size());
+  REQUIRE(want_frames.size() == 11);
+  for (size_t i = 0; i < got_frames.size(); ++i) {
+    const PipelineOutput &a = got_frames[i], &b = want_frames[i];
+    CHECK(a.frame_number == b.frame_number);
+    CHECK(a.change == b.change);
+    CHECK(a.held == b.held);
+    CHECK(a.matched == b.matched);
+    CHECK(std::memcmp(&a.skeleton, &b.skeleton, sizeof a.skeleton) == 0);
+  }
 }
