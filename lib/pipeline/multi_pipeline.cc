@@ -58,9 +58,11 @@ size_t MultiOutput::present_users() const {
       std::count_if(users.begin(), users.end(), [](const UserOutput& u) { return u.frame.user_present; }));
 }
 
-MultiPipeline::MultiPipeline(const PipelineOptions& options, int max_users, std::shared_ptr<const MatchingModel> model)
+MultiPipeline::MultiPipeline(const PipelineOptions& options, int max_users, std::shared_ptr<const MatchingModel> model,
+                             PeopleFinder finder)
     : options_(options),
       max_users_(std::clamp(max_users, 1, kMaxTrackedUsers)),
+      finder_(std::move(finder)),
       model_(std::move(model)),
       tracker_(MakeTracker(TrackerOptionsFor(options, max_users_))) {}
 
@@ -82,7 +84,7 @@ void MultiPipeline::ApplyPendingModel() {
 
 std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen,
                                               size_t* dropped) {
-  FoundPeople found = FindPeople(frame, options_.segment, max_users_);
+  FoundPeople found = finder_(frame, options_.segment, max_users_);
   *dropped = found.dropped;
   std::vector<Detection> detections;
   for (FoundPerson& p : found.people) {

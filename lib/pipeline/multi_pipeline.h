@@ -29,7 +29,8 @@
 // The people finder is the one seam for segmentation: FindPeople today returns
 // SegmentPerson's person (0 or 1). When lib/segment's SegmentPeople (every person,
 // nearest first, with a dropped count) is there, FindPeople's body becomes a call to
-// it; nothing else here changes.
+// it; nothing else here changes. (Tests may give the constructor a finder of their
+// own, to play several people before segmentation finds them.)
 //
 // Model swap: SetModel() takes effect at the next Process(), for every user (each
 // user's matcher window is reset; the users stay).
@@ -39,6 +40,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -66,6 +68,7 @@ struct FoundPeople {
 // The people in `frame`, at most `max_people` (>= 1). Today: SegmentPerson's one
 // person, or none (the seam for SegmentPeople, see above).
 FoundPeople FindPeople(const DepthFrame& frame, const SegmenterOptions& options, int max_people);
+using PeopleFinder = std::function<FoundPeople(const DepthFrame&, const SegmenterOptions&, int max_people)>;
 
 // One user in one frame. `frame.change` is kEntered on the user's first frame (the
 // tracker's announcement) and kLeft on the frame it is lost: then user_present is
@@ -89,8 +92,10 @@ struct MultiOutput {
 class MultiPipeline {
  public:
   // max_users: at most this many users at once, kept within 1..kMaxTrackedUsers;
-  // enter_frames and leave_frames below 1 count as 1.
-  MultiPipeline(const PipelineOptions& options, int max_users, std::shared_ptr<const MatchingModel> model);
+  // enter_frames and leave_frames below 1 count as 1. `finder`: FindPeople unless
+  // given (tests).
+  MultiPipeline(const PipelineOptions& options, int max_users, std::shared_ptr<const MatchingModel> model,
+                PeopleFinder finder = FindPeople);
   ~MultiPipeline();
 
   void SetModel(std::shared_ptr<const MatchingModel> model);
@@ -116,6 +121,7 @@ class MultiPipeline {
 
   PipelineOptions options_;
   int max_users_ = 1;
+  PeopleFinder finder_;
   std::shared_ptr<const MatchingModel> model_, pending_;
   bool has_pending_ = false;
   MultiTracker tracker_;

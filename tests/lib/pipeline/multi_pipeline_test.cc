@@ -223,3 +223,79 @@ TEST_CASE("multi pipeline: the people finder gives SegmentPerson's person, at mo
   CHECK(found.people[0].stats.pixel_count == one->stats.pixel_count);
   CHECK(FindPeople(DepthFrame(), SegmenterOptions{}, 4).people.empty());
 }
+
+namespace {
+
+// SegmentPerson's person, and (while `*twin` says so) a second one beside it, 1.5 m to
+// its left and `behind_mm` farther: the same pixels under other PersonStats. Nearest
+// first, at most max_people; the others dropped.
+PeopleFinder Twins(const bool* twin, float behind_mm) {
+  return [twin, behind_mm](const DepthFrame& frame, const SegmenterOptions& options, int max_people) {
+    FoundPeople found = FindPeople(frame, options, max_people);
+    if (found.people.empty() || !*twin) return found;
+    FoundPerson other = found.people[0];
+    other.stats.centroid_mm.x -= 1500.0f;
+    other.stats.centroid_mm.z += behind_mm;
+    other.stats.median_depth_mm = static_cast<uint16_t>(other.stats.median_depth_mm + behind_mm);
+    found.people.push_back(std::move(other));
+    if (found.people.size() > static_cast<size_t>(max_people)) {
+      found.dropped = found.people.size() - static_cast<size_t>(max_people);
+      found.people.resize(static_cast<size_t>(max_people));
+    }
+    return found;
+  };
+}
+
+}  // namespace
+
+TEST_CASE("multi pipeline: two people are two users, each with its own state", "[multi_pipeline]") {
+  const auto model = Model();
+  const std::vector<DepthFrame> frames = Live("squat", 11);
+  REQUIRE(frames.size() >= 30);
+  bool twin = true;
+  MultiPipeline two(PipelineOptions{}, 4, model, Twins(&twin, 300.0f));
+  LivePipeline alone(PipelineOptions{}, model);  // the nearer one, by itself
+  std::vector<std::pair<size_t, int>> entered, left;
+  for (size_t i = 0; i < 30; ++i) {
+    INFO("frame " << i);
+    twin = i < 20;  // the one behind walks out after frame 19
+    const MultiOutput out = two.Process(frames[i]);
+    const PipelineOutput one = alone.Process(frames[i]);
+    CHECK(out.people_seen == (twin ? 2u : 1u));
+    CHECK(out.dropped == 0);
+    for (const UserOutput& u : out.users) {
+      if (u.frame.change == PresenceChange::kEntered) entered.emplace_back(i, u.user_id);
+      if (u.frame.change == PresenceChange::kLeft) left.emplace_back(i, u.user_id);
+    }
+    if (i == 0) continue;
+    REQUIRE_FALSE(out.users.empty());
+    REQUIRE(out.users[0].user_id == 1);  // the nearer one: found first, announced first
+    CheckSame(one, out.users[0].frame);  // untouched by the other's frames
+    if (i < 20) {
+      REQUIRE(out.users.size() == 2);
+      CHECK(out.users[1].user_id == 2);
+      CHECK(out.users[1].frame.user_present);
+      CHECK(out.users[1].frame.has_skeleton);
+      CHECK(out.present_users() == 2);
+    }
+  }
+  CHECK(entered == std::vector<std::pair<size_t, int>>{{1, 1}, {1, 2}});
+  CHECK(left == std::vector<std::pair<size_t, int>>{{24, 2}});  // the 5th frame without it
+  CHECK(two.dropped_total() == 0);
+}
+
+TEST_CASE("multi pipeline: beyond max_users the farther people are dropped and counted", "[multi_pipeline]") {
+  const std::vector<DepthFrame> frames = Live("squat", 11);
+  bool twin = true;
+  MultiPipeline one(PipelineOptions{}, 1, Model(), Twins(&twin, 300.0f));
+  for (size_t i = 0; i < 10; ++i) {
+    const MultiOutput out = one.Process(frames[i]);
+    CHECK(out.people_seen == 1);
+    CHECK(out.dropped == 1);
+    if (i > 0) {
+      REQUIRE(out.users.size() == 1);
+      CHECK(out.users[0].user_id == 1);
+    }
+  }
+  CHECK(one.dropped_total() == 10);
+}
