@@ -944,6 +944,52 @@ def case_target_options(inputs):
     print("target options: mirror, bundles = false and heartbeat = false on one target, max_datagram on another")
 
 
+def case_users(inputs):
+    """One person: user 1 in every profile, the heartbeat counting it (users present,
+    then dropped detections, at the end), and the same datagrams with max_users 1 as
+    with the default 4 (the tracker's capacity changes nothing for one person)."""
+    require_python_osc()
+    runs = {}
+    for max_users in ("1", "4"):
+        receivers, _ = deterministic_run(inputs, ["--set", "matching.max_users=" + max_users], first_s=TIMEOUT)
+        runs[max_users] = {p: r.datagrams for p, r in receivers.items()}
+    for p in PROFILES:
+        if runs["1"][p] != runs["4"][p]:
+            fail("%s: max_users 1 and 4 sent different datagrams for one person" % p)
+    messages = {p: flat_messages(d) for p, d in runs["4"].items()}
+    ids = set()
+    for address, args in messages["depthcap"]:
+        if address.startswith("/depthcap/user/") and address.split("/")[3] not in ("enter", "leave"):
+            ids.add(int(address.split("/")[3]))
+        elif address in ("/depthcap/user/enter", "/depthcap/user/leave"):
+            ids.add(args[0])
+    for address, args in messages["osceleton"]:
+        if address == "/joint":
+            ids.add(args[1])
+        elif address in ("/new_user", "/new_skel", "/lost_user", "/depthcap/frame"):
+            ids.add(args[0])
+    for address, _ in messages["touchdesigner"]:
+        if address.startswith("/p") and address[2:3].isdigit():
+            ids.add(int(address[2:].split("/")[0]))
+    if ids != {1}:
+        fail("one person, but user ids %r" % sorted(ids))
+    for p in ("depthcap", "osceleton"):
+        beats = [args for address, args in messages[p] if address == "/depthcap/status"]
+        if not beats or any(len(b) != 9 for b in beats):
+            fail("%s: heartbeats %r, expected 9 values each" % (p, beats[:2]))
+        users = [b[7] for b in beats]
+        entered = next(i for i, (a, _) in enumerate(messages[p]) if a in ("/depthcap/user/enter", "/new_user"))
+        before = sum(1 for a, _ in messages[p][:entered] if a == "/depthcap/status")
+        if set(users[:before]) - {0} or set(users[before:]) != {1} or any(b[8] != 0 for b in beats):
+            fail("%s: users %r, dropped %r (enter after %d heartbeats)" % (p, users, [b[8] for b in beats], before))
+    td = [(a, args[0]) for a, args in messages["touchdesigner"] if a.startswith("/depthcap/status/")]
+    names = [a for a, _ in td[:10]]
+    if names[-2:] != ["/depthcap/status/users", "/depthcap/status/dropped_detections"]:
+        fail("touchdesigner heartbeat %r" % names)
+    print("one person: user 1 in every profile; %d heartbeats count it; max_users 1 and 4 send the same bytes" %
+          len([1 for a, _ in messages["depthcap"] if a == "/depthcap/status"]))
+
+
 CASES = {
     "check_config": (case_check_config, True),
     "config_reload": (case_config_reload, True),
@@ -960,8 +1006,9 @@ CASES = {
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
     "joint_model": (case_joint_model, True),
+    "users": (case_users, True),
 }
-NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options")
+NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options", "users")
 
 
 def case_inputs(name, streams):
