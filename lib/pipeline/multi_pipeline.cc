@@ -46,10 +46,11 @@ double Distance(const Point3& a, const Point3& b) {
 }  // namespace
 
 FoundPeople FindPeople(const DepthFrame& frame, const SegmenterOptions& options, int max_people) {
-  (void)max_people;  // SegmentPerson finds one person at most
   FoundPeople out;
-  Result<Segmentation> person = SegmentPerson(frame, options);
-  if (person.ok()) out.people.push_back({std::move(person->mask), person->stats});
+  Result<PeopleSegmentation> found = SegmentPeople(frame, options, std::clamp(max_people, 1, kMaxSegmentPeople));
+  if (!found.ok()) return out;  // a malformed frame: nobody in it
+  out.dropped = found->dropped;
+  for (SegmentedPerson& p : found->people) out.people.push_back({std::move(p.mask), p.stats});
   return out;
 }
 

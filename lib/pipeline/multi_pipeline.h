@@ -19,18 +19,17 @@
 //      for people farther apart than the gate, and for a single person.)
 //   5. A user lost with this frame gets a last record (change kLeft, not present, no
 //      skeleton); its state goes.
-// With one person in view this gives LivePipeline's outputs bit for bit (the
-// tracker's hysteresis is PresenceFilter's rule for each person), as long as the
+// With one person in view (SegmentPeople finding nobody else) this gives
+// LivePipeline's outputs bit for bit (SegmentPeople's one person is SegmentPerson's;
+// the tracker's hysteresis is PresenceFilter's rule for each person), as long as the
 // segmented person moves less than the tracker's gate (500 mm) between sightings.
 // Where segmentation jumps farther for a frame (to another region of the room), the
 // tracker takes the jump for someone else: the user is held (missed) and the jump
 // starts a tentative track, where LivePipeline matched the jump as the user.
 //
-// The people finder is the one seam for segmentation: FindPeople today returns
-// SegmentPerson's person (0 or 1). When lib/segment's SegmentPeople (every person,
-// nearest first, with a dropped count) is there, FindPeople's body becomes a call to
-// it; nothing else here changes. (Tests may give the constructor a finder of their
-// own, to play several people before segmentation finds them.)
+// The people finder is FindPeople: lib/segment's SegmentPeople (every person,
+// nearest first, with a dropped count). Tests may give the constructor a finder of
+// their own, to play scenes whose people are known.
 //
 // Model swap: SetModel() takes effect at the next Process(), for every user (each
 // user's matcher window is reset; the users stay).
@@ -49,6 +48,7 @@
 #include "lib/core/mask.h"
 #include "lib/pipeline/matching_model.h"
 #include "lib/pipeline/user_pipeline.h"
+#include "lib/segment/people.h"
 #include "lib/segment/segment.h"
 #include "lib/track/tracker.h"
 
@@ -65,8 +65,8 @@ struct FoundPeople {
   size_t dropped = 0;               // people found beyond max_people
 };
 
-// The people in `frame`, at most `max_people` (>= 1). Today: SegmentPerson's one
-// person, or none (the seam for SegmentPeople, see above).
+// The people in `frame` by SegmentPeople, at most `max_people` (clamped to
+// 1..kMaxSegmentPeople); none for a malformed frame.
 FoundPeople FindPeople(const DepthFrame& frame, const SegmenterOptions& options, int max_people);
 using PeopleFinder = std::function<FoundPeople(const DepthFrame&, const SegmenterOptions&, int max_people)>;
 

@@ -42,10 +42,10 @@ def frame_cost(database):
 
 
 def check_nesting(rows):
-    # Disjoint calls of LivePipeline::Process (the outline descriptors are not: two of
+    # Disjoint calls of MultiPipeline::Process (the outline descriptors are not: two of
     # them run inside the projections).
     inner = ["segment", "skeleton: joint model", "skeleton: morphological", "projections", "features", "matching",
-             "pose"]
+             "tracking", "pose"]
     assert rows["segment"] > 0 and rows["outline descriptors"] > 0 and rows["pose"] > 0, rows
     assert rows["outline descriptors"] < rows["projections"] + rows["segment"], rows
     assert sum(rows[k] for k in inner) <= rows["pipeline"] <= rows["frame on the pipeline thread"], rows

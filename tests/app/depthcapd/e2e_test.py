@@ -990,6 +990,77 @@ def case_users(inputs):
           len([1 for a, _ in messages["depthcap"] if a == "/depthcap/status"]))
 
 
+PEOPLE_URI = "depthcap-virtual://synthetic?people=3"  # the mixed scene: a crossing and a passing
+PEOPLE_FRAMES = 90  # 3 s: the third person comes out from behind the others
+
+
+def torso_tracks(messages):
+    """{user id: [(x, z) of its torso, frame by frame]} from the depthcap profile."""
+    tracks = {}
+    for address, args in messages:
+        m = re.match(r"^/depthcap/user/(\d+)/joint/torso$", address)
+        if m:
+            tracks.setdefault(int(m.group(1)), []).append((args[0], args[2]))
+    return tracks
+
+
+def case_people(inputs):
+    """Three synthetic performers (people=3): three users in every profile, to oscdump
+    and python-osc, whose ids stay put (each user's torso keeps its depth, and the three
+    keep apart), and a heartbeat that counts them."""
+    require_python_osc()
+    oni = os.path.join(inputs.dir, "people.oni")
+    run([DEPTHCAP, "record", PEOPLE_URI, oni, "--frames", str(PEOPLE_FRAMES)])
+    receivers = {p: RawReceiver() for p in PROFILES}
+    dump = Oscdump()
+    args = ["--camera", oni, "--deterministic", "--frames", str(PEOPLE_FRAMES)]
+    for p, r in receivers.items():
+        args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
+    args += ["--target", "depthcap@127.0.0.1:%d" % dump.port]
+    d = Daemon(inputs, args)
+    # Three users' frames overflow a socket's buffer while another is read: all at once.
+    readers = [threading.Thread(target=r.drain, kwargs={"quiet_s": 1.0, "first_s": TIMEOUT}) for r in
+               receivers.values()]
+    for t in readers:
+        t.start()
+    for t in readers:
+        t.join()
+    rc, _ = d.wait()
+    if rc != 0:
+        fail("depthcapd exit %d" % rc)
+    messages = {p: flat_messages(r.datagrams) for p, r in receivers.items()}
+    entered = [args[0] for address, args in messages["depthcap"] if address == "/depthcap/user/enter"]
+    if sorted(entered) != [1, 2, 3]:
+        fail("depthcap: users entered %r, expected 1, 2, 3 once each" % entered)
+    tracks = torso_tracks(messages["depthcap"])
+    # The three stand at different depths (0.7 m apart): an id passed to another person
+    # would jump in depth. (Sideways, a partly hidden person's torso may jump: its
+    # skeleton comes from what is seen of it.)
+    for user, track in sorted(tracks.items()):
+        steps = [abs(b[1] - a[1]) for a, b in zip(track, track[1:])]
+        if len(track) < PEOPLE_FRAMES // 4 or max(steps) > 0.35:
+            fail("user %d: %d frames, largest torso depth step %.2f m (an id that jumped between people)" %
+                 (user, len(track), max(steps)))
+    mean_z = sorted(sum(z for _, z in t) / len(t) for t in tracks.values())
+    if len(mean_z) != 3 or min(b - a for a, b in zip(mean_z, mean_z[1:])) < 0.2:
+        fail("the users' mean depths %r: not three people apart" % mean_z)
+    osceleton = {args[1] for address, args in messages["osceleton"] if address == "/joint"}
+    new_users = sorted(args[0] for address, args in messages["osceleton"] if address == "/new_user")
+    if osceleton != {1, 2, 3} or new_users != [1, 2, 3]:
+        fail("osceleton: /joint users %r, /new_user %r" % (sorted(osceleton), new_users))
+    td = {int(a[2:].split("/")[0]) for a, _ in messages["touchdesigner"] if re.match(r"^/p\d+/torso:tx$", a)}
+    if td != {1, 2, 3}:
+        fail("touchdesigner: /pN/torso for N in %r" % sorted(td))
+    counts = [args[7] for address, args in messages["depthcap"] if address == "/depthcap/status"]
+    if not counts or max(counts) != 3:
+        fail("heartbeats counted users %r, never 3" % counts)
+    dumped = {m.group(1) for m in re.finditer(r"/depthcap/user/(\d+)/frame ", dump.stop())}
+    if dumped != {"1", "2", "3"}:
+        fail("oscdump saw frames of users %r" % sorted(dumped))
+    print("three people: users 1, 2, 3 in every profile (frames %s), ids steady, heartbeat up to %d" %
+          ({u: len(t) for u, t in sorted(tracks.items())}, max(counts)))
+
+
 CASES = {
     "check_config": (case_check_config, True),
     "config_reload": (case_config_reload, True),
@@ -1007,8 +1078,10 @@ CASES = {
     "target_options": (case_target_options, True),
     "joint_model": (case_joint_model, True),
     "users": (case_users, True),
+    "people": (case_people, True),
 }
-NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options", "users")
+NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options", "users",
+                    "people")
 
 
 def case_inputs(name, streams):
