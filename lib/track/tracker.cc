@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "lib/track/assignment.h"
@@ -106,6 +107,13 @@ Status ValidateTrackerOptions(const TrackerOptions& o) {
   if (!std::isfinite(o.gate_mm) || o.gate_mm <= 0) {
     return RangeError("gate_mm", std::to_string(o.gate_mm), "a finite distance above 0 mm");
   }
+  if (!std::isfinite(o.gate_growth_mm) || o.gate_growth_mm < 0) {
+    return RangeError("gate_growth_mm", std::to_string(o.gate_growth_mm), "a finite distance of at least 0 mm");
+  }
+  if (!std::isfinite(o.max_gate_mm) || o.max_gate_mm < o.gate_mm) {
+    return RangeError("max_gate_mm", std::to_string(o.max_gate_mm),
+                      ("a finite distance of at least gate_mm (" + std::to_string(o.gate_mm) + ")").c_str());
+  }
   if (o.hidden_leave_frames < o.leave_frames) {
     return RangeError("hidden_leave_frames", std::to_string(o.hidden_leave_frames),
                       ("at least leave_frames (" + std::to_string(o.leave_frames) + ")").c_str());
@@ -190,9 +198,14 @@ std::array<int, kMaxTrackedUsers> MultiTracker::Associate(std::span<const Detect
   m.cols = kept.count;
   for (size_t r = 0; r < m.rows; ++r) {
     const Point3 predicted = Predict(tracks_[r]);
-    for (size_t c = 0; c < m.cols; ++c) m.at(r, c) = Distance(predicted, PositionOf(detections[kept.index[c]]));
+    const double gate = std::min(options_.max_gate_mm,
+                                 options_.gate_mm + options_.gate_growth_mm * static_cast<double>(tracks_[r].unseen));
+    for (size_t c = 0; c < m.cols; ++c) {
+      const double d = Distance(predicted, PositionOf(detections[kept.index[c]]));
+      m.at(r, c) = d <= gate ? d : std::numeric_limits<double>::infinity();  // beyond this track's gate
+    }
   }
-  return AssignGated(m, options_.gate_mm);
+  return AssignGated(m, options_.max_gate_mm);
 }
 
 void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out) {

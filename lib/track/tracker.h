@@ -36,8 +36,11 @@
 //      between them, and a cut sighting is an anchor only while the track has not
 //      been seen whole since it started.
 //   3. Tracks and detections are paired by AssignGated (assignment.h): distance in mm
-//      between the prediction and the detection's position, pairs farther than
-//      gate_mm never; the most pairs, then the smallest total distance.
+//      between the prediction and the detection's position, pairs farther than the
+//      track's gate never; the most pairs, then the smallest total distance. The gate
+//      is gate_mm for a track seen last frame and grows by gate_growth_mm per further
+//      frame unseen, up to max_gate_mm: the longer someone is hidden, the farther from
+//      the prediction they may come out (a person walking behind two others).
 //   4. Unpaired detections start tentative tracks, nearest first, while there are
 //      fewer than max_users tracks; the rest are dropped too.
 // A detection's position is (centroid x, centroid y, median depth), mm, camera frame:
@@ -85,6 +88,10 @@ struct TrackerOptions {
   int enter_frames = 2;    // >= 1: consecutive frames seen before a user is announced
   int leave_frames = 5;    // >= 1: consecutive frames unseen before a user is lost
   double gate_mm = 500.0;  // > 0, finite: farthest a detection may lie from a prediction
+  // >= 0, finite: the gate's growth per frame a track has been unseen beyond the first
+  // (a walking person: about 50 mm per frame at 30 fps)
+  double gate_growth_mm = 50.0;
+  double max_gate_mm = 2000.0;  // >= gate_mm, finite: the gate's largest
   // >= leave_frames: frames unseen before a user hidden behind a nearer one is lost
   int hidden_leave_frames = 30;
 };

@@ -63,6 +63,9 @@ TEST_CASE("tracker options out of range are refused, naming the option", "[track
       {{.gate_mm = 0}, "gate_mm"},
       {{.gate_mm = nan}, "gate_mm"},
       {{.gate_mm = -5}, "gate_mm"},
+      {{.gate_growth_mm = -1}, "gate_growth_mm"},
+      {{.gate_growth_mm = nan}, "gate_growth_mm"},
+      {{.gate_mm = 800, .max_gate_mm = 700}, "max_gate_mm = 700.000000: must be a finite distance of at least gate_mm"},
       {{.leave_frames = 10, .hidden_leave_frames = 9}, "hidden_leave_frames = 9: must be at least leave_frames (10)"},
   };
   for (const Case& c : cases) {
@@ -302,6 +305,32 @@ TEST_CASE("a user hidden behind a nearer one is kept for hidden_leave_frames", "
   CHECK(Events(p) == want);
   REQUIRE(p.out[38].users.size() == 2);
   CHECK(p.out[38].users[1].frames_unseen == 29);
+}
+
+TEST_CASE("someone hidden long comes out far from where they were lost: the same user", "[track]") {
+  // B stands behind A (in A's line of sight, 1 m farther), is hidden from frame 10 to
+  // 36, and comes out 1 m to the side (they walked on behind A).
+  const Path a = Still({0, 0, 2000});
+  const Path b = Hidden(
+      [](int f) {
+        return std::optional<Point3>(Point3{f < 10 ? 100.0f : 1100.0f, 0, 3000});
+      },
+      10, 36);
+  SECTION("the gate grows while B is unseen") {
+    MultiTracker t = Make();
+    const Played p = Play(t, {a, b}, 45);
+    const std::vector<Seen> want = {{1, kIn, 1}, {1, kIn, 2}};
+    CHECK(Events(p) == want);
+    REQUIRE(p.out[40].users.size() == 2);
+    CHECK(p.out[40].users[1].matched.has_value());
+    CHECK(p.ids.switches() == 0);
+  }
+  SECTION("with a fixed gate, B comes back as a new user while the old one is held") {
+    MultiTracker t = Make({.gate_growth_mm = 0});
+    const Played p = Play(t, {a, b}, 45);
+    const std::vector<Seen> want = {{1, kIn, 1}, {1, kIn, 2}, {38, kIn, 3}, {39, kOut, 2}};
+    CHECK(Events(p) == want);
+  }
 }
 
 TEST_CASE("the output keeps its invariants on random frames", "[track]") {
