@@ -80,35 +80,41 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
   int32_t* label = out.label.data();
   DisjointSets sets;
   std::vector<Region> provisional;  // each provisional label's pixels' statistics
-  // First pass: provisional labels from the already visited neighbours W, NW, N, NE.
+  // First pass: provisional labels from the already visited neighbours W, NW, N, NE,
+  // run by run of candidates.
   for (int v = 0; v < h; ++v) {
     const size_t row = static_cast<size_t>(v) * static_cast<size_t>(w);
-    for (int u = NextSet(m + row, 0, w); u < w; u = NextSet(m + row, u + 1, w)) {
-      const size_t i = row + static_cast<size_t>(u);
-      const uint16_t z = d[i];
-      int32_t l = -1;
-      auto join = [&](size_t j) {
-        if (label[j] < 0) return;
-        const uint16_t zj = d[j];
-        const uint16_t tol = steps[std::max(z, zj) >> 4];
-        if ((z > zj ? z - zj : zj - z) > tol) return;
-        l = l < 0 ? sets.Find(label[j]) : sets.Union(l, label[j]);
-      };
-      if (u > 0) join(i - 1);
-      if (v > 0) {
-        const size_t up = i - static_cast<size_t>(w);
-        if (u > 0) join(up - 1);
-        join(up);
-        if (u + 1 < w) join(up + 1);
+    for (int u = NextSet(m + row, 0, w), end = u; u < w; u = NextSet(m + row, end, w)) {
+      for (end = u; end < w && m[row + static_cast<size_t>(end)]; ++end) {
       }
-      if (l < 0) {
-        l = sets.Add();
-        provisional.push_back(Region{0, u, v, u, v, 0});
+      for (; u < end; ++u) {
+        const size_t i = row + static_cast<size_t>(u);
+        const uint16_t z = d[i];
+        int32_t l = -1;  // the root of the set this pixel joins
+        auto join = [&](size_t j) {
+          const int32_t lj = label[j];
+          if (lj < 0 || lj == l) return;  // not a candidate, or in this pixel's set already
+          const uint16_t zj = d[j];
+          const uint16_t tol = steps[std::max(z, zj) >> 4];
+          if ((z > zj ? z - zj : zj - z) > tol) return;
+          l = l < 0 ? sets.Find(lj) : sets.Union(l, lj);
+        };
+        if (u > 0) join(i - 1);
+        if (v > 0) {
+          const size_t up = i - static_cast<size_t>(w);
+          if (u > 0) join(up - 1);
+          join(up);
+          if (u + 1 < w) join(up + 1);
+        }
+        if (l < 0) {
+          l = sets.Add();
+          provisional.push_back(Region{0, u, v, u, v, 0});
+        }
+        label[i] = l;
+        Region& p = provisional[static_cast<size_t>(l)];
+        ++p.pixel_count, p.depth_sum_mm += z;
+        p.min_u = std::min(p.min_u, u), p.max_u = std::max(p.max_u, u), p.max_v = v;
       }
-      label[i] = l;
-      Region& p = provisional[static_cast<size_t>(l)];
-      ++p.pixel_count, p.depth_sum_mm += z;
-      p.min_u = std::min(p.min_u, u), p.max_u = std::max(p.max_u, u), p.max_v = v;
     }
   }
   // Each set's root is its smallest label, made at its first pixel in scan order: the
@@ -128,11 +134,9 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
     r.min_u = std::min(r.min_u, from.min_u), r.max_u = std::max(r.max_u, from.max_u);
     r.min_v = std::min(r.min_v, from.min_v), r.max_v = std::max(r.max_v, from.max_v);
   }
-  // Second pass: every candidate's final label.
-  for (int v = 0; v < h; ++v) {
-    const size_t row = static_cast<size_t>(v) * static_cast<size_t>(w);
-    for (int u = NextSet(m + row, 0, w); u < w; u = NextSet(m + row, u + 1, w))
-      label[row + static_cast<size_t>(u)] = region_of[static_cast<size_t>(label[row + static_cast<size_t>(u)])];
+  // Second pass: every candidate's final label (label[i] >= 0 exactly at candidates).
+  for (size_t i = 0; i < n; ++i) {
+    if (label[i] >= 0) label[i] = region_of[static_cast<size_t>(label[i])];
   }
   return out;
 }

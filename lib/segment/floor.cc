@@ -86,10 +86,15 @@ FloorPlane LevelPlaneThrough(const Intrinsics& k, float v1, const Point3& p1, fl
 
 // Inliers minus twice the points clearly below the plane: the floor is the plane with
 // nothing under it (box tops and tilted planes through floor and furniture have
-// floor below them).
-long PlaneScore(const std::vector<Point3>& pts, const FloorPlane& plane, double tol) {
+// floor below them). Stops early, returning a score <= to_beat, once even every
+// remaining point an inlier could not lift it above to_beat (only a better plane's
+// score is needed exactly).
+long PlaneScore(const std::vector<Point3>& pts, const FloorPlane& plane, double tol, long to_beat) {
   long score = 0;
+  long remaining = static_cast<long>(pts.size());
   for (const Point3& p : pts) {
+    if (score + remaining <= to_beat) return score + remaining;
+    --remaining;
     const float h = plane.HeightMm(p);
     if (std::fabs(h) <= tol)
       ++score;
@@ -158,7 +163,7 @@ FloorPlane FindFloorPlane(const DepthFrame& frame, const FloorSearchOptions& o) 
     if (b == a) continue;
     const FloorPlane h = LevelPlaneThrough(frame.intrinsics, samples.row[a], pts[a], samples.row[b], pts[b]);
     if (!h.valid || h.normal.y < min_up || h.offset_mm < o.min_camera_height_mm) continue;
-    const long score = PlaneScore(pts, h, o.inlier_mm);
+    const long score = PlaneScore(pts, h, o.inlier_mm, best_score);
     if (score > best_score) best_score = score, best = h;
   }
   if (!best.valid) return best;
