@@ -1018,16 +1018,20 @@ def case_people(inputs):
         args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
     args += ["--target", "depthcap@127.0.0.1:%d" % dump.port]
     d = Daemon(inputs, args)
-    # Three users' frames overflow a socket's buffer while another is read: all at once.
-    readers = [threading.Thread(target=r.drain, kwargs={"quiet_s": 1.0, "first_s": TIMEOUT}) for r in
-               receivers.values()]
-    for t in readers:
-        t.start()
-    for t in readers:
-        t.join()
+
+    def drain_all(**kw):
+        # Three users' frames overflow a socket's buffer while another is read: all at once.
+        readers = [threading.Thread(target=r.drain, kwargs=kw) for r in receivers.values()]
+        for t in readers:
+            t.start()
+        for t in readers:
+            t.join()
+
+    drain_all(quiet_s=1.0, first_s=TIMEOUT)
     rc, _ = d.wait()
     if rc != 0:
         fail("depthcapd exit %d" % rc)
+    drain_all(quiet_s=0.3)  # what came after a pause of the daemon on a loaded machine
     messages = {p: flat_messages(r.datagrams) for p, r in receivers.items()}
     entered = [args[0] for address, args in messages["depthcap"] if address == "/depthcap/user/enter"]
     if sorted(entered) != [1, 2, 3]:
