@@ -1,0 +1,3 @@
+depthcap_test(synth_test
+  SOURCES people_test.cc
+  DEPS depthcap_synth)
