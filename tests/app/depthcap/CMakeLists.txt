@@ -68,3 +68,12 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/render_truth_test.py)
   set_tests_properties(cli_render_truth_of_several_people PROPERTIES TIMEOUT 120 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")
 endif()
+
+# depthcap eval-multi on one pair of real people at different depths, 20 frames, a
+# three-sequence database: both found, finite MPJPE within 10% of alone, no id switch.
+# Skipped (77, with the reason) where ../shared/data is absent.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_eval_multi_one_pair COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/eval_multi_test.py)
+  set_tests_properties(cli_eval_multi_one_pair PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAP_SHARED_DATA=${DEPTHCAP_SHARED_DATA}")
+endif()
