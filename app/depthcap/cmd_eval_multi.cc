@@ -1,7 +1,7 @@
 // depthcap eval-multi: MultiPipeline on two real people at once. Pairs of MSR
 // Action3D sequences of the test subjects (2, 4, 6, 8), one person per subject, are
 // put side by side at different depths into one generated room (lib/synth/people.h:
-// the nearer at its recorded depth, the farther 0.9 m behind it, each moved sideways),
+// the nearer at its recorded depth, the farther 0.9 m behind it, --gap apart sideways),
 // and MultiPipeline runs over (a) each person alone in that room, at the same place,
 // and (b) both together. Per person: MPJPE (mm, root-relative and absolute, as
 // `depthcap eval` scores it) against their own moved truth, alone and together, and
@@ -47,15 +47,15 @@ namespace depthcap::app {
 namespace {
 
 constexpr const char* kCommand = "eval-multi";
-constexpr double kMatchMm = 600;       // a user's torso to a person's, at most
+constexpr double kMatchMm = 600;        // a user's torso to a person's, at most
 constexpr size_t kVisiblePixels = 150;  // a person with fewer pixels cannot be missed
 constexpr double kFarBehindMm = 900;    // the farther person's depth behind the nearer
-constexpr double kNearSideMm = 500, kFarSideMm = 600;  // sideways from the camera's axis
 const std::set<int> kTestSubjects{2, 4, 6, 8}, kDatabaseSubjects{1, 3, 5, 7};
 
 struct Args {
   std::string data, database;
   long pairs = 4, seed = 1, frames = 0;
+  double gap_mm = 1100;  // sideways between the two people's floor positions
 };
 
 // One sequence's frames and ground truth, in order.
@@ -123,8 +123,7 @@ Result<std::shared_ptr<const MatchingModel>> LoadModel(const Args& a) {
   Result<MotionDatabase> db = a.database.empty() ? EnrollDatabase(a.data) : LoadMotionDatabase(a.database);
   if (!db.ok()) return db.status();
   std::fprintf(stderr, "%s: database %s: %zu motions, %zu frames\n", kCommand,
-               a.database.empty() ? "of subjects 1,3,5,7" : a.database.c_str(), db->motions.size(),
-               db->frame_count());
+               a.database.empty() ? "of subjects 1,3,5,7" : a.database.c_str(), db->motions.size(), db->frame_count());
   return BuildModel(std::move(*db));
 }
 
@@ -167,7 +166,7 @@ struct Staging {
   std::array<Point3, 2> move;
   std::array<double, 2> depth_mm{};
 };
-Staging Stage(const std::array<Sequence, 2>& people, uint32_t seed) {
+Staging Stage(const std::array<Sequence, 2>& people, double gap_mm, uint32_t seed) {
   Staging st;
   const double side = (Mix(seed) & 1) ? 1.0 : -1.0;
   RoomSpec probe;  // pitch and height as drawn for this seed: the placement needs the pitch
@@ -176,8 +175,8 @@ Staging Stage(const std::array<Sequence, 2>& people, uint32_t seed) {
   probe.camera_height_mm = -spot0.lowest_mm;  // the floor under person 0's feet, as CompositePerson
   spot0 = PersonFloorSpot(ReferenceFrame(people[0]), probe);
   const FloorSpot spot1 = PersonFloorSpot(ReferenceFrame(people[1]), probe);
-  const std::array<FloorPosition, 2> at{FloorPosition{-side * kNearSideMm, spot0.z_mm},
-                                        FloorPosition{side * kFarSideMm, spot0.z_mm + kFarBehindMm}};
+  const std::array<FloorPosition, 2> at{FloorPosition{-side * gap_mm / 2, spot0.z_mm},
+                                        FloorPosition{side * gap_mm / 2, spot0.z_mm + kFarBehindMm}};
   st.room = RoomForPeople(seed, at);
   st.room.camera_pitch_deg = probe.camera_pitch_deg;
   st.room.camera_height_mm = probe.camera_height_mm;
@@ -283,9 +282,9 @@ std::unique_ptr<MultiPipeline> NewPipeline(std::shared_ptr<const MatchingModel> 
   return std::make_unique<MultiPipeline>(PipelineOptions{}, 4, std::move(model), finder);
 }
 
-Status RunPair(const std::array<Sequence, 2>& people, uint32_t seed, std::shared_ptr<const MatchingModel> model,
-               PairResult* r) {
-  const Staging st = Stage(people, seed);
+Status RunPair(const std::array<Sequence, 2>& people, double gap_mm, uint32_t seed,
+               std::shared_ptr<const MatchingModel> model, PairResult* r) {
+  const Staging st = Stage(people, gap_mm, seed);
   FoundPeople found;
   std::unique_ptr<MultiPipeline> together = NewPipeline(model, &found);
   std::array<std::unique_ptr<MultiPipeline>, 2> alone{NewPipeline(model, nullptr), NewPipeline(model, nullptr)};
@@ -359,10 +358,10 @@ void PrintSummary(const std::vector<PairResult>& results) {
       "person %.3f; target <= 1.10: %s); absolute %.1f / %.1f mm; scored %ld / %ld person-frames; both found in "
       "%.1f%% of frames; id switches %zu; missed per person-frame %.3f alone, %.3f together; false people per "
       "frame %.3f alone (both runs), %.3f together\n",
-      results.size(), frames, alone.mpjpe_root(), together.mpjpe_root(), ratio, worst, ratio <= 1.10 ? "met" : "not met",
-      alone.mpjpe_abs(), together.mpjpe_abs(), alone.frames, together.frames, 100 * PerFrame(both, frames), switches,
-      PerFrame(missed_alone, person_frames), PerFrame(missed_together, person_frames), PerFrame(false_alone, frames),
-      PerFrame(false_together, frames));
+      results.size(), frames, alone.mpjpe_root(), together.mpjpe_root(), ratio, worst,
+      ratio <= 1.10 ? "met" : "not met", alone.mpjpe_abs(), together.mpjpe_abs(), alone.frames, together.frames,
+      100 * PerFrame(both, frames), switches, PerFrame(missed_alone, person_frames),
+      PerFrame(missed_together, person_frames), PerFrame(false_alone, frames), PerFrame(false_together, frames));
 }
 
 // Whether to run; *code is the exit code when not (0 after --help, 2 on bad arguments).
@@ -373,12 +372,14 @@ bool ParseArgs(const std::vector<std::string>& args, Args* a, int* code) {
   a->seed = p.IntOption("--seed", 1);
   a->database = p.Option("--database", "");
   a->frames = p.IntOption("--frames", 0);
+  a->gap_mm = p.DoubleOption("--gap", 1100);
   if (p.HelpRequested()) {
     std::printf(
-        "usage: depthcap eval-multi --data DIR [--pairs N] [--seed S] [--database DB] [--frames F]\n"
+        "usage: depthcap eval-multi --data DIR [--pairs N] [--seed S] [--database DB] [--frames F] [--gap MM]\n"
         "  DIR: an MSR Action3D folder. N pairs (default 4) of sequences of two different test\n"
         "  subjects (2, 4, 6, 8; chosen by seed S, default 1), put side by side in one generated\n"
-        "  room, the second %.1f m behind the first; MultiPipeline (the daemon's defaults, 4 users)\n"
+        "  room, the second %.1f m behind the first and MM (default 1100) mm to the side of it\n"
+        "  (smaller: the nearer hides more of the farther); MultiPipeline (the daemon's defaults, 4 users)\n"
         "  on each person alone in that room and on both together. Per person: MPJPE (mm,\n"
         "  root-relative and absolute) alone and together and their ratio, people missed per\n"
         "  frame; per pair: false people per frame, frames with both found, id switches.\n"
@@ -392,6 +393,7 @@ bool ParseArgs(const std::vector<std::string>& args, Args* a, int* code) {
   if (a->pairs <= 0) p.Error("--pairs must be positive");
   if (a->seed < 0) p.Error("--seed must not be negative");
   if (a->frames < 0) p.Error("--frames must not be negative");
+  if (!(a->gap_mm >= 0 && a->gap_mm <= 3000)) p.Error("--gap must be 0..3000 mm");
   *code = 2;
   return p.Finish(0, 0);
 }
@@ -424,7 +426,7 @@ int RunEvalMulti(const std::vector<std::string>& args) {
       return Fail(Status::NotFound(chosen[0]->name() + " or " + chosen[1]->name() + ": no frames"));
     PairResult r;
     const uint32_t seed = static_cast<uint32_t>(Mix(static_cast<uint64_t>(a.seed) * 7919 + static_cast<uint64_t>(p)));
-    if (Status s = RunPair(people, seed, *model, &r); !s.ok()) return Fail(s);
+    if (Status s = RunPair(people, a.gap_mm, seed, *model, &r); !s.ok()) return Fail(s);
     results.push_back(std::move(r));
   }
   progress.Finish();
@@ -434,9 +436,9 @@ int RunEvalMulti(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kEvalMulti{
-    kCommand, "--data DIR [--pairs N] [--seed S] [--database DB] [--frames F]",
-    "MultiPipeline on two MSR people at once in a generated room: MPJPE alone vs together, id switches",
-    RunEvalMulti, Help::kOwn};
+    kCommand, "--data DIR [--pairs N] [--seed S] [--database DB] [--frames F] [--gap MM]",
+    "MultiPipeline on two MSR people at once in a generated room: MPJPE alone vs together, id switches", RunEvalMulti,
+    Help::kOwn};
 
 }  // namespace
 }  // namespace depthcap::app
