@@ -10,7 +10,10 @@
 // Matching, per frame: each present user with a skeleton is paired with the person
 // whose true torso is nearest its torso (one to one, nearest pairs first, within
 // kMatchMm); a person with at least kVisiblePixels pixels and no user is missed, a
-// user with no person is false. Id switches (IdSwitchCounter): the people the
+// user with no person is false. Frames where a person's truth has no torso (MSR's
+// own tracker lost them, mostly while bending) judge neither: that person is
+// neither scored nor missed, and false people and "both found" count only over the
+// frames where both truths have one. Id switches (IdSwitchCounter): the people the
 // pipeline's finder returned are the detections, each belonging to the composite
 // person it overlaps most (at least half of its pixels; else clutter), and a user
 // not held this frame is taken to have matched the detection whose centroid is
@@ -68,15 +71,23 @@ struct Sequence {
 // How one person did under one condition (alone or together).
 struct PersonScore {
   PoseTally pose;
-  size_t frames = 0, visible = 0, missed = 0;
+  size_t frames = 0;
+  size_t no_truth = 0;  // frames whose truth has no torso (MSR's tracker lost the person)
+  size_t visible = 0;   // frames with a truth torso and at least kVisiblePixels pixels
+  size_t missed = 0;    // of those, frames with no user paired with the person
 };
 
 struct PairResult {
   std::array<std::string, 2> names;
   std::array<double, 2> depth_mm{};
   std::array<PersonScore, 2> alone, together;
-  size_t frames = 0, false_alone = 0, false_together = 0, both_found = 0, id_switches = 0;
+  size_t frames = 0, id_switches = 0;
+  // Over the frames where both truths have a torso (judged): false people (alone: of
+  // both runs), frames with both people paired with a user.
+  size_t judged = 0, false_alone = 0, false_together = 0, both_found = 0;
 };
+
+bool HasTorso(const Skeleton& s) { return s[Joint::kTorso].confidence > 0; }
 
 uint64_t Mix(uint64_t x) {  // splitmix64's finaliser
   x += 0x9e3779b97f4a7c15ULL;
@@ -215,13 +226,17 @@ std::vector<int> MatchUsers(const MultiOutput& out, const std::vector<Skeleton>&
   return user_of;
 }
 
-// Scores one frame of one condition; returns the false users.
+// Scores one frame of one condition; returns the users paired with nobody.
 size_t ScoreFrame(const MultiOutput& out, const PeopleComposite& c, std::span<PersonScore> scores,
                   std::vector<int>* user_of) {
   *user_of = MatchUsers(out, c.skeletons);
   for (size_t p = 0; p < scores.size(); ++p) {
     PersonScore& s = scores[p];
     ++s.frames;
+    if (!HasTorso(c.skeletons[p])) {
+      ++s.no_truth;
+      continue;
+    }
     const bool visible = c.truth[p].count() >= kVisiblePixels;
     s.visible += visible;
     const int u = (*user_of)[p];
@@ -297,12 +312,18 @@ Status RunPair(const std::array<Sequence, 2>& people, double gap_mm, uint32_t se
     for (size_t k = 0; k < 2; ++k) place[k] = {&people[k].frames[t], &people[k].truth[t], st.move[k]};
     const PeopleComposite both = CompositePeople(place, st.room, fs);
     const MultiOutput out = together->Process(both.frame);
-    r->false_together += ScoreFrame(out, both, r->together, &user_of);
-    r->both_found += user_of[0] >= 0 && user_of[1] >= 0;
+    const bool judged = HasTorso(both.skeletons[0]) && HasTorso(both.skeletons[1]);
+    const size_t false_together = ScoreFrame(out, both, r->together, &user_of);
+    if (judged) {
+      ++r->judged;
+      r->false_together += false_together;
+      r->both_found += user_of[0] >= 0 && user_of[1] >= 0;
+    }
     if (Status s = CountIdSwitches(out, found, both, &ids); !s.ok()) return s;
     for (size_t k = 0; k < 2; ++k) {
       const PeopleComposite one = CompositePeople({&place[k], 1}, st.room, fs);
-      r->false_alone += ScoreFrame(alone[k]->Process(one.frame), one, {&r->alone[k], 1}, &user_of);
+      const size_t false_alone = ScoreFrame(alone[k]->Process(one.frame), one, {&r->alone[k], 1}, &user_of);
+      if (judged) r->false_alone += false_alone;
     }
   }
   r->frames = n;
@@ -326,9 +347,9 @@ void PrintTable(const std::vector<PairResult>& results) {
       std::printf("%-4zu %-12s %6.2f %6zu %9.1f %9.1f %6.3f %9.1f %9.1f %8.3f %8.3f", i + 1, r.names[k].c_str(),
                   r.depth_mm[k] / 1000, r.frames, a.pose.mpjpe_root(), b.pose.mpjpe_root(),
                   Ratio(b.pose.mpjpe_root(), a.pose.mpjpe_root()), a.pose.mpjpe_abs(), b.pose.mpjpe_abs(),
-                  PerFrame(a.missed, a.frames), PerFrame(b.missed, b.frames));
+                  PerFrame(a.missed, a.visible), PerFrame(b.missed, b.visible));
       if (k == 0) {
-        std::printf(" %7.3f %7.1f %4zu\n", PerFrame(r.false_together, r.frames), 100 * PerFrame(r.both_found, r.frames),
+        std::printf(" %7.3f %7.1f %4zu\n", PerFrame(r.false_together, r.judged), 100 * PerFrame(r.both_found, r.judged),
                     r.id_switches);
       } else {
         std::printf("\n");
@@ -339,29 +360,29 @@ void PrintTable(const std::vector<PairResult>& results) {
 
 void PrintSummary(const std::vector<PairResult>& results) {
   PoseTally alone, together;
-  size_t frames = 0, person_frames = 0, missed_alone = 0, missed_together = 0, false_alone = 0, false_together = 0,
-         both = 0, switches = 0;
+  size_t frames = 0, judged = 0, visible_alone = 0, visible_together = 0, missed_alone = 0, missed_together = 0,
+         false_alone = 0, false_together = 0, both = 0, switches = 0;
   double worst = 0;
   for (const PairResult& r : results) {
     for (size_t k = 0; k < 2; ++k) {
       alone.Merge(r.alone[k].pose), together.Merge(r.together[k].pose);
       missed_alone += r.alone[k].missed, missed_together += r.together[k].missed;
-      person_frames += r.frames;
+      visible_alone += r.alone[k].visible, visible_together += r.together[k].visible;
       worst = std::max(worst, Ratio(r.together[k].pose.mpjpe_root(), r.alone[k].pose.mpjpe_root()));
     }
-    frames += r.frames, false_alone += r.false_alone, false_together += r.false_together;
+    frames += r.frames, judged += r.judged, false_alone += r.false_alone, false_together += r.false_together;
     both += r.both_found, switches += r.id_switches;
   }
   const double ratio = Ratio(together.mpjpe_root(), alone.mpjpe_root());
   std::printf(
       "eval-multi: %zu pairs, %zu frames: MPJPE root-relative alone %.1f mm, together %.1f mm, ratio %.3f (worst "
       "person %.3f; target <= 1.10: %s); absolute %.1f / %.1f mm; scored %ld / %ld person-frames; both found in "
-      "%.1f%% of frames; id switches %zu; missed per person-frame %.3f alone, %.3f together; false people per "
-      "frame %.3f alone (both runs), %.3f together\n",
+      "%.1f%% of %zu frames with both truths; id switches %zu; missed per visible person-frame %.3f alone, %.3f "
+      "together; false people per frame %.3f alone (both runs), %.3f together\n",
       results.size(), frames, alone.mpjpe_root(), together.mpjpe_root(), ratio, worst,
       ratio <= 1.10 ? "met" : "not met", alone.mpjpe_abs(), together.mpjpe_abs(), alone.frames, together.frames,
-      100 * PerFrame(both, frames), switches, PerFrame(missed_alone, person_frames),
-      PerFrame(missed_together, person_frames), PerFrame(false_alone, frames), PerFrame(false_together, frames));
+      100 * PerFrame(both, judged), judged, switches, PerFrame(missed_alone, visible_alone),
+      PerFrame(missed_together, visible_together), PerFrame(false_alone, judged), PerFrame(false_together, judged));
 }
 
 // Whether to run; *code is the exit code when not (0 after --help, 2 on bad arguments).

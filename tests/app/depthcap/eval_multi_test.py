@@ -69,7 +69,7 @@ def main():
             fail("%s: MPJPE alone %s together %s" % (r[1], r[4], r[5]))
         if ratio > 1.10:
             fail("%s: MPJPE together / alone = %.3f > 1.10" % (r[1], ratio))
-    summary = re.search(r"both found in ([0-9.]+)% of frames; id switches (\d+);", out)
+    summary = re.search(r"both found in ([0-9.]+)% of \d+ frames with both truths; id switches (\d+);", out)
     if not summary:
         fail("no summary line")
     if float(summary.group(1)) < 80:
