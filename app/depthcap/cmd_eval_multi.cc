@@ -160,18 +160,23 @@ std::array<const MsrSequence*, 2> ChoosePair(const std::map<int, std::vector<Msr
   return {&a[Mix(h + 1) % a.size()], &b[Mix(h + 2) % b.size()]};
 }
 
-// The first frame with a person worth placing (the most pixels among the first few).
-const DepthFrame& ReferenceFrame(const Sequence& s) {
-  size_t best = 0, best_count = 0;
-  for (size_t i = 0; i < std::min<size_t>(s.frames.size(), 5); ++i) {
-    const size_t n = static_cast<size_t>(
-        std::count_if(s.frames[i].depth_mm.begin(), s.frames[i].depth_mm.end(), [](uint16_t z) { return z != 0; }));
-    if (n > best_count) best = i, best_count = n;
+// The frame a person is placed by: of the first 5 frames with any pixel, the one
+// with the most; null when no frame has one.
+const DepthFrame* ReferenceFrame(const Sequence& s) {
+  const DepthFrame* best = nullptr;
+  size_t best_count = 0, seen = 0;
+  for (const DepthFrame& f : s.frames) {
+    const size_t n =
+        static_cast<size_t>(std::count_if(f.depth_mm.begin(), f.depth_mm.end(), [](uint16_t z) { return z != 0; }));
+    if (n == 0) continue;
+    if (n > best_count) best = &f, best_count = n;
+    if (++seen == 5) break;
   }
-  return s.frames[best];
+  return best;
 }
 
 // The room of a pair and each person's move: person 0 nearer, at its recorded depth.
+// REQUIRES: ReferenceFrame() of each person is not null.
 struct Staging {
   RoomSpec room;
   std::array<Point3, 2> move;
@@ -182,10 +187,11 @@ Staging Stage(const std::array<Sequence, 2>& people, double gap_mm, uint32_t see
   const double side = (Mix(seed) & 1) ? 1.0 : -1.0;
   RoomSpec probe;  // pitch and height as drawn for this seed: the placement needs the pitch
   probe = RandomRoom(seed, 0, 0);
-  FloorSpot spot0 = PersonFloorSpot(ReferenceFrame(people[0]), probe);
+  const DepthFrame &ref0 = *ReferenceFrame(people[0]), &ref1 = *ReferenceFrame(people[1]);
+  FloorSpot spot0 = PersonFloorSpot(ref0, probe);
   probe.camera_height_mm = -spot0.lowest_mm;  // the floor under person 0's feet, as CompositePerson
-  spot0 = PersonFloorSpot(ReferenceFrame(people[0]), probe);
-  const FloorSpot spot1 = PersonFloorSpot(ReferenceFrame(people[1]), probe);
+  spot0 = PersonFloorSpot(ref0, probe);
+  const FloorSpot spot1 = PersonFloorSpot(ref1, probe);
   const std::array<FloorPosition, 2> at{FloorPosition{-side * gap_mm / 2, spot0.z_mm},
                                         FloorPosition{side * gap_mm / 2, spot0.z_mm + kFarBehindMm}};
   st.room = RoomForPeople(seed, at);
@@ -443,8 +449,8 @@ int RunEvalMulti(const std::vector<std::string>& args) {
     std::array<Sequence, 2> people;
     for (size_t k = 0; k < 2; ++k)
       if (!ReadSequence(*chosen[k], a.frames, &people[k])) return 1;
-    if (people[0].frames.empty() || people[1].frames.empty())
-      return Fail(Status::NotFound(chosen[0]->name() + " or " + chosen[1]->name() + ": no frames"));
+    for (size_t k = 0; k < 2; ++k)
+      if (!ReferenceFrame(people[k])) return Fail(Status::NotFound(chosen[k]->name() + ": no frame with a person"));
     PairResult r;
     const uint32_t seed = static_cast<uint32_t>(Mix(static_cast<uint64_t>(a.seed) * 7919 + static_cast<uint64_t>(p)));
     if (Status s = RunPair(people, a.gap_mm, seed, *model, &r); !s.ok()) return Fail(s);
