@@ -73,8 +73,8 @@ TEST_CASE("side by side, people are found with their own masks, nearest first", 
   const SideBySide two = MeasureSideBySide(2), three = MeasureSideBySide(3), four = MeasureSideBySide(4);
   INFO("good share 2/3/4: " << two.good << " " << three.good << " " << four.good << "; false per frame "
                             << two.false_per_frame << " " << three.false_per_frame << " " << four.false_per_frame);
-  // The rendered depth differs a little between x86-64 and arm64 (the sensor model's
-  // libm), and so do these figures: 2 people 1.0 found / 0 false here, 0.92 / 0 on arm64.
+  // The rendered depth differs a little between x86-64 and arm64 (not yet traced),
+  // and so do these figures: 2 people 1.0 found / 0 false here, 0.92 / 0 on arm64.
   CHECK(two.good >= 0.9);
   CHECK(two.false_per_frame <= 0.1);
   CHECK(three.good >= 0.85);
