@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <utility>
 
 namespace depthcap {
@@ -31,16 +30,6 @@ bool ToDetection(const PersonStats& s, Detection* d) {
   d->box = {s.min_u, s.min_v, s.max_u, s.max_v};
   d->pixel_count = s.pixel_count;
   return true;
-}
-
-// The tracker's position of a detection: centroid x, y and median depth, mm.
-Point3 PositionOf(const Detection& d) {
-  return {d.centroid_mm.x, d.centroid_mm.y, static_cast<float>(d.median_depth_mm)};
-}
-
-double Distance(const Point3& a, const Point3& b) {
-  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 }  // namespace
@@ -79,8 +68,7 @@ void MultiPipeline::ApplyPendingModel() {
   model_ = std::move(pending_);  // the old one lives on in the users until their matchers are gone
   pending_.reset();
   has_pending_ = false;
-  for (auto& [id, user] : users_) user.SetModel(model_);
-  for (Candidate& c : candidates_) c.state.SetModel(model_);
+  for (auto& [track, state] : states_) state.SetModel(model_);
 }
 
 std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen,
@@ -99,62 +87,16 @@ std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vect
   return detections;
 }
 
-std::vector<int> MultiPipeline::PairCandidates(const std::vector<Detection>& detections,
-                                               const std::vector<size_t>& open) const {
-  // Every pair within the gate, nearest first (ties: detection, then candidate order).
-  std::vector<std::tuple<double, size_t, size_t>> pairs;
-  for (size_t i = 0; i < open.size(); ++i) {
-    for (size_t c = 0; c < candidates_.size(); ++c) {
-      const double d = Distance(PositionOf(detections[open[i]]), candidates_[c].position);
-      if (d <= tracker_.options().gate_mm) pairs.emplace_back(d, i, c);
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<int> out(open.size(), -1);
-  std::vector<bool> taken(candidates_.size(), false);
-  for (const auto& [d, i, c] : pairs) {
-    if (out[i] >= 0 || taken[c]) continue;
-    out[i] = static_cast<int>(c);
-    taken[c] = true;
-  }
-  return out;
+UserPipeline& MultiPipeline::StateOf(uint64_t track) {
+  auto it = states_.find(track);
+  if (it == states_.end()) it = states_.emplace(track, UserPipeline(options_, model_)).first;
+  return it->second;
 }
 
 void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
-                           const std::vector<Detection>& detections, const std::vector<PersonObservation>& seen,
-                           MultiOutput* out) {
-  // The detections of users announced before this frame are theirs; the others
-  // continue last frame's candidates (the users announced now among them).
-  std::vector<int> entered_by(detections.size(), 0);  // the id announced with the detection, 0 = none
-  std::vector<bool> claimed(detections.size(), false);
-  for (const TrackedUser& u : tracked.users) {
-    if (!u.matched) continue;
-    if (users_.count(u.id)) {
-      claimed[*u.matched] = true;
-    } else {
-      entered_by[*u.matched] = u.id;
-    }
-  }
-  std::vector<size_t> open;
-  for (size_t i = 0; i < detections.size(); ++i) {
-    if (!claimed[i]) open.push_back(i);
-  }
-  const std::vector<int> pair = PairCandidates(detections, open);
-  std::vector<Candidate> next;
-  for (size_t k = 0; k < open.size(); ++k) {
-    const size_t i = open[k];
-    UserPipeline state =
-        pair[k] >= 0 ? std::move(candidates_[static_cast<size_t>(pair[k])].state) : UserPipeline(options_, model_);
-    if (entered_by[i] > 0) {
-      users_.emplace(entered_by[i], std::move(state));
-      continue;
-    }
-    PipelineOutput unused;  // a person who is no user: followed, not reported
-    unused.person_seen = true;
-    state.Update(frame, &seen[i], &unused);
-    next.push_back({PositionOf(detections[i]), std::move(state)});
-  }
-  candidates_ = std::move(next);
+                           const std::vector<PersonObservation>& seen, MultiOutput* out) {
+  std::map<uint64_t, UserPipeline> followed;  // the tracks alive after this frame
+  std::vector<bool> user_detection(seen.size(), false);
   for (const TrackedUser& u : tracked.users) {
     UserOutput user;
     user.user_id = u.id;
@@ -162,9 +104,22 @@ void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
     user.frame.capture_time_us = frame.capture_time_us;
     user.frame.person_seen = u.matched.has_value();
     user.frame.user_present = true;
-    users_.at(u.id).Update(frame, u.matched ? &seen[*u.matched] : nullptr, &user.frame);
+    UserPipeline& state = StateOf(u.track);
+    state.Update(frame, u.matched ? &seen[*u.matched] : nullptr, &user.frame);
+    if (u.matched) user_detection[*u.matched] = true;
+    followed.emplace(u.track, std::move(state));
     out->users.push_back(std::move(user));
   }
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const uint64_t track = tracked.track_of[i];
+    if (track == 0 || user_detection[i]) continue;  // dropped, or a user's (above)
+    PipelineOutput unused;                          // a person who is no user yet: followed, not reported
+    unused.person_seen = true;
+    UserPipeline& state = StateOf(track);
+    state.Update(frame, &seen[i], &unused);
+    followed.emplace(track, std::move(state));
+  }
+  states_ = std::move(followed);  // the states of tracks that ended go
 }
 
 MultiOutput MultiPipeline::Process(const DepthFrame& frame) {
@@ -186,9 +141,8 @@ MultiOutput MultiPipeline::Process(const DepthFrame& frame) {
     left.frame.capture_time_us = frame.capture_time_us;
     left.frame.change = PresenceChange::kLeft;
     out.users.push_back(std::move(left));
-    users_.erase(e.user_id);
   }
-  Follow(frame, *tracked, detections, seen, &out);
+  Follow(frame, *tracked, seen, &out);
   for (const TrackEvent& e : tracked->events) {
     if (e.kind != TrackEventKind::kEntered) continue;
     for (UserOutput& u : out.users) {

@@ -11,12 +11,8 @@
 //      its person's observation, or none while it is missed (the held output).
 //      A person not yet announced (the tracker's tentative track) is followed too, so
 //      that a user's first frames fill its matcher window and smoothing as they do in
-//      LivePipeline: each seen person that is no user continues the state of the
-//      nearest such person of the previous frame (centroid x, y and median depth, mm,
-//      within the tracker's gate, nearest pairs first) or starts a new one; the user
-//      the tracker announces takes that state over. (The tracker does not say which
-//      detections its tentative tracks matched; this pairing is the same as its own
-//      for people farther apart than the gate, and for a single person.)
+//      LivePipeline: the state belongs to the tracker's track (TrackerFrame::track_of),
+//      tentative or announced, and goes with it.
 //   5. A user lost with this frame gets a last record (change kLeft, not present, no
 //      skeleton); its state goes.
 // With one person in view (SegmentPeople finding nobody else) this gives
@@ -108,16 +104,12 @@ class MultiPipeline {
   uint64_t dropped_total() const { return dropped_total_; }
 
  private:
-  struct Candidate {  // a seen person that is no user (yet), and its state
-    Point3 position;
-    UserPipeline state;
-  };
   void ApplyPendingModel();
   std::vector<Detection> Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen, size_t* dropped);
-  // Which of last frame's candidates each of `open` (detection indices) continues: -1 = none.
-  std::vector<int> PairCandidates(const std::vector<Detection>& detections, const std::vector<size_t>& open) const;
-  void Follow(const DepthFrame& frame, const TrackerFrame& tracked, const std::vector<Detection>& detections,
-              const std::vector<PersonObservation>& seen, MultiOutput* out);
+  // The state of `track`, new for a track not followed before.
+  UserPipeline& StateOf(uint64_t track);
+  void Follow(const DepthFrame& frame, const TrackerFrame& tracked, const std::vector<PersonObservation>& seen,
+              MultiOutput* out);
 
   PipelineOptions options_;
   int max_users_ = 1;
@@ -125,8 +117,7 @@ class MultiPipeline {
   std::shared_ptr<const MatchingModel> model_, pending_;
   bool has_pending_ = false;
   MultiTracker tracker_;
-  std::map<int, UserPipeline> users_;  // by id: the announced users still present
-  std::vector<Candidate> candidates_;  // last frame's seen people that were no user
+  std::map<uint64_t, UserPipeline> states_;  // by track: every person followed, user or tentative
   uint64_t dropped_total_ = 0;
 };
 

@@ -236,6 +236,7 @@ void MultiTracker::StartTrack(std::span<const Detection> detections, size_t inde
     return;
   }
   Track t;
+  t.key = ++last_key_;
   t.position = PositionOf(detections[index]);
   t.anchor = t.position;
   t.has_anchor = true;
@@ -245,11 +246,14 @@ void MultiTracker::StartTrack(std::span<const Detection> detections, size_t inde
   tracks_.push_back(t);
 }
 
-void MultiTracker::Report(TrackerFrame& out) const {
+void MultiTracker::Report(size_t detections, TrackerFrame& out) const {
+  out.track_of.assign(detections, 0);
   for (const Track& t : tracks_) {
+    if (t.detection >= 0) out.track_of[static_cast<size_t>(t.detection)] = t.key;
     if (t.id == 0) continue;
     TrackedUser u;
     u.id = t.id;
+    u.track = t.key;
     if (t.detection >= 0) u.matched = static_cast<size_t>(t.detection);
     u.position_mm = t.unseen == 0 ? t.position : Add(t.position, Scale(t.velocity, static_cast<float>(t.unseen)));
     u.velocity_mm = t.velocity;
@@ -272,7 +276,7 @@ Result<TrackerFrame> MultiTracker::Update(std::span<const Detection> detections)
   for (Track& t : tracks_) {
     if (t.id == 0 && t.seen_run >= options_.enter_frames) Announce(t, out);
   }
-  Report(out);
+  Report(detections.size(), out);
   dropped_total_ += out.dropped;
   return out;
 }

@@ -102,6 +102,7 @@ Status ValidateTrackerOptions(const TrackerOptions& options);
 // An announced user in one frame.
 struct TrackedUser {
   int id = 0;                     // >= 1
+  uint64_t track = 0;             // the track it is (TrackerFrame::track_of)
   std::optional<size_t> matched;  // index into this frame's detections; none when missed
   Point3 position_mm;             // the matched detection's position, else the prediction
   Point3 velocity_mm;             // per frame
@@ -119,6 +120,10 @@ struct TrackerFrame {
   std::vector<TrackedUser> users;  // the announced users still present, by id
   std::vector<TrackEvent> events;  // this frame's: kLeft first, then kEntered, each by id
   size_t dropped = 0;              // detections left out for capacity this frame
+  // Per detection of this frame: the track it went to, tentative or a user's (>= 1,
+  // the same from frame to frame while the track lives, never reused), or 0 when it
+  // was dropped. A caller keeps per-person state by it from a person's first frame on.
+  std::vector<uint64_t> track_of;
 };
 
 class MultiTracker {
@@ -143,9 +148,10 @@ class MultiTracker {
 
  private:
   struct Track {
-    int id = 0;       // 0 while tentative
-    Point3 position;  // where last seen
-    Point3 velocity;  // mm per frame
+    uint64_t key = 0;  // TrackerFrame::track_of
+    int id = 0;        // 0 while tentative
+    Point3 position;   // where last seen
+    Point3 velocity;   // mm per frame
     bool has_velocity = false;
     Point3 anchor;  // the sighting the velocity is measured from
     bool has_anchor = false;
@@ -167,11 +173,12 @@ class MultiTracker {
   static void Match(Track& t, const Point3& seen, bool cut);
   bool Miss(Track& t, bool behind, TrackerFrame& out);  // false: the track is gone
   void Announce(Track& t, TrackerFrame& out);
-  void Report(TrackerFrame& out) const;
+  void Report(size_t detections, TrackerFrame& out) const;
 
   TrackerOptions options_;
   std::vector<Track> tracks_;  // in the order they were started
   uint64_t dropped_total_ = 0;
+  uint64_t last_key_ = 0;
   int last_id_ = 0;
 };
 

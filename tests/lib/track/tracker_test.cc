@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -177,6 +178,42 @@ TEST_CASE("two people crossing keep their ids", "[track]") {
     CHECK(t.users_announced() == 2);
     for (const Seen& e : Events(p)) CHECK(e.kind == kIn);
   }
+}
+
+TEST_CASE("each detection names its track, tentative or a user's, the same every frame", "[track]") {
+  // Two people crossing; a third enters at frame 10 (a track before it is a user) and
+  // a seven-person crowd with max_users 2 drops the rest (track 0).
+  const std::vector<Path> people = {Line({-1500, 0, 2000}, {100, 0, 0}), Line({1500, 0, 2200}, {-100, 0, 0}),
+                                    Hidden(Still({0, 0, 3500}), 0, 9)};
+  MultiTracker t = Make();
+  const Played p = Play(t, people, 31);
+  std::map<int, uint64_t> track_of_person;
+  for (size_t f = 0; f < p.out.size(); ++f) {
+    const TrackerFrame& out = p.out[f];
+    REQUIRE(out.track_of.size() == p.scene[f].detections.size());
+    for (size_t i = 0; i < out.track_of.size(); ++i) {
+      const int person = p.scene[f].truth[i];
+      INFO("frame " << f << " person " << person);
+      CHECK(out.track_of[i] != 0);
+      const auto [it, first] = track_of_person.emplace(person, out.track_of[i]);
+      CHECK(it->second == out.track_of[i]);  // from the person's first frame on, tentative or not
+    }
+    for (const TrackedUser& u : out.users) {
+      if (u.matched) CHECK(out.track_of[*u.matched] == u.track);
+    }
+  }
+  REQUIRE(track_of_person.size() == 3);
+  CHECK(track_of_person[0] != track_of_person[1]);
+  CHECK(track_of_person[2] != track_of_person[0]);
+  CHECK(track_of_person[2] != track_of_person[1]);
+
+  MultiTracker two = Make({.max_users = 2});
+  std::vector<Detection> crowd;
+  for (float k = 0; k < 7; ++k) crowd.push_back(DetectionAt({-1800.0f + 600.0f * k, 0, 2000.0f + 100.0f * k}));
+  const Result<TrackerFrame> out = two.Update(crowd);
+  REQUIRE(out.ok());
+  CHECK(std::count(out->track_of.begin(), out->track_of.end(), uint64_t{0}) == 5);
+  CHECK((out->track_of[0] != 0 && out->track_of[1] != 0));  // the nearest two
 }
 
 TEST_CASE("a person who leaves and comes back gets a new id", "[track]") {
