@@ -179,7 +179,19 @@ struct SyntheticArgs {
   double girth = 0;               // 0: the default
   double distance_mm = 2500;      // from the camera
   std::set<std::string> motions;  // empty: all
+  int width = 320, height = 240;  // the rendered camera's
+  bool native = false;            // score at the camera's resolution, not the working one
 };
+
+// `truth` with each joint's pixel where `k` projects it (a frame halved to the working
+// resolution has its own intrinsics).
+Skeleton InImageOf(Skeleton truth, const Intrinsics& k) {
+  for (size_t j = 0; j < kJointCount; ++j) {
+    JointState& s = truth[static_cast<Joint>(j)];
+    if (s.position.z > 0) s.pixel = Project(k, s.position);
+  }
+  return truth;
+}
 
 // Every built-in motion, `frames` frames over one loop, each in its own generated
 // room (RandomRoom(seed + k)) with the sensor model; the overall table, then one row
@@ -210,18 +222,23 @@ int RunSynthetic(const SyntheticArgs& a, const SkeletonOptions& options) {
     const uint32_t seed = a.seed + static_cast<uint32_t>(k);
     Placement where;
     where.z_mm = a.distance_mm;
-    const PerformerRenderer renderer(RandomRoom(seed, where.x_mm, where.z_mm), 320, 240);
+    const PerformerRenderer renderer(RandomRoom(seed, where.x_mm, where.z_mm), a.width, a.height);
+    DepthFrame working;
     for (long i = 0; i < a.frames; ++i) {
       const double t = motion->duration_s * static_cast<double>(i) / static_cast<double>(a.frames);
       const PerformerFrame f =
           renderer.Render(motion->body, SampleMotion(*motion, t), where, FrameSeed(seed, static_cast<uint64_t>(i)));
-      ScoreFrame(f.frame, f.truth, options, &per_motion[k]);
+      const DepthFrame& scored = a.native ? f.frame : AtWorkingResolution(f.frame, &working);
+      ScoreFrame(scored, InImageOf(f.truth, scored.intrinsics), options, &per_motion[k]);
     }
     Merge(per_motion[k], &total);
   }
   progress.Finish();
-  std::printf("synthetic: %zu motions x %ld frames, 320x240, seed %u, %.0f mm from the camera\n", names.size(),
-              a.frames, a.seed, a.distance_mm);
+  const DepthFrame probe(a.width, a.height, Intrinsics::KinectV1(a.width, a.height));
+  DepthFrame scratch;
+  const DepthFrame& scored = a.native ? probe : AtWorkingResolution(probe, &scratch);
+  std::printf("synthetic: %zu motions x %ld frames, %dx%d scored at %dx%d, seed %u, %.0f mm from the camera\n",
+              names.size(), a.frames, a.width, a.height, scored.width, scored.height, a.seed, a.distance_mm);
   PrintTable(total);
   std::printf("\n%-13s %6s %9s %7s %9s %10s %9s %9s\n", "motion", "frames", "not_found", "failed", "mean_mm",
               "torso_med", "hands_mm", "feet_mm");
@@ -383,7 +400,8 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "usage: depthcap eval-skeleton --data DIR [--subjects 1,2,...] [--limit N] [--depth-offset MM]\n"
         "       depthcap eval-skeleton --data DIR --model MODEL [--subjects 2,4,6,8] [--frame-step N] [--limit N]\n"
         "       depthcap eval-skeleton --synthetic [--seed S] [--frames N] [--motions a,b] [--height-mm H]\n"
-        "                              [--girth G] [--distance-mm D] [--depth-offset MM]\n"
+        "                              [--girth G] [--distance-mm D] [--depth-offset MM] [--res WxH]\n"
+        "                              [--native-resolution]\n"
         "  --data DIR       MSR Action3D folder: against its skeleton3D.txt\n"
         "  --model MODEL    the learned estimator (depthcap train-pose) beside the morphological skeleton,\n"
         "                   root-relative per joint and subject (default subjects 2,4,6,8)\n"
@@ -408,7 +426,10 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "  --motions a,b    a subset of: high_wave both_arms_up squat front_kick punch side_step bow jump idle\n"
         "  --height-mm H    the performer's height (500..2500; default 1750)\n"
         "  --girth G        limb and trunk thickness (0.5..2; default 1)\n"
-        "  --distance-mm D  from the camera (800..5000; default 2500)\n");
+        "  --distance-mm D  from the camera (800..5000; default 2500)\n"
+        "  --res WxH        the rendered camera: 320x240 (default) or 640x480\n"
+        "  --native-resolution  score frames at the camera's resolution, not halved to the pipeline's\n"
+        "                   working resolution (320 wide) as the daemon does\n");
     return 0;
   }
   const bool synthetic = p.Flag("--synthetic");
@@ -459,6 +480,13 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
     a.height_mm = p.DoubleOption("--height-mm", 0);
     a.girth = p.DoubleOption("--girth", 0);
     a.distance_mm = p.DoubleOption("--distance-mm", 2500);
+    const std::string res = p.Option("--res", "320x240");
+    if (res == "640x480") {
+      a.width = 640, a.height = 480;
+    } else if (res != "320x240") {
+      p.Error("--res must be 320x240 or 640x480");
+    }
+    a.native = p.Flag("--native-resolution");
     std::stringstream list(p.Option("--motions", ""));
     for (std::string name; std::getline(list, name, ',');) {
       if (name.empty()) p.Error("--motions: an empty name");

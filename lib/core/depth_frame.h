@@ -81,4 +81,21 @@ struct DepthFrame {
   uint16_t& at(int u, int v) { return depth_mm[index(u, v)]; }
 };
 
+// The pipeline's working resolution: every stage (segmentation, descriptors, the
+// skeletons, the projections) runs on frames at most this wide, whatever the camera
+// gives, so a frame's cost follows the person rather than the image and the joint
+// model's pixel*mm probe offsets mean what they meant in training (320x240, f = 285 px).
+inline constexpr int kWorkingWidth = 320;
+
+// `frame` with every second row and column (pixel (2u, 2v) becomes (u, v): the same
+// measured depth, never a blend across an edge), intrinsics halved to match
+// (fx/2, fy/2, cx/2, cy/2: pixel centre 2u lands on u). Odd sizes drop the last
+// column or row. REQUIRES: width >= 2 and height >= 2.
+DepthFrame HalveResolution(const DepthFrame& frame);
+
+// `frame` itself when at most kWorkingWidth wide (or empty, or its sample count is not
+// width x height: the stages then report it); otherwise halved (into
+// *scratch, whose storage is reused) until it is.
+const DepthFrame& AtWorkingResolution(const DepthFrame& frame, DepthFrame* scratch);
+
 }  // namespace depthcap

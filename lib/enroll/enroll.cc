@@ -42,14 +42,15 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
   m.source = label.source;
   m.fps = source.fps();
   m.created_at = UtcNowIso8601();
-  DepthFrame frame;
+  DepthFrame camera_frame, working;
   std::optional<Skeleton> truth;
   for (size_t guard = 0; guard < (size_t{1} << 31); ++guard) {
-    Result<bool> more = source.Next(&frame, &truth);
+    Result<bool> more = source.Next(&camera_frame, &truth);
     if (!more.ok()) return more.status().WithContext(label.name);
     if (!*more) break;
     ++st.frames_read;
     if (options.on_frame) options.on_frame(st.frames_read, source.frame_count());
+    const DepthFrame& frame = AtWorkingResolution(camera_frame, &working);  // as the daemon sees it
     Result<Segmentation> seg = SegmentPerson(frame);
     if (!seg.ok()) {
       ++st.no_person;

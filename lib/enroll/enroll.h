@@ -2,7 +2,8 @@
 //
 // A recording reaches enrollment as an EnrollmentSource: depth frames in order, each
 // with the ground-truth skeleton when the source has one (MSR Action3D does; an
-// OpenNI2 .oni file or a live camera will not). Per frame: SegmentPerson (lib/segment)
+// OpenNI2 .oni file or a live camera will not). Per frame, at the working resolution
+// (AtWorkingResolution, depth_frame.h: as the daemon's pipeline) SegmentPerson (lib/segment)
 // gives the mask and the person statistics, DescribeMask the descriptor; the skeleton
 // is the ground truth (SkeletonSource::kGroundTruth), the morphological skeleton
 // (kMorphological, from the segmented mask) or the joint model's estimate

@@ -122,8 +122,9 @@ void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
   states_ = std::move(followed);  // the states of tracks that ended go
 }
 
-MultiOutput MultiPipeline::Process(const DepthFrame& frame) {
+MultiOutput MultiPipeline::Process(const DepthFrame& camera_frame) {
   ApplyPendingModel();
+  const DepthFrame& frame = AtWorkingResolution(camera_frame, &working_);
   MultiOutput out;
   out.frame_number = frame.frame_number;
   out.capture_time_us = frame.capture_time_us;

@@ -97,6 +97,9 @@ class MultiPipeline {
   void SetModel(std::shared_ptr<const MatchingModel> model);
   const std::shared_ptr<const MatchingModel>& model() const { return model_; }
 
+  // One camera frame, at its own resolution: a frame wider than kWorkingWidth is
+  // halved first (AtWorkingResolution, depth_frame.h), so masks and statistics are
+  // the working frame's.
   MultiOutput Process(const DepthFrame& frame);
 
   int max_users() const { return max_users_; }
@@ -119,6 +122,7 @@ class MultiPipeline {
   MultiTracker tracker_;
   std::map<uint64_t, UserPipeline> states_;  // by track: every person followed, user or tentative
   uint64_t dropped_total_ = 0;
+  DepthFrame working_;  // a frame wider than kWorkingWidth, halved (storage reused)
 };
 
 }  // namespace depthcap

@@ -37,6 +37,57 @@ TEST_CASE("Project and Unproject are inverse", "[core]") {
   CHECK(r.y == Approx(p.y).margin(0.01));
 }
 
+namespace {
+
+// A frame whose every sample names its pixel: 1 + u + 1000 v.
+DepthFrame Numbered(int w, int h) {
+  DepthFrame f(w, h, Intrinsics::KinectV1(w, h));
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) f.at(u, v) = static_cast<uint16_t>(1 + u + 1000 * v);
+  f.frame_number = 17;
+  f.capture_time_us = 123456;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("HalveResolution keeps every second row and column and halves the intrinsics", "[core]") {
+  const DepthFrame full = Numbered(9, 7);  // odd sizes: the last column and row go
+  const DepthFrame half = HalveResolution(full);
+  REQUIRE(half.width == 4);
+  REQUIRE(half.height == 3);
+  REQUIRE(half.depth_mm.size() == 12);
+  for (int v = 0; v < 3; ++v)
+    for (int u = 0; u < 4; ++u) CHECK(half.at(u, v) == full.at(2 * u, 2 * v));
+  CHECK(half.frame_number == 17);
+  CHECK(half.capture_time_us == 123456);
+  CHECK(half.intrinsics.fx == full.intrinsics.fx / 2);
+  CHECK(half.intrinsics.cy == full.intrinsics.cy / 2);
+  // A 3D point lands on the half frame's pixel u where it landed on 2u.
+  const Point3 p{250.0f, -120.0f, 2000.0f};
+  CHECK(Project(half.intrinsics, p).u == Approx(Project(full.intrinsics, p).u / 2));
+  CHECK(Project(half.intrinsics, p).v == Approx(Project(full.intrinsics, p).v / 2));
+}
+
+TEST_CASE("AtWorkingResolution halves only frames wider than the working width", "[core]") {
+  DepthFrame scratch;
+  const DepthFrame qvga = Numbered(320, 240);
+  CHECK(&AtWorkingResolution(qvga, &scratch) == &qvga);
+  const DepthFrame vga = Numbered(640, 480);
+  const DepthFrame& once = AtWorkingResolution(vga, &scratch);
+  CHECK(&once == &scratch);
+  CHECK(once.width == 320);
+  CHECK(once.height == 240);
+  CHECK(once.depth_mm == HalveResolution(vga).depth_mm);
+  CHECK(once.intrinsics.fx == Intrinsics::KinectV1(320, 240).fx);
+  const DepthFrame& twice = AtWorkingResolution(Numbered(1280, 960), &scratch);
+  CHECK(twice.width == 320);
+  CHECK(twice.at(1, 1) == 1 + 4 + 4000);
+  DepthFrame malformed = Numbered(640, 480);
+  malformed.depth_mm.pop_back();  // left for the stages to report
+  CHECK(&AtWorkingResolution(malformed, &scratch) == &malformed);
+}
+
 TEST_CASE("Mask IoU", "[core]") {
   Mask a(4, 1), b(4, 1);
   CHECK(MaskIoU(a, b) == 1.0);

@@ -149,6 +149,56 @@ TEST_CASE("Enrolling with the morphological skeleton", "[enroll]") {
                            // are segmentation failures, measured in tests/lib/segment)
 }
 
+namespace {
+
+// Frames (and their truths) from memory, each halved.
+class HalvedSource : public EnrollmentSource {
+ public:
+  explicit HalvedSource(const SyntheticRecording& r) : frames_(Frames(r)), truths_(Truths(r)) {}
+  double fps() const override { return 30; }
+  size_t frame_count() const override { return frames_.size(); }
+  Result<bool> Next(DepthFrame* frame, std::optional<Skeleton>* truth) override {
+    if (next_ == frames_.size()) return false;
+    *frame = HalveResolution(frames_[next_]);
+    *truth = truths_[next_++];
+    return true;
+  }
+
+ private:
+  std::vector<DepthFrame> frames_;
+  std::vector<Skeleton> truths_;
+  size_t next_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("A 640x480 recording is enrolled at the working resolution, as the daemon sees it", "[enroll]") {
+  SyntheticRecording r = Punch(6);
+  r.width = 640;
+  r.height = 480;
+  auto camera = OpenSyntheticSource(r);
+  REQUIRE(camera.ok());
+  HalvedSource halved(r);
+  EnrollOptions options;
+  options.skeleton = SkeletonSource::kMorphological;
+  Result<Motion> a = EnrollMotion(**camera, SyntheticLabel(r), options);
+  Result<Motion> b = EnrollMotion(halved, SyntheticLabel(r), options);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  REQUIRE(a->frames.size() == b->frames.size());
+  REQUIRE(a->frames.size() >= 4);
+  for (size_t i = 0; i < a->frames.size(); ++i) {
+    INFO("frame " << i);
+    const MotionFrame &x = a->frames[i], &y = b->frames[i];
+    CHECK(x.stats.max_u < 320);  // the working frame's pixels, not the camera's
+    CHECK(x.stats.pixel_count == y.stats.pixel_count);
+    CHECK(x.descriptor.values == y.descriptor.values);
+    CHECK(SamePositions(x.skeleton, y.skeleton));
+    CHECK(x.projection == y.projection);
+  }
+  CHECK(a->content_hash == b->content_hash);
+}
+
 TEST_CASE("Enrollment stores each frame's side and top projection descriptors", "[enroll]") {
   const SyntheticRecording r = Punch(10);
   auto source = OpenSyntheticSource(r);

@@ -45,8 +45,11 @@ std::shared_ptr<const MatchingModel> Model() {
   return model;
 }
 
-std::vector<DepthFrame> Live(const std::string& motion, uint32_t seed) {
-  auto source = OpenSyntheticSource(Recording(motion, seed));
+std::vector<DepthFrame> Live(const std::string& motion, uint32_t seed, int width = 320, int height = 240) {
+  SyntheticRecording r = Recording(motion, seed);
+  r.width = width;
+  r.height = height;
+  auto source = OpenSyntheticSource(r);
   REQUIRE(source.ok());
   std::vector<DepthFrame> out;
   DepthFrame f;
@@ -196,6 +199,28 @@ TEST_CASE("multi pipeline: with one person, LivePipeline's outputs bit for bit",
     }
     CHECK(users == 2);  // the re-entry after the first gap is a new user
   }
+}
+
+TEST_CASE("multi pipeline: a 640x480 frame is processed as its halved frame", "[multi_pipeline]") {
+  const auto model = Model();
+  const std::vector<DepthFrame> frames = Live("high_wave", 21, 640, 480);
+  REQUIRE(frames.size() > 20);
+  REQUIRE(frames[0].width == 640);
+  MultiPipeline camera(PipelineOptions{}, 4, model), halved(PipelineOptions{}, 4, model);
+  size_t with_user = 0;
+  for (size_t i = 0; i < 20; ++i) {
+    INFO("frame " << i);
+    const MultiOutput a = camera.Process(frames[i]);
+    const MultiOutput b = halved.Process(HalveResolution(frames[i]));
+    CHECK(a.people_seen == b.people_seen);
+    REQUIRE(a.users.size() == b.users.size());
+    for (size_t u = 0; u < a.users.size(); ++u) {
+      CHECK(a.users[u].user_id == b.users[u].user_id);
+      CheckSame(a.users[u].frame, b.users[u].frame);
+      with_user += a.users[u].frame.has_skeleton ? 1 : 0;
+    }
+  }
+  CHECK(with_user >= 15);  // the performer is followed, not just two empty streams
 }
 
 TEST_CASE("multi pipeline: max_users is kept within 1..6", "[multi_pipeline]") {
