@@ -7,8 +7,8 @@
 
 #include "app/depthcapd/settings.h"
 #include "lib/core/status.h"
-#include "lib/pipeline/live_pipeline.h"
 #include "lib/pipeline/matching_model.h"
+#include "lib/pipeline/user_pipeline.h"
 
 namespace depthcap::daemon {
 

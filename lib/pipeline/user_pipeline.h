@@ -1,6 +1,7 @@
 // UserPipeline: the part of the live pipeline that follows one person, given that
 // person's mask and PersonStats in each frame (segmentation is the caller's:
-// LivePipeline calls SegmentPerson, MultiPipeline finds several people).
+// MultiPipeline finds the people; tests/support/live_pipeline.h, the single-person
+// oracle the tests compare it with, calls SegmentPerson).
 //
 // ObservePerson describes the person: DescribeMask (the model's DescriptorParams),
 // the live skeleton (forest::EstimateSkeleton with the model's joint model when it
@@ -8,7 +9,7 @@
 // projection_weight > 0, DescribeProjections (ProjectionParams{},
 // kProjectionDescriptor). A person is "seen" when the descriptor succeeds.
 //
-// UserPipeline::Update then runs the per-user state (live_pipeline.h has the steps):
+// UserPipeline::Update then runs the per-user state:
 // FrameFeatures -> StreamingMatcher (this user's window) -> Retarget + RefinePose ->
 // PoseSmoother (this user's); the skeleton and match of the last frame with one are
 // held while the user is present but unseen.

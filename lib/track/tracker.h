@@ -12,7 +12,7 @@
 // a tentative person missed once before that is forgotten. An announced user is lost
 // (kLeft) on the leave_frames-th frame it is not seen in the open; while fewer frames
 // are missed it stays a user (with no detection). The defaults are LiveOptions'
-// (lib/pipeline/live_pipeline.h): enter 2, leave 5, so one missed frame loses no one.
+// (PipelineOptions, lib/pipeline/user_pipeline.h): enter 2, leave 5, so one missed frame loses no one.
 // A miss is not in the open when the user's prediction lies behind a detection at
 // least 150 mm nearer (the line of sight to it passes within 450 mm of that
 // detection's centroid, at that detection's depth): in the tests' synthetic scenes,

@@ -20,3 +20,9 @@ target_link_libraries(depthcap_test_osc PUBLIC depthcap_osc Catch2::Catch2)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(depthcap_test_osc PUBLIC dep::oscpack)
 endif()
+
+# depthcap_test_pipeline: LivePipeline, the single-person pipeline MultiPipeline is
+# compared with (live_pipeline.h).
+add_library(depthcap_test_pipeline STATIC live_pipeline.cc)
+depthcap_target_defaults(depthcap_test_pipeline)
+target_link_libraries(depthcap_test_pipeline PUBLIC depthcap_pipeline)

@@ -4,7 +4,7 @@
 depthcap_test(daemon_test
   SOURCES fake_source.cc mailbox_test.cc capture_test.cc service_test.cc options_test.cc hotplug_test.cc
           model_loader_test.cc send_errors_test.cc target_keys_test.cc
-  DEPS depthcapd_core depthcap_enroll depthcap_test_io dep::sqlite)
+  DEPS depthcapd_core depthcap_enroll depthcap_test_io depthcap_test_pipeline dep::sqlite)
 
 # End to end: depthcapd on the virtual camera and .oni recordings of it, to oscdump and
 # python-osc on 127.0.0.1, with SIGHUP/SIGTERM and a NOTIFY_SOCKET of the test's own.

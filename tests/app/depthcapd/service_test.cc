@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include "app/depthcapd/service.h"
 #include "lib/enroll/performer_source.h"
-#include "lib/pipeline/live_pipeline.h"
 #include "tests/app/depthcapd/fake_source.h"
+#include "tests/support/live_pipeline.h"
 
 using namespace depthcap;
 using namespace depthcap::daemon;

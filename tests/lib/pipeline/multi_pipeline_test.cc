@@ -10,8 +10,8 @@
 
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/performer_source.h"
-#include "lib/pipeline/live_pipeline.h"
 #include "lib/pipeline/multi_pipeline.h"
+#include "tests/support/live_pipeline.h"
 
 using namespace depthcap;
 

@@ -13,9 +13,9 @@
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/forest/estimate.h"
-#include "lib/pipeline/live_pipeline.h"
 #include "lib/segment/segment.h"
 #include "tests/support/joint_model.h"
+#include "tests/support/live_pipeline.h"
 
 using namespace depthcap;
 

@@ -1,5 +1,8 @@
-// LivePipeline: one depth frame in, the person in it out: their 15 joints (mm), the
-// recognised motion, and whether a user entered or left.
+// LivePipeline, a test oracle: one depth frame in, the person in it out: their 15
+// joints (mm), the recognised motion, and whether a user entered or left. The
+// single-person pipeline the daemon ran before it followed several people; with one
+// person in view MultiPipeline (lib/pipeline/multi_pipeline.h) must give its outputs
+// bit for bit, and the per-user stages are tested through it.
 //
 // Per frame: SegmentPerson, then the person's UserPipeline (user_pipeline.h):
 // DescribeMask (with the model's DescriptorParams) -> the

@@ -1,4 +1,4 @@
-#include "lib/pipeline/live_pipeline.h"
+#include "tests/support/live_pipeline.h"
 
 #include <utility>
 
