@@ -15,10 +15,8 @@
 // neither scored nor missed, and false people and "both found" count only over the
 // frames where both truths have one. Id switches (IdSwitchCounter): the people the
 // pipeline's finder returned are the detections, each belonging to the composite
-// person it overlaps most (at least half of its pixels; else clutter), and a user
-// not held this frame is taken to have matched the detection whose mask holds its
-// torso's pixel, else whose centroid is nearest its torso (within kMatchMm):
-// MultiOutput does not say which detection the tracker gave each user.
+// person it overlaps most (at least half of its pixels; else clutter), and each user
+// matched the one the tracker gave it (UserOutput::person).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -258,25 +256,6 @@ size_t ScoreFrame(const MultiOutput& out, const PeopleComposite& c, std::span<Pe
   return present - matched;
 }
 
-// The detection a user's skeleton stands for: the found person whose mask holds its
-// torso's pixel, else the one whose centroid is nearest the torso (within kMatchMm).
-std::optional<size_t> DetectionOf(const Skeleton& s, const FoundPeople& found) {
-  const JointState& torso = s[Joint::kTorso];
-  const int u = static_cast<int>(std::lround(torso.pixel.u)), v = static_cast<int>(std::lround(torso.pixel.v));
-  for (size_t i = 0; i < found.people.size(); ++i) {
-    const Mask& m = found.people[i].mask;
-    if (u >= 0 && v >= 0 && u < m.width && v < m.height && m.at(u, v)) return i;
-  }
-  std::optional<size_t> nearest;
-  double best = kMatchMm;
-  for (size_t i = 0; i < found.people.size(); ++i) {
-    const Point3 a = torso.position, b = found.people[i].stats.centroid_mm;
-    const double d = std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
-    if (d <= best) best = d, nearest = i;
-  }
-  return nearest;
-}
-
 // The frame's detections' true people (by mask overlap) and the users' detections.
 Status CountIdSwitches(const MultiOutput& out, const FoundPeople& found, const PeopleComposite& c,
                        IdSwitchCounter* counter) {
@@ -295,7 +274,7 @@ Status CountIdSwitches(const MultiOutput& out, const FoundPeople& found, const P
     if (!u.frame.user_present) continue;
     TrackedUser t;
     t.id = u.user_id;
-    if (u.frame.has_skeleton && !u.frame.held) t.matched = DetectionOf(u.frame.skeleton, found);
+    t.matched = u.person;  // the found person the tracker gave this user
     tf.users.push_back(t);
   }
   return counter->AddFrame(truth_person, tf);

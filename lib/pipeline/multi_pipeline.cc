@@ -72,17 +72,19 @@ void MultiPipeline::ApplyPendingModel() {
 }
 
 std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen,
-                                              size_t* dropped) {
+                                              std::vector<size_t>* found_of, size_t* dropped) {
   FoundPeople found = finder_(frame, options_.segment, max_users_);
   *dropped = found.dropped;
   std::vector<Detection> detections;
-  for (FoundPerson& p : found.people) {
+  for (size_t i = 0; i < found.people.size(); ++i) {
+    FoundPerson& p = found.people[i];
     Detection d;
     PersonObservation o;
     if (!ToDetection(p.stats, &d)) continue;
     if (!ObservePerson(frame, std::move(p.mask), p.stats, model_.get(), options_.skeleton, &o)) continue;
     detections.push_back(d);
     seen->push_back(std::move(o));
+    found_of->push_back(i);
   }
   return detections;
 }
@@ -94,7 +96,8 @@ UserPipeline& MultiPipeline::StateOf(uint64_t track) {
 }
 
 void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
-                           const std::vector<PersonObservation>& seen, MultiOutput* out) {
+                           const std::vector<PersonObservation>& seen, const std::vector<size_t>& found_of,
+                           MultiOutput* out) {
   std::map<uint64_t, UserPipeline> followed;  // the tracks alive after this frame
   std::vector<bool> user_detection(seen.size(), false);
   for (const TrackedUser& u : tracked.users) {
@@ -106,7 +109,10 @@ void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
     user.frame.user_present = true;
     UserPipeline& state = StateOf(u.track);
     state.Update(frame, u.matched ? &seen[*u.matched] : nullptr, &user.frame);
-    if (u.matched) user_detection[*u.matched] = true;
+    if (u.matched) {
+      user_detection[*u.matched] = true;
+      user.person = found_of[*u.matched];
+    }
     followed.emplace(u.track, std::move(state));
     out->users.push_back(std::move(user));
   }
@@ -129,8 +135,9 @@ MultiOutput MultiPipeline::Process(const DepthFrame& camera_frame) {
   out.frame_number = frame.frame_number;
   out.capture_time_us = frame.capture_time_us;
   std::vector<PersonObservation> seen;
+  std::vector<size_t> found_of;
   size_t found_dropped = 0;
-  const std::vector<Detection> detections = Observe(frame, &seen, &found_dropped);
+  const std::vector<Detection> detections = Observe(frame, &seen, &found_of, &found_dropped);
   out.people_seen = detections.size();
   Result<TrackerFrame> tracked = tracker_.Update(detections);
   if (!tracked.ok()) tracked = tracker_.Update({});  // not reached: ToDetection keeps what the tracker takes
@@ -143,7 +150,7 @@ MultiOutput MultiPipeline::Process(const DepthFrame& camera_frame) {
     left.frame.change = PresenceChange::kLeft;
     out.users.push_back(std::move(left));
   }
-  Follow(frame, *tracked, seen, &out);
+  Follow(frame, *tracked, seen, found_of, &out);
   for (const TrackEvent& e : tracked->events) {
     if (e.kind != TrackEventKind::kEntered) continue;
     for (UserOutput& u : out.users) {

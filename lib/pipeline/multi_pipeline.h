@@ -38,6 +38,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "lib/core/depth_frame.h"
@@ -72,6 +73,9 @@ using PeopleFinder = std::function<FoundPeople(const DepthFrame&, const Segmente
 struct UserOutput {
   int user_id = 0;  // >= 1, never used twice while the MultiPipeline lives
   PipelineOutput frame;
+  // The person of this frame the user was matched to: an index into what the people
+  // finder returned (nearest first); none while the user is missed (or has left).
+  std::optional<size_t> person;
 };
 
 struct MultiOutput {
@@ -108,11 +112,14 @@ class MultiPipeline {
 
  private:
   void ApplyPendingModel();
-  std::vector<Detection> Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen, size_t* dropped);
+  // The detections of the people described; (*found_of)[i] is detection i's index
+  // among the people found.
+  std::vector<Detection> Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen,
+                                 std::vector<size_t>* found_of, size_t* dropped);
   // The state of `track`, new for a track not followed before.
   UserPipeline& StateOf(uint64_t track);
   void Follow(const DepthFrame& frame, const TrackerFrame& tracked, const std::vector<PersonObservation>& seen,
-              MultiOutput* out);
+              const std::vector<size_t>& found_of, MultiOutput* out);
 
   PipelineOptions options_;
   int max_users_ = 1;

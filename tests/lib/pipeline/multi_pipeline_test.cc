@@ -294,10 +294,16 @@ TEST_CASE("multi pipeline: two people are two users, each with its own state", "
     }
     if (i == 0) continue;
     REQUIRE_FALSE(out.users.empty());
-    REQUIRE(out.users[0].user_id == 1);  // the nearer one: found first, announced first
-    CheckSame(one, out.users[0].frame);  // untouched by the other's frames
+    REQUIRE(out.users[0].user_id == 1);                      // the nearer one: found first, announced first
+    CheckSame(one, out.users[0].frame);                      // untouched by the other's frames
+    CHECK(out.users[0].person == std::optional<size_t>(0));  // the finder's nearest
+    if (i >= 20 && i < 24) {                                 // the one behind, gone, is missed until it leaves
+      REQUIRE(out.users.size() == 2);
+      CHECK_FALSE(out.users[1].person.has_value());
+    }
     if (i < 20) {
       REQUIRE(out.users.size() == 2);
+      CHECK(out.users[1].person == std::optional<size_t>(1));
       CHECK(out.users[1].user_id == 2);
       CHECK(out.users[1].frame.user_present);
       CHECK(out.users[1].frame.has_skeleton);
