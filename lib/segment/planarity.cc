@@ -73,8 +73,14 @@ std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32
       const size_t c = a >= reach ? a - 1 - next(reach) : std::min(free.size() - 1, b + 1 + next(reach));
       double n[4];
       if (b == a || c == a || c == b || !PlaneThrough(s[free[a]].p, s[free[b]].p, s[free[c]].p, n)) continue;
-      size_t inliers = 0;
-      for (size_t i : free) inliers += OnPlane(s[i], n);
+      // Counted until even the samples left could not lift it above the best so far
+      // (only a better plane's count is needed).
+      size_t inliers = 0, left = free.size();
+      for (size_t i : free) {
+        if (inliers + left <= best) break;
+        --left;
+        inliers += OnPlane(s[i], n);
+      }
       if (inliers > best) best = inliers, std::copy(n, n + 4, best_plane);
     }
     if (best == 0) break;

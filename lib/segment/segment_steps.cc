@@ -10,6 +10,8 @@
 namespace depthcap::segment_steps {
 namespace {
 
+constexpr size_t kFirstHistogramBins = 4096;  // mm
+
 // Non-zero pixels that are neither floor nor beyond the far plane, and their 1 mm
 // depth histogram (as DepthHistogram(frame, &mask) gives it), in one pass.
 struct CandidatePixels {
@@ -18,7 +20,9 @@ struct CandidatePixels {
 };
 
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
-  CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(size_t{1} << 16, 0)};
+  // The histogram grows to the deepest candidate as the pixels come (most frames reach
+  // a few metres: a few thousand bins to clear, not 65,536).
+  CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
   uint16_t deepest = 0;
   const uint16_t far = o.far_plane_mm > 0 ? o.far_plane_mm : uint16_t{65535};
   for (int v = 0; v < frame.height; ++v) {
@@ -35,6 +39,7 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
         if (floor.HeightMm(p) < tol) continue;
       }
       out[u] = 1;
+      if (z >= c.histogram.size()) c.histogram.resize(std::max<size_t>(size_t{z} + 1, 2 * c.histogram.size()), 0);
       ++c.histogram[z];
       deepest = std::max(deepest, z);
     }
