@@ -16,11 +16,22 @@ function(depthcap_target_defaults target)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 
+# The libraries every frame runs through, compiled with -O3 but in Debug builds (the
+# vectoriser on the per-pixel and per-feature loops, also in Debian's build, whose
+# -O2 comes first; docs/daemon.md, "Cost per frame"). Integer results and, with
+# -ffp-contract=off, float ones are the same as at -O2. The other libraries stay at
+# -O2: GCC 12 warns falsely (-Wrestrict) in std::string code at -O3.
+set(DEPTHCAP_PER_FRAME_LIBRARIES depthcap_segment depthcap_contour depthcap_descriptor depthcap_forest
+    depthcap_match depthcap_pose depthcap_fixed depthcap_skeleton)
+
 # depthcap_library(NAME SOURCES a.cc b.cc DEPS dep1 dep2)
 function(depthcap_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
   depthcap_target_defaults(${name})
+  if(name IN_LIST DEPTHCAP_PER_FRAME_LIBRARIES)
+    target_compile_options(${name} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+  endif()
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   set_property(GLOBAL APPEND PROPERTY DEPTHCAP_LIBRARIES ${name})
 endfunction()
