@@ -25,10 +25,10 @@ std::vector<uint8_t> EncodeU16s(const std::vector<uint16_t>& values) {
 }
 
 // REQUIRES: bytes.size() is even.
-std::vector<uint16_t> DecodeU16s(const std::vector<uint8_t>& bytes) {
-  std::vector<uint16_t> out(bytes.size() / 2);
-  for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
-  return out;
+void DecodeU16s(ByteSpan bytes, std::vector<uint16_t>* out) {
+  out->resize(bytes.size() / 2);
+  uint16_t* v = out->data();
+  for (size_t i = 0; i < out->size(); ++i) v[i] = static_cast<uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
 }
 
 }  // namespace
@@ -50,17 +50,17 @@ void AppendFloat(std::vector<uint8_t>* out, float v) {
 
 std::vector<uint8_t> EncodeDescriptor(const Descriptor& d) { return EncodeU16s(d.values); }
 
-bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out) {
+bool DecodeDescriptor(ByteSpan bytes, Descriptor* out) {
   if (bytes.size() % 2 != 0) return false;
-  out->values = DecodeU16s(bytes);
+  DecodeU16s(bytes, &out->values);
   return true;
 }
 
 std::vector<uint8_t> EncodeProjection(const std::vector<uint16_t>& values) { return EncodeU16s(values); }
 
-bool DecodeProjection(const std::vector<uint8_t>& bytes, std::vector<uint16_t>* out) {
+bool DecodeProjection(ByteSpan bytes, std::vector<uint16_t>* out) {
   if (bytes.size() != kProjectionBlobBytes) return false;
-  *out = DecodeU16s(bytes);
+  DecodeU16s(bytes, out);
   return true;
 }
 
@@ -77,7 +77,7 @@ std::vector<uint8_t> EncodeSkeleton(const Skeleton& s) {
   return out;
 }
 
-bool DecodeSkeleton(const std::vector<uint8_t>& bytes, Skeleton* out) {
+bool DecodeSkeleton(ByteSpan bytes, Skeleton* out) {
   if (bytes.size() != kSkeletonBlobBytes) return false;
   const uint8_t* p = bytes.data();
   for (JointState& j : out->joints) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "lib/core/skeleton.h"
@@ -15,21 +16,25 @@ namespace depthcap {
 inline constexpr size_t kSkeletonBlobBytes = kJointCount * 6 * 4;
 inline constexpr size_t kProjectionBlobBytes = kProjectionValues * 2;
 
+// The bytes of a BLOB column as SQLite holds them (SqliteStatement::ColumnBlobView), or
+// of a std::vector<uint8_t>.
+using ByteSpan = std::span<const uint8_t>;
+
 std::vector<uint8_t> EncodeDescriptor(const Descriptor& d);
 // Corruption-free decode; false when the byte count is odd.
-bool DecodeDescriptor(const std::vector<uint8_t>& bytes, Descriptor* out);
+bool DecodeDescriptor(ByteSpan bytes, Descriptor* out);
 
 // 15 joints x (x, y, z mm, u, v px, confidence) float32 LE.
 std::vector<uint8_t> EncodeSkeleton(const Skeleton& s);
 // The same bytes appended to *out.
 void AppendSkeleton(std::vector<uint8_t>* out, const Skeleton& s);
 // false unless bytes.size() == kSkeletonBlobBytes.
-bool DecodeSkeleton(const std::vector<uint8_t>& bytes, Skeleton* out);
+bool DecodeSkeleton(ByteSpan bytes, Skeleton* out);
 
 // kProjectionValues x uint16 LE (UQ1.15), side then top.
 std::vector<uint8_t> EncodeProjection(const std::vector<uint16_t>& values);
 // false unless bytes.size() == kProjectionBlobBytes.
-bool DecodeProjection(const std::vector<uint8_t>& bytes, std::vector<uint16_t>* out);
+bool DecodeProjection(ByteSpan bytes, std::vector<uint16_t>* out);
 
 void AppendU16(std::vector<uint8_t>* out, uint16_t v);
 void AppendU32(std::vector<uint8_t>* out, uint32_t v);

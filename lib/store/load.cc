@@ -1,5 +1,6 @@
 #include "lib/store/load.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 
@@ -31,10 +32,11 @@ Result<std::unique_ptr<SqliteConnection>> MigratedInMemory(SqliteConnection& fil
   return mem;
 }
 
-Status DecodeFrame(const SqliteStatement& row, const std::string& where, MotionFrame* f) {
+// Which BLOB of a frame row failed to decode ("" = none).
+const char* DecodeFrame(const SqliteStatement& row, MotionFrame* f) {
   f->frame_index = static_cast<uint32_t>(row.ColumnInt(1));
-  if (!DecodeDescriptor(row.ColumnBlob(2), &f->descriptor)) return Status::Corruption(where + ": bad descriptor BLOB");
-  if (!DecodeSkeleton(row.ColumnBlob(3), &f->skeleton)) return Status::Corruption(where + ": bad skeleton BLOB");
+  if (!DecodeDescriptor(row.ColumnBlobView(2), &f->descriptor)) return "bad descriptor BLOB";
+  if (!DecodeSkeleton(row.ColumnBlobView(3), &f->skeleton)) return "bad skeleton BLOB";
   StoredPersonStats& s = f->stats;
   s.pixel_count = static_cast<uint32_t>(row.ColumnInt(4));
   s.min_u = static_cast<int32_t>(row.ColumnInt(5));
@@ -45,37 +47,58 @@ Status DecodeFrame(const SqliteStatement& row, const std::string& where, MotionF
   s.median_depth_mm = static_cast<uint16_t>(row.ColumnInt(11));
   s.centroid_mm = {static_cast<float>(row.ColumnDouble(12)), static_cast<float>(row.ColumnDouble(13)),
                    static_cast<float>(row.ColumnDouble(14))};
-  const std::vector<uint8_t> live = row.ColumnBlob(15);
+  const ByteSpan live = row.ColumnBlobView(15);
   f->has_live = !live.empty();
-  if (f->has_live && !DecodeSkeleton(live, &f->live)) return Status::Corruption(where + ": bad live_skeleton BLOB");
+  if (f->has_live && !DecodeSkeleton(live, &f->live)) return "bad live_skeleton BLOB";
   if (row.ColumnIsNull(16)) {
     f->projection.clear();
-  } else if (!DecodeProjection(row.ColumnBlob(16), &f->projection)) {
-    return Status::Corruption(where + ": bad projection BLOB (" + std::to_string(row.ColumnBlob(16).size()) +
-                              " bytes, not " + std::to_string(kProjectionBlobBytes) + ")");
+  } else if (!DecodeProjection(row.ColumnBlobView(16), &f->projection)) {
+    return "bad projection BLOB";
   }
-  return Status::Ok();
+  return "";
 }
 
-Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_of_id, MotionDatabase* out) {
+// A motion's frames are reserved as declared, up to this many (a damaged count must not
+// allocate much: CheckMotions then refuses it).
+constexpr size_t kMaxReservedFrames = 1 << 16;
+
+// The frames, in (motion, frame_index) order, each appended to its motion; a message
+// names the frame (built only on failure).
+Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_of_id,
+                  const std::vector<size_t>& declared, MotionDatabase* out) {
   Result<SqliteStatement> q = db.Prepare(
       "SELECT motion_id, frame_index, descriptor, skeleton, pixel_count, min_u, min_v, max_u, max_v, "
       "centroid_u, centroid_v, median_depth_mm, centroid_x_mm, centroid_y_mm, centroid_z_mm, live_skeleton, "
       "projection FROM frames ORDER BY motion_id, frame_index");
   if (!q.ok()) return q.status();
+  for (size_t i = 0; i < out->motions.size() && i < declared.size(); ++i) {
+    out->motions[i].frames.reserve(std::min(declared[i], kMaxReservedFrames));
+  }
   const size_t k = static_cast<size_t>(out->params.coefficients);
+  int64_t last_id = 0;
+  Motion* m = nullptr;
   for (;;) {
     Result<bool> row = q->Step();
     if (!row.ok()) return row.status();
     if (!*row) return Status::Ok();
-    const auto it = index_of_id.find(q->ColumnInt(0));
-    if (it == index_of_id.end()) return Status::Corruption(db.path() + ": a frame of no motion");
-    Motion& m = out->motions[it->second];
-    MotionFrame f;
-    const std::string where = db.path() + ": motion " + m.uuid + " frame " + std::to_string(q->ColumnInt(1));
-    DEPTHCAP_RETURN_IF_ERROR(DecodeFrame(*q, where, &f));
-    if (f.descriptor.values.size() != k) return Status::Corruption(where + ": descriptor of the wrong length");
-    m.frames.push_back(std::move(f));
+    if (const int64_t id = q->ColumnInt(0); m == nullptr || id != last_id) {
+      const auto it = index_of_id.find(id);
+      if (it == index_of_id.end()) return Status::Corruption(db.path() + ": a frame of no motion");
+      m = &out->motions[it->second];
+      last_id = id;
+    }
+    MotionFrame& f = m->frames.emplace_back();
+    const char* problem = DecodeFrame(*q, &f);
+    if (*problem == '\0' && f.descriptor.values.size() != k) problem = "descriptor of the wrong length";
+    if (*problem != '\0') {
+      std::string what = problem;
+      if (what == "bad projection BLOB") {
+        what += " (" + std::to_string(q->ColumnBlobView(16).size()) + " bytes, not " +
+                std::to_string(kProjectionBlobBytes) + ")";
+      }
+      return Status::Corruption(db.path() + ": motion " + m->uuid + " frame " + std::to_string(q->ColumnInt(1)) + ": " +
+                                what);
+    }
   }
 }
 
@@ -155,7 +178,7 @@ Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, i
     index_of_id[ids->ColumnInt(0)] = i;
     declared.push_back(static_cast<size_t>(ids->ColumnInt(1)));
   }
-  DEPTHCAP_RETURN_IF_ERROR(ReadFrames(db, index_of_id, &out));
+  DEPTHCAP_RETURN_IF_ERROR(ReadFrames(db, index_of_id, declared, &out));
   DEPTHCAP_RETURN_IF_ERROR(ReadJointModel(db, path, options.verify_joint_model, &out.joint_model));
   DEPTHCAP_RETURN_IF_ERROR(CheckMotions(out, declared, options));
   return out;

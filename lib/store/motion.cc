@@ -1,6 +1,10 @@
 #include "lib/store/motion.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstring>
 #include <ctime>
 #include <random>
 
@@ -10,29 +14,71 @@
 namespace depthcap {
 namespace {
 
-// Appends one frame's canonical bytes (docs/database.md, ContentHash) to *out.
-void AppendFrame(std::vector<uint8_t>* out, const MotionFrame& f) {
-  AppendU32(out, f.frame_index);
-  AppendU32(out, static_cast<uint32_t>(f.descriptor.values.size()));
-  for (uint16_t v : f.descriptor.values) AppendU16(out, v);
-  AppendSkeleton(out, f.skeleton);
+// Writes n values' little-endian bytes at `out` and returns the end: a copy on a
+// little-endian host (the layout in memory is the canonical one), byte by byte else.
+template <typename T>
+uint8_t* PutLittleEndian(uint8_t* out, const T* values, size_t n) {
+  static_assert(sizeof(T) == 2 || sizeof(T) == 4);
+  if constexpr (std::endian::native == std::endian::little) {
+    std::memcpy(out, values, n * sizeof(T));
+    return out + n * sizeof(T);
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      uint32_t bits = 0;
+      std::memcpy(&bits, values + i, sizeof(T));
+      for (size_t b = 0; b < sizeof(T); ++b) *out++ = static_cast<uint8_t>(bits >> (8 * b));
+    }
+    return out;
+  }
+}
+
+template <typename T>
+uint8_t* PutOne(uint8_t* out, T v) {
+  return PutLittleEndian(out, &v, 1);
+}
+
+// A skeleton as 15 x (x, y, z, u, v, confidence) float32: JointState is those six
+// floats in that order, without padding (asserted), so the joints are one array.
+uint8_t* PutSkeleton(uint8_t* out, const Skeleton& s) {
+  static_assert(sizeof(JointState) == 6 * sizeof(float) && offsetof(JointState, position) == 0 &&
+                offsetof(JointState, pixel) == 3 * sizeof(float) &&
+                offsetof(JointState, confidence) == 5 * sizeof(float));
+  static_assert(sizeof(s.joints) == kSkeletonBlobBytes);
+  std::array<float, kJointCount * 6> values;
+  std::memcpy(values.data(), s.joints.data(), sizeof values);
+  return PutLittleEndian(out, values.data(), values.size());
+}
+
+// The statistics' bytes: pixel_count, the box's 4 x i32, 2 x f32, u16, 3 x f32.
+constexpr size_t kStatsBytes = 4 + 4 * 4 + 2 * 4 + 2 + 3 * 4;
+
+// One frame's canonical bytes (docs/database.md, ContentHash) into *out (resized).
+void EncodeFrame(const MotionFrame& f, std::vector<uint8_t>* out) {
+  const size_t k = f.descriptor.values.size();
+  out->resize(8 + 2 * k + kSkeletonBlobBytes + kStatsBytes + 4 + kSkeletonBlobBytes + 4 + 2 * f.projection.size());
+  uint8_t* p = out->data();
+  p = PutOne(p, f.frame_index);
+  p = PutOne(p, static_cast<uint32_t>(k));
+  p = PutLittleEndian(p, f.descriptor.values.data(), k);
+  p = PutSkeleton(p, f.skeleton);
   const StoredPersonStats& s = f.stats;
-  AppendU32(out, s.pixel_count);
-  for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) AppendU32(out, static_cast<uint32_t>(v));
-  AppendFloat(out, s.centroid_px.u);
-  AppendFloat(out, s.centroid_px.v);
-  AppendU16(out, s.median_depth_mm);
-  AppendFloat(out, s.centroid_mm.x);
-  AppendFloat(out, s.centroid_mm.y);
-  AppendFloat(out, s.centroid_mm.z);
+  p = PutOne(p, s.pixel_count);
+  for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) p = PutOne(p, static_cast<uint32_t>(v));
+  p = PutOne(p, s.centroid_px.u);
+  p = PutOne(p, s.centroid_px.v);
+  p = PutOne(p, s.median_depth_mm);
+  p = PutOne(p, s.centroid_mm.x);
+  p = PutOne(p, s.centroid_mm.y);
+  p = PutOne(p, s.centroid_mm.z);
   if (f.has_live) {
-    out->insert(out->end(), {'L', 'I', 'V', 'E'});
-    AppendSkeleton(out, f.live);
+    p = std::copy_n("LIVE", 4, p);
+    p = PutSkeleton(p, f.live);
   }
   if (!f.projection.empty()) {
-    out->insert(out->end(), {'P', 'R', 'O', 'J'});
-    for (uint16_t v : f.projection) AppendU16(out, v);
+    p = std::copy_n("PROJ", 4, p);
+    p = PutLittleEndian(p, f.projection.data(), f.projection.size());
   }
+  out->resize(static_cast<size_t>(p - out->data()));  // the upper bound, less what was not written
 }
 
 }  // namespace
@@ -43,13 +89,11 @@ size_t MotionDatabase::frame_count() const {
   return n;
 }
 
-std::string ContentHash(const std::vector<MotionFrame>& frames) {
-  Sha256 hash;
+std::string ContentHash(const std::vector<MotionFrame>& frames, Sha256Code code) {
+  Sha256 hash(code);
   std::vector<uint8_t> bytes;  // one frame's, the buffer reused
-  bytes.reserve(1024);
   for (const MotionFrame& f : frames) {
-    bytes.clear();
-    AppendFrame(&bytes, f);
+    EncodeFrame(f, &bytes);
     hash.Update(bytes.data(), bytes.size());
   }
   return hash.FinishHex();

@@ -15,6 +15,7 @@
 #include "lib/core/skeleton.h"
 #include "lib/descriptor/descriptor.h"
 #include "lib/forest/forest.h"
+#include "lib/store/sha256.h"
 
 namespace depthcap {
 
@@ -87,8 +88,9 @@ struct MotionDatabase {
 // skeleton, then the statistics, then (only when has_live) the marker "LIVE" and the
 // live skeleton as 15 x 6 float32, so frames without one hash as in schema 2, then
 // (only when the projection is not empty) the marker "PROJ" and its u16 values, so
-// frames without one hash as in schema 3. Equal for equal content on every machine.
-std::string ContentHash(const std::vector<MotionFrame>& frames);
+// frames without one hash as in schema 3. Equal for equal content on every machine
+// (`code` picks the SHA-256 implementation, sha256.h; both give the same digest).
+std::string ContentHash(const std::vector<MotionFrame>& frames, Sha256Code code = Sha256Code::kBest);
 
 // 16 hex digits: SHA-256 over the params id, the sorted (uuid, revision,
 // content_hash) of every motion and (only when there is one, so files without a model

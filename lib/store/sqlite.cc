@@ -117,6 +117,12 @@ std::vector<uint8_t> SqliteStatement::ColumnBlob(int column) const {
   return data != nullptr ? std::vector<uint8_t>(data, data + size) : std::vector<uint8_t>();
 }
 
+std::span<const uint8_t> SqliteStatement::ColumnBlobView(int column) const {
+  const auto* data = static_cast<const uint8_t*>(sqlite3_column_blob(stmt_, column));
+  const auto size = static_cast<size_t>(sqlite3_column_bytes(stmt_, column));
+  return data != nullptr ? std::span<const uint8_t>(data, size) : std::span<const uint8_t>();
+}
+
 bool SqliteStatement::ColumnIsNull(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
 
 Status BackupDatabase(const SqliteConnection& from, const SqliteConnection& to) {

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,9 @@ class SqliteStatement {
   double ColumnDouble(int column) const;
   std::string ColumnText(int column) const;
   std::vector<uint8_t> ColumnBlob(int column) const;
+  // The same bytes without a copy: valid until the next Step(), Reset() or the
+  // statement's end. Empty for NULL and for an empty BLOB.
+  std::span<const uint8_t> ColumnBlobView(int column) const;
   bool ColumnIsNull(int column) const;
 
  private:

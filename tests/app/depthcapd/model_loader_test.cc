@@ -75,3 +75,36 @@ TEST_CASE("the daemon's loader refuses a motion UUID changed under the stored id
   REQUIRE(done.has_value());
   CHECK_FALSE(done->ok());
 }
+
+// What a load refuses beyond the identity: every frame's bytes are hashed again (the
+// decoding copies no BLOB and hashes whole arrays, so this checks that the speed did
+// not cost the check), and a BLOB of the wrong size is named with its motion and frame.
+TEST_CASE("the daemon's loader refuses a frame changed under its content hash", "[daemon][loader]") {
+  const std::string path = TwoMotionDatabase();
+  // One byte of one joint of frame 4 of motion "b": sizes and the identity unchanged,
+  // so only the recomputed content hash can tell.
+  testing::ExecSql(path,
+                   "UPDATE frames SET skeleton = substr(skeleton, 1, 100) || x'7f' || substr(skeleton, 102) "
+                   "WHERE frame_index = 4 AND motion_id = (SELECT id FROM motions WHERE name = 'b')",
+                   1);
+  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
+  REQUIRE_FALSE(model.ok());
+  CHECK(model.status().code() == StatusCode::kCorruption);
+  CHECK_THAT(model.status().message(),
+             Catch::Contains(path) && Catch::Contains("motion b (") && Catch::Contains("content hash mismatch"));
+}
+
+TEST_CASE("the daemon's loader refuses a frame BLOB of the wrong size, naming motion and frame", "[daemon][loader]") {
+  const std::string path = TwoMotionDatabase();
+  Result<MotionDatabase> before = LoadMotionDatabase(path);
+  REQUIRE(before.ok());
+  const std::string uuid = before->motions[0].uuid;
+  testing::ExecSql(path,
+                   "UPDATE frames SET live_skeleton = randomblob(359) "
+                   "WHERE frame_index = 2 AND motion_id = (SELECT id FROM motions WHERE name = 'a')",
+                   1);
+  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
+  REQUIRE_FALSE(model.ok());
+  CHECK(model.status().code() == StatusCode::kCorruption);
+  CHECK_THAT(model.status().message(), Catch::Contains(path + ": motion " + uuid + " frame 2: bad live_skeleton BLOB"));
+}

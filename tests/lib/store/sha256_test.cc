@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <string>
 
 #include "lib/store/sha256.h"
@@ -7,18 +8,35 @@
 namespace depthcap {
 namespace {
 
-std::string Hash(const std::string& text) {
-  Sha256 h;
+std::string Hash(const std::string& text, Sha256Code code = Sha256Code::kBest) {
+  Sha256 h(code);
   h.Update(text);
   return h.FinishHex();
 }
 
 TEST_CASE("SHA-256 matches the FIPS 180-4 examples", "[store][sha256]") {
-  CHECK(Hash("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  CHECK(Hash("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  CHECK(Hash("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
-        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  CHECK(Hash(std::string(1000000, 'a')) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  // Both implementations (the same one twice on a CPU without the SHA extensions).
+  for (Sha256Code code : {Sha256Code::kPortable, Sha256Code::kBest}) {
+    INFO((code == Sha256Code::kBest ? "best, hardware: " : "portable, hardware: ") << Sha256HasHardware());
+    CHECK(Hash("", code) == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    CHECK(Hash("abc", code) == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    CHECK(Hash("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq", code) ==
+          "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+    CHECK(Hash(std::string(1000000, 'a'), code) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  }
+}
+
+TEST_CASE("SHA-256's two implementations agree on every length to 3 blocks", "[store][sha256]") {
+  std::string text(200, '\0');
+  uint32_t x = 12345;
+  for (char& c : text) {
+    x = x * 1103515245u + 12345u;
+    c = static_cast<char>(x >> 24);
+  }
+  for (size_t n = 0; n <= text.size(); ++n) {
+    INFO(n << " bytes");
+    REQUIRE(Hash(text.substr(0, n), Sha256Code::kBest) == Hash(text.substr(0, n), Sha256Code::kPortable));
+  }
 }
 
 TEST_CASE("SHA-256 gives the same digest however the input is split", "[store][sha256]") {

@@ -6,8 +6,10 @@
 #include <filesystem>
 
 #include "lib/descriptor/projection.h"
+#include "lib/store/codec.h"
 #include "lib/store/load.h"
 #include "lib/store/schema.h"
+#include "lib/store/sha256.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
 #include "tests/support/motion_db.h"
@@ -310,6 +312,55 @@ TEST_CASE("PutMotion refuses a projection of the wrong length", "[store]") {
   CHECK(s.code() == StatusCode::kInvalidArgument);
   CHECK_THAT(s.message(), Catch::Contains("projection"));
   CHECK((*editor)->PutMotion(WithProjection(MakeMotion("ok", 2, 1))).ok());
+}
+
+}  // namespace
+}  // namespace depthcap
+
+namespace depthcap {
+namespace {
+
+// The canonical bytes of docs/database.md written one value at a time with the
+// codec's little-endian writers (how ContentHash encoded frames before it copied whole
+// arrays), for comparing the two.
+std::string ReferenceContentHash(const std::vector<MotionFrame>& frames) {
+  Sha256 hash(Sha256Code::kPortable);
+  for (const MotionFrame& f : frames) {
+    std::vector<uint8_t> b;
+    AppendU32(&b, f.frame_index);
+    AppendU32(&b, static_cast<uint32_t>(f.descriptor.values.size()));
+    for (uint16_t v : f.descriptor.values) AppendU16(&b, v);
+    AppendSkeleton(&b, f.skeleton);
+    const StoredPersonStats& s = f.stats;
+    AppendU32(&b, s.pixel_count);
+    for (int32_t v : {s.min_u, s.min_v, s.max_u, s.max_v}) AppendU32(&b, static_cast<uint32_t>(v));
+    for (float v : {s.centroid_px.u, s.centroid_px.v}) AppendFloat(&b, v);
+    AppendU16(&b, s.median_depth_mm);
+    for (float v : {s.centroid_mm.x, s.centroid_mm.y, s.centroid_mm.z}) AppendFloat(&b, v);
+    if (f.has_live) {
+      b.insert(b.end(), {'L', 'I', 'V', 'E'});
+      AppendSkeleton(&b, f.live);
+    }
+    if (!f.projection.empty()) {
+      b.insert(b.end(), {'P', 'R', 'O', 'J'});
+      for (uint16_t v : f.projection) AppendU16(&b, v);
+    }
+    hash.Update(b.data(), b.size());
+  }
+  return hash.FinishHex();
+}
+
+TEST_CASE("content hashes equal the value-by-value encoding, live skeletons and projections included", "[store]") {
+  // Frames with and without each optional part, negative box corners, K = 16 and 7.
+  for (int k : {16, 7}) {
+    Motion m = WithProjection(WithLive(MakeMotion("mixed", 6, 11, k)), 2);
+    m.frames[3].has_live = false;
+    m.frames[4].stats.min_u = -5;
+    m.frames[5].skeleton.joints[14].confidence = -0.0f;
+    INFO("K = " << k);
+    CHECK(ContentHash(m.frames) == ReferenceContentHash(m.frames));
+    CHECK(ContentHash(m.frames, Sha256Code::kPortable) == ReferenceContentHash(m.frames));
+  }
 }
 
 }  // namespace
