@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "lib/match/frame_index.h"
@@ -125,4 +126,60 @@ TEST_CASE("empty, tiny and duplicate indexes", "[match][index]") {
   REQUIRE(index.Knn(q, 1, idx, dist) == 1);
   CHECK(idx[0] == 0);
   CHECK(dist[0] == 99u * 99u + 198u * 198u);
+}
+
+namespace {
+
+// FNV-1a 64 over every answer (indices and distances) of `queries` queries of an
+// index over `count` pseudo-random points (an LCG, so every platform makes the same
+// points; every 7th point a copy of the one before, as in databases of repeated
+// motions), built and searched on a thread of its own: FLANN shuffles with OpenCV's
+// per-thread generator, which starts from the same state on every new thread.
+uint64_t AnswersDigest(size_t count, size_t dim, size_t queries, size_t k) {
+  uint64_t digest = 0xcbf29ce484222325ull;
+  std::thread([&] {
+    uint32_t state = 2463534242u;
+    auto next = [&state] {
+      state = state * 1664525u + 1013904223u;
+      return static_cast<uint16_t>((state >> 16) % 4001);
+    };
+    std::vector<uint16_t> pts(count * dim);
+    for (size_t i = 0; i < count; ++i) {
+      for (size_t c = 0; c < dim; ++c) pts[i * dim + c] = i % 7 == 6 ? pts[(i - 1) * dim + c] : next();
+    }
+    FrameIndex index;
+    index.Build(pts.data(), count, dim);
+    std::vector<uint16_t> query(dim);
+    std::vector<uint32_t> ids(k);
+    std::vector<uint64_t> dist(k);
+    auto mix = [&digest](uint64_t v) {
+      for (int b = 0; b < 8; ++b) digest = (digest ^ ((v >> (8 * b)) & 0xff)) * 0x100000001b3ull;
+    };
+    for (size_t q = 0; q < queries; ++q) {
+      for (uint16_t& v : query) v = next();
+      const size_t got = index.Knn(query.data(), k, ids.data(), dist.data());
+      mix(got);
+      for (size_t r = 0; r < got; ++r) mix(ids[r]), mix(dist[r]);
+    }
+  }).join();
+  return digest;
+}
+
+}  // namespace
+
+// The trees are FLANN's own, whatever this file compiles them with (frame_index.cc
+// replaces FLANN's node split with a faster one that must compute the same floats):
+// the digests were recorded on x86-64 with OpenCV's unmodified KDTreeIndex (4.6, -O2).
+// A change of the trees changes which approximate neighbours a query finds, so the
+// daemon's output. Elsewhere (arm64 under qemu in CI) the recorded values are not
+// asserted, only that a build on a fresh thread gives the same answers every time.
+TEST_CASE("the approximate answers are those of FLANN's own trees", "[match][index]") {
+  const uint64_t large = AnswersDigest(6000, 77, 300, 8), small = AnswersDigest(500, 16, 100, 4);
+  CHECK(AnswersDigest(500, 16, 100, 4) == small);
+#if defined(__x86_64__)
+  CHECK(large == 0x518b4a7b7d7de3a7ull);
+  CHECK(small == 0xa05fde12fc530e81ull);
+#else
+  CHECK(large != small);
+#endif
 }
