@@ -32,7 +32,8 @@ struct ModelOptions {
 class MatchingModel {
  public:
   // Takes the database; builds its features and index (cost: one pass over its
-  // frames plus the index build, ~10 ms for 10^4 frames).
+  // frames plus the index build, about 0.3 s of CPU and 1.7 G instructions for 10^5
+  // frames of 77 feature values: docs/daemon.md, "The database load").
   static std::shared_ptr<const MatchingModel> Build(MotionDatabase database, const ModelOptions& options);
 
   const MotionDatabase& database() const { return database_; }
