@@ -167,9 +167,9 @@ uint64_t AnswersDigest(size_t count, size_t dim, size_t queries, size_t k) {
 
 }  // namespace
 
-// The trees are FLANN's own, whatever this file compiles them with (frame_index.cc
-// replaces FLANN's node split with a faster one that must compute the same floats):
-// the digests were recorded on x86-64 with OpenCV's unmodified KDTreeIndex (4.6, -O2).
+// The trees are FLANN's own, whatever frame_index.cc is compiled with (-O3 vectorises
+// FLANN's node split, which must compute the same floats): the digests were recorded
+// on x86-64 with OpenCV's KDTreeIndex (4.6) compiled at -O2.
 // A change of the trees changes which approximate neighbours a query finds, so the
 // daemon's output. Elsewhere (arm64 under qemu in CI) the recorded values are not
 // asserted, only that a build on a fresh thread gives the same answers every time.
