@@ -22,7 +22,7 @@ endfunction()
 # -ffp-contract=off, float ones are the same as at -O2. The other libraries stay at
 # -O2: GCC 12 warns falsely (-Wrestrict) in std::string code at -O3.
 set(DEPTHCAP_PER_FRAME_LIBRARIES depthcap_segment depthcap_contour depthcap_descriptor depthcap_forest
-    depthcap_match depthcap_pose depthcap_fixed depthcap_skeleton)
+    depthcap_match depthcap_pose depthcap_fixed)
 
 # depthcap_library(NAME SOURCES a.cc b.cc DEPS dep1 dep2)
 function(depthcap_library name)
