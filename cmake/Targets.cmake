@@ -20,7 +20,8 @@ endfunction()
 # vectoriser on the per-pixel and per-feature loops, also in Debian's build, whose
 # -O2 comes first; docs/daemon.md, "Cost per frame"). Integer results and, with
 # -ffp-contract=off, float ones are the same as at -O2. The other libraries stay at
-# -O2: GCC 12 warns falsely (-Wrestrict) in std::string code at -O3.
+# -O2: GCC 12 warns falsely (-Wrestrict) in std::string code at -O3, and lib/skeleton's
+# morphological skeleton measured more instructions there.
 set(DEPTHCAP_PER_FRAME_LIBRARIES depthcap_segment depthcap_contour depthcap_descriptor depthcap_forest
     depthcap_match depthcap_pose depthcap_fixed)
 
