@@ -212,8 +212,8 @@ void Service::CameraLost(Loop* loop) {
   LeaveAll();
   // The frames after the outage do not continue the ones before it: presence, the
   // matcher's window and the smoothing start again, so a user still there enters
-  // anew (and receivers hear the enter event) once the camera is back.
-  loop->pipeline = NewPipeline(loop->model);
+  // anew, under a new id (and receivers hear the enter event) once the camera is back.
+  loop->pipeline->Reset();
   loop->last = MultiOutput{};
 }
 

@@ -58,6 +58,11 @@ MultiPipeline::MultiPipeline(const PipelineOptions& options, int max_users, std:
 
 MultiPipeline::~MultiPipeline() = default;
 
+void MultiPipeline::Reset() {
+  tracker_.Reset();
+  states_.clear();
+}
+
 void MultiPipeline::SetModel(std::shared_ptr<const MatchingModel> model) {
   pending_ = std::move(model);
   has_pending_ = true;

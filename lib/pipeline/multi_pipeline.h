@@ -101,6 +101,11 @@ class MultiPipeline {
   void SetModel(std::shared_ptr<const MatchingModel> model);
   const std::shared_ptr<const MatchingModel>& model() const { return model_; }
 
+  // Forgets every person followed (tracks, matcher windows, smoothing), announcing
+  // no kLeft: the frames after it do not continue those before (a camera outage).
+  // User ids keep counting up, so an id is never given twice while this lives.
+  void Reset();
+
   // One camera frame, at its own resolution: a frame wider than kWorkingWidth is
   // halved first (AtWorkingResolution, depth_frame.h), so masks and statistics are
   // the working frame's.

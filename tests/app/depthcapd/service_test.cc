@@ -56,7 +56,9 @@ class RecordingManager : public ServiceManager {
 
 class RecordingTarget : public OutputTarget {
  public:
-  explicit RecordingTarget(Events* e, std::string tag = "") : e_(e), tag_(std::move(tag)) {}
+  // `entered`, when given, receives the id of every user entering.
+  explicit RecordingTarget(Events* e, std::string tag = "", std::vector<int>* entered = nullptr)
+      : e_(e), tag_(std::move(tag)), entered_(entered) {}
   std::string name() const override { return "recorder"; }
   depthcap::Status SendFrame(const std::vector<UserOutput>& users) override {
     REQUIRE(users.size() == 1);  // one person in these tests' frames
@@ -65,8 +67,9 @@ class RecordingTarget : public OutputTarget {
     announced_ = true;
     return depthcap::Status::Ok();
   }
-  depthcap::Status SendEvent(int, PresenceChange c) override {
+  depthcap::Status SendEvent(int id, PresenceChange c) override {
     e_->Add(c == PresenceChange::kEntered ? "ENTER" : "LEAVE");
+    if (entered_ != nullptr && c == PresenceChange::kEntered) entered_->push_back(id);
     announced_ = c == PresenceChange::kEntered;
     return depthcap::Status::Ok();
   }
@@ -84,6 +87,7 @@ class RecordingTarget : public OutputTarget {
  private:
   Events* e_;
   std::string tag_;
+  std::vector<int>* entered_;
   bool announced_ = false;
 };
 
@@ -174,6 +178,7 @@ struct Fixture {
   std::shared_ptr<std::atomic<bool>> fail = std::make_shared<std::atomic<bool>>(false);
   ServiceSettings settings;
   std::unique_ptr<RecordingManager> manager;
+  std::vector<int> entered;  // the ids of the users entering, in order (read after Run)
 
   explicit Fixture(std::chrono::microseconds watchdog = 0us) {
     camera->frame = PersonFrame();
@@ -186,7 +191,7 @@ struct Fixture {
     ServiceDeps deps;
     deps.open_camera = testing::FakeOpener(camera);
     deps.load_model = CountingLoader(loads, fail);
-    deps.targets.push_back(std::make_unique<RecordingTarget>(&events));
+    deps.targets.push_back(std::make_unique<RecordingTarget>(&events, "", &entered));
     deps.manager = manager.get();
     deps.log = [this](LogPriority, const std::string& text) { events.Add("LOG " + text); };
     return std::make_unique<Service>(settings, PipelineOptions{}, std::move(deps));
@@ -477,6 +482,7 @@ TEST_CASE("a lost camera: the frames before it, the leave, then a new enter once
                                          "ENTER", "FRAME 2", "FRAME 3", "FRAME 4", "FRAME 5", "FRAME 6", "LEAVEALL"};
   INFO(Joined(fx.events.Copy()));
   CHECK(users == want);
+  CHECK(fx.entered == std::vector<int>{1, 2});  // after the outage a new id, never 1 again
 }
 
 TEST_CASE("a target whose sends fail: the first failure logged with its reason, the rest counted",
