@@ -1,7 +1,8 @@
 # depthcap: the CLI. Every cmd_*.cc registers one command (see command.h).
 file(GLOB DEPTHCAP_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_subdirectory(eval)
-add_executable(depthcap main.cc command.cc args.cc bench_dtw.cc msr_frames.cc synthetic_frames.cc ${DEPTHCAP_COMMANDS})
+add_executable(depthcap main.cc command.cc args.cc bench_dtw.cc enroll_items.cc msr_frames.cc synthetic_frames.cc
+               ${DEPTHCAP_COMMANDS})
 depthcap_target_defaults(depthcap)
 # Every library target of lib/ and platform/ (depthcap_library records them).
 get_property(DEPTHCAP_LIBS GLOBAL PROPERTY DEPTHCAP_LIBRARIES)

@@ -16,26 +16,15 @@
 
 #include "app/depthcap/args.h"
 #include "app/depthcap/db_commands.h"
+#include "app/depthcap/enroll_items.h"
 #include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/performer/motion.h"
 #include "lib/store/write.h"
 #include "platform/openni/enroll_source.h"
-#include "platform/term/progress.h"
 
 namespace depthcap::app {
 namespace {
-
-// One recording to enroll: how to open it, what to call it, and its file for messages.
-struct EnrollItem {
-  std::function<Result<std::unique_ptr<EnrollmentSource>>()> open;
-  MotionLabel label;
-  std::string where;
-};
-
-EnrollItem MsrItem(const std::string& depth_path, const std::string& skeleton_path, MotionLabel label) {
-  return {[=] { return OpenMsrSource(depth_path, skeleton_path); }, std::move(label), depth_path};
-}
 
 // Every (motion, height) pair of the synthetic performer; "all" takes every motion.
 Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, const std::string& heights_text,
@@ -75,7 +64,7 @@ Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<
   Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir, subjects);
   if (!seqs.ok()) return seqs.status();
   std::vector<EnrollItem> items;
-  for (const MsrSequence& s : *seqs) items.push_back(MsrItem(s.depth_path, s.skeleton_path, MsrLabel(s)));
+  for (const MsrSequence& s : *seqs) items.push_back(MsrItem(s));
   return items;
 }
 
@@ -107,27 +96,15 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   options.params = (*editor)->params();
   options.skeleton = skeleton;
   options.joint_model = joint_model->forest.get();
-  Progress progress("enroll", items.size());
   EnrollStats total;
   size_t frames = 0;
-  for (size_t i = 0; i < items.size(); ++i) {
-    progress.Update(i, items[i].label.name);
-    Result<std::unique_ptr<EnrollmentSource>> source = items[i].open();
-    if (!source.ok()) return ReportDbFailure("enroll", source.status());
-    MotionLabel label = items[i].label;
-    ApplyExisting(*existing, &label);
-    EnrollStats stats;
-    Result<Motion> motion = EnrollMotion(**source, label, options, &stats);
-    if (!motion.ok()) return ReportDbFailure("enroll", motion.status().WithContext(items[i].where));
-    if (Status s = (*editor)->PutMotion(*motion); !s.ok()) return ReportDbFailure("enroll", s);
-    frames += motion->frames.size();
-    total.frames_read += stats.frames_read;
-    total.no_person += stats.no_person;
-    total.no_outline += stats.no_outline;
-    total.no_truth += stats.no_truth;
-  }
-  progress.Update(items.size());
-  progress.Finish();
+  EnrollSink sink;
+  sink.relabel = [&](size_t, MotionLabel* label) { ApplyExisting(*existing, label); };
+  sink.put = [&](Motion motion) {
+    frames += motion.frames.size();
+    return (*editor)->PutMotion(motion);
+  };
+  if (Status s = EnrollEach(items, options, "enroll", sink, &total); !s.ok()) return ReportDbFailure("enroll", s);
   if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("enroll", s);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
@@ -195,7 +172,7 @@ int RunDbEnroll(const std::vector<std::string>& args) {
     if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
     items = std::move(*listed);
   } else {
-    EnrollItem item = MsrItem(mat, skeleton_file, {});
+    EnrollItem item{[mat, skeleton_file] { return OpenMsrSource(mat, skeleton_file); }, {}, mat};
     std::string stem = std::filesystem::path(mat).stem().string();
     if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
     item.label.name = name.empty() ? stem : name;

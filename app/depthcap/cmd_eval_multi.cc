@@ -30,10 +30,10 @@
 
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
+#include "app/depthcap/enroll_items.h"
 #include "app/depthcap/eval/tally.h"
 #include "app/depthcap/msr_frames.h"
 #include "lib/enroll/enroll.h"
-#include "lib/enroll/msr_source.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/match/features.h"
 #include "lib/pipeline/matching_model.h"
@@ -109,21 +109,19 @@ Result<MotionDatabase> EnrollDatabase(const std::string& dir) {
   MotionDatabase db;
   EnrollOptions options;
   options.params = db.params;
-  Progress progress(std::string(kCommand) + " enroll", seqs->size());
-  for (size_t i = 0; i < seqs->size(); ++i) {
-    const MsrSequence& s = (*seqs)[i];
-    progress.Update(i, s.name());
-    Result<std::unique_ptr<EnrollmentSource>> source = OpenMsrSource(s.depth_path, s.skeleton_path);
-    if (!source.ok()) return source.status();
-    MotionLabel label = MsrLabel(s);
+  std::vector<EnrollItem> items;
+  for (const MsrSequence& s : *seqs) items.push_back(MsrItem(s));
+  EnrollSink sink;
+  sink.relabel = [](size_t i, MotionLabel* label) {
     char uuid[64];  // fixed per sequence, so that the identity is the same every run
     std::snprintf(uuid, sizeof uuid, "%08zx-0000-4000-8000-%012llx", i, static_cast<unsigned long long>(Mix(i) >> 16));
-    label.uuid = uuid;
-    Result<Motion> motion = EnrollMotion(**source, label, options);
-    if (!motion.ok()) return motion.status().WithContext(s.depth_path);
-    db.motions.push_back(std::move(*motion));
-  }
-  progress.Finish();
+    label->uuid = uuid;
+  };
+  sink.put = [&db](Motion motion) {
+    db.motions.push_back(std::move(motion));
+    return Status::Ok();
+  };
+  DEPTHCAP_RETURN_IF_ERROR(EnrollEach(items, options, std::string(kCommand) + " enroll", sink));
   db.identity = DatabaseIdentity(db.params, db.motions);
   return db;
 }
