@@ -43,6 +43,15 @@ if(NOT CMAKE_CROSSCOMPILING)
   set_tests_properties(soak_short PROPERTIES TIMEOUT 300 RESOURCE_LOCK openni2)
 endif()
 
+# tools/make-load-db: a large database from a small one's motions, accepted by db
+# verify, the same identity every run; an existing output or a missing source refused.
+# Native only: the script runs depthcap as one executable.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME make_load_db COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_load_db_test.py)
+  set_tests_properties(make_load_db PROPERTIES TIMEOUT 300
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};MAKE_LOAD_DB=${PROJECT_SOURCE_DIR}/tools/make-load-db")
+endif()
+
 # tools/frame-cost: depthcapd under callgrind on the virtual camera, with and without
 # a joint model (77 = skipped: no valgrind). Native only: valgrind does not run the
 # arm64 build under qemu.

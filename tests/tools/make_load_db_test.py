@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""tools/make-load-db: copies a small database's motions into a large one that
+`depthcap db verify` accepts, with the same identity on every run, and refuses an
+existing output and a missing source, naming them.
+
+Environment: DEPTHCAP (the depthcap executable), MAKE_LOAD_DB (the script)."""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def run(argv):
+    return subprocess.run(argv, capture_output=True, text=True, timeout=300)
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def info(depthcap, db):
+    p = run([depthcap, "db", "info", db])
+    if p.returncode != 0:
+        fail("db info %s: %s" % (db, p.stderr))
+    fields = dict(re.findall(r"^(\w+): (.*)$", p.stdout, re.M))
+    return fields
+
+
+def main():
+    depthcap, tool = os.environ["DEPTHCAP"], os.environ["MAKE_LOAD_DB"]
+    with tempfile.TemporaryDirectory() as tmp:
+        src = os.path.join(tmp, "src.db")
+        p = run([depthcap, "db", "enroll", src, "--synthetic", "squat,punch"])
+        if p.returncode != 0:
+            fail("enroll: " + p.stderr)
+        src_frames = int(info(depthcap, src)["frames"])
+        wanted = 3 * src_frames + 1  # four copies of the first motion at least
+        outs = []
+        for k in range(2):
+            out = os.path.join(tmp, "out%d.db" % k)
+            p = run([sys.executable, tool, src, out, "--frames", str(wanted), "--depthcap", depthcap])
+            if p.returncode != 0:
+                fail("make-load-db: " + p.stdout + p.stderr)
+            outs.append(info(depthcap, out))
+            v = run([depthcap, "db", "verify", out])
+            if v.returncode != 0:
+                fail("db verify %s: %s" % (out, v.stdout + v.stderr))
+        frames, motions = int(outs[0]["frames"]), int(outs[0]["motions"])
+        if not wanted <= frames < wanted + src_frames:
+            fail("%d frames for --frames %d (source %d)" % (frames, wanted, src_frames))
+        if motions < 7:
+            fail("%d motions: the two source motions were not copied 3.5 times" % motions)
+        if outs[0]["identity"] != outs[1]["identity"]:
+            fail("identities differ between runs: %s, %s" % (outs[0]["identity"], outs[1]["identity"]))
+        again = run([sys.executable, tool, src, os.path.join(tmp, "out0.db"), "--depthcap", depthcap])
+        if again.returncode == 0 or "out0.db exists" not in again.stderr:
+            fail("an existing output was not refused by name: %d %s" % (again.returncode, again.stderr))
+        missing = run([sys.executable, tool, os.path.join(tmp, "none.db"), os.path.join(tmp, "x.db"),
+                       "--depthcap", depthcap])
+        if missing.returncode == 0 or "none.db" not in missing.stderr:
+            fail("a missing source was not refused by name: %d %s" % (missing.returncode, missing.stderr))
+        print("make-load-db: %d frames, %d motions from %d, identity %s twice" % (frames, motions, src_frames,
+                                                                                outs[0]["identity"]))
+
+
+if __name__ == "__main__":
+    main()
