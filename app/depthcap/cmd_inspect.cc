@@ -3,7 +3,9 @@
 //
 // Runs every per-frame stage on one frame of a recording and draws what each did:
 // the depth image, the person's mask (tinted) and outline, the M resampled contour
-// points, and the morphological skeleton. Prints the stages' figures on stdout.
+// points, and the morphological skeleton. Prints the stages' figures on stdout. A frame
+// wider than 320 is shown at the working resolution, as the pipeline sees it
+// (AtWorkingResolution, lib/core/depth_frame.h).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -118,8 +120,12 @@ int RunInspect(const std::vector<std::string>& args) {
                  seq->frames.size() - 1, frame_index);
     return 2;
   }
-  const DepthFrame& frame = seq->frames[static_cast<size_t>(frame_index)];
-  std::printf("frame %ld of %s: %dx%d\n", frame_index, recording.c_str(), frame.width, frame.height);
+  const DepthFrame& recorded = seq->frames[static_cast<size_t>(frame_index)];
+  DepthFrame working;
+  const DepthFrame& frame = AtWorkingResolution(recorded, &working);  // what the pipeline works on
+  std::printf("frame %ld of %s: %dx%d", frame_index, recording.c_str(), recorded.width, recorded.height);
+  if (&frame != &recorded) std::printf(", at the working resolution %dx%d", frame.width, frame.height);
+  std::printf("\n");
 
   const int scale = frame.width <= 320 ? 2 : 1;
   RgbImage picture = DepthToImage(frame);
