@@ -666,16 +666,22 @@ def flat_messages(datagrams):
     return [m for datagram in python_osc_messages(datagrams) for m in datagram]
 
 
-def user_events(messages):
-    """(index, "enter"/"leave"/"frame") of the depthcap profile's user messages."""
+def user_events(messages, ids=None):
+    """(index, "enter"/"leave"/"frame") of the depthcap profile's user messages, of any
+    user; the users' ids in order of the messages appended to `ids` when given."""
     out = []
-    for i, (address, _) in enumerate(messages):
-        if address == "/depthcap/user/enter":
-            out.append((i, "enter"))
-        elif address == "/depthcap/user/leave":
-            out.append((i, "leave"))
-        elif address == "/depthcap/user/1/frame":
+    for i, (address, args) in enumerate(messages):
+        m = re.fullmatch(r"/depthcap/user/(\d+)/frame", address)
+        if address in ("/depthcap/user/enter", "/depthcap/user/leave"):
+            out.append((i, address.rsplit("/", 1)[1]))
+            user = args[0] if args else None
+        elif m:
             out.append((i, "frame"))
+            user = int(m.group(1))
+        else:
+            continue
+        if ids is not None:
+            ids.append((i, user))
     return out
 
 
@@ -697,9 +703,14 @@ def case_camera_loss(inputs):
                     None)
         if lost is None:
             fail("no status with 'reconnecting' reached the receiver (%d messages)" % len(messages))
-        events = user_events(messages)
+        ids = []
+        events = user_events(messages, ids)
         before = [e for i, e in events if i < lost]
         after = [e for i, e in events if i > lost]
+        ids_before = {u for i, u in ids if i < lost}
+        ids_after = {u for i, u in ids if i > lost}
+        if ids_before & ids_after:
+            fail("the user after the loss has an id of before it: %s and %s" % (ids_before, ids_after))
         if not before or before[-1] != "leave" or "frame" not in before:
             fail("before the loss's status the receiver got %s...%s: the user's leave should close it" % (
                 before[:3], before[-3:]))
@@ -707,8 +718,9 @@ def case_camera_loss(inputs):
             fail("after the loss the receiver got %s...: an enter should come before the first frame" % after[:4])
         if after[-1] != "leave":
             fail("SIGTERM: the last user message is %s, not the leave" % after[-1])
-        print("camera loss: %d frames, leave, status 'reconnecting', enter, %d frames, leave at SIGTERM" % (
-            before.count("frame"), after.count("frame")))
+        print("camera loss: %d frames of user %s, leave, status 'reconnecting', enter, %d frames of user %s, "
+              "leave at SIGTERM" % (before.count("frame"), sorted(ids_before), after.count("frame"),
+                                    sorted(ids_after)))
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
