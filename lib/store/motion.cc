@@ -7,6 +7,7 @@
 #include <cstring>
 #include <ctime>
 #include <random>
+#include <type_traits>
 
 #include "lib/store/codec.h"
 #include "lib/store/sha256.h"
@@ -24,7 +25,7 @@ uint8_t* PutLittleEndian(uint8_t* out, const T* values, size_t n) {
     return out + n * sizeof(T);
   } else {
     for (size_t i = 0; i < n; ++i) {
-      uint32_t bits = 0;
+      std::conditional_t<sizeof(T) == 2, uint16_t, uint32_t> bits;  // the value's own width
       std::memcpy(&bits, values + i, sizeof(T));
       for (size_t b = 0; b < sizeof(T); ++b) *out++ = static_cast<uint8_t>(bits >> (8 * b));
     }
