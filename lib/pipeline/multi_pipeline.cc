@@ -13,6 +13,7 @@ TrackerOptions TrackerOptionsFor(const PipelineOptions& options, int max_users) 
   t.enter_frames = std::max(1, options.enter_frames);
   t.leave_frames = std::max(1, options.leave_frames);
   t.hidden_leave_frames = std::max(t.leave_frames, t.hidden_leave_frames);
+  t.vanished_leave_frames = std::clamp(options.vanished_leave_frames, t.leave_frames, t.hidden_leave_frames);
   return t;
 }
 
@@ -21,7 +22,7 @@ MultiTracker MakeTracker(const TrackerOptions& options) { return std::move(Multi
 
 // The tracker's view of a person; false when its figures are unusable (the tracker
 // would refuse them): such a person is not seen.
-bool ToDetection(const PersonStats& s, Detection* d) {
+bool ToDetection(const PersonStats& s, int image_width, Detection* d) {
   const Point3& c = s.centroid_mm;
   if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || s.median_depth_mm == 0) return false;
   if (s.min_u > s.max_u || s.min_v > s.max_v) return false;
@@ -29,6 +30,7 @@ bool ToDetection(const PersonStats& s, Detection* d) {
   d->median_depth_mm = s.median_depth_mm;
   d->box = {s.min_u, s.min_v, s.max_u, s.max_v};
   d->pixel_count = s.pixel_count;
+  d->at_side_edge = AtSideEdge(d->box, image_width);
   return true;
 }
 
@@ -85,7 +87,7 @@ std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vect
     FoundPerson& p = found.people[i];
     Detection d;
     PersonObservation o;
-    if (!ToDetection(p.stats, &d)) continue;
+    if (!ToDetection(p.stats, frame.width, &d)) continue;
     if (!ObservePerson(frame, std::move(p.mask), p.stats, model_.get(), options_.skeleton, &o)) continue;
     detections.push_back(d);
     seen->push_back(std::move(o));

@@ -6,7 +6,8 @@
 //   2. ObservePerson (user_pipeline.h) for each: a person is seen when its descriptor
 //      succeeds (as in LivePipeline).
 //   3. MultiTracker (lib/track/tracker.h) on the seen people: user ids, enter/leave
-//      with the hysteresis (PipelineOptions' enter_frames, leave_frames), capacity.
+//      with the hysteresis (PipelineOptions' enter_frames, leave_frames,
+//      vanished_leave_frames), capacity.
 //   4. Each user's own UserPipeline (matcher window, pose smoother, held output) gets
 //      its person's observation, or none while it is missed (the held output).
 //      A person not yet announced (the tracker's tentative track) is followed too, so
@@ -18,7 +19,10 @@
 // With one person in view (SegmentPeople finding nobody else) this gives
 // LivePipeline's outputs bit for bit (SegmentPeople's one person is SegmentPerson's;
 // the tracker's hysteresis is PresenceFilter's rule for each person), as long as the
-// segmented person moves less than the tracker's gate (500 mm) between sightings.
+// segmented person moves less than the tracker's gate (500 mm) between sightings and
+// vanished_leave_frames is leave_frames. With its default (15) a person missed
+// mid-view, away from the image's side edges, is held up to 15 frames where
+// LivePipeline loses them after leave_frames.
 // Where segmentation jumps farther for a frame (to another region of the room), the
 // tracker takes the jump for someone else: the user is held (missed) and the jump
 // starts a tentative track, where LivePipeline matched the jump as the user.

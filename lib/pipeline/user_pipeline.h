@@ -50,6 +50,9 @@ struct PipelineOptions {
   PoseRecipe joint_model_pose = JointModelPoseRecipe();  // with a database's joint model
   int enter_frames = 2;                                  // presence hysteresis, frames
   int leave_frames = 5;
+  // MultiPipeline's tracker: frames before a user who vanished mid-view is lost
+  // (TrackerOptions::vanished_leave_frames, kept within leave_frames..30)
+  int vanished_leave_frames = 15;
 };
 
 struct PipelineOutput {

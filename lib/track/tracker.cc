@@ -27,6 +27,14 @@ double Distance(const Point3& a, const Point3& b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// How far a sighting lies from a track: from its prediction or from where it was last
+// seen, whichever is nearer. A one-frame jump of a centroid (a piece of the room merged
+// with the person) leaves a velocity that carries the prediction away from someone
+// standing still; where they were last seen still finds them.
+double DistanceFromTrack(const Point3& predicted, const Point3& last_seen, const Point3& seen) {
+  return std::min(Distance(predicted, seen), Distance(last_seen, seen));
+}
+
 // The position the tracker follows: centroid x and y, median depth.
 Point3 PositionOf(const Detection& d) {
   return {d.centroid_mm.x, d.centroid_mm.y, static_cast<float>(d.median_depth_mm)};
@@ -118,6 +126,12 @@ Status ValidateTrackerOptions(const TrackerOptions& o) {
     return RangeError("hidden_leave_frames", std::to_string(o.hidden_leave_frames),
                       ("at least leave_frames (" + std::to_string(o.leave_frames) + ")").c_str());
   }
+  if (o.vanished_leave_frames < o.leave_frames || o.vanished_leave_frames > o.hidden_leave_frames) {
+    return RangeError("vanished_leave_frames", std::to_string(o.vanished_leave_frames),
+                      ("leave_frames (" + std::to_string(o.leave_frames) + ") to hidden_leave_frames (" +
+                       std::to_string(o.hidden_leave_frames) + ")")
+                          .c_str());
+  }
   return Status::Ok();
 }
 
@@ -157,9 +171,11 @@ Point3 MultiTracker::Predict(const Track& t) {
   return Add(t.position, Scale(t.velocity, static_cast<float>(t.unseen + 1)));
 }
 
-void MultiTracker::Match(Track& t, const Point3& seen, bool cut) {
+void MultiTracker::Match(Track& t, const Detection& d, bool cut) {
+  const Point3 seen = PositionOf(d);
   t.since_anchor += t.unseen + 1;
   t.position = seen;
+  t.at_side_edge = d.at_side_edge;
   t.unseen = 0;
   t.open_misses = 0;
   ++t.seen_run;
@@ -175,13 +191,14 @@ void MultiTracker::Match(Track& t, const Point3& seen, bool cut) {
   t.since_anchor = 0;
 }
 
-bool MultiTracker::Miss(Track& t, bool behind, TrackerFrame& out) {
+bool MultiTracker::Miss(Track& t, MissKind kind, TrackerFrame& out) {
   t.detection = -1;
   t.seen_run = 0;
   ++t.unseen;
-  if (!behind) ++t.open_misses;
+  if (kind != MissKind::kBehind) ++t.open_misses;
   if (t.id == 0) return false;  // tentative: seen frames must be consecutive
-  if (t.open_misses < options_.leave_frames && t.unseen < options_.hidden_leave_frames) return true;
+  const int open_limit = kind == MissKind::kVanished ? options_.vanished_leave_frames : options_.leave_frames;
+  if (t.open_misses < open_limit && t.unseen < options_.hidden_leave_frames) return true;
   out.events.push_back({TrackEventKind::kLeft, t.id});
   return false;
 }
@@ -201,11 +218,24 @@ std::array<int, kMaxTrackedUsers> MultiTracker::Associate(std::span<const Detect
     const double gate = std::min(options_.max_gate_mm,
                                  options_.gate_mm + options_.gate_growth_mm * static_cast<double>(tracks_[r].unseen));
     for (size_t c = 0; c < m.cols; ++c) {
-      const double d = Distance(predicted, PositionOf(detections[kept.index[c]]));
+      const double d = DistanceFromTrack(predicted, tracks_[r].position, PositionOf(detections[kept.index[c]]));
       m.at(r, c) = d <= gate ? d : std::numeric_limits<double>::infinity();  // beyond this track's gate
     }
   }
   return AssignGated(m, options_.max_gate_mm);
+}
+
+MultiTracker::MissKind MultiTracker::KindOfMiss(const Track& t, std::span<const Detection> detections,
+                                                const Kept& kept) const {
+  const Point3 predicted = Predict(t);
+  if (BehindSomeone(detections, predicted)) return MissKind::kBehind;
+  if (t.at_side_edge) return MissKind::kOpen;
+  for (size_t c = 0; c < kept.count; ++c) {
+    if (DistanceFromTrack(predicted, t.position, PositionOf(detections[kept.index[c]])) <= options_.gate_mm) {
+      return MissKind::kOpen;
+    }
+  }
+  return MissKind::kVanished;
 }
 
 void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out) {
@@ -218,8 +248,8 @@ void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept,
       const size_t c = static_cast<size_t>(pairs[r]);
       taken[c] = true;
       t.detection = static_cast<int>(kept.index[c]);
-      Match(t, PositionOf(detections[kept.index[c]]), kept.cut[c]);
-    } else if (!Miss(t, BehindSomeone(detections, Predict(t)), out)) {
+      Match(t, detections[kept.index[c]], kept.cut[c]);
+    } else if (!Miss(t, KindOfMiss(t, detections, kept), out)) {
       continue;
     }
     tracks_[alive++] = t;
@@ -238,6 +268,7 @@ void MultiTracker::StartTrack(std::span<const Detection> detections, size_t inde
   Track t;
   t.key = ++last_key_;
   t.position = PositionOf(detections[index]);
+  t.at_side_edge = detections[index].at_side_edge;
   t.anchor = t.position;
   t.has_anchor = true;
   t.anchor_whole = !cut;

@@ -13,6 +13,11 @@
 // (kLeft) on the leave_frames-th frame it is not seen in the open; while fewer frames
 // are missed it stays a user (with no detection). The defaults are LiveOptions'
 // (PipelineOptions, lib/pipeline/user_pipeline.h): enter 2, leave 5, so one missed frame loses no one.
+// leave_frames holds for a user last seen at the image's left or right edge
+// (Detection::at_side_edge): people leave the view sideways. A user last seen clear
+// of both edges and missed in the open was lost by segmentation mid-view, or walked
+// out of the depth range; such a user is lost on the vanished_leave_frames-th frame
+// unseen, so a person segmentation misses for a few frames keeps their id.
 // A miss is not in the open when the user's prediction lies behind a detection at
 // least 150 mm nearer (the line of sight to it passes within 450 mm of that
 // detection's centroid, at that detection's depth): in the tests' synthetic scenes,
@@ -36,8 +41,10 @@
 //      between them, and a cut sighting is an anchor only while the track has not
 //      been seen whole since it started.
 //   3. Tracks and detections are paired by AssignGated (assignment.h): distance in mm
-//      between the prediction and the detection's position, pairs farther than the
-//      track's gate never; the most pairs, then the smallest total distance. The gate
+//      between the detection's position and the prediction or where the track was
+//      last seen, whichever is nearer (a one-frame jump of a centroid leaves a velocity
+//      that carries the prediction away from someone standing still); pairs farther
+//      than the track's gate never; the most pairs, then the smallest total distance. The gate
 //      is gate_mm for a track seen last frame and grows by gate_growth_mm per further
 //      frame unseen, up to max_gate_mm: the longer someone is hidden, the farther from
 //      the prediction they may come out (a person walking behind two others).
@@ -81,7 +88,17 @@ struct Detection {
   uint16_t median_depth_mm = 0;  // over the person's pixels with a reading; > 0
   PixelBox box;                  // min <= max
   size_t pixel_count = 0;
+  // The box reaches the image's first or last kSideEdgePx columns (AtSideEdge): the
+  // person may be leaving the view sideways.
+  bool at_side_edge = false;
 };
+
+inline constexpr int kSideEdgePx = 2;
+
+// Whether a box reaches the first or last kSideEdgePx columns of an image `width` px wide.
+inline bool AtSideEdge(const PixelBox& box, int width) {
+  return box.min_u < kSideEdgePx || box.max_u >= width - kSideEdgePx;
+}
 
 struct TrackerOptions {
   int max_users = 4;       // 1..kMaxTrackedUsers; tracks (tentative or users) at once
@@ -94,6 +111,9 @@ struct TrackerOptions {
   double max_gate_mm = 2000.0;  // >= gate_mm, finite: the gate's largest
   // >= leave_frames: frames unseen before a user hidden behind a nearer one is lost
   int hidden_leave_frames = 30;
+  // leave_frames..hidden_leave_frames: frames unseen before a user missed in the open
+  // while last seen clear of the image's side edges is lost
+  int vanished_leave_frames = 15;
 };
 
 // OK, or InvalidArgument naming the option, its value and the allowed range.
@@ -158,6 +178,7 @@ class MultiTracker {
     bool anchor_whole = false;  // the anchor was not cut
     int since_anchor = 0;       // frames from the anchor to the last sighting
     int open_misses = 0;        // of the `unseen` frames, those not hidden behind anyone
+    bool at_side_edge = false;  // the last sighting was (Detection::at_side_edge)
     int seen_run = 0;           // consecutive frames seen
     int unseen = 0;             // consecutive frames not seen
     int detection = -1;         // this frame's detection, -1 = none
@@ -170,8 +191,13 @@ class MultiTracker {
   std::array<int, kMaxTrackedUsers> Associate(std::span<const Detection> detections, const Kept& kept) const;
   void Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out);
   void StartTrack(std::span<const Detection> detections, size_t index, bool cut, TrackerFrame& out);
-  static void Match(Track& t, const Point3& seen, bool cut);
-  bool Miss(Track& t, bool behind, TrackerFrame& out);  // false: the track is gone
+  static void Match(Track& t, const Detection& d, bool cut);
+  // A miss: behind a nearer detection (BehindSomeone); in the open; or vanished: in the
+  // open, last seen clear of the side edges, and no detection within gate_mm of where
+  // it was last seen or is predicted (its place is empty, not taken by someone else).
+  enum class MissKind { kBehind, kOpen, kVanished };
+  MissKind KindOfMiss(const Track& t, std::span<const Detection> detections, const Kept& kept) const;
+  bool Miss(Track& t, MissKind kind, TrackerFrame& out);  // false: the track is gone
   void Announce(Track& t, TrackerFrame& out);
   void Report(size_t detections, TrackerFrame& out) const;
 

@@ -142,6 +142,9 @@ TEST_CASE("multi pipeline: one person keeps user id 1, entering once", "[multi_p
 
 TEST_CASE("multi pipeline: a person leaving and coming back is user 2", "[multi_pipeline]") {
   PipelineOptions options;  // enter 2, leave 5
+  // The gap empties the view while the person stands mid-view: a vanished person,
+  // here lost after leave_frames too (the default hold is the next test's).
+  options.vanished_leave_frames = options.leave_frames;
   MultiPipeline pipeline(options, 4, Model());
   const std::vector<DepthFrame> frames = WithGap(Live("high_wave", 5), 10, 8);
   REQUIRE(frames.size() >= 24);
@@ -168,10 +171,30 @@ TEST_CASE("multi pipeline: a person leaving and coming back is user 2", "[multi_
   CHECK(left == std::vector<std::pair<size_t, int>>{{14, 1}});
 }
 
+TEST_CASE("multi pipeline: a person missed mid-view is held as the same user", "[multi_pipeline]") {
+  const PipelineOptions options;  // leave 5, vanished 15
+  MultiPipeline pipeline(options, 4, Model());
+  const std::vector<DepthFrame> frames = WithGap(Live("high_wave", 5), 10, 8);
+  REQUIRE(frames.size() >= 24);
+  for (size_t i = 0; i < 24; ++i) {
+    INFO("frame " << i);
+    const MultiOutput out = pipeline.Process(frames[i]);
+    if (i == 0) continue;
+    REQUIRE(out.users.size() == 1);
+    const UserOutput& u = out.users[0];
+    CHECK(u.user_id == 1);
+    CHECK(u.frame.change == (i == 1 ? PresenceChange::kEntered : PresenceChange::kNone));
+    CHECK(u.frame.user_present);
+    CHECK(u.frame.held == (i >= 10 && i < 18));  // missed: the last pose, held
+    CHECK(u.frame.person_seen == !(i >= 10 && i < 18));
+  }
+}
+
 TEST_CASE("multi pipeline: with one person, LivePipeline's outputs bit for bit", "[multi_pipeline]") {
   const auto model = Model();
   PipelineOptions options;
   options.leave_frames = 3;
+  options.vanished_leave_frames = 3;  // LivePipeline has one rule for every miss
   for (const auto& [motion, seed] : {std::pair{"squat", 11}, std::pair{"high_wave", 12}, std::pair{"punch", 13}}) {
     INFO(motion << " seed " << seed);
     // Leaves (3 frames gone), misses one frame (held), misses two more, re-enters.
@@ -259,6 +282,10 @@ PeopleFinder Twins(const bool* twin, float behind_mm) {
     FoundPeople found = FindPeople(frame, options, max_people);
     if (found.people.empty() || !*twin) return found;
     FoundPerson other = found.people[0];
+    // 1.5 m to the left at about 2.5 m depth: at the image's left edge, so that
+    // when it is gone it has walked out of view.
+    other.stats.min_u = 0;
+    other.stats.max_u = std::max(0, other.stats.max_u - 171);
     other.stats.centroid_mm.x -= 1500.0f;
     other.stats.centroid_mm.z += behind_mm;
     other.stats.median_depth_mm = static_cast<uint16_t>(other.stats.median_depth_mm + behind_mm);

@@ -7,7 +7,8 @@
 // behind them, widened on their left by the depth shadow of a 75 mm baseline: what
 // segmentation would see is the largest visible piece of each person (centroid,
 // box and pixel count of that piece), nothing when that piece is under 30% of the
-// person's width.
+// person's width. A box reaching the image's side columns (or beyond them) is
+// at_side_edge: a person at |x| of about 1.2 m at 2.5 m depth.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -55,6 +56,7 @@ inline Detection DetectionOf(const Point3& p, const Columns& c) {
   d.box = {static_cast<int>(std::floor(c.u0)), static_cast<int>(std::floor(v0)), static_cast<int>(std::ceil(c.u1)) - 1,
            static_cast<int>(std::ceil(v1)) - 1};
   d.pixel_count = static_cast<size_t>(std::lround(c.width() * (v1 - v0)));
+  d.at_side_edge = AtSideEdge(d.box, 320);  // the box is not clipped: beyond the image is at its edge too
   return d;
 }
 

@@ -51,6 +51,7 @@ TEST_CASE("tracker options out of range are refused, naming the option", "[track
   CHECK(defaults.max_users == 4);
   CHECK(defaults.enter_frames == 2);
   CHECK(defaults.leave_frames == 5);
+  CHECK(defaults.vanished_leave_frames == 15);
   struct Case {
     TrackerOptions options;
     std::string names;
@@ -68,6 +69,9 @@ TEST_CASE("tracker options out of range are refused, naming the option", "[track
       {{.gate_growth_mm = nan}, "gate_growth_mm"},
       {{.gate_mm = 800, .max_gate_mm = 700}, "max_gate_mm = 700.000000: must be a finite distance of at least gate_mm"},
       {{.leave_frames = 10, .hidden_leave_frames = 9}, "hidden_leave_frames = 9: must be at least leave_frames (10)"},
+      {{.leave_frames = 10, .vanished_leave_frames = 8},
+       "vanished_leave_frames = 8: must be leave_frames (10) to hidden_leave_frames (30)"},
+      {{.hidden_leave_frames = 12}, "vanished_leave_frames = 15: must be leave_frames (5) to hidden_leave_frames (12)"},
   };
   for (const Case& c : cases) {
     const Result<MultiTracker> t = MultiTracker::Create(c.options);
@@ -100,9 +104,10 @@ TEST_CASE("a bad detection is refused and the tracker is unchanged", "[track]") 
 
 TEST_CASE("enter and leave hysteresis fire on the exact frames", "[track]") {
   MultiTracker t = Make({.enter_frames = 3, .leave_frames = 4});
-  // Seen 0..9, unseen 10..20; then a tentative person seen 21, 22, missed 23, seen 24..27.
+  // At the image's left edge: seen 0..9, unseen 10..20; then a tentative person seen
+  // 21, 22, missed 23, seen 24..27.
   const Path path = [](int f) -> std::optional<Point3> {
-    if (f <= 9 || (f >= 21 && f <= 22) || f >= 24) return Point3{0, 0, 2500};
+    if (f <= 9 || (f >= 21 && f <= 22) || f >= 24) return Point3{-1300, 0, 2500};
     return std::nullopt;
   };
   const Played p = Play(t, {path}, 28);
@@ -129,6 +134,18 @@ TEST_CASE("one missed frame loses no user", "[track]") {
   CHECK_FALSE(p.out[20].users[0].matched.has_value());
   CHECK(p.out[20].users[0].position_mm.x == Approx(0));  // predicted: -600 + 30 * 20
   CHECK(UserOf(p, 21, 0) == 1);
+  CHECK(p.ids.switches() == 0);
+}
+
+TEST_CASE("a one-frame jump of the centroid does not carry the prediction away", "[track]") {
+  // Frame 10's detection jumps 400 mm (a piece of the room merged with the person):
+  // the velocity measured from it predicts 600 mm away on frame 11, beyond the gate;
+  // the person, back where they stand, is still found where last seen.
+  const Path jump = [](int f) -> std::optional<Point3> { return f == 10 ? Point3{400, 0, 2500} : Point3{0, 0, 2500}; };
+  MultiTracker t = Make();
+  const Played p = Play(t, {jump}, 30);
+  CHECK(Events(p) == std::vector<Seen>{{1, kIn, 1}});
+  for (int f = 1; f < 30; ++f) CHECK(UserOf(p, f, 0) == 1);
   CHECK(p.ids.switches() == 0);
 }
 
@@ -218,11 +235,40 @@ TEST_CASE("each detection names its track, tentative or a user's, the same every
 
 TEST_CASE("a person who leaves and comes back gets a new id", "[track]") {
   MultiTracker t = Make();
-  const Played p = Play(t, {Hidden(Still({200, -100, 2600}), 20, 29)}, 40);
+  // Last seen at the image's left edge: left the view sideways.
+  const Played p = Play(t, {Hidden(Still({-1300, -100, 2600}), 20, 29)}, 40);
   const std::vector<Seen> want = {{1, kIn, 1}, {24, kOut, 1}, {31, kIn, 2}};
   CHECK(Events(p) == want);
   CHECK(UserOf(p, 39, 0) == 2);
   CHECK(p.ids.switches() == 1);  // the counter's rule: a new id under the same person
+}
+
+TEST_CASE("a person missed mid-view keeps the id for vanished_leave_frames", "[track]") {
+  // Clear of the image's edges, nobody near: segmentation lost them, they did not leave.
+  const Path short_miss = Hidden(Still({200, -100, 2600}), 20, 29);
+  const Path long_miss = Hidden(Still({200, -100, 2600}), 20, 39);
+  MultiTracker a = Make(), b = Make();
+  const Played held = Play(a, {short_miss}, 40);
+  CHECK(Events(held) == std::vector<Seen>{{1, kIn, 1}});
+  REQUIRE(held.out[29].users.size() == 1);
+  CHECK(held.out[29].users[0].frames_unseen == 10);
+  CHECK(UserOf(held, 39, 0) == 1);
+  CHECK(held.ids.switches() == 0);
+  const Played lost = Play(b, {long_miss}, 50);
+  const std::vector<Seen> want = {{1, kIn, 1}, {34, kOut, 1}, {41, kIn, 2}};  // the 15th frame unseen
+  CHECK(Events(lost) == want);
+}
+
+TEST_CASE("a user missed beside someone else's detection is lost after leave_frames", "[track]") {
+  // B, 400 mm beside A, is missed from frame 10 on: its place is not empty (A is
+  // within gate_mm of it), so this is no vanished person but, say, a piece of A that
+  // segmentation found for a while; it leaves on the 5th miss.
+  const Path a = Still({-200, 0, 2500});
+  const Path b = Hidden(Still({200, 0, 2500}), 10, 100);
+  MultiTracker t = Make();
+  const Played p = Play(t, {a, b}, 30);
+  const std::vector<Seen> want = {{1, kIn, 1}, {1, kIn, 2}, {14, kOut, 2}};
+  CHECK(Events(p) == want);
 }
 
 TEST_CASE("seven people with max_users 4: the four nearest are kept, the rest counted", "[track]") {
