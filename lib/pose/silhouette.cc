@@ -145,6 +145,17 @@ struct RowBone {
   size_t bone = 0;
 };
 
+// Sorts rows[0, n) by dv2, ascending. An insertion sort: the order of the previous
+// row of cells is kept from row to row and is nearly right for the next.
+void SortByRowDistance(RowBone* rows, size_t n) {
+  for (size_t i = 1; i < n; ++i) {
+    const RowBone x = rows[i];
+    size_t j = i;
+    for (; j > 0 && x.dv2 < rows[j - 1].dv2; --j) rows[j] = rows[j - 1];
+    rows[j] = x;
+  }
+}
+
 // The mean, over the person's cells, of their distance beyond the cover radius from
 // the nearest projected bone. Per row of cells the bones are ordered by their
 // vertical distance, so a cell stops looking once that alone is farther than the
@@ -164,15 +175,16 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
   long n = 0;
   size_t last = 0;  // the previous cell's nearest bone
   std::array<RowBone, kBones.size()> order{};
+  for (size_t i = 0; i < nb; ++i) order[i].bone = i;
   const int stride = std::max(1, params.cover_stride);
   for (int cv = 0; cv < view.height; cv += stride) {
     const float pv = static_cast<float>((view.origin_v + cv) * view.step);
-    for (size_t i = 0; i < nb; ++i) {
-      const float dv = std::max(0.0f, std::max(bones[i].min_v - pv, pv - bones[i].max_v));
-      order[i] = {dv * dv, i};
+    for (size_t j = 0; j < nb; ++j) {
+      const BoxedSegment& b = bones[order[j].bone];
+      const float dv = std::max(0.0f, std::max(b.min_v - pv, pv - b.max_v));
+      order[j].dv2 = dv * dv;
     }
-    std::sort(order.begin(), order.begin() + static_cast<long>(nb),
-              [](const RowBone& x, const RowBone& y) { return x.dv2 < y.dv2; });
+    SortByRowDistance(order.data(), nb);
     for (int cu = 0; cu < view.width; cu += stride) {
       const uint16_t z =
           view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
