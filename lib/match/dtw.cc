@@ -299,9 +299,12 @@ size_t NearestByDtw(const SequenceView& query, const std::vector<SequenceView>& 
 
 namespace depthcap {
 
-uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size_t* end, DtwWorkspace* ws) {
+namespace {
+
+// The subsequence recurrence over n x m cells, c(i, j) = cost(i, j).
+template <typename Cost>
+uint64_t SubsequenceRecurrence(size_t n, size_t m, Cost&& cost, size_t* end, DtwWorkspace* ws) {
   *end = 0;
-  const size_t n = query.length, m = ref.length;
   if (n == 0 || m == 0) return kDtwInfinity;
   ws->rows.resize(2 * m);
   uint64_t* prev = ws->rows.data();
@@ -311,7 +314,7 @@ uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size
       uint64_t pred = i == 0 ? 0 : prev[j];  // a free start anywhere in the first row
       if (j > 0) pred = std::min(pred, cur[j - 1]);
       if (i > 0 && j > 0) pred = std::min(pred, prev[j - 1]);
-      cur[j] = SaturatingAdd(pred, FrameCost(query.frame(i), ref.frame(j), query.dim));
+      cur[j] = SaturatingAdd(pred, cost(i, j));
     }
     std::swap(prev, cur);
   }
@@ -323,6 +326,19 @@ uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size
     }
   }
   return best;
+}
+
+}  // namespace
+
+uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size_t* end, DtwWorkspace* ws) {
+  return SubsequenceRecurrence(
+      query.length, ref.length, [&](size_t i, size_t j) { return FrameCost(query.frame(i), ref.frame(j), query.dim); },
+      end, ws);
+}
+
+uint64_t SubsequenceDtwOfCosts(size_t n, size_t m, const uint64_t* const* cost_rows, size_t* end, DtwWorkspace* ws) {
+  return SubsequenceRecurrence(
+      n, m, [cost_rows](size_t i, size_t j) { return cost_rows[i][j]; }, end, ws);
 }
 
 }  // namespace depthcap

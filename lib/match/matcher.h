@@ -7,7 +7,10 @@
 // and the motion frame aligned with the newest live frame. Cost per live frame is
 // bounded: window x (sum of shortlisted motion lengths) DTW cells plus window x
 // neighbours index queries (each live frame's neighbours are cached, so only the new
-// frame queries the index).
+// frame queries the index). A live frame's frame costs c(i, j) against a motion are
+// computed once and kept while it stays in the window: with a steady shortlist each
+// push computes only the newest frame's (cell values, and so every result, are the
+// same as computed afresh).
 //
 // No match: when the best cost per window frame exceeds max_cost_per_frame (0 = no
 // limit), or the database is empty. Confidence in [0, 1]: 1 - best / second-best
@@ -18,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <unordered_map>
 #include <vector>
 
 #include "lib/match/dtw.h"
@@ -58,14 +62,18 @@ class StreamingMatcher {
 
  private:
   void Candidates(std::vector<uint32_t>* out);
+  // c(i, j) of window frame i against every frame j of motion k, computed once.
+  const uint64_t* CostsOf(size_t i, uint32_t k);
 
   const FeatureDatabase* db_;
   const FrameIndex* index_;
   MatcherParams params_;
   std::deque<std::vector<uint16_t>> window_;
   std::deque<FrameHits> hits_;  // per window frame: its neighbours, by motion
+  // per window frame: its frame costs against the motions matched while it was in it
+  std::deque<std::unordered_map<uint32_t, std::vector<uint64_t>>> costs_;
+  std::vector<const uint64_t*> cost_rows_;
   std::vector<MatchResult> ranked_;
-  std::vector<uint16_t> flat_;
   DtwWorkspace ws_;
   uint64_t cells_ = 0;
 };

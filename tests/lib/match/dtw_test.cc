@@ -243,9 +243,22 @@ TEST_CASE("subsequence DTW is the best span of the reference", "[match][dtw]") {
     size_t end = 99;
     REQUIRE(SubsequenceDtw(q.view(), r.view(), &end, &ws) == best);
     REQUIRE(end == best_end);
+    // The same over precomputed frame costs.
+    std::vector<std::vector<uint64_t>> costs(q.length, std::vector<uint64_t>(r.length));
+    std::vector<const uint64_t*> rows;
+    for (size_t i = 0; i < q.length; ++i) {
+      for (size_t j = 0; j < r.length; ++j) costs[i][j] = FrameCost(q.view().frame(i), r.view().frame(j), dim);
+      rows.push_back(costs[i].data());
+    }
+    end = 99;
+    REQUIRE(SubsequenceDtwOfCosts(q.length, r.length, rows.data(), &end, &ws) == best);
+    REQUIRE(end == best_end);
   }
   size_t end = 5;
   CHECK(SubsequenceDtw({nullptr, 0, 1}, {nullptr, 0, 1}, &end, &ws) == kDtwInfinity);
+  CHECK(end == 0);
+  end = 5;
+  CHECK(SubsequenceDtwOfCosts(0, 0, nullptr, &end, &ws) == kDtwInfinity);
   CHECK(end == 0);
 }
 

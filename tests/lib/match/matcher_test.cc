@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "lib/match/matcher.h"
@@ -84,6 +85,53 @@ TEST_CASE("the shortlist matcher agrees with the exhaustive one on noisy replays
     }
   }
   CHECK(static_cast<double>(agree) / static_cast<double>(total) > 0.95);
+}
+
+TEST_CASE("the frame costs kept from push to push give what each window matched afresh gives", "[match][matcher]") {
+  std::mt19937 rng(24);
+  const FeatureDatabase db = RandomDatabase(rng, 30, 8);
+  FrameIndex index;
+  index.Build(db.values.data(), db.frame_count(), db.dim);
+  MatcherParams params;
+  params.window = 6;
+  params.shortlist.max_motions = 8;
+  StreamingMatcher matcher(&db, &index, params);
+  std::uniform_int_distribution<int> noise(-2000, 2000);
+  std::vector<std::vector<uint16_t>> window;  // the live frames since the last Reset
+  std::set<std::vector<uint32_t>> shortlists;
+  DtwWorkspace ws;
+  size_t checked = 0;
+  for (uint32_t k : {3u, 11u, 20u, 7u}) {  // one live stream through four motions
+    if (k == 20) {                         // the person left and came back
+      matcher.Reset();
+      window.clear();
+    }
+    const SequenceView motion = db.motion(k);
+    for (size_t i = 0; i < motion.length; ++i) {
+      std::vector<uint16_t> live(motion.frame(i), motion.frame(i) + db.dim);
+      for (uint16_t& v : live) v = static_cast<uint16_t>(std::clamp(v + noise(rng), 0, 65535));
+      const MatchResult r = matcher.Push(live.data());
+      window.push_back(live);
+      if (window.size() > params.window) window.erase(window.begin());
+      std::vector<uint16_t> flat;
+      for (const std::vector<uint16_t>& f : window) flat.insert(flat.end(), f.begin(), f.end());
+      const SequenceView query{flat.data(), window.size(), db.dim};
+      std::vector<uint32_t> motions;
+      for (const MatchResult& m : matcher.ranked()) {
+        size_t end = 0;
+        REQUIRE(m.cost == SubsequenceDtw(query, db.motion(m.motion), &end, &ws));
+        REQUIRE(m.frame == end);
+        motions.push_back(m.motion);
+        ++checked;
+      }
+      REQUIRE_FALSE(motions.empty());
+      CHECK(r.cost == matcher.ranked()[0].cost);
+      std::sort(motions.begin(), motions.end());
+      shortlists.insert(motions);
+    }
+  }
+  CHECK(checked > 500);
+  CHECK(shortlists.size() > 4);  // the shortlist changed along the stream
 }
 
 TEST_CASE("no match: an empty database, and frames far from every motion", "[match][matcher]") {
