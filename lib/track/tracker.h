@@ -15,9 +15,12 @@
 // (PipelineOptions, lib/pipeline/user_pipeline.h): enter 2, leave 5, so one missed frame loses no one.
 // leave_frames holds for a user last seen at the image's left or right edge
 // (Detection::at_side_edge): people leave the view sideways. A user last seen clear
-// of both edges and missed in the open was lost by segmentation mid-view, or walked
-// out of the depth range; such a user is lost on the vanished_leave_frames-th frame
-// unseen, so a person segmentation misses for a few frames keeps their id.
+// of both edges, missed in the open with no detection within gate_mm of where they
+// were last seen or are predicted, vanished: segmentation lost them mid-view, or they
+// walked out of the depth range. Such a user is lost on the vanished_leave_frames-th
+// miss, so a person segmentation misses for a few frames keeps their id. (A detection
+// near their place, taken by another track, makes the miss an open one again: more
+// likely a piece of that person than someone gone.)
 // A miss is not in the open when the user's prediction lies behind a detection at
 // least 150 mm nearer (the line of sight to it passes within 450 mm of that
 // detection's centroid, at that detection's depth): in the tests' synthetic scenes,
