@@ -30,6 +30,26 @@ FeatureDatabase RandomDatabase(std::mt19937& rng, size_t motions, size_t dim) {
   return db;
 }
 
+// A live frame: a database frame with noise added to each value (clamped to uint16).
+std::vector<uint16_t> Noisy(const uint16_t* frame, size_t dim, std::uniform_int_distribution<int>& noise,
+                            std::mt19937& rng) {
+  std::vector<uint16_t> live(frame, frame + dim);
+  for (uint16_t& v : live) v = static_cast<uint16_t>(std::clamp(v + noise(rng), 0, 65535));
+  return live;
+}
+
+// A random database of `motions` motions (8 values a frame) and its frame index.
+struct IndexedDatabase {
+  FeatureDatabase db;
+  FrameIndex index;
+};
+
+IndexedDatabase RandomIndexed(std::mt19937& rng, size_t motions) {
+  IndexedDatabase d{RandomDatabase(rng, motions, 8), FrameIndex()};
+  d.index.Build(d.db.values.data(), d.db.frame_count(), d.db.dim);
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("a replayed database motion is found, frame by frame", "[match][matcher]") {
@@ -72,8 +92,7 @@ TEST_CASE("the shortlist matcher agrees with the exhaustive one on noisy replays
     b.Reset();
     const SequenceView motion = db.motion(k);
     for (size_t i = 0; i < motion.length; ++i) {
-      std::vector<uint16_t> live(motion.frame(i), motion.frame(i) + db.dim);
-      for (uint16_t& v : live) v = static_cast<uint16_t>(std::clamp(v + noise(rng), 0, 65535));
+      const std::vector<uint16_t> live = Noisy(motion.frame(i), db.dim, noise, rng);
       const MatchResult ra = a.Push(live.data()), rb = b.Push(live.data());
       REQUIRE(rb.matched);
       if (ra.motion == rb.motion && ra.frame == rb.frame) {
@@ -89,13 +108,10 @@ TEST_CASE("the shortlist matcher agrees with the exhaustive one on noisy replays
 
 TEST_CASE("the frame costs kept from push to push give what each window matched afresh gives", "[match][matcher]") {
   std::mt19937 rng(24);
-  const FeatureDatabase db = RandomDatabase(rng, 30, 8);
-  FrameIndex index;
-  index.Build(db.values.data(), db.frame_count(), db.dim);
-  MatcherParams params;
-  params.window = 6;
-  params.shortlist.max_motions = 8;
-  StreamingMatcher matcher(&db, &index, params);
+  const IndexedDatabase data = RandomIndexed(rng, 30);
+  const FeatureDatabase& db = data.db;
+  const MatcherParams params{.window = 6, .shortlist = {.max_motions = 8}};
+  StreamingMatcher matcher(&db, &data.index, params);
   std::uniform_int_distribution<int> noise(-2000, 2000);
   std::vector<std::vector<uint16_t>> window;  // the live frames since the last Reset
   std::set<std::vector<uint32_t>> shortlists;
@@ -108,8 +124,7 @@ TEST_CASE("the frame costs kept from push to push give what each window matched 
     }
     const SequenceView motion = db.motion(k);
     for (size_t i = 0; i < motion.length; ++i) {
-      std::vector<uint16_t> live(motion.frame(i), motion.frame(i) + db.dim);
-      for (uint16_t& v : live) v = static_cast<uint16_t>(std::clamp(v + noise(rng), 0, 65535));
+      const std::vector<uint16_t> live = Noisy(motion.frame(i), db.dim, noise, rng);
       const MatchResult r = matcher.Push(live.data());
       window.push_back(live);
       if (window.size() > params.window) window.erase(window.begin());
@@ -161,13 +176,10 @@ TEST_CASE("no match: an empty database, and frames far from every motion", "[mat
 
 TEST_CASE("the matcher ranks every candidate by cost and keeps the newest frame's neighbours", "[match][matcher]") {
   std::mt19937 rng(23);
-  const FeatureDatabase db = RandomDatabase(rng, 12, 8);
-  FrameIndex index;
-  index.Build(db.values.data(), db.frame_count(), db.dim);
-  MatcherParams params;
-  params.window = 5;
-  params.shortlist = {8, 6, ShortlistRanking::kNearestBound};
-  StreamingMatcher matcher(&db, &index, params);
+  const IndexedDatabase data = RandomIndexed(rng, 12);
+  const FeatureDatabase& db = data.db;
+  const MatcherParams params{.window = 5, .shortlist = {8, 6, ShortlistRanking::kNearestBound}};
+  StreamingMatcher matcher(&db, &data.index, params);
   const SequenceView motion = db.motion(4);
   for (size_t i = 0; i < motion.length; ++i) {
     const MatchResult r = matcher.Push(motion.frame(i));
