@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <string>
 
 #include "lib/forest/estimate.h"
 #include "lib/forest/model_bytes.h"
@@ -32,8 +33,9 @@ Result<std::unique_ptr<SqliteConnection>> MigratedInMemory(SqliteConnection& fil
   return mem;
 }
 
-// Which BLOB of a frame row failed to decode ("" = none).
-const char* DecodeFrame(const SqliteStatement& row, MotionFrame* f) {
+// What is wrong with a frame row ("" = nothing): a BLOB that failed to decode, or a
+// descriptor that is not `coefficients` long.
+std::string DecodeFrame(const SqliteStatement& row, size_t coefficients, MotionFrame* f) {
   f->frame_index = static_cast<uint32_t>(row.ColumnInt(1));
   if (!DecodeDescriptor(row.ColumnBlobView(2), &f->descriptor)) return "bad descriptor BLOB";
   if (!DecodeSkeleton(row.ColumnBlobView(3), &f->skeleton)) return "bad skeleton BLOB";
@@ -53,8 +55,10 @@ const char* DecodeFrame(const SqliteStatement& row, MotionFrame* f) {
   if (row.ColumnIsNull(16)) {
     f->projection.clear();
   } else if (!DecodeProjection(row.ColumnBlobView(16), &f->projection)) {
-    return "bad projection BLOB";
+    return "bad projection BLOB (" + std::to_string(row.ColumnBlobView(16).size()) + " bytes, not " +
+           std::to_string(kProjectionBlobBytes) + ")";
   }
+  if (f->descriptor.values.size() != coefficients) return "descriptor of the wrong length";
   return "";
 }
 
@@ -88,16 +92,9 @@ Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_o
       last_id = id;
     }
     MotionFrame& f = m->frames.emplace_back();
-    const char* problem = DecodeFrame(*q, &f);
-    if (*problem == '\0' && f.descriptor.values.size() != k) problem = "descriptor of the wrong length";
-    if (*problem != '\0') {
-      std::string what = problem;
-      if (what == "bad projection BLOB") {
-        what += " (" + std::to_string(q->ColumnBlobView(16).size()) + " bytes, not " +
-                std::to_string(kProjectionBlobBytes) + ")";
-      }
+    if (const std::string problem = DecodeFrame(*q, k, &f); !problem.empty()) {
       return Status::Corruption(db.path() + ": motion " + m->uuid + " frame " + std::to_string(q->ColumnInt(1)) + ": " +
-                                what);
+                                problem);
     }
   }
 }

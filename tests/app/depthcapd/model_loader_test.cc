@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "app/depthcapd/model_loader.h"
+#include "lib/store/codec.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
 #include "lib/store/write.h"
@@ -24,6 +25,16 @@ namespace {
 std::string TwoMotionDatabase() {
   return testing::WriteDatabase(testing::MakeTempDir() + "/motions.db",
                                 {testing::MakeMotion("a", 6, 1), testing::MakeMotion("b", 6, 2)});
+}
+
+// The loader's refusal of the database at `path` after `sql` changed one frame row: a
+// Corruption status.
+Status RefusalAfter(const std::string& path, const std::string& sql) {
+  testing::ExecSql(path, sql, 1);
+  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
+  REQUIRE_FALSE(model.ok());
+  CHECK(model.status().code() == StatusCode::kCorruption);
+  return model.status();
 }
 
 std::string ComputedIdentity(const std::string& path) {
@@ -83,14 +94,11 @@ TEST_CASE("the daemon's loader refuses a frame changed under its content hash", 
   const std::string path = TwoMotionDatabase();
   // One byte of one joint of frame 4 of motion "b": sizes and the identity unchanged,
   // so only the recomputed content hash can tell.
-  testing::ExecSql(path,
+  const Status refused =
+      RefusalAfter(path,
                    "UPDATE frames SET skeleton = substr(skeleton, 1, 100) || x'7f' || substr(skeleton, 102) "
-                   "WHERE frame_index = 4 AND motion_id = (SELECT id FROM motions WHERE name = 'b')",
-                   1);
-  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
-  REQUIRE_FALSE(model.ok());
-  CHECK(model.status().code() == StatusCode::kCorruption);
-  CHECK_THAT(model.status().message(),
+                   "WHERE frame_index = 4 AND motion_id = (SELECT id FROM motions WHERE name = 'b')");
+  CHECK_THAT(refused.message(),
              Catch::Contains(path) && Catch::Contains("motion b (") && Catch::Contains("content hash mismatch"));
 }
 
@@ -99,12 +107,19 @@ TEST_CASE("the daemon's loader refuses a frame BLOB of the wrong size, naming mo
   Result<MotionDatabase> before = LoadMotionDatabase(path);
   REQUIRE(before.ok());
   const std::string uuid = before->motions[0].uuid;
-  testing::ExecSql(path,
-                   "UPDATE frames SET live_skeleton = randomblob(359) "
-                   "WHERE frame_index = 2 AND motion_id = (SELECT id FROM motions WHERE name = 'a')",
-                   1);
-  ModelResult model = DatabaseModelLoader(path, ModelOptions{})();
-  REQUIRE_FALSE(model.ok());
-  CHECK(model.status().code() == StatusCode::kCorruption);
-  CHECK_THAT(model.status().message(), Catch::Contains(path + ": motion " + uuid + " frame 2: bad live_skeleton BLOB"));
+  const Status live = RefusalAfter(path,
+                                   "UPDATE frames SET live_skeleton = randomblob(359) "
+                                   "WHERE frame_index = 2 AND motion_id = (SELECT id FROM motions WHERE name = 'a')");
+  CHECK_THAT(live.message(), Catch::Contains(path + ": motion " + uuid + " frame 2: bad live_skeleton BLOB"));
+  const std::string other = TwoMotionDatabase();
+  Result<MotionDatabase> other_db = LoadMotionDatabase(other);
+  REQUIRE(other_db.ok());
+  const std::string other_uuid = other_db->motions[0].uuid;
+  const Status projection =
+      RefusalAfter(other,
+                   "UPDATE frames SET projection = randomblob(10) "
+                   "WHERE frame_index = 3 AND motion_id = (SELECT id FROM motions WHERE name = 'a')");
+  CHECK_THAT(projection.message(),
+             Catch::Contains(other + ": motion " + other_uuid + " frame 3: bad projection BLOB (10 bytes, not " +
+                             std::to_string(kProjectionBlobBytes) + ")"));
 }
