@@ -7,15 +7,14 @@
 
 namespace depthcap {
 std::vector<uint32_t> DepthHistogram(const DepthFrame& frame, const Mask* keep) {
-  // One pass, the bins growing to the deepest depth seen (a few thousand, not 65,536).
-  std::vector<uint32_t> h(4096, 0);
+  // One pass, the bins growing to the deepest depth seen.
+  std::vector<uint32_t> h(segment_steps::kFirstHistogramBins, 0);
   uint16_t deepest = 0;
   const size_t n = frame.depth_mm.size();
   for (size_t i = 0; i < n; ++i) {
     const uint16_t z = frame.depth_mm[i];
     if (keep != nullptr && !keep->data[i]) continue;
-    if (z >= h.size()) h.resize(std::max<size_t>(size_t{z} + 1, 2 * h.size()), 0);
-    ++h[z];
+    segment_steps::CountDepth(h, z);
     deepest = std::max(deepest, z);
   }
   h.resize(static_cast<size_t>(deepest) + 1);

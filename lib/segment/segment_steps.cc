@@ -10,8 +10,6 @@
 namespace depthcap::segment_steps {
 namespace {
 
-constexpr size_t kFirstHistogramBins = 4096;  // mm
-
 // Non-zero pixels that are neither floor nor beyond the far plane, and their 1 mm
 // depth histogram (as DepthHistogram(frame, &mask) gives it), in one pass.
 struct CandidatePixels {
@@ -20,8 +18,7 @@ struct CandidatePixels {
 };
 
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
-  // The histogram grows to the deepest candidate as the pixels come (most frames reach
-  // a few metres: a few thousand bins to clear, not 65,536).
+  // The histogram grows to the deepest candidate as the pixels come (CountDepth).
   CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
   uint16_t deepest = 0;
   const uint16_t far = o.far_plane_mm > 0 ? o.far_plane_mm : uint16_t{65535};
@@ -39,8 +36,7 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
         if (floor.HeightMm(p) < tol) continue;
       }
       out[u] = 1;
-      if (z >= c.histogram.size()) c.histogram.resize(std::max<size_t>(size_t{z} + 1, 2 * c.histogram.size()), 0);
-      ++c.histogram[z];
+      CountDepth(c.histogram, z);
       deepest = std::max(deepest, z);
     }
   }

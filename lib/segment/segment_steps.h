@@ -5,6 +5,7 @@
 // Thread-safety: pure functions.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,6 +19,16 @@
 #include "lib/segment/threshold.h"
 
 namespace depthcap::segment_steps {
+
+// A 1 mm depth histogram's first size (bins, mm): most frames reach a few metres, so a
+// few thousand bins to clear, not 65,536.
+inline constexpr size_t kFirstHistogramBins = 4096;
+
+// Counts depth `z` into `histogram`, which grows (at least doubling) to hold it.
+inline void CountDepth(std::vector<uint32_t>& histogram, uint16_t z) {
+  if (z >= histogram.size()) histogram.resize(std::max<size_t>(size_t{z} + 1, 2 * histogram.size()), 0);
+  ++histogram[z];
+}
 
 // InvalidArgument when the frame is empty or its sample count is not width x height.
 Status CheckFrame(const DepthFrame& frame);
