@@ -17,7 +17,6 @@
 #include "app/depthcap/args.h"
 #include "app/depthcap/db_commands.h"
 #include "app/depthcap/enroll_items.h"
-#include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/performer/motion.h"
 #include "lib/store/write.h"
@@ -172,7 +171,7 @@ int RunDbEnroll(const std::vector<std::string>& args) {
     if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
     items = std::move(*listed);
   } else {
-    EnrollItem item{[mat, skeleton_file] { return OpenMsrSource(mat, skeleton_file); }, {}, mat};
+    EnrollItem item = MsrItem(mat, skeleton_file, {});
     std::string stem = std::filesystem::path(mat).stem().string();
     if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
     item.label.name = name.empty() ? stem : name;

@@ -1,14 +1,18 @@
 #include "app/depthcap/enroll_items.h"
 
+#include <utility>
+
 #include "lib/enroll/msr_source.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
 
-EnrollItem MsrItem(const MsrSequence& seq) {
-  const std::string depth = seq.depth_path, skeleton = seq.skeleton_path;
-  return {[depth, skeleton] { return OpenMsrSource(depth, skeleton); }, MsrLabel(seq), depth};
+EnrollItem MsrItem(const std::string& depth_path, const std::string& skeleton_path, MotionLabel label) {
+  return {[depth_path, skeleton_path] { return OpenMsrSource(depth_path, skeleton_path); }, std::move(label),
+          depth_path};
 }
+
+EnrollItem MsrItem(const MsrSequence& seq) { return MsrItem(seq.depth_path, seq.skeleton_path, MsrLabel(seq)); }
 
 Status EnrollEach(const std::vector<EnrollItem>& items, const EnrollOptions& options, const std::string& title,
                   const EnrollSink& sink, EnrollStats* total) {

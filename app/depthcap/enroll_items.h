@@ -24,7 +24,10 @@ struct EnrollItem {
   std::string where;
 };
 
-// An MSR Action3D sequence (lib/enroll/msr_source.h), labelled MsrLabel(seq).
+// An MSR Action3D recording (lib/enroll/msr_source.h): its depth .mat and skeleton
+// file, under `label`.
+EnrollItem MsrItem(const std::string& depth_path, const std::string& skeleton_path, MotionLabel label);
+// A listed sequence, labelled MsrLabel(seq).
 EnrollItem MsrItem(const MsrSequence& seq);
 
 // What EnrollEach does with each item: `relabel` (when set) may change the item's
