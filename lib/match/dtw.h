@@ -113,8 +113,8 @@ namespace depthcap {
 uint64_t SubsequenceDtw(const SequenceView& query, const SequenceView& ref, size_t* end, DtwWorkspace* ws);
 
 // The same over precomputed costs: cost_rows[i][j] = c(i, j) for the query's frame i
-// (i < n) and the reference's frame j (j < m). A caller that matches a sliding window
-// computes each live frame's costs once, not once per window it is in.
+// (i < n) and the reference's frame j (j < m): a caller matching a sliding window
+// keeps each live frame's costs while it is in the window.
 uint64_t SubsequenceDtwOfCosts(size_t n, size_t m, const uint64_t* const* cost_rows, size_t* end, DtwWorkspace* ws);
 
 }  // namespace depthcap

@@ -9,8 +9,7 @@
 // neighbours index queries (each live frame's neighbours are cached, so only the new
 // frame queries the index). A live frame's frame costs c(i, j) against a motion are
 // computed once and kept while it stays in the window: with a steady shortlist each
-// push computes only the newest frame's (cell values, and so every result, are the
-// same as computed afresh).
+// push computes only the newest frame's.
 //
 // No match: when the best cost per window frame exceeds max_cost_per_frame (0 = no
 // limit), or the database is empty. Confidence in [0, 1]: 1 - best / second-best

@@ -20,9 +20,9 @@
 // LivePipeline's outputs bit for bit (SegmentPeople's one person is SegmentPerson's;
 // the tracker's hysteresis is PresenceFilter's rule for each person), as long as the
 // segmented person moves less than the tracker's gate (500 mm) between sightings and
-// vanished_leave_frames is leave_frames. With its default (15) a person missed
-// mid-view, away from the image's side edges, is held up to 15 frames where
-// LivePipeline loses them after leave_frames.
+// vanished_leave_frames is leave_frames (PresenceFilter has one rule for every miss;
+// with the default, 15, a person missed mid-view, away from the image's side edges,
+// is held up to 15 frames: lib/track/tracker.h).
 // Where segmentation jumps farther for a frame (to another region of the room), the
 // tracker takes the jump for someone else: the user is held (missed) and the jump
 // starts a tentative track, where LivePipeline matched the jump as the user.
