@@ -314,12 +314,6 @@ TEST_CASE("PutMotion refuses a projection of the wrong length", "[store]") {
   CHECK((*editor)->PutMotion(WithProjection(MakeMotion("ok", 2, 1))).ok());
 }
 
-}  // namespace
-}  // namespace depthcap
-
-namespace depthcap {
-namespace {
-
 // The canonical bytes of docs/database.md written one value at a time with the
 // codec's little-endian writers (how ContentHash encoded frames before it copied whole
 // arrays), for comparing the two.
