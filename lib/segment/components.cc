@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <limits>
 
 namespace depthcap {
 namespace {
@@ -134,11 +135,27 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
     r.min_u = std::min(r.min_u, from.min_u), r.max_u = std::max(r.max_u, from.max_u);
     r.min_v = std::min(r.min_v, from.min_v), r.max_v = std::max(r.max_v, from.max_v);
   }
-  // Second pass: every candidate's final label (label[i] >= 0 exactly at candidates).
-  for (size_t i = 0; i < n; ++i) {
-    if (label[i] >= 0) label[i] = region_of[static_cast<size_t>(label[i])];
+  // Second pass: every candidate's final label (label[i] >= 0 exactly at candidates,
+  // all of them inside the regions' bounding box).
+  if (out.regions.empty()) return out;
+  const Region box = BoundingBox(out.regions);
+  for (int v = box.min_v; v <= box.max_v; ++v) {
+    int32_t* row = label + static_cast<size_t>(v) * static_cast<size_t>(w);
+    for (int u = box.min_u; u <= box.max_u; ++u)
+      if (row[u] >= 0) row[u] = region_of[static_cast<size_t>(row[u])];
   }
   return out;
+}
+
+Region BoundingBox(const std::vector<Region>& regions) {
+  Region box;
+  box.min_u = box.min_v = std::numeric_limits<int>::max();
+  box.max_u = box.max_v = std::numeric_limits<int>::min();
+  for (const Region& r : regions) {
+    box.min_u = std::min(box.min_u, r.min_u), box.max_u = std::max(box.max_u, r.max_u);
+    box.min_v = std::min(box.min_v, r.min_v), box.max_v = std::max(box.max_v, r.max_v);
+  }
+  return box;
 }
 
 size_t FillSmallHoles(Mask& mask, int min_u, int min_v, int max_u, int max_v, size_t max_hole_px) {

@@ -36,6 +36,10 @@ struct RegionLabels {
 // REQUIRES: candidate has the frame's size; candidate pixels have depth > 0.
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity);
 
+// The box holding every region's box (only the box is set); empty (min > max) for
+// none.
+Region BoundingBox(const std::vector<Region>& regions);
+
 // Sets the pixels of 4-connected unset regions of `mask` that do not touch the
 // bounding box [min_u, max_u] x [min_v, max_v] border and have at most max_hole_px
 // pixels. Returns the number of pixels set.

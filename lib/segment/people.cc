@@ -157,10 +157,14 @@ Labelled Label(const DepthFrame& frame, const Mask& candidates, const SegmenterO
 }
 
 // The near class's labelling with the far class's appended (region indices offset).
-void Append(Labelled* near, Labelled far) {
+void Append(const DepthFrame& frame, Labelled* near, Labelled far) {
   const int32_t offset = static_cast<int32_t>(near->labels.regions.size());
-  for (size_t i = 0; i < near->labels.label.size(); ++i)
-    if (far.labels.label[i] >= 0) near->labels.label[i] = far.labels.label[i] + offset;
+  const Region box = BoundingBox(far.labels.regions);  // holds every far pixel
+  for (int v = box.min_v; v <= box.max_v; ++v)
+    for (int u = box.min_u; u <= box.max_u; ++u) {
+      const size_t i = frame.index(u, v);
+      if (far.labels.label[i] >= 0) near->labels.label[i] = far.labels.label[i] + offset;
+    }
   near->labels.regions.insert(near->labels.regions.end(), far.labels.regions.begin(), far.labels.regions.end());
   near->cut.insert(near->cut.end(), far.cut.begin(), far.cut.end());
   for (Pick p : far.picks) {
@@ -414,7 +418,7 @@ Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const Segmente
     out.background_split = !l.picks.empty();
     if (out.background_split) {
       pass.assign(l.labels.regions.size(), 0);
-      Append(&l, Label(frame, FarClass(prep.candidates, frame, prep.threshold_mm), o, t));
+      Append(frame, &l, Label(frame, FarClass(prep.candidates, frame, prep.threshold_mm), o, t));
       pass.resize(l.labels.regions.size(), 1);
     }
   }
