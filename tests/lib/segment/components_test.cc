@@ -129,6 +129,26 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
   CHECK(regions_seen > 200);  // the scenes do split into many regions
 }
 
+TEST_CASE("BoundingBox holds every candidate of the labelled regions and no more", "[segment][components]") {
+  for (uint32_t seed = 1; seed <= 30; ++seed) {
+    DepthFrame frame;
+    Mask mask;
+    RandomScene(seed, 50 + static_cast<int>(seed % 4) * 17, 40 + static_cast<int>(seed % 3) * 9, &frame, &mask);
+    int min_u = frame.width, max_u = -1, min_v = frame.height, max_v = -1;
+    for (int v = 0; v < frame.height; ++v)
+      for (int u = 0; u < frame.width; ++u) {
+        if (!mask.at(u, v)) continue;
+        min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
+      }
+    const Region box = BoundingBox(LabelDepthRegions(frame, mask, DepthContinuity{}).regions);
+    INFO("seed " << seed);
+    REQUIRE(max_u >= 0);
+    CHECK((box.min_u == min_u && box.max_u == max_u && box.min_v == min_v && box.max_v == max_v));
+  }
+  const Region none = BoundingBox({});
+  CHECK((none.min_u > none.max_u && none.min_v > none.max_v));
+}
+
 TEST_CASE("FillSmallHoles fills what OpenCV's connected components call small holes", "[segment][components]") {
   size_t filled_total = 0;
   for (uint32_t seed = 1; seed <= 80; ++seed) {
