@@ -1,8 +1,10 @@
 // Mask: a binary image the size of a DepthFrame (1 = the person, 0 = not).
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace depthcap {
@@ -22,6 +24,23 @@ struct Mask {
   uint8_t& at(int u, int v) { return data[index(u, v)]; }
   size_t count() const;  // pixels set
 };
+
+// The first u in [u, end) with row[u] != 0, or end; eight bytes at a time over the
+// empty stretches (most of a frame is not the person).
+inline int NextSetInRow(const uint8_t* row, int u, int end) {
+  while (u + 8 <= end) {
+    uint64_t word;
+    std::memcpy(&word, row + u, sizeof word);
+    if (word == 0) {
+      u += 8;
+      continue;
+    }
+    if constexpr (std::endian::native == std::endian::little) return u + std::countr_zero(word) / 8;
+    break;
+  }
+  while (u < end && row[u] == 0) ++u;
+  return u;
+}
 
 // Intersection over union of two masks of the same size; 1 when both are empty.
 double MaskIoU(const Mask& a, const Mask& b);

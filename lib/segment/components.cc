@@ -51,23 +51,6 @@ const std::vector<uint16_t>& StepTable(const DepthContinuity& c) {
   return t;
 }
 
-// The first u in [u, end) with row[u] != 0, or end; eight bytes at a time over the
-// empty stretches (most of a frame is not a candidate).
-int NextSet(const uint8_t* row, int u, int end) {
-  while (u + 8 <= end) {
-    uint64_t word;
-    std::memcpy(&word, row + u, sizeof word);
-    if (word == 0) {
-      u += 8;
-      continue;
-    }
-    if constexpr (std::endian::native == std::endian::little) return u + std::countr_zero(word) / 8;
-    break;
-  }
-  while (u < end && row[u] == 0) ++u;
-  return u;
-}
-
 }  // namespace
 
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity) {
@@ -85,7 +68,7 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
   // run by run of candidates.
   for (int v = 0; v < h; ++v) {
     const size_t row = static_cast<size_t>(v) * static_cast<size_t>(w);
-    for (int u = NextSet(m + row, 0, w), end = u; u < w; u = NextSet(m + row, end, w)) {
+    for (int u = NextSetInRow(m + row, 0, w), end = u; u < w; u = NextSetInRow(m + row, end, w)) {
       for (end = u; end < w && m[row + static_cast<size_t>(end)]; ++end) {
       }
       for (; u < end; ++u) {

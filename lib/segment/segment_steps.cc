@@ -17,6 +17,11 @@ struct CandidatePixels {
   std::vector<uint32_t> histogram;
 };
 
+// out[u] = 1 where 0 < row[u] <= far, else 0 (z - 1 < far: no reading wraps to 65535).
+void MarkReadings(const uint16_t* __restrict row, int width, uint16_t far, uint8_t* __restrict out) {
+  for (int u = 0; u < width; ++u) out[u] = static_cast<uint16_t>(row[u] - 1) < far;
+}
+
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
   // The histogram grows to the deepest candidate as the pixels come (CountDepth).
   CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
@@ -25,19 +30,25 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
   for (int v = 0; v < frame.height; ++v) {
     const uint16_t* row = &frame.depth_mm[frame.index(0, v)];
     uint8_t* out = &c.mask.data[c.mask.index(0, v)];
-    for (int u = 0; u < frame.width; ++u) {
-      const uint16_t z = row[u];
-      if (z == 0 || z > far) continue;
-      if (floor.valid) {
-        const float zm = static_cast<float>(z) * 0.001f;
-        const float tol =
-            static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
-        const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
-        if (floor.HeightMm(p) < tol) continue;
+    // Readings up to the far plane (a loop the compiler vectorises), then the floor
+    // and the histogram at those only, run by run.
+    MarkReadings(row, frame.width, far, out);
+    for (int u = NextSetInRow(out, 0, frame.width); u < frame.width; u = NextSetInRow(out, u, frame.width)) {
+      for (; u < frame.width && out[u]; ++u) {
+        const uint16_t z = row[u];
+        if (floor.valid) {
+          const float zm = static_cast<float>(z) * 0.001f;
+          const float tol =
+              static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
+          const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
+          if (floor.HeightMm(p) < tol) {
+            out[u] = 0;
+            continue;
+          }
+        }
+        CountDepth(c.histogram, z);
+        deepest = std::max(deepest, z);
       }
-      out[u] = 1;
-      CountDepth(c.histogram, z);
-      deepest = std::max(deepest, z);
     }
   }
   c.histogram.resize(static_cast<size_t>(deepest) + 1);

@@ -1,3 +1,5 @@
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "lib/core/depth_frame.h"
@@ -94,6 +96,25 @@ TEST_CASE("Mask IoU", "[core]") {
   a.at(0, 0) = a.at(1, 0) = 1;
   b.at(1, 0) = b.at(2, 0) = 1;
   CHECK(MaskIoU(a, b) == Approx(1.0 / 3.0));
+}
+
+TEST_CASE("NextSetInRow finds the first set byte a plain scan finds", "[core]") {
+  // Rows of every length to 40 with set bytes at every place, alone and in runs, so
+  // the eight-byte steps meet set bytes at each offset and at the row's end.
+  for (int width = 0; width <= 40; ++width) {
+    for (int set = -1; set < width; ++set) {
+      for (int run = 1; run <= 3; ++run) {
+        std::vector<uint8_t> row(static_cast<size_t>(width), 0);
+        for (int k = 0; k < run && set >= 0 && set + k < width; ++k) row[static_cast<size_t>(set + k)] = 1;
+        for (int from = 0; from <= width; ++from) {
+          int expected = from;
+          while (expected < width && row[static_cast<size_t>(expected)] == 0) ++expected;
+          INFO("width " << width << " set " << set << " run " << run << " from " << from);
+          REQUIRE(NextSetInRow(row.data(), from, width) == expected);
+        }
+      }
+    }
+  }
 }
 
 TEST_CASE("Joint names round-trip", "[core]") {
