@@ -117,24 +117,27 @@ uint16_t LowerMedian(std::vector<uint16_t>* depths) {
 PersonStats ComputeStats(const DepthFrame& frame, const Mask& mask, const Region& r) {
   PersonStats s;
   s.min_u = r.min_u, s.min_v = r.min_v, s.max_u = r.max_u, s.max_v = r.max_v;
-  double su = 0, sv = 0, sx = 0, sy = 0, sz = 0;
+  int64_t su = 0, sv = 0;  // pixel sums: exact, as doubles summing integers were
+  double sx = 0, sy = 0, sz = 0;
   std::vector<uint16_t> depths;  // the person's, for the median (the mask is 0 outside r)
   depths.reserve(static_cast<size_t>(r.pixel_count));
   for (int v = r.min_v; v <= r.max_v; ++v) {
-    for (int u = r.min_u; u <= r.max_u; ++u) {
-      if (!mask.at(u, v)) continue;
-      ++s.pixel_count;
-      su += u, sv += v;
-      const uint16_t z = frame.at(u, v);
-      if (z == 0) continue;
-      const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
-      sx += p.x, sy += p.y, sz += p.z;
-      depths.push_back(z);
+    const uint8_t* row = &mask.data[mask.index(0, v)];
+    for (int u = NextSetInRow(row, r.min_u, r.max_u + 1); u <= r.max_u; u = NextSetInRow(row, u, r.max_u + 1)) {
+      for (; u <= r.max_u && row[u]; ++u) {
+        ++s.pixel_count;
+        su += u, sv += v;
+        const uint16_t z = frame.at(u, v);
+        if (z == 0) continue;
+        const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
+        sx += p.x, sy += p.y, sz += p.z;
+        depths.push_back(z);
+      }
     }
   }
   const size_t with_depth = depths.size();
   const double n = static_cast<double>(s.pixel_count);
-  s.centroid_px = {static_cast<float>(su / n), static_cast<float>(sv / n)};
+  s.centroid_px = {static_cast<float>(static_cast<double>(su) / n), static_cast<float>(static_cast<double>(sv) / n)};
   const double nd = static_cast<double>(std::max<size_t>(with_depth, 1));
   s.centroid_mm = {static_cast<float>(sx / nd), static_cast<float>(sy / nd), static_cast<float>(sz / nd)};
   s.median_depth_mm = LowerMedian(&depths);
@@ -263,11 +266,11 @@ Person MaskAndStats(const DepthFrame& frame, const RegionLabels& labels, int per
     r.min_u = std::min(r.min_u, kept.min_u), r.max_u = std::max(r.max_u, kept.max_u);
     r.min_v = std::min(r.min_v, kept.min_v), r.max_v = std::max(r.max_v, kept.max_v);
   }
+  const std::vector<uint8_t> kept(keep.begin(), keep.end());  // a byte per region, cheaper to read than bits
   for (int v = r.min_v; v <= r.max_v; ++v) {
-    for (int u = r.min_u; u <= r.max_u; ++u) {
-      const int32_t l = labels.label[frame.index(u, v)];
-      if (l >= 0 && keep[static_cast<size_t>(l)]) out.mask.at(u, v) = 1;
-    }
+    const int32_t* label = &labels.label[frame.index(0, v)];
+    uint8_t* row = &out.mask.data[out.mask.index(0, v)];
+    for (int u = r.min_u; u <= r.max_u; ++u) row[u] = label[u] >= 0 && kept[static_cast<size_t>(label[u])];
   }
   const size_t max_hole = static_cast<size_t>(o.tuning.max_hole_fraction * static_cast<double>(out.mask.data.size()));
   FillSmallHoles(out.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);
