@@ -156,25 +156,32 @@ size_t FillSmallHoles(Mask& mask, int min_u, int min_v, int max_u, int max_v, si
     for (int u = 0; u < w; ++u) out[u] = row[u] ? kSet : kUnseen;
   }
   const uint32_t bw32 = static_cast<uint32_t>(bw), size = static_cast<uint32_t>(state.size());
-  // Every pixel is pushed at most once per flood: the stack never holds more than the box.
-  std::vector<uint32_t> stack(size), members;
-  // Marks the 4-connected kUnseen pixels reachable from `seed` (kUnseen) as `as`,
-  // appending them to `reached` when it is not null.
+  std::vector<uint32_t> seeds, members;
+  seeds.reserve(1024);
+  // Marks the 4-connected kUnseen pixels reachable from `seed` (kUnseen) as `as`, a
+  // row's run at a time (a scanline fill), appending them to `reached` when it is not
+  // null. Each run seeds the first pixel of every kUnseen run beside it in the rows
+  // above and below; a seed marked meanwhile is skipped.
   auto flood = [&](uint32_t seed, uint8_t as, std::vector<uint32_t>* reached) {
-    uint32_t* const bottom = stack.data();
-    uint32_t* top = bottom;
-    state[seed] = as;
-    *top++ = seed;
-    while (top != bottom) {
-      const uint32_t i = *--top;
-      if (reached) reached->push_back(i);
-      const uint32_t u = i % bw32;
-      const uint32_t next[4] = {u > 0 ? i - 1 : i, u + 1 < bw32 ? i + 1 : i, i >= bw32 ? i - bw32 : i,
-                                i + bw32 < size ? i + bw32 : i};
-      for (const uint32_t j : next) {
-        if (state[j] != kUnseen) continue;  // the pixel itself (no neighbour there) is marked
-        state[j] = as;
-        *top++ = j;
+    seeds.clear();
+    seeds.push_back(seed);
+    while (!seeds.empty()) {
+      const uint32_t i = seeds.back();
+      seeds.pop_back();
+      if (state[i] != kUnseen) continue;
+      const uint32_t row = i - i % bw32, row_end = row + bw32;
+      uint32_t l = i, r = i + 1;  // the run [l, r)
+      while (l > row && state[l - 1] == kUnseen) --l;
+      while (r < row_end && state[r] == kUnseen) ++r;
+      for (uint32_t j = l; j < r; ++j) state[j] = as;
+      if (reached) {
+        for (uint32_t j = l; j < r; ++j) reached->push_back(j);
+      }
+      for (const bool up : {true, false}) {
+        if (up ? row == 0 : row_end == size) continue;
+        const uint32_t a = up ? l - bw32 : l + bw32, b = up ? r - bw32 : r + bw32;
+        for (uint32_t j = a; j < b; ++j)
+          if (state[j] == kUnseen && (j == a || state[j - 1] != kUnseen)) seeds.push_back(j);
       }
     }
   };
