@@ -219,24 +219,32 @@ bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, const 
   const int u0 = std::max(0, p.min_u - gap), v0 = std::max(0, p.min_v - gap);
   const int u1 = std::min(frame.width - 1, p.max_u + gap), v1 = std::min(frame.height - 1, p.max_v + gap);
   // Nearest kept depth within the gap radius (a min filter; 65535 = none).
+  const std::vector<uint8_t> kept(keep->begin(), keep->end()), blocked(taken->begin(), taken->end());  // bytes
   cv::Mat nearest(v1 - v0 + 1, u1 - u0 + 1, CV_16U);
-  for (int v = v0; v <= v1; ++v)
+  for (int v = v0; v <= v1; ++v) {
+    const int32_t* label = &labels.label[frame.index(0, v)];
+    const uint16_t* depth = &frame.depth_mm[frame.index(0, v)];
+    uint16_t* out = nearest.ptr<uint16_t>(v - v0);
     for (int u = u0; u <= u1; ++u) {
-      const int32_t l = labels.label[frame.index(u, v)];
-      const bool kept = l >= 0 && (*keep)[static_cast<size_t>(l)];
-      nearest.at<uint16_t>(v - v0, u - u0) = kept && frame.at(u, v) ? frame.at(u, v) : uint16_t{65535};
+      const bool is_kept = label[u] >= 0 && kept[static_cast<size_t>(label[u])];
+      out[u - u0] = is_kept && depth[u] ? depth[u] : uint16_t{65535};
     }
+  }
   cv::erode(nearest, nearest, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * gap + 1, 2 * gap + 1)));
   std::vector<Contact> contact(labels.regions.size());
-  for (int v = v0; v <= v1; ++v)
+  for (int v = v0; v <= v1; ++v) {
+    const int32_t* label = &labels.label[frame.index(0, v)];
+    const uint16_t* depth = &frame.depth_mm[frame.index(0, v)];
+    const uint16_t* in = nearest.ptr<uint16_t>(v - v0);
     for (int u = u0; u <= u1; ++u) {
-      const int32_t l = labels.label[frame.index(u, v)];
-      const uint16_t near = nearest.at<uint16_t>(v - v0, u - u0);
-      if (l < 0 || (*taken)[static_cast<size_t>(l)] || near == 65535) continue;
+      const int32_t l = label[u];
+      const uint16_t near = in[u - u0];
+      if (l < 0 || near == 65535 || blocked[static_cast<size_t>(l)]) continue;
       Contact& c = contact[static_cast<size_t>(l)];
       ++c.pixels;
-      c.step_sum_mm += static_cast<double>(near) - static_cast<double>(frame.at(u, v));
+      c.step_sum_mm += static_cast<double>(near) - static_cast<double>(depth[u]);
     }
+  }
   const double max_pixels = o.tuning.satellite_max_share * static_cast<double>(p.pixel_count);
   bool added = false;
   for (size_t r = 0; r < labels.regions.size(); ++r) {
