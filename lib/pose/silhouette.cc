@@ -38,9 +38,11 @@ const Point3& At(const Skeleton& s, Joint j) { return s[j].position; }
 
 // Two-pass 3-4 chamfer distance to the nonzero cells of `depth` (w x h), saturating.
 // Computed on a copy with a one-cell border of far cells, so no pass checks bounds.
+// Each row takes the row before it (done) in a loop the compiler vectorises, then its
+// own neighbour along the row, in order. Distances stay below 2^15 (kFar + 4).
 std::vector<uint8_t> Chamfer(const std::vector<uint16_t>& depth, int w, int h) {
-  const size_t pw = static_cast<size_t>(w) + 2;
-  std::vector<int> d(pw * (static_cast<size_t>(h) + 2), kFar);
+  const size_t pw = static_cast<size_t>(w) + 2, rows = static_cast<size_t>(h);
+  std::vector<int16_t> d(pw * (rows + 2), kFar);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       if (depth[static_cast<size_t>(v) * static_cast<size_t>(w) + static_cast<size_t>(u)]) {
@@ -48,20 +50,26 @@ std::vector<uint8_t> Chamfer(const std::vector<uint16_t>& depth, int w, int h) {
       }
     }
   }
-  for (size_t v = 1; v <= static_cast<size_t>(h); ++v) {
-    for (size_t i = v * pw + 1, end = v * pw + static_cast<size_t>(w); i <= end; ++i) {
-      d[i] = std::min({d[i], d[i - 1] + 3, d[i - pw] + 3, d[i - pw - 1] + 4, d[i - pw + 1] + 4});
+  const auto from_row = [pw](int16_t* __restrict row, const int16_t* __restrict other) {
+    for (size_t u = 1; u < pw - 1; ++u) {
+      const int diagonal = std::min(other[u - 1], other[u + 1]) + 4;
+      row[u] = static_cast<int16_t>(std::min({static_cast<int>(row[u]), other[u] + 3, diagonal}));
     }
+  };
+  for (size_t v = 1; v <= rows; ++v) {
+    int16_t* row = &d[v * pw];
+    from_row(row, row - pw);
+    for (size_t u = 1; u < pw - 1; ++u) row[u] = std::min(row[u], static_cast<int16_t>(row[u - 1] + 3));
   }
-  for (size_t v = static_cast<size_t>(h); v >= 1; --v) {
-    for (size_t i = v * pw + static_cast<size_t>(w), begin = v * pw + 1; i >= begin; --i) {
-      d[i] = std::min({d[i], d[i + 1] + 3, d[i + pw] + 3, d[i + pw + 1] + 4, d[i + pw - 1] + 4});
-    }
+  for (size_t v = rows; v >= 1; --v) {
+    int16_t* row = &d[v * pw];
+    from_row(row, row + pw);
+    for (size_t u = pw - 2; u >= 1; --u) row[u] = std::min(row[u], static_cast<int16_t>(row[u + 1] + 3));
   }
-  std::vector<uint8_t> out(static_cast<size_t>(w) * static_cast<size_t>(h));
-  for (size_t v = 0; v < static_cast<size_t>(h); ++v) {
+  std::vector<uint8_t> out(static_cast<size_t>(w) * rows);
+  for (size_t v = 0; v < rows; ++v) {
     for (size_t u = 0; u < static_cast<size_t>(w); ++u) {
-      out[v * static_cast<size_t>(w) + u] = static_cast<uint8_t>(std::min(d[(v + 1) * pw + u + 1], kFar));
+      out[v * static_cast<size_t>(w) + u] = static_cast<uint8_t>(std::min<int>(d[(v + 1) * pw + u + 1], kFar));
     }
   }
   return out;
@@ -142,6 +150,7 @@ float Below(float box_distance2) { return box_distance2 * (1.0f - 1e-3f) - 1e-3f
 // How far a row of cells lies above or below a bone's box: squared, pixels.
 struct RowBone {
   float dv2 = 0;
+  float below = 0;  // Below(dv2): no cell of the row is nearer the bone
   size_t bone = 0;
 };
 
@@ -183,6 +192,7 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
       const BoxedSegment& b = bones[order[j].bone];
       const float dv = std::max(0.0f, std::max(b.min_v - pv, pv - b.max_v));
       order[j].dv2 = dv * dv;
+      order[j].below = Below(order[j].dv2);
     }
     SortByRowDistance(order.data(), nb);
     for (int cu = 0; cu < view.width; cu += stride) {
@@ -191,7 +201,7 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
       if (z == 0) continue;
       const Point2 p{static_cast<float>((view.origin_u + cu) * view.step), pv};
       float nearest2 = std::min(1e18f, SegmentDistance2(p, bones[last].segment));
-      for (size_t j = 0; j < nb && !(Below(order[j].dv2) > nearest2); ++j) {
+      for (size_t j = 0; j < nb && !(order[j].below > nearest2); ++j) {
         const size_t i = order[j].bone;
         const float du = std::max(0.0f, std::max(bones[i].min_u - p.u, p.u - bones[i].max_u));
         if (i == last || Below(du * du + order[j].dv2) > nearest2) continue;
@@ -232,8 +242,14 @@ PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step) {
     const int u = cu * step, v = cv * step;
     return mask.at(u, v) ? frame.at(u, v) : 0;
   };
-  for (int cv = 0; cv < h; ++cv) {
-    for (int cu = 0; cu < w; ++cu) {
+  for (int cv = 0; cv < h; ++cv) {  // the mask's set pixels on the grid, skipping the rest a word at a time
+    const uint8_t* row = &mask.data[mask.index(0, cv * step)];
+    for (int u = NextSetInRow(row, 0, frame.width); u < frame.width; u = NextSetInRow(row, u + 1, frame.width)) {
+      if (u % step != 0) {
+        u += step - 1 - u % step;  // the next search starts at the next grid column
+        continue;
+      }
+      const int cu = u / step;
       if (sample(cu, cv) == 0) continue;
       u0 = std::min(u0, cu), v0 = std::min(v0, cv), u1 = std::max(u1, cu), v1 = std::max(v1, cv);
     }
