@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -119,19 +118,22 @@ Status OpenDevice(OpenNiFrameSource::Impl& s, const std::string& uri) {
   return DescribeStream(s);
 }
 
+// The frame's depth into out.depth_mm (width and height set), which is filled from
+// empty: millimetres row by row as they are (never cleared first), tenths of a
+// millimetre rounded to millimetres.
 void CopyDepth(const openni::VideoFrameRef& ref, bool tenths_of_mm, DepthFrame& out) {
   const auto* base = static_cast<const uint8_t*>(ref.getData());
   const int stride = ref.getStrideInBytes();
-  const size_t row_bytes = static_cast<size_t>(out.width) * sizeof(uint16_t);
+  const size_t width = static_cast<size_t>(out.width);
+  out.depth_mm.clear();
+  out.depth_mm.reserve(width * static_cast<size_t>(out.height));
   for (int v = 0; v < out.height; ++v) {
-    const uint8_t* row_start = base + static_cast<ptrdiff_t>(v) * stride;
-    uint16_t* dst = &out.depth_mm[out.index(0, v)];
+    const auto* row = reinterpret_cast<const uint16_t*>(base + static_cast<ptrdiff_t>(v) * stride);
     if (!tenths_of_mm) {  // millimetres already: the row as it is
-      std::memcpy(dst, row_start, row_bytes);
+      out.depth_mm.insert(out.depth_mm.end(), row, row + width);
       continue;
     }
-    const auto* row = reinterpret_cast<const uint16_t*>(row_start);
-    for (int u = 0; u < out.width; ++u) dst[u] = static_cast<uint16_t>((row[u] + 5) / 10);
+    for (size_t u = 0; u < width; ++u) out.depth_mm.push_back(static_cast<uint16_t>((row[u] + 5) / 10));
   }
 }
 
@@ -184,7 +186,8 @@ Result<DepthFrame> OpenNiFrameSource::Next() {
                               std::to_string(ref.getHeight()) + " in a " + std::to_string(s.info.width) + "x" +
                               std::to_string(s.info.height) + " stream");
   }
-  DepthFrame frame(s.info.width, s.info.height, s.intrinsics);
+  DepthFrame frame;  // its depth filled by CopyDepth, not cleared first
+  frame.width = s.info.width, frame.height = s.info.height, frame.intrinsics = s.intrinsics;
   CopyDepth(ref, ref.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_100_UM, frame);
   frame.capture_time_us = static_cast<int64_t>(ref.getTimestamp());
   frame.frame_number = static_cast<uint64_t>(ref.getFrameIndex());
