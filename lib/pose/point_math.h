@@ -25,4 +25,13 @@ inline void Reproject(JointState* j, const Intrinsics& k) {
   if (j->position.z > 0) j->pixel = Project(k, j->position);
 }
 
+// static_cast<int>(std::lround(f)) (halves away from zero) without the library call
+// for |f| < 2^30: the fraction f - trunc(f) is exact in float.
+inline int RoundToInt(float f) {
+  if (!(std::fabs(f) < 1073741824.0f)) return static_cast<int>(std::lround(f));
+  const int t = static_cast<int>(f);
+  const float fraction = f - static_cast<float>(t);
+  return fraction >= 0.5f ? t + 1 : fraction <= -0.5f ? t - 1 : t;
+}
+
 }  // namespace depthcap::pose_math

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "lib/pose/point_math.h"
+
 namespace depthcap {
 namespace {
 
@@ -97,8 +99,8 @@ float SegmentDistance2(const Point2& p, const PixelSegment& s) {
 float OutsideCells(const PersonView& view, const Point2& px) {
   const float fu = px.u / static_cast<float>(view.step) - static_cast<float>(view.origin_u);
   const float fv = px.v / static_cast<float>(view.step) - static_cast<float>(view.origin_v);
-  const int cu = std::clamp(static_cast<int>(std::lround(fu)), 0, view.width - 1);
-  const int cv = std::clamp(static_cast<int>(std::lround(fv)), 0, view.height - 1);
+  const int cu = std::clamp(pose_math::RoundToInt(fu), 0, view.width - 1);
+  const int cv = std::clamp(pose_math::RoundToInt(fv), 0, view.height - 1);
   const float beyond = std::hypot(fu - static_cast<float>(cu), fv - static_cast<float>(cv));
   const float inside =
       static_cast<float>(
@@ -109,8 +111,8 @@ float OutsideCells(const PersonView& view, const Point2& px) {
 
 // The person's depth at pixel `px`, 0 where it is not the person.
 uint16_t DepthAt(const PersonView& view, const Point2& px) {
-  const int cu = static_cast<int>(std::lround(px.u / static_cast<float>(view.step))) - view.origin_u;
-  const int cv = static_cast<int>(std::lround(px.v / static_cast<float>(view.step))) - view.origin_v;
+  const int cu = pose_math::RoundToInt(px.u / static_cast<float>(view.step)) - view.origin_u;
+  const int cv = pose_math::RoundToInt(px.v / static_cast<float>(view.step)) - view.origin_v;
   if (cu < 0 || cv < 0 || cu >= view.width || cv >= view.height) return 0;
   return view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
 }
@@ -244,14 +246,13 @@ PersonView ViewPerson(const DepthFrame& frame, const Mask& mask, int step) {
   };
   for (int cv = 0; cv < h; ++cv) {  // the mask's set pixels on the grid, skipping the rest a word at a time
     const uint8_t* row = &mask.data[mask.index(0, cv * step)];
-    for (int u = NextSetInRow(row, 0, frame.width); u < frame.width; u = NextSetInRow(row, u + 1, frame.width)) {
-      if (u % step != 0) {
-        u += step - 1 - u % step;  // the next search starts at the next grid column
-        continue;
+    for (int u = NextSetInRow(row, 0, frame.width), end = u; u < frame.width; u = NextSetInRow(row, end, frame.width)) {
+      for (end = u; end < frame.width && row[end]; ++end) {
       }
-      const int cu = u / step;
-      if (sample(cu, cv) == 0) continue;
-      u0 = std::min(u0, cu), v0 = std::min(v0, cv), u1 = std::max(u1, cu), v1 = std::max(v1, cv);
+      for (int cu = (u + step - 1) / step; cu * step < end; ++cu) {  // the run's grid columns
+        if (sample(cu, cv) == 0) continue;
+        u0 = std::min(u0, cu), v0 = std::min(v0, cv), u1 = std::max(u1, cu), v1 = std::max(v1, cv);
+      }
     }
   }
   if (u1 < 0) return {};

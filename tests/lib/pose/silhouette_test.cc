@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
+#include "lib/pose/point_math.h"
 #include "lib/pose/refine.h"
 #include "lib/pose/silhouette.h"
 #include "tests/support/posed_person.h"
@@ -228,4 +232,31 @@ TEST_CASE("no person, or a pose off the crop, is handled", "[pose][silhouette]")
   Skeleton broken = Standing();
   broken[Joint::kLeftHand].position.z = std::nanf("");
   CHECK(std::isfinite(SilhouetteCost(broken, view, kK, p)));
+}
+
+TEST_CASE("RoundToInt rounds as std::lround does", "[pose][silhouette]") {
+  // Halves of both signs, their float neighbours, values near 2^23 (where floats are
+  // whole) and 2^30 (where the library takes over), and random bit patterns.
+  std::vector<float> values = {0.0f,       -0.0f,         0.5f,           -0.5f,         1.5f,
+                               -1.5f,      2.5f,          -2.5f,          8388607.5f,    -8388607.5f,
+                               8388608.0f, 1073741760.0f, -1073741760.0f, 1073741824.0f, -1073741824.0f};
+  for (float h = 0.5f; h < 5000.0f; h += 1.0f) {
+    for (const float f : {h, -h}) {
+      values.push_back(f);
+      values.push_back(std::nextafter(f, 0.0f));
+      values.push_back(std::nextafter(f, 2 * f));
+    }
+  }
+  uint32_t state = 12345u;
+  for (int i = 0; i < 20000; ++i) {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    const uint32_t bits = (state & 0x807FFFFFu) | (static_cast<uint32_t>(100 + state % 58) << 23);  // |f| < 2^31
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    values.push_back(f);
+  }
+  for (const float f : values) {
+    INFO(f);
+    REQUIRE(pose_math::RoundToInt(f) == static_cast<int>(std::lround(f)));
+  }
 }
