@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -64,13 +63,6 @@ std::vector<int64_t> CellFactors(int count, int64_t c_q16, int64_t f_q16, int ce
   return factors;
 }
 
-// Whether the 8 mask bytes at `p` are all 0 (most of a frame is not the person).
-bool EightUnset(const uint8_t* p) {
-  uint64_t word;
-  std::memcpy(&word, p, sizeof word);
-  return word == 0;
-}
-
 // Every mask pixel with a reading, in Q8 grid cells.
 std::vector<CellPoint> UnprojectToCells(const DepthFrame& frame, const Mask& person, const FixedIntrinsics& k,
                                         int cell_mm) {
@@ -84,14 +76,14 @@ std::vector<CellPoint> UnprojectToCells(const DepthFrame& frame, const Mask& per
     const uint8_t* const mask = person.data.data() + v * width;
     const uint16_t* const depth = frame.depth_mm.data() + v * width;
     const int64_t row_factor = per_row[v];
-    for (size_t u = 0; u < width; ++u) {
-      if (u % 8 == 0 && u + 8 <= width && EightUnset(mask + u)) {
-        u += 7;
-        continue;
+    const int w = frame.width;
+    for (int u = NextSetInRow(mask, 0, w), end = u; u < w; u = NextSetInRow(mask, end, w)) {
+      for (end = u; end < w && mask[end]; ++end) {  // a run of the mask
+        const int64_t z = depth[end];
+        if (z == 0) continue;
+        points.push_back({ClampedQ8(per_column[static_cast<size_t>(end)] * z), ClampedQ8(row_factor * z),
+                          ClampedQ8(z * cells_per_mm)});
       }
-      const int64_t z = depth[u];
-      if (mask[u] == 0 || z == 0) continue;
-      points.push_back({ClampedQ8(per_column[u] * z), ClampedQ8(row_factor * z), ClampedQ8(z * cells_per_mm)});
     }
   }
   return points;
