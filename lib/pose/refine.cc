@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "lib/pose/point_math.h"
 
@@ -96,8 +98,17 @@ std::vector<SilhouetteFit> CandidateFits(const SilhouetteEvidence& e, const std:
     fits.assign(e.top_fits->begin(), e.top_fits->begin() + static_cast<long>(nt));
     fits.insert(fits.end(), e.nearest_fits->begin(), e.nearest_fits->begin() + static_cast<long>(nn));
   } else if (e.view != nullptr && !e.view->empty()) {
-    for (size_t i = 0; i < nt; ++i) fits.push_back(FitSilhouette(top[i], *e.view, k, params));
-    for (size_t i = 0; i < nn; ++i) fits.push_back(FitSilhouette(nearest[i], *e.view, k, params));
+    // A frame can be among the top motions' and the nearest frames both: its fit is
+    // computed once (the same skeleton, bit for bit, fits the same).
+    std::vector<const Skeleton*> fitted;
+    auto fit = [&](const Skeleton& s) {
+      for (size_t i = 0; i < fitted.size(); ++i) {
+        if (std::memcmp(fitted[i], &s, sizeof s) == 0) return fits[i];
+      }
+      return FitSilhouette(s, *e.view, k, params);
+    };
+    for (size_t i = 0; i < nt; ++i) fits.push_back(fit(top[i])), fitted.push_back(&top[i]);
+    for (size_t i = 0; i < nn; ++i) fits.push_back(fit(nearest[i])), fitted.push_back(&nearest[i]);
   }
   return fits;
 }

@@ -44,6 +44,9 @@ Samples SampleLowerImage(const DepthFrame& frame, const FloorSearchOptions& o) {
   const int step = o.grid_step_px > 0 ? o.grid_step_px : std::max(1, frame.width / 160);
   const int first_row = static_cast<int>(frame.height * (1.0 - o.lower_fraction));
   Samples s;
+  const size_t most = static_cast<size_t>((frame.height - std::max(0, first_row) + step - 1) / step) *
+                      static_cast<size_t>((frame.width + step - 1) / step);  // the grid's positions
+  s.points.reserve(most), s.cell_u.reserve(most), s.cell_v.reserve(most), s.row.reserve(most);
   for (int v = std::max(0, first_row); v < frame.height; v += step) {
     for (int u = 0; u < frame.width; u += step) {
       const uint16_t z = frame.at(u, v);

@@ -260,3 +260,26 @@ TEST_CASE("RoundToInt rounds as std::lround does", "[pose][silhouette]") {
     REQUIRE(pose_math::RoundToInt(f) == static_cast<int>(std::lround(f)));
   }
 }
+
+TEST_CASE("CandidateFits gives every candidate its own fit, repeated ones included", "[pose][silhouette]") {
+  const PersonView view = ViewOf(Standing());
+  REQUIRE(!view.empty());
+  Skeleton shifted = Standing();
+  for (JointState& j : shifted.joints) j.position.x += 60.0f;
+  // The same frames among the top motions and the nearest frames, as retrieval gives.
+  const std::vector<Skeleton> top = {Standing(), LeftArmRaised(), shifted};
+  const std::vector<Skeleton> nearest = {LeftArmRaised(), shifted, Standing(), LeftArmRaised()};
+  SilhouetteEvidence evidence;
+  evidence.view = &view;
+  const SilhouetteParams params;
+  const std::vector<SilhouetteFit> fits = CandidateFits(evidence, top, top.size(), nearest, nearest.size(), params, kK);
+  REQUIRE(fits.size() == top.size() + nearest.size());
+  for (size_t i = 0; i < fits.size(); ++i) {
+    const Skeleton& s = i < top.size() ? top[i] : nearest[i - top.size()];
+    const SilhouetteFit own = FitSilhouette(s, view, kK, params);
+    INFO("candidate " << i);
+    CHECK(fits[i].points == own.points);
+    CHECK(fits[i].cover == own.cover);
+  }
+  CHECK(fits[0].total() < fits[1].total());  // the pose the camera sees fits best
+}
