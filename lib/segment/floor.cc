@@ -150,13 +150,25 @@ bool SpansFloor(const std::vector<Point3>& pts, const FloorPlane& plane, const F
          max_z - min_z >= o.min_depth_span_mm;
 }
 
+// Whether the samples span what SpansFloor asks of a plane's inliers (a subset of
+// them): when they do not, no plane can pass it (a frame whose background is already
+// removed has only the person's legs in its lower image).
+bool SamplesSpanFloor(const std::vector<Point3>& pts, const FloorSearchOptions& o) {
+  float min_x = 1e9f, max_x = -1e9f, min_z = 1e9f, max_z = -1e9f;
+  for (const Point3& p : pts) {
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+    min_z = std::min(min_z, p.z), max_z = std::max(max_z, p.z);
+  }
+  return max_x - min_x >= o.min_width_mm && max_z - min_z >= o.min_depth_span_mm;
+}
+
 }  // namespace
 
 FloorPlane FindFloorPlane(const DepthFrame& frame, const FloorSearchOptions& o) {
   const Samples samples = SampleLowerImage(frame, o);
   const std::vector<Point3>& pts = samples.points;
   FloorPlane best;
-  if (pts.size() < 3) return best;
+  if (pts.size() < 3 || !SamplesSpanFloor(pts, o)) return best;
   const double min_up = std::cos(o.max_tilt_deg * kPi / 180.0);
   XorShift32 rng(o.seed);
   long best_score = 0;

@@ -2,6 +2,9 @@
 // degenerate frames.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "lib/segment/floor.h"
 #include "lib/segment/segment.h"
 #include "lib/synth/room.h"
 #include "tests/support/box_person.h"
@@ -41,6 +44,28 @@ TEST_CASE("SegmentPerson finds a box person in furnished rooms", "[segment]") {
     CHECK(seg->floor_removed);
     CHECK(MaskIoU(seg->mask, scene.truth) > 0.9);
     CHECK(seg->stats.median_depth_mm == Approx(2600).margin(250));
+  }
+}
+
+TEST_CASE("FindFloorPlane needs a floor a metre wide", "[segment]") {
+  const DepthFrame person = BoxPersonInRoom(PlainRoom(), 320, 240, 0, 2600, false);
+  const Composite scene = CompositePerson(person, 3);
+  const FloorPlane floor = FindFloorPlane(scene.frame);
+  REQUIRE(floor.valid);
+  CHECK(floor.normal.y > 0.85f);  // near level, under the camera
+  // The same frame with only a strip of it kept, narrower or wider than 1 m at the
+  // floor's depths: too narrow to be a floor, however flat.
+  for (const float half_width_mm : {350.0f, 1500.0f}) {
+    DepthFrame strip = scene.frame;
+    for (int v = 0; v < strip.height; ++v)
+      for (int u = 0; u < strip.width; ++u) {
+        const uint16_t z = strip.at(u, v);
+        if (z &&
+            std::fabs(Unproject(strip.intrinsics, static_cast<float>(u), static_cast<float>(v), z).x) > half_width_mm)
+          strip.at(u, v) = 0;
+      }
+    INFO("strip " << 2 * half_width_mm << " mm wide");
+    CHECK(FindFloorPlane(strip).valid == (half_width_mm > 500));
   }
 }
 
