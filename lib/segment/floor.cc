@@ -87,22 +87,49 @@ FloorPlane LevelPlaneThrough(const Intrinsics& k, float v1, const Point3& p1, fl
   return p;
 }
 
+// The samples' coordinates, one array each, for PlaneScore's vectorised blocks.
+struct SampleColumns {
+  std::vector<float> x, y, z;
+  explicit SampleColumns(const std::vector<Point3>& pts) {
+    x.reserve(pts.size()), y.reserve(pts.size()), z.reserve(pts.size());
+    for (const Point3& p : pts) x.push_back(p.x), y.push_back(p.y), z.push_back(p.z);
+  }
+};
+
+// The largest float <= d, and the smallest float >= d: a float f is <= d exactly when
+// f <= FloatAtMost(d), and < d exactly when f < FloatAtLeast(d).
+float FloatAtMost(double d) {
+  const float f = static_cast<float>(d);
+  return static_cast<double>(f) > d ? std::nextafter(f, -HUGE_VALF) : f;
+}
+float FloatAtLeast(double d) {
+  const float f = static_cast<float>(d);
+  return static_cast<double>(f) < d ? std::nextafter(f, HUGE_VALF) : f;
+}
+
 // Inliers minus twice the points clearly below the plane: the floor is the plane with
 // nothing under it (box tops and tilted planes through floor and furniture have
-// floor below them). Stops early, returning a score <= to_beat, once even every
-// remaining point an inlier could not lift it above to_beat (only a better plane's
-// score is needed exactly).
-long PlaneScore(const std::vector<Point3>& pts, const FloorPlane& plane, double tol, long to_beat) {
+// floor below them). Scored in blocks of points (a loop the compiler vectorises, each
+// height computed as FloorPlane::HeightMm does); stops early, returning a score <=
+// to_beat, once even every remaining point an inlier could not lift it above to_beat
+// (only a better plane's score is needed exactly; that bound only falls, so checking
+// it between blocks stops on the same planes' side as checking it at every point).
+long PlaneScore(const SampleColumns& s, const FloorPlane& plane, double tol, long to_beat) {
+  constexpr size_t kBlock = 64;
+  const float within = FloatAtMost(tol), under = FloatAtLeast(-2 * tol);
+  const float nx = plane.normal.x, ny = plane.normal.y, nz = plane.normal.z, offset = plane.offset_mm;
+  const size_t n = s.x.size();
+  const float *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   long score = 0;
-  long remaining = static_cast<long>(pts.size());
-  for (const Point3& p : pts) {
+  for (size_t start = 0; start < n; start += kBlock) {
+    const long remaining = static_cast<long>(n - start);
     if (score + remaining <= to_beat) return score + remaining;
-    --remaining;
-    const float h = plane.HeightMm(p);
-    if (std::fabs(h) <= tol)
-      ++score;
-    else if (h < -2 * tol)
-      score -= 2;
+    int block = 0;
+    for (size_t i = start, end = std::min(n, start + kBlock); i < end; ++i) {
+      const float h = nx * x[i] + ny * y[i] + nz * z[i] + offset;
+      block += static_cast<int>(std::fabs(h) <= within) - 2 * static_cast<int>(h < under);
+    }
+    score += block;
   }
   return score;
 }
@@ -170,6 +197,7 @@ FloorPlane FindFloorPlane(const DepthFrame& frame, const FloorSearchOptions& o) 
   FloorPlane best;
   if (pts.size() < 3 || !SamplesSpanFloor(pts, o)) return best;
   const double min_up = std::cos(o.max_tilt_deg * kPi / 180.0);
+  const SampleColumns columns(pts);
   XorShift32 rng(o.seed);
   long best_score = 0;
   for (int it = 0; it < o.iterations; ++it) {
@@ -178,7 +206,7 @@ FloorPlane FindFloorPlane(const DepthFrame& frame, const FloorSearchOptions& o) 
     if (b == a) continue;
     const FloorPlane h = LevelPlaneThrough(frame.intrinsics, samples.row[a], pts[a], samples.row[b], pts[b]);
     if (!h.valid || h.normal.y < min_up || h.offset_mm < o.min_camera_height_mm) continue;
-    const long score = PlaneScore(pts, h, o.inlier_mm, best_score);
+    const long score = PlaneScore(columns, h, o.inlier_mm, best_score);
     if (score > best_score) best_score = score, best = h;
   }
   if (!best.valid) return best;
