@@ -22,6 +22,20 @@ void MarkReadings(const uint16_t* __restrict row, int width, uint16_t far, uint8
   for (int u = 0; u < width; ++u) out[u] = static_cast<uint16_t>(row[u] - 1) < far;
 }
 
+// out[u] = 0 where pixel (u, v) lies within the floor's tolerance above it (or below
+// it), for the whole row: a loop the compiler vectorises, computed at every pixel
+// (those without a reading are 0 in `out` already).
+void ClearFloor(const uint16_t* __restrict row, int v, int width, const Intrinsics& k, const FloorPlane& floor,
+                const SegmenterTuning& t, uint8_t* __restrict out) {
+  for (int u = 0; u < width; ++u) {
+    const uint16_t z = row[u];
+    const float zm = static_cast<float>(z) * 0.001f;
+    const float tol = static_cast<float>(t.floor_tolerance_mm + t.floor_tolerance_per_m2_mm * zm * zm);
+    const Point3 p = Unproject(k, static_cast<float>(u), static_cast<float>(v), z);
+    out[u] = static_cast<uint8_t>(out[u] & static_cast<uint8_t>(!(floor.HeightMm(p) < tol)));
+  }
+}
+
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
   // The histogram grows to the deepest candidate as the pixels come (CountDepth).
   CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
@@ -33,19 +47,10 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
     // Readings up to the far plane (a loop the compiler vectorises), then the floor
     // and the histogram at those only, run by run.
     MarkReadings(row, frame.width, far, out);
+    if (floor.valid) ClearFloor(row, v, frame.width, frame.intrinsics, floor, o.tuning, out);
     for (int u = NextSetInRow(out, 0, frame.width); u < frame.width; u = NextSetInRow(out, u, frame.width)) {
       for (; u < frame.width && out[u]; ++u) {
         const uint16_t z = row[u];
-        if (floor.valid) {
-          const float zm = static_cast<float>(z) * 0.001f;
-          const float tol =
-              static_cast<float>(o.tuning.floor_tolerance_mm + o.tuning.floor_tolerance_per_m2_mm * zm * zm);
-          const Point3 p = Unproject(frame.intrinsics, static_cast<float>(u), static_cast<float>(v), z);
-          if (floor.HeightMm(p) < tol) {
-            out[u] = 0;
-            continue;
-          }
-        }
         CountDepth(c.histogram, z);
         deepest = std::max(deepest, z);
       }
