@@ -71,6 +71,17 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
     for (int u = NextSetInRow(m + row, 0, w), end = u; u < w; u = NextSetInRow(m + row, end, w)) {
       for (end = u; end < w && m[row + static_cast<size_t>(end)]; ++end) {
       }
+      // The run's pixels come in stretches of one label: each stretch's statistics are
+      // added to its label's at once (a depth sum of integers: the same double).
+      int32_t stretch = -1, stretch_start = u;
+      uint64_t stretch_depth = 0;
+      auto add_stretch = [&](int stretch_end) {
+        if (stretch < 0) return;
+        Region& p = provisional[static_cast<size_t>(stretch)];
+        p.pixel_count += static_cast<size_t>(stretch_end - stretch_start);
+        p.depth_sum_mm += static_cast<double>(stretch_depth);
+        p.min_u = std::min(p.min_u, stretch_start), p.max_u = std::max(p.max_u, stretch_end - 1), p.max_v = v;
+      };
       for (; u < end; ++u) {
         const size_t i = row + static_cast<size_t>(u);
         const uint16_t z = d[i];
@@ -95,10 +106,13 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
           provisional.push_back(Region{0, u, v, u, v, 0});
         }
         label[i] = l;
-        Region& p = provisional[static_cast<size_t>(l)];
-        ++p.pixel_count, p.depth_sum_mm += z;
-        p.min_u = std::min(p.min_u, u), p.max_u = std::max(p.max_u, u), p.max_v = v;
+        if (l != stretch) {
+          add_stretch(u);
+          stretch = l, stretch_start = u, stretch_depth = 0;
+        }
+        stretch_depth += z;
       }
+      add_stretch(end);
     }
   }
   // Each set's root is its smallest label, made at its first pixel in scan order: the
