@@ -36,8 +36,15 @@ void ClearFloor(const uint16_t* __restrict row, int v, int width, const Intrinsi
   }
 }
 
+// The deepest row[u] with out[u] set (out holds 0 or 1), 0 for none; vectorised.
+uint16_t DeepestMarked(const uint16_t* __restrict row, const uint8_t* __restrict out, int width) {
+  uint16_t deepest = 0;
+  for (int u = 0; u < width; ++u) deepest = std::max(deepest, static_cast<uint16_t>(row[u] * out[u]));
+  return deepest;
+}
+
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
-  // The histogram grows to the deepest candidate as the pixels come (CountDepth).
+  // The histogram grows to each row's deepest candidate before the row is counted.
   CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
   uint16_t deepest = 0;
   const uint16_t far = o.far_plane_mm > 0 ? o.far_plane_mm : uint16_t{65535};
@@ -48,12 +55,12 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
     // and the histogram at those only, run by run.
     MarkReadings(row, frame.width, far, out);
     if (floor.valid) ClearFloor(row, v, frame.width, frame.intrinsics, floor, o.tuning, out);
+    const uint16_t row_deepest = DeepestMarked(row, out, frame.width);
+    if (row_deepest == 0) continue;        // no candidate in the row
+    GrowToHold(c.histogram, row_deepest);  // once for the row
+    deepest = std::max(deepest, row_deepest);
     for (int u = NextSetInRow(out, 0, frame.width); u < frame.width; u = NextSetInRow(out, u, frame.width)) {
-      for (; u < frame.width && out[u]; ++u) {
-        const uint16_t z = row[u];
-        CountDepth(c.histogram, z);
-        deepest = std::max(deepest, z);
-      }
+      for (; u < frame.width && out[u]; ++u) ++c.histogram[row[u]];
     }
   }
   c.histogram.resize(static_cast<size_t>(deepest) + 1);
@@ -170,18 +177,30 @@ Prepared Prepare(const DepthFrame& frame, const SegmenterOptions& o) {
   return p;
 }
 
-Mask NearClass(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm) {
-  Mask m = candidates;
-  for (size_t i = 0; i < m.data.size(); ++i)
-    if (frame.depth_mm[i] > threshold_mm) m.data[i] = 0;
+namespace {
+
+// out[i] = in[i] where depth[i] is on the `near` side of the threshold, else 0; a loop
+// the compiler vectorises.
+void KeepClass(const uint8_t* __restrict in, const uint16_t* __restrict depth, size_t n, uint16_t threshold_mm,
+               bool near, uint8_t* __restrict out) {
+  for (size_t i = 0; i < n; ++i)
+    out[i] = static_cast<uint8_t>(in[i] & static_cast<uint8_t>((depth[i] <= threshold_mm) == near));
+}
+
+Mask Class(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm, bool near) {
+  Mask m(candidates.width, candidates.height);
+  KeepClass(candidates.data.data(), frame.depth_mm.data(), m.data.size(), threshold_mm, near, m.data.data());
   return m;
 }
 
+}  // namespace
+
+Mask NearClass(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm) {
+  return Class(candidates, frame, threshold_mm, true);
+}
+
 Mask FarClass(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm) {
-  Mask m = candidates;
-  for (size_t i = 0; i < m.data.size(); ++i)
-    if (frame.depth_mm[i] <= threshold_mm) m.data[i] = 0;
-  return m;
+  return Class(candidates, frame, threshold_mm, false);
 }
 
 bool PersonLikeRegion(const RegionLabels& labels, size_t r, const DepthFrame& frame, const SegmenterOptions& o,

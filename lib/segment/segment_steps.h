@@ -24,9 +24,14 @@ namespace depthcap::segment_steps {
 // few thousand bins to clear, not 65,536.
 inline constexpr size_t kFirstHistogramBins = 4096;
 
-// Counts depth `z` into `histogram`, which grows (at least doubling) to hold it.
-inline void CountDepth(std::vector<uint32_t>& histogram, uint16_t z) {
+// Grows `histogram` (at least doubling) to hold depth `z`.
+inline void GrowToHold(std::vector<uint32_t>& histogram, uint16_t z) {
   if (z >= histogram.size()) histogram.resize(std::max<size_t>(size_t{z} + 1, 2 * histogram.size()), 0);
+}
+
+// Counts depth `z` into `histogram`, grown to hold it.
+inline void CountDepth(std::vector<uint32_t>& histogram, uint16_t z) {
+  GrowToHold(histogram, z);
   ++histogram[z];
 }
 
