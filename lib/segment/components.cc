@@ -1,8 +1,6 @@
 #include "lib/segment/components.h"
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
 #include <limits>
 
 namespace depthcap {

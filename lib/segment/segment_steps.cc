@@ -43,6 +43,20 @@ uint16_t DeepestMarked(const uint16_t* __restrict row, const uint8_t* __restrict
   return deepest;
 }
 
+// out[i] = in[i] where depth[i] is on the `near` side of the threshold, else 0; a loop
+// the compiler vectorises.
+void KeepClass(const uint8_t* __restrict in, const uint16_t* __restrict depth, size_t n, uint16_t threshold_mm,
+               bool near, uint8_t* __restrict out) {
+  for (size_t i = 0; i < n; ++i)
+    out[i] = static_cast<uint8_t>(in[i] & static_cast<uint8_t>((depth[i] <= threshold_mm) == near));
+}
+
+Mask Class(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm, bool near) {
+  Mask m(candidates.width, candidates.height);
+  KeepClass(candidates.data.data(), frame.depth_mm.data(), m.data.size(), threshold_mm, near, m.data.data());
+  return m;
+}
+
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
   // The histogram grows to each row's deepest candidate before the row is counted.
   CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
@@ -176,24 +190,6 @@ Prepared Prepare(const DepthFrame& frame, const SegmenterOptions& o) {
   p.background_split = SplitSeparatesBackground(p.split, o);
   return p;
 }
-
-namespace {
-
-// out[i] = in[i] where depth[i] is on the `near` side of the threshold, else 0; a loop
-// the compiler vectorises.
-void KeepClass(const uint8_t* __restrict in, const uint16_t* __restrict depth, size_t n, uint16_t threshold_mm,
-               bool near, uint8_t* __restrict out) {
-  for (size_t i = 0; i < n; ++i)
-    out[i] = static_cast<uint8_t>(in[i] & static_cast<uint8_t>((depth[i] <= threshold_mm) == near));
-}
-
-Mask Class(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm, bool near) {
-  Mask m(candidates.width, candidates.height);
-  KeepClass(candidates.data.data(), frame.depth_mm.data(), m.data.size(), threshold_mm, near, m.data.data());
-  return m;
-}
-
-}  // namespace
 
 Mask NearClass(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm) {
   return Class(candidates, frame, threshold_mm, true);
