@@ -35,7 +35,7 @@ def frame_cost(database):
                "2,4", "--build", os.environ["BUILD"]])
     rows = {}
     for line in out.splitlines():
-        m = re.match(r"^(\s*\S.*?)\s{2,}([\d,]+)(\s+[\d.]+%)?$", line)
+        m = re.match(r"^(\s*\S.*?)\s{2,}(-?[\d,]+)(\s+-?[\d.]+%)?$", line)
         if m:
             rows[m.group(1).strip()] = int(m.group(2).replace(",", ""))
     return out, rows
@@ -63,11 +63,14 @@ def case_live_skeletons(work):
     # Again, on a new recording of the same frames: the pipeline thread within 0.1%
     # (the allocator's paths differ by a few instructions between runs of threads).
     # The capture thread may read one frame ahead before the daemon stops, which
-    # over 2 frames is half a frame's reading more: only its presence is checked.
+    # over 2 frames is half a frame's reading more, and a frame's hand-over is a few
+    # thousand instructions: its row can come out at or below 0. Only that it is
+    # there and small beside the pipeline's is checked.
     again_out, again = frame_cost(plain)
     for label in ("frame on the pipeline thread", "pipeline", "segment", "skeleton: morphological", "pose"):
         assert abs(again[label] - rows[label]) <= rows[label] // 1000, "two runs differ:\n%s\n%s" % (out, again_out)
-    assert again["capture hand-over"] > 0 and rows["capture hand-over"] > 0, again_out
+    for table in (rows, again):
+        assert abs(table["capture hand-over"]) < table["frame on the pipeline thread"] // 10, again_out
     model = os.path.join(work, "tiny.model")
     with open(model, "wb") as f:
         f.write(tiny_joint_model(30))
