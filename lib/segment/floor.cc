@@ -162,31 +162,39 @@ FloorPlane Refine(const std::vector<Point3>& pts, const FloorPlane& plane, doubl
   return r;
 }
 
+// The X and Z extent of points, mm, and whether it is a floor's: min_width_mm across
+// and min_depth_span_mm deep.
+struct Extent {
+  float min_x = 1e9f, max_x = -1e9f, min_z = 1e9f, max_z = -1e9f;
+  void Add(const Point3& p) {
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+    min_z = std::min(min_z, p.z), max_z = std::max(max_z, p.z);
+  }
+  bool FloorSized(const FloorSearchOptions& o) const {
+    return max_x - min_x >= o.min_width_mm && max_z - min_z >= o.min_depth_span_mm;
+  }
+};
+
 // Whether the inliers span enough floor to be one (legs and feet do not).
 bool SpansFloor(const std::vector<Point3>& pts, const FloorPlane& plane, const FloorSearchOptions& o) {
-  float min_x = 1e9f, max_x = -1e9f, min_z = 1e9f, max_z = -1e9f;
+  Extent inliers;
   size_t n = 0;
   for (const Point3& p : pts) {
     if (std::fabs(plane.HeightMm(p)) > o.inlier_mm) continue;
     ++n;
-    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
-    min_z = std::min(min_z, p.z), max_z = std::max(max_z, p.z);
+    inliers.Add(p);
   }
   const double needed = o.min_inlier_share * static_cast<double>(pts.size());
-  return static_cast<double>(n) >= std::max(needed, 3.0) && max_x - min_x >= o.min_width_mm &&
-         max_z - min_z >= o.min_depth_span_mm;
+  return static_cast<double>(n) >= std::max(needed, 3.0) && inliers.FloorSized(o);
 }
 
-// Whether the samples span what SpansFloor asks of a plane's inliers (a subset of
-// them): when they do not, no plane can pass it (a frame whose background is already
-// removed has only the person's legs in its lower image).
+// Whether the samples are floor-sized (SpansFloor asks it of a plane's inliers, a
+// subset of them): when they are not, no plane can pass (a frame whose background is
+// already removed has only the person's legs in its lower image).
 bool SamplesSpanFloor(const std::vector<Point3>& pts, const FloorSearchOptions& o) {
-  float min_x = 1e9f, max_x = -1e9f, min_z = 1e9f, max_z = -1e9f;
-  for (const Point3& p : pts) {
-    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
-    min_z = std::min(min_z, p.z), max_z = std::max(max_z, p.z);
-  }
-  return max_x - min_x >= o.min_width_mm && max_z - min_z >= o.min_depth_span_mm;
+  Extent all;
+  for (const Point3& p : pts) all.Add(p);
+  return all.FloorSized(o);
 }
 
 }  // namespace

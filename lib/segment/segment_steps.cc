@@ -65,8 +65,8 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
   for (int v = 0; v < frame.height; ++v) {
     const uint16_t* row = &frame.depth_mm[frame.index(0, v)];
     uint8_t* out = &c.mask.data[c.mask.index(0, v)];
-    // Readings up to the far plane (a loop the compiler vectorises), then the floor
-    // and the histogram at those only, run by run.
+    // Readings up to the far plane, less the floor (loops the compiler vectorises),
+    // then the histogram over the candidates' runs.
     MarkReadings(row, frame.width, far, out);
     if (floor.valid) ClearFloor(row, v, frame.width, frame.intrinsics, floor, o.tuning, out);
     const uint16_t row_deepest = DeepestMarked(row, out, frame.width);
