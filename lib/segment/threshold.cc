@@ -2,17 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace depthcap {
 namespace {
 
 // Prefix sums over the histogram (bin 0 excluded): count[i] and sum[i] cover bins
 // 1..i-1, so any class mean is O(1).
+// Every element is written once, so the arrays are not cleared first.
 struct PrefixSums {
-  std::vector<uint64_t> count;
-  std::vector<uint64_t> depth_sum;
+  size_t size;  // bins + 1
+  std::unique_ptr<uint64_t[]> count;
+  std::unique_ptr<uint64_t[]> depth_sum;
 
-  explicit PrefixSums(const std::vector<uint32_t>& h) : count(h.size() + 1, 0), depth_sum(h.size() + 1, 0) {
+  explicit PrefixSums(const std::vector<uint32_t>& h)
+      : size(h.size() + 1),
+        count(std::make_unique_for_overwrite<uint64_t[]>(size)),
+        depth_sum(std::make_unique_for_overwrite<uint64_t[]>(size)) {
+    count[0] = depth_sum[0] = 0;
     for (size_t i = 0; i < h.size(); ++i) {
       const uint64_t n = i == 0 ? 0 : h[i];
       count[i + 1] = count[i] + n;
@@ -26,7 +33,7 @@ struct PrefixSums {
     const uint64_t n = Count(lo, hi);
     return n == 0 ? 0.0 : static_cast<double>(Sum(lo, hi)) / static_cast<double>(n);
   }
-  size_t Clamp(size_t i) const { return std::min(i, count.size() - 1); }
+  size_t Clamp(size_t i) const { return std::min(i, size - 1); }
 };
 
 // Highest mean density (pixels per mm) of a window of `width` bins within [lo, hi).
