@@ -188,7 +188,14 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
   std::array<RowBone, kBones.size()> order{};
   for (size_t i = 0; i < nb; ++i) order[i].bone = i;
   const int stride = std::max(1, params.cover_stride);
+  const bool spans = view.row_first.size() == static_cast<size_t>(view.height) &&
+                     view.row_last.size() == static_cast<size_t>(view.height);
   for (int cv = 0; cv < view.height; cv += stride) {
+    // The row's person cells on the stride's grid: any order of rows and bones finds
+    // the same nearest distances (a minimum; the pruning rules out only farther bones).
+    const int first_cell = spans ? view.row_first[static_cast<size_t>(cv)] : 0;
+    const int last_cell = spans ? view.row_last[static_cast<size_t>(cv)] : view.width - 1;
+    if (first_cell > last_cell) continue;
     const float pv = static_cast<float>((view.origin_v + cv) * view.step);
     for (size_t j = 0; j < nb; ++j) {
       const BoxedSegment& b = bones[order[j].bone];
@@ -197,7 +204,7 @@ float MeanCoverCost(const Skeleton& s, const PersonView& view, const Intrinsics&
       order[j].below = Below(order[j].dv2);
     }
     SortByRowDistance(order.data(), nb);
-    for (int cu = 0; cu < view.width; cu += stride) {
+    for (int cu = (first_cell + stride - 1) / stride * stride; cu <= last_cell; cu += stride) {
       const uint16_t z =
           view.depth_mm[static_cast<size_t>(cv) * static_cast<size_t>(view.width) + static_cast<size_t>(cu)];
       if (z == 0) continue;
@@ -232,6 +239,17 @@ PersonView ViewFromCells(int step, int origin_u, int origin_v, int width, int he
                 v.depth_mm.begin() + static_cast<long>(r + kMarginCells) * v.width + kMarginCells);
   }
   v.outside = Chamfer(v.depth_mm, v.width, v.height);
+  v.row_first.assign(static_cast<size_t>(v.height), v.width);
+  v.row_last.assign(static_cast<size_t>(v.height), -1);
+  for (int r = 0; r < v.height; ++r) {
+    const uint16_t* row = &v.depth_mm[static_cast<size_t>(r) * static_cast<size_t>(v.width)];
+    int first = 0, last = v.width - 1;
+    while (first < v.width && row[first] == 0) ++first;
+    while (last >= first && row[last] == 0) --last;
+    if (first > last) continue;
+    v.row_first[static_cast<size_t>(r)] = first;
+    v.row_last[static_cast<size_t>(r)] = last;
+  }
   return v;
 }
 

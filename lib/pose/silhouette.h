@@ -41,6 +41,10 @@ struct PersonView {
   int height = 0;
   std::vector<uint16_t> depth_mm;  // per crop cell, row-major; 0: not the person
   std::vector<uint8_t> outside;    // per crop cell: chamfer distance, thirds of a cell
+  // Per crop row: its first and last person cell (first > last: none), so the cover
+  // term visits the person's cells only; without them (a view made by hand), every
+  // cell is visited.
+  std::vector<int> row_first, row_last;
 
   bool empty() const { return width <= 0 || height <= 0; }
 };
