@@ -1,6 +1,7 @@
 #include "lib/segment/components.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
 
 namespace depthcap {
@@ -51,23 +52,27 @@ const std::vector<uint16_t>& StepTable(const DepthContinuity& c) {
 
 }  // namespace
 
-RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity) {
-  const int w = frame.width, h = frame.height;
-  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-  const std::vector<uint16_t>& steps = StepTable(continuity);
-  const uint16_t* d = frame.depth_mm.data();
-  const uint8_t* m = candidate.data.data();
+RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity,
+                               const Region& box) {
   RegionLabels out;
-  out.label.assign(n, -1);
-  int32_t* label = out.label.data();
+  out.min_u = box.min_u, out.min_v = box.min_v, out.max_u = box.max_u, out.max_v = box.max_v;
+  if (box.min_u > box.max_u || box.min_v > box.max_v) return out;
+  const int u0 = box.min_u, v0 = box.min_v, u1 = box.max_u, v1 = box.max_v;  // copies: `label` stores may alias ints
+  const size_t w = static_cast<size_t>(frame.width), bw = static_cast<size_t>(u1 - u0 + 1);
+  const std::vector<uint16_t>& steps = StepTable(continuity);
+  out.label.assign(bw * static_cast<size_t>(v1 - v0 + 1), -1);
+  const ptrdiff_t up_label = -static_cast<ptrdiff_t>(bw), up_depth = -static_cast<ptrdiff_t>(w);  // the row above
   DisjointSets sets;
   std::vector<Region> provisional;  // each provisional label's pixels' statistics
   // First pass: provisional labels from the already visited neighbours W, NW, N, NE,
-  // run by run of candidates.
-  for (int v = 0; v < h; ++v) {
-    const size_t row = static_cast<size_t>(v) * static_cast<size_t>(w);
-    for (int u = NextSetInRow(m + row, 0, w), end = u; u < w; u = NextSetInRow(m + row, end, w)) {
-      for (end = u; end < w && m[row + static_cast<size_t>(end)]; ++end) {
+  // run by run of candidates (none lie outside the box).
+  for (int v = v0; v <= v1; ++v) {
+    const uint8_t* m = candidate.data.data() + static_cast<size_t>(v) * w;
+    const uint16_t* d = frame.depth_mm.data() + static_cast<size_t>(v) * w;
+    int32_t* label = out.label.data() + static_cast<size_t>(v - v0) * bw;  // label[u - u0]: pixel u
+    const int end_u = u1 + 1;
+    for (int u = NextSetInRow(m, u0, end_u), end = u; u < end_u; u = NextSetInRow(m, end, end_u)) {
+      for (end = u; end < end_u && m[end]; ++end) {
       }
       // The run's pixels come in stretches of one label: each stretch's statistics are
       // added to its label's at once (a depth sum of integers: the same double).
@@ -81,29 +86,29 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
         p.min_u = std::min(p.min_u, stretch_start), p.max_u = std::max(p.max_u, stretch_end - 1), p.max_v = v;
       };
       for (; u < end; ++u) {
-        const size_t i = row + static_cast<size_t>(u);
-        const uint16_t z = d[i];
-        int32_t l = -1;  // the root of the set this pixel joins
-        auto join = [&](size_t j) {
-          const int32_t lj = label[j];
+        const uint16_t z = d[u];
+        const ptrdiff_t at = u - u0;  // this pixel in the row's labels
+        int32_t l = -1;               // the root of the set this pixel joins
+        // Joins the visited neighbour that far from this pixel in the labels and depths.
+        auto join = [&](ptrdiff_t label_offset, ptrdiff_t depth_offset) {
+          const int32_t lj = label[at + label_offset];
           if (lj < 0 || lj == l) return;  // not a candidate, or in this pixel's set already
-          const uint16_t zj = d[j];
+          const uint16_t zj = d[u + depth_offset];
           const uint16_t tol = steps[std::max(z, zj) >> 4];
           if ((z > zj ? z - zj : zj - z) > tol) return;
           l = l < 0 ? sets.Find(lj) : sets.Union(l, lj);
         };
-        if (u > 0) join(i - 1);
-        if (v > 0) {
-          const size_t up = i - static_cast<size_t>(w);
-          if (u > 0) join(up - 1);
-          join(up);
-          if (u + 1 < w) join(up + 1);
+        if (u > u0) join(-1, -1);
+        if (v > v0) {
+          if (u > u0) join(up_label - 1, up_depth - 1);
+          join(up_label, up_depth);
+          if (u < u1) join(up_label + 1, up_depth + 1);
         }
         if (l < 0) {
           l = sets.Add();
           provisional.push_back(Region{0, u, v, u, v, 0});
         }
-        label[i] = l;
+        label[at] = l;
         if (l != stretch) {
           add_stretch(u);
           stretch = l, stretch_start = u, stretch_depth = 0;
@@ -130,16 +135,14 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
     r.min_u = std::min(r.min_u, from.min_u), r.max_u = std::max(r.max_u, from.max_u);
     r.min_v = std::min(r.min_v, from.min_v), r.max_v = std::max(r.max_v, from.max_v);
   }
-  // Second pass: every candidate's final label (label[i] >= 0 exactly at candidates,
-  // all of them inside the regions' bounding box).
-  if (out.regions.empty()) return out;
-  const Region box = BoundingBox(out.regions);
-  for (int v = box.min_v; v <= box.max_v; ++v) {
-    int32_t* row = label + static_cast<size_t>(v) * static_cast<size_t>(w);
-    for (int u = box.min_u; u <= box.max_u; ++u)
-      if (row[u] >= 0) row[u] = region_of[static_cast<size_t>(row[u])];
-  }
+  // Second pass: every candidate's final label (label >= 0 exactly at candidates).
+  for (int32_t& l : out.label)
+    if (l >= 0) l = region_of[static_cast<size_t>(l)];
   return out;
+}
+
+RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity) {
+  return LabelDepthRegions(frame, candidate, continuity, SetPixelsBox(candidate));
 }
 
 Region BoundingBox(const std::vector<Region>& regions) {
@@ -149,6 +152,22 @@ Region BoundingBox(const std::vector<Region>& regions) {
   for (const Region& r : regions) {
     box.min_u = std::min(box.min_u, r.min_u), box.max_u = std::max(box.max_u, r.max_u);
     box.min_v = std::min(box.min_v, r.min_v), box.max_v = std::max(box.max_v, r.max_v);
+  }
+  return box;
+}
+
+Region SetPixelsBox(const Mask& mask) {
+  Region box;
+  box.min_u = box.min_v = std::numeric_limits<int>::max();
+  box.max_u = box.max_v = std::numeric_limits<int>::min();
+  for (int v = 0; v < mask.height; ++v) {
+    const uint8_t* row = &mask.data[mask.index(0, v)];
+    const int first = NextSetInRow(row, 0, mask.width);
+    if (first == mask.width) continue;
+    int last = mask.width - 1;
+    while (!row[last]) --last;
+    box.min_u = std::min(box.min_u, first), box.max_u = std::max(box.max_u, last);
+    box.min_v = std::min(box.min_v, v), box.max_v = v;
   }
   return box;
 }

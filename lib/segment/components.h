@@ -28,17 +28,38 @@ struct Region {
   double MeanDepthMm() const { return pixel_count ? depth_sum_mm / static_cast<double>(pixel_count) : 0; }
 };
 
+// The labels of a box of the frame that holds every candidate (so every region):
+// the work follows the candidates, not the image. Pixels outside the box are no
+// candidate.
 struct RegionLabels {
-  std::vector<int32_t> label;  // per pixel: region index, or -1 = not a candidate
+  int min_u = 0, min_v = 0, max_u = -1, max_v = -1;  // the box, inclusive, pixels; empty when min > max
+  std::vector<int32_t> label;  // per pixel of the box, row-major: region index, or -1 = not a candidate
   std::vector<Region> regions;
+
+  bool Holds(int u, int v) const { return u >= min_u && u <= max_u && v >= min_v && v <= max_v; }
+  // Index into `label` of pixel (u, v); REQUIRES Holds(u, v).
+  size_t index(int u, int v) const {
+    return static_cast<size_t>(v - min_v) * static_cast<size_t>(max_u - min_u + 1) + static_cast<size_t>(u - min_u);
+  }
+  // The region index of pixel (u, v) of the frame, -1 for none.
+  int32_t at(int u, int v) const { return Holds(u, v) ? label[index(u, v)] : -1; }
 };
 
-// REQUIRES: candidate has the frame's size; candidate pixels have depth > 0.
+// REQUIRES: candidate has the frame's size; candidate pixels have depth > 0; `box`
+// (only its box is read) holds every candidate pixel.
+RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity,
+                               const Region& box);
+
+// The same over the candidates' own bounding box.
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity);
 
 // The box holding every region's box (only the box is set); empty (min > max) for
 // none.
 Region BoundingBox(const std::vector<Region>& regions);
+
+// The bounding box of the set pixels of `mask` (only the box is set); empty
+// (min > max) for none.
+Region SetPixelsBox(const Mask& mask);
 
 // Sets the pixels of 4-connected unset regions of `mask` that do not touch the
 // bounding box [min_u, max_u] x [min_v, max_v] border and have at most max_hole_px

@@ -24,7 +24,7 @@ Region RegionOf(const DepthFrame& frame, const RegionLabels& labels, int32_t ind
   r.min_u = u1, r.max_u = u0, r.min_v = v1, r.max_v = v0;
   for (int v = v0; v <= v1; ++v)
     for (int u = u0; u <= u1; ++u) {
-      if (labels.label[frame.index(u, v)] != index) continue;
+      if (labels.label[labels.index(u, v)] != index) continue;
       ++r.pixel_count;
       r.depth_sum_mm += frame.at(u, v);
       r.min_u = std::min(r.min_u, u), r.max_u = std::max(r.max_u, u);
@@ -43,7 +43,7 @@ int CutColumn(const DepthFrame& frame, const RegionLabels& labels, size_t r, con
       bottom(static_cast<size_t>(w), reg.min_v - 1);
   for (int v = reg.min_v; v <= reg.max_v; ++v)
     for (int u = reg.min_u; u <= reg.max_u; ++u) {
-      if (labels.label[frame.index(u, v)] != static_cast<int32_t>(r)) continue;
+      if (labels.label[labels.index(u, v)] != static_cast<int32_t>(r)) continue;
       const size_t c = static_cast<size_t>(u - reg.min_u);
       ++occ[c];
       top[c] = std::min(top[c], v), bottom[c] = std::max(bottom[c], v);
@@ -92,7 +92,7 @@ void Cut(const DepthFrame& frame, RegionLabels* labels, size_t r, int c) {
   const int32_t added = static_cast<int32_t>(labels->regions.size());
   for (int v = whole.min_v; v <= whole.max_v; ++v)
     for (int u = c + 1; u <= whole.max_u; ++u) {
-      int32_t& l = labels->label[frame.index(u, v)];
+      int32_t& l = labels->label[labels->index(u, v)];
       if (l == static_cast<int32_t>(r)) l = added;
     }
   labels->regions[r] = RegionOf(frame, *labels, static_cast<int32_t>(r), whole.min_u, whole.min_v, c, whole.max_v);
@@ -100,11 +100,11 @@ void Cut(const DepthFrame& frame, RegionLabels* labels, size_t r, int c) {
 }
 
 // Undoes Cut(frame, labels, r, c) given the region as it was.
-void Uncut(const DepthFrame& frame, RegionLabels* labels, size_t r, const Region& whole) {
+void Uncut(RegionLabels* labels, size_t r, const Region& whole) {
   const int32_t added = static_cast<int32_t>(labels->regions.size() - 1);
   for (int v = whole.min_v; v <= whole.max_v; ++v)
     for (int u = whole.min_u; u <= whole.max_u; ++u) {
-      int32_t& l = labels->label[frame.index(u, v)];
+      int32_t& l = labels->label[labels->index(u, v)];
       if (l == added) l = static_cast<int32_t>(r);
     }
   labels->regions[r] = whole;
@@ -141,30 +141,30 @@ void CutWideRegions(const DepthFrame& frame, const SegmenterOptions& o, const Pe
       l->cut[r] = true;
       l->cut.push_back(true);
     } else {
-      Uncut(frame, &l->labels, r, whole);
+      Uncut(&l->labels, r, whole);
       picks.push_back(p);
     }
   }
   l->picks = std::move(picks);
 }
 
-Labelled Label(const DepthFrame& frame, const Mask& candidates, const SegmenterOptions& o, const PeopleTuning& t) {
+// Labels `candidates` (every one of them inside `box`) over `box`.
+Labelled Label(const DepthFrame& frame, const Mask& candidates, const Region& box, const SegmenterOptions& o,
+               const PeopleTuning& t) {
   Labelled l;
-  l.labels = LabelDepthRegions(frame, candidates, o.tuning.continuity);
+  l.labels = LabelDepthRegions(frame, candidates, o.tuning.continuity, box);
   l.picks = segment_steps::PersonLikeRegions(l.labels, frame, o);
   CutWideRegions(frame, o, t, &l);
   return l;
 }
 
 // The near class's labelling with the far class's appended (region indices offset).
-void Append(const DepthFrame& frame, Labelled* near, Labelled far) {
+// REQUIRES: both label the same box.
+void Append(Labelled* near, Labelled far) {
   const int32_t offset = static_cast<int32_t>(near->labels.regions.size());
-  const Region box = BoundingBox(far.labels.regions);  // holds every far pixel
-  for (int v = box.min_v; v <= box.max_v; ++v)
-    for (int u = box.min_u; u <= box.max_u; ++u) {
-      const size_t i = frame.index(u, v);
-      if (far.labels.label[i] >= 0) near->labels.label[i] = far.labels.label[i] + offset;
-    }
+  std::vector<int32_t>& label = near->labels.label;
+  for (size_t i = 0; i < label.size(); ++i)
+    if (far.labels.label[i] >= 0) label[i] = far.labels.label[i] + offset;
   near->labels.regions.insert(near->labels.regions.end(), far.labels.regions.begin(), far.labels.regions.end());
   near->cut.insert(near->cut.end(), far.cut.begin(), far.cut.end());
   for (Pick p : far.picks) {
@@ -212,7 +212,7 @@ bool HiddenBetween(const DepthFrame& frame, const RegionLabels& labels, const st
   for (int v = v0; v <= v1; ++v)
     for (int u = u0; u <= u1; ++u) {
       const uint16_t z = frame.at(u, v);
-      const int32_t l = labels.label[frame.index(u, v)];
+      const int32_t l = labels.at(u, v);
       const bool person = l >= 0 && other[static_cast<size_t>(l)] && static_cast<double>(z) < limit;
       ++all;
       hidden += z == 0 || person;
@@ -238,13 +238,13 @@ double AreaM2(const Region& r, const Intrinsics& k) {
 
 // The share of region r's box width that its top eighth of rows spans (a head: about
 // a third; the top of a box or cabinet: all of it).
-double TopWidthShare(const DepthFrame& frame, const RegionLabels& labels, size_t r) {
+double TopWidthShare(const RegionLabels& labels, size_t r) {
   const Region& reg = labels.regions[r];
   const int rows = std::max(1, (reg.max_v - reg.min_v + 1) / 8);
   int u0 = reg.max_u, u1 = reg.min_u;
   for (int v = reg.min_v; v < reg.min_v + rows; ++v)
     for (int u = reg.min_u; u <= reg.max_u; ++u)
-      if (labels.label[frame.index(u, v)] == static_cast<int32_t>(r)) u0 = std::min(u0, u), u1 = std::max(u1, u);
+      if (labels.label[labels.index(u, v)] == static_cast<int32_t>(r)) u0 = std::min(u0, u), u1 = std::max(u1, u);
   return u1 < u0 ? 0 : static_cast<double>(u1 - u0 + 1) / static_cast<double>(reg.max_u - reg.min_u + 1);
 }
 
@@ -257,7 +257,7 @@ bool LooksLikeAPerson(const DepthFrame& frame, const RegionLabels& labels, const
   const double area = AreaM2(reg, k), height = HeightMm(reg.max_v - reg.min_v + 1, reg.MeanDepthMm(), k);
   if (area < t.min_person_area_m2 || area > t.max_person_area_m2) return false;
   if (!primary && (height < t.min_person_height_mm || p.score > t.max_furniture_likeness)) return false;
-  return !p.side_cut || TopWidthShare(frame, labels, static_cast<size_t>(p.region)) <= t.side_max_top_share;
+  return !p.side_cut || TopWidthShare(labels, static_cast<size_t>(p.region)) <= t.side_max_top_share;
 }
 
 bool BoxesMeet(const Region& a, const Region& b) {
@@ -414,16 +414,16 @@ Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const Segmente
   Labelled l;
   std::vector<int> pass;
   if (prep.background_split) {
-    l = Label(frame, NearClass(prep.candidates, frame, prep.threshold_mm), o, t);
+    l = Label(frame, NearClass(prep.candidates, frame, prep.threshold_mm), prep.box, o, t);
     out.background_split = !l.picks.empty();
     if (out.background_split) {
       pass.assign(l.labels.regions.size(), 0);
-      Append(frame, &l, Label(frame, FarClass(prep.candidates, frame, prep.threshold_mm), o, t));
+      Append(&l, Label(frame, FarClass(prep.candidates, frame, prep.threshold_mm), prep.box, o, t));
       pass.resize(l.labels.regions.size(), 1);
     }
   }
   if (!out.background_split) {
-    l = Label(frame, prep.candidates, o, t);
+    l = Label(frame, prep.candidates, prep.box, o, t);
     pass.assign(l.labels.regions.size(), 0);
   }
   std::vector<Group> people = People(frame, l, pass, t);

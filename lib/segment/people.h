@@ -98,7 +98,7 @@ struct PeopleTuning {
 struct SegmentedPerson {
   Mask mask;  // the frame's size; 1 = this person
   PersonStats stats;
-  double plane_share = 0;  // the main region's DominantPlaneShare, for diagnostics
+  double plane_share = 0;  // the main region's one-plane share (PlaneShares), for diagnostics
   bool cut = false;        // whether its main region was cut from a wider one (step 2)
 };
 

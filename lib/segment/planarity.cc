@@ -11,15 +11,17 @@ struct Sample {
   float tolerance_mm;
 };
 
-std::vector<Sample> SubsampleRegion(const DepthFrame& f, const std::vector<int32_t>& label, int32_t region, int min_u,
-                                    int min_v, int max_u, int max_v, size_t count, const PlanarityOptions& o) {
-  const double ratio = static_cast<double>(count) / std::max(1, o.max_points);
+std::vector<Sample> SubsampleRegion(const DepthFrame& f, const RegionLabels& labels, size_t region,
+                                    const PlanarityOptions& o) {
+  const Region& r = labels.regions[region];
+  const double ratio = static_cast<double>(r.pixel_count) / std::max(1, o.max_points);
   const int step = std::max(1, static_cast<int>(std::sqrt(ratio)));
   std::vector<Sample> s;
-  for (int v = min_v; v <= max_v; v += step) {
-    for (int u = min_u; u <= max_u; u += step) {
+  for (int v = r.min_v; v <= r.max_v; v += step) {
+    const int32_t* label = &labels.label[labels.index(r.min_u, v)];  // label[u - r.min_u]: pixel u
+    for (int u = r.min_u; u <= r.max_u; u += step) {
       const size_t i = f.index(u, v);
-      if (label[i] != region || f.depth_mm[i] == 0) continue;
+      if (label[u - r.min_u] != static_cast<int32_t>(region) || f.depth_mm[i] == 0) continue;
       const float z = f.depth_mm[i];
       const float zm = z * 0.001f;
       s.push_back({Unproject(f.intrinsics, static_cast<float>(u), static_cast<float>(v), z),
@@ -46,10 +48,10 @@ bool OnPlane(const Sample& q, const double n[4]) {
 
 }  // namespace
 
-std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
-                                int min_v, int max_u, int max_v, size_t pixel_count, const PlanarityOptions& o) {
+std::vector<double> PlaneShares(const DepthFrame& frame, const RegionLabels& labels, size_t region,
+                                const PlanarityOptions& o) {
   std::vector<double> shares(static_cast<size_t>(std::max(1, o.planes)), 0.0);
-  const std::vector<Sample> s = SubsampleRegion(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o);
+  const std::vector<Sample> s = SubsampleRegion(frame, labels, region, o);
   if (s.size() < 3) return shares;
   uint32_t state = o.seed;
   auto next = [&state](size_t n) {
@@ -90,11 +92,6 @@ std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32
   }
   for (size_t k = 1; k < shares.size(); ++k) shares[k] = std::max(shares[k], shares[k - 1]);
   return shares;
-}
-
-double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
-                          int min_v, int max_u, int max_v, size_t pixel_count, const PlanarityOptions& o) {
-  return PlaneShares(frame, label, region, min_u, min_v, max_u, max_v, pixel_count, o).back();
 }
 
 }  // namespace depthcap

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lib/core/depth_frame.h"
+#include "lib/segment/components.h"
 
 namespace depthcap {
 
@@ -20,17 +21,13 @@ struct PlanarityOptions {
   uint32_t seed = 0x2545F491u;
 };
 
-// Shares (0..1) of the region's pixels (label[i] == region) within tolerance of the
-// region's dominant planes, found one after the other, each on the pixels the
-// earlier ones leave (two planes cover a box's front and side, or two boxes).
-// Element k is the share the first k + 1 planes explain together (non-decreasing);
-// options.planes elements, all 0 for regions of fewer than 3 pixels with depth.
-std::vector<double> PlaneShares(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
-                                int min_v, int max_u, int max_v, size_t pixel_count,
+// Shares (0..1) of region `region`'s pixels within tolerance of the region's
+// dominant planes, found one after the other, each on the pixels the earlier ones
+// leave (two planes cover a box's front and side, or two boxes). Element k is the
+// share the first k + 1 planes explain together (non-decreasing); options.planes
+// elements, all 0 for regions of fewer than 3 pixels with depth.
+// REQUIRES: region < labels.regions.size().
+std::vector<double> PlaneShares(const DepthFrame& frame, const RegionLabels& labels, size_t region,
                                 const PlanarityOptions& options = {});
-
-// The share all options.planes planes explain: PlaneShares(...).back().
-double DominantPlaneShare(const DepthFrame& frame, const std::vector<int32_t>& label, int32_t region, int min_u,
-                          int min_v, int max_u, int max_v, size_t pixel_count, const PlanarityOptions& options = {});
 
 }  // namespace depthcap

@@ -45,12 +45,13 @@ Result<Segmentation> SegmentPerson(const DepthFrame& frame, const SegmenterOptio
   RegionLabels labels;
   Pick pick;
   if (seg.background_split) {  // the near class first; furniture may be nearer still
-    labels = LabelDepthRegions(frame, NearClass(prep.candidates, frame, seg.threshold_mm), o.tuning.continuity);
+    labels =
+        LabelDepthRegions(frame, NearClass(prep.candidates, frame, seg.threshold_mm), o.tuning.continuity, prep.box);
     pick = PickPerson(PersonLikeRegions(labels, frame, o));
     seg.background_split = pick.region >= 0;
   }
   if (pick.region < 0) {
-    labels = LabelDepthRegions(frame, prep.candidates, o.tuning.continuity);
+    labels = LabelDepthRegions(frame, prep.candidates, o.tuning.continuity, prep.box);
     pick = PickPerson(PersonLikeRegions(labels, frame, o));
   }
   const int person = pick.region;

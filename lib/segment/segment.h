@@ -15,7 +15,7 @@
 //      by the image's left or right border) that is person-sized
 //      (>= min_person_pixels, metric height >= min_person_height_mm) and not a
 //      rectangle (covering at most max_box_fill of its bounding box), not mostly
-//      one flat face (DominantPlaneShare <= max_plane_share) and not
+//      one flat face (its one-plane share <= max_plane_share) and not
 //      spanning the image from its left to its right border (a wall).
 //   4. Small regions split off from it (a hand behind its own shadow, a hand held
 //      toward the camera touching it from in front) rejoin it;
@@ -71,7 +71,7 @@ struct Segmentation {
   bool floor_removed = false;
   FloorPlane floor;        // the plane used (valid == floor_removed)
   DepthSplit split;        // the classes at T, for diagnostics
-  double plane_share = 0;  // the person region's DominantPlaneShare, for diagnostics
+  double plane_share = 0;  // the person region's one-plane share (PlaneShares), for diagnostics
 };
 
 // The person in `frame`. NotFound when no person-sized region is present (including

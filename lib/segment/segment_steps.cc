@@ -15,6 +15,7 @@ namespace {
 struct CandidatePixels {
   Mask mask;
   std::vector<uint32_t> histogram;
+  Region box;  // of the candidates (only the box is set); empty (min > max) for none
 };
 
 // out[u] = 1 where 0 < row[u] <= far, else 0 (z - 1 < far: no reading wraps to 65535).
@@ -59,7 +60,8 @@ Mask Class(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_m
 
 CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, const FloorPlane& floor) {
   // The histogram grows to each row's deepest candidate before the row is counted.
-  CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0)};
+  CandidatePixels c{Mask(frame.width, frame.height), std::vector<uint32_t>(kFirstHistogramBins, 0), {}};
+  c.box.min_u = frame.width, c.box.min_v = frame.height, c.box.max_u = -1, c.box.max_v = -1;
   uint16_t deepest = 0;
   const uint16_t far = o.far_plane_mm > 0 ? o.far_plane_mm : uint16_t{65535};
   for (int v = 0; v < frame.height; ++v) {
@@ -73,8 +75,12 @@ CandidatePixels Candidates(const DepthFrame& frame, const SegmenterOptions& o, c
     if (row_deepest == 0) continue;        // no candidate in the row
     GrowToHold(c.histogram, row_deepest);  // once for the row
     deepest = std::max(deepest, row_deepest);
-    for (int u = NextSetInRow(out, 0, frame.width); u < frame.width; u = NextSetInRow(out, u, frame.width)) {
+    int u = NextSetInRow(out, 0, frame.width);
+    c.box.min_u = std::min(c.box.min_u, u);
+    c.box.min_v = std::min(c.box.min_v, v), c.box.max_v = v;
+    for (; u < frame.width; u = NextSetInRow(out, u, frame.width)) {
       for (; u < frame.width && out[u]; ++u) ++c.histogram[row[u]];
+      c.box.max_u = std::max(c.box.max_u, u - 1);  // the run's last pixel
     }
   }
   c.histogram.resize(static_cast<size_t>(deepest) + 1);
@@ -116,8 +122,7 @@ bool PersonLike(const Region& reg, const RegionLabels& labels, size_t r, const D
   if (RegionHeightMm(reg, frame.intrinsics) < o.min_person_height_mm) return false;
   if (BoxFill(reg) > o.tuning.max_box_fill) return false;            // a rectangle: furniture
   if (reg.min_u == 0 && reg.max_u == frame.width - 1) return false;  // wall to wall
-  const std::vector<double> shares = PlaneShares(frame, labels.label, static_cast<int32_t>(r), reg.min_u, reg.min_v,
-                                                 reg.max_u, reg.max_v, reg.pixel_count, o.tuning.planarity);
+  const std::vector<double> shares = PlaneShares(frame, labels, r, o.tuning.planarity);
   if (shares[0] > o.tuning.max_plane_share && BoxFill(reg) >= o.tuning.flat_face_min_fill) return false;  // a flat face
   *pick = {static_cast<int>(r), shares[0], FurnitureLikeness(reg, shares, o),
            reg.min_u == 0 || reg.max_u == frame.width - 1};
@@ -185,6 +190,7 @@ Prepared Prepare(const DepthFrame& frame, const SegmenterOptions& o) {
   if (o.remove_floor) p.floor = o.known_floor.valid ? o.known_floor : FindFloorPlane(frame, o.tuning.floor_search);
   CandidatePixels found = Candidates(frame, o, p.floor);
   p.candidates = std::move(found.mask);
+  p.box = found.box;
   p.threshold_mm = IterativeThreshold(found.histogram, o.tuning.threshold_tolerance_mm);
   p.split = AnalyzeSplit(found.histogram, p.threshold_mm, o.tuning.valley_half_width_mm);
   p.background_split = SplitSeparatesBackground(p.split, o);
@@ -240,24 +246,28 @@ bool AddNearContacts(const DepthFrame& frame, const RegionLabels& labels, const 
   const int u1 = std::min(frame.width - 1, p.max_u + gap), v1 = std::min(frame.height - 1, p.max_v + gap);
   // Nearest kept depth within the gap radius (a min filter; 65535 = none).
   const std::vector<uint8_t> kept(keep->begin(), keep->end()), blocked(taken->begin(), taken->end());  // bytes
-  cv::Mat nearest(v1 - v0 + 1, u1 - u0 + 1, CV_16U);
-  for (int v = v0; v <= v1; ++v) {
-    const int32_t* label = &labels.label[frame.index(0, v)];
+  // Labelled pixels lie in the labels' box: outside it, nothing is kept or in contact.
+  const int lu0 = std::max(u0, labels.min_u), lu1 = std::min(u1, labels.max_u);
+  const int lv0 = std::max(v0, labels.min_v), lv1 = std::min(v1, labels.max_v);
+  cv::Mat nearest(v1 - v0 + 1, u1 - u0 + 1, CV_16U, cv::Scalar(65535));
+  for (int v = lv0; v <= lv1; ++v) {
+    const int32_t* label = &labels.label[labels.index(lu0, v)];  // label[u - lu0]: pixel u
     const uint16_t* depth = &frame.depth_mm[frame.index(0, v)];
     uint16_t* out = nearest.ptr<uint16_t>(v - v0);
-    for (int u = u0; u <= u1; ++u) {
-      const bool is_kept = label[u] >= 0 && kept[static_cast<size_t>(label[u])];
+    for (int u = lu0; u <= lu1; ++u) {
+      const int32_t l = label[u - lu0];
+      const bool is_kept = l >= 0 && kept[static_cast<size_t>(l)];
       out[u - u0] = is_kept && depth[u] ? depth[u] : uint16_t{65535};
     }
   }
   cv::erode(nearest, nearest, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * gap + 1, 2 * gap + 1)));
   std::vector<Contact> contact(labels.regions.size());
-  for (int v = v0; v <= v1; ++v) {
-    const int32_t* label = &labels.label[frame.index(0, v)];
+  for (int v = lv0; v <= lv1; ++v) {
+    const int32_t* label = &labels.label[labels.index(lu0, v)];
     const uint16_t* depth = &frame.depth_mm[frame.index(0, v)];
     const uint16_t* in = nearest.ptr<uint16_t>(v - v0);
-    for (int u = u0; u <= u1; ++u) {
-      const int32_t l = label[u];
+    for (int u = lu0; u <= lu1; ++u) {
+      const int32_t l = label[u - lu0];
       const uint16_t near = in[u - u0];
       if (l < 0 || near == 65535 || blocked[static_cast<size_t>(l)]) continue;
       Contact& c = contact[static_cast<size_t>(l)];
@@ -296,9 +306,9 @@ Person MaskAndStats(const DepthFrame& frame, const RegionLabels& labels, int per
   }
   const std::vector<uint8_t> kept(keep.begin(), keep.end());  // a byte per region, cheaper to read than bits
   for (int v = r.min_v; v <= r.max_v; ++v) {
-    const int32_t* label = &labels.label[frame.index(0, v)];
-    uint8_t* row = &out.mask.data[out.mask.index(0, v)];
-    for (int u = r.min_u; u <= r.max_u; ++u) row[u] = label[u] >= 0 && kept[static_cast<size_t>(label[u])];
+    const int32_t* label = &labels.label[labels.index(r.min_u, v)];  // label[u - r.min_u]: pixel u
+    uint8_t* row = &out.mask.data[out.mask.index(r.min_u, v)];
+    for (int u = 0; u <= r.max_u - r.min_u; ++u) row[u] = label[u] >= 0 && kept[static_cast<size_t>(label[u])];
   }
   const size_t max_hole = static_cast<size_t>(o.tuning.max_hole_fraction * static_cast<double>(out.mask.data.size()));
   FillSmallHoles(out.mask, r.min_u, r.min_v, r.max_u, r.max_v, max_hole);

@@ -44,6 +44,7 @@ Status CheckFrame(const DepthFrame& frame);
 struct Prepared {
   FloorPlane floor;  // valid when removed
   Mask candidates;
+  Region box;  // holding every candidate (only the box is set); empty (min > max) for none
   uint16_t threshold_mm = 0;
   DepthSplit split;
   bool background_split = false;  // the split passes SplitSeparatesBackground
@@ -56,11 +57,11 @@ Mask NearClass(const Mask& candidates, const DepthFrame& frame, uint16_t thresho
 Mask FarClass(const Mask& candidates, const DepthFrame& frame, uint16_t threshold_mm);
 
 // A region that passes the hard checks for a person (step 3): its index, its
-// DominantPlaneShare and its FurnitureLikeness (about 0..1, lower = more like a
+// one-plane share (PlaneShares) and its FurnitureLikeness (about 0..1, lower = more like a
 // person), and whether it is cut by the image's left or right border.
 struct Pick {
   int region = -1;         // index into the labels' regions; -1 = none
-  double plane_share = 0;  // its DominantPlaneShare (one plane)
+  double plane_share = 0;  // its one-plane share (PlaneShares)
   double score = 0;        // its FurnitureLikeness
   bool side_cut = false;
 };

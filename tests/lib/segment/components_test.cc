@@ -114,10 +114,20 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
     Mask mask;
     RandomScene(seed, 40 + static_cast<int>(seed % 7) * 13, 30 + static_cast<int>(seed % 5) * 11, &frame, &mask);
     const RegionLabels fast = LabelDepthRegions(frame, mask, continuity);
+    Region whole_frame;
+    whole_frame.max_u = frame.width - 1, whole_frame.max_v = frame.height - 1;
+    const RegionLabels over_frame = LabelDepthRegions(frame, mask, continuity, whole_frame);
     const RegionLabels oracle = BruteForceRegions(frame, mask, continuity);
     INFO("seed " << seed);
     REQUIRE(fast.regions.size() == oracle.regions.size());
-    CHECK(fast.label == oracle.label);
+    CHECK(over_frame.label == oracle.label);  // the box is the frame: labels as the frame's
+    // Over the candidates' own box: the same label at every pixel of the frame.
+    size_t differ = 0;
+    for (int v = 0; v < frame.height; ++v)
+      for (int u = 0; u < frame.width; ++u) differ += fast.at(u, v) != oracle.label[frame.index(u, v)];
+    CHECK(differ == 0);
+    CHECK(fast.label.size() ==
+          static_cast<size_t>(fast.max_u - fast.min_u + 1) * static_cast<size_t>(fast.max_v - fast.min_v + 1));
     for (size_t r = 0; r < fast.regions.size(); ++r) {
       const Region &a = fast.regions[r], &b = oracle.regions[r];
       CHECK(a.pixel_count == b.pixel_count);
@@ -129,7 +139,7 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
   CHECK(regions_seen > 200);  // the scenes do split into many regions
 }
 
-TEST_CASE("BoundingBox holds every candidate of the labelled regions and no more", "[segment][components]") {
+TEST_CASE("BoundingBox and SetPixelsBox hold every candidate and no more", "[segment][components]") {
   for (uint32_t seed = 1; seed <= 30; ++seed) {
     DepthFrame frame;
     Mask mask;
@@ -141,12 +151,20 @@ TEST_CASE("BoundingBox holds every candidate of the labelled regions and no more
         min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
       }
     const Region box = BoundingBox(LabelDepthRegions(frame, mask, DepthContinuity{}).regions);
+    const Region set = SetPixelsBox(mask);
     INFO("seed " << seed);
     REQUIRE(max_u >= 0);
     CHECK((box.min_u == min_u && box.max_u == max_u && box.min_v == min_v && box.max_v == max_v));
+    CHECK((set.min_u == min_u && set.max_u == max_u && set.min_v == min_v && set.max_v == max_v));
   }
   const Region none = BoundingBox({});
   CHECK((none.min_u > none.max_u && none.min_v > none.max_v));
+  const Region unset = SetPixelsBox(Mask(7, 5));
+  CHECK((unset.min_u > unset.max_u && unset.min_v > unset.max_v));
+  DepthFrame blank;
+  blank.width = 7, blank.height = 5, blank.depth_mm.assign(35, 0);
+  const RegionLabels no_labels = LabelDepthRegions(blank, Mask(7, 5), DepthContinuity{});
+  CHECK((no_labels.regions.empty() && no_labels.at(3, 2) == -1));
 }
 
 TEST_CASE("FillSmallHoles fills what OpenCV's connected components call small holes", "[segment][components]") {
