@@ -46,6 +46,37 @@ bool OnPlane(const Sample& q, const double n[4]) {
   return std::fabs(n[0] * q.p.x + n[1] * q.p.y + n[2] * q.p.z + n[3]) <= q.tolerance_mm;
 }
 
+// Samples as columns (doubles, as OnPlane computes in), for a count the compiler
+// vectorises.
+struct SampleColumns {
+  std::vector<double> x, y, z, tolerance_mm;
+
+  void Take(const std::vector<Sample>& s, const std::vector<size_t>& which) {
+    x.resize(which.size()), y.resize(which.size()), z.resize(which.size()), tolerance_mm.resize(which.size());
+    for (size_t k = 0; k < which.size(); ++k) {
+      const Sample& q = s[which[k]];
+      x[k] = q.p.x, y[k] = q.p.y, z[k] = q.p.z, tolerance_mm[k] = q.tolerance_mm;
+    }
+  }
+  size_t size() const { return x.size(); }
+};
+
+// How many of columns [begin, end) are on the plane: OnPlane's test, the same
+// arithmetic per sample.
+size_t CountOnPlane(const SampleColumns& c, size_t begin, size_t end, const double n[4]) {
+  const double a = n[0], b = n[1], cz = n[2], d = n[3];
+  const double* __restrict x = c.x.data();
+  const double* __restrict y = c.y.data();
+  const double* __restrict z = c.z.data();
+  const double* __restrict tol = c.tolerance_mm.data();
+  int64_t on = 0;
+  for (size_t i = begin; i < end; ++i) on += std::fabs(a * x[i] + b * y[i] + cz * z[i] + d) <= tol[i] ? 1 : 0;
+  return static_cast<size_t>(on);
+}
+
+// Samples counted between checks whether a plane can still beat the best.
+constexpr size_t kCountBlock = 64;
+
 }  // namespace
 
 std::vector<double> PlaneShares(const DepthFrame& frame, const RegionLabels& labels, size_t region,
@@ -59,6 +90,7 @@ std::vector<double> PlaneShares(const DepthFrame& frame, const RegionLabels& lab
     return static_cast<size_t>(state % static_cast<uint32_t>(n));
   };
   std::vector<uint8_t> taken(s.size(), 0);
+  SampleColumns columns;
   size_t explained = 0;
   for (size_t plane = 0; plane < shares.size(); ++plane) {
     if (plane > 0) shares[plane] = shares[plane - 1];
@@ -66,6 +98,7 @@ std::vector<double> PlaneShares(const DepthFrame& frame, const RegionLabels& lab
     for (size_t i = 0; i < s.size(); ++i)
       if (!taken[i]) free.push_back(i);
     if (free.size() < 3) break;
+    columns.Take(s, free);
     const size_t reach = std::max<size_t>(3, free.size() / 20);  // "nearby" in scan order
     size_t best = 0;
     double best_plane[4] = {0, 0, 0, 0};
@@ -75,13 +108,13 @@ std::vector<double> PlaneShares(const DepthFrame& frame, const RegionLabels& lab
       const size_t c = a >= reach ? a - 1 - next(reach) : std::min(free.size() - 1, b + 1 + next(reach));
       double n[4];
       if (b == a || c == a || c == b || !PlaneThrough(s[free[a]].p, s[free[b]].p, s[free[c]].p, n)) continue;
-      // Counted until even the samples left could not lift it above the best so far
-      // (only a better plane's count is needed).
-      size_t inliers = 0, left = free.size();
-      for (size_t i : free) {
-        if (inliers + left <= best) break;
-        --left;
-        inliers += OnPlane(s[i], n);
+      // Counted, a block at a time, until even the samples left could not lift it
+      // above the best so far (only a better plane's count is needed; once a count
+      // cannot, it never can, so checking per block decides as checking per sample).
+      size_t inliers = 0;
+      for (size_t begin = 0; begin < columns.size(); begin += kCountBlock) {
+        if (inliers + (columns.size() - begin) <= best) break;
+        inliers += CountOnPlane(columns, begin, std::min(columns.size(), begin + kCountBlock), n);
       }
       if (inliers > best) best = inliers, std::copy(n, n + 4, best_plane);
     }
