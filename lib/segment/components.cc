@@ -61,16 +61,20 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
   const size_t w = static_cast<size_t>(frame.width), bw = static_cast<size_t>(u1 - u0 + 1);
   const std::vector<uint16_t>& steps = StepTable(continuity);
   out.label.assign(bw * static_cast<size_t>(v1 - v0 + 1), -1);
-  const ptrdiff_t up_label = -static_cast<ptrdiff_t>(bw), up_depth = -static_cast<ptrdiff_t>(w);  // the row above
   DisjointSets sets;
   std::vector<Region> provisional;  // each provisional label's pixels' statistics
   // First pass: provisional labels from the already visited neighbours W, NW, N, NE,
   // run by run of candidates (none lie outside the box).
   for (int v = v0; v <= v1; ++v) {
     const uint8_t* m = candidate.data.data() + static_cast<size_t>(v) * w;
-    const uint16_t* d = frame.depth_mm.data() + static_cast<size_t>(v) * w;
-    int32_t* label = out.label.data() + static_cast<size_t>(v - v0) * bw;  // label[u - u0]: pixel u
+    // Depths and labels of the row and the row above (for the first row, never read),
+    // both indexed by u - u0.
+    const uint16_t* d = frame.depth_mm.data() + static_cast<size_t>(v) * w + static_cast<size_t>(u0);
+    int32_t* label = out.label.data() + static_cast<size_t>(v - v0) * bw;
+    const uint16_t* d_up = v > v0 ? d - w : d;
+    const int32_t* label_up = v > v0 ? label - bw : label;
     const int end_u = u1 + 1;
+    const ptrdiff_t last_at = u1 - u0;
     for (int u = NextSetInRow(m, u0, end_u), end = u; u < end_u; u = NextSetInRow(m, end, end_u)) {
       for (end = u; end < end_u && m[end]; ++end) {
       }
@@ -85,33 +89,31 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
         p.depth_sum_mm += static_cast<double>(stretch_depth);
         p.min_u = std::min(p.min_u, stretch_start), p.max_u = std::max(p.max_u, stretch_end - 1), p.max_v = v;
       };
-      for (; u < end; ++u) {
-        const uint16_t z = d[u];
-        const ptrdiff_t at = u - u0;  // this pixel in the row's labels
-        int32_t l = -1;               // the root of the set this pixel joins
-        // Joins the visited neighbour that far from this pixel in the labels and depths.
-        auto join = [&](ptrdiff_t label_offset, ptrdiff_t depth_offset) {
-          const int32_t lj = label[at + label_offset];
+      for (ptrdiff_t at = u - u0, end_at = end - u0; at < end_at; ++at) {  // pixel u0 + at
+        const uint16_t z = d[at];
+        int32_t l = -1;  // the root of the set this pixel joins
+        // Joins the visited neighbour with label lj and depth zj.
+        auto join = [&](const int32_t& lj, const uint16_t& zj) {
           if (lj < 0 || lj == l) return;  // not a candidate, or in this pixel's set already
-          const uint16_t zj = d[u + depth_offset];
           const uint16_t tol = steps[std::max(z, zj) >> 4];
           if ((z > zj ? z - zj : zj - z) > tol) return;
           l = l < 0 ? sets.Find(lj) : sets.Union(l, lj);
         };
-        if (u > u0) join(-1, -1);
+        if (at > 0) join(label[at - 1], d[at - 1]);
         if (v > v0) {
-          if (u > u0) join(up_label - 1, up_depth - 1);
-          join(up_label, up_depth);
-          if (u < u1) join(up_label + 1, up_depth + 1);
+          if (at > 0) join(label_up[at - 1], d_up[at - 1]);
+          join(label_up[at], d_up[at]);
+          if (at < last_at) join(label_up[at + 1], d_up[at + 1]);
         }
+        const int pu = u0 + static_cast<int>(at);
         if (l < 0) {
           l = sets.Add();
-          provisional.push_back(Region{0, u, v, u, v, 0});
+          provisional.push_back(Region{0, pu, v, pu, v, 0});
         }
         label[at] = l;
         if (l != stretch) {
-          add_stretch(u);
-          stretch = l, stretch_start = u, stretch_depth = 0;
+          add_stretch(pu);
+          stretch = l, stretch_start = pu, stretch_depth = 0;
         }
         stretch_depth += z;
       }
