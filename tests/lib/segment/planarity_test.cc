@@ -24,7 +24,7 @@ double RayMeetsPlane(const Intrinsics& k, int u, int v, const double n[3], doubl
 
 // Small, repeatable depth noise of at most +-4 mm (below every tolerance).
 int Noise(int u, int v) {
-  return static_cast<int>((static_cast<uint32_t>(u * 73856093) ^ static_cast<uint32_t>(v * 19349663)) % 9) - 4;
+  return static_cast<int>((static_cast<uint32_t>(u) * 73856093u ^ static_cast<uint32_t>(v) * 19349663u) % 9) - 4;
 }
 
 // A frame whose pixels in [u0, u1] x [v0, v1] get depth(u, v) (0 for none), and the
