@@ -76,7 +76,10 @@ struct SilhouetteParams {
   float cover_radius_mm = 100.0f;
   float cap_mm = 300.0f;
   int bone_samples = 3;
-  int cover_stride = 2;  // the person's cells taken every this many in each direction (cost / stride^2)
+  // The person's cells taken every this many in each direction (cost / stride^2). 6
+  // (every 12th pixel at 320x240) poses the default split as 2 did at 0.45 of the pose's
+  // instructions (docs/accuracy.md, "The cover term's sampling").
+  int cover_stride = 6;
   // The feet and the knee-to-foot bones among the points (false: left out, where the
   // segmentation cuts the feet off with the floor; they still explain cells).
   bool lower_legs = true;
