@@ -147,17 +147,6 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
   return LabelDepthRegions(frame, candidate, continuity, SetPixelsBox(candidate));
 }
 
-Region BoundingBox(const std::vector<Region>& regions) {
-  Region box;
-  box.min_u = box.min_v = std::numeric_limits<int>::max();
-  box.max_u = box.max_v = std::numeric_limits<int>::min();
-  for (const Region& r : regions) {
-    box.min_u = std::min(box.min_u, r.min_u), box.max_u = std::max(box.max_u, r.max_u);
-    box.min_v = std::min(box.min_v, r.min_v), box.max_v = std::max(box.max_v, r.max_v);
-  }
-  return box;
-}
-
 Region SetPixelsBox(const Mask& mask) {
   Region box;
   box.min_u = box.min_v = std::numeric_limits<int>::max();

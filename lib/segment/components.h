@@ -53,10 +53,6 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
 // The same over the candidates' own bounding box.
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity);
 
-// The box holding every region's box (only the box is set); empty (min > max) for
-// none.
-Region BoundingBox(const std::vector<Region>& regions);
-
 // The bounding box of the set pixels of `mask` (only the box is set); empty
 // (min > max) for none.
 Region SetPixelsBox(const Mask& mask);

@@ -139,7 +139,7 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
   CHECK(regions_seen > 200);  // the scenes do split into many regions
 }
 
-TEST_CASE("BoundingBox and SetPixelsBox hold every candidate and no more", "[segment][components]") {
+TEST_CASE("SetPixelsBox and the labels' box hold every candidate and no more", "[segment][components]") {
   for (uint32_t seed = 1; seed <= 30; ++seed) {
     DepthFrame frame;
     Mask mask;
@@ -150,15 +150,13 @@ TEST_CASE("BoundingBox and SetPixelsBox hold every candidate and no more", "[seg
         if (!mask.at(u, v)) continue;
         min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
       }
-    const Region box = BoundingBox(LabelDepthRegions(frame, mask, DepthContinuity{}).regions);
+    const RegionLabels labels = LabelDepthRegions(frame, mask, DepthContinuity{});
     const Region set = SetPixelsBox(mask);
     INFO("seed " << seed);
     REQUIRE(max_u >= 0);
-    CHECK((box.min_u == min_u && box.max_u == max_u && box.min_v == min_v && box.max_v == max_v));
+    CHECK((labels.min_u == min_u && labels.max_u == max_u && labels.min_v == min_v && labels.max_v == max_v));
     CHECK((set.min_u == min_u && set.max_u == max_u && set.min_v == min_v && set.max_v == max_v));
   }
-  const Region none = BoundingBox({});
-  CHECK((none.min_u > none.max_u && none.min_v > none.max_v));
   const Region unset = SetPixelsBox(Mask(7, 5));
   CHECK((unset.min_u > unset.max_u && unset.min_v > unset.max_v));
   DepthFrame blank;

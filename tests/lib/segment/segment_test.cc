@@ -3,9 +3,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
+#include "lib/segment/components.h"
 #include "lib/segment/floor.h"
 #include "lib/segment/segment.h"
+#include "lib/segment/segment_steps.h"
 #include "lib/synth/room.h"
 #include "tests/support/box_person.h"
 
@@ -45,6 +49,28 @@ TEST_CASE("SegmentPerson finds a box person in furnished rooms", "[segment]") {
     CHECK(MaskIoU(seg->mask, scene.truth) > 0.9);
     CHECK(seg->stats.median_depth_mm == Approx(2600).margin(250));
   }
+}
+
+TEST_CASE("Prepare's box is its candidates' bounding box", "[segment]") {
+  // Alone (the background already gone), in furnished rooms (the floor removed), and
+  // with a far plane that drops the room's back.
+  std::vector<DepthFrame> frames{BoxPersonInRoom(PlainRoom(), 320, 240, 150, 2600, false)};
+  for (uint32_t seed = 1; seed <= 4; ++seed)
+    frames.push_back(CompositePerson(BoxPersonInRoom(PlainRoom(), 320, 240, 0, 2600, seed % 2 == 0), seed).frame);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    for (uint16_t far : {uint16_t{0}, uint16_t{3000}}) {
+      SegmenterOptions o;
+      o.far_plane_mm = far;
+      const segment_steps::Prepared prep = segment_steps::Prepare(frames[i], o);
+      const Region expected = SetPixelsBox(prep.candidates);
+      INFO("frame " << i << ", far plane " << far);
+      REQUIRE(prep.candidates.count() > 0);
+      CHECK((prep.box.min_u == expected.min_u && prep.box.max_u == expected.max_u && prep.box.min_v == expected.min_v &&
+             prep.box.max_v == expected.max_v));
+    }
+  }
+  const segment_steps::Prepared blank = segment_steps::Prepare(DepthFrame(32, 24, Intrinsics::KinectV1(32, 24)), {});
+  CHECK((blank.box.min_u > blank.box.max_u && blank.box.min_v > blank.box.max_v));
 }
 
 TEST_CASE("FindFloorPlane needs a floor a metre wide", "[segment]") {
