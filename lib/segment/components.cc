@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <limits>
 
 namespace depthcap {
 namespace {
@@ -141,26 +140,6 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
   for (int32_t& l : out.label)
     if (l >= 0) l = region_of[static_cast<size_t>(l)];
   return out;
-}
-
-RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity) {
-  return LabelDepthRegions(frame, candidate, continuity, SetPixelsBox(candidate));
-}
-
-Region SetPixelsBox(const Mask& mask) {
-  Region box;
-  box.min_u = box.min_v = std::numeric_limits<int>::max();
-  box.max_u = box.max_v = std::numeric_limits<int>::min();
-  for (int v = 0; v < mask.height; ++v) {
-    const uint8_t* row = &mask.data[mask.index(0, v)];
-    const int first = NextSetInRow(row, 0, mask.width);
-    if (first == mask.width) continue;
-    int last = mask.width - 1;
-    while (!row[last]) --last;
-    box.min_u = std::min(box.min_u, first), box.max_u = std::max(box.max_u, last);
-    box.min_v = std::min(box.min_v, v), box.max_v = v;
-  }
-  return box;
 }
 
 size_t FillSmallHoles(Mask& mask, int min_u, int min_v, int max_u, int max_v, size_t max_hole_px) {

@@ -50,13 +50,6 @@ struct RegionLabels {
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity,
                                const Region& box);
 
-// The same over the candidates' own bounding box.
-RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity);
-
-// The bounding box of the set pixels of `mask` (only the box is set); empty
-// (min > max) for none.
-Region SetPixelsBox(const Mask& mask);
-
 // Sets the pixels of 4-connected unset regions of `mask` that do not touch the
 // bounding box [min_u, max_u] x [min_v, max_v] border and have at most max_hole_px
 // pixels. Returns the number of pixels set.

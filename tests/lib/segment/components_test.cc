@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lib/segment/components.h"
+#include "tests/support/set_pixels_box.h"
 
 namespace depthcap {
 namespace {
@@ -113,7 +114,8 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
     DepthFrame frame;
     Mask mask;
     RandomScene(seed, 40 + static_cast<int>(seed % 7) * 13, 30 + static_cast<int>(seed % 5) * 11, &frame, &mask);
-    const RegionLabels fast = LabelDepthRegions(frame, mask, continuity);
+    const Region box = testing::SetPixelsBox(mask);
+    const RegionLabels fast = LabelDepthRegions(frame, mask, continuity, box);
     Region whole_frame;
     whole_frame.max_u = frame.width - 1, whole_frame.max_v = frame.height - 1;
     const RegionLabels over_frame = LabelDepthRegions(frame, mask, continuity, whole_frame);
@@ -126,6 +128,7 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
     for (int v = 0; v < frame.height; ++v)
       for (int u = 0; u < frame.width; ++u) differ += fast.at(u, v) != oracle.label[frame.index(u, v)];
     CHECK(differ == 0);
+    CHECK((fast.min_u == box.min_u && fast.max_u == box.max_u && fast.min_v == box.min_v && fast.max_v == box.max_v));
     CHECK(fast.label.size() ==
           static_cast<size_t>(fast.max_u - fast.min_u + 1) * static_cast<size_t>(fast.max_v - fast.min_v + 1));
     for (size_t r = 0; r < fast.regions.size(); ++r) {
@@ -139,30 +142,12 @@ TEST_CASE("LabelDepthRegions finds the regions a breadth-first search finds", "[
   CHECK(regions_seen > 200);  // the scenes do split into many regions
 }
 
-TEST_CASE("SetPixelsBox and the labels' box hold every candidate and no more", "[segment][components]") {
-  for (uint32_t seed = 1; seed <= 30; ++seed) {
-    DepthFrame frame;
-    Mask mask;
-    RandomScene(seed, 50 + static_cast<int>(seed % 4) * 17, 40 + static_cast<int>(seed % 3) * 9, &frame, &mask);
-    int min_u = frame.width, max_u = -1, min_v = frame.height, max_v = -1;
-    for (int v = 0; v < frame.height; ++v)
-      for (int u = 0; u < frame.width; ++u) {
-        if (!mask.at(u, v)) continue;
-        min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
-      }
-    const RegionLabels labels = LabelDepthRegions(frame, mask, DepthContinuity{});
-    const Region set = SetPixelsBox(mask);
-    INFO("seed " << seed);
-    REQUIRE(max_u >= 0);
-    CHECK((labels.min_u == min_u && labels.max_u == max_u && labels.min_v == min_v && labels.max_v == max_v));
-    CHECK((set.min_u == min_u && set.max_u == max_u && set.min_v == min_v && set.max_v == max_v));
-  }
-  const Region unset = SetPixelsBox(Mask(7, 5));
-  CHECK((unset.min_u > unset.max_u && unset.min_v > unset.max_v));
+TEST_CASE("LabelDepthRegions over an empty box labels nothing", "[segment][components]") {
   DepthFrame blank;
   blank.width = 7, blank.height = 5, blank.depth_mm.assign(35, 0);
-  const RegionLabels no_labels = LabelDepthRegions(blank, Mask(7, 5), DepthContinuity{});
-  CHECK((no_labels.regions.empty() && no_labels.at(3, 2) == -1));
+  const RegionLabels no_labels =
+      LabelDepthRegions(blank, Mask(7, 5), DepthContinuity{}, testing::SetPixelsBox(Mask(7, 5)));
+  CHECK((no_labels.regions.empty() && no_labels.label.empty() && no_labels.at(3, 2) == -1));
 }
 
 TEST_CASE("FillSmallHoles fills what OpenCV's connected components call small holes", "[segment][components]") {

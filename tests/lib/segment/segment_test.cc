@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "lib/segment/components.h"
 #include "lib/segment/floor.h"
 #include "lib/segment/segment.h"
 #include "lib/segment/segment_steps.h"
 #include "lib/synth/room.h"
 #include "tests/support/box_person.h"
+#include "tests/support/set_pixels_box.h"
 
 namespace depthcap {
 namespace {
@@ -62,7 +62,7 @@ TEST_CASE("Prepare's box is its candidates' bounding box", "[segment]") {
       SegmenterOptions o;
       o.far_plane_mm = far;
       const segment_steps::Prepared prep = segment_steps::Prepare(frames[i], o);
-      const Region expected = SetPixelsBox(prep.candidates);
+      const Region expected = testing::SetPixelsBox(prep.candidates);
       INFO("frame " << i << ", far plane " << far);
       REQUIRE(prep.candidates.count() > 0);
       CHECK((prep.box.min_u == expected.min_u && prep.box.max_u == expected.max_u && prep.box.min_v == expected.min_v &&
