@@ -14,15 +14,10 @@
 //   --vote-radius,
 //   --threads          TrainOptions (lib/forest/train.h); the model does not depend
 //                      on --threads
-//   --trees-from MODEL keep MODEL's trees, learn only the joint shifts
 //   --out MODEL        the model file (lib/forest/model_bytes.h's format)
-//
-// After the trees, the joints' shifts (lib/forest/shift.h) are learned on the same
-// frames and stored in the model.
 //
 // The person's pixels are SegmentPerson's mask, as at inference; frames whose truth
 // lacks a joint, or where no person is found, are skipped.
-#include <array>
 #include <cstdio>
 #include <set>
 #include <string>
@@ -34,9 +29,7 @@
 #include "app/depthcap/synthetic_frames.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/forest/rng.h"
-#include "lib/forest/shift.h"
 #include "lib/forest/train.h"
-#include "lib/io/file_bytes.h"
 #include "lib/io/msr_action3d.h"
 #include "lib/performer/motion.h"
 #include "lib/segment/segment.h"
@@ -102,49 +95,12 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool
   return true;
 }
 
-Result<forest::Forest> GrowTrees(const forest::TrainingSet& set, const forest::TrainOptions& o) {
-  Progress progress("train-pose: trees", 1000);
-  Result<forest::Forest> model = forest::TrainForest(
-      set, o, [&](size_t done, size_t total) { progress.Update(total > 0 ? done * 1000 / total : 0); });
-  progress.Finish();
-  return model;
-}
-
-Result<forest::Forest> ReadModel(const std::string& path) {
-  Result<std::vector<uint8_t>> bytes = ReadFileBytes(path);
-  Result<forest::Forest> model = bytes.ok() ? forest::ParseForest(*bytes) : Result<forest::Forest>(bytes.status());
-  if (!model.ok()) return model.status().WithContext(path);
-  return model;
-}
-
-// The joints' shifts (lib/forest/shift.h) learned on the training frames, with the
-// estimator's defaults, into the model; what they change, printed.
-Status LearnShifts(const forest::TrainingSet& set, int threads, forest::Forest* model) {
-  Progress progress("train-pose: joint shifts", set.frames());
-  forest::ShiftStats stats;
-  const Result<std::array<forest::JointShift, kJointCount>> shift = forest::LearnJointShift(
-      *model, set, forest::EstimatorOptions{}, threads, &stats, [&](size_t done, size_t) { progress.Update(done); });
-  progress.Finish();
-  if (!shift.ok()) return shift.status();
-  model->shift = *shift;
-  double before = 0, after = 0;
-  for (size_t j = 0; j < kJointCount; ++j) before += stats.error_before_mm[j], after += stats.error_after_mm[j];
-  std::printf("train-pose: joint shifts on %zu training frames: mean joint error %.1f -> %.1f mm\n", stats.frames,
-              before / kJointCount, after / kJointCount);
-  for (size_t j = 0; j < kJointCount; ++j) {
-    const forest::JointShift& d = model->shift[j];
-    std::printf("  %-15s %+5d %+5d %+5d mm  %6.1f -> %6.1f mm\n", std::string(JointName(static_cast<Joint>(j))).c_str(),
-                d.dx, d.dy, d.dz, stats.error_before_mm[j], stats.error_after_mm[j]);
-  }
-  return Status::Ok();
-}
-
 void PrintHelp() {
   std::printf(
       "usage: depthcap train-pose (--data DIR [--subjects 1,3,5,7] [--frame-step N] | --synthetic [--phases N])\n"
       "                           [--pixels N] [--mirror 0|1] [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
-      "                           [--modes N] [--vote-radius MM] [--threads N] [--trees-from MODEL] --out MODEL\n"
+      "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
       "  --synthetic       the synthetic performer instead: every built-in motion, 4 heights, in generated rooms\n"
       "  --phases N        with --synthetic: frames per motion and height (default 40)\n"
@@ -161,8 +117,6 @@ void PrintHelp() {
       "  --modes N         votes per joint per leaf, 1..4 (default 2)\n"
       "  --vote-radius MM  leaves vote with the offsets this short (default 300)\n"
       "  --threads N       trees trained at once (default 1; the model does not depend on it)\n"
-      "  --trees-from M    keep model M's trees, learn only the joint shifts on these frames (minutes, not half an\n"
-      "                    hour; brings a version-1 model up to date)\n"
       "  --out MODEL       the model file to write\n");
 }
 
@@ -177,7 +131,6 @@ int RunTrainPose(const std::vector<std::string>& args) {
   SyntheticTrainingOptions synthetic_options;
   synthetic_options.phases = static_cast<int>(p.IntOption("--phases", synthetic_options.phases));
   const std::string out = p.Option("--out", "");
-  const std::string trees_from = p.Option("--trees-from", "");
   std::set<int> subjects;
   if (!ParseNumberList(p.Option("--subjects", "1,3,5,7"), 1, 99, &subjects))
     p.Error("--subjects: expected numbers like 1,3,5,7");
@@ -222,14 +175,12 @@ int RunTrainPose(const std::vector<std::string>& args) {
   std::printf("train-pose: %s, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
               from.c_str(), counts.frames, counts.skipped, counts.mirrored, set.size(),
               static_cast<double>(set.bytes()) / 1e6);
-  Result<forest::Forest> model = trees_from.empty() ? GrowTrees(set, o) : ReadModel(trees_from);
+  Progress progress("train-pose: trees", 1000);
+  const Result<forest::Forest> model = forest::TrainForest(
+      set, o, [&](size_t done, size_t total) { progress.Update(total > 0 ? done * 1000 / total : 0); });
+  progress.Finish();
   if (!model.ok()) {
     std::fprintf(stderr, "depthcap train-pose: %s\n", model.status().ToString().c_str());
-    return 1;
-  }
-  const Status shifted = LearnShifts(set, o.threads, &*model);
-  if (!shifted.ok()) {
-    std::fprintf(stderr, "depthcap train-pose: %s\n", shifted.ToString().c_str());
     return 1;
   }
   const std::vector<uint8_t> bytes = forest::SerializeForest(*model);

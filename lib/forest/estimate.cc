@@ -225,14 +225,10 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
                                   const EstimatorOptions& options, EstimateStats* stats) {
   if (mask.width != frame.width || mask.height != frame.height)
     return Status::InvalidArgument("forest estimator: the mask's size differs from the frame's");
-  return EstimateSkeleton(forest, DepthPatch(frame, mask), frame.intrinsics, options, stats);
-}
-
-Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthPatch& patch, const Intrinsics& intrinsics,
-                                  const EstimatorOptions& options, EstimateStats* stats) {
+  const DepthPatch patch(frame, mask);
   if (patch.empty()) return Status::NotFound("forest estimator: no person pixel with a depth");
   const int stride = VoteStride(patch.person_pixels(), options.target_pixels);
-  const FixedCamera cam(intrinsics);
+  const FixedCamera cam(frame.intrinsics);
   std::array<int64_t, kJointCount> r2;
   for (size_t j = 0; j < kJointCount; ++j) {
     const int64_t r = options.joint_vote_radius_mm[j] > 0 ? options.joint_vote_radius_mm[j] : options.vote_radius_mm;
@@ -283,11 +279,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthPatch& patch,
     const int n = Modes(votes[j], options, bounded ? options.candidates : 1, &grid, &gathered, &seeds, &modes);
     found[j] = n > 0;
     if (found[j]) placed[j] = ChooseMode(modes, n, bounded ? &placed[parent] : nullptr, options.max_bone_mm[j]);
-  }
-  for (size_t j = 0; j < kJointCount; ++j) {
-    const JointShift& d = forest.shift[j];
-    const IntPoint3 at = found[j] ? IntPoint3{placed[j].x + d.dx, placed[j].y + d.dy, placed[j].z + d.dz} : mean;
-    s.joints[j] = ToJoint(at, intrinsics, found[j] ? 1.0f : 0.0f);
+    s.joints[j] = ToJoint(found[j] ? placed[j] : mean, frame.intrinsics, found[j] ? 1.0f : 0.0f);
   }
   if (stats != nullptr) *stats = {stride, pixels, kept};
   return s;

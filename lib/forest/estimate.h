@@ -98,13 +98,7 @@ struct EstimateStats {
 // The skeleton of the person in `frame` (mask = 1). Joints without a vote get the
 // person's mean point and confidence 0; the others confidence 1. NotFound when the
 // mask holds no pixel with depth; InvalidArgument when the mask's size differs.
-// The mean shift places each joint from its parent's unshifted place; then every
-// joint found is moved by the forest's shift.
 Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
-                                  const EstimatorOptions& options = {}, EstimateStats* stats = nullptr);
-// The same on a frame's person patch and camera (the frame and mask overload makes
-// the patch first).
-Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthPatch& patch, const Intrinsics& intrinsics,
                                   const EstimatorOptions& options = {}, EstimateStats* stats = nullptr);
 
 // The stride for `pixels` person pixels: the smallest s >= 1 with pixels / s^2 <=

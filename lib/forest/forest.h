@@ -7,7 +7,6 @@
 // Thread-safety: a value; const access from any number of threads.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -46,19 +45,8 @@ struct Tree {
   uint32_t leaf_count() const { return static_cast<uint32_t>(leaf_begin.size() - 1); }
 };
 
-// Added to a joint the votes placed, mm (camera frame): the estimator's mean error on
-// the frames it was trained on, so that a systematic offset (the feet placed high, for
-// one) is taken out (lib/forest/shift.h learns it).
-struct JointShift {
-  int16_t dx = 0, dy = 0, dz = 0;
-  friend bool operator==(const JointShift&, const JointShift&) = default;
-};
-
-inline constexpr int32_t kMaxShiftMm = 1000;  // |dx|, |dy|, |dz| a model may hold
-
 struct Forest {
   std::vector<Tree> trees;
-  std::array<JointShift, kJointCount> shift{};  // by Joint; zero: the votes' places as they are
 
   // The leaf of `tree` that pixel (u, v) of `p` reaches; its depth's reciprocal given.
   uint32_t Leaf(const Tree& tree, const DepthPatch& p, int u, int v, int32_t reciprocal) const;

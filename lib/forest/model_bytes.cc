@@ -1,6 +1,5 @@
 #include "lib/forest/model_bytes.h"
 
-#include <array>
 #include <string>
 
 namespace depthcap::forest {
@@ -127,18 +126,6 @@ Status ParseTree(Reader* r, size_t k, Tree* tree) {
   return Status::Ok();
 }
 
-Status ParseShifts(Reader* r, std::array<JointShift, kJointCount>* out) {
-  for (size_t j = 0; j < kJointCount; ++j) {
-    JointShift& s = (*out)[j];
-    if (!r->I16(&s.dx) || !r->I16(&s.dy) || !r->I16(&s.dz)) return Bad("truncated joint shifts");
-    for (int16_t c : {s.dx, s.dy, s.dz}) {
-      if (c < -kMaxShiftMm || c > kMaxShiftMm)
-        return Bad("joint " + std::to_string(j) + "'s shift of " + std::to_string(c) + " mm (at most 1000)");
-    }
-  }
-  return Status::Ok();
-}
-
 }  // namespace
 
 uint64_t Fnv1a64(const uint8_t* data, size_t n) {
@@ -148,9 +135,8 @@ uint64_t Fnv1a64(const uint8_t* data, size_t n) {
 }
 
 std::vector<uint8_t> SerializeForest(const Forest& f) {
-  const bool shifted = f.shift != std::array<JointShift, kJointCount>{};
   std::vector<uint8_t> out(kMagic, kMagic + 8);
-  PutU32(&out, shifted ? kModelVersion : 1);
+  PutU32(&out, kModelVersion);
   PutU32(&out, static_cast<uint32_t>(kJointCount));
   PutU32(&out, static_cast<uint32_t>(f.trees.size()));
   for (const Tree& t : f.trees) {
@@ -169,11 +155,6 @@ std::vector<uint8_t> SerializeForest(const Forest& f) {
       PutU16(&out, static_cast<uint16_t>(v.dz)), out.push_back(v.joint), out.push_back(v.weight);
     }
   }
-  for (const JointShift& s : f.shift) {
-    if (!shifted) break;
-    PutU16(&out, static_cast<uint16_t>(s.dx)), PutU16(&out, static_cast<uint16_t>(s.dy));
-    PutU16(&out, static_cast<uint16_t>(s.dz));
-  }
   PutU64(&out, Fnv1a64(out.data(), out.size()));
   return out;
 }
@@ -186,18 +167,15 @@ Result<Forest> ParseForest(const std::vector<uint8_t>& bytes) {
   Reader r(bytes.data() + 8, bytes.size() - 8 - 8);
   uint32_t version = 0, joints = 0, trees = 0;
   r.U32(&version), r.U32(&joints), r.U32(&trees);
-  if (version != 1 && version != kModelVersion)
-    return Status::NotSupported("forest model: version " + std::to_string(version) +
-                                " (this build reads versions 1 and 2)");
+  if (version != kModelVersion)
+    return Status::NotSupported("forest model: version " + std::to_string(version) + " (this build reads version 1)");
   if (joints != kJointCount)
     return Status::NotSupported("forest model: " + std::to_string(joints) + " joints (this build has 15)");
   if (trees < 1 || trees > kMaxTrees) return Bad(std::to_string(trees) + " trees (1..64)");
   Forest f;
   f.trees.resize(trees);
   for (size_t k = 0; k < trees; ++k) DEPTHCAP_RETURN_IF_ERROR(ParseTree(&r, k, &f.trees[k]));
-  if (version >= 2) DEPTHCAP_RETURN_IF_ERROR(ParseShifts(&r, &f.shift));
-  if (r.left() != 0)
-    return Bad(std::to_string(r.left()) + " bytes after the " + (version >= 2 ? "shifts" : "last tree"));
+  if (r.left() != 0) return Bad(std::to_string(r.left()) + " bytes after the last tree");
   uint64_t check = 0;
   Reader tail(bytes.data() + bytes.size() - 8, 8);
   tail.U64(&check);

@@ -1,7 +1,7 @@
-// The forest's byte format, version 2, every integer little-endian:
+// The forest's byte format, version 1, every integer little-endian:
 //
 //   "DCFOREST"             8 bytes, the magic
-//   u32 version            2 (1: the same without the shifts; read with zero shifts)
+//   u32 version            1
 //   u32 joints             15 (kJointCount)
 //   u32 trees              1..64
 //   per tree:
@@ -10,7 +10,6 @@
 //     leaves x u8             the leaf's vote count, <= 60; they sum to `votes`
 //     votes x (i16 dx, dy, dz, u8 joint, u8 weight)   leaf by leaf; within a leaf by
 //                             joint (< 15); weight >= 1
-//   15 x (i16 dx, dy, dz)  version 2: the joints' shifts, mm, by Joint; |each| <= 1000
 //   u64 check              FNV-1a 64 of every byte before it
 //
 // A child >= 0 is a node index greater than its parent's, < 0 the leaf ~child; so a
@@ -27,16 +26,13 @@
 
 namespace depthcap::forest {
 
-inline constexpr uint32_t kModelVersion = 2;
+inline constexpr uint32_t kModelVersion = 1;
 
-// Version 2's bytes; version 1's (the same bytes as before shifts) when every shift
-// is zero, so a model without shifts keeps its bytes and its hash.
 std::vector<uint8_t> SerializeForest(const Forest& forest);
 
-// The forest in `bytes` (version 1 or 2); Corruption naming what is wrong (the magic,
-// a truncated tree, a child out of range, a vote's joint or weight, a shift out of
-// range, trailing bytes, the check), NotSupported for another version or joint count.
-// Never crashes on any input.
+// The forest in `bytes`; Corruption naming what is wrong (the magic, a truncated
+// tree, a child out of range, a vote's joint or weight, trailing bytes, the check), NotSupported
+// for another version or joint count. Never crashes on any input.
 Result<Forest> ParseForest(const std::vector<uint8_t>& bytes);
 
 // FNV-1a 64 of `n` bytes.

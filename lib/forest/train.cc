@@ -294,8 +294,6 @@ size_t TrainingSet::AddFrame(const DepthFrame& frame, const Mask& mask, const Sk
     }
   }
   patches_.push_back(std::move(patch));
-  cameras_.push_back(frame.intrinsics);
-  truths_.push_back(joints);
   return take;
 }
 
@@ -334,7 +332,7 @@ MirroredFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skele
 size_t TrainingSet::bytes() const {
   size_t b = samples_.size() * sizeof(Sample) + offsets_.size() * sizeof(int16_t);
   for (const DepthPatch& p : patches_) b += p.bytes() + sizeof(DepthPatch);
-  return b + patches_.size() * (sizeof(Intrinsics) + sizeof(truths_[0]));
+  return b;
 }
 
 Result<Forest> TrainForest(const TrainingSet& set, const TrainOptions& options, const TrainProgress& progress) {

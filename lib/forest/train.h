@@ -21,7 +21,6 @@
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
 #include "lib/core/status.h"
-#include "lib/forest/estimate.h"
 #include "lib/forest/forest.h"
 #include "lib/forest/patch.h"
 
@@ -70,14 +69,9 @@ class TrainingSet {
   const Sample& sample(size_t i) const { return samples_[i]; }
   const int16_t* offsets(size_t i) const { return offsets_.data() + i * kOffsetDims; }
   const DepthPatch& patch(uint32_t i) const { return patches_[i]; }
-  // Frame i's camera and its true joints (mm, rounded), by Joint.
-  const Intrinsics& intrinsics(uint32_t i) const { return cameras_[i]; }
-  const std::array<IntPoint3, kJointCount>& truth(uint32_t i) const { return truths_[i]; }
 
  private:
   std::vector<DepthPatch> patches_;
-  std::vector<Intrinsics> cameras_;
-  std::vector<std::array<IntPoint3, kJointCount>> truths_;
   std::vector<Sample> samples_;
   std::vector<int16_t> offsets_;  // kOffsetDims per sample: joint j's x, y, z at 3j..3j+2
 };

@@ -109,7 +109,7 @@ Status ReadJointModel(SqliteConnection& db, const std::string& path, bool verify
   if (!*row) return Status::Ok();
   const std::string format = q->ColumnText(0), stored_sha = q->ColumnText(1);
   const std::vector<uint8_t> bytes = q->ColumnBlob(2);
-  if (!ReadableJointModelFormat(format)) {
+  if (format != JointModelFormat()) {
     return Status::NotSupported(path + ": joint model of format '" + format + "', this depthcap runs '" +
                                 JointModelFormat() +
                                 "': its frames' live skeletons were made otherwise; enroll the motions again into a "
@@ -186,11 +186,6 @@ Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, i
 std::string JointModelFormat() {
   return "DCFOREST " + std::to_string(forest::kModelVersion) + " inference " +
          std::to_string(forest::kInferenceVersion);
-}
-
-bool ReadableJointModelFormat(const std::string& format) {
-  const std::string inference = " inference " + std::to_string(forest::kInferenceVersion);
-  return format == JointModelFormat() || format == "DCFOREST 1" + inference;
 }
 
 std::string JointModelSha256(const std::vector<uint8_t>& bytes) {

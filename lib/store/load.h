@@ -47,12 +47,9 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db);
 Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db);
 
 // The joint_model table's format for the models this depthcap reads and writes
-// ("DCFOREST 2 inference 2": lib/forest's magic, kModelVersion and kInferenceVersion;
+// ("DCFOREST 1 inference 2": lib/forest's magic, kModelVersion and kInferenceVersion;
 // another inference made the frames' live skeletons otherwise), and the hash it stores.
 std::string JointModelFormat();
-// True for JointModelFormat() and for the models of version 1 with the same inference
-// (a version-1 model is a version-2 model without shifts: the same skeletons).
-bool ReadableJointModelFormat(const std::string& format);
 std::string JointModelSha256(const std::vector<uint8_t>& bytes);
 
 // "identity <stored> in meta, content gives <computed>" when db.identity is not

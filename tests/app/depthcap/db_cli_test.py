@@ -189,22 +189,6 @@ def case_synthetic_joint_model(work):
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     assert re.search(r"train-pose: 1 trees, \d+ split nodes", r.stdout), r.stdout
-    assert re.search(r"joint shifts on \d+ training frames: mean joint error", r.stdout), r.stdout
-    # The same trees again, only the shifts learned: learned on the same frames, the
-    # same bytes; a file that is no model is refused by name.
-    again = os.path.join(work, "again.model")
-    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--phases", "1", "--pixels", "60",
-                                   "--trees-from", model, "--out", again],
-                       capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0, r.stderr
-    with open(model, "rb") as a, open(again, "rb") as b:
-        assert a.read() == b.read(), "--trees-from on the training frames changed the model"
-    nothing = os.path.join(work, "nothing.model")
-    with open(nothing, "wb") as f:
-        f.write(b"not a model")
-    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--phases", "1", "--trees-from", nothing,
-                                   "--out", again], capture_output=True, text=True, timeout=600)
-    assert r.returncode == 1 and "not a forest model" in r.stderr and "nothing.model" in r.stderr, r.stderr
     learned = os.path.join(work, "learned.db")
     ok("create", learned, "--joint-model", model)
     ok("enroll", learned, "--synthetic", "punch", "--skeleton", "estimated")

@@ -1,6 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -24,17 +23,10 @@ const Forest& SmallForest() {
     o.max_depth = 3;
     o.features = 10;
     o.min_leaf = 5;
-    Forest f = *TrainForest(set, o);
-    for (size_t j = 0; j < kJointCount; ++j) {  // every shift other, the signs mixed
-      const int16_t k = static_cast<int16_t>(j);
-      f.shift[j] = {static_cast<int16_t>(k - 7), static_cast<int16_t>(3 * k), static_cast<int16_t>(-k)};
-    }
-    return f;
+    return *TrainForest(set, o);
   }();
   return forest;
 }
-
-constexpr size_t kShiftBytes = kJointCount * 6;
 
 void PutU32(std::vector<uint8_t>* b, size_t at, uint32_t v) {
   for (size_t i = 0; i < 4; ++i) (*b)[at + i] = static_cast<uint8_t>(v >> (8 * i));
@@ -54,10 +46,9 @@ TEST_CASE("a forest survives its byte format unchanged", "[forest][model]") {
   REQUIRE(f.trees[0].nodes.size() > 3);
   const std::vector<uint8_t> bytes = SerializeForest(f);
   CHECK(std::string(bytes.begin(), bytes.begin() + 8) == "DCFOREST");
-  CHECK(bytes[8] == 2);  // version, little-endian
+  CHECK(bytes[8] == 1);  // version, little-endian
   const Result<Forest> back = ParseForest(bytes);
   REQUIRE(back.ok());
-  CHECK(back->shift == f.shift);
   REQUIRE(back->trees.size() == f.trees.size());
   for (size_t k = 0; k < f.trees.size(); ++k) {
     CHECK(back->trees[k].leaf_begin == f.trees[k].leaf_begin);
@@ -88,27 +79,7 @@ TEST_CASE("the loader refuses every truncation and every altered byte", "[forest
   std::vector<uint8_t> longer = bytes;
   longer.insert(longer.end() - 8, 4, 0);
   Reseal(&longer);
-  CHECK(ErrorOf(longer).find("4 bytes after the shifts") != std::string::npos);
-}
-
-TEST_CASE("a version-1 model, without shifts, loads with zero shifts", "[forest][model]") {
-  const std::vector<uint8_t> now = SerializeForest(SmallForest());
-  std::vector<uint8_t> v1(now.begin(), now.end() - 8 - static_cast<long>(kShiftBytes));
-  v1.resize(v1.size() + 8);
-  PutU32(&v1, 8, 1);
-  Reseal(&v1);
-  const Result<Forest> old = ParseForest(v1);
-  REQUIRE(old.ok());
-  CHECK(old->shift == std::array<JointShift, kJointCount>{});
-  REQUIRE(old->trees.size() == SmallForest().trees.size());
-  CHECK(old->trees[1].votes == SmallForest().trees[1].votes);
-  // Version 1 with the shifts still there: bytes it does not know.
-  std::vector<uint8_t> both = now;
-  PutU32(&both, 8, 1);
-  Reseal(&both);
-  CHECK(ErrorOf(both).find("90 bytes after the last tree") != std::string::npos);
-  // A model without shifts is written as version 1, the bytes it was read from.
-  CHECK(SerializeForest(*old) == v1);
+  CHECK(ErrorOf(longer).find("bytes after the last tree") != std::string::npos);
 }
 
 TEST_CASE("the loader names what is wrong", "[forest][model]") {
@@ -116,10 +87,10 @@ TEST_CASE("the loader names what is wrong", "[forest][model]") {
   CHECK(ErrorOf({}).find("DCFOREST") != std::string::npos);
   CHECK(ErrorOf(std::vector<uint8_t>(bytes.size(), 0xAB)).find("DCFOREST") != std::string::npos);
   std::vector<uint8_t> b = bytes;
-  PutU32(&b, 8, 3);
+  PutU32(&b, 8, 2);
   Reseal(&b);
   CHECK(ParseForest(b).status().code() == StatusCode::kNotSupported);
-  CHECK(ErrorOf(b).find("version 3") != std::string::npos);
+  CHECK(ErrorOf(b).find("version 2") != std::string::npos);
   b = bytes;
   PutU32(&b, 12, 20);
   Reseal(&b);
@@ -159,18 +130,6 @@ TEST_CASE("the loader names what is wrong", "[forest][model]") {
   b = bytes;
   b.resize(40);
   CHECK(ErrorOf(b).find("truncated") != std::string::npos);
-  const size_t right_foot_dy = bytes.size() - 8 - kShiftBytes + 14 * 6 + 2;
-  for (const int16_t bad : {int16_t{1001}, int16_t{-1001}}) {
-    b = bytes;
-    b[right_foot_dy] = static_cast<uint8_t>(bad), b[right_foot_dy + 1] = static_cast<uint8_t>(bad >> 8);
-    Reseal(&b);
-    CHECK(ErrorOf(b).find("joint 14's shift of " + std::to_string(bad) + " mm") != std::string::npos);
-  }
-  b = bytes;
-  b[right_foot_dy] = 0xE8, b[right_foot_dy + 1] = 0x03;  // 1000: the largest allowed
-  Reseal(&b);
-  REQUIRE(ParseForest(b).ok());
-  CHECK(ParseForest(b)->shift[14].dy == 1000);
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 
-#include "lib/forest/estimate.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
@@ -119,25 +118,6 @@ TEST_CASE("a damaged joint model is named on load and by verify, and blocks writ
   CHECK_THAT(db.status().message(), Catch::Contains("joint model:"));
   testing::ExecSql(path, "UPDATE joint_model SET format = 'DCFOREST 9'", 1);
   CHECK(LoadMotionDatabase(path).status().code() == StatusCode::kNotSupported);
-}
-
-TEST_CASE("a database of the version-1 model format still loads, another inference not", "[store][joint_model]") {
-  const std::string dir = testing::MakeTempDir();
-  const std::vector<uint8_t> model = TinyModel(25);
-  const std::string path = WithModel(dir, "old.db", model, {MakeMotion("m", 3, 1)});
-  CHECK(JointModelFormat() == "DCFOREST 2 inference " + std::to_string(forest::kInferenceVersion));
-  const std::string inference = " inference " + std::to_string(forest::kInferenceVersion);
-  testing::ExecSql(path, "UPDATE joint_model SET format = 'DCFOREST 1" + inference + "'", 1);
-  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true, true});
-  REQUIRE(db.ok());
-  CHECK(forest::SerializeForest(*db->joint_model.forest) == model);
-  testing::ExecSql(
-      path,
-      "UPDATE joint_model SET format = 'DCFOREST 1 inference " + std::to_string(forest::kInferenceVersion - 1) + "'",
-      1);
-  db = LoadMotionDatabase(path);
-  CHECK(db.status().code() == StatusCode::kNotSupported);
-  CHECK_THAT(db.status().message(), Catch::Contains("enroll the motions again"));
 }
 
 TEST_CASE("a version-4 file migrates to 5 without a joint model, identity unchanged", "[store][migration]") {
