@@ -42,6 +42,20 @@ inline int NextSetInRow(const uint8_t* row, int u, int end) {
   return u;
 }
 
+// The first u in [u, end) with row[u] == 0, or end; eight bytes at a time over the
+// stretches of ones (a wall or a body is long runs of candidates).
+inline int NextClearInRow(const uint8_t* row, int u, int end) {
+  constexpr uint64_t kOnes = 0x0101010101010101ull;
+  while (u + 8 <= end) {
+    uint64_t word;
+    std::memcpy(&word, row + u, sizeof word);
+    if (word != kOnes) break;  // a 0 (or a value other than 1: the bytes below decide)
+    u += 8;
+  }
+  while (u < end && row[u] != 0) ++u;
+  return u;
+}
+
 // Intersection over union of two masks of the same size; 1 when both are empty.
 double MaskIoU(const Mask& a, const Mask& b);
 

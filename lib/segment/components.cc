@@ -62,6 +62,13 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
   out.label.assign(bw * static_cast<size_t>(v1 - v0 + 1), -1);
   DisjointSets sets;
   std::vector<Region> provisional;  // each provisional label's pixels' statistics
+  // Each stretch of pixels of one provisional label: where in `label` it starts, its
+  // length and its label; the second pass relabels stretch by stretch.
+  struct Stretch {
+    size_t at;
+    int32_t length, label;
+  };
+  std::vector<Stretch> stretches;
   // First pass: provisional labels from the already visited neighbours W, NW, N, NE,
   // run by run of candidates (none lie outside the box).
   for (int v = v0; v <= v1; ++v) {
@@ -75,8 +82,7 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
     const int end_u = u1 + 1;
     const ptrdiff_t last_at = u1 - u0;
     for (int u = NextSetInRow(m, u0, end_u), end = u; u < end_u; u = NextSetInRow(m, end, end_u)) {
-      for (end = u; end < end_u && m[end]; ++end) {
-      }
+      end = NextClearInRow(m, u, end_u);
       // The run's pixels come in stretches of one label: each stretch's statistics are
       // added to its label's at once (a depth sum of integers: the same double).
       int32_t stretch = -1, stretch_start = u;
@@ -87,6 +93,8 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
         p.pixel_count += static_cast<size_t>(stretch_end - stretch_start);
         p.depth_sum_mm += static_cast<double>(stretch_depth);
         p.min_u = std::min(p.min_u, stretch_start), p.max_u = std::max(p.max_u, stretch_end - 1), p.max_v = v;
+        stretches.push_back({static_cast<size_t>(label - out.label.data()) + static_cast<size_t>(stretch_start - u0),
+                             stretch_end - stretch_start, stretch});
       };
       for (ptrdiff_t at = u - u0, end_at = end - u0; at < end_at; ++at) {  // pixel u0 + at
         const uint16_t z = d[at];
@@ -136,9 +144,10 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
     r.min_u = std::min(r.min_u, from.min_u), r.max_u = std::max(r.max_u, from.max_u);
     r.min_v = std::min(r.min_v, from.min_v), r.max_v = std::max(r.max_v, from.max_v);
   }
-  // Second pass: every candidate's final label (label >= 0 exactly at candidates).
-  for (int32_t& l : out.label)
-    if (l >= 0) l = region_of[static_cast<size_t>(l)];
+  // Second pass: every candidate's final label (label >= 0 exactly at candidates),
+  // a stretch at a time.
+  for (const Stretch& s : stretches)
+    std::fill_n(out.label.begin() + static_cast<ptrdiff_t>(s.at), s.length, region_of[static_cast<size_t>(s.label)]);
   return out;
 }
 

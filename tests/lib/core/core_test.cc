@@ -117,6 +117,28 @@ TEST_CASE("NextSetInRow finds the first set byte a plain scan finds", "[core]") 
   }
 }
 
+TEST_CASE("NextClearInRow finds the first clear byte a plain scan finds", "[core]") {
+  // Rows of ones of every length to 40 with clear bytes at every place, alone and in
+  // runs; the value 2 (not a mask's, but not 0) counts as set, as a plain scan has it.
+  for (int width = 0; width <= 40; ++width) {
+    for (int clear = -1; clear < width; ++clear) {
+      for (int run = 1; run <= 3; ++run) {
+        for (const uint8_t set : {uint8_t{1}, uint8_t{2}}) {
+          std::vector<uint8_t> row(static_cast<size_t>(width), 1);
+          if (width > 0) row[static_cast<size_t>(width / 2)] = set;
+          for (int k = 0; k < run && clear >= 0 && clear + k < width; ++k) row[static_cast<size_t>(clear + k)] = 0;
+          for (int from = 0; from <= width; ++from) {
+            int expected = from;
+            while (expected < width && row[static_cast<size_t>(expected)] != 0) ++expected;
+            INFO("width " << width << " clear " << clear << " run " << run << " from " << from << " set " << int{set});
+            REQUIRE(NextClearInRow(row.data(), from, width) == expected);
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("Joint names round-trip", "[core]") {
   for (size_t i = 0; i < kJointCount; ++i) {
     Joint j{};
