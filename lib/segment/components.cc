@@ -154,63 +154,53 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
 size_t FillSmallHoles(Mask& mask, int min_u, int min_v, int max_u, int max_v, size_t max_hole_px) {
   const int w = max_u - min_u + 1, h = max_v - min_v + 1;
   if (w < 3 || h < 3 || max_hole_px == 0) return 0;
-  // The box's unset pixels (kUnseen), then those reached from its border (kOutside);
-  // what stays kUnseen are the holes, each filled when small enough.
-  constexpr uint8_t kSet = 0, kUnseen = 1, kOutside = 2, kHole = 3;
-  const size_t bw = static_cast<size_t>(w);
-  std::vector<uint8_t> state(bw * static_cast<size_t>(h));
-  for (int v = 0; v < h; ++v) {
-    const uint8_t* row =
-        &mask.data[static_cast<size_t>(min_v + v) * static_cast<size_t>(mask.width) + static_cast<size_t>(min_u)];
-    uint8_t* out = &state[static_cast<size_t>(v) * bw];
-    for (int u = 0; u < w; ++u) out[u] = row[u] ? kSet : kUnseen;
-  }
-  const uint32_t bw32 = static_cast<uint32_t>(bw), size = static_cast<uint32_t>(state.size());
-  std::vector<uint32_t> seeds, members;
-  seeds.reserve(1024);
-  // Marks the 4-connected kUnseen pixels reachable from `seed` (kUnseen) as `as`, a
-  // row's run at a time (a scanline fill), appending them to `reached` when it is not
-  // null. Each run seeds the first pixel of every kUnseen run beside it in the rows
-  // above and below; a seed marked meanwhile is skipped.
-  auto flood = [&](uint32_t seed, uint8_t as, std::vector<uint32_t>* reached) {
-    seeds.clear();
-    seeds.push_back(seed);
-    while (!seeds.empty()) {
-      const uint32_t i = seeds.back();
-      seeds.pop_back();
-      if (state[i] != kUnseen) continue;
-      const uint32_t row = i - i % bw32, row_end = row + bw32;
-      uint32_t l = i, r = i + 1;  // the run [l, r)
-      while (l > row && state[l - 1] == kUnseen) --l;
-      while (r < row_end && state[r] == kUnseen) ++r;
-      for (uint32_t j = l; j < r; ++j) state[j] = as;
-      if (reached) {
-        for (uint32_t j = l; j < r; ++j) reached->push_back(j);
-      }
-      for (const bool up : {true, false}) {
-        if (up ? row == 0 : row_end == size) continue;
-        const uint32_t a = up ? l - bw32 : l + bw32, b = up ? r - bw32 : r + bw32;
-        for (uint32_t j = a; j < b; ++j)
-          if (state[j] == kUnseen && (j == a || state[j - 1] != kUnseen)) seeds.push_back(j);
-      }
-    }
+  // The box's runs of unset pixels, row by row (columns [l, r) of the box), joined into
+  // 4-connected sets: two runs of consecutive rows belong together when they share a
+  // column. A set touching the box's border is outside; the others are holes.
+  struct Run {
+    int32_t row, l, r;
   };
-  for (uint32_t u = 0; u < bw32; ++u) {
-    if (state[u] == kUnseen) flood(u, kOutside, nullptr);
-    if (state[size - bw32 + u] == kUnseen) flood(size - bw32 + u, kOutside, nullptr);
+  std::vector<Run> runs;
+  DisjointSets sets;
+  size_t above_begin = 0, above_end = 0;  // the previous row's runs
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* row =
+        &mask.data[static_cast<size_t>(min_v + y) * static_cast<size_t>(mask.width) + static_cast<size_t>(min_u)];
+    const size_t begin = runs.size();
+    for (int x = NextClearInRow(row, 0, w); x < w;) {
+      const int end = NextSetInRow(row, x, w);
+      runs.push_back({y, x, end});
+      sets.Add();
+      x = NextClearInRow(row, end, w);
+    }
+    // Both rows' runs are in column order: the runs above that end before this one
+    // starts meet no later run of this row either.
+    size_t first = above_begin;
+    for (size_t c = begin; c < runs.size(); ++c) {
+      while (first < above_end && runs[first].r <= runs[c].l) ++first;
+      for (size_t a = first; a < above_end && runs[a].l < runs[c].r; ++a)
+        sets.Union(static_cast<int32_t>(c), static_cast<int32_t>(a));
+    }
+    above_begin = begin, above_end = runs.size();
   }
-  for (uint32_t v = 1; v + 1 < static_cast<uint32_t>(h); ++v) {
-    if (state[v * bw32] == kUnseen) flood(v * bw32, kOutside, nullptr);
-    if (state[v * bw32 + bw32 - 1] == kUnseen) flood(v * bw32 + bw32 - 1, kOutside, nullptr);
+  std::vector<size_t> pixels(runs.size(), 0);
+  std::vector<uint8_t> outside(runs.size(), 0);
+  std::vector<int32_t> root_of(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const Run& run = runs[i];
+    const size_t root = static_cast<size_t>(root_of[i] = sets.Find(static_cast<int32_t>(i)));
+    pixels[root] += static_cast<size_t>(run.r - run.l);
+    outside[root] |= run.row == 0 || run.row == h - 1 || run.l == 0 || run.r == w;
   }
   size_t filled = 0;
-  for (uint32_t i = 0; i < size; ++i) {
-    if (state[i] != kUnseen) continue;
-    members.clear();
-    flood(i, kHole, &members);
-    if (members.size() > max_hole_px) continue;
-    for (const uint32_t j : members) mask.at(min_u + static_cast<int>(j % bw), min_v + static_cast<int>(j / bw)) = 1;
-    filled += members.size();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const size_t root = static_cast<size_t>(root_of[i]);
+    if (outside[root] || pixels[root] > max_hole_px) continue;
+    const Run& run = runs[i];
+    uint8_t* row =
+        &mask.data[static_cast<size_t>(min_v + run.row) * static_cast<size_t>(mask.width) + static_cast<size_t>(min_u)];
+    std::fill(row + run.l, row + run.r, uint8_t{1});
+    filled += static_cast<size_t>(run.r - run.l);
   }
   return filled;
 }

@@ -52,7 +52,9 @@ RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, c
 
 // Sets the pixels of 4-connected unset regions of `mask` that do not touch the
 // bounding box [min_u, max_u] x [min_v, max_v] border and have at most max_hole_px
-// pixels. Returns the number of pixels set.
+// pixels. Returns the number of pixels set. Works on the rows' runs of unset pixels
+// (union-find over runs that share a column), so its cost follows the runs, not the
+// box's pixels.
 size_t FillSmallHoles(Mask& mask, int min_u, int min_v, int max_u, int max_v, size_t max_hole_px);
 
 }  // namespace depthcap
