@@ -78,6 +78,7 @@ struct PersonScore {
 struct PairResult {
   std::array<std::string, 2> names;
   std::array<double, 2> depth_mm{};
+  double camera_height_mm = 0;  // above the room's floor
   std::array<PersonScore, 2> alone, together;
   size_t frames = 0, id_switches = 0;
   // Over the frames where both truths have a torso (judged): false people (alone: of
@@ -178,11 +179,15 @@ struct Staging {
   std::array<Point3, 2> move;
   std::array<double, 2> depth_mm{};
 };
+// The camera stands where the nearer person's recording puts it: at the height above
+// their lowest points that the room's pitch gives with the camera at height 0 (as
+// CompositePerson), so that they stand on the floor.
 Staging Stage(const std::array<Sequence, 2>& people, double gap_mm, uint32_t seed) {
   Staging st;
   const double side = (Mix(seed) & 1) ? 1.0 : -1.0;
   RoomSpec probe;  // pitch and height as drawn for this seed: the placement needs the pitch
   probe = RandomRoom(seed, 0, 0);
+  probe.camera_height_mm = 0;
   const DepthFrame &ref0 = *ReferenceFrame(people[0]), &ref1 = *ReferenceFrame(people[1]);
   FloorSpot spot0 = PersonFloorSpot(ref0, probe);
   probe.camera_height_mm = -spot0.lowest_mm;  // the floor under person 0's feet, as CompositePerson
@@ -323,6 +328,7 @@ Status RunPair(const std::array<Sequence, 2>& people, double gap_mm, uint32_t se
   r->frames = n;
   r->id_switches = ids.switches();
   r->depth_mm = st.depth_mm;
+  r->camera_height_mm = st.room.camera_height_mm;
   for (size_t k = 0; k < 2; ++k) r->names[k] = people[k].seq.name();
   return Status::Ok();
 }
@@ -331,9 +337,9 @@ double Ratio(double a, double b) { return b > 0 ? a / b : 0; }
 double PerFrame(size_t x, size_t frames) { return frames ? static_cast<double>(x) / static_cast<double>(frames) : 0; }
 
 void PrintTable(const std::vector<PairResult>& results) {
-  std::printf("%-4s %-12s %6s %6s %9s %9s %6s %9s %9s %8s %8s %7s %7s %4s\n", "pair", "person", "z m", "frames",
+  std::printf("%-4s %-12s %6s %6s %9s %9s %6s %9s %9s %8s %8s %7s %7s %4s %5s\n", "pair", "person", "z m", "frames",
               "root alone", "root both", "ratio", "abs alone", "abs both", "miss/f 1", "miss/f 2", "false/f", "both%",
-              "idsw");
+              "idsw", "cam m");
   for (size_t i = 0; i < results.size(); ++i) {
     const PairResult& r = results[i];
     for (size_t k = 0; k < 2; ++k) {
@@ -343,8 +349,8 @@ void PrintTable(const std::vector<PairResult>& results) {
                   Ratio(b.pose.mpjpe_root(), a.pose.mpjpe_root()), a.pose.mpjpe_abs(), b.pose.mpjpe_abs(),
                   PerFrame(a.missed, a.visible), PerFrame(b.missed, b.visible));
       if (k == 0) {
-        std::printf(" %7.3f %7.1f %4zu\n", PerFrame(r.false_together, r.judged), 100 * PerFrame(r.both_found, r.judged),
-                    r.id_switches);
+        std::printf(" %7.3f %7.1f %4zu %5.2f\n", PerFrame(r.false_together, r.judged),
+                    100 * PerFrame(r.both_found, r.judged), r.id_switches, r.camera_height_mm / 1000);
       } else {
         std::printf("\n");
       }

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """depthcap eval-multi on one pair of real MSR Action3D people side by side at different
 depths, a few frames, against a small database of three subject-1 sequences: the table
-has both people, both are found together in most frames, every MPJPE is finite and
+has both people, the room's camera stands 0.6-2 m above its floor, both are found
+together in most frames, every MPJPE is finite and
 positive, the composite costs at most 10% of MPJPE against each person alone, and
 there is no id switch (the people stand 0.9 m apart in depth and 1.1 m sideways).
 
@@ -58,6 +59,11 @@ def main():
     rows = [line.split() for line in out.splitlines() if re.match(r"^1 +a\d\d_s0[2468]_e0\d ", line)]
     if len(rows) != 2:
         fail("expected two people of pair 1 in the table")
+    # The camera stands where a Kinect on a stand would, above the floor the nearer
+    # person stands on (its height, m, ends the pair's first row).
+    camera_m = float(rows[0][-1])
+    if not 0.6 <= camera_m <= 2.0:
+        fail("the room's camera stands %.2f m above its floor" % camera_m)
     subjects = {r[1][4:7] for r in rows}
     if len(subjects) != 2:
         fail("the two people are one subject: %s" % subjects)
