@@ -5,7 +5,8 @@
 // and MultiPipeline runs over (a) each person alone in that room, at the same place,
 // and (b) both together. Per person: MPJPE (mm, root-relative and absolute, as
 // `depthcap eval` scores it) against their own moved truth, alone and together, and
-// the ratio; per pair: id switches, people missed and false people per frame.
+// the ratio; per pair: id switches, people missed and false people per frame, and
+// the height of the room's camera above its floor.
 //
 // Matching, per frame: each present user with a skeleton is paired with the person
 // whose true torso is nearest its torso (one to one, nearest pairs first, within
@@ -185,7 +186,7 @@ struct Staging {
 Staging Stage(const std::array<Sequence, 2>& people, double gap_mm, uint32_t seed) {
   Staging st;
   const double side = (Mix(seed) & 1) ? 1.0 : -1.0;
-  RoomSpec probe;  // pitch and height as drawn for this seed: the placement needs the pitch
+  RoomSpec probe;  // the pitch as drawn for this seed (the placement needs it), height 0
   probe = RandomRoom(seed, 0, 0);
   probe.camera_height_mm = 0;
   const DepthFrame &ref0 = *ReferenceFrame(people[0]), &ref1 = *ReferenceFrame(people[1]);

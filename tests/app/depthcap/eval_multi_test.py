@@ -2,9 +2,9 @@
 """depthcap eval-multi on one pair of real MSR Action3D people side by side at different
 depths, a few frames, against a small database of three subject-1 sequences: the table
 has both people, the room's camera stands 0.6-2 m above its floor, both are found
-together in most frames, every MPJPE is finite and
-positive, the composite costs at most 10% of MPJPE against each person alone, and
-there is no id switch (the people stand 0.9 m apart in depth and 1.1 m sideways).
+together in most frames, every MPJPE is finite and positive, the composite costs at
+most 10% of MPJPE against each person alone, and there is no id switch (the people
+stand 0.9 m apart in depth and 1.1 m sideways).
 
   eval_multi_test.py      (exit 0 pass, 1 fail, 77 skipped with the reason)
 
