@@ -126,6 +126,10 @@ Status ValidateTrackerOptions(const TrackerOptions& o) {
     return RangeError("hidden_leave_frames", std::to_string(o.hidden_leave_frames),
                       ("at least leave_frames (" + std::to_string(o.leave_frames) + ")").c_str());
   }
+  if (!std::isfinite(o.min_new_user_distance_mm) || o.min_new_user_distance_mm < 0) {
+    return RangeError("min_new_user_distance_mm", std::to_string(o.min_new_user_distance_mm),
+                      "a finite distance of at least 0 mm");
+  }
   if (o.vanished_leave_frames < o.leave_frames || o.vanished_leave_frames > o.hidden_leave_frames) {
     return RangeError("vanished_leave_frames", std::to_string(o.vanished_leave_frames),
                       ("leave_frames (" + std::to_string(o.leave_frames) + ") to hidden_leave_frames (" +
@@ -200,6 +204,16 @@ bool MultiTracker::Miss(Track& t, MissKind kind, TrackerFrame& out) {
   const int open_limit = kind == MissKind::kVanished ? options_.vanished_leave_frames : options_.leave_frames;
   if (t.open_misses < open_limit && t.unseen < options_.hidden_leave_frames) return true;
   out.events.push_back({TrackEventKind::kLeft, t.id});
+  return false;
+}
+
+bool MultiTracker::NearAUser(const Track& t) const {
+  const double limit = options_.min_new_user_distance_mm;
+  for (const Track& u : tracks_) {
+    if (u.id == 0) continue;
+    const double dx = t.position.x - u.position.x, dz = t.position.z - u.position.z;
+    if (dx * dx + dz * dz < limit * limit) return true;
+  }
   return false;
 }
 
@@ -305,7 +319,7 @@ Result<TrackerFrame> MultiTracker::Update(std::span<const Detection> detections)
   out.dropped = detections.size() - kept.count;
   Step(detections, kept, out);
   for (Track& t : tracks_) {
-    if (t.id == 0 && t.seen_run >= options_.enter_frames) Announce(t, out);
+    if (t.id == 0 && t.seen_run >= options_.enter_frames && !NearAUser(t)) Announce(t, out);
   }
   Report(detections.size(), out);
   dropped_total_ += out.dropped;

@@ -27,6 +27,11 @@
 // people crossing at walking pace hide the one behind for about 5 frames; one
 // overtaking another behind them stays hidden longer.
 // Such a user is lost only after hidden_leave_frames frames unseen in all.
+// A tentative person within min_new_user_distance_mm of an announced user (on the
+// floor: centroid x and median depth, from where the user was last seen) is not
+// announced while it stays that near: it is more likely a piece of that user that
+// segmentation split off, or the furniture beside them, than someone standing closer
+// than shoulder to shoulder. It is announced once it is farther, or the user is lost.
 //
 // Association, each frame:
 //   1. Capacity: at most max_users detections take part, the nearest ones (smallest
@@ -117,6 +122,9 @@ struct TrackerOptions {
   // leave_frames..hidden_leave_frames: frames unseen before a user missed in the open
   // while last seen clear of the image's side edges is lost
   int vanished_leave_frames = 15;
+  // >= 0, finite (0: none): a tentative person this near an announced user (x and
+  // depth, mm) waits to be announced
+  double min_new_user_distance_mm = 350.0;
 };
 
 // OK, or InvalidArgument naming the option, its value and the allowed range.
@@ -202,6 +210,8 @@ class MultiTracker {
   MissKind KindOfMiss(const Track& t, std::span<const Detection> detections, const Kept& kept) const;
   bool Miss(Track& t, MissKind kind, TrackerFrame& out);  // false: the track is gone
   void Announce(Track& t, TrackerFrame& out);
+  // Whether tentative track t is within min_new_user_distance_mm of an announced user.
+  bool NearAUser(const Track& t) const;
   void Report(size_t detections, TrackerFrame& out) const;
 
   TrackerOptions options_;

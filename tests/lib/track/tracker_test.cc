@@ -72,6 +72,8 @@ TEST_CASE("tracker options out of range are refused, naming the option", "[track
       {{.leave_frames = 10, .vanished_leave_frames = 8},
        "vanished_leave_frames = 8: must be leave_frames (10) to hidden_leave_frames (30)"},
       {{.hidden_leave_frames = 12}, "vanished_leave_frames = 15: must be leave_frames (5) to hidden_leave_frames (12)"},
+      {{.min_new_user_distance_mm = -1}, "min_new_user_distance_mm"},
+      {{.min_new_user_distance_mm = nan}, "min_new_user_distance_mm"},
   };
   for (const Case& c : cases) {
     const Result<MultiTracker> t = MultiTracker::Create(c.options);
@@ -123,6 +125,33 @@ TEST_CASE("enter and leave hysteresis fire on the exact frames", "[track]") {
     CHECK(users[0].frames_unseen == unseen);
     CHECK(users[0].matched.has_value() == (unseen == 0));
   }
+}
+
+TEST_CASE("someone appearing right beside a user waits to be announced until apart", "[track]") {
+  const TrackerOptions options;  // 350 mm
+  // A user standing still; from frame 5 a second detection 250 mm beside them (a
+  // piece of them, or the box they stand at), which from frame 12 walks away 40 mm a
+  // frame; a third person 600 mm beside the user from frame 5, announced as anyone.
+  const Path user = Still({0, 0, 2500});
+  const Path piece = [](int f) -> std::optional<Point3> {
+    if (f < 5) return std::nullopt;
+    return Point3{250.0f + 40.0f * static_cast<float>(std::max(0, f - 12)), 0, 2500};
+  };
+  const Path other = [](int f) -> std::optional<Point3> {
+    if (f < 5) return std::nullopt;
+    return Point3{-600, 0, 2500};
+  };
+  MultiTracker t = Make(options);
+  const Played p = Play(t, {user, piece, other}, 20);
+  // The user on frame 1, the one 600 mm away on frame 6 (their 2nd frame seen); the
+  // near one once more than 350 mm from the user: 250 + 40 * (f - 12) >= 350 from f = 15.
+  const std::vector<Seen> want = {{1, kIn, 1}, {6, kIn, 2}, {15, kIn, 3}};
+  CHECK(Events(p) == want);
+  // Without the rule it is announced on its second frame, like the other.
+  MultiTracker plain = Make({.min_new_user_distance_mm = 0});
+  const Played q = Play(plain, {user, piece, other}, 20);
+  const std::vector<Seen> plain_want = {{1, kIn, 1}, {6, kIn, 2}, {6, kIn, 3}};
+  CHECK(Events(q) == plain_want);
 }
 
 TEST_CASE("one missed frame loses no user", "[track]") {
