@@ -41,7 +41,8 @@ FoundPeople FindPeople(const DepthFrame& frame, const SegmenterOptions& options,
   Result<PeopleSegmentation> found = SegmentPeople(frame, options, std::clamp(max_people, 1, kMaxSegmentPeople));
   if (!found.ok()) return out;  // a malformed frame: nobody in it
   out.dropped = found->dropped;
-  for (SegmentedPerson& p : found->people) out.people.push_back({std::move(p.mask), p.stats});
+  for (SegmentedPerson& p : found->people) out.people.push_back({std::move(p.mask), p.stats, false});
+  for (SegmentedPerson& p : found->doubtful) out.people.push_back({std::move(p.mask), p.stats, true});
   return out;
 }
 
@@ -78,20 +79,26 @@ void MultiPipeline::ApplyPendingModel() {
   for (auto& [track, state] : states_) state.SetModel(model_);
 }
 
-std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen,
-                                              std::vector<size_t>* found_of, size_t* dropped) {
+std::vector<Detection> MultiPipeline::Observe(const DepthFrame& frame, std::vector<Seen>* seen, size_t* dropped) {
   FoundPeople found = finder_(frame, options_.segment, max_users_);
   *dropped = found.dropped;
   std::vector<Detection> detections;
   for (size_t i = 0; i < found.people.size(); ++i) {
     FoundPerson& p = found.people[i];
     Detection d;
-    PersonObservation o;
     if (!ToDetection(p.stats, frame.width, &d)) continue;
-    if (!ObservePerson(frame, std::move(p.mask), p.stats, model_.get(), options_.skeleton, &o)) continue;
+    d.doubtful = p.doubtful;
+    Seen s;
+    s.found = i;
+    s.doubtful = s.deferred = p.doubtful;
+    s.stats = p.stats;
+    if (p.doubtful) {
+      s.observation.mask = std::move(p.mask);
+    } else if (!ObservePerson(frame, std::move(p.mask), p.stats, model_.get(), options_.skeleton, &s.observation)) {
+      continue;
+    }
     detections.push_back(d);
-    seen->push_back(std::move(o));
-    found_of->push_back(i);
+    seen->push_back(std::move(s));
   }
   return detections;
 }
@@ -102,34 +109,46 @@ UserPipeline& MultiPipeline::StateOf(uint64_t track) {
   return it->second;
 }
 
-void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
-                           const std::vector<PersonObservation>& seen, const std::vector<size_t>& found_of,
+const PersonObservation* MultiPipeline::ObservationOf(const DepthFrame& frame, size_t i,
+                                                      std::vector<Seen>* seen) const {
+  Seen& s = (*seen)[i];
+  if (s.deferred) {
+    s.deferred = false;
+    Mask mask = std::move(s.observation.mask);
+    s.observation = PersonObservation{};
+    s.usable = ObservePerson(frame, std::move(mask), s.stats, model_.get(), options_.skeleton, &s.observation);
+  }
+  return s.usable ? &s.observation : nullptr;
+}
+
+void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked, std::vector<Seen>* seen,
                            MultiOutput* out) {
   std::map<uint64_t, UserPipeline> followed;  // the tracks alive after this frame
-  std::vector<bool> user_detection(seen.size(), false);
+  std::vector<bool> user_detection(seen->size(), false);
   for (const TrackedUser& u : tracked.users) {
     UserOutput user;
     user.user_id = u.id;
     user.frame.frame_number = frame.frame_number;
     user.frame.capture_time_us = frame.capture_time_us;
-    user.frame.person_seen = u.matched.has_value();
+    const PersonObservation* observed = u.matched ? ObservationOf(frame, *u.matched, seen) : nullptr;
+    user.frame.person_seen = observed != nullptr;
     user.frame.user_present = true;
     UserPipeline& state = StateOf(u.track);
-    state.Update(frame, u.matched ? &seen[*u.matched] : nullptr, &user.frame);
-    if (u.matched) {
+    state.Update(frame, observed, &user.frame);
+    if (observed != nullptr) {
       user_detection[*u.matched] = true;
-      user.person = found_of[*u.matched];
+      user.person = (*seen)[*u.matched].found;
     }
     followed.emplace(u.track, std::move(state));
     out->users.push_back(std::move(user));
   }
-  for (size_t i = 0; i < seen.size(); ++i) {
+  for (size_t i = 0; i < seen->size(); ++i) {
     const uint64_t track = tracked.track_of[i];
-    if (track == 0 || user_detection[i]) continue;  // dropped, or a user's (above)
-    PipelineOutput unused;                          // a person who is no user yet: followed, not reported
+    if (track == 0 || user_detection[i] || (*seen)[i].doubtful) continue;  // dropped, a user's (above), doubtful
+    PipelineOutput unused;  // a person who is no user yet: followed, not reported
     unused.person_seen = true;
     UserPipeline& state = StateOf(track);
-    state.Update(frame, &seen[i], &unused);
+    state.Update(frame, &(*seen)[i].observation, &unused);
     followed.emplace(track, std::move(state));
   }
   states_ = std::move(followed);  // the states of tracks that ended go
@@ -141,11 +160,11 @@ MultiOutput MultiPipeline::Process(const DepthFrame& camera_frame) {
   MultiOutput out;
   out.frame_number = frame.frame_number;
   out.capture_time_us = frame.capture_time_us;
-  std::vector<PersonObservation> seen;
-  std::vector<size_t> found_of;
+  std::vector<Seen> seen;
   size_t found_dropped = 0;
-  const std::vector<Detection> detections = Observe(frame, &seen, &found_of, &found_dropped);
-  out.people_seen = detections.size();
+  const std::vector<Detection> detections = Observe(frame, &seen, &found_dropped);
+  out.people_seen = static_cast<size_t>(
+      std::count_if(detections.begin(), detections.end(), [](const Detection& d) { return !d.doubtful; }));
   Result<TrackerFrame> tracked = tracker_.Update(detections);
   if (!tracked.ok()) tracked = tracker_.Update({});  // not reached: ToDetection keeps what the tracker takes
   for (const TrackEvent& e : tracked->events) {
@@ -157,7 +176,7 @@ MultiOutput MultiPipeline::Process(const DepthFrame& camera_frame) {
     left.frame.change = PresenceChange::kLeft;
     out.users.push_back(std::move(left));
   }
-  Follow(frame, *tracked, seen, found_of, &out);
+  Follow(frame, *tracked, &seen, &out);
   for (const TrackEvent& e : tracked->events) {
     if (e.kind != TrackEventKind::kEntered) continue;
     for (UserOutput& u : out.users) {

@@ -4,7 +4,9 @@
 // Per frame:
 //   1. FindPeople (below): the people in the frame, nearest first, at most max_users.
 //   2. ObservePerson (user_pipeline.h) for each: a person is seen when its descriptor
-//      succeeds (as in LivePipeline).
+//      succeeds (as in LivePipeline). FindPeople's doubtful regions go to the tracker
+//      too (Detection::doubtful: they only continue a user it follows) and are
+//      described only when a user is matched to one.
 //   3. MultiTracker (lib/track/tracker.h) on the seen people: user ids, enter/leave
 //      with the hysteresis (PipelineOptions' enter_frames, leave_frames,
 //      vanished_leave_frames), capacity.
@@ -22,7 +24,9 @@
 // segmented person moves less than the tracker's gate (500 mm) between sightings and
 // vanished_leave_frames is leave_frames (PresenceFilter has one rule for every miss;
 // with the default, 15, a person missed mid-view, away from the image's side edges,
-// is held up to 15 frames: lib/track/tracker.h).
+// is held up to 15 frames: lib/track/tracker.h), and as long as no doubtful region
+// (a low box, say) lies within 500 mm of a person segmentation misses for a frame
+// (the tracker continues the user on it).
 // Where segmentation jumps farther for a frame (to another region of the room), the
 // tracker takes the jump for someone else: the user is held (missed) and the jump
 // starts a tentative track, where LivePipeline matched the jump as the user.
@@ -59,15 +63,20 @@ namespace depthcap {
 struct FoundPerson {
   Mask mask;  // the frame's size; 1 = the person
   PersonStats stats;
+  // A region segmentation doubted (PeopleSegmentation::doubtful): it may only
+  // continue a user the tracker follows (Detection::doubtful).
+  bool doubtful = false;
 };
 
 struct FoundPeople {
-  std::vector<FoundPerson> people;  // nearest first (smallest median depth), at most max_people
-  size_t dropped = 0;               // people found beyond max_people
+  // The people, nearest first (smallest median depth), at most max_people; then the
+  // doubtful regions, nearest first, at most max_people.
+  std::vector<FoundPerson> people;
+  size_t dropped = 0;  // people found beyond max_people
 };
 
 // The people in `frame` by SegmentPeople, at most `max_people` (clamped to
-// 1..kMaxSegmentPeople); none for a malformed frame.
+// 1..kMaxSegmentPeople), then its doubtful regions; none for a malformed frame.
 FoundPeople FindPeople(const DepthFrame& frame, const SegmenterOptions& options, int max_people);
 using PeopleFinder = std::function<FoundPeople(const DepthFrame&, const SegmenterOptions&, int max_people)>;
 
@@ -121,14 +130,24 @@ class MultiPipeline {
 
  private:
   void ApplyPendingModel();
-  // The detections of the people described; (*found_of)[i] is detection i's index
-  // among the people found.
-  std::vector<Detection> Observe(const DepthFrame& frame, std::vector<PersonObservation>* seen,
-                                 std::vector<size_t>* found_of, size_t* dropped);
+  // A detection's person: its index among the people found, and its observation
+  // (ObservePerson), made at once for a person, only once a user is matched to it for
+  // a doubtful region (most are furniture, and most frames need none).
+  struct Seen {
+    size_t found = 0;
+    PersonObservation observation;
+    bool doubtful = false;  // a doubtful region's: never a tentative track's
+    bool deferred = false;  // `observation` holds only the mask so far
+    bool usable = true;     // false: the deferred observation could not be made
+    PersonStats stats;      // for the deferred observation
+  };
+  // The detections of the people described and of the doubtful regions.
+  std::vector<Detection> Observe(const DepthFrame& frame, std::vector<Seen>* seen, size_t* dropped);
   // The state of `track`, new for a track not followed before.
   UserPipeline& StateOf(uint64_t track);
-  void Follow(const DepthFrame& frame, const TrackerFrame& tracked, const std::vector<PersonObservation>& seen,
-              const std::vector<size_t>& found_of, MultiOutput* out);
+  // Detection i's observation; null when a deferred one cannot be made.
+  const PersonObservation* ObservationOf(const DepthFrame& frame, size_t i, std::vector<Seen>* seen) const;
+  void Follow(const DepthFrame& frame, const TrackerFrame& tracked, std::vector<Seen>* seen, MultiOutput* out);
 
   PipelineOptions options_;
   int max_users_ = 1;

@@ -248,16 +248,20 @@ double TopWidthShare(const RegionLabels& labels, size_t r) {
   return u1 < u0 ? 0 : static_cast<double>(u1 - u0 + 1) / static_cast<double>(reg.max_u - reg.min_u + 1);
 }
 
+enum class Likeness { kNot, kDoubtful, kPerson };
+
 // Step 3's checks beyond SegmentPerson's; `primary` (SegmentPerson's choice) needs
-// only the area and side-border ones.
-bool LooksLikeAPerson(const DepthFrame& frame, const RegionLabels& labels, const Pick& p, bool primary,
-                      const PeopleTuning& t) {
+// only the area and side-border ones. kDoubtful: refused only by the height or the
+// FurnitureLikeness check.
+Likeness PersonLikeness(const DepthFrame& frame, const RegionLabels& labels, const Pick& p, bool primary,
+                        const PeopleTuning& t) {
   const Region& reg = labels.regions[static_cast<size_t>(p.region)];
   const Intrinsics& k = frame.intrinsics;
   const double area = AreaM2(reg, k), height = HeightMm(reg.max_v - reg.min_v + 1, reg.MeanDepthMm(), k);
-  if (area < t.min_person_area_m2 || area > t.max_person_area_m2) return false;
-  if (!primary && (height < t.min_person_height_mm || p.score > t.max_furniture_likeness)) return false;
-  return !p.side_cut || TopWidthShare(labels, static_cast<size_t>(p.region)) <= t.side_max_top_share;
+  if (area < t.min_person_area_m2 || area > t.max_person_area_m2) return Likeness::kNot;
+  if (p.side_cut && TopWidthShare(labels, static_cast<size_t>(p.region)) > t.side_max_top_share) return Likeness::kNot;
+  if (!primary && (height < t.min_person_height_mm || p.score > t.max_furniture_likeness)) return Likeness::kDoubtful;
+  return Likeness::kPerson;
 }
 
 bool BoxesMeet(const Region& a, const Region& b) {
@@ -284,16 +288,19 @@ bool JoinsOverlapping(const DepthFrame& frame, const Region& person, const Regio
 }
 
 // Step 3: the people among the person-like regions, largest first (SegmentPerson's
-// choice is that among those of `pass` 0).
+// choice is that among those of `pass` 0); the doubtful ones into *doubtful.
 std::vector<Group> People(const DepthFrame& frame, const Labelled& l, const std::vector<int>& pass,
-                          const PeopleTuning& t) {
+                          const PeopleTuning& t, std::vector<Pick>* doubtful) {
   std::vector<Pick> first_class;
   for (const Pick& p : l.picks)
     if (pass[static_cast<size_t>(p.region)] == 0) first_class.push_back(p);
   const Pick primary = segment_steps::PickPerson(first_class);
   std::vector<Pick> chosen;
-  for (const Pick& p : l.picks)
-    if (LooksLikeAPerson(frame, l.labels, p, p.region == primary.region, t)) chosen.push_back(p);
+  for (const Pick& p : l.picks) {
+    const Likeness like = PersonLikeness(frame, l.labels, p, p.region == primary.region, t);
+    if (like == Likeness::kPerson) chosen.push_back(p);
+    if (like == Likeness::kDoubtful) doubtful->push_back(p);
+  }
   const auto size = [&](const Pick& p) { return l.labels.regions[static_cast<size_t>(p.region)].pixel_count; };
   std::stable_sort(chosen.begin(), chosen.end(), [&](const Pick& a, const Pick& b) { return size(a) > size(b); });
   std::vector<Group> people;
@@ -396,6 +403,34 @@ void Assemble(const DepthFrame& frame, const RegionLabels& labels, const std::ve
   *people = std::move(kept);
 }
 
+// The doubtful regions no person took (Assemble gave them to nobody), each alone.
+void DoubtfulPeople(const DepthFrame& frame, const Labelled& l, const std::vector<Group>& people,
+                    const std::vector<Pick>& doubtful, const SegmenterOptions& o, std::vector<SegmentedPerson>* out) {
+  for (const Pick& p : doubtful) {
+    const size_t r = static_cast<size_t>(p.region);
+    bool taken = false;
+    for (const Group& g : people) taken = taken || g.keep[r];
+    if (taken) continue;
+    std::vector<bool> keep(l.labels.regions.size(), false);
+    keep[r] = true;
+    segment_steps::Person found = segment_steps::MaskAndStats(frame, l.labels, p.region, keep, o);
+    out->push_back({std::move(found.mask), found.stats, p.plane_share, l.cut[r]});
+  }
+}
+
+// Orders `people` nearest first (median depth; ties: smaller min_u) and keeps the
+// `max_people` nearest, adding the others' count to *dropped.
+void KeepNearest(int max_people, std::vector<SegmentedPerson>* people, size_t* dropped) {
+  std::stable_sort(people->begin(), people->end(), [](const SegmentedPerson& a, const SegmentedPerson& b) {
+    if (a.stats.median_depth_mm != b.stats.median_depth_mm) return a.stats.median_depth_mm < b.stats.median_depth_mm;
+    return a.stats.min_u < b.stats.min_u;
+  });
+  if (people->size() > static_cast<size_t>(max_people)) {
+    *dropped += people->size() - static_cast<size_t>(max_people);
+    people->resize(static_cast<size_t>(max_people));
+  }
+}
+
 }  // namespace
 
 Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const SegmenterOptions& o, int max_people,
@@ -426,20 +461,17 @@ Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const Segmente
     l = Label(frame, prep.candidates, prep.box, o, t);
     pass.assign(l.labels.regions.size(), 0);
   }
-  std::vector<Group> people = People(frame, l, pass, t);
+  std::vector<Pick> doubtful;
+  std::vector<Group> people = People(frame, l, pass, t, &doubtful);
   Assemble(frame, l.labels, pass, o, t, &people);
   for (const Group& g : people) {
     Person p = MaskAndStats(frame, l.labels, g.main.region, g.keep, o);
     out.people.push_back({std::move(p.mask), p.stats, g.main.plane_share, l.cut[static_cast<size_t>(g.main.region)]});
   }
-  std::stable_sort(out.people.begin(), out.people.end(), [](const SegmentedPerson& a, const SegmentedPerson& b) {
-    if (a.stats.median_depth_mm != b.stats.median_depth_mm) return a.stats.median_depth_mm < b.stats.median_depth_mm;
-    return a.stats.min_u < b.stats.min_u;
-  });
-  if (out.people.size() > static_cast<size_t>(max_people)) {
-    out.dropped = out.people.size() - static_cast<size_t>(max_people);
-    out.people.resize(static_cast<size_t>(max_people));
-  }
+  DoubtfulPeople(frame, l, people, doubtful, o, &out.doubtful);
+  KeepNearest(max_people, &out.people, &out.dropped);
+  size_t doubtful_dropped = 0;
+  KeepNearest(max_people, &out.doubtful, &doubtful_dropped);
   return out;
 }
 

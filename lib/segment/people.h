@@ -105,8 +105,13 @@ struct SegmentedPerson {
 struct PeopleSegmentation {
   std::vector<SegmentedPerson> people;  // nearest first, at most max_people
   size_t dropped = 0;                   // person-like regions beyond max_people
-  uint16_t threshold_mm = 0;            // as Segmentation
-  bool background_split = false;        // eq. (1)'s classes labelled apart
+  // Regions refused in step 3 only by the height or the FurnitureLikeness check and
+  // given to no person, each alone (no satellites, no pieces), nearest first, at most
+  // max_people: not people, but a known person bending or crouching may be one of
+  // them (a tracker may let a user it follows continue on one; lib/track).
+  std::vector<SegmentedPerson> doubtful;
+  uint16_t threshold_mm = 0;      // as Segmentation
+  bool background_split = false;  // eq. (1)'s classes labelled apart
   bool floor_removed = false;
   FloorPlane floor;
   DepthSplit split;

@@ -35,6 +35,25 @@ double DistanceFromTrack(const Point3& predicted, const Point3& last_seen, const
   return std::min(Distance(predicted, seen), Distance(last_seen, seen));
 }
 
+// A person's area facing the camera, in units of mm^2: pixels times depth squared
+// (a pixel covers z^2 / (fx fy) mm^2; the intrinsics cancel in a ratio).
+double AreaOf(const Detection& d) {
+  const double z = d.median_depth_mm;
+  return static_cast<double>(d.pixel_count) * z * z;
+}
+
+// A sighting whose area differs from the track's anchor by more than this factor,
+// either way, within the view: a piece of the room merged with the person, or part
+// of them split off, not the person moving (a person's area changes by a few percent
+// per frame, not by half).
+constexpr double kMergeGrowth = 1.4;
+
+bool AreaJumped(double anchor_area, const Detection& d) {
+  if (d.at_side_edge || !(anchor_area > 0)) return false;  // entering or leaving sideways
+  const double a = AreaOf(d);
+  return a > kMergeGrowth * anchor_area || a * kMergeGrowth < anchor_area;
+}
+
 // The position the tracker follows: centroid x and y, median depth.
 Point3 PositionOf(const Detection& d) {
   return {d.centroid_mm.x, d.centroid_mm.y, static_cast<float>(d.median_depth_mm)};
@@ -59,7 +78,7 @@ bool InFront(const Detection& front, const Detection& d) {
 
 bool IsCut(std::span<const Detection> detections, size_t i) {
   for (size_t j = 0; j < detections.size(); ++j) {
-    if (j != i && InFront(detections[j], detections[i])) return true;
+    if (j != i && !detections[j].doubtful && InFront(detections[j], detections[i])) return true;
   }
   return false;
 }
@@ -73,7 +92,7 @@ bool BehindSomeone(std::span<const Detection> detections, const Point3& p) {
   if (!(p.z > 0)) return false;
   for (const Detection& d : detections) {
     const double z = d.median_depth_mm;
-    if (z + kFrontGapMm > p.z) continue;
+    if (d.doubtful || z + kFrontGapMm > p.z) continue;
     if (std::fabs(p.x * z / p.z - d.centroid_mm.x) <= kHideReachMm) return true;
   }
   return false;
@@ -130,6 +149,9 @@ Status ValidateTrackerOptions(const TrackerOptions& o) {
     return RangeError("min_new_user_distance_mm", std::to_string(o.min_new_user_distance_mm),
                       "a finite distance of at least 0 mm");
   }
+  if (o.doubtful_hold_frames < 0) {
+    return RangeError("doubtful_hold_frames", std::to_string(o.doubtful_hold_frames), "at least 0");
+  }
   if (o.vanished_leave_frames < o.leave_frames || o.vanished_leave_frames > o.hidden_leave_frames) {
     return RangeError("vanished_leave_frames", std::to_string(o.vanished_leave_frames),
                       ("leave_frames (" + std::to_string(o.leave_frames) + ") to hidden_leave_frames (" +
@@ -155,10 +177,12 @@ Result<MultiTracker> MultiTracker::Create(const TrackerOptions& options) {
   return MultiTracker(options);
 }
 
-// The `limit` nearest detections by median depth, ties by index, nearest first.
+// The `limit` nearest detections by median depth, ties by index, nearest first; no
+// doubtful one.
 MultiTracker::Kept MultiTracker::Nearest(std::span<const Detection> detections, size_t limit) {
   Kept k;
   for (size_t i = 0; i < detections.size(); ++i) {
+    if (detections[i].doubtful) continue;
     size_t at = k.count;
     while (at > 0 && Nearer(detections[i], i, detections[k.index[at - 1]], k.index[at - 1])) --at;
     if (at >= limit) continue;
@@ -183,13 +207,16 @@ void MultiTracker::Match(Track& t, const Detection& d, bool cut) {
   t.unseen = 0;
   t.open_misses = 0;
   ++t.seen_run;
-  if (cut && t.anchor_whole) return;  // a cut centroid moves with the cut, not the person
+  t.doubtful_run = d.doubtful ? t.doubtful_run + 1 : 0;
+  if (cut && t.anchor_whole) return;                         // a cut centroid moves with the cut, not the person
+  if (t.has_anchor && AreaJumped(t.anchor_area, d)) return;  // merged or split: not the person moving
   if (t.has_anchor) {
     const Point3 measured = Scale(Sub(seen, t.anchor), 1.0f / static_cast<float>(t.since_anchor));
     t.velocity = t.has_velocity ? Add(t.velocity, Scale(Sub(measured, t.velocity), kVelocityGain)) : measured;
     t.has_velocity = true;
   }
   t.anchor = seen;
+  t.anchor_area = AreaOf(d);
   t.has_anchor = true;
   t.anchor_whole = !cut;
   t.since_anchor = 0;
@@ -252,8 +279,49 @@ MultiTracker::MissKind MultiTracker::KindOfMiss(const Track& t, std::span<const 
   return MissKind::kVanished;
 }
 
+// A user continues on a doubtful detection only when seen (or on one) at most this
+// many frames before: a person bending where they stood, not one lost a while (then
+// furniture near where they are predicted, with the gate grown, would take them).
+constexpr int kDoubtfulMaxUnseen = 3;
+
+// The users the other detections left unpaired and seen lately, paired with doubtful
+// detections within gate_mm (AssignGated): per track the doubtful detection's index,
+// or -1.
+std::array<int, kMaxTrackedUsers> MultiTracker::AssociateDoubtful(
+    std::span<const Detection> detections, const std::array<int, kMaxTrackedUsers>& pairs) const {
+  std::array<int, kMaxTrackedUsers> out;
+  out.fill(-1);
+  std::array<size_t, kMaxTrackedUsers> rows{}, cols{};
+  size_t n_rows = 0, n_cols = 0;
+  for (size_t r = 0; r < tracks_.size(); ++r) {
+    const Track& t = tracks_[r];
+    if (pairs[r] == kUnassigned && t.id != 0 && t.doubtful_run < options_.doubtful_hold_frames &&
+        t.unseen <= kDoubtfulMaxUnseen)
+      rows[n_rows++] = r;
+  }
+  for (size_t i = 0; i < detections.size() && n_cols < kMaxTrackedUsers; ++i)
+    if (detections[i].doubtful) cols[n_cols++] = i;
+  if (n_rows == 0 || n_cols == 0) return out;
+  CostMatrix m;
+  m.rows = n_rows;
+  m.cols = n_cols;
+  for (size_t r = 0; r < n_rows; ++r) {
+    const Track& t = tracks_[rows[r]];
+    const Point3 predicted = Predict(t);
+    for (size_t c = 0; c < n_cols; ++c) {
+      const double d = DistanceFromTrack(predicted, t.position, PositionOf(detections[cols[c]]));
+      m.at(r, c) = d <= options_.gate_mm ? d : std::numeric_limits<double>::infinity();
+    }
+  }
+  const std::array<int, kMaxTrackedUsers> assigned = AssignGated(m, options_.max_gate_mm);
+  for (size_t r = 0; r < n_rows; ++r)
+    if (assigned[r] != kUnassigned) out[rows[r]] = static_cast<int>(cols[static_cast<size_t>(assigned[r])]);
+  return out;
+}
+
 void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out) {
   const std::array<int, kMaxTrackedUsers> pairs = Associate(detections, kept);
+  const std::array<int, kMaxTrackedUsers> doubtful = AssociateDoubtful(detections, pairs);
   std::array<bool, kMaxTrackedUsers> taken{};
   size_t alive = 0;  // tracks_[0, alive) are kept, in their order
   for (size_t r = 0; r < tracks_.size(); ++r) {
@@ -263,6 +331,9 @@ void MultiTracker::Step(std::span<const Detection> detections, const Kept& kept,
       taken[c] = true;
       t.detection = static_cast<int>(kept.index[c]);
       Match(t, detections[kept.index[c]], kept.cut[c]);
+    } else if (doubtful[r] >= 0) {
+      t.detection = doubtful[r];
+      Match(t, detections[static_cast<size_t>(doubtful[r])], IsCut(detections, static_cast<size_t>(doubtful[r])));
     } else if (!Miss(t, KindOfMiss(t, detections, kept), out)) {
       continue;
     }
@@ -284,6 +355,7 @@ void MultiTracker::StartTrack(std::span<const Detection> detections, size_t inde
   t.position = PositionOf(detections[index]);
   t.at_side_edge = detections[index].at_side_edge;
   t.anchor = t.position;
+  t.anchor_area = AreaOf(detections[index]);
   t.has_anchor = true;
   t.anchor_whole = !cut;
   t.detection = static_cast<int>(index);
@@ -316,7 +388,9 @@ Result<TrackerFrame> MultiTracker::Update(std::span<const Detection> detections)
   DEPTHCAP_RETURN_IF_ERROR(CheckDetections(detections));
   TrackerFrame out;
   const Kept kept = Nearest(detections, static_cast<size_t>(options_.max_users));
-  out.dropped = detections.size() - kept.count;
+  const size_t doubtful = static_cast<size_t>(
+      std::count_if(detections.begin(), detections.end(), [](const Detection& d) { return d.doubtful; }));
+  out.dropped = detections.size() - doubtful - kept.count;
   Step(detections, kept, out);
   for (Track& t : tracks_) {
     if (t.id == 0 && t.seen_run >= options_.enter_frames && !NearAUser(t)) Announce(t, out);

@@ -32,6 +32,12 @@
 // announced while it stays that near: it is more likely a piece of that user that
 // segmentation split off, or the furniture beside them, than someone standing closer
 // than shoulder to shoulder. It is announced once it is farther, or the user is lost.
+// A doubtful detection (Detection::doubtful: a region segmentation found too low or
+// too like furniture for a new person, such as someone bending) never starts a track
+// and takes no capacity; after the association below, the users left unpaired and
+// seen within the last 3 frames are paired with the doubtful detections as in step
+// 3, within gate_mm, so a person who bends keeps their id. A user is continued so for
+// at most doubtful_hold_frames frames after their last ordinary sighting, then missed.
 //
 // Association, each frame:
 //   1. Capacity: at most max_users detections take part, the nearest ones (smallest
@@ -47,7 +53,10 @@
 //      depth camera's shadow band) moves the track but does not measure its
 //      velocity: the velocity is measured between anchor sightings, over the frames
 //      between them, and a cut sighting is an anchor only while the track has not
-//      been seen whole since it started.
+//      been seen whole since it started. Nor does a sighting whose area (pixels times
+//      median depth squared) differs from the anchor's by more than 1.4 times either
+//      way, away from the image's side edges: a piece of the room merged with the
+//      person, or a part of them split off (the centroid jumps; the person did not).
 //   3. Tracks and detections are paired by AssignGated (assignment.h): distance in mm
 //      between the detection's position and the prediction or where the track was
 //      last seen, whichever is nearer (a one-frame jump of a centroid leaves a velocity
@@ -99,6 +108,11 @@ struct Detection {
   // The box reaches the image's first or last kSideEdgePx columns (AtSideEdge): the
   // person may be leaving the view sideways.
   bool at_side_edge = false;
+  // A region segmentation doubted (too low, or too like furniture, to be a new
+  // person): it only continues an announced user the other detections left
+  // unpaired, never a tentative track nor a new one; it takes no capacity, is never
+  // dropped, and hides or cuts nobody.
+  bool doubtful = false;
 };
 
 inline constexpr int kSideEdgePx = 2;
@@ -125,6 +139,11 @@ struct TrackerOptions {
   // >= 0, finite (0: none): a tentative person this near an announced user (x and
   // depth, mm) waits to be announced
   double min_new_user_distance_mm = 350.0;
+  // >= 0: a user is continued on doubtful detections for at most this many frames
+  // in a row (0: never); then they count as missed (a person bends or crouches for
+  // a second or two; a user held longer on a low region is more likely furniture
+  // where they were)
+  int doubtful_hold_frames = 60;
 };
 
 // OK, or InvalidArgument naming the option, its value and the allowed range.
@@ -184,13 +203,15 @@ class MultiTracker {
     Point3 position;   // where last seen
     Point3 velocity;   // mm per frame
     bool has_velocity = false;
-    Point3 anchor;  // the sighting the velocity is measured from
+    Point3 anchor;           // the sighting the velocity is measured from
+    double anchor_area = 0;  // its AreaOf
     bool has_anchor = false;
     bool anchor_whole = false;  // the anchor was not cut
     int since_anchor = 0;       // frames from the anchor to the last sighting
     int open_misses = 0;        // of the `unseen` frames, those not hidden behind anyone
     bool at_side_edge = false;  // the last sighting was (Detection::at_side_edge)
     int seen_run = 0;           // consecutive frames seen
+    int doubtful_run = 0;       // of those, the last ones seen on doubtful detections
     int unseen = 0;             // consecutive frames not seen
     int detection = -1;         // this frame's detection, -1 = none
   };
@@ -200,6 +221,8 @@ class MultiTracker {
   static Kept Nearest(std::span<const Detection> detections, size_t limit);
   static Point3 Predict(const Track& t);
   std::array<int, kMaxTrackedUsers> Associate(std::span<const Detection> detections, const Kept& kept) const;
+  std::array<int, kMaxTrackedUsers> AssociateDoubtful(std::span<const Detection> detections,
+                                                      const std::array<int, kMaxTrackedUsers>& pairs) const;
   void Step(std::span<const Detection> detections, const Kept& kept, TrackerFrame& out);
   void StartTrack(std::span<const Detection> detections, size_t index, bool cut, TrackerFrame& out);
   static void Match(Track& t, const Detection& d, bool cut);

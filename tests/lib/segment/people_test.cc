@@ -119,6 +119,33 @@ TEST_CASE("nobody is found in empty and furnished rooms", "[segment][people]") {
   }
 }
 
+TEST_CASE("someone too low for a new person is a doubtful region, not a person", "[segment][people]") {
+  // Two side by side; the second 0.9 m tall (as someone crouching) is refused as a
+  // person by the height check and given back as doubtful with their own mask (in
+  // these scenes; in others the low one is SegmentPerson's choice, which needs no
+  // height, or is not person-like at all).
+  for (uint32_t seed : {3u, 5u, 6u}) {
+    INFO("seed " << seed);
+    Scene scene = MakeTestScene(2, "side-by-side", seed);
+    const PerformerRenderer renderer(SceneRoom(scene, seed), 320, 240);
+    const MultiPerformerFrame tall = renderer.RenderPeople(SceneAt(scene, 0), FrameSeed(seed, 0));
+    const Result<PeopleSegmentation> both = SegmentPeople(tall.frame);
+    REQUIRE(both.ok());
+    CHECK(both->people.size() == 2);
+    CHECK(both->doubtful.empty());
+    scene.people[1].motion.body.height_mm = 900;
+    const MultiPerformerFrame low = renderer.RenderPeople(SceneAt(scene, 0), FrameSeed(seed, 0));
+    const Result<PeopleSegmentation> s = SegmentPeople(low.frame);
+    REQUIRE(s.ok());
+    REQUIRE(s->people.size() == 1);
+    CHECK(MatchPeople(Masks(*s), low.visible, 0.3).truth_of_found == std::vector<int>{0});
+    REQUIRE(s->doubtful.size() == 1);
+    const PeopleMatch m = MatchPeople({s->doubtful[0].mask}, low.visible, 0.3);
+    CHECK(m.truth_of_found == std::vector<int>{1});
+    CHECK(m.iou_of_truth[1] > 0.85);
+  }
+}
+
 TEST_CASE("max_people keeps the nearest and counts the rest", "[segment][people]") {
   const uint32_t seed = 1;
   const Scene scene = MakeTestScene(4, "side-by-side", seed);

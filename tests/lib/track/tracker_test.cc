@@ -74,6 +74,7 @@ TEST_CASE("tracker options out of range are refused, naming the option", "[track
       {{.hidden_leave_frames = 12}, "vanished_leave_frames = 15: must be leave_frames (5) to hidden_leave_frames (12)"},
       {{.min_new_user_distance_mm = -1}, "min_new_user_distance_mm"},
       {{.min_new_user_distance_mm = nan}, "min_new_user_distance_mm"},
+      {{.doubtful_hold_frames = -1}, "doubtful_hold_frames = -1: must be at least 0"},
   };
   for (const Case& c : cases) {
     const Result<MultiTracker> t = MultiTracker::Create(c.options);
@@ -176,6 +177,73 @@ TEST_CASE("a one-frame jump of the centroid does not carry the prediction away",
   CHECK(Events(p) == std::vector<Seen>{{1, kIn, 1}});
   for (int f = 1; f < 30; ++f) CHECK(UserOf(p, f, 0) == 1);
   CHECK(p.ids.switches() == 0);
+}
+
+TEST_CASE("a detection whose area jumps does not measure the velocity", "[track]") {
+  // Frame 10: the person's detection takes in a piece of the room beside them (twice
+  // the pixels, the centroid 400 mm over); frame 11: the piece (850 mm over) and the
+  // person (back at 0) apart. Measured from frame 10, the velocity would predict the
+  // user 200 mm from the piece and 400 mm from the person; not measured, the user
+  // stays on the person.
+  MultiTracker t = Make();
+  const Detection person = DetectionAt({0, 0, 2500});
+  Detection merged = DetectionAt({400, 0, 2500});
+  merged.pixel_count = 2 * person.pixel_count;
+  const Detection piece = DetectionAt({850, 0, 2500});
+  for (int f = 0; f < 10; ++f) REQUIRE(t.Update(std::vector<Detection>{person}).ok());
+  const Result<TrackerFrame> at_merge = t.Update(std::vector<Detection>{merged});
+  REQUIRE(at_merge.ok());
+  REQUIRE(at_merge->users.size() == 1);
+  CHECK(at_merge->users[0].velocity_mm.x == Approx(0));
+  const Result<TrackerFrame> apart = t.Update(std::vector<Detection>{piece, person});
+  REQUIRE(apart.ok());
+  REQUIRE(apart->users.size() == 1);
+  CHECK(apart->users[0].id == 1);
+  CHECK(apart->users[0].matched == size_t{1});  // the person, not the piece
+}
+
+TEST_CASE("a doubtful detection only continues a user, for doubtful_hold_frames", "[track]") {
+  // A user bends from frame 10 on: segmentation finds only a doubtful region, 300 mm
+  // lower; after 20 frames of it the user counts as missed and, missed mid-view, is
+  // lost on the 15th miss.
+  MultiTracker t = Make({.doubtful_hold_frames = 20});
+  const Detection standing = DetectionAt({0, 0, 2500});
+  Detection bent = DetectionAt({0, -300, 2500});
+  bent.doubtful = true;
+  std::vector<Seen> events;
+  for (int f = 0; f < 50; ++f) {
+    const std::vector<Detection> frame = {f < 10 ? standing : bent};
+    const Result<TrackerFrame> out = t.Update(frame);
+    REQUIRE(out.ok());
+    for (const TrackEvent& e : out->events) events.push_back({f, e.kind, e.user_id});
+    INFO("frame " << f);
+    if (f >= 1 && f < 30) {
+      REQUIRE(out->users.size() == 1);
+      CHECK(out->users[0].matched == size_t{0});
+      CHECK(out->track_of[0] == out->users[0].track);
+    }
+    if (f >= 30 && f < 44) {
+      REQUIRE(out->users.size() == 1);
+      CHECK_FALSE(out->users[0].matched.has_value());
+      CHECK(out->track_of[0] == 0);
+    }
+    CHECK(out->dropped == 0);
+  }
+  CHECK(events == std::vector<Seen>{{1, kIn, 1}, {44, kOut, 1}});
+  // Doubtful detections alone start nobody, take no capacity and are not dropped.
+  MultiTracker fresh = Make({.max_users = 1});
+  for (int f = 0; f < 10; ++f) {
+    const Result<TrackerFrame> out = fresh.Update(std::vector<Detection>{bent, bent});
+    REQUIRE(out.ok());
+    CHECK(out->users.empty());
+    CHECK(out->events.empty());
+    CHECK(out->track_of == std::vector<uint64_t>{0, 0});
+    CHECK(out->dropped == 0);
+  }
+  const Result<TrackerFrame> one = fresh.Update(std::vector<Detection>{bent, standing});
+  REQUIRE(one.ok());
+  CHECK(one->dropped == 0);
+  CHECK(one->track_of[1] != 0);
 }
 
 TEST_CASE("two people side by side for 100 frames keep their ids", "[track]") {
