@@ -470,8 +470,8 @@ Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const Segmente
   }
   DoubtfulPeople(frame, l, people, doubtful, o, &out.doubtful);
   KeepNearest(max_people, &out.people, &out.dropped);
-  size_t doubtful_dropped = 0;
-  KeepNearest(max_people, &out.doubtful, &doubtful_dropped);
+  size_t doubtful_beyond = 0;  // not counted: no person is dropped
+  KeepNearest(max_people, &out.doubtful, &doubtful_beyond);
   return out;
 }
 

@@ -25,7 +25,9 @@
 //      (its top eighth of rows) spanning at most side_max_top_share of its width (a
 //      head, not the top of a box). A person-like region that would be a satellite
 //      of a larger one (inside its box, small, at its depth) is a satellite, not a
-//      person.
+//      person. A region refused only by the height or the FurnitureLikeness check
+//      is doubtful: when no person takes it (steps 4 and 5), it is returned alone in
+//      PeopleSegmentation::doubtful (someone bending or crouching, or a box).
 //   4. A person partly hidden by a nearer one falls into pieces with the nearer person
 //      between them or in front. A piece (at least min_person_pixels / 4) joins a
 //      person when
