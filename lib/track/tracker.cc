@@ -123,6 +123,25 @@ Status RangeError(const char* name, const std::string& value, const char* allowe
   return Status::InvalidArgument(std::string("tracker option ") + name + " = " + value + ": must be " + allowed);
 }
 
+// AssignGated over the announced users' rows, then over the tentative tracks' rows
+// and the columns no user took: a tentative track never takes a user's detection.
+std::array<int, kMaxTrackedUsers> UsersFirst(const CostMatrix& m, const std::array<bool, kMaxTrackedUsers>& user,
+                                             double gate) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  CostMatrix users = m, tentative = m;
+  for (size_t r = 0; r < m.rows; ++r)
+    for (size_t c = 0; c < m.cols; ++c) (user[r] ? tentative : users).at(r, c) = kNever;
+  std::array<int, kMaxTrackedUsers> pairs = AssignGated(users, gate);
+  for (size_t r = 0; r < m.rows; ++r) {
+    if (pairs[r] == kUnassigned) continue;
+    for (size_t q = 0; q < m.rows; ++q) tentative.at(q, static_cast<size_t>(pairs[r])) = kNever;
+  }
+  const std::array<int, kMaxTrackedUsers> rest = AssignGated(tentative, gate);
+  for (size_t r = 0; r < m.rows; ++r)
+    if (!user[r]) pairs[r] = rest[r];
+  return pairs;
+}
+
 }  // namespace
 
 Status ValidateTrackerOptions(const TrackerOptions& o) {
@@ -263,7 +282,9 @@ std::array<int, kMaxTrackedUsers> MultiTracker::Associate(std::span<const Detect
       m.at(r, c) = d <= gate ? d : std::numeric_limits<double>::infinity();  // beyond this track's gate
     }
   }
-  return AssignGated(m, options_.max_gate_mm);
+  std::array<bool, kMaxTrackedUsers> user{};
+  for (size_t r = 0; r < m.rows; ++r) user[r] = tracks_[r].id != 0;
+  return UsersFirst(m, user, options_.max_gate_mm);
 }
 
 MultiTracker::MissKind MultiTracker::KindOfMiss(const Track& t, std::span<const Detection> detections,

@@ -65,6 +65,10 @@
 //      is gate_mm for a track seen last frame and grows by gate_growth_mm per further
 //      frame unseen, up to max_gate_mm: the longer someone is hidden, the farther from
 //      the prediction they may come out (a person walking behind two others).
+//      Users first: the announced users are paired so, then the tentative tracks
+//      with the detections no user took, so a tentative track (a piece of a user
+//      that segmentation split off for a frame or two) never takes the whole user
+//      from them when the person comes back whole.
 //   4. Unpaired detections start tentative tracks, nearest first, while there are
 //      fewer than max_users tracks; the rest are dropped too.
 // A detection's position is (centroid x, centroid y, median depth), mm, camera frame:

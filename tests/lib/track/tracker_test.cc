@@ -202,6 +202,34 @@ TEST_CASE("a detection whose area jumps does not measure the velocity", "[track]
   CHECK(apart->users[0].matched == size_t{1});  // the person, not the piece
 }
 
+TEST_CASE("a tentative piece never takes its user's detection", "[track]") {
+  // Frames 10-14: the user is split in two, the upper piece drifting up from 200 to
+  // 440 mm (the user follows it), the lower piece 300 mm down (tentative: too near the
+  // user to be announced). On frame 15 the person is whole again, 300 mm from the
+  // piece's track and 440 mm from the user's: the user takes them back, and nobody new
+  // is announced.
+  MultiTracker t = Make();
+  const Detection whole = DetectionAt({0, 0, 2500});
+  Detection lower = DetectionAt({0, -300, 2500});
+  lower.pixel_count = whole.pixel_count / 2;
+  std::vector<Seen> events;
+  for (int f = 0; f < 30; ++f) {
+    Detection upper = DetectionAt({0, static_cast<float>(200 + 60 * (f - 10)), 2500});
+    upper.pixel_count = whole.pixel_count / 2;
+    const std::vector<Detection> frame =
+        f >= 10 && f < 15 ? std::vector<Detection>{upper, lower} : std::vector<Detection>{whole};
+    const Result<TrackerFrame> out = t.Update(frame);
+    REQUIRE(out.ok());
+    for (const TrackEvent& e : out->events) events.push_back({f, e.kind, e.user_id});
+    INFO("frame " << f);
+    if (f >= 1) {
+      REQUIRE(out->users.size() == 1);
+      CHECK(out->users[0].matched == size_t{0});
+    }
+  }
+  CHECK(events == std::vector<Seen>{{1, kIn, 1}});
+}
+
 TEST_CASE("a doubtful detection only continues a user, for doubtful_hold_frames", "[track]") {
   // A user bends from frame 10 on: segmentation finds only a doubtful region, 300 mm
   // lower; after 20 frames of it the user counts as missed and, missed mid-view, is
