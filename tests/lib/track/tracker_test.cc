@@ -542,8 +542,9 @@ TEST_CASE("someone hidden long comes out far from where they were lost: the same
 }
 
 TEST_CASE("the output keeps its invariants on random frames", "[track]") {
-  // 0 to 9 detections a frame anywhere in a 4 x 2 x 4 m volume, some frames
-  // repeating the last positions shifted a little, through every max_users.
+  // 0 to 9 detections a frame anywhere in a 4 x 2 x 4 m volume, about a quarter of
+  // them doubtful, some frames repeating the last positions shifted a little,
+  // through every max_users.
   for (int max_users = 1; max_users <= kMaxTrackedUsers; ++max_users) {
     MultiTracker t = Make({.max_users = max_users, .enter_frames = 1 + max_users % 3, .leave_frames = 2});
     std::set<int> entered, left;
@@ -554,13 +555,18 @@ TEST_CASE("the output keeps its invariants on random frames", "[track]") {
       INFO("max_users " << max_users << " frame " << f);
       const uint32_t seed = static_cast<uint32_t>(max_users * 1000 + f);
       if (Noise(seed, 0) > 0.2f) {  // a little motion of the same people
-        for (Detection& d : frame) d = DetectionAt({d.centroid_mm.x + 40 * Noise(seed, 1), 0, d.centroid_mm.z + 10});
+        for (Detection& d : frame) {
+          const bool doubtful = d.doubtful;
+          d = DetectionAt({d.centroid_mm.x + 40 * Noise(seed, 1), 0, d.centroid_mm.z + 10});
+          d.doubtful = doubtful;
+        }
       } else {
         frame.clear();
         const int n = static_cast<int>(std::lround(4.5f + 4.5f * Noise(seed, 2)));
         for (int i = 0; i < n; ++i) {
           frame.push_back(
               DetectionAt({2000 * Noise(seed, 3 + i), 1000 * Noise(seed, 20 + i), 3000 + 2000 * Noise(seed, 40 + i)}));
+          frame.back().doubtful = Noise(seed, 60 + i) > 0.5f;
         }
       }
       const Result<TrackerFrame> out = t.Update(frame);
@@ -591,8 +597,17 @@ TEST_CASE("the output keeps its invariants on random frames", "[track]") {
           CHECK(matched.insert(*user.matched).second);  // one user per detection
         }
       }
-      const size_t nearest_kept = std::min(frame.size(), static_cast<size_t>(max_users));
-      CHECK(out->dropped >= frame.size() - nearest_kept);
+      std::set<uint64_t> user_tracks;
+      for (const TrackedUser& user : out->users) user_tracks.insert(user.track);
+      size_t ordinary = 0;
+      for (size_t i = 0; i < frame.size(); ++i) {
+        ordinary += !frame[i].doubtful;
+        // A doubtful detection is a user's or nobody's, never a tentative track's.
+        if (frame[i].doubtful && out->track_of[i] != 0) CHECK(user_tracks.count(out->track_of[i]) == 1);
+      }
+      const size_t nearest_kept = std::min(ordinary, static_cast<size_t>(max_users));
+      CHECK(out->dropped >= ordinary - nearest_kept);
+      CHECK(out->dropped <= ordinary);
       dropped += out->dropped;
       CHECK(t.dropped_total() == dropped);
     }
