@@ -419,16 +419,16 @@ void DoubtfulPeople(const DepthFrame& frame, const Labelled& l, const std::vecto
 }
 
 // Orders `people` nearest first (median depth; ties: smaller min_u) and keeps the
-// `max_people` nearest, adding the others' count to *dropped.
-void KeepNearest(int max_people, std::vector<SegmentedPerson>* people, size_t* dropped) {
+// `max_people` nearest; returns how many were left out.
+size_t KeepNearest(int max_people, std::vector<SegmentedPerson>* people) {
   std::stable_sort(people->begin(), people->end(), [](const SegmentedPerson& a, const SegmentedPerson& b) {
     if (a.stats.median_depth_mm != b.stats.median_depth_mm) return a.stats.median_depth_mm < b.stats.median_depth_mm;
     return a.stats.min_u < b.stats.min_u;
   });
-  if (people->size() > static_cast<size_t>(max_people)) {
-    *dropped += people->size() - static_cast<size_t>(max_people);
-    people->resize(static_cast<size_t>(max_people));
-  }
+  if (people->size() <= static_cast<size_t>(max_people)) return 0;
+  const size_t beyond = people->size() - static_cast<size_t>(max_people);
+  people->resize(static_cast<size_t>(max_people));
+  return beyond;
 }
 
 }  // namespace
@@ -469,9 +469,8 @@ Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const Segmente
     out.people.push_back({std::move(p.mask), p.stats, g.main.plane_share, l.cut[static_cast<size_t>(g.main.region)]});
   }
   DoubtfulPeople(frame, l, people, doubtful, o, &out.doubtful);
-  KeepNearest(max_people, &out.people, &out.dropped);
-  size_t doubtful_beyond = 0;  // not counted: no person is dropped
-  KeepNearest(max_people, &out.doubtful, &doubtful_beyond);
+  out.dropped = KeepNearest(max_people, &out.people);
+  KeepNearest(max_people, &out.doubtful);  // not counted: no person is dropped
   return out;
 }
 

@@ -59,6 +59,13 @@ Point3 PositionOf(const Detection& d) {
   return {d.centroid_mm.x, d.centroid_mm.y, static_cast<float>(d.median_depth_mm)};
 }
 
+// A track's cost for detection d in an assignment: DistanceFromTrack, or infinity
+// beyond `gate` (never paired).
+double GatedCost(const Point3& predicted, const Point3& last_seen, const Detection& d, double gate) {
+  const double mm = DistanceFromTrack(predicted, last_seen, PositionOf(d));
+  return mm <= gate ? mm : std::numeric_limits<double>::infinity();
+}
+
 // A cut detection: a nearer one (by kFrontGapMm) shares its rows and touches or
 // overlaps its columns, within the shadow band a depth camera leaves beside a nearer
 // object. The band is f * b * (1/z_front - 1/z) px for a baseline b (Kinect: 75 mm)
@@ -277,10 +284,8 @@ std::array<int, kMaxTrackedUsers> MultiTracker::Associate(std::span<const Detect
     const Point3 predicted = Predict(tracks_[r]);
     const double gate = std::min(options_.max_gate_mm,
                                  options_.gate_mm + options_.gate_growth_mm * static_cast<double>(tracks_[r].unseen));
-    for (size_t c = 0; c < m.cols; ++c) {
-      const double d = DistanceFromTrack(predicted, tracks_[r].position, PositionOf(detections[kept.index[c]]));
-      m.at(r, c) = d <= gate ? d : std::numeric_limits<double>::infinity();  // beyond this track's gate
-    }
+    for (size_t c = 0; c < m.cols; ++c)
+      m.at(r, c) = GatedCost(predicted, tracks_[r].position, detections[kept.index[c]], gate);
   }
   std::array<bool, kMaxTrackedUsers> user{};
   for (size_t r = 0; r < m.rows; ++r) user[r] = tracks_[r].id != 0;
@@ -329,10 +334,8 @@ std::array<int, kMaxTrackedUsers> MultiTracker::AssociateDoubtful(
   for (size_t r = 0; r < n_rows; ++r) {
     const Track& t = tracks_[rows[r]];
     const Point3 predicted = Predict(t);
-    for (size_t c = 0; c < n_cols; ++c) {
-      const double d = DistanceFromTrack(predicted, t.position, PositionOf(detections[cols[c]]));
-      m.at(r, c) = d <= options_.gate_mm ? d : std::numeric_limits<double>::infinity();
-    }
+    for (size_t c = 0; c < n_cols; ++c)
+      m.at(r, c) = GatedCost(predicted, t.position, detections[cols[c]], options_.gate_mm);
   }
   const std::array<int, kMaxTrackedUsers> assigned = AssignGated(m, options_.max_gate_mm);
   for (size_t r = 0; r < n_rows; ++r)
