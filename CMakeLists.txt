@@ -16,6 +16,7 @@ option(DEPTHCAP_WERROR "Treat warnings as errors" OFF)
 option(DEPTHCAP_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DEPTHCAP_TESTS "Build the tests" ON)
 option(DEPTHCAP_FUZZ "Build the libFuzzer targets of fuzz/ (clang; tools/fuzz)" OFF)
+option(DEPTHCAP_QEMU_COUNTER "In an arm64 cross build, build the host's QEMU instruction counter" ON)
 
 # Install locations (bin, lib/<triplet>, etc, share/doc) follow the GNU conventions;
 # `cmake --install` installs every file the packages ship (debian/, docs/service.md).
@@ -41,6 +42,11 @@ install(FILES docs/man/depthcap.1 docs/man/depthcap-sync.1 docs/man/depthcap-wat
 install(FILES docs/man/depthcapd.8 DESTINATION ${CMAKE_INSTALL_MANDIR}/man8 COMPONENT depthcap)
 if(DEPTHCAP_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+# An arm64 cross build counts its programs' instructions under qemu-aarch64 with a
+# plugin built for the host (tools/frame-cost --arm64).
+if(DEPTHCAP_QEMU_COUNTER AND CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
+  add_subdirectory(bench/qemu)
 endif()
 if(DEPTHCAP_TESTS)
   enable_testing()

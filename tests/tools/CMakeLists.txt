@@ -61,3 +61,15 @@ if(NOT CMAKE_CROSSCOMPILING)
   set_tests_properties(frame_cost_live_skeletons PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK openni2
     ENVIRONMENT "DEPTHCAP=${depthcap_cmd};BUILD=${PROJECT_BINARY_DIR};FRAME_COST=${PROJECT_SOURCE_DIR}/tools/frame-cost")
 endif()
+
+# The arm64 build's instruction counter (bench/qemu): exact on a loop of known
+# instructions, and tools/frame-cost --arm64 on depthcapd (77 = skipped: no qemu-aarch64).
+if(DEFINED DEPTHCAP_QEMU_INSN_COUNT)
+  add_executable(insn_spin insn_spin.cc)
+  add_test(NAME qemu_insn_count_spin COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_insn_count_test.py spin)
+  set_tests_properties(qemu_insn_count_spin PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+    ENVIRONMENT "PLUGIN=${DEPTHCAP_QEMU_INSN_COUNT};SPIN=$<TARGET_FILE:insn_spin>")
+  add_test(NAME frame_cost_arm64 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_cost_test.py arm64)
+  set_tests_properties(frame_cost_arm64 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK openni2
+    ENVIRONMENT "DEPTHCAP=${depthcap_cmd};BUILD=${PROJECT_BINARY_DIR};FRAME_COST=${PROJECT_SOURCE_DIR}/tools/frame-cost")
+endif()

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""tools/frame-cost end to end: depthcapd under callgrind on the virtual camera.
+"""tools/frame-cost end to end: depthcapd under callgrind on the virtual camera, and
+the arm64 build under qemu-aarch64 with the instruction counter (bench/qemu).
 
-  frame_cost_test.py CASE     (exit 0 pass, 1 fail, 77 skipped: no valgrind)
+  frame_cost_test.py CASE     (exit 0 pass, 1 fail, 77 skipped: no valgrind, or for
+                               arm64 no qemu-aarch64)
 
 Needs DEPTHCAP (the depthcap command), BUILD (the build tree whose depthcap and
 depthcapd the script runs) and FRAME_COST (the script).
 A database of the synthetic squat, without and with a joint model (written from its
 byte format, tests/support/joint_model_file.py): the table names the live skeleton
-that ran, its stages are nested as the data path nests them, and two runs agree.
+that ran, its stages are nested as the data path nests them, and two runs agree. On
+arm64 (BUILD the cross build, DEPTHCAP under qemu): the functions' rows add up to the
+whole process, the pipeline's functions are among them, and two runs agree.
 """
 import os
 import re
@@ -30,9 +34,9 @@ def run(argv):
     return p.stdout
 
 
-def frame_cost(database):
+def frame_cost(database, frames="2,4", options=()):
     out = run([sys.executable, os.environ["FRAME_COST"], "--database", database, "--camera", CAMERA, "--frames",
-               "2,4", "--build", os.environ["BUILD"]])
+               frames, "--build", os.environ["BUILD"]] + list(options))
     rows = {}
     for line in out.splitlines():
         m = re.match(r"^(\s*\S.*?)\s{2,}(-?[\d,]+)(\s+-?[\d.]+%)?$", line)
@@ -51,10 +55,17 @@ def check_nesting(rows):
     assert sum(rows[k] for k in inner) <= rows["pipeline"] <= rows["frame on the pipeline thread"], rows
     # Each row is rounded to an instruction on its own.
     assert abs(rows["daemon per frame"] - rows["frame on the pipeline thread"] - rows["capture hand-over"]) <= 1, rows
+    # depthcapd's own code is most of the daemon's frame, which also runs libc's and
+    # the libraries' (the program's total moves with the other threads' clock-driven
+    # work, by more than a frame over 2 frames: only that it is there).
+    assert 0 < rows["depthcapd's own functions"] < rows["daemon per frame"], rows
+    assert rows["whole process per frame"] > 0, rows
 
 
 def case_live_skeletons(work):
     """Morphological without a model, the joint model's with one; repeatable figures."""
+    if shutil.which("valgrind") is None or shutil.which("callgrind_annotate") is None:
+        raise case_script.Skip("valgrind is not installed (tools/deps installs it)")
     plain = os.path.join(work, "plain.db")
     run(DEPTHCAP + ["db", "enroll", plain, "--synthetic", "squat"])
     out, rows = frame_cost(plain)
@@ -82,10 +93,33 @@ def case_live_skeletons(work):
     assert rows["skeleton: joint model"] > 0 and rows["skeleton: morphological"] == 0, out
 
 
+def case_arm64(work):
+    """The arm64 build's whole process per frame, its functions adding up to it."""
+    if shutil.which("qemu-aarch64") is None:
+        raise case_script.Skip("qemu-aarch64 is not installed (tools/deps --arm64 installs qemu-user)")
+    plain = os.path.join(work, "plain.db")
+    run(DEPTHCAP + ["db", "enroll", plain, "--synthetic", "squat"])
+    out, rows = frame_cost(plain, "2,6", ["--arm64"])
+    assert "(arm64, under qemu-aarch64)" in out, out
+    whole = rows.pop("whole process per frame")
+    own = rows.pop("depthcapd's own functions")
+    outside = rows["outside depthcapd (libc, the libraries, OpenNI2)"]
+    assert whole > 0 and 0 < own < whole, out
+    # The rows are each rounded on their own: within one instruction a row.
+    assert abs(sum(rows.values()) - whole) <= len(rows), out
+    assert abs(own + outside - whole) <= 2, out
+    # Without a joint model the live skeleton is the morphological one, which costs
+    # the most of depthcapd's own functions (lib/skeleton's internals).
+    assert any(name.startswith("depthcap::skeleton_internal::") for name in rows), out
+    assert not any(name.startswith("depthcap::forest::") for name in rows), out
+    # Again on a new recording: depthcapd's own instructions within 1% (what runs
+    # outside it includes the threads' waits, which follow the emulator's time).
+    again_out, again = frame_cost(plain, "2,6", ["--arm64"])
+    assert abs(again["depthcapd's own functions"] - own) <= own // 100, "two runs differ:\n%s\n%s" % (out, again_out)
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
 if __name__ == "__main__":
-    missing = shutil.which("valgrind") is None or shutil.which("callgrind_annotate") is None
-    sys.exit(case_script.run_in_temp_dir(CASES, "depthcap-frame-cost-",
-                                         "valgrind is not installed (tools/deps installs it)" if missing else None))
+    sys.exit(case_script.run_in_temp_dir(CASES, "depthcap-frame-cost-"))
