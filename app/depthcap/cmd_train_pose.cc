@@ -10,10 +10,6 @@
 //   --pixels N         random person pixels per frame (default 300)
 //   --mirror 0|1       also each frame mirrored, left and right swapped (MirrorFrame;
 //                      default 1)
-//   --scales LIST      also each frame with the person scaled by each factor, the
-//                      torso in place (ScaleFrame; default 0.9,1.1 with --data, none
-//                      with --synthetic, which renders 4 heights): people taller and
-//                      shorter than the recorded ones
 //   --seed, --trees, --depth, --features, --thresholds, --min-leaf, --modes,
 //   --vote-radius,
 //   --threads          TrainOptions (lib/forest/train.h); the model does not depend
@@ -22,9 +18,7 @@
 //
 // The person's pixels are SegmentPerson's mask, as at inference; frames whose truth
 // lacks a joint, or where no person is found, are skipped.
-#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,69 +40,38 @@ namespace depthcap::app {
 namespace {
 
 struct LoadCounts {
-  size_t sequences = 0, frames = 0, skipped = 0, mirrored = 0, scaled = 0;
+  size_t sequences = 0, frames = 0, skipped = 0, mirrored = 0;
 };
 
-// What each recorded frame adds to the training set.
-struct FrameVariants {
-  int pixels = 300;            // random person pixels per frame
-  bool mirror = true;          // its mirror image (MirrorFrame)
-  std::vector<double> scales;  // the person scaled by each (ScaleFrame)
-};
-
-// Adds a frame and its variants to `set`, counted in *counts. Each has its own
-// pixel seed: the frame's, bit 40 for the mirror, 2 + i from bit 40 for scale i.
-void AddFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth, const FrameVariants& variants,
-              uint64_t seed, uint64_t frame_id, forest::TrainingSet* set, LoadCounts* counts) {
-  if (set->AddFrame(frame, mask, truth, variants.pixels, forest::SubSeed(seed, frame_id)) == 0) {
+// Adds a frame (and, with `mirror`, its mirror image) to `set`, counted in *counts.
+void AddFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth, int pixels, bool mirror, uint64_t seed,
+              uint64_t frame_id, forest::TrainingSet* set, LoadCounts* counts) {
+  if (set->AddFrame(frame, mask, truth, pixels, forest::SubSeed(seed, frame_id)) == 0) {
     ++counts->skipped;
     return;
   }
   ++counts->frames;
-  if (variants.mirror) {
-    const forest::TrainingFrame m = forest::MirrorFrame(frame, mask, truth);
-    if (set->AddFrame(m.frame, m.mask, m.truth, variants.pixels, forest::SubSeed(seed, frame_id | uint64_t{1} << 40)))
-      ++counts->mirrored;
-  }
-  for (size_t i = 0; i < variants.scales.size(); ++i) {
-    const forest::TrainingFrame f = forest::ScaleFrame(frame, mask, truth, variants.scales[i]);
-    if (set->AddFrame(f.frame, f.mask, f.truth, variants.pixels, forest::SubSeed(seed, frame_id | (2 + i) << 40)))
-      ++counts->scaled;
-  }
-}
-
-// "none", or factors like 0.9,1.1 (each in 0.5..2, not 1); false when malformed.
-bool ParseScales(const std::string& text, std::vector<double>* out) {
-  out->clear();
-  if (text == "none") return true;
-  size_t begin = 0;
-  while (begin <= text.size()) {
-    const size_t end = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, end - begin);
-    char* stop = nullptr;
-    const double v = std::strtod(item.c_str(), &stop);
-    if (item.empty() || *stop != '\0' || !(v >= 0.5 && v <= 2.0) || v == 1.0) return false;
-    out->push_back(v);
-    begin = end + 1;
-  }
-  return !out->empty() && out->size() <= 8;
+  if (!mirror) return;
+  const forest::MirroredFrame m = forest::MirrorFrame(frame, mask, truth);
+  if (set->AddFrame(m.frame, m.mask, m.truth, pixels, forest::SubSeed(seed, frame_id | uint64_t{1} << 40)) > 0)
+    ++counts->mirrored;
 }
 
 // The synthetic performer's training frames (synthetic_frames.h) into `set`.
-void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, const FrameVariants& variants, uint64_t seed,
+void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, int pixels, bool mirror, uint64_t seed,
                          forest::TrainingSet* set, LoadCounts* counts) {
   const size_t total = MotionNames().size() * synthetic.heights_mm.size() * static_cast<size_t>(synthetic.phases);
   Progress progress("train-pose: synthetic frames", total);
   uint64_t frame_id = 0;
   ForEachSyntheticTrainingFrame(synthetic, [&](const DepthFrame& frame, const Mask& mask, const Skeleton& truth) {
     progress.Update(static_cast<size_t>(frame_id));
-    AddFrame(frame, mask, truth, variants, seed, frame_id++, set, counts);
+    AddFrame(frame, mask, truth, pixels, mirror, seed, frame_id++, set, counts);
   });
   progress.Finish();
 }
 
 // Adds every `step`-th frame of the sequences to `set`; false (reported) on a read error.
-bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, const FrameVariants& variants, uint64_t seed,
+bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool mirror, uint64_t seed,
                 forest::TrainingSet* set, LoadCounts* counts) {
   Progress progress("train-pose: frames", seqs.size());
   uint64_t frame_id = 0;
@@ -119,7 +82,7 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, const FrameVaria
           const Result<Segmentation> person =
               HasEveryJoint(gt) ? SegmentPerson(frame) : Result<Segmentation>(Status::NotFound("no truth"));
           if (person.ok()) {
-            AddFrame(frame, person->mask, gt, variants, seed, frame_id, set, counts);
+            AddFrame(frame, person->mask, gt, pixels, mirror, seed, frame_id, set, counts);
           } else {
             ++counts->skipped;
           }
@@ -135,7 +98,7 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, const FrameVaria
 void PrintHelp() {
   std::printf(
       "usage: depthcap train-pose (--data DIR [--subjects 1,3,5,7] [--frame-step N] | --synthetic [--phases N])\n"
-      "                           [--pixels N] [--mirror 0|1] [--scales LIST|none] [--seed N]\n"
+      "                           [--pixels N] [--mirror 0|1] [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
       "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
@@ -145,8 +108,6 @@ void PrintHelp() {
       "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
       "  --mirror 0|1      also train on each frame mirrored, left and right swapped (default 1)\n"
-      "  --scales LIST     also on each frame with the person scaled by each factor, torso in place\n"
-      "                    (default 0.9,1.1 with --data, none with --synthetic)\n"
       "  --seed N          the training's seed (default 1); same seed, same model bytes\n"
       "  --trees N         trees (default 5)\n"
       "  --depth N         maximum tree depth (default 20)\n"
@@ -176,9 +137,6 @@ int RunTrainPose(const std::vector<std::string>& args) {
   const long step = p.IntOption("--frame-step", 2);
   const long pixels = p.IntOption("--pixels", 300);
   const long mirror = p.IntOption("--mirror", 1);
-  FrameVariants variants;
-  if (!ParseScales(p.Option("--scales", synthetic ? "none" : "0.9,1.1"), &variants.scales))
-    p.Error("--scales: expected none or up to 8 factors in 0.5..2 other than 1, like 0.9,1.1");
   forest::TrainOptions o;
   o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1));
   o.trees = static_cast<int>(p.IntOption("--trees", o.trees));
@@ -198,27 +156,25 @@ int RunTrainPose(const std::vector<std::string>& args) {
   const Status options_ok = forest::CheckTrainOptions(o);
   if (!options_ok.ok()) p.Error(options_ok.message());
   if (!p.Finish(0, 0)) return 2;
-  variants.pixels = static_cast<int>(pixels);
-  variants.mirror = mirror == 1;
   forest::TrainingSet set;
   LoadCounts counts;
   const uint64_t frames_seed = forest::SubSeed(o.seed, 1u << 20);
   if (synthetic) {
     synthetic_options.seed = static_cast<uint32_t>(o.seed);
-    LoadSyntheticFrames(synthetic_options, variants, frames_seed, &set, &counts);
+    LoadSyntheticFrames(synthetic_options, static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts);
   } else {
     Result<std::vector<MsrSequence>> seqs = ListMsrSequences(data, subjects);
     if (!seqs.ok()) {
       std::fprintf(stderr, "depthcap train-pose: %s\n", seqs.status().ToString().c_str());
       return 1;
     }
-    if (!LoadFrames(*seqs, static_cast<int>(step), variants, frames_seed, &set, &counts)) return 1;
+    if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts))
+      return 1;
   }
   const std::string from = synthetic ? "the synthetic performer" : std::to_string(counts.sequences) + " sequences";
-  std::printf(
-      "train-pose: %s, %zu frames (%zu skipped) + %zu mirrored + %zu scaled, %zu pixels, %.1f MB of training data\n",
-      from.c_str(), counts.frames, counts.skipped, counts.mirrored, counts.scaled, set.size(),
-      static_cast<double>(set.bytes()) / 1e6);
+  std::printf("train-pose: %s, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
+              from.c_str(), counts.frames, counts.skipped, counts.mirrored, set.size(),
+              static_cast<double>(set.bytes()) / 1e6);
   Progress progress("train-pose: trees", 1000);
   const Result<forest::Forest> model = forest::TrainForest(
       set, o, [&](size_t done, size_t total) { progress.Update(total > 0 ? done * 1000 / total : 0); });

@@ -308,8 +308,8 @@ Joint MirrorJoint(Joint j) {
   return j;
 }
 
-TrainingFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth) {
-  TrainingFrame m;
+MirroredFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth) {
+  MirroredFrame m;
   m.frame = frame;
   m.mask = mask;
   const int w = frame.width;
@@ -325,35 +325,6 @@ TrainingFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skele
     s.position.x = -s.position.x;
     s.pixel.u = static_cast<float>(w - 1) - s.pixel.u;
     m.truth[MirrorJoint(static_cast<Joint>(j))] = s;
-  }
-  return m;
-}
-
-TrainingFrame ScaleFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth, double scale) {
-  TrainingFrame m;
-  m.frame = frame;
-  m.mask = mask;
-  const Point3 c = truth[Joint::kTorso].position;
-  const Point2 cp = Project(frame.intrinsics, c);
-  for (int v = 0; v < frame.height; ++v) {
-    for (int u = 0; u < frame.width; ++u) {
-      const int su = static_cast<int>(std::lround(cp.u + (static_cast<double>(u) - cp.u) / scale));
-      const int sv = static_cast<int>(std::lround(cp.v + (static_cast<double>(v) - cp.v) / scale));
-      const bool in = su >= 0 && sv >= 0 && su < frame.width && sv < frame.height && mask.at(su, sv) != 0;
-      m.mask.at(u, v) = in ? 1 : 0;
-      if (!in) continue;
-      const uint16_t d = frame.at(su, sv);  // 0: a hole in the person stays one
-      m.frame.at(u, v) =
-          d == 0 ? 0 : static_cast<uint16_t>(std::clamp(std::lround(c.z + scale * (d - c.z)), 1L, 65535L));
-    }
-  }
-  for (size_t j = 0; j < kJointCount; ++j) {
-    JointState s = truth.joints[j];
-    s.position = {static_cast<float>(c.x + scale * (s.position.x - c.x)),
-                  static_cast<float>(c.y + scale * (s.position.y - c.y)),
-                  static_cast<float>(c.z + scale * (s.position.z - c.z))};
-    s.pixel = Project(frame.intrinsics, s.position);
-    m.truth.joints[j] = s;
   }
   return m;
 }

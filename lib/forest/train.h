@@ -76,35 +76,18 @@ class TrainingSet {
   std::vector<int16_t> offsets_;  // kOffsetDims per sample: joint j's x, y, z at 3j..3j+2
 };
 
-// A frame made from a recorded one for training (MirrorFrame, ScaleFrame): the depth,
-// the person's mask, the truth.
-struct TrainingFrame {
-  DepthFrame frame;
-  Mask mask;
-  Skeleton truth;
-};
-
 // A frame as a mirror shows it, for training on both sides of the body: the columns
 // flipped (u -> width - 1 - u) in the depth and the mask, the principal point moved
 // to width - 1 - cx so that each pixel's 3D point is the original's with X negated,
 // and the truth's X negated with left and right swapped (the mirrored person's left
 // hand is the original's right). Mirroring twice gives the original back.
+struct MirroredFrame {
+  DepthFrame frame;
+  Mask mask;
+  Skeleton truth;
+};
 // REQUIRES: the mask has the frame's size.
-TrainingFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth);
-
-// The person `scale` times their size, their torso where it was, for training on
-// people taller and shorter than the recorded ones: each person pixel's 3D point p
-// moved to torso + scale * (p - torso), by zooming the image about the torso's pixel
-// (an output pixel takes the person pixel 1 / scale as far from the torso's pixel,
-// the nearest one) and scaling each depth's distance from the torso's. The zoom is
-// exact at the torso's depth; a point off it lands scale * (scale - 1) * (its
-// distance from the torso sideways / the torso's depth) * (its depth - the torso's)
-// from where it should (7 mm for a hand 0.6 m out and 0.3 m in front at 3 m, scale
-// 1.1). The truth is scaled alike, exactly. A hole in the person (no reading) stays a
-// hole; pixels off the scaled person keep the frame's depth, mask 0.
-// REQUIRES: the mask has the frame's size, the truth a torso in front of the camera,
-// scale > 0.
-TrainingFrame ScaleFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth, double scale);
+MirroredFrame MirrorFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth);
 
 // The joint a mirror shows in place of `j`: left and right swapped, the others kept.
 Joint MirrorJoint(Joint j);

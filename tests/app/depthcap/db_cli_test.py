@@ -189,22 +189,6 @@ def case_synthetic_joint_model(work):
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     assert re.search(r"train-pose: 1 trees, \d+ split nodes", r.stdout), r.stdout
-    # --synthetic renders four heights, so no scaled frames unless asked; asked, each
-    # frame comes again once per factor. A factor out of range is refused by name.
-    frames = re.search(r"(\d+) frames \(\d+ skipped\) \+ (\d+) mirrored \+ (\d+) scaled", r.stdout)
-    assert frames and int(frames.group(1)) > 0 and frames.group(3) == "0", r.stdout
-    scaled_model = os.path.join(work, "scaled.model")
-    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--phases", "1", "--trees", "1", "--depth", "6",
-                                   "--features", "10", "--pixels", "60", "--scales", "0.9,1.1", "--out", scaled_model],
-                       capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0, r.stderr
-    scaled = re.search(r"(\d+) frames \(\d+ skipped\) \+ (\d+) mirrored \+ (\d+) scaled", r.stdout)
-    assert scaled and int(scaled.group(3)) == 2 * int(frames.group(1)), r.stdout
-    assert sha256(scaled_model) != sha256(model)
-    for bad in ("3", "0.9,,1.1", "1", "none,0.9"):
-        r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--scales", bad, "--out", scaled_model],
-                           capture_output=True, text=True, timeout=60)
-        assert r.returncode == 2 and "--scales" in r.stderr, (bad, r.returncode, r.stderr)
     learned = os.path.join(work, "learned.db")
     ok("create", learned, "--joint-model", model)
     ok("enroll", learned, "--synthetic", "punch", "--skeleton", "estimated")

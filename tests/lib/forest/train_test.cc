@@ -158,7 +158,7 @@ TEST_CASE("a mirrored frame swaps the sides and negates X, and mirrors back", "[
   const std::vector<SyntheticFrame> frames = RenderFrames(1, 0.3, 5);
   REQUIRE(!frames.empty());
   const SyntheticFrame& f = frames[0];
-  const TrainingFrame m = MirrorFrame(f.frame, f.mask, f.truth);
+  const MirroredFrame m = MirrorFrame(f.frame, f.mask, f.truth);
   const int w = f.frame.width;
   CHECK(m.frame.at(0, 100) == f.frame.at(w - 1, 100));
   CHECK(m.mask.count() == f.mask.count());
@@ -178,7 +178,7 @@ TEST_CASE("a mirrored frame swaps the sides and negates X, and mirrors back", "[
   CHECK(std::abs(Project(m.frame.intrinsics, ml.position).u -
                  (static_cast<float>(w - 1) - Project(f.frame.intrinsics, r.position).u)) < 0.01f);
   // Twice: the original.
-  const TrainingFrame back = MirrorFrame(m.frame, m.mask, m.truth);
+  const MirroredFrame back = MirrorFrame(m.frame, m.mask, m.truth);
   CHECK(back.frame.depth_mm == f.frame.depth_mm);
   CHECK(back.mask.data == f.mask.data);
   CHECK(back.frame.intrinsics.cx == f.frame.intrinsics.cx);
@@ -199,63 +199,6 @@ TEST_CASE("a mirrored frame swaps the sides and negates X, and mirrors back", "[
     CHECK(other.offsets(i)[3 * lh + 2] == one.offsets(0)[3 * rh + 2]);
   }
   CHECK(matched);
-}
-
-TEST_CASE("a scaled frame is the person that many times their size, the torso in place", "[forest][train]") {
-  const std::vector<SyntheticFrame> frames = RenderFrames(1, 0.3, 5);
-  REQUIRE(!frames.empty());
-  const SyntheticFrame& f = frames[0];
-  // Scale 1 changes nothing.
-  const TrainingFrame same = ScaleFrame(f.frame, f.mask, f.truth, 1.0);
-  CHECK(same.frame.depth_mm == f.frame.depth_mm);
-  CHECK(same.mask.data == f.mask.data);
-  for (size_t j = 0; j < kJointCount; ++j)
-    CHECK(Dist(same.truth.joints[j].position, f.truth.joints[j].position) < 1e-3);
-  for (const double s : {0.8, 1.25}) {
-    const TrainingFrame big = ScaleFrame(f.frame, f.mask, f.truth, s);
-    const Point3 c = f.truth[Joint::kTorso].position;
-    CHECK(Dist(big.truth[Joint::kTorso].position, c) < 1e-3);
-    // Every joint s times as far from the torso, on the pixel it projects to.
-    for (size_t j = 0; j < kJointCount; ++j) {
-      const Point3& p = f.truth.joints[j].position;
-      const Point3& q = big.truth.joints[j].position;
-      CHECK(std::abs(q.x - (c.x + s * (p.x - c.x))) < 0.01);
-      CHECK(std::abs(q.z - (c.z + s * (p.z - c.z))) < 0.01);
-      CHECK(std::abs(big.truth.joints[j].pixel.u - Project(big.frame.intrinsics, q).u) < 0.01f);
-    }
-    // The person's pixels: s^2 as many, each the 3D point of one of the original's
-    // moved to c + s (p - c), to within the nearest pixel's rounding (half a source
-    // pixel, s times as wide) and the zoom's error off the torso's depth, s (s - 1)
-    // times the point's distance from the torso sideways over the torso's depth
-    // times its depth from the torso's.
-    const double share = static_cast<double>(big.mask.count()) / static_cast<double>(f.mask.count());
-    CHECK(share == Approx(s * s).epsilon(0.1));
-    const Point2 cp = Project(f.frame.intrinsics, c);
-    const FixedCamera camera(f.frame.intrinsics);
-    size_t checked = 0;
-    for (int v = 0; v < f.frame.height; v += 3) {
-      for (int u = 0; u < f.frame.width; u += 3) {
-        if (!big.mask.at(u, v)) continue;
-        const int su = static_cast<int>(std::lround(cp.u + (static_cast<double>(u) - cp.u) / s));
-        const int sv = static_cast<int>(std::lround(cp.v + (static_cast<double>(v) - cp.v) / s));
-        REQUIRE(f.mask.at(su, sv));
-        if (f.frame.at(su, sv) == 0) {  // a hole in the person stays one
-          CHECK(big.frame.at(u, v) == 0);
-          continue;
-        }
-        const IntPoint3 p = camera.Lift(su, sv, f.frame.at(su, sv)), q = camera.Lift(u, v, big.frame.at(u, v));
-        const double ex = c.x + s * (static_cast<double>(p.x) - c.x), ey = c.y + s * (static_cast<double>(p.y) - c.y),
-                     ez = c.z + s * (static_cast<double>(p.z) - c.z);
-        const double pixel_mm = s * 0.75 * f.frame.at(su, sv) / f.frame.intrinsics.fx;
-        const double px = p.x, py = p.y, pz = p.z;
-        const double zoom_mm = std::abs(s * (s - 1)) * std::hypot(px - c.x, py - c.y) / c.z * std::abs(pz - c.z);
-        CHECK(std::abs(q.z - ez) <= 1.0);
-        CHECK(std::hypot(q.x - ex, q.y - ey) <= pixel_mm + zoom_mm + 1.0);
-        ++checked;
-      }
-    }
-    CHECK(checked > 100);
-  }
 }
 
 TEST_CASE("the estimator refuses an empty mask and a mask of another size", "[forest][estimate]") {
