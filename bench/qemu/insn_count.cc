@@ -1,6 +1,6 @@
 // A QEMU TCG plugin that counts the guest instructions a program retires, in all and
 // per function: the arm64 counterpart of callgrind's instruction count, used by
-// `tools/frame-cost --arm64` (docs/daemon.md, "Cost per frame").
+// `tools/frame-cost --arm64` (docs/daemon.md, "On arm64").
 //
 //   qemu-aarch64 -L / -plugin build-arm64/bench/qemu/libdepthcap_qemu_insn_count.so,out=FILE PROGRAM ...
 //
