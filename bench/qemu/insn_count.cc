@@ -6,8 +6,10 @@
 //
 // At exit FILE holds "total N" and then one "N SYMBOL" line per function of the
 // program's own binary (exclusive counts: a function's own instructions, not its
-// callees'); code outside the binary (libc, OpenCV, OpenNI2 and its drivers) is
-// counted under "?" as qemu names no symbol there. Each translated block is counted
+// callees'). qemu names no symbol outside the binary, so code there (libc, OpenCV,
+// OpenNI2 and its drivers) is counted per file that maps it, "N @PATH" (the host's
+// /proc/self/maps, where qemu-user maps the guest's files; "N ?" where no file
+// does). Each translated block is counted
 // as a whole each time it runs, under the function of its first instruction; a block
 // left early by a signal counts whole, which is rare and adds a few instructions.
 // Counts are atomic, so every guest thread is counted.
@@ -17,14 +19,18 @@
 // qemu-aarch64 of Debian's qemu-user, which takes plugins (QEMU 7.2: plugin API
 // version 1; qemu-aarch64-static cannot load one). The few API declarations it uses
 // are written out here, as QEMU 7.2 documents them, since Debian ships no header.
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <deque>
+#include <fstream>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 extern "C" {
 
@@ -44,6 +50,7 @@ void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id, qemu_plugin_udata_cb_t 
 std::size_t qemu_plugin_tb_n_insns(const qemu_plugin_tb* tb);
 qemu_plugin_insn* qemu_plugin_tb_get_insn(const qemu_plugin_tb* tb, std::size_t index);
 const char* qemu_plugin_insn_symbol(const qemu_plugin_insn* insn);
+void* qemu_plugin_insn_haddr(const qemu_plugin_insn* insn);
 void qemu_plugin_outs(const char* text);
 
 __attribute__((visibility("default"))) extern const int qemu_plugin_version;
@@ -73,6 +80,44 @@ Counts& State() {
   return counts;
 }
 
+// A file's mapping in this (the host's) process: [begin, end).
+struct Mapping {
+  std::uintptr_t begin = 0, end = 0;
+  std::string path;
+};
+
+// The file mappings of /proc/self/maps, by address.
+std::vector<Mapping> ReadMappings() {
+  std::vector<Mapping> maps;
+  std::ifstream in("/proc/self/maps");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string range, perms, offset, device, inode, path;
+    fields >> range >> perms >> offset >> device >> inode;
+    std::getline(fields >> std::ws, path);
+    const std::size_t dash = range.find('-');
+    if (path.empty() || path[0] != '/' || dash == std::string::npos) continue;
+    maps.push_back(
+        {std::stoull(range.substr(0, dash), nullptr, 16), std::stoull(range.substr(dash + 1), nullptr, 16), path});
+  }
+  std::sort(maps.begin(), maps.end(), [](const Mapping& a, const Mapping& b) { return a.begin < b.begin; });
+  return maps;
+}
+
+// "@PATH" of the file mapped at host address `at`, else "?"; the maps are read again
+// when `at` is in none (a library loaded since). Called under Counts::mutex.
+std::string FileAt(std::uintptr_t at) {
+  static std::vector<Mapping> maps;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    auto it =
+        std::upper_bound(maps.begin(), maps.end(), at, [](std::uintptr_t a, const Mapping& m) { return a < m.begin; });
+    if (it != maps.begin() && at < std::prev(it)->end) return "@" + std::prev(it)->path;
+    if (attempt == 0) maps = ReadMappings();
+  }
+  return "?";
+}
+
 void OnBlockRun(unsigned int /*vcpu_index*/, void* userdata) {
   const Block* block = static_cast<const Block*>(userdata);
   block->counter->fetch_add(block->instructions, std::memory_order_relaxed);
@@ -82,12 +127,15 @@ void OnBlockRun(unsigned int /*vcpu_index*/, void* userdata) {
 void OnTranslate(qemu_plugin_id_t /*id*/, qemu_plugin_tb* tb) {
   const std::size_t n = qemu_plugin_tb_n_insns(tb);
   if (n == 0) return;
-  const char* symbol = qemu_plugin_insn_symbol(qemu_plugin_tb_get_insn(tb, 0));
-  const std::string name = symbol != nullptr && symbol[0] != '\0' ? symbol : "?";
+  const qemu_plugin_insn* first = qemu_plugin_tb_get_insn(tb, 0);
+  const char* symbol = qemu_plugin_insn_symbol(first);
   Counts& counts = State();
   Block* block;
   {
     std::lock_guard<std::mutex> lock(counts.mutex);
+    const std::string name = symbol != nullptr && symbol[0] != '\0'
+                                 ? std::string(symbol)
+                                 : FileAt(reinterpret_cast<std::uintptr_t>(qemu_plugin_insn_haddr(first)));
     auto [it, added] = counts.by_symbol.try_emplace(name, nullptr);
     if (added) it->second = &counts.counters.emplace_back(0);
     block = &counts.blocks.emplace_back(Block{n, it->second});

@@ -56,10 +56,12 @@ def check_nesting(rows):
     # Each row is rounded to an instruction on its own.
     assert abs(rows["daemon per frame"] - rows["frame on the pipeline thread"] - rows["capture hand-over"]) <= 1, rows
     # depthcapd's own code is most of the daemon's frame, which also runs libc's and
-    # the libraries' (the program's total moves with the other threads' clock-driven
-    # work, by more than a frame over 2 frames: only that it is there).
+    # the libraries'; the program's total (less the .oni player, whose waits follow
+    # the clock) holds the whole pipeline thread, to within the other threads' few
+    # thousand instructions more or less over 2 frames (the capture thread's reading
+    # ahead, the main thread's clock-driven work).
     assert 0 < rows["depthcapd's own functions"] < rows["daemon per frame"], rows
-    assert rows["whole process per frame"] > 0, rows
+    assert rows["whole process, less the .oni player"] >= 0.99 * rows["frame on the pipeline thread"], rows
 
 
 def case_live_skeletons(work):
@@ -101,8 +103,9 @@ def case_arm64(work):
     run(DEPTHCAP + ["db", "enroll", plain, "--synthetic", "squat"])
     out, rows = frame_cost(plain, "2,6", ["--arm64"])
     assert "(arm64, under qemu-aarch64)" in out, out
-    whole = rows.pop("whole process per frame")
+    whole = rows.pop("whole process, less the .oni player")
     own = rows.pop("depthcapd's own functions")
+    rows.pop("OpenNI2's .oni player (replays the camera)")  # its waits follow the clock: any value
     outside = rows["outside depthcapd (libc, the libraries, OpenNI2)"]
     assert whole > 0 and 0 < own < whole, out
     # The rows are each rounded on their own: within one instruction a row.

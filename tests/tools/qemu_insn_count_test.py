@@ -4,7 +4,8 @@
   qemu_insn_count_test.py CASE     (exit 0 pass, 1 fail, 77 skipped: no qemu-aarch64)
 
 Needs PLUGIN (the counter, built for the host) and SPIN (tests/tools/insn_spin.cc,
-built for arm64): depthcap_spin(N) retires exactly 2 N + 1 instructions of its own.
+built for arm64): depthcap_spin(N) retires exactly 2 N + 1 instructions of its own,
+and libc's code is counted under its file.
 """
 import os
 import shutil
@@ -42,6 +43,8 @@ def case_spin(work):
     grown = many["total"] - few["total"]
     assert 2000000 <= grown <= 2000000 + 100, grown
     assert few["total"] > few["depthcap_spin"] and few["main"] > 0, few
+    # Code outside the binary is named by the file that maps it: the loader, libc.
+    assert any(k.startswith("@") and os.path.basename(k).startswith("libc.so") for k in few), few
     assert sum(v for k, v in many.items() if k != "total") == many["total"], "the functions do not add up to the total"
 
 
