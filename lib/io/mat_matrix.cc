@@ -196,7 +196,9 @@ Status CheckNumericPart(MatrixWalker* walk, const char* part, const std::string&
 // characters, a sparse matrix's column index) must be backed by that content, so a
 // file cannot ask for memory far beyond its own size: every cell and every field of a
 // struct element is an element of 8 bytes or more, every character a byte or more, a
-// sparse matrix's column index holds columns + 1 int32 values.
+// sparse matrix's column index holds columns + 1 int32 values. A sparse matrix's
+// parts (row index, column index, values) are each sized from their tags, so every
+// tag must declare no more than the matrix holds.
 Status CountError(const MatrixWalker& walk, const std::string& variable, const Dimensions& dims, uint64_t units,
                   const char* unit, const char* each) {
   return walk.Error("variable '" + variable + "' is " + dims.ToString() + " (" + std::to_string(units) + " " + unit +
@@ -225,8 +227,8 @@ Status ReadFieldCount(MatrixWalker* walk, bool swap, bool object, uint64_t* fiel
   return walk->SkipData(tag, "the field names");
 }
 
-Status CheckNonNumericCount(MatrixWalker* walk, bool swap, uint32_t array_class, const std::string& variable,
-                            const Dimensions& dims) {
+Status CheckNonNumericCount(MatrixWalker* walk, bool swap, uint32_t array_class, bool complex,
+                            const std::string& variable, const Dimensions& dims) {
   switch (array_class) {
     case kCellClass:
       if (dims.count > walk->left() / 8) return CountError(*walk, variable, dims, dims.count, "cells", "8 or more");
@@ -247,6 +249,12 @@ Status CheckNonNumericCount(MatrixWalker* walk, bool swap, uint32_t array_class,
       const uint64_t columns = dims.sizes.size() > 1 ? dims.sizes[1] : 0;
       if (columns + 1 > walk->left() / 4) {
         return CountError(*walk, variable, dims, columns + 1, "column index values", "4");
+      }
+      for (const char* part : {"the row index", "the column index", "the real part", "the imaginary part"}) {
+        if (!complex && std::strcmp(part, "the imaginary part") == 0) break;
+        Tag tag;
+        DEPTHCAP_RETURN_IF_ERROR(walk->NextTag(part, &tag));  // refuses more bytes than are left
+        DEPTHCAP_RETURN_IF_ERROR(walk->SkipData(tag, part));
       }
       return Status::Ok();
     }
@@ -306,7 +314,7 @@ Status CheckMatrixContent(const std::string& where, ByteStream* in, bool swap, u
     DEPTHCAP_RETURN_IF_ERROR(CheckNumericPart(&walk, "real part", name, dims));
     if (complex) DEPTHCAP_RETURN_IF_ERROR(CheckNumericPart(&walk, "imaginary part", name, dims));
   } else {
-    DEPTHCAP_RETURN_IF_ERROR(CheckNonNumericCount(&walk, swap, array_class, name, dims));
+    DEPTHCAP_RETURN_IF_ERROR(CheckNonNumericCount(&walk, swap, array_class, complex, name, dims));
   }
   *used = walk.used();
   return Status::Ok();

@@ -204,6 +204,19 @@ TEST_CASE("MAT check: a non-numeric variable's dimensions must fit its content",
   }
 }
 
+TEST_CASE("MAT check: a sparse matrix's part declaring more bytes than the file holds is refused", "[io]") {
+  // Found by fuzzing: a 2 x 3 sparse variable whose row index tag (miDOUBLE) declares
+  // 4,278,190,128 bytes; libmatio allocated them before reading.
+  const std::string path = MakeTempDir() + "/sparse.mat";
+  std::vector<uint8_t> body = {9, 0, 0, 0, 0x30, 0, 0, 0xff};
+  body.resize(body.size() + 16, 0);
+  for (Compression compression : {Compression::kNone, Compression::kDeflate}) {
+    INFO((compression == Compression::kNone ? "plain" : "compressed"));
+    RequireCorruption(ReadCrafted(path, CraftMat(NonNumeric(5, {2, 3}, body), compression)), path,
+                      "the row index declares 4278190128 bytes, but only 16 of the matrix are left");
+  }
+}
+
 TEST_CASE("MAT check: a struct whose field names do not divide by their length is refused", "[io]") {
   const std::string path = MakeTempDir() + "/fields.mat";
   RequireCorruption(ReadCrafted(path, CraftMat(NonNumeric(2, {1, 1}, FieldNames(8, "abc")), Compression::kNone)), path,
