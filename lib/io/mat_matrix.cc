@@ -196,9 +196,9 @@ Status CheckNumericPart(MatrixWalker* walk, const char* part, const std::string&
 // characters, a sparse matrix's column index) must be backed by that content, so a
 // file cannot ask for memory far beyond its own size: every cell and every field of a
 // struct element is an element of 8 bytes or more, every character a byte or more, a
-// sparse matrix's column index holds columns + 1 int32 values. A sparse matrix's
-// parts (row index, column index, values) are each sized from their tags, so every
-// tag must declare no more than the matrix holds.
+// sparse matrix's column index holds columns + 1 int32 values. The characters and a
+// sparse matrix's parts (row index, column index, values) are each sized from their
+// tags, so every such tag must declare no more than the matrix holds.
 Status CountError(const MatrixWalker& walk, const std::string& variable, const Dimensions& dims, uint64_t units,
                   const char* unit, const char* each) {
   return walk.Error("variable '" + variable + "' is " + dims.ToString() + " (" + std::to_string(units) + " " + unit +
@@ -242,9 +242,12 @@ Status CheckNonNumericCount(MatrixWalker* walk, bool swap, uint32_t array_class,
       }
       return Status::Ok();
     }
-    case kCharClass:
+    case kCharClass: {
       if (dims.count > walk->left()) return CountError(*walk, variable, dims, dims.count, "characters", "1 or more");
-      return Status::Ok();
+      Tag tag;  // the characters are read as their tag sizes them: it must fit
+      DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the character data", &tag));
+      return walk->SkipData(tag, "the character data");
+    }
     case kSparseClass: {
       const uint64_t columns = dims.sizes.size() > 1 ? dims.sizes[1] : 0;
       if (columns + 1 > walk->left() / 4) {

@@ -204,7 +204,7 @@ TEST_CASE("MAT check: a non-numeric variable's dimensions must fit its content",
   }
 }
 
-TEST_CASE("MAT check: a sparse matrix's part declaring more bytes than the file holds is refused", "[io]") {
+TEST_CASE("MAT check: a sparse matrix's part or a char's data declaring more than the file holds is refused", "[io]") {
   // Found by fuzzing: a 2 x 3 sparse variable whose row index tag (miDOUBLE) declares
   // 4,278,190,128 bytes; libmatio allocated them before reading.
   const std::string path = MakeTempDir() + "/sparse.mat";
@@ -215,6 +215,11 @@ TEST_CASE("MAT check: a sparse matrix's part declaring more bytes than the file 
     RequireCorruption(ReadCrafted(path, CraftMat(NonNumeric(5, {2, 3}, body), compression)), path,
                       "the row index declares 4278190128 bytes, but only 16 of the matrix are left");
   }
+  // And a 2 x 3 char variable whose characters' tag declares 4,026,531,840 bytes.
+  std::vector<uint8_t> chars = {9, 0, 0, 0, 0, 0, 0, 0xf0};
+  chars.resize(chars.size() + 16, 0);
+  RequireCorruption(ReadCrafted(path, CraftMat(NonNumeric(4, {2, 3}, chars), Compression::kNone)), path,
+                    "the character data declares 4026531840 bytes, but only 16 of the matrix are left");
 }
 
 TEST_CASE("MAT check: a struct whose field names do not divide by their length is refused", "[io]") {
