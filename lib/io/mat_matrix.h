@@ -10,7 +10,10 @@
 // struct, object, char, sparse) are checked up to what their dimensions make a reader
 // allocate: their content must have room for it (8 bytes or more per cell and per field
 // of every struct element, a byte per character, 4 per entry of a sparse matrix's
-// column index), so a small file cannot ask for gigabytes.
+// column index), so a small file cannot ask for gigabytes; the character data's tag and
+// a sparse matrix's parts' tags (row index, column index, values), from which a
+// reader sizes them, must declare no more than the matrix holds. The matrices nested
+// in cells and structs are not walked.
 #pragma once
 
 #include <cstdint>
