@@ -119,6 +119,14 @@ class MatrixWalker {
   // Passes over a sub-element's data and padding.
   Status SkipData(const Tag& tag, const char* what) { return tag.small ? Status::Ok() : SkipRest(tag, 0, what); }
 
+  // Passes over the whole next sub-element, whatever its type; its tag may declare
+  // no more bytes than the matrix has left (NextTag).
+  Status SkipElement(const char* what) {
+    Tag tag;
+    DEPTHCAP_RETURN_IF_ERROR(NextTag(what, &tag));
+    return SkipData(tag, what);
+  }
+
  private:
   // The padding after the last sub-element may be left out: only what the matrix
   // still holds of it is skipped.
@@ -208,11 +216,8 @@ Status CountError(const MatrixWalker& walk, const std::string& variable, const D
 
 // A struct's (or object's) field count: the field name length, then the names.
 Status ReadFieldCount(MatrixWalker* walk, bool swap, bool object, uint64_t* fields) {
+  if (object) DEPTHCAP_RETURN_IF_ERROR(walk->SkipElement("the class name"));
   Tag tag;
-  if (object) {
-    DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the class name", &tag));
-    DEPTHCAP_RETURN_IF_ERROR(walk->SkipData(tag, "the class name"));
-  }
   DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the field name length", &tag));
   if (tag.type != kMiInt32 || tag.bytes != 4) return walk->Error("the field name length is not one int32 value");
   std::vector<uint8_t> raw;
@@ -242,24 +247,19 @@ Status CheckNonNumericCount(MatrixWalker* walk, bool swap, uint32_t array_class,
       }
       return Status::Ok();
     }
-    case kCharClass: {
+    case kCharClass:
       if (dims.count > walk->left()) return CountError(*walk, variable, dims, dims.count, "characters", "1 or more");
-      Tag tag;  // the characters are read as their tag sizes them: it must fit
-      DEPTHCAP_RETURN_IF_ERROR(walk->NextTag("the character data", &tag));
-      return walk->SkipData(tag, "the character data");
-    }
+      return walk->SkipElement("the character data");  // a reader sizes it by its tag
     case kSparseClass: {
       const uint64_t columns = dims.sizes.size() > 1 ? dims.sizes[1] : 0;
       if (columns + 1 > walk->left() / 4) {
         return CountError(*walk, variable, dims, columns + 1, "column index values", "4");
       }
-      for (const char* part : {"the row index", "the column index", "the real part", "the imaginary part"}) {
-        if (!complex && std::strcmp(part, "the imaginary part") == 0) break;
-        Tag tag;
-        DEPTHCAP_RETURN_IF_ERROR(walk->NextTag(part, &tag));  // refuses more bytes than are left
-        DEPTHCAP_RETURN_IF_ERROR(walk->SkipData(tag, part));
-      }
-      return Status::Ok();
+      // A reader sizes each part by its tag.
+      DEPTHCAP_RETURN_IF_ERROR(walk->SkipElement("the row index"));
+      DEPTHCAP_RETURN_IF_ERROR(walk->SkipElement("the column index"));
+      DEPTHCAP_RETURN_IF_ERROR(walk->SkipElement("the real part"));
+      return complex ? walk->SkipElement("the imaginary part") : Status::Ok();
     }
     default: return Status::Ok();
   }
