@@ -72,7 +72,6 @@ struct Counts {
   std::map<std::string, std::atomic<std::uint64_t>*> by_symbol;
   std::deque<std::atomic<std::uint64_t>> counters;  // stable addresses
   std::deque<Block> blocks;                         // stable addresses, kept to the end
-  std::atomic<std::uint64_t> total{0};
   std::string out_path;
 };
 
@@ -122,7 +121,6 @@ std::string FileAt(std::uintptr_t at) {
 void OnBlockRun(unsigned int /*vcpu_index*/, void* userdata) {
   const Block* block = static_cast<const Block*>(userdata);
   block->counter->fetch_add(block->instructions, std::memory_order_relaxed);
-  State().total.fetch_add(block->instructions, std::memory_order_relaxed);
 }
 
 void OnTranslate(qemu_plugin_id_t /*id*/, qemu_plugin_tb* tb) {
@@ -152,7 +150,9 @@ void OnExit(qemu_plugin_id_t /*id*/, void* /*userdata*/) {
     qemu_plugin_outs(("qemu_insn_count: cannot write " + counts.out_path + "\n").c_str());
     return;
   }
-  std::fprintf(out, "total %llu\n", static_cast<unsigned long long>(counts.total.load()));
+  unsigned long long total = 0;  // every block counts under exactly one name
+  for (const auto& entry : counts.by_symbol) total += entry.second->load();
+  std::fprintf(out, "total %llu\n", total);
   for (const auto& [name, counter] : counts.by_symbol) {
     std::fprintf(out, "%llu %s\n", static_cast<unsigned long long>(counter->load()), name.c_str());
   }
