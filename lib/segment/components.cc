@@ -51,6 +51,8 @@ const std::vector<uint16_t>& StepTable(const DepthContinuity& c) {
 
 }  // namespace
 
+uint16_t ContinuityStepMm(const DepthContinuity& c, uint16_t larger_mm) { return StepTable(c)[larger_mm >> 4]; }
+
 RegionLabels LabelDepthRegions(const DepthFrame& frame, const Mask& candidate, const DepthContinuity& continuity,
                                const Region& box) {
   RegionLabels out;

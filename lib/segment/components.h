@@ -21,6 +21,10 @@ struct DepthContinuity {
   double per_m2_mm = 12;
 };
 
+// The largest depth step, mm, that `c` still counts as continuous between two pixels
+// whose larger depth is larger_mm (the rule LabelDepthRegions joins neighbours by).
+uint16_t ContinuityStepMm(const DepthContinuity& c, uint16_t larger_mm);
+
 struct Region {
   size_t pixel_count = 0;
   int min_u = 0, min_v = 0, max_u = 0, max_v = 0;  // bounding box, inclusive, pixels

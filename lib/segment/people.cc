@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "lib/segment/components.h"
 #include "lib/segment/segment_steps.h"
@@ -287,17 +288,165 @@ bool JoinsOverlapping(const DepthFrame& frame, const Region& person, const Regio
   return WidthMm(Union(person, piece), frame.intrinsics) <= t.merge_max_width_mm;
 }
 
-// Step 3: the people among the person-like regions, largest first (SegmentPerson's
-// choice is that among those of `pass` 0); the doubtful ones into *doubtful.
-std::vector<Group> People(const DepthFrame& frame, const Labelled& l, const std::vector<int>& pass,
-                          const PeopleTuning& t, std::vector<Pick>* doubtful) {
+// SegmentPerson's choice: the region PickPerson takes among the person-like regions
+// of `pass` 0 (-1: none).
+int PrimaryRegion(const Labelled& l, const std::vector<int>& pass) {
   std::vector<Pick> first_class;
   for (const Pick& p : l.picks)
     if (pass[static_cast<size_t>(p.region)] == 0) first_class.push_back(p);
-  const Pick primary = segment_steps::PickPerson(first_class);
+  return segment_steps::PickPerson(first_class).region;
+}
+
+// Step 1's pairs of touching regions across eq. (1)'s threshold `threshold_mm`
+// (near-class region, far-class region) with two 8-neighbouring pixels whose depths
+// are continuous, each pair once, sorted. Only pixels within the largest continuous
+// step of the threshold can be one of a pair: the others are passed over.
+std::vector<std::pair<int32_t, int32_t>> ContinuousAcrossThreshold(const DepthFrame& frame, const RegionLabels& labels,
+                                                                   const std::vector<int>& pass,
+                                                                   const DepthContinuity& c, uint16_t threshold_mm) {
+  // A pair's far pixel lies at most S = step(its depth) beyond the threshold, so S is
+  // at most the fixed point of S = step(T + S). The step at 2 m beyond bounds it
+  // (steps grow with depth and stay under 2 m to 12.7 m), and each S -> step(T + S)
+  // from a bound gives a bound nearer the fixed point.
+  int band = 65535;
+  if (threshold_mm <= 10700)
+    for (int k = 0, s = 2000; k < 4; ++k) band = s = ContinuityStepMm(c, static_cast<uint16_t>(threshold_mm + s));
+  const int band_min = threshold_mm - band, band_max = threshold_mm + band;
+  std::vector<std::pair<int32_t, int32_t>> pairs;
+  if (labels.min_u > labels.max_u || labels.min_v > labels.max_v) return pairs;
+  const size_t bw = static_cast<size_t>(labels.max_u - labels.min_u + 1), w = static_cast<size_t>(frame.width);
+  // A pixel of region a at depth za against its neighbour of region b (-1: none) at zb.
+  auto look = [&](int32_t a, uint16_t za, int32_t b, uint16_t zb) {
+    if (b == a || b < 0 || pass[static_cast<size_t>(a)] == pass[static_cast<size_t>(b)]) return;
+    if ((za > zb ? za - zb : zb - za) > ContinuityStepMm(c, std::max(za, zb))) return;
+    pairs.push_back(pass[static_cast<size_t>(a)] == 0 ? std::make_pair(a, b) : std::make_pair(b, a));
+  };
+  for (int v = labels.min_v; v <= labels.max_v; ++v) {
+    const int32_t* label = labels.label.data() + labels.index(labels.min_u, v);
+    const uint16_t* depth = frame.depth_mm.data() + static_cast<size_t>(v) * w + static_cast<size_t>(labels.min_u);
+    const bool below = v < labels.max_v;  // the next row is in the box
+    for (size_t i = 0; i < bw; ++i) {
+      const uint16_t z = depth[i];
+      if (z < band_min || z > band_max || label[i] < 0) continue;
+      if (i + 1 < bw) look(label[i], z, label[i + 1], depth[i + 1]);
+      if (!below) continue;
+      if (i > 0) look(label[i], z, label[bw + i - 1], depth[w + i - 1]);
+      look(label[i], z, label[bw + i], depth[w + i]);
+      if (i + 1 < bw) look(label[i], z, label[bw + i + 1], depth[w + i + 1]);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+// The chains of `pairs` (near-class region, far-class region) that leave out
+// `primary`: each group's regions, sorted, the groups in the order of their smallest.
+std::vector<std::vector<int32_t>> ChainedGroups(const std::vector<std::pair<int32_t, int32_t>>& pairs, int primary) {
+  std::vector<int32_t> involved;  // the regions named, sorted; union-find by position
+  for (const auto& [n, f] : pairs)
+    if (n != primary) involved.push_back(n), involved.push_back(f);
+  std::sort(involved.begin(), involved.end());
+  involved.erase(std::unique(involved.begin(), involved.end()), involved.end());
+  const auto at = [&](int32_t r) {
+    return static_cast<size_t>(std::lower_bound(involved.begin(), involved.end(), r) - involved.begin());
+  };
+  std::vector<size_t> root(involved.size());
+  for (size_t i = 0; i < root.size(); ++i) root[i] = i;
+  const auto find = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (const auto& [n, f] : pairs) {
+    if (n == primary) continue;
+    const size_t x = find(at(n)), y = find(at(f));
+    root[std::max(x, y)] = std::min(x, y);  // the root is the group's smallest
+  }
+  std::vector<std::vector<int32_t>> groups;
+  std::vector<size_t> group_of(involved.size());
+  for (size_t i = 0; i < involved.size(); ++i) {
+    const size_t r = find(i);
+    if (r == i) group_of[i] = groups.size(), groups.emplace_back();
+    groups[group_of[r]].push_back(involved[i]);
+  }
+  return groups;
+}
+
+// Whether the regions `members` (both classes among them) would be refused as one
+// person before their pixels are relabelled: too few pixels, too small or large an
+// area, too short (checks that PersonLikeRegion and PersonLikeness make too).
+bool TooSmallOrLarge(const RegionLabels& labels, const std::vector<int32_t>& members, const Intrinsics& k,
+                     const SegmenterOptions& o, const PeopleTuning& t) {
+  Region together = labels.regions[static_cast<size_t>(members[0])];
+  for (size_t m = 1; m < members.size(); ++m)
+    together = Union(together, labels.regions[static_cast<size_t>(members[m])]);
+  const double area = AreaM2(together, k);
+  return together.pixel_count < o.min_person_pixels || area < t.min_person_area_m2 || area > t.max_person_area_m2 ||
+         HeightMm(together.max_v - together.min_v + 1, together.MeanDepthMm(), k) < t.min_person_height_mm;
+}
+
+// Joins `members` into the largest near-class one of them when the result is
+// person-like and a person by step 3 (then its pick replaces theirs and the others
+// are left empty, no pixel); else leaves every label and region as it was.
+void JoinIfPerson(const DepthFrame& frame, const SegmenterOptions& o, const PeopleTuning& t,
+                  const std::vector<int32_t>& members, const std::vector<int>& pass, Labelled* l) {
+  RegionLabels& labels = l->labels;
+  int32_t into = -1;
+  for (const int32_t r : members) {
+    const size_t count = labels.regions[static_cast<size_t>(r)].pixel_count;
+    if (pass[static_cast<size_t>(r)] == 0 &&
+        (into < 0 || count > labels.regions[static_cast<size_t>(into)].pixel_count))
+      into = r;
+  }
+  std::vector<Region> regions_before;
+  for (const int32_t r : members) regions_before.push_back(labels.regions[static_cast<size_t>(r)]);
+  std::vector<std::pair<size_t, int32_t>> relabelled;  // (label index, its region before)
+  Region& joined = labels.regions[static_cast<size_t>(into)];
+  for (const int32_t r : members) {
+    if (r == into) continue;
+    Region& piece = labels.regions[static_cast<size_t>(r)];
+    for (int v = piece.min_v; v <= piece.max_v; ++v)
+      for (int u = piece.min_u; u <= piece.max_u; ++u) {
+        const size_t i = labels.index(u, v);
+        if (labels.label[i] != r) continue;
+        labels.label[i] = into;
+        relabelled.emplace_back(i, r);
+      }
+    joined = Union(joined, piece);
+    piece = Region{};
+  }
+  Pick pick;
+  if (!segment_steps::PersonLikeRegion(labels, static_cast<size_t>(into), frame, o, &pick) ||
+      PersonLikeness(frame, labels, pick, false, t) != Likeness::kPerson) {
+    for (const auto& [i, r] : relabelled) labels.label[i] = r;
+    for (size_t m = 0; m < members.size(); ++m) labels.regions[static_cast<size_t>(members[m])] = regions_before[m];
+    return;
+  }
+  std::vector<Pick> picks;
+  for (const Pick& p : l->picks)
+    if (!std::binary_search(members.begin(), members.end(), p.region)) picks.push_back(p);
+  picks.push_back(pick);
+  l->picks = std::move(picks);
+}
+
+// Step 1, a person cut by eq. (1)'s threshold: regions of both classes that touch
+// with continuous depth, chained, SegmentPerson's choice (`primary`) left out, become
+// one region when together they are a person (JoinIfPerson).
+void JoinAcrossThreshold(const DepthFrame& frame, const SegmenterOptions& o, const PeopleTuning& t, int primary,
+                         const std::vector<int>& pass, uint16_t threshold_mm, Labelled* l) {
+  const std::vector<std::pair<int32_t, int32_t>> pairs =
+      ContinuousAcrossThreshold(frame, l->labels, pass, o.tuning.continuity, threshold_mm);
+  for (const std::vector<int32_t>& members : ChainedGroups(pairs, primary))
+    if (!TooSmallOrLarge(l->labels, members, frame.intrinsics, o, t)) JoinIfPerson(frame, o, t, members, pass, l);
+}
+
+// Step 3: the people among the person-like regions, largest first (`primary`,
+// SegmentPerson's choice, needs fewer checks); the doubtful ones into *doubtful.
+std::vector<Group> People(const DepthFrame& frame, const Labelled& l, const std::vector<int>& pass, int primary,
+                          const PeopleTuning& t, std::vector<Pick>* doubtful) {
   std::vector<Pick> chosen;
   for (const Pick& p : l.picks) {
-    const Likeness like = PersonLikeness(frame, l.labels, p, p.region == primary.region, t);
+    const Likeness like = PersonLikeness(frame, l.labels, p, p.region == primary, t);
     if (like == Likeness::kPerson) chosen.push_back(p);
     if (like == Likeness::kDoubtful) doubtful->push_back(p);
   }
@@ -461,8 +610,11 @@ Result<PeopleSegmentation> SegmentPeople(const DepthFrame& frame, const Segmente
     l = Label(frame, prep.candidates, prep.box, o, t);
     pass.assign(l.labels.regions.size(), 0);
   }
+  const int primary = PrimaryRegion(l, pass);
+  if (out.background_split && t.join_across_threshold)
+    JoinAcrossThreshold(frame, o, t, primary, pass, prep.threshold_mm, &l);
   std::vector<Pick> doubtful;
-  std::vector<Group> people = People(frame, l, pass, t, &doubtful);
+  std::vector<Group> people = People(frame, l, pass, primary, t, &doubtful);
   Assemble(frame, l.labels, pass, o, t, &people);
   for (const Group& g : people) {
     Person p = MaskAndStats(frame, l.labels, g.main.region, g.keep, o);

@@ -5,7 +5,13 @@
 //   1. Floor, candidates and eq. (1) as SegmentPerson. When the split separates a
 //      near class holding a person from a background, the far class is labelled too
 //      (people further back are in it); otherwise every candidate is labelled, as
-//      SegmentPerson does.
+//      SegmentPerson does. A person the threshold cuts through (their front near,
+//      their back far) is joined again: regions of the two classes that touch with
+//      continuous depth (DepthContinuity), chained, SegmentPerson's choice left out,
+//      become one region of the near class when together they are person-like and
+//      pass step 3 as a person; else they stay apart (after each class's cuts of
+//      step 2). Furniture just behind a person, touching their edge with continuous
+//      depth, can join them (then their mask holds it).
 //   2. Two people side by side touching (holding hands, shoulder to shoulder) at one
 //      depth are one region. A person-like region is cut in two (when both sides are
 //      person-like) if it is wider than
@@ -58,7 +64,8 @@
 // and side-border checks and not cut by step 2) gives that person exactly as
 // SegmentPerson does.
 //
-// Cost: SegmentPerson's, plus one more labelling when eq. (1) splits, a column
+// Cost: SegmentPerson's, plus one more labelling and a pass over the labels' box
+// (the touching regions of the two classes) when eq. (1) splits, a column
 // histogram per large region, and the near-contact filter once per person.
 // Thread-safety: pure function.
 #pragma once
@@ -95,6 +102,9 @@ struct PeopleTuning {
   double merge_min_occluded = 0.8;
   double merge_occluder_step_mm = 250;
   double merge_max_width_mm = 1200;  // wider: a piece of furniture beside the nearer person
+  // Step 1's join of a person eq. (1)'s threshold cuts through (off: the classes'
+  // regions stay apart, as before the join; for measuring what it does).
+  bool join_across_threshold = true;
 };
 
 struct SegmentedPerson {

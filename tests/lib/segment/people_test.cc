@@ -191,6 +191,49 @@ TEST_CASE("two people shoulder to shoulder at one depth are cut apart", "[segmen
   CHECK((s->people[0].cut && s->people[1].cut));
 }
 
+TEST_CASE("people eq. (1)'s threshold cuts through are joined again", "[segment][people]") {
+  // Scenes of 4 people in every layout (3 seeds x 4 frames each): with people at
+  // several depths the threshold often falls inside one of them, whose front and back
+  // are then in different classes. Counted: true people with at least 500 visible
+  // pixels found (IoU >= 0.3), and false people, with the join and with the classes
+  // labelled apart (x86-64: 174 and 167 of 189 found; arm64, whose rendered depths
+  // differ a little, 168 and 162 of 185); the nearest person is the same either way.
+  PeopleTuning apart;
+  apart.join_across_threshold = false;
+  int visible = 0, found_joined = 0, found_apart = 0, false_joined = 0, false_apart = 0;
+  for (const std::string layout : {"side-by-side", "crossing", "passing", "mixed"})
+    for (uint32_t seed = 1; seed <= 3; ++seed) {
+      const Scene scene = MakeTestScene(4, layout, seed);
+      const PerformerRenderer renderer(SceneRoom(scene, seed), 320, 240);
+      for (int i = 0; i < 4; ++i) {
+        const MultiPerformerFrame f = renderer.RenderPeople(SceneAt(scene, scene.loop_s * (i + 0.5) / 4),
+                                                            FrameSeed(seed, static_cast<uint64_t>(i)));
+        const Result<PeopleSegmentation> joined = SegmentPeople(f.frame);
+        const Result<PeopleSegmentation> labelled_apart = SegmentPeople(f.frame, {}, kMaxSegmentPeople, apart);
+        REQUIRE(joined.ok());
+        REQUIRE(labelled_apart.ok());
+        if (!joined->people.empty() && !labelled_apart->people.empty())
+          CHECK(joined->people[0].mask.data == labelled_apart->people[0].mask.data);
+        const PeopleMatch with = MatchPeople(Masks(*joined), f.visible, 0.3);
+        const PeopleMatch without = MatchPeople(Masks(*labelled_apart), f.visible, 0.3);
+        for (size_t t = 0; t < f.visible.size(); ++t) {
+          size_t pixels = 0;
+          for (uint8_t m : f.visible[t].data) pixels += m;
+          if (pixels < 500) continue;
+          ++visible;
+          found_joined += with.found_of_truth[t] >= 0;
+          found_apart += without.found_of_truth[t] >= 0;
+        }
+        for (int t : with.truth_of_found) false_joined += t < 0;
+        for (int t : without.truth_of_found) false_apart += t < 0;
+      }
+    }
+  WARN("found " << found_joined << " of " << visible << " with the join, " << found_apart << " apart");
+  WARN("false people " << false_joined << " with the join, " << false_apart << " apart");
+  CHECK(found_joined >= found_apart + 4);
+  CHECK(false_joined <= false_apart + 2);
+}
+
 TEST_CASE("one person: the nearest is exactly SegmentPerson's", "[segment][people]") {
   const Placement where;
   const PerformerRenderer renderer(RandomRoom(2, where.x_mm, where.z_mm), 320, 240);
