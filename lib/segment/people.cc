@@ -249,6 +249,16 @@ double TopWidthShare(const RegionLabels& labels, size_t r) {
   return u1 < u0 ? 0 : static_cast<double>(u1 - u0 + 1) / static_cast<double>(reg.max_u - reg.min_u + 1);
 }
 
+// Step 3's size checks: whether region r covers min_person_area_m2..max_person_area_m2
+// at its mean depth, and whether it is at least min_person_height_mm tall there.
+bool PersonArea(const Region& r, const Intrinsics& k, const PeopleTuning& t) {
+  const double area = AreaM2(r, k);
+  return area >= t.min_person_area_m2 && area <= t.max_person_area_m2;
+}
+bool PersonHeight(const Region& r, const Intrinsics& k, const PeopleTuning& t) {
+  return HeightMm(r.max_v - r.min_v + 1, r.MeanDepthMm(), k) >= t.min_person_height_mm;
+}
+
 enum class Likeness { kNot, kDoubtful, kPerson };
 
 // Step 3's checks beyond SegmentPerson's; `primary` (SegmentPerson's choice) needs
@@ -258,10 +268,9 @@ Likeness PersonLikeness(const DepthFrame& frame, const RegionLabels& labels, con
                         const PeopleTuning& t) {
   const Region& reg = labels.regions[static_cast<size_t>(p.region)];
   const Intrinsics& k = frame.intrinsics;
-  const double area = AreaM2(reg, k), height = HeightMm(reg.max_v - reg.min_v + 1, reg.MeanDepthMm(), k);
-  if (area < t.min_person_area_m2 || area > t.max_person_area_m2) return Likeness::kNot;
+  if (!PersonArea(reg, k, t)) return Likeness::kNot;
   if (p.side_cut && TopWidthShare(labels, static_cast<size_t>(p.region)) > t.side_max_top_share) return Likeness::kNot;
-  if (!primary && (height < t.min_person_height_mm || p.score > t.max_furniture_likeness)) return Likeness::kDoubtful;
+  if (!primary && (!PersonHeight(reg, k, t) || p.score > t.max_furniture_likeness)) return Likeness::kDoubtful;
   return Likeness::kPerson;
 }
 
@@ -373,16 +382,14 @@ std::vector<std::vector<int32_t>> ChainedGroups(const std::vector<std::pair<int3
 }
 
 // Whether the regions `members` (both classes among them) would be refused as one
-// person before their pixels are relabelled: too few pixels, too small or large an
-// area, too short (checks that PersonLikeRegion and PersonLikeness make too).
+// person before their pixels are relabelled: too few pixels (PersonLikeRegion's
+// check), or not PersonArea and PersonHeight (PersonLikeness's).
 bool TooSmallOrLarge(const RegionLabels& labels, const std::vector<int32_t>& members, const Intrinsics& k,
                      const SegmenterOptions& o, const PeopleTuning& t) {
   Region together = labels.regions[static_cast<size_t>(members[0])];
   for (size_t m = 1; m < members.size(); ++m)
     together = Union(together, labels.regions[static_cast<size_t>(members[m])]);
-  const double area = AreaM2(together, k);
-  return together.pixel_count < o.min_person_pixels || area < t.min_person_area_m2 || area > t.max_person_area_m2 ||
-         HeightMm(together.max_v - together.min_v + 1, together.MeanDepthMm(), k) < t.min_person_height_mm;
+  return together.pixel_count < o.min_person_pixels || !PersonArea(together, k, t) || !PersonHeight(together, k, t);
 }
 
 // Joins `members` into the largest near-class one of them when the result is

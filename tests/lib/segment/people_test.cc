@@ -217,9 +217,7 @@ TEST_CASE("people eq. (1)'s threshold cuts through are joined again", "[segment]
         const PeopleMatch with = MatchPeople(Masks(*joined), f.visible, 0.3);
         const PeopleMatch without = MatchPeople(Masks(*labelled_apart), f.visible, 0.3);
         for (size_t t = 0; t < f.visible.size(); ++t) {
-          size_t pixels = 0;
-          for (uint8_t m : f.visible[t].data) pixels += m;
-          if (pixels < 500) continue;
+          if (f.visible[t].count() < 500) continue;
           ++visible;
           found_joined += with.found_of_truth[t] >= 0;
           found_apart += without.found_of_truth[t] >= 0;
