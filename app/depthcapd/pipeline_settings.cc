@@ -11,6 +11,7 @@ PipelineOptions PipelineOptionsFrom(const ServiceSettings& s) {
   p.matcher.window = static_cast<size_t>(s.config.window);
   p.matcher.shortlist.max_motions = static_cast<size_t>(s.config.shortlist);
   p.skeleton.right_handed = s.config.right_handed;
+  p.background.learn_frames = s.config.learn_room_frames;
   if (s.config.max_cost > 0) {
     const double q = s.config.max_cost * 32768.0;
     p.matcher.max_cost_per_frame = static_cast<uint64_t>(std::llround(q * q));

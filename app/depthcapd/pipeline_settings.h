@@ -1,7 +1,7 @@
 // The [matching] settings as the pipeline's and the model's options: window,
 // shortlist and max_cost for the matcher, features for the model, right_handed for
-// SkeletonOptions. The configuration reaches only the installation-facing fields of
-// SegmenterOptions and SkeletonOptions; their `tuning` (lib/segment/segment_tuning.h,
+// SkeletonOptions; [camera] learn_room_frames for the learned empty room. The configuration reaches only the
+// installation-facing fields of SegmenterOptions and SkeletonOptions; their `tuning` (lib/segment/segment_tuning.h,
 // lib/skeleton/skeleton_tuning.h: constants measured on recordings) keeps its defaults.
 #pragma once
 

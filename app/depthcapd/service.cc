@@ -181,6 +181,11 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
     case CameraState::kStreaming:
       deps_.log(LogPriority::kNotice,
                 (before == CameraState::kReconnecting ? "camera back: " : "camera open: ") + s.detail);
+      if (before != CameraState::kReconnecting && pipeline_options_.background.learn_frames > 0) {
+        deps_.log(LogPriority::kNotice, "learning the empty room from the first " +
+                                            std::to_string(pipeline_options_.background.learn_frames) +
+                                            " frames: nobody is seen until then; keep the view clear");
+      }
       break;
     case CameraState::kReconnecting:
       deps_.log(LogPriority::kWarning, "camera lost: " + s.detail + "; reconnecting");
@@ -265,7 +270,7 @@ std::string NeedRestart(const DaemonConfig& a, const DaemonConfig& b) {
   };
   note(a.camera_uri != b.camera_uri || a.camera_realtime != b.camera_realtime || a.camera_repeat != b.camera_repeat ||
            a.camera_timeout_ms != b.camera_timeout_ms || a.reconnect_min_s != b.reconnect_min_s ||
-           a.reconnect_max_s != b.reconnect_max_s,
+           a.reconnect_max_s != b.reconnect_max_s || a.learn_room_frames != b.learn_room_frames,
        "camera");
   note(a.runtime_dir != b.runtime_dir, "database.runtime_dir");
   note(a.window != b.window || a.shortlist != b.shortlist || a.max_cost != b.max_cost ||

@@ -2,7 +2,8 @@
 // overrides, every problem reported with its file and line.
 //
 // Keys (docs/service.md, and systemd/depthcap.toml, the commented example):
-//   [camera]    uri, realtime, repeat, timeout_ms, reconnect_min_s, reconnect_max_s
+//   [camera]    uri, realtime, repeat, timeout_ms, reconnect_min_s, reconnect_max_s,
+//               learn_room_frames
 //   [database]  path, runtime_dir
 //   [matching]  window, shortlist, max_cost, features, right_handed, max_users
 //   [output]    heartbeat_hz
@@ -61,6 +62,9 @@ struct DaemonConfig {
   int camera_timeout_ms = 2000;  // no frame for this long = camera lost; 100..60000
   double reconnect_min_s = 0.5;  // reconnect back-off: first wait, 0.01..3600 s
   double reconnect_max_s = 30;   // ... doubling up to this, reconnect_min_s..3600 s
+  // Frames of the empty room learned at start and removed from every frame after
+  // (lib/segment/background.h), 0..900; 0 = none learned
+  int learn_room_frames = 0;
   // [database]
   std::string database_path = "/var/lib/depthcap/motions.db";
   std::string runtime_dir = "/run/depthcapd";  // database.identity is written here

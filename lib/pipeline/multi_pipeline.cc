@@ -57,7 +57,8 @@ MultiPipeline::MultiPipeline(const PipelineOptions& options, int max_users, std:
       max_users_(std::clamp(max_users, 1, kMaxTrackedUsers)),
       finder_(std::move(finder)),
       model_(std::move(model)),
-      tracker_(MakeTracker(TrackerOptionsFor(options, max_users_))) {}
+      tracker_(MakeTracker(TrackerOptionsFor(options, max_users_))),
+      background_(options.background) {}
 
 MultiPipeline::~MultiPipeline() = default;
 
@@ -156,7 +157,9 @@ void MultiPipeline::Follow(const DepthFrame& frame, const TrackerFrame& tracked,
 
 MultiOutput MultiPipeline::Process(const DepthFrame& camera_frame) {
   ApplyPendingModel();
-  const DepthFrame& frame = AtWorkingResolution(camera_frame, &working_);
+  const DepthFrame& working = AtWorkingResolution(camera_frame, &working_);
+  if (background_.enabled()) background_.Apply(working, &foreground_);
+  const DepthFrame& frame = background_.enabled() ? foreground_ : working;
   MultiOutput out;
   out.frame_number = frame.frame_number;
   out.capture_time_us = frame.capture_time_us;

@@ -2,6 +2,8 @@
 // own 15 joints, recognised motion and enter/leave events.
 //
 // Per frame:
+//   0. With options.background enabled, the learned empty room is removed first
+//      (BackgroundModel, lib/segment/background.h): while it is learned no one is seen.
 //   1. FindPeople (below): the people in the frame, nearest first, at most max_users.
 //   2. ObservePerson (user_pipeline.h) for each: a person is seen when its descriptor
 //      succeeds (as in LivePipeline). FindPeople's doubtful regions go to the tracker
@@ -53,6 +55,7 @@
 #include "lib/core/mask.h"
 #include "lib/pipeline/matching_model.h"
 #include "lib/pipeline/user_pipeline.h"
+#include "lib/segment/background.h"
 #include "lib/segment/people.h"
 #include "lib/segment/segment.h"
 #include "lib/track/tracker.h"
@@ -116,7 +119,8 @@ class MultiPipeline {
 
   // Forgets every person followed (tracks, matcher windows, smoothing), announcing
   // no kLeft: the frames after it do not continue those before (a camera outage).
-  // User ids keep counting up, so an id is never given twice while this lives.
+  // User ids keep counting up, so an id is never given twice while this lives. The
+  // learned room stays (the same camera, reopened).
   void Reset();
 
   // One camera frame, at its own resolution: a frame wider than kWorkingWidth is
@@ -158,6 +162,8 @@ class MultiPipeline {
   std::map<uint64_t, UserPipeline> states_;  // by track: every person followed, user or tentative
   uint64_t dropped_total_ = 0;
   DepthFrame working_;  // a frame wider than kWorkingWidth, halved (storage reused)
+  BackgroundModel background_;
+  DepthFrame foreground_;  // the working frame without the learned room (storage reused)
 };
 
 }  // namespace depthcap

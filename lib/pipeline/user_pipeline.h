@@ -35,6 +35,7 @@
 #include "lib/pipeline/presence.h"
 #include "lib/pose/refine.h"
 #include "lib/pose/retarget.h"
+#include "lib/segment/background.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
 #include "lib/store/motion.h"
@@ -42,6 +43,7 @@
 namespace depthcap {
 
 struct PipelineOptions {
+  BackgroundTuning background;  // MultiPipeline's learned empty room (off by default)
   SegmenterOptions segment;
   SkeletonOptions skeleton;
   MatcherParams matcher;  // window, shortlist, max_cost_per_frame

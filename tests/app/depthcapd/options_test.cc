@@ -49,6 +49,9 @@ TEST_CASE("matching settings become pipeline and model options", "[daemon][optio
   CHECK(p.matcher.shortlist.max_motions == 4);
   CHECK(p.matcher.max_cost_per_frame == 16384ull * 16384ull);
   CHECK(p.skeleton.right_handed);
+  CHECK(p.background.learn_frames == 0);
+  s.config.learn_room_frames = 30;
+  CHECK(PipelineOptionsFrom(s).background.learn_frames == 30);
   s.config.right_handed = false;
   CHECK_FALSE(PipelineOptionsFrom(s).skeleton.right_handed);
   CHECK(ModelOptionsFrom(s)->features.set == FeatureSet::kSkeleton);

@@ -177,6 +177,7 @@ struct Fixture {
   std::shared_ptr<std::atomic<int>> loads = std::make_shared<std::atomic<int>>(0);
   std::shared_ptr<std::atomic<bool>> fail = std::make_shared<std::atomic<bool>>(false);
   ServiceSettings settings;
+  PipelineOptions pipeline;
   std::unique_ptr<RecordingManager> manager;
   std::vector<int> entered;  // the ids of the users entering, in order (read after Run)
 
@@ -194,7 +195,7 @@ struct Fixture {
     deps.targets.push_back(std::make_unique<RecordingTarget>(&events, "", &entered));
     deps.manager = manager.get();
     deps.log = [this](LogPriority, const std::string& text) { events.Add("LOG " + text); };
-    return std::make_unique<Service>(settings, PipelineOptions{}, std::move(deps));
+    return std::make_unique<Service>(settings, pipeline, std::move(deps));
   }
 };
 
@@ -247,6 +248,27 @@ TEST_CASE("READY before the camera opened, every frame sent in order, a stop aft
   CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-1");
   // Deterministic: status by frame count (every 30 frames at 30 fps): frame 0 only.
   CHECK(fx.events.Count("OSCSTATUS streaming identity-1") == 1);
+}
+
+TEST_CASE("a learned room is announced once the camera opens; a still view is all room", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 20;
+  fx.settings.max_frames = 20;
+  fx.settings.deterministic = true;
+  fx.pipeline.background.learn_frames = 5;
+  auto service = fx.Make();
+  CHECK(service->Run() == 0);
+  const std::vector<std::string> e = fx.events.Copy();
+  INFO(Joined(e));
+  const size_t opened = IndexOf(e, "LOG camera open"),
+               learning = IndexOf(e, "LOG learning the empty room from the first 5 frames: nobody is seen until then");
+  REQUIRE(learning < e.size());
+  CHECK(opened < learning);
+  CHECK(fx.events.Count("LOG learning the empty room") == 1);
+  // The fake camera shows one still frame of a person: learned as the room, and never
+  // seen after it (someone in view while the room is learned is hidden until they move).
+  CHECK(fx.events.Count("ENTER") == 0);
+  CHECK(fx.events.Count("FRAME ") == 0);
 }
 
 TEST_CASE("no camera at start: READY, STATUS= says waiting, the watchdog fed, frames once it is plugged in",

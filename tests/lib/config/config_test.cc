@@ -49,6 +49,7 @@ TEST_CASE("An empty file gives the documented defaults", "[config]") {
   CHECK(c.camera_timeout_ms == 2000);
   CHECK(c.reconnect_min_s == 0.5);
   CHECK(c.reconnect_max_s == 30.0);
+  CHECK(c.learn_room_frames == 0);
   CHECK(c.database_path == "/var/lib/depthcap/motions.db");
   CHECK(c.runtime_dir == "/run/depthcapd");
   CHECK(c.window == 8);
@@ -81,6 +82,7 @@ repeat = true
 timeout_ms = 500
 reconnect_min_s = 1
 reconnect_max_s = 60.5
+learn_room_frames = 45
 
 [database]
 path = "/srv/motions.db"
@@ -124,6 +126,7 @@ units = "normalised"
   CHECK(c.camera_timeout_ms == 500);
   CHECK(c.reconnect_min_s == 1.0);
   CHECK(c.reconnect_max_s == 60.5);
+  CHECK(c.learn_room_frames == 45);
   CHECK(c.database_path == "/srv/motions.db");
   CHECK(c.runtime_dir == "/run/other");
   CHECK(c.window == 12);
@@ -221,6 +224,19 @@ port = 65536
   const Parsed edges = Parse("[matching]\nwindow = 64\n[output]\nheartbeat_hz = 0\n[[target]]\nport = 65535\n");
   INFO(Dump(edges));
   CHECK(edges.config.ok());
+}
+
+TEST_CASE("camera.learn_room_frames: 0..900, refused outside with the key and the range", "[config]") {
+  for (int n : {0, 30, 900}) {
+    const Parsed p = Parse("[camera]\nlearn_room_frames = " + std::to_string(n) + "\n");
+    INFO(Dump(p));
+    REQUIRE(p.config.ok());
+    CHECK(p.config->learn_room_frames == n);
+  }
+  CHECK(HasDiagnostic(Parse("[camera]\nlearn_room_frames = 901\n"), 2,
+                      "camera.learn_room_frames must be between 0 and 900, not 901"));
+  CHECK(HasDiagnostic(Parse("[camera]\nlearn_room_frames = -1\n"), 2,
+                      "camera.learn_room_frames must be between 0 and 900, not -1"));
 }
 
 TEST_CASE("matching.max_users: 1..6, refused outside with the key and the range", "[config]") {

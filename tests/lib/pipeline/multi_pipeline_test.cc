@@ -10,7 +10,9 @@
 
 #include "lib/enroll/enroll.h"
 #include "lib/enroll/performer_source.h"
+#include "lib/performer/render.h"
 #include "lib/pipeline/multi_pipeline.h"
+#include "lib/synth/room.h"
 #include "tests/support/live_pipeline.h"
 
 using namespace depthcap;
@@ -356,4 +358,36 @@ TEST_CASE("multi pipeline: beyond max_users the farther people are dropped and c
     }
   }
   CHECK(one.dropped_total() == 10);
+}
+
+TEST_CASE("multi pipeline: the learned room sees nobody while learning, then the person", "[multi_pipeline]") {
+  const SyntheticRecording r = Recording("squat", 7);
+  const PerformerRenderer renderer(RandomRoom(r.seed, r.placement.x_mm, r.placement.z_mm), 320, 240);
+  const std::vector<DepthFrame> frames = Live("squat", 7);
+  REQUIRE(frames.size() >= 20);
+  PipelineOptions options;
+  options.background.learn_frames = 3;
+  SECTION("learned empty: the person is a user from their second frame, as without it") {
+    MultiPipeline pipeline(options, 4, Model());
+    for (uint32_t i = 0; i < 3; ++i) {
+      const MultiOutput out = pipeline.Process(renderer.RenderPeople({}, FrameSeed(99, i)).frame);
+      CHECK(out.people_seen == 0);
+      CHECK(out.users.empty());
+    }
+    int matched = 0;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const MultiOutput out = pipeline.Process(frames[i]);
+      CHECK(out.people_seen == 1);
+      if (i == 0) continue;
+      REQUIRE(out.users.size() == 1);
+      CHECK(out.users[0].user_id == 1);
+      CHECK(out.users[0].frame.change == (i == 1 ? PresenceChange::kEntered : PresenceChange::kNone));
+      matched += out.users[0].frame.matched;
+    }
+    CHECK(matched > 0);
+  }
+  SECTION("learned with the person in view: nobody while learning") {
+    MultiPipeline pipeline(options, 4, Model());
+    for (size_t i = 0; i < 3; ++i) CHECK(pipeline.Process(frames[i]).people_seen == 0);
+  }
 }
