@@ -26,7 +26,8 @@ class PerformerProvider : public FrameProvider {
         height_(spec.height),
         seed_(spec.seed),
         fps_(spec.fps > 0 ? spec.fps : kPerformerFps),
-        count_(static_cast<size_t>(std::max(1.0, std::round(scene_.loop_s * fps_)))),
+        empty_(static_cast<size_t>(std::round(spec.empty_s * fps_))),
+        count_(empty_ + static_cast<size_t>(std::max(1.0, std::round(scene_.loop_s * fps_)))),
         description_(std::move(description)) {}
   int width() const override { return width_; }
   int height() const override { return height_; }
@@ -34,8 +35,10 @@ class PerformerProvider : public FrameProvider {
   size_t frame_count() const override { return count_; }
   const Intrinsics& intrinsics() const override { return renderer_.intrinsics(); }
   std::string description() const override { return description_; }
+  // The first empty_ frames: the room alone; then the scene from its start.
   DepthFrame Frame(size_t i) const override {
-    const std::vector<PerformerInstance> people = SceneAt(scene_, static_cast<double>(i) / fps_);
+    if (i < empty_) return renderer_.RenderPeople({}, FrameSeed(seed_, i)).frame;
+    const std::vector<PerformerInstance> people = SceneAt(scene_, static_cast<double>(i - empty_) / fps_);
     return renderer_.RenderPeople(people, FrameSeed(seed_, i)).frame;
   }
 
@@ -45,6 +48,7 @@ class PerformerProvider : public FrameProvider {
   int width_, height_;
   uint32_t seed_;
   double fps_;
+  size_t empty_;  // frames of the empty room first
   size_t count_;
   std::string description_;
 };
@@ -80,6 +84,7 @@ Result<std::unique_ptr<FrameProvider>> OpenPerformerProvider(const VirtualCamera
                          ? "synthetic " + spec.motion
                          : "bvh " + std::filesystem::path(spec.path).filename().string();
   if (spec.people > 1) name += ", " + std::to_string(spec.people) + " people " + scene->layout;
+  if (spec.empty_s > 0) name += ", after an empty room";
   return std::unique_ptr<FrameProvider>(new PerformerProvider(std::move(*scene), spec, name));
 }
 

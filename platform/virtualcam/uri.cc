@@ -89,8 +89,8 @@ Result<SourceKind> KindFromName(const std::string& name) {
 std::set<std::string> AllowedKeys(SourceKind kind) {
   switch (kind) {
     case SourceKind::kSynthetic:
-      return {"motion", "height", "seed", "distance", "res", "fps", "loop", "people", "scene"};
-    case SourceKind::kBvh: return {"file", "height", "seed", "distance", "res", "fps", "loop"};
+      return {"motion", "height", "seed", "distance", "res", "fps", "loop", "people", "scene", "empty"};
+    case SourceKind::kBvh: return {"file", "height", "seed", "distance", "res", "fps", "loop", "empty"};
     case SourceKind::kMsr: return {"file", "fps", "loop"};
     case SourceKind::kRaw: return {"dir", "fps", "loop"};
   }
@@ -144,13 +144,16 @@ Status FillSpec(const Query& q, VirtualCameraSpec& spec) {
   Result<double> distance = Number(q, "distance", spec.distance_mm, 800, 6000);
   Result<double> fps = Number(q, "fps", 0, 1, 120);
   Result<double> loop = Number(q, "loop", 1, 0, 1);
-  for (const Result<double>* r : {&height, &seed, &distance, &fps, &loop}) DEPTHCAP_RETURN_IF_ERROR(r->status());
+  Result<double> empty = Number(q, "empty", 0, 0, 60);
+  for (const Result<double>* r : {&height, &seed, &distance, &fps, &loop, &empty})
+    DEPTHCAP_RETURN_IF_ERROR(r->status());
   if (*loop != 0 && *loop != 1) return Status::InvalidArgument("loop takes 0 or 1");
   spec.performer_height_mm = *height;
   spec.seed = static_cast<uint32_t>(*seed);
   spec.distance_mm = *distance;
   spec.fps = *fps;
   spec.loop = *loop == 1;
+  spec.empty_s = *empty;
   if (spec.kind == SourceKind::kSynthetic) DEPTHCAP_RETURN_IF_ERROR(ParseScene(q, spec));
   return ParseResolution(q, spec);
 }
@@ -176,11 +179,12 @@ Result<VirtualCameraSpec> ParseVirtualCameraUri(const std::string& uri) {
 
 const char* VirtualCameraUriHelp() {
   return "depthcap-virtual://synthetic[?motion=high-wave&height=1750&seed=1&distance=2500&res=320x240"
-         "&people=1..4&scene=side-by-side|crossing|passing|mixed]\n"
-         "depthcap-virtual://bvh?file=PATH.bvh[&height=MM&seed=N&distance=MM&res=WxH]\n"
+         "&people=1..4&scene=side-by-side|crossing|passing|mixed&empty=S]\n"
+         "depthcap-virtual://bvh?file=PATH.bvh[&height=MM&seed=N&distance=MM&res=WxH&empty=S]\n"
          "depthcap-virtual://msr?file=PATH_sdepth.mat\n"
          "depthcap-virtual://raw?dir=FOLDER_OF_U16_FRAMES\n"
-         "(every kind: loop=0|1, default 1; fps=N, default the source's rate)\n";
+         "(every kind: loop=0|1, default 1; fps=N, default the source's rate; empty=S: S seconds\n"
+         " of the room with nobody in it first, default 0)\n";
 }
 
 }  // namespace depthcap::virtualcam

@@ -1,8 +1,8 @@
 // The virtual camera's URIs: what a depthcap-virtual:// device plays.
 //
 //   depthcap-virtual://synthetic[?motion=high-wave&height=1750&seed=1&distance=2500&res=320x240
-//                                 &people=1&scene=side-by-side]
-//   depthcap-virtual://bvh?file=PATH.bvh[&height=MM&seed=N&distance=MM&res=WxH]
+//                                 &people=1&scene=side-by-side&empty=0]
+//   depthcap-virtual://bvh?file=PATH.bvh[&height=MM&seed=N&distance=MM&res=WxH&empty=S]
 //   depthcap-virtual://msr?file=PATH.mat
 //   depthcap-virtual://raw?dir=PATH         (a folder of 640x480 .u16 frames)
 // Every kind also takes loop=0|1 (default 1: play forever; 0: end after the last
@@ -10,6 +10,8 @@
 // synthetic also takes people=1..4 (default 1: the one performer alone) and
 // scene=side-by-side|crossing|passing|mixed (lib/performer/scene.h; default by the
 // count: side-by-side, crossing, mixed, mixed); motion and height are person 0's.
+// synthetic and bvh take empty=S (0..60 s, default 0): the room with nobody in it for
+// S seconds before the people come in, every loop (a camera started in an empty room).
 // Values are percent-decoded (%26 for '&' in a path). See docs/virtual-camera.md.
 //
 // Thread-safety: values and pure functions.
@@ -39,8 +41,9 @@ struct VirtualCameraSpec {
   int height = 240;
   double fps = 0;  // 0 = the source's own rate
   bool loop = true;
-  int people = 1;     // synthetic: performers in the scene, 1..4
-  std::string scene;  // synthetic: a lib/performer scene layout; "" = the count's default
+  int people = 1;      // synthetic: performers in the scene, 1..4
+  std::string scene;   // synthetic: a lib/performer scene layout; "" = the count's default
+  double empty_s = 0;  // synthetic, bvh: seconds of the empty room before the people, 0..60
 };
 
 // True when `uri` starts with the virtual camera's scheme (it may still be invalid).

@@ -6,6 +6,7 @@
 
 #include "lib/performer/motion.h"
 #include "lib/performer/render.h"
+#include "lib/performer/scene.h"
 #include "platform/virtualcam/frame_provider.h"
 
 namespace depthcap::virtualcam {
@@ -45,6 +46,24 @@ TEST_CASE("people=2 plays a walking scene of its own loop") {
   CHECK_THAT(two->description(), Catch::Contains("2 people crossing"));
   CHECK(two->Frame(3).depth_mm != plain->Frame(3).depth_mm);
   CHECK(two->Frame(3).depth_mm == two->Frame(3).depth_mm);  // deterministic
+}
+
+TEST_CASE("empty=S plays the room alone for S seconds, then the scene from its start") {
+  const std::unique_ptr<FrameProvider> two = Open("depthcap-virtual://synthetic?people=2");
+  const std::unique_ptr<FrameProvider> later = Open("depthcap-virtual://synthetic?people=2&empty=0.5");
+  REQUIRE(later->frame_count() == two->frame_count() + 15);
+  CHECK_THAT(later->description(), Catch::Contains("after an empty room"));
+  SceneOptions options;
+  options.people = 2;
+  Result<Scene> scene = MakeScene(options, *ProceduralMotion("high_wave"));
+  REQUIRE(scene.ok());
+  const PerformerRenderer room(SceneRoom(*scene, 1), 320, 240);
+  for (size_t i : {size_t{0}, size_t{14}})
+    CHECK(later->Frame(i).depth_mm == room.RenderPeople({}, FrameSeed(1, i)).frame.depth_mm);
+  // Then the scene from its start, the sensor seeded by the frame's own index.
+  CHECK(later->Frame(15).depth_mm == room.RenderPeople(SceneAt(*scene, 0), FrameSeed(1, 15)).frame.depth_mm);
+  CHECK(later->Frame(45).depth_mm == room.RenderPeople(SceneAt(*scene, 1.0), FrameSeed(1, 45)).frame.depth_mm);
+  CHECK(later->Frame(15).depth_mm != later->Frame(14).depth_mm);
 }
 
 }  // namespace

@@ -85,6 +85,11 @@ TEST_CASE("bad people= and scene= values are refused naming the URI and the key"
   CHECK_THAT(error("depthcap-virtual://synthetic?people=2&scene=mixed"), Catch::Contains("at least 3"));
   CHECK_THAT(error("depthcap-virtual://synthetic?scene="), Catch::Contains("scene name"));
   CHECK_THAT(error("depthcap-virtual://bvh?file=x.bvh&people=2"), Catch::Contains("unknown option 'people'"));
+  CHECK_THAT(error("depthcap-virtual://synthetic?empty=61"), Catch::Contains("empty"));
+  CHECK_THAT(error("depthcap-virtual://msr?file=x.mat&empty=1"), Catch::Contains("unknown option 'empty'"));
+  Result<VirtualCameraSpec> empty = ParseVirtualCameraUri("depthcap-virtual://synthetic?people=2&empty=1.5");
+  REQUIRE(empty.ok());
+  CHECK(empty->empty_s == 1.5);
 }
 
 }  // namespace
