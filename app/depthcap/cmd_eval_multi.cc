@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@
 #include "lib/store/load.h"
 #include "lib/store/motion.h"
 #include "lib/synth/people.h"
+#include "lib/synth/room.h"
 #include "lib/track/id_switches.h"
 #include "platform/term/progress.h"
 
@@ -57,6 +59,7 @@ const std::set<int> kTestSubjects{2, 4, 6, 8}, kDatabaseSubjects{1, 3, 5, 7};
 struct Args {
   std::string data, database;
   long pairs = 4, seed = 1, frames = 0;
+  long room_frames = 0;  // frames of the empty room each pipeline learns first (0: none, nothing learned)
   double gap_mm = 1100;  // sideways between the two people's floor positions
 };
 
@@ -284,9 +287,11 @@ Status CountIdSwitches(const MultiOutput& out, const FoundPeople& found, const P
   return counter->AddFrame(truth_person, tf);
 }
 
-// A pipeline as the daemon runs it (PipelineOptions' defaults, 4 users); `last`, when
-// given, receives what its finder returned for the latest frame.
-std::unique_ptr<MultiPipeline> NewPipeline(std::shared_ptr<const MatchingModel> model, FoundPeople* last) {
+// A pipeline as the daemon runs it (PipelineOptions' defaults, 4 users; the empty room
+// learned from `room_frames` frames); `last`, when given, receives what its finder
+// returned for the latest frame.
+std::unique_ptr<MultiPipeline> NewPipeline(std::shared_ptr<const MatchingModel> model, long room_frames,
+                                           FoundPeople* last) {
   PeopleFinder finder = FindPeople;
   if (last) {
     finder = [last](const DepthFrame& f, const SegmenterOptions& o, int max_people) {
@@ -294,15 +299,32 @@ std::unique_ptr<MultiPipeline> NewPipeline(std::shared_ptr<const MatchingModel> 
       return *last;
     };
   }
-  return std::make_unique<MultiPipeline>(PipelineOptions{}, 4, std::move(model), finder);
+  PipelineOptions options;
+  options.background.learn_frames = static_cast<int>(room_frames);
+  return std::make_unique<MultiPipeline>(options, 4, std::move(model), finder);
 }
 
-Status RunPair(const std::array<Sequence, 2>& people, double gap_mm, uint32_t seed,
+// Shows each pipeline `frames` frames of the pair's room with nobody in it, each
+// with its own sensor noise (as a camera started in an empty room).
+void ShowEmptyRoom(const Staging& st, const DepthFrame& like, long frames, uint32_t seed,
+                   std::span<MultiPipeline* const> pipelines) {
+  for (long t = 0; t < frames; ++t) {
+    const uint32_t fs =
+        static_cast<uint32_t>(Mix((static_cast<uint64_t>(seed) << 32) ^ (0x5eedULL << 20) ^ static_cast<uint64_t>(t)));
+    DepthFrame room = RenderRoom(st.room, like.intrinsics, like.width, like.height, fs);
+    for (MultiPipeline* p : pipelines) p->Process(room);
+  }
+}
+
+Status RunPair(const std::array<Sequence, 2>& people, double gap_mm, long room_frames, uint32_t seed,
                std::shared_ptr<const MatchingModel> model, PairResult* r) {
   const Staging st = Stage(people, gap_mm, seed);
   FoundPeople found;
-  std::unique_ptr<MultiPipeline> together = NewPipeline(model, &found);
-  std::array<std::unique_ptr<MultiPipeline>, 2> alone{NewPipeline(model, nullptr), NewPipeline(model, nullptr)};
+  std::unique_ptr<MultiPipeline> together = NewPipeline(model, room_frames, &found);
+  std::array<std::unique_ptr<MultiPipeline>, 2> alone{NewPipeline(model, room_frames, nullptr),
+                                                      NewPipeline(model, room_frames, nullptr)};
+  const std::array<MultiPipeline*, 3> all{together.get(), alone[0].get(), alone[1].get()};
+  ShowEmptyRoom(st, people[0].frames.front(), room_frames, seed, all);
   IdSwitchCounter ids;
   const size_t n = std::min(people[0].frames.size(), people[1].frames.size());
   std::vector<int> user_of;
@@ -395,9 +417,11 @@ bool ParseArgs(const std::vector<std::string>& args, Args* a, int* code) {
   a->database = p.Option("--database", "");
   a->frames = p.IntOption("--frames", 0);
   a->gap_mm = p.DoubleOption("--gap", 1100);
+  a->room_frames = p.IntOption("--room-frames", 0);
   if (p.HelpRequested()) {
     std::printf(
         "usage: depthcap eval-multi --data DIR [--pairs N] [--seed S] [--database DB] [--frames F] [--gap MM]\n"
+        "                           [--room-frames R]\n"
         "  DIR: an MSR Action3D folder. N pairs (default 4) of sequences of two different test\n"
         "  subjects (2, 4, 6, 8; chosen by seed S, default 1), put side by side in one generated\n"
         "  room, the second %.1f m behind the first and MM (default 1100) mm to the side of it\n"
@@ -406,7 +430,9 @@ bool ParseArgs(const std::vector<std::string>& args, Args* a, int* code) {
         "  root-relative and absolute) alone and together and their ratio, people missed per\n"
         "  frame; per pair: false people per frame, frames with both found, id switches.\n"
         "  DB: a motion database for the matcher; default: subjects 1, 3, 5, 7 enrolled in memory\n"
-        "  (about 30 s). F: at most F frames of each pair (default 0: all).\n",
+        "  (about 30 s). F: at most F frames of each pair (default 0: all). R: the pipelines first\n"
+        "  learn the empty room from R frames of it (the daemon's [camera] learn_room_frames;\n"
+        "  default 0: no room learned).\n",
         kFarBehindMm / 1000);
     *code = 0;
     return false;
@@ -415,6 +441,7 @@ bool ParseArgs(const std::vector<std::string>& args, Args* a, int* code) {
   if (a->pairs <= 0) p.Error("--pairs must be positive");
   if (a->seed < 0) p.Error("--seed must not be negative");
   if (a->frames < 0) p.Error("--frames must not be negative");
+  if (a->room_frames < 0 || a->room_frames > 300) p.Error("--room-frames must be 0..300");
   if (!(a->gap_mm >= 0 && a->gap_mm <= 3000)) p.Error("--gap must be 0..3000 mm");
   *code = 2;
   return p.Finish(0, 0);
@@ -448,7 +475,7 @@ int RunEvalMulti(const std::vector<std::string>& args) {
       if (!ReferenceFrame(people[k])) return Fail(Status::NotFound(chosen[k]->name() + ": no frame with a person"));
     PairResult r;
     const uint32_t seed = static_cast<uint32_t>(Mix(static_cast<uint64_t>(a.seed) * 7919 + static_cast<uint64_t>(p)));
-    if (Status s = RunPair(people, a.gap_mm, seed, *model, &r); !s.ok()) return Fail(s);
+    if (Status s = RunPair(people, a.gap_mm, a.room_frames, seed, *model, &r); !s.ok()) return Fail(s);
     results.push_back(std::move(r));
   }
   progress.Finish();
@@ -458,7 +485,7 @@ int RunEvalMulti(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kEvalMulti{
-    kCommand, "--data DIR [--pairs N] [--seed S] [--database DB] [--frames F] [--gap MM]",
+    kCommand, "--data DIR [--pairs N] [--seed S] [--database DB] [--frames F] [--gap MM] [--room-frames R]",
     "MultiPipeline on two MSR people at once in a generated room: MPJPE alone vs together, id switches", RunEvalMulti,
     Help::kOwn};
 

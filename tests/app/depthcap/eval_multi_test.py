@@ -4,7 +4,8 @@ depths, a few frames, against a small database of three subject-1 sequences: the
 has both people, the room's camera stands 0.6-2 m above its floor, both are found
 together in most frames, every MPJPE is finite and positive, the composite costs at
 most 10% of MPJPE against each person alone, and there is no id switch (the people
-stand 0.9 m apart in depth and 1.1 m sideways).
+stand 0.9 m apart in depth and 1.1 m sideways); the same with the empty room learned
+first (--room-frames), and then no false person at all.
 
   eval_multi_test.py      (exit 0 pass, 1 fail, 77 skipped with the reason)
 
@@ -51,10 +52,34 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         db = os.path.join(tmp, "small.db")
         enroll(db)
-        rc, out, err = run(["eval-multi", "--data", DATA, "--pairs", "1", "--frames", str(FRAMES), "--seed", "1",
-                            "--database", db])
+        args = ["eval-multi", "--data", DATA, "--pairs", "1", "--frames", str(FRAMES), "--seed", "1", "--database", db]
+        rc, out, err = run(args)
+        if rc == 0:
+            check_pair(out)
+            without = false_people(out)
+            rc, out, err = run(args + ["--room-frames", "5"])
     if rc != 0:
         fail("eval-multi: rc %d: %s%s" % (rc, out, err))
+    check_pair(out)
+    # This pair's room holds a box taken for a person in most frames; with the empty
+    # room learned first, nothing of the room is ever a person.
+    if without[1] == 0:
+        fail("no false people without the room learned: the scene tests nothing")
+    if false_people(out) != (0, 0):
+        fail("false people with the room learned: %s alone, %s together" % false_people(out))
+    print("ok: eval-multi on one pair, with and without the room learned")
+    return 0
+
+
+def false_people(out):
+    """False people per frame (alone, together) from the summary line."""
+    m = re.search(r"false people per frame ([0-9.]+) alone \(both runs\), ([0-9.]+) together", out)
+    if not m:
+        fail("no false people in the summary")
+    return float(m.group(1)), float(m.group(2))
+
+
+def check_pair(out):
     print(out)
     rows = [line.split() for line in out.splitlines() if re.match(r"^1 +a\d\d_s0[2468]_e0\d ", line)]
     if len(rows) != 2:
@@ -82,8 +107,6 @@ def main():
         fail("both people found in only %s%% of frames" % summary.group(1))
     if int(summary.group(2)) != 0:
         fail("%s id switches on two people far apart" % summary.group(2))
-    print("ok: eval-multi on one pair")
-    return 0
 
 
 if __name__ == "__main__":
