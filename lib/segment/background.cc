@@ -64,7 +64,8 @@ void BackgroundModel::Uncover(size_t i, uint16_t depth_mm) {
   if (run_[i] < tuning_.reveal_frames) return;
   background_[i] = candidate_[i];
   run_[i] = 0;
-  const int u = static_cast<int>(i % static_cast<size_t>(width_)), v = static_cast<int>(i / static_cast<size_t>(width_));
+  const int u = static_cast<int>(i % static_cast<size_t>(width_)),
+            v = static_cast<int>(i / static_cast<size_t>(width_));
   for (int y = std::max(0, v - 1); y <= std::min(height_ - 1, v + 1); ++y) {
     for (int x = std::max(0, u - 1); x <= std::min(width_ - 1, u + 1); ++x) UpdateThresholds(x, y);
   }

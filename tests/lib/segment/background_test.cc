@@ -87,8 +87,7 @@ TEST_CASE("background: the room goes, what stands in front of it stays exactly",
   CHECK(Kept(out) == 6 * 10);
 }
 
-TEST_CASE("background: a pixel beside a depth edge of the room is judged by its nearer side",
-          "[segment][background]") {
+TEST_CASE("background: a pixel beside a depth edge of the room is judged by its nearer side", "[segment][background]") {
   const DepthFrame room = WithBlock(Flat(4000), 16, 0, 32, 24, 2000);
   BackgroundModel m = Learned(room);
   DepthFrame out;
@@ -109,7 +108,7 @@ TEST_CASE("background: the deepest learned reading counts, and pixels with none 
   DepthFrame first = Flat(3000), second = Flat(2800);  // the second nearer: the deeper stays
   for (int v = 0; v < 3; ++v)
     for (int u = 0; u < kW; ++u) first.at(u, v) = second.at(u, v) = 0;  // rows 0-2 never read
-  first.at(5, 12) = 0;  // no reading at first, then 2800
+  first.at(5, 12) = 0;                                                  // no reading at first, then 2800
   m.Apply(first, &out);
   m.Apply(second, &out);
   // 2950 is within the margin of 3000 (96 mm), and deeper than (5, 12)'s 2800; rows 0
@@ -133,8 +132,7 @@ TEST_CASE("background: a person standing still never becomes the room", "[segmen
   }
 }
 
-TEST_CASE("background: what hid the room is uncovered after reveal_frames steady frames",
-          "[segment][background]") {
+TEST_CASE("background: what hid the room is uncovered after reveal_frames steady frames", "[segment][background]") {
   // Someone stood at 2 m while the room was learned; they leave, and after 4 frames
   // of the wall a person at 3 m where they stood is seen.
   const DepthFrame wall = Flat(4000);
@@ -210,7 +208,8 @@ Tally MeasureScenes(bool learn_room) {
       const PerformerRenderer renderer(SceneRoom(*scene, seed), 320, 240);
       BackgroundModel room({learn_room ? 10 : 0, 15});
       DepthFrame frame;
-      for (int i = 0; i < 10 && learn_room; ++i) room.Apply(renderer.RenderPeople({}, FrameSeed(seed, 100 + i)).frame, &frame);
+      for (int i = 0; i < 10 && learn_room; ++i)
+        room.Apply(renderer.RenderPeople({}, FrameSeed(seed, 100 + i)).frame, &frame);
       for (int i = 0; i < 4; ++i, ++t.frames) {
         const MultiPerformerFrame f = renderer.RenderPeople(SceneAt(*scene, scene->loop_s * (i + 0.5) / 4),
                                                             FrameSeed(seed, static_cast<uint64_t>(i)));
@@ -236,8 +235,8 @@ Tally MeasureScenes(bool learn_room) {
 TEST_CASE("background: in furnished rooms the furniture goes, the people stay", "[segment][background]") {
   const Tally without = MeasureScenes(false), with = MeasureScenes(true);
   INFO("found " << without.found << " -> " << with.found << " of " << with.truth << "; false people "
-                << without.false_people << " -> " << with.false_people << ", furniture " << without.furniture
-                << " -> " << with.furniture << " in " << with.frames << " frames");
+                << without.false_people << " -> " << with.false_people << ", furniture " << without.furniture << " -> "
+                << with.furniture << " in " << with.frames << " frames");
   CHECK(without.furniture > 0);  // the scenes do hold furniture segmentation takes for people
   CHECK(with.furniture == 0);
   CHECK(with.false_people <= without.false_people);
