@@ -249,9 +249,9 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
       const IntPoint3 p = cam.Lift(u, v, d);
       mx += p.x, my += p.y, mz += p.z;
       ++pixels;
-      const int32_t reciprocal = DepthReciprocal(d);
+      const ProbeOrigin origin{u, v, d, DepthReciprocal(d)};
       for (const Tree& tree : forest.trees) {
-        const uint32_t leaf = forest.Leaf(tree, patch, u, v, reciprocal);
+        const uint32_t leaf = forest.Leaf(tree, patch, origin);
         const Vote* vote = tree.votes.data() + tree.leaf_begin[leaf];
         const Vote* end = tree.votes.data() + tree.leaf_begin[leaf + 1];
         for (; vote < end; ++vote) {

@@ -48,8 +48,8 @@ struct Tree {
 struct Forest {
   std::vector<Tree> trees;
 
-  // The leaf of `tree` that pixel (u, v) of `p` reaches; its depth's reciprocal given.
-  uint32_t Leaf(const Tree& tree, const DepthPatch& p, int u, int v, int32_t reciprocal) const;
+  // The leaf of `tree` that person pixel `x` of `p` reaches.
+  uint32_t Leaf(const Tree& tree, const DepthPatch& p, const ProbeOrigin& x) const;
 };
 
 }  // namespace depthcap::forest

@@ -167,8 +167,15 @@ Result<Forest> ParseForest(const std::vector<uint8_t>& bytes) {
   Reader r(bytes.data() + 8, bytes.size() - 8 - 8);
   uint32_t version = 0, joints = 0, trees = 0;
   r.U32(&version), r.U32(&joints), r.U32(&trees);
-  if (version != kModelVersion)
-    return Status::NotSupported("forest model: version " + std::to_string(version) + " (this build reads version 1)");
+  if (version == 1) {
+    return Status::NotSupported(
+        "forest model: version 1, whose features read a fixed depth off the person (this build reads version 2: "
+        "train the model again with depthcap train-pose)");
+  }
+  if (version != kModelVersion) {
+    return Status::NotSupported("forest model: version " + std::to_string(version) + " (this build reads version " +
+                                std::to_string(kModelVersion) + ")");
+  }
   if (joints != kJointCount)
     return Status::NotSupported("forest model: " + std::to_string(joints) + " joints (this build has 15)");
   if (trees < 1 || trees > kMaxTrees) return Bad(std::to_string(trees) + " trees (1..64)");

@@ -1,7 +1,9 @@
-// The forest's byte format, version 1, every integer little-endian:
+// The forest's byte format, version 2, every integer little-endian:
 //
 //   "DCFOREST"             8 bytes, the magic
-//   u32 version            1
+//   u32 version            2 (the features' off-person probes read behind the pixel,
+//                          features.h; version 1's read a fixed 10000 mm, and its
+//                          thresholds mean something else: refused, train it again)
 //   u32 joints             15 (kJointCount)
 //   u32 trees              1..64
 //   per tree:
@@ -26,7 +28,7 @@
 
 namespace depthcap::forest {
 
-inline constexpr uint32_t kModelVersion = 1;
+inline constexpr uint32_t kModelVersion = 2;
 
 std::vector<uint8_t> SerializeForest(const Forest& forest);
 

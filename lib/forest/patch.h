@@ -1,7 +1,7 @@
 // DepthPatch: the person's pixels of one depth frame, cropped to their bounding box,
 // as the forest's features read them. Every pixel outside the person (not in the
-// mask, no reading, outside the box or the image) reads as kBackgroundMm, so a patch
-// answers exactly as the whole masked frame would, at a fraction of the memory.
+// mask, no reading, outside the box or the image) reads as 0, so a patch answers
+// exactly as the whole masked frame would, at a fraction of the memory.
 //
 // Thread-safety: a value; const methods may run on several threads at once.
 #pragma once
@@ -13,10 +13,6 @@
 #include "lib/core/mask.h"
 
 namespace depthcap::forest {
-
-// What a probe reads off the person: far behind anything a camera measures, so a
-// feature that leaves the body sees a large, constant step (Shotton et al. 2011).
-inline constexpr int32_t kBackgroundMm = 10000;
 
 class DepthPatch {
  public:
@@ -34,14 +30,13 @@ class DepthPatch {
   size_t bytes() const { return depth_.size() * sizeof(uint16_t); }
   long person_pixels() const { return person_; }  // pixels with a depth
 
-  // The person's depth at frame pixel (u, v), mm; kBackgroundMm off the person. Any
-  // int64 coordinates are allowed (a probe can land far outside the image).
+  // The person's depth at frame pixel (u, v), mm; 0 off the person. Any int64
+  // coordinates are allowed (a probe can land far outside the image).
   int32_t Read(int64_t u, int64_t v) const {
     // Unsigned: a negative difference wraps above the box, one compare per axis.
     const uint64_t x = static_cast<uint64_t>(u - x0_), y = static_cast<uint64_t>(v - y0_);
-    if (x >= static_cast<uint64_t>(w_) || y >= static_cast<uint64_t>(h_)) return kBackgroundMm;
-    const uint16_t d = depth_[static_cast<size_t>(y) * static_cast<size_t>(w_) + static_cast<size_t>(x)];
-    return d == 0 ? kBackgroundMm : d;
+    if (x >= static_cast<uint64_t>(w_) || y >= static_cast<uint64_t>(h_)) return 0;
+    return depth_[static_cast<size_t>(y) * static_cast<size_t>(w_) + static_cast<size_t>(x)];
   }
   // The raw sample at patch pixel (x, y): 0 off the person. REQUIRES: inside the box.
   uint16_t At(int x, int y) const {

@@ -54,7 +54,7 @@ class TreeBuilder {
 
   int32_t FeatureOf(uint32_t s, const DepthFeature& f) const {
     const TrainingSet::Sample& x = set_.sample(s);
-    return FeatureValue(set_.patch(x.patch), f, x.u, x.v, x.reciprocal);
+    return FeatureValue(set_.patch(x.patch), f, x.origin());
   }
 
   DepthFeature RandomFeature() {
@@ -136,7 +136,8 @@ class TreeBuilder {
     for (size_t i = 0; i < m; ++i) {  // sample outer: its patch stays in cache
       const TrainingSet::Sample& x = set_.sample(sub_[i]);
       const DepthPatch& p = set_.patch(x.patch);
-      for (size_t f = 0; f < nf; ++f) values_[f * m + i] = FeatureValue(p, features_[f], x.u, x.v, x.reciprocal);
+      const ProbeOrigin origin = x.origin();
+      for (size_t f = 0; f < nf; ++f) values_[f * m + i] = FeatureValue(p, features_[f], origin);
     }
     const size_t min_side = std::max<size_t>(1, static_cast<size_t>(o_.min_leaf) * m / n);
     Split best;
@@ -285,7 +286,7 @@ size_t TrainingSet::AddFrame(const DepthFrame& frame, const Mask& mask, const Sk
     const int x = static_cast<int>(person[i] & 0xFFFF), y = static_cast<int>(person[i] >> 16);
     const uint16_t d = patch.At(x, y);
     const int u = x + patch.x0(), v = y + patch.y0();
-    samples_.push_back({index, static_cast<uint16_t>(u), static_cast<uint16_t>(v), DepthReciprocal(d)});
+    samples_.push_back({index, static_cast<uint16_t>(u), static_cast<uint16_t>(v), d, DepthReciprocal(d)});
     const IntPoint3 p = cam.Lift(u, v, d);
     for (const IntPoint3& q : joints) {
       offsets_.push_back(ClampMm(int64_t{q.x} - p.x));

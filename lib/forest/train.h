@@ -54,7 +54,10 @@ class TrainingSet {
   struct Sample {
     uint32_t patch = 0;
     uint16_t u = 0, v = 0;   // frame pixel
+    uint16_t depth_mm = 0;   // its depth
     int32_t reciprocal = 0;  // DepthReciprocal of its depth
+
+    ProbeOrigin origin() const { return {u, v, depth_mm, reciprocal}; }
   };
 
   // Adds up to `pixels` person pixels of `frame` (mask 1, depth > 0), chosen by a

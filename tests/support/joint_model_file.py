@@ -6,7 +6,7 @@ import struct
 
 
 def tiny_joint_model(dx):
-    body = b"DCFOREST" + struct.pack("<III", 1, 15, 1) + struct.pack("<III", 0, 1, 15) + bytes([15])
+    body = b"DCFOREST" + struct.pack("<III", 2, 15, 1) + struct.pack("<III", 0, 1, 15) + bytes([15])
     body += b"".join(struct.pack("<hhhBB", dx, 0, 0, joint, 255) for joint in range(15))
     h = 0xCBF29CE484222325  # FNV-1a 64 of every byte before the check
     for byte in body:

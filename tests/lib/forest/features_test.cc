@@ -43,9 +43,9 @@ int32_t BruteForce(const Crafted& c, const DepthFeature& f, int u, int v) {
   const int64_t r = (int64_t{1} << 24) / d;
   auto read = [&](int64_t du, int64_t dv) -> int32_t {
     const int64_t x = u + FloorDiv24(du * r + (int64_t{1} << 23)), y = v + FloorDiv24(dv * r + (int64_t{1} << 23));
-    if (x < 0 || y < 0 || x >= c.frame.width || y >= c.frame.height) return kBackgroundMm;
+    if (x < 0 || y < 0 || x >= c.frame.width || y >= c.frame.height) return d + kOffPersonStepMm;
     const int xi = static_cast<int>(x), yi = static_cast<int>(y);
-    if (c.mask.at(xi, yi) == 0 || c.frame.at(xi, yi) == 0) return kBackgroundMm;
+    if (c.mask.at(xi, yi) == 0 || c.frame.at(xi, yi) == 0) return d + kOffPersonStepMm;
     return c.frame.at(xi, yi);
   };
   return read(f.ux, f.uy) - read(f.vx, f.vy);
@@ -67,7 +67,8 @@ TEST_CASE("depth-comparison features match a brute-force computation", "[forest]
     for (int v = 0; v < 36; ++v) {
       for (int u = 0; u < 48; ++u) {
         if (c.mask.at(u, v) == 0 || c.frame.at(u, v) == 0) continue;
-        const int32_t got = FeatureValue(patch, f, u, v, DepthReciprocal(c.frame.at(u, v)));
+        const int32_t d = c.frame.at(u, v);
+        const int32_t got = FeatureValue(patch, f, {u, v, d, DepthReciprocal(d)});
         REQUIRE(got == BruteForce(c, f, u, v));
         ++compared;
         background_seen += std::abs(got) > 5000;
@@ -90,14 +91,32 @@ TEST_CASE("a probe offset is the offset over the depth, within a pixel", "[fores
   }
 }
 
-TEST_CASE("the patch reads the background off the person and outside the image", "[forest][features]") {
+TEST_CASE("leaving the body is the same step at any depth", "[forest][features]") {
+  // One flat person, once at 2 m and once at 4 m: a feature whose probe leaves them
+  // (to the right, past the image) against the pixel itself reads the same.
+  const DepthFeature leaves{400000, 0, 0, 0}, stays{0, 0, 0, 0};
+  for (int32_t depth : {2000, 4000}) {
+    DepthFrame frame(48, 36, Intrinsics::KinectV1(48, 36));
+    Mask mask(48, 36);
+    for (int v = 4; v < 30; ++v)
+      for (int u = 10; u < 20; ++u) frame.at(u, v) = static_cast<uint16_t>(depth), mask.at(u, v) = 1;
+    const DepthPatch patch(frame, mask);
+    const ProbeOrigin x{12, 10, depth, DepthReciprocal(depth)};
+    INFO("depth " << depth);
+    CHECK(FeatureValue(patch, leaves, x) == kOffPersonStepMm);
+    CHECK(FeatureValue(patch, stays, x) == 0);
+    CHECK(ProbeDepth(patch, 40, 10, x) == depth + kOffPersonStepMm);
+  }
+}
+
+TEST_CASE("the patch reads 0 off the person and outside the image", "[forest][features]") {
   const Crafted c;
   const DepthPatch patch(c.frame, c.mask);
-  CHECK(patch.Read(5, 5) == kBackgroundMm);    // the wall: outside the mask
-  CHECK(patch.Read(15, 10) == kBackgroundMm);  // masked, no reading
-  CHECK(patch.Read(20, 20) == kBackgroundMm);  // the mask's hole
-  CHECK(patch.Read(-100000, 3) == kBackgroundMm);
-  CHECK(patch.Read(12, 1LL << 40) == kBackgroundMm);
+  CHECK(patch.Read(5, 5) == 0);    // the wall: outside the mask
+  CHECK(patch.Read(15, 10) == 0);  // masked, no reading
+  CHECK(patch.Read(20, 20) == 0);  // the mask's hole
+  CHECK(patch.Read(-100000, 3) == 0);
+  CHECK(patch.Read(12, 1LL << 40) == 0);
   CHECK(patch.Read(12, 7) == c.frame.at(12, 7));
   CHECK(DepthPatch(c.frame, Mask(48, 36)).empty());
 }

@@ -46,7 +46,7 @@ TEST_CASE("a forest survives its byte format unchanged", "[forest][model]") {
   REQUIRE(f.trees[0].nodes.size() > 3);
   const std::vector<uint8_t> bytes = SerializeForest(f);
   CHECK(std::string(bytes.begin(), bytes.begin() + 8) == "DCFOREST");
-  CHECK(bytes[8] == 1);  // version, little-endian
+  CHECK(bytes[8] == 2);  // version, little-endian
   const Result<Forest> back = ParseForest(bytes);
   REQUIRE(back.ok());
   REQUIRE(back->trees.size() == f.trees.size());
@@ -87,10 +87,14 @@ TEST_CASE("the loader names what is wrong", "[forest][model]") {
   CHECK(ErrorOf({}).find("DCFOREST") != std::string::npos);
   CHECK(ErrorOf(std::vector<uint8_t>(bytes.size(), 0xAB)).find("DCFOREST") != std::string::npos);
   std::vector<uint8_t> b = bytes;
-  PutU32(&b, 8, 2);
+  PutU32(&b, 8, 3);
   Reseal(&b);
   CHECK(ParseForest(b).status().code() == StatusCode::kNotSupported);
-  CHECK(ErrorOf(b).find("version 2") != std::string::npos);
+  CHECK(ErrorOf(b).find("version 3") != std::string::npos);
+  PutU32(&b, 8, 1);  // the fixed off-person depth's: to be trained again
+  Reseal(&b);
+  CHECK(ParseForest(b).status().code() == StatusCode::kNotSupported);
+  CHECK(ErrorOf(b).find("train the model again") != std::string::npos);
   b = bytes;
   PutU32(&b, 12, 20);
   Reseal(&b);

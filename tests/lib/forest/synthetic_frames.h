@@ -18,14 +18,16 @@ struct SyntheticFrame {
 };
 
 // `per_motion` frames of each built-in motion, at phases (i + phase) / per_motion of
-// its loop, 320x240, in room RandomRoom(seed + k) for motion k.
-inline std::vector<SyntheticFrame> RenderFrames(int per_motion, double phase, uint32_t seed) {
+// its loop, 320x240, in room RandomRoom(seed + k) for motion k, the performer
+// `z_mm` from the camera.
+inline std::vector<SyntheticFrame> RenderFrames(int per_motion, double phase, uint32_t seed, double z_mm = 2500) {
   std::vector<SyntheticFrame> out;
   uint32_t k = 0;
   for (const std::string& name : MotionNames()) {
     Result<MotionClip> motion = ProceduralMotion(name);
     if (!motion.ok()) continue;
     Placement where;
+    where.z_mm = z_mm;
     const PerformerRenderer renderer(RandomRoom(seed + k, where.x_mm, where.z_mm), 320, 240);
     for (int i = 0; i < per_motion; ++i) {
       const double t = motion->duration_s * (i + phase) / per_motion;

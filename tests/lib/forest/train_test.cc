@@ -148,6 +148,36 @@ TEST_CASE("a forest trained on synthetic frames beats the mean pose on unseen fr
   }
 }
 
+TEST_CASE("a forest trained on people at 2.5 m poses them as well at 3 and 3.6 m", "[forest][train][estimate]") {
+  // The features read a probe off the person as a step behind the pixel itself, so
+  // leaving the body means the same at any depth (features.h); with a fixed far
+  // depth instead (10000 mm), this test measured 57 mm at 2.5 m, 203 at 3 m, 205 at 3.6 m.
+  const std::vector<SyntheticFrame> train = RenderFrames(8, 0, 21);
+  const TrainingSet set = MakeSet(train, 100, 9);
+  TrainOptions o;
+  o.trees = 2;
+  o.max_depth = 12;
+  o.features = 40;
+  o.min_leaf = 8;
+  const Result<Forest> forest = TrainForest(set, o);
+  REQUIRE(forest.ok());
+  auto error_at = [&](double z_mm) {
+    const std::vector<SyntheticFrame> test = RenderFrames(3, 0.5, 40, z_mm);
+    std::vector<Skeleton> ours;
+    for (const SyntheticFrame& f : test) {
+      const Result<Skeleton> s = EstimateSkeleton(*forest, f.frame, f.mask);
+      REQUIRE(s.ok());
+      ours.push_back(*s);
+    }
+    return RootRelativeError(ours, test);
+  };
+  // (Nearer than 2.5 m the performer's feet or head leave the 320x240 image.)
+  const double trained = error_at(2500), far = error_at(3000), farther = error_at(3600);
+  INFO("root-relative error at 2.5 m " << trained << " mm, 3 m " << far << " mm, 3.6 m " << farther << " mm");
+  CHECK(far < 1.2 * trained);
+  CHECK(farther < 1.2 * trained);
+}
+
 TEST_CASE("a mirrored frame swaps the sides and negates X, and mirrors back", "[forest][train]") {
   CHECK(MirrorJoint(Joint::kHead) == Joint::kHead);
   CHECK(MirrorJoint(Joint::kTorso) == Joint::kTorso);
