@@ -31,12 +31,13 @@ TrainingSet MakeSet(const std::vector<SyntheticFrame>& frames, int pixels, uint6
   return set;
 }
 
-TrainOptions SmallOptions() {
+// Two trees, small enough for a test; the defaults are quick, (12, 40, 8) estimates joints.
+TrainOptions SmallOptions(int max_depth = 8, int features = 24, int min_leaf = 10) {
   TrainOptions o;
   o.trees = 2;
-  o.max_depth = 8;
-  o.features = 24;
-  o.min_leaf = 10;
+  o.max_depth = max_depth;
+  o.features = features;
+  o.min_leaf = min_leaf;
   return o;
 }
 
@@ -100,13 +101,7 @@ TEST_CASE("training refuses bad options and an empty set", "[forest][train]") {
 TEST_CASE("a forest trained on synthetic frames beats the mean pose on unseen frames", "[forest][train][estimate]") {
   const std::vector<SyntheticFrame> train = RenderFrames(8, 0, 21);
   const std::vector<SyntheticFrame> test = RenderFrames(3, 0.5, 40);  // other phases, rooms, noise
-  const TrainingSet set = MakeSet(train, 100, 9);
-  TrainOptions o;
-  o.trees = 2;
-  o.max_depth = 12;
-  o.features = 40;
-  o.min_leaf = 8;
-  const Result<Forest> forest = TrainForest(set, o);
+  const Result<Forest> forest = TrainForest(MakeSet(train, 100, 9), SmallOptions(12, 40, 8));
   REQUIRE(forest.ok());
   // The baseline: the training frames' mean root-relative pose, at the true torso.
   std::array<Point3, kJointCount> mean{};
@@ -153,13 +148,7 @@ TEST_CASE("a forest trained on people at 2.5 m poses them as well at 3 and 3.6 m
   // leaving the body means the same at any depth (features.h); with a fixed far
   // depth instead (10000 mm), this test measured 57 mm at 2.5 m, 203 at 3 m, 205 at 3.6 m.
   const std::vector<SyntheticFrame> train = RenderFrames(8, 0, 21);
-  const TrainingSet set = MakeSet(train, 100, 9);
-  TrainOptions o;
-  o.trees = 2;
-  o.max_depth = 12;
-  o.features = 40;
-  o.min_leaf = 8;
-  const Result<Forest> forest = TrainForest(set, o);
+  const Result<Forest> forest = TrainForest(MakeSet(train, 100, 9), SmallOptions(12, 40, 8));
   REQUIRE(forest.ok());
   auto error_at = [&](double z_mm) {
     const std::vector<SyntheticFrame> test = RenderFrames(3, 0.5, 40, z_mm);
