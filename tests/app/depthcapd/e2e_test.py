@@ -138,7 +138,8 @@ class Daemon:
         return self.proc.returncode, out
 
     def text(self):
-        self.log.flush()
+        if not self.log.closed:  # closed once the daemon has been waited for
+            self.log.flush()
         with open(self.log_path) as f:
             return f.read()
 
@@ -1016,16 +1017,16 @@ def torso_tracks(messages):
     return tracks
 
 
-def case_people(inputs):
-    """Three synthetic performers (people=3): three users in every profile, to oscdump
-    and python-osc, whose ids stay put (each user's torso keeps its depth, and the three
-    keep apart), and a heartbeat that counts them."""
+def people_run(inputs, uri, frames, extra=()):
+    """depthcapd --deterministic on `frames` frames of `uri` (recorded first), sending
+    every profile to python-osc receivers and the depthcap profile to oscdump: the
+    messages per profile, what oscdump printed, and the daemon's log."""
     require_python_osc()
-    oni = os.path.join(inputs.dir, "people.oni")
-    run([DEPTHCAP, "record", PEOPLE_URI, oni, "--frames", str(PEOPLE_FRAMES)])
+    oni = os.path.join(inputs.dir, "people-%d.oni" % time.monotonic_ns())
+    run([DEPTHCAP, "record", uri, oni, "--frames", str(frames)])
     receivers = {p: RawReceiver() for p in PROFILES}
     dump = Oscdump()
-    args = ["--camera", oni, "--deterministic", "--frames", str(PEOPLE_FRAMES)]
+    args = ["--camera", oni, "--deterministic", "--frames", str(frames)] + list(extra)
     for p, r in receivers.items():
         args += ["--target", "%s@127.0.0.1:%d" % (p, r.port)]
     args += ["--target", "depthcap@127.0.0.1:%d" % dump.port]
@@ -1044,7 +1045,13 @@ def case_people(inputs):
     if rc != 0:
         fail("depthcapd exit %d" % rc)
     drain_all(quiet_s=0.3)  # what came after a pause of the daemon on a loaded machine
-    messages = {p: flat_messages(r.datagrams) for p, r in receivers.items()}
+    return {p: flat_messages(r.datagrams) for p, r in receivers.items()}, dump.stop(), d.text()
+
+
+def check_three_people(messages, dumped_text, min_frames):
+    """Users 1, 2 and 3 in every profile, each in at least `min_frames` frames, whose
+    ids stay put (each user's torso keeps its depth, and the three keep apart), and a
+    heartbeat that counts them; a summary line."""
     entered = [args[0] for address, args in messages["depthcap"] if address == "/depthcap/user/enter"]
     if sorted(entered) != [1, 2, 3]:
         fail("depthcap: users entered %r, expected 1, 2, 3 once each" % entered)
@@ -1054,7 +1061,7 @@ def case_people(inputs):
     # skeleton comes from what is seen of it.)
     for user, track in sorted(tracks.items()):
         steps = [abs(b[1] - a[1]) for a, b in zip(track, track[1:])]
-        if len(track) < PEOPLE_FRAMES // 4 or max(steps) > 0.35:
+        if len(track) < min_frames or max(steps) > 0.35:
             fail("user %d: %d frames, largest torso depth step %.2f m (an id that jumped between people)" %
                  (user, len(track), max(steps)))
     mean_z = sorted(sum(z for _, z in t) / len(t) for t in tracks.values())
@@ -1070,11 +1077,33 @@ def case_people(inputs):
     counts = [args[7] for address, args in messages["depthcap"] if address == "/depthcap/status"]
     if not counts or max(counts) != 3:
         fail("heartbeats counted users %r, never 3" % counts)
-    dumped = {m.group(1) for m in re.finditer(r"/depthcap/user/(\d+)/frame ", dump.stop())}
+    dumped = {m.group(1) for m in re.finditer(r"/depthcap/user/(\d+)/frame ", dumped_text)}
     if dumped != {"1", "2", "3"}:
         fail("oscdump saw frames of users %r" % sorted(dumped))
-    print("three people: users 1, 2, 3 in every profile (frames %s), ids steady, heartbeat up to %d" %
-          ({u: len(t) for u, t in sorted(tracks.items())}, max(counts)))
+    return "users 1, 2, 3 in every profile (frames %s), ids steady, heartbeat up to %d" % (
+        {u: len(t) for u, t in sorted(tracks.items())}, max(counts))
+
+
+def case_people(inputs):
+    """Three synthetic performers (people=3): three users in every profile, to oscdump
+    and python-osc, whose ids stay put, and a heartbeat that counts them."""
+    messages, dumped, _ = people_run(inputs, PEOPLE_URI, PEOPLE_FRAMES)
+    print("three people: " + check_three_people(messages, dumped, PEOPLE_FRAMES // 4))
+
+
+LEARNED_ROOM_URI = PEOPLE_URI + "&empty=1"  # the room alone for 30 frames, then the scene
+LEARNED_ROOM_FRAMES = 30 + PEOPLE_FRAMES
+
+
+def case_learned_room(inputs):
+    """[camera] learn_room_frames on a camera that starts in an empty room: the daemon
+    says it learns the room, then sends the three people who come in, as without it."""
+    messages, dumped, log = people_run(inputs, LEARNED_ROOM_URI, LEARNED_ROOM_FRAMES,
+                                       ["--set", "camera.learn_room_frames=20"])
+    if "learning the empty room from the first 20 frames" not in log:
+        fail("no word of the room being learned in the log:\n" + log[-2000:])
+    # Nobody is taken for the room: each is a user in (nearly) every frame of the scene.
+    print("the learned room, three people: " + check_three_people(messages, dumped, PEOPLE_FRAMES - 10))
 
 
 CASES = {
@@ -1095,9 +1124,10 @@ CASES = {
     "joint_model": (case_joint_model, True),
     "users": (case_users, True),
     "people": (case_people, True),
+    "learned_room": (case_learned_room, True),
 }
 NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options", "users",
-                    "people")
+                    "people", "learned_room")
 
 
 def case_inputs(name, streams):
