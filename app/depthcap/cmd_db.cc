@@ -208,7 +208,8 @@ const CommandRegistration kDb{
          "DB --msr DIR [--subjects 1,3,5,7] [--skeleton truth|morph|estimated]\n"
          "DB --mat FILE --skeleton-file FILE [--name N] [--action A]\n"
          "DB --synthetic all|MOTION,... [--heights 1600,1750,...] [--seed S] [--skeleton truth|morph|estimated]\n"
-         "DB (--oni FILE | --uri URI) --skeleton morph|estimated [--frames N] [--name N] [--action A]",
+         "DB (--oni FILE | --uri URI) --skeleton morph|estimated [--frames N] [--name N] [--action A]\n"
+         "   [--learn-room N]",
          "add the motions of recordings (docs/database.md)", RunDbEnroll},
         {"info", "DB", "schema, descriptor, identity, counts and size", Info},
         {"list", "DB", "every motion: uuid, revision, frames, name, action", List},

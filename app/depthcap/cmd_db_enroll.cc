@@ -83,7 +83,8 @@ Result<std::unique_ptr<DatabaseEditor>> OpenOrCreate(const std::string& path) {
   return DatabaseEditor::BeginNew(path, DescriptorParams{});
 }
 
-int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, SkeletonSource skeleton) {
+int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, SkeletonSource skeleton,
+              int room_frames) {
   const auto start = std::chrono::steady_clock::now();
   Result<std::unique_ptr<DatabaseEditor>> editor = OpenOrCreate(db_path);
   if (!editor.ok()) return ReportDbFailure("enroll", editor.status());
@@ -95,6 +96,7 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   options.params = (*editor)->params();
   options.skeleton = skeleton;
   options.joint_model = joint_model->forest.get();
+  options.room_frames = room_frames;
   EnrollStats total;
   size_t frames = 0;
   EnrollSink sink;
@@ -106,11 +108,12 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   if (Status s = EnrollEach(items, options, "enroll", sink, &total); !s.ok()) return ReportDbFailure("enroll", s);
   if (Status s = (*editor)->Commit(); !s.ok()) return ReportDbFailure("enroll", s);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string room = total.room > 0 ? std::to_string(total.room) + " of the empty room learned, " : "";
   std::printf(
-      "%s: enrolled %zu motions, %zu frames (of %zu read; skipped %zu without a person, %zu without an "
+      "%s: enrolled %zu motions, %zu frames (of %zu read; %sskipped %zu without a person, %zu without an "
       "outline, %zu whose ground truth lacks joints) in %.1f s\n",
-      db_path.c_str(), items.size(), frames, total.frames_read, total.no_person, total.no_outline, total.no_truth,
-      seconds);
+      db_path.c_str(), items.size(), frames, total.frames_read, room.c_str(), total.no_person, total.no_outline,
+      total.no_truth, seconds);
   return 0;
 }
 
@@ -131,6 +134,7 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   const std::string heights = p.Option("--heights", "1750");
   const long seed = p.IntOption("--seed", 1);
   const std::string action = p.Option("--action", "");
+  const long room_frames = p.IntOption("--learn-room", 0);
   const std::vector<std::string> pos = p.Positionals();
   std::set<int> subjects;
   if (!subjects_text.empty() && !ParseNumberList(subjects_text, 1, 99, &subjects))
@@ -149,6 +153,8 @@ int RunDbEnroll(const std::vector<std::string>& args) {
         "model) or --skeleton morph");
   }
   if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
+  if (room_frames < 0 || room_frames > 900) p.Error("--learn-room takes 0..900 frames");
+  if (room_frames > 0 && !openni_source) p.Error("--learn-room is for an OpenNI2 source (--oni or --uri)");
   if (!p.Finish(1, 1)) return 2;
   const SkeletonSource skeleton = skeleton_text == "morph"       ? SkeletonSource::kMorphological
                                   : skeleton_text == "estimated" ? SkeletonSource::kEstimated
@@ -179,7 +185,7 @@ int RunDbEnroll(const std::vector<std::string>& args) {
     item.label.source = std::filesystem::path(mat).filename().string();
     items.push_back(item);
   }
-  return EnrollAll(pos[0], items, skeleton);
+  return EnrollAll(pos[0], items, skeleton, static_cast<int>(room_frames));
 }
 
 }  // namespace depthcap::app

@@ -29,6 +29,7 @@ Status EnrollEach(const std::vector<EnrollItem>& items, const EnrollOptions& opt
     DEPTHCAP_RETURN_IF_ERROR(sink.put(std::move(*motion)));
     if (total != nullptr) {
       total->frames_read += stats.frames_read;
+      total->room += stats.room;
       total->no_person += stats.no_person;
       total->no_outline += stats.no_outline;
       total->no_truth += stats.no_truth;

@@ -2,6 +2,7 @@
 
 #include "lib/descriptor/projection.h"
 #include "lib/match/features.h"
+#include "lib/segment/background.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/live_skeleton.h"
 #include "lib/skeleton/morphological_skeleton.h"
@@ -42,15 +43,26 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
   m.source = label.source;
   m.fps = source.fps();
   m.created_at = UtcNowIso8601();
-  DepthFrame camera_frame, working;
+  DepthFrame camera_frame, working, foreground;
   std::optional<Skeleton> truth;
+  BackgroundModel room({options.room_frames});
   for (size_t guard = 0; guard < (size_t{1} << 31); ++guard) {
     Result<bool> more = source.Next(&camera_frame, &truth);
     if (!more.ok()) return more.status().WithContext(label.name);
     if (!*more) break;
     ++st.frames_read;
     if (options.on_frame) options.on_frame(st.frames_read, source.frame_count());
-    const DepthFrame& frame = AtWorkingResolution(camera_frame, &working);  // as the daemon sees it
+    const DepthFrame* at_work = &AtWorkingResolution(camera_frame, &working);  // as the daemon sees it
+    if (room.enabled()) {
+      const bool learning = room.learning();
+      room.Apply(*at_work, &foreground);
+      at_work = &foreground;
+      if (learning) {
+        ++st.room;
+        continue;
+      }
+    }
+    const DepthFrame& frame = *at_work;
     Result<Segmentation> seg = SegmentPerson(frame);
     if (!seg.ok()) {
       ++st.no_person;

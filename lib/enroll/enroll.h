@@ -50,12 +50,17 @@ struct EnrollOptions {
   // The database's joint model (lib/store: StoredJointModel), or null: the live
   // skeleton is then the morphological one. kEstimated needs one.
   const forest::Forest* joint_model = nullptr;
+  // Frames at the start of each source that show its room empty: learned as the room
+  // and removed from every frame after (lib/segment/background.h, as the daemon's
+  // [camera] learn_room_frames), and not enrolled. 0 = none.
+  int room_frames = 0;
   // Called after each frame with (frames done, frames total or 0).
   std::function<void(size_t, size_t)> on_frame;
 };
 
 struct EnrollStats {
   size_t frames_read = 0;
+  size_t room = 0;        // the empty room's frames learned first (room_frames)
   size_t no_person = 0;   // SegmentPerson found nobody
   size_t no_outline = 0;  // DescribeMask failed
   size_t no_truth = 0;    // kGroundTruth: the source's skeleton lacks joints (HasEveryJoint)

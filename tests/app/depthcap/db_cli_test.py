@@ -196,6 +196,31 @@ def case_synthetic_joint_model(work):
     assert "joint_model: " + sha256(model)[:16] in ok("info", learned).stdout
 
 
+def case_learn_room(work):
+    """--learn-room on an OpenNI2 source that starts with its room empty (the virtual
+    camera's empty=S): those frames are learned, counted and not enrolled; for any
+    other source, or out of range, it is refused by name."""
+    learned = os.path.join(work, "room.db")
+    # 30 frames of the room, then the punch's 60; 10 learned. A live source: a slow
+    # machine (an emulator) may miss some frames, so the room's first 10 read are
+    # learned whatever it misses, and the room's others are frames without a person.
+    r = ok("enroll", learned, "--uri", "depthcap-virtual://synthetic?motion=punch&empty=1&loop=0", "--skeleton",
+           "morph", "--learn-room", "10")
+    m = re.search(r"enrolled 1 motions, (\d+) frames \(of (\d+) read; 10 of the empty room learned, skipped (\d+) "
+                  r"without a person, (\d+) without an outline", r.stdout)
+    assert m, r.stdout
+    enrolled, read, no_person, no_outline = (int(g) for g in m.groups())
+    assert read <= 90 and enrolled + no_person + no_outline == read - 10 and enrolled >= 20, r.stdout
+    assert no_person <= 20, r.stdout  # the room's frames after the 10 learned, no person's
+    ok("verify", learned)
+    for args, message in ((["--synthetic", "punch", "--learn-room", "5"], "--learn-room is for an OpenNI2 source"),
+                          (["--uri", "depthcap-virtual://synthetic", "--skeleton", "morph", "--learn-room", "901"],
+                           "--learn-room takes 0..900 frames")):
+        r = db("enroll", os.path.join(work, "refused.db"), *args)
+        assert r.returncode == 2 and message in r.stderr, (args, r.returncode, r.stderr)
+        assert not os.path.exists(os.path.join(work, "refused.db"))
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 

@@ -10,8 +10,10 @@
 #include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/forest/estimate.h"
+#include "lib/performer/render.h"
 #include "lib/segment/segment.h"
 #include "lib/skeleton/morphological_skeleton.h"
+#include "lib/synth/room.h"
 #include "tests/support/joint_model.h"
 #include "tests/support/shared_data.h"
 
@@ -336,4 +338,59 @@ TEST_CASE("enrolling with the estimated skeleton stores it as the pose, and need
   REQUIRE(m.ok());
   REQUIRE_FALSE(m->frames.empty());
   for (const MotionFrame& f : m->frames) CHECK(SamePositions(f.skeleton, f.live));
+}
+
+namespace {
+
+// `empty` frames of the recording's room with nobody in it, then the recording.
+class EmptyRoomFirst : public EnrollmentSource {
+ public:
+  EmptyRoomFirst(const SyntheticRecording& r, size_t empty)
+      : inner_(std::move(OpenSyntheticSource(r)).value()),
+        renderer_(RandomRoom(r.seed, r.placement.x_mm, r.placement.z_mm), r.width, r.height),
+        empty_(empty) {}
+  double fps() const override { return inner_->fps(); }
+  size_t frame_count() const override { return empty_ + inner_->frame_count(); }
+  Result<bool> Next(DepthFrame* frame, std::optional<Skeleton>* truth) override {
+    if (shown_ == empty_) return inner_->Next(frame, truth);
+    *frame = renderer_.RenderPeople({}, FrameSeed(77, shown_++)).frame;
+    truth->reset();
+    return true;
+  }
+
+ private:
+  std::unique_ptr<EnrollmentSource> inner_;
+  PerformerRenderer renderer_;
+  size_t empty_, shown_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("an empty room first: learned, not enrolled, and the same person after it", "[enroll]") {
+  const SyntheticRecording r = Punch(10);
+  auto plain = OpenSyntheticSource(r);
+  REQUIRE(plain.ok());
+  EnrollOptions options;
+  options.skeleton = SkeletonSource::kMorphological;
+  Result<Motion> without = EnrollMotion(**plain, SyntheticLabel(r), options);
+  EmptyRoomFirst room_first(r, 5);
+  options.room_frames = 5;
+  EnrollStats stats;
+  Result<Motion> with = EnrollMotion(room_first, SyntheticLabel(r), options, &stats);
+  REQUIRE(without.ok());
+  REQUIRE(with.ok());
+  CHECK(stats.room == 5);
+  CHECK(stats.frames_read == 15);
+  REQUIRE(with->frames.size() == without->frames.size());  // nobody lost
+  bool other_masks = false;
+  for (size_t i = 0; i < with->frames.size(); ++i) {
+    INFO("frame " << i);
+    CHECK(with->frames[i].frame_index == without->frames[i].frame_index);
+    // The same person (here without furniture beside them), segmented from a frame
+    // without its room: the feet are no longer cut where the floor was found.
+    const double a = with->frames[i].stats.pixel_count, b = without->frames[i].stats.pixel_count;
+    CHECK(std::abs(a - b) <= 0.02 * b);
+    other_masks = other_masks || a != b;
+  }
+  CHECK(other_masks);  // the frames were segmented without their room
 }
