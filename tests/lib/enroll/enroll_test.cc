@@ -79,6 +79,16 @@ class LosingTracker : public EnrollmentSource {
   std::vector<uint64_t> lost_;
 };
 
+// `r`'s motion enrolled from `source` with the morphological skeleton, the first
+// `room_frames` frames learned as the room.
+Result<Motion> EnrollMorph(EnrollmentSource& source, const SyntheticRecording& r, EnrollStats* stats = nullptr,
+                           int room_frames = 0) {
+  EnrollOptions options;
+  options.skeleton = SkeletonSource::kMorphological;
+  options.room_frames = room_frames;
+  return EnrollMotion(source, SyntheticLabel(r), options, stats);
+}
+
 float Distance(const Point3& a, const Point3& b) {
   return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
 }
@@ -130,9 +140,7 @@ TEST_CASE("Enrolling with the morphological skeleton", "[enroll]") {
   const SyntheticRecording r = Punch(8);
   auto source = OpenSyntheticSource(r);
   REQUIRE(source.ok());
-  EnrollOptions options;
-  options.skeleton = SkeletonSource::kMorphological;
-  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
+  Result<Motion> m = EnrollMorph(**source, r);
   REQUIRE(m.ok());
   REQUIRE_FALSE(m->frames.empty());
   const std::vector<Skeleton> truths = Truths(r);
@@ -181,10 +189,8 @@ TEST_CASE("A 640x480 recording is enrolled at the working resolution, as the dae
   auto camera = OpenSyntheticSource(r);
   REQUIRE(camera.ok());
   HalvedSource halved(r);
-  EnrollOptions options;
-  options.skeleton = SkeletonSource::kMorphological;
-  Result<Motion> a = EnrollMotion(**camera, SyntheticLabel(r), options);
-  Result<Motion> b = EnrollMotion(halved, SyntheticLabel(r), options);
+  Result<Motion> a = EnrollMorph(**camera, r);
+  Result<Motion> b = EnrollMorph(halved, r);
   REQUIRE(a.ok());
   REQUIRE(b.ok());
   REQUIRE(a->frames.size() == b->frames.size());
@@ -262,10 +268,8 @@ TEST_CASE("Frames whose ground truth the tracker lost are not enrolled", "[enrol
   auto again = OpenSyntheticSource(r);
   REQUIRE(again.ok());
   LosingTracker morph_source(std::move(*again), {3, 4, 7});
-  EnrollOptions morph;
-  morph.skeleton = SkeletonSource::kMorphological;
   EnrollStats morph_stats;
-  REQUIRE(EnrollMotion(morph_source, SyntheticLabel(r), morph, &morph_stats).ok());
+  REQUIRE(EnrollMorph(morph_source, r, &morph_stats).ok());
   CHECK(morph_stats.no_truth == 0);
 }
 
@@ -370,13 +374,10 @@ TEST_CASE("an empty room first: learned, not enrolled, and the same person after
   const SyntheticRecording r = Punch(10);
   auto plain = OpenSyntheticSource(r);
   REQUIRE(plain.ok());
-  EnrollOptions options;
-  options.skeleton = SkeletonSource::kMorphological;
-  Result<Motion> without = EnrollMotion(**plain, SyntheticLabel(r), options);
+  Result<Motion> without = EnrollMorph(**plain, r);
   EmptyRoomFirst room_first(r, 5);
-  options.room_frames = 5;
   EnrollStats stats;
-  Result<Motion> with = EnrollMotion(room_first, SyntheticLabel(r), options, &stats);
+  Result<Motion> with = EnrollMorph(room_first, r, &stats, 5);
   REQUIRE(without.ok());
   REQUIRE(with.ok());
   CHECK(stats.room == 5);
