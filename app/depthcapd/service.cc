@@ -11,9 +11,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Which live skeleton a database gives the pipeline, for the log.
-std::string LiveSkeletonName(const MotionDatabase& db) {
-  return db.joint_model.present() ? "joint model " + db.joint_model.sha256.substr(0, 16) : "morphological";
+// Which live skeleton a database gives the pipeline and, for the log, how its joints
+// sit against the database's skeletons (MatchingModel::live_bias): removed by the
+// pose where the trunk's offset says the joints are defined otherwise
+// (DefinesJointsOtherwise), else the recipe's own bias stays.
+std::string LiveSkeletonName(const MatchingModel& model) {
+  const MotionDatabase& db = model.database();
+  std::string name = db.joint_model.present() ? "joint model " + db.joint_model.sha256.substr(0, 16) : "morphological";
+  if (model.live_bias_frames() == 0) return name;
+  size_t largest = 0;
+  float largest_mm = -1;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    const Point3 b = model.live_bias()[j];
+    const float mm = std::sqrt(b.x * b.x + b.y * b.y + b.z * b.z);
+    if (mm > largest_mm) largest_mm = mm, largest = j;
+  }
+  const bool otherwise = DefinesJointsOtherwise(model.live_bias());
+  char offset[200];
+  std::snprintf(offset, sizeof offset,
+                " (%s the stored skeletons: median offsets up to %.0f mm, %s, over %zu frames%s)",
+                otherwise ? "joints defined otherwise than" : "joints defined as", static_cast<double>(largest_mm),
+                std::string(JointName(static_cast<Joint>(largest))).c_str(), model.live_bias_frames(),
+                otherwise ? ", removed from the live joints" : "");
+  return name + offset;
 }
 
 int64_t Micros(Clock::duration d) { return std::chrono::duration_cast<std::chrono::microseconds>(d).count(); }
@@ -94,7 +114,7 @@ bool Service::Start(Loop* loop) {
   deps_.log(LogPriority::kNotice, "database " + settings_.config.database_path + ": identity " + db.identity + ", " +
                                       std::to_string(db.motions.size()) + " motions, " +
                                       std::to_string(db.frame_count()) + " frames, live skeleton " +
-                                      LiveSkeletonName(db));
+                                      LiveSkeletonName(*loop->model));
   if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
     deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
   }
@@ -245,7 +265,7 @@ void Service::HandleReload(Loop* loop) {
     loop->note = "reloaded " + db.identity;
     deps_.log(LogPriority::kNotice, "database reloaded: " + db.path + ", identity " + db.identity + ", " +
                                         std::to_string(db.motions.size()) + " motions, live skeleton " +
-                                        LiveSkeletonName(db));
+                                        LiveSkeletonName(*loop->model));
     if (Status s = WriteIdentityFile(settings_.config.runtime_dir, db.identity); !s.ok()) {
       deps_.log(LogPriority::kWarning, "cannot write the database identity: " + s.ToString());
     }

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "lib/pose/refine.h"
+
 namespace depthcap {
 
 std::shared_ptr<const MatchingModel> MatchingModel::Build(MotionDatabase database, const ModelOptions& options) {
@@ -11,6 +13,14 @@ std::shared_ptr<const MatchingModel> MatchingModel::Build(MotionDatabase databas
   model->features_ = FeaturesOf(model->database_, options.features);
   const FeatureDatabase& f = model->features_;
   model->index_.Build(f.values.data(), f.frame_count(), f.dim, options.index);
+  LiveOffsets bias;
+  for (const Motion& m : model->database_.motions) {
+    for (const MotionFrame& frame : m.frames) {
+      if (frame.has_live) bias.Add(frame.live, frame.skeleton);
+    }
+  }
+  model->live_bias_ = bias.Median();
+  model->live_bias_frames_ = bias.pairs();
   return model;
 }
 

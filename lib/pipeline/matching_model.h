@@ -12,6 +12,7 @@
 // match against a model (the daemon's pipeline thread).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -45,6 +46,13 @@ class MatchingModel {
   // then the morphological one (the database's live skeletons were made the same way).
   const forest::Forest* joint_model() const { return database_.joint_model.forest.get(); }
   bool empty() const { return features_.frame_count() == 0; }
+  // The live skeleton's median offset from the stored skeletons over the database's
+  // frames that hold both (LiveOffsets::Median, lib/pose/refine.h): the fusion's
+  // live_bias for this database, so that live joints defined otherwise than the
+  // enrolled skeletons' (a joint model trained on other skeletons) are fused in the
+  // database's definition. live_bias_frames() 0: no frame had both.
+  const std::array<Point3, kJointCount>& live_bias() const { return live_bias_; }
+  size_t live_bias_frames() const { return live_bias_frames_; }
 
   // Frame `frame` of motion `motion` (indices of the FeatureDatabase = of the
   // database). REQUIRES: both in range.
@@ -57,6 +65,8 @@ class MatchingModel {
   ModelOptions options_;
   FeatureDatabase features_;
   FrameIndex index_;
+  std::array<Point3, kJointCount> live_bias_{};
+  size_t live_bias_frames_ = 0;
 };
 
 }  // namespace depthcap

@@ -31,7 +31,7 @@ bool ObservePerson(const DepthFrame& frame, Mask mask, const PersonStats& stats,
 }
 
 UserPipeline::UserPipeline(const PipelineOptions& options, std::shared_ptr<const MatchingModel> model)
-    : options_(options), smoother_(options.pose) {
+    : options_(options), recipe_(options.pose), smoother_(options.pose) {
   SetModel(std::move(model));
 }
 
@@ -40,19 +40,23 @@ UserPipeline::UserPipeline(UserPipeline&&) noexcept = default;
 UserPipeline& UserPipeline::operator=(UserPipeline&&) noexcept = default;
 
 void UserPipeline::SetModel(std::shared_ptr<const MatchingModel> model) {
-  const PoseRecipe* old_recipe = &Recipe();
+  const bool had_joint_model = model_ && model_->joint_model() != nullptr;
   matcher_.reset();  // it points into the old model: gone before the model may go
   window_frames_ = 0;
   model_ = std::move(model);
   if (model_ && !model_->empty()) {
     matcher_ = std::make_unique<StreamingMatcher>(&model_->features(), &model_->index(), options_.matcher);
   }
+  recipe_ = RecipeFor(options_, model_.get());
   // The other live skeleton's recipe smooths from the next pose.
-  if (&Recipe() != old_recipe) smoother_ = PoseSmoother(Recipe());
+  if ((model_ && model_->joint_model() != nullptr) != had_joint_model) smoother_ = PoseSmoother(recipe_);
 }
 
-const PoseRecipe& UserPipeline::Recipe() const {
-  return model_ && model_->joint_model() != nullptr ? options_.joint_model_pose : options_.pose;
+PoseRecipe UserPipeline::RecipeFor(const PipelineOptions& options, const MatchingModel* model) {
+  PoseRecipe r = model && model->joint_model() != nullptr ? options.joint_model_pose : options.pose;
+  if (model && model->live_bias_frames() > 0 && DefinesJointsOtherwise(model->live_bias()))
+    r.fusion.live_bias = model->live_bias();
+  return r;
 }
 
 void UserPipeline::Match(const DepthFrame& frame, const PersonObservation& seen, PipelineOutput* out) {

@@ -111,17 +111,23 @@ class UserPipeline {
   // The user left: the matcher's window, the smoothing and the held output go.
   void Reset();
 
+  // The pose recipe for the model's live skeleton (PipelineOptions), with the
+  // model's live bias (MatchingModel::live_bias) in place of the recipe's own where
+  // it says the database defines the joints otherwise (DefinesJointsOtherwise,
+  // lib/pose/refine.h). Null model: options.pose.
+  static PoseRecipe RecipeFor(const PipelineOptions& options, const MatchingModel* model);
+
  private:
   void Match(const DepthFrame& frame, const PersonObservation& seen, PipelineOutput* out);
   Skeleton Pose(const DepthFrame& frame, const PersonObservation& seen, double db_fy, double live_fy);
-  // The pose recipe for the model's live skeleton (PipelineOptions).
-  const PoseRecipe& Recipe() const;
+  const PoseRecipe& Recipe() const { return recipe_; }
   static void Hold(const PipelineOutput& last, PipelineOutput* out);
 
   PipelineOptions options_;
   std::shared_ptr<const MatchingModel> model_;
   std::unique_ptr<StreamingMatcher> matcher_;
   size_t window_frames_ = 0;  // live frames in the matcher's window
+  PoseRecipe recipe_;
   PoseSmoother smoother_;
   bool has_last_ = false;
   PipelineOutput last_;  // the last frame with a skeleton

@@ -193,6 +193,66 @@ Skeleton PoseSmoother::Blend(const Skeleton& s, const Intrinsics& k, float inter
   return last_;
 }
 
+LiveOffsets::LiveOffsets() : histogram_(kJointCount * 3 * kBins, 0) {}
+
+void LiveOffsets::Add(const Skeleton& live, const Skeleton& reference) {
+  const size_t root = static_cast<size_t>(Joint::kTorso);
+  if (reference.joints[root].confidence <= 0) return;
+  bool any = false;
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (j == root || live.joints[j].confidence <= 0 || reference.joints[j].confidence <= 0) continue;
+    const Point3 d = Sub(Sub(live.joints[j].position, live.joints[root].position),
+                         Sub(reference.joints[j].position, reference.joints[root].position));
+    const float axes[3] = {d.x, d.y, d.z};
+    for (size_t a = 0; a < 3; ++a) {
+      sum_[j][a] += axes[a];
+      const long mm =
+          std::lround(std::clamp(axes[a], -static_cast<float>(kMedianRangeMm), static_cast<float>(kMedianRangeMm)));
+      ++histogram_[(j * 3 + a) * kBins + static_cast<size_t>(mm + kMedianRangeMm)];
+    }
+    ++count_[j];
+    any = true;
+  }
+  if (any) ++pairs_;
+}
+
+std::array<Point3, kJointCount> LiveOffsets::Mean() const {
+  std::array<Point3, kJointCount> mean{};
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (count_[j] == 0) continue;
+    const double n = static_cast<double>(count_[j]);
+    mean[j] = {static_cast<float>(sum_[j][0] / n), static_cast<float>(sum_[j][1] / n),
+               static_cast<float>(sum_[j][2] / n)};
+  }
+  return mean;
+}
+
+float LiveOffsets::Quantile(size_t j, size_t axis, size_t rank) const {
+  const uint32_t* bins = histogram_.data() + (j * 3 + axis) * kBins;
+  size_t seen = 0, bin = 0;
+  while (bin + 1 < kBins && (seen += bins[bin]) < rank) ++bin;
+  return static_cast<float>(static_cast<long>(bin) - kMedianRangeMm);
+}
+
+std::array<Point3, kJointCount> LiveOffsets::Median() const {
+  std::array<Point3, kJointCount> median{};
+  for (size_t j = 0; j < kJointCount; ++j) {
+    if (count_[j] == 0) continue;
+    const size_t half = (count_[j] + 1) / 2;  // the lower median of an even count
+    median[j] = {Quantile(j, 0, half), Quantile(j, 1, half), Quantile(j, 2, half)};
+  }
+  return median;
+}
+
+bool DefinesJointsOtherwise(const std::array<Point3, kJointCount>& offsets) {
+  for (Joint j :
+       {Joint::kHead, Joint::kNeck, Joint::kLeftShoulder, Joint::kRightShoulder, Joint::kLeftHip, Joint::kRightHip}) {
+    const Point3 d = offsets[static_cast<size_t>(j)];
+    if (d.x * d.x + d.y * d.y + d.z * d.z > kOtherDefinitionMm * kOtherDefinitionMm) return true;
+  }
+  return false;
+}
+
 PoseRecipe LearnedPoseRecipe() {
   PoseRecipe r;
   r.top_motions = 8;

@@ -62,6 +62,53 @@ struct JointFusion {
 Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const JointFusion& fusion,
                           const Intrinsics& k);
 
+// The live skeleton's systematic offset from the skeletons it is fused with, as
+// JointFusion::live_bias holds it: per joint, over the pairs added, the offsets
+//   (live_j - live_torso) - (reference_j - reference_torso)   (mm, camera axes),
+// from the pairs where the live joint and the reference's joint and torso have a
+// confidence > 0 (the torso's own entry stays 0). A joint model whose training
+// skeletons define the joints otherwise than the database's skeletons do (the
+// synthetic performer's anatomical joints against MSR Action3D's tracker's: the
+// head and neck about 180 mm apart, mostly in depth) is offset so in every frame; a
+// database whose
+// skeletons are the live skeletons themselves gives 0.
+class LiveOffsets {
+ public:
+  LiveOffsets();
+  // One person in one frame: their live skeleton and the reference skeleton (a
+  // database frame's stored skeleton, a ground truth).
+  void Add(const Skeleton& live, const Skeleton& reference);
+  // The mean offset per joint and axis; 0 for a joint no pair had.
+  std::array<Point3, kJointCount> Mean() const;
+  // The median offset per joint and axis, to the millimetre (offsets beyond
+  // +-kMedianRangeMm count at that bound): what the frames share, not the few a
+  // wrong live joint throws far; 0 for a joint no pair had.
+  std::array<Point3, kJointCount> Median() const;
+  // The pairs that gave at least one joint.
+  size_t pairs() const { return pairs_; }
+
+  static constexpr int kMedianRangeMm = 2000;
+
+ private:
+  static constexpr size_t kBins = 2 * kMedianRangeMm + 1;
+  // The offset of rank `rank` (1-based) of joint j's axis, to the millimetre.
+  float Quantile(size_t j, size_t axis, size_t rank) const;
+  std::array<std::array<double, 3>, kJointCount> sum_{};
+  std::array<size_t, kJointCount> count_{};
+  std::vector<uint32_t> histogram_;  // [joint][axis][bin], 1 mm bins from -kMedianRangeMm
+  size_t pairs_ = 0;
+};
+
+// Whether live offsets (LiveOffsets::Median) say the live skeleton defines its joints
+// otherwise than the reference does: some joint of the trunk (the head, neck,
+// shoulders, hips: rigid about the torso, so their offset is a definition, not a
+// pose's mistake) more than kOtherDefinitionMm off. Measured on MSR Action3D's
+// databases (docs/accuracy.md, "The live bias comes from the database"): a joint
+// model trained on such skeletons 12 mm at most, the morphological skeleton 52-125
+// mm, a model of the synthetic performer 128-194 mm.
+inline constexpr float kOtherDefinitionMm = 50.0f;
+bool DefinesJointsOtherwise(const std::array<Point3, kJointCount>& offsets);
+
 // The candidates' weighting by their agreement with the live silhouette and depth
 // (silhouette.h): SilhouetteWeights(fits, tau_mm) of the whole candidate, the fits
 // computed with `params`.

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lib/pose/point_math.h"
+#include "lib/pose/refine.h"
 
 namespace depthcap::app {
 namespace {
@@ -74,29 +75,15 @@ AxisWeights BestWeights(const std::vector<FusionUse>& uses, float max_gap, bool 
 }
 
 // The live skeleton's mean root-relative offset from the truth per joint, over the
-// frames that have it.
+// frames that have both.
 std::array<Point3, kJointCount> LiveBias(const std::vector<StreamedSequence>& streams) {
-  std::array<Point3, kJointCount> bias{};
-  std::array<double, kJointCount> count{};
+  LiveOffsets bias;
   for (const StreamedSequence& s : streams) {
     for (const StreamedFrame& f : s.frames) {
-      if (!f.frame->has_live || !HasEveryJoint(f.frame->truth)) continue;
-      const Skeleton& l = f.frame->live;
-      const Skeleton& t = f.frame->truth;
-      for (size_t j = 0; j < kJointCount; ++j) {
-        if (j == kRoot || l.joints[j].confidence <= 0) continue;
-        const Point3 d = Sub(Sub(l.joints[j].position, l.joints[kRoot].position),
-                             Sub(t.joints[j].position, t.joints[kRoot].position));
-        bias[j] = {bias[j].x + d.x, bias[j].y + d.y, bias[j].z + d.z};
-        ++count[j];
-      }
+      if (f.frame->has_live && HasEveryJoint(f.frame->truth)) bias.Add(f.frame->live, f.frame->truth);
     }
   }
-  for (size_t j = 0; j < kJointCount; ++j) {
-    const float n = static_cast<float>(std::max(1.0, count[j]));
-    bias[j] = {bias[j].x / n, bias[j].y / n, bias[j].z / n};
-  }
-  return bias;
+  return bias.Mean();
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "lib/pose/refine.h"
 #include "platform/term/progress.h"
 
 namespace depthcap::app {
@@ -171,8 +172,16 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   r.pose = PoseAblation(loso, r.main().streams, cfg.silhouette);
   const VariantRow& fin = r.chosen();
   if (!o.quick) r.plain_dtw = ScoreVariant(plain_dtw, fin.v, r.pose.fusion);
-  // The recipe the daemon ships for this live skeleton (the constants, rounded) on the same streams.
-  const PoseRecipe shipped = o.live_skeleton == "morphological" ? LearnedPoseRecipe() : JointModelPoseRecipe();
+  // The recipe the daemon ships for this live skeleton (the constants, rounded) on the
+  // same streams, with the live bias the daemon takes from its database's frames
+  // (MatchingModel::live_bias, UserPipeline's recipe).
+  PoseRecipe shipped = o.live_skeleton == "morphological" ? LearnedPoseRecipe() : JointModelPoseRecipe();
+  LiveOffsets database_bias;
+  for (const EvalFrame* f : setup.db_frames) {
+    if (f->has_live) database_bias.Add(f->live, f->truth);
+  }
+  if (database_bias.pairs() > 0 && DefinesJointsOtherwise(database_bias.Median()))
+    shipped.fusion.live_bias = database_bias.Median();
   r.shipped = ScoreVariant(r.main().streams, VariantOf(shipped, "shipped"), shipped.fusion);
   ActionRules(cfg, loso_actions, test_actions, &r);
   if (!o.quick) r.shortlists = ShortlistAblation(train, test, cfg);

@@ -14,6 +14,7 @@
 #include "lib/enroll/performer_source.h"
 #include "lib/forest/estimate.h"
 #include "lib/segment/segment.h"
+#include "lib/skeleton/live_skeleton.h"
 #include "tests/support/joint_model.h"
 #include "tests/support/live_pipeline.h"
 
@@ -328,4 +329,79 @@ TEST_CASE("the joint model's pose recipe is used exactly when the database has a
     INFO((model == learned ? "joint model: " : "morphological: ") << differ << " of " << matched << " differ");
     CHECK((differ > 0) == (model == learned));
   }
+}
+
+namespace {
+
+// Database() with every frame's stored skeleton moved root-relatively by `offset`
+// at `joint` (the live skeletons of enrollment, and so the matching, unchanged).
+MotionDatabase MovedSkeletons(Joint joint, const Point3& offset) {
+  MotionDatabase db = Database();
+  for (Motion& m : db.motions) {
+    for (MotionFrame& f : m.frames) {
+      Point3& p = f.skeleton[joint].position;
+      p = {p.x + offset.x, p.y + offset.y, p.z + offset.z};
+    }
+  }
+  return db;
+}
+
+}  // namespace
+
+TEST_CASE("the live bias is the database's: live joints are fused in its skeletons' definition", "[pipeline]") {
+  // Two databases whose stored heads sit 100 mm and 250 mm deeper (and the second 60
+  // mm higher) than the skeletons the live frames are measured against: each defines
+  // the head otherwise than the live skeleton does.
+  const Point3 first{0, 0, 100}, second{0, 60, 250}, apart{0, 60, 150};
+  const auto a_model = MatchingModel::Build(MovedSkeletons(Joint::kHead, first), Options());
+  const auto b_model = MatchingModel::Build(MovedSkeletons(Joint::kHead, second), Options());
+  const size_t head = static_cast<size_t>(Joint::kHead), torso = static_cast<size_t>(Joint::kTorso);
+  REQUIRE(a_model->live_bias_frames() > 0);
+  CHECK(b_model->live_bias_frames() == a_model->live_bias_frames());
+  CHECK(b_model->live_bias()[head].z == Approx(a_model->live_bias()[head].z - apart.z).margin(0.01));
+  CHECK(b_model->live_bias()[head].y == Approx(a_model->live_bias()[head].y - apart.y).margin(0.01));
+  REQUIRE(DefinesJointsOtherwise(a_model->live_bias()));
+  REQUIRE(DefinesJointsOtherwise(b_model->live_bias()));
+  // A recipe trusting the live skeleton wholly: the pose is the live skeleton less
+  // the database's bias, so the second database moves the output's head by `apart`
+  // (with the recipe's own bias it would not move at all).
+  PipelineOptions options;
+  options.pose.fuse = true;
+  options.pose.fusion.max_gap_mm = 1e6f;
+  options.pose.fusion.measured.fill(AxisWeights::All(1.0f));
+  options.pose.fusion.inferred.fill(AxisWeights::All(1.0f));
+  options.pose.smooth_alpha = 1.0f;
+  LivePipeline a(options, a_model), b(options, b_model);
+  const std::vector<LiveFrame> frames = Live("high_wave", 5);
+  size_t compared = 0;
+  for (const LiveFrame& f : frames) {
+    const PipelineOutput x = a.Process(f.frame), y = b.Process(f.frame);
+    REQUIRE(x.matched == y.matched);
+    if (!x.matched || x.held) continue;
+    const Result<Segmentation> person = SegmentPerson(f.frame);
+    REQUIRE(person.ok());
+    const Result<Skeleton> live = LiveSkeleton(f.frame, person->mask, nullptr, SkeletonOptions{});
+    if (!live.ok() || live->joints[head].confidence <= 0) continue;  // a head not found is not fused
+    ++compared;
+    auto relative = [&](const Skeleton& s, float Point3::*axis) {
+      return s.joints[head].position.*axis - s.joints[torso].position.*axis;
+    };
+    CHECK(relative(y.skeleton, &Point3::y) - relative(x.skeleton, &Point3::y) == Approx(apart.y).margin(0.5));
+    CHECK(relative(y.skeleton, &Point3::z) - relative(x.skeleton, &Point3::z) == Approx(apart.z).margin(0.5));
+  }
+  CHECK(compared >= frames.size() / 2);
+}
+
+TEST_CASE("a database that defines the joints as the live skeleton does keeps the recipe's own bias", "[pipeline]") {
+  // The small joint model's offsets from the synthetic performer's exact joints are
+  // its own mistakes, a few mm on the trunk: not a definition to remove.
+  const auto model = MatchingModel::Build(DatabaseWithJointModel(testing::SmallJointModel()), Options());
+  REQUIRE(model->live_bias_frames() > 0);
+  REQUIRE_FALSE(DefinesJointsOtherwise(model->live_bias()));
+  PipelineOptions options;
+  options.joint_model_pose.fusion.live_bias[static_cast<size_t>(Joint::kLeftHand)] = {0, 77, 0};
+  CHECK(UserPipeline::RecipeFor(options, model.get()).fusion.live_bias[static_cast<size_t>(Joint::kLeftHand)].y == 77);
+  const auto moved = MatchingModel::Build(MovedSkeletons(Joint::kHead, {0, 0, 150}), Options());
+  CHECK(UserPipeline::RecipeFor(options, moved.get()).fusion.live_bias[static_cast<size_t>(Joint::kHead)].z ==
+        moved->live_bias()[static_cast<size_t>(Joint::kHead)].z);
 }

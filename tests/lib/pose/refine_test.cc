@@ -167,3 +167,63 @@ TEST_CASE("a refined pose is the mean of the top motions and nearest frames, the
   CHECK(RefinePose(top, near, nullptr, r, k)[Joint::kLeftHand].position.x == Approx(400));  // no live: unfused
   CHECK(LearnedPoseRecipe().fuse);
 }
+
+TEST_CASE("live offsets: the mean root-relative offset of the live joints from the reference's", "[pose][refine]") {
+  const size_t head = static_cast<size_t>(Joint::kHead), hand = static_cast<size_t>(Joint::kLeftHand),
+               torso = static_cast<size_t>(Joint::kTorso);
+  LiveOffsets bias;
+  CHECK(bias.pairs() == 0);
+  CHECK(bias.Mean()[head].z == 0);
+  // The live skeleton stands 500 mm to the side: root-relative, only the joints differ.
+  Skeleton reference = At(0, 0, 2500), live = At(500, 0, 2500);
+  live.joints[head].position.z += 150;  // 150 mm deeper than the reference's head
+  live.joints[hand].position.y += 40;
+  bias.Add(live, reference);
+  live.joints[head].position.z += 50;  // the second pair: 200 mm deeper
+  live.joints[hand].confidence = 0;    // not found: not counted
+  bias.Add(live, reference);
+  Skeleton no_root = reference;
+  no_root.joints[torso].confidence = 0;  // a reference without its torso says nothing
+  bias.Add(live, no_root);
+  CHECK(bias.pairs() == 2);
+  const auto mean = bias.Mean();
+  CHECK(mean[head].z == Approx(175));
+  CHECK(mean[head].x == Approx(0).margin(1e-3));
+  CHECK(mean[hand].y == Approx(40));  // from the first pair alone
+  CHECK(mean[torso].x == 0);
+  CHECK(mean[torso].z == 0);
+}
+
+TEST_CASE("live offsets: the median is what the frames share, not what a wrong joint throws far", "[pose][refine]") {
+  const size_t head = static_cast<size_t>(Joint::kHead), foot = static_cast<size_t>(Joint::kLeftFoot);
+  LiveOffsets offsets;
+  const Skeleton reference = At(0, 0, 2500);
+  for (float dz : {100.0f, 104.0f, 900.0f, 102.0f}) {  // one frame's head placed far off
+    Skeleton live = reference;
+    live.joints[head].position.z += dz;
+    live.joints[foot].position.y -= 5000;  // beyond the median's range: counted at its bound
+    offsets.Add(live, reference);
+  }
+  CHECK(offsets.pairs() == 4);
+  CHECK(offsets.Mean()[head].z == Approx(301.5));
+  CHECK(offsets.Median()[head].z == 102);  // the lower median of an even count
+  CHECK(offsets.Median()[head].x == 0);
+  CHECK(offsets.Median()[foot].y == -LiveOffsets::kMedianRangeMm);
+  CHECK(offsets.Mean()[foot].y == Approx(-5000));
+  CHECK(LiveOffsets().Median()[head].z == 0);
+}
+
+TEST_CASE("the trunk's offsets tell another definition of the joints from a pose's mistakes", "[pose][refine]") {
+  std::array<Point3, kJointCount> offsets{};
+  CHECK_FALSE(DefinesJointsOtherwise(offsets));
+  offsets[static_cast<size_t>(Joint::kLeftHand)] = {0, 300, 0};  // a hand placed hanging: a mistake
+  offsets[static_cast<size_t>(Joint::kRightFoot)] = {0, 0, 200};
+  CHECK_FALSE(DefinesJointsOtherwise(offsets));
+  offsets[static_cast<size_t>(Joint::kNeck)] = {30, 0, 30};  // 42 mm
+  CHECK_FALSE(DefinesJointsOtherwise(offsets));
+  offsets[static_cast<size_t>(Joint::kNeck)] = {0, 0, kOtherDefinitionMm + 1};
+  CHECK(DefinesJointsOtherwise(offsets));
+  offsets[static_cast<size_t>(Joint::kNeck)] = {};
+  offsets[static_cast<size_t>(Joint::kRightHip)] = {-40, -40, 0};  // 57 mm
+  CHECK(DefinesJointsOtherwise(offsets));
+}
