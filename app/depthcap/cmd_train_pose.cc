@@ -4,7 +4,8 @@
 //
 //   --data DIR         the MSR Action3D folder (depth/ and skeleton/)
 //   --synthetic        instead: the synthetic performer (synthetic_frames.h), what a
-//                      product may ship; --phases N frames per motion and height
+//                      product may ship; --phases N frames per motion and height,
+//                      --random-poses N every Nth of them a random pose (default 2)
 //   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
 //   --frame-step N     every N-th frame of each sequence (default 2)
 //   --pixels N         random person pixels per frame (default 300)
@@ -97,13 +98,15 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool
 
 void PrintHelp() {
   std::printf(
-      "usage: depthcap train-pose (--data DIR [--subjects 1,3,5,7] [--frame-step N] | --synthetic [--phases N])\n"
+      "usage: depthcap train-pose (--data DIR [--subjects 1,3,5,7] [--frame-step N]\n"
+      "                            | --synthetic [--phases N] [--random-poses N])\n"
       "                           [--pixels N] [--mirror 0|1] [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
       "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
       "  --data DIR        MSR Action3D folder (depth/, skeleton/)\n"
       "  --synthetic       the synthetic performer instead: every built-in motion, 4 heights, in generated rooms\n"
       "  --phases N        with --synthetic: frames per motion and height (default 40)\n"
+      "  --random-poses N  with --synthetic: every N-th of them a random pose instead (default 2; 0: none)\n"
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
       "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
@@ -130,6 +133,8 @@ int RunTrainPose(const std::vector<std::string>& args) {
   const bool synthetic = p.Flag("--synthetic");
   SyntheticTrainingOptions synthetic_options;
   synthetic_options.phases = static_cast<int>(p.IntOption("--phases", synthetic_options.phases));
+  synthetic_options.random_pose_every =
+      static_cast<int>(p.IntOption("--random-poses", synthetic_options.random_pose_every));
   const std::string out = p.Option("--out", "");
   std::set<int> subjects;
   if (!ParseNumberList(p.Option("--subjects", "1,3,5,7"), 1, 99, &subjects))
@@ -149,6 +154,8 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
   if (data.empty() == !synthetic) p.Error("give one of --data DIR (MSR Action3D) or --synthetic");
   if (synthetic_options.phases < 1 || synthetic_options.phases > 10000) p.Error("--phases must be 1..10000");
+  if (synthetic_options.random_pose_every < 0 || synthetic_options.random_pose_every > 10000)
+    p.Error("--random-poses must be 0..10000");
   if (out.empty()) p.Error("--out MODEL is required");
   if (step < 1 || step > 1000) p.Error("--frame-step must be 1..1000");
   if (pixels < 1 || pixels > 100000) p.Error("--pixels must be 1..100000");

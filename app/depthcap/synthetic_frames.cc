@@ -9,6 +9,45 @@
 #include "lib/synth/room.h"
 
 namespace depthcap::app {
+namespace {
+
+float Uniform(forest::Rng& rng, int lo, int hi) { return static_cast<float>(rng.Between(lo, hi)); }
+
+// Random poses (degrees, LimbAngles' conventions): not motions anyone plays, but
+// the arm and leg directions between them that nine motions leave out.
+
+// An arm: the upper arm anywhere in front, beside or above; the forearm bent forward
+// from it by 0..140 degrees.
+LimbAngles RandomArm(forest::Rng& rng) {
+  LimbAngles a;
+  a.upper_flex = Uniform(rng, -40, 170);
+  a.upper_abduct = Uniform(rng, 0, 170);
+  a.lower_flex = a.upper_flex + Uniform(rng, 0, 140);
+  a.lower_abduct = a.upper_abduct + Uniform(rng, -20, 20);
+  return a;
+}
+
+// A leg: mostly near standing, sometimes lifted; the knee bent backward by 0..120.
+LimbAngles RandomLeg(forest::Rng& rng) {
+  LimbAngles a;
+  const bool lifted = rng.Below(3) == 0;
+  a.upper_flex = lifted ? Uniform(rng, -25, 95) : Uniform(rng, -10, 20);
+  a.upper_abduct = lifted ? Uniform(rng, 0, 50) : Uniform(rng, 0, 12);
+  a.lower_flex = a.upper_flex - (lifted ? Uniform(rng, 0, 120) : Uniform(rng, 0, 25));
+  a.lower_abduct = a.upper_abduct + Uniform(rng, -10, 10);
+  return a;
+}
+
+// The trunk bowed by up to 60 degrees in a quarter of the poses, else up to 10.
+PoseAngles RandomAngles(forest::Rng& rng) {
+  PoseAngles a = RestAngles();
+  a.spine_bend_deg = rng.Below(4) == 0 ? Uniform(rng, 0, 60) : Uniform(rng, 0, 10);
+  a.left_arm = RandomArm(rng), a.right_arm = RandomArm(rng);
+  a.left_leg = RandomLeg(rng), a.right_leg = RandomLeg(rng);
+  return a;
+}
+
+}  // namespace
 
 size_t ForEachSyntheticTrainingFrame(
     const SyntheticTrainingOptions& options,
@@ -30,8 +69,10 @@ size_t ForEachSyntheticTrainingFrame(
         const auto room_seed = static_cast<uint32_t>(rng.Next());
         const PerformerRenderer renderer(RandomRoom(room_seed, where.x_mm, where.z_mm), 320, 240);
         const double t = motion->duration_s * (i + 0.5) / options.phases;
-        const PerformerFrame f =
-            renderer.Render(body, SampleMotion(*motion, t), where, FrameSeed(room_seed, static_cast<uint64_t>(i)));
+        const bool random_pose =
+            options.random_pose_every > 0 && i % options.random_pose_every == 1 % options.random_pose_every;
+        const Pose pose = random_pose ? PoseFromAngles(body, RandomAngles(rng)) : SampleMotion(*motion, t);
+        const PerformerFrame f = renderer.Render(body, pose, where, FrameSeed(room_seed, static_cast<uint64_t>(i)));
         const Result<Segmentation> person = SegmentPerson(f.frame);
         if (!person.ok()) continue;
         visit(f.frame, person->mask, f.truth);

@@ -17,15 +17,17 @@ namespace depthcap::app {
 struct SyntheticTrainingOptions {
   std::vector<double> heights_mm{1500, 1650, 1750, 1850};  // performers, floor to head top
   int phases = 40;                                         // frames per motion loop and height
-  uint32_t seed = 1;                                       // rooms, placements, facing, sensor noise
+  // Every Nth of them (phases 1, N + 1, 2N + 1, ...) a random pose of the same body
+  // instead of the motion's (the limbs anywhere a joint allows); 0: none.
+  int random_pose_every = 2;
+  uint32_t seed = 1;  // rooms, placements, facing, sensor noise
 };
 
 // For every built-in motion, height and phase i of `phases` (t = duration * (i + 0.5)
-// / phases): the performer at a random place (x -600..600 mm, z 2200..3600 mm, facing
-// -30..30 degrees) in a random room, 320x240 with the Kinect v1 sensor model; the
-// person's mask is SegmentPerson's, as at inference, and a frame where it finds no
-// person is skipped. Calls visit(frame, mask, truth); returns the frames visited.
-// Deterministic for the options (lib/forest's generator, no std:: distributions).
+// / phases, or a random pose: random_pose_every): the performer at a random place (x -600..600 mm, z 2200..3600 mm,
+// facing -30..30 degrees) in a random room, 320x240 with the Kinect v1 sensor model; the person's mask is
+// SegmentPerson's, as at inference, and a frame where it finds no person is skipped. Calls visit(frame, mask, truth);
+// returns the frames visited. Deterministic for the options (lib/forest's generator, no std:: distributions).
 size_t ForEachSyntheticTrainingFrame(
     const SyntheticTrainingOptions& options,
     const std::function<void(const DepthFrame& frame, const Mask& mask, const Skeleton& truth)>& visit);

@@ -79,3 +79,8 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(cli_eval_multi_one_pair PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
     ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAP_SHARED_DATA=${DEPTHCAP_SHARED_DATA}")
 endif()
+
+# train-pose's synthetic frames (compiled in here: they are the CLI's, not a library's).
+depthcap_test(synthetic_frames_test
+  SOURCES synthetic_frames_test.cc ${PROJECT_SOURCE_DIR}/app/depthcap/synthetic_frames.cc
+  DEPS depthcap_forest depthcap_performer depthcap_segment depthcap_synth)
