@@ -15,8 +15,12 @@
 namespace depthcap::app {
 
 struct SyntheticTrainingOptions {
-  std::vector<double> heights_mm{1500, 1650, 1750, 1850};  // performers, floor to head top
-  int phases = 40;                                         // frames per motion loop and height
+  // The performers' sizes, floor to head top: their solids' radii; a motion's frames
+  // keep its own body's bones (1750 mm), a random pose's are this size's. (Motion
+  // frames with bones of these sizes measured 1.2 mm better poses but 9.8 points
+  // fewer actions recognised: docs/forest.md, "Random poses".)
+  std::vector<double> heights_mm{1500, 1650, 1750, 1850};
+  int phases = 40;  // frames per motion loop and height
   // Every Nth of them (phases 1, N + 1, 2N + 1, ...) a random pose of the same body
   // instead of the motion's (the limbs anywhere a joint allows); 0: none.
   int random_pose_every = 2;

@@ -18,7 +18,8 @@ std::vector<Skeleton> Truths(int random_pose_every) {
   o.phases = 2;
   o.random_pose_every = random_pose_every;
   std::vector<Skeleton> out;
-  ForEachSyntheticTrainingFrame(o, [&](const DepthFrame&, const Mask&, const Skeleton& truth) { out.push_back(truth); });
+  ForEachSyntheticTrainingFrame(o,
+                                [&](const DepthFrame&, const Mask&, const Skeleton& truth) { out.push_back(truth); });
   return out;
 }
 
