@@ -2,7 +2,8 @@
 # Runs inside an amd64 container with the arm64 depthcap packages installed (arm64 a
 # foreign architecture; tools/package-tests arm64): their binaries under
 # qemu-aarch64-static -L / (the arm64 loader and libraries the packages pulled in).
-#   depthcap devices lists the virtual camera driver; depthcapd --check-config
+#   depthcap devices lists the virtual camera driver; a database takes the packaged
+#   joint model (depthcap-joint-model, Architecture: all); depthcapd --check-config
 #   accepts the shipped configuration; depthcapd, as user depthcap, streams the
 #   virtual camera to oscdump on 127.0.0.1 for a few frames and stops by itself.
 set -eu
@@ -22,6 +23,11 @@ grep -q 'aarch64-linux-gnu/OpenNI2/Drivers' /tmp/devices.txt || fail "not the ar
 grep -q libDepthcapVirtual.so.0 /tmp/devices.txt || fail "no virtual camera driver: $(cat /tmp/devices.txt)"
 grep -q 'uri: depthcap-virtual://' /tmp/devices.txt || fail "OpenNI2 lists no virtual camera device: $(cat /tmp/devices.txt)"
 echo "ok: depthcap devices (arm64) lists libDepthcapVirtual.so.0 and its device"
+
+model=/usr/share/depthcap/joint-model.model
+q /usr/bin/depthcap db create /tmp/learned.db --joint-model "$model" >/tmp/db.txt 2>&1 || fail "db create --joint-model: $(cat /tmp/db.txt)"
+q /usr/bin/depthcap db info /tmp/learned.db | grep -q 'joint_model: [0-9a-f]\{16\}' || fail "db info names no joint model"
+echo "ok: a database with the packaged joint model (arm64)"
 
 q /usr/bin/depthcapd --check-config /etc/depthcap/depthcap.toml || fail "depthcapd --check-config"
 echo "ok: depthcapd --check-config /etc/depthcap/depthcap.toml (arm64)"
