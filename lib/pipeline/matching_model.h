@@ -47,10 +47,11 @@ class MatchingModel {
   const forest::Forest* joint_model() const { return database_.joint_model.forest.get(); }
   bool empty() const { return features_.frame_count() == 0; }
   // The live skeleton's median offset from the stored skeletons over the database's
-  // frames that hold both (LiveOffsets::Median, lib/pose/refine.h): the fusion's
-  // live_bias for this database, so that live joints defined otherwise than the
-  // enrolled skeletons' (a joint model trained on other skeletons) are fused in the
-  // database's definition. live_bias_frames() 0: no frame had both.
+  // frames that hold both (LiveOffsets::Median, lib/pose/refine.h). Where it says
+  // the live skeleton defines its joints otherwise (DefinesJointsOtherwise: a joint
+  // model trained on other skeletons than the enrolled ones), UserPipeline's recipe
+  // fuses with it as its live_bias, so the pose keeps the database's definition.
+  // live_bias_frames() 0: no frame had both.
   const std::array<Point3, kJointCount>& live_bias() const { return live_bias_; }
   size_t live_bias_frames() const { return live_bias_frames_; }
 

@@ -155,7 +155,7 @@ std::string Baselines(const EvalResults& r) {
   PoseRow(&md,
           std::string("the same with the daemon's ") +
               (r.options.live_skeleton == "morphological" ? "LearnedPoseRecipe()" : "JointModelPoseRecipe()") +
-              " constants (the live bias its database's where that defines the joints otherwise)",
+              " constants (the live bias its database's where the joints differ)",
           Fmt("%.1f", r.action_accuracy()), r.shipped);
   if (!r.options.quick)
     PoseRow(&md, "plain DTW over every motion, no shortlist", Fmt("%.1f", r.main().actions.acc_full()), r.plain_dtw);

@@ -173,8 +173,8 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   const VariantRow& fin = r.chosen();
   if (!o.quick) r.plain_dtw = ScoreVariant(plain_dtw, fin.v, r.pose.fusion);
   // The recipe the daemon ships for this live skeleton (the constants, rounded) on the
-  // same streams, with the live bias the daemon takes from its database's frames
-  // (MatchingModel::live_bias, UserPipeline's recipe).
+  // same streams, with the live bias the daemon takes from its database's frames where
+  // they define the joints otherwise (MatchingModel::live_bias, UserPipeline's recipe).
   PoseRecipe shipped = o.live_skeleton == "morphological" ? LearnedPoseRecipe() : JointModelPoseRecipe();
   LiveOffsets database_bias;
   for (const EvalFrame* f : setup.db_frames) {
