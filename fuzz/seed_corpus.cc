@@ -194,6 +194,10 @@ void ConfigSeeds(const fs::path& out) {
          "override refused");
   const std::string printed = DaemonConfigToToml(two);
   WriteSeed(out, "config", "printed.toml", printed);
+  // The input that once stopped toml++ on an assertion (text_limits.h): refused now.
+  const std::string brace = "[camera]\nuri = [}\n";
+  WriteSeed(out, "config", "array-brace.toml", brace);
+  Expect(!ParseDaemonConfig(brace, "array-brace.toml", nullptr).ok(), "'[}' accepted");
   // Every printed key as an override line: "[camera]" + "uri = \"x\"" -> camera.uri=x.
   std::istringstream lines(printed);
   std::string line, section, overrides;

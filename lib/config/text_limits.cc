@@ -228,6 +228,13 @@ class StructureScan {
 
   void ValueChar(char c) {
     in_bare_value_ = false;
+    // toml++ reads an array element without checking it is not a '}' (a debug
+    // assertion, an assumption in some release builds): "[}" and "[1, }" stop here.
+    if (c == '}' && awaiting_element_) {
+      Fail(i_, "an array element is missing before this '}' (right after '[' or ','): an array ends with ']'");
+      return;
+    }
+    awaiting_element_ = false;
     if (c == '[' || c == '{') {
       const size_t depth = Depth() + value_key_parts_ + 1;
       if (depth > kMaxNesting) {
@@ -239,6 +246,7 @@ class StructureScan {
       kinds_.push_back(c);
       value_key_parts_ = 0;
       ++i_;
+      awaiting_element_ = c == '[';
       if (c == '{')
         StartKey();
       else
@@ -252,6 +260,7 @@ class StructureScan {
       const bool in_table = !kinds_.empty() && kinds_.back() == '{';
       if (!kinds_.empty() && !in_table) CountEntry();
       ++i_;
+      awaiting_element_ = !kinds_.empty() && !in_table;
       if (in_table)
         StartKey();
       else
@@ -288,6 +297,7 @@ class StructureScan {
       }
     }
     j = std::min(j, text_.size());
+    awaiting_element_ = false;
     if (context_ == Context::kKey) {
       in_bare_part_ = false;
       AddKeyPart();
@@ -312,9 +322,10 @@ class StructureScan {
   std::vector<char> kinds_;         // '[' or '{', parallel to containers_
   bool in_header_ = false;
   bool in_bare_part_ = false;
-  bool in_bare_value_ = false;  // the last character was part of a bare value (1, true, 1979-05-27)
-  size_t header_parts_ = 0;     // the last [table] header's dotted parts
-  size_t key_parts_ = 0;        // of the key being read
+  bool in_bare_value_ = false;     // the last character was part of a bare value (1, true, 1979-05-27)
+  bool awaiting_element_ = false;  // after an array's '[' or ',', blanks and comments (its next element)
+  size_t header_parts_ = 0;        // the last [table] header's dotted parts
+  size_t key_parts_ = 0;           // of the key being read
   size_t key_bytes_ = 0;
   size_t value_key_parts_ = 0;  // the parts of the key whose value is being read
   size_t entries_ = 0;

@@ -1,8 +1,10 @@
 // Limits on a config file's text, checked before the TOML parser sees it: toml++
 // recurses once per nesting level (a key of 150000 dotted parts overflows the stack),
 // keeps the whole document in memory (a file of 10^6 tables takes hundreds of MB) and
-// has undefined behaviour on some non-ASCII characters outside strings. A daemon
-// config needs none of these, so a file that goes beyond them is refused unparsed.
+// has undefined behaviour on some non-ASCII characters outside strings, and asserts
+// (or assumes, in some release builds) that a table header starts with its name and
+// that an array element is not a '}'. A daemon config needs none of these, so a file
+// that goes beyond them is refused unparsed.
 //
 // Internal to lib/config (parse.cc, override.cc); the limits are documented in docs/service.md.
 // Thread-safety: pure functions.

@@ -170,6 +170,20 @@ TEST_CASE("A table header without a name is refused before the parser", "[config
   CHECK(Parse("[ camera ]\n[[ \"target\" ]]\n").config.ok());
 }
 
+TEST_CASE("A '}' where an array element belongs is refused before the parser", "[config][limits]") {
+  // toml++ 3.3.0 asserts (in a debug build) that an array element does not start
+  // with '}'; found by the config fuzz target (a bit flipped in the example config).
+  CheckRefused("s=[}", 1, {"an array element is missing before this '}'"});
+  CheckRefused("[camera]\nuri = [1, }\n", 2, {"array element is missing"});
+  CheckRefused("a = [ # note\n  }\n", 2, {"array element is missing"});
+  CheckRefused("a = [[1], [\t}]]\n", 1, {"array element is missing"});
+  CheckRefused("a = {b = [}]}\n", 1, {"array element is missing"});
+  // What the parser reports itself, and what is valid, passes the scan.
+  CHECK_FALSE(Mentions(Parse("a = [1, ]\nb = [ ]\nc = [\n]\nd = [{x = 1}, {y = 2}]\n"), "not parsed"));
+  CHECK(Mentions(Parse("a = {b = 1, }\n"), "t.toml:1: not valid TOML"));
+  CHECK_FALSE(Mentions(Parse("a = \"[}\" # [}\nb = '[, }'\n"), "not parsed"));
+}
+
 TEST_CASE("Strings, literal strings and comments do not count as structure", "[config][limits]") {
   const std::string brackets = Repeat("[{", 20);
   const Parsed p = Parse("# " + brackets + "\n[camera]\nuri = \"depthcap-virtual://x?" + brackets +
