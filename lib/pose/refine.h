@@ -104,7 +104,7 @@ class LiveOffsets {
 // shoulders, hips: rigid about the torso, so their offset is a definition, not a
 // pose's mistake) more than kOtherDefinitionMm off. Measured on MSR Action3D's
 // databases (docs/accuracy.md, "The live bias comes from the database"): a joint
-// model trained on such skeletons 12 mm at most, the morphological skeleton 52-125
+// model trained on such skeletons 11 mm at most, the morphological skeleton 52-125
 // mm, a model of the synthetic performer 128-194 mm.
 inline constexpr float kOtherDefinitionMm = 50.0f;
 bool DefinesJointsOtherwise(const std::array<Point3, kJointCount>& offsets);
