@@ -14,7 +14,7 @@ using Clock = std::chrono::steady_clock;
 // Which live skeleton a database gives the pipeline and, for the log, how its joints
 // sit against the database's skeletons (MatchingModel::live_bias): removed by the
 // pose where the trunk's offset says the joints are defined otherwise
-// (DefinesJointsOtherwise), else the recipe's own bias stays.
+// (DefinesJointsOtherwise), else none is (DatabaseLiveBias).
 std::string LiveSkeletonName(const MatchingModel& model) {
   const MotionDatabase& db = model.database();
   std::string name = db.joint_model.present() ? "joint model " + db.joint_model.sha256.substr(0, 16) : "morphological";

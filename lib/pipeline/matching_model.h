@@ -50,8 +50,8 @@ class MatchingModel {
   // frames that hold both (LiveOffsets::Median, lib/pose/refine.h). Where it says
   // the live skeleton defines its joints otherwise (DefinesJointsOtherwise: a joint
   // model trained on other skeletons than the enrolled ones), UserPipeline's recipe
-  // fuses with it as its live_bias, so the pose keeps the database's definition.
-  // live_bias_frames() 0: no frame had both.
+  // fuses with it as its live_bias, so the pose keeps the database's definition;
+  // else with none (DatabaseLiveBias). live_bias_frames() 0: no frame had both.
   const std::array<Point3, kJointCount>& live_bias() const { return live_bias_; }
   size_t live_bias_frames() const { return live_bias_frames_; }
 

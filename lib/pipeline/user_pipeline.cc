@@ -54,8 +54,7 @@ void UserPipeline::SetModel(std::shared_ptr<const MatchingModel> model) {
 
 PoseRecipe UserPipeline::RecipeFor(const PipelineOptions& options, const MatchingModel* model) {
   PoseRecipe r = model && model->joint_model() != nullptr ? options.joint_model_pose : options.pose;
-  if (model && model->live_bias_frames() > 0 && DefinesJointsOtherwise(model->live_bias()))
-    r.fusion.live_bias = model->live_bias();
+  if (model && model->live_bias_frames() > 0) r.fusion.live_bias = DatabaseLiveBias(model->live_bias());
   return r;
 }
 

@@ -111,10 +111,11 @@ class UserPipeline {
   // The user left: the matcher's window, the smoothing and the held output go.
   void Reset();
 
-  // The pose recipe for the model's live skeleton (PipelineOptions), with the
-  // model's live bias (MatchingModel::live_bias) in place of the recipe's own where
-  // it says the database defines the joints otherwise (DefinesJointsOtherwise,
-  // lib/pose/refine.h). Null model: options.pose.
+  // The pose recipe for the model's live skeleton (PipelineOptions), its live bias
+  // the database's (DatabaseLiveBias(MatchingModel::live_bias), lib/pose/refine.h:
+  // the median offsets where the database defines the joints otherwise, else none).
+  // The recipe's own bias stays only for a database without live skeletons (files
+  // enrolled before schema 3). Null model: options.pose.
   static PoseRecipe RecipeFor(const PipelineOptions& options, const MatchingModel* model);
 
  private:

@@ -253,6 +253,10 @@ bool DefinesJointsOtherwise(const std::array<Point3, kJointCount>& offsets) {
   return false;
 }
 
+std::array<Point3, kJointCount> DatabaseLiveBias(const std::array<Point3, kJointCount>& median_offsets) {
+  return DefinesJointsOtherwise(median_offsets) ? median_offsets : std::array<Point3, kJointCount>{};
+}
+
 PoseRecipe LearnedPoseRecipe() {
   PoseRecipe r;
   r.top_motions = 8;

@@ -109,6 +109,12 @@ class LiveOffsets {
 inline constexpr float kOtherDefinitionMm = 50.0f;
 bool DefinesJointsOtherwise(const std::array<Point3, kJointCount>& offsets);
 
+// The live bias a database's median offsets give the fusion: the offsets where they
+// define the joints otherwise (DefinesJointsOtherwise), else none (all 0: the live
+// skeleton defines its joints as the database does, and what offsets remain are its
+// pose-dependent mistakes, which the fusion's weights and gap already answer).
+std::array<Point3, kJointCount> DatabaseLiveBias(const std::array<Point3, kJointCount>& median_offsets);
+
 // The candidates' weighting by their agreement with the live silhouette and depth
 // (silhouette.h): SilhouetteWeights(fits, tau_mm) of the whole candidate, the fits
 // computed with `params`.

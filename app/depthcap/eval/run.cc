@@ -180,8 +180,7 @@ EvalResults Evaluate(const EvalOptions& o, const std::vector<EvalSequence>& sequ
   for (const EvalFrame* f : setup.db_frames) {
     if (f->has_live) database_bias.Add(f->live, f->truth);
   }
-  if (database_bias.pairs() > 0 && DefinesJointsOtherwise(database_bias.Median()))
-    shipped.fusion.live_bias = database_bias.Median();
+  if (database_bias.pairs() > 0) shipped.fusion.live_bias = DatabaseLiveBias(database_bias.Median());
   r.shipped = ScoreVariant(r.main().streams, VariantOf(shipped, "shipped"), shipped.fusion);
   ActionRules(cfg, loso_actions, test_actions, &r);
   if (!o.quick) r.shortlists = ShortlistAblation(train, test, cfg);

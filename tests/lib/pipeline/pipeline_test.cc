@@ -392,16 +392,35 @@ TEST_CASE("the live bias is the database's: live joints are fused in its skeleto
   CHECK(compared >= frames.size() / 2);
 }
 
-TEST_CASE("a database that defines the joints as the live skeleton does keeps the recipe's own bias", "[pipeline]") {
+TEST_CASE("a database that defines the joints as the live skeleton does gives no live bias", "[pipeline]") {
+  const size_t hand = static_cast<size_t>(Joint::kLeftHand), head = static_cast<size_t>(Joint::kHead);
+  PipelineOptions options;
+  options.pose.fusion.live_bias[hand] = {0, 77, 0};  // a recipe's own bias
+  options.joint_model_pose.fusion.live_bias[hand] = {0, 77, 0};
   // The small joint model's offsets from the synthetic performer's exact joints are
   // its own mistakes, a few mm on the trunk: not a definition to remove.
-  const auto model = MatchingModel::Build(DatabaseWithJointModel(testing::SmallJointModel()), Options());
-  REQUIRE(model->live_bias_frames() > 0);
-  REQUIRE_FALSE(DefinesJointsOtherwise(model->live_bias()));
-  PipelineOptions options;
-  options.joint_model_pose.fusion.live_bias[static_cast<size_t>(Joint::kLeftHand)] = {0, 77, 0};
-  CHECK(UserPipeline::RecipeFor(options, model.get()).fusion.live_bias[static_cast<size_t>(Joint::kLeftHand)].y == 77);
+  const auto learned = MatchingModel::Build(DatabaseWithJointModel(testing::SmallJointModel()), Options());
+  REQUIRE(learned->live_bias_frames() > 0);
+  REQUIRE_FALSE(DefinesJointsOtherwise(learned->live_bias()));
+  CHECK(UserPipeline::RecipeFor(options, learned.get()).fusion.live_bias[hand].y == 0);
+  // Stored skeletons that are the live ones (enrolled with --skeleton morph): 0 exactly.
+  MotionDatabase own = Database();
+  for (Motion& m : own.motions) {
+    for (MotionFrame& f : m.frames) f.skeleton = f.live;
+  }
+  const auto same = MatchingModel::Build(std::move(own), Options());
+  REQUIRE(same->live_bias_frames() > 0);
+  CHECK(same->live_bias()[hand].y == 0);
+  CHECK(UserPipeline::RecipeFor(options, same.get()).fusion.live_bias[hand].y == 0);
+  // Another definition: the database's offsets.
   const auto moved = MatchingModel::Build(MovedSkeletons(Joint::kHead, {0, 0, 150}), Options());
-  CHECK(UserPipeline::RecipeFor(options, moved.get()).fusion.live_bias[static_cast<size_t>(Joint::kHead)].z ==
-        moved->live_bias()[static_cast<size_t>(Joint::kHead)].z);
+  CHECK(UserPipeline::RecipeFor(options, moved.get()).fusion.live_bias[head].z == moved->live_bias()[head].z);
+  // No live skeletons stored (files before schema 3): the recipe's own.
+  MotionDatabase old = Database();
+  for (Motion& m : old.motions) {
+    for (MotionFrame& f : m.frames) f.has_live = false;
+  }
+  const auto legacy = MatchingModel::Build(std::move(old), Options());
+  CHECK(legacy->live_bias_frames() == 0);
+  CHECK(UserPipeline::RecipeFor(options, legacy.get()).fusion.live_bias[hand].y == 77);
 }

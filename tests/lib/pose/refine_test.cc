@@ -226,4 +226,7 @@ TEST_CASE("the trunk's offsets tell another definition of the joints from a pose
   offsets[static_cast<size_t>(Joint::kNeck)] = {};
   offsets[static_cast<size_t>(Joint::kRightHip)] = {-40, -40, 0};  // 57 mm
   CHECK(DefinesJointsOtherwise(offsets));
+  CHECK(DatabaseLiveBias(offsets)[static_cast<size_t>(Joint::kLeftHand)].y == 300);
+  offsets[static_cast<size_t>(Joint::kRightHip)] = {};
+  CHECK(DatabaseLiveBias(offsets)[static_cast<size_t>(Joint::kLeftHand)].y == 0);  // mistakes are not removed
 }
