@@ -204,6 +204,7 @@ void LiveOffsets::Add(const Skeleton& live, const Skeleton& reference) {
     const Point3 d = Sub(Sub(live.joints[j].position, live.joints[root].position),
                          Sub(reference.joints[j].position, reference.joints[root].position));
     const float axes[3] = {d.x, d.y, d.z};
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z)) continue;  // a damaged joint
     for (size_t a = 0; a < 3; ++a) {
       sum_[j][a] += axes[a];
       const long mm =

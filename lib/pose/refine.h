@@ -66,7 +66,7 @@ Skeleton FuseRootRelative(const Skeleton& retrieved, const Skeleton& live, const
 // JointFusion::live_bias holds it: per joint, over the pairs added, the offsets
 //   (live_j - live_torso) - (reference_j - reference_torso)   (mm, camera axes),
 // from the pairs where the live joint and the reference's joint and torso have a
-// confidence > 0 (the torso's own entry stays 0). A joint model whose training
+// confidence > 0 and finite positions (the torso's own entry stays 0). A joint model whose training
 // skeletons define the joints otherwise than the database's skeletons do (the
 // synthetic performer's anatomical joints against MSR Action3D's tracker's: the
 // head and neck about 180 mm apart, mostly in depth) is offset so in every frame; a

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include "lib/pose/refine.h"
 
 using namespace depthcap;
@@ -211,6 +213,15 @@ TEST_CASE("live offsets: the median is what the frames share, not what a wrong j
   CHECK(offsets.Median()[foot].y == -LiveOffsets::kMedianRangeMm);
   CHECK(offsets.Mean()[foot].y == Approx(-5000));
   CHECK(LiveOffsets().Median()[head].z == 0);
+  // A damaged position (not finite) is left out, not binned.
+  Skeleton damaged = reference;
+  damaged.joints[head].position.z = std::numeric_limits<float>::quiet_NaN();
+  damaged.joints[foot].position.x = std::numeric_limits<float>::infinity();
+  offsets.Add(damaged, reference);
+  offsets.Add(reference, damaged);
+  CHECK(offsets.Median()[head].z == 102);
+  CHECK(offsets.Mean()[head].z == Approx(301.5));
+  CHECK(offsets.Mean()[foot].y == Approx(-5000));
 }
 
 TEST_CASE("the trunk's offsets tell another definition of the joints from a pose's mistakes", "[pose][refine]") {
