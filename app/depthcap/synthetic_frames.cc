@@ -70,7 +70,7 @@ size_t ForEachSyntheticTrainingFrame(
         const PerformerRenderer renderer(RandomRoom(room_seed, where.x_mm, where.z_mm), 320, 240);
         const double t = motion->duration_s * (i + 0.5) / options.phases;
         const bool random_pose =
-            options.random_pose_every > 0 && i % options.random_pose_every == 1 % options.random_pose_every;
+            options.random_pose_every == 1 || (options.random_pose_every > 1 && i % options.random_pose_every == 1);
         const Pose pose = random_pose ? PoseFromAngles(body, RandomAngles(rng)) : SampleMotion(*motion, t);
         const PerformerFrame f = renderer.Render(body, pose, where, FrameSeed(room_seed, static_cast<uint64_t>(i)));
         const Result<Segmentation> person = SegmentPerson(f.frame);

@@ -105,7 +105,7 @@ void UserPipeline::Reset() {
 // The matched frames' skeletons (the best motions', the nearest frames') placed onto
 // the live person, refined with the live skeleton, smoothed.
 Skeleton UserPipeline::Pose(const DepthFrame& frame, const PersonObservation& seen, double db_fy, double live_fy) {
-  const PoseRecipe& recipe = Recipe();
+  const PoseRecipe& recipe = recipe_;
   const PersonAnchor live = AnchorOf(seen.stats, live_fy);
   auto placed = [&](uint32_t motion, uint32_t index) {
     const MotionFrame& m = model_->frame(motion, index);

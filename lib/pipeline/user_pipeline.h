@@ -121,14 +121,13 @@ class UserPipeline {
  private:
   void Match(const DepthFrame& frame, const PersonObservation& seen, PipelineOutput* out);
   Skeleton Pose(const DepthFrame& frame, const PersonObservation& seen, double db_fy, double live_fy);
-  const PoseRecipe& Recipe() const { return recipe_; }
   static void Hold(const PipelineOutput& last, PipelineOutput* out);
 
   PipelineOptions options_;
   std::shared_ptr<const MatchingModel> model_;
   std::unique_ptr<StreamingMatcher> matcher_;
   size_t window_frames_ = 0;  // live frames in the matcher's window
-  PoseRecipe recipe_;
+  PoseRecipe recipe_;         // RecipeFor(options_, model_), set with the model
   PoseSmoother smoother_;
   bool has_last_ = false;
   PipelineOutput last_;  // the last frame with a skeleton
