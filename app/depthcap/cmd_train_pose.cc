@@ -5,7 +5,8 @@
 //   --data DIR         the MSR Action3D folder (depth/ and skeleton/)
 //   --synthetic        instead: the synthetic performer (synthetic_frames.h), what a
 //                      product may ship; --phases N frames per motion and height,
-//                      --random-poses N every Nth of them a random pose (default 2)
+//                      --random-poses N every Nth of them a random pose (default 2),
+//                      --bvh A.bvh,B.bvh motions of BVH files rendered as well
 //   --subjects 1,3,..  the training subjects (default 1,3,5,7: the default split's)
 //   --frame-step N     every N-th frame of each sequence (default 2)
 //   --pixels N         random person pixels per frame (default 300)
@@ -19,9 +20,11 @@
 //
 // The person's pixels are SegmentPerson's mask, as at inference; frames whose truth
 // lacks a joint, or where no person is found, are skipped.
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/depthcap/args.h"
@@ -32,6 +35,7 @@
 #include "lib/forest/rng.h"
 #include "lib/forest/train.h"
 #include "lib/io/msr_action3d.h"
+#include "lib/performer/bvh_motion.h"
 #include "lib/performer/motion.h"
 #include "lib/segment/segment.h"
 #include "platform/fs/atomic_file.h"
@@ -61,7 +65,8 @@ void AddFrame(const DepthFrame& frame, const Mask& mask, const Skeleton& truth, 
 // The synthetic performer's training frames (synthetic_frames.h) into `set`.
 void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, int pixels, bool mirror, uint64_t seed,
                          forest::TrainingSet* set, LoadCounts* counts) {
-  const size_t total = MotionNames().size() * synthetic.heights_mm.size() * static_cast<size_t>(synthetic.phases);
+  const size_t motions = MotionNames().size() + synthetic.extra_motions.size();
+  const size_t total = motions * synthetic.heights_mm.size() * static_cast<size_t>(synthetic.phases);
   Progress progress("train-pose: synthetic frames", total);
   uint64_t frame_id = 0;
   ForEachSyntheticTrainingFrame(synthetic, [&](const DepthFrame& frame, const Mask& mask, const Skeleton& truth) {
@@ -69,6 +74,29 @@ void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, int pixels, 
     AddFrame(frame, mask, truth, pixels, mirror, seed, frame_id++, set, counts);
   });
   progress.Finish();
+}
+
+// The motions of the comma-separated BVH files, in place (the placement is the
+// training's); false (reported, naming the file) when one cannot be read or lacks a
+// joint.
+bool LoadBvhMotions(const std::string& list, std::vector<MotionClip>* out) {
+  size_t begin = 0;
+  while (begin <= list.size()) {
+    const size_t end = std::min(list.find(',', begin), list.size());
+    const std::string path = list.substr(begin, end - begin);
+    begin = end + 1;
+    if (path.empty()) continue;
+    Result<BvhClip> clip = ReadBvhFile(path);
+    BvhImportOptions in_place;
+    in_place.keep_travel = false;
+    Result<MotionClip> motion = clip.ok() ? MotionFromBvh(*clip, in_place) : Result<MotionClip>(clip.status());
+    if (!motion.ok()) {
+      std::fprintf(stderr, "depthcap train-pose: --bvh: %s\n", motion.status().ToString().c_str());
+      return false;
+    }
+    out->push_back(std::move(*motion));
+  }
+  return true;
 }
 
 // Adds every `step`-th frame of the sequences to `set`; false (reported) on a read error.
@@ -99,7 +127,7 @@ bool LoadFrames(const std::vector<MsrSequence>& seqs, int step, int pixels, bool
 void PrintHelp() {
   std::printf(
       "usage: depthcap train-pose (--data DIR [--subjects 1,3,5,7] [--frame-step N]\n"
-      "                            | --synthetic [--phases N] [--random-poses N])\n"
+      "                            | --synthetic [--phases N] [--random-poses N] [--bvh A.bvh,B.bvh])\n"
       "                           [--pixels N] [--mirror 0|1] [--seed N]\n"
       "                           [--trees N] [--depth N] [--features N] [--thresholds N] [--min-leaf N]\n"
       "                           [--modes N] [--vote-radius MM] [--threads N] --out MODEL\n"
@@ -107,6 +135,7 @@ void PrintHelp() {
       "  --synthetic       the synthetic performer instead: every built-in motion, 4 heights, in generated rooms\n"
       "  --phases N        with --synthetic: frames per motion and height (default 40)\n"
       "  --random-poses N  with --synthetic: every N-th of them a random pose instead (default 2; 0: none)\n"
+      "  --bvh LIST        with --synthetic: also the motions of these BVH files (comma-separated), in place\n"
       "  --subjects LIST   training subjects (default 1,3,5,7)\n"
       "  --frame-step N    every N-th frame of a sequence (default 2)\n"
       "  --pixels N        random person pixels per frame (default 300)\n"
@@ -135,6 +164,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   synthetic_options.phases = static_cast<int>(p.IntOption("--phases", synthetic_options.phases));
   synthetic_options.random_pose_every =
       static_cast<int>(p.IntOption("--random-poses", synthetic_options.random_pose_every));
+  const std::string bvh = p.Option("--bvh", "");
   const std::string out = p.Option("--out", "");
   std::set<int> subjects;
   if (!ParseNumberList(p.Option("--subjects", "1,3,5,7"), 1, 99, &subjects))
@@ -153,6 +183,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
   if (data.empty() == !synthetic) p.Error("give one of --data DIR (MSR Action3D) or --synthetic");
+  if (!bvh.empty() && !synthetic) p.Error("--bvh needs --synthetic");
   if (synthetic_options.phases < 1 || synthetic_options.phases > 10000) p.Error("--phases must be 1..10000");
   if (synthetic_options.random_pose_every < 0 || synthetic_options.random_pose_every > 10000)
     p.Error("--random-poses must be 0..10000");
@@ -167,6 +198,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   LoadCounts counts;
   const uint64_t frames_seed = forest::SubSeed(o.seed, 1u << 20);
   if (synthetic) {
+    if (!LoadBvhMotions(bvh, &synthetic_options.extra_motions)) return 1;
     synthetic_options.seed = static_cast<uint32_t>(o.seed);
     LoadSyntheticFrames(synthetic_options, static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts);
   } else {
@@ -178,7 +210,11 @@ int RunTrainPose(const std::vector<std::string>& args) {
     if (!LoadFrames(*seqs, static_cast<int>(step), static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts))
       return 1;
   }
-  const std::string from = synthetic ? "the synthetic performer" : std::to_string(counts.sequences) + " sequences";
+  const size_t bvh_motions = synthetic_options.extra_motions.size();
+  const std::string from = !synthetic         ? std::to_string(counts.sequences) + " sequences"
+                           : bvh_motions == 0 ? "the synthetic performer"
+                                              : "the synthetic performer and " + std::to_string(bvh_motions) +
+                                                    (bvh_motions == 1 ? " BVH motion" : " BVH motions");
   std::printf("train-pose: %s, %zu frames (%zu skipped) + %zu mirrored, %zu pixels, %.1f MB of training data\n",
               from.c_str(), counts.frames, counts.skipped, counts.mirrored, set.size(),
               static_cast<double>(set.bytes()) / 1e6);

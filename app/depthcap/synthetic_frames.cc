@@ -47,6 +47,43 @@ PoseAngles RandomAngles(forest::Rng& rng) {
   return a;
 }
 
+// Anywhere in front of the camera a person of MSR Action3D's distances may stand
+// (x -600..600 mm, z 2200..3600 mm), facing it within 30 degrees.
+Placement RandomPlacement(forest::Rng& rng) {
+  Placement where;
+  where.x_mm = static_cast<double>(rng.Between(-600, 600));
+  where.z_mm = static_cast<double>(rng.Between(2200, 3600));
+  where.facing_deg = static_cast<double>(rng.Between(-30, 30));
+  return where;
+}
+
+// One motion's frames, every height and phase; *stream numbers the frames' random
+// streams across motions. Returns the frames visited.
+size_t VisitMotion(const MotionClip& motion, const SyntheticTrainingOptions& options, uint64_t* stream,
+                   const std::function<void(const DepthFrame&, const Mask&, const Skeleton&)>& visit) {
+  size_t visited = 0;
+  for (double height : options.heights_mm) {
+    BodyShape body = motion.body;
+    body.height_mm = height;
+    for (int i = 0; i < options.phases; ++i, ++*stream) {
+      forest::Rng rng(forest::SubSeed(options.seed, *stream));
+      const Placement where = RandomPlacement(rng);
+      const auto room_seed = static_cast<uint32_t>(rng.Next());
+      const PerformerRenderer renderer(RandomRoom(room_seed, where.x_mm, where.z_mm), 320, 240);
+      const double t = motion.duration_s * (i + 0.5) / options.phases;
+      const bool random_pose =
+          options.random_pose_every == 1 || (options.random_pose_every > 1 && i % options.random_pose_every == 1);
+      const Pose pose = random_pose ? PoseFromAngles(body, RandomAngles(rng)) : SampleMotion(motion, t);
+      const PerformerFrame f = renderer.Render(body, pose, where, FrameSeed(room_seed, static_cast<uint64_t>(i)));
+      const Result<Segmentation> person = SegmentPerson(f.frame);
+      if (!person.ok()) continue;
+      visit(f.frame, person->mask, f.truth);
+      ++visited;
+    }
+  }
+  return visited;
+}
+
 }  // namespace
 
 size_t ForEachSyntheticTrainingFrame(
@@ -56,30 +93,9 @@ size_t ForEachSyntheticTrainingFrame(
   uint64_t stream = 0;
   for (const std::string& name : MotionNames()) {
     Result<MotionClip> motion = ProceduralMotion(name);
-    if (!motion.ok()) continue;
-    for (double height : options.heights_mm) {
-      BodyShape body = motion->body;
-      body.height_mm = height;
-      for (int i = 0; i < options.phases; ++i, ++stream) {
-        forest::Rng rng(forest::SubSeed(options.seed, stream));
-        Placement where;
-        where.x_mm = static_cast<double>(rng.Between(-600, 600));
-        where.z_mm = static_cast<double>(rng.Between(2200, 3600));
-        where.facing_deg = static_cast<double>(rng.Between(-30, 30));
-        const auto room_seed = static_cast<uint32_t>(rng.Next());
-        const PerformerRenderer renderer(RandomRoom(room_seed, where.x_mm, where.z_mm), 320, 240);
-        const double t = motion->duration_s * (i + 0.5) / options.phases;
-        const bool random_pose =
-            options.random_pose_every == 1 || (options.random_pose_every > 1 && i % options.random_pose_every == 1);
-        const Pose pose = random_pose ? PoseFromAngles(body, RandomAngles(rng)) : SampleMotion(*motion, t);
-        const PerformerFrame f = renderer.Render(body, pose, where, FrameSeed(room_seed, static_cast<uint64_t>(i)));
-        const Result<Segmentation> person = SegmentPerson(f.frame);
-        if (!person.ok()) continue;
-        visit(f.frame, person->mask, f.truth);
-        ++visited;
-      }
-    }
+    if (motion.ok()) visited += VisitMotion(*motion, options, &stream, visit);
   }
+  for (const MotionClip& motion : options.extra_motions) visited += VisitMotion(motion, options, &stream, visit);
   return visited;
 }
 

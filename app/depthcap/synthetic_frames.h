@@ -11,6 +11,7 @@
 #include "lib/core/depth_frame.h"
 #include "lib/core/mask.h"
 #include "lib/core/skeleton.h"
+#include "lib/performer/motion.h"
 
 namespace depthcap::app {
 
@@ -25,9 +26,14 @@ struct SyntheticTrainingOptions {
   // instead of the motion's (the limbs anywhere a joint allows); 0: none.
   int random_pose_every = 2;
   uint32_t seed = 1;  // rooms, placements, facing, sensor noise
+  // Motions rendered after the built-in ones, the same way (heights, phases, random
+  // poses): BVH clips (MotionFromBvh, in place). A sampled motion's height rescales
+  // its poses, bones and all. The built-in motions' frames stay the same with or
+  // without them (their random streams come first).
+  std::vector<MotionClip> extra_motions;
 };
 
-// For every built-in motion, height and phase i of `phases` (t = duration * (i + 0.5)
+// For every built-in motion, then every extra motion, height and phase i of `phases` (t = duration * (i + 0.5)
 // / phases, or a random pose: random_pose_every): the performer at a random place (x
 // -600..600 mm, z 2200..3600 mm, facing -30..30 degrees) in a random room, 320x240
 // with the Kinect v1 sensor model; the person's mask is SegmentPerson's, as at

@@ -40,7 +40,8 @@ if(Python3_Interpreter_FOUND)
 
   # The write commands of `depthcap db` on damaged and duplicated input, and with a
   # joint model, end to end.
-  foreach(case damaged_writes import_duplicates joint_model synthetic_joint_model learn_room)
+  foreach(case damaged_writes import_duplicates joint_model synthetic_joint_model
+      synthetic_joint_model_bvh learn_room)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
     set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")

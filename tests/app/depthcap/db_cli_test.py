@@ -196,6 +196,66 @@ def case_synthetic_joint_model(work):
     assert "joint_model: " + sha256(model)[:16] in ok("info", learned).stdout
 
 
+def humanoid_bvh(path):
+    """A standing performer of the 15 joints MotionFromBvh maps (cm, T pose, 2 frames)."""
+    # (name, parent, offset cm, end site offset or None)
+    joints = [("Hips", None, (0, 95, 0), None), ("Spine", "Hips", (0, 10, 0), None),
+              ("Neck", "Spine", (0, 40, 0), None), ("Head", "Neck", (0, 10, 0), (0, 15, 0))]
+    for side, x in (("Left", 1), ("Right", -1)):
+        joints += [(side + "Arm", "Neck", (17 * x, -3, 0), None), (side + "ForeArm", side + "Arm", (28 * x, 0, 0), None),
+                   (side + "Hand", side + "ForeArm", (25 * x, 0, 0), (8 * x, 0, 0)),
+                   (side + "UpLeg", "Hips", (9 * x, -5, 0), None), (side + "Leg", side + "UpLeg", (0, -43, 0), None),
+                   (side + "Foot", side + "Leg", (0, -42, 0), (0, -5, 10))]
+
+    def block(name, depth):
+        _, parent, offset, end = next(j for j in joints if j[0] == name)
+        pad = "  " * depth
+        head = "ROOT" if parent is None else "JOINT"
+        channels = "6 Xposition Yposition Zposition" if parent is None else "3"
+        lines = [pad + head + " " + name, pad + "{", pad + "  OFFSET %d %d %d" % offset,
+                 pad + "  CHANNELS %s Zrotation Xrotation Yrotation" % channels]
+        for child in (j[0] for j in joints if j[1] == name):
+            lines += block(child, depth + 1)
+        if end is not None:
+            lines += [pad + "  End Site", pad + "  {", pad + "    OFFSET %d %d %d" % end, pad + "  }"]
+        return lines + [pad + "}"]
+
+    values = " ".join(["0"] * (6 + 3 * (len(joints) - 1)))
+    text = "\n".join(["HIERARCHY"] + block("Hips", 0) + ["MOTION", "Frames: 2", "Frame Time: 0.1", values, values])
+    with open(path, "w") as f:
+        f.write(text + "\n")
+
+
+def case_synthetic_joint_model_bvh(work):
+    """train-pose --synthetic --bvh renders a BVH file's motion beside the built-in
+    ones (every height and phase); a file it cannot use, or --bvh without
+    --synthetic, is refused by name before any training."""
+    bvh = os.path.join(work, "standing.bvh")
+    humanoid_bvh(bvh)
+    small = ["--phases", "1", "--trees", "1", "--depth", "4", "--features", "5", "--pixels", "20"]
+    model = os.path.join(work, "bvh.model")
+    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--bvh", bvh, "--out", model] + small,
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    m = re.search(r"train-pose: the synthetic performer and 1 BVH motion, (\d+) frames \((\d+) skipped\)", r.stdout)
+    assert m, r.stdout
+    assert int(m.group(1)) + int(m.group(2)) == 10 * 4, r.stdout  # 9 built-in motions + 1, 4 heights, 1 phase
+    missing = os.path.join(work, "missing.bvh")
+    armless = os.path.join(work, "armless.bvh")
+    with open(bvh) as f:
+        text = f.read()
+    with open(armless, "w") as f:
+        f.write(text.replace("LeftForeArm", "LeftPaw"))
+    for args, words in (([missing], ["missing.bvh"]), ([bvh + "," + armless], ["armless.bvh", "l_elbow"])):
+        r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--bvh"] + args + ["--out", model] + small,
+                           capture_output=True, text=True, timeout=60)
+        assert r.returncode == 1 and all(w in r.stderr for w in words), r.stderr
+        assert "trees" not in r.stdout, r.stdout
+    r = subprocess.run(DEPTHCAP + ["train-pose", "--data", work, "--bvh", bvh, "--out", model],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "--bvh needs --synthetic" in r.stderr, r.stderr
+
+
 def case_learn_room(work):
     """--learn-room on an OpenNI2 source that starts with its room empty (the virtual
     camera's empty=S): those frames are learned, counted and not enrolled; for any

@@ -1,19 +1,23 @@
 // train-pose --synthetic's frames: the built-in motions, and every Nth frame a random
-// pose of the same body in the same room.
+// pose of the same body in the same room; extra motions (BVH clips) after them.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "app/depthcap/synthetic_frames.h"
+#include "lib/performer/motion.h"
 
 using namespace depthcap;
 using namespace depthcap::app;
 
 namespace {
 
-std::vector<Skeleton> Truths(int random_pose_every) {
+std::vector<Skeleton> Truths(int random_pose_every, std::vector<MotionClip> extra = {}) {
   SyntheticTrainingOptions o;
+  o.extra_motions = std::move(extra);
   o.heights_mm = {1750};
   o.phases = 2;
   o.random_pose_every = random_pose_every;
@@ -31,6 +35,18 @@ float Bone(const Skeleton& s, Joint a, Joint b) {
 float Moved(const Skeleton& a, const Skeleton& b, Joint j) {
   const Point3 p = a[j].position, q = b[j].position;
   return std::fabs(p.x - q.x) + std::fabs(p.y - q.y) + std::fabs(p.z - q.z);
+}
+
+// The largest change, mm, of the distance between any two joints: 0 for the same pose
+// anywhere and facing anywhere.
+float LargestDistanceChange(const Skeleton& a, const Skeleton& b) {
+  float worst = 0;
+  for (size_t i = 0; i < kJointCount; ++i)
+    for (size_t j = i + 1; j < kJointCount; ++j) {
+      const auto ji = static_cast<Joint>(i), jj = static_cast<Joint>(j);
+      worst = std::max(worst, std::fabs(Bone(a, ji, jj) - Bone(b, ji, jj)));
+    }
+  return worst;
 }
 
 }  // namespace
@@ -57,4 +73,32 @@ TEST_CASE("every second synthetic training frame is a random pose of the same bo
     }
   }
   CHECK(random == mixed.size() / 2);
+}
+
+TEST_CASE("extra motions are rendered after the built-in ones, which stay the same", "[app][train-pose]") {
+  const std::vector<Skeleton> built_in = Truths(2);
+  Result<MotionClip> squat = ProceduralMotion("squat");
+  REQUIRE(squat.ok());
+  // A sampled clip, as MotionFromBvh makes one: the squat's poses at 50 fps.
+  MotionClip sampled;
+  sampled.name = "sampled squat";
+  sampled.body = squat->body;
+  sampled.native_height_mm = squat->body.height_mm;
+  sampled.frame_time_s = 0.02;
+  for (int k = 0; k * sampled.frame_time_s < squat->duration_s; ++k)
+    sampled.frames.push_back(SampleMotion(*squat, k * sampled.frame_time_s));
+  sampled.duration_s = sampled.frame_time_s * static_cast<double>(sampled.frames.size());
+  const std::vector<Skeleton> with_extra = Truths(2, {sampled});
+  REQUIRE(with_extra.size() == built_in.size() + 2);  // 1 more motion, 1 height, 2 phases
+  for (size_t i = 0; i < built_in.size(); ++i) {
+    INFO("frame " << i);
+    for (size_t j = 0; j < kJointCount; ++j)
+      CHECK(with_extra[i].joints[j].position.y == built_in[i].joints[j].position.y);
+  }
+  // Its first phase is the clip's pose, the built-in squat's first phase (frame 4:
+  // high_wave, both_arms_up, squat), elsewhere in another room: the same distances
+  // between every two joints, and not the first motion's.
+  const Skeleton& first = with_extra[built_in.size()];
+  CHECK(LargestDistanceChange(first, built_in[4]) < 5);
+  CHECK(LargestDistanceChange(first, built_in[0]) > 100);
 }
