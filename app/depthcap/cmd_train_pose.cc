@@ -183,6 +183,8 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
   if (data.empty() == !synthetic) p.Error("give one of --data DIR (MSR Action3D) or --synthetic");
+  if (p.Has("--bvh") && bvh.find_first_not_of(',') == std::string::npos)
+    p.Error("--bvh: expected BVH files, comma-separated");
   if (!bvh.empty() && !synthetic) p.Error("--bvh needs --synthetic");
   if (synthetic_options.phases < 1 || synthetic_options.phases > 10000) p.Error("--phases must be 1..10000");
   if (synthetic_options.random_pose_every < 0 || synthetic_options.random_pose_every > 10000)

@@ -254,6 +254,9 @@ def case_synthetic_joint_model_bvh(work):
     r = subprocess.run(DEPTHCAP + ["train-pose", "--data", work, "--bvh", bvh, "--out", model],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "--bvh needs --synthetic" in r.stderr, r.stderr
+    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--bvh", ",", "--out", model],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "--bvh: expected BVH files" in r.stderr, r.stderr
 
 
 def case_learn_room(work):
