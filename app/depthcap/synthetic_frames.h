@@ -33,13 +33,13 @@ struct SyntheticTrainingOptions {
   std::vector<MotionClip> extra_motions;
 };
 
-// For every built-in motion, then every extra motion, height and phase i of `phases` (t = duration * (i + 0.5)
-// / phases, or a random pose: random_pose_every): the performer at a random place (x
-// -600..600 mm, z 2200..3600 mm, facing -30..30 degrees) in a random room, 320x240
-// with the Kinect v1 sensor model; the person's mask is SegmentPerson's, as at
-// inference, and a frame where it finds no person is skipped. Calls visit(frame,
-// mask, truth); returns the frames visited. Deterministic for the options
-// (lib/forest's generator, no std:: distributions).
+// For every built-in motion, then every extra motion, height and phase i of `phases`
+// (t = duration * (i + 0.5) / phases, or a random pose: random_pose_every): the
+// performer at a random place (x -600..600 mm, z 2200..3600 mm, facing -30..30
+// degrees) in a random room, 320x240 with the Kinect v1 sensor model; the person's
+// mask is SegmentPerson's, as at inference, and a frame where it finds no person is
+// skipped. Calls visit(frame, mask, truth); returns the frames visited.
+// Deterministic for the options (lib/forest's generator, no std:: distributions).
 size_t ForEachSyntheticTrainingFrame(
     const SyntheticTrainingOptions& options,
     const std::function<void(const DepthFrame& frame, const Mask& mask, const Skeleton& truth)>& visit);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -95,10 +96,14 @@ TEST_CASE("extra motions are rendered after the built-in ones, which stay the sa
     for (size_t j = 0; j < kJointCount; ++j)
       CHECK(with_extra[i].joints[j].position.y == built_in[i].joints[j].position.y);
   }
-  // Its first phase is the clip's pose, the built-in squat's first phase (frame 4:
-  // high_wave, both_arms_up, squat), elsewhere in another room: the same distances
-  // between every two joints, and not the first motion's.
+  // Its first phase is the clip's pose, the built-in squat's first phase, elsewhere
+  // in another room: the same distances between every two joints, and not the first
+  // motion's.
+  const std::vector<std::string>& names = MotionNames();
+  const size_t squat_at = 2 * static_cast<size_t>(std::find(names.begin(), names.end(), "squat") - names.begin());
+  REQUIRE(squat_at > 0);
+  REQUIRE(squat_at < built_in.size());
   const Skeleton& first = with_extra[built_in.size()];
-  CHECK(LargestDistanceChange(first, built_in[4]) < 5);
+  CHECK(LargestDistanceChange(first, built_in[squat_at]) < 5);
   CHECK(LargestDistanceChange(first, built_in[0]) > 100);
 }
