@@ -96,18 +96,25 @@ bool ArgParser::Finish(size_t min_pos, size_t max_pos) {
   return errors_.empty();
 }
 
-bool ParseNumberList(const std::string& text, int min, int max, std::set<int>* out) {
-  if (text.empty()) return true;  // no list: nothing chosen
-  std::set<int> parsed;
+std::vector<std::string> SplitCommaList(const std::string& text) {
+  std::vector<std::string> items;
   size_t start = 0;
   while (start <= text.size()) {
     const size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
+    items.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return items;
+}
+
+bool ParseNumberList(const std::string& text, int min, int max, std::set<int>* out) {
+  if (text.empty()) return true;  // no list: nothing chosen
+  std::set<int> parsed;
+  for (const std::string& item : SplitCommaList(text)) {
     char* end = nullptr;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || v < min || v > max) return false;
     parsed.insert(static_cast<int>(v));
-    start = comma + 1;
   }
   out->insert(parsed.begin(), parsed.end());
   return true;

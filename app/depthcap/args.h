@@ -44,6 +44,10 @@ class ArgParser {
   std::vector<std::string> errors_;
 };
 
+// The items of a comma-separated text, in order, empty ones kept ("a,,b" -> "a", "",
+// "b"; "" -> one empty item).
+std::vector<std::string> SplitCommaList(const std::string& text);
+
 // Adds a comma-separated list of whole numbers in [min, max] ("1,3,5,7") to *out.
 // An empty text is an empty list (true). False, with *out unchanged, on an empty
 // item, a non-number or a value out of range.

@@ -76,15 +76,11 @@ void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, int pixels, 
   progress.Finish();
 }
 
-// The motions of the comma-separated BVH files, in place (the placement is the
+// The motions of the BVH files (empty names skipped), in place (the placement is the
 // training's); false (reported, naming the file) when one cannot be read or lacks a
 // joint.
-bool LoadBvhMotions(const std::string& list, std::vector<MotionClip>* out) {
-  size_t begin = 0;
-  while (begin <= list.size()) {
-    const size_t end = std::min(list.find(',', begin), list.size());
-    const std::string path = list.substr(begin, end - begin);
-    begin = end + 1;
+bool LoadBvhMotions(const std::vector<std::string>& paths, std::vector<MotionClip>* out) {
+  for (const std::string& path : paths) {
     if (path.empty()) continue;
     Result<BvhClip> clip = ReadBvhFile(path);
     BvhImportOptions in_place;
@@ -183,7 +179,8 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
   if (data.empty() == !synthetic) p.Error("give one of --data DIR (MSR Action3D) or --synthetic");
-  if (p.Has("--bvh") && bvh.find_first_not_of(',') == std::string::npos)
+  const std::vector<std::string> bvh_files = SplitCommaList(bvh);
+  if (p.Has("--bvh") && std::ranges::all_of(bvh_files, [](const std::string& f) { return f.empty(); }))
     p.Error("--bvh: expected BVH files, comma-separated");
   if (!bvh.empty() && !synthetic) p.Error("--bvh needs --synthetic");
   if (synthetic_options.phases < 1 || synthetic_options.phases > 10000) p.Error("--phases must be 1..10000");
@@ -200,7 +197,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   LoadCounts counts;
   const uint64_t frames_seed = forest::SubSeed(o.seed, 1u << 20);
   if (synthetic) {
-    if (!LoadBvhMotions(bvh, &synthetic_options.extra_motions)) return 1;
+    if (!LoadBvhMotions(bvh_files, &synthetic_options.extra_motions)) return 1;
     synthetic_options.seed = static_cast<uint32_t>(o.seed);
     LoadSyntheticFrames(synthetic_options, static_cast<int>(pixels), mirror == 1, frames_seed, &set, &counts);
   } else {

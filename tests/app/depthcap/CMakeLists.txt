@@ -81,6 +81,9 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAP_SHARED_DATA=${DEPTHCAP_SHARED_DATA}")
 endif()
 
+# The command-line helpers' list parsing (compiled in here: the CLI's own).
+depthcap_test(args_test SOURCES args_test.cc ${PROJECT_SOURCE_DIR}/app/depthcap/args.cc)
+
 # train-pose's synthetic frames (compiled in here: they are the CLI's, not a library's).
 depthcap_test(synthetic_frames_test
   SOURCES synthetic_frames_test.cc ${PROJECT_SOURCE_DIR}/app/depthcap/synthetic_frames.cc
