@@ -12,7 +12,6 @@
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include "app/depthcap/args.h"
 #include "app/depthcap/db_commands.h"
@@ -29,8 +28,8 @@ namespace {
 Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, const std::string& heights_text,
                                                uint32_t seed) {
   std::vector<std::string> motions;
-  std::stringstream in(motions_text);
-  for (std::string m; std::getline(in, m, ',');) {
+  for (const std::string& m : SplitCommaList(motions_text)) {
+    if (m.empty()) return Status::InvalidArgument("--synthetic: an empty motion name in '" + motions_text + "'");
     if (m == "all") {
       motions.insert(motions.end(), MotionNames().begin(), MotionNames().end());
     } else {
@@ -38,8 +37,7 @@ Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, 
     }
   }
   std::vector<double> heights;
-  std::stringstream hin(heights_text);
-  for (std::string h; std::getline(hin, h, ',');) {
+  for (const std::string& h : SplitCommaList(heights_text)) {
     char* end = nullptr;
     const double v = std::strtod(h.c_str(), &end);
     if (h.empty() || *end != '\0') return Status::InvalidArgument("--heights: '" + h + "' is not a height in mm");

@@ -18,7 +18,6 @@
 #include <cstdlib>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -372,8 +371,8 @@ bool ParseJointValues(const std::string& text, int32_t min, int32_t max, std::ar
       {"knees", {Joint::kLeftKnee, Joint::kRightKnee}},
       {"shoulders", {Joint::kLeftShoulder, Joint::kRightShoulder}},
       {"hips", {Joint::kLeftHip, Joint::kRightHip}}};
-  std::stringstream list(text);
-  for (std::string item; std::getline(list, item, ',');) {
+  if (text.empty()) return true;  // no list: the defaults stay
+  for (const std::string& item : SplitCommaList(text)) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos) return false;
     const std::string name = item.substr(0, eq);
@@ -447,10 +446,9 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   estimator.gather_cell_bits = static_cast<int>(p.IntOption("--gather-cell-bits", estimator.gather_cell_bits));
   const std::string windows_text = p.Option("--windows", "");
   if (!windows_text.empty()) {
-    std::stringstream list(windows_text);
     size_t n = 0;
     estimator.windows_mm.fill(0);
-    for (std::string w; std::getline(list, w, ',');) {
+    for (const std::string& w : SplitCommaList(windows_text)) {
       const long r = std::atol(w.c_str());
       if (r < 1 || r > 5000 || n == estimator.windows_mm.size()) {
         p.Error("--windows: up to 8 radii of 1..5000 mm, like 300,150,100");
@@ -487,10 +485,12 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
       p.Error("--res must be 320x240 or 640x480");
     }
     a.native = p.Flag("--native-resolution");
-    std::stringstream list(p.Option("--motions", ""));
-    for (std::string name; std::getline(list, name, ',');) {
-      if (name.empty()) p.Error("--motions: an empty name");
-      a.motions.insert(name);
+    const std::string motions = p.Option("--motions", "");
+    if (!motions.empty()) {
+      for (const std::string& name : SplitCommaList(motions)) {
+        if (name.empty()) p.Error("--motions: an empty name");
+        a.motions.insert(name);
+      }
     }
     if (!data.empty() || !subjects.empty() || limit != 0 || !model.empty())
       p.Error("--synthetic takes no --data, --subjects, --limit or --model");

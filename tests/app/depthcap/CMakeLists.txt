@@ -29,6 +29,16 @@ add_test(NAME cli_eval_skeleton_synthetic_bad_motion
 set_tests_properties(cli_eval_skeleton_synthetic_bad_motion PROPERTIES
   PASS_REGULAR_EXPRESSION "no synthetic motion 'wave'")
 
+# A stray comma in a list option is an empty item, named, before anything is read.
+add_test(NAME cli_eval_skeleton_empty_list_items
+  COMMAND depthcap eval-skeleton --data nowhere --model nowhere.model --windows 400, --max-bone hands=400,)
+set_tests_properties(cli_eval_skeleton_empty_list_items PROPERTIES
+  PASS_REGULAR_EXPRESSION "--windows: up to 8 radii[^\n]*\n[^\n]*--max-bone: expected JOINT=MM")
+add_test(NAME cli_eval_skeleton_synthetic_empty_motion
+  COMMAND depthcap eval-skeleton --synthetic --motions squat,)
+set_tests_properties(cli_eval_skeleton_synthetic_empty_motion PROPERTIES
+  PASS_REGULAR_EXPRESSION "--motions: an empty name")
+
 # Every command and db subcommand answers --help (the registry's or its own), and so
 # does depthcapd.
 if(Python3_Interpreter_FOUND)
@@ -41,7 +51,7 @@ if(Python3_Interpreter_FOUND)
   # The write commands of `depthcap db` on damaged and duplicated input, and with a
   # joint model, end to end.
   foreach(case damaged_writes import_duplicates joint_model synthetic_joint_model
-      synthetic_joint_model_bvh learn_room)
+      synthetic_joint_model_bvh synthetic_list_items learn_room)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
     set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")

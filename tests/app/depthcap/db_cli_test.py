@@ -132,6 +132,23 @@ def fails(words, *args):
         assert w in r.stderr, "'%s' not in: %s" % (w, r.stderr)
 
 
+def case_synthetic_list_items(work):
+    """Every item of --synthetic and --heights is checked: an empty one (a stray comma)
+    is named, exit 1, and an existing database is left as it was."""
+    path = os.path.join(work, "lists.db")
+    ok("enroll", path, "--synthetic", "squat", "--heights", "1600,1800")
+    assert "motions: 2" in ok("info", path).stdout
+    before = sha256(path)
+    for args, words in ((["--synthetic", "squat,"], ["--synthetic: an empty motion name in 'squat,'"]),
+                        (["--synthetic", "squat,,punch"], ["an empty motion name in 'squat,,punch'"]),
+                        (["--synthetic", "punch", "--heights", "1700,"], ["--heights: '' is not a height in mm"]),
+                        (["--synthetic", "punch", "--heights", "tall"], ["--heights: 'tall' is not a height"])):
+        fails(words, "enroll", path, *args)
+        assert sha256(path) == before, args
+    fails(["an empty motion name"], "enroll", os.path.join(work, "new.db"), "--synthetic", ",")
+    assert not os.path.exists(os.path.join(work, "new.db"))
+
+
 def identity_of(path):
     return re.search(r"^identity: (\w+)$", ok("info", path).stdout, re.M).group(1)
 
