@@ -105,7 +105,6 @@ void UserPipeline::Reset() {
 // The matched frames' skeletons (the best motions', the nearest frames') placed onto
 // the live person, refined with the live skeleton, smoothed.
 Skeleton UserPipeline::Pose(const DepthFrame& frame, const PersonObservation& seen, double db_fy, double live_fy) {
-  const PoseRecipe& recipe = recipe_;
   const PersonAnchor live = AnchorOf(seen.stats, live_fy);
   auto placed = [&](uint32_t motion, uint32_t index) {
     const MotionFrame& m = model_->frame(motion, index);
@@ -113,21 +112,21 @@ Skeleton UserPipeline::Pose(const DepthFrame& frame, const PersonObservation& se
   };
   std::vector<Skeleton> top, near;
   for (const MatchResult& c : matcher_->ranked()) {
-    if (top.size() >= std::max<size_t>(1, recipe.top_motions)) break;
+    if (top.size() >= std::max<size_t>(1, recipe_.top_motions)) break;
     top.push_back(placed(c.motion, c.frame));
   }
   const FeatureDatabase& f = model_->features();
   const FrameHits& hits = matcher_->newest_hits();
   std::vector<uint64_t> near_distances;  // the same frames' feature distances, for the weights
-  for (size_t i = 0; i < hits.nearest_frames.size() && near.size() < recipe.nearest_frames; ++i) {
+  for (size_t i = 0; i < hits.nearest_frames.size() && near.size() < recipe_.nearest_frames; ++i) {
     const uint32_t at = hits.nearest_frames[i], motion = f.motion_of[at];
     near.push_back(placed(motion, static_cast<uint32_t>(at - f.motions[motion].first)));
     if (i < hits.nearest_distances.size()) near_distances.push_back(hits.nearest_distances[i]);
   }
   const bool weighted = near_distances.size() == near.size();
   // The person's view only for a recipe that weighs by it (cells of ViewStepFor the width).
-  const PersonView view = recipe.silhouette ? ViewPerson(frame, seen.mask, ViewStepFor(frame.width)) : PersonView{};
-  const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe, frame.intrinsics,
+  const PersonView view = recipe_.silhouette ? ViewPerson(frame, seen.mask, ViewStepFor(frame.width)) : PersonView{};
+  const Skeleton pose = RefinePose(top, near, seen.has_live ? &seen.live : nullptr, recipe_, frame.intrinsics,
                                    weighted ? &near_distances : nullptr, SilhouetteEvidence{&view});
   return smoother_.Push(pose, frame.intrinsics, frame.capture_time_us);
 }
