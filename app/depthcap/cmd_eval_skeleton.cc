@@ -257,7 +257,7 @@ struct ForestTally {
   PoseTally forest_same;  // the estimator on the morphological skeleton's frames
   long morph_failed = 0;
   long no_person = 0;
-  long votes = 0, pixels = 0, thin_pixels = 0;
+  long votes = 0, pixels = 0;
 };
 
 void ScoreForestFrame(const forest::Forest& model, const forest::EstimatorOptions& estimator, const DepthFrame& frame,
@@ -274,7 +274,7 @@ void ScoreForestFrame(const forest::Forest& model, const forest::EstimatorOption
     ++t->no_person;
     return;
   }
-  t->votes += stats.votes, t->pixels += stats.pixels, t->thin_pixels += stats.thin_pixels;
+  t->votes += stats.votes, t->pixels += stats.pixels;
   t->forest.Add(*ours, truth);
   if (options == nullptr) return;
   const Result<Skeleton> morph = MorphologicalSkeleton(frame, person->mask, *options);
@@ -304,7 +304,6 @@ void PrintForestReport(const std::map<int, ForestTally>& subjects) {
   for (const auto& [subject, t] : subjects) {
     all.forest.Merge(t.forest), all.morph.Merge(t.morph), all.forest_same.Merge(t.forest_same);
     all.morph_failed += t.morph_failed, all.no_person += t.no_person, all.votes += t.votes, all.pixels += t.pixels;
-    all.thin_pixels += t.thin_pixels;
   }
   std::printf("root-relative joint error, mm (root = torso; p = frames with mean <= 150 mm)\n\n");
   std::printf("%-11s %9s %9s\n", "joint", "forest", "morph");
@@ -328,13 +327,12 @@ void PrintForestReport(const std::map<int, ForestTally>& subjects) {
   PrintForestRow("  forest", all.forest);
   PrintForestRow("  forest, morph's frames", all.forest_same);
   PrintForestRow("  morphological", all.morph);
-  const auto per_frame = [&](long n) {
-    return all.forest.frames > 0 ? static_cast<double>(n) / static_cast<double>(all.forest.frames) : 0.0;
-  };
   std::printf(
-      "no person on %ld frames; morphological skeleton failed on %ld; forest: %.0f pixels (and %.0f of thin "
-      "parts) and %.0f votes per frame\n",
-      all.no_person, all.morph_failed, per_frame(all.pixels), per_frame(all.thin_pixels), per_frame(all.votes));
+      "no person on %ld frames; morphological skeleton failed on %ld; forest: %.0f pixels and %.0f votes "
+      "per frame\n",
+      all.no_person, all.morph_failed,
+      all.forest.frames > 0 ? static_cast<double>(all.pixels) / static_cast<double>(all.forest.frames) : 0.0,
+      all.forest.frames > 0 ? static_cast<double>(all.votes) / static_cast<double>(all.forest.frames) : 0.0);
 }
 
 int RunForestEval(const std::string& model_path, const forest::EstimatorOptions& estimator,
@@ -409,8 +407,6 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "  --frame-step N   with --model: every N-th frame (default 1)\n"
         "  --forest-only    with --model: skip the morphological skeleton (quicker)\n"
         "  --vote-pixels N  with --model: about N person pixels vote (default 250)\n"
-        "  --thin-part-mm MM  with --model: where the person is at most MM wide, pixels on a grid of half\n"
-        "                   the stride vote for the limbs besides (default 100; 0: none)\n"
         "  --vote-radius MM with --model: longer votes are dropped (default 200)\n"
         "  --seed-cell-bits B   with --model: mean shift starts in the densest cell of edge 2^B mm (default 9;\n"
         "                   0: at the mean of the votes)\n"
@@ -445,7 +441,6 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   if (forest_only && model.empty()) p.Error("--forest-only needs --model");
   forest::EstimatorOptions estimator;
   estimator.target_pixels = static_cast<int>(p.IntOption("--vote-pixels", estimator.target_pixels));
-  estimator.thin_part_mm = static_cast<int32_t>(p.IntOption("--thin-part-mm", estimator.thin_part_mm));
   estimator.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", estimator.vote_radius_mm));
   estimator.seed_cell_bits = static_cast<int>(p.IntOption("--seed-cell-bits", estimator.seed_cell_bits));
   estimator.gather_cell_bits = static_cast<int>(p.IntOption("--gather-cell-bits", estimator.gather_cell_bits));
@@ -470,7 +465,6 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   if (estimator.candidates < 1 || estimator.candidates > forest::kMaxCandidates) p.Error("--candidates must be 1..8");
   if (estimator.gather_cell_bits < 0 || estimator.gather_cell_bits > 10) p.Error("--gather-cell-bits must be 0..10");
   if (estimator.target_pixels < 1 || estimator.target_pixels > 100000) p.Error("--vote-pixels must be 1..100000");
-  if (estimator.thin_part_mm < 0 || estimator.thin_part_mm > 1000) p.Error("--thin-part-mm must be 0..1000");
   if (estimator.vote_radius_mm < 1 || estimator.vote_radius_mm > 30000) p.Error("--vote-radius must be 1..30000");
   if (estimator.seed_cell_bits < 0 || estimator.seed_cell_bits > 12) p.Error("--seed-cell-bits must be 0..12");
   SkeletonOptions options;

@@ -171,38 +171,6 @@ IntPoint3 ChooseMode(const std::array<Mode, kMaxCandidates>& modes, int n, const
   return {pull(parent->x, p.x), pull(parent->y, p.y), pull(parent->z, p.z)};
 }
 
-// The first multiple of `step` at or after `a` (a >= 0).
-int FirstOnGrid(int a, int step) { return (a + step - 1) / step * step; }
-
-// Whether a run of `run` pixels at depth `depth_mm` spans at most `limit_q24` (mm in
-// Q24) with `inv_f_q24` = 1 / focal length in Q24.
-bool RunWithin(int run, int32_t depth_mm, int64_t inv_f_q24, int64_t limit_q24) {
-  return int64_t{run} * depth_mm * inv_f_q24 <= limit_q24;
-}
-
-using JointVotes = std::array<std::vector<WeightedVote>, kJointCount>;
-
-// Walks the person pixel `origin` (3D point `p`) down every tree and adds its leaves'
-// votes (p + offset) within each joint's radius (squared, r2) to `votes`, only the
-// limb joints' (IsLimbJoint) when `limbs_only`. Returns how many it added.
-long CastVotes(const Forest& forest, const DepthPatch& patch, const ProbeOrigin& origin, const IntPoint3& p,
-               const std::array<int64_t, kJointCount>& r2, bool limbs_only, JointVotes* votes) {
-  long kept = 0;
-  for (const Tree& tree : forest.trees) {
-    const uint32_t leaf = forest.Leaf(tree, patch, origin);
-    const Vote* vote = tree.votes.data() + tree.leaf_begin[leaf];
-    const Vote* end = tree.votes.data() + tree.leaf_begin[leaf + 1];
-    for (; vote < end; ++vote) {
-      const Vote& o = *vote;
-      if (limbs_only && !IsLimbJoint(static_cast<Joint>(o.joint))) continue;
-      if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2[o.joint]) continue;
-      (*votes)[o.joint].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
-      ++kept;
-    }
-  }
-  return kept;
-}
-
 JointState ToJoint(const IntPoint3& p, const Intrinsics& k, float confidence) {
   JointState j;
   j.position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
@@ -253,68 +221,6 @@ int VoteStride(long pixels, int target) {
   return s;
 }
 
-bool IsLimbJoint(Joint j) {
-  switch (j) {
-    case Joint::kLeftElbow:
-    case Joint::kLeftHand:
-    case Joint::kRightElbow:
-    case Joint::kRightHand:
-    case Joint::kLeftKnee:
-    case Joint::kLeftFoot:
-    case Joint::kRightKnee:
-    case Joint::kRightFoot: return true;
-    default: return false;
-  }
-}
-
-std::vector<GridPixel> ThinPartPixels(const DepthPatch& patch, const FixedCamera& cam, int stride, int32_t thin_mm) {
-  std::vector<GridPixel> out;
-  const int step = std::max(1, stride / 2);
-  if (thin_mm <= 0 || step == stride || patch.empty()) return out;
-  const int u0 = FirstOnGrid(patch.x0(), step), v0 = FirstOnGrid(patch.y0(), step);
-  const int u_end = patch.x0() + patch.width(), v_end = patch.y0() + patch.height();
-  if (u0 >= u_end || v0 >= v_end) return out;
-  const int cols = (u_end - u0 + step - 1) / step, rows = (v_end - v0 + step - 1) / step;
-  const int64_t limit = int64_t{thin_mm} << 24;
-  // The run along its column through each grid pixel (0 off the person).
-  std::vector<int> column_run(static_cast<size_t>(rows) * static_cast<size_t>(cols), 0);
-  for (int c = 0; c < cols; ++c) {
-    const int x = u0 + c * step - patch.x0();
-    for (int y = 0; y < patch.height();) {
-      if (patch.At(x, y) == 0) {
-        ++y;
-        continue;
-      }
-      int end = y;
-      while (end < patch.height() && patch.At(x, end) != 0) ++end;
-      for (int v = FirstOnGrid(y + patch.y0(), step); v < end + patch.y0(); v += step)
-        column_run[static_cast<size_t>((v - v0) / step) * static_cast<size_t>(cols) + static_cast<size_t>(c)] = end - y;
-      y = end;
-    }
-  }
-  for (int r = 0; r < rows; ++r) {
-    const int v = v0 + r * step, y = v - patch.y0();
-    for (int x = 0; x < patch.width();) {
-      if (patch.At(x, y) == 0) {
-        ++x;
-        continue;
-      }
-      int end = x;
-      while (end < patch.width() && patch.At(end, y) != 0) ++end;
-      for (int u = FirstOnGrid(x + patch.x0(), step); u < end + patch.x0(); u += step) {
-        if (u % stride == 0 && v % stride == 0) continue;  // the stride's own pixel
-        const int32_t d = patch.At(u - patch.x0(), y);
-        const int column =
-            column_run[static_cast<size_t>(r) * static_cast<size_t>(cols) + static_cast<size_t>((u - u0) / step)];
-        if (RunWithin(end - x, d, cam.inv_fx_q24, limit) || RunWithin(column, d, cam.inv_fy_q24, limit))
-          out.push_back({u, v});
-      }
-      x = end;
-    }
-  }
-  return out;
-}
-
 Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
                                   const EstimatorOptions& options, EstimateStats* stats) {
   if (mask.width != frame.width || mask.height != frame.height)
@@ -328,7 +234,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     const int64_t r = options.joint_vote_radius_mm[j] > 0 ? options.joint_vote_radius_mm[j] : options.vote_radius_mm;
     r2[j] = r * r;
   }
-  JointVotes votes;
+  std::array<std::vector<WeightedVote>, kJointCount> votes;
   const size_t expected = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1) * forest.trees.size();
   for (std::vector<WeightedVote>& v : votes) v.reserve(expected);
   int64_t mx = 0, my = 0, mz = 0;
@@ -343,15 +249,21 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
       const IntPoint3 p = cam.Lift(u, v, d);
       mx += p.x, my += p.y, mz += p.z;
       ++pixels;
-      kept += CastVotes(forest, patch, {u, v, d, DepthReciprocal(d)}, p, r2, false, &votes);
+      const ProbeOrigin origin{u, v, d, DepthReciprocal(d)};
+      for (const Tree& tree : forest.trees) {
+        const uint32_t leaf = forest.Leaf(tree, patch, origin);
+        const Vote* vote = tree.votes.data() + tree.leaf_begin[leaf];
+        const Vote* end = tree.votes.data() + tree.leaf_begin[leaf + 1];
+        for (; vote < end; ++vote) {
+          const Vote& o = *vote;
+          if (int64_t{o.dx} * o.dx + int64_t{o.dy} * o.dy + int64_t{o.dz} * o.dz > r2[o.joint]) continue;
+          votes[o.joint].push_back({{p.x + o.dx, p.y + o.dy, p.z + o.dz}, o.weight});
+          ++kept;
+        }
+      }
     }
   }
   if (pixels == 0) return Status::NotFound("forest estimator: no person pixel on the vote stride");
-  const std::vector<GridPixel> thin = ThinPartPixels(patch, cam, stride, options.thin_part_mm);
-  for (const GridPixel& g : thin) {
-    const uint16_t d = patch.At(g.u - patch.x0(), g.v - patch.y0());
-    kept += CastVotes(forest, patch, {g.u, g.v, d, DepthReciprocal(d)}, cam.Lift(g.u, g.v, d), r2, true, &votes);
-  }
   const IntPoint3 mean{static_cast<int32_t>(RoundingDivide(mx, pixels)),
                        static_cast<int32_t>(RoundingDivide(my, pixels)),
                        static_cast<int32_t>(RoundingDivide(mz, pixels))};
@@ -369,7 +281,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     if (found[j]) placed[j] = ChooseMode(modes, n, bounded ? &placed[parent] : nullptr, options.max_bone_mm[j]);
     s.joints[j] = ToJoint(found[j] ? placed[j] : mean, frame.intrinsics, found[j] ? 1.0f : 0.0f);
   }
-  if (stats != nullptr) *stats = {stride, pixels, static_cast<int>(thin.size()), kept};
+  if (stats != nullptr) *stats = {stride, pixels, kept};
   return s;
 }
 

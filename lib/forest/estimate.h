@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
 
 #include "lib/core/depth_frame.h"
 #include "lib/core/mask.h"
@@ -48,21 +47,11 @@ inline constexpr std::array<int32_t, kJointCount> kDefaultMaxBoneMm{0,   0, 0,  
 // Raised whenever EstimateSkeleton gives other skeletons for the same model and
 // frame (its defaults or its arithmetic): a database stores it with its model
 // (lib/store), since its frames' live skeletons were made by this inference.
-// 1: one mean shift per joint; 2: per-joint vote radii and bone-bounded candidates;
-// 3: the thin parts' pixels also vote for the limbs (EstimatorOptions::thin_part_mm).
-inline constexpr int kInferenceVersion = 3;
-
-// The joints the thin parts' extra pixels vote for: the elbows, hands, knees and feet.
-bool IsLimbJoint(Joint j);
+// 1: one mean shift per joint; 2: per-joint vote radii and bone-bounded candidates.
+inline constexpr int kInferenceVersion = 2;
 
 struct EstimatorOptions {
-  int target_pixels = 250;  // about this many person pixels vote (the stride follows)
-  // The person's thin parts (the arms and legs): the pixels where the person is at
-  // most this wide, mm, along the pixel's row or its column, also vote, on a grid of
-  // half the stride (rounded down; none when that is the stride itself), and only for
-  // the limb joints (IsLimbJoint), whose few pixels on the stride place them worst.
-  // 0: none.
-  int32_t thin_part_mm = 100;
+  int target_pixels = 250;   // about this many person pixels vote (the stride follows)
   int vote_radius_mm = 200;  // longer votes are dropped (Girshick et al.'s lambda)
   // Per joint (by Joint), the radius replacing vote_radius_mm for that joint's votes;
   // 0: vote_radius_mm. The hands and elbows vote only from near, the torso, knees
@@ -102,9 +91,8 @@ Joint BoneParent(Joint j);
 // What the estimator did on one frame, for benchmarks and tests.
 struct EstimateStats {
   int stride = 0;
-  int pixels = 0;       // pixels that voted on the stride
-  int thin_pixels = 0;  // thin parts' pixels that voted besides (thin_part_mm)
-  long votes = 0;       // votes kept, all joints
+  int pixels = 0;  // pixels that voted
+  long votes = 0;  // votes kept, all joints
 };
 
 // The skeleton of the person in `frame` (mask = 1). Joints without a vote get the
@@ -112,20 +100,6 @@ struct EstimateStats {
 // mask holds no pixel with depth; InvalidArgument when the mask's size differs.
 Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
                                   const EstimatorOptions& options = {}, EstimateStats* stats = nullptr);
-
-// A frame pixel.
-struct GridPixel {
-  int u = 0, v = 0;
-  friend bool operator==(const GridPixel&, const GridPixel&) = default;
-};
-
-// The thin parts' pixels that vote besides the stride's (EstimatorOptions::
-// thin_part_mm): the person pixels on the grid of step max(1, stride / 2) (u and v
-// multiples of it) that are not on the stride's grid, where the person's run of
-// pixels through the pixel along its row, or along its column, spans at most
-// `thin_mm`: run * depth / fx (fy) <= thin_mm, in `cam`'s fixed point. Row by row,
-// left to right; none when thin_mm <= 0 or the step is the stride.
-std::vector<GridPixel> ThinPartPixels(const DepthPatch& patch, const FixedCamera& cam, int stride, int32_t thin_mm);
 
 // The stride for `pixels` person pixels: the smallest s >= 1 with pixels / s^2 <=
 // target (pixels on the image grid u % s == 0, v % s == 0 vote).
