@@ -76,12 +76,10 @@ void LoadSyntheticFrames(const SyntheticTrainingOptions& synthetic, int pixels, 
   progress.Finish();
 }
 
-// The motions of the BVH files (empty names skipped), in place (the placement is the
-// training's); false (reported, naming the file) when one cannot be read or lacks a
-// joint.
+// The motions of the BVH files, in place (the placement is the training's); false
+// (reported, naming the file) when one cannot be read or lacks a joint.
 bool LoadBvhMotions(const std::vector<std::string>& paths, std::vector<MotionClip>* out) {
   for (const std::string& path : paths) {
-    if (path.empty()) continue;
     Result<BvhClip> clip = ReadBvhFile(path);
     BvhImportOptions in_place;
     in_place.keep_travel = false;
@@ -179,9 +177,9 @@ int RunTrainPose(const std::vector<std::string>& args) {
   o.threads = static_cast<int>(p.IntOption("--threads", o.threads));
   o.vote_radius_mm = static_cast<int>(p.IntOption("--vote-radius", o.vote_radius_mm));
   if (data.empty() == !synthetic) p.Error("give one of --data DIR (MSR Action3D) or --synthetic");
-  const std::vector<std::string> bvh_files = SplitCommaList(bvh);
-  if (p.Has("--bvh") && std::ranges::all_of(bvh_files, [](const std::string& f) { return f.empty(); }))
-    p.Error("--bvh: expected BVH files, comma-separated");
+  const std::vector<std::string> bvh_files = p.Has("--bvh") ? SplitCommaList(bvh) : std::vector<std::string>{};
+  if (std::ranges::any_of(bvh_files, [](const std::string& f) { return f.empty(); }))
+    p.Error("--bvh: expected BVH files, comma-separated, none empty: '" + bvh + "'");
   if (!bvh.empty() && !synthetic) p.Error("--bvh needs --synthetic");
   if (synthetic_options.phases < 1 || synthetic_options.phases > 10000) p.Error("--phases must be 1..10000");
   if (synthetic_options.random_pose_every < 0 || synthetic_options.random_pose_every > 10000)

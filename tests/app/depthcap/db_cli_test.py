@@ -271,9 +271,10 @@ def case_synthetic_joint_model_bvh(work):
     r = subprocess.run(DEPTHCAP + ["train-pose", "--data", work, "--bvh", bvh, "--out", model],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "--bvh needs --synthetic" in r.stderr, r.stderr
-    r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--bvh", ",", "--out", model],
-                       capture_output=True, text=True, timeout=60)
-    assert r.returncode == 2 and "--bvh: expected BVH files" in r.stderr, r.stderr
+    for listed in (",", bvh + ","):  # an empty item, alone or after a file
+        r = subprocess.run(DEPTHCAP + ["train-pose", "--synthetic", "--bvh", listed, "--out", model],
+                           capture_output=True, text=True, timeout=60)
+        assert r.returncode == 2 and "--bvh: expected BVH files" in r.stderr, (listed, r.stderr)
 
 
 def case_learn_room(work):
