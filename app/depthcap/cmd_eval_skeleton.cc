@@ -419,6 +419,10 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
         "                   (default elbows=320,hands=420,knees=640,feet=540)\n"
         "  --windows R,R,.. with --model: the mean shift's window radii, mm (default 400,200,100)\n"
         "  --gather-cell-bits B with --model: votes gathered into cells of edge 2^B mm first (default 5; 0: off)\n"
+        "  --front-points N with --model: the person's N points nearest the camera favour the hands' candidates\n"
+        "                   near them (default 2; 0: off); --front-ahead MM: each that much nearer than the\n"
+        "                   torso (default 150), --front-separation MM: apart (default 200), --front-radius MM:\n"
+        "                   a candidate that near (default 150) has its support times --front-factor F (default 4)\n"
         "  --synthetic      the built-in motions rendered into generated rooms, against exact joints\n"
         "  --seed S         rooms and sensor noise (default 1; motion k uses S + k)\n"
         "  --frames N       frames per motion, over one loop (default 30)\n"
@@ -462,6 +466,17 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   if (!ParseJointValues(p.Option("--max-bone", ""), 0, 5000, &estimator.max_bone_mm))
     p.Error("--max-bone: expected JOINT=MM,... (an OSCeleton name or hands, elbows, feet, knees, ...)");
   estimator.candidates = static_cast<int>(p.IntOption("--candidates", estimator.candidates));
+  forest::FrontCue& front = estimator.front;
+  front.points = static_cast<int>(p.IntOption("--front-points", front.points));
+  front.min_ahead_mm = static_cast<int32_t>(p.IntOption("--front-ahead", front.min_ahead_mm));
+  front.separation_mm = static_cast<int32_t>(p.IntOption("--front-separation", front.separation_mm));
+  front.radius_mm = static_cast<int32_t>(p.IntOption("--front-radius", front.radius_mm));
+  front.support_factor = static_cast<int32_t>(p.IntOption("--front-factor", front.support_factor));
+  if (front.points < 0 || front.points > 64) p.Error("--front-points must be 0..64");
+  if (front.min_ahead_mm < 0 || front.min_ahead_mm > 5000) p.Error("--front-ahead must be 0..5000");
+  if (front.separation_mm < 0 || front.separation_mm > 5000) p.Error("--front-separation must be 0..5000");
+  if (front.radius_mm < 1 || front.radius_mm > 5000) p.Error("--front-radius must be 1..5000");
+  if (front.support_factor < 1 || front.support_factor > 1000) p.Error("--front-factor must be 1..1000");
   if (estimator.candidates < 1 || estimator.candidates > forest::kMaxCandidates) p.Error("--candidates must be 1..8");
   if (estimator.gather_cell_bits < 0 || estimator.gather_cell_bits > 10) p.Error("--gather-cell-bits must be 0..10");
   if (estimator.target_pixels < 1 || estimator.target_pixels > 100000) p.Error("--vote-pixels must be 1..100000");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lib/fixed/fixed.h"
@@ -171,6 +172,18 @@ IntPoint3 ChooseMode(const std::array<Mode, kMaxCandidates>& modes, int n, const
   return {pull(parent->x, p.x), pull(parent->y, p.y), pull(parent->z, p.z)};
 }
 
+// Multiplies the support of each of the n modes within `radius` of a front point by
+// `factor`.
+void FavourFrontModes(const std::vector<IntPoint3>& front, int32_t radius, int32_t factor,
+                      std::array<Mode, kMaxCandidates>* modes, int n) {
+  const int64_t r2 = int64_t{radius} * radius;
+  for (int k = 0; k < n; ++k) {
+    Mode& m = (*modes)[static_cast<size_t>(k)];
+    const bool near = std::any_of(front.begin(), front.end(), [&](const IntPoint3& f) { return Dist2(m.p, f) <= r2; });
+    if (near) m.support *= factor;
+  }
+}
+
 JointState ToJoint(const IntPoint3& p, const Intrinsics& k, float confidence) {
   JointState j;
   j.position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
@@ -214,6 +227,24 @@ Joint BoneParent(Joint j) {
   return j;
 }
 
+std::vector<IntPoint3> FrontPoints(const std::vector<IntPoint3>& points, const IntPoint3& torso, const FrontCue& cue) {
+  const int64_t sep2 = int64_t{cue.separation_mm} * cue.separation_mm;
+  const int64_t deepest = int64_t{torso.z} - cue.min_ahead_mm;
+  std::vector<IntPoint3> front;
+  while (static_cast<int>(front.size()) < cue.points) {
+    const IntPoint3* best = nullptr;
+    for (const IntPoint3& p : points) {
+      if (p.z > deepest || (best != nullptr && p.z >= best->z)) continue;
+      const bool apart =
+          std::none_of(front.begin(), front.end(), [&](const IntPoint3& f) { return Dist2(p, f) <= sep2; });
+      if (apart) best = &p;
+    }
+    if (best == nullptr) break;
+    front.push_back(*best);
+  }
+  return front;
+}
+
 int VoteStride(long pixels, int target) {
   if (target < 1) target = 1;
   int s = 1;
@@ -234,9 +265,11 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     const int64_t r = options.joint_vote_radius_mm[j] > 0 ? options.joint_vote_radius_mm[j] : options.vote_radius_mm;
     r2[j] = r * r;
   }
+  const size_t voters = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1);
+  std::vector<IntPoint3> lifted;  // the voting pixels' points, for the front cue
+  lifted.reserve(voters);
   std::array<std::vector<WeightedVote>, kJointCount> votes;
-  const size_t expected = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1) * forest.trees.size();
-  for (std::vector<WeightedVote>& v : votes) v.reserve(expected);
+  for (std::vector<WeightedVote>& v : votes) v.reserve(voters * forest.trees.size());
   int64_t mx = 0, my = 0, mz = 0;
   int pixels = 0;
   long kept = 0;
@@ -249,6 +282,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
       const IntPoint3 p = cam.Lift(u, v, d);
       mx += p.x, my += p.y, mz += p.z;
       ++pixels;
+      lifted.push_back(p);
       const ProbeOrigin origin{u, v, d, DepthReciprocal(d)};
       for (const Tree& tree : forest.trees) {
         const uint32_t leaf = forest.Leaf(tree, patch, origin);
@@ -273,10 +307,16 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
   std::array<IntPoint3, kJointCount> placed;
   std::array<bool, kJointCount> found{};
   std::array<Mode, kMaxCandidates> modes;
+  const size_t torso = static_cast<size_t>(Joint::kTorso);
+  std::optional<std::vector<IntPoint3>> front;  // found when a joint first needs them
   for (size_t j = 0; j < kJointCount; ++j) {
     const size_t parent = static_cast<size_t>(BoneParent(static_cast<Joint>(j)));
     const bool bounded = parent != j && found[parent] && options.max_bone_mm[j] > 0;
     const int n = Modes(votes[j], options, bounded ? options.candidates : 1, &grid, &gathered, &seeds, &modes);
+    if (bounded && options.front.joints[j] && options.front.points > 0 && found[torso]) {
+      if (!front) front = FrontPoints(lifted, placed[torso], options.front);
+      FavourFrontModes(*front, options.front.radius_mm, options.front.support_factor, &modes, n);
+    }
     found[j] = n > 0;
     if (found[j]) placed[j] = ChooseMode(modes, n, bounded ? &placed[parent] : nullptr, options.max_bone_mm[j]);
     s.joints[j] = ToJoint(found[j] ? placed[j] : mean, frame.intrinsics, found[j] ? 1.0f : 0.0f);

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "lib/core/depth_frame.h"
 #include "lib/core/mask.h"
@@ -44,11 +45,34 @@ inline constexpr std::array<int32_t, kJointCount> kDefaultJointVoteRadiusMm{0,  
 inline constexpr std::array<int32_t, kJointCount> kDefaultMaxBoneMm{0,   0, 0,   0,   320, 420, 0,  320,
                                                                     420, 0, 640, 540, 0,   640, 540};
 
+// The joints the front cue (FrontCue) favours by default: the hands.
+inline constexpr std::array<bool, kJointCount> kDefaultFrontCueJoints{
+    false, false, false, false, false, true, false, false, true, false, false, false, false, false, false};
+
 // Raised whenever EstimateSkeleton gives other skeletons for the same model and
 // frame (its defaults or its arithmetic): a database stores it with its model
 // (lib/store), since its frames' live skeletons were made by this inference.
-// 1: one mean shift per joint; 2: per-joint vote radii and bone-bounded candidates.
-inline constexpr int kInferenceVersion = 2;
+// 1: one mean shift per joint; 2: per-joint vote radii and bone-bounded candidates;
+// 3: the hands' candidates near the person's front-most points favoured (FrontCue).
+inline constexpr int kInferenceVersion = 3;
+
+// A hand reaching toward the camera covers few pixels, and the body's many votes
+// place it hanging; the person's points nearest the camera mark where it may be
+// instead (docs/forest.md, "A hand reaching forward"). The person's `points` stride
+// points nearest the camera, each at least min_ahead_mm nearer than the torso and
+// farther than separation_mm from those taken before it, are the front points; a
+// candidate mode of a `joints` joint within radius_mm of one has its support
+// multiplied by support_factor before the joint chooses among its candidates (a joint
+// has candidates only while bounded: its bone bound set and its parent placed). The
+// torso must be placed for any of it.
+struct FrontCue {
+  int points = 2;  // 0: no cue
+  int32_t min_ahead_mm = 150;
+  int32_t separation_mm = 200;
+  int32_t radius_mm = 150;
+  int32_t support_factor = 4;
+  std::array<bool, kJointCount> joints = kDefaultFrontCueJoints;  // by Joint
+};
 
 struct EstimatorOptions {
   int target_pixels = 250;   // about this many person pixels vote (the stride follows)
@@ -79,6 +103,7 @@ struct EstimatorOptions {
   // By default the elbows, hands, knees and feet (about the 99th percentile of the
   // training subjects' bones, MSR Action3D's skeletons).
   std::array<int32_t, kJointCount> max_bone_mm = kDefaultMaxBoneMm;
+  FrontCue front;
 };
 
 inline constexpr int kMaxCandidates = 8;
@@ -100,6 +125,10 @@ struct EstimateStats {
 // mask holds no pixel with depth; InvalidArgument when the mask's size differs.
 Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame, const Mask& mask,
                                   const EstimatorOptions& options = {}, EstimateStats* stats = nullptr);
+
+// The front points (FrontCue) among `points` (the person's voting pixels' 3D
+// points), nearest the camera first; on equal depth the earlier point.
+std::vector<IntPoint3> FrontPoints(const std::vector<IntPoint3>& points, const IntPoint3& torso, const FrontCue& cue);
 
 // The stride for `pixels` person pixels: the smallest s >= 1 with pixels / s^2 <=
 // target (pixels on the image grid u % s == 0, v % s == 0 vote).

@@ -47,7 +47,7 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db);
 Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db);
 
 // The joint_model table's format for the models this depthcap reads and writes
-// ("DCFOREST 2 inference 2": lib/forest's magic, kModelVersion and kInferenceVersion;
+// ("DCFOREST 2 inference 3": lib/forest's magic, kModelVersion and kInferenceVersion;
 // another inference made the frames' live skeletons otherwise), and the hash it stores.
 std::string JointModelFormat();
 std::string JointModelSha256(const std::vector<uint8_t>& bytes);

@@ -48,7 +48,7 @@ CREATE TABLE frames (
 -- is its estimate; absent, both are the morphological skeleton.
 CREATE TABLE joint_model (
   id     INTEGER PRIMARY KEY CHECK (id = 1),
-  format TEXT NOT NULL,                       -- "DCFOREST 2 inference 2": bytes' version, estimator's
+  format TEXT NOT NULL,                       -- "DCFOREST 2 inference 3": bytes' version, estimator's
   sha256 TEXT NOT NULL,                       -- SHA-256 (hex) of bytes
   bytes  BLOB NOT NULL
 );

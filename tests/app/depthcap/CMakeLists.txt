@@ -34,6 +34,11 @@ add_test(NAME cli_eval_skeleton_empty_list_items
   COMMAND depthcap eval-skeleton --data nowhere --model nowhere.model --windows 400, --max-bone hands=400,)
 set_tests_properties(cli_eval_skeleton_empty_list_items PROPERTIES
   PASS_REGULAR_EXPRESSION "--windows: up to 8 radii[^\n]*\n[^\n]*--max-bone: expected JOINT=MM")
+# The front cue's numbers are bounded, each named.
+add_test(NAME cli_eval_skeleton_front_cue_bounds
+  COMMAND depthcap eval-skeleton --data nowhere --model nowhere.model --front-points 65 --front-factor 0)
+set_tests_properties(cli_eval_skeleton_front_cue_bounds PROPERTIES
+  PASS_REGULAR_EXPRESSION "--front-points must be 0..64[^\n]*\n[^\n]*--front-factor must be 1..1000")
 add_test(NAME cli_eval_skeleton_synthetic_empty_motion
   COMMAND depthcap eval-skeleton --synthetic --motions squat,)
 set_tests_properties(cli_eval_skeleton_synthetic_empty_motion PROPERTIES

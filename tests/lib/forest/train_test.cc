@@ -326,6 +326,64 @@ TEST_CASE("a bone bound picks the mode near the parent, else pulls the best to i
   CHECK(no_elbow.At(o, Joint::kLeftHand) == IntPoint3{0, -1000, 0});
 }
 
+TEST_CASE("the front points are the person's nearest, ahead of the torso and apart", "[forest][estimate]") {
+  const std::vector<IntPoint3> points{{0, 0, 1100}, {500, 0, 1100}, {100, 0, 1050},
+                                      {0, 0, 1000}, {0, 150, 1020}, {-900, 0, 1900}};
+  const IntPoint3 torso{0, 0, 2000};
+  FrontCue cue;
+  cue.points = 2;
+  // {0,0,1000} first; {0,150,1020} and {100,0,1050} lie within 200 mm of it; of the two
+  // at 1100 the earlier is too near as well, the later is taken.
+  CHECK(FrontPoints(points, torso, cue) == std::vector<IntPoint3>{{0, 0, 1000}, {500, 0, 1100}});
+  cue.points = 5;  // {-900,0,1900} is only 100 mm ahead of the torso
+  CHECK(FrontPoints(points, torso, cue) == std::vector<IntPoint3>{{0, 0, 1000}, {500, 0, 1100}});
+  cue.min_ahead_mm = 80;
+  CHECK(FrontPoints(points, torso, cue).size() == 3);
+  cue.min_ahead_mm = 950;  // only points at most 1050 mm deep
+  CHECK(FrontPoints(points, torso, cue) == std::vector<IntPoint3>{{0, 0, 1000}});
+  cue.min_ahead_mm = 150;
+  cue.separation_mm = 10;
+  CHECK(FrontPoints(points, torso, cue) ==
+        std::vector<IntPoint3>{{0, 0, 1000}, {0, 150, 1020}, {100, 0, 1050}, {0, 0, 1100}, {500, 0, 1100}});
+  cue.points = 0;
+  CHECK(FrontPoints(points, torso, cue).empty());
+  CHECK(FrontPoints({}, torso, FrontCue{}).empty());
+}
+
+TEST_CASE("a hand's candidate at the person's front point outweighs a hanging one", "[forest][estimate]") {
+  // The pixel is 300 mm nearer than the torso: a front point. The left hand's heavier
+  // mode hangs 600 mm below it, a lighter one is 50 mm behind the pixel; both lie
+  // within the hand's bound of the elbow.
+  const OnePixel one({{0, 0, 300, J(Joint::kTorso), 200},
+                      {0, -300, 150, J(Joint::kLeftElbow), 200},
+                      {0, -600, 300, J(Joint::kLeftHand), 200},
+                      {0, 0, 50, J(Joint::kLeftHand), 100}});
+  EstimatorOptions o = Plain();
+  o.vote_radius_mm = 2000;
+  o.candidates = 2;
+  o.max_bone_mm[static_cast<size_t>(Joint::kLeftHand)] = 420;
+  REQUIRE(one.At(o, Joint::kTorso) == IntPoint3{0, 0, 300});
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, 0, 50});  // 100 x 4 against 200
+  o.front.support_factor = 2;                                 // 200 against 200: the first
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
+  o.front.support_factor = 4;
+  o.front.radius_mm = 40;  // the light mode is 50 mm from the point
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
+  o.front.radius_mm = 150;
+  o.front.min_ahead_mm = 301;  // no point is that far ahead of the torso
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
+  o.front.min_ahead_mm = 150;
+  o.front.joints.fill(false);
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
+  o.front.joints = kDefaultFrontCueJoints;
+  o.front.points = 0;
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
+  // Without a bound the hand has one candidate: the cue has nothing to choose.
+  o.front.points = 2;
+  o.max_bone_mm.fill(0);
+  CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
+}
+
 TEST_CASE("every joint's bone parent comes before it", "[forest][estimate]") {
   for (size_t j = 0; j < kJointCount; ++j) CHECK(static_cast<size_t>(BoneParent(static_cast<Joint>(j))) <= j);
   CHECK(BoneParent(Joint::kRightHand) == Joint::kRightElbow);

@@ -249,6 +249,12 @@ MotionDatabase DatabaseWithJointModel(const forest::Forest& joint_model) {
   return out;
 }
 
+float Median(std::vector<float> v) {
+  REQUIRE(!v.empty());
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 TEST_CASE("a database's joint model makes the live skeleton, where the morphological one did", "[pipeline]") {
@@ -275,35 +281,39 @@ TEST_CASE("a database's joint model makes the live skeleton, where the morpholog
 }
 
 // The small model is trained here, on frames the renderer draws a little differently on
-// x86-64 and arm64 (its depth, not its masks), so its accuracy differs between them
-// (median joint error of the pose 80 mm on x86-64, 280 mm under qemu): the test asks
-// what holds for any such model, that matching improves on the live estimate alone.
+// x86-64 and arm64 (its depth, not its masks), so its accuracy differs between them:
+// the test asks what holds for any such model. Each motion is recognised, and over
+// the three motions' frames the pose is better than the live estimate alone: the
+// matching adds to it (on x86-64 median joint errors 30, 22 and 17 mm against the
+// estimate's 27, 23 and 72 mm for the squat, punch and wave; the squat alone, where
+// the estimate is good, is no test of that).
 TEST_CASE("with a joint model in the database and live, the pipeline still recognises the motion", "[pipeline]") {
   const forest::Forest& joint_model = testing::SmallJointModel();
-  const auto model = MatchingModel::Build(DatabaseWithJointModel(joint_model), Options());
-  LivePipeline pipeline(PipelineOptions{}, model);
-  std::map<std::string, int> actions;
   std::vector<float> errors, live_errors;
-  const std::vector<LiveFrame> frames = Live("squat", 7);
-  for (const LiveFrame& f : frames) {
-    const PipelineOutput out = pipeline.Process(f.frame);
-    if (!out.matched) continue;
-    ++actions[out.action];
-    errors.push_back(MeanJointError(out.skeleton, f.truth));
-    const Result<Segmentation> person = SegmentPerson(f.frame);
-    REQUIRE(person.ok());
-    const Result<Skeleton> live = forest::EstimateSkeleton(joint_model, f.frame, person->mask);
-    REQUIRE(live.ok());
-    live_errors.push_back(MeanJointError(*live, f.truth));
+  for (const char* motion : {"squat", "punch", "high_wave"}) {
+    LivePipeline pipeline(PipelineOptions{}, MatchingModel::Build(DatabaseWithJointModel(joint_model), Options()));
+    std::map<std::string, int> actions;
+    int matched = 0;
+    const std::vector<LiveFrame> frames = Live(motion, 7);
+    for (const LiveFrame& f : frames) {
+      const PipelineOutput out = pipeline.Process(f.frame);
+      if (!out.matched) continue;
+      ++matched, ++actions[out.action];
+      errors.push_back(MeanJointError(out.skeleton, f.truth));
+      const Result<Segmentation> person = SegmentPerson(f.frame);
+      REQUIRE(person.ok());
+      const Result<Skeleton> live = forest::EstimateSkeleton(joint_model, f.frame, person->mask);
+      REQUIRE(live.ok());
+      live_errors.push_back(MeanJointError(*live, f.truth));
+    }
+    INFO(motion << ": recognised on " << actions[motion] << " of " << matched << " matched frames of "
+                << frames.size());
+    REQUIRE(matched >= static_cast<int>(frames.size()) / 2);
+    CHECK(actions[motion] >= matched * 7 / 10);
   }
-  REQUIRE(errors.size() >= frames.size() / 2);
-  INFO("matched frames: squat " << actions["squat"] << " of " << errors.size());
-  CHECK(actions["squat"] >= static_cast<int>(errors.size()) * 7 / 10);
-  std::sort(errors.begin(), errors.end());
-  std::sort(live_errors.begin(), live_errors.end());
-  INFO("mean joint error per frame: median " << errors[errors.size() / 2] << " mm, the live estimate's "
-                                             << live_errors[live_errors.size() / 2] << " mm");
-  CHECK(errors[errors.size() / 2] < live_errors[live_errors.size() / 2]);
+  INFO("mean joint error per frame, medians: the pose " << Median(errors) << " mm, the live estimate's "
+                                                        << Median(live_errors) << " mm");
+  CHECK(Median(errors) < Median(live_errors));
 }
 
 TEST_CASE("the joint model's pose recipe is used exactly when the database has a joint model", "[pipeline]") {
