@@ -51,7 +51,10 @@ Result<VerifyReport> VerifyDatabase(const std::string& path) {
   options.verify_joint_model = true;
   Result<MotionDatabase> loaded = LoadMotionDatabase(path, options);
   if (!loaded.ok()) {
-    if (loaded.status().code() == StatusCode::kBusy) return loaded.status();
+    // Locked, or sound but of another version (a joint model another inference made
+    // the live skeletons with): not damage.
+    const StatusCode code = loaded.status().code();
+    if (code == StatusCode::kBusy || code == StatusCode::kNotSupported) return loaded.status();
     report.problems.push_back(loaded.status().message());
     return report;
   }

@@ -21,8 +21,9 @@ struct VerifyReport {
 
 // PRAGMA integrity_check, then a full load recomputing every content hash and the
 // identity. The returned Status is an error only when the file cannot be examined at
-// all (missing, locked, not a database, newer schema); damage found is listed in
-// problems.
+// all (missing, locked, not a database, newer schema) or is of a version this depthcap
+// does not run (NotSupported: a joint model of another format or inference); damage
+// found is listed in problems.
 Result<VerifyReport> VerifyDatabase(const std::string& path);
 
 // VerifyDatabase before a write: Ok when the file is sound; Corruption naming `path`

@@ -118,6 +118,15 @@ TEST_CASE("a damaged joint model is named on load and by verify, and blocks writ
   CHECK_THAT(db.status().message(), Catch::Contains("joint model:"));
   testing::ExecSql(path, "UPDATE joint_model SET format = 'DCFOREST 9'", 1);
   CHECK(LoadMotionDatabase(path).status().code() == StatusCode::kNotSupported);
+  // Another version is not damage: verify and every write say what it is instead.
+  report = VerifyDatabase(path);
+  REQUIRE_FALSE(report.ok());
+  CHECK(report.status().code() == StatusCode::kNotSupported);
+  CHECK_THAT(report.status().message(),
+             Catch::Contains("format 'DCFOREST 9'") && Catch::Contains("enroll the motions again"));
+  const Result<std::unique_ptr<DatabaseEditor>> editor = DatabaseEditor::Begin(path);
+  REQUIRE_FALSE(editor.ok());
+  CHECK(editor.status().code() == StatusCode::kNotSupported);
 }
 
 TEST_CASE("a version-4 file migrates to 5 without a joint model, identity unchanged", "[store][migration]") {
