@@ -289,9 +289,10 @@ TEST_CASE("a database's joint model makes the live skeleton, where the morpholog
 // the estimate is good, is no test of that).
 TEST_CASE("with a joint model in the database and live, the pipeline still recognises the motion", "[pipeline]") {
   const forest::Forest& joint_model = testing::SmallJointModel();
+  const auto model = MatchingModel::Build(DatabaseWithJointModel(joint_model), Options());
   std::vector<float> errors, live_errors;
   for (const char* motion : {"squat", "punch", "high_wave"}) {
-    LivePipeline pipeline(PipelineOptions{}, MatchingModel::Build(DatabaseWithJointModel(joint_model), Options()));
+    LivePipeline pipeline(PipelineOptions{}, model);  // a fresh pipeline per motion, one database
     std::map<std::string, int> actions;
     int matched = 0;
     const std::vector<LiveFrame> frames = Live(motion, 7);
