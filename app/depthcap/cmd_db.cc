@@ -9,6 +9,7 @@
 #include "app/depthcap/args.h"
 #include "app/depthcap/command.h"
 #include "app/depthcap/db_commands.h"
+#include "lib/forest/estimate.h"
 #include "lib/io/file_bytes.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
@@ -59,8 +60,13 @@ int Create(const std::vector<std::string>& args) {
 // "none (...)" or the model's hash prefix, size and trees.
 std::string DescribeJointModel(const StoredJointModel& m) {
   if (!m.present()) return "none (live skeleton: morphological)";
+  std::string inference = "inference " + std::to_string(m.inference);
+  if (m.inference < forest::kInferenceVersion) {
+    inference += ": an older release's, kept for the motions enrolled into this file; new files get " +
+                 std::to_string(forest::kInferenceVersion);
+  }
   return m.sha256.substr(0, 16) + " (" + std::to_string(m.bytes) + " bytes, " + std::to_string(m.forest->trees.size()) +
-         " trees)";
+         " trees, " + inference + ")";
 }
 
 int Info(const std::vector<std::string>& args) {

@@ -94,6 +94,7 @@ int EnrollAll(const std::string& db_path, const std::vector<EnrollItem>& items, 
   options.params = (*editor)->params();
   options.skeleton = skeleton;
   options.joint_model = joint_model->forest.get();
+  options.joint_inference = joint_model->inference;
   options.room_frames = room_frames;
   EnrollStats total;
   size_t frames = 0;

@@ -17,7 +17,9 @@ using Clock = std::chrono::steady_clock;
 // (DefinesJointsOtherwise), else none is (DatabaseLiveBias).
 std::string LiveSkeletonName(const MatchingModel& model) {
   const MotionDatabase& db = model.database();
-  std::string name = db.joint_model.present() ? "joint model " + db.joint_model.sha256.substr(0, 16) : "morphological";
+  std::string name = db.joint_model.present() ? "joint model " + db.joint_model.sha256.substr(0, 16) + " inference " +
+                                                    std::to_string(db.joint_model.inference)
+                                              : "morphological";
   if (model.live_bias_frames() == 0) return name;
   size_t largest = 0;
   float largest_mm = -1;

@@ -16,7 +16,9 @@ Result<Skeleton> FrameSkeleton(const DepthFrame& frame, const Mask& person, cons
                                const EnrollOptions& options) {
   const SkeletonSource source = options.skeleton;
   if (source == SkeletonSource::kMorphological) return MorphologicalSkeleton(frame, person);
-  if (source == SkeletonSource::kEstimated) return LiveSkeleton(frame, person, options.joint_model);
+  if (source == SkeletonSource::kEstimated) {
+    return LiveSkeleton(frame, person, options.joint_model, {}, options.joint_inference);
+  }
   if (!truth.has_value()) {
     return Status::InvalidArgument("frame " + std::to_string(frame.frame_number) +
                                    " has no ground-truth skeleton (this source needs --skeleton morph)");
@@ -91,7 +93,8 @@ Result<Motion> EnrollMotion(EnrollmentSource& source, const MotionLabel& label, 
     // The live skeleton the matcher's features of this frame are built from (features.h).
     const bool pose_is_live = options.skeleton == (options.joint_model != nullptr ? SkeletonSource::kEstimated
                                                                                   : SkeletonSource::kMorphological);
-    Result<Skeleton> live = pose_is_live ? skeleton : LiveSkeleton(frame, seg->mask, options.joint_model);
+    Result<Skeleton> live =
+        pose_is_live ? skeleton : LiveSkeleton(frame, seg->mask, options.joint_model, {}, options.joint_inference);
     f.has_live = live.ok();
     if (live.ok()) f.live = *live;
     // The side and top projection descriptors, as the live pipeline computes them;

@@ -28,6 +28,7 @@
 #include "lib/core/skeleton.h"
 #include "lib/core/status.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/forest/estimate.h"
 #include "lib/forest/forest.h"
 #include "lib/store/motion.h"
 
@@ -50,6 +51,8 @@ struct EnrollOptions {
   // The database's joint model (lib/store: StoredJointModel), or null: the live
   // skeleton is then the morphological one. kEstimated needs one.
   const forest::Forest* joint_model = nullptr;
+  // The inference joint_model is run as: the database's (StoredJointModel::inference).
+  int joint_inference = forest::kInferenceVersion;
   // Frames at the start of each source that show its room empty: learned as the room
   // and removed from every frame after (lib/segment/background.h, as the daemon's
   // [camera] learn_room_frames), and not enrolled. 0 = none.

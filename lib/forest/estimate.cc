@@ -206,6 +206,12 @@ IntPoint3 FixedCamera::Lift(int u, int v, int32_t z_mm) const {
   return {static_cast<int32_t>(x), static_cast<int32_t>(y), z_mm};
 }
 
+EstimatorOptions InferenceOptions(int inference) {
+  EstimatorOptions o;
+  if (inference < 3) o.front.points = 0;
+  return o;
+}
+
 Joint BoneParent(Joint j) {
   switch (j) {
     case Joint::kHead: return Joint::kHead;

@@ -56,6 +56,11 @@ inline constexpr std::array<bool, kJointCount> kDefaultFrontCueJoints{
 // 3: the hands' candidates near the person's front-most points favoured (FrontCue).
 inline constexpr int kInferenceVersion = 3;
 
+// The oldest inference InferenceOptions still reproduces: a database whose live
+// skeletons it made keeps working after an upgrade (lib/store reads its inference
+// from the joint model's format).
+inline constexpr int kOldestInference = 2;
+
 // A hand reaching toward the camera covers few pixels, and the body's many votes
 // place it hanging; the person's points nearest the camera mark where it may be
 // instead (docs/forest.md, "A hand reaching forward"). The person's `points` stride
@@ -72,6 +77,7 @@ struct FrontCue {
   int32_t radius_mm = 150;
   int32_t support_factor = 4;
   std::array<bool, kJointCount> joints = kDefaultFrontCueJoints;  // by Joint
+  friend bool operator==(const FrontCue&, const FrontCue&) = default;
 };
 
 struct EstimatorOptions {
@@ -104,9 +110,15 @@ struct EstimatorOptions {
   // training subjects' bones, MSR Action3D's skeletons).
   std::array<int32_t, kJointCount> max_bone_mm = kDefaultMaxBoneMm;
   FrontCue front;
+  friend bool operator==(const EstimatorOptions&, const EstimatorOptions&) = default;
 };
 
 inline constexpr int kMaxCandidates = 8;
+
+// The options that give inference `inference`'s skeletons: the defaults for
+// kInferenceVersion; for 2 the defaults without the front cue (front.points 0).
+// REQUIRES: kOldestInference <= inference <= kInferenceVersion.
+EstimatorOptions InferenceOptions(int inference);
 
 // The joint a bone bound measures from: elbow -> shoulder, hand -> elbow, knee -> hip,
 // foot -> knee, shoulders -> neck, hips -> torso; the head, the neck and the torso are

@@ -45,6 +45,7 @@ class MatchingModel {
   // The database's learned joint estimator (lib/forest), or null: the live skeleton is
   // then the morphological one (the database's live skeletons were made the same way).
   const forest::Forest* joint_model() const { return database_.joint_model.forest.get(); }
+  int joint_inference() const { return database_.joint_model.inference; }  // the one its live skeletons were made by
   bool empty() const { return features_.frame_count() == 0; }
   // The live skeleton's median offset from the stored skeletons over the database's
   // frames that hold both (LiveOffsets::Median, lib/pose/refine.h). Where it says

@@ -17,7 +17,8 @@ bool ObservePerson(const DepthFrame& frame, Mask mask, const PersonStats& stats,
   if (!d.ok()) return false;
   out->descriptor = std::move(*d);
   out->stats = ToStoredStats(stats);
-  Result<Skeleton> live = LiveSkeleton(frame, mask, model ? model->joint_model() : nullptr, skeleton);
+  Result<Skeleton> live = model ? LiveSkeleton(frame, mask, model->joint_model(), skeleton, model->joint_inference())
+                                : LiveSkeleton(frame, mask, nullptr, skeleton);
   out->has_live = live.ok();
   if (live.ok()) out->live = *live;
   // The projection descriptors, only when the model's features use them; made as

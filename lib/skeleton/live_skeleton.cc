@@ -5,8 +5,10 @@
 namespace depthcap {
 
 Result<Skeleton> LiveSkeleton(const DepthFrame& frame, const Mask& mask, const forest::Forest* joint_model,
-                              const SkeletonOptions& options) {
-  if (joint_model != nullptr) return forest::EstimateSkeleton(*joint_model, frame, mask);
+                              const SkeletonOptions& options, int inference) {
+  if (joint_model != nullptr) {
+    return forest::EstimateSkeleton(*joint_model, frame, mask, forest::InferenceOptions(inference));
+  }
   return MorphologicalSkeleton(frame, mask, options);
 }
 

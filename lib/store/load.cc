@@ -109,12 +109,8 @@ Status ReadJointModel(SqliteConnection& db, const std::string& path, bool verify
   if (!*row) return Status::Ok();
   const std::string format = q->ColumnText(0), stored_sha = q->ColumnText(1);
   const std::vector<uint8_t> bytes = q->ColumnBlob(2);
-  if (format != JointModelFormat()) {
-    return Status::NotSupported(path + ": joint model of format '" + format + "', this depthcap runs '" +
-                                JointModelFormat() +
-                                "': its frames' live skeletons were made otherwise; enroll the motions again into a "
-                                "new database created with the model (db create --joint-model)");
-  }
+  Result<int> inference = JointModelInference(format, path);
+  if (!inference.ok()) return inference.status();
   if (verify_sha && JointModelSha256(bytes) != stored_sha) {
     return Status::Corruption(path + ": joint model: content hash mismatch");
   }
@@ -123,6 +119,7 @@ Status ReadJointModel(SqliteConnection& db, const std::string& path, bool verify
   out->forest = std::make_shared<const forest::Forest>(std::move(*parsed));
   out->sha256 = stored_sha;
   out->bytes = bytes.size();
+  out->inference = *inference;
   return Status::Ok();
 }
 
@@ -183,9 +180,18 @@ Result<MotionDatabase> LoadOpen(SqliteConnection& db, const std::string& path, i
 
 }  // namespace
 
-std::string JointModelFormat() {
-  return "DCFOREST " + std::to_string(forest::kModelVersion) + " inference " +
-         std::to_string(forest::kInferenceVersion);
+std::string JointModelFormat(int inference) {
+  return "DCFOREST " + std::to_string(forest::kModelVersion) + " inference " + std::to_string(inference);
+}
+
+Result<int> JointModelInference(const std::string& format, const std::string& path) {
+  for (int inference = forest::kOldestInference; inference <= forest::kInferenceVersion; ++inference) {
+    if (format == JointModelFormat(inference)) return inference;
+  }
+  return Status::NotSupported(path + ": joint model of format '" + format + "', this depthcap reads '" +
+                              JointModelFormat(forest::kOldestInference) + "' to '" + JointModelFormat() +
+                              "': its frames' live skeletons were made otherwise; enroll the motions again into a "
+                              "new database created with the model (db create --joint-model)");
 }
 
 std::string JointModelSha256(const std::vector<uint8_t>& bytes) {

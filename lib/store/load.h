@@ -46,10 +46,14 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db);
 // The motions (without frames) of an open, current-schema database.
 Result<std::vector<Motion>> ReadMotionHeaders(SqliteConnection& db);
 
-// The joint_model table's format for the models this depthcap reads and writes
-// ("DCFOREST 2 inference 3": lib/forest's magic, kModelVersion and kInferenceVersion;
-// another inference made the frames' live skeletons otherwise), and the hash it stores.
-std::string JointModelFormat();
+// The joint_model table's format of a model whose live skeletons `inference` made
+// ("DCFOREST 2 inference 3": lib/forest's magic, kModelVersion and the inference), and
+// the hash it stores.
+std::string JointModelFormat(int inference = forest::kInferenceVersion);
+// The inference of a stored format; NotSupported naming `path` and both formats when
+// this depthcap does not run it (another model version, an inference older than
+// forest::kOldestInference or newer than kInferenceVersion).
+Result<int> JointModelInference(const std::string& format, const std::string& path);
 std::string JointModelSha256(const std::vector<uint8_t>& bytes);
 
 // "identity <stored> in meta, content gives <computed>" when db.identity is not

@@ -58,19 +58,23 @@ std::vector<const Motion*> OnePerUuid(const std::vector<Motion>& motions, size_t
   return out;
 }
 
-// A joint model's name in messages.
-std::string ModelName(const std::string& sha256) {
-  return sha256.empty() ? std::string("none (the morphological skeleton)") : sha256.substr(0, 16);
+// A joint model's name in messages: its hash's first 16 digits and its inference.
+std::string ModelName(const StoredJointModel& model) {
+  if (!model.present()) return "none (the morphological skeleton)";
+  return model.sha256.substr(0, 16) + " (inference " + std::to_string(model.inference) + ")";
 }
 
 // A new destination takes the model; an existing one must already have it.
 Status MatchJointModel(DatabaseEditor& editor, bool exists, const StoredJointModel& model) {
-  if (!exists) return model.present() ? editor.SetJointModel(forest::SerializeForest(*model.forest)) : Status::Ok();
+  if (!exists) {
+    return model.present() ? editor.SetJointModel(forest::SerializeForest(*model.forest), model.inference)
+                           : Status::Ok();
+  }
   Result<StoredJointModel> held = editor.JointModel();
   if (!held.ok()) return held.status();
-  if (held->sha256 == model.sha256) return Status::Ok();
-  return Status::InvalidArgument(editor.path() + ": its motions were enrolled with joint model " +
-                                 ModelName(held->sha256) + ", the motions to add with " + ModelName(model.sha256) +
+  if (held->sha256 == model.sha256 && held->inference == model.inference) return Status::Ok();
+  return Status::InvalidArgument(editor.path() + ": its motions were enrolled with joint model " + ModelName(*held) +
+                                 ", the motions to add with " + ModelName(model) +
                                  ": their live skeletons do not compare; enroll them again into one database");
 }
 

@@ -14,6 +14,7 @@
 
 #include "lib/core/skeleton.h"
 #include "lib/descriptor/descriptor.h"
+#include "lib/forest/estimate.h"
 #include "lib/forest/forest.h"
 #include "lib/store/sha256.h"
 
@@ -64,11 +65,14 @@ struct Motion {
 // The learned joint estimator stored with a database (schema 5, lib/forest). When a
 // database has one, every frame's live skeleton (MotionFrame::live) was made by it at
 // enrollment and the daemon's live skeleton is its estimate too, so the matcher
-// compares like with like; without one, both are the morphological skeleton.
+// compares like with like; without one, both are the morphological skeleton. An
+// older release's database keeps the inference its live skeletons were made by, and
+// the daemon and enrollment run that one on it (forest::InferenceOptions).
 struct StoredJointModel {
   std::shared_ptr<const forest::Forest> forest;  // null: the database has none
   std::string sha256;                            // of its stored bytes, 64 hex; "" when none
   size_t bytes = 0;                              // their size
+  int inference = forest::kInferenceVersion;     // forest::kOldestInference..kInferenceVersion
   bool present() const { return forest != nullptr; }
 };
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "lib/descriptor/projection.h"
+#include "lib/forest/estimate.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/store/load.h"
 
@@ -183,6 +184,7 @@ struct Parser {
   const std::string& source;
   ImportedMotions out;
   long long expected_frames = -1;
+  long long version = 0;  // the first line's
   bool ended = false;
 
   Status Error(size_t line, const std::string& what) const {
@@ -198,24 +200,39 @@ struct Parser {
   }
   Status JointModelLine(size_t n, Fields& f) {
     if (!out.motions.empty() || out.joint_model.present()) return Error(n, "a joint-model line after the motions");
-    const std::string sha = f.Word(), text = f.Word();
+    if (version < 2) {
+      return Status::NotSupported(source + ":" + std::to_string(n) +
+                                  ": a version 1 export does not say which inference made its live skeletons; export "
+                                  "the database again with this depthcap, or enroll its motions again");
+    }
+    const std::string sha = f.Word();
+    const long long inference = f.Int(1, 1000000);
+    const std::string text = f.Word();
     std::vector<uint8_t> bytes;
     if (!f.Done() || !FromBase64(text, &bytes)) return Error(n, "bad joint-model line");
+    if (inference < forest::kOldestInference || inference > forest::kInferenceVersion) {
+      return Status::NotSupported(source + ":" + std::to_string(n) + ": joint model of inference " +
+                                  std::to_string(inference) + ", this depthcap runs inferences " +
+                                  std::to_string(forest::kOldestInference) + " to " +
+                                  std::to_string(forest::kInferenceVersion) + ": enroll its motions again");
+    }
     if (JointModelSha256(bytes) != sha) return Error(n, "joint model: content hash mismatch");
     Result<forest::Forest> parsed = forest::ParseForest(bytes);
     if (!parsed.ok()) return Error(n, "joint model: " + parsed.status().message());
     out.joint_model.forest = std::make_shared<const forest::Forest>(std::move(*parsed));
     out.joint_model.sha256 = sha;
     out.joint_model.bytes = bytes.size();
+    out.joint_model.inference = static_cast<int>(inference);
     return Status::Ok();
   }
   Status Line(size_t n, const std::string& line) {
     if (ended) return Error(n, "text after the end line");
     Fields f(line);
     const std::string kind = f.Word();
-    if (n == 1)
-      return kind == "depthcap-motions" && f.Int(1, 1) == 1 && f.Done() ? Status::Ok()
-                                                                        : Error(n, "not a depthcap export (version 1)");
+    if (n == 1) {
+      version = f.Int(1, 2);
+      return kind == "depthcap-motions" && f.Done() ? Status::Ok() : Error(n, "not a depthcap export (version 1 or 2)");
+    }
     if (kind == "params") {
       const std::string id = f.Word();
       out.params.sample_count = static_cast<int>(f.Int(1, 4096));
@@ -280,11 +297,13 @@ std::string PercentDecode(const std::string& text) {
 
 std::string ExportText(const DescriptorParams& params, const std::vector<Motion>& motions,
                        const StoredJointModel& joint_model) {
-  std::string out = "depthcap-motions 1\n";
+  // Version 2 only where its joint-model line needs it: older readers keep reading the rest.
+  std::string out = joint_model.present() ? "depthcap-motions 2\n" : "depthcap-motions 1\n";
   out += "params " + DescriptorParamsId(params) + " " + std::to_string(params.sample_count) + " " +
          std::to_string(params.coefficients) + " " + (params.both_signs ? "1" : "0") + "\n";
   if (joint_model.present()) {
-    out += "joint-model " + joint_model.sha256 + " " + Base64(forest::SerializeForest(*joint_model.forest)) + "\n";
+    out += "joint-model " + joint_model.sha256 + " " + std::to_string(joint_model.inference) + " " +
+           Base64(forest::SerializeForest(*joint_model.forest)) + "\n";
   }
   for (const Motion& m : motions) {
     out += "motion " + m.uuid + " " + std::to_string(m.revision);

@@ -1,9 +1,9 @@
 // The portable export format of a motion database: plain text, one record per line,
 // fields separated by single spaces (docs/database.md has the full grammar):
 //
-//   depthcap-motions 1
+//   depthcap-motions <1, or 2 with a joint model>
 //   params <DescriptorParamsId> <M> <K> <both_signs 0|1>
-//   [joint-model <sha256 hex> <the model's bytes, base64 (RFC 4648)>]
+//   [joint-model <sha256 hex> <inference> <the model's bytes, base64 (RFC 4648)>]
 //   motion <uuid> <revision> <fps> <frames> <created_at> <content_hash> <name> <action> <source>
 //   frame <index> <K descriptor values> <15 x (x y z u v confidence)> <pixel_count>
 //         <min_u> <min_v> <max_u> <max_v> <centroid_u> <centroid_v> <median_depth_mm>
@@ -36,7 +36,9 @@ struct ImportedMotions {
 };
 
 // Parses ExportText() output; Corruption naming `source` and the line number on any
-// malformed line, a missing end line or a content hash that does not match.
+// malformed line, a missing end line or a content hash that does not match;
+// NotSupported for a joint model of an inference this depthcap does not run, and for
+// a version 1 file's joint-model line (written before the line named its inference).
 Result<ImportedMotions> ParseExportText(const std::string& text, const std::string& source);
 
 std::string PercentEncode(const std::string& text);

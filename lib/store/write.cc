@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "lib/forest/model_bytes.h"
 #include "lib/store/codec.h"
@@ -40,6 +41,16 @@ Result<std::string> StoredJointModelSha(SqliteConnection& db) {
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
   return *row ? q->ColumnText(0) : std::string();
+}
+
+// The stored model's sha256 and format, both "" when there is none.
+Result<std::pair<std::string, std::string>> StoredJointModelShaAndFormat(SqliteConnection& db) {
+  Result<SqliteStatement> q = db.Prepare("SELECT sha256, format FROM joint_model WHERE id = 1");
+  if (!q.ok()) return q.status();
+  Result<bool> row = q->Step();
+  if (!row.ok()) return row.status();
+  if (!*row) return std::pair<std::string, std::string>();
+  return std::pair(q->ColumnText(0), q->ColumnText(1));
 }
 
 Status UpdateIdentity(SqliteConnection& db, const DescriptorParams& params) {
@@ -194,13 +205,13 @@ Status DatabaseEditor::RemoveMotion(const std::string& uuid) {
   return Status::Ok();
 }
 
-Status DatabaseEditor::SetJointModel(const std::vector<uint8_t>& bytes) {
+Status DatabaseEditor::SetJointModel(const std::vector<uint8_t>& bytes, int inference) {
   Result<forest::Forest> parsed = forest::ParseForest(bytes);
   if (!parsed.ok()) return Status::InvalidArgument(path_ + ": not a joint model: " + parsed.status().message());
-  const std::string sha = JointModelSha256(bytes);
-  Result<std::string> current = StoredJointModelSha(*db_);
+  const std::string sha = JointModelSha256(bytes), format = JointModelFormat(inference);
+  Result<std::pair<std::string, std::string>> current = StoredJointModelShaAndFormat(*db_);
   if (!current.ok()) return current.status();
-  if (*current == sha) return Status::Ok();
+  if (current->first == sha && current->second == format) return Status::Ok();
   Result<int64_t> motions = db_->QueryInt("SELECT count(*) FROM motions");
   if (!motions.ok()) return motions.status();
   if (*motions > 0) {
@@ -211,19 +222,22 @@ Status DatabaseEditor::SetJointModel(const std::vector<uint8_t>& bytes) {
   Result<SqliteStatement> put =
       db_->Prepare("INSERT OR REPLACE INTO joint_model(id, format, sha256, bytes) VALUES(1, ?, ?, ?)");
   if (!put.ok()) return put.status();
-  put->BindText(1, JointModelFormat());
+  put->BindText(1, format);
   put->BindText(2, sha);
   put->BindBlob(3, bytes);
   return put->Run("cannot store the joint model");
 }
 
 Result<StoredJointModel> DatabaseEditor::JointModel() {
-  Result<SqliteStatement> q = db_->Prepare("SELECT bytes, sha256 FROM joint_model WHERE id = 1");
+  Result<SqliteStatement> q = db_->Prepare("SELECT bytes, sha256, format FROM joint_model WHERE id = 1");
   if (!q.ok()) return q.status();
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
   StoredJointModel out;
   if (!*row) return out;
+  Result<int> inference = JointModelInference(q->ColumnText(2), path_);
+  if (!inference.ok()) return inference.status();
+  out.inference = *inference;
   const std::vector<uint8_t> bytes = q->ColumnBlob(0);
   Result<forest::Forest> parsed = forest::ParseForest(bytes);
   if (!parsed.ok()) return Status::Corruption(path_ + ": joint model: " + parsed.status().message());

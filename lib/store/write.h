@@ -46,11 +46,13 @@ class DatabaseEditor {
   Status RemoveMotion(const std::string& uuid);
 
   // Stores the learned joint estimator (lib/forest's model bytes) the motions will be
-  // enrolled with. InvalidArgument naming the file when the bytes do not parse, or
-  // when the database already holds motions (their live skeletons were made without
-  // this model: a new database takes the model, then the motions are enrolled).
-  // Setting the model the database already has changes nothing.
-  Status SetJointModel(const std::vector<uint8_t>& bytes);
+  // enrolled with, run as `inference` (forest::kOldestInference..kInferenceVersion;
+  // another release's motions merged into a new file keep theirs). InvalidArgument
+  // naming the file when the bytes do not parse, or when the database already holds
+  // motions (their live skeletons were made without this model: a new database takes
+  // the model, then the motions are enrolled). Setting the model and inference the
+  // database already has changes nothing.
+  Status SetJointModel(const std::vector<uint8_t>& bytes, int inference = forest::kInferenceVersion);
   // The joint model stored in the copy (as LoadMotionDatabase reads it); not present
   // when there is none.
   Result<StoredJointModel> JointModel();

@@ -55,7 +55,7 @@ if(Python3_Interpreter_FOUND)
 
   # The write commands of `depthcap db` on damaged and duplicated input, and with a
   # joint model, end to end.
-  foreach(case damaged_writes import_duplicates joint_model synthetic_joint_model
+  foreach(case damaged_writes import_duplicates joint_model older_inference synthetic_joint_model
       synthetic_joint_model_bvh synthetic_list_items learn_room)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})

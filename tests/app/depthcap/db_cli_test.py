@@ -163,7 +163,7 @@ def case_joint_model(work):
     with_model = os.path.join(work, "model.db")
     ok("create", with_model, "--joint-model", model)
     info = ok("info", with_model).stdout
-    assert "joint_model: %s (%d bytes, 1 trees)" % (digest[:16], os.path.getsize(model)) in info, info
+    assert "joint_model: %s (%d bytes, 1 trees, inference " % (digest[:16], os.path.getsize(model)) in info, info
     ok("enroll", with_model, "--synthetic", "squat", "--skeleton", "estimated")
     con = sqlite3.connect(with_model)
     rows = con.execute("SELECT skeleton = live_skeleton, live_skeleton IS NOT NULL FROM frames").fetchall()
@@ -195,6 +195,67 @@ def case_joint_model(work):
     r = db("verify", copy)
     assert r.returncode != 0 and "joint model" in r.stdout + r.stderr, r.stdout + r.stderr
     fails([REFUSAL], "enroll", copy, "--synthetic", "punch")
+
+
+def joint_model_format(path):
+    con = sqlite3.connect(path)
+    (fmt,) = con.execute("SELECT format FROM joint_model").fetchone()
+    con.close()
+    return fmt
+
+
+def case_older_inference(work):
+    """A database of an older release's inference keeps working: info names it, verify
+    passes, enrollment, merge, export and import keep it; mixing it with today's is refused."""
+    model = os.path.join(work, "tiny.model")
+    with open(model, "wb") as f:
+        f.write(tiny_joint_model(40))
+    today = os.path.join(work, "today.db")
+    ok("create", today, "--joint-model", model)
+    ok("enroll", today, "--synthetic", "squat", "--skeleton", "estimated")
+    current = joint_model_format(today)
+    m = re.fullmatch(r"DCFOREST \d+ inference (\d+)", current)
+    assert m and int(m.group(1)) > 2, current
+    older_format = current[:m.start(1)] + "2"
+    older = os.path.join(work, "older.db")
+    shutil.copy(today, older)
+    case_script.apply_sql(older, "UPDATE joint_model SET format = '%s'" % older_format)
+    info = ok("info", older).stdout
+    assert "inference 2: an older release's, kept for the motions enrolled into this file; new files get %s)" \
+        % m.group(1) in info, info
+    ok("verify", older)
+    ok("enroll", older, "--synthetic", "punch", "--skeleton", "estimated")
+    assert joint_model_format(older) == older_format
+    assert "motions: 2" in ok("info", older).stdout
+    # Merged into a new file it keeps its inference; into today's it is refused by name.
+    merged = os.path.join(work, "merged.db")
+    ok("merge", merged, older)
+    assert joint_model_format(merged) == older_format
+    before = sha256(today)
+    fails([today, "(inference %s)" % m.group(1), "(inference 2)", "do not compare"], "merge", today, older)
+    assert sha256(today) == before
+    # The export names the inference; its import is the same database again.
+    text = os.path.join(work, "older.txt")
+    ok("export", older, text)
+    with open(text) as f:
+        lines = f.read().splitlines()
+    assert lines[0] == "depthcap-motions 2" and lines[2].split(" ")[2] == "2", lines[2][:120]
+    copy = os.path.join(work, "copy.db")
+    ok("import", copy, text)
+    assert joint_model_format(copy) == older_format and identity_of(copy) == identity_of(older)
+    # A version 1 export with a joint model does not say its inference: refused, nothing made.
+    v1 = os.path.join(work, "v1.txt")
+    with open(v1, "w") as f:
+        parts = lines[2].split(" ")
+        f.write("\n".join(["depthcap-motions 1", lines[1], " ".join(parts[:2] + parts[3:])] + lines[3:]) + "\n")
+    fails([v1 + ":3", "does not say which inference"], "import", os.path.join(work, "v1.db"), v1)
+    assert not os.path.exists(os.path.join(work, "v1.db"))
+    # An inference this depthcap does not run: named, and the file refused.
+    case_script.apply_sql(older, "UPDATE joint_model SET format = '%s'" % (current[:m.start(1)] + "1"))
+    r = db("verify", older)
+    said = r.stdout + r.stderr
+    assert r.returncode != 0 and "'%s', this depthcap reads '%s' to '%s'" % (
+        current[:m.start(1)] + "1", older_format, current) in said, said
 
 
 def case_synthetic_joint_model(work):

@@ -296,33 +296,50 @@ TEST_CASE("A real MSR sequence whose tracker lost the bending person enrolls onl
 }
 
 // With a database's joint model (lib/forest): the live skeleton each frame stores is
-// the estimator's, as the daemon's live skeleton is then.
+// the estimator's, run as the database's inference, as the daemon's live skeleton is then.
 TEST_CASE("with a joint model, each frame's live skeleton is the estimator's", "[enroll][joint_model]") {
-  const SyntheticRecording r = Punch(8);
+  const SyntheticRecording r = Punch(40);
   const forest::Forest& model = testing::SmallJointModel();
-  EnrollOptions options;
-  options.joint_model = &model;
-  auto source = OpenSyntheticSource(r);
-  REQUIRE(source.ok());
-  Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
-  REQUIRE(m.ok());
-  REQUIRE(m->frames.size() >= 6);
   const std::vector<DepthFrame> frames = Frames(r);
-  size_t unlike_morph = 0;
-  for (const MotionFrame& f : m->frames) {
-    INFO("frame " << f.frame_index);
-    REQUIRE(f.has_live);
-    const Result<Segmentation> seg = SegmentPerson(frames[f.frame_index]);
-    REQUIRE(seg.ok());
-    const Result<Skeleton> want = forest::EstimateSkeleton(model, frames[f.frame_index], seg->mask);
-    REQUIRE(want.ok());
-    CHECK(SamePositions(f.live, *want));
-    const Result<Skeleton> morph = MorphologicalSkeleton(frames[f.frame_index], seg->mask);
-    unlike_morph += !morph.ok() || !SamePositions(f.live, *morph);
+  std::vector<Skeleton> newest;
+  size_t unlike_newest = 0;
+  for (int inference = forest::kInferenceVersion; inference >= forest::kOldestInference; --inference) {
+    INFO("inference " << inference);
+    EnrollOptions options;
+    options.joint_model = &model;
+    options.joint_inference = inference;
+    auto source = OpenSyntheticSource(r);
+    REQUIRE(source.ok());
+    Result<Motion> m = EnrollMotion(**source, SyntheticLabel(r), options);
+    REQUIRE(m.ok());
+    REQUIRE(m->frames.size() >= 6);
+    size_t unlike_morph = 0;
+    for (size_t i = 0; i < m->frames.size(); ++i) {
+      const MotionFrame& f = m->frames[i];
+      INFO("frame " << f.frame_index);
+      REQUIRE(f.has_live);
+      const Result<Segmentation> seg = SegmentPerson(frames[f.frame_index]);
+      REQUIRE(seg.ok());
+      const Result<Skeleton> want =
+          forest::EstimateSkeleton(model, frames[f.frame_index], seg->mask, forest::InferenceOptions(inference));
+      REQUIRE(want.ok());
+      CHECK(SamePositions(f.live, *want));
+      const Result<Skeleton> morph = MorphologicalSkeleton(frames[f.frame_index], seg->mask);
+      unlike_morph += !morph.ok() || !SamePositions(f.live, *morph);
+      if (inference == forest::kInferenceVersion) {
+        newest.push_back(f.live);
+      } else {
+        REQUIRE(i < newest.size());
+        unlike_newest += !SamePositions(f.live, newest[i]);
+      }
+    }
+    CHECK(unlike_morph == m->frames.size());
+    // The pose stays the ground truth (the default source).
+    CHECK_FALSE(SamePositions(m->frames[0].skeleton, m->frames[0].live));
   }
-  CHECK(unlike_morph == m->frames.size());
-  // The pose stays the ground truth (the default source).
-  CHECK_FALSE(SamePositions(m->frames[0].skeleton, m->frames[0].live));
+  // The punch reaches toward the camera: the inferences differ on some frame (one
+  // of these 40 with this model), so each frame above was made by the inference asked for.
+  CHECK(unlike_newest > 0);
 }
 
 TEST_CASE("enrolling with the estimated skeleton stores it as the pose, and needs a model", "[enroll][joint_model]") {

@@ -384,6 +384,27 @@ TEST_CASE("a hand's candidate at the person's front point outweighs a hanging on
   CHECK(one.At(o, Joint::kLeftHand) == IntPoint3{0, -600, 300});
 }
 
+TEST_CASE("inference 2 is today's inference without the front cue", "[forest][estimate]") {
+  CHECK(InferenceOptions(kInferenceVersion) == EstimatorOptions{});
+  EstimatorOptions two = InferenceOptions(2);
+  CHECK(two.front.points == 0);
+  two.front.points = EstimatorOptions{}.front.points;
+  CHECK(two == EstimatorOptions{});
+  // On the front point's frame above, each inference places the hand its own way.
+  const OnePixel one({{0, 0, 300, J(Joint::kTorso), 200},
+                      {0, -300, 150, J(Joint::kLeftElbow), 200},
+                      {0, -600, 300, J(Joint::kLeftHand), 200},
+                      {0, 0, 50, J(Joint::kLeftHand), 100}});
+  for (int inference = kOldestInference; inference <= kInferenceVersion; ++inference) {
+    EstimatorOptions o = InferenceOptions(inference);
+    o.vote_radius_mm = 2000;
+    o.joint_vote_radius_mm.fill(0);
+    o.candidates = 2;
+    INFO("inference " << inference);
+    CHECK(one.At(o, Joint::kLeftHand) == (inference >= 3 ? IntPoint3{0, 0, 50} : IntPoint3{0, -600, 300}));
+  }
+}
+
 TEST_CASE("every joint's bone parent comes before it", "[forest][estimate]") {
   for (size_t j = 0; j < kJointCount; ++j) CHECK(static_cast<size_t>(BoneParent(static_cast<Joint>(j))) <= j);
   CHECK(BoneParent(Joint::kRightHand) == Joint::kRightElbow);

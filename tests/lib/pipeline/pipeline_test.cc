@@ -280,6 +280,44 @@ TEST_CASE("a database's joint model makes the live skeleton, where the morpholog
   CHECK(differ == compared);
 }
 
+// An older release's database keeps the inference its live skeletons were made by
+// (lib/store reads it from the model's format): the daemon runs that one on it.
+TEST_CASE("a database of an older inference gets the live skeleton that inference makes", "[pipeline]") {
+  const forest::Forest& joint_model = testing::SmallJointModel();
+  const auto empty_database = [&](int inference) {
+    MotionDatabase empty;
+    empty.joint_model.forest = std::make_shared<const forest::Forest>(joint_model);
+    empty.joint_model.inference = inference;
+    return MatchingModel::Build(std::move(empty), Options());
+  };
+  LivePipeline older_pipeline(PipelineOptions{}, empty_database(forest::kOldestInference));
+  LivePipeline newest_pipeline(PipelineOptions{}, empty_database(forest::kInferenceVersion));
+  size_t compared = 0, differ = 0;
+  // Recordings where the two inferences place a hand otherwise on some frame with
+  // this small model (one frame each on x86-64).
+  for (const auto& [motion, seed] : {std::pair{"high_wave", 2u}, std::pair{"high_wave", 3u}, std::pair{"squat", 1u}}) {
+    for (const LiveFrame& f : Live(motion, seed)) {
+      const PipelineOutput older = older_pipeline.Process(f.frame), newest = newest_pipeline.Process(f.frame);
+      if (!older.has_skeleton || older.held || !newest.has_skeleton || newest.held) continue;
+      const Result<Segmentation> person = SegmentPerson(f.frame);
+      REQUIRE(person.ok());
+      for (const auto& [out, inference] :
+           {std::pair{&older, forest::kOldestInference}, std::pair{&newest, forest::kInferenceVersion}}) {
+        const Result<Skeleton> want =
+            forest::EstimateSkeleton(joint_model, f.frame, person->mask, forest::InferenceOptions(inference));
+        REQUIRE(want.ok());
+        for (size_t j = 0; j < kJointCount; ++j) {
+          CHECK(out->skeleton.joints[j].position.x == want->joints[j].position.x);
+        }
+      }
+      differ += MeanJointError(older.skeleton, newest.skeleton) > 0.0f;
+      ++compared;
+    }
+  }
+  CHECK(compared >= 60);
+  CHECK(differ > 0);
+}
+
 // The small model is trained here, on frames the renderer draws a little differently on
 // x86-64 and arm64 (its depth, not its masks), so its accuracy differs between them:
 // the test asks what holds for any such model. Each motion is recognised, and over

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "lib/forest/estimate.h"
 #include "lib/forest/model_bytes.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
@@ -127,6 +128,72 @@ TEST_CASE("a damaged joint model is named on load and by verify, and blocks writ
   const Result<std::unique_ptr<DatabaseEditor>> editor = DatabaseEditor::Begin(path);
   REQUIRE_FALSE(editor.ok());
   CHECK(editor.status().code() == StatusCode::kNotSupported);
+}
+
+TEST_CASE("each inference this depthcap runs is read from its format, others refused", "[store][joint_model]") {
+  for (int inference = forest::kOldestInference; inference <= forest::kInferenceVersion; ++inference) {
+    const Result<int> read = JointModelInference(JointModelFormat(inference), "x.db");
+    REQUIRE(read.ok());
+    CHECK(*read == inference);
+  }
+  for (const std::string& other : {JointModelFormat(forest::kOldestInference - 1),
+                                   JointModelFormat(forest::kInferenceVersion + 1), std::string("DCFOREST 9"),
+                                   "DCFOREST " + std::to_string(forest::kModelVersion + 1) + " inference " +
+                                       std::to_string(forest::kInferenceVersion)}) {
+    const Result<int> read = JointModelInference(other, "x.db");
+    REQUIRE_FALSE(read.ok());
+    CHECK(read.status().code() == StatusCode::kNotSupported);
+    CHECK_THAT(read.status().message(), Catch::Contains("x.db: joint model of format '" + other + "'") &&
+                                            Catch::Contains("reads '" + JointModelFormat(forest::kOldestInference) +
+                                                            "' to '" + JointModelFormat() + "'"));
+  }
+}
+
+TEST_CASE("an older inference's database is read, written and exported with it", "[store][joint_model]") {
+  REQUIRE(forest::kOldestInference < forest::kInferenceVersion);
+  const int older = forest::kOldestInference;
+  const std::string dir = testing::MakeTempDir();
+  const std::vector<uint8_t> model = TinyModel(6);
+  const std::string path = WithModel(dir, "older.db", model, {MakeMotion("a", 2, 1)});
+  testing::ExecSql(path, "UPDATE joint_model SET format = '" + JointModelFormat(older) + "'", 1);
+  Result<MotionDatabase> db = LoadMotionDatabase(path, {nullptr, true, true, true});
+  REQUIRE(db.ok());
+  CHECK(db->joint_model.inference == older);
+  Result<VerifyReport> report = VerifyDatabase(path);
+  REQUIRE(report.ok());
+  CHECK(report->problems.empty());
+  {  // A write keeps the file's inference.
+    auto editor = DatabaseEditor::Begin(path);
+    REQUIRE(editor.ok());
+    Result<StoredJointModel> held = (*editor)->JointModel();
+    REQUIRE(held.ok());
+    CHECK(held->inference == older);
+    REQUIRE((*editor)->PutMotion(MakeMotion("b", 3, 2)).ok());
+    REQUIRE((*editor)->Commit().ok());
+  }
+  db = LoadMotionDatabase(path);
+  REQUIRE(db.ok());
+  CHECK(db->joint_model.inference == older);
+  CHECK(db->motions.size() == 2);
+  // Export, import and merge into a new file keep it.
+  Result<ImportedMotions> parsed = ParseExportText(ExportText(db->params, db->motions, db->joint_model), "x.txt");
+  REQUIRE(parsed.ok());
+  CHECK(parsed->joint_model.inference == older);
+  const std::string imported = dir + "/imported.db", merged = dir + "/merged.db";
+  REQUIRE(MergeMotions(imported, parsed->params, parsed->motions, parsed->joint_model).ok());
+  REQUIRE(MergeDatabases(merged, path).ok());
+  for (const std::string& copy : {imported, merged}) {
+    Result<MotionDatabase> c = LoadMotionDatabase(copy);
+    REQUIRE(c.ok());
+    CHECK(c->joint_model.inference == older);
+    CHECK(c->identity == db->identity);
+  }
+  // Today's database of the same model does not take its motions.
+  const std::string today = WithModel(dir, "today.db", model);
+  Result<MergeReport> r = MergeDatabases(today, path);
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.status().message(),
+             Catch::Contains("(inference " + std::to_string(older) + ")") && Catch::Contains("do not compare"));
 }
 
 TEST_CASE("a version-4 file migrates to 5 without a joint model, identity unchanged", "[store][migration]") {
