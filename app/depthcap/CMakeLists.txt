@@ -4,6 +4,7 @@ add_subdirectory(eval)
 add_executable(depthcap main.cc command.cc args.cc bench_dtw.cc enroll_items.cc msr_frames.cc synthetic_frames.cc
                ${DEPTHCAP_COMMANDS})
 depthcap_target_defaults(depthcap)
+target_compile_definitions(depthcap PRIVATE DEPTHCAP_VERSION="${PROJECT_VERSION}")
 # Every library target of lib/ and platform/ (depthcap_library records them).
 get_property(DEPTHCAP_LIBS GLOBAL PROPERTY DEPTHCAP_LIBRARIES)
 target_link_libraries(depthcap PRIVATE depthcap_eval ${DEPTHCAP_LIBS} dep::opencv)

@@ -109,7 +109,7 @@ void PrintCommandList(std::FILE* out) {
   for (const Command& c : RegisteredCommands()) {
     std::fprintf(out, "  %-15s %s\n  %-15s   %s\n", c.name.c_str(), c.summary.c_str(), "", c.usage.c_str());
   }
-  std::fprintf(out, "\n'depthcap COMMAND --help' shows a command's own options.\n");
+  std::fprintf(out, "\n'depthcap COMMAND --help' shows a command's own options; 'depthcap --version' the release.\n");
 }
 
 void PrintCommandNames(std::FILE* out) {

@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
     depthcap::app::PrintCommandNames(stdout);
     return 0;
   }
+  if (first == "--version" && argc == 2) {
+    std::printf("depthcap %s\n", DEPTHCAP_VERSION);
+    return 0;
+  }
   if (argc < 2 || first == "--help" || first == "-h" || first == "help") {
     depthcap::app::PrintCommandList(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -3,7 +3,8 @@
 status 0, a "usage: depthcap NAME" line on stdout, nothing on stderr, and no work done
 (the command list comes from `depthcap help --commands`, i.e. the registry itself);
 and the man pages in docs/man describe every depthcap command and every depthcapd
-option (the packages' autopkgtest checks the same on the installed pages).
+option (the packages' autopkgtest checks the same on the installed pages). Both
+executables' --version, the man pages and debian/changelog name one release.
 
   cli_help_test.py      (exit 0 pass, 1 fail)
 
@@ -11,6 +12,7 @@ Needs DEPTHCAP and DEPTHCAPD (the executables, possibly behind an emulator) in t
 environment.
 """
 import os
+import re
 import shlex
 import subprocess
 import sys
@@ -37,7 +39,8 @@ def check_help(argv, usage):
     return None
 
 
-MAN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "docs", "man")
+SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")
+MAN = os.path.join(SOURCE, "docs", "man")
 
 
 def man_text(page):
@@ -62,6 +65,27 @@ def man_problems(names):
     return problems
 
 
+def version_problems():
+    """Where `depthcap --version`, `depthcapd --version`, the man pages' headers and the
+    newest debian/changelog entry disagree on the release."""
+    with open(os.path.join(SOURCE, "debian", "changelog")) as f:
+        m = re.match(r"depthcap \(([^)]+)\) ", f.readline())
+    if not m:
+        return ["debian/changelog: no 'depthcap (VERSION)' first line"]
+    release = m.group(1)
+    problems = []
+    for argv, name in ((DEPTHCAP, "depthcap"), (DEPTHCAPD, "depthcapd")):
+        rc, out, err = run(argv + ["--version"])
+        if rc != 0 or out.strip() != "%s %s" % (name, release):
+            problems.append("%s --version: exit %d, '%s' (debian/changelog: %s)" % (name, rc, out.strip() + err.strip(),
+                                                                                   release))
+    for page in sorted(os.listdir(MAN)):
+        header = next((line for line in man_text(page).splitlines() if line.startswith(".TH ")), "")
+        if '"depthcap %s"' % release not in header:
+            problems.append("docs/man/%s: header '%s' does not name depthcap %s" % (page, header, release))
+    return problems
+
+
 def main():
     rc, out, err = run(DEPTHCAP + ["help", "--commands"])
     names = [line.strip() for line in out.splitlines() if line.strip()]
@@ -83,11 +107,13 @@ def main():
         if problem:
             problems.append(problem)
     problems += man_problems(names)
+    problems += version_problems()
     for p in problems:
         print("FAIL: " + p)
     if problems:
         return 1
-    print("ok: --help and -h on %d commands and subcommands, and depthcapd; the man pages describe them" % len(names))
+    print("ok: --help and -h on %d commands and subcommands, and depthcapd; the man pages describe them;"
+          " one release everywhere" % len(names))
     return 0
 
 
