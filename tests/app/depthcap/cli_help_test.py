@@ -4,7 +4,8 @@ status 0, a "usage: depthcap NAME" line on stdout, nothing on stderr, and no wor
 (the command list comes from `depthcap help --commands`, i.e. the registry itself);
 and the man pages in docs/man describe every depthcap command and every depthcapd
 option (the packages' autopkgtest checks the same on the installed pages). Both
-executables' --version, the man pages and debian/changelog name one release.
+executables' --version, the man pages, debian/changelog and the install commands of
+README.md and docs/service.md name one release.
 
   cli_help_test.py      (exit 0 pass, 1 fail)
 
@@ -66,8 +67,9 @@ def man_problems(names):
 
 
 def version_problems():
-    """Where `depthcap --version`, `depthcapd --version`, the man pages' headers and the
-    newest debian/changelog entry disagree on the release."""
+    """Where `depthcap --version`, `depthcapd --version`, the man pages' headers, the
+    install commands of the docs and the newest debian/changelog entry disagree on the
+    release."""
     with open(os.path.join(SOURCE, "debian", "changelog")) as f:
         m = re.match(r"depthcap \(([^)]+)\) ", f.readline())
     if not m:
@@ -83,6 +85,16 @@ def version_problems():
         header = next((line for line in man_text(page).splitlines() if line.startswith(".TH ")), "")
         if '"depthcap %s"' % release not in header:
             problems.append("docs/man/%s: header '%s' does not name depthcap %s" % (page, header, release))
+    # The install commands a technician copies name the packages' files of this release.
+    for doc in ("README.md", os.path.join("docs", "service.md")):
+        with open(os.path.join(SOURCE, doc)) as f:
+            installs = [line for line in f if line.startswith("sudo apt install ./depthcap")]
+        if not installs:
+            problems.append("%s: no 'sudo apt install ./depthcap...' line" % doc)
+        for line in installs:
+            for name in re.findall(r"\./(depthcap[a-z-]*_[^_ ]+)_", line):
+                if not name.endswith("_" + release):
+                    problems.append("%s: '%s' is not release %s: %s" % (doc, name, release, line.strip()))
     return problems
 
 
