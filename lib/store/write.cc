@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <utility>
 
 #include "lib/forest/model_bytes.h"
 #include "lib/store/codec.h"
@@ -35,32 +34,28 @@ Status SyncFile(const std::string& path) {
   return Status::Ok();
 }
 
-Result<std::string> StoredJointModelSha(SqliteConnection& db) {
-  Result<SqliteStatement> q = db.Prepare("SELECT sha256 FROM joint_model WHERE id = 1");
-  if (!q.ok()) return q.status();
-  Result<bool> row = q->Step();
-  if (!row.ok()) return row.status();
-  return *row ? q->ColumnText(0) : std::string();
-}
+// The joint_model row's hash and format, both "" when there is none.
+struct JointModelRow {
+  std::string sha256, format;
+};
 
-// The stored model's sha256 and format, both "" when there is none.
-Result<std::pair<std::string, std::string>> StoredJointModelShaAndFormat(SqliteConnection& db) {
+Result<JointModelRow> StoredJointModelRow(SqliteConnection& db) {
   Result<SqliteStatement> q = db.Prepare("SELECT sha256, format FROM joint_model WHERE id = 1");
   if (!q.ok()) return q.status();
   Result<bool> row = q->Step();
   if (!row.ok()) return row.status();
-  if (!*row) return std::pair<std::string, std::string>();
-  return std::pair(q->ColumnText(0), q->ColumnText(1));
+  if (!*row) return JointModelRow{};
+  return JointModelRow{q->ColumnText(0), q->ColumnText(1)};
 }
 
 Status UpdateIdentity(SqliteConnection& db, const DescriptorParams& params) {
   Result<std::vector<Motion>> motions = ReadMotionHeaders(db);
   if (!motions.ok()) return motions.status();
-  Result<std::string> model_sha = StoredJointModelSha(db);
-  if (!model_sha.ok()) return model_sha.status();
+  Result<JointModelRow> model = StoredJointModelRow(db);
+  if (!model.ok()) return model.status();
   Result<SqliteStatement> put = db.Prepare("INSERT OR REPLACE INTO meta(key, value) VALUES('identity', ?)");
   if (!put.ok()) return put.status();
-  put->BindText(1, DatabaseIdentity(params, *motions, *model_sha));
+  put->BindText(1, DatabaseIdentity(params, *motions, model->sha256));
   return put->Run("cannot write the identity");
 }
 
@@ -209,9 +204,9 @@ Status DatabaseEditor::SetJointModel(const std::vector<uint8_t>& bytes, int infe
   Result<forest::Forest> parsed = forest::ParseForest(bytes);
   if (!parsed.ok()) return Status::InvalidArgument(path_ + ": not a joint model: " + parsed.status().message());
   const std::string sha = JointModelSha256(bytes), format = JointModelFormat(inference);
-  Result<std::pair<std::string, std::string>> current = StoredJointModelShaAndFormat(*db_);
+  Result<JointModelRow> current = StoredJointModelRow(*db_);
   if (!current.ok()) return current.status();
-  if (current->first == sha && current->second == format) return Status::Ok();
+  if (current->sha256 == sha && current->format == format) return Status::Ok();
   Result<int64_t> motions = db_->QueryInt("SELECT count(*) FROM motions");
   if (!motions.ok()) return motions.status();
   if (*motions > 0) {
