@@ -8,6 +8,7 @@
 #   virtual camera to oscdump on 127.0.0.1 for a few frames and stops by itself.
 set -eu
 fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/stream_check.sh"
 q() { qemu-aarch64-static -L / "$@"; }
 
 for p in depthcap depthcap-virtualcam; do
@@ -32,19 +33,8 @@ echo "ok: a database with the packaged joint model (arm64)"
 q /usr/bin/depthcapd --check-config /etc/depthcap/depthcap.toml || fail "depthcapd --check-config"
 echo "ok: depthcapd --check-config /etc/depthcap/depthcap.toml (arm64)"
 
-port=$(( 20000 + $$ % 20000 ))
-run=/tmp/depthcapd-run
-install -d -o depthcap -g depthcap "$run"
-oscdump -L "$port" >/tmp/osc.txt 2>&1 &
-dump=$!
-trap 'kill $dump 2>/dev/null || true' EXIT
-sleep 1
-runuser -u depthcap -- qemu-aarch64-static -L / /usr/bin/depthcapd --config /etc/depthcap/depthcap.toml \
-    --set 'camera.uri=depthcap-virtual://synthetic?motion=squat&distance=3000' \
-    --set "target.0.port=$port" --runtime-dir "$run" --frames 30 >/tmp/daemon.txt 2>&1 ||
-    fail "depthcapd (arm64): $(cat /tmp/daemon.txt)"
-i=0
-while [ $i -lt 20 ] && ! grep -q '/joint/' /tmp/osc.txt; do sleep 0.25; i=$((i + 1)); done
-grep -q '/depthcap/user/[0-9]*/joint/' /tmp/osc.txt || fail "oscdump got no joints: $(head -c 2000 /tmp/osc.txt)"
+stream_to_oscdump "depthcapd (arm64)" qemu-aarch64-static -L / /usr/bin/depthcapd \
+    --config /etc/depthcap/depthcap.toml --set 'camera.uri=depthcap-virtual://synthetic?motion=squat&distance=3000' \
+    --frames 30
 grep -q 'no motion database' /tmp/daemon.txt || fail "the log does not say there is no database"
-echo "ok: depthcapd (arm64, user depthcap) streamed $(grep -c '/joint/' /tmp/osc.txt) joint messages, no database"
+echo "ok: depthcapd (arm64, user depthcap) streamed $joints joint messages, no database"

@@ -13,6 +13,7 @@
 # depthcapd, as user depthcap, opens it and streams to oscdump on 127.0.0.1.
 set -eu
 fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/stream_check.sh"
 [ $# -eq 2 ] || fail "usage: upgrade_check.sh VERSION IDENTITY"
 version=$1
 identity=$2
@@ -34,19 +35,8 @@ depthcap db info "$db" >/tmp/info.txt 2>&1 || fail "db info: $(cat /tmp/info.txt
 grep -qx "identity: $identity" /tmp/info.txt || fail "the identity changed: $(cat /tmp/info.txt)"
 echo "ok: the previous release's database verifies, identity $identity ($(grep '^schema_version' /tmp/info.txt))"
 
-port=$(( 20000 + $$ % 20000 ))
-run=/tmp/depthcapd-run
-install -d -o depthcap -g depthcap "$run"
-oscdump -L "$port" >/tmp/osc.txt 2>&1 &
-dump=$!
-trap 'kill $dump 2>/dev/null || true' EXIT
-sleep 1
-runuser -u depthcap -- depthcapd --config /etc/depthcap/depthcap.toml --set "target.0.port=$port" \
-    --runtime-dir "$run" --frames 60 >/tmp/daemon.txt 2>&1 || fail "depthcapd: $(cat /tmp/daemon.txt)"
-i=0
-while [ $i -lt 20 ] && ! grep -q '/joint/' /tmp/osc.txt; do sleep 0.25; i=$((i + 1)); done
-grep -q '/depthcap/user/[0-9]*/joint/' /tmp/osc.txt || fail "oscdump got no joints: $(head -c 2000 /tmp/osc.txt)"
+stream_to_oscdump depthcapd depthcapd --config /etc/depthcap/depthcap.toml --frames 60
 grep -q "database $db: identity $identity" /tmp/daemon.txt ||
     fail "the daemon's log names no database of identity $identity: $(cat /tmp/daemon.txt)"
-echo "ok: depthcapd (user depthcap) opened the upgraded database and streamed $(grep -c '/joint/' /tmp/osc.txt) joint messages"
+echo "ok: depthcapd (user depthcap) opened the upgraded database and streamed $joints joint messages"
 echo "upgrade-check: PASS"
