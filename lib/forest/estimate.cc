@@ -272,8 +272,9 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     r2[j] = r * r;
   }
   const size_t voters = static_cast<size_t>(patch.person_pixels() / (stride * stride) + 1);
-  std::vector<IntPoint3> lifted;  // the voting pixels' points, for the front cue
-  lifted.reserve(voters);
+  const bool front_cue = options.front.points > 0;
+  std::vector<IntPoint3> lifted;  // the voting pixels' points, for the front cue only
+  if (front_cue) lifted.reserve(voters);
   std::array<std::vector<WeightedVote>, kJointCount> votes;
   for (std::vector<WeightedVote>& v : votes) v.reserve(voters * forest.trees.size());
   int64_t mx = 0, my = 0, mz = 0;
@@ -288,7 +289,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
       const IntPoint3 p = cam.Lift(u, v, d);
       mx += p.x, my += p.y, mz += p.z;
       ++pixels;
-      lifted.push_back(p);
+      if (front_cue) lifted.push_back(p);
       const ProbeOrigin origin{u, v, d, DepthReciprocal(d)};
       for (const Tree& tree : forest.trees) {
         const uint32_t leaf = forest.Leaf(tree, patch, origin);
@@ -319,7 +320,7 @@ Result<Skeleton> EstimateSkeleton(const Forest& forest, const DepthFrame& frame,
     const size_t parent = static_cast<size_t>(BoneParent(static_cast<Joint>(j)));
     const bool bounded = parent != j && found[parent] && options.max_bone_mm[j] > 0;
     const int n = Modes(votes[j], options, bounded ? options.candidates : 1, &grid, &gathered, &seeds, &modes);
-    if (bounded && options.front.joints[j] && options.front.points > 0 && found[torso]) {
+    if (bounded && options.front.joints[j] && front_cue && found[torso]) {
       if (!front) front = FrontPoints(lifted, placed[torso], options.front);
       FavourFrontModes(*front, options.front.radius_mm, options.front.support_factor, &modes, n);
     }
