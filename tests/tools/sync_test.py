@@ -9,6 +9,7 @@ export file written by this script, content hashes computed independently).
 """
 import hashlib
 import os
+import re
 import shlex
 import shutil
 import signal
@@ -222,6 +223,41 @@ def case_reader_during_swap(work):
     assert identity(old) == id_new
 
 
+def free_port():
+    """A port on 127.0.0.1 that nothing listens on (bound, then released)."""
+    import socket
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def case_inventory_defaults(work):
+    """A target from --inventory gets the reload and the confirmation it gets on the
+    command line (ssh: the daemon's defaults; a local folder: none), in a mixed fleet too.
+    Dry runs only; the ssh targets are 127.0.0.1 on a port nothing listens on."""
+    new, old, _, id_old = setup(work)
+    remote = "root@127.0.0.1:/x/motions.db"
+    inventory = os.path.join(work, "inv.txt")
+    with open(inventory, "w") as f:
+        f.write("# the fleet\n%s\n%s   # the USB stick\n" % (remote, os.path.dirname(old) + "/"))
+    common = ["--dry-run", "--max-schema", "5", "--port", str(free_port()), "--ssh-opts", "-o ConnectTimeout=5"]
+    by_line = sync("push", new, remote, os.path.dirname(old) + "/", *common)
+    by_file = sync("push", new, "--inventory", inventory, *common)
+    for r in (by_line, by_file):
+        assert r.returncode == 0, r.stdout + r.stderr
+        lines = sorted(r.stdout.splitlines())
+        assert len(lines) == 2, r.stdout
+        local_line, remote_line = lines  # a local path sorts before "root@"
+        assert remote_line.startswith(remote + ": would copy"), r.stdout
+        assert "reload with 'systemctl reload depthcapd', confirm with 'cat /run/depthcapd/database.identity'" \
+            in remote_line, r.stdout
+        assert "reload with '', confirm with ''" in local_line, r.stdout
+    def plan(r):  # the dry run's lines, without the process id in the temporary name
+        return sorted(re.sub(r"sync-tmp-[0-9]+", "sync-tmp-PID", line) for line in r.stdout.splitlines())
+    assert plan(by_line) == plan(by_file), by_line.stdout + by_file.stdout
+    assert identity(old) == id_old
+
+
 def start_sshd(work):
     sshd = shutil.which("sshd") or "/usr/sbin/sshd"
     if not os.path.exists(sshd) or not shutil.which("ssh") or not shutil.which("ssh-keygen"):
@@ -233,10 +269,7 @@ def start_sshd(work):
         r = sh(["ssh-keygen", "-q", "-t", "ed25519", "-N", "", "-f", os.path.join(keys, name)])
         assert r.returncode == 0, r.stderr
     shutil.copy(os.path.join(keys, "user_key.pub"), os.path.join(keys, "authorized_keys"))
-    import socket
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+    port = free_port()
     config = os.path.join(keys, "sshd_config")
     with open(config, "w") as f:
         f.write("Port %d\nListenAddress 127.0.0.1\nHostKey %s/host_key\nAuthorizedKeysFile %s/authorized_keys\n"
