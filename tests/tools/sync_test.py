@@ -129,14 +129,26 @@ CORRUPT_RSYNC = ('for a; do src=$dst; dst=$a; done\ncp "$src" "$dst"\nsize=$(wc 
 
 
 def case_local(work):
-    new, old, id_new, _ = setup(work)
+    new, old, id_new, id_old = setup(work)
     r = sync("push", new, os.path.dirname(old) + "/", "--dry-run")
     assert r.returncode == 0 and "would copy" in r.stdout, r.stderr
     assert identity(old) != id_new
     r = sync("push", new, old)
     assert r.returncode == 0, r.stderr
     assert identity(old) == id_new and integrity_ok(old)
-    assert sorted(os.listdir(os.path.dirname(old))) == ["motions.db", "motions.db.txt"]
+    # The replaced database stays beside it as PATH.prev (docs/database.md), whole.
+    prev = old + ".prev"
+    assert sorted(os.listdir(os.path.dirname(old))) == ["motions.db", "motions.db.prev", "motions.db.txt"]
+    assert identity(prev) == id_old and integrity_ok(prev)
+    # The next push replaces PATH.prev with the database it replaces.
+    third = os.path.join(work, "third.db")
+    id_third = make_db(third, 3, 300)
+    r = sync("push", third, os.path.dirname(old) + "/")
+    assert r.returncode == 0, r.stderr
+    assert identity(old) == id_third and identity(prev) == id_new
+    # Putting it back as the docs say: mv PATH.prev PATH.
+    os.replace(prev, old)
+    assert identity(old) == id_new and sh(shlex.split(DEPTHCAP) + ["db", "verify", old]).returncode == 0
     r = sync("status", old)
     assert r.returncode == 0 and id_new in r.stdout, r.stdout + r.stderr
     back = os.path.join(work, "back.db")
