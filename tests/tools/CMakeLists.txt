@@ -27,7 +27,7 @@ set_tests_properties(dtw_compare_self_test PROPERTIES PASS_REGULAR_EXPRESSION "s
 # tools/depthcap-sync end to end: local folders, injected faults and a real sshd on
 # 127.0.0.1 (each case is one ctest test; 77 = skipped, e.g. no sshd or not root).
 foreach(case local cut_transfer corrupt_transfer corrupt_source newer_schema reload_failure full_disk
-             reader_during_swap ssh joint_model inventory_defaults)
+             reader_during_swap ssh joint_model inventory_defaults bad_files)
   add_test(NAME sync_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sync_test.py ${case})
   set_tests_properties(sync_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300

@@ -235,6 +235,40 @@ def case_reader_during_swap(work):
     assert identity(old) == id_new
 
 
+def expect_message(r, code, words):
+    """r exited `code` with one line on stderr holding every word, and no traceback."""
+    assert r.returncode == code, "exit %d, expected %d: %s" % (r.returncode, code, r.stdout + r.stderr)
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    for w in words:
+        assert w in r.stderr, "'%s' not in: %s" % (w, r.stderr)
+
+
+def case_bad_files(work):
+    """An inventory or a pull destination that cannot be used is refused by name with
+    a usage error, before anything is copied."""
+    new, old, _, id_old = setup(work)
+    missing = os.path.join(work, "nonexist.txt")
+    for command in (["status"], ["push", new]):
+        expect_message(sync(*command, "--inventory", missing), 2, [missing, "No such file"])
+    expect_message(sync("status", "--inventory", work), 2, [work, "cannot read"])
+    empty = os.path.join(work, "empty.txt")
+    with open(empty, "w") as f:
+        f.write("# no appliance yet\n")
+    expect_message(sync("status", "--inventory", empty), 2, ["no target given"])
+    binary = os.path.join(work, "binary.txt")
+    with open(binary, "wb") as f:
+        f.write(b"\xff\xfe\x00motions\n")
+    expect_message(sync("status", "--inventory", binary), 2, [binary, "not a text file"])
+    folder = os.path.join(work, "sub")
+    os.makedirs(folder)
+    expect_message(sync("pull", os.path.dirname(old) + "/", folder), 2, [folder, "is a folder"])
+    assert os.listdir(folder) == []
+    nowhere = os.path.join(work, "nowhere", "back.db")
+    expect_message(sync("pull", old, nowhere), 2, [nowhere, "does not exist"])
+    assert identity(old) == id_old
+    assert not [n for n in os.listdir(os.path.dirname(old)) if "tmp" in n], os.listdir(os.path.dirname(old))
+
+
 def free_port():
     """A port on 127.0.0.1 that nothing listens on (bound, then released)."""
     import socket
