@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """tools/make-load-db: copies a small database's motions into a large one that
 `depthcap db verify` accepts, with the same identity on every run, and refuses an
-existing output and a missing source, naming them.
+existing output and a missing source, naming them, and --frames below 1 with a usage
+error (no traceback), making no output.
 
 Environment: DEPTHCAP (the depthcap executable), MAKE_LOAD_DB (the script)."""
 import os
@@ -61,8 +62,29 @@ def main():
                        "--depthcap", depthcap])
         if missing.returncode == 0 or "none.db" not in missing.stderr:
             fail("a missing source was not refused by name: %d %s" % (missing.returncode, missing.stderr))
+        check_refusals(depthcap, tool, tmp, src)
         print("make-load-db: %d frames, %d motions from %d, identity %s twice" % (frames, motions, src_frames,
                                                                                 outs[0]["identity"]))
+
+
+def refused(p, code, words, out):
+    """p exited `code` with one line on stderr holding every word (after the usage, for
+    a usage error), no traceback, and made no `out`."""
+    lines = p.stderr.strip().splitlines()
+    if p.returncode != code or "Traceback" in p.stderr or not lines or (code != 2 and len(lines) != 1):
+        fail("expected exit %d and one line, got %d: %s" % (code, p.returncode, p.stderr))
+    for w in words:
+        if w not in lines[-1]:
+            fail("'%s' not in: %s" % (w, p.stderr))
+    if os.path.exists(out):
+        fail("%s was made by a refused run" % out)
+
+
+def check_refusals(depthcap, tool, tmp, src):
+    out = os.path.join(tmp, "refused.db")
+    for frames in ("0", "-5"):
+        p = run([sys.executable, tool, src, out, "--frames", frames, "--depthcap", depthcap])
+        refused(p, 2, ["--frames " + frames], out)
 
 
 if __name__ == "__main__":
