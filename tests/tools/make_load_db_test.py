@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """tools/make-load-db: copies a small database's motions into a large one that
 `depthcap db verify` accepts, with the same identity on every run, and refuses an
-existing output and a missing source, naming them, and --frames below 1 with a usage
-error (no traceback), making no output.
+existing output and a missing source, naming them, and a missing --joint-model file
+and --frames below 1 with one line (no traceback), making no output.
 
 Environment: DEPTHCAP (the depthcap executable), MAKE_LOAD_DB (the script)."""
 import os
@@ -85,6 +85,9 @@ def check_refusals(depthcap, tool, tmp, src):
     for frames in ("0", "-5"):
         p = run([sys.executable, tool, src, out, "--frames", frames, "--depthcap", depthcap])
         refused(p, 2, ["--frames " + frames], out)
+    missing = os.path.join(tmp, "nonexist.model")
+    p = run([sys.executable, tool, src, out, "--joint-model", missing, "--depthcap", depthcap])
+    refused(p, 1, [missing, "No such file"], out)
 
 
 if __name__ == "__main__":
