@@ -45,7 +45,8 @@ endif()
 
 # tools/make-load-db: a large database from a small one's motions, accepted by db
 # verify, the same identity every run; an existing output, a missing source and
-# --frames below 1 refused, and a missing --joint-model file in one line.
+# --frames below 1 refused; --joint-model stores the model file, a missing or bad one
+# refused in one line.
 # Native only: the script runs depthcap as one executable.
 if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME make_load_db COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_load_db_test.py)

@@ -1,15 +1,21 @@
 #!/usr/bin/env python3
 """tools/make-load-db: copies a small database's motions into a large one that
 `depthcap db verify` accepts, with the same identity on every run, and refuses an
-existing output and a missing source, naming them, and a missing --joint-model file
-and --frames below 1 with one line (no traceback), making no output.
+existing output and a missing source, naming them. --joint-model stores the model file
+in the output byte for byte; a missing model file and --frames below 1 are refused
+with one line (no traceback), and no output is made.
 
 Environment: DEPTHCAP (the depthcap executable), MAKE_LOAD_DB (the script)."""
+import hashlib
 import os
 import re
+import sqlite3
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from joint_model_file import tiny_joint_model  # noqa: E402
 
 
 def run(argv):
@@ -63,6 +69,7 @@ def main():
         if missing.returncode == 0 or "none.db" not in missing.stderr:
             fail("a missing source was not refused by name: %d %s" % (missing.returncode, missing.stderr))
         check_refusals(depthcap, tool, tmp, src)
+        check_joint_model(depthcap, tool, tmp, src, wanted)
         print("make-load-db: %d frames, %d motions from %d, identity %s twice" % (frames, motions, src_frames,
                                                                                 outs[0]["identity"]))
 
@@ -88,6 +95,38 @@ def check_refusals(depthcap, tool, tmp, src):
     missing = os.path.join(tmp, "nonexist.model")
     p = run([sys.executable, tool, src, out, "--joint-model", missing, "--depthcap", depthcap])
     refused(p, 1, [missing, "No such file"], out)
+    bad = os.path.join(tmp, "bad.model")
+    with open(bad, "wb") as f:
+        f.write(b"not a model\n")
+    p = run([sys.executable, tool, src, out, "--joint-model", bad, "--depthcap", depthcap])
+    refused(p, 1, ["bad.model", "not a joint model"], out)
+
+
+def check_joint_model(depthcap, tool, tmp, src, wanted):
+    """--joint-model with a valid model: an OUT that verifies, holding the model's bytes."""
+    model = os.path.join(tmp, "tiny.model")
+    with open(model, "wb") as f:
+        f.write(tiny_joint_model(25))
+    out = os.path.join(tmp, "learned.db")
+    p = run([sys.executable, tool, src, out, "--frames", str(wanted), "--joint-model", model, "--depthcap", depthcap])
+    if p.returncode != 0:
+        fail("make-load-db --joint-model: " + p.stdout + p.stderr)
+    v = run([depthcap, "db", "verify", out])
+    if v.returncode != 0:
+        fail("db verify %s: %s" % (out, v.stdout + v.stderr))
+    if int(info(depthcap, out)["frames"]) < wanted:
+        fail("fewer than %d frames with --joint-model" % wanted)
+    con = sqlite3.connect("file:%s?mode=ro" % out, uri=True)
+    try:
+        sha, blob = con.execute("SELECT sha256, bytes FROM joint_model").fetchone()
+    finally:
+        con.close()
+    with open(model, "rb") as f:
+        if bytes(blob) != f.read() or sha != hashlib.sha256(bytes(blob)).hexdigest():
+            fail("the stored joint model is not the model file")
+    again = os.path.join(tmp, "twice.db")
+    p = run([sys.executable, tool, out, again, "--joint-model", model, "--depthcap", depthcap])
+    refused(p, 1, ["learned.db", "already has a joint model"], again)
 
 
 if __name__ == "__main__":
