@@ -17,10 +17,12 @@ namespace depthcap {
 // Thread-safety: one thread per object.
 class PendingFile {
  public:
-  // The temporary file is "<path>.tmp-<pid><suffix>" (a suffix such as ".oni" for
-  // programs that go by the extension); it is not created here. InvalidArgument when
-  // `path` is a directory (it is never removed or replaced); IOError when the folder
-  // that should hold `path` does not exist. Errors name `path`.
+  // The temporary file is "<file>.tmp-<pid><suffix>" (a suffix such as ".oni" for
+  // programs that go by the extension); it is not created here. <file> is `path`, or,
+  // when `path` is a symbolic link, the file it points to: the link is kept and its
+  // target replaced. InvalidArgument when `path` is a directory or another
+  // non-regular file (a device, a FIFO, a socket: never removed or replaced); IOError
+  // when the folder that should hold the file does not exist. Errors name `path`.
   static Result<PendingFile> Begin(const std::string& path, const std::string& suffix = "");
   PendingFile(PendingFile&& other) noexcept;
   PendingFile& operator=(PendingFile&&) = delete;
@@ -35,14 +37,17 @@ class PendingFile {
   Status Commit();
 
  private:
-  PendingFile(std::string path, std::string temp) : path_(std::move(path)), temp_path_(std::move(temp)) {}
+  PendingFile(std::string path, std::string target, std::string temp)
+      : path_(std::move(path)), target_(std::move(target)), temp_path_(std::move(temp)) {}
   std::string path_;
+  std::string target_;     // the file the rename replaces: path_, or its link's target
   std::string temp_path_;  // empty once committed or moved from
 };
 
 // Writes `bytes` through a PendingFile: "<path>.tmp-<pid>", flushed to disk, renamed
-// over `path`. On failure the temporary file is removed, `path` is untouched, and the
-// Status names the path and the OS's reason (IOError; InvalidArgument for a directory).
+// over `path` (over its target when `path` is a symbolic link). On failure the
+// temporary file is removed, `path` is untouched, and the Status names the path and the
+// OS's reason (IOError; InvalidArgument for a directory or another non-regular file).
 Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
 
 }  // namespace depthcap

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -70,5 +71,34 @@ TEST_CASE("A directory at the path is refused and left alone", "[platform]") {
   CHECK(PendingFile::Begin(path).status().code() == StatusCode::kInvalidArgument);
   CHECK(fs::is_directory(path));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("A FIFO at the path is refused and kept, and a symbolic link keeps pointing", "[platform]") {
+  const fs::path dir = fs::temp_directory_path() / ("depthcap-special-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fifo = (dir / "pipe").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const Status refused = WriteFileAtomically(fifo, {1, 2});
+  CHECK(refused.code() == StatusCode::kInvalidArgument);
+  CHECK_THAT(refused.message(), Catch::Contains(fifo) && Catch::Contains("a FIFO"));
+  CHECK(fs::is_fifo(fs::symlink_status(fifo)));
+
+  fs::create_directories(dir / "real");
+  const fs::path target = dir / "real" / "motions.txt";
+  REQUIRE(WriteFileAtomically(target.string(), {1}).ok());
+  const fs::path link = dir / "current.txt";
+  fs::create_symlink(target, link);
+  REQUIRE(WriteFileAtomically(link.string(), {5, 6}).ok());
+  CHECK(fs::is_symlink(fs::symlink_status(link)));
+  CHECK(*ReadFileBytes(target.string()) == std::vector<uint8_t>{5, 6});
+  CHECK(std::distance(fs::directory_iterator(dir / "real"), fs::directory_iterator()) == 1);
+
+  const fs::path dangling = dir / "new.txt";
+  fs::create_symlink(dir / "real" / "later.txt", dangling);
+  REQUIRE(WriteFileAtomically(dangling.string(), {7}).ok());
+  CHECK(fs::is_symlink(fs::symlink_status(dangling)));
+  CHECK(*ReadFileBytes((dir / "real" / "later.txt").string()) == std::vector<uint8_t>{7});
   fs::remove_all(dir);
 }
