@@ -1,6 +1,8 @@
 #include "lib/store/text_format.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
@@ -101,22 +103,23 @@ class Fields {
   long long Int(long long lo, long long hi) {
     const std::string w = Word();
     char* end = nullptr;
+    errno = 0;
     const long long v = std::strtoll(w.c_str(), &end, 10);
-    if (w.empty() || *end != '\0' || v < lo || v > hi) ok_ = false;
+    if (w.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) ok_ = false;
     return v;
   }
   float Float() {
     const std::string w = Word();
     char* end = nullptr;
     const float v = std::strtof(w.c_str(), &end);
-    if (w.empty() || *end != '\0') ok_ = false;
+    if (w.empty() || *end != '\0' || !std::isfinite(v)) ok_ = false;
     return v;
   }
   double Double() {
     const std::string w = Word();
     char* end = nullptr;
     const double v = std::strtod(w.c_str(), &end);
-    if (w.empty() || *end != '\0') ok_ = false;
+    if (w.empty() || *end != '\0' || !std::isfinite(v)) ok_ = false;
     return v;
   }
   // The next word into *w; false (and the reader still good) at the end of the line.
@@ -167,10 +170,15 @@ bool ParseFrame(Fields& f, size_t k, MotionFrame* out) {
   return f.Done();
 }
 
+// The largest revision an export may carry: far beyond any count of re-enrolments,
+// and far enough below INT64_MAX that the next revision (+1) can never overflow.
+constexpr long long kMaxRevision = 1LL << 62;
+
 bool ParseMotion(Fields& f, Motion* m, long long* frames) {
   m->uuid = f.Word();
-  m->revision = f.Int(1, INT64_MAX);
+  m->revision = f.Int(1, kMaxRevision);
   m->fps = f.Double();
+  if (!(m->fps > 0)) return false;
   *frames = f.Int(0, INT32_MAX);
   m->created_at = f.Word();
   m->content_hash = f.Word();
@@ -245,7 +253,11 @@ struct Parser {
     if (kind == "motion") {
       DEPTHCAP_RETURN_IF_ERROR(CloseMotion(n));
       out.motions.emplace_back();
-      return ParseMotion(f, &out.motions.back(), &expected_frames) ? Status::Ok() : Error(n, "bad motion line");
+      return ParseMotion(f, &out.motions.back(), &expected_frames)
+                 ? Status::Ok()
+                 : Error(n,
+                         "bad motion line (expected 'motion UUID REVISION FPS FRAMES CREATED HASH NAME ACTION SOURCE', "
+                         "REVISION 1 to 2^62, FPS a number above 0)");
     }
     if (kind == "frame") {
       if (out.motions.empty()) return Error(n, "a frame before any motion");

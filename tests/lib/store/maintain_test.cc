@@ -147,6 +147,44 @@ TEST_CASE("import refuses truncated and altered export files", "[store][export]"
   CHECK_THAT(bad.status().message(), Catch::Contains("content hash mismatch"));
 }
 
+// The export `text` with field `field` (0 = "motion") of its motion line replaced.
+std::string WithMotionField(const std::string& text, size_t field, const std::string& value) {
+  const size_t line = text.find("\nmotion ") + 1;
+  size_t begin = line;
+  for (size_t i = 0; i < field; ++i) begin = text.find(' ', begin) + 1;
+  const size_t end = text.find(' ', begin);
+  return text.substr(0, begin) + value + text.substr(end);
+}
+
+TEST_CASE("import refuses revisions and rates out of range, and numbers that are not finite", "[store][export]") {
+  const std::string text = ExportText(DescriptorParams{}, {MakeMotion("a", 3, 1)});
+  REQUIRE(ParseExportText(WithMotionField(text, 2, "4611686018427387904"), "max.txt").ok());  // 2^62
+  REQUIRE(ParseExportText(WithMotionField(text, 3, "15"), "fps.txt").ok());
+  const std::vector<std::pair<size_t, std::string>> bad = {{2, "99999999999999999999"},
+                                                           {2, "4611686018427387905"},
+                                                           {2, "0"},  // revision
+                                                           {3, "nan"},
+                                                           {3, "-5"},
+                                                           {3, "0"},
+                                                           {3, "inf"}};  // fps
+  for (const auto& [field, value] : bad) {
+    Result<ImportedMotions> r = ParseExportText(WithMotionField(text, field, value), "bad.txt");
+    INFO(field << " = " << value);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.status().code() == StatusCode::kCorruption);
+    CHECK_THAT(r.status().message(), Catch::Contains("bad.txt:") && Catch::Contains("bad motion line"));
+  }
+  std::string nan_joint = text;
+  const size_t frame = nan_joint.find("\nframe ") + 1;
+  size_t at = frame;
+  const int descriptor_values = DescriptorParams{}.coefficients;
+  for (int i = 0; i < 2 + descriptor_values; ++i) at = nan_joint.find(' ', at) + 1;  // "frame", index, values
+  nan_joint.replace(at, nan_joint.find(' ', at) - at, "nan");
+  Result<ImportedMotions> r = ParseExportText(nan_joint, "joint.txt");
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.status().message(), Catch::Contains("joint.txt:") && Catch::Contains("bad frame line"));
+}
+
 TEST_CASE("a snapshot is consistent while a reader holds the database open", "[store][snapshot]") {
   const std::string dir = testing::MakeTempDir();
   const std::string path = Build(dir, "live.db", {MakeMotion("a", 20, 1), MakeMotion("b", 20, 2)});
