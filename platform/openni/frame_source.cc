@@ -96,7 +96,8 @@ Status DescribeStream(OpenNiFrameSource::Impl& s) {
 Status OpenDevice(OpenNiFrameSource::Impl& s, const std::string& uri) {
   DEPTHCAP_RETURN_IF_ERROR(s.runtime.status());
   std::error_code ec;
-  if (EndsWith(uri, ".oni") && !std::filesystem::is_regular_file(uri, ec)) {
+  const bool names_a_file = uri.find("://") == std::string::npos;  // not a driver's URI
+  if (names_a_file && EndsWith(uri, ".oni") && !std::filesystem::is_regular_file(uri, ec)) {
     return Status::NotFound(uri + ": no such .oni file");
   }
   const char* target = uri.empty() ? openni::ANY_DEVICE : uri.c_str();

@@ -35,6 +35,16 @@ TEST_CASE("a folder without frames, a missing .oni and an unknown device URI fai
   CHECK_THAT(OpenError("usb://nothing-here"), Catch::Contains("usb://nothing-here"));
 }
 
+TEST_CASE("a driver URI ending in .oni is the driver's to judge, not a missing .oni file") {
+  const std::string dir = testing::MakeTempDir();
+  const std::string path = dir + "/take.oni";
+  std::vector<double> values(240 * 320 * 3, 400.0);
+  REQUIRE(testing::WriteMat(path, "depth", 240, 320, 3, values));  // exists, but is no .oni
+  const std::string text = OpenError("depthcap-virtual://msr?file=" + path);
+  CHECK_THAT(text, !Catch::Contains("no such .oni file"));
+  CHECK_THAT(text, Catch::Contains(path));
+}
+
 TEST_CASE("a truncated .mat is reported as corrupt through OpenNI2") {
   const std::string dir = testing::MakeTempDir();
   const std::string path = dir + "/a01_s01_e01_sdepth.mat";
