@@ -1,8 +1,12 @@
 #include "app/depthcap/args.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
+
+#include "lib/config/did_you_mean.h"
 
 namespace depthcap::app {
 
@@ -10,6 +14,7 @@ ArgParser::ArgParser(std::string command, std::vector<std::string> args)
     : command_(std::move(command)), args_(std::move(args)), used_(args_.size(), false) {}
 
 bool ArgParser::Has(const std::string& name) const {
+  if (name != "--help" && name != "-h") known_.push_back(name);
   for (const std::string& a : args_) {
     if (a == name || a.rfind(name + "=", 0) == 0) return true;
   }
@@ -19,6 +24,7 @@ bool ArgParser::Has(const std::string& name) const {
 bool ArgParser::HelpRequested() const { return Has("--help") || Has("-h"); }
 
 bool ArgParser::Flag(const std::string& name) {
+  known_.push_back(name);
   bool found = false;
   for (size_t i = 0; i < args_.size(); ++i) {
     if (!used_[i] && args_[i] == name) {
@@ -30,6 +36,7 @@ bool ArgParser::Flag(const std::string& name) {
 }
 
 std::string ArgParser::Option(const std::string& name, const std::string& fallback) {
+  known_.push_back(name);
   std::string value = fallback;
   for (size_t i = 0; i < args_.size(); ++i) {
     if (used_[i]) continue;
@@ -49,13 +56,18 @@ std::string ArgParser::Option(const std::string& name, const std::string& fallba
   return value;
 }
 
-long ArgParser::IntOption(const std::string& name, long fallback) {
+long ArgParser::IntOption(const std::string& name, long fallback, long min, long max) {
   const std::string text = Option(name, "");
   if (text.empty()) return fallback;
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
   if (end == text.c_str() || *end != '\0') {
     Error(name + " takes a whole number, not '" + text + "'");
+    return fallback;
+  }
+  if (errno == ERANGE || v < min || v > max) {
+    Error(name + ": " + text + " is out of range (" + std::to_string(min) + ".." + std::to_string(max) + ")");
     return fallback;
   }
   return v;
@@ -83,15 +95,26 @@ std::vector<std::string> ArgParser::Positionals() const {
 
 void ArgParser::Error(const std::string& message) { errors_.push_back(message); }
 
+std::string ArgParser::UnknownOption(const std::string& arg) const {
+  const std::string name = arg.substr(0, arg.find('='));
+  std::vector<std::string_view> names(known_.begin(), known_.end());
+  const std::string_view closest = ClosestName(name, names);
+  std::string message = "unknown option '" + name + "'";
+  if (!closest.empty()) message += "; did you mean '" + std::string(closest) + "'?";
+  return message + " (see 'depthcap " + command_ + " --help')";
+}
+
 bool ArgParser::Finish(size_t min_pos, size_t max_pos) {
+  bool unknown = false;
   for (size_t i = 0; i < args_.size(); ++i) {
     if (!used_[i] && !args_[i].empty() && args_[i][0] == '-' && args_[i] != "-") {
-      Error("unknown option '" + args_[i] + "'");
+      Error(UnknownOption(args_[i]));
+      unknown = true;
     }
   }
   const size_t n = Positionals().size();
-  if (n < min_pos) Error("missing argument (see 'depthcap " + command_ + " --help')");
-  if (n > max_pos) Error("too many arguments (see 'depthcap " + command_ + " --help')");
+  if (!unknown && n < min_pos) Error("missing argument (see 'depthcap " + command_ + " --help')");
+  if (!unknown && n > max_pos) Error("too many arguments (see 'depthcap " + command_ + " --help')");
   for (const std::string& e : errors_) std::fprintf(stderr, "depthcap %s: %s\n", command_.c_str(), e.c_str());
   return errors_.empty();
 }

@@ -37,8 +37,8 @@ long long FileSize(const std::string& path) {
 int Create(const std::vector<std::string>& args) {
   ArgParser p("db create", args);
   DescriptorParams params;
-  params.sample_count = static_cast<int>(p.IntOption("--m", params.sample_count));
-  params.coefficients = static_cast<int>(p.IntOption("--k", params.coefficients));
+  params.sample_count = static_cast<int>(p.IntOption("--m", params.sample_count, 8, 256));
+  params.coefficients = static_cast<int>(p.IntOption("--k", params.coefficients, 1, 128));
   params.both_signs = p.Flag("--both-signs");
   const std::string model_path = p.Option("--joint-model", "");
   const std::vector<std::string> pos = p.Positionals();

@@ -6,6 +6,8 @@
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
 #include <chrono>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -129,9 +131,9 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   const std::string synthetic = p.Option("--synthetic", "");
   const std::string uri_option = p.Option("--uri", "");
   const std::string oni = p.Option("--oni", "");
-  const long max_frames = p.IntOption("--frames", 0);
+  const long max_frames = p.IntOption("--frames", 0, 0, INT_MAX);
   const std::string heights = p.Option("--heights", "1750");
-  const long seed = p.IntOption("--seed", 1);
+  const long seed = p.IntOption("--seed", 1, 0, UINT32_MAX);
   const std::string action = p.Option("--action", "");
   const long room_frames = p.IntOption("--learn-room", 0);
   const std::vector<std::string> pos = p.Positionals();

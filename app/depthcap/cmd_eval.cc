@@ -9,6 +9,8 @@
 // on the train subjects see the estimator as it sees a new person (as on an appliance
 // whose model never saw the people it enrolled).
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <iterator>
 #include <map>
@@ -52,11 +54,11 @@ void ParseFeatures(ArgParser* p, EvalConfig* cfg) {
 
 // The matcher, whole-sequence recognition and the pose's silhouette parameters.
 void ParseMatching(ArgParser* p, EvalConfig* cfg) {
-  cfg->mp.window = static_cast<size_t>(p->IntOption("--window", static_cast<long>(cfg->mp.window)));
-  cfg->mp.shortlist.max_motions = static_cast<size_t>(p->IntOption("--shortlist", 16));
-  cfg->mp.shortlist.neighbours = static_cast<size_t>(p->IntOption("--neighbours", 64));
+  cfg->mp.window = static_cast<size_t>(p->IntOption("--window", static_cast<long>(cfg->mp.window), 1, INT_MAX));
+  cfg->mp.shortlist.max_motions = static_cast<size_t>(p->IntOption("--shortlist", 16, 1, INT_MAX));
+  cfg->mp.shortlist.neighbours = static_cast<size_t>(p->IntOption("--neighbours", 64, 1, INT_MAX));
   cfg->action_sp = cfg->mp.shortlist;
-  cfg->action_sp.max_motions = static_cast<size_t>(p->IntOption("--action-shortlist", 16));
+  cfg->action_sp.max_motions = static_cast<size_t>(p->IntOption("--action-shortlist", 16, 1, INT_MAX));
   const std::string ranking = p->Option("--ranking", "bound");
   if (ranking != "votes" && ranking != "bound") p->Error("--ranking: votes or bound");
   cfg->mp.shortlist.ranking = ranking == "votes" ? ShortlistRanking::kVotes : ShortlistRanking::kNearestBound;
@@ -70,7 +72,7 @@ void ParseMatching(ArgParser* p, EvalConfig* cfg) {
   sil.front_tolerance_mm = static_cast<float>(p->DoubleOption("--silhouette-front", sil.front_tolerance_mm));
   sil.cover_radius_mm = static_cast<float>(p->DoubleOption("--silhouette-cover", sil.cover_radius_mm));
   sil.cap_mm = static_cast<float>(p->DoubleOption("--silhouette-cap", sil.cap_mm));
-  sil.lower_legs = p->IntOption("--silhouette-feet", sil.lower_legs ? 1 : 0) != 0;
+  sil.lower_legs = p->IntOption("--silhouette-feet", sil.lower_legs ? 1 : 0, 0, 1) != 0;
 }
 
 // A joint model file (depthcap train-pose) and its SHA-256 (the eval cache's key).
@@ -114,7 +116,7 @@ int RunEval(const std::vector<std::string>& args) {
   }
   ParseFeatures(&p, &o.config);
   ParseMatching(&p, &o.config);
-  const long limit = p.IntOption("--limit", 0);
+  const long limit = p.IntOption("--limit", 0, 0, INT_MAX);
   const std::string cache = p.Option("--cache", "");
   const std::string joint_model_path = p.Option("--joint-model", "");
   const std::string cross_fit_pattern = p.Option("--cross-fit-models", "");

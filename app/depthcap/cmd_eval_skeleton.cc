@@ -13,7 +13,9 @@
 // Errors are 3D distances in mm (camera frame), pixel distances in the 320x240 image.
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -488,7 +490,7 @@ int RunEvalSkeleton(const std::vector<std::string>& args) {
   if (!ParseNumberList(subjects_text, 1, 99, &subjects)) p.Error("--subjects: expected numbers like 1,2,3");
   if (synthetic) {
     SyntheticArgs a;
-    a.seed = static_cast<uint32_t>(p.IntOption("--seed", 1));
+    a.seed = static_cast<uint32_t>(p.IntOption("--seed", 1, 0, UINT32_MAX));
     a.frames = p.IntOption("--frames", 30);
     a.height_mm = p.DoubleOption("--height-mm", 0);
     a.girth = p.DoubleOption("--girth", 0);

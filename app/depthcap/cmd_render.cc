@@ -4,7 +4,9 @@
 // dump that the Kinect v1 driver replays (docs/kinect-v1.md).
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -48,7 +50,7 @@ bool ParseRenderArgs(const std::vector<std::string>& args, RenderArgs* a) {
   a->fakenect = p.Option("--fakenect", "");
   a->frames = p.IntOption("--frames", 0);
   a->fps = p.DoubleOption("--fps", 30);
-  a->seed = static_cast<uint32_t>(p.IntOption("--seed", 1));
+  a->seed = static_cast<uint32_t>(p.IntOption("--seed", 1, 0, UINT32_MAX));
   a->height_mm = p.DoubleOption("--height-mm", 0);
   a->distance_mm = p.DoubleOption("--distance-mm", 2500);
   const long people = p.IntOption("--people", 1);

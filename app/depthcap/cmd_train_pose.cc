@@ -21,6 +21,8 @@
 // The person's pixels are SegmentPerson's mask, as at inference; frames whose truth
 // lacks a joint, or where no person is found, are skipped.
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 #include <string>
@@ -167,7 +169,7 @@ int RunTrainPose(const std::vector<std::string>& args) {
   const long pixels = p.IntOption("--pixels", 300);
   const long mirror = p.IntOption("--mirror", 1);
   forest::TrainOptions o;
-  o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1));
+  o.seed = static_cast<uint64_t>(p.IntOption("--seed", 1, 0, LONG_MAX));
   o.trees = static_cast<int>(p.IntOption("--trees", o.trees));
   o.max_depth = static_cast<int>(p.IntOption("--depth", o.max_depth));
   o.features = static_cast<int>(p.IntOption("--features", o.features));

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
+#include <string_view>
+
+#include "lib/config/did_you_mean.h"
 
 namespace depthcap::app {
 namespace {
@@ -34,13 +37,34 @@ void PrintSubcommands(std::FILE* out, const Command& c) {
     std::istringstream lines(s.usage);
     std::string line;
     bool first = true;
-    while (std::getline(lines, line)) {
+    while (std::getline(lines, line) || first) {  // an empty usage still shows the name
       std::fprintf(out, "  %-15s %s\n", first ? s.name.c_str() : "", line.c_str());
       first = false;
     }
     std::fprintf(out, "  %-15s   %s\n", "", s.summary.c_str());
   }
   std::fprintf(out, "\n'depthcap %s SUBCOMMAND --help' shows one subcommand's usage.\n", c.name.c_str());
+}
+
+// "; did you mean 'NAME'?" for the name closest to `word`, or "" when none is close.
+std::string Suggestion(const std::string& word, const std::vector<std::string>& names) {
+  const std::vector<std::string_view> views(names.begin(), names.end());
+  const std::string_view closest = ClosestName(word, views);
+  return closest.empty() ? "" : "; did you mean '" + std::string(closest) + "'?";
+}
+
+// The name `word` most likely misspells: a command's, or a subcommand's as "db SUB".
+std::string CommandSuggestion(const std::string& word) {
+  std::vector<std::string> names;
+  for (const auto& [name, c] : Registry()) names.push_back(name);
+  std::string s = Suggestion(word, names);
+  if (!s.empty()) return s;
+  for (const auto& [name, c] : Registry()) {
+    for (const Subcommand& sub : c.subcommands) {
+      if (!Suggestion(word, {sub.name}).empty()) return "; did you mean '" + name + " " + sub.name + "'?";
+    }
+  }
+  return "";
 }
 
 int RunSubcommand(const Command& c, const std::vector<std::string>& args) {
@@ -55,8 +79,10 @@ int RunSubcommand(const Command& c, const std::vector<std::string>& args) {
   const auto it =
       std::find_if(c.subcommands.begin(), c.subcommands.end(), [&](const Subcommand& s) { return s.name == args[0]; });
   if (it == c.subcommands.end()) {
-    std::fprintf(stderr, "depthcap %s: unknown subcommand '%s'\n\n", c.name.c_str(), args[0].c_str());
-    PrintSubcommands(stderr, c);
+    std::vector<std::string> names;
+    for (const Subcommand& s : c.subcommands) names.push_back(s.name);
+    std::fprintf(stderr, "depthcap %s: unknown subcommand '%s'%s\n'depthcap %s --help' lists the subcommands.\n",
+                 c.name.c_str(), args[0].c_str(), Suggestion(args[0], names).c_str(), c.name.c_str());
     return 2;
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());
@@ -90,8 +116,8 @@ std::vector<Command> RegisteredCommands() {
 int RunCommand(const std::string& name, const std::vector<std::string>& args) {
   const auto it = Registry().find(name);
   if (it == Registry().end()) {
-    std::fprintf(stderr, "depthcap: unknown command '%s'\n\n", name.c_str());
-    PrintCommandList(stderr);
+    std::fprintf(stderr, "depthcap: unknown command '%s'%s\n'depthcap --help' lists the commands.\n", name.c_str(),
+                 CommandSuggestion(name).c_str());
     return 2;
   }
   const Command& c = it->second;

@@ -58,8 +58,9 @@ struct CommandRegistration {
 // All registered commands, sorted by name.
 std::vector<Command> RegisteredCommands();
 
-// Runs `depthcap NAME ARGS...` (help, dispatch to a subcommand, the exit code); 2 with
-// the command list on stderr for an unknown NAME.
+// Runs `depthcap NAME ARGS...` (help, dispatch to a subcommand, the exit code). An
+// unknown NAME or subcommand is 2 with one line on stderr naming it, with the closest
+// name when one is close ("did you mean 'db enroll'?"), and a pointer to --help.
 int RunCommand(const std::string& name, const std::vector<std::string>& args);
 
 // "usage: depthcap COMMAND [ARGS]" and every command with its summary and usage.

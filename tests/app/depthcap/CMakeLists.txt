@@ -56,7 +56,7 @@ if(Python3_Interpreter_FOUND)
   # The write commands of `depthcap db` on damaged and duplicated input, and with a
   # joint model, end to end.
   foreach(case damaged_writes import_duplicates joint_model older_inference synthetic_joint_model
-      synthetic_joint_model_bvh synthetic_list_items learn_room)
+      synthetic_joint_model_bvh synthetic_list_items learn_room usage_errors db_help_layout)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
     set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")
@@ -97,7 +97,7 @@ if(Python3_Interpreter_FOUND)
 endif()
 
 # The command-line helpers' list parsing (compiled in here: the CLI's own).
-depthcap_test(args_test SOURCES args_test.cc ${PROJECT_SOURCE_DIR}/app/depthcap/args.cc)
+depthcap_test(args_test SOURCES args_test.cc ${PROJECT_SOURCE_DIR}/app/depthcap/args.cc DEPS depthcap_config)
 
 # train-pose's synthetic frames (compiled in here: they are the CLI's, not a library's).
 depthcap_test(synthetic_frames_test

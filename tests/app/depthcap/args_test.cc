@@ -31,3 +31,26 @@ TEST_CASE("number lists take whole numbers in range and refuse anything else unc
     CHECK(t == std::set<int>{4});
   }
 }
+
+using depthcap::app::ArgParser;
+
+TEST_CASE("whole-number options refuse overflow and values out of their range", "[app][args]") {
+  for (const char* bad : {"4294967424", "99999999999999999999", "-1", "7", "257"}) {
+    INFO(bad);
+    ArgParser p("db create", {"--m", bad});
+    CHECK(p.IntOption("--m", 128, 8, 256) == 128);
+    CHECK_FALSE(p.Finish(0, 0));
+  }
+  ArgParser in_range("db create", {"--m=256"});
+  CHECK(in_range.IntOption("--m", 128, 8, 256) == 256);
+  CHECK(in_range.Finish(0, 0));
+  ArgParser int_default("x", {"--n", "2147483648"});  // one past INT_MAX: the default range refuses it
+  CHECK(int_default.IntOption("--n", 3) == 3);
+  CHECK_FALSE(int_default.Finish(0, 0));
+}
+
+TEST_CASE("an unknown option's value is not also counted as a positional", "[app][args]") {
+  ArgParser p("db create", {"x.db", "--joint-modle", "f"});
+  p.Option("--joint-model", "");
+  CHECK_FALSE(p.Finish(1, 1));  // one error (unknown option); checked by db_cli_test.py
+}

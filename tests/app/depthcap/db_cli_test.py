@@ -363,6 +363,54 @@ def case_learn_room(work):
         assert not os.path.exists(os.path.join(work, "refused.db"))
 
 
+def depthcap(*args):
+    return subprocess.run(DEPTHCAP + list(args), capture_output=True, text=True, timeout=60)
+
+
+def usage_error(args, lines):
+    """`depthcap ARGS` exits 2, printing exactly `lines` on stderr (and nothing on stdout)."""
+    r = depthcap(*args)
+    assert r.returncode == 2, "%s: exit %d: %s" % (" ".join(args), r.returncode, r.stderr)
+    assert r.stderr.splitlines() == lines, "%s:\n%s" % (" ".join(args), r.stderr)
+    assert r.stdout == "", r.stdout
+
+
+def case_usage_errors(work):
+    """Integers out of range or overflowing, misspelt commands, subcommands and options:
+    exit 2, one message naming the option or word, with the closest name; nothing made."""
+    new = os.path.join(work, "new.db")
+    usage_error(["db", "create", new, "--m", "4294967424"],
+                ["depthcap db create: --m: 4294967424 is out of range (8..256)"])
+    usage_error(["db", "create", new, "--k", "99999999999999999999"],
+                ["depthcap db create: --k: 99999999999999999999 is out of range (1..128)"])
+    usage_error(["db", "enroll", new, "--synthetic", "squat", "--seed", "4294967296"],
+                ["depthcap db enroll: --seed: 4294967296 is out of range (0..4294967295)"])
+    usage_error(["enrol"], ["depthcap: unknown command 'enrol'; did you mean 'db enroll'?",
+                            "'depthcap --help' lists the commands."])
+    usage_error(["db", "creat", new], ["depthcap db: unknown subcommand 'creat'; did you mean 'create'?",
+                                       "'depthcap db --help' lists the subcommands."])
+    usage_error(["frobnicate"], ["depthcap: unknown command 'frobnicate'", "'depthcap --help' lists the commands."])
+    usage_error(["db", "create", new, "--bothsigns"],
+                ["depthcap db create: unknown option '--bothsigns'; did you mean '--both-signs'? "
+                 "(see 'depthcap db create --help')"])
+    usage_error(["db", "create", new, "--joint-modle", "f"],
+                ["depthcap db create: unknown option '--joint-modle'; did you mean '--joint-model'? "
+                 "(see 'depthcap db create --help')"])
+    assert not os.path.exists(new)
+
+
+def case_db_help_layout(work):
+    """depthcap db --help: every subcommand's name heads its entry, also one without
+    arguments (schema-version), its summary on the line below."""
+    r = depthcap("db", "--help")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.split()[:1] == ["schema-version"])
+    assert lines[at + 1].strip() == "the newest schema this depthcap reads", lines[at:at + 2]
+    names = [line.split()[0] for line in lines if line.startswith("  ") and not line.startswith("   ")]
+    assert names[-3:] == ["import", "snapshot", "schema-version"], names
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
