@@ -1,6 +1,8 @@
 // MSR Action3D skeletons (skeleton3D.txt) and the mapping onto depthcap's 15 joints.
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "lib/io/file_bytes.h"
 #include "lib/io/msr_action3d.h"
@@ -23,6 +25,22 @@ bool ParseJointLine(std::string_view line, MsrJoint* out) {
   if (p != end) return false;
   *out = MsrJoint{values[0], values[1], values[2], values[3]};
   return true;
+}
+
+// Up to 60 bytes of `line` for a message: printable ASCII as it is, any other byte
+// (a control character, binary data) as \xNN, so no raw bytes reach a terminal.
+std::string Quote(std::string_view line) {
+  std::string out;
+  for (const char c : line.substr(0, 60)) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b >= 0x20 && b < 0x7f && c != '\\') {
+      out += c;
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      out += {'\\', 'x', kHex[b >> 4], kHex[b & 15]};
+    }
+  }
+  return out;
 }
 
 // Our joint -> the dataset's 0-based joint index (see ../shared/data/README.md).
@@ -62,8 +80,7 @@ Result<std::vector<MsrSkeleton>> ReadMsrSkeletons(const std::string& path) {
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     if (!ParseJointLine(line, &current[joint])) {
       return Status::Corruption(path + ":" + std::to_string(line_number) +
-                                ": expected four numbers 'x y z confidence', found '" +
-                                std::string(line.substr(0, 60)) + "'");
+                                ": expected four numbers 'x y z confidence', found '" + Quote(line) + "'");
     }
     if (++joint == current.size()) {
       out.push_back(current);

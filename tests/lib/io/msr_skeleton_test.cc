@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -62,8 +63,14 @@ TEST_CASE("MSR skeletons: bad files are refused with the line", "[io]") {
     CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "m.txt", text)).ok());
   }
   SECTION("empty") { CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "e.txt", "")).ok()); }
-  SECTION("binary junk") {
-    CHECK_FALSE(ReadMsrSkeletons(WriteText(dir, "b.txt", std::string("\x01\x02\xff\x00zz", 6))).ok());
+  SECTION("binary junk: named by file and line, its bytes escaped, never raw") {
+    Result<std::vector<MsrSkeleton>> s =
+        ReadMsrSkeletons(WriteText(dir, "b.txt", std::string("\x01\x02\xff\x00z\\", 6)));
+    REQUIRE_FALSE(s.ok());
+    const std::string m = s.status().message();
+    CHECK(m.find("b.txt:1:") != std::string::npos);
+    CHECK(m.find("found '\\x01\\x02\\xff\\x00z\\x5c'") != std::string::npos);
+    CHECK(std::none_of(m.begin(), m.end(), [](unsigned char c) { return c < 0x20 || c >= 0x7f; }));
   }
 }
 
