@@ -5,6 +5,7 @@
 // database's joint model, or morph). Everything goes into
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include "app/depthcap/args.h"
 #include "app/depthcap/db_commands.h"
 #include "app/depthcap/enroll_items.h"
+#include "lib/enroll/msr_source.h"
 #include "lib/enroll/performer_source.h"
 #include "lib/performer/motion.h"
 #include "lib/store/write.h"
@@ -59,12 +61,72 @@ Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, 
   return items;
 }
 
-Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<int>& subjects) {
+// Parses "aAA_sSS_eEE" (MSR's naming) at the start of `stem` into *seq.
+bool ParseMsrName(const std::string& stem, MsrSequence* seq) {
+  int used = 0;
+  return std::sscanf(stem.c_str(), "a%2d_s%2d_e%2d%n", &seq->action, &seq->subject, &seq->repetition, &used) == 3 &&
+         used == 11;
+}
+
+// The file names of DIR/depth/*_sdepth.mat (of `subjects` when they follow MSR's
+// naming; every subject when `subjects` is empty) that are none of `listed`: the
+// depth files ListMsrSequences leaves out for want of a skeleton file, sorted.
+std::vector<std::string> DepthFilesWithoutSkeleton(const std::string& dir, const std::set<int>& subjects,
+                                                   const std::vector<MsrSequence>& listed) {
+  std::set<std::string> taken;
+  for (const MsrSequence& s : listed) taken.insert(std::filesystem::path(s.depth_path).filename().string());
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir) / "depth", ec)) {
+    const std::string file = entry.path().filename().string();
+    MsrSequence seq;
+    const bool chosen = subjects.empty() || !ParseMsrName(file, &seq) || subjects.count(seq.subject) > 0;
+    if (file.ends_with("_sdepth.mat") && chosen && taken.count(file) == 0) out.push_back(file);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// "N depth file(s) ha(s/ve) no skeleton file, not enrolled: A B C ..." on stderr, the
+// first three named; nothing when `files` is empty.
+void ReportDepthWithoutSkeleton(const std::string& dir, const std::vector<std::string>& files) {
+  if (files.empty()) return;
+  std::string names;
+  for (size_t i = 0; i < files.size() && i < 3; ++i) names += " " + files[i];
+  if (files.size() > 3) names += " ...";
+  std::fprintf(stderr, "depthcap db enroll: %s: %zu depth file%s no skeleton file, not enrolled:%s\n", dir.c_str(),
+               files.size(), files.size() == 1 ? " has" : "s have", names.c_str());
+}
+
+// The sequences of DIR (of `subjects`), and in *unpaired the depth files left out.
+Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<int>& subjects,
+                                         std::vector<std::string>* unpaired) {
   Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir, subjects);
   if (!seqs.ok()) return seqs.status();
+  *unpaired = DepthFilesWithoutSkeleton(dir, subjects, *seqs);
   std::vector<EnrollItem> items;
   for (const MsrSequence& s : *seqs) items.push_back(MsrItem(s));
   return items;
+}
+
+// One .mat file and its skeleton file. Named like MSR's (aAA_sSS_eEE_sdepth.mat) it is
+// labelled as --msr labels it (name, action name, "msr-action3d/aAA_sSS_eEE"); else
+// by its stem, no action, and its file name. `name` and `action` override when given.
+EnrollItem MatItem(const std::string& mat, const std::string& skeleton_file, const std::string& name,
+                   const std::string& action) {
+  std::string stem = std::filesystem::path(mat).stem().string();
+  if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
+  MsrSequence seq;
+  MotionLabel label;
+  if (stem.size() == 11 && ParseMsrName(stem, &seq)) {
+    label = MsrLabel(seq);
+  } else {
+    label.name = stem;
+    label.source = std::filesystem::path(mat).filename().string();
+  }
+  if (!name.empty()) label.name = name;
+  if (!action.empty()) label.action = action;
+  return MsrItem(mat, skeleton_file, label);
 }
 
 // Same name in the database: keep its UUID, next revision.
@@ -156,11 +218,13 @@ int RunDbEnroll(const std::vector<std::string>& args) {
   if (!mat.empty() && skeleton_file.empty()) p.Error("--mat needs --skeleton-file");
   if (room_frames < 0 || room_frames > 900) p.Error("--learn-room takes 0..900 frames");
   if (room_frames > 0 && !openni_source) p.Error("--learn-room is for an OpenNI2 source (--oni or --uri)");
+  if (p.Has("--frames") && !openni_source) p.Error("--frames is for an OpenNI2 source (--oni or --uri)");
   if (!p.Finish(1, 1)) return 2;
   const SkeletonSource skeleton = skeleton_text == "morph"       ? SkeletonSource::kMorphological
                                   : skeleton_text == "estimated" ? SkeletonSource::kEstimated
                                                                  : SkeletonSource::kGroundTruth;
   std::vector<EnrollItem> items;
+  std::vector<std::string> unpaired;  // --msr's depth files without a skeleton file
   if (openni_source) {
     const int limit = static_cast<int>(max_frames);
     EnrollItem item{[uri, limit] { return OpenOpenNiEnrollmentSource(uri, limit); }, {}, uri};
@@ -174,19 +238,15 @@ int RunDbEnroll(const std::vector<std::string>& args) {
     if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
     items = std::move(*listed);
   } else if (!msr.empty()) {
-    Result<std::vector<EnrollItem>> listed = MsrItems(msr, subjects);
+    Result<std::vector<EnrollItem>> listed = MsrItems(msr, subjects, &unpaired);
     if (!listed.ok()) return ReportDbFailure("enroll", listed.status());
     items = std::move(*listed);
   } else {
-    EnrollItem item = MsrItem(mat, skeleton_file, {});
-    std::string stem = std::filesystem::path(mat).stem().string();
-    if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
-    item.label.name = name.empty() ? stem : name;
-    item.label.action = action;
-    item.label.source = std::filesystem::path(mat).filename().string();
-    items.push_back(item);
+    items.push_back(MatItem(mat, skeleton_file, name, action));
   }
-  return EnrollAll(pos[0], items, skeleton, static_cast<int>(room_frames));
+  const int code = EnrollAll(pos[0], items, skeleton, static_cast<int>(room_frames));
+  if (code == 0) ReportDepthWithoutSkeleton(msr, unpaired);
+  return code;
 }
 
 }  // namespace depthcap::app

@@ -56,10 +56,13 @@ if(Python3_Interpreter_FOUND)
   # The write commands of `depthcap db` on damaged and duplicated input, and with a
   # joint model, end to end.
   foreach(case damaged_writes import_duplicates joint_model older_inference synthetic_joint_model
-      synthetic_joint_model_bvh synthetic_list_items learn_room usage_errors db_help_layout)
+      synthetic_joint_model_bvh synthetic_list_items learn_room usage_errors db_help_layout msr_frames_refused
+      msr_unpaired_depth mat_label)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
-    set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "DEPTHCAP=${depthcap_cmd}")
+    # The cases on an MSR Action3D sequence are skipped (77, with the reason) without it.
+    set_tests_properties(db_cli_${case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+      ENVIRONMENT "DEPTHCAP=${depthcap_cmd};DEPTHCAP_SHARED_DATA=${DEPTHCAP_SHARED_DATA}")
   endforeach()
   # learn_room enrolls from the virtual camera: one OpenNI2 process at a time.
   set_tests_properties(db_cli_learn_room PROPERTIES RESOURCE_LOCK openni2)

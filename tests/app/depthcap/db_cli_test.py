@@ -411,6 +411,77 @@ def case_db_help_layout(work):
     assert names[-3:] == ["import", "snapshot", "schema-version"], names
 
 
+MSR = os.path.join(os.environ.get("DEPTHCAP_SHARED_DATA", ""), "msr-action3d")
+MSR_DEPTH = os.path.join(MSR, "depth", "a01_s01_e01_sdepth.mat")
+MSR_SKELETON = os.path.join(MSR, "skeleton", "a01_s01_e01_skeleton3D.txt")
+
+
+def need_msr():
+    if not os.path.exists(MSR_DEPTH) or not os.path.exists(MSR_SKELETON):
+        raise case_script.Skip("no MSR Action3D sequence a01_s01_e01 under %s" % MSR)
+
+
+def case_msr_frames_refused(work):
+    """--frames is for an OpenNI2 source, like --learn-room: refused with --msr,
+    --mat and --synthetic instead of ignored; nothing made."""
+    target = os.path.join(work, "frames.db")
+    for source in (["--msr", work], ["--mat", "a.mat", "--skeleton-file", "a.txt"], ["--synthetic", "squat"]):
+        r = db("enroll", target, *source, "--frames", "5")
+        assert r.returncode == 2 and "--frames is for an OpenNI2 source (--oni or --uri)" in r.stderr, \
+            (source, r.returncode, r.stderr)
+        assert not os.path.exists(target)
+
+
+def case_msr_unpaired_depth(work):
+    """A depth file of an --msr folder without its skeleton file is named in the
+    summary on stderr, not silently left out (only those of the chosen subjects)."""
+    need_msr()
+    folder = os.path.join(work, "msr")
+    os.makedirs(os.path.join(folder, "depth"))
+    os.makedirs(os.path.join(folder, "skeleton"))
+    for name in ("a01_s01_e01", "a01_s09_e01", "a02_s09_e01"):
+        shutil.copy(MSR_DEPTH, os.path.join(folder, "depth", name + "_sdepth.mat"))
+    shutil.copy(MSR_SKELETON, os.path.join(folder, "skeleton"))
+    r = ok("enroll", os.path.join(work, "all.db"), "--msr", folder)
+    assert "enrolled 1 motions" in r.stdout, r.stdout
+    assert "2 depth files have no skeleton file, not enrolled: a01_s09_e01_sdepth.mat a02_s09_e01_sdepth.mat" \
+        in r.stderr, r.stderr
+    r = ok("enroll", os.path.join(work, "s1.db"), "--msr", folder, "--subjects", "1")
+    assert "no skeleton file" not in r.stderr, r.stderr
+
+
+def motion_rows(path):
+    """The motions rows of an export: (name, action, source) per motion, as written
+    (percent-encoded; "%" for an empty field)."""
+    text = ok("export", path, os.path.join(os.path.dirname(path), "rows.txt")).stdout
+    with open(os.path.join(os.path.dirname(path), "rows.txt")) as f:
+        return [tuple(line.rstrip("\n").split(" ")[7:10]) for line in f if line.startswith("motion ")]
+
+
+def case_mat_label(work):
+    """enroll --mat labels a file named like MSR's as --msr does (action and source
+    from the name); any other name by its stem, no action; --name/--action override.
+    A skeleton file that is not text is named with its line, its bytes escaped."""
+    need_msr()
+    target = os.path.join(work, "mat.db")
+    ok("enroll", target, "--mat", MSR_DEPTH, "--skeleton-file", MSR_SKELETON)
+    take = shutil.copy(MSR_DEPTH, os.path.join(work, "take1.mat"))
+    ok("enroll", target, "--mat", take, "--skeleton-file", MSR_SKELETON)
+    ok("enroll", target, "--mat", MSR_DEPTH, "--skeleton-file", MSR_SKELETON, "--name", "wave2", "--action", "wave")
+    rows = sorted(motion_rows(target))
+    assert rows == [("a01_s01_e01", "high%20arm%20wave", "msr-action3d/a01_s01_e01"), ("take1", "%", "take1.mat"),
+                    ("wave2", "wave", "msr-action3d/a01_s01_e01")], rows
+    garbage = os.path.join(work, "garbage.db")
+    with open(garbage, "wb") as f:
+        f.write(b"SQLite format 3\x00\x10\x00\x01\x01\x00@  \x1b\x07\n")
+    r = subprocess.run(DEPTHCAP + ["db", "enroll", target, "--mat", MSR_DEPTH, "--skeleton-file", garbage],
+                       capture_output=True, timeout=60)
+    assert r.returncode == 1, r.stderr
+    assert (garbage + ":1: expected four numbers 'x y z confidence', found 'SQLite format 3\\x00\\x10").encode() \
+        in r.stderr, r.stderr
+    assert not any(b < 0x20 and b != 0x0a or b >= 0x7f for b in r.stderr), r.stderr
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
