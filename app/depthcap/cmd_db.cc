@@ -2,6 +2,7 @@
 // motion databases (lib/store; the file format is in docs/database.md).
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -65,8 +66,9 @@ std::string DescribeJointModel(const StoredJointModel& m) {
     inference += ": an older release's, kept for the motions enrolled into this file; new files get " +
                  std::to_string(forest::kInferenceVersion);
   }
-  return m.sha256.substr(0, 16) + " (" + std::to_string(m.bytes) + " bytes, " + std::to_string(m.forest->trees.size()) +
-         " trees, " + inference + ")";
+  const size_t trees = m.forest->trees.size();
+  return m.sha256.substr(0, 16) + " (" + std::to_string(m.bytes) + " bytes, " + std::to_string(trees) +
+         (trees == 1 ? " tree, " : " trees, ") + inference + ")";
 }
 
 int Info(const std::vector<std::string>& args) {
@@ -82,15 +84,51 @@ int Info(const std::vector<std::string>& args) {
   return 0;
 }
 
+// `text` for a terminal: control characters and DEL as \n, \t, \r or \xNN, and a
+// backslash doubled, so a name can neither break a line nor pass for another.
+std::string Printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (c == '\\') {
+      out += "\\\\";
+    } else if (c == '\n' || c == '\t' || c == '\r') {
+      out += c == '\n' ? "\\n" : c == '\t' ? "\\t" : "\\r";
+    } else if (b < 0x20 || b == 0x7f) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", b);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// The characters of UTF-8 `text` a terminal shows (its bytes but continuation bytes).
+size_t DisplayWidth(const std::string& text) {
+  size_t n = 0;
+  for (const char c : text) n += (static_cast<unsigned char>(c) & 0xc0) != 0x80 ? 1 : 0;
+  return n;
+}
+
+// `text` followed by spaces up to `width` shown characters.
+std::string PadTo(const std::string& text, size_t width) {
+  const size_t shown = DisplayWidth(text);
+  return text + std::string(shown < width ? width - shown : 0, ' ');
+}
+
 int List(const std::vector<std::string>& args) {
   std::vector<std::string> pos;
   if (!Positionals("list", args, 1, &pos)) return 2;
   Result<MotionDatabase> db = LoadMotionDatabase(pos[0]);
   if (!db.ok()) return ReportDbFailure("list", db.status());
-  std::printf("%-36s %4s %6s  %-14s %s\n", "uuid", "rev", "frames", "name", "action");
+  size_t width = 14;  // the name column: as wide as the longest name shown
+  for (const Motion& m : db->motions) width = std::max(width, DisplayWidth(Printable(m.name)));
+  std::printf("%-36s %4s %6s  %s %s\n", "uuid", "rev", "frames", PadTo("name", width).c_str(), "action");
   for (const Motion& m : db->motions) {
-    std::printf("%-36s %4lld %6zu  %-14s %s\n", m.uuid.c_str(), static_cast<long long>(m.revision), m.frames.size(),
-                m.name.c_str(), m.action.c_str());
+    std::printf("%-36s %4lld %6zu  %s %s\n", m.uuid.c_str(), static_cast<long long>(m.revision), m.frames.size(),
+                PadTo(Printable(m.name), width).c_str(), Printable(m.action).c_str());
   }
   return 0;
 }
@@ -100,9 +138,13 @@ int Verify(const std::vector<std::string>& args) {
   if (!Positionals("verify", args, 1, &pos)) return 2;
   Result<VerifyReport> r = VerifyDatabase(pos[0]);
   if (!r.ok()) return ReportDbFailure("verify", r.status());
-  for (const std::string& problem : r->problems) std::fprintf(stderr, "%s: %s\n", pos[0].c_str(), problem.c_str());
+  for (const std::string& problem : r->problems) {
+    const bool named = problem.starts_with(pos[0] + ":");  // some of lib/store's name the file already
+    std::fprintf(stderr, "%s%s%s\n", named ? "" : pos[0].c_str(), named ? "" : ": ", problem.c_str());
+  }
   if (!r->problems.empty()) {
-    std::fprintf(stderr, "depthcap db verify: %s: damaged (%zu problems)\n", pos[0].c_str(), r->problems.size());
+    const size_t n = r->problems.size();
+    std::fprintf(stderr, "depthcap db verify: %s: damaged (%zu problem%s)\n", pos[0].c_str(), n, n == 1 ? "" : "s");
     return 1;
   }
   std::printf("%s: ok (schema %d, %zu motions, %zu frames, identity %s)\n", pos[0].c_str(), r->schema_version,
@@ -159,6 +201,16 @@ int Migrate(const std::vector<std::string>& args) {
   return 0;
 }
 
+// `text` on standard output, flushed; IOError when it cannot all be written.
+Status WriteStdout(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
+    return Status::IOError("standard output: cannot write the export");
+  }
+  return Status::Ok();
+}
+
+// FILE "-" is standard output, written directly (the summary line then goes to
+// stderr); any other FILE is replaced atomically.
 int Export(const std::vector<std::string>& args) {
   std::vector<std::string> pos;
   if (!Positionals("export", args, 2, &pos)) return 2;
@@ -168,10 +220,12 @@ int Export(const std::vector<std::string>& args) {
   Result<MotionDatabase> db = LoadMotionDatabase(pos[0], options);
   if (!db.ok()) return ReportDbFailure("export", db.status());
   const std::string text = ExportText(db->params, db->motions, db->joint_model);
-  if (Status s = WriteFileAtomically(pos[1], std::vector<uint8_t>(text.begin(), text.end())); !s.ok()) {
-    return ReportDbFailure("export", s);
-  }
-  std::printf("%s: %zu motions, %zu frames\n", pos[1].c_str(), db->motions.size(), db->frame_count());
+  const bool to_stdout = pos[1] == "-";
+  const Status s =
+      to_stdout ? WriteStdout(text) : WriteFileAtomically(pos[1], std::vector<uint8_t>(text.begin(), text.end()));
+  if (!s.ok()) return ReportDbFailure("export", s);
+  std::fprintf(to_stdout ? stderr : stdout, "%s: %zu motions, %zu frames\n",
+               to_stdout ? "standard output" : pos[1].c_str(), db->motions.size(), db->frame_count());
   return 0;
 }
 
@@ -223,7 +277,8 @@ const CommandRegistration kDb{
         {"remove", "DB UUID|NAME", "remove motions by uuid or name", Remove},
         {"merge", "DST SRC", "add SRC's motions to DST (by uuid, the higher revision wins)", Merge},
         {"migrate", "DB", "bring DB to the newest schema", Migrate},
-        {"export", "DB FILE", "every motion as text (depthcap-motions 1)", Export},
+        {"export", "DB FILE|-", "every motion as text (depthcap-motions 1, 2 with a joint model); -: standard output",
+         Export},
         {"import", "DB FILE", "merge an exported text file into DB (created when missing)", Import},
         {"snapshot", "DB OUT", "a consistent copy, also while the daemon reads DB", Snapshot},
         {"schema-version", "", "the newest schema this depthcap reads", SchemaVersion},

@@ -57,7 +57,7 @@ if(Python3_Interpreter_FOUND)
   # joint model, end to end.
   foreach(case damaged_writes import_duplicates joint_model older_inference synthetic_joint_model
       synthetic_joint_model_bvh synthetic_list_items learn_room usage_errors db_help_layout msr_frames_refused
-      msr_unpaired_depth mat_label)
+      msr_unpaired_depth mat_label list_names verify_names_once export_stdout)
     add_test(NAME db_cli_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py ${case})
     # The cases on an MSR Action3D sequence are skipped (77, with the reason) without it.

@@ -163,7 +163,7 @@ def case_joint_model(work):
     with_model = os.path.join(work, "model.db")
     ok("create", with_model, "--joint-model", model)
     info = ok("info", with_model).stdout
-    assert "joint_model: %s (%d bytes, 1 trees, inference " % (digest[:16], os.path.getsize(model)) in info, info
+    assert "joint_model: %s (%d bytes, 1 tree, inference " % (digest[:16], os.path.getsize(model)) in info, info
     ok("enroll", with_model, "--synthetic", "squat", "--skeleton", "estimated")
     con = sqlite3.connect(with_model)
     rows = con.execute("SELECT skeleton = live_skeleton, live_skeleton IS NOT NULL FROM frames").fetchall()
@@ -480,6 +480,53 @@ def case_mat_label(work):
     assert (garbage + ":1: expected four numbers 'x y z confidence', found 'SQLite format 3\\x00\\x10").encode() \
         in r.stderr, r.stderr
     assert not any(b < 0x20 and b != 0x0a or b >= 0x7f for b in r.stderr), r.stderr
+
+
+def case_list_names(work):
+    """db list: a name with a newline or a tab is shown escaped on its one line, and
+    the name column is as wide as the longest name, so the action column stays put."""
+    need_msr()
+    target = os.path.join(work, "names.db")
+    names = ["a name much longer than fourteen letters", "two\nlines\tand a tab", "short"]
+    for name in names:
+        ok("enroll", target, "--mat", MSR_DEPTH, "--skeleton-file", MSR_SKELETON, "--name", name, "--action", "wave")
+    lines = ok("list", target).stdout.splitlines()
+    assert len(lines) == 4, lines
+    assert any("two\\nlines\\tand a tab" in line for line in lines), lines
+    action_at = lines[0].index("action")
+    assert all(line[action_at:] == "wave" for line in lines[1:]), "\n".join(lines)
+
+
+def case_verify_names_once(work):
+    """db verify on a damaged file names it once per problem, and counts "1 problem",
+    "2 problems"."""
+    pristine = os.path.join(work, "pristine.db")
+    ok("enroll", pristine, "--synthetic", "squat,high_wave")
+    for kind, count in (("btree", "problems)"), ("content_hash", "(2 problems)"), ("uuid", "(1 problem)")):
+        target = os.path.join(work, kind + ".db")
+        shutil.copy(pristine, target)
+        DAMAGES[kind](target)
+        r = db("verify", target)
+        assert r.returncode == 1, r.stdout
+        assert "%s: %s:" % (target, target) not in r.stderr, r.stderr
+        assert count in r.stderr, r.stderr
+
+
+def case_export_stdout(work):
+    """db export DB - writes the text on standard output (a pipe), the summary on
+    stderr, the same text as into a file; no file named '-' appears."""
+    src = os.path.join(work, "src.db")
+    ok("enroll", src, "--synthetic", "squat")
+    ok("export", src, os.path.join(work, "file.txt"))
+    r = subprocess.run(DEPTHCAP + ["db", "export", src, "-"], capture_output=True, timeout=60, cwd=work)
+    assert r.returncode == 0, r.stderr
+    with open(os.path.join(work, "file.txt"), "rb") as f:
+        assert r.stdout == f.read()
+    assert b"standard output: 1 motions" in r.stderr, r.stderr
+    assert sorted(os.listdir(work)) == ["file.txt", "src.db"], os.listdir(work)
+    copy = os.path.join(work, "copy.db")
+    ok("import", copy, os.path.join(work, "file.txt"))
+    assert identity_of(copy) == identity_of(src)
 
 
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
