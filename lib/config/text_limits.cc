@@ -3,10 +3,14 @@
 // that measures nesting and counts entries without building anything.
 #include "lib/config/text_limits.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -369,27 +373,59 @@ std::optional<ConfigDiagnostic> CheckTextLimits(std::string_view text, const std
   return AtOffset(text, file_name, *found);
 }
 
-Result<std::string> ReadConfigText(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Status::IOError(path + ": is a folder, not a file");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    const int err = errno;
-    if (err == ENOENT) return Status::NotFound(path + ": no such file");
-    return Status::IOError(path + ": cannot open: " + std::strerror(err));
-  }
+namespace {
+
+// What the file at `st` is, for "is not a regular file (a FIFO)".
+const char* FileKind(const struct stat& st) {
+  if (S_ISDIR(st.st_mode)) return "a folder";
+  if (S_ISFIFO(st.st_mode)) return "a FIFO";
+  if (S_ISCHR(st.st_mode)) return "a character device";
+  if (S_ISBLK(st.st_mode)) return "a block device";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "not a plain file";
+}
+
+// Up to kMaxConfigBytes + 1 bytes of the open regular file `fd`.
+Result<std::string> ReadAtMostLimit(int fd, const std::string& path) {
   std::string text(kMaxConfigBytes + 1, '\0');
   size_t n = 0;
   while (n < text.size()) {
-    const size_t got = std::fread(text.data() + n, 1, text.size() - n, f);
+    const ssize_t got = ::read(fd, text.data() + n, text.size() - n);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return Status::IOError(path + ": read failed: " + std::strerror(errno));
     if (got == 0) break;
-    n += got;
+    n += static_cast<size_t>(got);
   }
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) return Status::IOError(path + ": read failed: " + std::strerror(err));
   text.resize(n);
+  return text;
+}
+
+}  // namespace
+
+Result<std::string> ReadConfigText(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO (or a device) must not wait for a writer; what was
+  // opened is then judged by fstat, so nothing can be swapped in between.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    if (err == ENOENT) return Status::NotFound(path + ": no such file");
+    if (err == EISDIR) return Status::IOError(path + ": is a folder, not a file");
+    return Status::IOError(path + ": cannot open: " + std::strerror(err));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    ::close(fd);
+    return Status::IOError(path + ": cannot stat: " + std::strerror(err));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    if (S_ISDIR(st.st_mode)) return Status::IOError(path + ": is a folder, not a file");
+    return Status::IOError(path + ": is not a regular file (" + FileKind(st) +
+                           "): a config must be a plain file, read whole");
+  }
+  Result<std::string> text = ReadAtMostLimit(fd, path);
+  ::close(fd);
   return text;
 }
 

@@ -40,8 +40,11 @@ std::optional<ConfigDiagnostic> CheckTextLimits(std::string_view text, const std
 std::optional<std::string> FirstUtf8Problem(std::string_view text);
 
 // The text of `path`, reading at most kMaxConfigBytes + 1 bytes (so a huge file or
-// a device is not read whole). NotFound when it does not exist, IOError when it
-// cannot be read; each message starts with the path.
+// a device is not read whole). Only a regular file is read: a FIFO, a device, a socket
+// or a folder is IOError ("is not a regular file (a FIFO)..."), found without
+// blocking (the file is opened O_NONBLOCK and judged by fstat of what was opened).
+// NotFound when it does not exist, IOError when it cannot be read; each message
+// starts with the path.
 Result<std::string> ReadConfigText(const std::string& path);
 
 }  // namespace depthcap::config_internal

@@ -89,6 +89,40 @@ def case_reload(inputs):
             d.proc.kill()
 
 
+def case_fifo(inputs):
+    """A FIFO as the config: --check-config and --config refuse it at once (exit 1,
+    "is not a regular file"); over a running daemon's config, SIGHUP refuses it, a
+    second SIGHUP is not "ignored" (no reload hangs on it) and SIGTERM stops it."""
+    fifo = os.path.join(inputs.dir, "fifo.toml")
+    os.mkfifo(fifo)
+    for argv in ([e2e.DEPTHCAPD, "--check-config", fifo], [e2e.DEPTHCAPD, "--config", fifo]):
+        try:
+            r = subprocess.run(argv, capture_output=True, text=True, timeout=10)
+        except subprocess.TimeoutExpired:
+            e2e.fail("%s on a FIFO: still running after 10 s" % argv[1])
+        if r.returncode != 1 or fifo + ": is not a regular file (a FIFO)" not in r.stderr:
+            e2e.fail("%s on a FIFO: exit %d: %s" % (argv[1], r.returncode, r.stderr))
+    receiver = e2e.RawReceiver()
+    path = os.path.join(inputs.dir, "live.toml")
+    write(path, (e2e.CONFIG % {"oni": e2e.URI, "db": inputs.db1, "run": inputs.run_dir, "port1": receiver.port,
+                               "port2": e2e.free_port()}).replace("realtime = false\n", "").encode())
+    d = e2e.Daemon(inputs, ["--config", path], shortcuts=False)
+    try:
+        e2e.wait_for(lambda: os.path.exists(os.path.join(inputs.run_dir, "database.identity")), "the identity")
+        os.remove(path)
+        os.mkfifo(path)
+        for n in (1, 2):
+            d.signal(signal.SIGHUP)
+            e2e.wait_for(lambda: d.text().count("is not a regular file (a FIFO)") >= n or d.proc.poll() is not None,
+                         "refusal %d of the FIFO" % n, limit_s=20)
+        if "ignored" in d.text():
+            e2e.fail("a reload was left running on the FIFO; log:\n%s" % d.text()[-3000:])
+        d.stop_cleanly("SIGTERM after the FIFO")
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
+
 def head_z(inputs, extra):
     """The head's z in the first frame an OSCeleton --target gets, with `extra` arguments."""
     receiver = e2e.RawReceiver()
@@ -128,7 +162,8 @@ class Folder:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set}
+CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set,
+         "fifo": case_fifo}
 
 
 def case_inputs(name):

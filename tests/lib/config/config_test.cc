@@ -1,7 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <string>
 
@@ -345,6 +352,38 @@ TEST_CASE("A missing file is NotFound, naming the file", "[config]") {
   REQUIRE_FALSE(r.ok());
   CHECK(r.status().code() == StatusCode::kNotFound);
   CHECK(r.status().message().find("/nonexistent-depthcap/depthcap.toml") != std::string::npos);
+}
+
+// A FIFO at the config path: refused at once, naming it, instead of waiting for a
+// writer. Bounded: the load runs on a thread; if it blocks past 5 s, a writer opens
+// and closes the FIFO (so the old, blocking read ends) and the test fails.
+TEST_CASE("A FIFO, a folder or a device is refused without blocking", "[config]") {
+  char dir_template[] = "/tmp/depthcap-config-fifo-XXXXXX";
+  REQUIRE(::mkdtemp(dir_template) != nullptr);
+  const std::string dir = dir_template;
+  const std::string fifo = dir + "/live.toml";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto load = std::async(std::launch::async, [&] {
+    std::vector<ConfigDiagnostic> diagnostics;
+    return LoadDaemonConfig(fifo, &diagnostics).status();
+  });
+  const bool finished = load.wait_for(std::chrono::seconds(5)) == std::future_status::ready;
+  if (!finished) {
+    const int writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // the reader is there
+    if (writer >= 0) ::close(writer);
+  }
+  const Status fifo_status = load.get();
+  CHECK(finished);
+  CHECK(fifo_status.code() == StatusCode::kIOError);
+  CHECK(fifo_status.message() == fifo + ": is not a regular file (a FIFO): a config must be a plain file, read whole");
+  std::vector<ConfigDiagnostic> diagnostics;
+  const Status folder = LoadDaemonConfig(dir, &diagnostics).status();
+  CHECK(folder.message() == dir + ": is a folder, not a file");
+  const Status device = LoadDaemonConfig("/dev/null", &diagnostics).status();
+  CHECK(device.message().find("/dev/null: is not a regular file (a character device)") != std::string::npos);
+  CHECK(diagnostics.empty());
+  std::remove(fifo.c_str());
+  ::rmdir(dir.c_str());
 }
 
 TEST_CASE("A file on disk is loaded and its diagnostics name it", "[config]") {
