@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     switch (line->action) {
       case CommandLine::Action::kHelp: std::fputs(depthcap::daemon::UsageText().c_str(), stdout); return 0;
       case CommandLine::Action::kVersion: std::printf("depthcapd %s\n", DEPTHCAP_VERSION); return 0;
-      case CommandLine::Action::kCheckConfig: return depthcap::daemon::CheckConfig(line->config_path);
+      case CommandLine::Action::kCheckConfig: return depthcap::daemon::CheckConfig(*line);
       case CommandLine::Action::kRun: break;
     }
     return depthcap::daemon::Run(*line);

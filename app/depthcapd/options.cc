@@ -29,6 +29,33 @@ bool TakeValue(const std::vector<std::string>& args, size_t* i, const std::strin
   return true;
 }
 
+// --check-config [FILE] / --check-config=FILE: the file is the next word unless that
+// is an option ("--check-config --config FILE" names it with --config).
+Status TakeCheckFile(const std::vector<std::string>& args, size_t* i, CommandLine* line) {
+  const std::string& a = args[*i];
+  std::string file;
+  if (const size_t equals = a.find('='); equals != std::string::npos) {
+    file = a.substr(equals + 1);
+    if (file.empty()) return Status::InvalidArgument("--check-config=: needs a file (or write --check-config alone)");
+  } else if (*i + 1 < args.size() && args[*i + 1].rfind("-", 0) != 0) {
+    file = args[++*i];
+  }
+  if (!file.empty()) line->check_path = file;
+  return Status::Ok();
+}
+
+// The file to check: --check-config FILE or --config FILE (the same one, if both).
+Status SettleCheckPath(CommandLine* line) {
+  if (!line->check_path) return Status::Ok();
+  if (line->config_given && line->config_path != *line->check_path) {
+    return Status::InvalidArgument("--check-config " + *line->check_path + " and --config " + line->config_path +
+                                   " name two files: give one (--check-config FILE or --check-config --config FILE)");
+  }
+  line->config_path = *line->check_path;
+  line->config_given = true;
+  return Status::Ok();
+}
+
 Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* line) {
   const std::string& a = args[*i];
   if (a == "--help" || a == "-h") {
@@ -52,10 +79,9 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
   if (TakeValue(args, i, "--config", &v, &error)) {
     line->config_path = v;
     line->config_given = true;
-  } else if (TakeValue(args, i, "--check-config", &v, &error)) {
+  } else if (a == "--check-config" || a.rfind("--check-config=", 0) == 0) {
     line->action = CommandLine::Action::kCheckConfig;
-    line->config_path = v;
-    line->config_given = true;
+    error = TakeCheckFile(args, i, line);
   } else if (TakeValue(args, i, "--set", &v, &error)) {
     line->overrides.push_back(v);
   } else if (TakeValue(args, i, "--camera", &v, &error)) {
@@ -83,6 +109,7 @@ Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     if (Status s = ParseOne(args, &i, &line); !s.ok()) return s;
   }
+  DEPTHCAP_RETURN_IF_ERROR(SettleCheckPath(&line));
   return line;
 }
 
@@ -147,7 +174,9 @@ std::string UsageText() {
          "\n"
          "  --config FILE          TOML config (default /etc/depthcap/depthcap.toml; built-in\n"
          "                         defaults when that default file is absent)\n"
-         "  --check-config FILE    check FILE, print each problem with its line, exit 0 or 1\n"
+         "  --check-config [FILE]  check the config (FILE, the --config file, or the default)\n"
+         "                         with the options given beside it, print each problem with\n"
+         "                         its line, exit 0 or 1; the daemon is not started\n"
          "  --set SECTION.KEY=VAL  override one config value (repeatable; applied in order, after\n"
          "                         the config file and the shortcuts below, so --set target.0.KEY\n"
          "                         changes the first --target)\n"

@@ -22,8 +22,9 @@ struct CommandLine {
   enum class Action { kRun, kHelp, kVersion, kCheckConfig };
   Action action = Action::kRun;
   std::string config_path = kDefaultConfigPath;
-  bool config_given = false;           // --config: the file must exist
-  std::vector<std::string> overrides;  // --set section.key=value, in order
+  bool config_given = false;              // --config or --check-config FILE: the file must exist
+  std::optional<std::string> check_path;  // --check-config FILE (also config_path once parsed)
+  std::vector<std::string> overrides;     // --set section.key=value, in order
   std::optional<std::string> camera, database, runtime_dir;
   std::vector<std::string> targets;  // --target profile@host:port
   uint64_t frames = 0;
@@ -31,7 +32,9 @@ struct CommandLine {
   bool stats = false;
 };
 
-// InvalidArgument naming the bad argument.
+// InvalidArgument naming the bad argument. --check-config checks config_path: its
+// FILE (the next word unless that starts with '-'), else --config's, else the
+// default; --check-config FILE with a --config of another file is refused.
 Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args);
 
 // "depthcap@127.0.0.1:9000" (profile optional: "127.0.0.1:9000" is depthcap).

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/depthcapd/pipeline_settings.h"
 #include "lib/config/daemon_config.h"
 #include "lib/osc/messages.h"
 #include "platform/net/udp_sender.h"
@@ -105,17 +106,30 @@ Result<ServiceSettings> LoadSettings(const CommandLine& line) {
   return settings;
 }
 
-int CheckConfig(const std::string& path) {
-  std::vector<ConfigDiagnostic> diagnostics;
-  Result<DaemonConfig> config = LoadDaemonConfig(path, &diagnostics);
-  for (const ConfigDiagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", FormatDiagnostic(d).c_str());
-  if (!config.ok()) {
-    if (diagnostics.empty()) std::fprintf(stderr, "%s\n", config.status().ToString().c_str());
+int CheckConfig(const CommandLine& line) {
+  std::error_code ec;
+  if (!line.config_given && !std::filesystem::exists(line.config_path, ec)) {
+    std::printf("%s: no such file: depthcapd starts with the built-in defaults\n", line.config_path.c_str());
+  }
+  Result<ServiceSettings> settings = LoadSettings(line);  // the file's diagnostics, one per line
+  Status checked = settings.status();
+  if (checked.ok()) checked = ApplyCommandLine(line, &*settings);
+  if (checked.ok()) checked = CheckSettings(*settings);
+  if (!checked.ok()) {
+    std::fprintf(
+        stderr, "%s\n",
+        checked.code() == StatusCode::kInvalidArgument ? checked.message().c_str() : checked.ToString().c_str());
     return 1;
   }
-  std::printf("%s: ok (%zu target%s)\n", path.c_str(), config->targets.size(), config->targets.size() == 1 ? "" : "s");
+  const size_t targets = settings->config.targets.size();
+  const bool options =
+      line.camera || line.database || line.runtime_dir || !line.targets.empty() || !line.overrides.empty();
+  std::printf("%s: ok (%zu target%s%s)\n", line.config_path.c_str(), targets, targets == 1 ? "" : "s",
+              options ? ", with the command line's options" : "");
   return 0;
 }
+
+Status CheckSettings(const ServiceSettings& settings) { return ModelOptionsFrom(settings).status(); }
 
 Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetConfig>& targets) {
   std::vector<std::unique_ptr<OutputTarget>> out;

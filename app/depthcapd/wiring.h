@@ -21,8 +21,16 @@ namespace depthcap::daemon {
 // The command-line-only options are not applied here (ApplyCommandLine).
 Result<ServiceSettings> LoadSettings(const CommandLine& line);
 
-// --check-config FILE: prints every diagnostic, then "FILE: ok"; 0 or 1.
-int CheckConfig(const std::string& path);
+// --check-config: what a start with `line` would check before opening anything (the
+// config file, the shortcuts and --set overrides, the command-line-only options,
+// CheckSettings), without starting. Prints every diagnostic on stderr, or
+// "FILE: ok (N targets)" on stdout; returns the exit code, 0 or 1. A default config
+// path with no file there is said, and checked as the built-in defaults.
+int CheckConfig(const CommandLine& line);
+
+// What the start (and a reload) refuses in settings the config checker accepted:
+// InvalidArgument naming the setting (the matching features as model options).
+Status CheckSettings(const ServiceSettings& settings);
 
 // One output per configured target (profile, units (none given: the profile's own,
 // osc::DefaultUnits), mirroring, joints, heartbeat, datagram limit, bundles, UDP).

@@ -8,6 +8,7 @@ config with SIGHUP; --set on a --target target. Receivers on 127.0.0.1 only.
 Environment as e2e_test.py beside it (whose inputs, daemon and receivers it uses).
 """
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -123,6 +124,64 @@ def case_fifo(inputs):
             d.proc.kill()
 
 
+DOCUMENTED_IN = ("docs/service.md", "docs/daemon.md", "systemd/depthcap.toml", "README.md")
+
+
+def documented_checks():
+    """Every `depthcapd --check-config ...` command the docs and the shipped config
+    show: {argument text after "depthcapd": file it is shown in}."""
+    found = {}
+    for rel in DOCUMENTED_IN:
+        with open(os.path.join(os.environ["DEPTHCAP_SOURCE_DIR"], rel)) as f:
+            for m in re.finditer(r"depthcapd (--check-config[^`|\n#),;]*)", f.read()):
+                found.setdefault(m.group(1).strip(), rel)
+    if len(found) < 3:
+        e2e.fail("only %d --check-config spellings found in %s" % (len(found), ", ".join(DOCUMENTED_IN)))
+    return found
+
+
+def case_check_spellings(inputs):
+    """Each documented spelling of the check, FILE (or the default path) replaced by a
+    good file: exit 0, "ok"; by a bad one: exit 1 with its line. The bare
+    --check-config checks the default file (when it is absent here, as built-in
+    defaults: exit 0). Also --check-config=FILE, --config FILE --check-config, and
+    two different files refused as a bad command line (2)."""
+    good, bad = os.path.join(inputs.dir, "good.toml"), os.path.join(inputs.dir, "bad.toml")
+    write(good, b"[matching]\nwindow = 4\n")
+    write(bad, b"[matching]\nwindow = 0\n")
+    spellings = set(documented_checks()) | {"--check-config=FILE", "--config FILE --check-config"}
+    for spelling in sorted(spellings):
+        words = spelling.split()
+        if not any("FILE" in w or w.endswith(".toml") for w in words):
+            if os.path.exists("/etc/depthcap/depthcap.toml"):
+                continue  # this machine's own file: not ours to judge
+            r = subprocess.run([e2e.DEPTHCAPD] + words, capture_output=True, text=True, timeout=30)
+            if r.returncode != 0 or "no such file: depthcapd starts with the built-in defaults" not in r.stdout:
+                e2e.fail("depthcapd %s: exit %d: %s%s" % (spelling, r.returncode, r.stdout, r.stderr))
+            continue
+        for path, rc, needle in ((good, 0, good + ": ok"), (bad, 1, bad + ":2: matching.window")):
+            argv = [e2e.DEPTHCAPD] + [re.sub(r"FILE|/etc/depthcap/depthcap\.toml", path, w) for w in words]
+            r = subprocess.run(argv, capture_output=True, text=True, timeout=30)
+            if r.returncode != rc or needle not in r.stdout + r.stderr:
+                e2e.fail("%s: exit %d (expected %d and %r): %s%s" % (" ".join(argv), r.returncode, rc, needle,
+                                                                      r.stdout, r.stderr))
+    r = subprocess.run([e2e.DEPTHCAPD, "--check-config", good, "--config", bad], capture_output=True, text=True,
+                       timeout=30)
+    if r.returncode != 2 or "name two files" not in r.stderr:
+        e2e.fail("--check-config GOOD --config BAD: exit %d: %s" % (r.returncode, r.stderr))
+    # The command line's options are checked with the file, as a start applies them.
+    shortcut = ["--database", os.path.join(inputs.dir, "x.db"), "--set", "camera.repeat=yes"]
+    for extra, needle in ((["--set", "matching.window=0"], "matching.window must be between 1 and 64, not 0"),
+                          (shortcut, "camera.repeat must be")):
+        r = subprocess.run([e2e.DEPTHCAPD, "--check-config", good] + extra, capture_output=True, text=True, timeout=30)
+        if r.returncode != 1 or needle not in r.stderr:
+            e2e.fail("--check-config GOOD %s: exit %d: %s%s" % (" ".join(extra), r.returncode, r.stdout, r.stderr))
+    r = subprocess.run([e2e.DEPTHCAPD, "--check-config", good, "--set", "matching.window=12"], capture_output=True,
+                       text=True, timeout=30)
+    if r.returncode != 0 or "with the command line's options" not in r.stdout:
+        e2e.fail("--check-config GOOD --set matching.window=12: exit %d: %s%s" % (r.returncode, r.stdout, r.stderr))
+
+
 def head_z(inputs, extra):
     """The head's z in the first frame an OSCeleton --target gets, with `extra` arguments."""
     receiver = e2e.RawReceiver()
@@ -163,7 +222,7 @@ class Folder:
 
 
 CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set,
-         "fifo": case_fifo}
+         "fifo": case_fifo, "check_spellings": case_check_spellings}
 
 
 def case_inputs(name):
@@ -172,7 +231,7 @@ def case_inputs(name):
     so before any input is made)."""
     if name == "target_set":
         e2e.require_python_osc()
-    return e2e.Inputs() if name != "check_config" else Folder()
+    return e2e.Inputs() if name not in ("check_config", "check_spellings") else Folder()
 
 
 def main():

@@ -101,3 +101,24 @@ TEST_CASE("Overrides apply to the --target targets, after the shortcuts", "[daem
   // A bad --target is a usage error, found with the command line.
   CHECK(ParseCommandLine({"--target", "osceleton@nowhere"}).status().message().find("--target") != std::string::npos);
 }
+
+TEST_CASE("command line: the check takes its file, the --config file or the default", "[daemon][options]") {
+  const auto check = [](std::vector<std::string> args) {
+    Result<CommandLine> line = ParseCommandLine(args);
+    REQUIRE(line.ok());
+    CHECK(line->action == CommandLine::Action::kCheckConfig);
+    return *line;
+  };
+  CHECK(check({"--check-config", "f.toml"}).config_path == "f.toml");
+  CHECK(check({"--check-config=f.toml"}).config_path == "f.toml");
+  CHECK(check({"--check-config", "--config", "f.toml"}).config_path == "f.toml");
+  CHECK(check({"--config", "f.toml", "--check-config"}).config_path == "f.toml");
+  CHECK(check({"--check-config", "f.toml", "--config", "f.toml"}).config_given);
+  const CommandLine alone = check({"--check-config"});
+  CHECK(alone.config_path == kDefaultConfigPath);
+  CHECK_FALSE(alone.config_given);
+  CHECK(check({"--check-config", "--set", "matching.window=4"}).overrides.size() == 1);
+  const Status two = ParseCommandLine({"--check-config", "a.toml", "--config", "b.toml"}).status();
+  CHECK(two.message().find("name two files") != std::string::npos);
+  CHECK_FALSE(ParseCommandLine({"--check-config="}).ok());
+}
