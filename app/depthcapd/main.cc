@@ -3,6 +3,7 @@
 // runs it (service.h). docs/daemon.md describes the threads and the policies.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,17 @@ FrameSourceOptions CameraOptions(const ServiceSettings& s) {
   o.repeat = s.config.camera_repeat;
   o.timeout_ms = s.config.camera_timeout_ms;
   return o;
+}
+
+// Where the settings came from, for a start-up error: "config FILE" (with the
+// command line's options when there are any), or "the command line".
+std::string ConfigSource(const CommandLine& line) {
+  std::error_code ec;
+  const bool file = line.config_given || std::filesystem::exists(line.config_path, ec);
+  const bool options =
+      line.camera || line.database || line.runtime_dir || !line.targets.empty() || !line.overrides.empty();
+  if (!file) return options ? "the command line" : "the built-in defaults";
+  return "config " + line.config_path + (options ? " and the command line" : "");
 }
 
 // SIGHUP: the config read again (with the same command line on top), then the
@@ -77,7 +89,8 @@ int Run(const CommandLine& line) {
   Result<ModelOptions> model_options = ModelOptionsFrom(settings);
   Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.config.targets);
   if (!model_options.ok() || !targets.ok()) {
-    log(LogPriority::kError, (model_options.ok() ? targets.status() : model_options.status()).ToString());
+    const Status failed = model_options.ok() ? targets.status() : model_options.status();
+    log(LogPriority::kError, failed.WithContext(ConfigSource(line)).ToString());
     return 1;
   }
   const std::unique_ptr<ServiceManager> manager = MakeServiceManager();

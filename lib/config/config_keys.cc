@@ -144,21 +144,53 @@ std::string CameraUri(const std::string& uri) {
   return "";
 }
 
+bool AllDigits(std::string_view s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos; }
+
+// Dotted decimal as inet_pton reads it: four numbers 0..255, no leading zeros.
+bool IsIpv4Address(std::string_view text, uint32_t* address = nullptr) {
+  uint32_t value = 0;
+  for (int part = 0; part < 4; ++part) {
+    const size_t dot = part < 3 ? text.find('.') : text.size();
+    if (dot == std::string_view::npos) return false;
+    const std::string_view number = text.substr(0, dot);
+    unsigned n = 0;
+    const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), n);
+    if (!AllDigits(number) || number.size() > 3 || (number.size() > 1 && number[0] == '0')) return false;
+    if (ec != std::errc() || n > 255) return false;
+    value = (value << 8) | n;
+    text.remove_prefix(std::min(text.size(), dot + 1));
+    if (part < 3 && text.empty()) return false;
+  }
+  if (address != nullptr) *address = value;
+  return true;
+}
+
+// What UdpSender::Open (platform/net) refuses without a look-up: a port written into
+// the host, an IPv6 address, a dotted number that is no IPv4 address, other characters.
 std::string HostName(const std::string& host) {
   if (host.empty()) return "must not be empty";
+  if (const size_t colon = host.find(':'); colon != std::string::npos) {
+    const std::string port = host.substr(colon + 1);
+    if (colon > 0 && host.find(':', colon + 1) == std::string::npos && AllDigits(port)) {
+      return Shown(host) + " holds a port: give the host alone and the port as port = " + port;
+    }
+    return Shown(host) + " is an IPv6 address (or holds a ':'): only IPv4 addresses and host names are supported";
+  }
   for (char c : host) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                    c == '-' || c == ':' || c == '_' || c == '%';
-    if (!ok) return "must be an address or a host name, not '" + host + "'";
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
+    if (!ok) return "must be an IPv4 address or a host name, not " + Shown(host);
+  }
+  if (host.find_first_not_of("0123456789.") == std::string::npos && !IsIpv4Address(host)) {
+    return Shown(host) + " is not an IPv4 address: four numbers 0..255 with dots between (e.g. 192.168.1.20)";
   }
   return "";
 }
 
-std::string InterfaceName(const std::string& name) {
-  for (char c : name) {
-    if (c == ' ' || c == '/' || c == '\t') return "must be an interface name or address, not '" + name + "'";
-  }
-  return "";
+std::string InterfaceAddress(const std::string& address) {
+  if (address.empty() || IsIpv4Address(address)) return "";
+  return "must be the IPv4 address of the interface to send from (e.g. 192.168.1.20), not " + Shown(address) +
+         ": interface names are not taken";
 }
 
 std::string TargetName(const std::string& name) {
@@ -259,7 +291,7 @@ std::vector<KeySpec<TargetConfig>> MakeTargetKeys() {
       StringKey<T>("host", &T::host, HostName, 253),
       IntKey<T>("port", &T::port, 1, 65535),
       IntKey<T>("multicast_ttl", &T::multicast_ttl, 0, 255),
-      StringKey<T>("multicast_interface", &T::multicast_interface, InterfaceName, 64),
+      StringKey<T>("multicast_interface", &T::multicast_interface, InterfaceAddress, 64),
       UnitsKey(),
       BoolKey<T>("mirror", &T::mirror),
       JointsKey(),
@@ -334,6 +366,16 @@ std::vector<CrossProblem> CrossCheck(const DaemonConfig& config) {
     problems.push_back(
         {"target", static_cast<int>(kMaxTargets), "",
          "at most " + std::to_string(kMaxTargets) + " targets, not " + std::to_string(config.targets.size())});
+  }
+  for (size_t i = 0; i < config.targets.size(); ++i) {
+    const TargetConfig& t = config.targets[i];
+    uint32_t address = 0;
+    const bool group = IsIpv4Address(t.host, &address) && (address >> 28) == 0xE;  // 224.0.0.0/4
+    if (!t.multicast_interface.empty() && IsIpv4Address(t.host) && !group) {
+      problems.push_back({"target", static_cast<int>(i), "multicast_interface",
+                          "target." + std::to_string(i) + ".multicast_interface is for a multicast group only: " +
+                              "host '" + t.host + "' is not one (224.0.0.0 to 239.255.255.255)"});
+    }
   }
   std::set<std::string> names;
   for (size_t i = 0; i < config.targets.size(); ++i) {

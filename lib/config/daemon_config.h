@@ -39,10 +39,11 @@ namespace depthcap {
 struct TargetConfig {
   std::string name;                  // unique; letters, digits, '-', '_'; default "target-N"
   std::string profile = "depthcap";  // depthcap | osceleton | touchdesigner
-  std::string host = "127.0.0.1";    // IPv4/IPv6 address or host name; multicast allowed
+  std::string host = "127.0.0.1";    // IPv4 address or host name (no port, no IPv6); multicast allowed
   uint16_t port = 9000;              // UDP, 1..65535
   int multicast_ttl = 1;             // 0..255, for multicast hosts only
-  std::string multicast_interface;   // "" = the system's choice; else an interface name or address
+  std::string multicast_interface;   // "" = the system's choice; else the IPv4 address of the interface
+                                     // to send from (multicast hosts only; not a name: "eth0" is refused)
   std::string units;                 // mm | m | normalised (OSCeleton's 0..1 mapping);
                                      // "" = the profile's: normalised for osceleton, else m
   bool mirror = false;               // negate X: the camera's view instead of the mirror view

@@ -182,6 +182,32 @@ def case_check_spellings(inputs):
         e2e.fail("--check-config GOOD --set matching.window=12: exit %d: %s%s" % (r.returncode, r.stdout, r.stderr))
 
 
+def case_target_hosts(inputs):
+    """Targets the sender refuses are refused by --check-config with file:line (a port
+    in host, IPv6, a dotted number out of range, an interface name); one only a start
+    can refuse (an interface address not on this machine) names the file and target."""
+    for host, extra, needle in (("127.0.0.1:9000", "", "holds a port: give the host alone and the port as port = 9000"),
+                                ("::1", "", "is an IPv6 address"),
+                                ("256.1.1.1", "", "is not an IPv4 address"),
+                                ("127.0.0.1", 'multicast_interface = "nosuchif0"\n', "must be the IPv4 address of the interface")):
+        path = os.path.join(inputs.dir, "hosts.toml")
+        write(path, ('[[target]]\nhost = "%s"\n%s' % (host, extra)).encode())
+        r = subprocess.run([e2e.DEPTHCAPD, "--check-config", path], capture_output=True, text=True, timeout=30)
+        line = 3 if extra else 2
+        if r.returncode != 1 or "%s:%d: target.0." % (path, line) not in r.stderr or needle not in r.stderr:
+            e2e.fail("--check-config with host %r %s: exit %d: %s%s" % (host, extra, r.returncode, r.stdout, r.stderr))
+    path = os.path.join(inputs.dir, "group.toml")
+    write(path, b'[[target]]\nname = "wall"\nhost = "239.0.0.1"\nmulticast_interface = "192.0.2.1"\n')
+    r = subprocess.run([e2e.DEPTHCAPD, "--check-config", path], capture_output=True, text=True, timeout=30)
+    if r.returncode != 0:
+        e2e.fail("--check-config of a group with an interface address: exit %d: %s" % (r.returncode, r.stderr))
+    argv = [e2e.DEPTHCAPD, "--config", path, "--database", os.path.join(inputs.dir, "none.db"),
+            "--runtime-dir", os.path.join(inputs.dir, "run"), "--camera", e2e.URI]
+    r = subprocess.run(argv, capture_output=True, text=True, timeout=30)
+    if r.returncode != 1 or "config %s and the command line: target wall: " % path not in r.stderr:
+        e2e.fail("start with an interface address not here: exit %d: %s" % (r.returncode, r.stderr))
+
+
 def head_z(inputs, extra):
     """The head's z in the first frame an OSCeleton --target gets, with `extra` arguments."""
     receiver = e2e.RawReceiver()
@@ -222,7 +248,8 @@ class Folder:
 
 
 CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set,
-         "fifo": case_fifo, "check_spellings": case_check_spellings}
+         "fifo": case_fifo, "check_spellings": case_check_spellings,
+         "target_hosts": case_target_hosts}
 
 
 def case_inputs(name):
@@ -231,7 +258,7 @@ def case_inputs(name):
     so before any input is made)."""
     if name == "target_set":
         e2e.require_python_osc()
-    return e2e.Inputs() if name not in ("check_config", "check_spellings") else Folder()
+    return e2e.Inputs() if name not in ("check_config", "check_spellings", "target_hosts") else Folder()
 
 
 def main():

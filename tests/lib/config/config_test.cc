@@ -114,7 +114,7 @@ profile = "touchdesigner"
 host = "239.0.0.1"
 port = 7000
 multicast_ttl = 4
-multicast_interface = "eth0"
+multicast_interface = "192.168.1.20"
 units = "mm"
 mirror = true
 joints = ["head", "l_hand", "r_hand"]
@@ -150,7 +150,7 @@ units = "normalised"
   CHECK(td.host == "239.0.0.1");
   CHECK(td.port == 7000);
   CHECK(td.multicast_ttl == 4);
-  CHECK(td.multicast_interface == "eth0");
+  CHECK(td.multicast_interface == "192.168.1.20");
   CHECK(td.units == "mm");
   CHECK(td.mirror);
   CHECK(td.joints == std::vector<Joint>{Joint::kHead, Joint::kLeftHand, Joint::kRightHand});
@@ -268,6 +268,44 @@ TEST_CASE("matching.max_users: 1..6, refused outside with the key and the range"
   const Parsed back = Parse(DaemonConfigToToml(c));
   REQUIRE(back.config.ok());
   CHECK(back.config->max_users == 5);
+}
+
+TEST_CASE("A target host the sender would refuse is refused with its line", "[config]") {
+  const Parsed p = Parse(R"([[target]]
+host = "127.0.0.1:9000"
+[[target]]
+host = "::1"
+[[target]]
+host = "256.1.1.1"
+[[target]]
+host = "10.0.0"
+[[target]]
+host = "studio pc"
+[[target]]
+host = "239.0.0.1"
+multicast_interface = "nosuchif0"
+[[target]]
+host = "127.0.0.1"
+multicast_interface = "192.168.1.20"
+)");
+  INFO(Dump(p));
+  CHECK(p.diagnostics.size() == 7);
+  CHECK(HasDiagnostic(p, 2,
+                      "target.0.host '127.0.0.1:9000' holds a port: give the host alone and the port as port = 9000"));
+  CHECK(HasDiagnostic(p, 4, "target.1.host '::1' is an IPv6 address (or holds a ':'): only IPv4 addresses"));
+  CHECK(HasDiagnostic(p, 6, "target.2.host '256.1.1.1' is not an IPv4 address: four numbers 0..255"));
+  CHECK(HasDiagnostic(p, 8, "target.3.host '10.0.0' is not an IPv4 address"));
+  CHECK(HasDiagnostic(p, 10, "target.4.host must be an IPv4 address or a host name, not 'studio pc'"));
+  CHECK(HasDiagnostic(p, 13, "target.5.multicast_interface must be the IPv4 address of the interface to send from"));
+  CHECK(HasDiagnostic(p, 16, "target.6.multicast_interface is for a multicast group only: host '127.0.0.1' is not"));
+  // What the sender takes: addresses, names, a group with its interface's address.
+  CHECK(Parse("[[target]]\nhost = \"studio-pc.local\"\n").config.ok());
+  CHECK(Parse("[[target]]\nhost = \"10.0.0.255\"\n").config.ok());
+  CHECK(Parse("[[target]]\nhost = \"239.255.0.1\"\nmulticast_interface = \"10.0.0.2\"\n").config.ok());
+  DaemonConfig c;
+  CHECK(ApplyOverride(&c, "target.0.host=127.0.0.1:7110").message().find("holds a port") != std::string::npos);
+  CHECK(ApplyOverride(&c, "target.0.multicast_interface=eth0").message().find("IPv4 address of the interface") !=
+        std::string::npos);
 }
 
 TEST_CASE("Keys that depend on each other are checked together", "[config]") {
@@ -464,8 +502,8 @@ TEST_CASE("A configuration written as TOML parses back equal", "[config]") {
   REQUIRE(ApplyOverride(&c, "camera.reconnect_min_s=0.1").ok());
   REQUIRE(ApplyOverride(&c, "matching.max_cost=123456789.125").ok());
   REQUIRE(ApplyOverride(&c, "target.0.joints=r_foot,head").ok());
-  REQUIRE(ApplyOverride(&c, "target.1.host=ff02::1").ok());
-  REQUIRE(ApplyOverride(&c, "target.1.multicast_interface=eth0").ok());
+  REQUIRE(ApplyOverride(&c, "target.1.host=239.1.2.3").ok());
+  REQUIRE(ApplyOverride(&c, "target.1.multicast_interface=192.168.1.20").ok());
   REQUIRE(ApplyOverride(&c, "target.1.mirror=true").ok());
   CHECK_FALSE(c == DaemonConfig{});
   const std::string changed = DaemonConfigToToml(c);
