@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -85,7 +86,8 @@ int Run(const CommandLine& line) {
     std::fprintf(stderr, "depthcapd: %s\n", s.ToString().c_str());
     return 2;
   }
-  const LogFn log = MakeLogger(settings.config.log_level);
+  std::function<void(const std::string&)> set_log_level;
+  const LogFn log = MakeLogger(settings.config.log_level, &set_log_level);
   Result<ModelOptions> model_options = ModelOptionsFrom(settings);
   Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.config.targets);
   if (!model_options.ok() || !targets.ok()) {
@@ -101,6 +103,7 @@ int Run(const CommandLine& line) {
   deps.targets = std::move(*targets);
   deps.manager = manager.get();
   deps.log = log;
+  deps.set_log_level = set_log_level;
   Service service(settings, PipelineOptionsFrom(settings), std::move(deps));
   UsbHotplug hotplug;
   const Status watching = hotplug.Start([&](const UsbCameraEvent& e) {

@@ -307,6 +307,7 @@ void Service::ApplySettings(Reloaded* r) {
   if (!r->has_settings) return;
   const std::string restart = NeedRestart(settings_.config, r->settings.config);
   if (!restart.empty()) deps_.log(LogPriority::kNotice, "config: changes to " + restart + " apply at the next start");
+  ApplyLogLevel(r->settings.config.log_level);
   settings_.config.heartbeat_hz = r->settings.config.heartbeat_hz;
   settings_.config.database_path = r->settings.config.database_path;
   settings_.config.features = r->settings.config.features;
@@ -316,6 +317,23 @@ void Service::ApplySettings(Reloaded* r) {
     settings_.config.targets = r->settings.config.targets;
     deps_.log(LogPriority::kNotice, "config: now sending to " + std::to_string(deps_.targets.size()) + " targets");
   }
+}
+
+void Service::ApplyLogLevel(const std::string& level) {
+  if (level == settings_.config.log_level) return;
+  if (!deps_.set_log_level) {
+    deps_.log(LogPriority::kNotice, "config: changes to log.level apply at the next start");
+    return;
+  }
+  // Said at the more verbose of the two levels, so it shows either way.
+  static const std::vector<std::string> kLevels = {"error", "warning", "notice", "info", "debug"};
+  const auto rank = [](const std::string& name) { return std::find(kLevels.begin(), kLevels.end(), name); };
+  const std::string line = "config: log.level is now " + level + " (was " + settings_.config.log_level + ")";
+  const bool quieter = rank(level) < rank(settings_.config.log_level);
+  if (quieter) deps_.log(LogPriority::kNotice, line);
+  deps_.set_log_level(level);
+  if (!quieter) deps_.log(LogPriority::kNotice, line);
+  settings_.config.log_level = level;
 }
 
 void Service::HandleFrame(Loop* loop, CapturedFrame item) {

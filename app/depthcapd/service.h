@@ -38,7 +38,8 @@
 //           daemon's reads the config again, then the database it names); on
 //           success the model (and, with a re-read config, the targets and the
 //           heartbeat rate) are swapped between two frames and the identity file
-//           rewritten; settings that need a restart are named in the log; on
+//           rewritten, and log.level applied (deps.set_log_level); settings that
+//           need a restart are named in the log; on
 //           failure everything stays as it was, and the error is logged and shown
 //           in STATUS=.
 //   stop:   RequestStop() (SIGTERM/SIGINT) or max_frames: STOPPING=1, capture
@@ -50,6 +51,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,6 +76,9 @@ struct ServiceDeps {
   std::vector<std::unique_ptr<OutputTarget>> targets;
   ServiceManager* manager = nullptr;  // not owned; REQUIRES non-null
   LogFn log;                          // REQUIRES non-null
+  // Sets deps.log's least level (a log.level name) when a reload changes log.level;
+  // empty: such a change is logged as applying at the next start.
+  std::function<void(const std::string& level)> set_log_level;
 };
 
 struct ServiceFigures {
@@ -116,6 +121,7 @@ class Service {
   void CountSend(const OutputTarget& target, const Status& s);
   void HandleReload(Loop* loop);
   void ApplySettings(Reloaded* reloaded);
+  void ApplyLogLevel(const std::string& level);
   void Heartbeat(Loop* loop, bool by_frame);
   void FeedWatchdog(Loop* loop);
   bool Retrying(Loop* loop, std::chrono::steady_clock::time_point now) const;  // a lost camera being retried

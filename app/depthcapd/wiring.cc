@@ -161,10 +161,16 @@ Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector
 
 std::unique_ptr<ServiceManager> MakeServiceManager() { return std::make_unique<NotifyManager>(); }
 
-LogFn MakeLogger(const std::string& level) {
+LogFn MakeLogger(const std::string& level, std::function<void(const std::string&)>* set_level) {
   auto logger = std::make_shared<Logger>("depthcapd");
   LogLevel l = LogLevel::kInfo;
   if (LogLevelFromName(level, &l)) logger->SetLevel(l);
+  if (set_level != nullptr) {
+    *set_level = [logger](const std::string& name) {
+      LogLevel named = LogLevel::kInfo;
+      if (LogLevelFromName(name, &named)) logger->SetLevel(named);
+    };
+  }
   return [logger](LogPriority p, const std::string& text) { logger->Log(static_cast<LogLevel>(p), text); };
 }
 

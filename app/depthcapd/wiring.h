@@ -39,8 +39,10 @@ Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector
 // systemd's notify protocol ($NOTIFY_SOCKET; nothing without it).
 std::unique_ptr<ServiceManager> MakeServiceManager();
 
-// journald-priority lines on stderr, at `level` and above.
-LogFn MakeLogger(const std::string& level);
+// journald-priority lines on stderr, at `level` and above. *set_level (when not
+// null) changes that level later (a log.level name; an unknown one is ignored), from
+// any thread.
+LogFn MakeLogger(const std::string& level, std::function<void(const std::string&)>* set_level = nullptr);
 
 // Blocks SIGHUP, SIGTERM, SIGINT (and ignores SIGPIPE) for the whole process; must
 // be created before any other thread. Watch() runs a thread that calls on_reload for

@@ -549,7 +549,8 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
       TargetConfig t;
       t.port = static_cast<uint16_t>(port);
       r.settings.config.targets = {t};
-      r.settings.config.window = 3;  // needs a restart: named in the log
+      r.settings.config.window = 3;             // needs a restart: named in the log
+      r.settings.config.log_level = "warning";  // applied through deps.set_log_level
       r.targets.push_back(std::make_unique<RecordingTarget>(&fx.events, "NEW "));
       return r;
     };
@@ -561,6 +562,7 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
   deps.targets.push_back(std::make_unique<RecordingTarget>(&fx.events));
   deps.manager = fx.manager.get();
   deps.log = [&fx](LogPriority, const std::string& text) { fx.events.Add("LOG " + text); };
+  deps.set_log_level = [&fx](const std::string& level) { fx.events.Add("LEVEL " + level); };
   Service service(fx.settings, PipelineOptions{}, std::move(deps));
   std::thread run([&] { service.Run(); });
   for (int guard = 0; fx.events.Count("FRAME") < 3 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
@@ -573,6 +575,8 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
   const size_t first_new = IndexOf(e, "NEW FRAME");
   CHECK(IndexOf(e, "FRAME", first_new) == e.size());  // the old target got nothing after
   CHECK(fx.events.Count("LOG config: changes to matching apply at the next start") == 1);
+  CHECK(fx.events.Count("LEVEL warning") == 1);
+  CHECK(fx.events.Count("LOG config: log.level is now warning (was info)") == 1);
   CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-config");
 }
 
