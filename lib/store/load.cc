@@ -20,7 +20,7 @@ Status QuickCheck(SqliteConnection& db) {
   Result<bool> row = check->Step();
   if (!row.ok()) return row.status();
   const std::string verdict = *row ? check->ColumnText(0) : "no answer";
-  if (verdict != "ok") return Status::Corruption(db.path() + ": damaged database: " + verdict);
+  if (verdict != "ok") return Status::Corruption(db.name() + ": damaged database: " + verdict);
   return Status::Ok();
 }
 
@@ -29,7 +29,7 @@ Result<std::unique_ptr<SqliteConnection>> MigratedInMemory(SqliteConnection& fil
   Result<std::unique_ptr<SqliteConnection>> mem = SqliteConnection::Open(":memory:", OpenMode::kCreate);
   if (!mem.ok()) return mem.status();
   DEPTHCAP_RETURN_IF_ERROR(BackupDatabase(file, **mem));
-  DEPTHCAP_RETURN_IF_ERROR(MigrateToCurrent(**mem).WithContext(file.path()));
+  DEPTHCAP_RETURN_IF_ERROR(MigrateToCurrent(**mem).WithContext(file.name()));
   return mem;
 }
 
@@ -87,13 +87,13 @@ Status ReadFrames(SqliteConnection& db, const std::map<int64_t, size_t>& index_o
     if (!*row) return Status::Ok();
     if (const int64_t id = q->ColumnInt(0); m == nullptr || id != last_id) {
       const auto it = index_of_id.find(id);
-      if (it == index_of_id.end()) return Status::Corruption(db.path() + ": a frame of no motion");
+      if (it == index_of_id.end()) return Status::Corruption(db.name() + ": a frame of no motion");
       m = &out->motions[it->second];
       last_id = id;
     }
     MotionFrame& f = m->frames.emplace_back();
     if (const std::string problem = DecodeFrame(*q, k, &f); !problem.empty()) {
-      return Status::Corruption(db.path() + ": motion " + m->uuid + " frame " + std::to_string(q->ColumnInt(1)) + ": " +
+      return Status::Corruption(db.name() + ": motion " + m->uuid + " frame " + std::to_string(q->ColumnInt(1)) + ": " +
                                 problem);
     }
   }
@@ -222,7 +222,7 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db) {
   for (int i = 0; i < 4; ++i) {
     Result<std::string> v = ReadMeta(db, keys[i]);
     if (!v.ok()) return v.status();
-    if (v->empty()) return Status::Corruption(db.path() + ": meta has no " + keys[i]);
+    if (v->empty()) return Status::Corruption(db.name() + ": meta has no " + keys[i]);
     values[i] = *v;
   }
   DescriptorParams p;
@@ -230,10 +230,10 @@ Result<DescriptorParams> ReadDescriptorParams(SqliteConnection& db) {
   p.coefficients = std::atoi(values[2].c_str());
   p.both_signs = values[3] == "1";
   if (DescriptorParamsId(p) != values[0]) {
-    return Status::NotSupported(db.path() + ": descriptors of format " + values[0] + " (this depthcap writes " +
+    return Status::NotSupported(db.name() + ": descriptors of format " + values[0] + " (this depthcap writes " +
                                 DescriptorParamsId(p) + "): re-enroll the motions");
   }
-  if (Status valid = ValidateDescriptorParams(p); !valid.ok()) return valid.WithContext(db.path());
+  if (Status valid = ValidateDescriptorParams(p); !valid.ok()) return valid.WithContext(db.name());
   return p;
 }
 

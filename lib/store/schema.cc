@@ -69,7 +69,7 @@ Status CheckSchemaVersion(const std::string& path, int version) {
 Status MigrateToCurrent(SqliteConnection& db) {
   Result<int> version = ReadSchemaVersion(db);
   if (!version.ok()) return version.status();
-  DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(db.path(), *version));
+  DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(db.name(), *version));
   for (int v = *version; v < kSchemaVersion; ++v) {
     const std::string step = "migration " + std::to_string(v) + " -> " + std::to_string(v + 1);
     DEPTHCAP_RETURN_IF_ERROR(db.Exec(kMigrations[v - 1], step));

@@ -2,7 +2,9 @@
 // is the one place where an SQLite result code becomes a Status:
 //   BUSY, LOCKED -> Busy; CORRUPT, NOTADB -> Corruption; CANTOPEN -> NotFound;
 //   CONSTRAINT, MISMATCH, RANGE -> InvalidArgument; everything else -> IOError.
-// Messages read "<file>: <what>: <SQLite's reason>".
+// Messages read "<file>: <what>: <SQLite's reason>", then the system's reason when
+// the OS failed ("disk I/O error (No space left on device)"); FULL says "no space
+// left on device".
 //
 // Thread-safety: a connection and its statements belong to one thread at a time.
 #pragma once
@@ -20,7 +22,8 @@ struct sqlite3_stmt;
 
 namespace depthcap {
 
-Status SqliteError(int rc, const std::string& file, const std::string& what, const char* reason);
+// `system_errno`: sqlite3_system_errno() after the failure, 0 when not known.
+Status SqliteError(int rc, const std::string& file, const std::string& what, const char* reason, int system_errno = 0);
 
 enum class OpenMode {
   kReadOnly,   // the file must exist; nothing is written
@@ -32,10 +35,13 @@ class SqliteStatement;
 
 class SqliteConnection {
  public:
-  // Opens `path`. NotFound when it is missing (kReadOnly, kReadWrite). Waits at most
-  // `busy_timeout_ms` for another connection's lock before reporting Busy.
+  // Opens `path`. NotFound when it is missing (kReadOnly, kReadWrite), InvalidArgument
+  // "<path>: is a folder, not a database file" when it is a folder. Waits at most
+  // `busy_timeout_ms` for another connection's lock before reporting Busy. Messages
+  // name `name`, or `path` when it is empty (a writer's temporary copy is named by
+  // the database the user gave).
   static Result<std::unique_ptr<SqliteConnection>> Open(const std::string& path, OpenMode mode,
-                                                        int busy_timeout_ms = 250);
+                                                        int busy_timeout_ms = 250, const std::string& name = "");
   ~SqliteConnection();
   SqliteConnection(const SqliteConnection&) = delete;
   SqliteConnection& operator=(const SqliteConnection&) = delete;
@@ -45,16 +51,21 @@ class SqliteConnection {
   Result<SqliteStatement> Prepare(const std::string& sql);
   // A single integer from a one-row query ("PRAGMA user_version").
   Result<int64_t> QueryInt(const std::string& sql);
-  // The Status for result code `rc` of the last call on this connection.
-  Status Error(int rc, const std::string& what) const;
+  // The Status for result code `rc` of the last call on this connection; `os_errno`:
+  // errno after that call, the system's reason when SQLite recorded none.
+  Status Error(int rc, const std::string& what, int os_errno = 0) const;
 
   const std::string& path() const { return path_; }
+  // The file messages name (Open's `name`).
+  const std::string& name() const { return name_; }
   sqlite3* raw() const { return db_; }
 
  private:
-  SqliteConnection(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+  SqliteConnection(sqlite3* db, std::string path, std::string name)
+      : db_(db), path_(std::move(path)), name_(std::move(name)) {}
   sqlite3* db_;
   std::string path_;
+  std::string name_;
 };
 
 // A prepared statement. Bind indices are 1-based, column indices 0-based.

@@ -3,13 +3,18 @@
 
 #include <sqlite3.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "lib/descriptor/projection.h"
 #include "lib/store/load.h"
 #include "lib/store/maintain.h"
 #include "lib/store/schema.h"
+#include "lib/store/sqlite.h"
+#include "lib/store/verify.h"
 #include "lib/store/write.h"
 #include "tests/support/mat_writer.h"
 #include "tests/support/motion_db.h"
@@ -124,6 +129,31 @@ TEST_CASE("a projection BLOB of the right size loads, and NULL is none", "[store
   CHECK(r->motions[0].frames[6].projection.empty());
   // The content hash covers it: the file's stored hash no longer matches.
   CHECK_FALSE(LoadMotionDatabase(path, {nullptr, true, true}).ok());
+}
+
+TEST_CASE("SQLite's out-of-space and OS errors carry the system's reason", "[store][faults]") {
+  CHECK_THAT(SqliteError(SQLITE_FULL, "x.db", "cannot insert", nullptr).message(),
+             Catch::Contains("x.db: cannot insert: ") && Catch::Contains("no space left on device"));
+  CHECK_THAT(SqliteError(SQLITE_IOERR_FSYNC, "x.db", "cannot commit", nullptr, ENOSPC).message(),
+             Catch::EndsWith(std::string("(") + std::strerror(ENOSPC) + ")"));
+  CHECK_THAT(SqliteError(SQLITE_CONSTRAINT, "x.db", "cannot insert", "UNIQUE", ENOSPC).message(),
+             Catch::EndsWith("UNIQUE"));
+}
+
+TEST_CASE("a folder given as a database is called a folder", "[store][faults]") {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::MakeTempDir();
+  const std::string sub = dir + "/sub";
+  fs::create_directory(sub);
+  const std::string db = testing::WriteDatabase(dir + "/m1.db", {testing::MakeMotion("m", 3, 1)});
+  const std::string expected = sub + ": is a folder, not a database file";
+  CHECK(LoadMotionDatabase(sub).status().message() == expected);
+  CHECK(VerifyDatabase(sub).status().message() == expected);
+  CHECK(MergeDatabases(db, sub).status().message() == expected);
+  CHECK(MergeDatabases(sub, db).status().message() == expected);
+  CHECK(LoadMotionDatabase(sub).status().code() == StatusCode::kInvalidArgument);
+  CHECK(fs::is_empty(sub));
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2);  // no lock file left
 }
 
 }  // namespace
