@@ -8,7 +8,7 @@ file(READ ${DEPTHCAP_SCHEMA_SQL} DEPTHCAP_SCHEMA_TEXT)
 configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/store/schema_sql.h @ONLY)
 
 depthcap_library(depthcap_store
-  SOURCES sha256.cc sqlite.cc schema.cc codec.cc motion.cc load.cc verify.cc write.cc maintain.cc
+  SOURCES sha256.cc sqlite.cc schema.cc codec.cc motion.cc load.cc verify.cc write_lock.cc write.cc maintain.cc
           text_format.cc
   DEPS depthcap_core depthcap_descriptor depthcap_forest dep::sqlite)
 target_include_directories(depthcap_store PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

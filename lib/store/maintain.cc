@@ -1,7 +1,5 @@
 #include "lib/store/maintain.h"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,29 +11,32 @@
 #include "lib/store/schema.h"
 #include "lib/store/sqlite.h"
 #include "lib/store/write.h"
+#include "lib/store/write_lock.h"
 
 namespace depthcap {
 
 Status SnapshotDatabase(const std::string& from, const std::string& to) {
   std::error_code ec;
   if (std::filesystem::equivalent(from, to, ec)) return Status::InvalidArgument(to + ": is the source itself");
+  Result<WriteLock> lock = BeginWrite(to);
+  if (!lock.ok()) return lock.status();
   Result<std::unique_ptr<SqliteConnection>> source = SqliteConnection::Open(from, OpenMode::kReadOnly);
   if (!source.ok()) return source.status();
   Result<int> version = ReadSchemaVersion(**source);
   if (!version.ok()) return version.status();
   DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(from, *version));
-  const std::string temp = to + ".tmp-" + std::to_string(getpid());
-  std::remove(temp.c_str());
+  const std::string temp = TempPathFor(to);
+  RemoveTempFiles(temp);
   Status copied;
   {
-    Result<std::unique_ptr<SqliteConnection>> out = SqliteConnection::Open(temp, OpenMode::kCreate);
+    Result<std::unique_ptr<SqliteConnection>> out = SqliteConnection::Open(temp, OpenMode::kCreate, 250, to);
     if (!out.ok()) return out.status();
     copied = BackupDatabase(**source, **out);
   }
   if (copied.ok() && std::rename(temp.c_str(), to.c_str()) != 0) {
     copied = Status::IOError(to + ": cannot rename the snapshot into place: " + std::strerror(errno));
   }
-  if (!copied.ok()) std::remove(temp.c_str());
+  if (!copied.ok()) RemoveTempFiles(temp);
   return copied;
 }
 

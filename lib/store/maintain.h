@@ -13,7 +13,9 @@
 namespace depthcap {
 
 // A consistent copy of `from` at `to` with SQLite's online backup API, correct while
-// other programs read `from`. Written to "<to>.tmp-<pid>", flushed, then renamed.
+// other programs read `from`. Holds `to`'s writer lock (write_lock.h: Busy when another
+// program is writing `to`); written to "<to>.tmp-<pid>", then renamed. Errors name
+// `to`, never the temporary copy.
 Status SnapshotDatabase(const std::string& from, const std::string& to);
 
 struct MergeReport {

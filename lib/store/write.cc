@@ -13,25 +13,27 @@
 #include "lib/store/load.h"
 #include "lib/store/schema.h"
 #include "lib/store/verify.h"
+#include "lib/store/write_lock.h"
 
 namespace depthcap {
 namespace {
 
-std::string TempPathFor(const std::string& path) { return path + ".tmp-" + std::to_string(getpid()); }
-
-void RemoveTempFiles(const std::string& temp) {
-  for (const char* suffix : {"", "-journal", "-wal", "-shm"}) std::remove((temp + suffix).c_str());
-}
-
-// Flushes a closed file to disk (the rename must not overtake its contents).
-Status SyncFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return Status::IOError(path + ": cannot reopen to flush: " + std::strerror(errno));
+// Flushes the closed copy `temp` of `path` to disk (the rename must not overtake its
+// contents); errors name `path`.
+Status SyncFile(const std::string& temp, const std::string& path) {
+  const int fd = ::open(temp.c_str(), O_RDONLY);
+  if (fd < 0) return Status::IOError(path + ": cannot reopen the new copy to flush it: " + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
-  if (rc != 0) return Status::IOError(path + ": cannot flush to disk: " + std::strerror(err));
+  if (rc != 0) return Status::IOError(path + ": cannot flush the new copy to disk: " + std::strerror(err));
   return Status::Ok();
+}
+
+// A new, empty temporary copy of `path`, named `path` in messages.
+Result<std::unique_ptr<SqliteConnection>> OpenCopy(const std::string& temp, const std::string& path) {
+  RemoveTempFiles(temp);
+  return SqliteConnection::Open(temp, OpenMode::kCreate, 250, path);
 }
 
 // The joint_model row's hash and format, both "" when there is none.
@@ -61,17 +63,19 @@ Status UpdateIdentity(SqliteConnection& db, const DescriptorParams& params) {
 
 }  // namespace
 
-DatabaseEditor::DatabaseEditor(std::string path, std::string temp, std::unique_ptr<SqliteConnection> db,
+DatabaseEditor::DatabaseEditor(WriteLock lock, std::string path, std::string temp, std::unique_ptr<SqliteConnection> db,
                                DescriptorParams p)
-    : path_(std::move(path)), temp_path_(std::move(temp)), db_(std::move(db)), params_(p) {}
+    : lock_(std::move(lock)), path_(std::move(path)), temp_path_(std::move(temp)), db_(std::move(db)), params_(p) {}
 
 DatabaseEditor::~DatabaseEditor() {
   if (committed_) return;
   db_.reset();
   RemoveTempFiles(temp_path_);
-}
+}  // lock_ is released after the copy is gone
 
 Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::Begin(const std::string& path) {
+  Result<WriteLock> lock = BeginWrite(path);
+  if (!lock.ok()) return lock.status();
   DEPTHCAP_RETURN_IF_ERROR(CheckBeforeWrite(path));
   Result<std::unique_ptr<SqliteConnection>> source = SqliteConnection::Open(path, OpenMode::kReadOnly);
   if (!source.ok()) return source.status();
@@ -79,10 +83,9 @@ Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::Begin(const std::string&
   if (!version.ok()) return version.status();
   DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(path, *version));
   const std::string temp = TempPathFor(path);
-  RemoveTempFiles(temp);
-  Result<std::unique_ptr<SqliteConnection>> copy = SqliteConnection::Open(temp, OpenMode::kCreate);
+  Result<std::unique_ptr<SqliteConnection>> copy = OpenCopy(temp, path);
   if (!copy.ok()) return copy.status();
-  std::unique_ptr<DatabaseEditor> editor(new DatabaseEditor(path, temp, std::move(*copy), {}));
+  std::unique_ptr<DatabaseEditor> editor(new DatabaseEditor(std::move(*lock), path, temp, std::move(*copy), {}));
   DEPTHCAP_RETURN_IF_ERROR(BackupDatabase(**source, *editor->db_));
   source->reset();
   DEPTHCAP_RETURN_IF_ERROR(editor->db_->Exec("PRAGMA foreign_keys = ON; BEGIN IMMEDIATE", "cannot start editing"));
@@ -96,13 +99,14 @@ Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::Begin(const std::string&
 Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::BeginNew(const std::string& path,
                                                                  const DescriptorParams& params) {
   DEPTHCAP_RETURN_IF_ERROR(ValidateDescriptorParams(params).WithContext(path));
+  Result<WriteLock> lock = BeginWrite(path);
+  if (!lock.ok()) return lock.status();
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) return Status::InvalidArgument(path + ": already exists");
   const std::string temp = TempPathFor(path);
-  RemoveTempFiles(temp);
-  Result<std::unique_ptr<SqliteConnection>> db = SqliteConnection::Open(temp, OpenMode::kCreate);
+  Result<std::unique_ptr<SqliteConnection>> db = OpenCopy(temp, path);
   if (!db.ok()) return db.status();
-  std::unique_ptr<DatabaseEditor> editor(new DatabaseEditor(path, temp, std::move(*db), params));
+  std::unique_ptr<DatabaseEditor> editor(new DatabaseEditor(std::move(*lock), path, temp, std::move(*db), params));
   DEPTHCAP_RETURN_IF_ERROR(editor->db_->Exec("PRAGMA foreign_keys = ON; BEGIN IMMEDIATE", "cannot start editing"));
   DEPTHCAP_RETURN_IF_ERROR(CreateSchema(*editor->db_, params));
   return editor;
@@ -246,11 +250,12 @@ Status DatabaseEditor::Commit() {
   DEPTHCAP_RETURN_IF_ERROR(UpdateIdentity(*db_, params_));
   DEPTHCAP_RETURN_IF_ERROR(db_->Exec("COMMIT", "cannot commit"));
   db_.reset();
-  DEPTHCAP_RETURN_IF_ERROR(SyncFile(temp_path_));
+  DEPTHCAP_RETURN_IF_ERROR(SyncFile(temp_path_, path_));
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     return Status::IOError(path_ + ": cannot rename the new database into place: " + std::strerror(errno));
   }
   committed_ = true;
+  lock_.Release();
   return Status::Ok();
 }
 

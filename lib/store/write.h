@@ -1,6 +1,13 @@
 // Changing a motion database without ever leaving a half-written file.
 //
-// A DatabaseEditor works on a private copy, "<path>.tmp-<pid>": Begin() first checks
+// A DatabaseEditor holds the path's writer lock (write_lock.h) from Begin()/BeginNew()
+// until its Commit() has renamed the copy into place, or until it is destroyed without
+// one: a second writer of the same path (another editor, merge, import, a snapshot to
+// it), in this process or another, is refused at once with Busy ("<path>: another
+// program is changing this database; try again when it has finished"), so no update
+// is ever lost. Taking the lock removes the copies dead writers left behind.
+//
+// It works on a private copy, "<path>.tmp-<pid>": Begin() first checks
 // the existing file as `depthcap db verify` does (CheckBeforeWrite, verify.h) and
 // refuses a damaged one, so no change is ever built on top of damage; then it copies
 // the file with SQLite's backup API (a consistent copy even while the daemon reads
@@ -8,10 +15,9 @@
 // All changes happen in one transaction on the copy. Commit() updates the identity,
 // closes and fsyncs the copy and renames it over `path`; readers that have the old
 // file open keep reading the old one. Without Commit(), the destructor deletes the copy
-// and `path` is exactly as before.
+// and `path` is exactly as before. Errors name `path`, never the copy.
 //
-// Thread-safety: one thread per editor. Two editors of the same path at once: the
-// last Commit() wins (no lost half-writes, but lost updates are possible).
+// Thread-safety: one thread per editor.
 #pragma once
 
 #include <memory>
@@ -21,6 +27,7 @@
 #include "lib/core/status.h"
 #include "lib/store/motion.h"
 #include "lib/store/sqlite.h"
+#include "lib/store/write_lock.h"
 
 namespace depthcap {
 
@@ -28,9 +35,12 @@ class DatabaseEditor {
  public:
   // NotFound when `path` is missing; Corruption when VerifyDatabase finds a problem
   // (a damaged B-tree, a bad BLOB, a content hash or identity mismatch: the message
-  // names the file and the problems); NotSupported/Busy as LoadMotionDatabase.
+  // names the file and the problems); NotSupported/Busy as LoadMotionDatabase; Busy
+  // when another writer holds the path's lock; the folder's errors as
+  // CheckFolderWritable (write_lock.h).
   static Result<std::unique_ptr<DatabaseEditor>> Begin(const std::string& path);
-  // InvalidArgument when `path` already exists or the params are invalid.
+  // InvalidArgument when `path` already exists or the params are invalid; Busy and
+  // the folder's errors as Begin.
   static Result<std::unique_ptr<DatabaseEditor>> BeginNew(const std::string& path, const DescriptorParams& params);
   ~DatabaseEditor();
 
@@ -61,10 +71,12 @@ class DatabaseEditor {
   Status Commit();
 
  private:
-  DatabaseEditor(std::string path, std::string temp, std::unique_ptr<SqliteConnection> db, DescriptorParams p);
+  DatabaseEditor(WriteLock lock, std::string path, std::string temp, std::unique_ptr<SqliteConnection> db,
+                 DescriptorParams p);
   Status CheckMotion(const Motion& m) const;
   Status InsertFrames(int64_t motion_id, const Motion& m);
 
+  WriteLock lock_;  // declared first: released after the copy is closed and removed
   std::string path_;
   std::string temp_path_;
   std::unique_ptr<SqliteConnection> db_;
