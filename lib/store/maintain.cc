@@ -101,9 +101,11 @@ Result<MergeReport> MergeMotions(const std::string& dst, const DescriptorParams&
   for (const Motion* m : OnePerUuid(motions, &report.duplicates)) {
     const auto it = by_uuid.find(m->uuid);
     if (it != by_uuid.end() && it->second->revision >= m->revision) {
-      const bool same = it->second->revision == m->revision && it->second->content_hash == m->content_hash;
-      if (!same && it->second->revision == m->revision) report.conflicts.push_back(m->uuid + " (" + m->name + ")");
-      ++report.unchanged;
+      const bool conflict = it->second->revision == m->revision && it->second->content_hash != m->content_hash;
+      if (conflict)
+        report.conflicts.push_back(m->uuid + " (" + m->name + ")");
+      else
+        ++report.unchanged;
       continue;
     }
     DEPTHCAP_RETURN_IF_ERROR((*editor)->PutMotion(*m));

@@ -24,11 +24,14 @@ struct MergeReport {
   size_t unchanged = 0;                // same revision and content, or the destination was newer
   size_t duplicates = 0;               // motions whose UUID came earlier in the same input: merged
                                        // once (the highest revision, the first of equal ones)
-  std::vector<std::string> conflicts;  // same revision, other content: destination kept
+  std::vector<std::string> conflicts;  // "<uuid> (<name>)": same revision, other content; the
+                                       // destination's is kept; not counted in `unchanged`
 };
 
 // The union of `dst` and `src` by UUID, written to `dst`; a motion in both takes the
-// higher revision. Idempotent: merging the same source again changes nothing (the
+// higher revision. One of the same revision and other content is a conflict: the
+// destination keeps its own, so which one survives depends on the merge's direction;
+// the caller must report the conflicts. Idempotent: merging the same source again changes nothing (the
 // file is not rewritten when nothing changes). InvalidArgument when the descriptor
 // parameters or the joint models (motion.h: StoredJointModel) differ.
 Result<MergeReport> MergeDatabases(const std::string& dst, const std::string& src);

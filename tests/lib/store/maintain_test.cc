@@ -51,6 +51,29 @@ TEST_CASE("merge: union by UUID, the newer revision wins, idempotent", "[store][
   CHECK(LoadMotionDatabase(dst)->identity == db->identity);
 }
 
+TEST_CASE("merge: the same revision with other content is a conflict, not unchanged", "[store][merge]") {
+  const std::string dir = testing::MakeTempDir();
+  const Motion mine = MakeMotion("shared", 3, 1);
+  Motion theirs = MakeMotion("shared", 3, 2);  // other frames, same UUID and revision
+  theirs.uuid = mine.uuid;
+  REQUIRE(theirs.content_hash != mine.content_hash);
+  const Motion same = MakeMotion("same", 2, 5);
+  const std::string dst = Build(dir, "dst.db", {mine, same});
+  const std::string src = Build(dir, "src.db", {theirs, same});
+  Result<MergeReport> r = MergeDatabases(dst, src);
+  REQUIRE(r.ok());
+  CHECK(r->added == 0);
+  CHECK(r->replaced == 0);
+  CHECK(r->unchanged == 1);
+  REQUIRE(r->conflicts.size() == 1);
+  CHECK(r->conflicts[0] == mine.uuid + " (shared)");
+  Result<MotionDatabase> after = LoadMotionDatabase(dst);
+  REQUIRE(after.ok());
+  for (const Motion& m : after->motions) {
+    if (m.uuid == mine.uuid) CHECK(m.content_hash == mine.content_hash);  // the destination's is kept
+  }
+}
+
 TEST_CASE("export and import round-trip exactly", "[store][export]") {
   const std::string dir = testing::MakeTempDir();
   Motion odd = MakeMotion("name with spaces %", 3, 5);
