@@ -179,6 +179,9 @@ void PrintMerge(const std::string& dst, const MergeReport& r) {
   std::printf("%s: %zu added, %zu replaced by a newer revision, %zu unchanged", dst.c_str(), r.added, r.replaced,
               r.unchanged);
   if (r.duplicates > 0) std::printf(", %zu duplicate(s) in the input (same UUID, merged once)", r.duplicates);
+  if (!r.conflicts.empty()) {
+    std::printf(", %zu conflict(s) (same revision, other content: the destination's kept)", r.conflicts.size());
+  }
   std::printf("\n");
 }
 
