@@ -5,7 +5,7 @@ add_library(depthcapd_core STATIC
   send_errors.cc service.cc wiring.cc)
 depthcap_target_defaults(depthcapd_core)
 target_link_libraries(depthcapd_core PUBLIC depthcap_pipeline depthcap_openni depthcap_fs depthcap_store
-  depthcap_usb depthcap_config depthcap_osc depthcap_net depthcap_systemd Threads::Threads)
+  depthcap_usb depthcap_config depthcap_osc depthcap_net depthcap_systemd depthcap_virtualcam Threads::Threads)
 target_compile_definitions(depthcapd_core PRIVATE DEPTHCAP_VERSION="${PROJECT_VERSION}")
 
 add_executable(depthcapd main.cc)

@@ -48,6 +48,7 @@ ReloadFn ConfigAndDatabaseReload(const CommandLine& line) {
     Result<ServiceSettings> settings = LoadSettings(line);
     if (!settings.ok()) return settings.status().WithContext("config refused");
     DEPTHCAP_RETURN_IF_ERROR(ApplyCommandLine(line, &*settings));
+    if (Status s = CheckSettings(*settings); !s.ok()) return s.WithContext("config refused");
     Result<ModelOptions> model_options = ModelOptionsFrom(*settings);
     if (!model_options.ok()) return model_options.status().WithContext("config refused");
     ModelResult model = DatabaseModelLoader(settings->config.database_path, *model_options)();
@@ -88,6 +89,10 @@ int Run(const CommandLine& line) {
   }
   std::function<void(const std::string&)> set_log_level;
   const LogFn log = MakeLogger(settings.config.log_level, &set_log_level);
+  if (Status s = CheckSettings(settings); !s.ok()) {
+    log(LogPriority::kError, s.WithContext(ConfigSource(line)).ToString());
+    return 1;
+  }
   Result<ModelOptions> model_options = ModelOptionsFrom(settings);
   Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings.config.targets);
   if (!model_options.ok() || !targets.ok()) {

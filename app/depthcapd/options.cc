@@ -102,6 +102,13 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
   return error;
 }
 
+// `value` for `key` from the option `option`: "--camera: camera.uri must be ...".
+Status Shortcut(DaemonConfig* config, const std::string& option, const std::string& key, const std::string& value) {
+  const Status s = ApplyKeyValue(config, key, value);
+  if (!s.ok()) return Status::InvalidArgument(option + ": " + s.message());
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args) {
@@ -134,7 +141,8 @@ Result<TargetConfig> ParseTargetShortcut(const std::string& text) {
 
 Status ApplyConfigOptions(const CommandLine& line, DaemonConfig* config) {
   DaemonConfig c = *config;
-  if (line.camera) c.camera_uri = *line.camera;
+  // As --set KEY=VALUE would set them, with the same checks, the option named.
+  if (line.camera) DEPTHCAP_RETURN_IF_ERROR(Shortcut(&c, "--camera", "camera.uri", *line.camera));
   if (line.database) c.database_path = *line.database;
   if (line.runtime_dir) c.runtime_dir = *line.runtime_dir;
   if (!line.targets.empty()) {

@@ -3,6 +3,7 @@
 // (platform/systemd).
 #include "app/depthcapd/wiring.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -10,11 +11,14 @@
 
 #include "app/depthcapd/pipeline_settings.h"
 #include "lib/config/daemon_config.h"
+#include "lib/config/did_you_mean.h"
 #include "lib/osc/messages.h"
+#include "lib/performer/motion.h"
 #include "platform/net/udp_sender.h"
 #include "platform/systemd/log.h"
 #include "platform/systemd/notify.h"
 #include "platform/systemd/signals.h"
+#include "platform/virtualcam/uri.h"
 
 namespace depthcap::daemon {
 namespace {
@@ -129,7 +133,38 @@ int CheckConfig(const CommandLine& line) {
   return 0;
 }
 
-Status CheckSettings(const ServiceSettings& settings) { return ModelOptionsFrom(settings).status(); }
+namespace {
+
+// A synthetic performer's motion= that is not a built-in motion, "" when it is.
+std::string UnknownMotion(const std::string& motion) {
+  const std::vector<std::string>& names = MotionNames();
+  if (std::find(names.begin(), names.end(), motion) != names.end()) return "";
+  std::vector<std::string_view> views(names.begin(), names.end());
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  const std::string_view close = ClosestName(motion, views);
+  return "unknown motion '" + motion + "'" + (close.empty() ? "" : " (did you mean '" + std::string(close) + "'?)") +
+         "; the motions are " + known;
+}
+
+}  // namespace
+
+Status CheckCameraUri(const std::string& uri) {
+  if (!virtualcam::IsVirtualCameraUri(uri)) return Status::Ok();
+  Result<virtualcam::VirtualCameraSpec> spec = virtualcam::ParseVirtualCameraUri(uri);
+  if (!spec.ok()) return Status::InvalidArgument("camera.uri: " + spec.status().message());
+  if (spec->kind == virtualcam::SourceKind::kSynthetic) {
+    if (const std::string problem = UnknownMotion(spec->motion); !problem.empty()) {
+      return Status::InvalidArgument("camera.uri: " + uri + ": " + problem);
+    }
+  }
+  return Status::Ok();
+}
+
+Status CheckSettings(const ServiceSettings& settings) {
+  DEPTHCAP_RETURN_IF_ERROR(CheckCameraUri(settings.config.camera_uri));
+  return ModelOptionsFrom(settings).status();
+}
 
 Result<std::vector<std::unique_ptr<OutputTarget>>> MakeTargets(const std::vector<TargetConfig>& targets) {
   std::vector<std::unique_ptr<OutputTarget>> out;

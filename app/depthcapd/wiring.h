@@ -29,8 +29,16 @@ Result<ServiceSettings> LoadSettings(const CommandLine& line);
 int CheckConfig(const CommandLine& line);
 
 // What the start (and a reload) refuses in settings the config checker accepted:
-// InvalidArgument naming the setting (the matching features as model options).
+// InvalidArgument naming the setting (a malformed camera.uri, CheckCameraUri; the
+// matching features as model options).
 Status CheckSettings(const ServiceSettings& settings);
+
+// A depthcap-virtual:// URI the virtual camera would refuse: its parser's problem
+// (an unknown kind or option, a bad number, a missing file=) or a synthetic motion
+// that is not built in; InvalidArgument "camera.uri: URI: ...". Other URIs (a device,
+// an .oni path) and a well-formed URI whose file is missing are Ok: a camera that is
+// not there yet is waited for, not refused.
+Status CheckCameraUri(const std::string& uri);
 
 // One output per configured target (profile, units (none given: the profile's own,
 // osc::DefaultUnits), mirroring, joints, heartbeat, datagram limit, bundles, UDP).

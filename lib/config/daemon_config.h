@@ -123,6 +123,17 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Confi
 // naming the override) *config is unchanged.
 Status ApplyOverride(DaemonConfig* config, std::string_view assignment);
 
+// The form alone of an override: "section.key=value" (any section, key and value):
+// InvalidArgument "override '...': expected section.key=value" otherwise. For the
+// command line, where a malformed --set is a usage error.
+Status CheckOverrideSyntax(std::string_view assignment);
+
+// One value for `key` ("camera.uri", "database.path"), taken as it is (not trimmed),
+// validated as the file's key and as ApplyOverride does: for the command-line
+// shortcuts. InvalidArgument naming the key ("database.path must be an absolute
+// path ..."); on error *config is unchanged.
+Status ApplyKeyValue(DaemonConfig* config, std::string_view key, std::string_view value);
+
 // `config` as TOML with every key (for `depthcapd --print-config` and logs); parses
 // back to an equal DaemonConfig.
 std::string DaemonConfigToToml(const DaemonConfig& config);

@@ -108,25 +108,13 @@ Status ApplyTargetOverride(DaemonConfig* config, const std::string& path, const 
                   &config->targets[index]);
 }
 
-}  // namespace
-
-Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
-  constexpr size_t kShown = 96;  // of the assignment, in messages
-  const std::string context =
-      "override '" + std::string(assignment.substr(0, kShown)) + (assignment.size() > kShown ? "...'" : "'");
-  // As in a file: the printed config must be UTF-8 text to parse again.
-  if (const std::optional<std::string> problem = config_internal::FirstUtf8Problem(assignment)) {
-    return Status::InvalidArgument(context + ": " + *problem + ": an override must be UTF-8 text");
-  }
-  const size_t equals = assignment.find('=');
-  if (equals == std::string_view::npos) {
-    return Status::InvalidArgument(context + ": expected section.key=value");
-  }
-  const std::string path = Trim(assignment.substr(0, equals));
-  const std::string text = Trim(assignment.substr(equals + 1));
+// KEY = `path` ("camera.uri", "target.0.port") set to `text` on *config, checked as
+// the file's key is, then the checks between keys; InvalidArgument naming the key
+// (without the override's text), *config unchanged.
+Status ApplyPath(DaemonConfig* config, const std::string& path, const std::string& text) {
   const size_t dot = path.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
-    return Status::InvalidArgument(context + ": expected section.key=value");
+    return Status::InvalidArgument("expected section.key=value");
   }
   const std::string section_name = path.substr(0, dot);
   DaemonConfig changed = *config;
@@ -150,9 +138,46 @@ Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
     const auto problems = config_internal::CrossCheck(changed);
     if (!problems.empty()) status = Status::InvalidArgument(problems.front().message);
   }
-  if (!status.ok()) return Status::InvalidArgument(context + ": " + status.message());
+  DEPTHCAP_RETURN_IF_ERROR(status);
   *config = std::move(changed);
   return Status::Ok();
+}
+
+std::string OverrideContext(std::string_view assignment) {
+  constexpr size_t kShown = 96;  // of the assignment, in messages
+  return "override '" + std::string(assignment.substr(0, kShown)) + (assignment.size() > kShown ? "...'" : "'");
+}
+
+}  // namespace
+
+Status CheckOverrideSyntax(std::string_view assignment) {
+  const size_t equals = assignment.find('=');
+  const std::string path = Trim(assignment.substr(0, equals == std::string_view::npos ? 0 : equals));
+  const size_t dot = path.find('.');
+  if (equals == std::string_view::npos || dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
+    return Status::InvalidArgument(OverrideContext(assignment) + ": expected section.key=value");
+  }
+  return Status::Ok();
+}
+
+Status ApplyOverride(DaemonConfig* config, std::string_view assignment) {
+  const std::string context = OverrideContext(assignment);
+  // As in a file: the printed config must be UTF-8 text to parse again.
+  if (const std::optional<std::string> problem = config_internal::FirstUtf8Problem(assignment)) {
+    return Status::InvalidArgument(context + ": " + *problem + ": an override must be UTF-8 text");
+  }
+  DEPTHCAP_RETURN_IF_ERROR(CheckOverrideSyntax(assignment));
+  const size_t equals = assignment.find('=');
+  const Status status = ApplyPath(config, Trim(assignment.substr(0, equals)), Trim(assignment.substr(equals + 1)));
+  if (!status.ok()) return Status::InvalidArgument(context + ": " + status.message());
+  return Status::Ok();
+}
+
+Status ApplyKeyValue(DaemonConfig* config, std::string_view key, std::string_view value) {
+  if (const std::optional<std::string> problem = config_internal::FirstUtf8Problem(value)) {
+    return Status::InvalidArgument(std::string(key) + ": " + *problem + ": must be UTF-8 text");
+  }
+  return ApplyPath(config, std::string(key), std::string(value));
 }
 
 }  // namespace depthcap

@@ -236,6 +236,72 @@ def case_target_set(inputs):
         e2e.fail("head z: %.6f with units=m, %.6f by default (expected %.6f, normalised)" %
                  (metres, normalised, metres * 0.78125))
 
+BAD_URIS = (("depthcap-virtual://nosuchsource", "unknown kind 'nosuchsource'"),
+            ("depthcap-virtual://synthetic?bogus=1", "unknown option 'bogus'"),
+            ("depthcap-virtual://synthetic?motion=nosuch", "unknown motion 'nosuch'"),
+            ("depthcap-virtual://synthetic?distance=abc", "distance=abc: expected a number"))
+
+
+def refused_start(argv, needle, what):
+    """depthcapd `argv` must exit 1 at once with camera.uri and `needle` on stderr."""
+    try:
+        r = subprocess.run([e2e.DEPTHCAPD] + argv, capture_output=True, text=True, timeout=30)
+    except subprocess.TimeoutExpired:
+        e2e.fail("%s: still running after 30 s (waiting for a camera that cannot be?)" % what)
+    if r.returncode != 1 or needle not in r.stderr or "waiting for camera" in r.stderr:
+        e2e.fail("%s: exit %d, expected 1 and %r: %s%s" % (what, r.returncode, needle, r.stdout, r.stderr))
+
+
+def case_camera_uri(inputs):
+    """A malformed virtual-camera URI is a bad config, not a camera still to come:
+    --camera and the file's camera.uri exit 1 at start naming camera.uri,
+    --check-config says so, SIGHUP with it is refused and the old config kept. A
+    --camera over 255 bytes is refused as --set camera.uri= is. A well-formed URI
+    whose file is missing is waited for (a USB stick may bring it)."""
+    base = ["--database", os.path.join(inputs.dir, "none.db"), "--runtime-dir", os.path.join(inputs.dir, "run")]
+    path = os.path.join(inputs.dir, "uri.toml")
+    for uri, needle in BAD_URIS:
+        refused_start(base + ["--camera", uri], "camera.uri: " + uri + ": " + needle, "--camera " + uri)
+        write(path, ('[camera]\nuri = "%s"\n' % uri).encode())
+        refused_start(base + ["--config", path], "camera.uri: " + uri + ": " + needle, "camera.uri = " + uri)
+        r = subprocess.run([e2e.DEPTHCAPD, "--check-config", path], capture_output=True, text=True, timeout=30)
+        if r.returncode != 1 or "camera.uri: " + uri + ": " + needle not in r.stderr:
+            e2e.fail("--check-config with uri %s: exit %d: %s%s" % (uri, r.returncode, r.stdout, r.stderr))
+    long_uri = "/" + "x" * 251 + ".oni"
+    refused_start(base + ["--camera", long_uri], "--camera: camera.uri must be at most 255 bytes long, not 256",
+                  "--camera of 256 bytes")
+    missing = "depthcap-virtual://bvh?file=%s" % os.path.join(inputs.dir, "later.bvh")
+    d = e2e.Daemon(inputs, ["--camera", missing, "--target", "depthcap@127.0.0.1:%d" % e2e.free_port()])
+    try:
+        e2e.wait_for(lambda: "waiting for camera" in d.text() or d.proc.poll() is not None, "the wait for " + missing)
+        if d.proc.poll() is not None:
+            e2e.fail("%s: exited (%d) instead of waiting:\n%s" % (missing, d.proc.returncode, d.text()))
+        d.stop_cleanly("SIGTERM while waiting for a missing file")
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+    receiver = e2e.RawReceiver()
+    live = os.path.join(inputs.dir, "live.toml")
+    config = (e2e.CONFIG % {"oni": "%(uri)s", "db": inputs.db1, "run": inputs.run_dir, "port1": receiver.port,
+                            "port2": e2e.free_port()}).replace("realtime = false\n", "")
+    write(live, (config % {"uri": e2e.URI}).encode())
+    d = e2e.Daemon(inputs, ["--config", live], shortcuts=False)
+    try:
+        e2e.wait_for(lambda: "camera open" in d.text(), "the camera")
+        uri, needle = BAD_URIS[0]
+        write(live, (config % {"uri": uri}).encode())
+        d.signal(signal.SIGHUP)
+        e2e.wait_for(lambda: needle in d.text() or d.proc.poll() is not None, "the refusal of " + uri)
+        if d.proc.poll() is not None or "config refused" not in d.text():
+            e2e.fail("SIGHUP with uri %s: not refused as a config; log:\n%s" % (uri, d.text()[-3000:]))
+        before = len(receiver.drain(quiet_s=0.1, limit_s=0.5))
+        if len(receiver.drain(quiet_s=2.0, limit_s=3)) <= before:
+            e2e.fail("the stream stopped after SIGHUP with %s; log:\n%s" % (uri, d.text()[-3000:]))
+        d.stop_cleanly("SIGTERM after the refused URI")
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+
 
 class Folder:
     """A temp folder only (check_config needs no database or recording)."""
@@ -249,7 +315,7 @@ class Folder:
 
 CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set,
          "fifo": case_fifo, "check_spellings": case_check_spellings,
-         "target_hosts": case_target_hosts}
+         "target_hosts": case_target_hosts, "camera_uri": case_camera_uri}
 
 
 def case_inputs(name):

@@ -9,7 +9,7 @@ using namespace depthcap::daemon;
 
 TEST_CASE("command line: shortcuts, repeats, and errors that name the argument", "[daemon][options]") {
   Result<CommandLine> line = ParseCommandLine(
-      {"--camera", "x.oni", "--database=m.db", "--target", "osceleton@127.0.0.1:7110", "--target", "127.0.0.1:9000",
+      {"--camera", "/x.oni", "--database=/m.db", "--target", "osceleton@127.0.0.1:7110", "--target", "127.0.0.1:9000",
        "--set", "a.b=1", "--set", "c.d=2", "--frames", "30", "--deterministic", "--stats"});
   REQUIRE(line.ok());
   CHECK(line->overrides == std::vector<std::string>{"a.b=1", "c.d=2"});
@@ -18,8 +18,8 @@ TEST_CASE("command line: shortcuts, repeats, and errors that name the argument",
   line->overrides.clear();
   REQUIRE(ApplyConfigOptions(*line, &s.config).ok());
   REQUIRE(ApplyCommandLine(*line, &s).ok());
-  CHECK(s.config.camera_uri == "x.oni");
-  CHECK(s.config.database_path == "m.db");
+  CHECK(s.config.camera_uri == "/x.oni");
+  CHECK(s.config.database_path == "/m.db");
   REQUIRE(s.config.targets.size() == 2);
   CHECK(s.config.targets[0].profile == "osceleton");
   CHECK(s.config.targets[0].port == 7110);
@@ -72,7 +72,7 @@ TEST_CASE("Overrides apply to the --target targets, after the shortcuts", "[daem
   // As main.cc and the SIGHUP reload read them: LoadSettings, then ApplyCommandLine.
   Result<CommandLine> line =
       ParseCommandLine({"--config", "/nonexistent/depthcap.toml", "--target", "osceleton@127.0.0.1:7110", "--set",
-                        "target.0.units=normalised", "--camera", "x.oni", "--set", "camera.uri=/y.oni"});
+                        "target.0.units=normalised", "--camera", "/x.oni", "--set", "camera.uri=/y.oni"});
   REQUIRE(line.ok());
   line->config_given = false;  // the absent file gives the built-in defaults
   Result<ServiceSettings> s = LoadSettings(*line);
@@ -121,4 +121,38 @@ TEST_CASE("command line: the check takes its file, the --config file or the defa
   const Status two = ParseCommandLine({"--check-config", "a.toml", "--config", "b.toml"}).status();
   CHECK(two.message().find("name two files") != std::string::npos);
   CHECK_FALSE(ParseCommandLine({"--check-config="}).ok());
+}
+
+TEST_CASE("a malformed virtual-camera URI is refused, a missing file waited for", "[daemon][options]") {
+  for (const char* uri : {"depthcap-virtual://nosuchsource", "depthcap-virtual://synthetic?bogus=1",
+                          "depthcap-virtual://synthetic?motion=nosuch", "depthcap-virtual://synthetic?distance=abc",
+                          "depthcap-virtual://bvh"}) {
+    INFO(uri);
+    ServiceSettings s;
+    s.config.camera_uri = uri;
+    const Status refused = CheckSettings(s);
+    CHECK(refused.code() == StatusCode::kInvalidArgument);
+    CHECK(refused.message().find(std::string("camera.uri: ") + uri + ": ") == 0);
+  }
+  ServiceSettings s;
+  s.config.camera_uri = "depthcap-virtual://synthetic?motion=hihg_wave";
+  CHECK(CheckSettings(s).message().find("did you mean 'high_wave'?") != std::string::npos);
+  for (const char* uri : {"", "depthcap-virtual://synthetic?motion=high-wave", "depthcap-virtual://bvh?file=/no/x.bvh",
+                          "/no/such.oni", "freenect://0"}) {
+    INFO(uri);
+    s.config.camera_uri = uri;
+    CHECK(CheckSettings(s).ok());
+  }
+}
+
+TEST_CASE("the --camera shortcut takes camera.uri's checks", "[daemon][options]") {
+  Result<CommandLine> line = ParseCommandLine({"--camera", "/" + std::string(251, 'x') + ".oni"});
+  REQUIRE(line.ok());
+  DaemonConfig c;
+  const Status refused = ApplyConfigOptions(*line, &c);
+  CHECK(refused.message() == "--camera: camera.uri must be at most 255 bytes long, not 256");
+  CHECK(c.camera_uri.empty());
+  line->camera = "x.oni";
+  CHECK(ApplyConfigOptions(*line, &c).message().find("--camera: camera.uri must name an .oni file by its absolute") ==
+        0);
 }
