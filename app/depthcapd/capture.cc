@@ -12,6 +12,7 @@ const char* CameraStateName(CameraState state) {
     case CameraState::kStarting: return "starting";
     case CameraState::kStreaming: return "streaming";
     case CameraState::kReconnecting: return "reconnecting";
+    case CameraState::kEnded: return "ended";
     case CameraState::kStopped: return "stopped";
   }
   return "?";
@@ -80,20 +81,24 @@ bool CaptureThread::WaitBackoff(double seconds) {
   return !stopping_;
 }
 
-void CaptureThread::Stream(CaptureSource& source) {
+bool CaptureThread::Stream(CaptureSource& source) {
   for (;;) {
     Result<DepthFrame> frame = source.Next();
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (stopping_) return;
+      if (stopping_) return false;
     }
     if (removed_.exchange(false)) {
       SetState(CameraState::kReconnecting, source.description() + ": the USB device was removed");
-      return;
+      return false;
+    }
+    if (!frame.ok() && source.ended()) {
+      SetState(CameraState::kEnded, source.description() + ": the recording ended");
+      return true;
     }
     if (!frame.ok()) {
       SetState(CameraState::kReconnecting, frame.status().ToString());
-      return;
+      return false;
     }
     uint64_t sequence = 0;
     {
@@ -102,7 +107,7 @@ void CaptureThread::Stream(CaptureSource& source) {
     }
     CapturedFrame item{std::move(*frame), std::chrono::steady_clock::now(), sequence};
     if (options_.deterministic) {
-      if (!mailbox_->PutWaiting(std::move(item))) return;
+      if (!mailbox_->PutWaiting(std::move(item))) return false;
     } else {
       mailbox_->Offer(std::move(item));
     }
@@ -129,8 +134,9 @@ void CaptureThread::Run() {
       }
       SetState(CameraState::kStreaming, (*source)->description());
       backoff.Reset();
-      Stream(**source);
-      source->reset();  // closed before the wait, so a replugged device can reopen
+      const bool ended = Stream(**source);
+      source->reset();    // closed before the wait, so a replugged device can reopen
+      if (ended) return;  // state "ended": not reopened
     } else {
       const CameraState state =
           status().state == CameraState::kStarting ? CameraState::kStarting : CameraState::kReconnecting;

@@ -3,12 +3,16 @@
 // (newest replaces unconsumed: the camera never waits for the pipeline), or, in
 // deterministic replay, waits for the pipeline so no frame is lost.
 //
-// Camera loss: a source that ends (an .oni's last frame, a finite virtual camera),
-// fails (NotFound, IOError: no frame within the time-out, a vanished device) or that
-// the USB hot-plug watcher reports removed is closed; the state becomes
-// "reconnecting" and the source is reopened after a back-off of reconnect_min_s
-// doubling to reconnect_max_s (interrupted by Stop() and cut short by DeviceArrived()).
-// Never a busy loop: every reopen waits at least reconnect_min_s.
+// Camera loss: a source that fails (NotFound, IOError: no frame within the time-out,
+// a vanished device), ends while live (a finite virtual camera) or that the USB
+// hot-plug watcher reports removed is closed; the state becomes "reconnecting" and
+// the source is reopened after a back-off of reconnect_min_s doubling to
+// reconnect_max_s (interrupted by Stop() and cut short by DeviceArrived()). Never a
+// busy loop: every reopen waits at least reconnect_min_s.
+//
+// End of a recording: a source whose ended() is true when Next() fails (an .oni
+// played without repeat, past its last frame) is closed and not reopened: the state
+// becomes "ended" (detail: "<source>: the recording ended") and the thread finishes.
 //
 // Thread-safety: Start/Stop from one controlling thread; status(), DeviceRemoved(),
 // DeviceArrived() from any thread.
@@ -39,13 +43,16 @@ class CaptureSource {
   virtual Result<DepthFrame> Next() = 0;
   virtual std::string description() const = 0;  // for logs: URI and device name
   virtual double fps() const = 0;               // nominal, 0 = unknown
+  // True once a recording that does not repeat has delivered its last frame (Next()
+  // then fails): the capture stops instead of reconnecting. Live sources: false.
+  virtual bool ended() const { return false; }
 };
 
 // Opens a source; called on the capture thread for every (re)connection.
 using SourceOpener = std::function<Result<std::unique_ptr<CaptureSource>>()>;
 
-enum class CameraState { kStarting, kStreaming, kReconnecting, kStopped };
-// "starting", "streaming", "reconnecting", "stopped".
+enum class CameraState { kStarting, kStreaming, kReconnecting, kEnded, kStopped };
+// "starting", "streaming", "reconnecting", "ended", "stopped".
 const char* CameraStateName(CameraState state);
 
 struct CaptureOptions {
@@ -83,7 +90,7 @@ class CaptureThread {
 
  private:
   void Run();
-  void Stream(CaptureSource& source);
+  bool Stream(CaptureSource& source);  // true when the recording ended
   void SetState(CameraState state, const std::string& detail);
   bool WaitBackoff(double seconds);  // false when stopping
 

@@ -16,6 +16,8 @@ class OpenNiCaptureSource : public CaptureSource {
     return i.uri + " (" + i.name + ", " + std::to_string(i.width) + "x" + std::to_string(i.height) + ")";
   }
   double fps() const override { return source_->info().fps; }
+  // An .oni without repeat, past its end (a finite virtual camera is a live camera).
+  bool ended() const override { return source_->info().is_file && source_->finished(); }
 
  private:
   std::unique_ptr<OpenNiFrameSource> source_;

@@ -139,7 +139,9 @@ void Service::Ready(Loop* loop) {
   capture_->Start();
 }
 
-bool Service::Done() const { return stop_ || (settings_.max_frames > 0 && figures_.frames >= settings_.max_frames); }
+bool Service::Done() const {
+  return stop_ || ended_ || (settings_.max_frames > 0 && figures_.frames >= settings_.max_frames);
+}
 
 int Service::Run() {
   Loop loop;
@@ -180,7 +182,7 @@ void Service::Step(Loop* loop) {
 
 void Service::HandleCamera(Loop* loop, std::optional<CapturedFrame>* item) {
   for (const CaptureStatus& s : capture_->TakeChanges()) {
-    if (s.state == CameraState::kReconnecting) FramesBefore(loop, s.frames, item);
+    if (s.state == CameraState::kReconnecting || s.state == CameraState::kEnded) FramesBefore(loop, s.frames, item);
     CameraChanged(loop, s);
   }
 }
@@ -224,6 +226,10 @@ void Service::CameraChanged(Loop* loop, const CaptureStatus& s) {
       } else {
         deps_.log(LogPriority::kInfo, "camera still not available: " + s.detail);
       }
+      break;
+    case CameraState::kEnded:
+      deps_.log(LogPriority::kNotice, "camera: " + s.detail + " (camera.repeat = false): stopping");
+      ended_ = true;
       break;
     case CameraState::kStopped: break;
   }

@@ -42,8 +42,13 @@
 //           need a restart are named in the log; on
 //           failure everything stays as it was, and the error is logged and shown
 //           in STATUS=.
-//   stop:   RequestStop() (SIGTERM/SIGINT) or max_frames: STOPPING=1, capture
-//           stopped and joined (bounded by the camera time-out), exit 0.
+//   end:    a recording that does not repeat (camera.repeat = false) and has played
+//           its last frame (capture state "ended"): its last frames are sent, the
+//           log says "camera: <source>: the recording ended (camera.repeat =
+//           false): stopping", then the service stops as below.
+//   stop:   RequestStop() (SIGTERM/SIGINT), max_frames or the end of a recording:
+//           STOPPING=1, capture stopped and joined (bounded by the camera time-out),
+//           exit 0.
 //
 // Thread-safety: Run() on one thread; RequestStop/RequestReload/DeviceRemoved/
 // DeviceArrived from any thread (signal and hot-plug threads).
@@ -112,7 +117,7 @@ class Service {
   void Ready(Loop* loop);
   void Step(Loop* loop);
   void HandleFrame(Loop* loop, CapturedFrame item);
-  bool Done() const;  // stop asked or max_frames reached
+  bool Done() const;  // stop asked, the recording ended or max_frames reached
   void HandleCamera(Loop* loop, std::optional<CapturedFrame>* item);
   void CameraChanged(Loop* loop, const CaptureStatus& status);
   void FramesBefore(Loop* loop, uint64_t sequence, std::optional<CapturedFrame>* item);
@@ -139,6 +144,7 @@ class Service {
   ModelLoader loader_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> reload_{false};
+  bool ended_ = false;  // the recording ended (pipeline thread only)
   ServiceFigures figures_;
   SendErrorLog send_log_;
 };

@@ -24,7 +24,7 @@ if(Python3_Interpreter_FOUND)
   endif()
   depthcap_e2e_cases(daemon_e2e e2e_test.py
     CASES help check_config config config_reload oscdump python_osc replay reload identity notify camera_later
-          camera_loss leave target_options joint_model users people learned_room
+          camera_loss recording_end leave target_options joint_model users people learned_room
     PROPERTIES ${e2e_fixture} ENVIRONMENT ${DEPTHCAP_E2E_ENV} "DEPTHCAP_E2E_INPUTS=${e2e_inputs}")
 
   # depthcapd with hostile config files (--check-config, start-up, SIGHUP) and --set

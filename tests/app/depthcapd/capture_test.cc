@@ -45,6 +45,33 @@ TEST_CASE("a source that ends is reopened and frames resume", "[daemon][capture]
   CHECK(capture.status().state == CameraState::kStopped);
 }
 
+TEST_CASE("a recording that ends is not reopened: the state is 'ended'", "[daemon][capture]") {
+  auto camera = std::make_shared<testing::FakeCamera>();
+  camera->frames_per_open = 3;
+  camera->recording = true;
+  FrameMailbox box;
+  CaptureOptions options;
+  options.reconnect_min_s = 0.01;
+  options.reconnect_max_s = 0.02;
+  options.deterministic = true;
+  CaptureThread capture(testing::FakeOpener(camera), options, &box);
+  capture.Start();
+  std::vector<uint64_t> numbers;
+  for (int guard = 0; capture.status().state != CameraState::kEnded && guard < 1000; ++guard) {
+    if (auto f = box.Take(10ms)) numbers.push_back(f->frame.frame_number);
+  }
+  for (int guard = 0; guard < 10; ++guard) {  // a reopen would deliver more within this
+    if (auto f = box.Take(10ms)) numbers.push_back(f->frame.frame_number);
+  }
+  const CaptureStatus s = capture.status();
+  capture.Stop();
+  CHECK(numbers == std::vector<uint64_t>{1, 2, 3});
+  CHECK(s.state == CameraState::kEnded);
+  CHECK(s.detail == "fake camera: the recording ended");
+  CHECK(camera->opens == 1);
+  CHECK(s.lost == 0);
+}
+
 TEST_CASE("a camera that never opens stays 'starting', retries, and stops when asked", "[daemon][capture]") {
   auto camera = std::make_shared<testing::FakeCamera>();
   camera->opens_allowed = 0;

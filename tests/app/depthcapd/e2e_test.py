@@ -573,8 +573,14 @@ def read_notifications(sock, until, limit_s=TIMEOUT):
 def case_notify(inputs):
     """READY=1, STATUS= lines, WATCHDOG=1 while frames flow and while a lost camera is retried."""
     sock, path = notify_socket(inputs.dir)
-    oni = os.path.join(inputs.dir, "vanishing.oni")
-    shutil.copy(inputs.oni, oni)
+    # A finite live camera (an .oni without repeat would end the daemon): a folder of
+    # raw frames played once, 2 s at 30 fps, then removed so it cannot be reopened.
+    folder = os.path.join(inputs.dir, "vanishing")
+    os.mkdir(folder)
+    for n in range(60):
+        with open(os.path.join(folder, "%03d.u16" % n), "wb") as f:
+            f.write(b"\x00\x0b" * (320 * 240))  # 2816 mm everywhere
+    oni = "depthcap-virtual://raw?dir=%s&loop=0" % folder
     env = {"NOTIFY_SOCKET": path, "WATCHDOG_USEC": "1000000"}
     d = Daemon(inputs, ["--camera", oni], env=env)
     try:
@@ -587,7 +593,7 @@ def case_notify(inputs):
         got = read_notifications(sock, lambda g: any(t.startswith("STATUS=camera streaming") for _, t in g))
         if not any(t.startswith("STATUS=camera streaming") for _, t in got) or "camera open" not in d.text():
             fail("the camera did not open:\n" + d.text())
-        os.remove(oni)  # the recording plays to its end (3 s); then it cannot be reopened
+        shutil.rmtree(folder)  # the frames play to their end (2 s); then they cannot be reopened
         got = read_notifications(sock, lambda g: any("reconnecting" in t for _, t in g))
         texts = [t for _, t in got]
         if not any("WATCHDOG=1" in t for t in texts):
@@ -687,13 +693,14 @@ def user_events(messages, ids=None):
 
 
 def case_camera_loss(inputs):
-    """The .oni ends: the loss reaches receivers (the user's leave, then the status) and
-    the log, then frames resume, after a new enter event."""
+    """A live camera ends (the virtual camera with loop=0): the loss reaches receivers
+    (the user's leave, then the status) and the log, then frames resume, after a new
+    enter event."""
     require_python_osc()
     receiver = RawReceiver()
-    d = Daemon(inputs, ["--camera", inputs.oni, "--target", "depthcap@127.0.0.1:%d" % receiver.port])
+    d = Daemon(inputs, ["--camera", URI + "&loop=0", "--target", "depthcap@127.0.0.1:%d" % receiver.port])
     try:
-        wait_for(lambda: "camera back" in d.text(), "the camera to come back after the .oni ended")
+        wait_for(lambda: "camera back" in d.text(), "the camera to come back after it ended")
         if "camera lost" not in d.text():
             fail("the loss is not logged")
         receiver.drain(quiet_s=1.0, limit_s=1.5)  # frames after the camera came back
@@ -725,6 +732,33 @@ def case_camera_loss(inputs):
     finally:
         if d.proc.poll() is None:
             d.proc.kill()
+
+
+def case_recording_end(inputs):
+    """camera.repeat = false (the default): after the recording's last frame the daemon
+    logs that the recording ended, sends the user's leave and exits 0 by itself, with
+    nothing replayed; with camera.repeat = true it plays on."""
+    require_python_osc()
+    receiver = RawReceiver()
+    d = Daemon(inputs, ["--camera", inputs.oni, "--target", "depthcap@127.0.0.1:%d" % receiver.port])
+    rc, _ = d.wait(timeout=TIMEOUT)  # the recording lasts 3 s
+    if rc != 0 or "the recording ended (camera.repeat = false): stopping" not in d.text():
+        fail("the end of the recording: exit %d; log:\n%s" % (rc, d.text()))
+    if "camera lost" in d.text() or "camera back" in d.text():
+        fail("the recording was taken for a lost camera; log:\n%s" % d.text())
+    events = user_events(flat_messages(receiver.drain(quiet_s=0.3, limit_s=3)))
+    if "frame" not in [e for _, e in events] or events[-1][1] != "leave":
+        fail("the receiver got %s...%s: frames, then the leave" % (events[:3], events[-3:]))
+    d = Daemon(inputs, ["--camera", inputs.oni, "--set", "camera.repeat=true"])
+    try:
+        time.sleep(5)  # past the recording's end
+        if d.proc.poll() is not None or "recording ended" in d.text():
+            fail("camera.repeat = true stopped at the end; log:\n%s" % d.text())
+        d.stop_cleanly("SIGTERM with camera.repeat = true")
+    finally:
+        if d.proc.poll() is None:
+            d.proc.kill()
+    print("recording end: exit 0 after %d user messages, the last a leave" % len(events))
 
 
 def case_leave(inputs):
@@ -1119,6 +1153,7 @@ CASES = {
     "notify": (case_notify, True),
     "camera_later": (case_camera_later, True),
     "camera_loss": (case_camera_loss, True),
+    "recording_end": (case_recording_end, True),
     "leave": (case_leave, True),
     "target_options": (case_target_options, True),
     "joint_model": (case_joint_model, True),
@@ -1126,7 +1161,7 @@ CASES = {
     "people": (case_people, True),
     "learned_room": (case_learned_room, True),
 }
-NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "camera_later", "leave", "target_options", "users",
+NEEDS_PYTHON_OSC = ("python_osc", "config", "camera_loss", "recording_end", "camera_later", "leave", "target_options", "users",
                     "people", "learned_room")
 
 

@@ -18,6 +18,7 @@ class FakeSource : public daemon::CaptureSource {
   }
   std::string description() const override { return "fake camera"; }
   double fps() const override { return 30; }
+  bool ended() const override { return camera_->recording && delivered_ >= camera_->frames_per_open; }
 
  private:
   std::shared_ptr<FakeCamera> camera_;

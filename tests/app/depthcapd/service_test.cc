@@ -250,6 +250,29 @@ TEST_CASE("READY before the camera opened, every frame sent in order, a stop aft
   CHECK(fx.events.Count("OSCSTATUS streaming identity-1") == 1);
 }
 
+TEST_CASE("the end of a recording without repeat stops the service: exit 0", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 20;
+  fx.camera->recording = true;
+  fx.settings.deterministic = true;
+  auto service = fx.Make();
+  int rc = -1;
+  std::thread run([&] { rc = service->Run(); });
+  for (int guard = 0; fx.events.Count("STOPPING") == 0 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
+  service->RequestStop();  // a test that would otherwise hang: never needed when it passes
+  run.join();
+  const std::vector<std::string> e = fx.events.Copy();
+  INFO(Joined(e));
+  CHECK(rc == 0);
+  CHECK(service->figures().frames == 20);  // every frame, then the stop
+  const size_t ended = IndexOf(e, "LOG camera: fake camera: the recording ended (camera.repeat = false): stopping");
+  REQUIRE(ended < e.size());
+  CHECK(IndexOf(e, "STOPPING") > ended);
+  CHECK(fx.events.Count("LOG camera lost") == 0);
+  CHECK(fx.camera->opens == 1);
+  CHECK(IndexOf(e, "LEAVEALL") > ended);
+}
+
 TEST_CASE("a learned room is announced once the camera opens; a still view is all room", "[daemon][service]") {
   Fixture fx;
   fx.camera->frames_per_open = 20;
