@@ -1,7 +1,12 @@
 #include "app/depthcapd/options.h"
 
+#include <algorithm>
 #include <charconv>
+#include <string_view>
 #include <utility>
+
+#include "lib/config/did_you_mean.h"
+#include "lib/osc/messages.h"
 
 namespace depthcap::daemon {
 namespace {
@@ -56,6 +61,42 @@ Status SettleCheckPath(CommandLine* line) {
   return Status::Ok();
 }
 
+// Every option, for "did you mean".
+const std::vector<std::string_view>& OptionNames() {
+  static const std::vector<std::string_view> names = {"--help",     "--version",      "--deterministic", "--stats",
+                                                      "--config",   "--check-config", "--set",           "--camera",
+                                                      "--database", "--runtime-dir",  "--target",        "--frames"};
+  return names;
+}
+
+Status UnknownArgument(const std::string& a) {
+  const std::string_view close = ClosestName(a.substr(0, a.find('=')), OptionNames());
+  return Status::InvalidArgument("unknown argument '" + a + "'" +
+                                 (close.empty() ? "" : " (did you mean '" + std::string(close) + "'?)") +
+                                 " (see depthcapd --help)");
+}
+
+// --target TEXT: well formed, and not a target given before (by its name,
+// PROFILE@HOST:PORT, so "H:P" and "depthcap@H:P" are the same target).
+Status AddTarget(const std::string& text, CommandLine* line) {
+  Result<TargetConfig> t = ParseTargetShortcut(text);
+  DEPTHCAP_RETURN_IF_ERROR(t.status());
+  for (const std::string& earlier : line->targets) {
+    if (ParseTargetShortcut(earlier)->name == t->name) {
+      return Status::InvalidArgument("--target " + text + ": " + t->name +
+                                     " is given twice (two targets cannot share a name): give each target once");
+    }
+  }
+  line->targets.push_back(text);
+  return Status::Ok();
+}
+
+Status ParseFrames(const std::string& v, uint64_t* frames) {
+  if (!ParseUnsigned(v, frames)) return Status::InvalidArgument("--frames: '" + v + "' is not a count");
+  if (*frames == 0) return Status::InvalidArgument("--frames: at least 1, not 0; leave it out to run until stopped");
+  return Status::Ok();
+}
+
 Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* line) {
   const std::string& a = args[*i];
   if (a == "--help" || a == "-h") {
@@ -83,6 +124,7 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
     line->action = CommandLine::Action::kCheckConfig;
     error = TakeCheckFile(args, i, line);
   } else if (TakeValue(args, i, "--set", &v, &error)) {
+    if (error.ok()) error = CheckOverrideSyntax(v).WithContext("--set");  // a usage error; the value later
     line->overrides.push_back(v);
   } else if (TakeValue(args, i, "--camera", &v, &error)) {
     line->camera = v;
@@ -91,13 +133,11 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
   } else if (TakeValue(args, i, "--runtime-dir", &v, &error)) {
     line->runtime_dir = v;
   } else if (TakeValue(args, i, "--target", &v, &error)) {
-    if (error.ok()) error = ParseTargetShortcut(v).status();  // checked here: a usage error
-    line->targets.push_back(v);
+    if (error.ok()) error = AddTarget(v, line);  // checked here: a usage error
   } else if (TakeValue(args, i, "--frames", &v, &error)) {
-    if (error.ok() && !ParseUnsigned(v, &line->frames))
-      error = Status::InvalidArgument("--frames: '" + v + "' is not a count");
+    if (error.ok()) error = ParseFrames(v, &line->frames);
   } else {
-    return Status::InvalidArgument("unknown argument '" + a + "' (see depthcapd --help)");
+    return UnknownArgument(a);
   }
   return error;
 }
@@ -129,9 +169,15 @@ Result<TargetConfig> ParseTargetShortcut(const std::string& text) {
   }
   const size_t colon = rest.rfind(':');
   uint64_t port = 0;
-  if (colon == std::string::npos || colon == 0 || !ParseUnsigned(rest.substr(colon + 1), &port) || port == 0 ||
-      port > 65535 || t.profile.empty()) {
+  if (colon == std::string::npos || colon == 0 || !ParseUnsigned(rest.substr(colon + 1), &port) || t.profile.empty()) {
     return Status::InvalidArgument("--target: '" + text + "' is not profile@host:port (e.g. depthcap@127.0.0.1:9000)");
+  }
+  if (port == 0 || port > 65535) {
+    return Status::InvalidArgument("--target: '" + text + "': the port must be between 1 and 65535, not " +
+                                   rest.substr(colon + 1));
+  }
+  if (Status profile = osc::ParseProfile(t.profile).status(); !profile.ok()) {
+    return Status::InvalidArgument("--target: '" + text + "': " + profile.message());
   }
   t.host = rest.substr(0, colon);
   t.port = static_cast<uint16_t>(port);
@@ -194,7 +240,7 @@ std::string UsageText() {
          "  --target PROFILE@HOST:PORT  send to this target (repeatable; replaces the config's;\n"
          "                         numbered from 0 for --set target.N.KEY=VAL)\n"
          "                         profiles: depthcap, osceleton, touchdesigner\n"
-         "  --frames N             stop after N frames\n"
+         "  --frames N             stop after N frames (at least 1)\n"
          "  --deterministic        stepped .oni replay: no drops, status by frame count, so the\n"
          "                         same recording gives the same OSC stream byte for byte\n"
          "  --stats                print latency (capture to send) and drop figures at exit\n"

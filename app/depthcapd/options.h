@@ -27,17 +27,22 @@ struct CommandLine {
   std::vector<std::string> overrides;     // --set section.key=value, in order
   std::optional<std::string> camera, database, runtime_dir;
   std::vector<std::string> targets;  // --target profile@host:port
-  uint64_t frames = 0;
+  uint64_t frames = 0;               // --frames N (at least 1); 0 = not given, run until stopped
   bool deterministic = false;
   bool stats = false;
 };
 
-// InvalidArgument naming the bad argument. --check-config checks config_path: its
-// FILE (the next word unless that starts with '-'), else --config's, else the
-// default; --check-config FILE with a --config of another file is refused.
+// InvalidArgument naming the bad argument (a usage error: exit 2): an unknown option
+// (with the option it likely misspells), a missing value, a --set that is not
+// SECTION.KEY=VALUE (its key and value are checked with the config), a --target that
+// is not PROFILE@HOST:PORT or repeats an earlier one, --frames that is not a count of
+// at least 1. --check-config checks config_path: its FILE (the next word unless that
+// starts with '-'), else --config's, else the default; --check-config FILE with a
+// --config of another file is refused.
 Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args);
 
-// "depthcap@127.0.0.1:9000" (profile optional: "127.0.0.1:9000" is depthcap).
+// "depthcap@127.0.0.1:9000" (profile optional: "127.0.0.1:9000" is depthcap);
+// InvalidArgument for another form, a port outside 1..65535 or an unknown profile.
 Result<TargetConfig> ParseTargetShortcut(const std::string& text);
 
 // The shortcuts, then the --set overrides in order, onto `config` as read from the

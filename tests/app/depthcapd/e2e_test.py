@@ -362,9 +362,21 @@ def case_help(inputs):
                    "--deterministic"]:
         if option not in r.stdout:
             fail("--help does not mention " + option)
-    bad = subprocess.run([DEPTHCAPD, "--frames", "many"], capture_output=True, text=True, timeout=30)
-    if bad.returncode != 2 or "--frames" not in bad.stderr:
-        fail("a bad --frames: exit %d, %s" % (bad.returncode, bad.stderr))
+    # A bad command line: exit 2, with what is wrong, before anything is opened.
+    for argv, needle in ((["--frames", "many"], "--frames"),
+                         (["--frames", "0"], "at least 1, not 0; leave it out to run until stopped"),
+                         (["--set", "matching.window"], "expected section.key=value"),
+                         (["--set", "=3"], "expected section.key=value"),
+                         (["--target", "osc@127.0.0.1:9000"], "unknown OSC profile 'osc'"),
+                         (["--target", "depthcap@127.0.0.1:0"], "the port must be between 1 and 65535, not 0"),
+                         (["--target", "depthcap@127.0.0.1:65536"], "between 1 and 65535, not 65536"),
+                         (["--target", "depthcap@127.0.0.1:9000", "--target", "depthcap@127.0.0.1:9000"],
+                          "is given twice"),
+                         (["--frame", "3"], "did you mean '--frames'?")):
+        bad = subprocess.run([DEPTHCAPD] + argv, capture_output=True, text=True, timeout=30)
+        if bad.returncode != 2 or needle not in bad.stderr:
+            fail("depthcapd %s: exit %d (expected 2 and %r): %s" % (" ".join(argv), bad.returncode, needle,
+                                                                   bad.stderr))
 
 
 def case_oscdump(inputs):

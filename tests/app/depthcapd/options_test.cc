@@ -156,3 +156,24 @@ TEST_CASE("the --camera shortcut takes camera.uri's checks", "[daemon][options]"
   CHECK(ApplyConfigOptions(*line, &c).message().find("--camera: camera.uri must name an .oni file by its absolute") ==
         0);
 }
+
+TEST_CASE("command line: usage errors say what is wrong", "[daemon][options]") {
+  const auto refused = [](std::vector<std::string> args, const std::string& fragment) {
+    const Status s = ParseCommandLine(args).status();
+    INFO(args.front() << " " << args.back() << " -> " << s.message());
+    CHECK(s.code() == StatusCode::kInvalidArgument);
+    CHECK(s.message().find(fragment) != std::string::npos);
+  };
+  refused({"--set", "matching.window"}, "--set: override 'matching.window': expected section.key=value");
+  refused({"--set", "=3"}, "--set: override '=3': expected section.key=value");
+  refused({"--target", "osc@127.0.0.1:9000"}, "unknown OSC profile 'osc'");
+  refused({"--frames", "0"}, "--frames: at least 1, not 0; leave it out to run until stopped");
+  refused({"--target", "depthcap@127.0.0.1:0"}, "the port must be between 1 and 65535, not 0");
+  refused({"--target", "depthcap@127.0.0.1:65536"}, "the port must be between 1 and 65535, not 65536");
+  refused({"--target", "depthcap@127.0.0.1:9000", "--target", "127.0.0.1:9000"},
+          "depthcap@127.0.0.1:9000 is given twice");
+  refused({"--frame", "3"}, "unknown argument '--frame' (did you mean '--frames'?)");
+  refused({"--runtime_dir=/x"}, "(did you mean '--runtime-dir'?)");
+  CHECK(ParseCommandLine({"--set", "matching.window=0"}).ok());  // the value: checked with the config
+  CHECK(ParseCommandLine({"--target", "depthcap@127.0.0.1:9000", "--target", "depthcap@127.0.0.1:9001"}).ok());
+}
