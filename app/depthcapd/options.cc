@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <string_view>
 #include <utility>
 
@@ -59,6 +60,24 @@ Status SettleCheckPath(CommandLine* line) {
   line->config_path = *line->check_path;
   line->config_given = true;
   return Status::Ok();
+}
+
+// A shortcut's relative path made absolute against the working directory: the
+// command line's paths are its caller's (the config's must be absolute). "" and an
+// absolute path stay as they are (the key checks refuse "").
+std::string FromWorkingDir(const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  std::error_code ec;
+  const std::filesystem::path cwd = std::filesystem::current_path(ec);
+  if (ec) return path;  // left relative: the key check refuses it
+  return (cwd / path).lexically_normal().string();
+}
+
+// --camera's .oni file path (not a device or virtual-camera URI) from the working
+// directory, as camera.uri's check tells them apart.
+std::string CameraFromWorkingDir(const std::string& uri) {
+  const bool oni = uri.size() >= 4 && uri.compare(uri.size() - 4, 4, ".oni") == 0;
+  return oni && uri.find("://") == std::string::npos ? FromWorkingDir(uri) : uri;
 }
 
 // Every option, for "did you mean".
@@ -127,11 +146,11 @@ Status ParseOne(const std::vector<std::string>& args, size_t* i, CommandLine* li
     if (error.ok()) error = CheckOverrideSyntax(v).WithContext("--set");  // a usage error; the value later
     line->overrides.push_back(v);
   } else if (TakeValue(args, i, "--camera", &v, &error)) {
-    line->camera = v;
+    line->camera = CameraFromWorkingDir(v);
   } else if (TakeValue(args, i, "--database", &v, &error)) {
-    line->database = v;
+    line->database = FromWorkingDir(v);
   } else if (TakeValue(args, i, "--runtime-dir", &v, &error)) {
-    line->runtime_dir = v;
+    line->runtime_dir = FromWorkingDir(v);
   } else if (TakeValue(args, i, "--target", &v, &error)) {
     if (error.ok()) error = AddTarget(v, line);  // checked here: a usage error
   } else if (TakeValue(args, i, "--frames", &v, &error)) {
@@ -189,8 +208,9 @@ Status ApplyConfigOptions(const CommandLine& line, DaemonConfig* config) {
   DaemonConfig c = *config;
   // As --set KEY=VALUE would set them, with the same checks, the option named.
   if (line.camera) DEPTHCAP_RETURN_IF_ERROR(Shortcut(&c, "--camera", "camera.uri", *line.camera));
-  if (line.database) c.database_path = *line.database;
-  if (line.runtime_dir) c.runtime_dir = *line.runtime_dir;
+  if (line.database) DEPTHCAP_RETURN_IF_ERROR(Shortcut(&c, "--database", "database.path", *line.database));
+  if (line.runtime_dir)
+    DEPTHCAP_RETURN_IF_ERROR(Shortcut(&c, "--runtime-dir", "database.runtime_dir", *line.runtime_dir));
   if (!line.targets.empty()) {
     c.targets.clear();
     for (const std::string& text : line.targets) {

@@ -25,6 +25,8 @@ struct CommandLine {
   bool config_given = false;              // --config or --check-config FILE: the file must exist
   std::optional<std::string> check_path;  // --check-config FILE (also config_path once parsed)
   std::vector<std::string> overrides;     // --set section.key=value, in order
+  // --camera (an .oni path), --database, --runtime-dir: a relative path is made
+  // absolute against the working directory (the config's and --set's must be absolute).
   std::optional<std::string> camera, database, runtime_dir;
   std::vector<std::string> targets;  // --target profile@host:port
   uint64_t frames = 0;               // --frames N (at least 1); 0 = not given, run until stopped
@@ -46,8 +48,11 @@ Result<CommandLine> ParseCommandLine(const std::vector<std::string>& args);
 Result<TargetConfig> ParseTargetShortcut(const std::string& text);
 
 // The shortcuts, then the --set overrides in order, onto `config` as read from the
-// file; InvalidArgument naming the argument (a bad --target, an override that does
-// not apply) leaves *config unchanged.
+// file. A shortcut is checked as --set of its key is (--camera: camera.uri,
+// --database: database.path, --runtime-dir: database.runtime_dir: "" is refused);
+// its relative path was made absolute against the working directory by
+// ParseCommandLine, at start. InvalidArgument naming the argument (a bad --target, a
+// shortcut or override that does not apply) leaves *config unchanged.
 Status ApplyConfigOptions(const CommandLine& line, DaemonConfig* config);
 
 // The command-line-only options (--frames, --deterministic, --stats) onto settings

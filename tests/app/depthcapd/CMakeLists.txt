@@ -30,5 +30,5 @@ if(Python3_Interpreter_FOUND)
   # depthcapd with hostile config files (--check-config, start-up, SIGHUP) and --set
   # on a --target, end to end (config_e2e_test.py, with e2e_test.py's helpers).
   depthcap_e2e_cases(config_e2e config_e2e_test.py CASES check_config reload target_set fifo check_spellings target_hosts
-          camera_uri)
+          camera_uri shortcut_paths)
 endif()

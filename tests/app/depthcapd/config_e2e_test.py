@@ -303,6 +303,26 @@ def case_camera_uri(inputs):
             d.proc.kill()
 
 
+def case_shortcut_paths(inputs):
+    """--camera (an .oni), --database and --runtime-dir take a relative path from the
+    working directory (made absolute at start: the log names the absolute database and
+    the identity is written there); an empty --runtime-dir is refused at start (exit
+    1, naming the option) and by --check-config, not found later by a failed write."""
+    argv = [e2e.DEPTHCAPD, "--camera", "squat.oni", "--database", "db1.db", "--runtime-dir", "relrun",
+            "--deterministic", "--frames", "5", "--target", "depthcap@127.0.0.1:%d" % e2e.free_port()]
+    r = subprocess.run(argv, cwd=inputs.dir, capture_output=True, text=True, timeout=60)
+    if r.returncode != 0 or "database %s: identity" % inputs.db1 not in r.stderr:
+        e2e.fail("relative shortcut paths: exit %d:\n%s" % (r.returncode, r.stderr))
+    if not os.path.exists(os.path.join(inputs.dir, "relrun", "database.identity")):
+        e2e.fail("no database.identity in the working directory's relrun/:\n%s" % r.stderr)
+    needle = "--runtime-dir: database.runtime_dir must not be empty"
+    for extra in ([], ["--check-config"]):
+        argv = [e2e.DEPTHCAPD, "--camera", e2e.URI, "--database", inputs.db1, "--runtime-dir", ""] + extra
+        r = subprocess.run(argv, cwd=inputs.dir, capture_output=True, text=True, timeout=30)
+        if r.returncode != 1 or needle not in r.stderr or "I/O error" in r.stderr:
+            e2e.fail("--runtime-dir '' %s: exit %d: %s%s" % (" ".join(extra), r.returncode, r.stdout, r.stderr))
+
+
 class Folder:
     """A temp folder only (check_config needs no database or recording)."""
 
@@ -315,7 +335,8 @@ class Folder:
 
 CASES = {"check_config": case_check_config, "reload": case_reload, "target_set": case_target_set,
          "fifo": case_fifo, "check_spellings": case_check_spellings,
-         "target_hosts": case_target_hosts, "camera_uri": case_camera_uri}
+         "target_hosts": case_target_hosts, "camera_uri": case_camera_uri,
+         "shortcut_paths": case_shortcut_paths}
 
 
 def case_inputs(name):

@@ -1,3 +1,5 @@
+#include <filesystem>
+
 #include <catch2/catch.hpp>
 
 #include "app/depthcapd/options.h"
@@ -176,4 +178,26 @@ TEST_CASE("command line: usage errors say what is wrong", "[daemon][options]") {
   refused({"--runtime_dir=/x"}, "(did you mean '--runtime-dir'?)");
   CHECK(ParseCommandLine({"--set", "matching.window=0"}).ok());  // the value: checked with the config
   CHECK(ParseCommandLine({"--target", "depthcap@127.0.0.1:9000", "--target", "depthcap@127.0.0.1:9001"}).ok());
+}
+
+TEST_CASE("command line: relative shortcut paths are taken from the working directory", "[daemon][options]") {
+  const std::string cwd = std::filesystem::current_path().string();
+  Result<CommandLine> line =
+      ParseCommandLine({"--database", "demo.db", "--runtime-dir", "./relrun", "--camera", "rec/x.oni"});
+  REQUIRE(line.ok());
+  CHECK(*line->database == cwd + "/demo.db");
+  CHECK(*line->runtime_dir == cwd + "/relrun");
+  CHECK(*line->camera == cwd + "/rec/x.oni");
+  DaemonConfig c;
+  REQUIRE(ApplyConfigOptions(*line, &c).ok());
+  CHECK(c.database_path == cwd + "/demo.db");
+  for (const char* uri : {"freenect://0", "1d27/0600@2/3", "depthcap-virtual://synthetic", "/abs/x.oni"}) {
+    CHECK(*ParseCommandLine({"--camera", uri})->camera == uri);  // not a relative .oni path: as given
+  }
+  line = ParseCommandLine({"--runtime-dir", ""});
+  REQUIRE(line.ok());
+  CHECK(ApplyConfigOptions(*line, &c).message() == "--runtime-dir: database.runtime_dir must not be empty");
+  line = ParseCommandLine({"--database="});
+  REQUIRE(line.ok());
+  CHECK(ApplyConfigOptions(*line, &c).message() == "--database: database.path must not be empty");
 }
