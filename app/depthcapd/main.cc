@@ -46,15 +46,15 @@ std::string ConfigSource(const CommandLine& line) {
 ReloadFn ConfigAndDatabaseReload(const CommandLine& line) {
   return [line]() -> ReloadResult {
     Result<ServiceSettings> settings = LoadSettings(line);
-    if (!settings.ok()) return settings.status().WithContext("config refused");
-    DEPTHCAP_RETURN_IF_ERROR(ApplyCommandLine(line, &*settings));
-    if (Status s = CheckSettings(*settings); !s.ok()) return s.WithContext("config refused");
+    if (!settings.ok()) return ConfigRefused(settings.status());
+    if (Status s = ApplyCommandLine(line, &*settings); !s.ok()) return ConfigRefused(s);
+    if (Status s = CheckSettings(*settings); !s.ok()) return ConfigRefused(s);
     Result<ModelOptions> model_options = ModelOptionsFrom(*settings);
-    if (!model_options.ok()) return model_options.status().WithContext("config refused");
+    if (!model_options.ok()) return ConfigRefused(model_options.status());
     ModelResult model = DatabaseModelLoader(settings->config.database_path, *model_options)();
     if (!model.ok()) return model.status();
     Result<std::vector<std::unique_ptr<OutputTarget>>> targets = MakeTargets(settings->config.targets);
-    if (!targets.ok()) return targets.status().WithContext("config refused");
+    if (!targets.ok()) return ConfigRefused(targets.status());
     Reloaded r;
     r.model = *model;
     r.has_settings = true;

@@ -1,5 +1,7 @@
 #include "app/depthcapd/model_loader.h"
 
+#include <string_view>
+
 #include <filesystem>
 #include <vector>
 
@@ -27,6 +29,21 @@ ReloadFn DatabaseOnlyReload(ModelLoadFn load) {
     r.model = *m;
     return r;
   };
+}
+
+namespace {
+constexpr std::string_view kConfigRefused = "configuration refused: ";
+}  // namespace
+
+Status ConfigRefused(const Status& why) { return why.WithContext("configuration refused"); }
+
+bool IsConfigRefused(const Status& status) { return !status.ok() && status.message().rfind(kConfigRefused, 0) == 0; }
+
+std::string ConfigRefusedReason(const Status& status) {
+  if (status.code() == StatusCode::kInvalidArgument) return status.message().substr(kConfigRefused.size());
+  std::string text = status.ToString();  // "<code>: configuration refused: ..."
+  if (const size_t at = text.find(kConfigRefused); at != std::string::npos) text.erase(at, kConfigRefused.size());
+  return text;
 }
 
 ModelLoader::~ModelLoader() {

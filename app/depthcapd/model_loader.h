@@ -46,6 +46,16 @@ using ReloadFn = std::function<ReloadResult()>;
 // A reload of the database alone, through `load`.
 ReloadFn DatabaseOnlyReload(ModelLoadFn load);
 
+// A ReloadFn's failure for a configuration it refused (not a database that failed to
+// load): `why` (its file and line) with its code, the message prefixed with
+// "configuration refused: ", which IsConfigRefused recognises; the service then logs
+// that the configuration was refused and the running one is kept.
+Status ConfigRefused(const Status& why);
+bool IsConfigRefused(const Status& status);
+// The refusal's reason, without the prefix (and without the code for an
+// InvalidArgument: "live.toml:1: unknown key ..."); `status` REQUIRES IsConfigRefused.
+std::string ConfigRefusedReason(const Status& status);
+
 class ModelLoader {
  public:
   ModelLoader(ModelLoadFn load, ReloadFn reload) : load_(std::move(load)), reload_(std::move(reload)) {}

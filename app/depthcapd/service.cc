@@ -280,8 +280,17 @@ void Service::HandleReload(Loop* loop) {
   } else {
     ++figures_.reload_failures;
     const std::string kept = loop->model ? loop->model->identity() : "none (live skeleton only)";
-    loop->note = "reload failed, kept " + kept + ": " + r->status().message();
-    deps_.log(LogPriority::kError, "database reload failed, keeping identity " + kept + ": " + r->status().ToString());
+    if (IsConfigRefused(r->status())) {
+      const std::string why = ConfigRefusedReason(r->status());
+      loop->note = "configuration refused, kept the running one: " + why;
+      // "database reload failed" kept in the line: tools/soak and journal searches match it.
+      const std::string kept_text = "(database reload failed, keeping identity " + kept + ")";
+      deps_.log(LogPriority::kError, "configuration refused, the running one is kept " + kept_text + ": " + why);
+    } else {
+      loop->note = "reload failed, kept " + kept + ": " + r->status().message();
+      deps_.log(LogPriority::kError,
+                "database reload failed, keeping identity " + kept + ": " + r->status().ToString());
+    }
   }
   deps_.manager->Ready();
   deps_.manager->Status(StatusLine(*loop));

@@ -41,7 +41,10 @@
 //           rewritten, and log.level applied (deps.set_log_level); settings that
 //           need a restart are named in the log; on
 //           failure everything stays as it was, and the error is logged and shown
-//           in STATUS=.
+//           in STATUS=: "configuration refused, the running one is kept (database
+//           reload failed, keeping identity X): <file:line: why>" for a refused
+//           configuration (IsConfigRefused), "database reload failed, keeping
+//           identity X: <why>" for a database that did not load.
 //   end:    a recording that does not repeat (camera.repeat = false) and has played
 //           its last frame (capture state "ended"): its last frames are sent, the
 //           log says "camera: <source>: the recording ended (camera.repeat =

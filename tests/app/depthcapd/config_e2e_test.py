@@ -66,9 +66,9 @@ def case_reload(inputs):
                      inputs.identity() == first, "the first identity")
         for name, (data, fragment) in hostile_files(inputs.dir).items():
             write(path, data)
-            refusals = d.text().count("config refused")
+            refusals = d.text().count(e2e.REFUSED)
             d.signal(signal.SIGHUP)
-            e2e.wait_for(lambda: d.text().count("config refused") > refusals or d.proc.poll() is not None,
+            e2e.wait_for(lambda: d.text().count(e2e.REFUSED) > refusals or d.proc.poll() is not None,
                          "the refusal of %s" % name)
             if d.proc.poll() is not None:
                 e2e.fail("SIGHUP with %s: depthcapd exited (%d); log:\n%s" % (name, d.proc.returncode, d.text()[-3000:]))
@@ -292,7 +292,7 @@ def case_camera_uri(inputs):
         write(live, (config % {"uri": uri}).encode())
         d.signal(signal.SIGHUP)
         e2e.wait_for(lambda: needle in d.text() or d.proc.poll() is not None, "the refusal of " + uri)
-        if d.proc.poll() is not None or "config refused" not in d.text():
+        if d.proc.poll() is not None or e2e.REFUSED not in d.text():
             e2e.fail("SIGHUP with uri %s: not refused as a config; log:\n%s" % (uri, d.text()[-3000:]))
         before = len(receiver.drain(quiet_s=0.1, limit_s=0.5))
         if len(receiver.drain(quiet_s=2.0, limit_s=3)) <= before:

@@ -39,6 +39,8 @@ JOINTS = ["head", "neck", "torso", "l_shoulder", "l_elbow", "l_hand", "r_shoulde
           "l_hip", "l_knee", "l_foot", "r_hip", "r_knee", "r_foot"]
 PROFILES = ["depthcap", "osceleton", "touchdesigner"]
 TIMEOUT = 60  # seconds: the longest any one wait may take
+# The log line of a configuration a reload refused (followed by the identity kept).
+REFUSED = "configuration refused, the running one is kept (database reload failed, keeping identity "
 
 
 def fail(msg):
@@ -906,7 +908,9 @@ def case_config_reload(inputs):
         wait_for(lambda: inputs.identity() == second, "the identity of the database the new config names")
         write(inputs.db1, "\n[matching]\nwindow = 0\n")
         d.signal(signal.SIGHUP)
-        wait_for(lambda: "config refused" in d.text(), "the refused config in the log")
+        wait_for(lambda: REFUSED in d.text(), "the refused config in the log")
+        if REFUSED + second + "): " + path + ":" not in d.text():
+            fail("a refused config is not logged as one, with the identity kept and its file:\n" + d.text())
         if "window" not in d.text() or inputs.identity() != second:
             fail("a refused config: identity %s, log:\n%s" % (inputs.identity(), d.text()))
         before = len(receiver.drain(quiet_s=0.1, limit_s=0.5))

@@ -603,6 +603,43 @@ TEST_CASE("a reload with a re-read config swaps the targets when they changed", 
   CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-config");
 }
 
+TEST_CASE("a refused configuration on reload is logged as one, the running one kept", "[daemon][service]") {
+  Fixture fx;
+  fx.camera->frames_per_open = 100000000;
+  ServiceDeps deps;
+  deps.open_camera = testing::FakeOpener(fx.camera);
+  deps.load_model = CountingLoader(fx.loads, fx.fail);
+  deps.reload = []() -> ReloadResult {
+    return ConfigRefused(Status::InvalidArgument("live.toml:3: matching.window must be between 1 and 64, not 0"));
+  };
+  deps.targets.push_back(std::make_unique<RecordingTarget>(&fx.events));
+  deps.manager = fx.manager.get();
+  deps.log = [&fx](LogPriority, const std::string& text) { fx.events.Add("LOG " + text); };
+  Service service(fx.settings, PipelineOptions{}, std::move(deps));
+  std::thread run([&] { service.Run(); });
+  for (int guard = 0; fx.events.Count("FRAME") < 3 && guard < 2000; ++guard) std::this_thread::sleep_for(5ms);
+  service.RequestReload();
+  for (int guard = 0; fx.events.Count("LOG configuration refused") == 0 && guard < 2000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const size_t frames_then = fx.events.Count("FRAME");
+  for (int guard = 0; fx.events.Count("FRAME") < frames_then + 3 && guard < 2000; ++guard) {
+    std::this_thread::sleep_for(5ms);
+  }
+  service.RequestStop();
+  run.join();
+  INFO(Joined(fx.events.Copy()));
+  CHECK(fx.events.Count("LOG configuration refused, the running one is kept (database reload failed, keeping "
+                        "identity identity-1): live.toml:3: matching.window must be between 1 and 64, not 0") == 1);
+  CHECK(fx.events.Count("STATUS=") > 0);
+  CHECK(fx.events.Count("FRAME") >= frames_then + 3);  // the stream goes on
+  CHECK(ReadIdentity(fx.settings.config.runtime_dir) == "identity-1");
+  CHECK(IsConfigRefused(ConfigRefused(Status::IOError("x"))));
+  CHECK(ConfigRefusedReason(ConfigRefused(Status::IOError("live.toml: cannot read"))).find("configuration") ==
+        std::string::npos);
+  CHECK_FALSE(IsConfigRefused(Status::Corruption("db.db: bad hash")));
+}
+
 TEST_CASE("one person: the service sends what LivePipeline gives, as user 1", "[daemon][service]") {
   Fixture fx;
   fx.camera->frames_per_open = 12;
