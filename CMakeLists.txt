@@ -2,7 +2,7 @@
 # The build mirrors the data path: each lib/ module is its own target with explicit
 # links, so an include against the folder rules (see README.md) fails to build.
 cmake_minimum_required(VERSION 3.18)
-project(depthcap VERSION 0.2.0 LANGUAGES C CXX)
+project(depthcap VERSION 0.2.1 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
