@@ -370,8 +370,9 @@ std::vector<CrossProblem> CrossCheck(const DaemonConfig& config) {
   for (size_t i = 0; i < config.targets.size(); ++i) {
     const TargetConfig& t = config.targets[i];
     uint32_t address = 0;
-    const bool group = IsIpv4Address(t.host, &address) && (address >> 28) == 0xE;  // 224.0.0.0/4
-    if (!t.multicast_interface.empty() && IsIpv4Address(t.host) && !group) {
+    const bool ipv4 = IsIpv4Address(t.host, &address);
+    const bool group = ipv4 && (address >> 28) == 0xE;  // 224.0.0.0/4
+    if (!t.multicast_interface.empty() && ipv4 && !group) {
       problems.push_back({"target", static_cast<int>(i), "multicast_interface",
                           "target." + std::to_string(i) + ".multicast_interface is for a multicast group only: " +
                               "host '" + t.host + "' is not one (224.0.0.0 to 239.255.255.255)"});

@@ -43,7 +43,7 @@ struct TargetConfig {
   uint16_t port = 9000;              // UDP, 1..65535
   int multicast_ttl = 1;             // 0..255, for multicast hosts only
   std::string multicast_interface;   // "" = the system's choice; else the IPv4 address of the interface
-                                     // to send from (multicast hosts only; not a name: "eth0" is refused)
+                                     // to send from (multicast hosts only)
   std::string units;                 // mm | m | normalised (OSCeleton's 0..1 mapping);
                                      // "" = the profile's: normalised for osceleton, else m
   bool mirror = false;               // negate X: the camera's view instead of the mirror view
