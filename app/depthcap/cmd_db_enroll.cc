@@ -5,7 +5,6 @@
 // database's joint model, or morph). Everything goes into
 // one DatabaseEditor (a temp copy), so a failure or Ctrl-C leaves DB as it was.
 // Re-enrolling a name already in DB keeps its UUID and raises its revision.
-#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cstdint>
@@ -61,32 +60,6 @@ Result<std::vector<EnrollItem>> SyntheticItems(const std::string& motions_text, 
   return items;
 }
 
-// Parses "aAA_sSS_eEE" (MSR's naming) at the start of `stem` into *seq.
-bool ParseMsrName(const std::string& stem, MsrSequence* seq) {
-  int used = 0;
-  return std::sscanf(stem.c_str(), "a%2d_s%2d_e%2d%n", &seq->action, &seq->subject, &seq->repetition, &used) == 3 &&
-         used == 11;
-}
-
-// The file names of DIR/depth/*_sdepth.mat (of `subjects` when they follow MSR's
-// naming; every subject when `subjects` is empty) that are none of `listed`: the
-// depth files ListMsrSequences leaves out for want of a skeleton file, sorted.
-std::vector<std::string> DepthFilesWithoutSkeleton(const std::string& dir, const std::set<int>& subjects,
-                                                   const std::vector<MsrSequence>& listed) {
-  std::set<std::string> taken;
-  for (const MsrSequence& s : listed) taken.insert(std::filesystem::path(s.depth_path).filename().string());
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir) / "depth", ec)) {
-    const std::string file = entry.path().filename().string();
-    MsrSequence seq;
-    const bool chosen = subjects.empty() || !ParseMsrName(file, &seq) || subjects.count(seq.subject) > 0;
-    if (file.ends_with("_sdepth.mat") && chosen && taken.count(file) == 0) out.push_back(file);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 // "N depth file(s) ha(s/ve) no skeleton file, not enrolled: A B C ..." on stderr, the
 // first three named; nothing when `files` is empty.
 void ReportDepthWithoutSkeleton(const std::string& dir, const std::vector<std::string>& files) {
@@ -101,9 +74,8 @@ void ReportDepthWithoutSkeleton(const std::string& dir, const std::vector<std::s
 // The sequences of DIR (of `subjects`), and in *unpaired the depth files left out.
 Result<std::vector<EnrollItem>> MsrItems(const std::string& dir, const std::set<int>& subjects,
                                          std::vector<std::string>* unpaired) {
-  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir, subjects);
+  Result<std::vector<MsrSequence>> seqs = ListMsrSequences(dir, subjects, unpaired);
   if (!seqs.ok()) return seqs.status();
-  *unpaired = DepthFilesWithoutSkeleton(dir, subjects, *seqs);
   std::vector<EnrollItem> items;
   for (const MsrSequence& s : *seqs) items.push_back(MsrItem(s));
   return items;
@@ -118,7 +90,7 @@ EnrollItem MatItem(const std::string& mat, const std::string& skeleton_file, con
   if (stem.size() > 7 && stem.ends_with("_sdepth")) stem.resize(stem.size() - 7);
   MsrSequence seq;
   MotionLabel label;
-  if (stem.size() == 11 && ParseMsrName(stem, &seq)) {
+  if (stem.size() == 11 && ParseMsrSequenceName(stem, &seq)) {
     label = MsrLabel(seq);
   } else {
     label.name = stem;

@@ -52,14 +52,22 @@ struct MsrSequence {
   std::string name() const;  // "a01_s01_e01"
 };
 
+// Parses "aAA_sSS_eEE" (MSR's naming) at the start of `stem` into the action, subject
+// and repetition of *out; false when it does not fit.
+bool ParseMsrSequenceName(const std::string& stem, MsrSequence* out);
+
 // Lists the sequences of DIR/depth/*_sdepth.mat that also have DIR/skeleton/
 // *_skeleton3D.txt, sorted by action, subject, repetition. An error when DIR lacks
-// either folder or holds no sequence.
-Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir);
+// either folder or holds no sequence. When `unpaired` is given, it receives the file
+// names of the depth files left out (no skeleton file, or not named as MSR names its
+// files), sorted.
+Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, std::vector<std::string>* unpaired = nullptr);
 
-// The same, keeping only the sequences of `subjects` (empty: every subject).
+// The same, keeping only the sequences of `subjects` (empty: every subject), and in
+// *unpaired only the depth files of those subjects (and those not named as MSR's).
 // NotFound when none of the chosen subjects has a sequence.
-Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const std::set<int>& subjects);
+Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const std::set<int>& subjects,
+                                                  std::vector<std::string>* unpaired = nullptr);
 
 // The MSR action names, 1-based ("high arm wave" ... "pick up and throw").
 const char* MsrActionName(int action);

@@ -9,10 +9,8 @@
 
 namespace depthcap {
 namespace fs = std::filesystem;
-namespace {
 
-// Parses "aAA_sSS_eEE" at the start of `stem`; false when it does not fit.
-bool ParseSequenceName(const std::string& stem, MsrSequence* out) {
+bool ParseMsrSequenceName(const std::string& stem, MsrSequence* out) {
   int a = 0, s = 0, e = 0, used = 0;
   if (std::sscanf(stem.c_str(), "a%2d_s%2d_e%2d%n", &a, &s, &e, &used) != 3 || used != 11) return false;
   out->action = a;
@@ -21,15 +19,13 @@ bool ParseSequenceName(const std::string& stem, MsrSequence* out) {
   return true;
 }
 
-}  // namespace
-
 std::string MsrSequence::name() const {
   char buf[32];
   std::snprintf(buf, sizeof buf, "a%02d_s%02d_e%02d", action, subject, repetition);
   return buf;
 }
 
-Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir) {
+Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, std::vector<std::string>* unpaired) {
   const fs::path depth_dir = fs::path(dir) / "depth";
   const fs::path skeleton_dir = fs::path(dir) / "skeleton";
   std::error_code ec;
@@ -39,19 +35,26 @@ Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir) {
     }
   }
   std::vector<MsrSequence> out;
+  std::vector<std::string> left_out;
   for (const fs::directory_entry& entry : fs::directory_iterator(depth_dir, ec)) {
     const std::string file = entry.path().filename().string();
-    const std::string suffix = "_sdepth.mat";
-    if (file.size() <= suffix.size() || file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    if (!file.ends_with("_sdepth.mat")) continue;
     MsrSequence seq;
-    if (!ParseSequenceName(file, &seq)) continue;
+    const bool named = ParseMsrSequenceName(file, &seq);
     const fs::path skeleton = skeleton_dir / (seq.name() + "_skeleton3D.txt");
-    if (!fs::exists(skeleton, ec)) continue;
+    if (!named || !fs::exists(skeleton, ec)) {
+      left_out.push_back(file);
+      continue;
+    }
     seq.depth_path = entry.path().string();
     seq.skeleton_path = skeleton.string();
     out.push_back(seq);
   }
   if (ec) return Status::IOError(depth_dir.string() + ": cannot list: " + ec.message());
+  if (unpaired != nullptr) {
+    std::sort(left_out.begin(), left_out.end());
+    *unpaired = std::move(left_out);
+  }
   if (out.empty()) return Status::NotFound(dir + ": no sequence has both a depth and a skeleton file");
   std::sort(out.begin(), out.end(), [](const MsrSequence& x, const MsrSequence& y) {
     return std::tie(x.action, x.subject, x.repetition) < std::tie(y.action, y.subject, y.repetition);
@@ -59,9 +62,16 @@ Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir) {
   return out;
 }
 
-Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const std::set<int>& subjects) {
-  Result<std::vector<MsrSequence>> all = ListMsrSequences(dir);
+Result<std::vector<MsrSequence>> ListMsrSequences(const std::string& dir, const std::set<int>& subjects,
+                                                  std::vector<std::string>* unpaired) {
+  Result<std::vector<MsrSequence>> all = ListMsrSequences(dir, unpaired);
   if (!all.ok() || subjects.empty()) return all;
+  if (unpaired != nullptr) {
+    std::erase_if(*unpaired, [&](const std::string& file) {
+      MsrSequence seq;
+      return ParseMsrSequenceName(file, &seq) && subjects.count(seq.subject) == 0;
+    });
+  }
   std::vector<MsrSequence> chosen;
   for (const MsrSequence& s : *all) {
     if (subjects.count(s.subject) > 0) chosen.push_back(s);
