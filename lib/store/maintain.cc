@@ -26,10 +26,9 @@ Status SnapshotDatabase(const std::string& from, const std::string& to) {
   if (!version.ok()) return version.status();
   DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(from, *version));
   const std::string temp = TempPathFor(to);
-  RemoveTempFiles(temp);
   Status copied;
   {
-    Result<std::unique_ptr<SqliteConnection>> out = SqliteConnection::Open(temp, OpenMode::kCreate, 250, to);
+    Result<std::unique_ptr<SqliteConnection>> out = OpenTempCopy(temp, to);
     if (!out.ok()) return out.status();
     copied = BackupDatabase(**source, **out);
   }

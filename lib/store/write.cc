@@ -30,12 +30,6 @@ Status SyncFile(const std::string& temp, const std::string& path) {
   return Status::Ok();
 }
 
-// A new, empty temporary copy of `path`, named `path` in messages.
-Result<std::unique_ptr<SqliteConnection>> OpenCopy(const std::string& temp, const std::string& path) {
-  RemoveTempFiles(temp);
-  return SqliteConnection::Open(temp, OpenMode::kCreate, 250, path);
-}
-
 // The joint_model row's hash and format, both "" when there is none.
 struct JointModelRow {
   std::string sha256, format;
@@ -83,7 +77,7 @@ Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::Begin(const std::string&
   if (!version.ok()) return version.status();
   DEPTHCAP_RETURN_IF_ERROR(CheckSchemaVersion(path, *version));
   const std::string temp = TempPathFor(path);
-  Result<std::unique_ptr<SqliteConnection>> copy = OpenCopy(temp, path);
+  Result<std::unique_ptr<SqliteConnection>> copy = OpenTempCopy(temp, path);
   if (!copy.ok()) return copy.status();
   std::unique_ptr<DatabaseEditor> editor(new DatabaseEditor(std::move(*lock), path, temp, std::move(*copy), {}));
   DEPTHCAP_RETURN_IF_ERROR(BackupDatabase(**source, *editor->db_));
@@ -104,7 +98,7 @@ Result<std::unique_ptr<DatabaseEditor>> DatabaseEditor::BeginNew(const std::stri
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) return Status::InvalidArgument(path + ": already exists");
   const std::string temp = TempPathFor(path);
-  Result<std::unique_ptr<SqliteConnection>> db = OpenCopy(temp, path);
+  Result<std::unique_ptr<SqliteConnection>> db = OpenTempCopy(temp, path);
   if (!db.ok()) return db.status();
   std::unique_ptr<DatabaseEditor> editor(new DatabaseEditor(std::move(*lock), path, temp, std::move(*db), params));
   DEPTHCAP_RETURN_IF_ERROR(editor->db_->Exec("PRAGMA foreign_keys = ON; BEGIN IMMEDIATE", "cannot start editing"));

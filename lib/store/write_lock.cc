@@ -105,6 +105,11 @@ void RemoveTempFiles(const std::string& temp) {
   for (const char* side : kSideFiles) std::remove((temp + side).c_str());
 }
 
+Result<std::unique_ptr<SqliteConnection>> OpenTempCopy(const std::string& temp, const std::string& db_path) {
+  RemoveTempFiles(temp);
+  return SqliteConnection::Open(temp, OpenMode::kCreate, 250, db_path);
+}
+
 Status CheckFolderWritable(const std::string& db_path) {
   const std::string folder = FolderOf(db_path);
   struct stat st = {};

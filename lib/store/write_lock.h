@@ -14,9 +14,11 @@
 // reentrant.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "lib/core/status.h"
+#include "lib/store/sqlite.h"
 
 namespace depthcap {
 
@@ -53,6 +55,10 @@ void RemoveTempFiles(const std::string& temp);
 // NotFound "no such folder F", InvalidArgument "F is not a folder", IOError "cannot
 // write in folder F: <the system's reason>".
 Status CheckFolderWritable(const std::string& db_path);
+
+// A new, empty SQLite file at `temp` (an earlier one and its side files removed
+// first): the copy a writer of `db_path` builds; its messages name `db_path`.
+Result<std::unique_ptr<SqliteConnection>> OpenTempCopy(const std::string& temp, const std::string& db_path);
 
 // Removes every "<db_path>.tmp-<pid>" (with its -journal, -wal and -shm) whose process
 // no longer runs: a copy that an interrupted writer left behind. Copies of running
