@@ -21,15 +21,24 @@ TEST_CASE("back-off doubles from min to max and starts over after a success", "[
   CHECK(zero.Next() > 0);  // never a busy loop
 }
 
-TEST_CASE("a source that ends is reopened and frames resume", "[daemon][capture]") {
-  auto camera = std::make_shared<testing::FakeCamera>();
-  camera->frames_per_open = 3;
-  FrameMailbox box;
+namespace {
+
+// Every frame delivered (deterministic), a lost source reopened within 20 ms.
+CaptureOptions DeterministicQuickReopen() {
   CaptureOptions options;
   options.reconnect_min_s = 0.01;
   options.reconnect_max_s = 0.02;
   options.deterministic = true;
-  CaptureThread capture(testing::FakeOpener(camera), options, &box);
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("a source that ends is reopened and frames resume", "[daemon][capture]") {
+  auto camera = std::make_shared<testing::FakeCamera>();
+  camera->frames_per_open = 3;
+  FrameMailbox box;
+  CaptureThread capture(testing::FakeOpener(camera), DeterministicQuickReopen(), &box);
   capture.Start();
   std::vector<uint64_t> numbers;
   for (int guard = 0; numbers.size() < 9 && guard < 10000; ++guard) {
@@ -50,11 +59,7 @@ TEST_CASE("a recording that ends is not reopened: the state is 'ended'", "[daemo
   camera->frames_per_open = 3;
   camera->recording = true;
   FrameMailbox box;
-  CaptureOptions options;
-  options.reconnect_min_s = 0.01;
-  options.reconnect_max_s = 0.02;
-  options.deterministic = true;
-  CaptureThread capture(testing::FakeOpener(camera), options, &box);
+  CaptureThread capture(testing::FakeOpener(camera), DeterministicQuickReopen(), &box);
   capture.Start();
   std::vector<uint64_t> numbers;
   for (int guard = 0; capture.status().state != CameraState::kEnded && guard < 1000; ++guard) {
